@@ -1,0 +1,15 @@
+# rehab_acquisition: every sensor source (Bluetooth nodes, the simulated suit, replay) behind one
+# interface. QtCore + QtBluetooth; never includes storage.
+add_library(rehab_acquisition STATIC
+    include/rehab/acquisition/sensor_source.h
+    include/rehab/acquisition/simulated_suit.h
+    src/sensor_source.cpp
+    src/simulated_suit.cpp
+)
+add_library(Rehab::Acquisition ALIAS rehab_acquisition)
+target_include_directories(rehab_acquisition PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(rehab_acquisition
+    PUBLIC Rehab::Motion Qt6::Core
+    PRIVATE Qt6::Bluetooth)
+rehab_set_target_options(rehab_acquisition)

@@ -1,0 +1,16 @@
+# rehab_motion: the Qt-free motion core (units, body model, fusion, kinematics, joint angles,
+# simulator). Eigen only; nothing here may include a Qt header.
+add_library(rehab_motion STATIC
+    src/body_model.cpp
+    src/quaternion_math.cpp
+    src/pose.cpp
+    src/joint_angles.cpp
+    src/range_of_motion.cpp
+    src/orientation_filter.cpp
+    src/motion_simulator.cpp
+)
+add_library(Rehab::Motion ALIAS rehab_motion)
+target_include_directories(rehab_motion PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(rehab_motion PUBLIC Eigen3::Eigen tl::expected)
+rehab_set_target_options(rehab_motion)
