@@ -23,7 +23,7 @@ include(RehabCompileOptions)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tl-expected REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Sql Bluetooth Charts 3DCore 3DRender 3DExtras
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Sql Bluetooth Charts 3DCore 3DRender 3DExtras Test
     3DInput LinguistTools)
 qt_standard_project_setup()
 

@@ -12,3 +12,18 @@ target_link_libraries(rehabmotion-cli PRIVATE Rehab::Session)
 rehab_set_target_options(rehabmotion-cli)
 
 install(TARGETS rehabmotion rehabmotion-cli RUNTIME DESTINATION bin)
+
+# Translations: the .ts files in translations/ are compiled into the workstation under :/i18n.
+# `cmake --build <dir> --target update_translations` refreshes them from every library's tr() strings.
+file(GLOB_RECURSE rehab_translatable_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+    ${PROJECT_SOURCE_DIR}/core/acquisition/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
+    ${PROJECT_SOURCE_DIR}/app/workstation_main.cpp)
+qt_add_translations(rehabmotion
+    TS_FILES
+        ${PROJECT_SOURCE_DIR}/translations/rehabmotion_en.ts
+        ${PROJECT_SOURCE_DIR}/translations/rehabmotion_zh_CN.ts
+        ${PROJECT_SOURCE_DIR}/translations/rehabmotion_de.ts
+    SOURCES ${rehab_translatable_sources}
+    RESOURCE_PREFIX "/i18n"
+    LUPDATE_OPTIONS -no-obsolete -locations none)

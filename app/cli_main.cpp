@@ -1,1 +1,16 @@
-int main() { return 0; }
+// Entry point of rehabmotion-cli: a QCoreApplication (no display needed) around rehab::cli::run.
+#include "cli.h"
+
+#include <QCoreApplication>
+#include <cstdio>
+
+int main(int argc, char* argv[]) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("RehabMotion"));
+    QCoreApplication::setApplicationName(QStringLiteral("RehabMotion"));
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    QStringList arguments = QCoreApplication::arguments();
+    arguments.removeFirst();
+    return rehab::cli::run(arguments, out, err);
+}

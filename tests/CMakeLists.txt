@@ -16,6 +16,17 @@ function(rehab_add_gtest name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# rehab_add_qt_gtest(<name> SOURCES ... LIBS ...): the same with a QCoreApplication for the whole run.
+function(rehab_add_qt_gtest name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Core Qt6::Test GTest::gtest)
+    target_compile_definitions(${name} PRIVATE
+        REHAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    rehab_set_target_options(${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
 add_subdirectory(motion)
 add_subdirectory(acquisition)
 add_subdirectory(session)
@@ -23,3 +34,4 @@ add_subdirectory(storage)
 add_subdirectory(reporting)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(architecture)

@@ -13,4 +13,7 @@ add_library(Rehab::Motion ALIAS rehab_motion)
 target_include_directories(rehab_motion PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_motion PUBLIC Eigen3::Eigen tl::expected)
+# qt_standard_project_setup() turns the Qt code generators on project-wide; this library has nothing
+# for them to do.
+set_target_properties(rehab_motion PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 rehab_set_target_options(rehab_motion)

@@ -1,0 +1,162 @@
+// Hinge angles of hand-built poses, and their anatomical meaning checked through the skeleton.
+#include "motion_test_support.h"
+#include "rehab/motion/joint_angles.h"
+#include "rehab/motion/units.h"
+
+#include <gtest/gtest.h>
+
+namespace rehab::motion {
+namespace {
+
+// One quaternion product and one atan2 per angle: rounding only.
+constexpr double kAngleTolRad = 1e-9;
+
+Eigen::Quaterniond aboutAxis(double angleRad, const Eigen::Vector3d& axis) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, axis.normalized()));
+}
+
+/// Rotates the child of a joint (and, rigidly, everything below it) by q_ParentFromChild.
+void setJoint(Pose& pose, Joint joint, const Eigen::Quaterniond& qParentFromChild) {
+    const JointInfo& info = jointInfo(joint);
+    const Eigen::Quaterniond qOld = pose.qWorldFromSegment[index(info.child)];
+    const Eigen::Quaterniond qNew = pose.qWorldFromSegment[index(info.parent)] * qParentFromChild;
+    const Eigen::Quaterniond delta = qNew * qOld.conjugate();
+    // Descendants come after their ancestors in the table.
+    for (const SegmentInfo& s : segmentTable()) {
+        for (std::optional<Segment> a = s.segment; a; a = segmentInfo(*a).parent) {
+            if (*a == info.child) {
+                pose.qWorldFromSegment[index(s.segment)] =
+                    delta * pose.qWorldFromSegment[index(s.segment)];
+                break;
+            }
+        }
+    }
+}
+
+TEST(JointAngles, ChannelTableNamesTheHingeJoints) {
+    const std::array<std::pair<std::string_view, Joint>, kAngleChannelCount> expected{{
+        {"elbow_l_flexion", Joint::ElbowL},
+        {"elbow_r_flexion", Joint::ElbowR},
+        {"wrist_l_flexion", Joint::WristL},
+        {"wrist_r_flexion", Joint::WristR},
+        {"knee_l_flexion", Joint::KneeL},
+        {"knee_r_flexion", Joint::KneeR},
+        {"ankle_l_dorsiflexion", Joint::AnkleL},
+        {"ankle_r_dorsiflexion", Joint::AnkleR},
+    }};
+    for (std::size_t i = 0; i < kAngleChannelCount; ++i) {
+        const AngleChannelInfo& info = angleChannelTable()[i];
+        EXPECT_EQ(index(info.channel), i);
+        EXPECT_EQ(info.name, expected[i].first);
+        EXPECT_EQ(info.joint, expected[i].second);
+        EXPECT_EQ(jointInfo(info.joint).type, JointType::Hinge);
+        EXPECT_NEAR(info.axisInParent.norm(), 1.0, 1e-15); // a unit axis, to one ulp
+        EXPECT_EQ(&angleChannelInfo(info.channel), &info);
+    }
+}
+
+TEST(JointAngles, NeutralPoseGivesZeroEverywhere) {
+    for (double angle : hingeAngles(Pose::neutral())) {
+        EXPECT_NEAR(angle, 0.0, kAngleTolRad);
+    }
+}
+
+TEST(JointAngles, KnownPosesGiveTheirAngles) {
+    struct Case {
+        AngleChannel channel;
+        Eigen::Vector3d axis;
+        double rotationDeg;
+        double expectedDeg;
+    };
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const std::array<Case, 12> cases{{
+        {AngleChannel::ElbowRFlexion, z, 90.0, 90.0},
+        {AngleChannel::ElbowLFlexion, z, 90.0, 90.0},
+        {AngleChannel::ElbowLFlexion, z, -10.0, -10.0}, // hyperextension is negative
+        {AngleChannel::KneeLFlexion, z, -45.0, 45.0},   // knee flexion is a negative rotation
+        {AngleChannel::KneeRFlexion, z, -120.0, 120.0},
+        {AngleChannel::KneeRFlexion, z, 5.0, -5.0},
+        {AngleChannel::AnkleLDorsiflexion, z, 20.0, 20.0},
+        {AngleChannel::AnkleRDorsiflexion, z, -30.0, -30.0}, // plantarflexion
+        {AngleChannel::WristRFlexion, x, 60.0, 60.0},
+        {AngleChannel::WristLFlexion, -x, 60.0, 60.0},
+        {AngleChannel::WristLFlexion, x, 25.0, -25.0}, // extension
+        {AngleChannel::ElbowRFlexion, z, 145.0, 145.0},
+    }};
+    for (const Case& c : cases) {
+        Pose pose = Pose::neutral();
+        setJoint(pose, angleChannelInfo(c.channel).joint,
+                 aboutAxis(degToRad(c.rotationDeg), c.axis));
+        const AngleValues angles = hingeAngles(pose);
+        for (std::size_t i = 0; i < kAngleChannelCount; ++i) {
+            const double expected = i == index(c.channel) ? degToRad(c.expectedDeg) : 0.0;
+            EXPECT_NEAR(angles[i], expected, kAngleTolRad) << angleChannelTable()[i].name;
+        }
+    }
+}
+
+TEST(JointAngles, PositiveAnglesMoveTheSegmentsTheAnatomicalWay) {
+    const BodyModel body = *BodyModel::fromHeight(1.75);
+    const SkeletonPoints neutral = forwardKinematics(body, Pose::neutral());
+    auto distalAfter = [&](AngleChannel channel, double angleRad, Segment s) {
+        const AngleChannelInfo& info = angleChannelInfo(channel);
+        Pose pose = Pose::neutral();
+        setJoint(pose, info.joint, aboutAxis(info.sign * angleRad, info.axisInParent));
+        EXPECT_NEAR(hingeAngles(pose)[index(channel)], angleRad, kAngleTolRad);
+        return Eigen::Vector3d(forwardKinematics(body, pose).distalEndM[index(s)] -
+                               neutral.distalEndM[index(s)]);
+    };
+    // Facing north: x east (the subject's right), y north (anterior), z up.
+    const double flexRad = degToRad(30.0);
+    EXPECT_GT(distalAfter(AngleChannel::ElbowLFlexion, flexRad, Segment::ForearmL).y(), 0.05);
+    EXPECT_GT(distalAfter(AngleChannel::ElbowRFlexion, flexRad, Segment::ForearmR).y(), 0.05);
+    EXPECT_LT(distalAfter(AngleChannel::KneeLFlexion, flexRad, Segment::ShankL).y(), -0.05);
+    EXPECT_GT(distalAfter(AngleChannel::AnkleRDorsiflexion, flexRad, Segment::FootR).z(), 0.05);
+    // With the palms facing the thighs the wrists flex medially: the right hand west, the left
+    // east.
+    EXPECT_LT(distalAfter(AngleChannel::WristRFlexion, flexRad, Segment::HandR).x(), -0.03);
+    EXPECT_GT(distalAfter(AngleChannel::WristLFlexion, flexRad, Segment::HandL).x(), 0.03);
+}
+
+TEST(JointAngles, TwistIsRecoveredWhenTheElbowAlsoSwings) {
+    std::mt19937_64 rng(77);
+    for (int i = 0; i < 200; ++i) {
+        const double flexionRad = test::uniform(rng, 0.0, degToRad(145.0));
+        // Carrying angle or sensor misalignment: a swing about any axis perpendicular to the hinge.
+        const double swingAngleRad = test::uniform(rng, -degToRad(30.0), degToRad(30.0));
+        const double swingDirectionRad = test::uniform(rng, 0.0, 2.0 * kPi);
+        const Eigen::Vector3d swingAxis(std::cos(swingDirectionRad), std::sin(swingDirectionRad),
+                                        0.0);
+        Pose pose = Pose::neutral();
+        setJoint(pose, Joint::ElbowR,
+                 aboutAxis(swingAngleRad, swingAxis) *
+                     aboutAxis(flexionRad, Eigen::Vector3d::UnitZ()));
+        EXPECT_NEAR(hingeAngles(pose)[index(AngleChannel::ElbowRFlexion)], flexionRad,
+                    kAngleTolRad);
+    }
+}
+
+TEST(JointAngles, AnglesDoNotDependOnHowTheWholeBodyIsOriented) {
+    std::mt19937_64 rng(78);
+    Pose pose = Pose::neutral();
+    setJoint(pose, Joint::KneeR, aboutAxis(-degToRad(70.0), Eigen::Vector3d::UnitZ()));
+    setJoint(pose, Joint::ElbowL, aboutAxis(degToRad(40.0), Eigen::Vector3d::UnitZ()));
+    const AngleValues reference = hingeAngles(pose);
+    for (int i = 0; i < 100; ++i) {
+        const Eigen::Quaterniond q = test::randomQuaternion(rng);
+        Pose turned = pose;
+        for (Eigen::Quaterniond& s : turned.qWorldFromSegment) {
+            s = q * s;
+        }
+        const AngleValues angles = hingeAngles(turned);
+        for (std::size_t c = 0; c < kAngleChannelCount; ++c) {
+            EXPECT_NEAR(angles[c], reference[c], kAngleTolRad);
+        }
+        const Eigen::Quaterniond rel = relativeRotation(turned, Joint::KneeR);
+        EXPECT_NEAR(std::abs(rel.dot(relativeRotation(pose, Joint::KneeR))), 1.0, 1e-12);
+    }
+}
+
+} // namespace
+} // namespace rehab::motion

@@ -1,0 +1,6 @@
+rehab_add_qt_gtest(rehab_session_tests
+    SOURCES
+        pipeline_output_test.cpp
+        pipeline_test.cpp
+        session_controller_test.cpp
+    LIBS Rehab::Session)

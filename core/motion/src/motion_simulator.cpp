@@ -1,0 +1,347 @@
+// Ground-truth motion of the exercises and the inertial readings it produces.
+//
+// Every joint-angle trajectory is C-infinity in time (sinusoids, and a C-infinity smooth step for
+// the alternating and ramped parts), so the readings obtained by differentiating the pose
+// numerically are exact to far below sensor noise at every instant.
+#include "rehab/motion/motion_simulator.h"
+
+#include "rehab/motion/quaternion_math.h"
+#include "rehab/motion/units.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace rehab::motion {
+namespace {
+
+// Ankle above the ground in the neutral stance (Winter 2009, Fig. 4.1), which puts the feet at
+// z = 0 when the pelvis stands at hip height.
+constexpr double kAnkleHeightPerHeight = 0.039;
+constexpr double kDefaultHeightM = 1.75;
+constexpr double kMinHeightM = 0.5;
+constexpr double kMaxHeightM = 2.5;
+
+// Step of the central difference for the angular velocity: the truncation error, h^2/6 times the
+// second derivative of the rate, stays below 1e-6 rad/s in every exercise (measured against
+// h = 1e-5), rounding (1e-16 / 2h) is ~5e-13 rad/s; the gyro noise is ~1e-3 rad/s per sample.
+constexpr double kRateStepS = 1e-4;
+// Step of the second difference for the linear acceleration: the truncation error, h^2/12 times the
+// fourth derivative of the position, stays below 5e-4 m/s^2 even for the feet when walking
+// (measured against h = 2.5e-4), rounding (1e-16 * |p| / h^2) below 1e-7 m/s^2 for positions within
+// 1 km; the accelerometer noise is 0.04 m/s^2 per sample at 100 Hz.
+constexpr double kAccelerationStepS = 1e-3;
+
+constexpr double kElbowPeriodS = 4.0;
+constexpr double kElbowAmplitudeRad = degToRad(120.0);
+constexpr double kShoulderPeriodS = 5.0;
+constexpr double kShoulderAmplitudeRad = degToRad(90.0);
+constexpr double kKneeCycleS = 4.0; // one side's flexion; the sides alternate
+constexpr double kKneeAmplitudeRad = degToRad(90.0);
+
+constexpr double kStrideFrequencyHz = 1.0;
+constexpr double kWalkingSpeedMPerS = 1.0;
+constexpr double kHipAmplitudeRad = degToRad(25.0);
+constexpr double kKneeHalfRangeRad = degToRad(30.0); // 0-60 deg
+constexpr double kAnkleAmplitudeRad = degToRad(15.0);
+constexpr double kArmSwingRad = degToRad(20.0);
+constexpr double kElbowCarryRad = degToRad(20.0);
+constexpr double kElbowSwingRad = degToRad(10.0);
+constexpr double kPelvisAxialRad = degToRad(5.0);
+constexpr double kPelvisObliquityRad = degToRad(3.0);
+constexpr double kPelvisDropM = 0.02;
+constexpr double kPelvisSwayM = 0.02;
+
+constexpr double kCircuitBlockS = 20.0;
+// Long enough (> 1 s) for the transitions through the neutral pose to look natural.
+constexpr double kCircuitRampS = 1.5;
+
+/// exp(-1/x) for x > 0, else 0: the building block of C-infinity steps.
+double smoothFloor(double x) {
+    return x > 0.0 ? std::exp(-1.0 / x) : 0.0;
+}
+
+/// 0 for x <= 0, 1 for x >= 1, C-infinity everywhere (all derivatives vanish at both ends).
+double smoothStep(double x) {
+    if (x <= 0.0) {
+        return 0.0;
+    }
+    if (x >= 1.0) {
+        return 1.0;
+    }
+    const double a = smoothFloor(x);
+    return a / (a + smoothFloor(1.0 - x));
+}
+
+/// A C-infinity bump on [0, 1]: rises over the first half, falls over the second, zero outside.
+double smoothBump(double x) {
+    return smoothStep(2.0 * x) * smoothStep(2.0 - 2.0 * x);
+}
+
+/// 0 -> 1 -> 0 over each period, starting at rest at t = 0.
+double raisedCosine(double timeS, double periodS) {
+    return 0.5 * (1.0 - std::cos(2.0 * kPi * timeS / periodS));
+}
+
+/// The floor-based remainder in [0, periodS), also for negative times.
+double wrap(double timeS, double periodS) {
+    return timeS - periodS * std::floor(timeS / periodS);
+}
+
+/// What an exercise does at one instant: one rotation vector per joint (q_ParentFromChild =
+/// exp(rotVec), in the parent frame) and the pelvis' deviation from standing.
+struct Articulation {
+    std::array<Eigen::Vector3d, kJointCount> jointRotVecRad;
+    Eigen::Vector3d pelvisRotVecRad = Eigen::Vector3d::Zero(); ///< in the pelvis frame
+    /// Pelvis displacement from standing, in the frame of a subject facing north (x right, y
+    /// forward, z up).
+    Eigen::Vector3d pelvisOffsetM = Eigen::Vector3d::Zero();
+
+    Articulation() { jointRotVecRad.fill(Eigen::Vector3d::Zero()); }
+
+    void scale(double factor) {
+        for (Eigen::Vector3d& v : jointRotVecRad) {
+            v *= factor;
+        }
+        pelvisRotVecRad *= factor;
+        pelvisOffsetM *= factor;
+    }
+    Eigen::Vector3d& joint(Joint j) { return jointRotVecRad[index(j)]; }
+};
+
+Articulation elbowFlexion(double timeS) {
+    Articulation a;
+    const double flexionRad = kElbowAmplitudeRad * raisedCosine(timeS, kElbowPeriodS);
+    a.joint(Joint::ElbowL) = flexionRad * Eigen::Vector3d::UnitZ();
+    a.joint(Joint::ElbowR) = flexionRad * Eigen::Vector3d::UnitZ();
+    return a;
+}
+
+Articulation shoulderAbduction(double timeS) {
+    Articulation a;
+    const double abductionRad = kShoulderAmplitudeRad * raisedCosine(timeS, kShoulderPeriodS);
+    // The arms rise sideways: the right one (+z) by a rotation about -x, the left one about +x.
+    a.joint(Joint::ShoulderL) = abductionRad * Eigen::Vector3d::UnitX();
+    a.joint(Joint::ShoulderR) = -abductionRad * Eigen::Vector3d::UnitX();
+    return a;
+}
+
+Articulation kneeFlexion(double timeS) {
+    Articulation a;
+    // Standing on one leg and bending the other knee backwards (knee flexion is a negative rotation
+    // about z), left then right; the hips stay straight so the pose stays physical.
+    const double cycleS = wrap(timeS, 2.0 * kKneeCycleS);
+    const double leftRad = kKneeAmplitudeRad * smoothBump(cycleS / kKneeCycleS);
+    const double rightRad = kKneeAmplitudeRad * smoothBump(cycleS / kKneeCycleS - 1.0);
+    a.joint(Joint::KneeL) = -leftRad * Eigen::Vector3d::UnitZ();
+    a.joint(Joint::KneeR) = -rightRad * Eigen::Vector3d::UnitZ();
+    return a;
+}
+
+/// A sinusoidal gait; the phase is 0 at the left leg's mid-swing, the left hip flexes most at pi/2.
+Articulation walking(double timeS, bool onTreadmill) {
+    Articulation a;
+    const double phase = 2.0 * kPi * kStrideFrequencyHz * timeS;
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    for (int side = 0; side < 2; ++side) {
+        const double p = phase + (side == 0 ? 0.0 : kPi);
+        const bool left = side == 0;
+        a.joint(left ? Joint::HipL : Joint::HipR) = kHipAmplitudeRad * std::sin(p) * z;
+        // The knee bends most in early swing and is straight in mid-stance.
+        a.joint(left ? Joint::KneeL : Joint::KneeR) =
+            -kKneeHalfRangeRad * (1.0 - std::cos(p - 0.75 * kPi)) * z;
+        a.joint(left ? Joint::AnkleL : Joint::AnkleR) = kAnkleAmplitudeRad * std::cos(p) * z;
+        // Each arm swings with the opposite leg, flexing the elbow as it comes forward.
+        const double swing = -std::sin(p);
+        a.joint(left ? Joint::ShoulderL : Joint::ShoulderR) = kArmSwingRad * swing * z;
+        a.joint(left ? Joint::ElbowL : Joint::ElbowR) =
+            (kElbowCarryRad + kElbowSwingRad * swing) * z;
+    }
+    // The pelvis turns towards the swinging leg and tilts twice per stride; the spine takes the
+    // opposite rotation so the thorax keeps facing the walking direction.
+    a.pelvisRotVecRad = Eigen::Vector3d(kPelvisObliquityRad * std::sin(2.0 * phase),
+                                        -kPelvisAxialRad * std::sin(phase), 0.0);
+    a.joint(Joint::Spine) = -a.pelvisRotVecRad;
+    const double forwardM = onTreadmill ? 0.0 : kWalkingSpeedMPerS * timeS;
+    a.pelvisOffsetM = Eigen::Vector3d(kPelvisSwayM * std::sin(phase), forwardM,
+                                      -kPelvisDropM * 0.5 * (1.0 - std::cos(2.0 * phase)));
+    return a;
+}
+
+Articulation circuit(double timeS) {
+    // The walking block runs on a treadmill so that the circuit repeats in place (in view of the 3D
+    // scene); every block starts and ends at rest in the neutral pose, all derivatives zero.
+    const double blockTimeS = wrap(timeS, kCircuitBlockS);
+    const auto block = static_cast<long long>(std::floor(timeS / kCircuitBlockS)) % 4;
+    Articulation a;
+    switch ((block + 4) % 4) {
+    case 0:
+        a = elbowFlexion(blockTimeS);
+        break;
+    case 1:
+        a = shoulderAbduction(blockTimeS);
+        break;
+    case 2:
+        a = kneeFlexion(blockTimeS);
+        break;
+    default:
+        a = walking(blockTimeS, true);
+        break;
+    }
+    a.scale(smoothStep(blockTimeS / kCircuitRampS) *
+            smoothStep((kCircuitBlockS - blockTimeS) / kCircuitRampS));
+    return a;
+}
+
+Articulation articulationAt(Exercise exercise, double timeS) {
+    switch (exercise) {
+    case Exercise::ElbowFlexion:
+        return elbowFlexion(timeS);
+    case Exercise::ShoulderAbduction:
+        return shoulderAbduction(timeS);
+    case Exercise::KneeFlexion:
+        return kneeFlexion(timeS);
+    case Exercise::Walking:
+        return walking(timeS, false);
+    case Exercise::Circuit:
+        return circuit(timeS);
+    }
+    return {};
+}
+
+/// The world position of a segment's sensor site: forward kinematics along its chain only, which
+/// keeps the three positions each reading needs cheap.
+Eigen::Vector3d sensorSiteM(const BodyModel& body, const Pose& pose, Segment s) {
+    Eigen::Vector3d positionM = pose.qWorldFromSegment[index(s)] * body.sensorSiteInSegmentM(s);
+    Segment child = s;
+    while (const std::optional<Segment> parent = segmentInfo(child).parent) {
+        positionM += pose.qWorldFromSegment[index(*parent)] * body.originInParentM(child);
+        child = *parent;
+    }
+    return positionM + pose.pelvisPositionM;
+}
+
+/// The constructor cannot fail, so an impossible height is brought into BodyModel's range.
+BodyModel bodyForHeight(double heightM) {
+    const double validM =
+        std::isfinite(heightM) ? std::clamp(heightM, kMinHeightM, kMaxHeightM) : kDefaultHeightM;
+    return *BodyModel::fromHeight(validM);
+}
+
+Eigen::Vector3d addNoise(const Eigen::Vector3d& v, double stdDev, std::mt19937_64& rng) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Eigen::Vector3d noisy = v;
+    for (Eigen::Index i = 0; i < 3; ++i) {
+        noisy[i] += stdDev * normal(rng);
+    }
+    return noisy;
+}
+
+} // namespace
+
+std::string_view exerciseName(Exercise e) {
+    switch (e) {
+    case Exercise::ElbowFlexion:
+        return "elbow_flexion";
+    case Exercise::ShoulderAbduction:
+        return "shoulder_abduction";
+    case Exercise::KneeFlexion:
+        return "knee_flexion";
+    case Exercise::Walking:
+        return "walking";
+    case Exercise::Circuit:
+        return "circuit";
+    }
+    return "unknown";
+}
+
+SensorNoise SensorNoise::mpu9150(double rateHz) {
+    // White-noise densities become per-sample deviations over the sampling bandwidth.
+    const double sqrtRate = std::sqrt(std::max(rateHz, 0.0));
+    SensorNoise noise;
+    noise.gyrNoiseRadPerS = degToRad(0.005) * sqrtRate;
+    noise.accNoiseMPerS2 = 400e-6 * kStandardGravityMPerS2 * sqrtRate;
+    noise.magNoiseMicroT = 0.3;
+    return noise;
+}
+
+SimulatorParams::SimulatorParams() {
+    qSegmentFromSensor.fill(Eigen::Quaterniond::Identity());
+}
+
+MotionSimulator::MotionSimulator(SimulatorParams params)
+    : m_params(std::move(params))
+    , m_body(bodyForHeight(m_params.heightM))
+    , m_rng(m_params.seed) {}
+
+Pose MotionSimulator::poseAt(double timeS) const {
+    const Articulation a = articulationAt(m_params.exercise, timeS);
+    const Eigen::Quaterniond qHeading(
+        Eigen::AngleAxisd(m_params.headingRad, Eigen::Vector3d::UnitZ()));
+
+    Pose pose;
+    pose.timeS = timeS;
+    pose.qWorldFromSegment[index(Segment::Pelvis)] =
+        (qHeading * qWorldFromBodyFacingNorth() * quaternionFromRotationVector(a.pelvisRotVecRad))
+            .normalized();
+    for (const SegmentInfo& info : segmentTable()) {
+        if (!info.parent) {
+            continue;
+        }
+        const std::optional<Joint> joint = proximalJoint(info.segment);
+        const Eigen::Quaterniond qParentFromChild =
+            joint ? quaternionFromRotationVector(a.jointRotVecRad[index(*joint)])
+                  : Eigen::Quaterniond::Identity();
+        pose.qWorldFromSegment[index(info.segment)] =
+            (pose.qWorldFromSegment[index(*info.parent)] * qParentFromChild).normalized();
+    }
+
+    const double hipHeightM = m_body.segmentLengthM(Segment::ThighL) +
+                              m_body.segmentLengthM(Segment::ShankL) +
+                              kAnkleHeightPerHeight * m_body.heightM();
+    pose.pelvisPositionM = Eigen::Vector3d(0.0, 0.0, hipHeightM) + qHeading * a.pelvisOffsetM;
+    return pose;
+}
+
+Eigen::Vector3d MotionSimulator::sensorPositionM(Segment s, double timeS) const {
+    return sensorSiteM(m_body, poseAt(timeS), s);
+}
+
+ImuSample MotionSimulator::exactReading(Segment s, double timeS) const {
+    const Eigen::Quaterniond& qSegmentFromSensor = m_params.qSegmentFromSensor[index(s)];
+    auto qWorldFromSensorIn = [&](const Pose& pose) {
+        return (pose.qWorldFromSegment[index(s)] * qSegmentFromSensor).normalized();
+    };
+    const Pose pose = poseAt(timeS);
+    const Eigen::Quaterniond qWorldFromSensor = qWorldFromSensorIn(pose);
+    // The rotation between the two neighbouring instants, seen in the sensor frame, is the body
+    // rate times 2h.
+    const Eigen::Quaterniond qStep = qWorldFromSensorIn(poseAt(timeS - kRateStepS)).conjugate() *
+                                     qWorldFromSensorIn(poseAt(timeS + kRateStepS));
+
+    const double h = kAccelerationStepS;
+    const Eigen::Vector3d accelerationWorld =
+        (sensorPositionM(s, timeS + h) - 2.0 * sensorSiteM(m_body, pose, s) +
+         sensorPositionM(s, timeS - h)) /
+        (h * h);
+    const Eigen::Vector3d specificForceWorld =
+        accelerationWorld + Eigen::Vector3d(0.0, 0.0, m_params.gravityMPerS2);
+
+    ImuSample sample;
+    sample.timeS = timeS;
+    sample.gyrRadPerS = rotationVectorFromQuaternion(qStep) / (2.0 * kRateStepS);
+    sample.accMPerS2 = qWorldFromSensor.conjugate() * specificForceWorld;
+    sample.magMicroT = qWorldFromSensor.conjugate() * m_params.earthFieldMicroT;
+    return sample;
+}
+
+ImuSample MotionSimulator::noisyReading(Segment s, double timeS, const SensorNoise& noise) {
+    ImuSample sample = exactReading(s, timeS);
+    sample.gyrRadPerS =
+        addNoise(sample.gyrRadPerS, noise.gyrNoiseRadPerS, m_rng) + noise.gyrBiasRadPerS;
+    sample.accMPerS2 = addNoise(sample.accMPerS2, noise.accNoiseMPerS2, m_rng);
+    sample.magMicroT = addNoise(sample.magMicroT, noise.magNoiseMicroT, m_rng);
+    return sample;
+}
+
+} // namespace rehab::motion

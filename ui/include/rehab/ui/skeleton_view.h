@@ -1,0 +1,120 @@
+// The live 3D skeleton view: the subject's 16 bones, their joints and the head drawn as a stick
+// figure over a floor with a 1 m grid (Qt 3D), with an orbiting camera and camera presets.
+//
+// The view pulls nothing itself: the owner hands it the latest SkeletonPoints at display rate (a
+// QTimer in the main window), and setSkeleton() only moves the entities built once in the
+// constructor.
+//
+// Coordinates: the motion core's world frame is East-North-Up in metres (z up). Qt 3D is x right,
+// y up, z towards the viewer, so a world point (e, n, u) is drawn at (e, u, -n): up stays up, the
+// floor is the plane u = 0, and a subject facing north faces -z.
+//
+// Renderer: Qt 3D's RHI renderer in Qt 6.4 returns flipped or empty images from QRenderCapture, so
+// the constructor selects the OpenGL renderer (QT3D_RENDERER=opengl) unless the environment already
+// chose one. That is process-wide and read once, when the first Qt 3D window is created.
+#pragma once
+
+#include "rehab/motion/body_model.h"
+#include "rehab/motion/pose.h"
+
+#include <QColor>
+#include <QVector3D>
+#include <QWidget>
+#include <array>
+#include <optional>
+
+namespace Qt3DCore {
+class QEntity;
+class QTransform;
+} // namespace Qt3DCore
+
+namespace Qt3DRender {
+class QCamera;
+class QRenderCapture;
+class QRenderCaptureReply;
+} // namespace Qt3DRender
+
+namespace Qt3DExtras {
+class Qt3DWindow;
+} // namespace Qt3DExtras
+
+namespace rehab::ui {
+
+class SkeletonView : public QWidget {
+    Q_OBJECT
+
+public:
+    /// Where the camera looks from; every preset aims 3.5 m away at mid-body height (0.9 m) above
+    /// the pelvis.
+    enum class CameraPreset {
+        FrontSide, ///< the default: in front of the subject, 35 degrees to their right, from above
+        Front,     ///< facing the subject: frontal-plane movements (abduction) read true
+        Side,      ///< from the subject's right: sagittal-plane movements (flexion) read true
+        Top,       ///< from above, the subject's front towards the top of the image
+    };
+    Q_ENUM(CameraPreset)
+
+    explicit SkeletonView(QWidget* parent = nullptr);
+    ~SkeletonView() override;
+
+    /// Moves the figure to `points` (world frame, metres) and shows it. Cheap enough for every
+    /// display frame: only transforms change, nothing is created.
+    void setSkeleton(const rehab::motion::SkeletonPoints& points);
+    /// Hides the figure again, leaving the floor (e.g. when a session ends).
+    void clearSkeleton();
+    bool hasSkeleton() const { return m_hasSkeleton; }
+
+    /// Puts the camera at a preset around the subject, discarding the user's orbit and zoom.
+    void setCameraPreset(CameraPreset preset);
+    /// Whether the camera moves horizontally with the pelvis (on by default) so a walking subject
+    /// stays in view. Following keeps the user's orbit and zoom: the camera is moved, not re-aimed.
+    void setFollowSubject(bool follow);
+    bool followSubject() const { return m_followSubject; }
+
+    /// Asks for an image of the next rendered frame. The caller owns the reply: wait for its
+    /// completed() signal, then read image() (the 3D area at the window's device pixel size). Only
+    /// a visible (exposed) view renders, so a hidden view's reply never completes.
+    /// Qt 3D draws a frame one step behind the scene: the image answering the first request after
+    /// setSkeleton() or a camera change still shows the previous state. Request again once that
+    /// reply has completed to be sure the change is in the picture.
+    [[nodiscard]] Qt3DRender::QRenderCaptureReply* requestCapture();
+
+    /// The colour of the bones, used nowhere else in the scene, so that screenshot tests can find
+    /// them.
+    static QColor boneColor();
+    /// The colour of the joint spheres and the head.
+    static QColor jointColor();
+    /// The background behind the floor.
+    static QColor backgroundColor();
+
+private:
+    void buildScene();
+    void buildFloor(Qt3DCore::QEntity* parent);
+    void buildSkeleton(Qt3DCore::QEntity* parent);
+    void followPelvis();
+
+    Qt3DExtras::Qt3DWindow* m_window = nullptr;
+    Qt3DCore::QEntity* m_root = nullptr;
+    Qt3DCore::QEntity* m_skeletonRoot = nullptr;
+    Qt3DRender::QCamera* m_camera = nullptr;
+    Qt3DRender::QRenderCapture* m_capture = nullptr;
+
+    std::array<std::optional<motion::Segment>, motion::kSegmentCount> m_parent{};
+    /// Indexed by segment; none for the head, which the head sphere draws.
+    std::array<Qt3DCore::QTransform*, motion::kSegmentCount> m_boneTransforms{};
+    std::array<Qt3DCore::QTransform*, motion::kSegmentCount> m_jointTransforms{};
+    /// Girdle links, from a segment's origin to its parent's skeleton, indexed by the child
+    /// segment.
+    std::array<Qt3DCore::QEntity*, motion::kSegmentCount> m_linkEntities{};
+    std::array<Qt3DCore::QTransform*, motion::kSegmentCount> m_linkTransforms{};
+    Qt3DCore::QTransform* m_headTransform = nullptr;
+
+    bool m_hasSkeleton = false;
+    bool m_followSubject = true;
+    /// The horizontal point (scene coordinates, y = 0) the camera is currently centred on.
+    QVector3D m_anchor;
+    /// The last pelvis position drawn, in scene coordinates.
+    QVector3D m_pelvis;
+};
+
+} // namespace rehab::ui

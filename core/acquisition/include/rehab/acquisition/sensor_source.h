@@ -1,0 +1,64 @@
+// The one interface behind which every source of inertial samples sits: real Bluetooth LE nodes,
+// the simulated sensor suit, and the replay of a recording. The session pipeline only ever sees
+// this.
+#pragma once
+
+#include "rehab/motion/body_model.h"
+#include "rehab/motion/imu_sample.h"
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <vector>
+
+namespace rehab::acquisition {
+
+/// Samples of one or more nodes, in time order. Signals carry batches by value.
+using SampleBatch = std::vector<motion::NodeSample>;
+
+/// A node as the source knows it: which body segment it is strapped to.
+struct NodeDescriptor {
+    motion::NodeId nodeId = 0;
+    motion::Segment segment = motion::Segment::Pelvis;
+    QString label; ///< what the user sees, e.g. "Sim 03 (upper_arm_r)"
+};
+
+enum class SourceState { Idle, Streaming, Stopped, Failed };
+
+class SensorSource : public QObject {
+    Q_OBJECT
+public:
+    explicit SensorSource(QObject* parent = nullptr);
+    ~SensorSource() override;
+
+    /// What the user sees as the source's name. A simulated source says so.
+    virtual QString description() const = 0;
+    /// True when the samples are synthetic; every place that shows them must label them as
+    /// simulated.
+    virtual bool isSimulated() const = 0;
+    virtual std::vector<NodeDescriptor> nodes() const = 0;
+    virtual double sampleRateHz() const = 0;
+
+    SourceState state() const { return m_state; }
+
+public Q_SLOTS:
+    /// Starts streaming; samplesReady follows on this object's thread. Errors go to errorOccurred.
+    virtual void start() = 0;
+    virtual void stop() = 0;
+
+Q_SIGNALS:
+    void samplesReady(const rehab::acquisition::SampleBatch& batch);
+    void stateChanged(rehab::acquisition::SourceState state);
+    void errorOccurred(const QString& message);
+
+protected:
+    void setState(SourceState state);
+
+private:
+    SourceState m_state = SourceState::Idle;
+};
+
+} // namespace rehab::acquisition
+
+Q_DECLARE_METATYPE(rehab::acquisition::SampleBatch)
+Q_DECLARE_METATYPE(rehab::acquisition::SourceState)

@@ -20,7 +20,7 @@ namespace rehab::motion {
 enum class Exercise : std::uint8_t {
     ElbowFlexion,       ///< both elbows flex and extend, 0-120 deg, period 4 s
     ShoulderAbduction,  ///< both arms abduct to 90 deg and back, period 5 s
-    KneeFlexion,        ///< seated-style knee flexion, 0-90 deg alternating sides, period 4 s
+    KneeFlexion,        ///< standing knee flexion (shank swings back), 0-90 deg, alternating sides
     Walking,            ///< walking-like gait at about 1 m/s: hip, knee, ankle and arm swing
     Circuit,            ///< the four above in turn, 20 s each, repeated: the demo of the workstation
 };

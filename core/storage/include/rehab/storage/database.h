@@ -12,6 +12,7 @@
 
 namespace rehab::storage {
 
+/// A Database must be used from the thread that opened it (a QtSql rule).
 class Database {
 public:
     /// The schema version this program writes.

@@ -1,0 +1,56 @@
+// The command-line tool's contract: help and version on stdout with exit 0, usage errors on stderr
+// with exit 2.
+#include "cli.h"
+#include "rehab_version.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Outcome {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Outcome runCli(const QStringList& arguments) {
+    Outcome outcome;
+    QTextStream out(&outcome.out);
+    QTextStream err(&outcome.err);
+    outcome.exitCode = rehab::cli::run(arguments, out, err);
+    out.flush();
+    err.flush();
+    return outcome;
+}
+
+} // namespace
+
+TEST(Cli, HelpListsTheCommands) {
+    for (const QString& flag :
+         {QStringLiteral("--help"), QStringLiteral("-h"), QStringLiteral("help")}) {
+        const Outcome o = runCli({flag});
+        EXPECT_EQ(o.exitCode, 0);
+        EXPECT_TRUE(o.out.contains(QStringLiteral("Usage: rehabmotion-cli")));
+        EXPECT_TRUE(o.err.isEmpty());
+    }
+}
+
+TEST(Cli, VersionIsTheProjectVersion) {
+    const Outcome o = runCli({QStringLiteral("--version")});
+    EXPECT_EQ(o.exitCode, 0);
+    EXPECT_EQ(o.out,
+              QStringLiteral("rehabmotion-cli %1\n").arg(QStringLiteral(REHAB_VERSION_STRING)));
+}
+
+TEST(Cli, UnknownCommandIsAUsageError) {
+    const Outcome o = runCli({QStringLiteral("frobnicate")});
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_TRUE(o.out.isEmpty());
+    EXPECT_TRUE(o.err.contains(QStringLiteral("unknown command or option 'frobnicate'")));
+}
+
+TEST(Cli, NoArgumentsIsAUsageError) {
+    const Outcome o = runCli({});
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_TRUE(o.err.contains(QStringLiteral("Usage:")));
+}

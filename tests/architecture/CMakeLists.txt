@@ -1,0 +1,3 @@
+add_test(NAME architecture.library_boundaries
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_boundaries.cmake)

@@ -1,0 +1,191 @@
+// The workstation as a user meets it: the main window under Xvfb, driven by the simulated suit. It
+// checks that the skeleton is drawn and moves, that a patient can be created through the dialog,
+// and that a recording becomes a session in the list, labelled as simulated.
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/ui/angle_chart.h"
+#include "rehab/ui/main_window.h"
+#include "rehab/ui/patient_dialog.h"
+#include "rehab/ui/skeleton_view.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <Qt3DRender/QRenderCaptureReply>
+#include <gtest/gtest.h>
+
+using namespace rehab;
+
+namespace {
+
+/// Pixels whose hue and saturation match the bone colour; lighting changes brightness, not hue.
+QImage boneMask(const QImage& image) {
+    const QColor bone = ui::SkeletonView::boneColor();
+    QImage mask(image.size(), QImage::Format_Grayscale8);
+    mask.fill(0);
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            const int hueDistance = std::abs(c.hsvHue() - bone.hsvHue());
+            if (c.hsvHue() >= 0 && std::min(hueDistance, 360 - hueDistance) <= 15 &&
+                c.hsvSaturation() > 120 && c.value() > 60) {
+                mask.setPixel(x, y, 255);
+            }
+        }
+    }
+    return mask;
+}
+
+int countSet(const QImage& mask) {
+    int count = 0;
+    for (int y = 0; y < mask.height(); ++y) {
+        const uchar* line = mask.constScanLine(y);
+        for (int x = 0; x < mask.width(); ++x) {
+            count += line[x] != 0 ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+int countDifferent(const QImage& a, const QImage& b) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            count += a.pixelColor(x, y) != b.pixelColor(x, y) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+QImage capture(ui::SkeletonView& view) {
+    Qt3DRender::QRenderCaptureReply* reply = view.requestCapture();
+    if (reply == nullptr) {
+        return {};
+    }
+    QSignalSpy completed(reply, &Qt3DRender::QRenderCaptureReply::completed);
+    const bool ok = completed.wait(10000);
+    QImage image = ok ? reply->image() : QImage();
+    delete reply;
+    return image;
+}
+
+class MainWindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("test.sqlite")));
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_database = std::move(*db);
+        auto config = acquisition::SimulatedSuitConfig::fullBody();
+        config.simulator.exercise = motion::Exercise::ElbowFlexion;
+        m_controller = std::make_unique<session::SessionController>(
+            std::make_unique<acquisition::SimulatedSuit>(config), 1.75);
+        m_window = std::make_unique<ui::MainWindow>(*m_controller, *m_database);
+        m_window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_controller->start();
+    }
+
+    void TearDown() override {
+        m_window.reset();
+        m_controller.reset();
+        m_database.reset();
+    }
+
+    /// Waits until the window has drawn `frames` more frames of the live pose.
+    bool waitForFrames(std::uint64_t frames) {
+        const std::uint64_t target = m_window->displayedFrameCount() + frames;
+        return QTest::qWaitFor([&] { return m_window->displayedFrameCount() >= target; }, 15000);
+    }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<storage::Database> m_database;
+    std::unique_ptr<session::SessionController> m_controller;
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+} // namespace
+
+TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
+    ASSERT_TRUE(waitForFrames(5));
+    const QImage first = capture(*m_window->skeletonView());
+    ASSERT_FALSE(first.isNull());
+    // The elbows flex 0-120 deg every 4 s: a second later the forearms are somewhere else.
+    ASSERT_TRUE(waitForFrames(30));
+    const QImage second = capture(*m_window->skeletonView());
+    ASSERT_FALSE(second.isNull());
+    first.save(QDir::temp().filePath(QStringLiteral("rehab_main_window_first.png")));
+    second.save(QDir::temp().filePath(QStringLiteral("rehab_main_window_second.png")));
+
+    const QImage maskA = boneMask(first);
+    const QImage maskB = boneMask(second);
+    // 500 pixels: a 1.75 m figure at 3.5 m fills a few hundred pixels of height in a view of at
+    // least 480x360, and its 16 bones cover thousands of pixels; an empty scene has none.
+    EXPECT_GT(countSet(maskA), 500);
+    EXPECT_GT(countSet(maskB), 500);
+    // 100 pixels: two forearms moving by tens of degrees change far more than that, while
+    // rendering the same pose twice changes none.
+    EXPECT_GT(countDifferent(maskA, maskB), 100);
+}
+
+TEST_F(MainWindowTest, ShowsTheAngleCurveAndLabelsSimulatedData) {
+    ASSERT_TRUE(waitForFrames(10));
+    EXPECT_GT(m_window->angleChart()->pointCount(), 10);
+    bool labelled = false;
+    for (const QLabel* label : m_window->findChildren<QLabel*>()) {
+        labelled = labelled || label->text().contains(QStringLiteral("SIMULATED DATA"));
+    }
+    EXPECT_TRUE(labelled);
+}
+
+TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
+    EXPECT_FALSE(m_window->recordAction()->isEnabled()); // no patient yet
+
+    // The dialog is modal; fill it in like a user once it is up, first with a mistake.
+    bool sawError = false;
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<ui::PatientDialog*>(QApplication::activeModalWidget());
+        ASSERT_NE(dialog, nullptr);
+        dialog->nameEdit()->setText(QStringLiteral("Ada Example"));
+        dialog->heightEdit()->setValue(1.68);
+        dialog->accept(); // no clinic id: refused, the dialog stays open with the reason
+        sawError = dialog->isVisible() && !dialog->errorLabel()->text().isEmpty();
+        dialog->clinicIdEdit()->setText(QStringLiteral("P-0001"));
+        dialog->accept();
+    });
+    m_window->newPatientAction()->trigger();
+    EXPECT_TRUE(sawError);
+    ASSERT_EQ(m_window->patientCombo()->count(), 1);
+    EXPECT_TRUE(m_window->patientCombo()->currentText().contains(QStringLiteral("P-0001")));
+    EXPECT_DOUBLE_EQ(m_controller->subjectHeightM(), 1.68);
+    ASSERT_TRUE(m_window->recordAction()->isEnabled());
+
+    m_window->recordAction()->trigger();
+    ASSERT_TRUE(m_controller->isRecording());
+    EXPECT_FALSE(m_window->patientCombo()->isEnabled());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return m_controller->recordingElapsedS() > 2.0; }, 10000));
+    m_window->stopAction()->trigger();
+    EXPECT_FALSE(m_controller->isRecording());
+
+    QTableWidget* table = m_window->sessionTable();
+    ASSERT_EQ(table->rowCount(), 1);
+    EXPECT_EQ(table->item(0, 4)->text(), QStringLiteral("Simulated"));
+    EXPECT_TRUE(table->item(0, 5)->text().contains(QStringLiteral("elbow")));
+
+    const auto sessions = m_database->sessionsOfPatient(*m_window->currentPatientId());
+    ASSERT_TRUE(sessions.has_value());
+    ASSERT_EQ(sessions->size(), 1u);
+    EXPECT_TRUE(sessions->front().simulated);
+    EXPECT_GE(sessions->front().durationS, 2.0);
+}
