@@ -21,6 +21,7 @@ constexpr double kHipWidthPerHeight = 0.191;
 constexpr double kShoulderWidthPerHeight = 0.259;
 // Landmark heights of the same figure: hip-joint centre line, shoulder line, chin, top of the head.
 constexpr double kHipHeightPerHeight = 0.530;
+constexpr double kAnkleHeightPerHeight = 0.039;
 constexpr double kShoulderHeightPerHeight = 0.818;
 constexpr double kChinHeightPerHeight = 0.870;
 // Winter's figure gives no landmark between the hip line and the shoulder line. We put the
@@ -37,8 +38,6 @@ constexpr double kHeadPerHeight = 1.0 - kChinHeightPerHeight;
 // them still; 0.05 H (about 9 cm) behind the segment axis, half-way up the segment.
 constexpr double kBackSensorDepthPerHeight = 0.05;
 
-constexpr double kMinHeightM = 0.5;
-constexpr double kMaxHeightM = 2.5;
 constexpr double kMinSegmentLengthM = 0.01;
 constexpr double kMaxSegmentLengthM = 1.5;
 
@@ -261,5 +260,7 @@ Eigen::Vector3d BodyModel::sensorSiteInSegmentM(Segment s) const {
     }
     return middle;
 }
+
+double BodyModel::ankleHeightM() const { return kAnkleHeightPerHeight * m_heightM; }
 
 } // namespace rehab::motion

@@ -15,12 +15,7 @@
 namespace rehab::motion {
 namespace {
 
-// Ankle above the ground in the neutral stance (Winter 2009, Fig. 4.1), which puts the feet at
-// z = 0 when the pelvis stands at hip height.
-constexpr double kAnkleHeightPerHeight = 0.039;
 constexpr double kDefaultHeightM = 1.75;
-constexpr double kMinHeightM = 0.5;
-constexpr double kMaxHeightM = 2.5;
 
 // Step of the central difference for the angular velocity: the truncation error, h^2/6 times the
 // second derivative of the rate, stays below 1e-6 rad/s in every exercise (measured against
@@ -224,7 +219,7 @@ Eigen::Vector3d sensorSiteM(const BodyModel& body, const Pose& pose, Segment s) 
 /// The constructor cannot fail, so an impossible height is brought into BodyModel's range.
 BodyModel bodyForHeight(double heightM) {
     const double validM =
-        std::isfinite(heightM) ? std::clamp(heightM, kMinHeightM, kMaxHeightM) : kDefaultHeightM;
+        std::isfinite(heightM) ? std::clamp(heightM, BodyModel::kMinHeightM, BodyModel::kMaxHeightM) : kDefaultHeightM;
     return *BodyModel::fromHeight(validM);
 }
 
@@ -298,7 +293,7 @@ Pose MotionSimulator::poseAt(double timeS) const {
 
     const double hipHeightM = m_body.segmentLengthM(Segment::ThighL) +
                               m_body.segmentLengthM(Segment::ShankL) +
-                              kAnkleHeightPerHeight * m_body.heightM();
+                              m_body.ankleHeightM();
     pose.pelvisPositionM = Eigen::Vector3d(0.0, 0.0, hipHeightM) + qHeading * a.pelvisOffsetM;
     return pose;
 }

@@ -93,6 +93,9 @@ std::optional<Joint> proximalJoint(Segment s);
 /// Segment lengths and joint offsets of one subject, in metres.
 class BodyModel {
 public:
+    static constexpr double kMinHeightM = 0.5;
+    static constexpr double kMaxHeightM = 2.5;
+
     /// Lengths from the subject's height by the anthropometric ratios of Drillis & Contini (1966) as
     /// given in Winter, "Biomechanics and Motor Control of Human Movement", 4th ed. 2009, Fig. 4.1.
     /// Heights outside 0.5-2.5 m are refused.
@@ -109,6 +112,8 @@ public:
     Eigen::Vector3d originInParentM(Segment s) const;
     /// The segment's distal end (the point a bone is drawn to) in its own frame.
     Eigen::Vector3d distalEndInSegmentM(Segment s) const;
+    /// Height of the ankle joint above the ground in the neutral stance (0.039 H, Winter 2009).
+    double ankleHeightM() const;
     /// Where a sensor strapped to the middle of the segment sits, in the segment frame.
     Eigen::Vector3d sensorSiteInSegmentM(Segment s) const;
 
