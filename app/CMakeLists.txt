@@ -6,8 +6,16 @@ target_include_directories(rehabmotion PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(rehabmotion PRIVATE Rehab::Ui rehab_resources)
 rehab_set_target_options(rehabmotion)
 
-add_executable(rehabmotion-cli cli_main.cpp cli.cpp cli.h)
-target_include_directories(rehabmotion-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# The command-line tool's code apart from main(), shared with its tests (tests/app).
+set(REHAB_CLI_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/commands.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_table.cpp
+    CACHE INTERNAL "rehabmotion-cli sources")
+add_executable(rehabmotion-cli cli_main.cpp ${REHAB_CLI_SOURCES})
+target_include_directories(rehabmotion-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rehabmotion-cli PRIVATE Rehab::Session)
 rehab_set_target_options(rehabmotion-cli)
 

@@ -1,13 +1,14 @@
 // The commands of rehabmotion-cli.
 #include "cli.h"
 
+#include "commands/commands.h"
 #include "rehab_version.h"
 
 namespace rehab::cli {
 namespace {
 
 QString usage() {
-    return QStringLiteral(
+    QString text = QStringLiteral(
         "Usage: rehabmotion-cli [--help] [--version] <command> [options]\n"
         "\n"
         "RehabMotion measures joint range of motion with wearable inertial sensors. This is its\n"
@@ -19,9 +20,16 @@ QString usage() {
         "\n"
         "Commands:\n"
         "  help             Show this help.\n"
-        "  version          Show the version.\n"
-        "\n"
-        "Exit status: 0 on success, 1 when a command fails, 2 on a usage error.\n");
+        "  version          Show the version.\n");
+    for (const Command& command : commands()) {
+        text += QStringLiteral("  %1 %2\n")
+                    .arg(QString::fromLatin1(command.name), -16)
+                    .arg(QString::fromUtf8(command.summary));
+    }
+    text += QStringLiteral("\n'rehabmotion-cli <command> --help' describes a command.\n"
+                           "Exit status: 0 on success, 1 when a command fails, 2 on a usage "
+                           "error.\n");
+    return text;
 }
 
 QString versionText() {
@@ -45,6 +53,11 @@ int run(const QStringList& arguments, QTextStream& out, QTextStream& err) {
         first == QStringLiteral("version")) {
         out << versionText();
         return 0;
+    }
+    for (const Command& command : commands()) {
+        if (first == QLatin1String(command.name)) {
+            return command.run(arguments.mid(1), out, err);
+        }
     }
     err << QStringLiteral("rehabmotion-cli: unknown command or option '%1'\n\n").arg(first)
         << usage();

@@ -1,5 +1,5 @@
 rehab_add_qt_gtest(rehab_cli_tests
-    SOURCES cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp
+    SOURCES cli_test.cpp ${REHAB_CLI_SOURCES}
     LIBS Rehab::Session)
 target_include_directories(rehab_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_BINARY_DIR}/app)
 

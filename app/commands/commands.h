@@ -1,0 +1,24 @@
+// The commands of rehabmotion-cli. Each command parses its own arguments (everything after its
+// name) and writes results to `out`, problems to `err`; it returns the exit code (0 success, 1 the
+// command failed, 2 a usage error). Keep commands thin: the work itself belongs in the libraries.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+#include <QTextStream>
+#include <span>
+
+namespace rehab::cli {
+
+using CommandFunction = int (*)(const QStringList& arguments, QTextStream& out, QTextStream& err);
+
+struct Command {
+    const char* name;    ///< e.g. "angles"
+    const char* summary; ///< one line for the help text
+    CommandFunction run;
+};
+
+/// Every command, in the order the help lists them.
+std::span<const Command> commands();
+
+} // namespace rehab::cli
