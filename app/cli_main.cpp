@@ -6,7 +6,7 @@
 
 int main(int argc, char* argv[]) {
     QCoreApplication app(argc, argv);
-    QCoreApplication::setOrganizationName(QStringLiteral("RehabMotion"));
+    // No organisation name, as in the workstation, so both find the same data folder.
     QCoreApplication::setApplicationName(QStringLiteral("RehabMotion"));
     QTextStream out(stdout);
     QTextStream err(stderr);

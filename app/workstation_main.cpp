@@ -57,7 +57,7 @@ int main(int argc, char* argv[]) {
     }
 
     QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("RehabMotion"));
+    // No organisation name: data goes to ~/.local/share/RehabMotion, not .../RehabMotion/RehabMotion.
     QApplication::setApplicationName(QStringLiteral("RehabMotion"));
     QApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION_STRING));
     installTranslations(app);

@@ -2,6 +2,7 @@
 // checks that the skeleton is drawn and moves, that a patient can be created through the dialog,
 // and that a recording becomes a session in the list, labelled as simulated.
 #include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/units.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
@@ -119,10 +120,18 @@ protected:
 
 TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
     ASSERT_TRUE(waitForFrames(5));
+    const auto elbowNowRad = [&] {
+        const auto frame = m_controller->output()->latestFrame();
+        return frame ? frame->anglesRad[motion::index(motion::AngleChannel::ElbowRFlexion)] : 0.0;
+    };
+    const double firstElbowRad = elbowNowRad();
     const QImage first = capture(*m_window->skeletonView());
     ASSERT_FALSE(first.isNull());
-    // The elbows flex 0-120 deg every 4 s: a second later the forearms are somewhere else.
-    ASSERT_TRUE(waitForFrames(30));
+    // The elbows flex 0-120 deg every 4 s. Wait for the pose to change by 30 deg rather than for a
+    // fixed time: the motion is symmetric, so two instants a fixed time apart can show one pose.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return std::abs(elbowNowRad() - firstElbowRad) > motion::degToRad(30.0); }, 15000));
+    ASSERT_TRUE(waitForFrames(2));
     const QImage second = capture(*m_window->skeletonView());
     ASSERT_FALSE(second.isNull());
     first.save(QDir::temp().filePath(QStringLiteral("rehab_main_window_first.png")));
@@ -134,7 +143,7 @@ TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
     // least 480x360, and its 16 bones cover thousands of pixels; an empty scene has none.
     EXPECT_GT(countSet(maskA), 500);
     EXPECT_GT(countSet(maskB), 500);
-    // 100 pixels: two forearms moving by tens of degrees change far more than that, while
+    // 100 pixels: two forearms moving by 30 deg or more change far more than that, while
     // rendering the same pose twice changes none.
     EXPECT_GT(countDifferent(maskA, maskB), 100);
 }
