@@ -107,25 +107,27 @@ void Pipeline::processBatch(const acquisition::SampleBatch& batch) {
 motion::Pose Pipeline::assemblePose(double timeS) const {
     motion::Pose pose = motion::Pose::neutral({0.0, 0.0, m_pelvisHeightM});
     pose.timeS = timeS;
-    // Segments in table order visit parents before children, so a segment without a node can take
-    // its parent's orientation (it moves rigidly with it). The neck has no node of its own: it
-    // moves with the head when the head has one (Table 1 has no joint between them).
+    // A node counts once its filter has an estimate; until then its segment moves with its parent.
+    const auto trackedNode = [this](Segment s) -> const NodeState* {
+        const int node = m_nodeOfSegment[motion::index(s)];
+        const NodeState* state = node >= 0 ? &m_nodes[static_cast<std::size_t>(node)] : nullptr;
+        return state != nullptr && state->filter.isInitialised() ? state : nullptr;
+    };
+    const bool headTracked = trackedNode(Segment::Head) != nullptr;
+    // Segments in table order visit parents before children, so a segment without a tracked node
+    // takes its parent's orientation (it moves rigidly with it). The neck has no node of its own:
+    // it moves with a tracked head (Table 1 has no joint between them), filled in below.
     for (const auto& info : motion::segmentTable()) {
-        const int node = m_nodeOfSegment[motion::index(info.segment)];
-        if (node >= 0 && m_nodes[static_cast<std::size_t>(node)].filter.isInitialised()) {
+        auto& q = pose.qWorldFromSegment[motion::index(info.segment)];
+        if (const NodeState* node = trackedNode(info.segment)) {
             // Identity mounting in the walking skeleton: the posture calibration (body-model
             // issue) will insert q_SensorFromSegment here.
-            pose.qWorldFromSegment[motion::index(info.segment)] =
-                m_nodes[static_cast<std::size_t>(node)].filter.qWorldFromSensor();
-        } else if (info.segment == Segment::Neck &&
-                   m_nodeOfSegment[motion::index(Segment::Head)] >= 0) {
-            continue; // filled in from the head below
-        } else if (info.parent) {
-            pose.qWorldFromSegment[motion::index(info.segment)] =
-                pose.qWorldFromSegment[motion::index(*info.parent)];
+            q = node->filter.qWorldFromSensor();
+        } else if (info.parent && !(info.segment == Segment::Neck && headTracked)) {
+            q = pose.qWorldFromSegment[motion::index(*info.parent)];
         }
     }
-    if (m_nodeOfSegment[motion::index(Segment::Head)] >= 0) {
+    if (headTracked) {
         pose.qWorldFromSegment[motion::index(Segment::Neck)] =
             pose.qWorldFromSegment[motion::index(Segment::Head)];
     }
