@@ -16,6 +16,12 @@ REHAB_PACKAGES=(
     xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0
     # fonts (Latin and CJK) and PDF tools for reports
     fonts-dejavu-core fonts-noto-cjk poppler-utils
+    # the clinic database server (storage tests run against a real PostgreSQL) and its Qt driver
+    postgresql libqt6sql6-psql
+    # compressed recordings (BROAD trials are .csv.gz)
+    zlib1g-dev
+    # the protocol fuzzer (libFuzzer comes with clang)
+    clang libclang-rt-14-dev
 )
 
 rehab_as_root() {
