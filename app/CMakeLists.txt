@@ -12,6 +12,12 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cli.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/commands.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_table.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/angles_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/simulate_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibrate_mag_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibration_report_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/orientation_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval_broad_command.cpp
     CACHE INTERNAL "rehabmotion-cli sources")
 add_executable(rehabmotion-cli cli_main.cpp ${REHAB_CLI_SOURCES})
 target_include_directories(rehabmotion-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}

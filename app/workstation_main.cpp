@@ -1,6 +1,11 @@
-// Entry point of the RehabMotion workstation: parses the command line, opens the database, starts
-// the sensor source and shows the main window. Everything else lives in the libraries.
+// Entry point of the RehabMotion workstation: parses the command line, opens the database, makes
+// the sensor source (the simulated suit, Bluetooth nodes, or the replay of a raw recording), hands
+// the pipeline each node's latest stored calibration and shows the main window. Everything else
+// lives in the libraries.
+#include "rehab/acquisition/ble_source.h"
+#include "rehab/acquisition/replay_source.h"
 #include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/raw_recording.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
@@ -8,13 +13,18 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QSettings>
 #include <QTimer>
 #include <QTranslator>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <string>
 
 namespace {
 
@@ -42,6 +52,77 @@ void installTranslations(QApplication& app) {
     }
 }
 
+/// A raw recording written by the simulator says so in a `# simulated ...` header line; its replay
+/// must keep the SIMULATED label.
+bool recordingIsSimulated(const rehab::motion::RawRecording& raw) {
+    return std::any_of(raw.otherHeaderLines.begin(), raw.otherHeaderLines.end(),
+                       [](const std::string& line) {
+                           return line.starts_with("# simulated") || line.starts_with("#simulated");
+                       });
+}
+
+/// The source the command line asks for, or the message that says why there is none.
+rehab::Result<std::unique_ptr<rehab::acquisition::SensorSource>>
+makeSource(const QString& sourceName, const QString& replayPath, const QString& speedText) {
+    using rehab::acquisition::SensorSource;
+    if (!replayPath.isEmpty()) {
+        bool ok = false;
+        const double speed = speedText.toDouble(&ok);
+        if (!ok || !(speed > 0.0) || speed > 1000.0) {
+            return rehab::fail(
+                QApplication::translate(
+                    "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
+                    .arg(speedText)
+                    .toStdString());
+        }
+        auto raw = rehab::motion::readRawCsvFile(replayPath.toStdString());
+        if (!raw) {
+            return rehab::fail(QApplication::translate("main", "Cannot replay %1: %2")
+                                   .arg(replayPath, QString::fromStdString(raw.error().message))
+                                   .toStdString());
+        }
+        auto recording =
+            rehab::acquisition::ReplayRecording::fromRaw(*raw, QFileInfo(replayPath).fileName());
+        recording.simulated = recordingIsSimulated(*raw);
+        return std::unique_ptr<SensorSource>(
+            std::make_unique<rehab::acquisition::ReplaySource>(std::move(recording), speed));
+    }
+    if (sourceName == QLatin1String("sim")) {
+        return std::unique_ptr<SensorSource>(std::make_unique<rehab::acquisition::SimulatedSuit>(
+            rehab::acquisition::SimulatedSuitConfig::fullBody()));
+    }
+    if (sourceName == QLatin1String("ble")) {
+        // Scans for RehabMotion nodes and WitMotion sensors; without an adapter the source fails
+        // at start() with a message the window shows.
+        return std::unique_ptr<SensorSource>(
+            std::make_unique<rehab::acquisition::BleSource>(rehab::acquisition::BleSourceConfig{}));
+    }
+    return rehab::fail(
+        QApplication::translate("main", "Unknown --source '%1': use sim or ble (or --replay FILE).")
+            .arg(sourceName)
+            .toStdString());
+}
+
+/// The newest stored calibration of every node of the source that has one.
+std::vector<rehab::motion::SensorCalibration>
+storedCalibrations(rehab::storage::Database& database,
+                   const rehab::acquisition::SensorSource& source) {
+    std::vector<rehab::motion::SensorCalibration> calibrations;
+    for (const auto& node : source.nodes()) {
+        const QString key = rehab::session::SessionController::nodeKeyOf(source, node.nodeId);
+        auto latest = database.latestNodeCalibration(key);
+        if (!latest) {
+            std::fprintf(stderr, "rehabmotion: cannot read the calibration of %s: %s\n",
+                         qPrintable(key), latest.error().message.c_str());
+            continue;
+        }
+        if (latest->has_value()) {
+            calibrations.push_back((*latest)->calibration);
+        }
+    }
+    return calibrations;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
@@ -57,7 +138,8 @@ int main(int argc, char* argv[]) {
     }
 
     QApplication app(argc, argv);
-    // No organisation name: data goes to ~/.local/share/RehabMotion, not .../RehabMotion/RehabMotion.
+    // No organisation name: data goes to ~/.local/share/RehabMotion, not
+    // .../RehabMotion/RehabMotion.
     QApplication::setApplicationName(QStringLiteral("RehabMotion"));
     QApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION_STRING));
     installTranslations(app);
@@ -80,13 +162,52 @@ int main(int argc, char* argv[]) {
         QStringLiteral("screenshot-delay-ms"),
         QApplication::translate("main", "How long to run before taking the screenshot."),
         QStringLiteral("ms"), QStringLiteral("4000"));
-    parser.addOptions({databaseOption, screenshotOption, delayOption});
+    const QCommandLineOption sourceOption(
+        QStringLiteral("source"),
+        QApplication::translate(
+            "main", "Where the samples come from: sim (the simulated suit, the default) "
+                    "or ble (Bluetooth LE: RehabMotion nodes and WitMotion sensors)."),
+        QStringLiteral("sim|ble"), QStringLiteral("sim"));
+    const QCommandLineOption replayOption(
+        QStringLiteral("replay"),
+        QApplication::translate("main",
+                                "Replay this raw recording (docs/formats.md) instead of a live "
+                                "source."),
+        QStringLiteral("file.csv"));
+    const QCommandLineOption speedOption(
+        QStringLiteral("speed"),
+        QApplication::translate("main", "Replay speed factor (with --replay); 1 is real time."),
+        QStringLiteral("x"), QStringLiteral("1"));
+    parser.addOptions(
+        {databaseOption, screenshotOption, delayOption, sourceOption, replayOption, speedOption});
     parser.process(app);
 
-    const QString databasePath = parser.isSet(databaseOption)
-                                     ? parser.value(databaseOption)
-                                     : rehab::storage::Database::defaultFilePath();
-    auto database = rehab::storage::Database::open(databasePath);
+    if (parser.isSet(replayOption) && parser.isSet(sourceOption)) {
+        std::fputs("rehabmotion: --replay and --source exclude each other.\n", stderr);
+        return 2;
+    }
+    if (parser.isSet(speedOption) && !parser.isSet(replayOption)) {
+        std::fputs("rehabmotion: --speed only applies with --replay.\n", stderr);
+        return 2;
+    }
+    // Before the database and the window: a bad file or option ends here with its message.
+    auto source = makeSource(parser.value(sourceOption), parser.value(replayOption),
+                             parser.value(speedOption));
+    if (!source) {
+        std::fprintf(stderr, "rehabmotion: %s\n", source.error().message.c_str());
+        return 2;
+    }
+
+    // The settings file's group "database" may name a clinic's PostgreSQL server (never a
+    // password: libpq reads PGPASSFILE or ~/.pgpass); --database always means an SQLite file.
+    const rehab::storage::ConnectionSettings connection =
+        parser.isSet(databaseOption)
+            ? rehab::storage::ConnectionSettings::sqlite(parser.value(databaseOption))
+            : rehab::storage::ConnectionSettings::fromSettings(
+                  QSettings(), rehab::storage::Database::defaultFilePath());
+    // Opening also recovers sessions that a crash left "recording": they are marked interrupted
+    // and keep what was committed.
+    auto database = rehab::storage::Database::open(connection);
     if (!database) {
         const QString message = QString::fromStdString(database.error().message);
         std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(message));
@@ -94,12 +215,30 @@ int main(int argc, char* argv[]) {
         return 1;
     }
 
-    auto suit = std::make_unique<rehab::acquisition::SimulatedSuit>(
-        rehab::acquisition::SimulatedSuitConfig::fullBody());
-    rehab::session::SessionController controller(std::move(suit), 1.75);
+    rehab::session::SessionController controller(std::move(*source), 1.75);
+    controller.setNodeCalibrations(storedCalibrations(**database, controller.source()));
+    // The window shows source errors (no adapter, no nodes found) non-modally; a log line too.
+    QObject::connect(&controller, &rehab::session::SessionController::errorOccurred,
+                     [](const QString& message) {
+                         std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(message));
+                     });
     rehab::ui::MainWindow window(controller, **database);
     window.show();
-    controller.start();
+    // Started once the event loop runs, so that an error raised inside start() reaches the shown
+    // window.
+    QTimer::singleShot(0, &controller, [&controller] { controller.start(); });
+    if (const auto& recovered = (*database)->recoveredSessionIds(); !recovered.empty()) {
+        auto* box = new QMessageBox(
+            QMessageBox::Information, QApplication::translate("main", "RehabMotion"),
+            QApplication::translate("main",
+                                    "%n recording(s) ended unexpectedly last time. They are kept "
+                                    "and marked as interrupted in the patient's sessions.",
+                                    nullptr, static_cast<int>(recovered.size())),
+            QMessageBox::Ok, &window);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setModal(false);
+        box->show();
+    }
 
     if (parser.isSet(screenshotOption)) {
         const QString path = parser.value(screenshotOption);

@@ -36,3 +36,9 @@ add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(architecture)
 add_subdirectory(bench)
+
+# The protocol fuzzer needs clang; scripts/fuzz configures build/fuzz with it and this option.
+option(REHAB_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)
+if(REHAB_FUZZ)
+    add_subdirectory(fuzz)
+endif()

@@ -23,13 +23,184 @@
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>
+    <message>
+        <source>--speed needs a factor above 0 and at most 1000, not &apos;%1&apos;.</source>
+        <translation>--speed braucht einen Faktor über 0 und höchstens 1000, nicht „%1“.</translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2</source>
+        <translation>%1 kann nicht abgespielt werden: %2</translation>
+    </message>
+    <message>
+        <source>Unknown --source &apos;%1&apos;: use sim or ble (or --replay FILE).</source>
+        <translation>Unbekannte --source „%1“: sim oder ble verwenden (oder --replay DATEI).</translation>
+    </message>
+    <message>
+        <source>Where the samples come from: sim (the simulated suit, the default) or ble (Bluetooth LE: RehabMotion nodes and WitMotion sensors).</source>
+        <translation>Woher die Messwerte kommen: sim (der simulierte Anzug, Standard) oder ble (Bluetooth LE: RehabMotion-Knoten und WitMotion-Sensoren).</translation>
+    </message>
+    <message>
+        <source>Replay this raw recording (docs/formats.md) instead of a live source.</source>
+        <translation>Diese Rohaufzeichnung (docs/formats.md) statt einer Live-Quelle abspielen.</translation>
+    </message>
+    <message>
+        <source>Replay speed factor (with --replay); 1 is real time.</source>
+        <translation>Abspielgeschwindigkeit (mit --replay); 1 ist Echtzeit.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::BleSource</name>
+    <message numerus="yes">
+        <source>Bluetooth LE nodes (%n connected)</source>
+        <translation>
+            <numerusform>Bluetooth-LE-Knoten (%n verbunden)</numerusform>
+            <numerusform>Bluetooth-LE-Knoten (%n verbunden)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Bluetooth nodes sample at 50, 100 or 200 Hz, not %1 Hz.</source>
+        <translation>Bluetooth-Knoten tasten mit 50, 100 oder 200 Hz ab, nicht mit %1 Hz.</translation>
+    </message>
+    <message>
+        <source>Bluetooth is switched off. Switch it on to use the sensor nodes; the simulated suit and replay work without it.</source>
+        <translation>Bluetooth ist ausgeschaltet. Schalten Sie es ein, um die Sensorknoten zu nutzen; der simulierte Anzug und die Wiedergabe funktionieren ohne.</translation>
+    </message>
+    <message>
+        <source>No Bluetooth adapter was found (%1). Plug in or enable a Bluetooth LE adapter to use the sensor nodes; the simulated suit and replay work without one.</source>
+        <translation>Es wurde kein Bluetooth-Adapter gefunden (%1). Schließen Sie einen Bluetooth-LE-Adapter an oder aktivieren Sie ihn, um die Sensorknoten zu nutzen; der simulierte Anzug und die Wiedergabe funktionieren ohne.</translation>
+    </message>
+    <message>
+        <source>This program may not use Bluetooth. Allow it in the system&apos;s privacy settings.</source>
+        <translation>Dieses Programm darf Bluetooth nicht verwenden. Erlauben Sie es in den Datenschutzeinstellungen des Systems.</translation>
+    </message>
+    <message>
+        <source>The Bluetooth scan failed: %1</source>
+        <translation>Die Bluetooth-Suche ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>No sensor nodes were found. Switch the nodes on, keep them within a few metres, and start again.</source>
+        <translation>Es wurden keine Sensorknoten gefunden. Schalten Sie die Knoten ein, halten Sie sie in wenigen Metern Entfernung und starten Sie erneut.</translation>
+    </message>
+    <message>
+        <source>%1 sent unusable device information (%2); its samples are ignored.</source>
+        <translation>%1 hat unbrauchbare Geräteinformationen gesendet (%2); seine Messwerte werden ignoriert.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::NodeConnection</name>
+    <message>
+        <source>no data for %1 ms</source>
+        <translation>seit %1 ms keine Daten</translation>
+    </message>
+    <message>
+        <source>connecting took longer than %1 s</source>
+        <translation>der Verbindungsaufbau dauerte länger als %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::QtNodeLink</name>
+    <message>
+        <source>the device disconnected</source>
+        <translation>das Gerät hat die Verbindung getrennt</translation>
+    </message>
+    <message>
+        <source>the device does not offer the expected service %1</source>
+        <translation>das Gerät bietet den erwarteten Dienst %1 nicht an</translation>
+    </message>
+    <message>
+        <source>the service could not be opened</source>
+        <translation>der Dienst konnte nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>GATT error %1</source>
+        <translation>GATT-Fehler %1</translation>
+    </message>
+    <message>
+        <source>the stream characteristic is missing</source>
+        <translation>die Stream-Charakteristik fehlt</translation>
+    </message>
+    <message>
+        <source>the stream characteristic cannot notify</source>
+        <translation>die Stream-Charakteristik kann nicht benachrichtigen</translation>
+    </message>
+    <message>
+        <source>the device info characteristic is missing</source>
+        <translation>die Geräteinformations-Charakteristik fehlt</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::ReplaySource</name>
+    <message>
+        <source>Node %1 (%2)</source>
+        <translation>Knoten %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Replay of %1 (%n nodes, x%2)</source>
+        <translation>
+            <numerusform>Wiedergabe von %1 (%n Knoten, x%2)</numerusform>
+            <numerusform>Wiedergabe von %1 (%n Knoten, x%2)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a recording</source>
+        <translation>einer Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>, simulated data</source>
+        <translation>, simulierte Daten</translation>
+    </message>
+    <message>
+        <source>The replay speed must be a positive factor (1 = as recorded).</source>
+        <translation>Die Wiedergabegeschwindigkeit muss ein positiver Faktor sein (1 = wie aufgezeichnet).</translation>
+    </message>
+    <message>
+        <source>The recording holds no samples to replay.</source>
+        <translation>Die Aufzeichnung enthält keine Messwerte zum Abspielen.</translation>
+    </message>
+    <message>
+        <source>Sample %1 belongs to node %2, which the recording does not declare.</source>
+        <translation>Messwert %1 gehört zu Knoten %2, den die Aufzeichnung nicht angibt.</translation>
+    </message>
+    <message>
+        <source>Sample %1 (node %2) is out of time order; the recording cannot be replayed.</source>
+        <translation>Messwert %1 (Knoten %2) ist zeitlich nicht in Reihenfolge; die Aufzeichnung kann nicht abgespielt werden.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::SensorSource</name>
+    <message>
+        <source>discovered</source>
+        <translation>gefunden</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>verbindet</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>überträgt</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>verloren</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>verbindet erneut</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>getrennt</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>
     <message numerus="yes">
         <source>Simulated sensor suit (%n nodes, simulated data)</source>
         <translation>
-            <numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform><numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform></translation>
+            <numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform>
+            <numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform>
+        </translation>
     </message>
     <message>
         <source>Sim %1 (%2)</source>
@@ -38,6 +209,10 @@
     <message>
         <source>The simulated suit needs at least one node, a positive sampling rate and a positive time scale.</source>
         <translation>Der simulierte Anzug braucht mindestens einen Knoten, eine positive Abtastrate und einen positiven Zeitfaktor.</translation>
+    </message>
+    <message>
+        <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
+        <translation>Der simulierte Funk braucht einen Paketverlust unter 100 % und nicht negative Latenz und Jitter.</translation>
     </message>
 </context>
 <context>
@@ -85,6 +260,133 @@
     <message>
         <source>%1 (Table 1 limits dashed)</source>
         <translation>%1 (Grenzen nach Tabelle 1 gestrichelt)</translation>
+    </message>
+    <message>
+        <source>Spine flexion</source>
+        <translation>Wirbelsäule Flexion</translation>
+    </message>
+    <message>
+        <source>Spine lateral bending (right +)</source>
+        <translation>Wirbelsäule Lateralflexion (rechts +)</translation>
+    </message>
+    <message>
+        <source>Spine axial rotation (right +)</source>
+        <translation>Wirbelsäule Rotation (rechts +)</translation>
+    </message>
+    <message>
+        <source>Neck flexion</source>
+        <translation>Hals Flexion</translation>
+    </message>
+    <message>
+        <source>Neck lateral bending (right +)</source>
+        <translation>Hals Lateralflexion (rechts +)</translation>
+    </message>
+    <message>
+        <source>Neck axial rotation (right +)</source>
+        <translation>Hals Rotation (rechts +)</translation>
+    </message>
+    <message>
+        <source>Left shoulder flexion</source>
+        <translation>Linke Schulter Flexion</translation>
+    </message>
+    <message>
+        <source>Left shoulder abduction</source>
+        <translation>Linke Schulter Abduktion</translation>
+    </message>
+    <message>
+        <source>Left shoulder internal rotation</source>
+        <translation>Linke Schulter Innenrotation</translation>
+    </message>
+    <message>
+        <source>Right shoulder flexion</source>
+        <translation>Rechte Schulter Flexion</translation>
+    </message>
+    <message>
+        <source>Right shoulder abduction</source>
+        <translation>Rechte Schulter Abduktion</translation>
+    </message>
+    <message>
+        <source>Right shoulder internal rotation</source>
+        <translation>Rechte Schulter Innenrotation</translation>
+    </message>
+    <message>
+        <source>Left hip flexion</source>
+        <translation>Linke Hüfte Flexion</translation>
+    </message>
+    <message>
+        <source>Left hip abduction</source>
+        <translation>Linke Hüfte Abduktion</translation>
+    </message>
+    <message>
+        <source>Left hip internal rotation</source>
+        <translation>Linke Hüfte Innenrotation</translation>
+    </message>
+    <message>
+        <source>Right hip flexion</source>
+        <translation>Rechte Hüfte Flexion</translation>
+    </message>
+    <message>
+        <source>Right hip abduction</source>
+        <translation>Rechte Hüfte Abduktion</translation>
+    </message>
+    <message>
+        <source>Right hip internal rotation</source>
+        <translation>Rechte Hüfte Innenrotation</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::MagCalibrationDialog</name>
+    <message>
+        <source> (simulated node)</source>
+        <translation> (simulierter Knoten)</translation>
+    </message>
+    <message>
+        <source>Calibrate magnetometer: %1%2</source>
+        <translation>Magnetometer kalibrieren: %1%2</translation>
+    </message>
+    <message>
+        <source>Node: %1%2</source>
+        <translation>Knoten: %1%2</translation>
+    </message>
+    <message>
+        <source>Rotate the sensor slowly around all axes, away from metal, until the bar is full; then press Finish.</source>
+        <translation>Drehen Sie den Sensor langsam um alle Achsen, fern von Metall, bis der Balken voll ist; drücken Sie dann „Fertig“.</translation>
+    </message>
+    <message>
+        <source>Try again</source>
+        <translation>Erneut versuchen</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (%2 readings)</source>
+        <translation>Abgedeckte Richtungen: %1 % (%2 Messwerte)</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>Nicht kalibriert: %1</translation>
+    </message>
+    <message>
+        <source>Calibrated. Hard iron: (%1, %2, %3) µT. Field strength: %4 µT. Spread of the field strength: %5 % raw -&gt; %6 % corrected. Directions covered: %7 %. Condition number: %8.</source>
+        <translation>Kalibriert. Hart-Eisen-Versatz: (%1, %2, %3) µT. Feldstärke: %4 µT. Streuung der Feldstärke: %5 % roh -&gt; %6 % korrigiert. Abgedeckte Richtungen: %7 %. Konditionszahl: %8.</translation>
+    </message>
+    <message>
+        <source>Stored and applied to the running session.</source>
+        <translation>Gespeichert und auf die laufende Sitzung angewendet.</translation>
+    </message>
+    <message>
+        <source>Applied to the running session, but it could not be stored: %1</source>
+        <translation>Auf die laufende Sitzung angewendet, konnte aber nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
     </message>
 </context>
 <context>
@@ -246,20 +548,12 @@
         <translation>Aufnahme läuft...</translation>
     </message>
     <message>
-        <source>The recording could not be saved: no patient is selected.</source>
-        <translation>Die Aufnahme konnte nicht gespeichert werden: kein Patient gewählt.</translation>
-    </message>
-    <message>
         <source>Simulated exercise circuit</source>
         <translation>Simulierter Übungszirkel</translation>
     </message>
     <message>
         <source>Free exercise</source>
         <translation>Freie Übung</translation>
-    </message>
-    <message>
-        <source>The session could not be saved: %1</source>
-        <translation>Die Sitzung konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
         <source>Session saved (%1 s).</source>
@@ -294,7 +588,7 @@
         <translation>Über RehabMotion</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Joint range-of-motion measurement with wearable inertial sensors, after Chen et al., "Real-Time Human Motion Capture Driven by a Wireless Sensor Network" (2015).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Eigen. Not a certified medical device.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Joint range-of-motion measurement with wearable inertial sensors, after Chen et al., &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot; (2015).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Eigen. Not a certified medical device.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Messung der Gelenkbeweglichkeit mit tragbaren Inertialsensoren, nach Chen et al., „Real-Time Human Motion Capture Driven by a Wireless Sensor Network“ (2015).&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 und Eigen. Kein zertifiziertes Medizinprodukt.&lt;/p&gt;</translation>
     </message>
     <message>
@@ -304,6 +598,96 @@
     <message>
         <source>Sensor source: %1</source>
         <translation>Sensorquelle: %1</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Sensors</source>
+        <translation>&amp;Sensoren</translation>
+    </message>
+    <message>
+        <source>Show or hide the sensor nodes and their calibration</source>
+        <translation>Sensorknoten und ihre Kalibrierung ein- oder ausblenden</translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation> (unterbrochen)</translation>
+    </message>
+    <message>
+        <source> (recording)</source>
+        <translation> (wird aufgezeichnet)</translation>
+    </message>
+    <message>
+        <source>The recording could not be started: %1</source>
+        <translation>Die Aufzeichnung konnte nicht gestartet werden: %1</translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: %1</source>
+        <translation>Die Sitzung konnte nicht vollständig gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <translation>Der Gyroskop-Nullpunktfehler einiger Knoten konnte nicht gespeichert werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::NodePanel</name>
+    <message>
+        <source>Sensors</source>
+        <translation>Sensoren</translation>
+    </message>
+    <message>
+        <source>Calibrate magnetometer...</source>
+        <translation>Magnetometer kalibrieren...</translation>
+    </message>
+    <message>
+        <source>Collect magnetometer readings while the selected node is turned in all directions, and fit its hard- and soft-iron correction</source>
+        <translation>Magnetometer-Messwerte sammeln, während der gewählte Knoten in alle Richtungen gedreht wird, und seine Hart- und Weicheisen-Korrektur anpassen</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::NodeStatusModel</name>
+    <message>
+        <source>Node</source>
+        <translation>Knoten</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <source>Packet loss</source>
+        <translation>Paketverlust</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Akku</translation>
+    </message>
+    <message>
+        <source>Last calibrated</source>
+        <translation>Zuletzt kalibriert</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>nicht lesbar</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
     </message>
 </context>
 <context>

@@ -23,6 +23,175 @@
         <source>RehabMotion</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>--speed needs a factor above 0 and at most 1000, not &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown --source &apos;%1&apos;: use sim or ble (or --replay FILE).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the samples come from: sim (the simulated suit, the default) or ble (Bluetooth LE: RehabMotion nodes and WitMotion sensors).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay this raw recording (docs/formats.md) instead of a live source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed factor (with --replay); 1 is real time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::BleSource</name>
+    <message numerus="yes">
+        <source>Bluetooth LE nodes (%n connected)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Bluetooth nodes sample at 50, 100 or 200 Hz, not %1 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bluetooth is switched off. Switch it on to use the sensor nodes; the simulated suit and replay work without it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Bluetooth adapter was found (%1). Plug in or enable a Bluetooth LE adapter to use the sensor nodes; the simulated suit and replay work without one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This program may not use Bluetooth. Allow it in the system&apos;s privacy settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Bluetooth scan failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sensor nodes were found. Switch the nodes on, keep them within a few metres, and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 sent unusable device information (%2); its samples are ignored.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::NodeConnection</name>
+    <message>
+        <source>no data for %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting took longer than %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::QtNodeLink</name>
+    <message>
+        <source>the device disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device does not offer the expected service %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the service could not be opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GATT error %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the stream characteristic is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the stream characteristic cannot notify</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device info characteristic is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::ReplaySource</name>
+    <message>
+        <source>Node %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Replay of %1 (%n nodes, x%2)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, simulated data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The replay speed must be a positive factor (1 = as recorded).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording holds no samples to replay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample %1 belongs to node %2, which the recording does not declare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample %1 (node %2) is out of time order; the recording cannot be replayed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::acquisition::SensorSource</name>
+    <message>
+        <source>discovered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>
@@ -39,6 +208,10 @@
     </message>
     <message>
         <source>The simulated suit needs at least one node, a positive sampling rate and a positive time scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -86,6 +259,133 @@
     </message>
     <message>
         <source>%1 (Table 1 limits dashed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine lateral bending (right +)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine axial rotation (right +)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck lateral bending (right +)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck axial rotation (right +)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::MagCalibrationDialog</name>
+    <message>
+        <source> (simulated node)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate magnetometer: %1%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node: %1%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rotate the sensor slowly around all axes, away from metal, until the bar is full; then press Finish.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Try again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (%2 readings)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated. Hard iron: (%1, %2, %3) µT. Field strength: %4 µT. Spread of the field strength: %5 % raw -&gt; %6 % corrected. Directions covered: %7 %. Condition number: %8.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stored and applied to the running session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied to the running session, but it could not be stored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -248,19 +548,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The recording could not be saved: no patient is selected.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Simulated exercise circuit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Free exercise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The session could not be saved: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -305,6 +597,96 @@
     </message>
     <message>
         <source>Sensor source: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Sensors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the sensor nodes and their calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (recording)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording could not be started: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::NodePanel</name>
+    <message>
+        <source>Sensors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate magnetometer...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Collect magnetometer readings while the selected node is turned in all directions, and fit its hard- and soft-iron correction</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::NodeStatusModel</name>
+    <message>
+        <source>Node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Packet loss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last calibrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

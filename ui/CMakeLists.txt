@@ -5,10 +5,16 @@ add_library(rehab_ui STATIC
     include/rehab/ui/angle_chart.h
     include/rehab/ui/patient_dialog.h
     include/rehab/ui/main_window.h
+    include/rehab/ui/node_status_model.h
+    include/rehab/ui/node_panel.h
+    include/rehab/ui/mag_calibration_dialog.h
     src/skeleton_view.cpp
     src/angle_chart.cpp
     src/patient_dialog.cpp
     src/main_window.cpp
+    src/node_status_model.cpp
+    src/node_panel.cpp
+    src/mag_calibration_dialog.cpp
 )
 add_library(Rehab::Ui ALIAS rehab_ui)
 target_include_directories(rehab_ui PUBLIC

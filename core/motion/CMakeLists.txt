@@ -7,12 +7,34 @@ add_library(rehab_motion STATIC
     src/joint_angles.cpp
     src/range_of_motion.cpp
     src/orientation_filter.cpp
+    src/broad_trial.cpp
+    src/broad_evaluation.cpp
+    src/fqa.cpp
+    src/default_orientation_filter.cpp
+    src/paper_orientation_filter.cpp
+    src/orientation_filter_registry.cpp
     src/motion_simulator.cpp
+    src/raw_recording.cpp
+    src/clinical_angles.cpp
+    src/posture_calibration.cpp
+    src/recording_angles.cpp
+    src/skeleton_definition.cpp
+    src/sensor_calibration.cpp
+    src/gyro_bias_estimator.cpp
+    src/acc_filter.cpp
+    src/acc_calibration.cpp
+    src/ellipsoid_fit.cpp
+    src/mag_calibration.cpp
+    src/node_calibrator.cpp
+    src/calibration_evaluation.cpp
 )
 add_library(Rehab::Motion ALIAS rehab_motion)
 target_include_directories(rehab_motion PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_motion PUBLIC Eigen3::Eigen tl::expected)
+# zlib reads the gzip'd trials of the BROAD benchmark (broad_trial.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(rehab_motion PRIVATE ZLIB::ZLIB)
 # qt_standard_project_setup() turns the Qt code generators on project-wide; this library has nothing
 # for them to do.
 set_target_properties(rehab_motion PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

@@ -1,11 +1,24 @@
-# rehab_storage: the clinical data store (schema, migrations, patients, sessions, results) on QtSql.
-# QtSql stays PRIVATE: no header of this library exposes a QtSql type.
+# rehab_storage: the clinical data store (schema, migrations, patients, sessions, recordings,
+# calibrations, audit log) on QtSql, over SQLite or PostgreSQL. QtSql stays PRIVATE: no header of
+# this library exposes a QtSql type.
 add_library(rehab_storage STATIC
-    include/rehab/storage/records.h
+    include/rehab/storage/connection_settings.h
     include/rehab/storage/database.h
+    include/rehab/storage/recording_writer.h
+    include/rehab/storage/records.h
+    src/calibration_json.cpp
+    src/calibration_json.h
+    src/chunk_codec.cpp
+    src/chunk_codec.h
+    src/connection_settings.cpp
     src/database.cpp
+    src/recording_writer.cpp
     src/schema.cpp
     src/schema.h
+    src/session_store.cpp
+    src/session_store.h
+    src/sql_connection.cpp
+    src/sql_connection.h
 )
 add_library(Rehab::Storage ALIAS rehab_storage)
 target_include_directories(rehab_storage PUBLIC

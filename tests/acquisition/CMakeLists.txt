@@ -1,3 +1,11 @@
 rehab_add_qt_gtest(rehab_acquisition_tests
-    SOURCES simulated_suit_test.cpp
-    LIBS Rehab::Acquisition)
+    SOURCES
+        ble_source_test.cpp
+        replay_source_test.cpp
+        fake_node_link.h
+        node_connection_test.cpp
+        node_protocol_test.cpp
+        simulated_suit_test.cpp
+        timeline_test.cpp
+        witmotion_protocol_test.cpp
+    LIBS Rehab::Acquisition Qt6::Bluetooth)

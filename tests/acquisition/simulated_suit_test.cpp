@@ -7,6 +7,7 @@
 #include <QTest>
 #include <QThread>
 #include <gtest/gtest.h>
+#include <map>
 #include <set>
 
 using rehab::acquisition::SampleBatch;
@@ -101,4 +102,145 @@ TEST(SimulatedSuit, RefusesAnEmptySuitWithAMessage) {
     ASSERT_EQ(errors.count(), 1);
     EXPECT_FALSE(errors.front().front().toString().isEmpty());
     EXPECT_EQ(suit.state(), SourceState::Failed);
+}
+
+// --- The suit's radio, driven directly (no thread, no timer) ----------------------------------
+
+TEST(SimulatedSuitEngine,
+     AnImpairedRadioStillGivesEveryNodeAForwardTimelineAndTheDroppedNodeReturns) {
+    SimulatedSuitConfig config;
+    config.segments = {Segment::UpperArmR, Segment::ForearmR, Segment::Pelvis};
+    config.radio.latencyS = 0.004;
+    config.radio.jitterS = 0.020;
+    config.radio.lossFraction = 0.10;
+    config.radio.duplicateFraction = 0.02;
+    config.radio.clockOffsetMaxS = 5.0;
+    config.radio.clockDriftMaxPpm = 50.0;
+    config.radio.attMtu = 23; // every frame in two fragments: a lost fragment loses the sample
+    config.radio.dropouts = {{2, 10.0, 20.0, 5.0}}; // the pelvis node: 5 s off at 10 s and 30 s
+    rehab::acquisition::SimulatedSuitEngine engine(config);
+
+    std::map<rehab::motion::NodeId, double> lastS;
+    std::map<rehab::motion::NodeId, std::size_t> count;
+    std::size_t interpolated = 0;
+    std::size_t afterGap = 0;
+    bool sawLost = false;
+    SampleBatch batch;
+    for (int tick = 1; tick <= 4000; ++tick) { // 40 s in 10 ms ticks
+        batch.clear();
+        engine.advanceTo(tick * 0.01, batch);
+        for (const auto& s : batch) {
+            const auto last = lastS.find(s.nodeId);
+            if (last != lastS.end()) {
+                ASSERT_GT(s.sample.timeS, last->second) << "node " << s.nodeId;
+            }
+            lastS[s.nodeId] = s.sample.timeS;
+            ++count[s.nodeId];
+            interpolated += s.interpolated ? 1 : 0;
+            afterGap += s.afterGap ? 1 : 0;
+        }
+        if (tick == 1300) { // 13 s: the pelvis node is in its first dropout
+            const auto status = engine.status();
+            sawLost = status[2].state == rehab::acquisition::NodeLinkState::Lost;
+            EXPECT_EQ(status[0].state, rehab::acquisition::NodeLinkState::Streaming);
+        }
+    }
+    EXPECT_TRUE(sawLost);
+    const auto status = engine.status();
+    ASSERT_EQ(status.size(), 3u);
+    EXPECT_EQ(status[2].state, rehab::acquisition::NodeLinkState::Streaming); // back by itself
+    EXPECT_EQ(status[2].reconnects, 2);
+    // With 10 % of fragments lost and two fragments a sample, about 19 % of the samples are lost
+    // (1 - 0.9^2); 4000 samples a node give a binomial sd of 0.6 %, so +-3 % is safe.
+    EXPECT_NEAR(status[0].lossFraction, 0.19, 0.03);
+    EXPECT_GT(status[0].dropped, 0u); // duplicates and lost fragments are counted
+    EXPECT_GT(interpolated, 0u);
+    EXPECT_GE(afterGap, 2u); // each dropout ends with a marked gap
+    // Every node delivers close to one sample per period (measured or filled), apart from the
+    // pelvis's 10 s of dropouts and the longer gaps of the lossy radio.
+    EXPECT_GT(count[1], 3500u);
+    EXPECT_LT(count[3], count[1] - 800u);
+}
+
+TEST(SimulatedSuitEngine, AnIdealRadioGivesTheSimulatorsReadingsToTheQuantisation) {
+    SimulatedSuitConfig config;
+    config.segments = {Segment::ForearmL};
+    config.noise = false;
+    rehab::acquisition::SimulatedSuitEngine engine(config);
+    rehab::motion::MotionSimulator simulator(config.simulator);
+    SampleBatch batch;
+    engine.advanceTo(2.0, batch);
+    ASSERT_EQ(batch.size(), 201u);
+    const auto info = rehab::acquisition::protocol::DeviceInfo::mpu9150(1, 100);
+    for (const auto& s : batch) {
+        const auto exact = simulator.exactReading(Segment::ForearmL, s.sample.timeS);
+        // Half a count of each sensor's resolution (plus float rounding of the scale).
+        EXPECT_LE((s.sample.gyrRadPerS - exact.gyrRadPerS).cwiseAbs().maxCoeff(),
+                  0.5001 * info.gyrRadPerSPerCount);
+        EXPECT_LE((s.sample.accMPerS2 - exact.accMPerS2).cwiseAbs().maxCoeff(),
+                  0.5001 * info.accMPerS2PerCount);
+        EXPECT_LE((s.sample.magMicroT - exact.magMicroT).cwiseAbs().maxCoeff(),
+                  0.5001 * info.magMicroTPerCount);
+        EXPECT_FALSE(s.interpolated);
+    }
+}
+
+TEST(SimulatedSuit, PublishesNodeStatusForTheUi) {
+    SimulatedSuit suit(twoNodeArm(20.0));
+    QSignalSpy statusChanged(&suit, &SimulatedSuit::nodeStatusChanged);
+    suit.start();
+    ASSERT_TRUE(statusChanged.wait(5000));
+    // The first status may come before the first packet; wait for the streaming one.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            const auto s = suit.nodeStatus();
+            return s.size() == 2 && s[0].state == rehab::acquisition::NodeLinkState::Streaming;
+        },
+        5000));
+    suit.stop();
+    EXPECT_TRUE(suit.nodeStatus()[1].label.contains(QStringLiteral("forearm_r")));
+}
+
+TEST(SimulatedSuitEngine, TwoSinksForwardTheirSubNodesInSinkFrames) {
+    SimulatedSuitConfig config;
+    config.segments = {Segment::UpperArmR, Segment::ForearmR, Segment::HandR,
+                       Segment::UpperArmL, Segment::ForearmL, Segment::HandL};
+    config.radio.sinkCount = 2; // the paper's network: two sinks
+    config.radio.attMtu = 23;   // a sink frame of three sub-nodes takes five notifications
+    config.radio.lossFraction = 0.01;
+    config.radio.jitterS = 0.005;
+    config.radio.dropouts = {{3, 2.0, 100.0, 1.0}}; // node 4 out of its sink's range, 2-3 s
+    rehab::acquisition::SimulatedSuitEngine engine(config);
+    std::map<rehab::motion::NodeId, std::size_t> count;
+    std::map<rehab::motion::NodeId, double> lastS;
+    SampleBatch batch;
+    for (int tick = 1; tick <= 500; ++tick) { // 5 s
+        batch.clear();
+        engine.advanceTo(tick * 0.01, batch);
+        for (const auto& s : batch) {
+            const auto last = lastS.find(s.nodeId);
+            if (last != lastS.end()) {
+                ASSERT_GT(s.sample.timeS, last->second);
+            }
+            lastS[s.nodeId] = s.sample.timeS;
+            ++count[s.nodeId];
+        }
+    }
+    ASSERT_EQ(count.size(), 6u);
+    // Five notifications a frame at 1 % loss each: about 5 % of the frames are lost, most of them
+    // filled as short gaps; every node delivers well over 90 % of its 500 samples but node 4,
+    // which was away for 1 s (100 samples).
+    for (const auto& [id, n] : count) {
+        if (id == 4) {
+            EXPECT_LT(n, 420u);
+            EXPECT_GT(n, 330u);
+        } else {
+            EXPECT_GT(n, 450u) << "node " << id;
+        }
+    }
+    const auto status = engine.status();
+    EXPECT_EQ(status[3].reconnects, 1);
+    EXPECT_EQ(status[3].state, rehab::acquisition::NodeLinkState::Streaming);
+    EXPECT_EQ(
+        engine.codecDrops()[rehab::acquisition::protocol::DropReason::MixedNodesInSensorFrame], 0u);
 }

@@ -1,5 +1,5 @@
 rehab_add_qt_gtest(rehab_cli_tests
-    SOURCES cli_test.cpp ${REHAB_CLI_SOURCES}
+    SOURCES cli_test.cpp calibration_commands_test.cpp fusion_commands_test.cpp angles_commands_test.cpp ${REHAB_CLI_SOURCES}
     LIBS Rehab::Session)
 target_include_directories(rehab_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_BINARY_DIR}/app)
 
@@ -15,3 +15,8 @@ add_test(NAME app.workstation_without_display
         $<TARGET_FILE:rehabmotion>)
 set_tests_properties(app.workstation_without_display PROPERTIES
     PASS_REGULAR_EXPRESSION "no display found.*xvfb-run")
+# The workstation's --source/--replay options, each run as its own process.
+rehab_add_qt_gtest(rehab_workstation_sources_tests SOURCES workstation_sources_test.cpp LIBS Qt6::Core)
+target_compile_definitions(rehab_workstation_sources_tests PRIVATE
+    REHAB_WORKSTATION_PATH="$<TARGET_FILE:rehabmotion>")
+add_dependencies(rehab_workstation_sources_tests rehabmotion)

@@ -1,27 +1,14 @@
 // The command-line tool's contract: help and version on stdout with exit 0, usage errors on stderr
 // with exit 2.
-#include "cli.h"
+#include "cli_runner.h"
 #include "rehab_version.h"
 
 #include <gtest/gtest.h>
 
 namespace {
 
-struct Outcome {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Outcome runCli(const QStringList& arguments) {
-    Outcome outcome;
-    QTextStream out(&outcome.out);
-    QTextStream err(&outcome.err);
-    outcome.exitCode = rehab::cli::run(arguments, out, err);
-    out.flush();
-    err.flush();
-    return outcome;
-}
+using rehab::cli::testing::Outcome;
+using rehab::cli::testing::runCli;
 
 } // namespace
 

@@ -18,3 +18,20 @@ function(rehab_add_benchmark name)
 endfunction()
 
 # One benchmark executable per area; add yours below (one block each).
+
+# Orientation fusion: one filter update, nine- and six-axis (docs/performance.md).
+rehab_add_benchmark(rehab_fusion_bench
+    SOURCES fusion_bench.cpp
+    LIBS Rehab::Motion)
+set_target_properties(rehab_fusion_bench PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# Acquisition: notification -> pose latency, and the simulated suit's soak (docs/performance.md).
+rehab_add_benchmark(rehab_acquisition_bench
+    SOURCES acquisition_bench.cpp
+    LIBS Rehab::Acquisition Rehab::Session)
+
+# Storage: recording writer CPU and database growth, patient trend, session comparison
+# (docs/performance.md, "Storage").
+rehab_add_benchmark(rehab_storage_bench
+    SOURCES storage_bench.cpp
+    LIBS Rehab::Storage Qt6::Core)

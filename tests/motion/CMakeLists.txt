@@ -8,6 +8,27 @@ rehab_add_gtest(rehab_motion_tests
         range_of_motion_test.cpp
         orientation_filter_test.cpp
         motion_simulator_test.cpp
+        raw_recording_test.cpp
+        raw_examples_test.cpp
+        simulated_accuracy_test.cpp
+        posture_calibration_test.cpp
+        skeleton_definition_test.cpp
+        clinical_angles_test.cpp
+        sensor_calibration_test.cpp
+        broad_calibration_test.cpp
     LIBS Rehab::Motion)
+# The skeleton definition test compares the compiled-in default with the resource file.
+target_compile_definitions(rehab_motion_tests PRIVATE
+    REHAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 # Plain C++ tests: no Qt code generators needed.
 set_target_properties(rehab_motion_tests PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# Orientation fusion (issue 4): FQA, the filters, the BROAD reader and the BROAD regression.
+rehab_add_gtest(rehab_fusion_tests
+    SOURCES
+        allocation_counter.cpp
+        fqa_test.cpp
+        fusion_filters_test.cpp
+        broad_trial_test.cpp
+    LIBS Rehab::Motion)
+set_target_properties(rehab_fusion_tests PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

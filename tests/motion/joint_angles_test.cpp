@@ -3,6 +3,7 @@
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/units.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 namespace rehab::motion {
@@ -33,26 +34,48 @@ void setJoint(Pose& pose, Joint joint, const Eigen::Quaterniond& qParentFromChil
     }
 }
 
-TEST(JointAngles, ChannelTableNamesTheHingeJoints) {
-    const std::array<std::pair<std::string_view, Joint>, kAngleChannelCount> expected{{
-        {"elbow_l_flexion", Joint::ElbowL},
-        {"elbow_r_flexion", Joint::ElbowR},
-        {"wrist_l_flexion", Joint::WristL},
-        {"wrist_r_flexion", Joint::WristR},
-        {"knee_l_flexion", Joint::KneeL},
-        {"knee_r_flexion", Joint::KneeR},
-        {"ankle_l_dorsiflexion", Joint::AnkleL},
-        {"ankle_r_dorsiflexion", Joint::AnkleR},
-    }};
+/// The hinge channels with the axis (parent frame) and sign of their flexion, as the header says.
+struct HingeAxis {
+    AngleChannel channel;
+    Eigen::Vector3d axisInParent;
+    double sign;
+};
+const std::array<HingeAxis, 8> kHinges{{
+    {AngleChannel::ElbowLFlexion, Eigen::Vector3d::UnitZ(), 1.0},
+    {AngleChannel::ElbowRFlexion, Eigen::Vector3d::UnitZ(), 1.0},
+    {AngleChannel::WristLFlexion, -Eigen::Vector3d::UnitX(), 1.0},
+    {AngleChannel::WristRFlexion, Eigen::Vector3d::UnitX(), 1.0},
+    {AngleChannel::KneeLFlexion, Eigen::Vector3d::UnitZ(), -1.0},
+    {AngleChannel::KneeRFlexion, Eigen::Vector3d::UnitZ(), -1.0},
+    {AngleChannel::AnkleLDorsiflexion, Eigen::Vector3d::UnitZ(), 1.0},
+    {AngleChannel::AnkleRDorsiflexion, Eigen::Vector3d::UnitZ(), 1.0},
+}};
+
+TEST(JointAngles, ChannelTableNamesEveryJointAngle) {
     for (std::size_t i = 0; i < kAngleChannelCount; ++i) {
         const AngleChannelInfo& info = angleChannelTable()[i];
         EXPECT_EQ(index(info.channel), i);
-        EXPECT_EQ(info.name, expected[i].first);
-        EXPECT_EQ(info.joint, expected[i].second);
-        EXPECT_EQ(jointInfo(info.joint).type, JointType::Hinge);
-        EXPECT_NEAR(info.axisInParent.norm(), 1.0, 1e-15); // a unit axis, to one ulp
         EXPECT_EQ(&angleChannelInfo(info.channel), &info);
+        EXPECT_EQ(angleChannelFromName(info.name), info.channel);
+        // `<joint>_<side>_<angle>`: the joint's name (the cervical joint is "neck") starts it.
+        const std::string_view joint =
+            info.joint == Joint::Cervical ? std::string_view("neck") : jointInfo(info.joint).name;
+        EXPECT_TRUE(info.name.starts_with(joint)) << info.name;
+        EXPECT_LT(info.limitMinRad, info.limitMaxRad);
     }
+    // Every hinge joint has exactly one channel, every universal joint three.
+    std::array<int, kJointCount> perJoint{};
+    for (const AngleChannelInfo& info : angleChannelTable()) {
+        ++perJoint[index(info.joint)];
+    }
+    for (const JointInfo& j : jointTable()) {
+        EXPECT_EQ(perJoint[index(j.joint)], j.type == JointType::Hinge ? 1 : 3) << j.name;
+    }
+    EXPECT_EQ(angleChannelInfo(AngleChannel::ElbowRFlexion).name, "elbow_r_flexion");
+    EXPECT_EQ(angleChannelInfo(AngleChannel::SpineLateralBending).name, "spine_lateral_bending");
+    EXPECT_EQ(angleChannelInfo(AngleChannel::ShoulderRAbduction).name, "shoulder_r_abduction");
+    EXPECT_EQ(angleChannelInfo(AngleChannel::AnkleRDorsiflexion).name, "ankle_r_dorsiflexion");
+    EXPECT_FALSE(angleChannelFromName("elbow_flexion").has_value());
 }
 
 TEST(JointAngles, NeutralPoseGivesZeroEverywhere) {
@@ -100,9 +123,12 @@ TEST(JointAngles, PositiveAnglesMoveTheSegmentsTheAnatomicalWay) {
     const BodyModel body = *BodyModel::fromHeight(1.75);
     const SkeletonPoints neutral = forwardKinematics(body, Pose::neutral());
     auto distalAfter = [&](AngleChannel channel, double angleRad, Segment s) {
-        const AngleChannelInfo& info = angleChannelInfo(channel);
+        const HingeAxis& hinge =
+            *std::find_if(kHinges.begin(), kHinges.end(),
+                          [&](const HingeAxis& h) { return h.channel == channel; });
         Pose pose = Pose::neutral();
-        setJoint(pose, info.joint, aboutAxis(info.sign * angleRad, info.axisInParent));
+        setJoint(pose, angleChannelInfo(channel).joint,
+                 aboutAxis(hinge.sign * angleRad, hinge.axisInParent));
         EXPECT_NEAR(hingeAngles(pose)[index(channel)], angleRad, kAngleTolRad);
         return Eigen::Vector3d(forwardKinematics(body, pose).distalEndM[index(s)] -
                                neutral.distalEndM[index(s)]);

@@ -4,8 +4,12 @@
 #include "rehab/motion/units.h"
 #include "rehab/session/pipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
+#include <optional>
+#include <string>
 
 using namespace rehab;
 using motion::AngleChannel;
@@ -68,9 +72,12 @@ TEST(Pipeline, RecoversTheElbowAngleOfASimulatedExercise) {
         ++count;
     }
     const double rmseDeg = std::sqrt(sumSquaredErrorDeg / count);
-    // 3 deg: the walking skeleton's first filter on MPU-9150 noise with a 0.2 deg/s gyro bias; the
-    // fusion issue tightens this to the paper's 1 deg.
-    EXPECT_LT(rmseDeg, 3.0) << "elbow flexion RMSE " << rmseDeg << " deg";
+    // 1.5 deg: the default filter after the node calibrator measures 0.72 deg here (MPU-9150
+    // noise, 0.2 deg/s gyro bias); the paper reports about 1 deg, and 1.5 leaves twice the
+    // measured error for other seeds and compilers. (The walking skeleton's filter needed 3 deg.)
+    EXPECT_LT(rmseDeg, 1.5) << "elbow flexion RMSE " << rmseDeg << " deg";
+    RecordProperty("elbow_rmse_deg", std::to_string(rmseDeg));
+    std::printf("elbow flexion RMSE %.3f deg\n", rmseDeg);
     EXPECT_EQ(pipeline.droppedSampleCount(), 0u);
 }
 
@@ -139,10 +146,13 @@ TEST(Pipeline, RecordingSummarisesTheRangeOfMotion) {
     EXPECT_FALSE(pipeline.isRecording());
     const auto& elbow = range.summary(AngleChannel::ElbowRFlexion);
     EXPECT_EQ(elbow.sampleCount, 1000);
-    // 4 deg: extremes are single samples, so they carry the filter's instantaneous error, which is
-    // larger than its RMSE.
-    EXPECT_NEAR(motion::radToDeg(elbow.maxRad), motion::radToDeg(trueMax), 4.0);
-    EXPECT_NEAR(motion::radToDeg(elbow.minRad), motion::radToDeg(trueMin), 4.0);
+    // 2 deg: extremes are single samples, so they carry the filter's instantaneous error, which is
+    // larger than its RMSE (measured 0.22 deg here; it was 4 deg with the walking skeleton's
+    // filter).
+    EXPECT_NEAR(motion::radToDeg(elbow.maxRad), motion::radToDeg(trueMax), 2.0);
+    EXPECT_NEAR(motion::radToDeg(elbow.minRad), motion::radToDeg(trueMin), 2.0);
+    std::printf("elbow range error: max %.3f deg, min %.3f deg\n",
+                motion::radToDeg(elbow.maxRad - trueMax), motion::radToDeg(elbow.minRad - trueMin));
 }
 
 TEST(Pipeline, DropsSamplesOfUnknownNodesAndSamplesGoingBackInTime) {
@@ -163,4 +173,210 @@ TEST(Pipeline, RefusesAnImpossibleBody) {
     session::Pipeline pipeline(output);
     EXPECT_FALSE(pipeline.configure({}, 100.0, 0.1));
     EXPECT_FALSE(pipeline.configure({}, 0.0, 1.75));
+}
+
+namespace {
+
+/// A node turning about the vertical at `rateRadPerS` from the identity: the true orientation at
+/// `timeS` and the ideal (noise-free) reading of a node whose gyroscope adds `gyrBiasRadPerS`.
+struct TurningNode {
+    double rateRadPerS = 0.0;
+    Eigen::Vector3d gyrBiasRadPerS = Eigen::Vector3d::Zero();
+    /// No rotation before this time (the node rests), turning after it.
+    double startS = 0.0;
+
+    Eigen::Quaterniond truth(double timeS) const {
+        const double angle = rateRadPerS * std::max(0.0, timeS - startS);
+        return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
+    }
+    motion::ImuSample reading(double timeS) const {
+        motion::ImuSample s;
+        s.timeS = timeS;
+        const Eigen::Quaterniond qSensorFromWorld = truth(timeS).conjugate();
+        s.accMPerS2 = qSensorFromWorld * Eigen::Vector3d(0.0, 0.0, 9.81);
+        // About 49 uT with a 60 deg dip, pointing north.
+        s.magMicroT = qSensorFromWorld * Eigen::Vector3d(0.0, 24.5, -42.4);
+        s.gyrRadPerS =
+            Eigen::Vector3d(0.0, 0.0, timeS >= startS ? rateRadPerS : 0.0) + gyrBiasRadPerS;
+        return s;
+    }
+};
+
+/// Angle of the rotation between two orientations, degrees.
+double angleBetweenDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+    return motion::radToDeg(a.angularDistance(b));
+}
+
+/// Runs one turning node on the pelvis through a six-axis pipeline (the heading is then never
+/// corrected, so any error in the integrated rate stays) and returns the final error, degrees,
+/// of the rotation since the first frame against the truth's.
+double sixAxisHeadingErrorDeg(const TurningNode& node, const session::PipelineSettings& settings,
+                              double durationS, double gapFromS = -1.0, double gapToS = -1.0,
+                              bool flagGap = true) {
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    const std::vector<acquisition::NodeDescriptor> nodes{{1, Segment::Pelvis, QString()}};
+    EXPECT_TRUE(pipeline.configure(nodes, 100.0, 1.75, settings));
+    std::optional<Eigen::Quaterniond> first;
+    bool gapPending = false;
+    for (int i = 0; i <= static_cast<int>(durationS * 100.0); ++i) {
+        const double timeS = i * 0.01;
+        if (timeS > gapFromS && timeS < gapToS) {
+            gapPending = true;
+            continue;
+        }
+        motion::NodeSample sample{1, node.reading(timeS)};
+        sample.afterGap = gapPending && flagGap;
+        gapPending = false;
+        pipeline.processBatch({sample});
+        const auto frame = output->latestFrame();
+        if (frame && !first) {
+            first = frame->pose.qWorldFromSegment[motion::index(Segment::Pelvis)];
+        }
+    }
+    const auto frame = output->latestFrame();
+    EXPECT_TRUE(frame.has_value() && first.has_value());
+    if (!frame || !first) {
+        return 1e9;
+    }
+    const Eigen::Quaterniond estimated =
+        frame->pose.qWorldFromSegment[motion::index(Segment::Pelvis)] * first->conjugate();
+    const Eigen::Quaterniond truth = node.truth(frame->timeS) * node.truth(0.0).conjugate();
+    return angleBetweenDeg(estimated, truth);
+}
+
+} // namespace
+
+TEST(Pipeline, AppliesTheStoredGyroscopeBias) {
+    // 1 deg/s of bias on the vertical axis of a node that never rests (so nothing can estimate it
+    // live): over 20 s six-axis fusion drifts 20 deg without the stored calibration.
+    TurningNode node;
+    node.rateRadPerS = motion::degToRad(30.0);
+    node.gyrBiasRadPerS = Eigen::Vector3d(0.0, 0.0, motion::degToRad(1.0));
+    session::PipelineSettings settings;
+    settings.useMagnetometer = false;
+    const double uncalibratedDeg = sixAxisHeadingErrorDeg(node, settings, 20.0);
+
+    motion::SensorCalibration calibration;
+    calibration.nodeKey = "sim-1";
+    calibration.gyro.estimated = true;
+    calibration.gyro.biasRadPerS = node.gyrBiasRadPerS;
+    settings.calibrations.push_back({1, calibration});
+    const double calibratedDeg = sixAxisHeadingErrorDeg(node, settings, 20.0);
+
+    // Without it the error is the bias times the time (20 deg, less whatever the filter's own
+    // bias handling removes): more than 10 deg shows the bias was really there. With it, what is
+    // left is the integration error of noise-free data: well under 1 deg.
+    EXPECT_GT(uncalibratedDeg, 10.0);
+    EXPECT_LT(calibratedDeg, 1.0);
+    std::printf("heading error after 20 s: %.3f deg uncalibrated, %.3f deg calibrated\n",
+                uncalibratedDeg, calibratedDeg);
+}
+
+TEST(Pipeline, SetNodeCalibrationAppliesFromTheNextSample) {
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    const std::vector<acquisition::NodeDescriptor> nodes{{4, Segment::Pelvis, QString()}};
+    ASSERT_TRUE(pipeline.configure(nodes, 100.0, 1.75));
+    ASSERT_EQ(pipeline.calibrationSnapshot().size(), 1u);
+    EXPECT_EQ(pipeline.calibrationSnapshot()[0].nodeKey, "node-4");
+    motion::SensorCalibration calibration;
+    calibration.nodeKey = "AA:BB:CC:DD:EE:FF";
+    calibration.gyro.estimated = true;
+    calibration.gyro.biasRadPerS = Eigen::Vector3d(0.01, 0.02, 0.03);
+    EXPECT_TRUE(pipeline.setNodeCalibration(4, calibration));
+    EXPECT_FALSE(pipeline.setNodeCalibration(5, calibration));
+    const auto snapshot = pipeline.calibrationSnapshot();
+    ASSERT_EQ(snapshot.size(), 1u);
+    EXPECT_EQ(snapshot[0].nodeKey, "AA:BB:CC:DD:EE:FF");
+    EXPECT_TRUE(snapshot[0].gyro.biasRadPerS.isApprox(calibration.gyro.biasRadPerS));
+    motion::MagCalibration mag;
+    mag.fitted = true;
+    mag.hardIronMicroT = Eigen::Vector3d(5.0, -3.0, 1.0);
+    EXPECT_TRUE(pipeline.setMagCalibration(4, mag));
+    EXPECT_TRUE(pipeline.calibrationSnapshot()[0].mag.fitted);
+}
+
+TEST(Pipeline, UsesTheConfiguredFilter) {
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    const std::vector<acquisition::NodeDescriptor> nodes{{1, Segment::Pelvis, QString()}};
+    session::PipelineSettings settings;
+    ASSERT_TRUE(pipeline.configure(nodes, 100.0, 1.75, settings));
+    ASSERT_NE(pipeline.filterOf(1), nullptr);
+    EXPECT_EQ(pipeline.filterOf(1)->kind(), motion::FilterKind::Default);
+    EXPECT_TRUE(pipeline.filterOf(1)->usesMagnetometer());
+    settings.filterKind = motion::FilterKind::Paper;
+    settings.useMagnetometer = false;
+    ASSERT_TRUE(pipeline.configure(nodes, 100.0, 1.75, settings));
+    EXPECT_EQ(pipeline.filterOf(1)->kind(), motion::FilterKind::Paper);
+    EXPECT_FALSE(pipeline.filterOf(1)->usesMagnetometer());
+    EXPECT_EQ(pipeline.filterOf(2), nullptr);
+}
+
+TEST(Pipeline, GroupsJitteredSamplesOfOneInstantIntoOneFrame) {
+    // Nodes with their own clocks: each node's sample of an instant is off by up to +-2 ms (less
+    // than half the 10 ms period), and each sample arrives in its own batch, as from Bluetooth.
+    Fixture f = armAndLegSetup(motion::Exercise::ElbowFlexion);
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
+    constexpr int kInstants = 200;
+    for (int i = 0; i < kInstants; ++i) {
+        acquisition::SampleBatch instant;
+        for (std::size_t n = 0; n < f.nodes.size(); ++n) {
+            // A fixed pattern in [-2, +2] ms per node, different at every instant.
+            const double offsetS =
+                0.002 * std::sin(1.7 * static_cast<double>(i) + 2.3 * static_cast<double>(n));
+            const double timeS = i * 0.01 + offsetS;
+            instant.push_back(
+                {f.nodes[n].nodeId, f.simulator.noisyReading(f.nodes[n].segment, timeS, f.noise)});
+        }
+        std::sort(instant.begin(), instant.end(),
+                  [](const auto& a, const auto& b) { return a.sample.timeS < b.sample.timeS; });
+        for (const auto& sample : instant) {
+            pipeline.processBatch({sample});
+        }
+    }
+    // One frame per instant, not one per sample (that would be 6 x 200).
+    EXPECT_EQ(output->angleEndIndex(), static_cast<std::uint64_t>(kInstants));
+    ASSERT_TRUE(output->latestFrame().has_value());
+    EXPECT_EQ(output->latestFrame()->sequence, static_cast<std::uint64_t>(kInstants));
+    // The frame's time is its latest sample's: within 2 ms of the last instant.
+    EXPECT_NEAR(output->latestFrame()->timeS, (kInstants - 1) * 0.01, 0.002);
+    EXPECT_EQ(pipeline.droppedSampleCount(), 0u);
+}
+
+TEST(Pipeline, AFrameMissingANodeEndsWhenTimeMovesOnHalfAPeriod) {
+    // Node 6 is silent: frames cannot complete by count, so they end on time.
+    Fixture f = armAndLegSetup(motion::Exercise::ElbowFlexion);
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
+    for (int i = 0; i < 50; ++i) {
+        acquisition::SampleBatch batch = batchAt(f, i * 0.01);
+        batch.pop_back();
+        pipeline.processBatch(batch);
+    }
+    // The last instant stays open until a later sample comes.
+    EXPECT_EQ(output->angleEndIndex(), 49u);
+}
+
+TEST(Pipeline, DoesNotIntegrateAcrossAGap) {
+    // A node rests, loses 2 s of samples, and starts turning at 90 deg/s right as it comes back.
+    // Integrated over the whole gap, the first rate after it would invent a 180 deg turn.
+    TurningNode node;
+    node.rateRadPerS = motion::degToRad(90.0);
+    node.startS = 3.0;
+    session::PipelineSettings settings;
+    settings.useMagnetometer = false;
+    const double flaggedDeg = sixAxisHeadingErrorDeg(node, settings, 4.0, 1.0, 3.0, true);
+    const double unflaggedDeg = sixAxisHeadingErrorDeg(node, settings, 4.0, 1.0, 3.0, false);
+    // One nominal period of 90 deg/s is 0.9 deg of possible error (the rate of the first sample
+    // after the gap is integrated over it); 2 deg leaves room for the filter's transient. The
+    // unflagged run shows the test can fail: it is off by far more (180 deg, less wrap-around).
+    EXPECT_LT(flaggedDeg, 2.0);
+    EXPECT_GT(unflaggedDeg, 20.0);
+    std::printf("heading error after the gap: %.3f deg flagged, %.3f deg unflagged\n", flaggedDeg,
+                unflaggedDeg);
 }

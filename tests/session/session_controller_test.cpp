@@ -63,3 +63,91 @@ TEST(SessionController, RefusesAnImpossibleHeightAndKeepsTheOldOne) {
     EXPECT_TRUE(controller.setSubjectHeight(1.60));
     EXPECT_DOUBLE_EQ(controller.subjectHeightM(), 1.60);
 }
+
+TEST(SessionController, NamesNodesByOneRule) {
+    session::SessionController controller(fastSuit(), 1.75);
+    const auto nodes = controller.source().nodes();
+    ASSERT_FALSE(nodes.empty());
+    EXPECT_EQ(session::SessionController::nodeKeyOf(controller.source(), nodes[0].nodeId),
+              QStringLiteral("sim-%1").arg(nodes[0].nodeId));
+    EXPECT_TRUE(session::SessionController::nodeKeyOf(controller.source(), 9999).isEmpty());
+}
+
+TEST(SessionController, HandsStoredCalibrationsToTheMatchingNodes) {
+    session::SessionController controller(fastSuit(), 1.75);
+    const auto nodes = controller.source().nodes();
+    ASSERT_GE(nodes.size(), 2u);
+    const QString key = session::SessionController::nodeKeyOf(controller.source(), nodes[1].nodeId);
+    motion::SensorCalibration stored;
+    stored.nodeKey = key.toStdString();
+    stored.calibratedAtUnixMs = 1234;
+    stored.gyro.estimated = true;
+    stored.gyro.biasRadPerS = Eigen::Vector3d(0.001, -0.002, 0.003);
+    motion::SensorCalibration unknown;
+    unknown.nodeKey = "no-such-node";
+    unknown.calibratedAtUnixMs = 99;
+    controller.setNodeCalibrations({unknown, stored});
+
+    const auto findKey = [](const std::vector<motion::SensorCalibration>& all,
+                            const std::string& nodeKey) -> const motion::SensorCalibration* {
+        for (const auto& c : all) {
+            if (c.nodeKey == nodeKey) {
+                return &c;
+            }
+        }
+        return nullptr;
+    };
+    // Queued to the pipeline thread: it arrives shortly.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            const auto* c = findKey(controller.currentCalibrations(), stored.nodeKey);
+            return c != nullptr && c->calibratedAtUnixMs == 1234;
+        },
+        5000));
+    const auto all = controller.currentCalibrations();
+    EXPECT_EQ(all.size(), nodes.size());
+    EXPECT_EQ(findKey(all, unknown.nodeKey), nullptr);
+    EXPECT_TRUE(findKey(all, stored.nodeKey)->gyro.biasRadPerS.isApprox(stored.gyro.biasRadPerS));
+    // Every other node has an empty calibration with its key.
+    const QString firstKey =
+        session::SessionController::nodeKeyOf(controller.source(), nodes[0].nodeId);
+    ASSERT_NE(findKey(all, firstKey.toStdString()), nullptr);
+    EXPECT_FALSE(findKey(all, firstKey.toStdString())->gyro.estimated);
+
+    motion::MagCalibration mag;
+    mag.fitted = true;
+    mag.hardIronMicroT = Eigen::Vector3d(4.0, 5.0, 6.0);
+    controller.setMagCalibration(nodes[0].nodeId, mag);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            const auto* c = findKey(controller.currentCalibrations(), firstKey.toStdString());
+            return c != nullptr && c->mag.fitted;
+        },
+        5000));
+
+    // A reconfiguration (new filter) keeps the stored calibrations.
+    EXPECT_TRUE(controller.setOrientationFilter(motion::FilterKind::Complementary, true));
+    EXPECT_EQ(controller.orientationFilterKind(), motion::FilterKind::Complementary);
+    const auto* kept = findKey(controller.currentCalibrations(), stored.nodeKey);
+    ASSERT_NE(kept, nullptr);
+    EXPECT_EQ(kept->calibratedAtUnixMs, 1234);
+    EXPECT_TRUE(findKey(controller.currentCalibrations(), firstKey.toStdString())->mag.fitted);
+}
+
+TEST(SessionController, PublishesTheTrackedGyroBiasWhileStreaming) {
+    session::SessionController controller(fastSuit(), 1.75);
+    controller.start();
+    // The simulated exercise starts at rest, so the calibrators estimate every node's bias; the
+    // snapshot follows at most a second later.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            for (const auto& c : controller.currentCalibrations()) {
+                if (c.gyro.estimated) {
+                    return true;
+                }
+            }
+            return false;
+        },
+        10000));
+    controller.stop();
+}

@@ -1,6 +1,48 @@
-# Tests of rehab_storage: schema creation, refusal of foreign files, patients and sessions. Qt6::Sql
-# lets tests prepare files (foreign, newer, unknown channels) behind the library's back.
-rehab_add_gtest(rehab_storage_tests
-    SOURCES
-        database_test.cpp
-    LIBS Rehab::Storage Qt6::Core Qt6::Sql)
+# Tests of rehab_storage. Qt6::Sql lets tests prepare databases (foreign, older, newer) behind the
+# library's back.
+#
+# The repository suite (store_test) runs twice: on SQLite, and on a real PostgreSQL server that the
+# fixture below starts for the test run (postgres_server.sh: initdb + pg_ctl on a temporary folder,
+# Unix socket only, password auth) and stops afterwards. PostgreSQL tests FAIL when the server is
+# not there; they never skip.
+set(REHAB_PG_STATE "${CMAKE_CURRENT_BINARY_DIR}/postgres")
+
+add_executable(storage_test_recorder test_recorder.cpp)
+target_link_libraries(storage_test_recorder PRIVATE Rehab::Storage Qt6::Core)
+rehab_set_target_options(storage_test_recorder)
+
+add_executable(rehab_storage_tests
+    chunk_codec_test.cpp
+    database_test.cpp
+    migration_test.cpp
+    store_test.cpp
+    crash_test.cpp
+    test_backends.h
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_link_libraries(rehab_storage_tests PRIVATE Rehab::Storage Qt6::Core Qt6::Sql Qt6::Test
+    GTest::gtest)
+target_compile_definitions(rehab_storage_tests PRIVATE
+    REHAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    REHAB_TEST_RECORDER="$<TARGET_FILE:storage_test_recorder>")
+# chunk_codec_test reaches the library's private codec header.
+target_include_directories(rehab_storage_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/storage/src)
+add_dependencies(rehab_storage_tests storage_test_recorder)
+rehab_set_target_options(rehab_storage_tests)
+
+gtest_discover_tests(rehab_storage_tests
+    TEST_FILTER "-PostgreSql/*"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 120)
+gtest_discover_tests(rehab_storage_tests
+    TEST_FILTER "PostgreSql/*"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 120
+        FIXTURES_REQUIRED storage_postgres
+        ENVIRONMENT "REHAB_TEST_PG_STATE=${REHAB_PG_STATE}")
+
+add_test(NAME storage.postgres_start
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/postgres_server.sh start ${REHAB_PG_STATE})
+add_test(NAME storage.postgres_stop
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/postgres_server.sh stop ${REHAB_PG_STATE})
+set_tests_properties(storage.postgres_start PROPERTIES FIXTURES_SETUP storage_postgres TIMEOUT 120)
+set_tests_properties(storage.postgres_stop PROPERTIES FIXTURES_CLEANUP storage_postgres TIMEOUT 120)

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QStringList>
@@ -334,6 +335,9 @@ TEST_F(DatabaseTest, SqlInjectionIsStoredAsPlainText) {
     const QString attack2 = u"x\"; DELETE FROM sessions; --"_s;
     auto db = openOrFail(file);
     ASSERT_NE(db, nullptr);
+    const int tables =
+        rawValue(file, u"SELECT count(*) FROM sqlite_master WHERE type = 'table'"_s).toInt();
+    ASSERT_GT(tables, 3);
     PatientRecord patient = patientWithId(attack);
     patient.displayName = attack;
     patient.notes = attack2;
@@ -354,7 +358,7 @@ TEST_F(DatabaseTest, SqlInjectionIsStoredAsPlainText) {
     EXPECT_EQ(sessions->front().exercise, attack);
     EXPECT_EQ(sessions->front().sourceDescription, attack2);
     EXPECT_EQ(rawValue(file, u"SELECT count(*) FROM sqlite_master WHERE type = 'table'"_s).toInt(),
-              3);
+              tables);
 }
 
 TEST_F(DatabaseTest, SessionsAreListedNewestFirstWithRangesInChannelOrder) {
@@ -433,13 +437,18 @@ TEST_F(DatabaseTest, SkipsRangesOfAnglesThisVersionDoesNotKnow) {
     // As a later version might write it: a channel this one has no name for.
     ASSERT_TRUE(runRaw(file, {u"INSERT INTO range_summaries (session_id, angle, sample_count, "
                               u"min_deg, max_deg, out_of_range_count) SELECT id, "
-                              u"'shoulder_r_abduction', 5, 0, 90, 0 FROM sessions"_s}));
+                              u"'tail_r_wag', 5, 0, 90, 0 FROM sessions"_s}));
     auto db = openOrFail(file);
     ASSERT_NE(db, nullptr);
     auto sessions = db->sessionsOfPatient(patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 1u);
     EXPECT_EQ(sessions->front().ranges.size(), 4u);
+    // The channel keeps its text identity in the summaries, where a newer body model's angles live.
+    const auto& summaries = sessions->front().summaries;
+    ASSERT_EQ(summaries.size(), 5u);
+    EXPECT_TRUE(std::any_of(summaries.begin(), summaries.end(),
+                            [](const auto& s) { return s.channel == u"tail_r_wag"_s; }));
 }
 
 TEST_F(DatabaseTest, RefusesATextFileAndLeavesItUnchanged) {
@@ -482,11 +491,12 @@ TEST_F(DatabaseTest, RefusesADatabaseOfANewerVersionAndLeavesItUnchanged) {
     const QByteArray before = fileBytes(file);
     auto db = Database::open(file);
     ASSERT_FALSE(db.has_value());
-    EXPECT_EQ(db.error().message,
-              "This database was written by a newer version of RehabMotion (schema " +
-                  std::to_string(newer) + "); this version understands up to " +
-                  std::to_string(Database::currentSchemaVersion()) +
-                  ". Update RehabMotion to open it.");
+    EXPECT_EQ(db.error().message, "The database " +
+                                      QFileInfo(file).absoluteFilePath().toStdString() +
+                                      " was written by a newer version of RehabMotion (schema " +
+                                      std::to_string(newer) + "); this version understands up to " +
+                                      std::to_string(Database::currentSchemaVersion()) +
+                                      ". Update RehabMotion to open it. It was not changed.");
     EXPECT_EQ(fileBytes(file), before);
 }
 

@@ -27,3 +27,17 @@ add_test(NAME ui.main_window
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_main_window_tests>)
 set_tests_properties(ui.main_window PROPERTIES
     ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 180)
+
+# Calibration in the UI: the "Sensors" dock and the magnetometer calibration dialog fed synthetic
+# captures (accepted and stored; refused and nothing stored), and both hooked into the main window.
+add_executable(rehab_ui_calibration_tests calibration_ui_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_calibration_tests PRIVATE REHAB_TEST_GUI
+    REHAB_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
+target_link_libraries(rehab_ui_calibration_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_calibration_tests)
+add_test(NAME ui.calibration
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_calibration_tests>)
+set_tests_properties(ui.calibration PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 120)

@@ -16,6 +16,30 @@ namespace rehab::ui {
 QString angleChannelLabel(motion::AngleChannel channel) {
     using motion::AngleChannel;
     switch (channel) {
+    case AngleChannel::SpineFlexion:
+        return AngleChart::tr("Spine flexion");
+    case AngleChannel::SpineLateralBending:
+        return AngleChart::tr("Spine lateral bending (right +)");
+    case AngleChannel::SpineAxialRotation:
+        return AngleChart::tr("Spine axial rotation (right +)");
+    case AngleChannel::NeckFlexion:
+        return AngleChart::tr("Neck flexion");
+    case AngleChannel::NeckLateralBending:
+        return AngleChart::tr("Neck lateral bending (right +)");
+    case AngleChannel::NeckAxialRotation:
+        return AngleChart::tr("Neck axial rotation (right +)");
+    case AngleChannel::ShoulderLFlexion:
+        return AngleChart::tr("Left shoulder flexion");
+    case AngleChannel::ShoulderLAbduction:
+        return AngleChart::tr("Left shoulder abduction");
+    case AngleChannel::ShoulderLInternalRotation:
+        return AngleChart::tr("Left shoulder internal rotation");
+    case AngleChannel::ShoulderRFlexion:
+        return AngleChart::tr("Right shoulder flexion");
+    case AngleChannel::ShoulderRAbduction:
+        return AngleChart::tr("Right shoulder abduction");
+    case AngleChannel::ShoulderRInternalRotation:
+        return AngleChart::tr("Right shoulder internal rotation");
     case AngleChannel::ElbowLFlexion:
         return AngleChart::tr("Left elbow flexion");
     case AngleChannel::ElbowRFlexion:
@@ -24,6 +48,18 @@ QString angleChannelLabel(motion::AngleChannel channel) {
         return AngleChart::tr("Left wrist flexion");
     case AngleChannel::WristRFlexion:
         return AngleChart::tr("Right wrist flexion");
+    case AngleChannel::HipLFlexion:
+        return AngleChart::tr("Left hip flexion");
+    case AngleChannel::HipLAbduction:
+        return AngleChart::tr("Left hip abduction");
+    case AngleChannel::HipLInternalRotation:
+        return AngleChart::tr("Left hip internal rotation");
+    case AngleChannel::HipRFlexion:
+        return AngleChart::tr("Right hip flexion");
+    case AngleChannel::HipRAbduction:
+        return AngleChart::tr("Right hip abduction");
+    case AngleChannel::HipRInternalRotation:
+        return AngleChart::tr("Right hip internal rotation");
     case AngleChannel::KneeLFlexion:
         return AngleChart::tr("Left knee flexion");
     case AngleChannel::KneeRFlexion:
@@ -87,9 +123,8 @@ void AngleChart::setChannel(motion::AngleChannel channel) {
     m_channel = channel;
     const auto& info = motion::angleChannelInfo(channel);
     m_chart->setTitle(tr("%1 (Table 1 limits dashed)").arg(angleChannelLabel(channel)));
-    const auto& joint = motion::jointInfo(info.joint);
-    const double minDeg = motion::radToDeg(joint.limitMinRad);
-    const double maxDeg = motion::radToDeg(joint.limitMaxRad);
+    const double minDeg = motion::radToDeg(info.limitMinRad);
+    const double maxDeg = motion::radToDeg(info.limitMaxRad);
     // Leave room below and above the normal range so excursions past the limits stay visible.
     const double marginDeg = std::max(10.0, 0.15 * (maxDeg - minDeg));
     m_angleAxis->setRange(minDeg - 2.0 * marginDeg, maxDeg + marginDeg);
@@ -122,9 +157,9 @@ void AngleChart::appendSamples(const std::vector<session::AngleSample>& samples)
 }
 
 void AngleChart::updateLimitLines() {
-    const auto& joint = motion::jointInfo(motion::angleChannelInfo(m_channel).joint);
-    const double minDeg = motion::radToDeg(joint.limitMinRad);
-    const double maxDeg = motion::radToDeg(joint.limitMaxRad);
+    const auto& info = motion::angleChannelInfo(m_channel);
+    const double minDeg = motion::radToDeg(info.limitMinRad);
+    const double maxDeg = motion::radToDeg(info.limitMaxRad);
     const double t0 = m_timeAxis->min();
     const double t1 = m_timeAxis->max();
     m_lowerLimit->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});

@@ -4,6 +4,8 @@
 #include "rehab/motion/units.h"
 #include "rehab/reporting/range_summary_csv.h"
 #include "rehab/ui/angle_chart.h"
+#include "rehab/ui/mag_calibration_dialog.h"
+#include "rehab/ui/node_panel.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/skeleton_view.h"
 
@@ -78,6 +80,10 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
             &MainWindow::showError);
     connect(&m_controller, &session::SessionController::recordingChanged, this,
             &MainWindow::updateActions);
+    // A failed write (full disk, read-only file, lost server) ends the recording; stopRecording()
+    // says what was kept.
+    connect(&m_controller, &session::SessionController::recordingFailed, this,
+            &MainWindow::stopRecording);
     m_displayTimer.setInterval(kDisplayIntervalMs);
     connect(&m_displayTimer, &QTimer::timeout, this, &MainWindow::refreshDisplay);
     m_displayTimer.start();
@@ -121,6 +127,8 @@ void MainWindow::buildActions() {
     QMenu* sessionMenu = menuBar()->addMenu(tr("&Session"));
     sessionMenu->addAction(m_recordAction);
     sessionMenu->addAction(m_stopAction);
+    // Filled by buildLayout() with the docks' toggle actions.
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction);
 }
@@ -223,6 +231,21 @@ void MainWindow::buildLayout() {
     centralLayout->addWidget(splitter, 1);
     setCentralWidget(central);
 
+    const acquisition::SensorSource& source = m_controller.source();
+    m_nodePanel = new NodePanel(
+        source, m_database,
+        [&source](const acquisition::NodeDescriptor& node) {
+            return session::SessionController::nodeKeyOf(source, node.nodeId);
+        },
+        this);
+    addDockWidget(Qt::RightDockWidgetArea, m_nodePanel);
+    QAction* sensorsToggle = m_nodePanel->toggleViewAction();
+    sensorsToggle->setText(tr("&Sensors"));
+    sensorsToggle->setToolTip(tr("Show or hide the sensor nodes and their calibration"));
+    m_viewMenu->addAction(sensorsToggle);
+    connect(m_nodePanel, &NodePanel::magCalibrationRequested, this,
+            &MainWindow::openMagCalibration);
+
     m_statusDatabase = new QLabel(tr("Database: %1").arg(m_database.filePath()), this);
     statusBar()->addPermanentWidget(m_statusDatabase);
 }
@@ -301,7 +324,10 @@ void MainWindow::reloadSessions() {
             kindLabel(s.kind),
             s.exercise,
             tr("%1 s").arg(s.durationS, 0, 'f', 0),
-            s.simulated ? tr("Simulated") : tr("Measured"),
+            (s.simulated ? tr("Simulated") : tr("Measured")) +
+                (s.status == storage::SessionStatus::Interrupted ? tr(" (interrupted)")
+                 : s.status == storage::SessionStatus::Recording ? tr(" (recording)")
+                                                                 : QString()),
             headlineRanges(s)};
         for (int column = 0; column < static_cast<int>(cells.size()); ++column) {
             m_sessionTable->setItem(row, column, new QTableWidgetItem(cells[column]));
@@ -327,7 +353,38 @@ void MainWindow::startRecording() {
         showError(tr("No sensor data is arriving; check the sensor source."));
         return;
     }
-    m_controller.startRecording();
+    // The session is stored while it is recorded: raw samples and angles go through a writer on its
+    // own thread, so a crash loses at most the last second.
+    storage::SessionRecord header;
+    header.patientId = *currentPatientId();
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
+    header.exercise = m_controller.source().isSimulated() ? tr("Simulated exercise circuit")
+                                                          : tr("Free exercise");
+    header.sourceDescription = m_controller.source().description();
+    header.simulated = m_controller.source().isSimulated();
+    header.clinician = m_database.clinician();
+    header.sampleRateHz = m_controller.source().sampleRateHz();
+    for (const auto& node : m_controller.source().nodes()) {
+        storage::SessionNode setup;
+        setup.nodeId = node.nodeId;
+        setup.nodeKey = session::SessionController::nodeKeyOf(m_controller.source(), node.nodeId);
+        const std::string_view segment = motion::segmentName(node.segment);
+        setup.segment = QString::fromUtf8(segment.data(), static_cast<qsizetype>(segment.size()));
+        if (const auto calibration = m_database.latestNodeCalibration(setup.nodeKey);
+            calibration && calibration->has_value()) {
+            setup.calibrationId = (*calibration)->id;
+        }
+        header.nodes.push_back(std::move(setup));
+    }
+    auto writer = std::make_unique<storage::RecordingWriter>(m_database.settings());
+    const auto started = writer->start(header);
+    if (!started) {
+        showError(tr("The recording could not be started: %1")
+                      .arg(QString::fromStdString(started.error().message)));
+        return;
+    }
+    m_controller.startRecording(std::move(writer));
     statusBar()->showMessage(tr("Recording..."));
 }
 
@@ -336,28 +393,12 @@ void MainWindow::stopRecording() {
         return;
     }
     const session::RecordingSummary summary = m_controller.stopRecording();
-    const auto patientId = currentPatientId();
-    if (!patientId) {
-        showError(tr("The recording could not be saved: no patient is selected."));
-        return;
-    }
-    storage::SessionRecord record;
-    record.patientId = *patientId;
-    record.startedAtUtc = summary.startedAtUtc;
-    record.durationS = summary.durationS;
-    record.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
-    record.exercise = m_controller.source().isSimulated() ? tr("Simulated exercise circuit")
-                                                          : tr("Free exercise");
-    record.sourceDescription = m_controller.source().description();
-    record.simulated = m_controller.source().isSimulated();
-    record.ranges = summary.ranges;
-    const auto saved = m_database.addSession(record);
-    if (!saved) {
-        showError(tr("The session could not be saved: %1")
-                      .arg(QString::fromStdString(saved.error().message)));
-        return;
-    }
+    storeTrackedCalibrations();
     reloadSessions();
+    if (!summary.storageError.isEmpty()) {
+        showError(tr("The session could not be saved completely: %1").arg(summary.storageError));
+        return;
+    }
     statusBar()->showMessage(tr("Session saved (%1 s).").arg(summary.durationS, 0, 'f', 0), 5000);
 }
 
@@ -387,6 +428,83 @@ void MainWindow::exportSelectedSession() {
         return;
     }
     statusBar()->showMessage(tr("Exported to %1").arg(path), 5000);
+}
+
+void MainWindow::storeTrackedCalibrations() {
+    // The gyroscope bias drifts with temperature and age; the bias tracked during this recording
+    // is the best starting point for the node's next session, which then converges at once instead
+    // of waiting for its first rests. It is stored as a new calibration record (history is kept),
+    // dated now so that it becomes the node's latest.
+    const std::int64_t nowUnixMs = QDateTime::currentMSecsSinceEpoch();
+    QStringList failures;
+    for (const motion::SensorCalibration& current : m_controller.currentCalibrations()) {
+        if (!current.gyro.estimated || current.nodeKey.empty()) {
+            continue;
+        }
+        // The pipeline republishes its snapshot at most once a second, so a magnetometer fit
+        // stored moments ago may not be in it yet: keep the stored record's other parts and
+        // replace only the bias.
+        motion::SensorCalibration calibration = current;
+        if (const auto stored =
+                m_database.latestNodeCalibration(QString::fromStdString(current.nodeKey));
+            stored && stored->has_value()) {
+            calibration = (*stored)->calibration;
+            calibration.nodeKey = current.nodeKey;
+            calibration.gyro = current.gyro;
+        }
+        calibration.calibratedAtUnixMs = nowUnixMs;
+        if (const auto stored = m_database.addNodeCalibration(calibration); !stored) {
+            failures << QString::fromStdString(stored.error().message);
+        }
+    }
+    m_nodePanel->reloadCalibrations();
+    if (!failures.isEmpty()) {
+        showError(tr("The gyroscope bias of some nodes could not be stored: %1")
+                      .arg(failures.join(QStringLiteral("; "))));
+    }
+}
+
+MagCalibrationDialog* MainWindow::magCalibrationDialog() const {
+    return m_magDialog.data();
+}
+
+void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKey,
+                                    const QString& nodeLabel) {
+    if (m_magDialog) {
+        m_magDialog->raise();
+        m_magDialog->activateWindow();
+        return;
+    }
+    // The calibration in use now (with the bias tracked so far); failing that the stored one. An
+    // accepted fit replaces only its magnetometer part.
+    motion::SensorCalibration previous;
+    previous.nodeKey = nodeKey.toStdString();
+    bool found = false;
+    for (const auto& current : m_controller.currentCalibrations()) {
+        if (current.nodeKey == previous.nodeKey) {
+            previous = current;
+            found = true;
+            break;
+        }
+    }
+    if (!found) {
+        if (const auto stored = m_database.latestNodeCalibration(nodeKey);
+            stored && stored->has_value()) {
+            previous = (*stored)->calibration;
+        }
+    }
+    auto* dialog = new MagCalibrationDialog(
+        m_controller.source(), nodeId, nodeLabel, std::move(previous), m_database,
+        [this, nodeId](const motion::MagCalibration& mag) {
+            m_controller.setMagCalibration(nodeId, mag);
+        },
+        this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &MagCalibrationDialog::calibrationStored, m_nodePanel,
+            &NodePanel::reloadCalibrations);
+    m_magDialog = dialog;
+    // show(), not exec(): the capture and the display keep running while the user turns the node.
+    dialog->show();
 }
 
 void MainWindow::refreshDisplay() {

@@ -1,10 +1,13 @@
-// The simulated sensor suit and the worker that produces its samples on its own thread.
+// The simulated sensor suit: the nodes' side (sampling, clocks, encoding, the radio) and the
+// workstation's side (reassembly, decoding, the timeline), and the thread that runs them.
 #include "rehab/acquisition/simulated_suit.h"
 
 #include <QElapsedTimer>
 #include <QTimer>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 
 namespace rehab::acquisition {
 
@@ -18,16 +21,252 @@ SimulatedSuitConfig SimulatedSuitConfig::fullBody() {
     return config;
 }
 
-/// Generates the samples that are due at each tick. It owns its simulator, so the simulator's
-/// random generator is only ever touched from the suit's thread.
+namespace {
+
+TimelineConfig timelineConfigFor(const SimulatedSuitConfig& config) {
+    TimelineConfig t;
+    t.sampleRateHz = config.sampleRateHz;
+    return t;
+}
+
+QString nodeLabel(motion::NodeId id, motion::Segment segment) {
+    const auto name = motion::segmentName(segment);
+    return SimulatedSuit::tr("Sim %1 (%2)")
+        .arg(id, 2, 10, QLatin1Char('0'))
+        .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())));
+}
+
+bool heapLater(const auto& a, const auto& b) {
+    return a.arrivalUs != b.arrivalUs ? a.arrivalUs > b.arrivalUs : a.order > b.order;
+}
+
+} // namespace
+
+SimulatedSuitEngine::SimulatedSuitEngine(SimulatedSuitConfig config)
+    : m_config(std::move(config))
+    , m_simulator(m_config.simulator)
+    , m_noise(motion::SensorNoise::mpu9150(m_config.sampleRateHz))
+    , m_rng(m_config.radio.seed)
+    , m_timeline(timelineConfigFor(m_config)) {
+    const auto rateHz = static_cast<std::uint16_t>(std::clamp(m_config.sampleRateHz, 1.0, 1000.0));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::uniform_int_distribution<int> sequence(0, 65535);
+    for (std::size_t i = 0; i < m_config.segments.size(); ++i) {
+        Node node;
+        node.segment = m_config.segments[i];
+        node.info = protocol::DeviceInfo::mpu9150(static_cast<std::uint16_t>(i + 1), rateHz);
+        node.info.sensorType = protocol::SensorType::Simulated;
+        node.clockOffsetUs = unit(m_rng) * m_config.radio.clockOffsetMaxS * 1e6;
+        node.clockDriftPpm = (2.0 * unit(m_rng) - 1.0) * m_config.radio.clockDriftMaxPpm;
+        // An ideal radio keeps the counters at zero, so that sample times are exactly
+        // index / rate; an impaired one starts anywhere, so the wrap-around happens too.
+        const bool impaired = m_config.radio.clockOffsetMaxS > 0.0 ||
+                              m_config.radio.clockDriftMaxPpm > 0.0 ||
+                              m_config.radio.lossFraction > 0.0 || m_config.radio.jitterS > 0.0;
+        node.firstSequence = impaired ? static_cast<std::uint16_t>(sequence(m_rng)) : 0;
+        node.frame.reserve(protocol::kMaxSamplesPerFrame);
+        m_nodes.push_back(std::move(node));
+    }
+    m_sinks.resize(static_cast<std::size_t>(std::max(0, m_config.radio.sinkCount)));
+}
+
+bool SimulatedSuitEngine::inDropout(std::size_t node, double timeS) const {
+    for (const auto& d : m_config.radio.dropouts) {
+        if (d.nodeIndex != node || timeS < d.firstAtS || !(d.everyS > 0.0)) {
+            continue;
+        }
+        const double intoCycleS = std::fmod(timeS - d.firstAtS, d.everyS);
+        if (intoCycleS < d.durationS) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void SimulatedSuitEngine::send(std::size_t index, double sampledS) {
+    Node& node = m_nodes[index];
+    const bool down = inDropout(index, sampledS); // the link is down: nothing reaches us
+    transmit(index, protocol::FrameType::Sensor, node.frame, node.fragmentCounter, sampledS, down);
+}
+
+void SimulatedSuitEngine::transmit(std::size_t link, protocol::FrameType type,
+                                   std::vector<protocol::RawSample>& samples,
+                                   std::uint8_t& fragmentCounter, double sampledS, bool down) {
+    const auto bytes = protocol::encodeFrame(type, samples);
+    samples.clear();
+    const auto notes = protocol::fragmentFrame(bytes, m_config.radio.attMtu, fragmentCounter);
+    if (down) {
+        return;
+    }
+    // A BLE link delivers its notifications in order: the fragments of a frame travel together
+    // (one delay for the frame); frames can overtake each other only through the jitter, as they
+    // do when a sink forwards them or a connection event is missed.
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double arrivalS =
+        sampledS + m_config.radio.latencyS + unit(m_rng) * m_config.radio.jitterS;
+    const auto arrivalUs = static_cast<std::int64_t>(std::llround(arrivalS * 1e6));
+    const int copies = unit(m_rng) < m_config.radio.duplicateFraction ? 2 : 1;
+    for (int c = 0; c < copies; ++c) {
+        for (const auto& note : notes) {
+            if (unit(m_rng) < m_config.radio.lossFraction) {
+                continue;
+            }
+            m_inFlight.push_back({arrivalUs + c, m_sendOrder++, link, note});
+            std::push_heap(m_inFlight.begin(), m_inFlight.end(),
+                           [](const InFlight& a, const InFlight& b) { return heapLater(a, b); });
+        }
+    }
+}
+
+void SimulatedSuitEngine::deliver(const InFlight& packet, SampleBatch& out) {
+    // Links 0..n-1 are the nodes' own, n.. the sinks'.
+    const bool viaSink = packet.node >= m_nodes.size();
+    protocol::FrameAssembler& assembler =
+        viaSink ? m_sinks[packet.node - m_nodes.size()].assembler : m_nodes[packet.node].assembler;
+    std::uint64_t& dropped =
+        viaSink ? m_sinks[packet.node - m_nodes.size()].dropped : m_nodes[packet.node].dropped;
+    const auto assembled = assembler.push(packet.bytes);
+    if (assembled.previousLost) {
+        m_codecDrops.add(protocol::DropReason::FragmentLost);
+        ++dropped;
+    }
+    if (assembled.kind == protocol::FrameAssembler::Result::Kind::Dropped) {
+        m_codecDrops.add(assembled.reason);
+        ++dropped;
+        return;
+    }
+    if (assembled.kind != protocol::FrameAssembler::Result::Kind::Frame) {
+        return;
+    }
+    const auto frame = protocol::decodeFrame(assembled.frame);
+    if (!frame) {
+        m_codecDrops.add(frame.error());
+        ++dropped;
+        return;
+    }
+    const double arrivalS = static_cast<double>(packet.arrivalUs) * 1e-6;
+    for (const auto& raw : frame->view()) {
+        if (raw.nodeId == 0 || raw.nodeId > m_nodes.size()) {
+            continue; // not one of ours (cannot happen with our encoder; a real sink may lie)
+        }
+        Node& node = m_nodes[raw.nodeId - 1U];
+        if (node.lost) {
+            node.lost = false;
+            ++node.reconnects;
+        }
+        node.lastArrivalS = arrivalS;
+        m_timeline.push(raw.nodeId, raw.sequence, raw.timestampUs,
+                        protocol::toImuSample(raw, node.info), packet.arrivalUs, out);
+    }
+}
+
+void SimulatedSuitEngine::advanceTo(double nowS, SampleBatch& out) {
+    const std::size_t first = out.size();
+    const double rateHz = m_config.sampleRateHz;
+    const auto lastDue = static_cast<std::int64_t>(std::floor(nowS * rateHz + 1e-9));
+    const auto framing = static_cast<std::size_t>(std::clamp(
+        m_config.radio.samplesPerFrame, 1, static_cast<int>(protocol::kMaxSamplesPerFrame)));
+    for (; m_nextSampleIndex <= lastDue; ++m_nextSampleIndex) {
+        const double trueS = static_cast<double>(m_nextSampleIndex) / rateHz;
+        for (std::size_t i = 0; i < m_nodes.size(); ++i) {
+            Node& node = m_nodes[i];
+            const motion::ImuSample reading =
+                m_config.noise ? m_simulator.noisyReading(node.segment, trueS, m_noise)
+                               : m_simulator.exactReading(node.segment, trueS);
+            protocol::RawSample raw = protocol::fromImuSample(reading, node.info);
+            raw.sequence = static_cast<std::uint16_t>(node.firstSequence + m_nextSampleIndex);
+            const double nodeUs =
+                trueS * 1e6 * (1.0 + node.clockDriftPpm * 1e-6) + node.clockOffsetUs;
+            raw.timestampUs =
+                static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(nodeUs)));
+            if (m_sinks.empty()) {
+                node.frame.push_back(raw);
+                if (node.frame.size() >= framing) {
+                    send(i, trueS);
+                }
+            } else if (!inDropout(i, trueS)) {
+                // A sub-node out of range of its sink: its samples never reach the sink.
+                m_sinks[i % m_sinks.size()].frame.push_back(raw);
+            }
+        }
+        // Each sink forwards what it collected of this instant, 18 records a frame at most.
+        for (std::size_t k = 0; k < m_sinks.size(); ++k) {
+            Sink& sink = m_sinks[k];
+            std::vector<protocol::RawSample> all;
+            all.swap(sink.frame);
+            for (std::size_t at = 0; at < all.size(); at += protocol::kMaxSamplesPerFrame) {
+                const auto n = std::min(protocol::kMaxSamplesPerFrame, all.size() - at);
+                sink.frame.assign(all.begin() + static_cast<std::ptrdiff_t>(at),
+                                  all.begin() + static_cast<std::ptrdiff_t>(at + n));
+                transmit(m_nodes.size() + k, protocol::FrameType::Sink, sink.frame,
+                         sink.fragmentCounter, trueS, false);
+            }
+        }
+    }
+    const auto nowUs = static_cast<std::int64_t>(std::llround(nowS * 1e6));
+    const auto later = [](const InFlight& a, const InFlight& b) {
+        return heapLater(a, b);
+    };
+    while (!m_inFlight.empty() && m_inFlight.front().arrivalUs <= nowUs) {
+        std::pop_heap(m_inFlight.begin(), m_inFlight.end(), later);
+        const InFlight packet = std::move(m_inFlight.back());
+        m_inFlight.pop_back();
+        deliver(packet, out);
+    }
+    m_timeline.advance(nowUs, out);
+    // A node silent for a quarter of a second (25 periods at 100 Hz) has lost its link.
+    for (auto& node : m_nodes) {
+        if (node.lastArrivalS >= 0.0 && nowS - node.lastArrivalS > 0.25) {
+            node.lost = true;
+        }
+    }
+    std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                     [](const motion::NodeSample& a, const motion::NodeSample& b) {
+                         return a.sample.timeS < b.sample.timeS;
+                     });
+}
+
+NodeStatusList SimulatedSuitEngine::status() const {
+    NodeStatusList list;
+    list.reserve(m_nodes.size());
+    for (std::size_t i = 0; i < m_nodes.size(); ++i) {
+        const Node& node = m_nodes[i];
+        NodeStatus s;
+        s.nodeId = node.info.nodeId;
+        s.label = nodeLabel(s.nodeId, node.segment);
+        s.state = node.lastArrivalS < 0.0 ? NodeLinkState::Connecting
+                  : node.lost             ? NodeLinkState::Lost
+                                          : NodeLinkState::Streaming;
+        s.reconnects = node.reconnects;
+        s.dropped = node.dropped;
+        if (!m_sinks.empty()) {
+            s.dropped += m_sinks[i % m_sinks.size()].dropped; // the sink's link is the node's
+        }
+        s.batteryPercent = 100;
+        if (const NodeTimeline* t = m_timeline.node(s.nodeId)) {
+            const auto& stats = t->stats();
+            s.received = stats.received;
+            s.missing = stats.missing;
+            s.interpolated = stats.interpolated;
+            s.dropped += stats.drops.total();
+            s.lossFraction = stats.lossFraction();
+        }
+        list.push_back(s);
+    }
+    return list;
+}
+
+/// Runs the engine at each tick. It owns the engine, so the simulator's random generator and the
+/// timeline are only ever touched from the suit's thread.
 class SimulatedSuitWorker : public QObject {
     Q_OBJECT
 public:
-    explicit SimulatedSuitWorker(SimulatedSuitConfig config)
+    SimulatedSuitWorker(SimulatedSuitConfig config, std::shared_ptr<void> statusBox,
+                        std::function<void(NodeStatusList)> publish)
         : m_config(std::move(config))
-        , m_simulator(m_config.simulator)
-        , m_noise(motion::SensorNoise::mpu9150(m_config.sampleRateHz))
-        , m_timer(this) {  // a child, so that it moves to the suit thread with the worker
+        , m_statusBox(std::move(statusBox))
+        , m_publish(std::move(publish))
+        , m_timer(this) { // a child, so that it moves to the suit thread with the worker
         m_timer.setTimerType(Qt::PreciseTimer);
         m_timer.setInterval(m_config.tickIntervalMs);
         connect(&m_timer, &QTimer::timeout, this, &SimulatedSuitWorker::emitDueSamples);
@@ -35,7 +274,8 @@ public:
 
 public Q_SLOTS:
     void begin() {
-        m_nextSampleIndex = 0;
+        m_engine = std::make_unique<SimulatedSuitEngine>(m_config);
+        m_ticks = 0;
         m_clock.start();
         m_timer.start();
         emitDueSamples();
@@ -44,49 +284,49 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void samplesReady(const rehab::acquisition::SampleBatch& batch);
+    void statusChanged();
 
 private:
     void emitDueSamples() {
         const double simulatedNowS =
             static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_config.timeScale;
-        const auto dueCount =
-            static_cast<std::int64_t>(std::floor(simulatedNowS * m_config.sampleRateHz)) + 1 -
-            m_nextSampleIndex;
-        if (dueCount <= 0) {
-            return;
-        }
         SampleBatch batch;
-        batch.reserve(static_cast<std::size_t>(dueCount) * m_config.segments.size());
-        for (std::int64_t i = 0; i < dueCount; ++i, ++m_nextSampleIndex) {
-            const double timeS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
-            for (std::size_t node = 0; node < m_config.segments.size(); ++node) {
-                const motion::Segment segment = m_config.segments[node];
-                motion::NodeSample sample;
-                sample.nodeId = static_cast<motion::NodeId>(node + 1);
-                sample.sample = m_config.noise ? m_simulator.noisyReading(segment, timeS, m_noise)
-                                               : m_simulator.exactReading(segment, timeS);
-                batch.push_back(sample);
-            }
+        m_engine->advanceTo(simulatedNowS, batch);
+        if (!batch.empty()) {
+            Q_EMIT samplesReady(batch);
         }
-        Q_EMIT samplesReady(batch);
+        // The status is for people: five times a second is plenty.
+        if (m_ticks++ % std::max(1, 200 / std::max(1, m_config.tickIntervalMs)) == 0) {
+            m_publish(m_engine->status());
+            Q_EMIT statusChanged();
+        }
     }
 
     SimulatedSuitConfig m_config;
-    motion::MotionSimulator m_simulator;
-    motion::SensorNoise m_noise;
+    std::shared_ptr<void> m_statusBox;
+    std::function<void(NodeStatusList)> m_publish;
+    std::unique_ptr<SimulatedSuitEngine> m_engine;
     QTimer m_timer;
     QElapsedTimer m_clock;
-    std::int64_t m_nextSampleIndex = 0;
+    std::uint64_t m_ticks = 0;
 };
 
 SimulatedSuit::SimulatedSuit(SimulatedSuitConfig config, QObject* parent)
     : SensorSource(parent)
-    , m_config(std::move(config)) {
+    , m_config(std::move(config))
+    , m_status(std::make_shared<StatusBox>()) {
     m_thread.setObjectName(QStringLiteral("simulated-suit"));
-    m_worker = new SimulatedSuitWorker(m_config);
+    std::weak_ptr<StatusBox> box = m_status;
+    m_worker = new SimulatedSuitWorker(m_config, m_status, [box](NodeStatusList list) {
+        if (auto b = box.lock()) {
+            const std::lock_guard lock(b->mutex);
+            b->status = std::move(list);
+        }
+    });
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     connect(m_worker, &SimulatedSuitWorker::samplesReady, this, &SensorSource::samplesReady);
+    connect(m_worker, &SimulatedSuitWorker::statusChanged, this, &SensorSource::nodeStatusChanged);
     m_thread.start();
 }
 
@@ -106,13 +346,15 @@ std::vector<NodeDescriptor> SimulatedSuit::nodes() const {
         NodeDescriptor node;
         node.nodeId = static_cast<motion::NodeId>(i + 1);
         node.segment = m_config.segments[i];
-        const auto name = motion::segmentName(node.segment);
-        node.label = tr("Sim %1 (%2)")
-                         .arg(node.nodeId, 2, 10, QLatin1Char('0'))
-                         .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())));
+        node.label = nodeLabel(node.nodeId, node.segment);
         result.push_back(node);
     }
     return result;
+}
+
+NodeStatusList SimulatedSuit::nodeStatus() const {
+    const std::lock_guard lock(m_status->mutex);
+    return m_status->status;
 }
 
 void SimulatedSuit::start() {
@@ -124,6 +366,14 @@ void SimulatedSuit::start() {
         setState(SourceState::Failed);
         Q_EMIT errorOccurred(tr("The simulated suit needs at least one node, a positive sampling "
                                 "rate and a positive time scale."));
+        return;
+    }
+    if (m_config.segments.size() > 0xFFFE || m_config.radio.lossFraction < 0.0 ||
+        m_config.radio.lossFraction >= 1.0 || m_config.radio.jitterS < 0.0 ||
+        m_config.radio.latencyS < 0.0) {
+        setState(SourceState::Failed);
+        Q_EMIT errorOccurred(tr("The simulated radio needs a packet loss below 100 % and "
+                                "non-negative latency and jitter."));
         return;
     }
     QMetaObject::invokeMethod(m_worker, &SimulatedSuitWorker::begin, Qt::QueuedConnection);

@@ -189,7 +189,42 @@ Result<BodyModel> BodyModel::fromHeight(double heightM) {
     // which keeps the model to one published figure per dimension.
     body.m_hipHalfWidthM = 0.5 * kHipWidthPerHeight * heightM;
     body.m_shoulderHalfWidthM = 0.5 * kShoulderWidthPerHeight * heightM;
+    body.m_ankleHeightM = kAnkleHeightPerHeight * heightM;
     return body;
+}
+
+namespace {
+Result<void> checkDimension(const char* what, double valueM) {
+    if (!std::isfinite(valueM) || valueM < kMinSegmentLengthM || valueM > kMaxSegmentLengthM) {
+        return fail(std::string("The ") + what + " must be between 1 cm and 1.5 m (got " +
+                    std::to_string(valueM) + " m).");
+    }
+    return {};
+}
+} // namespace
+
+Result<void> BodyModel::setHipWidthM(double widthM) {
+    if (Result<void> ok = checkDimension("hip width", widthM); !ok) {
+        return ok;
+    }
+    m_hipHalfWidthM = 0.5 * widthM;
+    return {};
+}
+
+Result<void> BodyModel::setShoulderWidthM(double widthM) {
+    if (Result<void> ok = checkDimension("shoulder width", widthM); !ok) {
+        return ok;
+    }
+    m_shoulderHalfWidthM = 0.5 * widthM;
+    return {};
+}
+
+Result<void> BodyModel::setAnkleHeightM(double heightM) {
+    if (Result<void> ok = checkDimension("ankle height", heightM); !ok) {
+        return ok;
+    }
+    m_ankleHeightM = heightM;
+    return {};
 }
 
 Result<void> BodyModel::setSegmentLengthM(Segment s, double lengthM) {
@@ -261,6 +296,8 @@ Eigen::Vector3d BodyModel::sensorSiteInSegmentM(Segment s) const {
     return middle;
 }
 
-double BodyModel::ankleHeightM() const { return kAnkleHeightPerHeight * m_heightM; }
+double BodyModel::ankleHeightM() const {
+    return m_ankleHeightM;
+}
 
 } // namespace rehab::motion

@@ -9,7 +9,11 @@
 #include "rehab/motion/units.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
 #include <utility>
 
 namespace rehab::motion {
@@ -188,7 +192,180 @@ Articulation circuit(double timeS) {
     return a;
 }
 
-Articulation articulationAt(Exercise exercise, double timeS) {
+constexpr double kShoulderFlexionPeriodS = 5.0;
+constexpr double kShoulderFlexionAmplitudeRad = degToRad(150.0);
+
+constexpr double kSquatPeriodS = 5.0;
+constexpr double kSquatPelvisTiltRad = degToRad(15.0);
+constexpr double kSquatHipRad = degToRad(90.0);
+constexpr double kSquatKneeRad = degToRad(110.0);
+constexpr double kSquatSpineRad = degToRad(20.0);
+constexpr double kSquatArmsRad = degToRad(70.0);
+
+constexpr double kTurnHalfPeriodS = 4.0;
+constexpr double kTurnS = 1.5;
+constexpr double kTurnRad = degToRad(90.0);
+constexpr double kKickStartS = 1.5;
+constexpr double kKickS = 2.0;
+constexpr double kKickHipRad = degToRad(70.0);
+constexpr double kKickKneeRad = degToRad(60.0);
+constexpr double kKickKneeS = 1.0;
+constexpr double kKickAnkleRad = degToRad(20.0);
+constexpr double kKickArmRad = degToRad(30.0);
+constexpr double kKickElbowRad = degToRad(20.0);
+
+// An exercise that follows the calibration movements is faded in from the neutral pose over this
+// long, so the pose stays smooth where the two meet.
+constexpr double kExerciseRampS = 1.5;
+// Functional movements: still at both ends of the phase for this long, two flexions in between.
+constexpr double kFunctionalMarginS = 0.3;
+
+Articulation shoulderFlexion(double timeS) {
+    Articulation a;
+    const double flexionRad =
+        kShoulderFlexionAmplitudeRad * raisedCosine(timeS, kShoulderFlexionPeriodS);
+    a.joint(Joint::ShoulderL) = flexionRad * Eigen::Vector3d::UnitZ();
+    a.joint(Joint::ShoulderR) = flexionRad * Eigen::Vector3d::UnitZ();
+    return a;
+}
+
+/// Squats with the feet flat and still on the floor: the pelvis tilts forward and moves back and
+/// down exactly as the leg chain requires.
+Articulation squat(double timeS, const BodyModel& body) {
+    Articulation a;
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const double depth = raisedCosine(timeS, kSquatPeriodS);
+    const double tiltRad = -kSquatPelvisTiltRad * depth; // anterior tilt: a negative rotation
+    const double hipRad = kSquatHipRad * depth;
+    const double kneeRad = kSquatKneeRad * depth;
+    // The foot stays level: pelvis tilt + hip - knee + ankle = 0 about z.
+    const double ankleRad = kneeRad - hipRad - tiltRad;
+    a.pelvisRotVecRad = tiltRad * z;
+    for (Joint hip : {Joint::HipL, Joint::HipR}) {
+        a.joint(hip) = hipRad * z;
+    }
+    for (Joint knee : {Joint::KneeL, Joint::KneeR}) {
+        a.joint(knee) = -kneeRad * z;
+    }
+    for (Joint ankle : {Joint::AnkleL, Joint::AnkleR}) {
+        a.joint(ankle) = ankleRad * z;
+    }
+    a.joint(Joint::Spine) = -kSquatSpineRad * depth * z;
+    for (Joint shoulder : {Joint::ShoulderL, Joint::ShoulderR}) {
+        a.joint(shoulder) = kSquatArmsRad * depth * z;
+    }
+    // Thigh and shank inclinations in the world, and where that puts the hips over the ankles.
+    const double thighRad = tiltRad + hipRad;
+    const double shankRad = thighRad - kneeRad;
+    const double thighM = body.segmentLengthM(Segment::ThighL);
+    const double shankM = body.segmentLengthM(Segment::ShankL);
+    const double forwardM = thighM * std::sin(thighRad) + shankM * std::sin(shankRad);
+    const double dropM =
+        thighM + shankM - thighM * std::cos(thighRad) - shankM * std::cos(shankRad);
+    a.pelvisOffsetM = Eigen::Vector3d(0.0, -forwardM, -dropM);
+    return a;
+}
+
+/// The paper's turning-and-kicking sequence: turn 90 deg to the left and kick with the right leg,
+/// turn back and kick with the left one.
+Articulation turningKicking(double timeS) {
+    Articulation a;
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const double u = wrap(timeS, kTurnHalfPeriodS);
+    const bool first = wrap(timeS, 2.0 * kTurnHalfPeriodS) < kTurnHalfPeriodS;
+    const double turned = smoothStep(u / kTurnS);
+    const double headingRad = kTurnRad * (first ? turned : 1.0 - turned);
+    a.pelvisRotVecRad = Eigen::Vector3d(0.0, headingRad, 0.0);
+    const double kick = smoothBump((u - kKickStartS) / kKickS);
+    const double knee = smoothBump((u - kKickStartS) / kKickKneeS);
+    const Joint hip = first ? Joint::HipR : Joint::HipL;
+    a.joint(hip) = kKickHipRad * kick * z;
+    a.joint(first ? Joint::KneeR : Joint::KneeL) = -kKickKneeRad * knee * z;
+    a.joint(first ? Joint::AnkleR : Joint::AnkleL) = -kKickAnkleRad * kick * z;
+    // The arm opposite the kicking leg swings forward, the other one back.
+    a.joint(first ? Joint::ShoulderL : Joint::ShoulderR) = kKickArmRad * kick * z;
+    a.joint(first ? Joint::ShoulderR : Joint::ShoulderL) = -0.5 * kKickArmRad * kick * z;
+    a.joint(Joint::ElbowL) = kKickElbowRad * kick * z;
+    a.joint(Joint::ElbowR) = kKickElbowRad * kick * z;
+    return a;
+}
+
+/// The functional movement of one segment: its proximal joint flexes by angleRad (the pelvis tilts
+/// forward with the thighs kept still).
+void addFunctionalMovement(Articulation& a, Segment segment, double angleRad) {
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    switch (segment) {
+    case Segment::Pelvis:
+        a.pelvisRotVecRad = -angleRad * z;
+        a.joint(Joint::HipL) = angleRad * z;
+        a.joint(Joint::HipR) = angleRad * z;
+        break;
+    case Segment::Thorax:
+        a.joint(Joint::Spine) = -angleRad * z;
+        break;
+    case Segment::Neck:
+    case Segment::Head:
+        a.joint(Joint::Cervical) = -angleRad * z;
+        break;
+    case Segment::ShankL:
+    case Segment::ShankR:
+        a.joint(*proximalJoint(segment)) = -angleRad * z;
+        break;
+    case Segment::HandL:
+    case Segment::HandR:
+        // The wrist is a hinge about x in this model; a hand's turn about z has no joint to carry
+        // it, so hands are calibrated by the N-pose only.
+        break;
+    default:
+        a.joint(*proximalJoint(segment)) = angleRad * z;
+        break;
+    }
+}
+
+/// How far a segment turns in its functional movement, relative to the script's amplitude: the
+/// trunk and the head bend less far than a limb swings.
+double functionalAmplitudeShare(Segment segment) {
+    switch (segment) {
+    case Segment::Pelvis:
+        return 0.5;
+    case Segment::Thorax:
+    case Segment::Neck:
+    case Segment::Head:
+        return 0.75;
+    default:
+        return 1.0;
+    }
+}
+
+Articulation calibrationArticulation(const CalibrationScript& script, double timeS) {
+    Articulation a;
+    for (std::size_t i = 0; i < script.functionalSegments.size(); ++i) {
+        const double startS =
+            script.functionalStartS + static_cast<double>(i) * script.functionalPhaseS;
+        const double cycleS = 0.5 * (script.functionalPhaseS - 2.0 * kFunctionalMarginS);
+        const double u = (timeS - startS - kFunctionalMarginS) / cycleS;
+        if (u <= 0.0 || u >= 2.0) {
+            continue;
+        }
+        const Segment segment = script.functionalSegments[i];
+        const double angleRad = script.functionalAmplitudeRad * functionalAmplitudeShare(segment) *
+                                smoothBump(u - std::floor(u));
+        addFunctionalMovement(a, segment, angleRad);
+    }
+    return a;
+}
+
+Articulation exerciseArticulation(Exercise exercise, double timeS, const BodyModel& body) {
+    switch (exercise) {
+    case Exercise::ShoulderFlexion:
+        return shoulderFlexion(timeS);
+    case Exercise::Squat:
+        return squat(timeS, body);
+    case Exercise::TurningKicking:
+        return turningKicking(timeS);
+    default:
+        break;
+    }
     switch (exercise) {
     case Exercise::ElbowFlexion:
         return elbowFlexion(timeS);
@@ -200,8 +377,22 @@ Articulation articulationAt(Exercise exercise, double timeS) {
         return walking(timeS, false);
     case Exercise::Circuit:
         return circuit(timeS);
+    default:
+        return {};
     }
-    return {};
+}
+
+Articulation articulationAt(const SimulatorParams& params, const BodyModel& body, double timeS) {
+    if (!params.calibration.enabled) {
+        return exerciseArticulation(params.exercise, timeS, body);
+    }
+    const double exerciseTimeS = timeS - params.calibration.exerciseStartS();
+    if (exerciseTimeS <= 0.0) {
+        return calibrationArticulation(params.calibration, timeS);
+    }
+    Articulation a = exerciseArticulation(params.exercise, exerciseTimeS, body);
+    a.scale(smoothStep(exerciseTimeS / kExerciseRampS));
+    return a;
 }
 
 /// The world position of a segment's sensor site: forward kinematics along its chain only, which
@@ -218,8 +409,9 @@ Eigen::Vector3d sensorSiteM(const BodyModel& body, const Pose& pose, Segment s) 
 
 /// The constructor cannot fail, so an impossible height is brought into BodyModel's range.
 BodyModel bodyForHeight(double heightM) {
-    const double validM =
-        std::isfinite(heightM) ? std::clamp(heightM, BodyModel::kMinHeightM, BodyModel::kMaxHeightM) : kDefaultHeightM;
+    const double validM = std::isfinite(heightM)
+                              ? std::clamp(heightM, BodyModel::kMinHeightM, BodyModel::kMaxHeightM)
+                              : kDefaultHeightM;
     return *BodyModel::fromHeight(validM);
 }
 
@@ -246,8 +438,55 @@ std::string_view exerciseName(Exercise e) {
         return "walking";
     case Exercise::Circuit:
         return "circuit";
+    case Exercise::ShoulderFlexion:
+        return "shoulder_flexion";
+    case Exercise::Squat:
+        return "squat";
+    case Exercise::TurningKicking:
+        return "turning_kicking";
     }
     return "unknown";
+}
+
+std::span<const Exercise> allExercises() {
+    static constexpr std::array<Exercise, 8> kAll{
+        Exercise::ElbowFlexion, Exercise::ShoulderAbduction, Exercise::KneeFlexion,
+        Exercise::Walking,      Exercise::Circuit,           Exercise::ShoulderFlexion,
+        Exercise::Squat,        Exercise::TurningKicking};
+    return kAll;
+}
+
+std::optional<Exercise> exerciseFromName(std::string_view name) {
+    for (Exercise e : allExercises()) {
+        if (exerciseName(e) == name) {
+            return e;
+        }
+    }
+    return std::nullopt;
+}
+
+double CalibrationScript::exerciseStartS() const {
+    if (!enabled) {
+        return 0.0;
+    }
+    const double lastS =
+        std::max(nposeEndS, functionalStartS +
+                                static_cast<double>(functionalSegments.size()) * functionalPhaseS);
+    return lastS + restBeforeExerciseS;
+}
+
+std::vector<RawPhase> CalibrationScript::phases() const {
+    std::vector<RawPhase> out;
+    if (!enabled) {
+        return out;
+    }
+    out.push_back({nposeStartS, nposeEndS, RawPhaseKind::NPose, std::nullopt});
+    for (std::size_t i = 0; i < functionalSegments.size(); ++i) {
+        const double startS = functionalStartS + static_cast<double>(i) * functionalPhaseS;
+        out.push_back(
+            {startS, startS + functionalPhaseS, RawPhaseKind::Functional, functionalSegments[i]});
+    }
+    return out;
 }
 
 SensorNoise SensorNoise::mpu9150(double rateHz) {
@@ -262,6 +501,7 @@ SensorNoise SensorNoise::mpu9150(double rateHz) {
 
 SimulatorParams::SimulatorParams() {
     qSegmentFromSensor.fill(Eigen::Quaterniond::Identity());
+    gyrBiasRadPerS.fill(Eigen::Vector3d::Zero());
 }
 
 MotionSimulator::MotionSimulator(SimulatorParams params)
@@ -270,7 +510,7 @@ MotionSimulator::MotionSimulator(SimulatorParams params)
     , m_rng(m_params.seed) {}
 
 Pose MotionSimulator::poseAt(double timeS) const {
-    const Articulation a = articulationAt(m_params.exercise, timeS);
+    const Articulation a = articulationAt(m_params, m_body, timeS);
     const Eigen::Quaterniond qHeading(
         Eigen::AngleAxisd(m_params.headingRad, Eigen::Vector3d::UnitZ()));
 
@@ -292,8 +532,7 @@ Pose MotionSimulator::poseAt(double timeS) const {
     }
 
     const double hipHeightM = m_body.segmentLengthM(Segment::ThighL) +
-                              m_body.segmentLengthM(Segment::ShankL) +
-                              m_body.ankleHeightM();
+                              m_body.segmentLengthM(Segment::ShankL) + m_body.ankleHeightM();
     pose.pelvisPositionM = Eigen::Vector3d(0.0, 0.0, hipHeightM) + qHeading * a.pelvisOffsetM;
     return pose;
 }
@@ -326,17 +565,127 @@ ImuSample MotionSimulator::exactReading(Segment s, double timeS) const {
     sample.timeS = timeS;
     sample.gyrRadPerS = rotationVectorFromQuaternion(qStep) / (2.0 * kRateStepS);
     sample.accMPerS2 = qWorldFromSensor.conjugate() * specificForceWorld;
-    sample.magMicroT = qWorldFromSensor.conjugate() * m_params.earthFieldMicroT;
+    sample.magMicroT = qWorldFromSensor.conjugate() * fieldWorldMicroT(s, timeS);
     return sample;
+}
+
+Eigen::Vector3d MotionSimulator::fieldWorldMicroT(Segment s, double timeS) const {
+    Eigen::Vector3d field = m_params.earthFieldMicroT;
+    for (const MagneticDisturbance& d : m_params.magneticDisturbances) {
+        if (d.segment != s || timeS <= d.startS || timeS >= d.endS) {
+            continue;
+        }
+        const double rampS = std::max(d.rampS, 1e-3);
+        field += d.offsetWorldMicroT * smoothStep((timeS - d.startS) / rampS) *
+                 smoothStep((d.endS - timeS) / rampS);
+    }
+    return field;
 }
 
 ImuSample MotionSimulator::noisyReading(Segment s, double timeS, const SensorNoise& noise) {
     ImuSample sample = exactReading(s, timeS);
-    sample.gyrRadPerS =
-        addNoise(sample.gyrRadPerS, noise.gyrNoiseRadPerS, m_rng) + noise.gyrBiasRadPerS;
+    sample.gyrRadPerS = addNoise(sample.gyrRadPerS, noise.gyrNoiseRadPerS, m_rng) +
+                        noise.gyrBiasRadPerS + m_params.gyrBiasRadPerS[index(s)];
     sample.accMPerS2 = addNoise(sample.accMPerS2, noise.accNoiseMPerS2, m_rng);
     sample.magMicroT = addNoise(sample.magMicroT, noise.magNoiseMicroT, m_rng);
     return sample;
+}
+
+std::array<Eigen::Quaterniond, kSegmentCount> randomMountings(std::uint64_t seed,
+                                                              double maxAngleRad) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(0.0, maxAngleRad);
+    std::array<Eigen::Quaterniond, kSegmentCount> out;
+    for (Eigen::Quaterniond& q : out) {
+        Eigen::Vector3d axis(normal(rng), normal(rng), normal(rng));
+        if (axis.norm() < 1e-9) {
+            axis = Eigen::Vector3d::UnitX();
+        }
+        q = Eigen::Quaterniond(Eigen::AngleAxisd(uniform(rng), axis.normalized()));
+    }
+    return out;
+}
+
+SimulatedRecording simulateRecording(const SimulatedRecordingParams& params) {
+    SimulatorParams simParams = params.simulator;
+    std::vector<Segment> segments = params.segments;
+    if (segments.empty()) {
+        for (const SegmentInfo& info : segmentTable()) {
+            if (info.segment != Segment::Neck) {
+                segments.push_back(info.segment);
+            }
+        }
+    }
+    // Each node's own bias, drawn from a generator of its own so that the noise sequence does not
+    // depend on it.
+    std::mt19937_64 biasRng(simParams.seed ^ 0x5eedb1a5ULL);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (Segment s : segments) {
+        Eigen::Vector3d direction(normal(biasRng), normal(biasRng), normal(biasRng));
+        direction = direction.norm() > 1e-9 ? direction.normalized() : Eigen::Vector3d::UnitX();
+        const double magnitude = params.maxGyroBiasRadPerS * uniform(biasRng);
+        if (params.noise) {
+            simParams.gyrBiasRadPerS[index(s)] += magnitude * direction;
+        }
+    }
+    MotionSimulator sim(simParams);
+    const SensorNoise noise =
+        params.noise ? SensorNoise::mpu9150(params.sampleRateHz) : SensorNoise{};
+
+    SimulatedRecording out;
+    out.exerciseStartS = simParams.calibration.exerciseStartS();
+    RawRecording& raw = out.raw;
+    raw.sampleRateHz = params.sampleRateHz;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        raw.nodes.push_back({static_cast<NodeId>(i + 1), segments[i]});
+    }
+    raw.phases = simParams.calibration.phases();
+    raw.mountingIdentity = params.declareIdentityMounting;
+    raw.otherHeaderLines.push_back("# simulated " + std::string(exerciseName(simParams.exercise)) +
+                                   " seed " + std::to_string(simParams.seed));
+
+    const auto frames =
+        static_cast<std::size_t>(std::floor(
+            (out.exerciseStartS + params.exerciseDurationS) * params.sampleRateHz + 1e-9)) +
+        1;
+    raw.samples.reserve(frames * segments.size());
+    out.truthTimesS.reserve(frames);
+    out.truthRad.reserve(frames);
+    for (std::size_t k = 0; k < frames; ++k) {
+        const double timeS = static_cast<double>(k) / params.sampleRateHz;
+        for (std::size_t i = 0; i < segments.size(); ++i) {
+            NodeSample row;
+            row.nodeId = raw.nodes[i].id;
+            row.sample = params.noise ? sim.noisyReading(segments[i], timeS, noise)
+                                      : sim.exactReading(segments[i], timeS);
+            raw.samples.push_back(row);
+        }
+        out.truthTimesS.push_back(timeS);
+        out.truthRad.push_back(clinicalAngles(sim.poseAt(timeS)));
+    }
+    return out;
+}
+
+void writeTruthCsv(std::ostream& out, const SimulatedRecording& recording) {
+    std::array<char, 64> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "# exercise_start %.6g\n",
+                  recording.exerciseStartS);
+    out << buffer.data() << "time_s";
+    for (const AngleChannelInfo& info : angleChannelTable()) {
+        out << ',' << info.name;
+    }
+    out << '\n';
+    for (std::size_t k = 0; k < recording.truthTimesS.size(); ++k) {
+        std::snprintf(buffer.data(), buffer.size(), "%.4f", recording.truthTimesS[k]);
+        out << buffer.data();
+        for (double angleRad : recording.truthRad[k]) {
+            std::snprintf(buffer.data(), buffer.size(), ",%.4f", radToDeg(angleRad));
+            out << buffer.data();
+        }
+        out << '\n';
+    }
 }
 
 } // namespace rehab::motion

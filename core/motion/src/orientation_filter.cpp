@@ -2,6 +2,7 @@
 // the accelerometer and a heading-only correction from the magnetometer, both in the world frame.
 #include "rehab/motion/orientation_filter.h"
 
+#include "rehab/motion/fqa.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"
 
@@ -104,7 +105,13 @@ void ComplementaryFilter::update(const ImuSample& sample, double dtS) {
     }
     if (!m_initialised) {
         // The first sample has no predecessor, so dtS does not matter for it.
-        if (orientationFromAccMag(sample.accMPerS2, sample.magMicroT, m_qWorldFromSensor)) {
+        if (m_params.useMagnetometer) {
+            if (orientationFromAccMag(sample.accMPerS2, sample.magMicroT, m_qWorldFromSensor)) {
+                m_initialised = true;
+                m_diagnostics = {};
+            }
+        } else if (const auto q = fqaInclination(sample.accMPerS2)) {
+            m_qWorldFromSensor = *q;
             m_initialised = true;
             m_diagnostics = {};
         }
@@ -124,6 +131,10 @@ void ComplementaryFilter::update(const ImuSample& sample, double dtS) {
                                                 correctionGain(dtS, m_params.accTimeConstantS));
     }
 
+    if (!m_params.useMagnetometer) {
+        m_diagnostics.magRejected = true;
+        return;
+    }
     const Eigen::Vector3d magWorld = m_qWorldFromSensor * sample.magMicroT;
     m_diagnostics.magRejected =
         !(std::hypot(magWorld.x(), magWorld.y()) >= m_params.minHorizontalFieldMicroT);

@@ -54,6 +54,15 @@ Eigen::Quaterniond integrateGyro(const Eigen::Quaterniond& qWorldFromSensor,
     return (qWorldFromSensor * quaternionFromRotationVector(gyrRadPerS * dtS)).normalized();
 }
 
+Eigen::Quaterniond integrateGyroFirstOrder(const Eigen::Quaterniond& qWorldFromSensor,
+                                           const Eigen::Vector3d& gyrRadPerS, double dtS) {
+    // dq/dt = 1/2 q (0, omega); one explicit Euler step of it.
+    const Eigen::Quaterniond omega(0.0, gyrRadPerS.x(), gyrRadPerS.y(), gyrRadPerS.z());
+    Eigen::Quaterniond q = qWorldFromSensor;
+    q.coeffs() += (0.5 * dtS) * (qWorldFromSensor * omega).coeffs();
+    return q.normalized();
+}
+
 double twistAngleRad(const Eigen::Quaterniond& q, const Eigen::Vector3d& unitAxis) {
     // The twist is q's projection onto the axis, (w, (v . a) a); its angle is 2 atan2(v . a, w).
     // Flipping to w >= 0 makes q and -q give the same angle.

@@ -44,15 +44,14 @@ QString percentText(double share) {
 
 QString rowOf(const motion::RangeSummary& range) {
     const motion::AngleChannelInfo& channel = motion::angleChannelInfo(range.channel);
-    const motion::JointInfo& joint = motion::jointInfo(channel.joint);
     const bool measured = range.sampleCount > 0;
     const QStringList fields = {
         QString::fromUtf8(channel.name.data(), static_cast<qsizetype>(channel.name.size())),
         measured ? degreesText(range.minRad) : QString(),
         measured ? degreesText(range.maxRad) : QString(),
         measured ? degreesText(range.rangeRad()) : QString(),
-        degreesText(joint.limitMinRad),
-        degreesText(joint.limitMaxRad),
+        degreesText(channel.limitMinRad),
+        degreesText(channel.limitMaxRad),
         measured ? percentText(range.shareOfNormalRange()) : QString(),
         QString::number(range.sampleCount),
         QString::number(range.outOfRangeCount),

@@ -3,6 +3,9 @@
 
 #include "rehab/session/pipeline.h"
 
+#include <algorithm>
+#include <string>
+
 namespace rehab::session {
 
 SessionController::SessionController(std::unique_ptr<acquisition::SensorSource> source,
@@ -22,6 +25,10 @@ SessionController::SessionController(std::unique_ptr<acquisition::SensorSource> 
     if (!configurePipeline(subjectHeightM)) {
         configurePipeline(m_subjectHeightM);
     }
+    // The pipeline's angle frames reach the writer from the output's ring buffer, which holds
+    // two minutes: draining it five times a second keeps far ahead of it.
+    m_angleFeedTimer.setInterval(200);
+    connect(&m_angleFeedTimer, &QTimer::timeout, this, &SessionController::feedAnglesToWriter);
 }
 
 SessionController::~SessionController() {
@@ -30,19 +37,136 @@ SessionController::~SessionController() {
     m_pipelineThread.wait();
 }
 
+QString SessionController::nodeKeyOf(const acquisition::SensorSource& source,
+                                     motion::NodeId nodeId) {
+    for (const auto& node : source.nodes()) {
+        if (node.nodeId != nodeId) {
+            continue;
+        }
+        if (source.isSimulated()) {
+            return QStringLiteral("sim-%1").arg(nodeId);
+        }
+        return node.label.isEmpty() ? QStringLiteral("node-%1").arg(nodeId) : node.label;
+    }
+    return {};
+}
+
+namespace {
+
+/// The calibration of `key` among `calibrations`, or an empty one carrying the key.
+motion::SensorCalibration calibrationFor(const std::vector<motion::SensorCalibration>& calibrations,
+                                         const QString& key) {
+    const std::string keyUtf8 = key.toStdString();
+    for (const auto& calibration : calibrations) {
+        if (calibration.nodeKey == keyUtf8) {
+            return calibration;
+        }
+    }
+    motion::SensorCalibration empty;
+    empty.nodeKey = keyUtf8;
+    return empty;
+}
+
+} // namespace
+
 bool SessionController::configurePipeline(double subjectHeightM) {
+    return configurePipeline(subjectHeightM, m_filterKind, m_useMagnetometer);
+}
+
+bool SessionController::configurePipeline(double subjectHeightM, motion::FilterKind kind,
+                                          bool useMagnetometer) {
     bool ok = false;
     const auto nodes = m_source->nodes();
     const double rateHz = m_source->sampleRateHz();
+    PipelineSettings settings;
+    settings.filterKind = kind;
+    settings.useMagnetometer = useMagnetometer;
+    for (const auto& node : nodes) {
+        settings.calibrations.push_back(
+            {node.nodeId, calibrationFor(m_storedCalibrations, nodeKeyOf(*m_source, node.nodeId))});
+    }
     // Blocking: the caller may read the output right after, and the pipeline thread never waits on
     // this one, so this cannot deadlock.
     QMetaObject::invokeMethod(
-        m_pipeline, [&] { ok = m_pipeline->configure(nodes, rateHz, subjectHeightM); },
+        m_pipeline, [&] { ok = m_pipeline->configure(nodes, rateHz, subjectHeightM, settings); },
         Qt::BlockingQueuedConnection);
     if (ok) {
         m_subjectHeightM = subjectHeightM;
+        m_filterKind = kind;
+        m_useMagnetometer = useMagnetometer;
     }
     return ok;
+}
+
+void SessionController::setNodeCalibrations(
+    const std::vector<motion::SensorCalibration>& calibrations) {
+    // Keep them (merged by key) so that a reconfiguration starts from them too.
+    for (const auto& calibration : calibrations) {
+        const auto same = std::find_if(
+            m_storedCalibrations.begin(), m_storedCalibrations.end(),
+            [&](const motion::SensorCalibration& c) { return c.nodeKey == calibration.nodeKey; });
+        if (same != m_storedCalibrations.end()) {
+            *same = calibration;
+        } else {
+            m_storedCalibrations.push_back(calibration);
+        }
+    }
+    std::vector<NodeCalibrationEntry> matched;
+    for (const auto& node : m_source->nodes()) {
+        const std::string key = nodeKeyOf(*m_source, node.nodeId).toStdString();
+        for (const auto& calibration : calibrations) {
+            if (calibration.nodeKey == key) {
+                matched.push_back({node.nodeId, calibration});
+                break;
+            }
+        }
+    }
+    if (matched.empty()) {
+        return;
+    }
+    Pipeline* pipeline = m_pipeline;
+    QMetaObject::invokeMethod(
+        pipeline,
+        [pipeline, matched = std::move(matched)] {
+            for (const auto& entry : matched) {
+                pipeline->setNodeCalibration(entry.nodeId, entry.calibration);
+            }
+        },
+        Qt::QueuedConnection);
+}
+
+void SessionController::setMagCalibration(motion::NodeId nodeId,
+                                          const motion::MagCalibration& mag) {
+    const std::string key = nodeKeyOf(*m_source, nodeId).toStdString();
+    if (key.empty()) {
+        return;
+    }
+    const auto same =
+        std::find_if(m_storedCalibrations.begin(), m_storedCalibrations.end(),
+                     [&](const motion::SensorCalibration& c) { return c.nodeKey == key; });
+    if (same != m_storedCalibrations.end()) {
+        same->mag = mag;
+    } else {
+        motion::SensorCalibration calibration;
+        calibration.nodeKey = key;
+        calibration.mag = mag;
+        m_storedCalibrations.push_back(std::move(calibration));
+    }
+    Pipeline* pipeline = m_pipeline;
+    QMetaObject::invokeMethod(
+        pipeline, [pipeline, nodeId, mag] { pipeline->setMagCalibration(nodeId, mag); },
+        Qt::QueuedConnection);
+}
+
+std::vector<motion::SensorCalibration> SessionController::currentCalibrations() const {
+    return m_pipeline->calibrationSnapshot();
+}
+
+bool SessionController::setOrientationFilter(motion::FilterKind kind, bool useMagnetometer) {
+    if (m_recording) {
+        return false;
+    }
+    return configurePipeline(m_subjectHeightM, kind, useMagnetometer);
 }
 
 void SessionController::start() {
@@ -64,12 +188,26 @@ bool SessionController::setSubjectHeight(double heightM) {
     return configurePipeline(heightM);
 }
 
-void SessionController::startRecording() {
+void SessionController::startRecording(std::unique_ptr<storage::RecordingWriter> writer) {
     if (m_recording) {
         return;
     }
     QMetaObject::invokeMethod(
         m_pipeline, [this] { m_pipeline->beginRecording(); }, Qt::BlockingQueuedConnection);
+    if (writer) {
+        m_writer = std::move(writer);
+        // Direct: the writer's queue is thread-safe and cheap, whichever thread the source emits
+        // on.
+        storage::RecordingWriter* target = m_writer.get();
+        m_samplesToWriter = connect(
+            m_source.get(), &acquisition::SensorSource::samplesReady, target,
+            [target](const acquisition::SampleBatch& batch) { target->addSamples(batch); },
+            Qt::DirectConnection);
+        connect(target, &storage::RecordingWriter::errorOccurred, this,
+                &SessionController::recordingFailed, Qt::QueuedConnection);
+        m_angleFeedCursor = m_output->angleEndIndex();
+        m_angleFeedTimer.start();
+    }
     m_recording = true;
     m_recordingStartUtc = QDateTime::currentDateTimeUtc();
     m_recordingClock.start();
@@ -87,9 +225,34 @@ RecordingSummary SessionController::stopRecording() {
     summary.startedAtUtc = m_recordingStartUtc;
     summary.durationS = recordingElapsedS();
     summary.ranges.assign(range.summaries().begin(), range.summaries().end());
+    if (m_writer) {
+        disconnect(m_samplesToWriter);
+        m_angleFeedTimer.stop();
+        feedAnglesToWriter();
+        if (auto finished = m_writer->finish(summary.durationS, summary.ranges); finished) {
+            summary.storedSessionId = m_writer->sessionId();
+        } else {
+            summary.storageError = QString::fromStdString(finished.error().message);
+        }
+        m_writer.reset();
+    }
     m_recording = false;
     Q_EMIT recordingChanged(false);
     return summary;
+}
+
+void SessionController::feedAnglesToWriter() {
+    if (!m_writer) {
+        return;
+    }
+    m_angleFeedScratch.clear();
+    m_output->anglesSince(m_angleFeedCursor, m_angleFeedScratch);
+    std::vector<storage::AngleFrame> frames;
+    frames.reserve(m_angleFeedScratch.size());
+    for (const AngleSample& sample : m_angleFeedScratch) {
+        frames.push_back({sample.timeS, sample.anglesRad});
+    }
+    m_writer->addAngleFrames(frames);
 }
 
 double SessionController::recordingElapsedS() const {

@@ -1,22 +1,24 @@
-// The workstation database on SQLite through QtSql: opening and identifying the file, migrating its
-// schema, and storing patients and their sessions. One QtSql connection per Database instance; like
-// every QtSql connection it must be used from the thread that opened it (the storage thread).
+// The workstation database through QtSql on SQLite or PostgreSQL: opening and identifying it,
+// migrating its schema (after a backup), and the repository of patients, sessions, recordings,
+// calibrations and the audit log. One QtSql connection per Database instance; like every QtSql
+// connection it must be used from the thread that opened it.
 #include "rehab/storage/database.h"
 
+#include "calibration_json.h"
+#include "chunk_codec.h"
 #include "rehab/motion/units.h"
 #include "schema.h"
+#include "session_store.h"
+#include "sql_connection.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSqlDatabase>
-#include <QSqlError>
-#include <QSqlQuery>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QVariant>
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
@@ -26,61 +28,43 @@ using namespace Qt::StringLiterals;
 
 namespace rehab::storage {
 
+using detail::failWith;
+using detail::nonNull;
+using detail::SqlConnection;
+using detail::sqlInteger;
+using detail::Transaction;
+
 namespace {
 
 constexpr double kMinHeightM = 0.5;
 constexpr double kMaxHeightM = 2.5;
-
-// Other connections (a second window, the command-line tool) may hold the write lock briefly;
-// waiting this long turns a momentary clash into a short delay instead of an error.
-constexpr int kBusyTimeoutMs = 5000;
+// From a premature newborn to the heaviest patients a clinic's scales weigh.
+constexpr double kMinWeightKg = 2.0;
+constexpr double kMaxWeightKg = 400.0;
+constexpr int kEarliestBirthYear = 1900;
+// Search words beyond this many add nothing but cost.
+constexpr qsizetype kMaxSearchWords = 8;
 
 constexpr std::array<SessionKind, 4> kAllSessionKinds = {
     SessionKind::Baseline, SessionKind::PreTreatment, SessionKind::PostTreatment,
     SessionKind::FollowUp};
+constexpr std::array<SessionStatus, 3> kAllStatuses = {
+    SessionStatus::Recording, SessionStatus::Complete, SessionStatus::Interrupted};
+constexpr std::array<Sex, 4> kAllSexes = {Sex::Unknown, Sex::Female, Sex::Male, Sex::Diverse};
+constexpr std::array<AffectedSide, 5> kAllSides = {AffectedSide::Unknown, AffectedSide::Left,
+                                                   AffectedSide::Right, AffectedSide::Both,
+                                                   AffectedSide::None};
 
-// QtSql connections are looked up by name in a process-wide registry; each Database gets its own.
-std::atomic<int> nextConnectionNumber{0};
-
-tl::unexpected<Error> failWith(const QString& message) {
-    return fail(message.toStdString());
-}
-
-// QtSql binds a null QString as SQL NULL, which the NOT NULL text columns refuse; an empty text is
-// what "nothing entered" means for them.
-QString nonNull(const QString& text) {
-    return text.isNull() ? u""_s : text;
-}
-
-// std::int64_t is long here, which QtSql would bind as text; qlonglong binds as an SQLite integer.
-QVariant sqlInteger(std::int64_t value) {
-    return QVariant(static_cast<qlonglong>(value));
-}
-
-QString angleName(motion::AngleChannel channel) {
-    const std::string_view name = motion::angleChannelInfo(channel).name;
-    return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
-}
-
-std::optional<motion::AngleChannel> angleFromName(const QString& name) {
-    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        if (name == QString::fromUtf8(info.name.data(), static_cast<qsizetype>(info.name.size())))
-            return info.channel;
+template <typename Enum, std::size_t N>
+bool enumFromKey(const std::array<Enum, N>& all, QString (*keyOf)(Enum), const QString& key,
+                 Enum& out) {
+    for (const Enum candidate : all) {
+        if (keyOf(candidate) == key) {
+            out = candidate;
+            return true;
+        }
     }
-    return std::nullopt;
-}
-
-bool isKnownChannel(motion::AngleChannel channel) {
-    return motion::index(channel) < motion::kAngleChannelCount;
-}
-
-// Time stamps are stored as ISO 8601 UTC with milliseconds so that they sort correctly as text.
-QString utcText(const QDateTime& time) {
-    return time.toUTC().toString(Qt::ISODateWithMs);
-}
-
-QDateTime utcFromText(const QString& text) {
-    return QDateTime::fromString(text, Qt::ISODateWithMs).toUTC();
+    return false;
 }
 
 /// The first 16 bytes of every SQLite 3 database file, terminating NUL included.
@@ -104,239 +88,38 @@ Result<void> checkIsSqliteFile(const QString& filePath) {
     return {};
 }
 
-/// One named QtSql connection to one file; words SQL failures for a user (what we were doing, the
-/// file, SQLite's own text).
-class Connection {
-public:
-    explicit Connection(QString filePath)
-        : m_filePath(std::move(filePath))
-        , m_name(u"rehab-storage-%1"_s.arg(nextConnectionNumber.fetch_add(1))) {}
+constexpr QFileDevice::Permissions kOwnerOnly = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
 
-    ~Connection() {
-        if (!m_added)
-            return;
-        {
-            QSqlDatabase db = database();
-            db.close();
-        } // the last handle must be gone before the connection is removed
-        QSqlDatabase::removeDatabase(m_name);
-    }
-
-    Connection(const Connection&) = delete;
-    Connection& operator=(const Connection&) = delete;
-
-    const QString& filePath() const { return m_filePath; }
-
-    Result<void> open() {
-        QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_s, m_name);
-        m_added = true;
-        db.setDatabaseName(m_filePath);
-        db.setConnectOptions(u"QSQLITE_BUSY_TIMEOUT=%1"_s.arg(kBusyTimeoutMs));
-        if (!db.open()) {
-            return failWith(
-                u"Could not open the database %1: %2"_s.arg(m_filePath, db.lastError().text()));
-        }
-        return {};
-    }
-
-    /// Prepares `sql`, binds `values` to its placeholders in order and runs it. Values only ever
-    /// reach SQLite as bound parameters.
-    Result<QSqlQuery> run(const QString& what, const QString& sql,
-                          const QVariantList& values = {}) const {
-        QSqlQuery query(database());
-        query.setForwardOnly(true);
-        if (!query.prepare(sql))
-            return failWith(failure(what, query.lastError()));
-        for (const QVariant& value : values)
-            query.addBindValue(value);
-        if (!query.exec())
-            return failWith(failure(what, query.lastError()));
-        return query;
-    }
-
-    /// The single value of a one-row query such as a PRAGMA.
-    Result<QVariant> value(const QString& what, const QString& sql,
-                           const QVariantList& values = {}) const {
-        Result<QSqlQuery> query = run(what, sql, values);
-        if (!query)
-            return tl::unexpected(query.error());
-        if (!query->next())
-            return QVariant();
-        return query->value(0);
-    }
-
-    QString failure(const QString& what, const QSqlError& error) const {
-        return u"Could not %1 in the database %2: %3"_s.arg(what, m_filePath, error.text());
-    }
-
-private:
-    QSqlDatabase database() const { return QSqlDatabase::database(m_name, false); }
-
-    QString m_filePath;
-    QString m_name;
-    bool m_added = false;
-};
-
-/// A transaction that rolls back unless committed, so that every early error return leaves the
-/// file as it was.
-class Transaction {
-public:
-    explicit Transaction(const Connection& connection)
-        : m_connection(connection) {}
-    ~Transaction() {
-        if (m_open)
-            (void)m_connection.run(u"undo an unfinished change"_s, u"ROLLBACK"_s);
-    }
-    Transaction(const Transaction&) = delete;
-    Transaction& operator=(const Transaction&) = delete;
-
-    /// Writers take the write lock up front (BEGIN IMMEDIATE) so that a check followed by an insert
-    /// (e.g. of a unique clinic id) cannot interleave with another writer; readers get one
-    /// snapshot.
-    Result<void> begin(bool forWriting) {
-        Result<QSqlQuery> begun = m_connection.run(u"start a transaction"_s,
-                                                   forWriting ? u"BEGIN IMMEDIATE"_s : u"BEGIN"_s);
-        if (!begun)
-            return tl::unexpected(begun.error());
-        m_open = true;
-        return {};
-    }
-
-    Result<void> commit() {
-        Result<QSqlQuery> committed = m_connection.run(u"save the change"_s, u"COMMIT"_s);
-        if (!committed)
-            return tl::unexpected(committed.error());
-        m_open = false;
-        return {};
-    }
-
-private:
-    const Connection& m_connection;
-    bool m_open = false;
-};
-
-/// What the file says about itself, read without writing anything.
-struct FileIdentity {
-    std::int64_t applicationId = 0;
-    std::int64_t userVersion = 0;
-    std::int64_t objectCount = 0; ///< tables, indexes, ... in sqlite_schema
-
-    bool isEmpty() const { return applicationId == 0 && userVersion == 0 && objectCount == 0; }
-    bool isOurs() const { return applicationId == schema::kApplicationId; }
-};
-
-Result<FileIdentity> identify(const Connection& connection) {
-    const QString what = u"read the file header"_s;
-    FileIdentity identity;
-    Result<QVariant> applicationId = connection.value(what, u"PRAGMA application_id"_s);
-    if (!applicationId)
-        return tl::unexpected(applicationId.error());
-    Result<QVariant> userVersion = connection.value(what, u"PRAGMA user_version"_s);
-    if (!userVersion)
-        return tl::unexpected(userVersion.error());
-    Result<QVariant> objectCount = connection.value(what, u"SELECT count(*) FROM sqlite_master"_s);
-    if (!objectCount)
-        return tl::unexpected(objectCount.error());
-    identity.applicationId = applicationId->toLongLong();
-    identity.userVersion = userVersion->toLongLong();
-    identity.objectCount = objectCount->toLongLong();
-    return identity;
-}
-
-/// Refuses a file this program must not touch; the messages say what to do.
-Result<void> checkIdentity(const FileIdentity& identity, const QString& filePath) {
-    if (!identity.isOurs() && !identity.isEmpty()) {
-        return failWith(u"%1 is not a RehabMotion database (it is an SQLite database of another "
-                        u"program). The file was not changed."_s.arg(filePath));
-    }
-    if (identity.userVersion > schema::kCurrentVersion) {
-        return failWith(u"This database was written by a newer version of RehabMotion (schema %1); "
-                        u"this version understands up to %2. Update RehabMotion to open it."_s
-                            .arg(identity.userVersion)
-                            .arg(schema::kCurrentVersion));
-    }
-    if (identity.userVersion < 0) {
-        return failWith(u"%1 has an invalid schema version (%2); it may be damaged. The file was "
-                        u"not changed."_s.arg(filePath)
-                            .arg(identity.userVersion));
-    }
-    return {};
-}
-
-/// Brings the file up to the current schema in one transaction: either every step and the new
-/// version are stored, or nothing is.
-Result<void> migrate(const Connection& connection) {
-    // Off while tables may be rebuilt, as SQLite recommends; it cannot change inside a transaction.
-    if (Result<QSqlQuery> r =
-            connection.run(u"prepare the schema update"_s, u"PRAGMA foreign_keys = OFF"_s);
-        !r)
-        return tl::unexpected(r.error());
-
-    Transaction transaction(connection);
-    if (Result<void> r = transaction.begin(true); !r)
-        return r;
-    // Read again under the write lock: another process may have created or updated the schema since
-    // the first look.
-    Result<FileIdentity> identity = identify(connection);
-    if (!identity)
-        return tl::unexpected(identity.error());
-    if (Result<void> r = checkIdentity(*identity, connection.filePath()); !r)
-        return r;
-
-    const QString what = u"update the database schema"_s;
-    const std::span<const schema::MigrationStep> steps = schema::migrationSteps();
-    for (auto version = identity->userVersion; version < schema::kCurrentVersion; ++version) {
-        for (const std::string_view statement :
-             steps[static_cast<std::size_t>(version)].statements) {
-            const QString sql =
-                QString::fromUtf8(statement.data(), static_cast<qsizetype>(statement.size()));
-            if (Result<QSqlQuery> r = connection.run(what, sql); !r)
-                return tl::unexpected(r.error());
+/// A consistent copy of the whole database (WAL content included) beside it, readable by its owner
+/// alone, before a migration changes anything. VACUUM INTO needs a file that does not exist or is
+/// empty, so we create it empty with mode 0600 first: the copy is never readable by others.
+Result<QString> writeBackup(const SqlConnection& connection, std::int64_t fromVersion) {
+    const QString path =
+        u"%1.schema%2-backup-%3"_s.arg(connection.settings().filePath)
+            .arg(fromVersion)
+            .arg(QDateTime::currentDateTimeUtc().toString(u"yyyyMMddTHHmmsszzzZ"_s));
+    {
+        QFile file(path);
+        if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly, kOwnerOnly)) {
+            return failWith(u"Could not create the backup %1 before updating the database: %2. "
+                            u"The database was not changed."_s.arg(path, file.errorString()));
         }
     }
-    Result<QSqlQuery> orphans = connection.run(what, u"PRAGMA foreign_key_check"_s);
-    if (!orphans)
-        return tl::unexpected(orphans.error());
-    if (orphans->next()) {
-        return failWith(u"Could not update the database schema of %1: rows refer to missing rows "
-                        u"in table %2."_s.arg(connection.filePath(), orphans->value(0).toString()));
+    if (Result<QSqlQuery> r = connection.run(u"write a backup before the schema update"_s,
+                                             u"VACUUM INTO ?"_s, {path});
+        !r) {
+        QFile::remove(path);
+        return tl::unexpected(r.error());
     }
-    orphans->finish();
-
-    // PRAGMAs take no bound parameters; these values are our own integer constants, not input.
-    if (Result<QSqlQuery> r =
-            connection.run(what, u"PRAGMA application_id = %1"_s.arg(schema::kApplicationId));
-        !r)
-        return tl::unexpected(r.error());
-    if (Result<QSqlQuery> r =
-            connection.run(what, u"PRAGMA user_version = %1"_s.arg(schema::kCurrentVersion));
-        !r)
-        return tl::unexpected(r.error());
-    return transaction.commit();
+    if (!QFile::setPermissions(path, kOwnerOnly))
+        return failWith(u"Could not restrict the permissions of the backup %1."_s.arg(path));
+    return path;
 }
 
-/// Connection settings applied on every open of one of our files.
-Result<void> configure(const Connection& connection) {
-    const QString what = u"configure the connection"_s;
-    // Write-ahead logging lets the UI read while the storage thread writes; NORMAL sync is safe
-    // with WAL (a power cut may lose the last commit but never corrupts the file).
-    if (Result<QSqlQuery> r = connection.run(what, u"PRAGMA journal_mode = WAL"_s); !r)
-        return tl::unexpected(r.error());
-    if (Result<QSqlQuery> r = connection.run(what, u"PRAGMA synchronous = NORMAL"_s); !r)
-        return tl::unexpected(r.error());
-    if (Result<QSqlQuery> r = connection.run(what, u"PRAGMA foreign_keys = ON"_s); !r)
-        return tl::unexpected(r.error());
-    // The cascades that delete a patient's sessions rely on it; a SQLite built without foreign keys
-    // ignores the PRAGMA silently.
-    Result<QVariant> foreignKeys = connection.value(what, u"PRAGMA foreign_keys"_s);
-    if (!foreignKeys)
-        return tl::unexpected(foreignKeys.error());
-    if (foreignKeys->toInt() != 1) {
-        return failWith(u"Could not open %1: the SQLite library in use does not enforce foreign "
-                        u"keys."_s.arg(connection.filePath()));
-    }
-    return {};
-}
+// The column list every patient query reads, in the order patientFromRow() expects.
+const QString kPatientColumns =
+    u"p.id, p.clinic_id, p.display_name, p.date_of_birth, p.height_m, p.notes, p.sex, "
+    u"p.weight_kg, p.affected_side, p.diagnosis"_s;
 
 PatientRecord patientFromRow(const QSqlQuery& query) {
     PatientRecord patient;
@@ -347,44 +130,76 @@ PatientRecord patientFromRow(const QSqlQuery& query) {
         patient.dateOfBirth = QDate::fromString(query.value(3).toString(), Qt::ISODate);
     patient.heightM = query.value(4).toDouble();
     patient.notes = query.value(5).toString();
+    (void)sexFromKey(query.value(6).toString(), patient.sex);
+    if (!query.value(7).isNull())
+        patient.weightKg = query.value(7).toDouble();
+    (void)affectedSideFromKey(query.value(8).toString(), patient.affectedSide);
+    patient.diagnosis = query.value(9).toString();
     return patient;
 }
 
-Result<bool> patientExists(const Connection& connection, std::int64_t id) {
-    Result<QVariant> found = connection.value(
-        u"look up the patient"_s, u"SELECT 1 FROM patients WHERE id = ?"_s, {sqlInteger(id)});
-    if (!found)
-        return tl::unexpected(found.error());
-    return found->isValid();
+Result<void> validatePatient(const PatientRecord& patient) {
+    if (patient.clinicId.trimmed().isEmpty())
+        return failWith(u"Clinic ID is required."_s);
+    if (patient.displayName.trimmed().isEmpty())
+        return failWith(u"Name is required."_s);
+    if (!(patient.heightM >= kMinHeightM && patient.heightM <= kMaxHeightM))
+        return failWith(u"Height must be between 0.5 and 2.5 m."_s);
+    if (patient.weightKg &&
+        !(*patient.weightKg >= kMinWeightKg && *patient.weightKg <= kMaxWeightKg))
+        return failWith(u"Weight must be between 2 and 400 kg."_s);
+    if (patient.dateOfBirth.isValid() && patient.dateOfBirth > QDate::currentDate())
+        return failWith(u"Date of birth cannot be in the future."_s);
+    if (patient.dateOfBirth.isValid() && patient.dateOfBirth.year() < kEarliestBirthYear)
+        return failWith(u"Date of birth cannot be before 1900."_s);
+    if (sexKey(patient.sex).isEmpty())
+        return failWith(u"Sex is not one of the known values."_s);
+    if (affectedSideKey(patient.affectedSide).isEmpty())
+        return failWith(u"Affected side is not one of the known values."_s);
+    return {};
 }
 
-Result<void> validateSession(const SessionRecord& session) {
-    if (!session.startedAtUtc.isValid())
-        return failWith(u"The session's start time is required."_s);
-    if (utcText(session.startedAtUtc).isEmpty())
-        return failWith(u"The session's start time is out of range."_s);
-    if (!std::isfinite(session.durationS) || session.durationS < 0.0)
-        return failWith(u"The session's duration must be zero or more seconds."_s);
-    if (sessionKindKey(session.kind).isEmpty())
-        return failWith(u"The session's kind is unknown."_s);
+QVariantList patientValues(const PatientRecord& patient) {
+    return {patient.clinicId.trimmed(),
+            patient.displayName.trimmed(),
+            patient.dateOfBirth.isValid() ? QVariant(patient.dateOfBirth.toString(Qt::ISODate))
+                                          : QVariant(),
+            patient.heightM,
+            nonNull(patient.notes),
+            sexKey(patient.sex),
+            detail::optionalReal(patient.weightKg),
+            affectedSideKey(patient.affectedSide),
+            nonNull(patient.diagnosis)};
+}
 
-    std::array<bool, motion::kAngleChannelCount> seen{};
-    for (const motion::RangeSummary& range : session.ranges) {
-        if (!isKnownChannel(range.channel))
-            return failWith(u"The session contains a range of an unknown angle channel."_s);
-        const QString name = angleName(range.channel);
-        if (seen[motion::index(range.channel)])
-            return failWith(u"The session lists the angle %1 twice."_s.arg(name));
-        seen[motion::index(range.channel)] = true;
-        const bool countsValid = range.sampleCount >= 0 && range.outOfRangeCount >= 0 &&
-                                 range.outOfRangeCount <= range.sampleCount;
-        const bool limitsValid =
-            range.sampleCount == 0 || (std::isfinite(range.minRad) && std::isfinite(range.maxRad) &&
-                                       range.minRad <= range.maxRad);
-        if (!countsValid || !limitsValid)
-            return failWith(u"The range of the angle %1 is not valid."_s.arg(name));
-    }
-    return {};
+AngleSummary summaryFromRow(const QSqlQuery& query, int first) {
+    AngleSummary s;
+    s.channel = query.value(first).toString();
+    s.sampleCount = query.value(first + 1).toLongLong();
+    if (!query.value(first + 2).isNull())
+        s.minDeg = query.value(first + 2).toDouble();
+    if (!query.value(first + 3).isNull())
+        s.maxDeg = query.value(first + 3).toDouble();
+    s.outOfRangeCount = query.value(first + 4).toLongLong();
+    if (!query.value(first + 5).isNull())
+        s.shareOfNormalRange = query.value(first + 5).toDouble();
+    if (!query.value(first + 6).isNull())
+        s.outOfRangeS = query.value(first + 6).toDouble();
+    return s;
+}
+
+const QString kSummaryColumns =
+    u"r.angle, r.sample_count, r.min_deg, r.max_deg, r.out_of_range_count, "
+    u"r.share_of_normal_range, r.out_of_range_s"_s;
+
+/// The words of a search text: letters and digits only, lower case, so that they can be neither
+/// FTS5 nor tsquery syntax.
+QStringList searchWords(const QString& text) {
+    static const QRegularExpression separators(u"[^\\p{L}\\p{N}]+"_s);
+    QStringList words = text.toLower().split(separators, Qt::SkipEmptyParts);
+    if (words.size() > kMaxSearchWords)
+        words.resize(kMaxSearchWords);
+    return words;
 }
 
 } // namespace
@@ -404,21 +219,215 @@ QString sessionKindKey(SessionKind kind) {
 }
 
 bool sessionKindFromKey(const QString& key, SessionKind& kind) {
-    for (const SessionKind candidate : kAllSessionKinds) {
-        if (sessionKindKey(candidate) == key) {
-            kind = candidate;
-            return true;
-        }
+    return enumFromKey(kAllSessionKinds, &sessionKindKey, key, kind);
+}
+
+QString sessionStatusKey(SessionStatus status) {
+    switch (status) {
+    case SessionStatus::Recording:
+        return u"recording"_s;
+    case SessionStatus::Complete:
+        return u"complete"_s;
+    case SessionStatus::Interrupted:
+        return u"interrupted"_s;
     }
-    return false;
+    return {};
+}
+
+bool sessionStatusFromKey(const QString& key, SessionStatus& status) {
+    return enumFromKey(kAllStatuses, &sessionStatusKey, key, status);
+}
+
+QString sexKey(Sex sex) {
+    switch (sex) {
+    case Sex::Unknown:
+        return u"unknown"_s;
+    case Sex::Female:
+        return u"female"_s;
+    case Sex::Male:
+        return u"male"_s;
+    case Sex::Diverse:
+        return u"diverse"_s;
+    }
+    return {};
+}
+
+bool sexFromKey(const QString& key, Sex& sex) {
+    return enumFromKey(kAllSexes, &sexKey, key, sex);
+}
+
+QString affectedSideKey(AffectedSide side) {
+    switch (side) {
+    case AffectedSide::Unknown:
+        return u"unknown"_s;
+    case AffectedSide::Left:
+        return u"left"_s;
+    case AffectedSide::Right:
+        return u"right"_s;
+    case AffectedSide::Both:
+        return u"both"_s;
+    case AffectedSide::None:
+        return u"none"_s;
+    }
+    return {};
+}
+
+bool affectedSideFromKey(const QString& key, AffectedSide& side) {
+    return enumFromKey(kAllSides, &affectedSideKey, key, side);
 }
 
 struct Database::Impl {
-    explicit Impl(QString filePath)
-        : connection(std::move(filePath)) {}
-    Connection connection;
+    explicit Impl(ConnectionSettings settings)
+        : connection(std::move(settings))
+        , clinician(qEnvironmentVariable("USER")) {}
+
+    Result<void> audit(const QString& action, std::optional<std::int64_t> patientId,
+                       const QString& detailText) const {
+        return detail::writeAudit(connection, clinician, action, patientId, detailText);
+    }
+
+    Result<std::vector<SessionRecord>> loadSessions(const QString& where,
+                                                    const QVariantList& values) const;
+    Result<std::int64_t> patientOfSession(std::int64_t sessionId) const;
+
+    SqlConnection connection;
+    QString clinician;
     int schemaVersion = 0;
+    QString backupFilePath;
+    std::vector<std::int64_t> recovered;
 };
+
+Result<std::int64_t> Database::Impl::patientOfSession(std::int64_t sessionId) const {
+    Result<QVariant> patientId = connection.value(u"look up the session"_s,
+                                                  u"SELECT patient_id FROM sessions WHERE id = ?"_s,
+                                                  {sqlInteger(sessionId)});
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    if (!patientId->isValid())
+        return failWith(u"There is no session with the id %1."_s.arg(sessionId));
+    return patientId->toLongLong();
+}
+
+Result<std::vector<SessionRecord>> Database::Impl::loadSessions(const QString& where,
+                                                                const QVariantList& values) const {
+    // One snapshot for all queries, so a session written in between cannot lose its parts.
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(false); !r)
+        return tl::unexpected(r.error());
+
+    std::vector<SessionRecord> sessions;
+    std::unordered_map<std::int64_t, std::size_t> indexOfSession;
+    {
+        Result<QSqlQuery> query = connection.run(
+            u"read the sessions"_s,
+            u"SELECT s.id, s.patient_id, s.started_at_utc, s.duration_s, s.kind, s.exercise, "
+            u"s.source_description, s.simulated, s.clinician, s.notes, s.status, "
+            u"s.sample_rate_hz FROM sessions s WHERE "_s +
+                where + u" ORDER BY s.started_at_utc DESC, s.id DESC"_s,
+            values);
+        if (!query)
+            return tl::unexpected(query.error());
+        while (query->next()) {
+            SessionRecord session;
+            session.id = query->value(0).toLongLong();
+            session.patientId = query->value(1).toLongLong();
+            session.startedAtUtc = detail::utcFromText(query->value(2).toString());
+            session.durationS = query->value(3).toDouble();
+            const QString kindKey = query->value(4).toString();
+            if (!sessionKindFromKey(kindKey, session.kind)) {
+                return failWith(u"Session %1 in the database %2 has the unknown kind \"%3\"."_s.arg(
+                    QString::number(session.id), connection.where(), kindKey));
+            }
+            session.exercise = query->value(5).toString();
+            session.sourceDescription = query->value(6).toString();
+            session.simulated = query->value(7).toInt() != 0;
+            session.clinician = query->value(8).toString();
+            session.notes = query->value(9).toString();
+            const QString statusKey = query->value(10).toString();
+            if (!sessionStatusFromKey(statusKey, session.status)) {
+                return failWith(
+                    u"Session %1 in the database %2 has the unknown status \"%3\"."_s.arg(
+                        QString::number(session.id), connection.where(), statusKey));
+            }
+            session.sampleRateHz = query->value(11).toDouble();
+            indexOfSession.emplace(session.id, sessions.size());
+            sessions.push_back(std::move(session));
+        }
+    }
+    if (sessions.empty()) {
+        (void)transaction.commit();
+        return sessions;
+    }
+    {
+        Result<QSqlQuery> query = connection.run(
+            u"read the ranges of motion"_s,
+            u"SELECT r.session_id, "_s + kSummaryColumns +
+                u" FROM range_summaries r JOIN sessions s ON s.id = r.session_id WHERE "_s + where,
+            values);
+        if (!query)
+            return tl::unexpected(query.error());
+        while (query->next()) {
+            const auto session = indexOfSession.find(query->value(0).toLongLong());
+            if (session == indexOfSession.end())
+                continue;
+            SessionRecord& record = sessions[session->second];
+            const AngleSummary summary = summaryFromRow(*query, 1);
+            record.summaries.push_back(summary);
+            // A channel a later version added means nothing to the enum; it stays in summaries.
+            const std::optional<motion::AngleChannel> channel =
+                detail::angleFromName(summary.channel);
+            if (!channel)
+                continue;
+            motion::RangeSummary range;
+            range.channel = *channel;
+            range.sampleCount = summary.sampleCount;
+            range.minRad = motion::degToRad(summary.minDeg.value_or(0.0));
+            range.maxRad = motion::degToRad(summary.maxDeg.value_or(0.0));
+            range.outOfRangeCount = summary.outOfRangeCount;
+            record.ranges.push_back(range);
+        }
+    }
+    {
+        Result<QSqlQuery> query = connection.run(
+            u"read the node setup"_s,
+            u"SELECT n.session_id, n.node_id, n.node_key, n.segment, n.calibration_id, "
+            u"n.posture_qw, n.posture_qx, n.posture_qy, n.posture_qz FROM session_nodes n "
+            u"JOIN sessions s ON s.id = n.session_id WHERE "_s +
+                where + u" ORDER BY n.node_id"_s,
+            values);
+        if (!query)
+            return tl::unexpected(query.error());
+        while (query->next()) {
+            const auto session = indexOfSession.find(query->value(0).toLongLong());
+            if (session == indexOfSession.end())
+                continue;
+            SessionNode node;
+            node.nodeId = static_cast<motion::NodeId>(query->value(1).toInt());
+            node.nodeKey = query->value(2).toString();
+            node.segment = query->value(3).toString();
+            if (!query->value(4).isNull())
+                node.calibrationId = query->value(4).toLongLong();
+            if (!query->value(5).isNull()) {
+                node.qSegmentFromSensor =
+                    std::array<double, 4>{query->value(5).toDouble(), query->value(6).toDouble(),
+                                          query->value(7).toDouble(), query->value(8).toDouble()};
+            }
+            sessions[session->second].nodes.push_back(std::move(node));
+        }
+    }
+    for (SessionRecord& session : sessions) {
+        std::sort(session.ranges.begin(), session.ranges.end(),
+                  [](const motion::RangeSummary& a, const motion::RangeSummary& b) {
+                      return motion::index(a.channel) < motion::index(b.channel);
+                  });
+        std::sort(
+            session.summaries.begin(), session.summaries.end(),
+            [](const AngleSummary& a, const AngleSummary& b) { return a.channel < b.channel; });
+    }
+    if (Result<void> r = transaction.commit(); !r)
+        return tl::unexpected(r.error());
+    return sessions;
+}
 
 Database::Database(std::unique_ptr<Impl> impl)
     : m_impl(std::move(impl)) {}
@@ -435,96 +444,130 @@ QString Database::defaultFilePath() {
 }
 
 Result<std::unique_ptr<Database>> Database::open(const QString& filePath) {
-    if (filePath.trimmed().isEmpty())
-        return failWith(u"No database file was given."_s);
-    if (!QSqlDatabase::isDriverAvailable(u"QSQLITE"_s)) {
-        return failWith(u"Could not open %1: the SQLite driver of Qt is not installed (Debian "
-                        u"package libqt6sql6-sqlite)."_s.arg(filePath));
-    }
+    return open(ConnectionSettings::sqlite(filePath));
+}
 
-    const QFileInfo info(filePath);
-    const QString path = info.absoluteFilePath();
-    if (info.isDir())
-        return failWith(u"%1 is a folder, not a database file."_s.arg(path));
-
-    // A file we create ourselves is removed again if it cannot be set up, so that a failed first
-    // start leaves no empty file behind.
+Result<std::unique_ptr<Database>> Database::open(const ConnectionSettings& requested) {
+    ConnectionSettings settings = requested;
     bool createdHere = false;
-    if (!info.exists()) {
-        const QString folder = info.absolutePath();
-        if (!QDir().mkpath(folder))
-            return failWith(u"Could not create the folder %1 for the database."_s.arg(folder));
-        // Patient data: readable by its owner only, from the first byte on. SQLite gives its -wal
-        // and -shm files the permissions of the database file.
-        QFile file(path);
-        if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly,
-                       QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
-            return failWith(
-                u"Could not create the database file %1: %2"_s.arg(path, file.errorString()));
+    if (settings.backend == Backend::Sqlite) {
+        if (settings.filePath.trimmed().isEmpty())
+            return failWith(u"No database file was given."_s);
+        const QFileInfo info(settings.filePath);
+        settings.filePath = info.absoluteFilePath();
+        const QString& path = settings.filePath;
+        if (info.isDir())
+            return failWith(u"%1 is a folder, not a database file."_s.arg(path));
+        // A file we create ourselves is removed again if it cannot be set up, so that a failed
+        // first start leaves no empty file behind.
+        if (!info.exists()) {
+            const QString folder = info.absolutePath();
+            if (!QDir().mkpath(folder))
+                return failWith(u"Could not create the folder %1 for the database."_s.arg(folder));
+            // Patient data: readable by its owner only, from the first byte on. SQLite gives its
+            // -wal and -shm files the permissions of the database file.
+            QFile file(path);
+            if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly, kOwnerOnly)) {
+                return failWith(
+                    u"Could not create the database file %1: %2"_s.arg(path, file.errorString()));
+            }
+            file.close();
+            createdHere = true;
+        } else {
+            if (Result<void> r = checkIsSqliteFile(path); !r)
+                return tl::unexpected(r.error());
+            if (!info.isWritable()) {
+                return failWith(u"The database file %1 is read-only; RehabMotion needs to write "
+                                u"to it (check its permissions, or copy it). It was not "
+                                u"changed."_s.arg(path));
+            }
         }
-        file.close();
-        createdHere = true;
-    } else if (Result<void> r = checkIsSqliteFile(path); !r) {
-        return tl::unexpected(r.error());
+    } else if (settings.databaseName.isEmpty()) {
+        return failWith(u"No PostgreSQL database name was given."_s);
     }
 
     Result<std::unique_ptr<Database>> opened = [&]() -> Result<std::unique_ptr<Database>> {
-        auto impl = std::make_unique<Impl>(path);
-        const Connection& connection = impl->connection;
+        auto impl = std::make_unique<Impl>(settings);
+        const SqlConnection& connection = impl->connection;
         if (Result<void> r = impl->connection.open(); !r)
             return tl::unexpected(r.error());
 
         // Identify before changing anything: a refused file must stay exactly as it was, and even
         // PRAGMA journal_mode would rewrite its header.
-        Result<FileIdentity> identity = identify(connection);
+        Result<detail::SchemaIdentity> identity = detail::identify(connection);
         if (!identity)
             return tl::unexpected(identity.error());
-        if (Result<void> r = checkIdentity(*identity, path); !r)
+        if (Result<void> r = detail::checkIdentity(*identity, connection.where()); !r)
             return tl::unexpected(r.error());
 
-        // Foreign keys are still off here, as migrations need them (see migrate()).
-        if (identity->isEmpty() &&
-            !QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
+        if (connection.isSqlite() && identity->isEmpty() &&
+            !QFile::setPermissions(settings.filePath, kOwnerOnly)) {
             return failWith(
-                u"Could not restrict the permissions of the new database file %1."_s.arg(path));
+                u"Could not restrict the permissions of the new database file %1."_s.arg(
+                    settings.filePath));
         }
-        if (identity->userVersion < schema::kCurrentVersion) {
-            if (Result<void> r = migrate(connection); !r)
+        if (identity->version < schema::kCurrentVersion) {
+            // A database with data gets a backup first; PostgreSQL's backups are the server's
+            // business (pg_dump), and its migration is one transaction that either happens or not.
+            if (connection.isSqlite() && identity->version > 0) {
+                Result<QString> backup = writeBackup(connection, identity->version);
+                if (!backup)
+                    return tl::unexpected(backup.error());
+                impl->backupFilePath = *backup;
+            }
+            if (Result<void> r = detail::migrate(connection); !r)
                 return tl::unexpected(r.error());
         }
-        if (Result<void> r = configure(connection); !r)
+        if (Result<void> r = detail::configure(connection); !r)
             return tl::unexpected(r.error());
         impl->schemaVersion = schema::kCurrentVersion;
+        Result<std::vector<std::int64_t>> recovered =
+            detail::recoverInterruptedSessions(connection, impl->clinician);
+        if (!recovered)
+            return tl::unexpected(recovered.error());
+        impl->recovered = std::move(*recovered);
         return std::unique_ptr<Database>(new Database(std::move(impl)));
     }();
 
     if (!opened && createdHere)
-        QFile::remove(path);
+        QFile::remove(settings.filePath);
     return opened;
 }
 
+const ConnectionSettings& Database::settings() const {
+    return m_impl->connection.settings();
+}
+
 QString Database::filePath() const {
-    return m_impl->connection.filePath();
+    return m_impl->connection.where();
 }
 
 int Database::schemaVersion() const {
     return m_impl->schemaVersion;
 }
 
+QString Database::backupFilePath() const {
+    return m_impl->backupFilePath;
+}
+
+const std::vector<std::int64_t>& Database::recoveredSessionIds() const {
+    return m_impl->recovered;
+}
+
+void Database::setClinician(const QString& clinician) {
+    m_impl->clinician = clinician;
+}
+
+QString Database::clinician() const {
+    return m_impl->clinician;
+}
+
 Result<std::int64_t> Database::addPatient(const PatientRecord& patient) {
+    if (Result<void> r = validatePatient(patient); !r)
+        return tl::unexpected(r.error());
     // Leading and trailing blanks are typing accidents; they must not make "P-17 " a new patient.
     const QString clinicId = patient.clinicId.trimmed();
-    const QString displayName = patient.displayName.trimmed();
-    if (clinicId.isEmpty())
-        return failWith(u"Clinic ID is required."_s);
-    if (displayName.isEmpty())
-        return failWith(u"Name is required."_s);
-    if (!(patient.heightM >= kMinHeightM && patient.heightM <= kMaxHeightM))
-        return failWith(u"Height must be between 0.5 and 2.5 m."_s);
-    if (patient.dateOfBirth.isValid() && patient.dateOfBirth > QDate::currentDate())
-        return failWith(u"Date of birth cannot be in the future."_s);
-
-    const Connection& connection = m_impl->connection;
+    const SqlConnection& connection = m_impl->connection;
     Transaction transaction(connection);
     if (Result<void> r = transaction.begin(true); !r)
         return tl::unexpected(r.error());
@@ -536,28 +579,58 @@ Result<std::int64_t> Database::addPatient(const PatientRecord& patient) {
     if (existing->isValid())
         return failWith(u"A patient with clinic ID %1 already exists."_s.arg(clinicId));
 
-    const QVariant dateOfBirth = patient.dateOfBirth.isValid()
-                                     ? QVariant(patient.dateOfBirth.toString(Qt::ISODate))
-                                     : QVariant();
-    Result<QSqlQuery> inserted = connection.run(
+    QVariantList values = patientValues(patient);
+    values.append(detail::utcText(QDateTime::currentDateTimeUtc()));
+    Result<std::int64_t> id = connection.insertReturningId(
         u"store the patient"_s,
-        u"INSERT INTO patients (clinic_id, display_name, date_of_birth, height_m, notes, "
-        u"created_at_utc) VALUES (?, ?, ?, ?, ?, ?)"_s,
-        {clinicId, displayName, dateOfBirth, patient.heightM, nonNull(patient.notes),
-         utcText(QDateTime::currentDateTimeUtc())});
-    if (!inserted)
-        return tl::unexpected(inserted.error());
-    const std::int64_t id = inserted->lastInsertId().toLongLong();
+        u"INSERT INTO patients (clinic_id, display_name, date_of_birth, height_m, notes, sex, "
+        u"weight_kg, affected_side, diagnosis, created_at_utc) "
+        u"VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+        values);
+    if (!id)
+        return tl::unexpected(id.error());
+    if (Result<void> r = m_impl->audit(u"create"_s, *id, u"patient created"_s); !r)
+        return tl::unexpected(r.error());
     if (Result<void> r = transaction.commit(); !r)
         return tl::unexpected(r.error());
-    return id;
+    return *id;
 }
 
-Result<std::vector<PatientRecord>> Database::patients() const {
-    Result<QSqlQuery> query = m_impl->connection.run(
-        u"read the patients"_s,
-        u"SELECT id, clinic_id, display_name, date_of_birth, height_m, notes "
-        u"FROM patients ORDER BY id"_s);
+Result<void> Database::updatePatient(const PatientRecord& patient) {
+    if (Result<void> r = validatePatient(patient); !r)
+        return r;
+    const QString clinicId = patient.clinicId.trimmed();
+    const SqlConnection& connection = m_impl->connection;
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(true); !r)
+        return r;
+    Result<QVariant> existing = connection.value(
+        u"look up the clinic ID"_s, u"SELECT id FROM patients WHERE clinic_id = ? AND id <> ?"_s,
+        {clinicId, sqlInteger(patient.id)});
+    if (!existing)
+        return tl::unexpected(existing.error());
+    if (existing->isValid())
+        return failWith(u"A patient with clinic ID %1 already exists."_s.arg(clinicId));
+    QVariantList values = patientValues(patient);
+    values.append(sqlInteger(patient.id));
+    Result<QSqlQuery> updated = connection.run(
+        u"update the patient"_s,
+        u"UPDATE patients SET clinic_id = ?, display_name = ?, date_of_birth = ?, height_m = ?, "
+        u"notes = ?, sex = ?, weight_kg = ?, affected_side = ?, diagnosis = ? WHERE id = ?"_s,
+        values);
+    if (!updated)
+        return tl::unexpected(updated.error());
+    if (updated->numRowsAffected() != 1)
+        return failWith(u"There is no patient with the id %1."_s.arg(patient.id));
+    if (Result<void> r = m_impl->audit(u"update"_s, patient.id, u"patient record changed"_s); !r)
+        return r;
+    return transaction.commit();
+}
+
+Result<std::vector<PatientRecord>> Database::patients() {
+    Result<QSqlQuery> query =
+        m_impl->connection.run(u"read the patients"_s, u"SELECT "_s + kPatientColumns +
+                                                           u" FROM patients p ORDER BY p.id"_s);
     if (!query)
         return tl::unexpected(query.error());
     std::vector<PatientRecord> result;
@@ -566,141 +639,512 @@ Result<std::vector<PatientRecord>> Database::patients() const {
     return result;
 }
 
-Result<PatientRecord> Database::patient(std::int64_t id) const {
+Result<PatientRecord> Database::patient(std::int64_t id) {
     Result<QSqlQuery> query = m_impl->connection.run(
         u"read the patient"_s,
-        u"SELECT id, clinic_id, display_name, date_of_birth, height_m, notes "
-        u"FROM patients WHERE id = ?"_s,
-        {sqlInteger(id)});
+        u"SELECT "_s + kPatientColumns + u" FROM patients p WHERE p.id = ?"_s, {sqlInteger(id)});
     if (!query)
         return tl::unexpected(query.error());
     if (!query->next())
         return failWith(u"There is no patient with the id %1."_s.arg(id));
-    return patientFromRow(*query);
+    PatientRecord record = patientFromRow(*query);
+    query->finish();
+    if (Result<void> r = m_impl->audit(u"view"_s, id, u"patient record"_s); !r)
+        return tl::unexpected(r.error());
+    return record;
 }
 
-Result<std::int64_t> Database::addSession(const SessionRecord& session) {
-    if (Result<void> r = validateSession(session); !r)
-        return tl::unexpected(r.error());
+Result<std::vector<PatientRecord>> Database::searchPatients(const QString& text) {
+    const QStringList words = searchWords(text);
+    std::vector<PatientRecord> result;
+    if (words.isEmpty())
+        return result;
+    const SqlConnection& connection = m_impl->connection;
+    Result<QSqlQuery> query = [&] {
+        if (connection.isSqlite()) {
+            // Each word as an FTS5 prefix query ("word"*); words are letters and digits only.
+            QStringList terms;
+            for (const QString& word : words)
+                terms << u"\"%1\"*"_s.arg(word);
+            return connection.run(u"search the patients"_s,
+                                  u"SELECT "_s + kPatientColumns +
+                                      u" FROM patients_fts f JOIN patients p ON p.id = f.rowid "
+                                      u"WHERE patients_fts MATCH ? ORDER BY f.rank, p.id"_s,
+                                  {terms.join(u' ')});
+        }
+        QStringList terms;
+        for (const QString& word : words)
+            terms << word + u":*"_s;
+        // The expression of the index patients_text_search (schema.cpp).
+        const QString document =
+            u"to_tsvector('simple', regexp_replace(p.clinic_id || ' ' || p.display_name || ' ' || "
+            u"p.diagnosis || ' ' || p.notes, '[[:punct:][:space:]]+', ' ', 'g'))"_s;
+        return connection.run(u"search the patients"_s,
+                              u"SELECT "_s + kPatientColumns + u" FROM patients p WHERE "_s +
+                                  document + u" @@ to_tsquery('simple', ?) ORDER BY ts_rank("_s +
+                                  document + u", to_tsquery('simple', ?)) DESC, p.id"_s,
+                              {terms.join(u" & "_s), terms.join(u" & "_s)});
+    }();
+    if (!query)
+        return tl::unexpected(query.error());
+    while (query->next())
+        result.push_back(patientFromRow(*query));
+    return result;
+}
 
-    const Connection& connection = m_impl->connection;
+Result<DeletionPreview> Database::deletionPreview(std::int64_t patientId) {
+    const SqlConnection& connection = m_impl->connection;
+    Result<QSqlQuery> patientRow = connection.run(
+        u"read the patient"_s, u"SELECT clinic_id, display_name FROM patients WHERE id = ?"_s,
+        {sqlInteger(patientId)});
+    if (!patientRow)
+        return tl::unexpected(patientRow.error());
+    if (!patientRow->next())
+        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
+    DeletionPreview preview;
+    preview.patientId = patientId;
+    preview.clinicId = patientRow->value(0).toString();
+    preview.displayName = patientRow->value(1).toString();
+    patientRow->finish();
+    Result<QSqlQuery> counts = connection.run(
+        u"count the patient's data"_s,
+        u"SELECT (SELECT count(*) FROM sessions WHERE patient_id = ?), "
+        u"(SELECT count(*) FROM sample_chunks c JOIN sessions s ON s.id = c.session_id "
+        u" WHERE s.patient_id = ?), "
+        u"(SELECT coalesce(sum(c.sample_count), 0) FROM sample_chunks c JOIN sessions s "
+        u" ON s.id = c.session_id WHERE s.patient_id = ?), "
+        u"(SELECT count(*) FROM angle_chunks c JOIN sessions s ON s.id = c.session_id "
+        u" WHERE s.patient_id = ?), "
+        u"(SELECT count(*) FROM markers m JOIN sessions s ON s.id = m.session_id "
+        u" WHERE s.patient_id = ?)"_s,
+        {sqlInteger(patientId), sqlInteger(patientId), sqlInteger(patientId), sqlInteger(patientId),
+         sqlInteger(patientId)});
+    if (!counts)
+        return tl::unexpected(counts.error());
+    if (counts->next()) {
+        preview.sessionCount = counts->value(0).toLongLong();
+        preview.sampleChunkCount = counts->value(1).toLongLong();
+        preview.sampleCount = counts->value(2).toLongLong();
+        preview.angleChunkCount = counts->value(3).toLongLong();
+        preview.markerCount = counts->value(4).toLongLong();
+    }
+    return preview;
+}
+
+Result<DeletionPreview> Database::deletePatient(std::int64_t patientId) {
+    const SqlConnection& connection = m_impl->connection;
     Transaction transaction(connection);
     if (Result<void> r = transaction.begin(true); !r)
         return tl::unexpected(r.error());
-
-    Result<bool> exists = patientExists(connection, session.patientId);
-    if (!exists)
-        return tl::unexpected(exists.error());
-    if (!*exists) {
-        return failWith(u"There is no patient with the id %1; the session was not stored."_s.arg(
-            session.patientId));
-    }
-
-    Result<QSqlQuery> inserted = connection.run(
-        u"store the session"_s,
-        u"INSERT INTO sessions (patient_id, started_at_utc, duration_s, kind, exercise, "
-        u"source_description, simulated) VALUES (?, ?, ?, ?, ?, ?, ?)"_s,
-        {sqlInteger(session.patientId), utcText(session.startedAtUtc), session.durationS,
-         sessionKindKey(session.kind), nonNull(session.exercise),
-         nonNull(session.sourceDescription), session.simulated ? 1 : 0});
-    if (!inserted)
-        return tl::unexpected(inserted.error());
-    const std::int64_t sessionId = inserted->lastInsertId().toLongLong();
-
-    for (const motion::RangeSummary& range : session.ranges) {
-        // No samples, no extremes: NULL says so, where 0 would read as a measured neutral angle.
-        const bool measured = range.sampleCount > 0;
-        Result<QSqlQuery> stored = connection.run(
-            u"store the range of %1"_s.arg(angleName(range.channel)),
-            u"INSERT INTO range_summaries (session_id, angle, sample_count, min_deg, max_deg, "
-            u"out_of_range_count) VALUES (?, ?, ?, ?, ?, ?)"_s,
-            {sqlInteger(sessionId), angleName(range.channel), sqlInteger(range.sampleCount),
-             measured ? QVariant(motion::radToDeg(range.minRad)) : QVariant(),
-             measured ? QVariant(motion::radToDeg(range.maxRad)) : QVariant(),
-             sqlInteger(range.outOfRangeCount)});
-        if (!stored)
-            return tl::unexpected(stored.error());
-    }
+    Result<DeletionPreview> preview = deletionPreview(patientId);
+    if (!preview)
+        return preview;
+    // The audit entry names the clinic id; written before the row goes so the lookup finds it.
+    if (Result<void> r =
+            m_impl->audit(u"delete"_s, patientId,
+                          u"patient deleted with %1 sessions, %2 raw samples, %3 markers"_s
+                              .arg(preview->sessionCount)
+                              .arg(preview->sampleCount)
+                              .arg(preview->markerCount));
+        !r)
+        return tl::unexpected(r.error());
+    // Foreign keys cascade to sessions, their setup, chunks, gaps, markers and summaries.
+    if (Result<QSqlQuery> r =
+            connection.run(u"delete the patient"_s, u"DELETE FROM patients WHERE id = ?"_s,
+                           {sqlInteger(patientId)});
+        !r)
+        return tl::unexpected(r.error());
     if (Result<void> r = transaction.commit(); !r)
         return tl::unexpected(r.error());
-    return sessionId;
+    return preview;
 }
 
-Result<std::vector<SessionRecord>> Database::sessionsOfPatient(std::int64_t patientId) const {
-    const Connection& connection = m_impl->connection;
-    // One snapshot for both queries, so a session written in between cannot lose its ranges.
-    Transaction transaction(connection);
-    if (Result<void> r = transaction.begin(false); !r)
+Result<std::int64_t> Database::addSession(const SessionRecord& session) {
+    if (Result<void> r = detail::validateSession(session); !r)
         return tl::unexpected(r.error());
-
-    Result<bool> exists = patientExists(connection, patientId);
-    if (!exists)
-        return tl::unexpected(exists.error());
-    if (!*exists)
-        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
-
-    std::vector<SessionRecord> sessions;
-    std::unordered_map<std::int64_t, std::size_t> indexOfSession;
-    {
-        Result<QSqlQuery> query = connection.run(
-            u"read the sessions"_s,
-            u"SELECT id, started_at_utc, duration_s, kind, exercise, source_description, "
-            u"simulated FROM sessions WHERE patient_id = ? ORDER BY started_at_utc DESC, id DESC"_s,
-            {sqlInteger(patientId)});
-        if (!query)
-            return tl::unexpected(query.error());
-        while (query->next()) {
-            SessionRecord session;
-            session.id = query->value(0).toLongLong();
-            session.patientId = patientId;
-            session.startedAtUtc = utcFromText(query->value(1).toString());
-            session.durationS = query->value(2).toDouble();
-            const QString kindKey = query->value(3).toString();
-            if (!sessionKindFromKey(kindKey, session.kind)) {
-                return failWith(u"Session %1 in the database %2 has the unknown kind \"%3\"."_s.arg(
-                    QString::number(session.id), connection.filePath(), kindKey));
-            }
-            session.exercise = query->value(4).toString();
-            session.sourceDescription = query->value(5).toString();
-            session.simulated = query->value(6).toInt() != 0;
-            indexOfSession.emplace(session.id, sessions.size());
-            sessions.push_back(std::move(session));
-        }
-    }
-    {
-        Result<QSqlQuery> query = connection.run(
-            u"read the ranges of motion"_s,
-            u"SELECT r.session_id, r.angle, r.sample_count, r.min_deg, r.max_deg, "
-            u"r.out_of_range_count FROM range_summaries r JOIN sessions s ON s.id = r.session_id "
-            u"WHERE s.patient_id = ?"_s,
-            {sqlInteger(patientId)});
-        if (!query)
-            return tl::unexpected(query.error());
-        while (query->next()) {
-            const auto session = indexOfSession.find(query->value(0).toLongLong());
-            // A channel a later version added means nothing to this one; the rest is still useful.
-            const std::optional<motion::AngleChannel> channel =
-                angleFromName(query->value(1).toString());
-            if (session == indexOfSession.end() || !channel)
-                continue;
-            motion::RangeSummary range;
-            range.channel = *channel;
-            range.sampleCount = query->value(2).toLongLong();
-            range.minRad = motion::degToRad(query->value(3).toDouble());
-            range.maxRad = motion::degToRad(query->value(4).toDouble());
-            range.outOfRangeCount = query->value(5).toLongLong();
-            sessions[session->second].ranges.push_back(range);
-        }
-    }
-    for (SessionRecord& session : sessions) {
-        std::sort(session.ranges.begin(), session.ranges.end(),
-                  [](const motion::RangeSummary& a, const motion::RangeSummary& b) {
-                      return motion::index(a.channel) < motion::index(b.channel);
-                  });
-    }
+    const SqlConnection& connection = m_impl->connection;
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(true); !r)
+        return tl::unexpected(r.error());
+    Result<std::int64_t> id =
+        detail::insertSession(connection, session, SessionStatus::Complete, QString());
+    if (!id)
+        return id;
+    if (Result<void> r =
+            detail::insertSummaries(connection, *id, session.ranges, session.sampleRateHz);
+        !r)
+        return tl::unexpected(r.error());
+    if (Result<void> r =
+            m_impl->audit(u"create"_s, session.patientId, u"session %1 stored"_s.arg(*id));
+        !r)
+        return tl::unexpected(r.error());
     if (Result<void> r = transaction.commit(); !r)
         return tl::unexpected(r.error());
+    return id;
+}
+
+Result<std::vector<SessionRecord>> Database::sessionsOfPatient(std::int64_t patientId) {
+    Result<QVariant> exists =
+        m_impl->connection.value(u"look up the patient"_s, u"SELECT 1 FROM patients WHERE id = ?"_s,
+                                 {sqlInteger(patientId)});
+    if (!exists)
+        return tl::unexpected(exists.error());
+    if (!exists->isValid())
+        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
+    Result<std::vector<SessionRecord>> sessions =
+        m_impl->loadSessions(u"s.patient_id = ?"_s, {sqlInteger(patientId)});
+    if (!sessions)
+        return sessions;
+    if (Result<void> r = m_impl->audit(u"view"_s, patientId, u"list of sessions"_s); !r)
+        return tl::unexpected(r.error());
     return sessions;
+}
+
+Result<SessionRecord> Database::session(std::int64_t sessionId) {
+    Result<std::vector<SessionRecord>> sessions =
+        m_impl->loadSessions(u"s.id = ?"_s, {sqlInteger(sessionId)});
+    if (!sessions)
+        return tl::unexpected(sessions.error());
+    if (sessions->empty())
+        return failWith(u"There is no session with the id %1."_s.arg(sessionId));
+    if (Result<void> r =
+            m_impl->audit(u"view"_s, sessions->front().patientId, u"session %1"_s.arg(sessionId));
+        !r)
+        return tl::unexpected(r.error());
+    return std::move(sessions->front());
+}
+
+Result<std::int64_t> Database::addNodeCalibration(const motion::SensorCalibration& calibration) {
+    const QString nodeKey = QString::fromStdString(calibration.nodeKey).trimmed();
+    if (nodeKey.isEmpty())
+        return failWith(u"A node calibration needs the node's key."_s);
+    return m_impl->connection.insertReturningId(
+        u"store the calibration of node %1"_s.arg(nodeKey),
+        u"INSERT INTO node_calibrations (node_key, calibrated_at_unix_ms, stored_at_utc, data) "
+        u"VALUES (?, ?, ?, ?)"_s,
+        {nodeKey, sqlInteger(calibration.calibratedAtUnixMs),
+         detail::utcText(QDateTime::currentDateTimeUtc()), detail::calibrationToJson(calibration)});
+}
+
+namespace {
+
+Result<std::vector<StoredCalibration>> readCalibrations(const SqlConnection& connection,
+                                                        const QString& where,
+                                                        const QVariantList& values,
+                                                        const QString& limit) {
+    Result<QSqlQuery> query = connection.run(
+        u"read node calibrations"_s,
+        u"SELECT id, node_key, calibrated_at_unix_ms, stored_at_utc, data FROM node_calibrations "
+        u"WHERE "_s +
+            where + u" ORDER BY calibrated_at_unix_ms DESC, id DESC"_s + limit,
+        values);
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<StoredCalibration> result;
+    while (query->next()) {
+        StoredCalibration stored;
+        stored.id = query->value(0).toLongLong();
+        stored.calibration.nodeKey = query->value(1).toString().toStdString();
+        stored.calibration.calibratedAtUnixMs = query->value(2).toLongLong();
+        stored.storedAtUtc = detail::utcFromText(query->value(3).toString());
+        if (Result<void> r =
+                detail::calibrationFromJson(query->value(4).toString(), stored.calibration);
+            !r)
+            return tl::unexpected(r.error());
+        result.push_back(std::move(stored));
+    }
+    return result;
+}
+
+} // namespace
+
+Result<std::optional<StoredCalibration>> Database::latestNodeCalibration(const QString& nodeKey) {
+    Result<std::vector<StoredCalibration>> found =
+        readCalibrations(m_impl->connection, u"node_key = ?"_s, {nodeKey.trimmed()}, u" LIMIT 1"_s);
+    if (!found)
+        return tl::unexpected(found.error());
+    if (found->empty())
+        return std::optional<StoredCalibration>();
+    return std::optional<StoredCalibration>(std::move(found->front()));
+}
+
+Result<std::vector<StoredCalibration>> Database::nodeCalibrationHistory(const QString& nodeKey) {
+    return readCalibrations(m_impl->connection, u"node_key = ?"_s, {nodeKey.trimmed()}, QString());
+}
+
+Result<StoredCalibration> Database::nodeCalibration(std::int64_t calibrationId) {
+    Result<std::vector<StoredCalibration>> found =
+        readCalibrations(m_impl->connection, u"id = ?"_s, {sqlInteger(calibrationId)}, QString());
+    if (!found)
+        return tl::unexpected(found.error());
+    if (found->empty())
+        return failWith(u"There is no node calibration with the id %1."_s.arg(calibrationId));
+    return std::move(found->front());
+}
+
+Result<std::vector<motion::NodeSample>> Database::rawSamples(std::int64_t sessionId,
+                                                             motion::NodeId nodeId) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the raw samples"_s,
+        u"SELECT start_time_s, data FROM sample_chunks WHERE session_id = ? AND node_id = ? "
+        u"ORDER BY chunk_index"_s,
+        {sqlInteger(sessionId), sqlInteger(nodeId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<motion::NodeSample> samples;
+    while (query->next()) {
+        if (Result<void> r = detail::decodeSampleChunk(query->value(1).toByteArray(),
+                                                       query->value(0).toDouble(), nodeId, samples);
+            !r)
+            return tl::unexpected(r.error());
+    }
+    query->finish();
+    if (Result<void> r =
+            m_impl->audit(u"view"_s, *patientId,
+                          u"raw samples of node %1 in session %2"_s.arg(nodeId).arg(sessionId));
+        !r)
+        return tl::unexpected(r.error());
+    return samples;
+}
+
+Result<std::vector<NodeRecordingInfo>> Database::recordingInfo(std::int64_t sessionId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the recording's extent"_s,
+        u"SELECT node_id, count(*), sum(sample_count), min(start_time_s), max(end_time_s) "
+        u"FROM sample_chunks WHERE session_id = ? GROUP BY node_id ORDER BY node_id"_s,
+        {sqlInteger(sessionId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<NodeRecordingInfo> result;
+    while (query->next()) {
+        NodeRecordingInfo info;
+        info.nodeId = static_cast<motion::NodeId>(query->value(0).toInt());
+        info.chunkCount = query->value(1).toLongLong();
+        info.sampleCount = query->value(2).toLongLong();
+        info.firstTimeS = query->value(3).toDouble();
+        info.lastTimeS = query->value(4).toDouble();
+        result.push_back(info);
+    }
+    return result;
+}
+
+Result<std::vector<RecordingGap>> Database::recordingGaps(std::int64_t sessionId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the recording's gaps"_s,
+        u"SELECT node_id, from_s, to_s FROM recording_gaps WHERE session_id = ? "
+        u"ORDER BY node_id, from_s"_s,
+        {sqlInteger(sessionId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<RecordingGap> result;
+    while (query->next()) {
+        result.push_back({static_cast<motion::NodeId>(query->value(0).toInt()),
+                          query->value(1).toDouble(), query->value(2).toDouble()});
+    }
+    return result;
+}
+
+Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString& channel) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the joint angle"_s,
+        u"SELECT start_time_s, data FROM angle_chunks WHERE session_id = ? AND channel = ? "
+        u"ORDER BY chunk_index"_s,
+        {sqlInteger(sessionId), channel});
+    if (!query)
+        return tl::unexpected(query.error());
+    AngleSeries series;
+    series.channel = channel;
+    while (query->next()) {
+        if (Result<void> r =
+                detail::decodeAngleChunk(query->value(1).toByteArray(), query->value(0).toDouble(),
+                                         series.timeS, series.valuesRad);
+            !r)
+            return tl::unexpected(r.error());
+    }
+    query->finish();
+    for (double& value : series.valuesRad)
+        value = motion::degToRad(value); // decoded in degrees, the file's unit
+    if (Result<void> r = m_impl->audit(u"view"_s, *patientId,
+                                       u"angle %1 of session %2"_s.arg(channel).arg(sessionId));
+        !r)
+        return tl::unexpected(r.error());
+    return series;
+}
+
+Result<std::vector<Marker>> Database::markers(std::int64_t sessionId) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the markers"_s,
+        u"SELECT time_s, label FROM markers WHERE session_id = ? ORDER BY time_s, id"_s,
+        {sqlInteger(sessionId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<Marker> result;
+    while (query->next())
+        result.push_back({query->value(0).toDouble(), query->value(1).toString()});
+    query->finish();
+    if (Result<void> r =
+            m_impl->audit(u"view"_s, *patientId, u"markers of session %1"_s.arg(sessionId));
+        !r)
+        return tl::unexpected(r.error());
+    return result;
+}
+
+Result<SessionComparison> Database::compareSessions(std::int64_t beforeSessionId,
+                                                    std::int64_t afterSessionId) {
+    Result<std::vector<SessionRecord>> sessions = m_impl->loadSessions(
+        u"s.id IN (?, ?)"_s, {sqlInteger(beforeSessionId), sqlInteger(afterSessionId)});
+    if (!sessions)
+        return tl::unexpected(sessions.error());
+    const auto find = [&](std::int64_t id) -> const SessionRecord* {
+        for (const SessionRecord& s : *sessions)
+            if (s.id == id)
+                return &s;
+        return nullptr;
+    };
+    const SessionRecord* before = find(beforeSessionId);
+    const SessionRecord* after = find(afterSessionId);
+    if (before == nullptr || after == nullptr) {
+        return failWith(u"There is no session with the id %1."_s.arg(
+            before == nullptr ? beforeSessionId : afterSessionId));
+    }
+    if (before->patientId != after->patientId)
+        return failWith(u"Sessions %1 and %2 belong to different patients; only a patient's own "
+                        u"sessions are compared."_s.arg(beforeSessionId)
+                            .arg(afterSessionId));
+    SessionComparison comparison;
+    comparison.beforeSessionId = beforeSessionId;
+    comparison.afterSessionId = afterSessionId;
+    for (const AngleSummary& b : before->summaries) {
+        const auto a = std::find_if(after->summaries.begin(), after->summaries.end(),
+                                    [&](const AngleSummary& s) { return s.channel == b.channel; });
+        if (a == after->summaries.end() || b.sampleCount == 0 || a->sampleCount == 0)
+            continue;
+        AngleComparison row;
+        row.channel = b.channel;
+        row.before = b;
+        row.after = *a;
+        row.rangeChangeDeg = a->rangeDeg() - b.rangeDeg();
+        if (b.rangeDeg() > 0.0)
+            row.rangeChangePercent = 100.0 * row.rangeChangeDeg / b.rangeDeg();
+        row.minChangeDeg = a->minDeg.value_or(0.0) - b.minDeg.value_or(0.0);
+        row.maxChangeDeg = a->maxDeg.value_or(0.0) - b.maxDeg.value_or(0.0);
+        comparison.angles.push_back(std::move(row));
+    }
+    if (Result<void> r = m_impl->audit(
+            u"view"_s, before->patientId,
+            u"comparison of sessions %1 and %2"_s.arg(beforeSessionId).arg(afterSessionId));
+        !r)
+        return tl::unexpected(r.error());
+    return comparison;
+}
+
+Result<std::vector<TrendPoint>> Database::angleTrend(std::int64_t patientId,
+                                                     const QString& channel) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the trend of %1"_s.arg(channel),
+        u"SELECT s.id, s.started_at_utc, s.kind, "_s + kSummaryColumns +
+            u" FROM sessions s JOIN range_summaries r ON r.session_id = s.id "
+            u"WHERE s.patient_id = ? AND r.angle = ? AND r.sample_count > 0 "
+            u"ORDER BY s.started_at_utc, s.id"_s,
+        {sqlInteger(patientId), channel});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<TrendPoint> trend;
+    while (query->next()) {
+        TrendPoint point;
+        point.sessionId = query->value(0).toLongLong();
+        point.startedAtUtc = detail::utcFromText(query->value(1).toString());
+        (void)sessionKindFromKey(query->value(2).toString(), point.kind);
+        point.summary = summaryFromRow(*query, 3);
+        trend.push_back(std::move(point));
+    }
+    query->finish();
+    if (Result<void> r = m_impl->audit(u"view"_s, patientId, u"trend of %1"_s.arg(channel)); !r)
+        return tl::unexpected(r.error());
+    return trend;
+}
+
+Result<PatientExport> Database::exportPatient(std::int64_t patientId, ExportPrivacy privacy) {
+    Result<QSqlQuery> query = m_impl->connection.run(u"read the patient"_s,
+                                                     u"SELECT "_s + kPatientColumns +
+                                                         u" FROM patients p WHERE p.id = ?"_s,
+                                                     {sqlInteger(patientId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    if (!query->next())
+        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
+    PatientExport result;
+    result.privacy = privacy;
+    result.patient = patientFromRow(*query);
+    query->finish();
+    Result<std::vector<SessionRecord>> sessions =
+        m_impl->loadSessions(u"s.patient_id = ?"_s, {sqlInteger(patientId)});
+    if (!sessions)
+        return tl::unexpected(sessions.error());
+    result.sessions = std::move(*sessions);
+    if (privacy == ExportPrivacy::Pseudonymised) {
+        // Free text may name the patient; only the clinic id and the measurements leave.
+        result.patient.displayName.clear();
+        result.patient.dateOfBirth = QDate();
+        result.patient.diagnosis.clear();
+        result.patient.notes.clear();
+        for (SessionRecord& s : result.sessions)
+            s.notes.clear();
+    }
+    if (Result<void> r =
+            m_impl->audit(u"export"_s, patientId,
+                          privacy == ExportPrivacy::Pseudonymised ? u"pseudonymised export"_s
+                                                                  : u"identified export"_s);
+        !r)
+        return tl::unexpected(r.error());
+    return result;
+}
+
+Result<std::vector<AuditEntry>> Database::auditLog(std::optional<std::int64_t> patientId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the audit log"_s,
+        u"SELECT id, at_utc, clinician, action, patient_id, patient_clinic_id, detail "
+        u"FROM audit_log"_s +
+            (patientId ? u" WHERE patient_id = ?"_s : QString()) + u" ORDER BY id DESC"_s,
+        patientId ? QVariantList{sqlInteger(*patientId)} : QVariantList{});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<AuditEntry> entries;
+    while (query->next()) {
+        AuditEntry entry;
+        entry.id = query->value(0).toLongLong();
+        entry.atUtc = detail::utcFromText(query->value(1).toString());
+        entry.clinician = query->value(2).toString();
+        entry.action = query->value(3).toString();
+        if (!query->value(4).isNull())
+            entry.patientId = query->value(4).toLongLong();
+        entry.patientClinicId = query->value(5).toString();
+        entry.detail = query->value(6).toString();
+        entries.push_back(std::move(entry));
+    }
+    return entries;
+}
+
+Result<QString> Database::integrityCheck() {
+    if (!m_impl->connection.isSqlite())
+        return u"ok"_s;
+    Result<QSqlQuery> query =
+        m_impl->connection.run(u"check the database's integrity"_s, u"PRAGMA integrity_check"_s);
+    if (!query)
+        return tl::unexpected(query.error());
+    QStringList lines;
+    while (query->next())
+        lines << query->value(0).toString();
+    return lines.join(u'\n');
 }
 
 } // namespace rehab::storage

@@ -1,4 +1,5 @@
-// The DDL of every schema version, as migration steps (see schema.h for the documented format).
+// The DDL of every schema version, as migration steps (see schema.h and docs/data-model.md).
+// Released steps never change: a file written by an older release must migrate exactly as it did.
 #include "schema.h"
 
 #include <array>
@@ -6,44 +7,177 @@
 namespace rehab::storage::schema {
 namespace {
 
-// Counts are NOT NULL and non-negative even though the core could never produce anything else: the
-// file outlives this program and may be edited by other tools.
+// Schema 1 (RehabMotion 0.1). Counts are NOT NULL and non-negative even though the core could never
+// produce anything else: the file outlives this program and may be edited by other tools.
 constexpr std::array<std::string_view, 4> kCreateVersion1 = {
     R"sql(CREATE TABLE patients (
-    id INTEGER PRIMARY KEY,
+    id {id},
     clinic_id TEXT NOT NULL UNIQUE,
     display_name TEXT NOT NULL,
     date_of_birth TEXT NULL,
-    height_m REAL NOT NULL,
+    height_m {real} NOT NULL,
     notes TEXT NOT NULL DEFAULT '',
     created_at_utc TEXT NOT NULL
 ))sql",
     R"sql(CREATE TABLE sessions (
-    id INTEGER PRIMARY KEY,
-    patient_id INTEGER NOT NULL REFERENCES patients(id) ON DELETE CASCADE,
+    id {id},
+    patient_id {int} NOT NULL REFERENCES patients(id) ON DELETE CASCADE,
     started_at_utc TEXT NOT NULL,
-    duration_s REAL NOT NULL,
+    duration_s {real} NOT NULL,
     kind TEXT NOT NULL
         CHECK (kind IN ('baseline', 'pre-treatment', 'post-treatment', 'follow-up')),
     exercise TEXT NOT NULL,
     source_description TEXT NOT NULL,
-    simulated INTEGER NOT NULL CHECK (simulated IN (0, 1))
+    simulated {int} NOT NULL CHECK (simulated IN (0, 1))
 ))sql",
     // The index serves sessionsOfPatient() (newest first) and the foreign key's ON DELETE CASCADE.
     R"sql(CREATE INDEX sessions_by_patient ON sessions (patient_id, started_at_utc))sql",
     R"sql(CREATE TABLE range_summaries (
-    session_id INTEGER NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
     angle TEXT NOT NULL,
-    sample_count INTEGER NOT NULL CHECK (sample_count >= 0),
-    min_deg REAL,
-    max_deg REAL,
-    out_of_range_count INTEGER NOT NULL CHECK (out_of_range_count >= 0),
+    sample_count {int} NOT NULL CHECK (sample_count >= 0),
+    min_deg {real},
+    max_deg {real},
+    out_of_range_count {int} NOT NULL CHECK (out_of_range_count >= 0),
     PRIMARY KEY (session_id, angle)
 ))sql",
 };
 
-constexpr std::array<MigrationStep, 1> kSteps = {
-    MigrationStep{0, kCreateVersion1},
+// Schema 2: the clinical data store. Only additions (ADD COLUMN, new tables), so that schema 1 data
+// stays where it was and the step is cheap on a large file.
+constexpr std::array<std::string_view, 24> kVersion2 = {
+    // Patients: the rest of the clinical record.
+    R"sql(ALTER TABLE patients ADD COLUMN sex TEXT NOT NULL DEFAULT 'unknown'
+    CHECK (sex IN ('unknown', 'female', 'male', 'diverse')))sql",
+    R"sql(ALTER TABLE patients ADD COLUMN weight_kg {real} NULL)sql",
+    R"sql(ALTER TABLE patients ADD COLUMN affected_side TEXT NOT NULL DEFAULT 'unknown'
+    CHECK (affected_side IN ('unknown', 'left', 'right', 'both', 'none')))sql",
+    R"sql(ALTER TABLE patients ADD COLUMN diagnosis TEXT NOT NULL DEFAULT '')sql",
+    // Sessions: who, notes, state of the recording. Schema 1 sessions were stored when complete.
+    R"sql(ALTER TABLE sessions ADD COLUMN clinician TEXT NOT NULL DEFAULT '')sql",
+    R"sql(ALTER TABLE sessions ADD COLUMN notes TEXT NOT NULL DEFAULT '')sql",
+    R"sql(ALTER TABLE sessions ADD COLUMN status TEXT NOT NULL DEFAULT 'complete'
+    CHECK (status IN ('recording', 'complete', 'interrupted')))sql",
+    R"sql(ALTER TABLE sessions ADD COLUMN sample_rate_hz {real} NULL)sql",
+    // "<host>:<pid>" of the process writing a session still "recording", and the time of its last
+    // commit: how the next open tells a crashed recording from one still running elsewhere.
+    R"sql(ALTER TABLE sessions ADD COLUMN recorder TEXT NULL)sql",
+    R"sql(ALTER TABLE sessions ADD COLUMN last_commit_utc TEXT NULL)sql",
+    R"sql(CREATE INDEX sessions_by_status ON sessions (status))sql",
+    // Summaries: share of the Table 1 range and time outside it.
+    R"sql(ALTER TABLE range_summaries ADD COLUMN share_of_normal_range {real} NULL)sql",
+    R"sql(ALTER TABLE range_summaries ADD COLUMN out_of_range_s {real} NULL)sql",
+    // Sensor calibrations per node; the history is kept. `data` is JSON (docs/data-model.md).
+    R"sql(CREATE TABLE node_calibrations (
+    id {id},
+    node_key TEXT NOT NULL CHECK (node_key <> ''),
+    calibrated_at_unix_ms {int} NOT NULL,
+    stored_at_utc TEXT NOT NULL,
+    data TEXT NOT NULL
+))sql",
+    R"sql(CREATE INDEX node_calibrations_by_node
+    ON node_calibrations (node_key, calibrated_at_unix_ms))sql",
+    // The node-to-segment setup of a session, with the calibrations used.
+    R"sql(CREATE TABLE session_nodes (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    node_id {int} NOT NULL CHECK (node_id >= 0 AND node_id <= 65535),
+    node_key TEXT NOT NULL,
+    segment TEXT NOT NULL,
+    calibration_id {int} NULL REFERENCES node_calibrations(id) ON DELETE SET NULL,
+    posture_qw {real} NULL,
+    posture_qx {real} NULL,
+    posture_qy {real} NULL,
+    posture_qz {real} NULL,
+    PRIMARY KEY (session_id, node_id)
+))sql",
+    // Raw samples: one compressed blob per node and commit (at most 1 s of session time).
+    R"sql(CREATE TABLE sample_chunks (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    node_id {int} NOT NULL,
+    chunk_index {int} NOT NULL,
+    start_time_s {real} NOT NULL,
+    end_time_s {real} NOT NULL,
+    sample_count {int} NOT NULL CHECK (sample_count > 0),
+    data {blob} NOT NULL,
+    PRIMARY KEY (session_id, node_id, chunk_index)
+))sql",
+    R"sql(CREATE TABLE recording_gaps (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    node_id {int} NOT NULL,
+    from_s {real} NOT NULL,
+    to_s {real} NOT NULL
+))sql",
+    R"sql(CREATE INDEX recording_gaps_by_session ON recording_gaps (session_id, node_id))sql",
+    // Derived joint angles: one compressed blob per channel and commit.
+    R"sql(CREATE TABLE angle_chunks (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    channel TEXT NOT NULL,
+    chunk_index {int} NOT NULL,
+    start_time_s {real} NOT NULL,
+    end_time_s {real} NOT NULL,
+    sample_count {int} NOT NULL CHECK (sample_count > 0),
+    data {blob} NOT NULL,
+    PRIMARY KEY (session_id, channel, chunk_index)
+))sql",
+    R"sql(CREATE TABLE markers (
+    id {id},
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    time_s {real} NOT NULL,
+    label TEXT NOT NULL,
+    created_at_utc TEXT NOT NULL
+))sql",
+    R"sql(CREATE INDEX markers_by_session ON markers (session_id, time_s))sql",
+    // The audit log outlives the patients it names: no foreign key, and only the clinic id.
+    R"sql(CREATE TABLE audit_log (
+    id {id},
+    at_utc TEXT NOT NULL,
+    clinician TEXT NOT NULL,
+    action TEXT NOT NULL
+        CHECK (action IN ('view', 'export', 'delete', 'create', 'update', 'recover')),
+    patient_id {int} NULL,
+    patient_clinic_id TEXT NOT NULL DEFAULT '',
+    detail TEXT NOT NULL DEFAULT ''
+))sql",
+    R"sql(CREATE INDEX audit_log_by_patient ON audit_log (patient_id, id))sql",
+};
+
+// Full-text search over patients: SQLite's FTS5 as an external-content index kept in step by
+// triggers (the patients table stays the only copy of the text).
+constexpr std::array<std::string_view, 5> kVersion2Sqlite = {
+    R"sql(CREATE VIRTUAL TABLE patients_fts USING fts5(
+    clinic_id, display_name, diagnosis, notes,
+    content='patients', content_rowid='id', tokenize='unicode61'))sql",
+    R"sql(CREATE TRIGGER patients_fts_insert AFTER INSERT ON patients BEGIN
+    INSERT INTO patients_fts (rowid, clinic_id, display_name, diagnosis, notes)
+    VALUES (new.id, new.clinic_id, new.display_name, new.diagnosis, new.notes);
+END)sql",
+    R"sql(CREATE TRIGGER patients_fts_delete AFTER DELETE ON patients BEGIN
+    INSERT INTO patients_fts (patients_fts, rowid, clinic_id, display_name, diagnosis, notes)
+    VALUES ('delete', old.id, old.clinic_id, old.display_name, old.diagnosis, old.notes);
+END)sql",
+    R"sql(CREATE TRIGGER patients_fts_update AFTER UPDATE ON patients BEGIN
+    INSERT INTO patients_fts (patients_fts, rowid, clinic_id, display_name, diagnosis, notes)
+    VALUES ('delete', old.id, old.clinic_id, old.display_name, old.diagnosis, old.notes);
+    INSERT INTO patients_fts (rowid, clinic_id, display_name, diagnosis, notes)
+    VALUES (new.id, new.clinic_id, new.display_name, new.diagnosis, new.notes);
+END)sql",
+    // Index the patients a schema 1 file already holds.
+    R"sql(INSERT INTO patients_fts (patients_fts) VALUES ('rebuild'))sql",
+};
+
+// PostgreSQL searches with to_tsvector('simple', ...) over the text with ASCII punctuation made
+// blanks, so that "P-2026-0107" has the words p, 2026 and 0107 as in SQLite's unicode61 tokenizer
+// (PostgreSQL's own parser would read "-0107" as a signed number). The expression must stay the one
+// database.cpp searches with, or the index is not used.
+constexpr std::array<std::string_view, 1> kVersion2Postgres = {
+    R"sql(CREATE INDEX patients_text_search ON patients USING GIN (to_tsvector('simple',
+    regexp_replace(clinic_id || ' ' || display_name || ' ' || diagnosis || ' ' || notes,
+                   '[[:punct:][:space:]]+', ' ', 'g'))))sql",
+};
+
+constexpr std::array<MigrationStep, 2> kSteps = {
+    MigrationStep{0, kCreateVersion1, {}, {}},
+    MigrationStep{1, kVersion2, kVersion2Sqlite, kVersion2Postgres},
 };
 
 static_assert(kSteps.size() == kCurrentVersion, "one migration step per schema version");

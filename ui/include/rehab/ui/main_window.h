@@ -8,6 +8,7 @@
 #include "rehab/storage/database.h"
 
 #include <QMainWindow>
+#include <QPointer>
 #include <QTimer>
 #include <cstdint>
 #include <functional>
@@ -18,12 +19,15 @@ QT_BEGIN_NAMESPACE
 class QAction;
 class QComboBox;
 class QLabel;
+class QMenu;
 class QTableWidget;
 QT_END_NAMESPACE
 
 namespace rehab::ui {
 
 class AngleChart;
+class MagCalibrationDialog;
+class NodePanel;
 class SkeletonView;
 
 class MainWindow : public QMainWindow {
@@ -42,6 +46,9 @@ public:
     QAction* newPatientAction() const { return m_newPatientAction; }
     QAction* recordAction() const { return m_recordAction; }
     QAction* stopAction() const { return m_stopAction; }
+    NodePanel* nodePanel() const { return m_nodePanel; }
+    /// The open magnetometer calibration dialog, if any.
+    MagCalibrationDialog* magCalibrationDialog() const;
     /// Frames drawn so far (display side).
     std::uint64_t displayedFrameCount() const { return m_displayedFrames; }
 
@@ -59,6 +66,10 @@ public Q_SLOTS:
     void startRecording();
     void stopRecording();
     void exportSelectedSession();
+    /// Opens the (non-modal) magnetometer calibration of the node; raises the open one instead if
+    /// a calibration is already running.
+    void openMagCalibration(rehab::motion::NodeId nodeId, const QString& nodeKey,
+                            const QString& nodeLabel);
 
 private:
     void buildActions();
@@ -70,6 +81,7 @@ private:
     void updateActions();
     void showError(const QString& message);
     void showAbout();
+    void storeTrackedCalibrations();
 
     session::SessionController& m_controller;
     storage::Database& m_database;
@@ -94,6 +106,9 @@ private:
     QAction* m_recordAction = nullptr;
     QAction* m_stopAction = nullptr;
     QAction* m_exportAction = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    NodePanel* m_nodePanel = nullptr;
+    QPointer<MagCalibrationDialog> m_magDialog;
 };
 
 } // namespace rehab::ui

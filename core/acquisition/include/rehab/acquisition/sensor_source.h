@@ -3,6 +3,7 @@
 // this.
 #pragma once
 
+#include "rehab/acquisition/node_status.h"
 #include "rehab/motion/body_model.h"
 #include "rehab/motion/imu_sample.h"
 
@@ -41,6 +42,10 @@ public:
 
     SourceState state() const { return m_state; }
 
+    /// A snapshot of every node's link state and packet loss; safe to call from the UI thread
+    /// at display rate. Sources without links (replay) return an empty list.
+    virtual NodeStatusList nodeStatus() const { return {}; }
+
 public Q_SLOTS:
     /// Starts streaming; samplesReady follows on this object's thread. Errors go to errorOccurred.
     virtual void start() = 0;
@@ -50,6 +55,8 @@ Q_SIGNALS:
     void samplesReady(const rehab::acquisition::SampleBatch& batch);
     void stateChanged(rehab::acquisition::SourceState state);
     void errorOccurred(const QString& message);
+    /// Some node's status changed (state, or its loss figures moved on); poll nodeStatus().
+    void nodeStatusChanged();
 
 protected:
     void setState(SourceState state);

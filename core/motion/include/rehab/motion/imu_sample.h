@@ -22,6 +22,13 @@ using NodeId = std::uint16_t;
 struct NodeSample {
     NodeId nodeId = 0;
     ImuSample sample;
+    /// Set by the acquisition timeline: this sample was never measured. It fills a short gap
+    /// (<= 50 ms) by linear interpolation of the neighbouring readings (docs/protocol.md,
+    /// "Timeline"). Stores and curves must keep it apart from measured samples.
+    bool interpolated = false;
+    /// Set by the acquisition timeline on the first measured sample after a gap too long to fill:
+    /// the curve breaks before it, nothing was invented in between.
+    bool afterGap = false;
 };
 
 } // namespace rehab::motion

@@ -1,16 +1,89 @@
-// A first nine-axis orientation filter: exact gyroscope integration corrected towards the inclination
-// seen by the accelerometer and the heading seen by the magnetometer (a complementary filter in the
-// spirit of the paper's §3.2 Step 4). The heading correction is a rotation about the vertical only, so
-// the magnetometer never tilts the inclination. The fusion work (issue 4) deepens it.
+// Orientation filters: the interface through which the rest of the program uses any of them, the
+// factory that makes one by name, and the simple complementary filter of the walking skeleton
+// (exact gyroscope integration corrected towards the inclination seen by the accelerometer and the
+// heading seen by the magnetometer; the heading correction turns about the vertical only, so the
+// magnetometer never tilts the inclination).
 //
-// The estimate is q_WorldFromSensor with the world frame East-North-Up.
+// The filters: "default" (DefaultOrientationFilter, default_orientation_filter.h: bias estimation,
+// inertial-frame accelerometer filtering, magnetic disturbance rejection), "paper" (the paper's
+// §3.2 adaptive complementary filter, paper_orientation_filter.h), "complementary" (the filter
+// below) and "gyro" (gyroscope integration from an FQA start, a baseline).
+//
+// Every estimate is q_WorldFromSensor with the world frame East-North-Up.
 #pragma once
 
 #include "rehab/motion/imu_sample.h"
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
 
 namespace rehab::motion {
+
+enum class FilterKind : std::uint8_t { Default, Paper, Complementary, Gyro };
+
+/// "default", "paper", "complementary", "gyro".
+std::string_view filterKindName(FilterKind kind);
+/// The kind named `name` (as filterKindName writes it), or nullopt.
+std::optional<FilterKind> filterKindFromName(std::string_view name);
+/// Every kind, in the order above.
+std::span<const FilterKind> allFilterKinds();
+
+/// What a filter did with the last sample, for display and tests. Filters fill what they have.
+struct FusionDiagnostics {
+    /// The accelerometer was not used (its norm or the angular rate said linear acceleration).
+    bool accRejected = false;
+    /// The magnetometer was not used because its field disagreed with the reference (norm or dip).
+    bool magDisturbed = false;
+    /// The node was detected at rest (the default filter then estimates the gyro bias).
+    bool atRest = false;
+    /// Share of the accelerometer/magnetometer attitude blended in at the last update, in [0, 1].
+    double accWeight = 0.0;
+    double magWeight = 0.0;
+    /// The filter's current estimate of the gyroscope bias (zero for filters without one).
+    Eigen::Vector3d gyrBiasRadPerS = Eigen::Vector3d::Zero();
+};
+
+/// The interface of every orientation filter. update() never allocates, locks or logs; a sample
+/// with a non-finite value or a dtS that is not a positive finite number is ignored and leaves the
+/// state exactly as it was.
+class OrientationFilter {
+public:
+    virtual ~OrientationFilter() = default;
+
+    virtual FilterKind kind() const = 0;
+    /// Forgets the state; the next usable sample initialises the filter again.
+    virtual void reset() = 0;
+    /// Advances the estimate by one sample taken dtS after the previous one (the first sample's
+    /// dtS only needs to be positive).
+    virtual void update(const ImuSample& sample, double dtS) = 0;
+    /// The current estimate; identity until isInitialised().
+    virtual Eigen::Quaterniond qWorldFromSensor() const = 0;
+    virtual bool isInitialised() const = 0;
+    /// False for six-axis mode: the heading is then relative to an arbitrary start and drifts
+    /// slowly, so only inclinations (and rotations of one node relative to its own start) mean
+    /// anything; joint angles between two such nodes have an unobserved heading part.
+    virtual bool usesMagnetometer() const = 0;
+    virtual FusionDiagnostics diagnostics() const = 0;
+
+    /// Whether the heading is absolute (referenced to magnetic north): the same as
+    /// usesMagnetometer(), named for callers that ask what they can trust.
+    bool headingIsObservable() const { return usesMagnetometer(); }
+};
+
+/// A filter of the given kind with its default parameters, nine-axis or six-axis.
+std::unique_ptr<OrientationFilter> makeOrientationFilter(FilterKind kind, bool useMagnetometer);
+
+/// Runs `filter` over `samples` from its current state and returns one estimate per sample
+/// (NaN while the filter is not yet initialised). dt is the difference of successive timeS; the
+/// first sample's dt is `firstDtS`.
+std::vector<Eigen::Quaterniond> runOrientationFilter(OrientationFilter& filter,
+                                                     std::span<const ImuSample> samples,
+                                                     double firstDtS);
 
 struct ComplementaryFilterParams {
     /// Time constant of the inclination correction: errors decay as exp(-t / tau).
@@ -21,6 +94,8 @@ struct ComplementaryFilterParams {
     double accRejectionMPerS2 = 1.5;
     /// The magnetometer is ignored while its horizontal part is weaker than this.
     double minHorizontalFieldMicroT = 5.0;
+    /// False: six-axis mode, no heading correction, heading starts at zero.
+    bool useMagnetometer = true;
 };
 
 struct ComplementaryFilterDiagnostics {

@@ -1,4 +1,6 @@
-// The live pipeline: sensor samples -> orientation fusion per node -> segment orientations ->
+// The live pipeline: sensor samples -> calibration per node (NodeCalibrator: stored acc/mag
+// corrections, tracked gyroscope bias, jitter filter) -> orientation fusion per node (any
+// OrientationFilter, the default filter unless configured otherwise) -> segment orientations ->
 // forward kinematics -> joint angles, published into a PipelineOutput. It is a QObject so that it
 // can live on a worker thread and receive batches through queued connections, but processBatch()
 // itself is plain computation and is called directly by the tests.
@@ -6,28 +8,64 @@
 
 #include "rehab/acquisition/sensor_source.h"
 #include "rehab/motion/body_model.h"
+#include "rehab/motion/node_calibrator.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/session/pipeline_output.h"
 
 #include <QObject>
 #include <array>
+#include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
 namespace rehab::session {
+
+/// One node's stored calibration, by node id.
+struct NodeCalibrationEntry {
+    motion::NodeId nodeId = 0;
+    motion::SensorCalibration calibration;
+};
+
+struct PipelineSettings {
+    motion::FilterKind filterKind = motion::FilterKind::Default;
+    /// False: six-axis fusion (the heading is not observable).
+    bool useMagnetometer = true;
+    /// Nodes without an entry start from an empty calibration keyed "node-<id>".
+    std::vector<NodeCalibrationEntry> calibrations;
+};
 
 class Pipeline : public QObject {
     Q_OBJECT
 public:
     explicit Pipeline(std::shared_ptr<PipelineOutput> output, QObject* parent = nullptr);
 
-    /// Sets which node sits on which segment and the subject's body; resets every filter and the
-    /// output. Nodes on the same segment: the first one wins. Returns false (and keeps the previous
-    /// setup) for an invalid body height.
+    /// Sets which node sits on which segment, the subject's body, the filter and each node's
+    /// calibration; resets every calibrator, filter and the output. Nodes on the same segment: the
+    /// first one wins. Everything the per-sample path needs is allocated here. Returns false (and
+    /// keeps the previous setup) for an invalid body height or sample rate.
     bool configure(const std::vector<acquisition::NodeDescriptor>& nodes, double sampleRateHz,
-                   double subjectHeightM);
+                   double subjectHeightM, const PipelineSettings& settings = {});
+
+    /// Replaces one configured node's calibration from the next sample (the tracked bias and the
+    /// calibrator's filter restart; the orientation filter keeps its state). False for a node that
+    /// is not configured.
+    bool setNodeCalibration(motion::NodeId nodeId, const motion::SensorCalibration& calibration);
+    /// Replaces one node's magnetometer calibration, keeping the tracked bias and filter state.
+    bool setMagCalibration(motion::NodeId nodeId, const motion::MagCalibration& mag);
+    /// Every configured node's calibration with the gyroscope bias tracked so far, in node order.
+    /// Republished by processBatch() at most once a second of wall time, and at once by
+    /// configure() and the setters. Safe to call from any thread.
+    std::vector<motion::SensorCalibration> calibrationSnapshot() const;
+    /// Publishes the snapshot now (pipeline thread; allocates nothing once configured).
+    void publishCalibrationSnapshot();
+
+    /// The orientation filter of a configured node (nullptr otherwise); for tests and displays on
+    /// the pipeline thread.
+    const motion::OrientationFilter* filterOf(motion::NodeId nodeId) const;
+    const PipelineSettings& settings() const { return m_settings; }
 
     /// Starts accumulating the range of motion of every angle; clears any previous accumulation.
     void beginRecording();
@@ -37,6 +75,14 @@ public:
 
     /// Samples with unknown node ids or going backwards in time for their node are dropped and
     /// counted.
+    ///
+    /// Frames: samples whose times lie within half a sample period of the first sample of the
+    /// frame make one frame (nodes with their own drifting clocks never report exactly the same
+    /// time). A frame is finished when every node has contributed, when a node contributes a
+    /// second time, or when a sample comes half a period or more after the frame's first; a frame
+    /// still open at the end of a batch stays open for the next batch unless complete. The frame's
+    /// time is its latest sample's. A sample flagged afterGap is integrated over one nominal
+    /// period, not over the gap.
     std::uint64_t droppedSampleCount() const { return m_droppedSamples; }
 
 public Q_SLOTS:
@@ -46,12 +92,17 @@ private:
     struct NodeState {
         motion::NodeId nodeId = 0;
         motion::Segment segment = motion::Segment::Pelvis;
-        motion::ComplementaryFilter filter;
+        std::optional<motion::NodeCalibrator> calibrator;
+        std::unique_ptr<motion::OrientationFilter> filter;
         std::optional<double> lastTimeS;
+        bool inOpenFrame = false;
     };
 
     NodeState* findNode(motion::NodeId id);
+    const NodeState* findNode(motion::NodeId id) const;
+    motion::NodeCalibratorParams calibratorParams() const;
     void finishFrame(double timeS);
+    void closeOpenFrame();
     motion::Pose assemblePose(double timeS) const;
 
     std::shared_ptr<PipelineOutput> m_output;
@@ -63,6 +114,16 @@ private:
     double m_pelvisHeightM = 0.0;
     std::uint64_t m_frameSequence = 0;
     std::uint64_t m_droppedSamples = 0;
+    PipelineSettings m_settings;
+    // The frame being gathered: its first and latest sample times and how many nodes are in it.
+    std::optional<double> m_openFrameStartS;
+    double m_openFrameLatestS = 0.0;
+    std::size_t m_openFrameNodeCount = 0;
+    // The calibration snapshot for other threads; its strings are sized in configure(), so the
+    // periodic refresh only copies numbers.
+    mutable std::mutex m_snapshotMutex;
+    std::vector<motion::SensorCalibration> m_snapshot;
+    std::chrono::steady_clock::time_point m_nextSnapshot;
     bool m_recording = false;
     motion::RangeAccumulator m_range;
     LiveFrame m_frame; // reused for every frame so the hot path does not allocate

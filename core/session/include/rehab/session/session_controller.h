@@ -4,13 +4,17 @@
 #pragma once
 
 #include "rehab/acquisition/sensor_source.h"
+#include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/sensor_calibration.h"
 #include "rehab/session/pipeline_output.h"
+#include "rehab/storage/recording_writer.h"
 
 #include <QDateTime>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
+#include <QTimer>
 #include <memory>
 #include <vector>
 
@@ -22,6 +26,10 @@ struct RecordingSummary {
     QDateTime startedAtUtc;
     double durationS = 0.0;
     std::vector<motion::RangeSummary> ranges; ///< every angle channel, in AngleChannel order
+    /// The session the recording writer stored (0 when recording without a writer, or failed).
+    std::int64_t storedSessionId = 0;
+    /// Why the writer could not store all of it (empty when it did).
+    QString storageError;
 };
 
 class SessionController : public QObject {
@@ -33,9 +41,36 @@ public:
                       QObject* parent = nullptr);
     ~SessionController() override;
 
+    /// The source; its samplesReady, nodeStatusChanged and errorOccurred signals are reachable
+    /// through it.
     const acquisition::SensorSource& source() const { return *m_source; }
     std::shared_ptr<const PipelineOutput> output() const { return m_output; }
     double subjectHeightM() const { return m_subjectHeightM; }
+
+    /// The one rule that names a node for calibration storage and the UI: "sim-<id>" for a node of
+    /// a simulated source, otherwise the node's NodeDescriptor label (the device's identity, e.g.
+    /// its Bluetooth name or address), or "node-<id>" when that label is empty. Empty for an id
+    /// the source does not declare.
+    static QString nodeKeyOf(const acquisition::SensorSource& source, motion::NodeId nodeId);
+
+    /// Hands the pipeline the stored calibration of its nodes, matched to nodes by nodeKey
+    /// (nodeKeyOf); calibrations of unknown keys are ignored, nodes without one keep theirs.
+    /// Call before or during streaming; applies from the next sample. Resets the tracked bias of
+    /// the nodes it replaces.
+    void setNodeCalibrations(const std::vector<rehab::motion::SensorCalibration>& calibrations);
+    /// Replaces one node's magnetometer calibration (after a recalibration) keeping its bias and
+    /// filter state; from the next sample.
+    void setMagCalibration(rehab::motion::NodeId nodeId, const rehab::motion::MagCalibration& mag);
+    /// Every configured node's calibration with the gyroscope bias tracked so far, in node order.
+    /// A snapshot that the pipeline republishes at most once a second (and at every
+    /// reconfiguration); safe to call from any thread.
+    std::vector<rehab::motion::SensorCalibration> currentCalibrations() const;
+
+    /// Which orientation filter every node runs, nine-axis (magnetometer) or six-axis; reconfigures
+    /// the pipeline (filters restart). Refused (false) while recording.
+    bool setOrientationFilter(rehab::motion::FilterKind kind, bool useMagnetometer);
+    rehab::motion::FilterKind orientationFilterKind() const { return m_filterKind; }
+    bool usesMagnetometer() const { return m_useMagnetometer; }
 
     /// Starts the source streaming into the pipeline.
     void start();
@@ -45,7 +80,9 @@ public:
     /// The subject's height sets the segment lengths; refuses heights outside 0.5-2.5 m.
     bool setSubjectHeight(double heightM);
 
-    void startRecording();
+    /// Starts recording. With a started writer, the source's raw samples and the pipeline's angle
+    /// frames go through it into the database while recording; stopRecording() finishes it.
+    void startRecording(std::unique_ptr<storage::RecordingWriter> writer = nullptr);
     /// Ends the recording and returns its summary (empty ranges if nothing was recording).
     RecordingSummary stopRecording();
     bool isRecording() const { return m_recording; }
@@ -55,18 +92,31 @@ public:
 Q_SIGNALS:
     void recordingChanged(bool recording);
     void errorOccurred(const QString& message);
+    /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
+    void recordingFailed(const QString& message);
 
 private:
     bool configurePipeline(double subjectHeightM);
+    bool configurePipeline(double subjectHeightM, motion::FilterKind kind, bool useMagnetometer);
+    void feedAnglesToWriter();
 
     std::unique_ptr<acquisition::SensorSource> m_source;
     std::shared_ptr<PipelineOutput> m_output;
+    motion::FilterKind m_filterKind = motion::FilterKind::Default;
+    bool m_useMagnetometer = true;
+    /// Calibrations handed in by setNodeCalibrations, kept so a reconfiguration keeps them.
+    std::vector<motion::SensorCalibration> m_storedCalibrations;
     QThread m_pipelineThread;
     Pipeline* m_pipeline = nullptr; // lives on m_pipelineThread
     double m_subjectHeightM = 1.75;
     bool m_recording = false;
     QDateTime m_recordingStartUtc;
     QElapsedTimer m_recordingClock;
+    std::unique_ptr<storage::RecordingWriter> m_writer;
+    QMetaObject::Connection m_samplesToWriter;
+    QTimer m_angleFeedTimer;
+    std::uint64_t m_angleFeedCursor = 0;
+    std::vector<AngleSample> m_angleFeedScratch;
 };
 
 } // namespace rehab::session

@@ -1,18 +1,22 @@
-// The workstation's database: opens or creates an SQLite file with a versioned schema and stores
-// patients and the joint-angle summaries of their sessions. No QtSql type appears in this header.
+// The workstation's clinical data store: opens (creating or migrating) an SQLite file or a
+// PostgreSQL database with a versioned schema and keeps patients, sessions with their summaries,
+// recordings, node calibrations and the audit log. No QtSql type appears in this header.
 #pragma once
 
 #include "rehab/motion/result.h"
+#include "rehab/storage/connection_settings.h"
 #include "rehab/storage/records.h"
 
 #include <QString>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace rehab::storage {
 
-/// A Database must be used from the thread that opened it (a QtSql rule).
+/// A Database must be used from the thread that opened it (a QtSql rule). Every method that shows
+/// a patient's data, exports or deletes it writes an audit entry with the time and clinician().
 class Database {
 public:
     /// The schema version this program writes.
@@ -20,28 +24,92 @@ public:
     /// <AppDataLocation>/rehabmotion.sqlite (QStandardPaths), e.g. ~/.local/share/RehabMotion/.
     static QString defaultFilePath();
 
-    /// Opens the database file, creating it (and its folder) with the current schema if it does not
-    /// exist. A file that is not a RehabMotion database, or one written by a newer program, is
-    /// refused with a message and left untouched.
+    /// Opens the SQLite file, creating it (and its folder, mode 0600) with the current schema if it
+    /// does not exist; see open(const ConnectionSettings&).
     static Result<std::unique_ptr<Database>> open(const QString& filePath);
+    /// Opens the database. An older schema is migrated forward, after writing a backup copy of an
+    /// SQLite file (backupFilePath()). A database that is not RehabMotion's, or one written by a
+    /// newer program, is refused with a message and left untouched. Sessions left "recording" by a
+    /// writer that no longer runs are marked interrupted (recoveredSessionIds()).
+    static Result<std::unique_ptr<Database>> open(const ConnectionSettings& settings);
 
     ~Database();
     Database(const Database&) = delete;
     Database& operator=(const Database&) = delete;
 
+    const ConnectionSettings& settings() const;
+    /// The SQLite file, or the description of the PostgreSQL connection.
     QString filePath() const;
     int schemaVersion() const;
+    /// The backup written before this open migrated an SQLite file; empty if none was needed.
+    QString backupFilePath() const;
+    /// Sessions this open found left "recording" by a dead writer and marked interrupted.
+    const std::vector<std::int64_t>& recoveredSessionIds() const;
 
+    /// The name written into audit entries; defaults to the operating system's user name.
+    void setClinician(const QString& clinician);
+    QString clinician() const;
+
+    // Patients -------------------------------------------------------------------------------
     /// Validates and stores a new patient; returns its id. Refuses an empty clinic id or name, a
-    /// duplicate clinic id, or a height outside 0.5-2.5 m, with a message naming the field.
+    /// duplicate clinic id, a height outside 0.5-2.5 m, a weight outside 2-400 kg, or a date of
+    /// birth in the future or before 1900, with a message naming the field.
     Result<std::int64_t> addPatient(const PatientRecord& patient);
-    Result<std::vector<PatientRecord>> patients() const;
-    Result<PatientRecord> patient(std::int64_t id) const;
+    /// Validates as addPatient() and replaces the stored fields of patient.id.
+    Result<void> updatePatient(const PatientRecord& patient);
+    /// The list of patients (no audit entry: the list shows who exists, not their data).
+    Result<std::vector<PatientRecord>> patients();
+    /// One patient's record (audited as a view).
+    Result<PatientRecord> patient(std::int64_t id);
+    /// Patients whose clinic id, name, diagnosis or notes contain words starting with every word
+    /// of `text` (case-insensitive), best match first; an empty text finds nobody.
+    Result<std::vector<PatientRecord>> searchPatients(const QString& text);
+    /// What deletePatient() would delete.
+    Result<DeletionPreview> deletionPreview(std::int64_t patientId);
+    /// Deletes the patient and all of their sessions, recordings and markers; returns what was
+    /// deleted. The audit entry keeps the clinic id (and nothing else of the patient).
+    Result<DeletionPreview> deletePatient(std::int64_t patientId);
 
-    /// Stores a session with its range summaries in one transaction; returns its id.
+    // Sessions -------------------------------------------------------------------------------
+    /// Stores a complete session with its setup and range summaries in one transaction; returns
+    /// its id. (A recorded session is stored by RecordingWriter instead.)
     Result<std::int64_t> addSession(const SessionRecord& session);
-    /// A patient's sessions, newest first, with their range summaries.
-    Result<std::vector<SessionRecord>> sessionsOfPatient(std::int64_t patientId) const;
+    /// A patient's sessions, newest first, with setup and summaries (audited as a view).
+    Result<std::vector<SessionRecord>> sessionsOfPatient(std::int64_t patientId);
+    Result<SessionRecord> session(std::int64_t sessionId);
+
+    // Node calibrations ----------------------------------------------------------------------
+    /// Stores a node's calibration (history is kept); returns its id. Refuses an empty node key.
+    Result<std::int64_t> addNodeCalibration(const motion::SensorCalibration& calibration);
+    /// The newest calibration of the node (by calibratedAtUnixMs), if any.
+    Result<std::optional<StoredCalibration>> latestNodeCalibration(const QString& nodeKey);
+    /// All of the node's calibrations, newest first.
+    Result<std::vector<StoredCalibration>> nodeCalibrationHistory(const QString& nodeKey);
+    Result<StoredCalibration> nodeCalibration(std::int64_t calibrationId);
+
+    // Recordings (audited as views) ----------------------------------------------------------
+    /// The raw samples of one node in time order (times to the microsecond, values as float32).
+    Result<std::vector<motion::NodeSample>> rawSamples(std::int64_t sessionId,
+                                                       motion::NodeId nodeId);
+    Result<std::vector<NodeRecordingInfo>> recordingInfo(std::int64_t sessionId);
+    Result<std::vector<RecordingGap>> recordingGaps(std::int64_t sessionId);
+    Result<AngleSeries> angleSeries(std::int64_t sessionId, const QString& channel);
+    Result<std::vector<Marker>> markers(std::int64_t sessionId);
+
+    // Queries for the UI and reports ---------------------------------------------------------
+    /// Per angle measured in both: before, after, change in degrees and percent.
+    Result<SessionComparison> compareSessions(std::int64_t beforeSessionId,
+                                              std::int64_t afterSessionId);
+    /// One angle over all of a patient's sessions, oldest first (sessions without it left out).
+    Result<std::vector<TrendPoint>> angleTrend(std::int64_t patientId, const QString& channel);
+    /// The patient and their sessions for an export (audited as an export).
+    Result<PatientExport> exportPatient(std::int64_t patientId, ExportPrivacy privacy);
+    /// Audit entries, newest first; of one patient when patientId is given.
+    Result<std::vector<AuditEntry>> auditLog(std::optional<std::int64_t> patientId = std::nullopt);
+
+    /// SQLite: PRAGMA integrity_check ("ok" when sound). PostgreSQL: "ok" (the server keeps its
+    /// own integrity).
+    Result<QString> integrityCheck();
 
 private:
     struct Impl;

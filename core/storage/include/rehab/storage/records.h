@@ -1,22 +1,42 @@
-// The clinical records the workstation keeps: patients and their measured sessions.
+// The clinical records the workstation keeps: patients, their measured sessions (with the node
+// setup, calibrations, summaries, markers), the sensor calibrations of the nodes, and the audit
+// log. Plain value types: no QtSql type appears here.
 #pragma once
 
+#include "rehab/motion/imu_sample.h"
 #include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/sensor_calibration.h"
 
 #include <QDate>
 #include <QDateTime>
 #include <QString>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace rehab::storage {
 
+enum class Sex : std::uint8_t { Unknown, Female, Male, Diverse };
+enum class AffectedSide : std::uint8_t { Unknown, Left, Right, Both, None };
+
+/// "unknown", "female", "male", "diverse": the spelling stored in the database.
+QString sexKey(Sex sex);
+bool sexFromKey(const QString& key, Sex& sex);
+/// "unknown", "left", "right", "both", "none".
+QString affectedSideKey(AffectedSide side);
+bool affectedSideFromKey(const QString& key, AffectedSide& side);
+
 struct PatientRecord {
-    std::int64_t id = 0;   ///< database key; 0 until stored
-    QString clinicId;      ///< the clinic's own identifier; required, unique
-    QString displayName;   ///< required
-    QDate dateOfBirth;     ///< optional (null QDate when unknown)
-    double heightM = 0.0;  ///< 0.5-2.5 m
+    std::int64_t id = 0; ///< database key; 0 until stored
+    QString clinicId;    ///< the clinic's own identifier; required, unique (trimmed)
+    QString displayName; ///< required
+    QDate dateOfBirth;   ///< optional (null QDate when unknown); 1900-01-01 up to today
+    Sex sex = Sex::Unknown;
+    double heightM = 0.0;           ///< 0.5-2.5 m
+    std::optional<double> weightKg; ///< 2-400 kg when known
+    AffectedSide affectedSide = AffectedSide::Unknown;
+    QString diagnosis;
     QString notes;
 };
 
@@ -27,16 +47,155 @@ QString sessionKindKey(SessionKind kind);
 /// The inverse of sessionKindKey; false for an unknown key.
 bool sessionKindFromKey(const QString& key, SessionKind& kind);
 
+/// recording: a RecordingWriter is (or was, until it crashed) writing it; complete: stopped
+/// normally; interrupted: the writer died or failed, what was committed is kept.
+enum class SessionStatus : std::uint8_t { Recording, Complete, Interrupted };
+QString sessionStatusKey(SessionStatus status);
+bool sessionStatusFromKey(const QString& key, SessionStatus& status);
+
+/// One node of a session's setup: which node sat on which segment, with the calibrations used.
+struct SessionNode {
+    motion::NodeId nodeId = 0;
+    QString nodeKey; ///< the acquisition layer's identity of the node (e.g. a Bluetooth address)
+    QString segment; ///< the body segment's name, e.g. "upper_arm_r"
+    /// The stored sensor calibration (Database::addNodeCalibration) used, if any.
+    std::optional<std::int64_t> calibrationId;
+    /// The posture calibration used: q_SegmentFromSensor, scalar first (w, x, y, z), if any.
+    std::optional<std::array<double, 4>> qSegmentFromSensor;
+};
+
+/// The clinical summary of one joint angle in a session, keyed by the channel's text name so that
+/// channels a newer body model adds are kept and shown even where this program has no enum value.
+struct AngleSummary {
+    QString channel; ///< e.g. "elbow_r_flexion"
+    std::int64_t sampleCount = 0;
+    std::optional<double> minDeg; ///< empty when no sample was recorded
+    std::optional<double> maxDeg;
+    double rangeDeg() const { return minDeg && maxDeg ? *maxDeg - *minDeg : 0.0; }
+    /// Share of the joint's Table 1 range covered, 0-1 (may exceed 1); empty when unknown.
+    std::optional<double> shareOfNormalRange;
+    std::int64_t outOfRangeCount = 0;
+    /// Time spent outside the Table 1 limits, seconds; empty when the angle rate is unknown.
+    std::optional<double> outOfRangeS;
+};
+
 struct SessionRecord {
     std::int64_t id = 0;
     std::int64_t patientId = 0;
     QDateTime startedAtUtc;
     double durationS = 0.0;
     SessionKind kind = SessionKind::Baseline;
-    QString exercise;           ///< what the patient did, e.g. "Elbow flexion"
-    QString sourceDescription;  ///< e.g. "Simulated sensor suit (6 nodes)"
-    bool simulated = false;     ///< true when the data came from the simulator, shown wherever listed
-    std::vector<motion::RangeSummary> ranges;  ///< one per measured angle channel
+    QString exercise;          ///< the exercise protocol performed, e.g. "Elbow flexion"
+    QString sourceDescription; ///< e.g. "Simulated sensor suit (6 nodes)"
+    bool simulated = false; ///< true when the data came from the simulator, shown wherever listed
+    QString clinician;      ///< who ran the session
+    QString notes;
+    SessionStatus status = SessionStatus::Complete; ///< set by the store, not by addSession()
+    double sampleRateHz = 0.0; ///< nominal rate of the nodes (and of the angle frames); 0 unknown
+    std::vector<SessionNode> nodes; ///< the node-to-segment setup
+    /// Input of addSession() and output of the queries: the channels this program knows, in
+    /// AngleChannel order.
+    std::vector<motion::RangeSummary> ranges;
+    /// Output of the queries only: every stored channel by name, sorted by name.
+    std::vector<AngleSummary> summaries;
+};
+
+/// A sensor calibration as stored: the value and when it was stored.
+struct StoredCalibration {
+    std::int64_t id = 0;
+    QDateTime storedAtUtc;
+    motion::SensorCalibration calibration;
+};
+
+/// A mark the clinician set while recording, on the session clock.
+struct Marker {
+    double timeS = 0.0;
+    QString label;
+};
+
+/// A stretch of the session clock in which a node delivered no sample although it should have.
+struct RecordingGap {
+    motion::NodeId nodeId = 0;
+    double fromS = 0.0; ///< time of the last sample before the gap
+    double toS = 0.0;   ///< time of the first sample after it
+};
+
+/// One joint angle of one session as a time series.
+struct AngleSeries {
+    QString channel;
+    std::vector<double> timeS;
+    std::vector<double> valuesRad;
+};
+
+/// What is stored of one node in one session.
+struct NodeRecordingInfo {
+    motion::NodeId nodeId = 0;
+    std::int64_t chunkCount = 0;
+    std::int64_t sampleCount = 0;
+    double firstTimeS = 0.0;
+    double lastTimeS = 0.0;
+};
+
+/// One row of the comparison of two sessions: an angle before and after.
+struct AngleComparison {
+    QString channel;
+    AngleSummary before;
+    AngleSummary after;
+    double rangeChangeDeg = 0.0;
+    /// Change of the range relative to the range before, percent; empty when the range before is 0.
+    std::optional<double> rangeChangePercent;
+    double minChangeDeg = 0.0;
+    double maxChangeDeg = 0.0;
+};
+
+struct SessionComparison {
+    std::int64_t beforeSessionId = 0;
+    std::int64_t afterSessionId = 0;
+    /// Channels measured (sampleCount > 0) in both sessions, sorted by name.
+    std::vector<AngleComparison> angles;
+};
+
+/// One session's value of one angle, for a trend chart over a patient's sessions.
+struct TrendPoint {
+    std::int64_t sessionId = 0;
+    QDateTime startedAtUtc;
+    SessionKind kind = SessionKind::Baseline;
+    AngleSummary summary;
+};
+
+/// What deleting a patient deletes: shown to the user before they confirm.
+struct DeletionPreview {
+    std::int64_t patientId = 0;
+    QString clinicId;
+    QString displayName;
+    std::int64_t sessionCount = 0;
+    std::int64_t sampleChunkCount = 0;
+    std::int64_t sampleCount = 0;
+    std::int64_t angleChunkCount = 0;
+    std::int64_t markerCount = 0;
+};
+
+enum class ExportPrivacy : std::uint8_t {
+    Identified,   ///< name and date of birth included
+    Pseudonymised ///< only the clinic identifier; no name, date of birth, notes or diagnosis text
+};
+
+/// A patient's data for export. With ExportPrivacy::Pseudonymised the patient's displayName,
+/// dateOfBirth, diagnosis and notes and the sessions' notes are empty.
+struct PatientExport {
+    ExportPrivacy privacy = ExportPrivacy::Pseudonymised;
+    PatientRecord patient;
+    std::vector<SessionRecord> sessions;
+};
+
+struct AuditEntry {
+    std::int64_t id = 0;
+    QDateTime atUtc;
+    QString clinician;
+    QString action; ///< "view", "export", "delete", "create", "update", "recover"
+    std::optional<std::int64_t> patientId;
+    QString patientClinicId;
+    QString detail;
 };
 
 } // namespace rehab::storage

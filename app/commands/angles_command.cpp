@@ -1,0 +1,241 @@
+// `rehabmotion-cli angles`: a raw recording in, the clinical joint angles out (docs/formats.md),
+// with the posture calibration it performed and the clinical summary printed.
+#include "commands/commands.h"
+#include "rehab/motion/raw_recording.h"
+#include "rehab/motion/recording_angles.h"
+#include "rehab/motion/skeleton_definition.h"
+#include "rehab/motion/units.h"
+
+#include <QString>
+
+namespace rehab::cli {
+namespace {
+
+QString anglesUsage() {
+    return QStringLiteral(
+        "Usage: rehabmotion-cli angles --input RAW.csv --output ANGLES.csv [options]\n"
+        "\n"
+        "Reads a raw recording (docs/formats.md), calibrates the posture from the phases in its\n"
+        "header (or takes identity mountings for '# mounting identity'), fuses every node and\n"
+        "writes time_s plus one column per measurable clinical angle, in degrees. Prints the\n"
+        "posture calibration and the clinical summary of the exercise (the part after the last\n"
+        "calibration phase).\n"
+        "\n"
+        "Options:\n"
+        "  --input FILE       the raw recording (required)\n"
+        "  --output FILE      where to write the angles CSV (required)\n"
+        "  --filter NAME      orientation filter: default, paper, complementary, gyro\n"
+        "                     (default: default)\n"
+        "  --no-mag           six-axis fusion (no magnetometer)\n"
+        "  --skeleton FILE    a patient's skeleton definition (resources/skeleton/skeleton.txt\n"
+        "                     format): its angle limits replace Table 1's\n"
+        "  --strict           refuse the recording when a functional movement fails its\n"
+        "                     checks (default: calibrate that node by the N-pose, with a note)\n"
+        "  --quiet            print no summary\n"
+        "  -h, --help         show this help\n");
+}
+
+QString fromStd(std::string_view s) {
+    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+QString deg(double rad, int decimals = 1) {
+    QString text = QString::number(motion::radToDeg(rad), 'f', decimals);
+    return text == QStringLiteral("-0.0") ? QStringLiteral("0.0") : text;
+}
+
+QString methodName(motion::MountingMethod method) {
+    switch (method) {
+    case motion::MountingMethod::Identity:
+        return QStringLiteral("identity");
+    case motion::MountingMethod::NPose:
+        return QStringLiteral("n-pose");
+    case motion::MountingMethod::Functional:
+        return QStringLiteral("functional");
+    }
+    return {};
+}
+
+void printCalibration(const motion::RecordingAngles& angles, QTextStream& out) {
+    out << "Posture calibration (body heading " << deg(angles.calibration.bodyHeadingRad)
+        << " deg from north):\n";
+    for (const motion::NodeMounting& m : angles.calibration.nodes) {
+        const Eigen::AngleAxisd mounting(m.qSegmentFromSensor);
+        out << QStringLiteral("  node %1 %2: %3, mounting %4 deg")
+                   .arg(m.node)
+                   .arg(fromStd(motion::segmentName(m.segment)), -12)
+                   .arg(methodName(m.method), -10)
+                   .arg(deg(mounting.angle()));
+        if (m.method == motion::MountingMethod::Functional) {
+            out << QStringLiteral(", movement %1 deg, %2% about one axis")
+                       .arg(deg(m.functionalRangeRad, 0))
+                       .arg(qRound(100.0 * m.functionalAxisShare));
+        }
+        if (m.hasStaticPose) {
+            out << QStringLiteral(", N-pose %1 deg from neutral, gyro bias %2 deg/s")
+                       .arg(deg(m.neutralPoseDeviationRad))
+                       .arg(deg(m.gyrBiasRadPerS.norm(), 2));
+        }
+        out << '\n';
+    }
+    for (const std::string& note : angles.calibration.notes) {
+        out << "  Note: " << fromStd(note) << '\n';
+    }
+}
+
+void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
+    out << QStringLiteral("Clinical summary from %1 s (degrees; limits of the skeleton definition, "
+                          "Table 1 by default):\n")
+               .arg(angles.exerciseStartS, 0, 'f', 2);
+    out << QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8\n")
+               .arg(QStringLiteral("angle"), -30)
+               .arg(QStringLiteral("min"), 7)
+               .arg(QStringLiteral("max"), 7)
+               .arg(QStringLiteral("range"), 7)
+               .arg(QStringLiteral("limits"), 11)
+               .arg(QStringLiteral("reached"), 8)
+               .arg(QStringLiteral("out(s)"), 7)
+               .arg(QStringLiteral("reps"), 5);
+    for (motion::AngleChannel c : angles.channels) {
+        const motion::AngleSummary& s = angles.summary[motion::index(c)];
+        if (s.sampleCount == 0) {
+            out << QStringLiteral("  %1 no samples\n")
+                       .arg(fromStd(motion::angleChannelInfo(c).name), -30);
+            continue;
+        }
+        out << QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8\n")
+                   .arg(fromStd(motion::angleChannelInfo(c).name), -30)
+                   .arg(deg(s.minRad), 7)
+                   .arg(deg(s.maxRad), 7)
+                   .arg(deg(s.rangeRad()), 7)
+                   .arg(deg(s.limit.minRad, 0) + QLatin1Char('-') + deg(s.limit.maxRad, 0), 11)
+                   .arg(QString::number(100.0 * s.shareOfLimitRange(), 'f', 0) + QLatin1Char('%'),
+                        8)
+                   .arg(QString::number(s.outOfRangeS, 'f', 1), 7)
+                   .arg(s.repetitions.size(), 5);
+    }
+    for (motion::AngleChannel c : angles.channels) {
+        const motion::AngleSummary& s = angles.summary[motion::index(c)];
+        if (s.outOfRangeCount > 0) {
+            out << QStringLiteral("  %1 beyond its limits for %2 s (%3 frames), first at %4 s\n")
+                       .arg(fromStd(motion::angleChannelInfo(c).name))
+                       .arg(s.outOfRangeS, 0, 'f', 2)
+                       .arg(s.outOfRangeCount)
+                       .arg(s.firstOutOfRangeS, 0, 'f', 2);
+        }
+    }
+    for (motion::AngleChannel c : angles.channels) {
+        const motion::AngleSummary& s = angles.summary[motion::index(c)];
+        if (s.repetitions.empty()) {
+            continue;
+        }
+        out << QStringLiteral("  %1 repetitions (range deg / duration s):")
+                   .arg(fromStd(motion::angleChannelInfo(c).name));
+        for (const motion::Repetition& r : s.repetitions) {
+            out << QStringLiteral(" %1/%2").arg(deg(r.rangeRad(), 0)).arg(r.durationS(), 0, 'f', 1);
+        }
+        out << '\n';
+    }
+}
+
+} // namespace
+
+int anglesCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    QString input;
+    QString output;
+    bool quiet = false;
+    motion::RecordingAnglesParams params;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        auto value = [&](QString& target) {
+            if (i + 1 >= arguments.size()) {
+                return false;
+            }
+            target = arguments[++i];
+            return true;
+        };
+        QString filterName;
+        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
+            out << anglesUsage();
+            return 0;
+        } else if (a == QStringLiteral("--input")) {
+            if (!value(input)) {
+                err << "angles: --input needs a file name\n";
+                return 2;
+            }
+        } else if (a == QStringLiteral("--output")) {
+            if (!value(output)) {
+                err << "angles: --output needs a file name\n";
+                return 2;
+            }
+        } else if (a == QStringLiteral("--filter")) {
+            if (!value(filterName)) {
+                err << "angles: --filter needs a name (default, paper, complementary, gyro)\n";
+                return 2;
+            }
+            const std::optional<motion::FilterKind> kind =
+                motion::filterKindFromName(filterName.toStdString());
+            if (!kind) {
+                err << "angles: unknown filter '" << filterName
+                    << "' (known: default, paper, complementary, gyro)\n";
+                return 2;
+            }
+            params.filter = *kind;
+        } else if (a == QStringLiteral("--skeleton")) {
+            QString path;
+            if (!value(path)) {
+                err << "angles: --skeleton needs a file name\n";
+                return 2;
+            }
+            const Result<motion::SkeletonDefinition> skeleton =
+                motion::loadSkeletonDefinitionFile(path.toStdString());
+            if (!skeleton) {
+                err << "angles: " << fromStd(skeleton.error().message) << '\n';
+                return 1;
+            }
+            params.limits = skeleton->angleLimits;
+        } else if (a == QStringLiteral("--no-mag")) {
+            params.useMagnetometer = false;
+        } else if (a == QStringLiteral("--strict")) {
+            params.calibration.refuseFailedFunctional = true;
+        } else if (a == QStringLiteral("--quiet")) {
+            quiet = true;
+        } else {
+            err << "angles: unknown option '" << a << "'\n\n" << anglesUsage();
+            return 2;
+        }
+    }
+    if (input.isEmpty() || output.isEmpty()) {
+        err << "angles: --input and --output are required\n\n" << anglesUsage();
+        return 2;
+    }
+
+    const Result<motion::RawRecording> recording = motion::readRawCsvFile(input.toStdString());
+    if (!recording) {
+        err << "angles: " << fromStd(recording.error().message) << '\n';
+        return 1;
+    }
+    const Result<motion::RecordingAngles> angles =
+        motion::computeRecordingAngles(*recording, params);
+    if (!angles) {
+        err << "angles: " << fromStd(angles.error().message) << '\n';
+        return 1;
+    }
+    const Result<void> written = motion::writeAnglesCsvFile(output.toStdString(), *angles);
+    if (!written) {
+        err << "angles: " << fromStd(written.error().message) << '\n';
+        return 1;
+    }
+    if (!quiet) {
+        out << "Read " << recording->samples.size() << " samples of " << recording->nodes.size()
+            << " nodes ("
+            << QString::number(recording->endTimeS() - recording->startTimeS(), 'f', 1)
+            << " s); wrote " << angles->timesS.size() << " frames of " << angles->channels.size()
+            << " angles to " << output << ".\n";
+        printCalibration(*angles, out);
+        printSummary(*angles, out);
+    }
+    return 0;
+}
+
+} // namespace rehab::cli

@@ -1,0 +1,98 @@
+// `rehabmotion-cli orientation`: a trial in the BROAD CSV format in, the orientation a filter
+// estimates for every row out (t,qw,qx,qy,qz; sensor to ENU, scalar first).
+#include "commands/commands.h"
+#include "rehab/motion/broad_evaluation.h"
+#include "rehab/motion/broad_trial.h"
+#include "rehab/motion/orientation_filter.h"
+
+#include <QString>
+
+namespace rehab::cli {
+namespace {
+
+QString orientationUsage() {
+    return QStringLiteral(
+        "Usage: rehabmotion-cli orientation --input TRIAL.csv[.gz] --output OUT.csv [options]\n"
+        "\n"
+        "Reads a recording in the CSV format of the BROAD benchmark (header t,gyr_x..z,acc_x..z,\n"
+        "mag_x..z in s, rad/s, m/s^2 and uT; reference columns optional; gzip or plain) and "
+        "writes\n"
+        "the estimated orientation of every row as t,qw,qx,qy,qz (sensor to East-North-Up,\n"
+        "scalar first).\n"
+        "\n"
+        "Options:\n"
+        "  --input FILE       the trial (required)\n"
+        "  --output FILE      where to write the orientations (required)\n"
+        "  --filter NAME      default, paper, complementary or gyro (default: default)\n"
+        "  --no-mag           six-axis fusion: no magnetometer, heading relative to the start\n"
+        "  -h, --help         show this help\n");
+}
+
+QString fromStd(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+} // namespace
+
+int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    QString input;
+    QString output;
+    QString filterName = QStringLiteral("default");
+    bool useMagnetometer = true;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        const bool hasValue = i + 1 < arguments.size();
+        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
+            out << orientationUsage();
+            return 0;
+        }
+        if (a == QStringLiteral("--no-mag")) {
+            useMagnetometer = false;
+        } else if ((a == QStringLiteral("--input") || a == QStringLiteral("--output") ||
+                    a == QStringLiteral("--filter")) &&
+                   hasValue) {
+            QString& target = a == QStringLiteral("--input")    ? input
+                              : a == QStringLiteral("--output") ? output
+                                                                : filterName;
+            target = arguments[++i];
+        } else {
+            err << QStringLiteral("orientation: unknown option or missing value: '%1'\n\n").arg(a)
+                << orientationUsage();
+            return 2;
+        }
+    }
+    if (input.isEmpty() || output.isEmpty()) {
+        err << QStringLiteral("orientation: --input and --output are required\n\n")
+            << orientationUsage();
+        return 2;
+    }
+    const auto kind = motion::filterKindFromName(filterName.toStdString());
+    if (!kind) {
+        err << QStringLiteral("orientation: unknown filter '%1' (default, paper, complementary, "
+                              "gyro)\n")
+                   .arg(filterName);
+        return 2;
+    }
+    const auto trial = motion::readBroadTrial(input.toStdString());
+    if (!trial) {
+        err << "orientation: " << fromStd(trial.error().message) << '\n';
+        return 1;
+    }
+    const auto estimates = motion::estimateBroadTrial(*trial, *kind, useMagnetometer);
+    if (const auto written =
+            motion::writeOrientationCsv(output.toStdString(), trial->samples, estimates);
+        !written) {
+        err << "orientation: " << fromStd(written.error().message) << '\n';
+        return 1;
+    }
+    out << QStringLiteral("%1 rows, %2 Hz, filter %3 (%4): %5\n")
+               .arg(trial->samples.size())
+               .arg(trial->sampleRateHz, 0, 'f', 3)
+               .arg(filterName)
+               .arg(useMagnetometer ? QStringLiteral("nine-axis")
+                                    : QStringLiteral("six-axis, heading not observable"))
+               .arg(output);
+    return 0;
+}
+
+} // namespace rehab::cli

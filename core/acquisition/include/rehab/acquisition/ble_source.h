@@ -1,0 +1,85 @@
+// Bluetooth LE nodes as a sensor source: scans for RehabMotion sensor and sink nodes (by their
+// service UUIDs) and WitMotion BWT901BLE devices, connects to every one found, keeps each link up
+// for the whole session (NodeConnection reconnects with backoff), decodes the notifications and
+// puts the samples on one timeline. With no Bluetooth adapter it says so in a sentence the user can
+// act on; the simulated suit and replay work without one. No Qt Bluetooth type appears here.
+#pragma once
+
+#include "rehab/acquisition/node_connection.h"
+#include "rehab/acquisition/node_protocol.h"
+#include "rehab/acquisition/sensor_source.h"
+#include "rehab/acquisition/timeline.h"
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+class QBluetoothDeviceDiscoveryAgent;
+
+namespace rehab::acquisition {
+
+struct BleSourceConfig {
+    std::uint16_t sampleRateHz = 100; ///< 50, 100 or 200
+    /// The segment of each node id (from the session's setup). Nodes not listed still stream and
+    /// show in the status; the pipeline ignores them until they are assigned.
+    std::vector<NodeDescriptor> nodes;
+    bool scan = true;               ///< false: only the links given to attach()
+    int discoveryTimeoutMs = 10000; ///< how long a scan runs
+    bool includeWitMotion = true;
+    /// WitMotion devices carry no node id: they get ids from this one upwards, in the order found.
+    motion::NodeId firstWitMotionNodeId = 101;
+    ReconnectPolicy reconnect;
+    /// 0: every notification's samples go to the pipeline at once (the lowest latency); more:
+    /// they are collected and sent this often. Gaps are declared on a 10 ms timer either way.
+    int batchIntervalMs = 0;
+};
+
+class BleSource : public SensorSource {
+    Q_OBJECT
+public:
+    enum class Protocol { RehabSensor, RehabSink, WitMotion };
+
+    explicit BleSource(BleSourceConfig config, QObject* parent = nullptr);
+    ~BleSource() override;
+
+    QString description() const override;
+    bool isSimulated() const override { return false; }
+    std::vector<NodeDescriptor> nodes() const override { return m_config.nodes; }
+    double sampleRateHz() const override { return m_config.sampleRateHz; }
+    NodeStatusList nodeStatus() const override;
+
+    /// Adds a link the scan did not find (a known device, or a fake one in tests); takes
+    /// ownership. While streaming it is connected at once.
+    void attach(NodeLink* link, Protocol protocol);
+    /// Payloads dropped by the decoders, by reason (all links).
+    const protocol::DropCounters& codecDrops() const { return m_codecDrops; }
+    const Timeline& timeline() const { return m_timeline; }
+    std::size_t linkCount() const { return m_peers.size(); }
+
+public Q_SLOTS:
+    void start() override;
+    void stop() override;
+
+private:
+    struct Peer;
+    void startScan();
+    void onNotification(Peer& peer, const QByteArray& bytes);
+    void decode(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs);
+    void onDeviceInfo(Peer& peer, const QByteArray& bytes);
+    void flush();
+    std::int64_t nowUs() const;
+
+    BleSourceConfig m_config;
+    std::vector<std::unique_ptr<Peer>> m_peers;
+    QBluetoothDeviceDiscoveryAgent* m_agent = nullptr;
+    QElapsedTimer m_clock; ///< the session clock: arrival times are measured on it
+    QTimer m_flushTimer;
+    Timeline m_timeline;
+    SampleBatch m_pending;
+    protocol::DropCounters m_codecDrops;
+    motion::NodeId m_nextWitMotionId;
+    bool m_failedDuringStart = false;
+};
+
+} // namespace rehab::acquisition

@@ -1,0 +1,357 @@
+// Bluetooth LE discovery, connections and the decoding of their notifications.
+#include "rehab/acquisition/ble_source.h"
+
+#include "qt_node_link.h"
+#include "rehab/acquisition/witmotion_protocol.h"
+
+#include <QBluetoothDeviceDiscoveryAgent>
+#include <QBluetoothLocalDevice>
+#include <algorithm>
+
+namespace rehab::acquisition {
+
+namespace {
+QBluetoothUuid uuid(std::string_view text) {
+    return QBluetoothUuid(QString::fromLatin1(text.data(), static_cast<qsizetype>(text.size())));
+}
+protocol::Bytes bytesOf(const QByteArray& a) {
+    return {reinterpret_cast<const std::uint8_t*>(a.constData()),
+            static_cast<std::size_t>(a.size())};
+}
+TimelineConfig timelineFor(const BleSourceConfig& config) {
+    TimelineConfig t;
+    t.sampleRateHz = config.sampleRateHz;
+    return t;
+}
+} // namespace
+
+struct BleSource::Peer {
+    NodeConnection* connection = nullptr; // a child of the source
+    Protocol protocol = Protocol::RehabSensor;
+    protocol::FrameAssembler assembler;
+    protocol::DeviceInfo info;
+    bool haveInfo = false;
+    std::vector<motion::NodeId> nodeIds; ///< the nodes seen on this link (a sink has several)
+    std::uint64_t dropped = 0;
+    // WitMotion: no counters or clock of its own
+    motion::NodeId witNodeId = 0;
+    std::uint16_t witSequence = 0;
+    std::array<std::int16_t, 3> witMag{};
+
+    void sawNode(motion::NodeId id) {
+        if (std::find(nodeIds.begin(), nodeIds.end(), id) == nodeIds.end()) {
+            nodeIds.push_back(id);
+        }
+    }
+};
+
+BleSource::BleSource(BleSourceConfig config, QObject* parent)
+    : SensorSource(parent)
+    , m_config(std::move(config))
+    , m_timeline(timelineFor(m_config))
+    , m_nextWitMotionId(m_config.firstWitMotionNodeId) {
+    m_flushTimer.setInterval(m_config.batchIntervalMs > 0 ? m_config.batchIntervalMs : 10);
+    connect(&m_flushTimer, &QTimer::timeout, this, &BleSource::flush);
+    m_pending.reserve(1024);
+}
+
+BleSource::~BleSource() = default;
+
+QString BleSource::description() const {
+    return tr("Bluetooth LE nodes (%n connected)", nullptr, static_cast<int>(m_peers.size()));
+}
+
+std::int64_t BleSource::nowUs() const {
+    return m_clock.isValid() ? m_clock.nsecsElapsed() / 1000 : 0;
+}
+
+void BleSource::attach(NodeLink* link, Protocol protocol) {
+    auto peer = std::make_unique<Peer>();
+    peer->protocol = protocol;
+    peer->connection = new NodeConnection(link, m_config.sampleRateHz, m_config.reconnect, this);
+    if (protocol == Protocol::WitMotion) {
+        peer->witNodeId = m_nextWitMotionId++;
+        peer->info = protocol::DeviceInfo::mpu9150(peer->witNodeId, m_config.sampleRateHz);
+        peer->sawNode(peer->witNodeId);
+    }
+    Peer* p = peer.get();
+    connect(peer->connection, &NodeConnection::notification, this,
+            [this, p](const QByteArray& bytes) { onNotification(*p, bytes); });
+    connect(peer->connection, &NodeConnection::deviceInfoRead, this,
+            [this, p](const QByteArray& bytes) { onDeviceInfo(*p, bytes); });
+    connect(peer->connection, &NodeConnection::stateChanged, this, [p](NodeLinkState s) {
+        if (s == NodeLinkState::Lost) {
+            // A fragment in flight when the link dropped is gone with it.
+            p->assembler.reset();
+        }
+    });
+    connect(peer->connection, &NodeConnection::statusChanged, this,
+            &SensorSource::nodeStatusChanged);
+    m_peers.push_back(std::move(peer));
+    if (state() == SourceState::Streaming) {
+        p->connection->connectToNode();
+    }
+    Q_EMIT nodeStatusChanged();
+}
+
+void BleSource::start() {
+    if (state() == SourceState::Streaming) {
+        return;
+    }
+    if (!protocol::isValidRateHz(m_config.sampleRateHz)) {
+        setState(SourceState::Failed);
+        Q_EMIT errorOccurred(tr("Bluetooth nodes sample at 50, 100 or 200 Hz, not %1 Hz.")
+                                 .arg(m_config.sampleRateHz));
+        return;
+    }
+    m_clock.start();
+    m_failedDuringStart = false;
+    if (m_config.scan) {
+        startScan();
+        if (m_failedDuringStart) {
+            return;
+        }
+    }
+    setState(SourceState::Streaming);
+    m_flushTimer.start();
+    for (auto& peer : m_peers) {
+        peer->connection->connectToNode();
+    }
+}
+
+void BleSource::startScan() {
+    if (m_agent == nullptr) {
+        m_agent = new QBluetoothDeviceDiscoveryAgent(this);
+        // Connected before start(): without an adapter the error comes from inside start().
+        connect(m_agent, &QBluetoothDeviceDiscoveryAgent::errorOccurred, this,
+                [this](QBluetoothDeviceDiscoveryAgent::Error error) {
+                    QString message;
+                    switch (error) {
+                    case QBluetoothDeviceDiscoveryAgent::PoweredOffError:
+                        message = tr("Bluetooth is switched off. Switch it on to use the sensor "
+                                     "nodes; the simulated suit and replay work without it.");
+                        break;
+                    case QBluetoothDeviceDiscoveryAgent::InputOutputError:
+                    case QBluetoothDeviceDiscoveryAgent::InvalidBluetoothAdapterError:
+                        message = tr("No Bluetooth adapter was found (%1). Plug in or enable a "
+                                     "Bluetooth LE adapter to use the sensor nodes; the "
+                                     "simulated suit and replay work without one.")
+                                      .arg(m_agent->errorString());
+                        break;
+                    case QBluetoothDeviceDiscoveryAgent::MissingPermissionsError:
+                        message = tr("This program may not use Bluetooth. Allow it in the "
+                                     "system's privacy settings.");
+                        break;
+                    default:
+                        message = tr("The Bluetooth scan failed: %1").arg(m_agent->errorString());
+                        break;
+                    }
+                    m_failedDuringStart = true;
+                    m_flushTimer.stop();
+                    for (auto& peer : m_peers) {
+                        peer->connection->disconnectFromNode();
+                    }
+                    setState(SourceState::Failed);
+                    Q_EMIT errorOccurred(message);
+                });
+        connect(m_agent, &QBluetoothDeviceDiscoveryAgent::deviceDiscovered, this,
+                [this](const QBluetoothDeviceInfo& device) {
+                    if (!(device.coreConfigurations() &
+                          QBluetoothDeviceInfo::LowEnergyCoreConfiguration)) {
+                        return;
+                    }
+                    const auto services = device.serviceUuids();
+                    const QString name = device.name();
+                    LinkProtocol linkProtocol;
+                    Protocol kind;
+                    if (services.contains(uuid(protocol::kSinkServiceUuid))) {
+                        linkProtocol = LinkProtocol::RehabSink;
+                        kind = Protocol::RehabSink;
+                    } else if (services.contains(uuid(protocol::kSensorServiceUuid))) {
+                        linkProtocol = LinkProtocol::RehabSensor;
+                        kind = Protocol::RehabSensor;
+                    } else if (m_config.includeWitMotion &&
+                               (services.contains(uuid(witmotion::kServiceUuid)) ||
+                                name.startsWith(QStringLiteral("WT901")) ||
+                                name.startsWith(QStringLiteral("BWT901")))) {
+                        // Many WitMotion units advertise their name but not the service.
+                        linkProtocol = LinkProtocol::WitMotion;
+                        kind = Protocol::WitMotion;
+                    } else {
+                        return;
+                    }
+                    const QString deviceName = QtNodeLink::deviceNameOf(device);
+                    for (const auto& peer : m_peers) {
+                        if (peer->connection->link().deviceName() == deviceName) {
+                            return; // already known
+                        }
+                    }
+                    attach(new QtNodeLink(device, linkProtocol), kind);
+                });
+        connect(m_agent, &QBluetoothDeviceDiscoveryAgent::finished, this, [this] {
+            if (m_peers.empty() && state() == SourceState::Streaming) {
+                Q_EMIT errorOccurred(tr("No sensor nodes were found. Switch the nodes on, keep "
+                                        "them within a few metres, and start again."));
+            }
+        });
+    }
+    m_agent->setLowEnergyDiscoveryTimeout(m_config.discoveryTimeoutMs);
+    m_agent->start(QBluetoothDeviceDiscoveryAgent::LowEnergyMethod);
+}
+
+void BleSource::stop() {
+    if (state() != SourceState::Streaming) {
+        return;
+    }
+    if (m_agent != nullptr && m_agent->isActive()) {
+        m_agent->stop();
+    }
+    for (auto& peer : m_peers) {
+        peer->connection->disconnectFromNode();
+    }
+    flush();
+    m_flushTimer.stop();
+    setState(SourceState::Stopped);
+}
+
+void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
+    if (peer.protocol == Protocol::WitMotion) {
+        return;
+    }
+    const auto info = protocol::decodeDeviceInfo(bytesOf(bytes));
+    if (!info) {
+        const std::string reason(info.error());
+        Q_EMIT errorOccurred(
+            tr("%1 sent unusable device information (%2); its samples are "
+               "ignored.")
+                .arg(peer.connection->link().deviceName(), QString::fromStdString(reason)));
+        peer.haveInfo = false;
+        return;
+    }
+    peer.info = *info;
+    peer.haveInfo = true;
+    if (peer.protocol == Protocol::RehabSensor) {
+        peer.sawNode(info->nodeId);
+    }
+}
+
+void BleSource::onNotification(Peer& peer, const QByteArray& bytes) {
+    decode(peer, bytes, nowUs());
+    if (m_config.batchIntervalMs <= 0 && !m_pending.empty()) {
+        flush();
+    }
+}
+
+void BleSource::decode(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs) {
+    if (peer.protocol == Protocol::WitMotion) {
+        std::vector<witmotion::Frame> frames;
+        protocol::DropCounters drops;
+        witmotion::decodeNotification(bytesOf(bytes), frames, drops);
+        m_codecDrops.merge(drops);
+        peer.dropped += drops.total();
+        for (const auto& f : frames) {
+            if (f.kind == witmotion::Frame::Kind::Register) {
+                if (f.registers.firstRegister == witmotion::kRegisterMagX) {
+                    peer.witMag = {f.registers.values[0], f.registers.values[1],
+                                   f.registers.values[2]};
+                }
+                continue;
+            }
+            // No node clock: the arrival time is the timestamp, a counter the sequence.
+            m_timeline.push(peer.witNodeId, peer.witSequence++,
+                            static_cast<std::uint32_t>(arrivalUs & 0xFFFFFFFF),
+                            witmotion::toImuSample(f.data, peer.witMag), arrivalUs, m_pending);
+        }
+        return;
+    }
+    if (!peer.haveInfo) {
+        ++peer.dropped;
+        return; // no scales to interpret the counts with
+    }
+    const auto assembled = peer.assembler.push(bytesOf(bytes));
+    if (assembled.previousLost) {
+        m_codecDrops.add(protocol::DropReason::FragmentLost);
+        ++peer.dropped;
+    }
+    if (assembled.kind == protocol::FrameAssembler::Result::Kind::Dropped) {
+        m_codecDrops.add(assembled.reason);
+        ++peer.dropped;
+        return;
+    }
+    if (assembled.kind != protocol::FrameAssembler::Result::Kind::Frame) {
+        return;
+    }
+    const auto frame = protocol::decodeFrame(assembled.frame);
+    if (!frame) {
+        m_codecDrops.add(frame.error());
+        ++peer.dropped;
+        return;
+    }
+    const bool expectedType =
+        (peer.protocol == Protocol::RehabSink) == (frame->type == protocol::FrameType::Sink);
+    if (!expectedType || (frame->type == protocol::FrameType::Sensor &&
+                          frame->samples[0].nodeId != peer.info.nodeId)) {
+        m_codecDrops.add(protocol::DropReason::MixedNodesInSensorFrame);
+        ++peer.dropped;
+        return;
+    }
+    for (const auto& raw : frame->view()) {
+        peer.sawNode(raw.nodeId);
+        m_timeline.push(raw.nodeId, raw.sequence, raw.timestampUs,
+                        protocol::toImuSample(raw, peer.info), arrivalUs, m_pending);
+    }
+}
+
+void BleSource::flush() {
+    m_timeline.advance(nowUs(), m_pending);
+    if (m_pending.empty()) {
+        return;
+    }
+    std::stable_sort(m_pending.begin(), m_pending.end(),
+                     [](const motion::NodeSample& a, const motion::NodeSample& b) {
+                         return a.sample.timeS < b.sample.timeS;
+                     });
+    SampleBatch batch;
+    batch.swap(m_pending);
+    m_pending.reserve(batch.capacity());
+    Q_EMIT samplesReady(batch);
+}
+
+NodeStatusList BleSource::nodeStatus() const {
+    NodeStatusList list;
+    for (const auto& peer : m_peers) {
+        const NodeConnection& c = *peer->connection;
+        const auto add = [&](motion::NodeId id) {
+            NodeStatus s;
+            s.nodeId = id;
+            s.label = peer->connection->link().deviceName();
+            for (const auto& n : m_config.nodes) {
+                if (n.nodeId == id && !n.label.isEmpty()) {
+                    s.label = n.label;
+                }
+            }
+            s.state = c.state();
+            s.batteryPercent = c.batteryPercent();
+            s.rssiDbm = c.rssiDbm();
+            s.reconnects = c.reconnects();
+            s.dropped = peer->dropped;
+            if (const NodeTimeline* t = m_timeline.node(id)) {
+                s.received = t->stats().received;
+                s.missing = t->stats().missing;
+                s.interpolated = t->stats().interpolated;
+                s.dropped += t->stats().drops.total();
+                s.lossFraction = t->stats().lossFraction();
+            }
+            list.push_back(s);
+        };
+        if (peer->nodeIds.empty()) {
+            add(0); // connected, id not known yet
+        }
+        for (const auto id : peer->nodeIds) {
+            add(id);
+        }
+    }
+    return list;
+}
+
+} // namespace rehab::acquisition

@@ -1,0 +1,58 @@
+// The real NodeLink: one QLowEnergyController and its GATT services, for a RehabMotion sensor or
+// sink node or a WitMotion BWT901BLE. Private to the library: nothing outside acquisition sees a
+// Qt Bluetooth type.
+#pragma once
+
+#include "rehab/acquisition/node_connection.h"
+
+#include <QBluetoothDeviceInfo>
+#include <QBluetoothUuid>
+#include <QLowEnergyController>
+#include <QLowEnergyService>
+#include <QPointer>
+#include <QTimer>
+
+namespace rehab::acquisition {
+
+enum class LinkProtocol { RehabSensor, RehabSink, WitMotion };
+
+class QtNodeLink : public NodeLink {
+    Q_OBJECT
+public:
+    QtNodeLink(const QBluetoothDeviceInfo& device, LinkProtocol protocol,
+               QObject* parent = nullptr);
+    ~QtNodeLink() override;
+
+    QString deviceName() const override { return deviceNameOf(m_device); }
+    /// "name (address)", or the address alone: what identifies a device to the user.
+    static QString deviceNameOf(const QBluetoothDeviceInfo& device);
+    void open() override;
+    void close() override;
+    void startStreaming(std::uint16_t rateHz) override;
+    void requestBattery() override;
+    void requestRssi() override;
+
+    void updateDevice(const QBluetoothDeviceInfo& device) { m_device = device; }
+
+private:
+    void onServicesDiscovered();
+    void onServiceState(QLowEnergyService::ServiceState state);
+    void onCharacteristicRead(const QLowEnergyCharacteristic& c, const QByteArray& value);
+    void onCharacteristicChanged(const QLowEnergyCharacteristic& c, const QByteArray& value);
+    void fail(const QString& reason);
+    void write(const QByteArray& bytes);
+
+    QBluetoothDeviceInfo m_device;
+    LinkProtocol m_protocol;
+    QBluetoothUuid m_serviceUuid;
+    QBluetoothUuid m_streamUuid;
+    QBluetoothUuid m_controlUuid;
+    QBluetoothUuid m_infoUuid;
+    QPointer<QLowEnergyController> m_controller;
+    QPointer<QLowEnergyService> m_service;
+    QPointer<QLowEnergyService> m_battery;
+    QTimer m_magTimer; ///< WitMotion: the magnetometer is read by register, ten times a second
+    bool m_open = false;
+};
+
+} // namespace rehab::acquisition

@@ -1,0 +1,164 @@
+// The default orientation filter of RehabMotion: gyroscope integration with online bias estimation,
+// an inclination correction from the accelerometer low-pass filtered in a quasi-inertial frame, and
+// a heading-only correction from the magnetometer with magnetic disturbance detection.
+//
+// Design (the reasons, in short; docs/validation.md has the measurements):
+// - The estimate is factored as q_WorldFromSensor = q_heading * q_incl * q_gyro. q_gyro integrates
+//   the bias-corrected gyroscope exactly from the first sample on, so in its frame ("I", almost
+//   inertial) gravity is nearly constant while a linear acceleration of a moving limb comes and
+//   goes with zero mean (it is the derivative of a bounded velocity). Low-pass filtering the
+//   accelerometer *in frame I* therefore removes linear acceleration without the lag that filtering
+//   in the sensor frame would add during rotation. q_incl is the smallest rotation that makes the
+//   filtered vector vertical; q_heading turns about the world vertical only, so the magnetometer
+//   never tilts.
+// - The filter starts with running means (of the inertial-frame accelerometer and of the heading
+//   error) over its first time constant, so it is in ENU from the first sample and converges at
+//   once instead of exponentially.
+// - The gyroscope bias is estimated at rest (the mean rate while gyro and accelerometer are steady
+//   for a while: a running mean over the rest) and, slowly, in motion: the inclination corrections
+//   the filter keeps needing are the bias seen through the current orientation (an integral term,
+//   used only below 30 deg/s, where gyroscope scale-factor errors do not dominate). The heading
+//   corrections can feed it too, off by default (biasFromHeading).
+// - The magnetometer is trusted while the field's norm and dip angle match a reference learned at
+//   the start; a disturbed field is ignored (the gyroscope carries the heading) and, if it stays
+//   steady over a long stretch of motion, accepted as the new reference.
+// - Linear acceleration is rejected by that averaging, not by leaving samples out: a limb's linear
+//   acceleration integrates to zero only over a whole movement, peaks included, so dropping the
+//   samples whose norm is far from 1 g biases the average (on BROAD's fast translations, with
+//   peaks of 8 g, a 0.5 g gate made the inclination diverge). Only free fall (|a| < 0.1 g) and,
+//   optionally, an explicit norm gate leave samples out.
+#pragma once
+
+#include "rehab/motion/orientation_filter.h"
+#include "rehab/motion/units.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <limits>
+
+namespace rehab::motion {
+
+struct DefaultFilterParams {
+    /// False: six-axis mode (no magnetometer; heading relative to the start).
+    bool useMagnetometer = true;
+
+    // Inclination.
+    /// Mean delay of the (two-stage) low-pass on the inertial-frame accelerometer: the time over
+    /// which linear acceleration is averaged away. Gyro drift errs the inclination by about
+    /// drift rate times this.
+    double accTimeConstantS = 3.0;
+    /// Samples whose accelerometer norm is further than this from gravity are left out. Off by
+    /// default (see the design notes above); for accelerometers that clip, set it below the
+    /// clipping level minus g.
+    double accRejectionMPerS2 = std::numeric_limits<double>::infinity();
+
+    // Heading.
+    /// Time constant of the heading correction towards magnetic north.
+    double magTimeConstantS = 15.0;
+    /// The field is disturbed while its norm differs from the reference by more than this share,
+    double magNormTolerance = 0.1;
+    /// ... or its dip angle by more than this.
+    double magDipToleranceRad = degToRad(10.0);
+    /// Time constant with which the reference norm and dip follow an undisturbed field.
+    double magReferenceTimeConstantS = 20.0;
+    /// A disturbed field that stays steady (within the tolerances of itself) this long while the
+    /// node turns at least magNewFieldMinRotationRad is taken as the new reference.
+    double magNewFieldAcceptS = 30.0;
+    double magNewFieldMinRotationRad = degToRad(180.0);
+
+    // Gyroscope bias.
+    bool estimateBias = true;
+    /// The bias estimate never exceeds this (MEMS gyroscopes of this class stay far below it).
+    double maxBiasRadPerS = degToRad(2.0);
+    /// Time constant of the bias estimate in motion (from the inclination corrections).
+    double biasMotionTimeConstantS = 100.0;
+    /// Whether the heading corrections also feed the bias estimate in motion. Off by default: the
+    /// heading a magnetometer gives has orientation-dependent errors (residual soft and hard iron,
+    /// small disturbances below the detection tolerances) that would masquerade as bias, whereas
+    /// gravity is exact.
+    bool biasFromHeading = false;
+    /// In-motion bias updates only while the rate is below this: at high rates the corrections
+    /// are dominated by the gyroscope's scale-factor and axis errors, which are not bias.
+    double biasMotionMaxRateRadPerS = degToRad(30.0);
+    /// At rest the bias is the mean rate since the rest began, a moving average with this time
+    /// constant once the rest is longer.
+    double biasRestTimeConstantS = 10.0;
+    /// Rest: for at least restMinDurationS the rate and the accelerometer stay within these of
+    /// their low-pass values (time constant restFilterTimeConstantS) and the rate below
+    /// restMaxRateRadPerS.
+    double restMinDurationS = 1.5;
+    double restFilterTimeConstantS = 0.5;
+    double restMaxGyrDeviationRadPerS = degToRad(2.0);
+    double restMaxAccDeviationMPerS2 = 0.5;
+    double restMaxRateRadPerS = degToRad(3.0);
+};
+
+/// The per-sample gains 1 - exp(-dt / tau) of the filter's time constants, for one dt.
+struct FilterGains {
+    double dtS = 0.0; ///< the interval they are for (0: not derived yet)
+    double rest = 0.0;
+    double biasRest = 0.0;
+    double accStage = 0.0;
+    double magReference = 0.0;
+    double heading = 0.0;
+    double cosDipTolerance = 1.0; ///< not a gain, but derived with them
+};
+
+/// The state: plain values, reset() restores the defaults.
+struct DefaultFilterState {
+    bool initialised = false;
+    Eigen::Quaterniond qGyro = Eigen::Quaterniond::Identity();    ///< q_IFromSensor
+    Eigen::Quaterniond qIncl = Eigen::Quaterniond::Identity();    ///< q_LevelFromI
+    Eigen::Quaterniond qHeading = Eigen::Quaterniond::Identity(); ///< q_WorldFromLevel
+    Eigen::Quaterniond qWorld = Eigen::Quaterniond::Identity();   ///< their product, normalised
+    FilterGains gains;
+    Eigen::Vector3d biasRadPerS = Eigen::Vector3d::Zero();
+    double rateRadPerS = 0.0; ///< norm of the bias-corrected rate of the last sample
+    // Two-stage low-pass of the accelerometer in frame I; during the start a running mean.
+    Eigen::Vector3d accLp1I = Eigen::Vector3d::Zero();
+    Eigen::Vector3d accLp2I = Eigen::Vector3d::Zero();
+    double accStartS = 0.0;     ///< time the accelerometer filter has run (up to its time constant)
+    double headingStartS = 0.0; ///< time the heading has been corrected (up to its time constant)
+    // Rest detection.
+    Eigen::Vector3d restGyrLp = Eigen::Vector3d::Zero();
+    Eigen::Vector3d restAccLp = Eigen::Vector3d::Zero();
+    double restS = 0.0;
+    // Magnetic reference and a candidate for a new one.
+    double magRefNormMicroT = 0.0;
+    Eigen::Vector2d magRefDip = Eigen::Vector2d(1.0, 0.0); ///< (cos, sin) of the dip angle
+    bool magRefValid = false;
+    double magCandNormMicroT = 0.0;
+    Eigen::Vector2d magCandDip = Eigen::Vector2d(1.0, 0.0);
+    double magCandS = 0.0;
+    double magCandRotationRad = 0.0;
+    FusionDiagnostics diagnostics;
+};
+
+class DefaultOrientationFilter final : public OrientationFilter {
+public:
+    explicit DefaultOrientationFilter(DefaultFilterParams params = {});
+
+    FilterKind kind() const override { return FilterKind::Default; }
+    void reset() override;
+    void update(const ImuSample& sample, double dtS) override;
+    Eigen::Quaterniond qWorldFromSensor() const override;
+    bool isInitialised() const override { return m_state.initialised; }
+    bool usesMagnetometer() const override { return m_params.useMagnetometer; }
+    FusionDiagnostics diagnostics() const override { return m_state.diagnostics; }
+
+    const DefaultFilterParams& params() const { return m_params; }
+    const DefaultFilterState& state() const { return m_state; }
+
+private:
+    void initialise(const ImuSample& sample);
+    void updateRestDetection(const ImuSample& sample, double dtS);
+    void correctInclination(const Eigen::Vector3d& accMPerS2, double dtS);
+    void correctHeading(const Eigen::Vector3d& magMicroT, double dtS);
+    bool magneticFieldUsable(const Eigen::Vector3d& magWorld, double rateRadPerS, double dtS);
+    void adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS, double dtS);
+
+    DefaultFilterParams m_params;
+    DefaultFilterState m_state;
+};
+
+} // namespace rehab::motion

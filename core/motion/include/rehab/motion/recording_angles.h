@@ -1,0 +1,65 @@
+// Batch processing of a raw recording into clinical joint angles: per node gyroscope bias from the
+// static pose, orientation fusion over the whole recording, posture calibration from the phases in
+// the header, segment attitudes (eq. 7) on one time base, the clinical angles of every frame and
+// their summary. What `rehabmotion-cli angles` runs.
+#pragma once
+
+#include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/orientation_filter.h"
+#include "rehab/motion/posture_calibration.h"
+#include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/raw_recording.h"
+#include "rehab/motion/result.h"
+
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace rehab::motion {
+
+struct RecordingAnglesParams {
+    FilterKind filter = FilterKind::Default;
+    bool useMagnetometer = true;
+    /// Subtract each node's mean gyroscope reading of the static N-pose before fusion.
+    bool removeStaticGyroBias = true;
+    /// By default a functional movement that fails its checks falls back to the N-pose for that
+    /// node (with a note), so that one bad movement does not lose a whole recording.
+    PostureCalibrationParams calibration = lenientCalibration();
+
+    static PostureCalibrationParams lenientCalibration() {
+        PostureCalibrationParams p;
+        p.refuseFailedFunctional = false;
+        return p;
+    }
+    AngleLimits limits = defaultAngleLimits();
+    RepetitionParams repetitions;
+};
+
+struct RecordingAngles {
+    /// The frame times: those of the node with the most samples (the first declared on a tie);
+    /// every other node's orientation is interpolated (slerp) to them.
+    std::vector<double> timesS;
+    /// The angles measured: those whose joint's parent and child segments both carry a node (the
+    /// neck segment may be represented by a head node), in channel order.
+    std::vector<AngleChannel> channels;
+    /// anglesRad[index(c)] holds one value per frame for every measured channel c; empty otherwise.
+    std::array<std::vector<double>, kAngleChannelCount> anglesRad;
+    PostureCalibration calibration;
+    /// The end of the last calibration phase in the header (0 without phases): the summary covers
+    /// the frames from here on.
+    double exerciseStartS = 0.0;
+    std::array<AngleSummary, kAngleChannelCount> summary;
+};
+
+/// Runs the whole batch path over a recording. Fails with the posture calibration's message when
+/// that fails, and when no joint has nodes on both of its segments.
+Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
+                                               const RecordingAnglesParams& params = {});
+
+/// Writes the angles CSV of docs/formats.md: `time_s` and one column per measured channel, in
+/// degrees with 4 decimals; a frame where a channel has no value leaves its field empty.
+void writeAnglesCsv(std::ostream& out, const RecordingAngles& angles);
+Result<void> writeAnglesCsvFile(const std::string& path, const RecordingAngles& angles);
+
+} // namespace rehab::motion

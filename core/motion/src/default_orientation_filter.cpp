@@ -1,0 +1,374 @@
+// The default orientation filter: see default_orientation_filter.h for the design.
+#include "rehab/motion/default_orientation_filter.h"
+
+#include "rehab/motion/fqa.h"
+#include "rehab/motion/quaternion_math.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::motion {
+namespace {
+
+// Below this the accelerometer gives no usable direction (free fall): a tenth of gravity.
+constexpr double kMinAccNormMPerS2 = kFqaMinAccMPerS2;
+// Below this horizontal field the heading is undefined (a few times the magnetometer noise).
+constexpr double kMinHorizontalMagMicroT = kFqaMinHorizontalMagMicroT;
+// A correction implying a bias error this many times the largest plausible bias is a real
+// orientation error (start-up, a long rejection), not bias: it does not enter the bias estimate.
+constexpr double kBiasOutlierFactor = 5.0;
+
+/// The share of an error a first-order filter with time constant tauS removes in dtS.
+double gain(double dtS, double tauS) {
+    return tauS > 0.0 ? -std::expm1(-dtS / tauS) : 1.0;
+}
+
+// The helpers below are written out (rather than Eigen's q * v and normalized()) so that they
+// inline: together they are most of an update's cost.
+
+/// q * v for a unit quaternion: v + 2w (u x v) + 2 u x (u x v).
+inline Eigen::Vector3d rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+    const Eigen::Vector3d u = q.vec();
+    const Eigen::Vector3d t = 2.0 * u.cross(v);
+    return v + q.w() * t + u.cross(t);
+}
+
+inline void normalise(Eigen::Quaterniond& q) {
+    q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
+}
+
+/// The exact rotation by a rotation vector (exp map). Below 0.02 rad, where a sample's step
+/// almost always is, the series to the a^4 term replace sin and cos: the first dropped terms are
+/// a^6 / 322560 and (a/2)^8 / 40320, below 2e-16 relative.
+inline Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotVecRad) {
+    const double angleSq = rotVecRad.squaredNorm();
+    constexpr double kSeriesBelowRad = 0.02;
+    if (angleSq < kSeriesBelowRad * kSeriesBelowRad) {
+        const double halfSq = 0.25 * angleSq;
+        const double w = 1.0 - 0.5 * halfSq + halfSq * halfSq / 24.0;
+        const double scale = 0.5 * (1.0 - angleSq / 24.0 + angleSq * angleSq / 1920.0);
+        return {w, scale * rotVecRad.x(), scale * rotVecRad.y(), scale * rotVecRad.z()};
+    }
+    const double angle = std::sqrt(angleSq);
+    const double scale = std::sin(0.5 * angle) / angle;
+    return {std::cos(0.5 * angle), scale * rotVecRad.x(), scale * rotVecRad.y(),
+            scale * rotVecRad.z()};
+}
+
+/// The smallest rotation taking the unit vector v onto +z (world up).
+Eigen::Quaterniond rotationOntoUp(const Eigen::Vector3d& v) {
+    // (1 + cos a, sin a * axis) normalised is (cos a/2, sin a/2 * axis); axis * sin a = v x z.
+    Eigen::Quaterniond q(1.0 + v.z(), v.y(), -v.x(), 0.0);
+    const double norm = q.norm();
+    if (norm < 1e-12) {
+        return {0.0, 1.0, 0.0, 0.0}; // exactly upside down: any horizontal axis will do
+    }
+    q.coeffs() /= norm;
+    return q;
+}
+
+bool isFiniteFor(const ImuSample& s, bool useMagnetometer) {
+    return s.gyrRadPerS.allFinite() && s.accMPerS2.allFinite() &&
+           (!useMagnetometer || s.magMicroT.allFinite());
+}
+
+/// The field's norm and the direction of its dip angle as (cos dip, sin dip): comparing and
+/// averaging dips as unit vectors needs no trigonometry.
+struct FieldShape {
+    double normMicroT;
+    Eigen::Vector2d dip;
+};
+
+FieldShape fieldShape(const Eigen::Vector3d& magWorld) {
+    // sqrt, not hypot: no overflow is possible at field strengths, and hypot is several times
+    // slower.
+    const double horizontal = std::sqrt(magWorld.x() * magWorld.x() + magWorld.y() * magWorld.y());
+    const double norm = std::sqrt(horizontal * horizontal + magWorld.z() * magWorld.z());
+    if (!(norm > 0.0)) {
+        return {0.0, Eigen::Vector2d(1.0, 0.0)};
+    }
+    return {norm, Eigen::Vector2d(horizontal / norm, -magWorld.z() / norm)};
+}
+
+/// Whether a field matches a reference norm and dip direction within the tolerances; the dip
+/// angles differ by at most the tolerance exactly when the cosine of their difference (the dot
+/// product of the directions) is at least its cosine.
+bool fieldsAgree(const FieldShape& a, double refNorm, const Eigen::Vector2d& refDip,
+                 double normTolerance, double cosDipTolerance) {
+    return std::abs(a.normMicroT - refNorm) <= normTolerance * refNorm &&
+           a.dip.dot(refDip) >= cosDipTolerance;
+}
+
+/// Moves a reference dip direction the share w towards `dip`, staying a unit vector.
+void blendDip(Eigen::Vector2d& ref, const Eigen::Vector2d& dip, double w) {
+    ref += w * (dip - ref);
+    ref *= 1.0 / std::sqrt(ref.squaredNorm());
+}
+
+/// The heading error atan2(x, y) of a field seen at (x, y) east and north. In steady state the
+/// error is a degree or two, where the series of atan(x / y) to the 7th power is exact to 1e-10
+/// relative (below |x / y| = 0.1); elsewhere the library function.
+double headingErrorRad(double eastMicroT, double northMicroT) {
+    if (northMicroT > 0.0 && std::abs(eastMicroT) < 0.1 * northMicroT) {
+        const double r = eastMicroT / northMicroT;
+        const double r2 = r * r;
+        return r * (1.0 - r2 * (1.0 / 3.0 - r2 * (1.0 / 5.0 - r2 / 7.0)));
+    }
+    return std::atan2(eastMicroT, northMicroT);
+}
+
+} // namespace
+
+DefaultOrientationFilter::DefaultOrientationFilter(DefaultFilterParams params)
+    : m_params(params) {}
+
+void DefaultOrientationFilter::reset() {
+    m_state = DefaultFilterState{};
+}
+
+Eigen::Quaterniond DefaultOrientationFilter::qWorldFromSensor() const {
+    return m_state.qWorld;
+}
+
+void DefaultOrientationFilter::update(const ImuSample& sample, double dtS) {
+    if (!isFiniteFor(sample, m_params.useMagnetometer) || !std::isfinite(dtS) || !(dtS > 0.0)) {
+        return;
+    }
+    if (!m_state.initialised) {
+        initialise(sample);
+        return;
+    }
+    if (dtS != m_state.gains.dtS) {
+        // Derived once per sampling interval, not per sample: the exponentials are a large part
+        // of an update's cost.
+        FilterGains& g = m_state.gains;
+        g.dtS = dtS;
+        g.rest = gain(dtS, m_params.restFilterTimeConstantS);
+        g.biasRest = gain(dtS, m_params.biasRestTimeConstantS);
+        g.accStage = gain(dtS, 0.5 * m_params.accTimeConstantS);
+        g.magReference = gain(dtS, m_params.magReferenceTimeConstantS);
+        g.heading = gain(dtS, m_params.magTimeConstantS);
+        g.cosDipTolerance = std::cos(m_params.magDipToleranceRad);
+    }
+    updateRestDetection(sample, dtS);
+    const Eigen::Vector3d gyrRadPerS = sample.gyrRadPerS - m_state.biasRadPerS;
+    m_state.rateRadPerS = gyrRadPerS.norm();
+    // Exact integration (the same step as integrateGyro), the increment on the right because the
+    // rate is measured in the sensor frame.
+    m_state.qGyro = m_state.qGyro * expRotation(gyrRadPerS * dtS);
+    normalise(m_state.qGyro);
+    correctInclination(sample.accMPerS2, dtS);
+    if (m_params.useMagnetometer) {
+        correctHeading(sample.magMicroT, dtS);
+    }
+    m_state.diagnostics.gyrBiasRadPerS = m_state.biasRadPerS;
+    // A product of unit quaternions: unit to rounding, which does not accumulate here.
+    m_state.qWorld = m_state.qHeading * m_state.qIncl * m_state.qGyro;
+}
+
+void DefaultOrientationFilter::initialise(const ImuSample& sample) {
+    const double accNorm = sample.accMPerS2.norm();
+    if (!(accNorm >= kMinAccNormMPerS2)) {
+        return;
+    }
+    DefaultFilterState s;
+    s.qIncl = rotationOntoUp(sample.accMPerS2 / accNorm);
+    if (m_params.useMagnetometer) {
+        const Eigen::Vector3d magLevel = s.qIncl * sample.magMicroT;
+        if (!(std::hypot(magLevel.x(), magLevel.y()) >= kMinHorizontalMagMicroT)) {
+            return; // wait for a sample whose field gives a heading
+        }
+        const double headingErrorRad = std::atan2(magLevel.x(), magLevel.y());
+        s.qHeading =
+            Eigen::Quaterniond(Eigen::AngleAxisd(headingErrorRad, Eigen::Vector3d::UnitZ()));
+        const FieldShape f = fieldShape(s.qHeading * magLevel);
+        s.magRefNormMicroT = f.normMicroT;
+        s.magRefDip = f.dip;
+        s.magRefValid = true;
+    }
+    // The running means start with this sample (qGyro is the identity: frame I = sensor frame now).
+    s.accLp1I = sample.accMPerS2;
+    s.accLp2I = sample.accMPerS2;
+    s.restGyrLp = sample.gyrRadPerS;
+    s.restAccLp = sample.accMPerS2;
+    s.qWorld = (s.qHeading * s.qIncl).normalized();
+    s.initialised = true;
+    s.diagnostics.accWeight = 1.0;
+    s.diagnostics.magWeight = m_params.useMagnetometer ? 1.0 : 0.0;
+    m_state = s;
+}
+
+void DefaultOrientationFilter::updateRestDetection(const ImuSample& sample, double dtS) {
+    DefaultFilterState& s = m_state;
+    const double k = m_state.gains.rest;
+    s.restGyrLp += k * (sample.gyrRadPerS - s.restGyrLp);
+    s.restAccLp += k * (sample.accMPerS2 - s.restAccLp);
+    // Squared norms against squared thresholds: the same test without three square roots.
+    const auto sq = [](double v) {
+        return v * v;
+    };
+    const bool steady =
+        (sample.gyrRadPerS - s.restGyrLp).squaredNorm() <=
+            sq(m_params.restMaxGyrDeviationRadPerS) &&
+        (sample.accMPerS2 - s.restAccLp).squaredNorm() <= sq(m_params.restMaxAccDeviationMPerS2) &&
+        s.restGyrLp.squaredNorm() <= sq(m_params.restMaxRateRadPerS);
+    s.restS = steady ? s.restS + dtS : 0.0;
+    const bool wasAtRest = s.diagnostics.atRest;
+    s.diagnostics.atRest = s.restS >= m_params.restMinDurationS;
+    if (s.diagnostics.atRest && m_params.estimateBias) {
+        if (!wasAtRest) {
+            // A rest begins: the low-passed rate is already an average over the steady stretch.
+            s.biasRadPerS = s.restGyrLp;
+        }
+        // The mean rate over the rest so far (every sample weighs the same: a short rest gives
+        // the best estimate it can), turning into a moving average once the rest outlasts the
+        // time constant, so that a slowly drifting bias is followed.
+        const double restSoFarS = s.restS - m_params.restMinDurationS + dtS;
+        const double w = std::max(dtS / restSoFarS, m_state.gains.biasRest);
+        s.biasRadPerS += w * (sample.gyrRadPerS - s.biasRadPerS);
+        const double norm = s.biasRadPerS.norm();
+        if (norm > m_params.maxBiasRadPerS) {
+            s.biasRadPerS *= m_params.maxBiasRadPerS / norm;
+        }
+    }
+}
+
+void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPerS2, double dtS) {
+    DefaultFilterState& s = m_state;
+    const double accNorm = accMPerS2.norm();
+    const bool rejected =
+        !(std::abs(accNorm - kStandardGravityMPerS2) <= m_params.accRejectionMPerS2) ||
+        !(accNorm >= kMinAccNormMPerS2);
+    s.diagnostics.accRejected = rejected;
+    s.diagnostics.accWeight = 0.0;
+    if (rejected) {
+        return; // the gyroscope alone carries the inclination through an impact
+    }
+    const Eigen::Vector3d accI = rotate(s.qGyro, accMPerS2);
+    const bool starting = s.accStartS < m_params.accTimeConstantS;
+    if (starting) {
+        // Running mean: every sample so far weighs the same, so the start is as good as the
+        // samples allow instead of an exponential approach from the first one.
+        s.accStartS += dtS;
+        const double w = dtS / s.accStartS;
+        s.accLp1I += w * (accI - s.accLp1I);
+        s.accLp2I = s.accLp1I;
+        s.diagnostics.accWeight = w;
+    } else {
+        const double k = m_state.gains.accStage;
+        s.accLp1I += k * (accI - s.accLp1I);
+        s.accLp2I += k * (s.accLp1I - s.accLp2I);
+        s.diagnostics.accWeight = k * k;
+    }
+    const double lpNorm = s.accLp2I.norm();
+    if (!(lpNorm >= kMinAccNormMPerS2)) {
+        return;
+    }
+    const Eigen::Quaterniond qLevelFromSensor = s.qIncl * s.qGyro;
+    const Eigen::Quaterniond correction = rotationOntoUp(rotate(s.qIncl, s.accLp2I / lpNorm));
+    s.qIncl = correction * s.qIncl;
+    normalise(s.qIncl);
+    if (!starting && !s.diagnostics.atRest) {
+        // The correction undoes the drift of this step: about -R b_err dt in the level frame.
+        const Eigen::Vector3d rateLevel =
+            (2.0 * (correction.w() < 0.0 ? -1.0 : 1.0) / dtS) * correction.vec();
+        adjustBias(-rotate(qLevelFromSensor.conjugate(), rateLevel), dtS);
+    }
+}
+
+bool DefaultOrientationFilter::magneticFieldUsable(const Eigen::Vector3d& magWorld,
+                                                   double rateRadPerS, double dtS) {
+    DefaultFilterState& s = m_state;
+    const FieldShape f = fieldShape(magWorld);
+    if (s.headingStartS < m_params.magTimeConstantS) {
+        // Learning the reference: a running mean over the start, like the heading itself.
+        const double w = dtS / (s.headingStartS + dtS);
+        s.magRefNormMicroT += w * (f.normMicroT - s.magRefNormMicroT);
+        blendDip(s.magRefDip, f.dip, w);
+        return true;
+    }
+    const double cosTol = s.gains.cosDipTolerance;
+    if (fieldsAgree(f, s.magRefNormMicroT, s.magRefDip, m_params.magNormTolerance, cosTol)) {
+        const double k = m_state.gains.magReference;
+        s.magRefNormMicroT += k * (f.normMicroT - s.magRefNormMicroT);
+        blendDip(s.magRefDip, f.dip, k);
+        s.magCandS = 0.0;
+        return true;
+    }
+    // Disturbed. A field that stays steady while the node turns is a new homogeneous field (the
+    // node was moved), not a magnet on or near it: after long enough it becomes the reference.
+    if (s.magCandS <= 0.0 ||
+        !fieldsAgree(f, s.magCandNormMicroT, s.magCandDip, m_params.magNormTolerance, cosTol)) {
+        s.magCandNormMicroT = f.normMicroT;
+        s.magCandDip = f.dip;
+        s.magCandS = dtS;
+        s.magCandRotationRad = 0.0;
+        return false;
+    }
+    s.magCandS += dtS;
+    s.magCandRotationRad += rateRadPerS * dtS;
+    const double w = dtS / s.magCandS;
+    s.magCandNormMicroT += w * (f.normMicroT - s.magCandNormMicroT);
+    blendDip(s.magCandDip, f.dip, w);
+    if (s.magCandS >= m_params.magNewFieldAcceptS &&
+        s.magCandRotationRad >= m_params.magNewFieldMinRotationRad) {
+        s.magRefNormMicroT = s.magCandNormMicroT;
+        s.magRefDip = s.magCandDip;
+        s.magCandS = 0.0;
+        return true;
+    }
+    return false;
+}
+
+void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT, double dtS) {
+    DefaultFilterState& s = m_state;
+    const Eigen::Quaterniond qLevelFromSensor = s.qIncl * s.qGyro;
+    const Eigen::Vector3d magWorld = rotate(s.qHeading * qLevelFromSensor, magMicroT);
+    s.diagnostics.magWeight = 0.0;
+    const bool usable = magneticFieldUsable(magWorld, s.rateRadPerS, dtS);
+    s.diagnostics.magDisturbed = !usable;
+    const double horizontalSq = magWorld.x() * magWorld.x() + magWorld.y() * magWorld.y();
+    if (!usable || !(horizontalSq >= kMinHorizontalMagMicroT * kMinHorizontalMagMicroT)) {
+        return;
+    }
+    const bool starting = s.headingStartS < m_params.magTimeConstantS;
+    double k = 0.0;
+    if (starting) {
+        s.headingStartS += dtS;
+        k = dtS / s.headingStartS;
+    } else {
+        k = m_state.gains.heading;
+    }
+    s.diagnostics.magWeight = k;
+    // A field seen east of north (positive error) needs a counter-clockwise turn about up.
+    const double turnRad = k * headingErrorRad(magWorld.x(), magWorld.y());
+    const double halfRad = 0.5 * turnRad;
+    // Steady-state turns are micro-radians; the first-order form turns by 2 atan(turn/2), short by
+    // (turn/2)^3 * 2/3: below 1e-9 rad here. Large turns (the start) are exact.
+    const Eigen::Quaterniond turn =
+        std::abs(halfRad) < 1e-3
+            ? Eigen::Quaterniond(1.0, 0.0, 0.0, halfRad)
+            : Eigen::Quaterniond(std::cos(halfRad), 0.0, 0.0, std::sin(halfRad));
+    s.qHeading = turn * s.qHeading;
+    normalise(s.qHeading);
+    if (m_params.biasFromHeading && !starting && !s.diagnostics.atRest) {
+        adjustBias(-rotate(qLevelFromSensor.conjugate(), Eigen::Vector3d(0.0, 0.0, turnRad / dtS)),
+                   dtS);
+    }
+}
+
+void DefaultOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS,
+                                          double dtS) {
+    if (!m_params.estimateBias || !(m_state.rateRadPerS <= m_params.biasMotionMaxRateRadPerS) ||
+        !(rateErrorSensorRadPerS.norm() <= kBiasOutlierFactor * m_params.maxBiasRadPerS)) {
+        return;
+    }
+    Eigen::Vector3d& bias = m_state.biasRadPerS;
+    bias += (dtS / m_params.biasMotionTimeConstantS) * rateErrorSensorRadPerS;
+    const double norm = bias.norm();
+    if (norm > m_params.maxBiasRadPerS) {
+        bias *= m_params.maxBiasRadPerS / norm;
+    }
+}
+
+} // namespace rehab::motion

@@ -1,0 +1,210 @@
+// The batch path from a raw recording to clinical angles (see the header).
+#include "rehab/motion/recording_angles.h"
+
+#include "rehab/motion/units.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <string_view>
+
+namespace rehab::motion {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// One node's fused orientation track.
+struct NodeTrack {
+    std::vector<double> timesS;
+    std::vector<Eigen::Quaterniond> qWorldFromSensor;
+    std::size_t cursor = 0; ///< the last bracket found, so that a pass over rising times is linear
+
+    /// The orientation at timeS by slerp between the neighbouring samples (the end samples beyond
+    /// the track); nullopt where the filter had no estimate yet.
+    std::optional<Eigen::Quaterniond> at(double timeS) {
+        if (timesS.empty()) {
+            return std::nullopt;
+        }
+        while (cursor + 1 < timesS.size() && timesS[cursor + 1] <= timeS) {
+            ++cursor;
+        }
+        while (cursor > 0 && timesS[cursor] > timeS) {
+            --cursor;
+        }
+        const Eigen::Quaterniond& a = qWorldFromSensor[cursor];
+        if (!a.coeffs().allFinite()) {
+            return std::nullopt;
+        }
+        if (cursor + 1 >= timesS.size() || timeS <= timesS[cursor]) {
+            return a;
+        }
+        const Eigen::Quaterniond& b = qWorldFromSensor[cursor + 1];
+        if (!b.coeffs().allFinite()) {
+            return a;
+        }
+        const double share = (timeS - timesS[cursor]) / (timesS[cursor + 1] - timesS[cursor]);
+        return a.slerp(share, b).normalized();
+    }
+};
+
+} // namespace
+
+Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
+                                               const RecordingAnglesParams& params) {
+    Result<PostureCalibration> calibration = calibratePosture(recording, params.calibration);
+    if (!calibration) {
+        return tl::unexpected(calibration.error());
+    }
+    RecordingAngles out;
+    out.calibration = std::move(*calibration);
+    for (const RawPhase& phase : recording.phases) {
+        out.exerciseStartS = std::max(out.exerciseStartS, phase.t1S);
+    }
+
+    // Which node stands for which segment; the head is rigid on the neck, so a head node carries
+    // the neck segment when the neck has none.
+    std::array<std::optional<std::size_t>, kSegmentCount> nodeOfSegment;
+    for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
+        std::optional<std::size_t>& slot = nodeOfSegment[index(recording.nodes[n].segment)];
+        if (!slot) {
+            slot = n;
+        }
+    }
+    if (!nodeOfSegment[index(Segment::Neck)]) {
+        nodeOfSegment[index(Segment::Neck)] = nodeOfSegment[index(Segment::Head)];
+    }
+    for (const AngleChannelInfo& info : angleChannelTable()) {
+        const JointInfo& joint = jointInfo(info.joint);
+        if (nodeOfSegment[index(joint.parent)] && nodeOfSegment[index(joint.child)]) {
+            out.channels.push_back(info.channel);
+        }
+    }
+    if (out.channels.empty()) {
+        return fail("No joint angle can be measured: no joint of the body model has nodes on both "
+                    "of its segments (e.g. upper_arm_r and forearm_r for the right elbow).");
+    }
+
+    // Fusion, node by node, over the whole recording.
+    std::vector<NodeTrack> tracks(recording.nodes.size());
+    std::vector<std::vector<ImuSample>> samples(recording.nodes.size());
+    for (const NodeSample& row : recording.samples) {
+        for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
+            if (recording.nodes[n].id == row.nodeId) {
+                samples[n].push_back(row.sample);
+                break;
+            }
+        }
+    }
+    const double nominalDtS = 1.0 / recording.sampleRateHz;
+    for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
+        const NodeMounting& mounting = out.calibration.nodes[n];
+        if (params.removeStaticGyroBias && mounting.hasStaticPose) {
+            for (ImuSample& s : samples[n]) {
+                s.gyrRadPerS -= mounting.gyrBiasRadPerS;
+            }
+        }
+        std::unique_ptr<OrientationFilter> filter =
+            makeOrientationFilter(params.filter, params.useMagnetometer);
+        tracks[n].qWorldFromSensor = runOrientationFilter(*filter, samples[n], nominalDtS);
+        tracks[n].timesS.reserve(samples[n].size());
+        for (const ImuSample& s : samples[n]) {
+            tracks[n].timesS.push_back(s.timeS);
+        }
+    }
+
+    std::size_t reference = 0;
+    for (std::size_t n = 1; n < samples.size(); ++n) {
+        if (samples[n].size() > samples[reference].size()) {
+            reference = n;
+        }
+    }
+    out.timesS = tracks[reference].timesS;
+    for (AngleChannel c : out.channels) {
+        out.anglesRad[index(c)].assign(out.timesS.size(), kNaN);
+    }
+
+    Pose pose = Pose::neutral();
+    for (std::size_t f = 0; f < out.timesS.size(); ++f) {
+        const double timeS = out.timesS[f];
+        pose.timeS = timeS;
+        std::array<bool, kSegmentCount> known{};
+        for (const SegmentInfo& info : segmentTable()) {
+            const std::size_t s = index(info.segment);
+            std::optional<Eigen::Quaterniond> qSensor;
+            if (nodeOfSegment[s]) {
+                qSensor = tracks[*nodeOfSegment[s]].at(timeS);
+            }
+            if (qSensor) {
+                pose.qWorldFromSegment[s] = segmentAttitude(
+                    *qSensor, out.calibration.nodes[*nodeOfSegment[s]].qSegmentFromSensor);
+                known[s] = true;
+            } else if (info.parent) {
+                // Without a node a segment moves with its parent (it is not measured).
+                pose.qWorldFromSegment[s] = pose.qWorldFromSegment[index(*info.parent)];
+            }
+        }
+        const AngleValues angles = clinicalAngles(pose);
+        for (AngleChannel c : out.channels) {
+            const JointInfo& joint = jointInfo(angleChannelInfo(c).joint);
+            out.anglesRad[index(c)][f] =
+                known[index(joint.parent)] && known[index(joint.child)] ? angles[index(c)] : kNaN;
+        }
+    }
+
+    // The summary covers the exercise, not the calibration movements before it.
+    const auto first = static_cast<std::size_t>(
+        std::lower_bound(out.timesS.begin(), out.timesS.end(), out.exerciseStartS) -
+        out.timesS.begin());
+    std::array<std::vector<double>, kAngleChannelCount> exercise;
+    for (AngleChannel c : out.channels) {
+        const std::vector<double>& all = out.anglesRad[index(c)];
+        exercise[index(c)].assign(all.begin() + static_cast<std::ptrdiff_t>(first), all.end());
+    }
+    const std::span<const double> exerciseTimes =
+        std::span<const double>(out.timesS).subspan(first);
+    out.summary = summarizeAngles(exerciseTimes, exercise, params.limits, params.repetitions);
+    return out;
+}
+
+void writeAnglesCsv(std::ostream& out, const RecordingAngles& angles) {
+    out << "time_s";
+    for (AngleChannel c : angles.channels) {
+        out << ',' << angleChannelInfo(c).name;
+    }
+    out << '\n';
+    std::array<char, 32> buffer{};
+    for (std::size_t f = 0; f < angles.timesS.size(); ++f) {
+        std::snprintf(buffer.data(), buffer.size(), "%.4f", angles.timesS[f]);
+        out << buffer.data();
+        for (AngleChannel c : angles.channels) {
+            out << ',';
+            const double valueRad = angles.anglesRad[index(c)][f];
+            if (std::isfinite(valueRad)) {
+                std::snprintf(buffer.data(), buffer.size(), "%.4f", radToDeg(valueRad));
+                // A value that rounds to zero from below is zero to a reader.
+                out << (std::string_view(buffer.data()) == "-0.0000" ? "0.0000" : buffer.data());
+            }
+        }
+        out << '\n';
+    }
+}
+
+Result<void> writeAnglesCsvFile(const std::string& path, const RecordingAngles& angles) {
+    std::ofstream out(path);
+    if (!out) {
+        return fail("Cannot open '" + path + "' for writing.");
+    }
+    writeAnglesCsv(out, angles);
+    out.flush();
+    if (!out) {
+        return fail("Writing the angles to '" + path + "' failed (disk full?).");
+    }
+    return {};
+}
+
+} // namespace rehab::motion

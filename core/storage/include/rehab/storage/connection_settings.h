@@ -1,0 +1,49 @@
+// Which database the workstation uses: a local SQLite file (the default) or a clinic's PostgreSQL
+// server shared by several workstations. The same repository API (Database, RecordingWriter) sits
+// on either.
+//
+// Passwords are never part of these settings and never written to a settings file: for PostgreSQL
+// the driver (libpq) finds the password itself, in the file named by PGPASSFILE or else in
+// ~/.pgpass (which libpq ignores unless it is readable by its owner alone), or in the environment
+// variable PGPASSWORD. A server that trusts the local user (peer authentication over its Unix
+// socket) needs none at all.
+#pragma once
+
+#include <QString>
+
+QT_BEGIN_NAMESPACE
+class QSettings;
+QT_END_NAMESPACE
+
+namespace rehab::storage {
+
+enum class Backend : unsigned char { Sqlite, PostgreSql };
+
+struct ConnectionSettings {
+    Backend backend = Backend::Sqlite;
+    /// SQLite: the database file.
+    QString filePath;
+    /// PostgreSQL: a host name, an IP address, or a folder holding the server's Unix socket (a
+    /// path starting with '/').
+    QString host;
+    int port = 5432;
+    QString databaseName;
+    QString userName;
+
+    static ConnectionSettings sqlite(const QString& filePath);
+    static ConnectionSettings postgreSql(const QString& host, int port, const QString& databaseName,
+                                         const QString& userName);
+
+    /// What the user sees: the file, or "PostgreSQL user@host:port/database".
+    QString description() const;
+
+    /// Reads the group "database" of a settings file: backend ("sqlite" or "postgresql"), file,
+    /// host, port, name, user. Missing keys keep their defaults; a missing file path means
+    /// `defaultFilePath`. No password key is read (see the top of this header).
+    static ConnectionSettings fromSettings(const QSettings& settings,
+                                           const QString& defaultFilePath);
+    /// Writes the same keys (never a password).
+    void toSettings(QSettings& settings) const;
+};
+
+} // namespace rehab::storage

@@ -1,0 +1,36 @@
+// A NodeLink the test drives by hand: it records what the state machine asks of it and emits what
+// a real controller would (ready, notifications, disconnection) when told to.
+#pragma once
+
+#include "rehab/acquisition/node_connection.h"
+
+#include <QByteArray>
+#include <vector>
+
+class FakeNodeLink : public rehab::acquisition::NodeLink {
+    Q_OBJECT
+public:
+    explicit FakeNodeLink(QString name, QByteArray deviceInfo = {})
+        : m_name(std::move(name))
+        , m_deviceInfo(std::move(deviceInfo)) {}
+
+    QString deviceName() const override { return m_name; }
+    void open() override { ++opens; }
+    void close() override { ++closes; }
+    void startStreaming(std::uint16_t rateHz) override { startedAtHz.push_back(rateHz); }
+    void requestBattery() override { Q_EMIT batteryRead(87); }
+    void requestRssi() override { Q_EMIT rssiRead(-61); }
+
+    // What the radio does:
+    void comeUp() { Q_EMIT ready(m_deviceInfo); }
+    void drop() { Q_EMIT disconnected(QStringLiteral("out of range")); }
+    void send(const QByteArray& bytes) { Q_EMIT notification(bytes); }
+
+    int opens = 0;
+    int closes = 0;
+    std::vector<std::uint16_t> startedAtHz;
+
+private:
+    QString m_name;
+    QByteArray m_deviceInfo;
+};

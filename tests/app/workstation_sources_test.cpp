@@ -1,0 +1,132 @@
+// The workstation's source options, run as a user would: a malformed replay file ends before the
+// window opens with a message and a non-zero status; Bluetooth without an adapter still opens the
+// window and says why no nodes can stream.
+#include <QFile>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+namespace {
+
+struct WorkstationRun {
+    int exitCode = -1;
+    bool finished = false;
+    QString out;
+    QString err;
+};
+
+/// Runs the workstation with `arguments`; its data and settings go into `home` so the user's are
+/// never touched. With `virtualDisplay`, under xvfb-run (Qt 3D needs an X server to render).
+WorkstationRun runWorkstation(const QStringList& arguments, const QTemporaryDir& home,
+                              bool virtualDisplay) {
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("QT3D_RENDERER"), QStringLiteral("opengl"));
+    env.insert(QStringLiteral("HOME"), home.path());
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    process.setProcessEnvironment(env);
+    const QString program = QStringLiteral(REHAB_WORKSTATION_PATH);
+    if (virtualDisplay) {
+        process.start(QStringLiteral("xvfb-run"),
+                      QStringList{QStringLiteral("-a"), QStringLiteral("-s"),
+                                  QStringLiteral("-screen 0 1280x800x24"), program} +
+                          arguments);
+    } else {
+        process.start(program, arguments);
+    }
+    WorkstationRun run;
+    // Well inside the 20 s a test may take; the runs below need 1-5 s.
+    run.finished = process.waitForFinished(18000);
+    if (!run.finished) {
+        process.kill();
+        process.waitForFinished(2000);
+    }
+    run.exitCode = process.exitCode();
+    run.out = QString::fromLocal8Bit(process.readAllStandardOutput());
+    run.err = QString::fromLocal8Bit(process.readAllStandardError());
+    return run;
+}
+
+} // namespace
+
+TEST(WorkstationSources, AMalformedReplayFileEndsWithAMessageBeforeTheWindowOpens) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const QString path = home.filePath(QStringLiteral("broken.csv"));
+    {
+        QFile file(path);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write("# rehabmotion-raw 1\n# rate_hz 100\n# node 1 segment no_such_segment\n");
+    }
+    const WorkstationRun run =
+        runWorkstation({QStringLiteral("--replay"), path, QStringLiteral("--database"),
+                        home.filePath(QStringLiteral("db.sqlite"))},
+                       home, false);
+    ASSERT_TRUE(run.finished) << "the workstation did not exit";
+    EXPECT_NE(run.exitCode, 0);
+    EXPECT_TRUE(run.err.contains(QStringLiteral("Cannot replay"))) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(path)) << run.err.toStdString();
+    // It ended before opening the database, so it did not create one.
+    EXPECT_FALSE(QFile::exists(home.filePath(QStringLiteral("db.sqlite"))));
+}
+
+TEST(WorkstationSources, AMissingReplayFileAndABadSpeedAreRefused) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const WorkstationRun missing = runWorkstation(
+        {QStringLiteral("--replay"), home.filePath(QStringLiteral("nothing.csv"))}, home, false);
+    ASSERT_TRUE(missing.finished);
+    EXPECT_NE(missing.exitCode, 0);
+    EXPECT_TRUE(missing.err.contains(QStringLiteral("Cannot replay"))) << missing.err.toStdString();
+
+    const WorkstationRun badSpeed =
+        runWorkstation({QStringLiteral("--replay"), home.filePath(QStringLiteral("nothing.csv")),
+                        QStringLiteral("--speed"), QStringLiteral("-2")},
+                       home, false);
+    ASSERT_TRUE(badSpeed.finished);
+    EXPECT_NE(badSpeed.exitCode, 0);
+    EXPECT_TRUE(badSpeed.err.contains(QStringLiteral("--speed"))) << badSpeed.err.toStdString();
+
+    const WorkstationRun badSource =
+        runWorkstation({QStringLiteral("--source"), QStringLiteral("usb")}, home, false);
+    ASSERT_TRUE(badSource.finished);
+    EXPECT_NE(badSource.exitCode, 0);
+    EXPECT_TRUE(badSource.err.contains(QStringLiteral("Unknown --source")))
+        << badSource.err.toStdString();
+}
+
+TEST(WorkstationSources, HelpListsTheSourceOptions) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const WorkstationRun run = runWorkstation({QStringLiteral("--help")}, home, false);
+    ASSERT_TRUE(run.finished);
+    EXPECT_EQ(run.exitCode, 0);
+    for (const char* option : {"--source", "--replay", "--speed"}) {
+        EXPECT_TRUE(run.out.contains(QLatin1String(option))) << option << "\n"
+                                                             << run.out.toStdString();
+    }
+}
+
+TEST(WorkstationSources, BluetoothWithoutAnAdapterStillOpensTheWindow) {
+    if (QStandardPaths::findExecutable(QStringLiteral("xvfb-run")).isEmpty()) {
+        GTEST_SKIP() << "xvfb-run is not installed: the window needs an X server for Qt 3D";
+    }
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const QString shot = home.filePath(QStringLiteral("ble.png"));
+    const WorkstationRun run = runWorkstation(
+        {QStringLiteral("--source"), QStringLiteral("ble"), QStringLiteral("--database"),
+         home.filePath(QStringLiteral("db.sqlite")), QStringLiteral("--screenshot"), shot,
+         QStringLiteral("--screenshot-delay-ms"), QStringLiteral("1500")},
+        home, true);
+    ASSERT_TRUE(run.finished) << "the workstation did not exit";
+    EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+    EXPECT_TRUE(QFile::exists(shot));
+    // This machine has no Bluetooth adapter (or it is off, or the scan fails): the source says so
+    // and the window shows it, without blocking.
+    EXPECT_TRUE(run.err.contains(QStringLiteral("Bluetooth"))) << run.err.toStdString();
+}

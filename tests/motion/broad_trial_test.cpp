@@ -1,0 +1,207 @@
+// The BROAD reader (good files, and bad ones with the line of the problem), the benchmark's error
+// metric on known rotations, and the regression test of the default filter on the real trials.
+#include "rehab/motion/broad_evaluation.h"
+#include "rehab/motion/broad_trial.h"
+#include "rehab/motion/quaternion_math.h"
+#include "rehab/motion/units.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <limits>
+#include <string>
+
+namespace rehab::motion {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kHeader =
+    "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,gt_qw,gt_qx,gt_qy,gt_qz,movement\n";
+
+class BroadFile : public ::testing::Test {
+protected:
+    fs::path write(const std::string& name, const std::string& text) {
+        const fs::path dir =
+            fs::temp_directory_path() /
+            ("rehab_broad_test_" +
+             std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+        m_dirs.push_back(dir);
+        const fs::path path = dir / name;
+        std::ofstream(path, std::ios::binary) << text;
+        return path;
+    }
+    void TearDown() override {
+        for (const fs::path& d : m_dirs) {
+            std::error_code ec;
+            fs::remove_all(d, ec);
+        }
+    }
+    std::vector<fs::path> m_dirs;
+};
+
+TEST_F(BroadFile, ReadsAPlainTrial) {
+    const fs::path path =
+        write("07_example.csv", std::string(kHeader) +
+                                    "0.0000,0.1,0.2,0.3,0,0,9.81,0,20,-40,1,0,0,0,0\n"
+                                    "0.0035,0.1,0.2,0.3,0,0,9.81,0,20,-40,nan,nan,nan,nan,0\r\n"
+                                    "0.0070,0.1,0.2,0.3,0,0,9.81,0,20,-40,0,0,0,1.0000001,1\n");
+    const auto trial = readBroadTrial(path);
+    ASSERT_TRUE(trial) << trial.error().message;
+    EXPECT_EQ(trial->name, "07_example");
+    ASSERT_EQ(trial->samples.size(), 3U);
+    EXPECT_TRUE(trial->hasReference);
+    EXPECT_NEAR(trial->sampleRateHz, 1.0 / 0.0035, 1e-6);
+    EXPECT_DOUBLE_EQ(trial->samples[1].timeS, 0.0035);
+    EXPECT_DOUBLE_EQ(trial->samples[2].gyrRadPerS.y(), 0.2);
+    EXPECT_DOUBLE_EQ(trial->samples[0].magMicroT.z(), -40.0);
+    EXPECT_TRUE(std::isnan(trial->qRefEnuFromImu[1].w()));
+    EXPECT_FALSE(trial->movement[0]);
+    EXPECT_TRUE(trial->movement[2]);
+    EXPECT_DOUBLE_EQ(trial->qRefEnuFromImu[0].w(), 1.0);
+    EXPECT_DOUBLE_EQ(trial->qRefEnuFromImu[2].z(), 1.0); // normalised on reading
+}
+
+TEST_F(BroadFile, ReportsBadInputWithTheLine) {
+    struct Case {
+        std::string text;
+        std::string expected;
+    };
+    const std::string row = "0.0000,0.1,0.2,0.3,0,0,9.81,0,20,-40,1,0,0,0,0\n";
+    const std::vector<Case> cases = {
+        {"", "is empty"},
+        {"t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y\n" + row, "missing column(s) mag_z"},
+        {"t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,gt_qw\n", "must all be present"},
+        {kHeader + row + "0.0035,0.1,abc,0.3,0,0,9.81,0,20,-40,1,0,0,0,0\n",
+         "line 3: column 'gyr_y' is 'abc', not a number"},
+        {kHeader + row + "0.0035,0.1,0.2\n", "line 3: 3 fields"},
+        {kHeader + row + "0.0035,0.1,0.2,0.3,0,0,9.81,0,20,-40,1,0,0,0,0,7\n", "line 3: more than"},
+        {kHeader + row + row, "line 3: the time t does not increase"},
+        {kHeader + row + "0.0035,0.1,0.2,0.3,0,0,9.81,0,20,-40,2,0,0,0,0\n",
+         "line 3: the reference"},
+        {kHeader + row + "0.0035,0.1,0.2,0.3,0,0,9.81,0,20,-40,1,0,0,0,2\n", "line 3: movement"},
+        {kHeader + row + "0.0035,0.1,0.2,0.3,0,0,9.81,0,20,-40,1,0,0,0,\n",
+         "line 3: column 'movement' is ''"},
+        {kHeader + row, "fewer than two samples"},
+    };
+    for (const Case& c : cases) {
+        const auto trial = readBroadTrial(write("bad.csv", c.text));
+        ASSERT_FALSE(trial) << c.expected;
+        EXPECT_NE(trial.error().message.find(c.expected), std::string::npos)
+            << trial.error().message << " -- expected: " << c.expected;
+        EXPECT_NE(trial.error().message.find("bad.csv"), std::string::npos);
+    }
+    const auto missing = readBroadTrial("/nonexistent/folder/trial.csv.gz");
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().message.find("no such file"), std::string::npos);
+    EXPECT_FALSE(listBroadTrials("/nonexistent/folder"));
+}
+
+TEST_F(BroadFile, ReadsWithoutReferenceColumnsAndRefusesToEvaluate) {
+    const fs::path path =
+        write("plain.csv", "t,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z,mag_x,mag_y,mag_z\n"
+                           "0,0,0,9.81,0,0,0,0,20,-40\n"
+                           "0.01,0,0,9.81,0,0,0,0,20,-40\n");
+    const auto trial = readBroadTrial(path);
+    ASSERT_TRUE(trial) << trial.error().message;
+    EXPECT_FALSE(trial->hasReference);
+    EXPECT_DOUBLE_EQ(trial->samples[1].accMPerS2.z(), 9.81); // columns found by name, any order
+    const std::vector<Eigen::Quaterniond> q(2, Eigen::Quaterniond::Identity());
+    EXPECT_FALSE(evaluateBroadTrial(*trial, q));
+}
+
+TEST(BroadMetric, SeparatesHeadingFromInclination) {
+    const Eigen::Quaterniond ref(
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, -2.0, 0.5).normalized()));
+    // A pure heading error (about world up) of 10 deg.
+    const Eigen::Quaterniond headingOnly =
+        Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(10.0), Eigen::Vector3d::UnitZ())) * ref;
+    OrientationErrorRad e = broadOrientationError(headingOnly, ref);
+    // Closed forms of single rotations: rounding only.
+    EXPECT_NEAR(e.totalRad, degToRad(10.0), 1e-12);
+    EXPECT_NEAR(e.headingRad, degToRad(10.0), 1e-12);
+    EXPECT_NEAR(e.inclinationRad, 0.0, 1e-7); // acos near 1 loses half the digits
+    // A pure inclination error (about a world horizontal axis) of 3 deg.
+    const Eigen::Quaterniond tiltOnly =
+        Eigen::Quaterniond(
+            Eigen::AngleAxisd(degToRad(3.0), Eigen::Vector3d(1.0, 1.0, 0.0).normalized())) *
+        ref;
+    e = broadOrientationError(tiltOnly, ref);
+    EXPECT_NEAR(e.totalRad, degToRad(3.0), 1e-9);
+    EXPECT_NEAR(e.headingRad, 0.0, 1e-12);
+    EXPECT_NEAR(e.inclinationRad, degToRad(3.0), 1e-9);
+    // q and -q are the same orientation.
+    Eigen::Quaterniond negated = tiltOnly;
+    negated.coeffs() *= -1.0;
+    EXPECT_NEAR(broadOrientationError(negated, ref).totalRad, degToRad(3.0), 1e-9);
+}
+
+TEST(BroadMetric, RmseOverMovementSamplesWithAReference) {
+    BroadTrial trial;
+    trial.name = "synthetic";
+    trial.hasReference = true;
+    trial.sampleRateHz = 100.0;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Eigen::Quaterniond> estimates;
+    // Four samples: 3 deg and 4 deg heading errors count; a rest sample and a lost reference don't.
+    const double errorsDeg[] = {3.0, 50.0, 4.0, 70.0};
+    const bool moving[] = {true, false, true, true};
+    for (int i = 0; i < 4; ++i) {
+        trial.samples.push_back(ImuSample{});
+        Eigen::Quaterniond ref = Eigen::Quaterniond::Identity();
+        if (i == 3) {
+            ref.coeffs().setConstant(nan);
+        }
+        trial.qRefEnuFromImu.push_back(ref);
+        trial.movement.push_back(moving[i]);
+        estimates.emplace_back(Eigen::AngleAxisd(degToRad(errorsDeg[i]), Eigen::Vector3d::UnitZ()));
+    }
+    auto r = evaluateBroadTrial(trial, estimates);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r->sampleCount, 2U);
+    EXPECT_NEAR(r->totalDeg, std::sqrt((9.0 + 16.0) / 2.0), 1e-9);
+    EXPECT_NEAR(r->headingDeg, std::sqrt((9.0 + 16.0) / 2.0), 1e-9);
+    EXPECT_NEAR(r->inclinationDeg, 0.0, 1e-5);
+    // A filter that gives up (NaN) scores the worst error instead of being skipped.
+    estimates[0].coeffs().setConstant(nan);
+    r = evaluateBroadTrial(trial, estimates);
+    ASSERT_TRUE(r);
+    EXPECT_NEAR(r->totalDeg, std::sqrt((180.0 * 180.0 + 16.0) / 2.0), 1e-9);
+    estimates.pop_back();
+    EXPECT_FALSE(evaluateBroadTrial(trial, estimates)); // sizes differ
+}
+
+// The regression test of the default filter on the real BROAD trials: the issue's targets (mean
+// nine-axis total RMSE <= 2.5 deg, six-axis inclination <= 0.8 deg, no trial above 10 deg). All 20
+// trials, nine- and six-axis, take about 10 s in RelWithDebInfo. The bounds are the targets
+// themselves, not the current figures (docs/validation.md has those): the test fails when a change
+// makes the filter miss what the issue asks for.
+TEST(BroadRegression, DefaultFilterMeetsTheTargetsOnAllTrials) {
+    const fs::path dir = fs::path(REHAB_SHARED_DATA_DIR) / "broad";
+    if (!fs::is_directory(dir)) {
+        GTEST_SKIP() << "BROAD data folder not found at " << dir.string()
+                     << " (../shared/datasets/broad beside the checkout); skipping.";
+    }
+    const auto paths = listBroadTrials(dir);
+    ASSERT_TRUE(paths) << paths.error().message;
+    std::vector<BroadTrialScore> scores;
+    for (const fs::path& path : *paths) {
+        const auto trial = readBroadTrial(path);
+        ASSERT_TRUE(trial) << trial.error().message;
+        const auto score = scoreBroadTrial(*trial, FilterKind::Default);
+        ASSERT_TRUE(score) << score.error().message;
+        EXPECT_LT(score->nineAxis.totalDeg, 10.0) << score->name;
+        scores.push_back(*score);
+    }
+    EXPECT_EQ(scores.size(), 20U);
+    const BroadMeans m = broadMeans(scores);
+    EXPECT_LE(m.nineAxisTotalDeg, 2.5);
+    EXPECT_LE(m.sixAxisInclinationDeg, 0.8);
+    EXPECT_LE(m.worstNineAxisTotalDeg, 10.0);
+}
+
+} // namespace
+} // namespace rehab::motion

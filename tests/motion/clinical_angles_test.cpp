@@ -1,0 +1,195 @@
+// The clinical angles of known poses (exact data), their decomposition, the Table 1 checks and the
+// repetition count of the clinical summary.
+#include "motion_test_support.h"
+#include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/units.h"
+
+#include <gtest/gtest.h>
+
+namespace rehab::motion {
+namespace {
+
+// A few quaternion products, a rotation matrix and an atan2 per angle: rounding only.
+constexpr double kExactTolRad = 1e-9;
+
+Eigen::Quaterniond about(double angleDeg, const Eigen::Vector3d& axis) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(angleDeg), axis.normalized()));
+}
+
+/// A pose built from joint rotations down the tree, the whole body facing `headingDeg`.
+Pose poseFromJoints(const std::array<Eigen::Quaterniond, kJointCount>& qParentFromChild,
+                    double headingDeg = 0.0) {
+    Pose pose;
+    pose.qWorldFromSegment[index(Segment::Pelvis)] =
+        about(headingDeg, Eigen::Vector3d::UnitZ()) * qWorldFromBodyFacingNorth();
+    for (const SegmentInfo& info : segmentTable()) {
+        if (!info.parent) {
+            continue;
+        }
+        const std::optional<Joint> j = proximalJoint(info.segment);
+        pose.qWorldFromSegment[index(info.segment)] =
+            pose.qWorldFromSegment[index(*info.parent)] *
+            (j ? qParentFromChild[index(*j)] : Eigen::Quaterniond::Identity());
+    }
+    return pose;
+}
+
+std::array<Eigen::Quaterniond, kJointCount> neutralJoints() {
+    std::array<Eigen::Quaterniond, kJointCount> q;
+    q.fill(Eigen::Quaterniond::Identity());
+    return q;
+}
+
+void expectOnly(const AngleValues& angles,
+                std::initializer_list<std::pair<AngleChannel, double>> expectedDeg) {
+    for (const AngleChannelInfo& info : angleChannelTable()) {
+        double expected = 0.0;
+        for (const auto& [c, deg] : expectedDeg) {
+            if (c == info.channel) {
+                expected = degToRad(deg);
+            }
+        }
+        EXPECT_NEAR(angles[index(info.channel)], expected, kExactTolRad) << info.name;
+    }
+}
+
+const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
+const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
+const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+
+TEST(ClinicalAngles, NeutralStandingIsZeroEverywhere) {
+    expectOnly(clinicalAngles(Pose::neutral()), {});
+    expectOnly(clinicalAngles(poseFromJoints(neutralJoints(), 123.0)), {});
+}
+
+TEST(ClinicalAngles, KnownPosesComeOutExactly) {
+    auto joints = neutralJoints();
+    joints[index(Joint::ElbowR)] = about(90.0, kZ);
+    expectOnly(clinicalAngles(poseFromJoints(joints, 40.0)), {{AngleChannel::ElbowRFlexion, 90.0}});
+
+    // 90 deg abduction of the right arm: the arm rises sideways, towards +z, about -x.
+    joints = neutralJoints();
+    joints[index(Joint::ShoulderR)] = about(-90.0, kX);
+    joints[index(Joint::ShoulderL)] = about(90.0, kX);
+    expectOnly(
+        clinicalAngles(poseFromJoints(joints, -15.0)),
+        {{AngleChannel::ShoulderRAbduction, 90.0}, {AngleChannel::ShoulderLAbduction, 90.0}});
+
+    joints = neutralJoints();
+    joints[index(Joint::HipL)] = about(30.0, kZ);
+    expectOnly(clinicalAngles(poseFromJoints(joints)), {{AngleChannel::HipLFlexion, 30.0}});
+
+    joints = neutralJoints();
+    joints[index(Joint::KneeR)] = about(-60.0, kZ);
+    joints[index(Joint::AnkleL)] = about(-20.0, kZ);
+    joints[index(Joint::Spine)] = about(-25.0, kZ);   // bending forward
+    joints[index(Joint::Cervical)] = about(12.0, kX); // tilting the head to the right
+    expectOnly(clinicalAngles(poseFromJoints(joints)), {{AngleChannel::KneeRFlexion, 60.0},
+                                                        {AngleChannel::AnkleLDorsiflexion, -20.0},
+                                                        {AngleChannel::SpineFlexion, 25.0},
+                                                        {AngleChannel::NeckLateralBending, 12.0}});
+
+    // Internal rotation turns the front of the limb towards the midline: about +y on the right.
+    joints = neutralJoints();
+    joints[index(Joint::HipR)] = about(15.0, kY);
+    joints[index(Joint::ShoulderL)] = about(-35.0, kY);
+    joints[index(Joint::Spine)] = about(-20.0, kY); // the trunk turns to the right
+    expectOnly(clinicalAngles(poseFromJoints(joints)),
+               {{AngleChannel::HipRInternalRotation, 15.0},
+                {AngleChannel::ShoulderLInternalRotation, 35.0},
+                {AngleChannel::SpineAxialRotation, 20.0}});
+}
+
+TEST(ClinicalAngles, CardanZxyRoundTripsAwayFromTheLock) {
+    std::mt19937_64 rng(31);
+    for (int i = 0; i < 500; ++i) {
+        const double a = test::uniform(rng, -kPi, kPi);
+        const double b = test::uniform(rng, -1.5, 1.5);
+        const double c = test::uniform(rng, -kPi, kPi);
+        const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(a, kZ)) *
+                                     Eigen::AngleAxisd(b, kX) * Eigen::AngleAxisd(c, kY);
+        const Eigen::Vector3d zxy = cardanZxyRad(q);
+        // cos b >= 0.07 keeps the conditioning within ~15x of rounding.
+        EXPECT_NEAR(zxy[0], a, 1e-10);
+        EXPECT_NEAR(zxy[1], b, 1e-10);
+        EXPECT_NEAR(zxy[2], c, 1e-10);
+    }
+    // At the lock the whole rotation about the common axis goes to the first angle.
+    const Eigen::Vector3d locked = cardanZxyRad(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, kZ)) *
+                                                Eigen::AngleAxisd(kPi / 2, kX));
+    EXPECT_NEAR(locked[0], 0.4, 1e-9);
+    EXPECT_NEAR(locked[1], kPi / 2, 1e-9);
+    EXPECT_NEAR(locked[2], 0.0, 1e-9);
+}
+
+TEST(ClinicalAngles, ShoulderMatchesTheZxDecompositionOfTheIndependentExamples) {
+    // The raw examples' truth writes the shoulder as a turn about the thorax z axis followed by one
+    // about the rotated x axis (abduction of the right arm negative about x).
+    auto joints = neutralJoints();
+    joints[index(Joint::ShoulderR)] = about(80.0, kZ) * about(-50.0, kX);
+    expectOnly(clinicalAngles(poseFromJoints(joints)),
+               {{AngleChannel::ShoulderRFlexion, 80.0}, {AngleChannel::ShoulderRAbduction, 50.0}});
+}
+
+TEST(ClinicalAngles, AJointPastItsTableOneLimitIsFlagged) {
+    auto joints = neutralJoints();
+    joints[index(Joint::ElbowR)] = about(150.0, kZ); // Table 1: 0-145
+    joints[index(Joint::KneeL)] = about(10.0, kZ);   // 10 deg of hyperextension
+    const AngleValues angles = clinicalAngles(poseFromJoints(joints));
+    const AngleLimits limits = defaultAngleLimits();
+    EXPECT_TRUE(isOutOfRange(angles[index(AngleChannel::ElbowRFlexion)],
+                             limits[index(AngleChannel::ElbowRFlexion)]));
+    EXPECT_TRUE(isOutOfRange(angles[index(AngleChannel::KneeLFlexion)],
+                             limits[index(AngleChannel::KneeLFlexion)]));
+    // Within the tolerance the limit is not flagged (noise about an extended joint).
+    EXPECT_FALSE(isOutOfRange(degToRad(146.0), limits[index(AngleChannel::ElbowRFlexion)]));
+    EXPECT_FALSE(isOutOfRange(degToRad(-1.0), limits[index(AngleChannel::KneeLFlexion)]));
+
+    RangeAccumulator range;
+    range.add(angles);
+    range.add(clinicalAngles(Pose::neutral()));
+    EXPECT_EQ(range.summary(AngleChannel::ElbowRFlexion).outOfRangeCount, 1);
+    EXPECT_EQ(range.summary(AngleChannel::KneeLFlexion).outOfRangeCount, 1);
+    EXPECT_EQ(range.summary(AngleChannel::ElbowLFlexion).outOfRangeCount, 0);
+}
+
+TEST(ClinicalSummary, CountsRepetitionsWithTheirRangeAndDuration) {
+    std::vector<double> times;
+    std::vector<double> elbow;
+    // Five flexions of 0 -> 100 deg, 4 s each, a pause of 1 s between them, and noise-like wobble
+    // of 2 deg that must not count.
+    for (int k = 0; k < 2500; ++k) {
+        const double t = 0.01 * k;
+        const double cycle = std::fmod(t, 5.0);
+        const double flexDeg = cycle < 4.0 ? 50.0 * (1.0 - std::cos(2.0 * kPi * cycle / 4.0)) : 0.0;
+        times.push_back(t);
+        elbow.push_back(degToRad(flexDeg + 2.0 * std::sin(2.0 * kPi * 7.0 * t)));
+    }
+    const std::vector<Repetition> reps = countRepetitions(times, elbow);
+    ASSERT_EQ(reps.size(), 5U);
+    for (const Repetition& r : reps) {
+        // 100 deg of movement plus up to 2 deg of wobble at either end.
+        EXPECT_NEAR(radToDeg(r.rangeRad()), 100.0, 4.5);
+        // It leaves and re-enters the rest band (25% of the range) a third of a cycle apart
+        // from its start and end: 4 s * (1 - 2 * acos(1 - 2 * 0.25) / 2pi) = 2.67 s, give or take
+        // the wobble.
+        EXPECT_NEAR(r.durationS(), 2.67, 0.25);
+    }
+    std::array<std::vector<double>, kAngleChannelCount> all;
+    all[index(AngleChannel::ElbowRFlexion)] = elbow;
+    const auto summary = summarizeAngles(times, all);
+    const AngleSummary& s = summary[index(AngleChannel::ElbowRFlexion)];
+    EXPECT_EQ(s.repetitions.size(), 5U);
+    EXPECT_NEAR(s.shareOfLimitRange(), s.rangeRad() / degToRad(145.0), 1e-12);
+    EXPECT_EQ(summary[index(AngleChannel::KneeRFlexion)].sampleCount, 0);
+    // Small movements are no repetitions.
+    std::vector<double> still(times.size(), 0.0);
+    for (std::size_t k = 0; k < still.size(); ++k) {
+        still[k] = degToRad(3.0 * std::sin(times[k]));
+    }
+    EXPECT_TRUE(countRepetitions(times, still).empty());
+}
+
+} // namespace
+} // namespace rehab::motion

@@ -1,0 +1,142 @@
+// Ground truth first: simulated recordings (random mountings, the paper's calibration movements,
+// MPU-9150 noise, gyroscope bias, linear accelerations, magnetic disturbances) run through the
+// whole batch path, against the accuracy targets.
+#include "rehab/motion/motion_simulator.h"
+#include "rehab/motion/recording_angles.h"
+#include "rehab/motion/units.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <iostream>
+
+namespace rehab::motion {
+namespace {
+
+/// The shoulder's Z-X'-Y'' sequence locks at 90 deg abduction: there flexion and internal rotation
+/// are not defined (only their difference is), so they are scored where the true abduction stays
+/// below this. docs/validation.md gives the figure over all frames too.
+constexpr double kShoulderLockMarginRad = degToRad(15.0);
+
+bool nearShoulderLock(AngleChannel c, const AngleValues& truth) {
+    const bool left =
+        c == AngleChannel::ShoulderLFlexion || c == AngleChannel::ShoulderLInternalRotation;
+    const bool right =
+        c == AngleChannel::ShoulderRFlexion || c == AngleChannel::ShoulderRInternalRotation;
+    if (!left && !right) {
+        return false;
+    }
+    const double abductionRad =
+        truth[index(left ? AngleChannel::ShoulderLAbduction : AngleChannel::ShoulderRAbduction)];
+    return std::abs(abductionRad) > kPi / 2.0 - kShoulderLockMarginRad;
+}
+
+/// RMSE of one channel over the exercise, degrees.
+double rmseDeg(const RecordingAngles& angles, const SimulatedRecording& sim, AngleChannel c) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    // Both time bases are the sample times k / rate, so frame k is truth sample k.
+    for (std::size_t k = 0; k < angles.timesS.size() && k < sim.truthRad.size(); ++k) {
+        if (angles.timesS[k] < sim.exerciseStartS || nearShoulderLock(c, sim.truthRad[k])) {
+            continue;
+        }
+        const double e = angles.anglesRad[index(c)][k] - sim.truthRad[k][index(c)];
+        if (std::isfinite(e)) {
+            sum += e * e;
+            ++n;
+        }
+    }
+    return n > 0 ? radToDeg(std::sqrt(sum / static_cast<double>(n))) : INFINITY;
+}
+
+SimulatedRecordingParams scenario(Exercise exercise, double durationS, std::uint64_t seed,
+                                  std::vector<Segment> segments) {
+    SimulatedRecordingParams p;
+    p.simulator.exercise = exercise;
+    p.simulator.seed = seed;
+    p.simulator.headingRad = degToRad(30.0);
+    p.simulator.qSegmentFromSensor = randomMountings(seed * 7919 + 13, degToRad(60.0));
+    p.simulator.calibration.enabled = true;
+    if (segments.empty()) {
+        // The full suit: every segment but the neck (the head node stands for it).
+        for (const SegmentInfo& info : segmentTable()) {
+            if (info.segment != Segment::Neck) {
+                segments.push_back(info.segment);
+            }
+        }
+    }
+    for (Segment s : segments) {
+        if (s != Segment::HandL && s != Segment::HandR) {
+            p.simulator.calibration.functionalSegments.push_back(s);
+        }
+    }
+    p.segments = std::move(segments);
+    p.exerciseDurationS = durationS;
+    return p;
+}
+
+const std::vector<Segment> kRightArm{Segment::Pelvis, Segment::Thorax, Segment::UpperArmR,
+                                     Segment::ForearmR};
+
+TEST(SimulatedAccuracy, ElbowFlexionOverSixtySecondsIsWithinOneDegree) {
+    const SimulatedRecording sim =
+        simulateRecording(scenario(Exercise::ElbowFlexion, 60.0, 3, kRightArm));
+    const Result<RecordingAngles> angles = computeRecordingAngles(sim.raw);
+    ASSERT_TRUE(angles) << angles.error().message;
+    const double rmse = rmseDeg(*angles, sim, AngleChannel::ElbowRFlexion);
+    std::cout << "elbow_r_flexion RMSE " << rmse << " deg\n";
+    // The target (the paper reports below 1 deg against video).
+    EXPECT_LT(rmse, 1.0);
+}
+
+TEST(SimulatedAccuracy, ElbowFlexionSurvivesTenSecondsOfMagneticDisturbance) {
+    SimulatedRecordingParams p = scenario(Exercise::ElbowFlexion, 60.0, 4, kRightArm);
+    MagneticDisturbance d;
+    d.segment = Segment::ForearmR;
+    d.startS = p.simulator.calibration.exerciseStartS() + 20.0;
+    d.endS = d.startS + 10.0;
+    p.simulator.magneticDisturbances.push_back(d);
+    const SimulatedRecording sim = simulateRecording(p);
+    const Result<RecordingAngles> angles = computeRecordingAngles(sim.raw);
+    ASSERT_TRUE(angles) << angles.error().message;
+    const double rmse = rmseDeg(*angles, sim, AngleChannel::ElbowRFlexion);
+    std::cout << "elbow_r_flexion RMSE with disturbance " << rmse << " deg\n";
+    // The target for a 10 s disturbance episode on one forearm node.
+    EXPECT_LT(rmse, 3.0);
+}
+
+struct FullBodyCase {
+    Exercise exercise;
+    double durationS;
+};
+
+class SimulatedFullBody : public ::testing::TestWithParam<FullBodyCase> {};
+
+TEST_P(SimulatedFullBody, HingeAnglesWithinTwoAndUniversalWithinThreeDegrees) {
+    const SimulatedRecording sim =
+        simulateRecording(scenario(GetParam().exercise, GetParam().durationS, 5, {}));
+    ASSERT_EQ(sim.raw.nodes.size(), 15U);
+    const Result<RecordingAngles> angles = computeRecordingAngles(sim.raw);
+    ASSERT_TRUE(angles) << angles.error().message;
+    ASSERT_EQ(angles->channels.size(), kAngleChannelCount);
+    for (AngleChannel c : angles->channels) {
+        const AngleChannelInfo& info = angleChannelInfo(c);
+        const double rmse = rmseDeg(*angles, sim, c);
+        const bool hinge = jointInfo(info.joint).type == JointType::Hinge;
+        std::cout << exerciseName(GetParam().exercise) << ' ' << info.name << " RMSE " << rmse
+                  << " deg\n";
+        // The targets: hinge joints below 2 deg, universal joints below 3 deg.
+        EXPECT_LT(rmse, hinge ? 2.0 : 3.0) << info.name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Exercises, SimulatedFullBody,
+                         ::testing::Values(FullBodyCase{Exercise::Squat, 25.0},
+                                           FullBodyCase{Exercise::Walking, 20.0},
+                                           FullBodyCase{Exercise::TurningKicking, 24.0},
+                                           FullBodyCase{Exercise::ShoulderFlexion, 20.0},
+                                           FullBodyCase{Exercise::ShoulderAbduction, 20.0},
+                                           FullBodyCase{Exercise::KneeFlexion, 16.0}),
+                         [](const auto& p) { return std::string(exerciseName(p.param.exercise)); });
+
+} // namespace
+} // namespace rehab::motion

@@ -1,0 +1,70 @@
+// The table behind the "Sensors" dock: one row per node of the sensor source with its body segment,
+// link state, packet loss, battery and when it was last calibrated. The model only holds values:
+// refresh() copies the source's status snapshot, reloadCalibrations() asks the database; views
+// never reach into the source or the database themselves.
+#pragma once
+
+#include "rehab/acquisition/sensor_source.h"
+#include "rehab/storage/database.h"
+
+#include <QAbstractTableModel>
+#include <QDateTime>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace rehab::ui {
+
+/// The stable key under which a node's calibrations are stored (e.g. "sim-3").
+using NodeKeyFunction = std::function<QString(const acquisition::NodeDescriptor&)>;
+
+class NodeStatusModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column {
+        NodeColumn,
+        SegmentColumn,
+        LinkColumn,
+        LossColumn,
+        BatteryColumn,
+        CalibratedColumn,
+        ColumnCount
+    };
+
+    /// The source and database must outlive the model.
+    NodeStatusModel(const acquisition::SensorSource& source, storage::Database& database,
+                    NodeKeyFunction nodeKey, QObject* parent = nullptr);
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+
+    motion::NodeId nodeIdAt(int row) const;
+    QString nodeKeyAt(int row) const;
+    QString nodeLabelAt(int row) const;
+    /// The row of a node, -1 if the source has no such node.
+    int rowOfNode(motion::NodeId nodeId) const;
+
+public Q_SLOTS:
+    /// Copies the source's node status snapshot into the rows (link, loss, battery columns).
+    void refresh();
+    /// Reads each node's latest calibration from the database ("Last calibrated" column).
+    void reloadCalibrations();
+
+private:
+    struct Row {
+        acquisition::NodeDescriptor node;
+        QString key;
+        std::optional<acquisition::NodeStatus> status;
+        std::optional<QDateTime> calibratedAtUtc;
+        bool calibrationUnreadable = false;
+    };
+
+    const acquisition::SensorSource& m_source;
+    storage::Database& m_database;
+    std::vector<Row> m_rows;
+};
+
+} // namespace rehab::ui

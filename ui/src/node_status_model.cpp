@@ -1,0 +1,161 @@
+// The node table of the "Sensors" dock.
+#include "rehab/ui/node_status_model.h"
+
+#include <QColor>
+#include <QLocale>
+
+namespace rehab::ui {
+
+NodeStatusModel::NodeStatusModel(const acquisition::SensorSource& source,
+                                 storage::Database& database, NodeKeyFunction nodeKey,
+                                 QObject* parent)
+    : QAbstractTableModel(parent)
+    , m_source(source)
+    , m_database(database) {
+    for (const auto& node : m_source.nodes()) {
+        Row row;
+        row.node = node;
+        row.key = nodeKey(node);
+        m_rows.push_back(std::move(row));
+    }
+    refresh();
+    reloadCalibrations();
+}
+
+int NodeStatusModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : static_cast<int>(m_rows.size());
+}
+
+int NodeStatusModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant NodeStatusModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) {
+        return {};
+    }
+    switch (section) {
+    case NodeColumn:
+        return tr("Node");
+    case SegmentColumn:
+        return tr("Segment");
+    case LinkColumn:
+        return tr("Link");
+    case LossColumn:
+        return tr("Packet loss");
+    case BatteryColumn:
+        return tr("Battery");
+    case CalibratedColumn:
+        return tr("Last calibrated");
+    default:
+        return {};
+    }
+}
+
+QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= rowCount() || index.column() >= ColumnCount) {
+        return {};
+    }
+    const Row& row = m_rows[static_cast<std::size_t>(index.row())];
+    if (role == Qt::TextAlignmentRole) {
+        return index.column() == LossColumn || index.column() == BatteryColumn
+                   ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
+                   : QVariant();
+    }
+    if (role == Qt::ForegroundRole && index.column() == LinkColumn && row.status &&
+        (row.status->state == acquisition::NodeLinkState::Lost ||
+         row.status->state == acquisition::NodeLinkState::Disconnected)) {
+        return QColor(0xb0, 0x00, 0x20);
+    }
+    if (role != Qt::DisplayRole) {
+        return {};
+    }
+    const QString unknown = tr("–");
+    switch (index.column()) {
+    case NodeColumn:
+        return row.node.label.isEmpty() ? QString::number(row.node.nodeId) : row.node.label;
+    case SegmentColumn: {
+        const std::string_view name = motion::segmentName(row.node.segment);
+        return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+    }
+    case LinkColumn:
+        return row.status ? acquisition::linkStateName(row.status->state) : unknown;
+    case LossColumn:
+        return row.status ? tr("%1 %").arg(100.0 * row.status->lossFraction, 0, 'f', 1) : unknown;
+    case BatteryColumn:
+        return row.status && row.status->batteryPercent >= 0
+                   ? tr("%1 %").arg(row.status->batteryPercent)
+                   : unknown;
+    case CalibratedColumn:
+        if (row.calibrationUnreadable) {
+            return tr("unreadable");
+        }
+        return row.calibratedAtUtc
+                   ? row.calibratedAtUtc->toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+                   : tr("never");
+    default:
+        return {};
+    }
+}
+
+motion::NodeId NodeStatusModel::nodeIdAt(int row) const {
+    return m_rows.at(static_cast<std::size_t>(row)).node.nodeId;
+}
+
+QString NodeStatusModel::nodeKeyAt(int row) const {
+    return m_rows.at(static_cast<std::size_t>(row)).key;
+}
+
+QString NodeStatusModel::nodeLabelAt(int row) const {
+    return m_rows.at(static_cast<std::size_t>(row)).node.label;
+}
+
+int NodeStatusModel::rowOfNode(motion::NodeId nodeId) const {
+    for (std::size_t i = 0; i < m_rows.size(); ++i) {
+        if (m_rows[i].node.nodeId == nodeId) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+void NodeStatusModel::refresh() {
+    const acquisition::NodeStatusList snapshot = m_source.nodeStatus();
+    for (Row& row : m_rows) {
+        row.status.reset();
+        for (const auto& status : snapshot) {
+            if (status.nodeId == row.node.nodeId) {
+                row.status = status;
+                break;
+            }
+        }
+    }
+    if (!m_rows.empty()) {
+        Q_EMIT dataChanged(index(0, LinkColumn), index(rowCount() - 1, BatteryColumn));
+    }
+}
+
+void NodeStatusModel::reloadCalibrations() {
+    for (Row& row : m_rows) {
+        row.calibratedAtUtc.reset();
+        row.calibrationUnreadable = false;
+        const auto latest = m_database.latestNodeCalibration(row.key);
+        if (!latest) {
+            row.calibrationUnreadable = true;
+            continue;
+        }
+        if (latest->has_value()) {
+            const auto& stored = **latest;
+            // The time the calibration was made; records without one fall back to when stored.
+            row.calibratedAtUtc =
+                stored.calibration.calibratedAtUnixMs > 0
+                    ? QDateTime::fromMSecsSinceEpoch(stored.calibration.calibratedAtUnixMs, Qt::UTC)
+                    : stored.storedAtUtc;
+        }
+    }
+    if (!m_rows.empty()) {
+        Q_EMIT dataChanged(index(0, CalibratedColumn), index(rowCount() - 1, CalibratedColumn));
+    }
+}
+
+} // namespace rehab::ui
