@@ -93,9 +93,12 @@ makeSource(const QString& sourceName, const QString& replayPath, const QString& 
     }
     if (sourceName == QLatin1String("ble")) {
         // Scans for RehabMotion nodes and WitMotion sensors; without an adapter the source fails
-        // at start() with a message the window shows.
+        // at start() with a message the window shows. Until the sensor setup screen assigns nodes
+        // per session, nodes 1-15 sit on the full-body preset (docs/protocol.md).
+        rehab::acquisition::BleSourceConfig config;
+        config.nodes = rehab::acquisition::fullBodyNodeSetup();
         return std::unique_ptr<SensorSource>(
-            std::make_unique<rehab::acquisition::BleSource>(rehab::acquisition::BleSourceConfig{}));
+            std::make_unique<rehab::acquisition::BleSource>(std::move(config)));
     }
     return rehab::fail(
         QApplication::translate("main", "Unknown --source '%1': use sim or ble (or --replay FILE).")

@@ -192,6 +192,10 @@
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
+    <message>
+        <source>Node %1 (%2)</source>
+        <translation>Knoten %1 (%2)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>

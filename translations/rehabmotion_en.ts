@@ -192,6 +192,10 @@
         <source>disconnected</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Node %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>

@@ -190,6 +190,10 @@
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
+    <message>
+        <source>Node %1 (%2)</source>
+        <translation>节点 %1（%2）</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>

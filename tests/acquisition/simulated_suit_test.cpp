@@ -62,6 +62,26 @@ TEST(SimulatedSuit, FullBodyHasFifteenNodesWithoutTheNeck) {
     EXPECT_EQ(std::count(config.segments.begin(), config.segments.end(), Segment::Neck), 0);
 }
 
+TEST(FullBodyNodeSetup, NumbersTheFifteenSegmentsAsTheSimulatedSuitDoes) {
+    const auto setup = rehab::acquisition::fullBodyNodeSetup();
+    const auto config = SimulatedSuitConfig::fullBody();
+    SimulatedSuit suit(config);
+    const auto suitNodes = suit.nodes();
+    ASSERT_EQ(setup.size(), 15u);
+    ASSERT_EQ(suitNodes.size(), setup.size());
+    for (std::size_t i = 0; i < setup.size(); ++i) {
+        // Real nodes flashed with id N go where simulated node N is, so a recording made with
+        // either is processed the same way.
+        EXPECT_EQ(setup[i].nodeId, static_cast<rehab::motion::NodeId>(i + 1));
+        EXPECT_EQ(setup[i].nodeId, suitNodes[i].nodeId);
+        EXPECT_EQ(setup[i].segment, suitNodes[i].segment);
+        EXPECT_NE(setup[i].segment, Segment::Neck);
+        EXPECT_FALSE(setup[i].label.isEmpty());
+    }
+    EXPECT_EQ(setup.front().segment, Segment::Pelvis);
+    EXPECT_EQ(setup.back().segment, Segment::FootR);
+}
+
 TEST(SimulatedSuit, StreamsEveryNodeAtEveryInstantInTimeOrder) {
     SimulatedSuit suit(twoNodeArm(20.0)); // 20x real time keeps the test short
     const SampleBatch samples = collect(suit, 400);

@@ -31,6 +31,24 @@ QString linkStateName(NodeLinkState state) {
     return {};
 }
 
+std::vector<NodeDescriptor> fullBodyNodeSetup() {
+    std::vector<NodeDescriptor> nodes;
+    for (const auto& info : motion::segmentTable()) {
+        if (info.segment == motion::Segment::Neck) {
+            continue; // the neck has no node: it moves with the head
+        }
+        NodeDescriptor node;
+        node.nodeId = static_cast<motion::NodeId>(nodes.size() + 1);
+        node.segment = info.segment;
+        const auto name = motion::segmentName(info.segment);
+        node.label = SensorSource::tr("Node %1 (%2)")
+                         .arg(node.nodeId, 2, 10, QLatin1Char('0'))
+                         .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())));
+        nodes.push_back(node);
+    }
+    return nodes;
+}
+
 void SensorSource::setState(SourceState state) {
     if (state == m_state) {
         return;

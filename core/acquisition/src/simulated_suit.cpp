@@ -13,10 +13,8 @@ namespace rehab::acquisition {
 
 SimulatedSuitConfig SimulatedSuitConfig::fullBody() {
     SimulatedSuitConfig config;
-    for (const auto& info : motion::segmentTable()) {
-        if (info.segment != motion::Segment::Neck) {
-            config.segments.push_back(info.segment);
-        }
+    for (const auto& node : fullBodyNodeSetup()) {
+        config.segments.push_back(node.segment);
     }
     return config;
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rehab::motion {
 namespace {
@@ -33,20 +34,46 @@ inline Eigen::Vector3d rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d
     return v + q.w() * t + u.cross(t);
 }
 
-inline void normalise(Eigen::Quaterniond& q) {
-    q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
+/// 1 / sqrt(n2), with a series in d = n2 - 1 where n2 is near 1 (a product of unit quaternions, a
+/// small step of a unit vector): 1 - d/2 + 3d^2/8 - 5d^3/16 leaves out 35 d^4 / 128, below 3e-17
+/// (rounding) for |d| < 1e-4, and saves a square root and a division on the longest dependency
+/// chain of an update. Elsewhere the library square root.
+inline double inverseSqrtNearOne(double n2) {
+    const double d = n2 - 1.0;
+    if (std::abs(d) < 1e-4) {
+        return 1.0 - d * (0.5 - d * (0.375 - d * 0.3125));
+    }
+    return 1.0 / std::sqrt(n2);
 }
 
-/// The exact rotation by a rotation vector (exp map). Below 0.02 rad, where a sample's step
-/// almost always is, the series to the a^4 term replace sin and cos: the first dropped terms are
-/// a^6 / 322560 and (a/2)^8 / 40320, below 2e-16 relative.
+inline void normalise(Eigen::Quaterniond& q) {
+    q.coeffs() *= inverseSqrtNearOne(q.coeffs().squaredNorm());
+}
+
+/// hq * q for a heading quaternion hq, a rotation about z: its x and y are exactly zero (it starts
+/// as an angle-axis about z and is only ever multiplied by turns about z, whose products keep them
+/// zero), so the terms with them are left out; the result is the full product's.
+inline Eigen::Quaterniond headingTimes(const Eigen::Quaterniond& hq, const Eigen::Quaterniond& q) {
+    const double w = hq.w();
+    const double z = hq.z();
+    return {w * q.w() - z * q.z(), w * q.x() - z * q.y(), w * q.y() + z * q.x(),
+            w * q.z() + z * q.w()};
+}
+
+/// The exact rotation by a rotation vector (exp map). Below 0.1 rad (at BROAD's 285.7 Hz, rates
+/// up to 1600 deg/s: almost every sample of fast motion too) the Taylor series of cos(a/2) and
+/// sin(a/2) / a to the (a/2)^8 term replace the library functions: the first dropped terms,
+/// (a/2)^10 / 10! and (a/2)^10 / 11! / 2, are below 3e-20, far below rounding.
 inline Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotVecRad) {
     const double angleSq = rotVecRad.squaredNorm();
-    constexpr double kSeriesBelowRad = 0.02;
+    constexpr double kSeriesBelowRad = 0.1;
     if (angleSq < kSeriesBelowRad * kSeriesBelowRad) {
-        const double halfSq = 0.25 * angleSq;
-        const double w = 1.0 - 0.5 * halfSq + halfSq * halfSq / 24.0;
-        const double scale = 0.5 * (1.0 - angleSq / 24.0 + angleSq * angleSq / 1920.0);
+        const double x2 = 0.25 * angleSq; // (a/2)^2
+        const double w =
+            1.0 - x2 * (1.0 / 2.0 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)));
+        const double scale =
+            0.5 *
+            (1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0 - x2 / 362880.0))));
         return {w, scale * rotVecRad.x(), scale * rotVecRad.y(), scale * rotVecRad.z()};
     }
     const double angle = std::sqrt(angleSq);
@@ -67,6 +94,27 @@ Eigen::Quaterniond rotationOntoUp(const Eigen::Vector3d& v) {
     return q;
 }
 
+/// rotationOntoUp(v / n) for a vector v of norm n > 0, without dividing by n first: the unit
+/// vector's (1 + z, y, -x, 0) is this one's (n + z, y, -x, 0) divided by n, and normalising
+/// removes the factor.
+inline Eigen::Quaterniond rotationOntoUpOfNorm(const Eigen::Vector3d& v, double n) {
+    const double w = n + v.z();
+    const double normSq = w * w + v.y() * v.y() + v.x() * v.x();
+    if (normSq < 1e-24 * n * n) {
+        return {0.0, 1.0, 0.0, 0.0}; // exactly upside down: any horizontal axis will do
+    }
+    const double inv = 1.0 / std::sqrt(normSq);
+    return {inv * w, inv * v.y(), -inv * v.x(), 0.0};
+}
+
+/// Scales v down to the norm maxNorm if it is longer: the square root only when it is.
+inline void clampNorm(Eigen::Vector3d& v, double maxNorm) {
+    const double normSq = v.squaredNorm();
+    if (normSq > maxNorm * maxNorm) {
+        v *= maxNorm / std::sqrt(normSq);
+    }
+}
+
 bool isFiniteFor(const ImuSample& s, bool useMagnetometer) {
     return s.gyrRadPerS.allFinite() && s.accMPerS2.allFinite() &&
            (!useMagnetometer || s.magMicroT.allFinite());
@@ -82,12 +130,15 @@ struct FieldShape {
 FieldShape fieldShape(const Eigen::Vector3d& magWorld) {
     // sqrt, not hypot: no overflow is possible at field strengths, and hypot is several times
     // slower.
-    const double horizontal = std::sqrt(magWorld.x() * magWorld.x() + magWorld.y() * magWorld.y());
-    const double norm = std::sqrt(horizontal * horizontal + magWorld.z() * magWorld.z());
+    // Both square roots from the components, so that they run side by side.
+    const double horizontalSq = magWorld.x() * magWorld.x() + magWorld.y() * magWorld.y();
+    const double horizontal = std::sqrt(horizontalSq);
+    const double norm = std::sqrt(horizontalSq + magWorld.z() * magWorld.z());
     if (!(norm > 0.0)) {
         return {0.0, Eigen::Vector2d(1.0, 0.0)};
     }
-    return {norm, Eigen::Vector2d(horizontal / norm, -magWorld.z() / norm)};
+    const double inv = 1.0 / norm;
+    return {norm, Eigen::Vector2d(horizontal * inv, -magWorld.z() * inv)};
 }
 
 /// Whether a field matches a reference norm and dip direction within the tolerances; the dip
@@ -102,7 +153,7 @@ bool fieldsAgree(const FieldShape& a, double refNorm, const Eigen::Vector2d& ref
 /// Moves a reference dip direction the share w towards `dip`, staying a unit vector.
 void blendDip(Eigen::Vector2d& ref, const Eigen::Vector2d& dip, double w) {
     ref += w * (dip - ref);
-    ref *= 1.0 / std::sqrt(ref.squaredNorm());
+    ref *= inverseSqrtNearOne(ref.squaredNorm());
 }
 
 /// The heading error atan2(x, y) of a field seen at (x, y) east and north. In steady state the
@@ -149,6 +200,8 @@ void DefaultOrientationFilter::update(const ImuSample& sample, double dtS) {
         g.magReference = gain(dtS, m_params.magReferenceTimeConstantS);
         g.heading = gain(dtS, m_params.magTimeConstantS);
         g.cosDipTolerance = std::cos(m_params.magDipToleranceRad);
+        g.twoOverDtS = 2.0 / dtS;
+        g.biasMotionStep = dtS / m_params.biasMotionTimeConstantS;
     }
     updateRestDetection(sample, dtS);
     const Eigen::Vector3d gyrRadPerS = sample.gyrRadPerS - m_state.biasRadPerS;
@@ -158,12 +211,13 @@ void DefaultOrientationFilter::update(const ImuSample& sample, double dtS) {
     m_state.qGyro = m_state.qGyro * expRotation(gyrRadPerS * dtS);
     normalise(m_state.qGyro);
     correctInclination(sample.accMPerS2, dtS);
+    const Eigen::Quaterniond qLevelFromSensor = m_state.qIncl * m_state.qGyro;
     if (m_params.useMagnetometer) {
-        correctHeading(sample.magMicroT, dtS);
+        correctHeading(sample.magMicroT, qLevelFromSensor, dtS);
     }
     m_state.diagnostics.gyrBiasRadPerS = m_state.biasRadPerS;
     // A product of unit quaternions: unit to rounding, which does not accumulate here.
-    m_state.qWorld = m_state.qHeading * m_state.qIncl * m_state.qGyro;
+    m_state.qWorld = headingTimes(m_state.qHeading, qLevelFromSensor);
 }
 
 void DefaultOrientationFilter::initialise(const ImuSample& sample) {
@@ -226,19 +280,20 @@ void DefaultOrientationFilter::updateRestDetection(const ImuSample& sample, doub
         const double restSoFarS = s.restS - m_params.restMinDurationS + dtS;
         const double w = std::max(dtS / restSoFarS, m_state.gains.biasRest);
         s.biasRadPerS += w * (sample.gyrRadPerS - s.biasRadPerS);
-        const double norm = s.biasRadPerS.norm();
-        if (norm > m_params.maxBiasRadPerS) {
-            s.biasRadPerS *= m_params.maxBiasRadPerS / norm;
-        }
+        clampNorm(s.biasRadPerS, m_params.maxBiasRadPerS);
     }
 }
 
 void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPerS2, double dtS) {
     DefaultFilterState& s = m_state;
-    const double accNorm = accMPerS2.norm();
-    const bool rejected =
-        !(std::abs(accNorm - kStandardGravityMPerS2) <= m_params.accRejectionMPerS2) ||
-        !(accNorm >= kMinAccNormMPerS2);
+    // The norm itself only for a finite rejection threshold: against the default, infinity, every
+    // norm of finite components passes (an overflowed one, infinity, too).
+    const double accNormSq = accMPerS2.squaredNorm();
+    bool rejected = !(accNormSq >= kMinAccNormMPerS2 * kMinAccNormMPerS2);
+    if (!rejected && m_params.accRejectionMPerS2 != std::numeric_limits<double>::infinity()) {
+        rejected = !(std::abs(std::sqrt(accNormSq) - kStandardGravityMPerS2) <=
+                     m_params.accRejectionMPerS2);
+    }
     s.diagnostics.accRejected = rejected;
     s.diagnostics.accWeight = 0.0;
     if (rejected) {
@@ -265,14 +320,14 @@ void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPer
         return;
     }
     const Eigen::Quaterniond qLevelFromSensor = s.qIncl * s.qGyro;
-    const Eigen::Quaterniond correction = rotationOntoUp(rotate(s.qIncl, s.accLp2I / lpNorm));
+    const Eigen::Quaterniond correction = rotationOntoUpOfNorm(rotate(s.qIncl, s.accLp2I), lpNorm);
     s.qIncl = correction * s.qIncl;
     normalise(s.qIncl);
     if (!starting && !s.diagnostics.atRest) {
         // The correction undoes the drift of this step: about -R b_err dt in the level frame.
         const Eigen::Vector3d rateLevel =
-            (2.0 * (correction.w() < 0.0 ? -1.0 : 1.0) / dtS) * correction.vec();
-        adjustBias(-rotate(qLevelFromSensor.conjugate(), rateLevel), dtS);
+            ((correction.w() < 0.0 ? -1.0 : 1.0) * s.gains.twoOverDtS) * correction.vec();
+        adjustBias(-rotate(qLevelFromSensor.conjugate(), rateLevel));
     }
 }
 
@@ -320,10 +375,11 @@ bool DefaultOrientationFilter::magneticFieldUsable(const Eigen::Vector3d& magWor
     return false;
 }
 
-void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT, double dtS) {
+void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT,
+                                              const Eigen::Quaterniond& qLevelFromSensor,
+                                              double dtS) {
     DefaultFilterState& s = m_state;
-    const Eigen::Quaterniond qLevelFromSensor = s.qIncl * s.qGyro;
-    const Eigen::Vector3d magWorld = rotate(s.qHeading * qLevelFromSensor, magMicroT);
+    const Eigen::Vector3d magWorld = rotate(headingTimes(s.qHeading, qLevelFromSensor), magMicroT);
     s.diagnostics.magWeight = 0.0;
     const bool usable = magneticFieldUsable(magWorld, s.rateRadPerS, dtS);
     s.diagnostics.magDisturbed = !usable;
@@ -349,26 +405,23 @@ void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT, 
         std::abs(halfRad) < 1e-3
             ? Eigen::Quaterniond(1.0, 0.0, 0.0, halfRad)
             : Eigen::Quaterniond(std::cos(halfRad), 0.0, 0.0, std::sin(halfRad));
-    s.qHeading = turn * s.qHeading;
+    s.qHeading = headingTimes(turn, s.qHeading);
     normalise(s.qHeading);
     if (m_params.biasFromHeading && !starting && !s.diagnostics.atRest) {
-        adjustBias(-rotate(qLevelFromSensor.conjugate(), Eigen::Vector3d(0.0, 0.0, turnRad / dtS)),
-                   dtS);
+        adjustBias(-rotate(qLevelFromSensor.conjugate(), Eigen::Vector3d(0.0, 0.0, turnRad / dtS)));
     }
 }
 
-void DefaultOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS,
-                                          double dtS) {
+void DefaultOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS) {
     if (!m_params.estimateBias || !(m_state.rateRadPerS <= m_params.biasMotionMaxRateRadPerS) ||
-        !(rateErrorSensorRadPerS.norm() <= kBiasOutlierFactor * m_params.maxBiasRadPerS)) {
+        !(rateErrorSensorRadPerS.squaredNorm() <= kBiasOutlierFactor * kBiasOutlierFactor *
+                                                      m_params.maxBiasRadPerS *
+                                                      m_params.maxBiasRadPerS)) {
         return;
     }
     Eigen::Vector3d& bias = m_state.biasRadPerS;
-    bias += (dtS / m_params.biasMotionTimeConstantS) * rateErrorSensorRadPerS;
-    const double norm = bias.norm();
-    if (norm > m_params.maxBiasRadPerS) {
-        bias *= m_params.maxBiasRadPerS / norm;
-    }
+    bias += m_state.gains.biasMotionStep * rateErrorSensorRadPerS;
+    clampNorm(bias, m_params.maxBiasRadPerS);
 }
 
 } // namespace rehab::motion

@@ -24,6 +24,11 @@ struct NodeDescriptor {
     QString label; ///< what the user sees, e.g. "Sim 03 (upper_arm_r)"
 };
 
+/// The full-body setup: node ids 1-15 on every segment but the neck, in body-model table order
+/// (pelvis, thorax, head, upper arms, forearms, hands, thighs, shanks, feet; left before right).
+/// The simulated suit uses it, and so does Bluetooth until a session's own setup assigns nodes.
+std::vector<NodeDescriptor> fullBodyNodeSetup();
+
 enum class SourceState { Idle, Streaming, Stopped, Failed };
 
 class SensorSource : public QObject {

@@ -102,6 +102,8 @@ struct FilterGains {
     double magReference = 0.0;
     double heading = 0.0;
     double cosDipTolerance = 1.0; ///< not a gain, but derived with them
+    double twoOverDtS = 0.0;      ///< 2 / dtS (turns a correction's vector part into a rate)
+    double biasMotionStep = 0.0;  ///< dtS / biasMotionTimeConstantS
 };
 
 /// The state: plain values, reset() restores the defaults.
@@ -153,9 +155,10 @@ private:
     void initialise(const ImuSample& sample);
     void updateRestDetection(const ImuSample& sample, double dtS);
     void correctInclination(const Eigen::Vector3d& accMPerS2, double dtS);
-    void correctHeading(const Eigen::Vector3d& magMicroT, double dtS);
+    void correctHeading(const Eigen::Vector3d& magMicroT,
+                        const Eigen::Quaterniond& qLevelFromSensor, double dtS);
     bool magneticFieldUsable(const Eigen::Vector3d& magWorld, double rateRadPerS, double dtS);
-    void adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS, double dtS);
+    void adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS);
 
     DefaultFilterParams m_params;
     DefaultFilterState m_state;
