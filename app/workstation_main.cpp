@@ -7,6 +7,7 @@
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/raw_recording.h"
 #include "rehab/session/session_controller.h"
+#include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
 #include "rehab_version.h"
@@ -181,23 +182,51 @@ int main(int argc, char* argv[]) {
         QStringLiteral("speed"),
         QApplication::translate("main", "Replay speed factor (with --replay); 1 is real time."),
         QStringLiteral("x"), QStringLiteral("1"));
-    parser.addOptions(
-        {databaseOption, screenshotOption, delayOption, sourceOption, replayOption, speedOption});
+    const QCommandLineOption replaySessionOption(
+        QStringLiteral("replay-session"),
+        QApplication::translate("main",
+                                "Replay the stored session with this id (the sessions table's "
+                                "key) from the database instead of a live source."),
+        QStringLiteral("id"));
+    parser.addOptions({databaseOption, screenshotOption, delayOption, sourceOption, replayOption,
+                       replaySessionOption, speedOption});
     parser.process(app);
 
-    if (parser.isSet(replayOption) && parser.isSet(sourceOption)) {
-        std::fputs("rehabmotion: --replay and --source exclude each other.\n", stderr);
+    const int sourceChoices = (parser.isSet(replayOption) ? 1 : 0) +
+                              (parser.isSet(sourceOption) ? 1 : 0) +
+                              (parser.isSet(replaySessionOption) ? 1 : 0);
+    if (sourceChoices > 1) {
+        std::fputs("rehabmotion: choose one of --source, --replay and --replay-session.\n", stderr);
         return 2;
     }
-    if (parser.isSet(speedOption) && !parser.isSet(replayOption)) {
-        std::fputs("rehabmotion: --speed only applies with --replay.\n", stderr);
+    if (parser.isSet(speedOption) && !parser.isSet(replayOption) &&
+        !parser.isSet(replaySessionOption)) {
+        std::fputs("rehabmotion: --speed only applies with --replay or --replay-session.\n",
+                   stderr);
         return 2;
     }
-    // Before the database and the window: a bad file or option ends here with its message.
-    auto source = makeSource(parser.value(sourceOption), parser.value(replayOption),
-                             parser.value(speedOption));
-    if (!source) {
-        std::fprintf(stderr, "rehabmotion: %s\n", source.error().message.c_str());
+    const bool replayStoredSession = parser.isSet(replaySessionOption);
+    bool sessionIdOk = false;
+    const qint64 replaySessionId = parser.value(replaySessionOption).toLongLong(&sessionIdOk);
+    if (replayStoredSession && (!sessionIdOk || replaySessionId <= 0)) {
+        std::fprintf(stderr, "rehabmotion: --replay-session needs a session id, not '%s'.\n",
+                     qPrintable(parser.value(replaySessionOption)));
+        return 2;
+    }
+    const double speedFactor = parser.value(speedOption).toDouble();
+    // Before the database and the window: a bad file or option ends here with its message. A
+    // stored session can only be read once the database is open, below.
+    std::unique_ptr<rehab::acquisition::SensorSource> source;
+    if (!replayStoredSession) {
+        auto made = makeSource(parser.value(sourceOption), parser.value(replayOption),
+                               parser.value(speedOption));
+        if (!made) {
+            std::fprintf(stderr, "rehabmotion: %s\n", made.error().message.c_str());
+            return 2;
+        }
+        source = std::move(*made);
+    } else if (!(speedFactor > 0.0) || speedFactor > 1000.0) {
+        std::fprintf(stderr, "rehabmotion: --speed needs a factor above 0 and at most 1000.\n");
         return 2;
     }
 
@@ -218,7 +247,17 @@ int main(int argc, char* argv[]) {
         return 1;
     }
 
-    rehab::session::SessionController controller(std::move(*source), 1.75);
+    if (replayStoredSession) {
+        auto recording = rehab::session::replayRecordingOfSession(**database, replaySessionId);
+        if (!recording) {
+            std::fprintf(stderr, "rehabmotion: %s\n", recording.error().message.c_str());
+            return 2;
+        }
+        source =
+            std::make_unique<rehab::acquisition::ReplaySource>(std::move(*recording), speedFactor);
+    }
+
+    rehab::session::SessionController controller(std::move(source), 1.75);
     controller.setNodeCalibrations(storedCalibrations(**database, controller.source()));
     // The window shows source errors (no adapter, no nodes found) non-modally; a log line too.
     QObject::connect(&controller, &rehab::session::SessionController::errorOccurred,

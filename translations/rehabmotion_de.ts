@@ -47,6 +47,10 @@
         <source>Replay speed factor (with --replay); 1 is real time.</source>
         <translation>Abspielgeschwindigkeit (mit --replay); 1 ist Echtzeit.</translation>
     </message>
+    <message>
+        <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
+        <translation>Die gespeicherte Sitzung mit dieser ID (dem Schlüssel der Tabelle sessions) aus der Datenbank wiedergeben statt einer Live-Quelle.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -217,6 +221,25 @@
     <message>
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation>Der simulierte Funk braucht einen Paketverlust unter 100 % und nicht negative Latenz und Jitter.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::StoredReplay</name>
+    <message>
+        <source>Cannot replay session %1: %2</source>
+        <translation>Sitzung %1 kann nicht wiedergegeben werden: %2</translation>
+    </message>
+    <message>
+        <source>session %1 of %2</source>
+        <translation>Sitzung %1 vom %2</translation>
+    </message>
+    <message>
+        <source>Cannot replay session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation>Sitzung %1 kann nicht wiedergegeben werden: Knoten %2 sitzt auf „%3“, einem Segment, das dieses Programm nicht kennt.</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
+        <translation>Sitzung %1 enthält keine Rohdaten zum Wiedergeben (sie wurde aufgenommen, bevor Aufnahmen sie speicherten, oder es wurde nichts festgeschrieben).</translation>
     </message>
 </context>
 <context>

@@ -47,6 +47,10 @@
         <source>Replay speed factor (with --replay); 1 is real time.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -216,6 +220,25 @@
     </message>
     <message>
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::StoredReplay</name>
+    <message>
+        <source>Cannot replay session %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot replay session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

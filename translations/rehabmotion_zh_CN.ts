@@ -47,6 +47,10 @@
         <source>Replay speed factor (with --replay); 1 is real time.</source>
         <translation>回放速度倍率（与 --replay 一起使用）；1 为实时。</translation>
     </message>
+    <message>
+        <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
+        <translation>从数据库回放具有此编号（sessions 表的主键）的已存会话，而不是使用实时数据源。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -214,6 +218,25 @@
     <message>
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation>模拟无线电需要低于 100 % 的丢包率，以及非负的延迟和抖动。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::StoredReplay</name>
+    <message>
+        <source>Cannot replay session %1: %2</source>
+        <translation>无法回放会话 %1：%2</translation>
+    </message>
+    <message>
+        <source>session %1 of %2</source>
+        <translation>%2 的会话 %1</translation>
+    </message>
+    <message>
+        <source>Cannot replay session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation>无法回放会话 %1：节点 %2 位于“%3”，本程序不认识该身体节段。</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
+        <translation>会话 %1 没有可回放的原始样本（它录制于保存原始数据之前，或者没有任何数据被提交）。</translation>
     </message>
 </context>
 <context>

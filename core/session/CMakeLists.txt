@@ -4,9 +4,11 @@ add_library(rehab_session STATIC
     include/rehab/session/pipeline_output.h
     include/rehab/session/pipeline.h
     include/rehab/session/session_controller.h
+    include/rehab/session/stored_replay.h
     src/pipeline_output.cpp
     src/pipeline.cpp
     src/session_controller.cpp
+    src/stored_replay.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
 target_include_directories(rehab_session PUBLIC

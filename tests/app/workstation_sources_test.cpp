@@ -130,3 +130,31 @@ TEST(WorkstationSources, BluetoothWithoutAnAdapterStillOpensTheWindow) {
     // and the window shows it, without blocking.
     EXPECT_TRUE(run.err.contains(QStringLiteral("Bluetooth"))) << run.err.toStdString();
 }
+
+TEST(WorkstationSources, ReplayingAStoredSessionThatDoesNotExistEndsWithAMessage) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const QString database = home.filePath(QStringLiteral("db.sqlite"));
+    const WorkstationRun missing =
+        runWorkstation({QStringLiteral("--replay-session"), QStringLiteral("77"),
+                        QStringLiteral("--database"), database},
+                       home, false);
+    ASSERT_TRUE(missing.finished) << "the workstation did not exit";
+    EXPECT_NE(missing.exitCode, 0);
+    EXPECT_TRUE(missing.err.contains(QStringLiteral("Cannot replay session 77")))
+        << missing.err.toStdString();
+
+    const WorkstationRun notAnId =
+        runWorkstation({QStringLiteral("--replay-session"), QStringLiteral("seven")}, home, false);
+    ASSERT_TRUE(notAnId.finished);
+    EXPECT_EQ(notAnId.exitCode, 2);
+    EXPECT_TRUE(notAnId.err.contains(QStringLiteral("--replay-session")))
+        << notAnId.err.toStdString();
+
+    const WorkstationRun twoSources =
+        runWorkstation({QStringLiteral("--replay-session"), QStringLiteral("1"),
+                        QStringLiteral("--source"), QStringLiteral("sim")},
+                       home, false);
+    ASSERT_TRUE(twoSources.finished);
+    EXPECT_EQ(twoSources.exitCode, 2);
+}

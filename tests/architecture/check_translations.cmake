@@ -9,6 +9,8 @@ foreach(ts IN LISTS ts_files)
         continue() # the source language: its entries stay empty by design
     endif()
     file(READ "${ts}" text)
+    # CMake lists split at semicolons, which XML entities (&apos;) contain.
+    string(REPLACE ";" "" text "${text}")
     string(REGEX MATCHALL "<source>[^<]*</source>[ \t\r\n]*<translation type=\"unfinished\"" open
         "${text}")
     list(LENGTH open count)
