@@ -658,6 +658,10 @@
         <source>The gyroscope bias of some nodes could not be stored: %1</source>
         <translation>Der Gyroskop-Nullpunktfehler einiger Knoten konnte nicht gespeichert werden: %1</translation>
     </message>
+    <message>
+        <source>Session %1. Replay it with: rehabmotion --replay-session %1</source>
+        <translation>Sitzung %1. Wiedergabe mit: rehabmotion --replay-session %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::NodePanel</name>

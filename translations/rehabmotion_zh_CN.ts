@@ -655,6 +655,10 @@
         <source>The gyroscope bias of some nodes could not be stored: %1</source>
         <translation>部分节点的陀螺仪零偏无法保存：%1</translation>
     </message>
+    <message>
+        <source>Session %1. Replay it with: rehabmotion --replay-session %1</source>
+        <translation>会话 %1。回放命令：rehabmotion --replay-session %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::NodePanel</name>

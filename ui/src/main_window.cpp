@@ -329,8 +329,13 @@ void MainWindow::reloadSessions() {
                  : s.status == storage::SessionStatus::Recording ? tr(" (recording)")
                                                                  : QString()),
             headlineRanges(s)};
+        // The id is what `rehabmotion --replay-session` takes, until replay has its own screen.
+        const QString tip =
+            tr("Session %1. Replay it with: rehabmotion --replay-session %1").arg(s.id);
         for (int column = 0; column < static_cast<int>(cells.size()); ++column) {
-            m_sessionTable->setItem(row, column, new QTableWidgetItem(cells[column]));
+            auto* item = new QTableWidgetItem(cells[column]);
+            item->setToolTip(tip);
+            m_sessionTable->setItem(row, column, item);
         }
     }
     m_sessionTable->resizeColumnsToContents();
