@@ -18,6 +18,14 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibration_report_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/orientation_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval_broad_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/soak_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/patient_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/sessions_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/report_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/import_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/export_command.cpp
     CACHE INTERNAL "rehabmotion-cli sources")
 add_executable(rehabmotion-cli cli_main.cpp ${REHAB_CLI_SOURCES})
 target_include_directories(rehabmotion-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
@@ -32,6 +40,7 @@ install(TARGETS rehabmotion rehabmotion-cli RUNTIME DESTINATION bin)
 file(GLOB_RECURSE rehab_translatable_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
     ${PROJECT_SOURCE_DIR}/core/acquisition/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
+    ${PROJECT_SOURCE_DIR}/core/reporting/*.cpp
     ${PROJECT_SOURCE_DIR}/app/workstation_main.cpp)
 qt_add_translations(rehabmotion
     TS_FILES
@@ -41,3 +50,15 @@ qt_add_translations(rehabmotion
     SOURCES ${rehab_translatable_sources}
     RESOURCE_PREFIX "/i18n"
     LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# The command-line tool's reports print in the language asked for (report --language): the same
+# .qm files, built by the workstation's translation step above, compiled in under :/i18n too.
+set(rehab_cli_qm_files
+    ${CMAKE_CURRENT_BINARY_DIR}/rehabmotion_en.qm
+    ${CMAKE_CURRENT_BINARY_DIR}/rehabmotion_zh_CN.qm
+    ${CMAKE_CURRENT_BINARY_DIR}/rehabmotion_de.qm)
+set_source_files_properties(${rehab_cli_qm_files} PROPERTIES GENERATED TRUE)
+qt_add_resources(rehabmotion-cli rehabmotion_cli_translations
+    PREFIX "/i18n"
+    BASE ${CMAKE_CURRENT_BINARY_DIR}
+    FILES ${rehab_cli_qm_files})

@@ -17,6 +17,10 @@ QString usage() {
         "Options:\n"
         "  -h, --help       Show this help and exit.\n"
         "  -v, --version    Show the version and exit.\n"
+        "  --database PATH  The SQLite database of the session commands (patient, sessions,\n"
+        "                   report, import, export); default: the workstation's own database.\n"
+        "  --settings FILE  The settings file the session commands take their defaults from\n"
+        "                   (database, clinic, language); default: the workstation's.\n"
         "\n"
         "Commands:\n"
         "  help             Show this help.\n"
@@ -38,7 +42,22 @@ QString versionText() {
 
 } // namespace
 
-int run(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+int run(const QStringList& allArguments, QTextStream& out, QTextStream& err) {
+    // Global options before the command name; they are handed on to the command.
+    QStringList globalOptions;
+    QStringList arguments = allArguments;
+    while (!arguments.isEmpty() && (arguments.front() == QStringLiteral("--database") ||
+                                    arguments.front() == QStringLiteral("--settings"))) {
+        if (arguments.size() < 2) {
+            err << "rehabmotion-cli: " << arguments.front()
+                << (arguments.front() == QStringLiteral("--database")
+                        ? " needs the path of an SQLite file\n"
+                        : " needs the path of a settings file\n");
+            return 2;
+        }
+        globalOptions << arguments[0] << arguments[1];
+        arguments = arguments.mid(2);
+    }
     if (arguments.isEmpty()) {
         err << usage();
         return 2;
@@ -56,7 +75,13 @@ int run(const QStringList& arguments, QTextStream& out, QTextStream& err) {
     }
     for (const Command& command : commands()) {
         if (first == QLatin1String(command.name)) {
-            return command.run(arguments.mid(1), out, err);
+            if (!globalOptions.isEmpty() && !command.usesDatabase) {
+                err << QStringLiteral("rehabmotion-cli: the %1 command does not use a database; "
+                                      "--database and --settings are for the session commands\n")
+                           .arg(first);
+                return 2;
+            }
+            return command.run(globalOptions + arguments.mid(1), out, err);
         }
     }
     err << QStringLiteral("rehabmotion-cli: unknown command or option '%1'\n\n").arg(first)

@@ -1,15 +1,18 @@
-// Entry point of the RehabMotion workstation: parses the command line, opens the database, makes
-// the sensor source (the simulated suit, Bluetooth nodes, or the replay of a raw recording), hands
-// the pipeline each node's latest stored calibration and shows the main window. Everything else
-// lives in the libraries.
+// Entry point of the RehabMotion workstation: reads the settings (--settings FILE), loads the
+// translation of the chosen language, parses the command line, opens the database, makes the
+// sensor source (the simulated suit, Bluetooth nodes, or the replay of a raw recording) at the
+// configured sampling rate, hands the pipeline each node's latest stored calibration and shows the
+// main window on the chosen page. Everything else lives in the libraries.
 #include "rehab/acquisition/ble_source.h"
 #include "rehab/acquisition/replay_source.h"
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/raw_recording.h"
+#include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
+#include "rehab/ui/workstation_context.h"
 #include "rehab_version.h"
 
 #include <QApplication>
@@ -18,13 +21,13 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMessageBox>
-#include <QSettings>
 #include <QTimer>
 #include <QTranslator>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace {
@@ -40,14 +43,32 @@ bool displayAvailable() {
            !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
 }
 
-void installTranslations(QApplication& app) {
+/// The value of `--name VALUE` or `--name=VALUE`, read before the parser exists: the settings
+/// file and the language decide which translation the parser's own help text is in.
+QString earlyOption(const QStringList& arguments, const QString& name) {
+    const QString flag = QStringLiteral("--") + name;
+    for (qsizetype i = 1; i < arguments.size(); ++i) {
+        if (arguments[i] == flag && i + 1 < arguments.size()) {
+            return arguments[i + 1];
+        }
+        if (arguments[i].startsWith(flag + QLatin1Char('='))) {
+            return arguments[i].mid(flag.size() + 1);
+        }
+    }
+    return {};
+}
+
+/// Loads Qt's and RehabMotion's translations of `language` ("en", "zh_CN", "de"). English is the
+/// source language and needs none.
+void installTranslations(QApplication& app, const QString& language) {
+    const QLocale locale(language);
     auto* qtTranslator = new QTranslator(&app);
-    if (qtTranslator->load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+    if (qtTranslator->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                            QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
         QApplication::installTranslator(qtTranslator);
     }
     auto* translator = new QTranslator(&app);
-    if (translator->load(QLocale(), QStringLiteral("rehabmotion"), QStringLiteral("_"),
+    if (translator->load(locale, QStringLiteral("rehabmotion"), QStringLiteral("_"),
                          QStringLiteral(":/i18n"))) {
         QApplication::installTranslator(translator);
     }
@@ -64,7 +85,8 @@ bool recordingIsSimulated(const rehab::motion::RawRecording& raw) {
 
 /// The source the command line asks for, or the message that says why there is none.
 rehab::Result<std::unique_ptr<rehab::acquisition::SensorSource>>
-makeSource(const QString& sourceName, const QString& replayPath, const QString& speedText) {
+makeSource(const QString& sourceName, const QString& replayPath, const QString& speedText,
+           int sampleRateHz) {
     using rehab::acquisition::SensorSource;
     if (!replayPath.isEmpty()) {
         bool ok = false;
@@ -89,14 +111,18 @@ makeSource(const QString& sourceName, const QString& replayPath, const QString& 
             std::make_unique<rehab::acquisition::ReplaySource>(std::move(recording), speed));
     }
     if (sourceName == QLatin1String("sim")) {
-        return std::unique_ptr<SensorSource>(std::make_unique<rehab::acquisition::SimulatedSuit>(
-            rehab::acquisition::SimulatedSuitConfig::fullBody()));
+        auto config = rehab::acquisition::SimulatedSuitConfig::fullBody();
+        config.sampleRateHz = sampleRateHz;
+        return std::unique_ptr<SensorSource>(
+            std::make_unique<rehab::acquisition::SimulatedSuit>(std::move(config)));
     }
     if (sourceName == QLatin1String("ble")) {
         // Scans for RehabMotion nodes and WitMotion sensors; without an adapter the source fails
         // at start() with a message the window shows. Until the sensor setup screen assigns nodes
         // per session, nodes 1-15 sit on the full-body preset (docs/protocol.md).
+        // The rate goes to every node in its configuration command when it connects.
         rehab::acquisition::BleSourceConfig config;
+        config.sampleRateHz = static_cast<std::uint16_t>(sampleRateHz);
         config.nodes = rehab::acquisition::fullBodyNodeSetup();
         return std::unique_ptr<SensorSource>(
             std::make_unique<rehab::acquisition::BleSource>(std::move(config)));
@@ -146,7 +172,35 @@ int main(int argc, char* argv[]) {
     // .../RehabMotion/RehabMotion.
     QApplication::setApplicationName(QStringLiteral("RehabMotion"));
     QApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION_STRING));
-    installTranslations(app);
+
+    // The settings first: their language decides the translation of everything after this.
+    const QStringList arguments = QApplication::arguments();
+    const QString settingsPath = earlyOption(arguments, QStringLiteral("settings"));
+    rehab::session::AppSettings settings(
+        settingsPath.isEmpty() ? rehab::session::AppSettings::defaultFilePath() : settingsPath);
+    QString language = settings.language();
+    const QString languageOverride = earlyOption(arguments, QStringLiteral("language"));
+    if (!languageOverride.isEmpty()) {
+        // Checked on a scratch copy so that --language never changes the stored setting.
+        const QStringList languages = rehab::session::AppSettings::supportedLanguages();
+        const auto match = std::find_if(languages.begin(), languages.end(),
+                                        [&languageOverride](const QString& code) {
+                                            QString given = languageOverride;
+                                            given.replace(QLatin1Char('-'), QLatin1Char('_'));
+                                            return given.compare(code, Qt::CaseInsensitive) == 0;
+                                        });
+        if (match == languages.end()) {
+            std::fprintf(stderr, "rehabmotion: --language must be one of %s, not '%s'.\n",
+                         qPrintable(languages.join(QStringLiteral(", "))),
+                         qPrintable(languageOverride));
+            return 2;
+        }
+        language = *match;
+    }
+    installTranslations(app, language);
+    for (const QString& problem : settings.problemMessages()) {
+        std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(problem));
+    }
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(
@@ -188,8 +242,23 @@ int main(int argc, char* argv[]) {
                                 "Replay the stored session with this id (the sessions table's "
                                 "key) from the database instead of a live source."),
         QStringLiteral("id"));
+    const QCommandLineOption settingsOption(
+        QStringLiteral("settings"),
+        QApplication::translate("main", "Read and write the settings in this file instead of the "
+                                        "default one."),
+        QStringLiteral("file"));
+    const QCommandLineOption languageOption(
+        QStringLiteral("language"),
+        QApplication::translate("main",
+                                "Show the program in this language (en, zh_CN or de) instead of "
+                                "the one in the settings."),
+        QStringLiteral("code"));
+    const QCommandLineOption pageOption(
+        QStringLiteral("page"), QApplication::translate("main", "Open the window on this page."),
+        QStringLiteral("patients|sensors|capture|replay|compare"));
     parser.addOptions({databaseOption, screenshotOption, delayOption, sourceOption, replayOption,
-                       replaySessionOption, speedOption});
+                       replaySessionOption, speedOption, settingsOption, languageOption,
+                       pageOption});
     parser.process(app);
 
     const int sourceChoices = (parser.isSet(replayOption) ? 1 : 0) +
@@ -213,13 +282,24 @@ int main(int argc, char* argv[]) {
                      qPrintable(parser.value(replaySessionOption)));
         return 2;
     }
+    std::optional<rehab::ui::WorkstationPage> startPage;
+    if (parser.isSet(pageOption)) {
+        startPage = rehab::ui::workstationPageFromName(parser.value(pageOption));
+        if (!startPage) {
+            std::fprintf(stderr,
+                         "rehabmotion: --page must be patients, sensors, capture, replay or "
+                         "compare, not '%s'.\n",
+                         qPrintable(parser.value(pageOption)));
+            return 2;
+        }
+    }
     const double speedFactor = parser.value(speedOption).toDouble();
     // Before the database and the window: a bad file or option ends here with its message. A
     // stored session can only be read once the database is open, below.
     std::unique_ptr<rehab::acquisition::SensorSource> source;
     if (!replayStoredSession) {
         auto made = makeSource(parser.value(sourceOption), parser.value(replayOption),
-                               parser.value(speedOption));
+                               parser.value(speedOption), settings.sampleRateHz());
         if (!made) {
             std::fprintf(stderr, "rehabmotion: %s\n", made.error().message.c_str());
             return 2;
@@ -230,13 +310,12 @@ int main(int argc, char* argv[]) {
         return 2;
     }
 
-    // The settings file's group "database" may name a clinic's PostgreSQL server (never a
-    // password: libpq reads PGPASSFILE or ~/.pgpass); --database always means an SQLite file.
+    // The settings may name a clinic's PostgreSQL server (never a password: libpq reads
+    // PGPASSFILE or ~/.pgpass); --database always means an SQLite file.
     const rehab::storage::ConnectionSettings connection =
         parser.isSet(databaseOption)
             ? rehab::storage::ConnectionSettings::sqlite(parser.value(databaseOption))
-            : rehab::storage::ConnectionSettings::fromSettings(
-                  QSettings(), rehab::storage::Database::defaultFilePath());
+            : settings.database();
     // Opening also recovers sessions that a crash left "recording": they are marked interrupted
     // and keep what was committed.
     auto database = rehab::storage::Database::open(connection);
@@ -264,7 +343,10 @@ int main(int argc, char* argv[]) {
                      [](const QString& message) {
                          std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(message));
                      });
-    rehab::ui::MainWindow window(controller, **database);
+    rehab::ui::MainWindow window(controller, **database, settings);
+    if (startPage) {
+        window.showPage(*startPage);
+    }
     window.show();
     // Started once the event loop runs, so that an error raised inside start() reaches the shown
     // window.
@@ -277,6 +359,16 @@ int main(int argc, char* argv[]) {
                                     "and marked as interrupted in the patient's sessions.",
                                     nullptr, static_cast<int>(recovered.size())),
             QMessageBox::Ok, &window);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setModal(false);
+        box->show();
+    }
+
+    if (const QStringList problems = settings.problemMessages(); !problems.isEmpty()) {
+        // Non-modal, like every message while the sources run.
+        auto* box =
+            new QMessageBox(QMessageBox::Warning, QApplication::translate("main", "RehabMotion"),
+                            problems.join(QLatin1Char('\n')), QMessageBox::Ok, &window);
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->setModal(false);
         box->show();

@@ -10,6 +10,8 @@ REHAB_PACKAGES=(
     # Qt 6: Widgets, Bluetooth, Charts (needs libqt6opengl6-dev), 3D, SQLite driver, translations
     qt6-base-dev libqt6opengl6-dev qt6-connectivity-dev qt6-charts-dev qt6-3d-dev
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6sql6-sqlite qt6-qpa-plugins
+    # Qt's own strings (standard buttons, file dialogs) in Chinese and German
+    qt6-translations-l10n
     # the motion core and the tests
     libeigen3-dev libexpected-dev libgtest-dev libgmock-dev libbenchmark-dev
     # a virtual display with software OpenGL for the workstation and its UI tests
@@ -22,6 +24,8 @@ REHAB_PACKAGES=(
     zlib1g-dev
     # the protocol fuzzer (libFuzzer comes with clang)
     clang libclang-rt-14-dev
+    # the window icon (Qt's SVG plugin), and the Debian package's checks (scripts/package-test)
+    libqt6svg6 desktop-file-utils appstream
 )
 
 rehab_as_root() {

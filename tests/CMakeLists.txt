@@ -36,6 +36,7 @@ add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(architecture)
 add_subdirectory(bench)
+add_subdirectory(packaging)
 
 # The protocol fuzzer needs clang; scripts/fuzz configures build/fuzz with it and this option.
 option(REHAB_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)

@@ -51,6 +51,18 @@
         <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
         <translation>Die gespeicherte Sitzung mit dieser ID (dem Schlüssel der Tabelle sessions) aus der Datenbank wiedergeben statt einer Live-Quelle.</translation>
     </message>
+    <message>
+        <source>Read and write the settings in this file instead of the default one.</source>
+        <translation>Die Einstellungen in dieser Datei statt der Standarddatei lesen und schreiben.</translation>
+    </message>
+    <message>
+        <source>Show the program in this language (en, zh_CN or de) instead of the one in the settings.</source>
+        <translation>Das Programm in dieser Sprache (en, zh_CN oder de) statt der in den Einstellungen anzeigen.</translation>
+    </message>
+    <message>
+        <source>Open the window on this page.</source>
+        <translation>Das Fenster auf dieser Seite öffnen.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -88,6 +100,22 @@
     <message>
         <source>%1 sent unusable device information (%2); its samples are ignored.</source>
         <translation>%1 hat unbrauchbare Geräteinformationen gesendet (%2); seine Messwerte werden ignoriert.</translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation>Ein Knoten blinkt 1 bis 30 Sekunden, nicht %1.</translation>
+    </message>
+    <message>
+        <source>WitMotion sensors have no light to blink; find node %1 by moving it and watching its row.</source>
+        <translation>WitMotion-Sensoren haben kein Licht zum Blinken; finden Sie Knoten %1, indem Sie ihn bewegen und seine Zeile beobachten.</translation>
+    </message>
+    <message>
+        <source>Node %1 is not connected; it can blink once it streams.</source>
+        <translation>Knoten %1 ist nicht verbunden; er kann blinken, sobald er Daten sendet.</translation>
+    </message>
+    <message>
+        <source>Node %1 has not been found yet.</source>
+        <translation>Knoten %1 wurde noch nicht gefunden.</translation>
     </message>
 </context>
 <context>
@@ -222,6 +250,808 @@
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation>Der simulierte Funk braucht einen Paketverlust unter 100 % und nicht negative Latenz und Jitter.</translation>
     </message>
+    <message>
+        <source>The simulated suit has no node %1.</source>
+        <translation>Der simulierte Anzug hat keinen Knoten %1.</translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation>Ein Knoten blinkt 1 bis 30 Sekunden, nicht %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting::ReportText</name>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Before and after comparison</source>
+        <translation>Vorher-Nachher-Vergleich</translation>
+    </message>
+    <message>
+        <source>Range of motion report</source>
+        <translation>Bericht zum Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation>SIMULIERTE DATEN</translation>
+    </message>
+    <message>
+        <source>Session %1 (%2) compared with session %3 (%4)</source>
+        <translation>Sitzung %1 (%2) im Vergleich mit Sitzung %3 (%4)</translation>
+    </message>
+    <message>
+        <source>Session %1 of %2</source>
+        <translation>Sitzung %1 vom %2</translation>
+    </message>
+    <message>
+        <source>This report shows SIMULATED data from the built-in sensor simulator, not measurements of the patient.</source>
+        <translation>Dieser Bericht zeigt SIMULIERTE Daten des eingebauten Sensorsimulators, keine Messungen am Patienten.</translation>
+    </message>
+    <message>
+        <source>Patient ID</source>
+        <translation>Patienten-ID</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>Geburtsdatum</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Geschlecht</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Körpergröße</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation>Betroffene Seite</translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation>Diagnose</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Pseudonymised report: the name, date of birth, diagnosis and notes are withheld.</source>
+        <translation>Pseudonymisierter Bericht: Name, Geburtsdatum, Diagnose und Notizen sind ausgelassen.</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Clinician</source>
+        <translation>Therapeut</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>Gemessen</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Sensor source</source>
+        <translation>Sensorquelle</translation>
+    </message>
+    <message>
+        <source>Sampling rate</source>
+        <translation>Abtastrate</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <source>No stored calibration</source>
+        <translation>Keine gespeicherte Kalibrierung</translation>
+    </message>
+    <message>
+        <source>%1 °/s</source>
+        <translation>%1 °/s</translation>
+    </message>
+    <message>
+        <source>not estimated</source>
+        <translation>nicht geschätzt</translation>
+    </message>
+    <message>
+        <source>%1 m/s² residual, %2 poses</source>
+        <translation>%1 m/s² Restfehler, %2 Lagen</translation>
+    </message>
+    <message>
+        <source>not fitted</source>
+        <translation>nicht angepasst</translation>
+    </message>
+    <message>
+        <source>%1 % spread, %2 % coverage</source>
+        <translation>%1 % Streuung, %2 % Abdeckung</translation>
+    </message>
+    <message>
+        <source>Posture calibrated</source>
+        <translation>Haltung kalibriert</translation>
+    </message>
+    <message>
+        <source>Assumed aligned</source>
+        <translation>Als ausgerichtet angenommen</translation>
+    </message>
+    <message>
+        <source>Node</source>
+        <translation>Knoten</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Mounting</source>
+        <translation>Befestigung</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>Kalibriert</translation>
+    </message>
+    <message>
+        <source>Gyroscope bias</source>
+        <translation>Gyroskop-Nullpunkt</translation>
+    </message>
+    <message>
+        <source>Accelerometer</source>
+        <translation>Beschleunigungssensor</translation>
+    </message>
+    <message>
+        <source>Magnetometer</source>
+        <translation>Magnetometer</translation>
+    </message>
+    <message>
+        <source>The session has no stored sensor setup.</source>
+        <translation>Für diese Sitzung ist keine Sensoranordnung gespeichert.</translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation>Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>Minimum (°)</source>
+        <translation>Minimum (°)</translation>
+    </message>
+    <message>
+        <source>Maximum (°)</source>
+        <translation>Maximum (°)</translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation>Umfang (°)</translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation>Normbereich, Tabelle 1 (°)</translation>
+    </message>
+    <message>
+        <source>Normal range reached (%)</source>
+        <translation>Erreichter Normbereich (%)</translation>
+    </message>
+    <message>
+        <source>Outside normal (s)</source>
+        <translation>Außerhalb der Norm (s)</translation>
+    </message>
+    <message>
+        <source>No angle was measured in this session.</source>
+        <translation>In dieser Sitzung wurde kein Winkel gemessen.</translation>
+    </message>
+    <message>
+        <source>Range of motion, before and after</source>
+        <translation>Bewegungsumfang, vorher und nachher</translation>
+    </message>
+    <message>
+        <source>Before min (°)</source>
+        <translation>Vorher Min. (°)</translation>
+    </message>
+    <message>
+        <source>Before max (°)</source>
+        <translation>Vorher Max. (°)</translation>
+    </message>
+    <message>
+        <source>Before range (°)</source>
+        <translation>Vorher Umfang (°)</translation>
+    </message>
+    <message>
+        <source>After min (°)</source>
+        <translation>Nachher Min. (°)</translation>
+    </message>
+    <message>
+        <source>After max (°)</source>
+        <translation>Nachher Max. (°)</translation>
+    </message>
+    <message>
+        <source>After range (°)</source>
+        <translation>Nachher Umfang (°)</translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation>Änderung (°)</translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation>Änderung (%)</translation>
+    </message>
+    <message>
+        <source>Reached after (%)</source>
+        <translation>Nachher erreicht (%)</translation>
+    </message>
+    <message>
+        <source>No angle was measured in these sessions.</source>
+        <translation>In diesen Sitzungen wurde kein Winkel gemessen.</translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation>Normbereich (Tabelle 1)</translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation>Erreichter Umfang</translation>
+    </message>
+    <message>
+        <source>Range reached, before and after</source>
+        <translation>Erreichter Umfang, vorher und nachher</translation>
+    </message>
+    <message>
+        <source>Range reached against the normal range</source>
+        <translation>Erreichter Umfang im Vergleich zum Normbereich</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>Normal limits</source>
+        <translation>Normgrenzen</translation>
+    </message>
+    <message>
+        <source>Angle curves, before and after (time from each session&apos;s start)</source>
+        <translation>Winkelverläufe, vorher und nachher (Zeit ab Beginn jeder Sitzung)</translation>
+    </message>
+    <message>
+        <source>Angle curves (dotted lines: markers)</source>
+        <translation>Winkelverläufe (gepunktete Linien: Marker)</translation>
+    </message>
+    <message>
+        <source>Trend of the range over the patient&apos;s sessions</source>
+        <translation>Verlauf des Umfangs über die Sitzungen des Patienten</translation>
+    </message>
+    <message>
+        <source>Only one session so far: no trend yet.</source>
+        <translation>Bisher nur eine Sitzung: noch kein Verlauf.</translation>
+    </message>
+    <message>
+        <source>Marker</source>
+        <translation>Marker</translation>
+    </message>
+    <message>
+        <source>No markers were set in this session.</source>
+        <translation>In dieser Sitzung wurden keine Marker gesetzt.</translation>
+    </message>
+    <message>
+        <source>Withheld in a pseudonymised report.</source>
+        <translation>In einem pseudonymisierten Bericht ausgelassen.</translation>
+    </message>
+    <message>
+        <source>No notes.</source>
+        <translation>Keine Notizen.</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, before (session %1)</source>
+        <translation>Sensoranordnung und Kalibrierung, vorher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, after (session %1)</source>
+        <translation>Sensoranordnung und Kalibrierung, nachher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Markers, before (session %1)</source>
+        <translation>Marker, vorher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Markers, after (session %1)</source>
+        <translation>Marker, nachher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, before (session %1)</source>
+        <translation>Notizen des Therapeuten, vorher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, after (session %1)</source>
+        <translation>Notizen des Therapeuten, nachher (Sitzung %1)</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration</source>
+        <translation>Sensoranordnung und Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Markers</source>
+        <translation>Marker</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes</source>
+        <translation>Notizen des Therapeuten</translation>
+    </message>
+    <message>
+        <source>RehabMotion</source>
+        <translation>RehabMotion</translation>
+    </message>
+    <message>
+        <source>Patient %1 · Printed %2 · RehabMotion %3</source>
+        <translation>Patient %1 · Gedruckt %2 · RehabMotion %3</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>RehabMotion comparison, patient %1, sessions %2 and %3</source>
+        <translation>RehabMotion-Vergleich, Patient %1, Sitzungen %2 und %3</translation>
+    </message>
+    <message>
+        <source>RehabMotion report, patient %1, session %2</source>
+        <translation>RehabMotion-Bericht, Patient %1, Sitzung %2</translation>
+    </message>
+    <message>
+        <source>Could not write %1: it is a folder.</source>
+        <translation>%1 konnte nicht geschrieben werden: Es ist ein Ordner.</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the PDF could not be started.</source>
+        <translation>%1 konnte nicht geschrieben werden: Das PDF konnte nicht begonnen werden.</translation>
+    </message>
+    <message>
+        <source>Spine flexion</source>
+        <translation>Wirbelsäule Flexion</translation>
+    </message>
+    <message>
+        <source>Spine lateral bending</source>
+        <translation>Wirbelsäule Seitneigung</translation>
+    </message>
+    <message>
+        <source>Spine axial rotation</source>
+        <translation>Wirbelsäule Rotation</translation>
+    </message>
+    <message>
+        <source>Neck flexion</source>
+        <translation>Hals Flexion</translation>
+    </message>
+    <message>
+        <source>Neck lateral bending</source>
+        <translation>Hals Seitneigung</translation>
+    </message>
+    <message>
+        <source>Neck axial rotation</source>
+        <translation>Hals Rotation</translation>
+    </message>
+    <message>
+        <source>Left shoulder flexion</source>
+        <translation>Linke Schulter Flexion</translation>
+    </message>
+    <message>
+        <source>Left shoulder abduction</source>
+        <translation>Linke Schulter Abduktion</translation>
+    </message>
+    <message>
+        <source>Left shoulder internal rotation</source>
+        <translation>Linke Schulter Innenrotation</translation>
+    </message>
+    <message>
+        <source>Right shoulder flexion</source>
+        <translation>Rechte Schulter Flexion</translation>
+    </message>
+    <message>
+        <source>Right shoulder abduction</source>
+        <translation>Rechte Schulter Abduktion</translation>
+    </message>
+    <message>
+        <source>Right shoulder internal rotation</source>
+        <translation>Rechte Schulter Innenrotation</translation>
+    </message>
+    <message>
+        <source>Left elbow flexion</source>
+        <translation>Linker Ellenbogen Flexion</translation>
+    </message>
+    <message>
+        <source>Right elbow flexion</source>
+        <translation>Rechter Ellenbogen Flexion</translation>
+    </message>
+    <message>
+        <source>Left wrist flexion</source>
+        <translation>Linkes Handgelenk Flexion</translation>
+    </message>
+    <message>
+        <source>Right wrist flexion</source>
+        <translation>Rechtes Handgelenk Flexion</translation>
+    </message>
+    <message>
+        <source>Left hip flexion</source>
+        <translation>Linke Hüfte Flexion</translation>
+    </message>
+    <message>
+        <source>Left hip abduction</source>
+        <translation>Linke Hüfte Abduktion</translation>
+    </message>
+    <message>
+        <source>Left hip internal rotation</source>
+        <translation>Linke Hüfte Innenrotation</translation>
+    </message>
+    <message>
+        <source>Right hip flexion</source>
+        <translation>Rechte Hüfte Flexion</translation>
+    </message>
+    <message>
+        <source>Right hip abduction</source>
+        <translation>Rechte Hüfte Abduktion</translation>
+    </message>
+    <message>
+        <source>Right hip internal rotation</source>
+        <translation>Rechte Hüfte Innenrotation</translation>
+    </message>
+    <message>
+        <source>Left knee flexion</source>
+        <translation>Linkes Knie Flexion</translation>
+    </message>
+    <message>
+        <source>Right knee flexion</source>
+        <translation>Rechtes Knie Flexion</translation>
+    </message>
+    <message>
+        <source>Left ankle dorsiflexion</source>
+        <translation>Linkes Sprunggelenk Dorsalextension</translation>
+    </message>
+    <message>
+        <source>Right ankle dorsiflexion</source>
+        <translation>Rechtes Sprunggelenk Dorsalextension</translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation>Becken</translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation>Thorax</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>Hals</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>Kopf</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>Linker Oberarm</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>Rechter Oberarm</translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation>Linker Unterarm</translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation>Rechter Unterarm</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Linke Hand</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Rechte Hand</translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation>Linker Oberschenkel</translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation>Rechter Oberschenkel</translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation>Linker Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation>Rechter Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Linker Fuß</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Rechter Fuß</translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation>Ausgangsmessung</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>Vor der Behandlung</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>Nach der Behandlung</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>Nachkontrolle</translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation>Abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>Unterbrochen</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Aufnahme läuft</translation>
+    </message>
+    <message>
+        <source>Not stated</source>
+        <translation>Nicht angegeben</translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation>Weiblich</translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation>Männlich</translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation>Divers</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <source>Both sides</source>
+        <translation>Beide Seiten</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Keine</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::AppSettings</name>
+    <message>
+        <source>a settings file in INI format</source>
+        <translation>eine Einstellungsdatei im INI-Format</translation>
+    </message>
+    <message>
+        <source>degrees or radians</source>
+        <translation>degrees oder radians</translation>
+    </message>
+    <message>
+        <source>cm or ft_in</source>
+        <translation>cm oder ft_in</translation>
+    </message>
+    <message>
+        <source>%1 (Hz)</source>
+        <translation>%1 (Hz)</translation>
+    </message>
+    <message>
+        <source>A4 or Letter</source>
+        <translation>A4 oder Letter</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true oder false</translation>
+    </message>
+    <message>
+        <source>sqlite or postgresql</source>
+        <translation>sqlite oder postgresql</translation>
+    </message>
+    <message>
+        <source>a port number from 1 to 65535</source>
+        <translation>eine Portnummer von 1 bis 65535</translation>
+    </message>
+    <message>
+        <source>an image file that exists and can be read</source>
+        <translation>eine vorhandene, lesbare Bilddatei</translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s host name (PostgreSQL)</source>
+        <translation>der Hostname des Praxisservers (PostgreSQL)</translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s database name (PostgreSQL)</source>
+        <translation>der Datenbankname auf dem Praxisserver (PostgreSQL)</translation>
+    </message>
+    <message>
+        <source>The settings file %1 cannot be read; the defaults are used. Fix or delete the file, or save the settings again in File &gt; Settings.</source>
+        <translation>Die Einstellungsdatei %1 kann nicht gelesen werden; die Standardwerte werden verwendet. Korrigieren oder löschen Sie die Datei, oder speichern Sie die Einstellungen erneut unter Datei &gt; Einstellungen.</translation>
+    </message>
+    <message>
+        <source>The setting %1 in %2 is &apos;%3&apos;, but it must be %4. The default is used until you change it in File &gt; Settings.</source>
+        <translation>Die Einstellung %1 in %2 ist „%3“, muss aber %4 sein. Bis Sie sie unter Datei &gt; Einstellungen ändern, gilt der Standardwert.</translation>
+    </message>
+    <message>
+        <source>Cannot write the settings file %1. Check that its folder exists and that you may write to it.</source>
+        <translation>Die Einstellungsdatei %1 kann nicht geschrieben werden. Prüfen Sie, ob ihr Ordner existiert und Sie dort schreiben dürfen.</translation>
+    </message>
+    <message>
+        <source>The language &apos;%1&apos; is not available; choose one of %2.</source>
+        <translation>Die Sprache „%1“ ist nicht verfügbar; wählen Sie eine von %2.</translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation>Wählen Sie die Datenbankdatei.</translation>
+    </message>
+    <message>
+        <source>Enter the clinic server&apos;s host name.</source>
+        <translation>Geben Sie den Hostnamen des Praxisservers ein.</translation>
+    </message>
+    <message>
+        <source>Enter the name of the database on the clinic server.</source>
+        <translation>Geben Sie den Namen der Datenbank auf dem Praxisserver ein.</translation>
+    </message>
+    <message>
+        <source>The server port must be from 1 to 65535.</source>
+        <translation>Der Serverport muss zwischen 1 und 65535 liegen.</translation>
+    </message>
+    <message>
+        <source>The sampling rate must be one of %1 Hz, not %2 Hz.</source>
+        <translation>Die Abtastrate muss eine von %1 Hz sein, nicht %2 Hz.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::ReportData</name>
+    <message>
+        <source>A comparison needs two different sessions; both are session %1.</source>
+        <translation>Ein Vergleich braucht zwei verschiedene Sitzungen; beide sind Sitzung %1.</translation>
+    </message>
+    <message>
+        <source>Sessions %1 and %2 belong to different patients; a comparison needs two sessions of one patient.</source>
+        <translation>Die Sitzungen %1 und %2 gehören zu verschiedenen Patienten; ein Vergleich braucht zwei Sitzungen eines Patienten.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionExport</name>
+    <message>
+        <source>Cannot export session %1: %2</source>
+        <translation>Sitzung %1 kann nicht exportiert werden: %2</translation>
+    </message>
+    <message>
+        <source>Cannot export session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation>Sitzung %1 kann nicht exportiert werden: Knoten %2 sitzt auf „%3“, einem Segment, das dieses Programm nicht kennt.</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to export.</source>
+        <translation>Sitzung %1 enthält keine Rohdaten zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no joint angles to export.</source>
+        <translation>Sitzung %1 enthält keine Gelenkwinkel zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>Cannot compute the motion of session %1: %2</source>
+        <translation>Die Bewegung von Sitzung %1 kann nicht berechnet werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionImport</name>
+    <message>
+        <source>No patient has the clinic identifier &apos;%1&apos;.</source>
+        <translation>Kein Patient hat die Klinik-Kennung „%1“.</translation>
+    </message>
+    <message>
+        <source>Cannot import &apos;%1&apos;: %2</source>
+        <translation>„%1“ kann nicht importiert werden: %2</translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation>Importierte Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1 (SIMULATED data)</source>
+        <translation>Importierte Rohaufzeichnung %1 (SIMULIERTE Daten)</translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1</source>
+        <translation>Importierte Rohaufzeichnung %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionPlayback</name>
+    <message>
+        <source>The recording holds no sensor nodes or no samples; there is nothing to play.</source>
+        <translation>Die Aufnahme enthält keine Sensorknoten oder keine Messwerte; es gibt nichts wiederzugeben.</translation>
+    </message>
+    <message>
+        <source>The recording cannot be played for a subject of %1 m at %2 Hz: the height must lie between 0.5 and 2.5 m and the rate must be positive.</source>
+        <translation>Die Aufnahme kann für eine Person von %1 m bei %2 Hz nicht wiedergegeben werden: Die Größe muss zwischen 0,5 und 2,5 m liegen und die Rate positiv sein.</translation>
+    </message>
+    <message>
+        <source>Playing the recording was cancelled.</source>
+        <translation>Die Wiedergabe der Aufnahme wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No sample of the recording belongs to one of its nodes; there is nothing to play.</source>
+        <translation>Kein Messwert der Aufnahme gehört zu einem ihrer Knoten; es gibt nichts wiederzugeben.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredReplay</name>
@@ -240,6 +1070,72 @@
     <message>
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation>Sitzung %1 enthält keine Rohdaten zum Wiedergeben (sie wurde aufgenommen, bevor Aufnahmen sie speicherten, oder es wurde nichts festgeschrieben).</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AboutDialog</name>
+    <message>
+        <source>About RehabMotion</source>
+        <translation>Über RehabMotion</translation>
+    </message>
+    <message>
+        <source>Joint range of motion with wearable inertial sensors, for physiotherapy.</source>
+        <translation>Gelenkbeweglichkeit mit tragbaren Inertialsensoren, für die Physiotherapie.</translation>
+    </message>
+    <message>
+        <source>RehabMotion is not a certified medical device. Do not base a diagnosis or a treatment decision on its figures alone.</source>
+        <translation>RehabMotion ist kein zertifiziertes Medizinprodukt. Stützen Sie eine Diagnose oder Behandlungsentscheidung nicht allein auf seine Werte.</translation>
+    </message>
+    <message>
+        <source>Built with Qt %1, running on Qt %2.</source>
+        <translation>Erstellt mit Qt %1, läuft mit Qt %2.</translation>
+    </message>
+    <message>
+        <source>Licences</source>
+        <translation>Lizenzen</translation>
+    </message>
+    <message>
+        <source>Qt: GNU Lesser General Public License v3 (LGPL-3.0)</source>
+        <translation>Qt: GNU Lesser General Public License v3 (LGPL-3.0)</translation>
+    </message>
+    <message>
+        <source>Eigen: Mozilla Public License 2.0 (MPL-2.0)</source>
+        <translation>Eigen: Mozilla Public License 2.0 (MPL-2.0)</translation>
+    </message>
+    <message>
+        <source>tl::expected: CC0 1.0 (public domain)</source>
+        <translation>tl::expected: CC0 1.0 (gemeinfrei)</translation>
+    </message>
+    <message>
+        <source>Noto Sans CJK (Chinese text in reports): SIL Open Font License 1.1 (OFL-1.1)</source>
+        <translation>Noto Sans CJK (chinesischer Text in Berichten): SIL Open Font License 1.1 (OFL-1.1)</translation>
+    </message>
+    <message>
+        <source>DejaVu Sans (Latin text in reports): Bitstream Vera licence with public-domain changes</source>
+        <translation>DejaVu Sans (lateinischer Text in Berichten): Bitstream-Vera-Lizenz, Änderungen gemeinfrei</translation>
+    </message>
+    <message>
+        <source>Data and method</source>
+        <translation>Daten und Methode</translation>
+    </message>
+    <message>
+        <source>Orientation accuracy was validated on BROAD (CC BY 4.0): D. Laidig, M. Caruso, A. Cereatti, T. Seel, &quot;BROAD - A Benchmark for Robust Inertial Orientation Estimation&quot;, Data 6(7):72, 2021, doi:10.3390/data6070072.</source>
+        <translation>Die Genauigkeit der Orientierung wurde mit BROAD (CC BY 4.0) geprüft: D. Laidig, M. Caruso, A. Cereatti, T. Seel, &quot;BROAD - A Benchmark for Robust Inertial Orientation Estimation&quot;, Data 6(7):72, 2021, doi:10.3390/data6070072.</translation>
+    </message>
+    <message>
+        <source>The method follows P.-z. Chen, J. Li, M. Luo, N.-h. Zhu, &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot;, International Journal of Computer Games Technology, 2015 (CC BY).</source>
+        <translation>Die Methode folgt P.-z. Chen, J. Li, M. Luo, N.-h. Zhu, &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot;, International Journal of Computer Games Technology, 2015 (CC BY).</translation>
+    </message>
+    <message>
+        <source>Data from the built-in simulated sensor suit is always marked as simulated.</source>
+        <translation>Daten des eingebauten simulierten Sensoranzugs sind immer als simuliert gekennzeichnet.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AngleChannelPicker</name>
+    <message>
+        <source>Tick the joint angles to draw; several at once</source>
+        <translation>Die zu zeichnenden Gelenkwinkel ankreuzen, auch mehrere zugleich</translation>
     </message>
 </context>
 <context>
@@ -283,10 +1179,6 @@
     <message>
         <source>Right ankle dorsiflexion</source>
         <translation>Dorsalextension rechtes Sprunggelenk</translation>
-    </message>
-    <message>
-        <source>%1 (Table 1 limits dashed)</source>
-        <translation>%1 (Grenzen nach Tabelle 1 gestrichelt)</translation>
     </message>
     <message>
         <source>Spine flexion</source>
@@ -360,6 +1252,877 @@
         <source>Right hip internal rotation</source>
         <translation>Rechte Hüfte Innenrotation</translation>
     </message>
+    <message>
+        <source>%1 (Table 1 normal range shaded)</source>
+        <translation>%1 (Normalbereich nach Tabelle 1 schattiert)</translation>
+    </message>
+    <message>
+        <source>Joint angles (Table 1 normal ranges shaded)</source>
+        <translation>Gelenkwinkel (Normalbereiche nach Tabelle 1 schattiert)</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::BodyFigure</name>
+    <message>
+        <source>Select a node in the list, then click the body segment it is strapped to.</source>
+        <translation>Wählen Sie einen Knoten in der Liste und klicken Sie dann auf das Körpersegment, an dem er befestigt ist.</translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation>Becken</translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation>Thorax</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>Hals</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>Kopf</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>Linker Oberarm</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>Rechter Oberarm</translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation>Linker Unterarm</translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation>Rechter Unterarm</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Linke Hand</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Rechte Hand</translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation>Linker Oberschenkel</translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation>Rechter Oberschenkel</translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation>Linker Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation>Rechter Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Linker Fuß</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Rechter Fuß</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Start step</source>
+        <translation>Schritt starten</translation>
+    </message>
+    <message>
+        <source>Repeat this step</source>
+        <translation>Diesen Schritt wiederholen</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>Überspringen</translation>
+    </message>
+    <message>
+        <source>Keep the stored magnetometer calibrations.</source>
+        <translation>Die gespeicherten Magnetometer-Kalibrierungen behalten.</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when you start it.</source>
+        <translation>Simulierter Patient: führt jeden Schritt aus, wenn Sie ihn starten.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: magnetometers</source>
+        <translation>Schritt %1 von %2: Magnetometer</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: neutral pose</source>
+        <translation>Schritt %1 von %2: Neutralhaltung</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>Schritt %1 von %2: %3</translation>
+    </message>
+    <message>
+        <source>Wave each sensor slowly in figures of eight, turning it to face every direction, away from metal.</source>
+        <translation>Jeden Sensor langsam in Achten schwenken und in alle Richtungen drehen, fern von Metall.</translation>
+    </message>
+    <message>
+        <source>Stand still: arms at the sides, palms to the thighs, looking forward.</source>
+        <translation>Stillstehen: Arme seitlich, Handflächen zu den Oberschenkeln, Blick nach vorn.</translation>
+    </message>
+    <message>
+        <source>Tilt the pelvis forward and back twice, keeping the legs still.</source>
+        <translation>Becken zweimal nach vorn kippen und zurück, die Beine bleiben still.</translation>
+    </message>
+    <message>
+        <source>Bend the trunk forward and back twice.</source>
+        <translation>Rumpf zweimal nach vorn beugen und aufrichten.</translation>
+    </message>
+    <message>
+        <source>Nod the head forward and back twice.</source>
+        <translation>Kopf zweimal nach vorn nicken und aufrichten.</translation>
+    </message>
+    <message>
+        <source>Raise the straight arm forward and lower it, twice.</source>
+        <translation>Gestreckten Arm nach vorn heben und senken, zweimal.</translation>
+    </message>
+    <message>
+        <source>Bend the elbow and straighten it, twice.</source>
+        <translation>Ellbogen beugen und strecken, zweimal.</translation>
+    </message>
+    <message>
+        <source>Lift the straight leg forward and lower it, twice.</source>
+        <translation>Gestrecktes Bein nach vorn heben und senken, zweimal.</translation>
+    </message>
+    <message>
+        <source>Bend the knee backwards and straighten it, twice.</source>
+        <translation>Knie nach hinten beugen und strecken, zweimal.</translation>
+    </message>
+    <message>
+        <source>Pull the toes up and lower them, twice.</source>
+        <translation>Zehen anziehen und senken, zweimal.</translation>
+    </message>
+    <message>
+        <source>Calibration done</source>
+        <translation>Kalibrierung abgeschlossen</translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration.</source>
+        <translation>Die Live-Ansicht verwendet jetzt die Kalibrierung.</translation>
+    </message>
+    <message>
+        <source>Press Start step when the patient is ready.</source>
+        <translation>Drücken Sie „Schritt starten“, wenn der Patient bereit ist.</translation>
+    </message>
+    <message>
+        <source>Get ready...</source>
+        <translation>Bereit machen...</translation>
+    </message>
+    <message>
+        <source>Skipped: the stored magnetometer calibrations stay in use.</source>
+        <translation>Übersprungen: die gespeicherten Magnetometer-Kalibrierungen bleiben in Gebrauch.</translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor)</source>
+        <translation>Abgedeckte Richtungen: %1 % (der am wenigsten abgedeckte Sensor)</translation>
+    </message>
+    <message>
+        <source>Keep turning the sensors...</source>
+        <translation>Sensoren weiter drehen...</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Node %1: %2</source>
+        <translation>Knoten %1: %2</translation>
+    </message>
+    <message>
+        <source>The magnetometer calibration of node %1 is in use but could not be stored: %2</source>
+        <translation>Die Magnetometer-Kalibrierung von Knoten %1 ist in Gebrauch, konnte aber nicht gespeichert werden: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sensor(s) calibrated.</source>
+        <translation>
+            <numerusform>%n Sensor(en) kalibriert.</numerusform>
+            <numerusform>%n Sensor(en) kalibriert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Stood still (largest sway %1 deg/s).</source>
+        <translation>Stillgestanden (größtes Schwanken %1 Grad/s).</translation>
+    </message>
+    <message>
+        <source>Moved %1 deg, %2 % of it about one axis.</source>
+        <translation>%1 Grad bewegt, davon %2 % um eine Achse.</translation>
+    </message>
+    <message>
+        <source>Passed: %1</source>
+        <translation>Bestanden: %1</translation>
+    </message>
+    <message>
+        <source>This step failed: %1</source>
+        <translation>Dieser Schritt ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Calibration applied to %n node(s).</source>
+        <translation>
+            <numerusform>Kalibrierung auf %n Knoten angewendet.</numerusform>
+            <numerusform>Kalibrierung auf %n Knoten angewendet.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CapturePage</name>
+    <message>
+        <source>Baseline</source>
+        <translation>Ausgangsbefund</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>Vor der Behandlung</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>Nach der Behandlung</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>Nachkontrolle</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Aufnehmen</translation>
+    </message>
+    <message>
+        <source>Start recording a session for the selected patient (Ctrl+R)</source>
+        <translation>Eine Sitzung für den gewählten Patienten aufnehmen (Strg+R)</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>&amp;Stopp</translation>
+    </message>
+    <message>
+        <source>Stop recording and save the session (Ctrl+T)</source>
+        <translation>Aufnahme beenden und die Sitzung speichern (Strg+T)</translation>
+    </message>
+    <message>
+        <source>Res&amp;ume</source>
+        <translation>&amp;Fortsetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>Pause the recording: nothing is stored until you resume, and the pause is marked in the session (Ctrl+P)</source>
+        <translation>Aufnahme anhalten: Bis zum Fortsetzen wird nichts gespeichert, und die Pause wird in der Sitzung markiert (Strg+P)</translation>
+    </message>
+    <message>
+        <source>&amp;Marker</source>
+        <translation>&amp;Markierung</translation>
+    </message>
+    <message>
+        <source>Mark this moment in the recording, e.g. the start of a repetition (M)</source>
+        <translation>Diesen Moment in der Aufnahme markieren, z. B. den Beginn einer Wiederholung (M)</translation>
+    </message>
+    <message>
+        <source>The joint angle whose value is shown large; it is always drawn</source>
+        <translation>Der Gelenkwinkel, dessen Wert groß angezeigt wird; er wird immer gezeichnet</translation>
+    </message>
+    <message>
+        <source>Session kind:</source>
+        <translation>Art der Sitzung:</translation>
+    </message>
+    <message>
+        <source>Joint angle:</source>
+        <translation>Gelenkwinkel:</translation>
+    </message>
+    <message>
+        <source>Markers of this recording:</source>
+        <translation>Markierungen dieser Aufnahme:</translation>
+    </message>
+    <message>
+        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
+        <translation>Jeder Winkel in seinem Normalbereich (Tabelle 1, grünes Band); außerhalb davon wird der Balken orange</translation>
+    </message>
+    <message>
+        <source>The skeleton could not be sized for a height of %1 m.</source>
+        <translation>Das Skelett kann nicht auf eine Körpergröße von %1 m skaliert werden.</translation>
+    </message>
+    <message>
+        <source>Create or choose a patient before recording.</source>
+        <translation>Legen Sie vor der Aufnahme einen Patienten an oder wählen Sie einen aus.</translation>
+    </message>
+    <message>
+        <source>No sensor data is arriving; check the sensor source.</source>
+        <translation>Es kommen keine Sensordaten an; prüfen Sie die Sensorquelle.</translation>
+    </message>
+    <message>
+        <source>Simulated exercise circuit</source>
+        <translation>Simulierter Übungszirkel</translation>
+    </message>
+    <message>
+        <source>Free exercise</source>
+        <translation>Freie Übung</translation>
+    </message>
+    <message>
+        <source>The recording could not be started: %1</source>
+        <translation>Die Aufzeichnung konnte nicht gestartet werden: %1</translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation>Aufnahme läuft...</translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: %1</source>
+        <translation>Die Sitzung konnte nicht vollständig gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Session saved (%1 s).</source>
+        <translation>Sitzung gespeichert (%1 s).</translation>
+    </message>
+    <message>
+        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <translation>Der Gyroskop-Nullpunktfehler einiger Knoten konnte nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>%1  Recording paused</source>
+        <translation>%1  Aufnahme angehalten</translation>
+    </message>
+    <message>
+        <source>Recording paused: nothing is stored until you resume.</source>
+        <translation>Aufnahme angehalten: Bis zum Fortsetzen wird nichts gespeichert.</translation>
+    </message>
+    <message>
+        <source>%1  Recording resumed</source>
+        <translation>%1  Aufnahme fortgesetzt</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>Markierung %1</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message>
+        <source>%1 set.</source>
+        <translation>%1 gesetzt.</translation>
+    </message>
+    <message>
+        <source>No marker set: no sensor data has arrived yet.</source>
+        <translation>Keine Markierung gesetzt: Es sind noch keine Sensordaten angekommen.</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>nicht gemessen</translation>
+    </message>
+    <message>
+        <source>Nodes: %1 from %2</source>
+        <translation>Knoten: %1 von %2</translation>
+    </message>
+    <message>
+        <source>Nodes: %1 of %2 streaming, %3 lost; worst packet loss %4 %</source>
+        <translation>Knoten: %1 von %2 senden, %3 verloren; höchster Paketverlust %4 %</translation>
+    </message>
+    <message>
+        <source>; lowest battery %1 %</source>
+        <translation>; niedrigster Akkustand %1 %</translation>
+    </message>
+    <message>
+        <source>Details per node in the Sensors panel</source>
+        <translation>Einzelheiten je Knoten im Bereich „Sensoren“</translation>
+    </message>
+    <message>
+        <source>Create a patient to record</source>
+        <translation>Für eine Aufnahme einen Patienten anlegen</translation>
+    </message>
+    <message>
+        <source>PAUSED %1</source>
+        <translation>ANGEHALTEN %1</translation>
+    </message>
+    <message>
+        <source>● REC %1</source>
+        <translation>● AUFN %1</translation>
+    </message>
+    <message>
+        <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
+        <translation>Was die nächste Aufnahme ist: Ausgangsbefund, vor der Behandlung, nach der Behandlung oder Verlaufskontrolle</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ComparisonPage</name>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 bis %2</translation>
+    </message>
+    <message>
+        <source>Before:</source>
+        <translation>Vorher:</translation>
+    </message>
+    <message>
+        <source>The session measured before the treatment</source>
+        <translation>Die vor der Behandlung gemessene Sitzung</translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation>Nachher:</translation>
+    </message>
+    <message>
+        <source>The session measured after the treatment</source>
+        <translation>Die nach der Behandlung gemessene Sitzung</translation>
+    </message>
+    <message>
+        <source>Latest pre/post pair</source>
+        <translation>Letztes Vorher-/Nachher-Paar</translation>
+    </message>
+    <message>
+        <source>Compare the latest pre-treatment session with the latest post-treatment session</source>
+        <translation>Die letzte Sitzung vor der Behandlung mit der letzten nach der Behandlung vergleichen</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>Before: range (°)</source>
+        <translation>Vorher: Umfang (°)</translation>
+    </message>
+    <message>
+        <source>Before: min to max (°)</source>
+        <translation>Vorher: Min. bis Max. (°)</translation>
+    </message>
+    <message>
+        <source>After: range (°)</source>
+        <translation>Nachher: Umfang (°)</translation>
+    </message>
+    <message>
+        <source>After: min to max (°)</source>
+        <translation>Nachher: Min. bis Max. (°)</translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation>Änderung (°)</translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation>Änderung (%)</translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation>Normalbereich, Tabelle 1 (°)</translation>
+    </message>
+    <message>
+        <source>Normal reached before</source>
+        <translation>Normalbereich erreicht vorher</translation>
+    </message>
+    <message>
+        <source>Normal reached after</source>
+        <translation>Normalbereich erreicht nachher</translation>
+    </message>
+    <message>
+        <source>Before / after / normal</source>
+        <translation>Vorher / nachher / normal</translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation>Kurven</translation>
+    </message>
+    <message>
+        <source>Trend</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Range of motion per angle (°)</source>
+        <translation>Bewegungsumfang je Winkel (°)</translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation>Winkel:</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation>Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation>Normalbereich (Tabelle 1)</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation> (simuliert)</translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation> (unterbrochen)</translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation>Die Sitzungen konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>The session could not be read: %1</source>
+        <translation>Die Sitzung konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Both sessions must belong to the same patient.</source>
+        <translation>Beide Sitzungen müssen zum selben Patienten gehören.</translation>
+    </message>
+    <message>
+        <source>This patient has neither a pre-treatment nor a post-treatment session.</source>
+        <translation>Dieser Patient hat weder eine Sitzung vor noch nach der Behandlung.</translation>
+    </message>
+    <message>
+        <source>This patient has no pre-treatment session.</source>
+        <translation>Dieser Patient hat keine Sitzung vor der Behandlung.</translation>
+    </message>
+    <message>
+        <source>This patient has no post-treatment session.</source>
+        <translation>Dieser Patient hat keine Sitzung nach der Behandlung.</translation>
+    </message>
+    <message>
+        <source>Record one (choose the session kind before recording) or pick two sessions above.</source>
+        <translation>Nehmen Sie eine auf (die Art der Sitzung vor der Aufnahme wählen) oder wählen Sie oben zwei Sitzungen.</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page.</source>
+        <translation>Wählen Sie einen Patienten auf der Seite „Patienten“.</translation>
+    </message>
+    <message>
+        <source>A comparison needs two sessions of this patient; %1 recorded so far.</source>
+        <translation>Ein Vergleich braucht zwei Sitzungen dieses Patienten; bisher aufgenommen: %1.</translation>
+    </message>
+    <message>
+        <source>Choose a session before and a session after.</source>
+        <translation>Wählen Sie eine Sitzung vorher und eine nachher.</translation>
+    </message>
+    <message>
+        <source>Choose two different sessions.</source>
+        <translation>Wählen Sie zwei verschiedene Sitzungen.</translation>
+    </message>
+    <message>
+        <source>The sessions could not be compared: %1</source>
+        <translation>Die Sitzungen konnten nicht verglichen werden: %1</translation>
+    </message>
+    <message>
+        <source>The two sessions have no angle in common.</source>
+        <translation>Die beiden Sitzungen haben keinen gemeinsamen Winkel.</translation>
+    </message>
+    <message>
+        <source>%1 angles measured in both sessions. Before: %2. After: %3.</source>
+        <translation>%1 Winkel in beiden Sitzungen gemessen. Vorher: %2. Nachher: %3.</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: both sessions come from the simulated sensor suit. These numbers are not measurements of the patient.</source>
+        <translation>SIMULIERTE DATEN: Beide Sitzungen stammen vom simulierten Sensoranzug. Diese Zahlen sind keine Messungen am Patienten.</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session before comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation>SIMULIERTE DATEN: Die Sitzung vorher stammt vom simulierten Sensoranzug; ihre Zahlen sind keine Messungen am Patienten.</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session after comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation>SIMULIERTE DATEN: Die Sitzung nachher stammt vom simulierten Sensoranzug; ihre Zahlen sind keine Messungen am Patienten.</translation>
+    </message>
+    <message>
+        <source>Minimum moved by %1°, maximum by %2°.</source>
+        <translation>Minimum verschoben um %1°, Maximum um %2°.</translation>
+    </message>
+    <message>
+        <source>No range before, so no relative change.</source>
+        <translation>Vorher kein Umfang, daher keine relative Änderung.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Normal (Table 1)</source>
+        <translation>Normal (Tabelle 1)</translation>
+    </message>
+    <message>
+        <source>Range of motion (°)</source>
+        <translation>Bewegungsumfang (°)</translation>
+    </message>
+    <message>
+        <source>No angle to draw</source>
+        <translation>Kein Winkel zum Zeichnen</translation>
+    </message>
+    <message>
+        <source>The curves could not be read: %1</source>
+        <translation>Die Kurven konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>%1: these sessions stored no curve, only their ranges</source>
+        <translation>%1: Diese Sitzungen haben keine Kurve gespeichert, nur ihre Umfänge</translation>
+    </message>
+    <message>
+        <source>%1 (time from each session&apos;s start)</source>
+        <translation>%1 (Zeit ab Beginn jeder Sitzung)</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>The trend could not be read: %1</source>
+        <translation>Der Verlauf konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>%1: range of motion per session</source>
+        <translation>%1: Bewegungsumfang je Sitzung</translation>
+    </message>
+    <message>
+        <source>Session date</source>
+        <translation>Datum der Sitzung</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ExportDialog</name>
+    <message>
+        <source>Joint angles (CSV)</source>
+        <translation>Gelenkwinkel (CSV)</translation>
+    </message>
+    <message>
+        <source>Raw sensor recording (CSV, re-importable)</source>
+        <translation>Rohe Sensoraufzeichnung (CSV, wieder importierbar)</translation>
+    </message>
+    <message>
+        <source>Skeleton motion (BVH, for Blender)</source>
+        <translation>Skelettbewegung (BVH, für Blender)</translation>
+    </message>
+    <message>
+        <source>Joint centres and angles (C3D)</source>
+        <translation>Gelenkzentren und Winkel (C3D)</translation>
+    </message>
+    <message>
+        <source>OpenSense orientations (.sto)</source>
+        <translation>OpenSense-Orientierungen (.sto)</translation>
+    </message>
+    <message>
+        <source>OpenSim joint angles (.mot)</source>
+        <translation>OpenSim-Gelenkwinkel (.mot)</translation>
+    </message>
+    <message>
+        <source>One column per clinical angle, in degrees, as the angles command writes it.</source>
+        <translation>Eine Spalte je klinischem Winkel, in Grad, wie der Befehl angles sie schreibt.</translation>
+    </message>
+    <message>
+        <source>Every sample of every node, with the calibration phases: import it again or process it elsewhere.</source>
+        <translation>Jeder Messwert jedes Knotens, mit den Kalibrierphasen: erneut importieren oder anderswo verarbeiten.</translation>
+    </message>
+    <message>
+        <source>The skeleton scaled to the patient&apos;s height, with the rotation of every joint per frame.</source>
+        <translation>Das Skelett auf die Körpergröße des Patienten skaliert, mit der Drehung jedes Gelenks je Bild.</translation>
+    </message>
+    <message>
+        <source>Joint centres in millimetres and the clinical angles as angle points (POINT:ANGLES, degrees), for gait analysis software.</source>
+        <translation>Gelenkzentren in Millimetern und die klinischen Winkel als Winkelpunkte (POINT:ANGLES, Grad), für Ganganalyse-Software.</translation>
+    </message>
+    <message>
+        <source>One quaternion column per sensor (pelvis_imu, radius_r_imu, ...) for OpenSense&apos;s IMU inverse kinematics.</source>
+        <translation>Eine Quaternionen-Spalte je Sensor (pelvis_imu, radius_r_imu, ...) für die IMU-Inverskinematik von OpenSense.</translation>
+    </message>
+    <message>
+        <source>The clinical angles under OpenSim coordinate names, in degrees.</source>
+        <translation>Die klinischen Winkel unter OpenSim-Koordinatennamen, in Grad.</translation>
+    </message>
+    <message>
+        <source>Export session %1</source>
+        <translation>Sitzung %1 exportieren</translation>
+    </message>
+    <message>
+        <source>Pseudonymise (no name, no date of birth in the file)</source>
+        <translation>Pseudonymisieren (kein Name, kein Geburtsdatum in der Datei)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Format:</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Datei:</translation>
+    </message>
+    <message>
+        <source>Export session to</source>
+        <translation>Sitzung exportieren nach</translation>
+    </message>
+    <message>
+        <source>Choose the file to write.</source>
+        <translation>Wählen Sie die Datei, die geschrieben werden soll.</translation>
+    </message>
+    <message>
+        <source>Exporting...</source>
+        <translation>Wird exportiert...</translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation>Der Export ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 rows).</source>
+        <translation>%1 geschrieben (%2 Zeilen).</translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2</source>
+        <translation>Sitzung %1 nach %2 exportiert</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ImportDialog</name>
+    <message>
+        <source>Import recording</source>
+        <translation>Aufzeichnung importieren</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Patient %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>A raw recording CSV (rehabmotion-raw 1)</source>
+        <translation>Eine Rohaufzeichnung als CSV (rehabmotion-raw 1)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation>Ausgangsbefund</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>Vor der Behandlung</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>Nach der Behandlung</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>Nachkontrolle</translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation>Importierte Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <source>Patient:</source>
+        <translation>Patient:</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Datei:</translation>
+    </message>
+    <message>
+        <source>Kind:</source>
+        <translation>Art:</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>Übung:</translation>
+    </message>
+    <message>
+        <source>Import a raw recording</source>
+        <translation>Eine Rohaufzeichnung importieren</translation>
+    </message>
+    <message>
+        <source>Raw recordings (*.csv);;All files (*)</source>
+        <translation>Rohaufzeichnungen (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Choose the raw recording to import.</source>
+        <translation>Wählen Sie die Rohaufzeichnung, die importiert werden soll.</translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation>Wird importiert...</translation>
+    </message>
+    <message>
+        <source>Nothing was stored. %1</source>
+        <translation>Es wurde nichts gespeichert. %1</translation>
+    </message>
+    <message>
+        <source>Stored as session %1: %2 samples, %3 angles.</source>
+        <translation>Als Sitzung %1 gespeichert: %2 Messwerte, %3 Winkel.</translation>
+    </message>
+    <message>
+        <source>The file holds SIMULATED data; the session says so.</source>
+        <translation>Die Datei enthält SIMULIERTE Daten; die Sitzung weist darauf hin.</translation>
+    </message>
+    <message>
+        <source>Recording imported as session %1</source>
+        <translation>Aufzeichnung als Sitzung %1 importiert</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::KeyboardShortcutsDialog</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>Tastenkürzel</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::MagCalibrationDialog</name>
@@ -419,22 +2182,6 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
-        <source>Baseline</source>
-        <translation>Ausgangsbefund</translation>
-    </message>
-    <message>
-        <source>Pre-treatment</source>
-        <translation>Vor der Behandlung</translation>
-    </message>
-    <message>
-        <source>Post-treatment</source>
-        <translation>Nach der Behandlung</translation>
-    </message>
-    <message>
-        <source>Follow-up</source>
-        <translation>Verlaufskontrolle</translation>
-    </message>
-    <message>
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>
@@ -445,22 +2192,6 @@
     <message>
         <source>Create a patient record</source>
         <translation>Eine Patientenakte anlegen</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Aufnehmen</translation>
-    </message>
-    <message>
-        <source>Start recording a session for the selected patient (Ctrl+R)</source>
-        <translation>Eine Sitzung für den gewählten Patienten aufnehmen (Strg+R)</translation>
-    </message>
-    <message>
-        <source>&amp;Stop</source>
-        <translation>&amp;Stopp</translation>
-    </message>
-    <message>
-        <source>Stop recording and save the session (Ctrl+T)</source>
-        <translation>Aufnahme beenden und die Sitzung speichern (Strg+T)</translation>
     </message>
     <message>
         <source>&amp;Export session summary (CSV)...</source>
@@ -503,88 +2234,8 @@
         <translation>Der Patient, dessen Sitzung aufgenommen wird</translation>
     </message>
     <message>
-        <source>Session kind: </source>
-        <translation>Art der Sitzung: </translation>
-    </message>
-    <message>
-        <source>The joint angle drawn in the chart</source>
-        <translation>Der im Diagramm gezeigte Gelenkwinkel</translation>
-    </message>
-    <message>
-        <source>Joint angle:</source>
-        <translation>Gelenkwinkel:</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>Datum</translation>
-    </message>
-    <message>
-        <source>Kind</source>
-        <translation>Art</translation>
-    </message>
-    <message>
-        <source>Exercise</source>
-        <translation>Übung</translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation>Dauer</translation>
-    </message>
-    <message>
-        <source>Data</source>
-        <translation>Daten</translation>
-    </message>
-    <message>
-        <source>Largest ranges</source>
-        <translation>Größte Bewegungsumfänge</translation>
-    </message>
-    <message>
-        <source>Sessions of this patient</source>
-        <translation>Sitzungen dieses Patienten</translation>
-    </message>
-    <message>
         <source>Database: %1</source>
         <translation>Datenbank: %1</translation>
-    </message>
-    <message>
-        <source>The skeleton could not be sized for a height of %1 m.</source>
-        <translation>Das Skelett kann nicht auf eine Körpergröße von %1 m skaliert werden.</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>Simulated</source>
-        <translation>Simuliert</translation>
-    </message>
-    <message>
-        <source>Measured</source>
-        <translation>Gemessen</translation>
-    </message>
-    <message>
-        <source>Create or choose a patient before recording.</source>
-        <translation>Legen Sie vor der Aufnahme einen Patienten an oder wählen Sie einen aus.</translation>
-    </message>
-    <message>
-        <source>No sensor data is arriving; check the sensor source.</source>
-        <translation>Es kommen keine Sensordaten an; prüfen Sie die Sensorquelle.</translation>
-    </message>
-    <message>
-        <source>Recording...</source>
-        <translation>Aufnahme läuft...</translation>
-    </message>
-    <message>
-        <source>Simulated exercise circuit</source>
-        <translation>Simulierter Übungszirkel</translation>
-    </message>
-    <message>
-        <source>Free exercise</source>
-        <translation>Freie Übung</translation>
-    </message>
-    <message>
-        <source>Session saved (%1 s).</source>
-        <translation>Sitzung gespeichert (%1 s).</translation>
     </message>
     <message>
         <source>Select a session in the list first.</source>
@@ -601,22 +2252,6 @@
     <message>
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
-    </message>
-    <message>
-        <source>● REC %1:%2</source>
-        <translation>● AUFN %1:%2</translation>
-    </message>
-    <message>
-        <source>Create a patient to record</source>
-        <translation>Für eine Aufnahme einen Patienten anlegen</translation>
-    </message>
-    <message>
-        <source>About RehabMotion</source>
-        <translation>Über RehabMotion</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Joint range-of-motion measurement with wearable inertial sensors, after Chen et al., &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot; (2015).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Eigen. Not a certified medical device.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Messung der Gelenkbeweglichkeit mit tragbaren Inertialsensoren, nach Chen et al., „Real-Time Human Motion Capture Driven by a Wireless Sensor Network“ (2015).&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 und Eigen. Kein zertifiziertes Medizinprodukt.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>SIMULATED DATA: %1. Nothing shown here is a measurement of a patient.</source>
@@ -639,28 +2274,144 @@
         <translation>Sensorknoten und ihre Kalibrierung ein- oder ausblenden</translation>
     </message>
     <message>
-        <source> (interrupted)</source>
-        <translation> (unterbrochen)</translation>
+        <source>&amp;Settings...</source>
+        <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <source> (recording)</source>
-        <translation> (wird aufgezeichnet)</translation>
+        <source>Language, units, database, sampling rate, clinic and report details</source>
+        <translation>Sprache, Einheiten, Datenbank, Abtastrate, Praxis- und Berichtsangaben</translation>
     </message>
     <message>
-        <source>The recording could not be started: %1</source>
-        <translation>Die Aufzeichnung konnte nicht gestartet werden: %1</translation>
+        <source>Close RehabMotion</source>
+        <translation>RehabMotion schließen</translation>
     </message>
     <message>
-        <source>The session could not be saved completely: %1</source>
-        <translation>Die Sitzung konnte nicht vollständig gespeichert werden: %1</translation>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
     </message>
     <message>
-        <source>The gyroscope bias of some nodes could not be stored: %1</source>
-        <translation>Der Gyroskop-Nullpunktfehler einiger Knoten konnte nicht gespeichert werden: %1</translation>
+        <source>List the keyboard shortcuts</source>
+        <translation>Die Tastenkürzel auflisten</translation>
     </message>
     <message>
-        <source>Session %1. Replay it with: rehabmotion --replay-session %1</source>
-        <translation>Sitzung %1. Wiedergabe mit: rehabmotion --replay-session %1</translation>
+        <source>Version, licences and the method</source>
+        <translation>Version, Lizenzen und Methode</translation>
+    </message>
+    <message>
+        <source>Export session &amp;data...</source>
+        <translation>Sitzungs&amp;daten exportieren...</translation>
+    </message>
+    <message>
+        <source>Write the selected session as CSV, raw CSV, BVH, C3D or OpenSim files</source>
+        <translation>Die gewählte Sitzung als CSV-, Roh-CSV-, BVH-, C3D- oder OpenSim-Dateien schreiben</translation>
+    </message>
+    <message>
+        <source>Choose a session on the Patients page first.</source>
+        <translation>Wählen Sie zuerst auf der Seite „Patienten“ eine Sitzung.</translation>
+    </message>
+    <message>
+        <source>&amp;Import recording...</source>
+        <translation>Aufzeichnung &amp;importieren...</translation>
+    </message>
+    <message>
+        <source>Import a raw recording CSV as a new session of the patient</source>
+        <translation>Eine Rohaufzeichnung (CSV) als neue Sitzung des Patienten importieren</translation>
+    </message>
+    <message>
+        <source>Choose or create a patient first.</source>
+        <translation>Wählen oder erstellen Sie zuerst einen Patienten.</translation>
+    </message>
+    <message>
+        <source>Export &amp;report...</source>
+        <translation>&amp;Bericht exportieren...</translation>
+    </message>
+    <message>
+        <source>Preview and save the PDF report of the selected session, or of the comparison shown</source>
+        <translation>PDF-Bericht der gewählten Sitzung oder des gezeigten Vergleichs ansehen und speichern</translation>
+    </message>
+    <message>
+        <source>Find, create and edit patients and see their sessions</source>
+        <translation>Patienten suchen, anlegen und bearbeiten und ihre Sitzungen sehen</translation>
+    </message>
+    <message>
+        <source>Assign the sensor nodes to body segments</source>
+        <translation>Die Sensorknoten den Körpersegmenten zuordnen</translation>
+    </message>
+    <message>
+        <source>Calibrate, watch and record the patient moving</source>
+        <translation>Kalibrieren, die Bewegung des Patienten ansehen und aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Play a recorded session back</source>
+        <translation>Eine aufgezeichnete Sitzung abspielen</translation>
+    </message>
+    <message>
+        <source>Compare two sessions of the patient</source>
+        <translation>Zwei Sitzungen des Patienten vergleichen</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation>Sensoren</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Erfassung</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>Source: %1 (simulated)</source>
+        <translation>Quelle: %1 (simuliert)</translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation>Quelle: %1</translation>
+    </message>
+    <message>
+        <source>Where the sensor samples come from</source>
+        <translation>Woher die Sensordaten kommen</translation>
+    </message>
+    <message>
+        <source>Where patients and sessions are stored; change it in File &gt; Settings</source>
+        <translation>Wo Patienten und Sitzungen gespeichert werden; ändern unter Datei &gt; Einstellungen</translation>
+    </message>
+    <message>
+        <source>Whether a session is being recorded</source>
+        <translation>Ob gerade eine Sitzung aufgezeichnet wird</translation>
+    </message>
+    <message>
+        <source>Not recording</source>
+        <translation>Keine Aufnahme</translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation>Aufnahme angehalten</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Settings saved. Restart RehabMotion for the new language, database or sampling rate to take effect.</source>
+        <translation>Einstellungen gespeichert. Starten Sie RehabMotion neu, damit die neue Sprache, Datenbank oder Abtastrate gilt.</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>Einstellungen gespeichert.</translation>
+    </message>
+    <message>
+        <source>Select a session, or show a comparison, to report on.</source>
+        <translation>Wählen Sie eine Sitzung oder zeigen Sie einen Vergleich, um einen Bericht zu erstellen.</translation>
     </message>
 </context>
 <context>
@@ -720,6 +2471,18 @@
         <source>never</source>
         <translation>nie</translation>
     </message>
+    <message>
+        <source>Signal</source>
+        <translation>Signal</translation>
+    </message>
+    <message>
+        <source>not assigned</source>
+        <translation>nicht zugeordnet</translation>
+    </message>
+    <message>
+        <source>%1 dBm</source>
+        <translation>%1 dBm</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::PatientDialog</name>
@@ -762,6 +2525,904 @@
     <message>
         <source>Notes</source>
         <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Clinic ID is required.</source>
+        <translation>Die Klinik-ID ist erforderlich.</translation>
+    </message>
+    <message>
+        <source>Name is required.</source>
+        <translation>Der Name ist erforderlich.</translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be in the future.</source>
+        <translation>Das Geburtsdatum darf nicht in der Zukunft liegen.</translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be before 1900.</source>
+        <translation>Das Geburtsdatum darf nicht vor 1900 liegen.</translation>
+    </message>
+    <message>
+        <source>Height must be between 0.5 and 2.5 m.</source>
+        <translation>Die Körpergröße muss zwischen 0,5 und 2,5 m liegen.</translation>
+    </message>
+    <message>
+        <source>Weight must be between 2 and 400 kg.</source>
+        <translation>Das Gewicht muss zwischen 2 und 400 kg liegen.</translation>
+    </message>
+    <message>
+        <source>Sex is not one of the known values.</source>
+        <translation>Das Geschlecht ist keiner der bekannten Werte.</translation>
+    </message>
+    <message>
+        <source>Affected side is not one of the known values.</source>
+        <translation>Die betroffene Seite ist keiner der bekannten Werte.</translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s own identifier of the patient; must be unique.</source>
+        <translation>Die klinikeigene Kennung des Patienten; muss eindeutig sein.</translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation>Unbekannt</translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation>Weiblich</translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation>Männlich</translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation>Divers</translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation> kg</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>Leave at &quot;not recorded&quot; when the weight is unknown.</source>
+        <translation>Bei unbekanntem Gewicht auf „nicht erfasst“ lassen.</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation>Beidseitig</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Keine</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Geschlecht</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation>Betroffene Seite</translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation>Diagnose</translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation>Patient %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>Another patient already has the clinic ID %1.</source>
+        <translation>Ein anderer Patient hat bereits die Klinik-ID %1.</translation>
+    </message>
+    <message>
+        <source>Please correct the fields marked in red.</source>
+        <translation>Bitte korrigieren Sie die rot markierten Felder.</translation>
+    </message>
+    <message>
+        <source>The patient was not saved: %1</source>
+        <translation>Der Patient wurde nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::PatientsPage</name>
+    <message>
+        <source>female</source>
+        <translation>weiblich</translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation>männlich</translation>
+    </message>
+    <message>
+        <source>diverse</source>
+        <translation>divers</translation>
+    </message>
+    <message>
+        <source>sex not recorded</source>
+        <translation>Geschlecht nicht erfasst</translation>
+    </message>
+    <message>
+        <source>affected side: left</source>
+        <translation>betroffene Seite: links</translation>
+    </message>
+    <message>
+        <source>affected side: right</source>
+        <translation>betroffene Seite: rechts</translation>
+    </message>
+    <message>
+        <source>affected side: both</source>
+        <translation>betroffene Seite: beide</translation>
+    </message>
+    <message>
+        <source>no affected side</source>
+        <translation>keine betroffene Seite</translation>
+    </message>
+    <message>
+        <source>affected side not recorded</source>
+        <translation>betroffene Seite nicht erfasst</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>Unterbrochen</translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation>Vollständig</translation>
+    </message>
+    <message>
+        <source>%1 %2–%3°</source>
+        <translation>%1 %2–%3°</translation>
+    </message>
+    <message>
+        <source>Search by clinic ID, name, diagnosis or notes</source>
+        <translation>Nach Klinik-ID, Name, Diagnose oder Notizen suchen</translation>
+    </message>
+    <message>
+        <source>Type any words; the list shows the patients matching all of them.</source>
+        <translation>Beliebige Wörter eingeben; die Liste zeigt die Patienten, auf die alle zutreffen.</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>&amp;New...</source>
+        <translation>&amp;Neu...</translation>
+    </message>
+    <message>
+        <source>Create a patient record</source>
+        <translation>Eine Patientenakte anlegen</translation>
+    </message>
+    <message>
+        <source>&amp;Edit...</source>
+        <translation>&amp;Bearbeiten...</translation>
+    </message>
+    <message>
+        <source>Change the selected patient&apos;s record</source>
+        <translation>Die Akte des gewählten Patienten ändern</translation>
+    </message>
+    <message>
+        <source>&amp;Delete...</source>
+        <translation>&amp;Löschen...</translation>
+    </message>
+    <message>
+        <source>Delete the selected patient with all of their sessions and recordings</source>
+        <translation>Den gewählten Patienten mit allen Sitzungen und Aufzeichnungen löschen</translation>
+    </message>
+    <message>
+        <source>Sessions (double-click to replay; select two to compare)</source>
+        <translation>Sitzungen (Doppelklick zur Wiedergabe; zwei auswählen zum Vergleichen)</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <source>Largest ranges</source>
+        <translation>Größte Bewegungsumfänge</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation>&amp;Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Play the selected session back on the Replay page</source>
+        <translation>Die gewählte Sitzung auf der Seite „Wiedergabe“ abspielen</translation>
+    </message>
+    <message>
+        <source>&amp;Compare</source>
+        <translation>&amp;Vergleichen</translation>
+    </message>
+    <message>
+        <source>Compare the two selected sessions: the older one is &quot;before&quot;</source>
+        <translation>Die beiden gewählten Sitzungen vergleichen: die ältere ist „vorher“</translation>
+    </message>
+    <message>
+        <source>The patient list could not be read: %1</source>
+        <translation>Die Patientenliste konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>No patient matches &quot;%1&quot;.</source>
+        <translation>Kein Patient passt zu „%1“.</translation>
+    </message>
+    <message>
+        <source>No patients yet: create one with &quot;New...&quot;.</source>
+        <translation>Noch keine Patienten: legen Sie einen mit „Neu...“ an.</translation>
+    </message>
+    <message>
+        <source>Choose a patient in the list.</source>
+        <translation>Wählen Sie einen Patienten in der Liste.</translation>
+    </message>
+    <message>
+        <source>%1 (clinic ID %2)</source>
+        <translation>%1 (Klinik-ID %2)</translation>
+    </message>
+    <message>
+        <source>born %1</source>
+        <translation>geboren %1</translation>
+    </message>
+    <message>
+        <source>date of birth not recorded</source>
+        <translation>Geburtsdatum nicht erfasst</translation>
+    </message>
+    <message>
+        <source>height %1 m</source>
+        <translation>Größe %1 m</translation>
+    </message>
+    <message>
+        <source>weight %1 kg</source>
+        <translation>Gewicht %1 kg</translation>
+    </message>
+    <message>
+        <source>weight not recorded</source>
+        <translation>Gewicht nicht erfasst</translation>
+    </message>
+    <message>
+        <source>Diagnosis: %1</source>
+        <translation>Diagnose: %1</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>Notizen: %1</translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation>Die Sitzungen konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>Simuliert</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>Gemessen</translation>
+    </message>
+    <message>
+        <source>Session %1 (%2). Double-click to replay it.</source>
+        <translation>Sitzung %1 (%2). Doppelklick zur Wiedergabe.</translation>
+    </message>
+    <message>
+        <source>A patient cannot be deleted while recording.</source>
+        <translation>Während einer Aufnahme kann kein Patient gelöscht werden.</translation>
+    </message>
+    <message>
+        <source>Patient %1 saved.</source>
+        <translation>Patient %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>The patient could not be read: %1</source>
+        <translation>Der Patient konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Stop the recording before deleting a patient.</source>
+        <translation>Beenden Sie die Aufnahme, bevor Sie einen Patienten löschen.</translation>
+    </message>
+    <message>
+        <source>Delete %1 (clinic ID %2) permanently?</source>
+        <translation>%1 (Klinik-ID %2) endgültig löschen?</translation>
+    </message>
+    <message>
+        <source>This deletes %1 sessions with %2 raw samples in %3 recorded chunks, %4 angle chunks and %5 markers. It cannot be undone.</source>
+        <translation>Dies löscht %1 Sitzungen mit %2 Rohwerten in %3 aufgezeichneten Blöcken, %4 Winkelblöcke und %5 Markierungen. Das kann nicht rückgängig gemacht werden.</translation>
+    </message>
+    <message>
+        <source>The audit log records the deletion with the time, your name (%1) and the clinic ID %2; nothing else of the patient is kept.</source>
+        <translation>Das Prüfprotokoll hält die Löschung mit Zeit, Ihrem Namen (%1) und der Klinik-ID %2 fest; sonst bleibt nichts vom Patienten erhalten.</translation>
+    </message>
+    <message>
+        <source>Delete patient</source>
+        <translation>Patient löschen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>The patient was not deleted: %1</source>
+        <translation>Der Patient wurde nicht gelöscht: %1</translation>
+    </message>
+    <message>
+        <source> Audit entry: %1 by %2.</source>
+        <translation> Prüfprotokoll-Eintrag: %1 von %2.</translation>
+    </message>
+    <message>
+        <source>Patient %1 deleted.</source>
+        <translation>Patient %1 gelöscht.</translation>
+    </message>
+    <message>
+        <source>Select one session to replay.</source>
+        <translation>Wählen Sie eine Sitzung zur Wiedergabe.</translation>
+    </message>
+    <message>
+        <source>Select two sessions to compare (Ctrl+click).</source>
+        <translation>Wählen Sie zwei Sitzungen zum Vergleichen (Strg+Klick).</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::RangeBars</name>
+    <message>
+        <source>n/a</source>
+        <translation>k. A.</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1: normal range %2° to %3° (Table 1)</source>
+        <translation>%1: Normalbereich %2° bis %3° (Tabelle 1)</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReplayPage</name>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Play the chosen session back through the pipeline</source>
+        <translation>Die gewählte Sitzung durch die Verarbeitung wiedergeben</translation>
+    </message>
+    <message>
+        <source>The sessions of the current patient, newest first</source>
+        <translation>Die Sitzungen der aktuellen Person, neueste zuerst</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation>SIMULIERTE DATEN</translation>
+    </message>
+    <message>
+        <source>This session was recorded from the simulated sensor suit, not from a patient</source>
+        <translation>Diese Sitzung wurde mit dem simulierten Sensoranzug aufgenommen, nicht an einer Person</translation>
+    </message>
+    <message>
+        <source>Angles shown</source>
+        <translation>Angezeigte Winkel</translation>
+    </message>
+    <message>
+        <source>Markers (click to jump)</source>
+        <translation>Markierungen (zum Springen anklicken)</translation>
+    </message>
+    <message>
+        <source>Markers set while recording; click one to go to its time</source>
+        <translation>Während der Aufnahme gesetzte Markierungen; anklicken, um zu ihrer Zeit zu springen</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>Wiedergabe abspielen oder anhalten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <source>Replay speed relative to the recorded pace</source>
+        <translation>Wiedergabetempo im Verhältnis zum aufgenommenen Tempo</translation>
+    </message>
+    <message>
+        <source>%1x</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Drag to move through the session</source>
+        <translation>Ziehen, um sich durch die Sitzung zu bewegen</translation>
+    </message>
+    <message>
+        <source>Choose a session of the current patient and press Open.</source>
+        <translation>Eine Sitzung der aktuellen Person wählen und „Öffnen“ drücken.</translation>
+    </message>
+    <message>
+        <source>%1, %2 s%3</source>
+        <translation>%1, %2 s%3</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation> (simuliert)</translation>
+    </message>
+    <message>
+        <source>Computing session %1 ...</source>
+        <translation>Sitzung %1 wird berechnet ...</translation>
+    </message>
+    <message>
+        <source>Session %1 could not be replayed.</source>
+        <translation>Sitzung %1 konnte nicht wiedergegeben werden.</translation>
+    </message>
+    <message>
+        <source>Session %1: %2 s, %3 nodes, subject %4 m</source>
+        <translation>Sitzung %1: %2 s, %3 Knoten, Person %4 m</translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation>Aufnahme angehalten</translation>
+    </message>
+    <message>
+        <source>Recording resumed</source>
+        <translation>Aufnahme fortgesetzt</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReportDialog</name>
+    <message>
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation>Letter (US)</translation>
+    </message>
+    <message>
+        <source>The report could not be made: %1</source>
+        <translation>Der Bericht konnte nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>There is no report to save.</source>
+        <translation>Es gibt keinen Bericht zum Speichern.</translation>
+    </message>
+    <message>
+        <source>Report saved to %1</source>
+        <translation>Bericht gespeichert unter %1</translation>
+    </message>
+    <message>
+        <source>Save report as PDF</source>
+        <translation>Bericht als PDF speichern</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report: comparison of sessions %1 and %2</source>
+        <translation>Bericht: Vergleich der Sitzungen %1 und %2</translation>
+    </message>
+    <message>
+        <source>Report: session %1</source>
+        <translation>Bericht: Sitzung %1</translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise (no name, date of birth or notes)</source>
+        <translation>&amp;Pseudonymisieren (ohne Name, Geburtsdatum und Notizen)</translation>
+    </message>
+    <message>
+        <source>P&amp;aper:</source>
+        <translation>P&amp;apier:</translation>
+    </message>
+    <message>
+        <source>&amp;Save as PDF...</source>
+        <translation>Als PDF &amp;speichern...</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SensorSetupPage</name>
+    <message>
+        <source>Full body (15 nodes)</source>
+        <translation>Ganzkörper (15 Knoten)</translation>
+    </message>
+    <message>
+        <source>Right arm</source>
+        <translation>Rechter Arm</translation>
+    </message>
+    <message>
+        <source>Left leg</source>
+        <translation>Linkes Bein</translation>
+    </message>
+    <message>
+        <source>Both legs</source>
+        <translation>Beide Beine</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>Vorlage:</translation>
+    </message>
+    <message>
+        <source>Use preset</source>
+        <translation>Vorlage verwenden</translation>
+    </message>
+    <message>
+        <source>Assign the nodes to the preset&apos;s segments (then Apply setup).</source>
+        <translation>Die Knoten den Segmenten der Vorlage zuordnen (dann Einrichtung anwenden).</translation>
+    </message>
+    <message>
+        <source>Identify</source>
+        <translation>Identifizieren</translation>
+    </message>
+    <message>
+        <source>Make the selected node blink so that you can find it.</source>
+        <translation>Den ausgewählten Knoten blinken lassen, damit Sie ihn finden.</translation>
+    </message>
+    <message>
+        <source>Apply setup</source>
+        <translation>Einrichtung anwenden</translation>
+    </message>
+    <message>
+        <source>Use this setup for the live view and remember it for the current patient.</source>
+        <translation>Diese Einrichtung für die Live-Ansicht verwenden und für den aktuellen Patienten speichern.</translation>
+    </message>
+    <message>
+        <source>Calibrate...</source>
+        <translation>Kalibrieren...</translation>
+    </message>
+    <message>
+        <source>Magnetometer and posture calibration, step by step.</source>
+        <translation>Magnetometer- und Haltungskalibrierung, Schritt für Schritt.</translation>
+    </message>
+    <message>
+        <source>Select a node in the list, then click the segment it is strapped to. Grey segments have no node.</source>
+        <translation>Wählen Sie einen Knoten in der Liste und klicken Sie dann auf das Segment, an dem er befestigt ist. Graue Segmente haben keinen Knoten.</translation>
+    </message>
+    <message>
+        <source>Not assigned</source>
+        <translation>Nicht zugeordnet</translation>
+    </message>
+    <message>
+        <source> (simulated suit)</source>
+        <translation> (simulierter Anzug)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) in use%1.</source>
+        <translation>
+            <numerusform>%n Knoten in Gebrauch%1.</numerusform>
+            <numerusform>%n Knoten in Gebrauch%1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) assigned, not applied yet: press Apply setup.</source>
+        <translation>
+            <numerusform>%n Knoten zugeordnet, noch nicht angewendet: drücken Sie „Einrichtung anwenden“.</numerusform>
+            <numerusform>%n Knoten zugeordnet, noch nicht angewendet: drücken Sie „Einrichtung anwenden“.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a node in the list first, then click its segment.</source>
+        <translation>Wählen Sie zuerst einen Knoten in der Liste und klicken Sie dann auf sein Segment.</translation>
+    </message>
+    <message>
+        <source>The sensor setup cannot change while recording; stop the recording first.</source>
+        <translation>Die Sensoreinrichtung kann während der Aufnahme nicht geändert werden; beenden Sie zuerst die Aufnahme.</translation>
+    </message>
+    <message>
+        <source>The setup is in use but could not be remembered for the patient: %1</source>
+        <translation>Die Einrichtung ist in Gebrauch, konnte aber nicht für den Patienten gespeichert werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Sensor setup applied: %n node(s).</source>
+        <translation>
+            <numerusform>Sensoreinrichtung angewendet: %n Knoten.</numerusform>
+            <numerusform>Sensoreinrichtung angewendet: %n Knoten.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The patient&apos;s sensor setup could not be read: %1</source>
+        <translation>Die Sensoreinrichtung des Patienten konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>None of the nodes remembered for this patient is here.</source>
+        <translation>Keiner der für diesen Patienten gespeicherten Knoten ist vorhanden.</translation>
+    </message>
+    <message>
+        <source>Select the node to identify in the list.</source>
+        <translation>Wählen Sie den zu identifizierenden Knoten in der Liste.</translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s (simulated).</source>
+        <translation>%1 blinkt %2 s lang (simuliert).</translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s.</source>
+        <translation>%1 blinkt %2 s lang.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>Allgemein</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Datenbank</translation>
+    </message>
+    <message>
+        <source>Clinic and reports</source>
+        <translation>Praxis und Berichte</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <source>The language of the program. It changes when you restart RehabMotion.</source>
+        <translation>Die Sprache des Programms. Sie ändert sich beim Neustart von RehabMotion.</translation>
+    </message>
+    <message>
+        <source>&amp;Angles in:</source>
+        <translation>&amp;Winkel in:</translation>
+    </message>
+    <message>
+        <source>Degrees</source>
+        <translation>Grad</translation>
+    </message>
+    <message>
+        <source>Radians (research)</source>
+        <translation>Radiant (Forschung)</translation>
+    </message>
+    <message>
+        <source>&amp;Height in:</source>
+        <translation>&amp;Größe in:</translation>
+    </message>
+    <message>
+        <source>Centimetres</source>
+        <translation>Zentimeter</translation>
+    </message>
+    <message>
+        <source>Feet and inches</source>
+        <translation>Fuß und Zoll</translation>
+    </message>
+    <message>
+        <source>Default &amp;sampling rate:</source>
+        <translation>Standard-&amp;Abtastrate:</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>How often each sensor node measures. The simulated suit and the Bluetooth nodes use it from the next start.</source>
+        <translation>Wie oft jeder Sensorknoten misst. Der simulierte Anzug und die Bluetooth-Knoten verwenden sie ab dem nächsten Start.</translation>
+    </message>
+    <message>
+        <source>A database &amp;file on this computer (SQLite)</source>
+        <translation>Eine Datenbank&amp;datei auf diesem Computer (SQLite)</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Datei:</translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation>&amp;Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s database &amp;server (PostgreSQL)</source>
+        <translation>Der Datenbank&amp;server der Praxis (PostgreSQL)</translation>
+    </message>
+    <message>
+        <source>Host:</source>
+        <translation>Host:</translation>
+    </message>
+    <message>
+        <source>The server&apos;s name or address, or the folder of its Unix socket.</source>
+        <translation>Name oder Adresse des Servers, oder der Ordner seines Unix-Sockets.</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Port:</translation>
+    </message>
+    <message>
+        <source>Database:</source>
+        <translation>Datenbank:</translation>
+    </message>
+    <message>
+        <source>User:</source>
+        <translation>Benutzer:</translation>
+    </message>
+    <message>
+        <source>RehabMotion never stores a password. The server&apos;s password is read from ~/.pgpass (or the file named by PGPASSFILE); ask your administrator to set it up.</source>
+        <translation>RehabMotion speichert nie ein Passwort. Das Serverpasswort wird aus ~/.pgpass (oder der in PGPASSFILE genannten Datei) gelesen; bitten Sie Ihre Administration, es einzurichten.</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>Verbindung &amp;testen</translation>
+    </message>
+    <message>
+        <source>Opens the database once to check that it can be used.</source>
+        <translation>Öffnet die Datenbank einmal, um zu prüfen, ob sie verwendet werden kann.</translation>
+    </message>
+    <message>
+        <source>Clinic &amp;name:</source>
+        <translation>&amp;Name der Praxis:</translation>
+    </message>
+    <message>
+        <source>Clinic &amp;logo:</source>
+        <translation>&amp;Logo der Praxis:</translation>
+    </message>
+    <message>
+        <source>An image file (PNG, JPEG or SVG) printed at the top of reports.</source>
+        <translation>Eine Bilddatei (PNG, JPEG oder SVG), die oben auf Berichten gedruckt wird.</translation>
+    </message>
+    <message>
+        <source>B&amp;rowse...</source>
+        <translation>Du&amp;rchsuchen...</translation>
+    </message>
+    <message>
+        <source>&amp;Clinician:</source>
+        <translation>&amp;Therapeut/in:</translation>
+    </message>
+    <message>
+        <source>Your name, printed on reports and written in the audit log.</source>
+        <translation>Ihr Name, auf Berichten gedruckt und im Prüfprotokoll vermerkt.</translation>
+    </message>
+    <message>
+        <source>Report &amp;paper size:</source>
+        <translation>&amp;Papierformat der Berichte:</translation>
+    </message>
+    <message>
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation>Letter (US)</translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise exports by default (replace the patient&apos;s name)</source>
+        <translation>Exporte standardmäßig &amp;pseudonymisieren (Name des Patienten ersetzen)</translation>
+    </message>
+    <message>
+        <source>The language, the database and the sampling rate change when you restart RehabMotion.</source>
+        <translation>Sprache, Datenbank und Abtastrate ändern sich beim Neustart von RehabMotion.</translation>
+    </message>
+    <message>
+        <source>Database file</source>
+        <translation>Datenbankdatei</translation>
+    </message>
+    <message>
+        <source>RehabMotion databases (*.sqlite);;All files (*)</source>
+        <translation>RehabMotion-Datenbanken (*.sqlite);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Clinic logo</source>
+        <translation>Logo der Praxis</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.svg)</source>
+        <translation>Bilder (*.png *.jpg *.jpeg *.svg)</translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation>Wählen Sie die Datenbankdatei.</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s host and the name of the database on it.</source>
+        <translation>Geben Sie den Host des Servers und den Namen der Datenbank darauf ein.</translation>
+    </message>
+    <message>
+        <source>This database cannot be used: %1 Nothing was changed; correct the location or choose another one.</source>
+        <translation>Diese Datenbank kann nicht verwendet werden: %1 Es wurde nichts geändert; korrigieren Sie den Ort oder wählen Sie einen anderen.</translation>
+    </message>
+    <message>
+        <source>The database can be used: %1</source>
+        <translation>Die Datenbank kann verwendet werden: %1</translation>
+    </message>
+    <message>
+        <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
+        <translation>Das Logo %1 ist kein lesbares Bild. Wählen Sie eine PNG-, JPEG- oder SVG-Datei, oder lassen Sie das Feld leer.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SkeletonView</name>
+    <message>
+        <source>Front</source>
+        <translation>Vorne</translation>
+    </message>
+    <message>
+        <source>View the subject from the front: abduction and lateral bending read true</source>
+        <translation>Die Person von vorne zeigen: Abduktion und Seitneigung erscheinen unverzerrt</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seite</translation>
+    </message>
+    <message>
+        <source>View the subject from their right: flexion and extension read true</source>
+        <translation>Die Person von rechts zeigen: Beugung und Streckung erscheinen unverzerrt</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Oben</translation>
+    </message>
+    <message>
+        <source>View the subject from above</source>
+        <translation>Die Person von oben zeigen</translation>
+    </message>
+    <message>
+        <source>3/4</source>
+        <translation>3/4</translation>
+    </message>
+    <message>
+        <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
+        <translation>Die Standardansicht von vorne rechts, leicht von oben. Mit gedrückter rechter Maustaste ziehen zum Drehen, mit dem Mausrad zoomen.</translation>
     </message>
 </context>
 </TS>

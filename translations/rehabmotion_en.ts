@@ -51,6 +51,18 @@
         <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Read and write the settings in this file instead of the default one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the program in this language (en, zh_CN or de) instead of the one in the settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the window on this page.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -87,6 +99,22 @@
     </message>
     <message>
         <source>%1 sent unusable device information (%2); its samples are ignored.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>WitMotion sensors have no light to blink; find node %1 by moving it and watching its row.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node %1 is not connected; it can blink once it streams.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node %1 has not been found yet.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -222,6 +250,808 @@
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The simulated suit has no node %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting::ReportText</name>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before and after comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 (%2) compared with session %3 (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This report shows SIMULATED data from the built-in sensor simulator, not measurements of the patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient ID</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudonymised report: the name, date of birth, diagnosis and notes are withheld.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinician</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No stored calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 °/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m/s² residual, %2 poses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 % spread, %2 % coverage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Posture calibrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assumed aligned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mounting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gyroscope bias</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accelerometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session has no stored sensor setup.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range reached (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outside normal (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle was measured in this session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion, before and after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before min (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After min (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached after (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle was measured in these sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range reached, before and after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range reached against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal limits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle curves, before and after (time from each session&apos;s start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle curves (dotted lines: markers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trend of the range over the patient&apos;s sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only one session so far: no trend yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No markers were set in this session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Withheld in a pseudonymised report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No notes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, before (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, after (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers, before (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers, after (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, before (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, after (session %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1 · Printed %2 · RehabMotion %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion comparison, patient %1, sessions %2 and %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion report, patient %1, session %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: it is a folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: the PDF could not be started.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine lateral bending</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spine axial rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck lateral bending</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck axial rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shoulder internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shoulder internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left elbow flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right elbow flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left wrist flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right wrist flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hip internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hip internal rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left knee flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right knee flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left ankle dorsiflexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right ankle dorsiflexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both sides</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::AppSettings</name>
+    <message>
+        <source>a settings file in INI format</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>degrees or radians</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cm or ft_in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (Hz)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A4 or Letter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sqlite or postgresql</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a port number from 1 to 65535</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an image file that exists and can be read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s host name (PostgreSQL)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s database name (PostgreSQL)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The settings file %1 cannot be read; the defaults are used. Fix or delete the file, or save the settings again in File &gt; Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The setting %1 in %2 is &apos;%3&apos;, but it must be %4. The default is used until you change it in File &gt; Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write the settings file %1. Check that its folder exists and that you may write to it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language &apos;%1&apos; is not available; choose one of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the clinic server&apos;s host name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the name of the database on the clinic server.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server port must be from 1 to 65535.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sampling rate must be one of %1 Hz, not %2 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::ReportData</name>
+    <message>
+        <source>A comparison needs two different sessions; both are session %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions %1 and %2 belong to different patients; a comparison needs two sessions of one patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionExport</name>
+    <message>
+        <source>Cannot export session %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to export.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 holds no joint angles to export.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot compute the motion of session %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionImport</name>
+    <message>
+        <source>No patient has the clinic identifier &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1 (SIMULATED data)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionPlayback</name>
+    <message>
+        <source>The recording holds no sensor nodes or no samples; there is nothing to play.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording cannot be played for a subject of %1 m at %2 Hz: the height must lie between 0.5 and 2.5 m and the rate must be positive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Playing the recording was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sample of the recording belongs to one of its nodes; there is nothing to play.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredReplay</name>
@@ -239,6 +1069,72 @@
     </message>
     <message>
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AboutDialog</name>
+    <message>
+        <source>About RehabMotion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint range of motion with wearable inertial sensors, for physiotherapy.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion is not a certified medical device. Do not base a diagnosis or a treatment decision on its figures alone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built with Qt %1, running on Qt %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Licences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Qt: GNU Lesser General Public License v3 (LGPL-3.0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eigen: Mozilla Public License 2.0 (MPL-2.0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tl::expected: CC0 1.0 (public domain)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noto Sans CJK (Chinese text in reports): SIL Open Font License 1.1 (OFL-1.1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DejaVu Sans (Latin text in reports): Bitstream Vera licence with public-domain changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data and method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orientation accuracy was validated on BROAD (CC BY 4.0): D. Laidig, M. Caruso, A. Cereatti, T. Seel, &quot;BROAD - A Benchmark for Robust Inertial Orientation Estimation&quot;, Data 6(7):72, 2021, doi:10.3390/data6070072.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The method follows P.-z. Chen, J. Li, M. Luo, N.-h. Zhu, &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot;, International Journal of Computer Games Technology, 2015 (CC BY).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data from the built-in simulated sensor suit is always marked as simulated.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AngleChannelPicker</name>
+    <message>
+        <source>Tick the joint angles to draw; several at once</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -282,10 +1178,6 @@
     </message>
     <message>
         <source>Right ankle dorsiflexion</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (Table 1 limits dashed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -360,6 +1252,877 @@
         <source>Right hip internal rotation</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 (Table 1 normal range shaded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint angles (Table 1 normal ranges shaded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::BodyFigure</name>
+    <message>
+        <source>Select a node in the list, then click the body segment it is strapped to.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeat this step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep the stored magnetometer calibrations.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when you start it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: magnetometers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: neutral pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wave each sensor slowly in figures of eight, turning it to face every direction, away from metal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stand still: arms at the sides, palms to the thighs, looking forward.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tilt the pelvis forward and back twice, keeping the legs still.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bend the trunk forward and back twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nod the head forward and back twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raise the straight arm forward and lower it, twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bend the elbow and straighten it, twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lift the straight leg forward and lower it, twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bend the knee backwards and straighten it, twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pull the toes up and lower them, twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Press Start step when the patient is ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Get ready...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skipped: the stored magnetometer calibrations stay in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep turning the sensors...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The magnetometer calibration of node %1 is in use but could not be stored: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sensor(s) calibrated.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Stood still (largest sway %1 deg/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moved %1 deg, %2 % of it about one axis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This step failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Calibration applied to %n node(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CapturePage</name>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start recording a session for the selected patient (Ctrl+R)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop recording and save the session (Ctrl+T)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Res&amp;ume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause the recording: nothing is stored until you resume, and the pause is marked in the session (Ctrl+P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark this moment in the recording, e.g. the start of a repetition (M)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The joint angle whose value is shown large; it is always drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session kind:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint angle:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers of this recording:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The skeleton could not be sized for a height of %1 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create or choose a patient before recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sensor data is arriving; check the sensor source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated exercise circuit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Free exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording could not be started: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session saved (%1 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  Recording paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording paused: nothing is stored until you resume.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  Recording resumed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 set.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No marker set: no sensor data has arrived yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nodes: %1 from %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nodes: %1 of %2 streaming, %3 lost; worst packet loss %4 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; lowest battery %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Details per node in the Sensors panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create a patient to record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PAUSED %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>● REC %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ComparisonPage</name>
+    <message>
+        <source>%1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session measured before the treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session measured after the treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Latest pre/post pair</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare the latest pre-treatment session with the latest post-treatment session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before: range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before: min to max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After: range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After: min to max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal reached before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal reached after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before / after / normal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trend</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion per angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both sessions must belong to the same patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This patient has neither a pre-treatment nor a post-treatment session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This patient has no pre-treatment session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This patient has no post-treatment session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record one (choose the session kind before recording) or pick two sessions above.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A comparison needs two sessions of this patient; %1 recorded so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a session before and a session after.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose two different sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sessions could not be compared: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two sessions have no angle in common.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 angles measured in both sessions. Before: %2. After: %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: both sessions come from the simulated sensor suit. These numbers are not measurements of the patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session before comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session after comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum moved by %1°, maximum by %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No range before, so no relative change.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal (Table 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle to draw</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The curves could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: these sessions stored no curve, only their ranges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (time from each session&apos;s start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The trend could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: range of motion per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session date</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ExportDialog</name>
+    <message>
+        <source>Joint angles (CSV)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw sensor recording (CSV, re-importable)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skeleton motion (BVH, for Blender)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint centres and angles (C3D)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenSense orientations (.sto)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenSim joint angles (.mot)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One column per clinical angle, in degrees, as the angles command writes it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every sample of every node, with the calibration phases: import it again or process it elsewhere.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The skeleton scaled to the patient&apos;s height, with the rotation of every joint per frame.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint centres in millimetres and the clinical angles as angle points (POINT:ANGLES, degrees), for gait analysis software.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One quaternion column per sensor (pelvis_imu, radius_r_imu, ...) for OpenSense&apos;s IMU inverse kinematics.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The clinical angles under OpenSim coordinate names, in degrees.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudonymise (no name, no date of birth in the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export session to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the file to write.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 rows).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ImportDialog</name>
+    <message>
+        <source>Import recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A raw recording CSV (rehabmotion-raw 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kind:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import a raw recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw recordings (*.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the raw recording to import.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was stored. %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stored as session %1: %2 samples, %3 angles.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file holds SIMULATED data; the session says so.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording imported as session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::KeyboardShortcutsDialog</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::MagCalibrationDialog</name>
@@ -419,22 +2182,6 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
-        <source>Baseline</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pre-treatment</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Post-treatment</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Follow-up</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>RehabMotion</source>
         <translation type="unfinished"></translation>
     </message>
@@ -444,22 +2191,6 @@
     </message>
     <message>
         <source>Create a patient record</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Start recording a session for the selected patient (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Stop</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stop recording and save the session (Ctrl+T)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -503,87 +2234,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Session kind: </source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The joint angle drawn in the chart</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Joint angle:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Kind</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exercise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Data</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Largest ranges</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sessions of this patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Database: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The skeleton could not be sized for a height of %1 m.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Measured</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Create or choose a patient before recording.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No sensor data is arriving; check the sensor source.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recording...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated exercise circuit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Free exercise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Session saved (%1 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -600,22 +2251,6 @@
     </message>
     <message>
         <source>Exported to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>● REC %1:%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Create a patient to record</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>About RehabMotion</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Joint range-of-motion measurement with wearable inertial sensors, after Chen et al., &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot; (2015).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Eigen. Not a certified medical device.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -639,27 +2274,143 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source> (interrupted)</source>
+        <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source> (recording)</source>
+        <source>Language, units, database, sampling rate, clinic and report details</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The recording could not be started: %1</source>
+        <source>Close RehabMotion</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The session could not be saved completely: %1</source>
+        <source>&amp;Keyboard shortcuts</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <source>List the keyboard shortcuts</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Session %1. Replay it with: rehabmotion --replay-session %1</source>
+        <source>Version, licences and the method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export session &amp;data...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the selected session as CSV, raw CSV, BVH, C3D or OpenSim files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a session on the Patients page first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import recording...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import a raw recording CSV as a new session of the patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose or create a patient first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;report...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview and save the PDF report of the selected session, or of the comparison shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Find, create and edit patients and see their sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign the sensor nodes to body segments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate, watch and record the patient moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play a recorded session back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare two sessions of the patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source: %1 (simulated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the sensor samples come from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where patients and sessions are stored; change it in File &gt; Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whether a session is being recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings saved. Restart RehabMotion for the new language, database or sampling rate to take effect.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a session, or show a comparison, to report on.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -720,6 +2471,18 @@
         <source>never</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Signal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not assigned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 dBm</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::PatientDialog</name>
@@ -761,6 +2524,904 @@
     </message>
     <message>
         <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinic ID is required.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name is required.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be in the future.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be before 1900.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height must be between 0.5 and 2.5 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weight must be between 2 and 400 kg.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sex is not one of the known values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side is not one of the known values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s own identifier of the patient; must be unique.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave at &quot;not recorded&quot; when the weight is unknown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another patient already has the clinic ID %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Please correct the fields marked in red.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient was not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::PatientsPage</name>
+    <message>
+        <source>female</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>diverse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sex not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>affected side: left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>affected side: right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>affected side: both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>affected side not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2–%3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search by clinic ID, name, diagnosis or notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type any words; the list shows the patients matching all of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create a patient record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the selected patient&apos;s record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Delete...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the selected patient with all of their sessions and recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions (double-click to replay; select two to compare)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest ranges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the selected session back on the Replay page</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Compare</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare the two selected sessions: the older one is &quot;before&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient list could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient matches &quot;%1&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patients yet: create one with &quot;New...&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient in the list.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (clinic ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>born %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>date of birth not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>weight %1 kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>weight not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnosis: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 (%2). Double-click to replay it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A patient cannot be deleted while recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1 saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop the recording before deleting a patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete %1 (clinic ID %2) permanently?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This deletes %1 sessions with %2 raw samples in %3 recorded chunks, %4 angle chunks and %5 markers. It cannot be undone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The audit log records the deletion with the time, your name (%1) and the clinic ID %2; nothing else of the patient is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient was not deleted: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Audit entry: %1 by %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1 deleted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select one session to replay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select two sessions to compare (Ctrl+click).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::RangeBars</name>
+    <message>
+        <source>n/a</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: normal range %2° to %3° (Table 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReplayPage</name>
+    <message>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the chosen session back through the pipeline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sessions of the current patient, newest first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This session was recorded from the simulated sensor suit, not from a patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angles shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers (click to jump)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markers set while recording; click one to go to its time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed relative to the recorded pace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag to move through the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a session of the current patient and press Open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 s%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing session %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 could not be replayed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1: %2 s, %3 nodes, subject %4 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording resumed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReportDialog</name>
+    <message>
+        <source>A4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be made: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no report to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save report as PDF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report: comparison of sessions %1 and %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report: session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise (no name, date of birth or notes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>P&amp;aper:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save as PDF...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SensorSetupPage</name>
+    <message>
+        <source>Full body (15 nodes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left leg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both legs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign the nodes to the preset&apos;s segments (then Apply setup).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identify</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the selected node blink so that you can find it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply setup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use this setup for the live view and remember it for the current patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer and posture calibration, step by step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a node in the list, then click the segment it is strapped to. Grey segments have no node.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not assigned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (simulated suit)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) in use%1.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) assigned, not applied yet: press Apply setup.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a node in the list first, then click its segment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensor setup cannot change while recording; stop the recording first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The setup is in use but could not be remembered for the patient: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Sensor setup applied: %n node(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The patient&apos;s sensor setup could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None of the nodes remembered for this patient is here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select the node to identify in the list.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s (simulated).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinic and reports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language of the program. It changes when you restart RehabMotion.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Angles in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radians (research)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Height in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Centimetres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feet and inches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default &amp;sampling rate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How often each sensor node measures. The simulated suit and the Bluetooth nodes use it from the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A database &amp;file on this computer (SQLite)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s database &amp;server (PostgreSQL)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Host:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server&apos;s name or address, or the folder of its Unix socket.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion never stores a password. The server&apos;s password is read from ~/.pgpass (or the file named by PGPASSFILE); ask your administrator to set it up.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opens the database once to check that it can be used.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinic &amp;name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinic &amp;logo:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An image file (PNG, JPEG or SVG) printed at the top of reports.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>B&amp;rowse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Clinician:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Your name, printed on reports and written in the audit log.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report &amp;paper size:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise exports by default (replace the patient&apos;s name)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language, the database and the sampling rate change when you restart RehabMotion.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RehabMotion databases (*.sqlite);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinic logo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s host and the name of the database on it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This database cannot be used: %1 Nothing was changed; correct the location or choose another one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database can be used: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SkeletonView</name>
+    <message>
+        <source>Front</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View the subject from the front: abduction and lateral bending read true</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View the subject from their right: flexion and extension read true</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View the subject from above</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3/4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -51,6 +51,18 @@
         <source>Replay the stored session with this id (the sessions table&apos;s key) from the database instead of a live source.</source>
         <translation>从数据库回放具有此编号（sessions 表的主键）的已存会话，而不是使用实时数据源。</translation>
     </message>
+    <message>
+        <source>Read and write the settings in this file instead of the default one.</source>
+        <translation>在此文件中读写设置，而不是默认文件。</translation>
+    </message>
+    <message>
+        <source>Show the program in this language (en, zh_CN or de) instead of the one in the settings.</source>
+        <translation>以此语言（en、zh_CN 或 de）显示程序，而不是设置中的语言。</translation>
+    </message>
+    <message>
+        <source>Open the window on this page.</source>
+        <translation>打开窗口时显示此页面。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::acquisition::BleSource</name>
@@ -87,6 +99,22 @@
     <message>
         <source>%1 sent unusable device information (%2); its samples are ignored.</source>
         <translation>%1 发送了无法使用的设备信息（%2）；其数据将被忽略。</translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation>节点只能闪烁 1 到 30 秒，而不是 %1 秒。</translation>
+    </message>
+    <message>
+        <source>WitMotion sensors have no light to blink; find node %1 by moving it and watching its row.</source>
+        <translation>WitMotion 传感器没有可闪烁的指示灯；请移动节点 %1 并观察它所在的行来找到它。</translation>
+    </message>
+    <message>
+        <source>Node %1 is not connected; it can blink once it streams.</source>
+        <translation>节点 %1 未连接；开始传输数据后才能闪烁。</translation>
+    </message>
+    <message>
+        <source>Node %1 has not been found yet.</source>
+        <translation>尚未找到节点 %1。</translation>
     </message>
 </context>
 <context>
@@ -219,6 +247,808 @@
         <source>The simulated radio needs a packet loss below 100 % and non-negative latency and jitter.</source>
         <translation>模拟无线电需要低于 100 % 的丢包率，以及非负的延迟和抖动。</translation>
     </message>
+    <message>
+        <source>The simulated suit has no node %1.</source>
+        <translation>模拟套装没有节点 %1。</translation>
+    </message>
+    <message>
+        <source>A node blinks for 1 to 30 seconds, not %1.</source>
+        <translation>节点只能闪烁 1 到 30 秒，而不是 %1 秒。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting::ReportText</name>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 分 %2 秒</translation>
+    </message>
+    <message>
+        <source>Before and after comparison</source>
+        <translation>治疗前后对比</translation>
+    </message>
+    <message>
+        <source>Range of motion report</source>
+        <translation>关节活动度报告</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation>模拟数据</translation>
+    </message>
+    <message>
+        <source>Session %1 (%2) compared with session %3 (%4)</source>
+        <translation>疗程 %1（%2）与疗程 %3（%4）的对比</translation>
+    </message>
+    <message>
+        <source>Session %1 of %2</source>
+        <translation>疗程 %1，%2</translation>
+    </message>
+    <message>
+        <source>This report shows SIMULATED data from the built-in sensor simulator, not measurements of the patient.</source>
+        <translation>本报告显示的是内置传感器模拟器生成的模拟数据，而非患者的测量数据。</translation>
+    </message>
+    <message>
+        <source>Patient ID</source>
+        <translation>患者编号</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>性别</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>身高</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 厘米</translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation>患侧</translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation>诊断</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>患者</translation>
+    </message>
+    <message>
+        <source>Pseudonymised report: the name, date of birth, diagnosis and notes are withheld.</source>
+        <translation>匿名化报告：已隐去姓名、出生日期、诊断和备注。</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>疗程</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>练习</translation>
+    </message>
+    <message>
+        <source>Clinician</source>
+        <translation>治疗师</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Sensor source</source>
+        <translation>传感器来源</translation>
+    </message>
+    <message>
+        <source>Sampling rate</source>
+        <translation>采样率</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>疗程</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>治疗前</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>治疗后</translation>
+    </message>
+    <message>
+        <source>No stored calibration</source>
+        <translation>无已存储的校准</translation>
+    </message>
+    <message>
+        <source>%1 °/s</source>
+        <translation>%1 °/秒</translation>
+    </message>
+    <message>
+        <source>not estimated</source>
+        <translation>未估计</translation>
+    </message>
+    <message>
+        <source>%1 m/s² residual, %2 poses</source>
+        <translation>残差 %1 m/s²，%2 个姿势</translation>
+    </message>
+    <message>
+        <source>not fitted</source>
+        <translation>未拟合</translation>
+    </message>
+    <message>
+        <source>%1 % spread, %2 % coverage</source>
+        <translation>离散度 %1 %，覆盖率 %2 %</translation>
+    </message>
+    <message>
+        <source>Posture calibrated</source>
+        <translation>已做姿态校准</translation>
+    </message>
+    <message>
+        <source>Assumed aligned</source>
+        <translation>假定对齐</translation>
+    </message>
+    <message>
+        <source>Node</source>
+        <translation>节点</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>身体节段</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>传感器</translation>
+    </message>
+    <message>
+        <source>Mounting</source>
+        <translation>佩戴</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>校准时间</translation>
+    </message>
+    <message>
+        <source>Gyroscope bias</source>
+        <translation>陀螺仪零偏</translation>
+    </message>
+    <message>
+        <source>Accelerometer</source>
+        <translation>加速度计</translation>
+    </message>
+    <message>
+        <source>Magnetometer</source>
+        <translation>磁力计</translation>
+    </message>
+    <message>
+        <source>The session has no stored sensor setup.</source>
+        <translation>该疗程没有已存储的传感器配置。</translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation>关节活动度</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <source>Minimum (°)</source>
+        <translation>最小值（°）</translation>
+    </message>
+    <message>
+        <source>Maximum (°)</source>
+        <translation>最大值（°）</translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation>活动范围（°）</translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation>正常范围，表 1（°）</translation>
+    </message>
+    <message>
+        <source>Normal range reached (%)</source>
+        <translation>达到正常范围（%）</translation>
+    </message>
+    <message>
+        <source>Outside normal (s)</source>
+        <translation>超出正常范围（秒）</translation>
+    </message>
+    <message>
+        <source>No angle was measured in this session.</source>
+        <translation>该疗程未测量任何角度。</translation>
+    </message>
+    <message>
+        <source>Range of motion, before and after</source>
+        <translation>关节活动度，治疗前后</translation>
+    </message>
+    <message>
+        <source>Before min (°)</source>
+        <translation>治疗前最小（°）</translation>
+    </message>
+    <message>
+        <source>Before max (°)</source>
+        <translation>治疗前最大（°）</translation>
+    </message>
+    <message>
+        <source>Before range (°)</source>
+        <translation>治疗前范围（°）</translation>
+    </message>
+    <message>
+        <source>After min (°)</source>
+        <translation>治疗后最小（°）</translation>
+    </message>
+    <message>
+        <source>After max (°)</source>
+        <translation>治疗后最大（°）</translation>
+    </message>
+    <message>
+        <source>After range (°)</source>
+        <translation>治疗后范围（°）</translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation>变化（°）</translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation>变化（%）</translation>
+    </message>
+    <message>
+        <source>Reached after (%)</source>
+        <translation>治疗后达到（%）</translation>
+    </message>
+    <message>
+        <source>No angle was measured in these sessions.</source>
+        <translation>这些疗程未测量任何角度。</translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation>正常范围（表 1）</translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation>达到的范围</translation>
+    </message>
+    <message>
+        <source>Range reached, before and after</source>
+        <translation>达到的范围，治疗前后</translation>
+    </message>
+    <message>
+        <source>Range reached against the normal range</source>
+        <translation>达到的范围与正常范围对比</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>角度（°）</translation>
+    </message>
+    <message>
+        <source>Normal limits</source>
+        <translation>正常界限</translation>
+    </message>
+    <message>
+        <source>Angle curves, before and after (time from each session&apos;s start)</source>
+        <translation>角度曲线，治疗前后（时间从各疗程开始计）</translation>
+    </message>
+    <message>
+        <source>Angle curves (dotted lines: markers)</source>
+        <translation>角度曲线（虚线：标记）</translation>
+    </message>
+    <message>
+        <source>Trend of the range over the patient&apos;s sessions</source>
+        <translation>患者各疗程活动范围的趋势</translation>
+    </message>
+    <message>
+        <source>Only one session so far: no trend yet.</source>
+        <translation>目前只有一个疗程：尚无趋势。</translation>
+    </message>
+    <message>
+        <source>Marker</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <source>No markers were set in this session.</source>
+        <translation>该疗程未设置标记。</translation>
+    </message>
+    <message>
+        <source>Withheld in a pseudonymised report.</source>
+        <translation>匿名化报告中不显示。</translation>
+    </message>
+    <message>
+        <source>No notes.</source>
+        <translation>无备注。</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, before (session %1)</source>
+        <translation>传感器配置与校准，治疗前（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration, after (session %1)</source>
+        <translation>传感器配置与校准，治疗后（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Markers, before (session %1)</source>
+        <translation>标记，治疗前（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Markers, after (session %1)</source>
+        <translation>标记，治疗后（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, before (session %1)</source>
+        <translation>治疗师备注，治疗前（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes, after (session %1)</source>
+        <translation>治疗师备注，治疗后（疗程 %1）</translation>
+    </message>
+    <message>
+        <source>Sensor setup and calibration</source>
+        <translation>传感器配置与校准</translation>
+    </message>
+    <message>
+        <source>Markers</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <source>Clinician&apos;s notes</source>
+        <translation>治疗师备注</translation>
+    </message>
+    <message>
+        <source>RehabMotion</source>
+        <translation>RehabMotion</translation>
+    </message>
+    <message>
+        <source>Patient %1 · Printed %2 · RehabMotion %3</source>
+        <translation>患者 %1 · 打印于 %2 · RehabMotion %3</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
+    </message>
+    <message>
+        <source>RehabMotion comparison, patient %1, sessions %2 and %3</source>
+        <translation>RehabMotion 对比，患者 %1，疗程 %2 和 %3</translation>
+    </message>
+    <message>
+        <source>RehabMotion report, patient %1, session %2</source>
+        <translation>RehabMotion 报告，患者 %1，疗程 %2</translation>
+    </message>
+    <message>
+        <source>Could not write %1: it is a folder.</source>
+        <translation>无法写入 %1：这是一个文件夹。</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the PDF could not be started.</source>
+        <translation>无法写入 %1：无法创建 PDF。</translation>
+    </message>
+    <message>
+        <source>Spine flexion</source>
+        <translation>脊柱屈曲</translation>
+    </message>
+    <message>
+        <source>Spine lateral bending</source>
+        <translation>脊柱侧屈</translation>
+    </message>
+    <message>
+        <source>Spine axial rotation</source>
+        <translation>脊柱轴向旋转</translation>
+    </message>
+    <message>
+        <source>Neck flexion</source>
+        <translation>颈部屈曲</translation>
+    </message>
+    <message>
+        <source>Neck lateral bending</source>
+        <translation>颈部侧屈</translation>
+    </message>
+    <message>
+        <source>Neck axial rotation</source>
+        <translation>颈部轴向旋转</translation>
+    </message>
+    <message>
+        <source>Left shoulder flexion</source>
+        <translation>左肩屈曲</translation>
+    </message>
+    <message>
+        <source>Left shoulder abduction</source>
+        <translation>左肩外展</translation>
+    </message>
+    <message>
+        <source>Left shoulder internal rotation</source>
+        <translation>左肩内旋</translation>
+    </message>
+    <message>
+        <source>Right shoulder flexion</source>
+        <translation>右肩屈曲</translation>
+    </message>
+    <message>
+        <source>Right shoulder abduction</source>
+        <translation>右肩外展</translation>
+    </message>
+    <message>
+        <source>Right shoulder internal rotation</source>
+        <translation>右肩内旋</translation>
+    </message>
+    <message>
+        <source>Left elbow flexion</source>
+        <translation>左肘屈曲</translation>
+    </message>
+    <message>
+        <source>Right elbow flexion</source>
+        <translation>右肘屈曲</translation>
+    </message>
+    <message>
+        <source>Left wrist flexion</source>
+        <translation>左腕屈曲</translation>
+    </message>
+    <message>
+        <source>Right wrist flexion</source>
+        <translation>右腕屈曲</translation>
+    </message>
+    <message>
+        <source>Left hip flexion</source>
+        <translation>左髋屈曲</translation>
+    </message>
+    <message>
+        <source>Left hip abduction</source>
+        <translation>左髋外展</translation>
+    </message>
+    <message>
+        <source>Left hip internal rotation</source>
+        <translation>左髋内旋</translation>
+    </message>
+    <message>
+        <source>Right hip flexion</source>
+        <translation>右髋屈曲</translation>
+    </message>
+    <message>
+        <source>Right hip abduction</source>
+        <translation>右髋外展</translation>
+    </message>
+    <message>
+        <source>Right hip internal rotation</source>
+        <translation>右髋内旋</translation>
+    </message>
+    <message>
+        <source>Left knee flexion</source>
+        <translation>左膝屈曲</translation>
+    </message>
+    <message>
+        <source>Right knee flexion</source>
+        <translation>右膝屈曲</translation>
+    </message>
+    <message>
+        <source>Left ankle dorsiflexion</source>
+        <translation>左踝背屈</translation>
+    </message>
+    <message>
+        <source>Right ankle dorsiflexion</source>
+        <translation>右踝背屈</translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation>骨盆</translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation>胸廓</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>颈部</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>头部</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>左上臂</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>右上臂</translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation>左前臂</translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation>右前臂</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation>左大腿</translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation>右大腿</translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation>左小腿</translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation>右小腿</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左足</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右足</translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation>基线</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>治疗前</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>治疗后</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>随访</translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation>完成</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>中断</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>记录中</translation>
+    </message>
+    <message>
+        <source>Not stated</source>
+        <translation>未说明</translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation>女</translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation>男</translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation>多元</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左侧</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右侧</translation>
+    </message>
+    <message>
+        <source>Both sides</source>
+        <translation>双侧</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::AppSettings</name>
+    <message>
+        <source>a settings file in INI format</source>
+        <translation>INI 格式的设置文件</translation>
+    </message>
+    <message>
+        <source>degrees or radians</source>
+        <translation>degrees 或 radians</translation>
+    </message>
+    <message>
+        <source>cm or ft_in</source>
+        <translation>cm 或 ft_in</translation>
+    </message>
+    <message>
+        <source>%1 (Hz)</source>
+        <translation>%1（Hz）</translation>
+    </message>
+    <message>
+        <source>A4 or Letter</source>
+        <translation>A4 或 Letter</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true 或 false</translation>
+    </message>
+    <message>
+        <source>sqlite or postgresql</source>
+        <translation>sqlite 或 postgresql</translation>
+    </message>
+    <message>
+        <source>a port number from 1 to 65535</source>
+        <translation>1 到 65535 之间的端口号</translation>
+    </message>
+    <message>
+        <source>an image file that exists and can be read</source>
+        <translation>一个存在且可读取的图像文件</translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s host name (PostgreSQL)</source>
+        <translation>诊所服务器的主机名（PostgreSQL）</translation>
+    </message>
+    <message>
+        <source>the clinic server&apos;s database name (PostgreSQL)</source>
+        <translation>诊所服务器上的数据库名称（PostgreSQL）</translation>
+    </message>
+    <message>
+        <source>The settings file %1 cannot be read; the defaults are used. Fix or delete the file, or save the settings again in File &gt; Settings.</source>
+        <translation>无法读取设置文件 %1，将使用默认值。请修复或删除该文件，或在“文件 &gt; 设置”中重新保存设置。</translation>
+    </message>
+    <message>
+        <source>The setting %1 in %2 is &apos;%3&apos;, but it must be %4. The default is used until you change it in File &gt; Settings.</source>
+        <translation>%2 中的设置 %1 为“%3”，但它必须是 %4。在您于“文件 &gt; 设置”中更改之前，将使用默认值。</translation>
+    </message>
+    <message>
+        <source>Cannot write the settings file %1. Check that its folder exists and that you may write to it.</source>
+        <translation>无法写入设置文件 %1。请检查其文件夹是否存在以及您是否有写入权限。</translation>
+    </message>
+    <message>
+        <source>The language &apos;%1&apos; is not available; choose one of %2.</source>
+        <translation>没有语言“%1”；请从 %2 中选择。</translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation>请选择数据库文件。</translation>
+    </message>
+    <message>
+        <source>Enter the clinic server&apos;s host name.</source>
+        <translation>请输入诊所服务器的主机名。</translation>
+    </message>
+    <message>
+        <source>Enter the name of the database on the clinic server.</source>
+        <translation>请输入诊所服务器上数据库的名称。</translation>
+    </message>
+    <message>
+        <source>The server port must be from 1 to 65535.</source>
+        <translation>服务器端口必须在 1 到 65535 之间。</translation>
+    </message>
+    <message>
+        <source>The sampling rate must be one of %1 Hz, not %2 Hz.</source>
+        <translation>采样率必须是 %1 Hz 之一，而不是 %2 Hz。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::ReportData</name>
+    <message>
+        <source>A comparison needs two different sessions; both are session %1.</source>
+        <translation>对比需要两个不同的疗程；两者都是疗程 %1。</translation>
+    </message>
+    <message>
+        <source>Sessions %1 and %2 belong to different patients; a comparison needs two sessions of one patient.</source>
+        <translation>疗程 %1 和 %2 属于不同的患者；对比需要同一患者的两个疗程。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionExport</name>
+    <message>
+        <source>Cannot export session %1: %2</source>
+        <translation>无法导出会话 %1：%2</translation>
+    </message>
+    <message>
+        <source>Cannot export session %1: node %2 sits on &apos;%3&apos;, a segment this program does not know.</source>
+        <translation>无法导出会话 %1：节点 %2 位于“%3”，本程序不认识该身体节段。</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no raw samples to export.</source>
+        <translation>会话 %1 没有可导出的原始采样。</translation>
+    </message>
+    <message>
+        <source>Session %1 holds no joint angles to export.</source>
+        <translation>会话 %1 没有可导出的关节角度。</translation>
+    </message>
+    <message>
+        <source>Cannot compute the motion of session %1: %2</source>
+        <translation>无法计算会话 %1 的运动：%2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionImport</name>
+    <message>
+        <source>No patient has the clinic identifier &apos;%1&apos;.</source>
+        <translation>没有诊所编号为“%1”的患者。</translation>
+    </message>
+    <message>
+        <source>Cannot import &apos;%1&apos;: %2</source>
+        <translation>无法导入“%1”：%2</translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation>导入的记录</translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1 (SIMULATED data)</source>
+        <translation>导入的原始记录 %1（模拟数据）</translation>
+    </message>
+    <message>
+        <source>Imported raw recording %1</source>
+        <translation>导入的原始记录 %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::session::SessionPlayback</name>
+    <message>
+        <source>The recording holds no sensor nodes or no samples; there is nothing to play.</source>
+        <translation>该录制不包含传感器节点或样本，无可回放内容。</translation>
+    </message>
+    <message>
+        <source>The recording cannot be played for a subject of %1 m at %2 Hz: the height must lie between 0.5 and 2.5 m and the rate must be positive.</source>
+        <translation>无法以身高 %1 米、采样率 %2 Hz 回放该录制：身高必须在 0.5 至 2.5 米之间，采样率必须为正数。</translation>
+    </message>
+    <message>
+        <source>Playing the recording was cancelled.</source>
+        <translation>录制回放已取消。</translation>
+    </message>
+    <message>
+        <source>No sample of the recording belongs to one of its nodes; there is nothing to play.</source>
+        <translation>该录制中没有任何样本属于其节点，无可回放内容。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredReplay</name>
@@ -237,6 +1067,72 @@
     <message>
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation>会话 %1 没有可回放的原始样本（它录制于保存原始数据之前，或者没有任何数据被提交）。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AboutDialog</name>
+    <message>
+        <source>About RehabMotion</source>
+        <translation>关于 RehabMotion</translation>
+    </message>
+    <message>
+        <source>Joint range of motion with wearable inertial sensors, for physiotherapy.</source>
+        <translation>用可穿戴惯性传感器测量关节活动度，用于物理治疗。</translation>
+    </message>
+    <message>
+        <source>RehabMotion is not a certified medical device. Do not base a diagnosis or a treatment decision on its figures alone.</source>
+        <translation>RehabMotion 不是经过认证的医疗器械。请勿仅凭其数据作出诊断或治疗决定。</translation>
+    </message>
+    <message>
+        <source>Built with Qt %1, running on Qt %2.</source>
+        <translation>使用 Qt %1 构建，运行于 Qt %2。</translation>
+    </message>
+    <message>
+        <source>Licences</source>
+        <translation>许可证</translation>
+    </message>
+    <message>
+        <source>Qt: GNU Lesser General Public License v3 (LGPL-3.0)</source>
+        <translation>Qt：GNU 宽通用公共许可证第 3 版（LGPL-3.0）</translation>
+    </message>
+    <message>
+        <source>Eigen: Mozilla Public License 2.0 (MPL-2.0)</source>
+        <translation>Eigen：Mozilla 公共许可证 2.0（MPL-2.0）</translation>
+    </message>
+    <message>
+        <source>tl::expected: CC0 1.0 (public domain)</source>
+        <translation>tl::expected：CC0 1.0（公有领域）</translation>
+    </message>
+    <message>
+        <source>Noto Sans CJK (Chinese text in reports): SIL Open Font License 1.1 (OFL-1.1)</source>
+        <translation>Noto Sans CJK（报告中的中文文字）：SIL 开放字体许可证 1.1（OFL-1.1）</translation>
+    </message>
+    <message>
+        <source>DejaVu Sans (Latin text in reports): Bitstream Vera licence with public-domain changes</source>
+        <translation>DejaVu Sans（报告中的拉丁文字）：Bitstream Vera 许可证，修改部分属公有领域</translation>
+    </message>
+    <message>
+        <source>Data and method</source>
+        <translation>数据与方法</translation>
+    </message>
+    <message>
+        <source>Orientation accuracy was validated on BROAD (CC BY 4.0): D. Laidig, M. Caruso, A. Cereatti, T. Seel, &quot;BROAD - A Benchmark for Robust Inertial Orientation Estimation&quot;, Data 6(7):72, 2021, doi:10.3390/data6070072.</source>
+        <translation>姿态精度已在 BROAD 数据集（CC BY 4.0）上验证：D. Laidig, M. Caruso, A. Cereatti, T. Seel, &quot;BROAD - A Benchmark for Robust Inertial Orientation Estimation&quot;, Data 6(7):72, 2021, doi:10.3390/data6070072。</translation>
+    </message>
+    <message>
+        <source>The method follows P.-z. Chen, J. Li, M. Luo, N.-h. Zhu, &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot;, International Journal of Computer Games Technology, 2015 (CC BY).</source>
+        <translation>方法依据 P.-z. Chen, J. Li, M. Luo, N.-h. Zhu, &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot;, International Journal of Computer Games Technology, 2015（CC BY）。</translation>
+    </message>
+    <message>
+        <source>Data from the built-in simulated sensor suit is always marked as simulated.</source>
+        <translation>来自内置模拟传感器套装的数据始终标记为模拟数据。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::AngleChannelPicker</name>
+    <message>
+        <source>Tick the joint angles to draw; several at once</source>
+        <translation>勾选要绘制的关节角度，可同时选择多个</translation>
     </message>
 </context>
 <context>
@@ -280,10 +1176,6 @@
     <message>
         <source>Right ankle dorsiflexion</source>
         <translation>右踝背屈</translation>
-    </message>
-    <message>
-        <source>%1 (Table 1 limits dashed)</source>
-        <translation>%1（虚线为表 1 活动极限）</translation>
     </message>
     <message>
         <source>Spine flexion</source>
@@ -357,6 +1249,875 @@
         <source>Right hip internal rotation</source>
         <translation>右髋内旋</translation>
     </message>
+    <message>
+        <source>%1 (Table 1 normal range shaded)</source>
+        <translation>%1（表 1 正常范围以阴影显示）</translation>
+    </message>
+    <message>
+        <source>Joint angles (Table 1 normal ranges shaded)</source>
+        <translation>关节角度（表 1 正常范围以阴影显示）</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::BodyFigure</name>
+    <message>
+        <source>Select a node in the list, then click the body segment it is strapped to.</source>
+        <translation>先在列表中选择一个节点，然后点击它所绑定的身体部位。</translation>
+    </message>
+    <message>
+        <source>Pelvis</source>
+        <translation>骨盆</translation>
+    </message>
+    <message>
+        <source>Thorax</source>
+        <translation>胸廓</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>颈部</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>头部</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>左上臂</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>右上臂</translation>
+    </message>
+    <message>
+        <source>Left forearm</source>
+        <translation>左前臂</translation>
+    </message>
+    <message>
+        <source>Right forearm</source>
+        <translation>右前臂</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <source>Left thigh</source>
+        <translation>左大腿</translation>
+    </message>
+    <message>
+        <source>Right thigh</source>
+        <translation>右大腿</translation>
+    </message>
+    <message>
+        <source>Left shank</source>
+        <translation>左小腿</translation>
+    </message>
+    <message>
+        <source>Right shank</source>
+        <translation>右小腿</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左脚</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右脚</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibration</source>
+        <translation>校准</translation>
+    </message>
+    <message>
+        <source>Start step</source>
+        <translation>开始此步</translation>
+    </message>
+    <message>
+        <source>Repeat this step</source>
+        <translation>重复此步</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>跳过</translation>
+    </message>
+    <message>
+        <source>Keep the stored magnetometer calibrations.</source>
+        <translation>保留已存储的磁力计校准。</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when you start it.</source>
+        <translation>模拟患者：您开始每一步时，模拟患者会执行该步。</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: magnetometers</source>
+        <translation>第 %1 步，共 %2 步：磁力计</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: neutral pose</source>
+        <translation>第 %1 步，共 %2 步：中立姿势</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>第 %1 步，共 %2 步：%3</translation>
+    </message>
+    <message>
+        <source>Wave each sensor slowly in figures of eight, turning it to face every direction, away from metal.</source>
+        <translation>远离金属，将每个传感器缓慢地按“8”字形挥动，并使其朝向各个方向。</translation>
+    </message>
+    <message>
+        <source>Stand still: arms at the sides, palms to the thighs, looking forward.</source>
+        <translation>站立不动：双臂放在身体两侧，掌心朝向大腿，目视前方。</translation>
+    </message>
+    <message>
+        <source>Tilt the pelvis forward and back twice, keeping the legs still.</source>
+        <translation>骨盆向前倾再回正，做两次，双腿保持不动。</translation>
+    </message>
+    <message>
+        <source>Bend the trunk forward and back twice.</source>
+        <translation>躯干向前弯曲再回正，做两次。</translation>
+    </message>
+    <message>
+        <source>Nod the head forward and back twice.</source>
+        <translation>向前点头再回正，做两次。</translation>
+    </message>
+    <message>
+        <source>Raise the straight arm forward and lower it, twice.</source>
+        <translation>伸直手臂向前抬起再放下，做两次。</translation>
+    </message>
+    <message>
+        <source>Bend the elbow and straighten it, twice.</source>
+        <translation>屈肘再伸直，做两次。</translation>
+    </message>
+    <message>
+        <source>Lift the straight leg forward and lower it, twice.</source>
+        <translation>伸直腿向前抬起再放下，做两次。</translation>
+    </message>
+    <message>
+        <source>Bend the knee backwards and straighten it, twice.</source>
+        <translation>向后屈膝再伸直，做两次。</translation>
+    </message>
+    <message>
+        <source>Pull the toes up and lower them, twice.</source>
+        <translation>勾起脚尖再放下，做两次。</translation>
+    </message>
+    <message>
+        <source>Calibration done</source>
+        <translation>校准完成</translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration.</source>
+        <translation>实时视图现在使用此校准。</translation>
+    </message>
+    <message>
+        <source>Press Start step when the patient is ready.</source>
+        <translation>患者准备好后请按“开始此步”。</translation>
+    </message>
+    <message>
+        <source>Get ready...</source>
+        <translation>准备……</translation>
+    </message>
+    <message>
+        <source>Skipped: the stored magnetometer calibrations stay in use.</source>
+        <translation>已跳过：继续使用已存储的磁力计校准。</translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor)</source>
+        <translation>方向覆盖率：%1 %（覆盖最少的传感器）</translation>
+    </message>
+    <message>
+        <source>Keep turning the sensors...</source>
+        <translation>继续转动传感器……</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Node %1: %2</source>
+        <translation>节点 %1：%2</translation>
+    </message>
+    <message>
+        <source>The magnetometer calibration of node %1 is in use but could not be stored: %2</source>
+        <translation>节点 %1 的磁力计校准已在使用，但无法保存：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sensor(s) calibrated.</source>
+        <translation>
+            <numerusform>已校准 %n 个传感器。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Stood still (largest sway %1 deg/s).</source>
+        <translation>保持静止（最大晃动 %1 度/秒）。</translation>
+    </message>
+    <message>
+        <source>Moved %1 deg, %2 % of it about one axis.</source>
+        <translation>运动了 %1 度，其中 %2 % 绕同一轴。</translation>
+    </message>
+    <message>
+        <source>Passed: %1</source>
+        <translation>通过：%1</translation>
+    </message>
+    <message>
+        <source>This step failed: %1</source>
+        <translation>此步失败：%1</translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation>校准失败：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Calibration applied to %n node(s).</source>
+        <translation>
+            <numerusform>校准已应用于 %n 个节点。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::CapturePage</name>
+    <message>
+        <source>Baseline</source>
+        <translation>基线</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>治疗前</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>治疗后</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>随访</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>录制(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Start recording a session for the selected patient (Ctrl+R)</source>
+        <translation>为所选患者开始录制一次评估（Ctrl+R）</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>停止(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Stop recording and save the session (Ctrl+T)</source>
+        <translation>停止录制并保存本次评估（Ctrl+T）</translation>
+    </message>
+    <message>
+        <source>Res&amp;ume</source>
+        <translation>继续(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>暂停(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Pause the recording: nothing is stored until you resume, and the pause is marked in the session (Ctrl+P)</source>
+        <translation>暂停录制：在继续之前不会存储任何数据，暂停会在会话中标记（Ctrl+P）</translation>
+    </message>
+    <message>
+        <source>&amp;Marker</source>
+        <translation>标记(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Mark this moment in the recording, e.g. the start of a repetition (M)</source>
+        <translation>在录制中标记此刻，例如一次重复动作的开始（M）</translation>
+    </message>
+    <message>
+        <source>The joint angle whose value is shown large; it is always drawn</source>
+        <translation>以大字显示数值的关节角度；它始终会被绘制</translation>
+    </message>
+    <message>
+        <source>Session kind:</source>
+        <translation>评估类型：</translation>
+    </message>
+    <message>
+        <source>Joint angle:</source>
+        <translation>关节角度：</translation>
+    </message>
+    <message>
+        <source>Markers of this recording:</source>
+        <translation>本次录制的标记：</translation>
+    </message>
+    <message>
+        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
+        <translation>每个角度相对于其正常范围（表 1，绿色区域）；超出范围时条形变为橙色</translation>
+    </message>
+    <message>
+        <source>The skeleton could not be sized for a height of %1 m.</source>
+        <translation>无法按身高 %1 米调整骨架尺寸。</translation>
+    </message>
+    <message>
+        <source>Create or choose a patient before recording.</source>
+        <translation>录制前请先创建或选择一位患者。</translation>
+    </message>
+    <message>
+        <source>No sensor data is arriving; check the sensor source.</source>
+        <translation>没有收到传感器数据，请检查传感器来源。</translation>
+    </message>
+    <message>
+        <source>Simulated exercise circuit</source>
+        <translation>模拟训练循环</translation>
+    </message>
+    <message>
+        <source>Free exercise</source>
+        <translation>自由训练</translation>
+    </message>
+    <message>
+        <source>The recording could not be started: %1</source>
+        <translation>无法开始录制：%1</translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation>正在录制...</translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: %1</source>
+        <translation>评估未能完整保存：%1</translation>
+    </message>
+    <message>
+        <source>Session saved (%1 s).</source>
+        <translation>评估已保存（%1 秒）。</translation>
+    </message>
+    <message>
+        <source>The gyroscope bias of some nodes could not be stored: %1</source>
+        <translation>部分节点的陀螺仪零偏无法保存：%1</translation>
+    </message>
+    <message>
+        <source>%1  Recording paused</source>
+        <translation>%1  录制已暂停</translation>
+    </message>
+    <message>
+        <source>Recording paused: nothing is stored until you resume.</source>
+        <translation>录制已暂停：在继续之前不会存储任何数据。</translation>
+    </message>
+    <message>
+        <source>%1  Recording resumed</source>
+        <translation>%1  录制已继续</translation>
+    </message>
+    <message>
+        <source>Marker %1</source>
+        <translation>标记 %1</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message>
+        <source>%1 set.</source>
+        <translation>已设置%1。</translation>
+    </message>
+    <message>
+        <source>No marker set: no sensor data has arrived yet.</source>
+        <translation>未设置标记：尚未收到传感器数据。</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>未测量</translation>
+    </message>
+    <message>
+        <source>Nodes: %1 from %2</source>
+        <translation>节点：%1 个，来自 %2</translation>
+    </message>
+    <message>
+        <source>Nodes: %1 of %2 streaming, %3 lost; worst packet loss %4 %</source>
+        <translation>节点：%2 个中有 %1 个正在传输，%3 个丢失；最大丢包率 %4 %</translation>
+    </message>
+    <message>
+        <source>; lowest battery %1 %</source>
+        <translation>；最低电量 %1 %</translation>
+    </message>
+    <message>
+        <source>Details per node in the Sensors panel</source>
+        <translation>各节点详情见&quot;传感器&quot;面板</translation>
+    </message>
+    <message>
+        <source>Create a patient to record</source>
+        <translation>请先创建患者再录制</translation>
+    </message>
+    <message>
+        <source>PAUSED %1</source>
+        <translation>已暂停 %1</translation>
+    </message>
+    <message>
+        <source>● REC %1</source>
+        <translation>● 录制 %1</translation>
+    </message>
+    <message>
+        <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
+        <translation>下一次录制的类型：基线、治疗前、治疗后或随访</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ComparisonPage</name>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>Before:</source>
+        <translation>治疗前：</translation>
+    </message>
+    <message>
+        <source>The session measured before the treatment</source>
+        <translation>治疗前测量的评估</translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation>治疗后：</translation>
+    </message>
+    <message>
+        <source>The session measured after the treatment</source>
+        <translation>治疗后测量的评估</translation>
+    </message>
+    <message>
+        <source>Latest pre/post pair</source>
+        <translation>最近的治疗前/后一对</translation>
+    </message>
+    <message>
+        <source>Compare the latest pre-treatment session with the latest post-treatment session</source>
+        <translation>对比最近一次治疗前评估与最近一次治疗后评估</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <source>Before: range (°)</source>
+        <translation>治疗前：活动范围 (°)</translation>
+    </message>
+    <message>
+        <source>Before: min to max (°)</source>
+        <translation>治疗前：最小至最大 (°)</translation>
+    </message>
+    <message>
+        <source>After: range (°)</source>
+        <translation>治疗后：活动范围 (°)</translation>
+    </message>
+    <message>
+        <source>After: min to max (°)</source>
+        <translation>治疗后：最小至最大 (°)</translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation>变化 (°)</translation>
+    </message>
+    <message>
+        <source>Change (%)</source>
+        <translation>变化 (%)</translation>
+    </message>
+    <message>
+        <source>Normal range, Table 1 (°)</source>
+        <translation>正常范围，表 1 (°)</translation>
+    </message>
+    <message>
+        <source>Normal reached before</source>
+        <translation>治疗前达到正常范围的比例</translation>
+    </message>
+    <message>
+        <source>Normal reached after</source>
+        <translation>治疗后达到正常范围的比例</translation>
+    </message>
+    <message>
+        <source>Before / after / normal</source>
+        <translation>治疗前 / 治疗后 / 正常</translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation>曲线</translation>
+    </message>
+    <message>
+        <source>Trend</source>
+        <translation>趋势</translation>
+    </message>
+    <message>
+        <source>Range of motion per angle (°)</source>
+        <translation>各角度的活动范围 (°)</translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation>角度：</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>治疗前</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>治疗后</translation>
+    </message>
+    <message>
+        <source>Range of motion</source>
+        <translation>活动范围</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <source>Normal range (Table 1)</source>
+        <translation>正常范围（表 1）</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation>（模拟）</translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation>（已中断）</translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation>无法读取评估记录：%1</translation>
+    </message>
+    <message>
+        <source>The session could not be read: %1</source>
+        <translation>无法读取该评估：%1</translation>
+    </message>
+    <message>
+        <source>Both sessions must belong to the same patient.</source>
+        <translation>两次评估必须属于同一位患者。</translation>
+    </message>
+    <message>
+        <source>This patient has neither a pre-treatment nor a post-treatment session.</source>
+        <translation>该患者既没有治疗前评估，也没有治疗后评估。</translation>
+    </message>
+    <message>
+        <source>This patient has no pre-treatment session.</source>
+        <translation>该患者没有治疗前评估。</translation>
+    </message>
+    <message>
+        <source>This patient has no post-treatment session.</source>
+        <translation>该患者没有治疗后评估。</translation>
+    </message>
+    <message>
+        <source>Record one (choose the session kind before recording) or pick two sessions above.</source>
+        <translation>请录制一次（录制前选择评估类型），或在上方选择两次评估。</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page.</source>
+        <translation>请在“患者”页面选择一位患者。</translation>
+    </message>
+    <message>
+        <source>A comparison needs two sessions of this patient; %1 recorded so far.</source>
+        <translation>对比需要该患者的两次评估；目前已录制 %1 次。</translation>
+    </message>
+    <message>
+        <source>Choose a session before and a session after.</source>
+        <translation>请选择一次治疗前评估和一次治疗后评估。</translation>
+    </message>
+    <message>
+        <source>Choose two different sessions.</source>
+        <translation>请选择两次不同的评估。</translation>
+    </message>
+    <message>
+        <source>The sessions could not be compared: %1</source>
+        <translation>无法对比这两次评估：%1</translation>
+    </message>
+    <message>
+        <source>The two sessions have no angle in common.</source>
+        <translation>这两次评估没有共同测量的角度。</translation>
+    </message>
+    <message>
+        <source>%1 angles measured in both sessions. Before: %2. After: %3.</source>
+        <translation>两次评估中都测量了 %1 个角度。治疗前：%2。治疗后：%3。</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: both sessions come from the simulated sensor suit. These numbers are not measurements of the patient.</source>
+        <translation>模拟数据：两次评估均来自模拟传感器套装。这些数值不是患者的测量结果。</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session before comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation>模拟数据：治疗前的评估来自模拟传感器套装；其数值不是患者的测量结果。</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA: the session after comes from the simulated sensor suit; its numbers are not measurements of the patient.</source>
+        <translation>模拟数据：治疗后的评估来自模拟传感器套装；其数值不是患者的测量结果。</translation>
+    </message>
+    <message>
+        <source>Minimum moved by %1°, maximum by %2°.</source>
+        <translation>最小值变化 %1°，最大值变化 %2°。</translation>
+    </message>
+    <message>
+        <source>No range before, so no relative change.</source>
+        <translation>治疗前没有活动范围，因此无法计算相对变化。</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Normal (Table 1)</source>
+        <translation>正常（表 1）</translation>
+    </message>
+    <message>
+        <source>Range of motion (°)</source>
+        <translation>活动范围 (°)</translation>
+    </message>
+    <message>
+        <source>No angle to draw</source>
+        <translation>没有可绘制的角度</translation>
+    </message>
+    <message>
+        <source>The curves could not be read: %1</source>
+        <translation>无法读取曲线：%1</translation>
+    </message>
+    <message>
+        <source>%1: these sessions stored no curve, only their ranges</source>
+        <translation>%1：这些评估只保存了活动范围，没有保存曲线</translation>
+    </message>
+    <message>
+        <source>%1 (time from each session&apos;s start)</source>
+        <translation>%1（时间从各次评估开始算起）</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>时间 (秒)</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>角度 (°)</translation>
+    </message>
+    <message>
+        <source>The trend could not be read: %1</source>
+        <translation>无法读取趋势：%1</translation>
+    </message>
+    <message>
+        <source>%1: range of motion per session</source>
+        <translation>%1：每次评估的活动范围</translation>
+    </message>
+    <message>
+        <source>Session date</source>
+        <translation>评估日期</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ExportDialog</name>
+    <message>
+        <source>Joint angles (CSV)</source>
+        <translation>关节角度（CSV）</translation>
+    </message>
+    <message>
+        <source>Raw sensor recording (CSV, re-importable)</source>
+        <translation>原始传感器记录（CSV，可重新导入）</translation>
+    </message>
+    <message>
+        <source>Skeleton motion (BVH, for Blender)</source>
+        <translation>骨骼运动（BVH，用于 Blender）</translation>
+    </message>
+    <message>
+        <source>Joint centres and angles (C3D)</source>
+        <translation>关节中心和角度（C3D）</translation>
+    </message>
+    <message>
+        <source>OpenSense orientations (.sto)</source>
+        <translation>OpenSense 姿态（.sto）</translation>
+    </message>
+    <message>
+        <source>OpenSim joint angles (.mot)</source>
+        <translation>OpenSim 关节角度（.mot）</translation>
+    </message>
+    <message>
+        <source>One column per clinical angle, in degrees, as the angles command writes it.</source>
+        <translation>每个临床角度一列，单位为度，与 angles 命令的输出相同。</translation>
+    </message>
+    <message>
+        <source>Every sample of every node, with the calibration phases: import it again or process it elsewhere.</source>
+        <translation>每个节点的每个采样，包括校准阶段：可重新导入，或在其他软件中处理。</translation>
+    </message>
+    <message>
+        <source>The skeleton scaled to the patient&apos;s height, with the rotation of every joint per frame.</source>
+        <translation>按患者身高缩放的骨骼，每帧包含每个关节的旋转。</translation>
+    </message>
+    <message>
+        <source>Joint centres in millimetres and the clinical angles as angle points (POINT:ANGLES, degrees), for gait analysis software.</source>
+        <translation>关节中心（毫米）以及作为角度点的临床角度（POINT:ANGLES，度），供步态分析软件使用。</translation>
+    </message>
+    <message>
+        <source>One quaternion column per sensor (pelvis_imu, radius_r_imu, ...) for OpenSense&apos;s IMU inverse kinematics.</source>
+        <translation>每个传感器一列四元数（pelvis_imu、radius_r_imu ……），用于 OpenSense 的 IMU 逆运动学。</translation>
+    </message>
+    <message>
+        <source>The clinical angles under OpenSim coordinate names, in degrees.</source>
+        <translation>以 OpenSim 坐标名称表示的临床角度，单位为度。</translation>
+    </message>
+    <message>
+        <source>Export session %1</source>
+        <translation>导出会话 %1</translation>
+    </message>
+    <message>
+        <source>Pseudonymise (no name, no date of birth in the file)</source>
+        <translation>假名化（文件中不含姓名和出生日期）</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>格式：</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>文件：</translation>
+    </message>
+    <message>
+        <source>Export session to</source>
+        <translation>导出会话到</translation>
+    </message>
+    <message>
+        <source>Choose the file to write.</source>
+        <translation>请选择要写入的文件。</translation>
+    </message>
+    <message>
+        <source>Exporting...</source>
+        <translation>正在导出...</translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation>导出失败：%1</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 rows).</source>
+        <translation>已写入 %1（%2 行）。</translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2</source>
+        <translation>会话 %1 已导出到 %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ImportDialog</name>
+    <message>
+        <source>Import recording</source>
+        <translation>导入记录</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>患者 %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>A raw recording CSV (rehabmotion-raw 1)</source>
+        <translation>原始记录 CSV（rehabmotion-raw 1）</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation>基线</translation>
+    </message>
+    <message>
+        <source>Pre-treatment</source>
+        <translation>治疗前</translation>
+    </message>
+    <message>
+        <source>Post-treatment</source>
+        <translation>治疗后</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>随访</translation>
+    </message>
+    <message>
+        <source>Imported recording</source>
+        <translation>导入的记录</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>导入</translation>
+    </message>
+    <message>
+        <source>Patient:</source>
+        <translation>患者：</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>文件：</translation>
+    </message>
+    <message>
+        <source>Kind:</source>
+        <translation>类型：</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>练习：</translation>
+    </message>
+    <message>
+        <source>Import a raw recording</source>
+        <translation>导入原始记录</translation>
+    </message>
+    <message>
+        <source>Raw recordings (*.csv);;All files (*)</source>
+        <translation>原始记录 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Choose the raw recording to import.</source>
+        <translation>请选择要导入的原始记录。</translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation>正在导入...</translation>
+    </message>
+    <message>
+        <source>Nothing was stored. %1</source>
+        <translation>未存储任何内容。%1</translation>
+    </message>
+    <message>
+        <source>Stored as session %1: %2 samples, %3 angles.</source>
+        <translation>已存储为会话 %1：%2 个采样，%3 个角度。</translation>
+    </message>
+    <message>
+        <source>The file holds SIMULATED data; the session says so.</source>
+        <translation>该文件包含模拟（SIMULATED）数据；会话中已注明。</translation>
+    </message>
+    <message>
+        <source>Recording imported as session %1</source>
+        <translation>记录已导入为会话 %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::KeyboardShortcutsDialog</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>快捷键</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::MagCalibrationDialog</name>
@@ -416,22 +2177,6 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
-        <source>Baseline</source>
-        <translation>基线</translation>
-    </message>
-    <message>
-        <source>Pre-treatment</source>
-        <translation>治疗前</translation>
-    </message>
-    <message>
-        <source>Post-treatment</source>
-        <translation>治疗后</translation>
-    </message>
-    <message>
-        <source>Follow-up</source>
-        <translation>随访</translation>
-    </message>
-    <message>
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>
@@ -442,22 +2187,6 @@
     <message>
         <source>Create a patient record</source>
         <translation>创建患者档案</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>录制(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Start recording a session for the selected patient (Ctrl+R)</source>
-        <translation>为所选患者开始录制一次评估（Ctrl+R）</translation>
-    </message>
-    <message>
-        <source>&amp;Stop</source>
-        <translation>停止(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Stop recording and save the session (Ctrl+T)</source>
-        <translation>停止录制并保存本次评估（Ctrl+T）</translation>
     </message>
     <message>
         <source>&amp;Export session summary (CSV)...</source>
@@ -500,88 +2229,8 @@
         <translation>正在录制其评估的患者</translation>
     </message>
     <message>
-        <source>Session kind: </source>
-        <translation>评估类型：</translation>
-    </message>
-    <message>
-        <source>The joint angle drawn in the chart</source>
-        <translation>图表中显示的关节角度</translation>
-    </message>
-    <message>
-        <source>Joint angle:</source>
-        <translation>关节角度：</translation>
-    </message>
-    <message>
-        <source>Date</source>
-        <translation>日期</translation>
-    </message>
-    <message>
-        <source>Kind</source>
-        <translation>类型</translation>
-    </message>
-    <message>
-        <source>Exercise</source>
-        <translation>训练动作</translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation>时长</translation>
-    </message>
-    <message>
-        <source>Data</source>
-        <translation>数据</translation>
-    </message>
-    <message>
-        <source>Largest ranges</source>
-        <translation>最大活动范围</translation>
-    </message>
-    <message>
-        <source>Sessions of this patient</source>
-        <translation>该患者的评估记录</translation>
-    </message>
-    <message>
         <source>Database: %1</source>
         <translation>数据库：%1</translation>
-    </message>
-    <message>
-        <source>The skeleton could not be sized for a height of %1 m.</source>
-        <translation>无法按身高 %1 米调整骨架尺寸。</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 秒</translation>
-    </message>
-    <message>
-        <source>Simulated</source>
-        <translation>模拟</translation>
-    </message>
-    <message>
-        <source>Measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <source>Create or choose a patient before recording.</source>
-        <translation>录制前请先创建或选择一位患者。</translation>
-    </message>
-    <message>
-        <source>No sensor data is arriving; check the sensor source.</source>
-        <translation>没有收到传感器数据，请检查传感器来源。</translation>
-    </message>
-    <message>
-        <source>Recording...</source>
-        <translation>正在录制...</translation>
-    </message>
-    <message>
-        <source>Simulated exercise circuit</source>
-        <translation>模拟训练循环</translation>
-    </message>
-    <message>
-        <source>Free exercise</source>
-        <translation>自由训练</translation>
-    </message>
-    <message>
-        <source>Session saved (%1 s).</source>
-        <translation>评估已保存（%1 秒）。</translation>
     </message>
     <message>
         <source>Select a session in the list first.</source>
@@ -598,22 +2247,6 @@
     <message>
         <source>Exported to %1</source>
         <translation>已导出到 %1</translation>
-    </message>
-    <message>
-        <source>● REC %1:%2</source>
-        <translation>● 录制 %1:%2</translation>
-    </message>
-    <message>
-        <source>Create a patient to record</source>
-        <translation>请先创建患者再录制</translation>
-    </message>
-    <message>
-        <source>About RehabMotion</source>
-        <translation>关于 RehabMotion</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;Joint range-of-motion measurement with wearable inertial sensors, after Chen et al., &quot;Real-Time Human Motion Capture Driven by a Wireless Sensor Network&quot; (2015).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Eigen. Not a certified medical device.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;RehabMotion %1&lt;/h3&gt;&lt;p&gt;使用可穿戴惯性传感器测量关节活动度，方法依据 Chen 等人的论文《Real-Time Human Motion Capture Driven by a Wireless Sensor Network》（2015）。&lt;/p&gt;&lt;p&gt;基于 Qt %2 和 Eigen 构建。本软件不是经认证的医疗器械。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>SIMULATED DATA: %1. Nothing shown here is a measurement of a patient.</source>
@@ -636,28 +2269,144 @@
         <translation>显示或隐藏传感器节点及其校准</translation>
     </message>
     <message>
-        <source> (interrupted)</source>
-        <translation>（已中断）</translation>
+        <source>&amp;Settings...</source>
+        <translation>设置(&amp;S)...</translation>
     </message>
     <message>
-        <source> (recording)</source>
-        <translation>（录制中）</translation>
+        <source>Language, units, database, sampling rate, clinic and report details</source>
+        <translation>语言、单位、数据库、采样率、诊所和报告信息</translation>
     </message>
     <message>
-        <source>The recording could not be started: %1</source>
-        <translation>无法开始录制：%1</translation>
+        <source>Close RehabMotion</source>
+        <translation>关闭 RehabMotion</translation>
     </message>
     <message>
-        <source>The session could not be saved completely: %1</source>
-        <translation>评估未能完整保存：%1</translation>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
     </message>
     <message>
-        <source>The gyroscope bias of some nodes could not be stored: %1</source>
-        <translation>部分节点的陀螺仪零偏无法保存：%1</translation>
+        <source>List the keyboard shortcuts</source>
+        <translation>列出键盘快捷键</translation>
     </message>
     <message>
-        <source>Session %1. Replay it with: rehabmotion --replay-session %1</source>
-        <translation>会话 %1。回放命令：rehabmotion --replay-session %1</translation>
+        <source>Version, licences and the method</source>
+        <translation>版本、许可证和方法</translation>
+    </message>
+    <message>
+        <source>Export session &amp;data...</source>
+        <translation>导出会话数据(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>Write the selected session as CSV, raw CSV, BVH, C3D or OpenSim files</source>
+        <translation>将所选会话写为 CSV、原始 CSV、BVH、C3D 或 OpenSim 文件</translation>
+    </message>
+    <message>
+        <source>Choose a session on the Patients page first.</source>
+        <translation>请先在“患者”页面选择一个会话。</translation>
+    </message>
+    <message>
+        <source>&amp;Import recording...</source>
+        <translation>导入记录(&amp;I)...</translation>
+    </message>
+    <message>
+        <source>Import a raw recording CSV as a new session of the patient</source>
+        <translation>将原始记录 CSV 导入为该患者的新会话</translation>
+    </message>
+    <message>
+        <source>Choose or create a patient first.</source>
+        <translation>请先选择或创建一位患者。</translation>
+    </message>
+    <message>
+        <source>Export &amp;report...</source>
+        <translation>导出报告(&amp;R)...</translation>
+    </message>
+    <message>
+        <source>Preview and save the PDF report of the selected session, or of the comparison shown</source>
+        <translation>预览并保存所选疗程或当前对比的 PDF 报告</translation>
+    </message>
+    <message>
+        <source>Find, create and edit patients and see their sessions</source>
+        <translation>查找、新建和编辑患者，查看其测量记录</translation>
+    </message>
+    <message>
+        <source>Assign the sensor nodes to body segments</source>
+        <translation>将传感器节点分配到身体部位</translation>
+    </message>
+    <message>
+        <source>Calibrate, watch and record the patient moving</source>
+        <translation>校准、观察并记录患者的运动</translation>
+    </message>
+    <message>
+        <source>Play a recorded session back</source>
+        <translation>回放已记录的测量</translation>
+    </message>
+    <message>
+        <source>Compare two sessions of the patient</source>
+        <translation>比较患者的两次测量</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>患者</translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation>传感器</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>回放</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>对比</translation>
+    </message>
+    <message>
+        <source>Source: %1 (simulated)</source>
+        <translation>数据源：%1（模拟）</translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation>数据源：%1</translation>
+    </message>
+    <message>
+        <source>Where the sensor samples come from</source>
+        <translation>传感器数据的来源</translation>
+    </message>
+    <message>
+        <source>Where patients and sessions are stored; change it in File &gt; Settings</source>
+        <translation>患者和测量记录的存储位置；可在“文件 &gt; 设置”中更改</translation>
+    </message>
+    <message>
+        <source>Whether a session is being recorded</source>
+        <translation>是否正在记录测量</translation>
+    </message>
+    <message>
+        <source>Not recording</source>
+        <translation>未在记录</translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation>录制已暂停</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>录制中</translation>
+    </message>
+    <message>
+        <source>Settings saved. Restart RehabMotion for the new language, database or sampling rate to take effect.</source>
+        <translation>设置已保存。请重新启动 RehabMotion，使新的语言、数据库或采样率生效。</translation>
+    </message>
+    <message>
+        <source>Settings saved.</source>
+        <translation>设置已保存。</translation>
+    </message>
+    <message>
+        <source>Select a session, or show a comparison, to report on.</source>
+        <translation>请选择一个疗程或显示一个对比，以生成报告。</translation>
     </message>
 </context>
 <context>
@@ -717,6 +2466,18 @@
         <source>never</source>
         <translation>从未</translation>
     </message>
+    <message>
+        <source>Signal</source>
+        <translation>信号</translation>
+    </message>
+    <message>
+        <source>not assigned</source>
+        <translation>未分配</translation>
+    </message>
+    <message>
+        <source>%1 dBm</source>
+        <translation>%1 dBm</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::PatientDialog</name>
@@ -759,6 +2520,901 @@
     <message>
         <source>Notes</source>
         <translation>备注</translation>
+    </message>
+    <message>
+        <source>Clinic ID is required.</source>
+        <translation>必须填写诊所编号。</translation>
+    </message>
+    <message>
+        <source>Name is required.</source>
+        <translation>必须填写姓名。</translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be in the future.</source>
+        <translation>出生日期不能晚于今天。</translation>
+    </message>
+    <message>
+        <source>Date of birth cannot be before 1900.</source>
+        <translation>出生日期不能早于 1900 年。</translation>
+    </message>
+    <message>
+        <source>Height must be between 0.5 and 2.5 m.</source>
+        <translation>身高必须在 0.5 至 2.5 米之间。</translation>
+    </message>
+    <message>
+        <source>Weight must be between 2 and 400 kg.</source>
+        <translation>体重必须在 2 至 400 千克之间。</translation>
+    </message>
+    <message>
+        <source>Sex is not one of the known values.</source>
+        <translation>性别不是已知的取值之一。</translation>
+    </message>
+    <message>
+        <source>Affected side is not one of the known values.</source>
+        <translation>患侧不是已知的取值之一。</translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s own identifier of the patient; must be unique.</source>
+        <translation>诊所为该患者分配的编号，必须唯一。</translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>Female</source>
+        <translation>女</translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation>男</translation>
+    </message>
+    <message>
+        <source>Diverse</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation> 千克</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>未记录</translation>
+    </message>
+    <message>
+        <source>Leave at &quot;not recorded&quot; when the weight is unknown.</source>
+        <translation>体重未知时请保持“未记录”。</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左侧</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右侧</translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation>双侧</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>性别</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>体重</translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation>患侧</translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation>诊断</translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation>编辑患者 %1</translation>
+    </message>
+    <message>
+        <source>Another patient already has the clinic ID %1.</source>
+        <translation>已有其他患者使用诊所编号 %1。</translation>
+    </message>
+    <message>
+        <source>Please correct the fields marked in red.</source>
+        <translation>请更正红色标出的字段。</translation>
+    </message>
+    <message>
+        <source>The patient was not saved: %1</source>
+        <translation>患者未保存：%1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::PatientsPage</name>
+    <message>
+        <source>female</source>
+        <translation>女</translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation>男</translation>
+    </message>
+    <message>
+        <source>diverse</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <source>sex not recorded</source>
+        <translation>性别未记录</translation>
+    </message>
+    <message>
+        <source>affected side: left</source>
+        <translation>患侧：左侧</translation>
+    </message>
+    <message>
+        <source>affected side: right</source>
+        <translation>患侧：右侧</translation>
+    </message>
+    <message>
+        <source>affected side: both</source>
+        <translation>患侧：双侧</translation>
+    </message>
+    <message>
+        <source>no affected side</source>
+        <translation>无患侧</translation>
+    </message>
+    <message>
+        <source>affected side not recorded</source>
+        <translation>患侧未记录</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>录制中</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>已中断</translation>
+    </message>
+    <message>
+        <source>Complete</source>
+        <translation>完整</translation>
+    </message>
+    <message>
+        <source>%1 %2–%3°</source>
+        <translation>%1 %2–%3°</translation>
+    </message>
+    <message>
+        <source>Search by clinic ID, name, diagnosis or notes</source>
+        <translation>按诊所编号、姓名、诊断或备注搜索</translation>
+    </message>
+    <message>
+        <source>Type any words; the list shows the patients matching all of them.</source>
+        <translation>输入任意词语；列表显示与所有词语都匹配的患者。</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>患者</translation>
+    </message>
+    <message>
+        <source>&amp;New...</source>
+        <translation>新建(&amp;N)...</translation>
+    </message>
+    <message>
+        <source>Create a patient record</source>
+        <translation>创建患者档案</translation>
+    </message>
+    <message>
+        <source>&amp;Edit...</source>
+        <translation>编辑(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Change the selected patient&apos;s record</source>
+        <translation>修改所选患者的档案</translation>
+    </message>
+    <message>
+        <source>&amp;Delete...</source>
+        <translation>删除(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>Delete the selected patient with all of their sessions and recordings</source>
+        <translation>删除所选患者及其全部评估和录制数据</translation>
+    </message>
+    <message>
+        <source>Sessions (double-click to replay; select two to compare)</source>
+        <translation>评估记录（双击回放；选择两次进行对比）</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>训练动作</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <source>Largest ranges</source>
+        <translation>最大活动范围</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation>回放(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Play the selected session back on the Replay page</source>
+        <translation>在“回放”页面回放所选评估</translation>
+    </message>
+    <message>
+        <source>&amp;Compare</source>
+        <translation>对比(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Compare the two selected sessions: the older one is &quot;before&quot;</source>
+        <translation>对比所选的两次评估：较早的一次为“治疗前”</translation>
+    </message>
+    <message>
+        <source>The patient list could not be read: %1</source>
+        <translation>无法读取患者列表：%1</translation>
+    </message>
+    <message>
+        <source>No patient matches &quot;%1&quot;.</source>
+        <translation>没有与“%1”匹配的患者。</translation>
+    </message>
+    <message>
+        <source>No patients yet: create one with &quot;New...&quot;.</source>
+        <translation>尚无患者：请用“新建...”创建。</translation>
+    </message>
+    <message>
+        <source>Choose a patient in the list.</source>
+        <translation>请在列表中选择一位患者。</translation>
+    </message>
+    <message>
+        <source>%1 (clinic ID %2)</source>
+        <translation>%1（诊所编号 %2）</translation>
+    </message>
+    <message>
+        <source>born %1</source>
+        <translation>出生于 %1</translation>
+    </message>
+    <message>
+        <source>date of birth not recorded</source>
+        <translation>出生日期未记录</translation>
+    </message>
+    <message>
+        <source>height %1 m</source>
+        <translation>身高 %1 米</translation>
+    </message>
+    <message>
+        <source>weight %1 kg</source>
+        <translation>体重 %1 千克</translation>
+    </message>
+    <message>
+        <source>weight not recorded</source>
+        <translation>体重未记录</translation>
+    </message>
+    <message>
+        <source>Diagnosis: %1</source>
+        <translation>诊断：%1</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>备注：%1</translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation>无法读取评估记录：%1</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>模拟</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <source>Session %1 (%2). Double-click to replay it.</source>
+        <translation>评估 %1（%2）。双击即可回放。</translation>
+    </message>
+    <message>
+        <source>A patient cannot be deleted while recording.</source>
+        <translation>录制期间不能删除患者。</translation>
+    </message>
+    <message>
+        <source>Patient %1 saved.</source>
+        <translation>患者 %1 已保存。</translation>
+    </message>
+    <message>
+        <source>The patient could not be read: %1</source>
+        <translation>无法读取患者：%1</translation>
+    </message>
+    <message>
+        <source>Stop the recording before deleting a patient.</source>
+        <translation>删除患者前请先停止录制。</translation>
+    </message>
+    <message>
+        <source>Delete %1 (clinic ID %2) permanently?</source>
+        <translation>永久删除 %1（诊所编号 %2）？</translation>
+    </message>
+    <message>
+        <source>This deletes %1 sessions with %2 raw samples in %3 recorded chunks, %4 angle chunks and %5 markers. It cannot be undone.</source>
+        <translation>将删除 %1 次评估，包括 %3 个录制数据块中的 %2 个原始样本、%4 个角度数据块和 %5 个标记。此操作无法撤销。</translation>
+    </message>
+    <message>
+        <source>The audit log records the deletion with the time, your name (%1) and the clinic ID %2; nothing else of the patient is kept.</source>
+        <translation>审计日志将记录此次删除的时间、您的姓名（%1）和诊所编号 %2；不保留该患者的其他任何信息。</translation>
+    </message>
+    <message>
+        <source>Delete patient</source>
+        <translation>删除患者</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>The patient was not deleted: %1</source>
+        <translation>患者未删除：%1</translation>
+    </message>
+    <message>
+        <source> Audit entry: %1 by %2.</source>
+        <translation> 审计记录：%1，操作人 %2。</translation>
+    </message>
+    <message>
+        <source>Patient %1 deleted.</source>
+        <translation>患者 %1 已删除。</translation>
+    </message>
+    <message>
+        <source>Select one session to replay.</source>
+        <translation>请选择一次评估进行回放。</translation>
+    </message>
+    <message>
+        <source>Select two sessions to compare (Ctrl+click).</source>
+        <translation>请选择两次评估进行对比（Ctrl+单击）。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::RangeBars</name>
+    <message>
+        <source>n/a</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1: normal range %2° to %3° (Table 1)</source>
+        <translation>%1：正常范围 %2° 至 %3°（表 1）</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReplayPage</name>
+    <message>
+        <source>Open</source>
+        <translation>打开</translation>
+    </message>
+    <message>
+        <source>Play the chosen session back through the pipeline</source>
+        <translation>通过处理流程回放所选会话</translation>
+    </message>
+    <message>
+        <source>The sessions of the current patient, newest first</source>
+        <translation>当前患者的会话，最新的在前</translation>
+    </message>
+    <message>
+        <source>SIMULATED DATA</source>
+        <translation>模拟数据</translation>
+    </message>
+    <message>
+        <source>This session was recorded from the simulated sensor suit, not from a patient</source>
+        <translation>此会话由模拟传感器套装录制，并非来自患者</translation>
+    </message>
+    <message>
+        <source>Angles shown</source>
+        <translation>显示的角度</translation>
+    </message>
+    <message>
+        <source>Markers (click to jump)</source>
+        <translation>标记（点击跳转）</translation>
+    </message>
+    <message>
+        <source>Markers set while recording; click one to go to its time</source>
+        <translation>录制时设置的标记；点击可跳转到该时间</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>播放或暂停回放（空格键）</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Replay speed relative to the recorded pace</source>
+        <translation>相对于录制速度的回放速度</translation>
+    </message>
+    <message>
+        <source>%1x</source>
+        <translation>%1 倍</translation>
+    </message>
+    <message>
+        <source>Drag to move through the session</source>
+        <translation>拖动以在会话中移动</translation>
+    </message>
+    <message>
+        <source>Choose a session of the current patient and press Open.</source>
+        <translation>选择当前患者的一个会话，然后按&quot;打开&quot;。</translation>
+    </message>
+    <message>
+        <source>%1, %2 s%3</source>
+        <translation>%1，%2 秒%3</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation>（模拟）</translation>
+    </message>
+    <message>
+        <source>Computing session %1 ...</source>
+        <translation>正在计算会话 %1 ...</translation>
+    </message>
+    <message>
+        <source>Session %1 could not be replayed.</source>
+        <translation>会话 %1 无法回放。</translation>
+    </message>
+    <message>
+        <source>Session %1: %2 s, %3 nodes, subject %4 m</source>
+        <translation>会话 %1：%2 秒，%3 个节点，受试者身高 %4 米</translation>
+    </message>
+    <message>
+        <source>Recording paused</source>
+        <translation>录制已暂停</translation>
+    </message>
+    <message>
+        <source>Recording resumed</source>
+        <translation>录制已继续</translation>
+    </message>
+    <message>
+        <source>%1  %2</source>
+        <translation>%1  %2</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ReportDialog</name>
+    <message>
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation>Letter（美国信纸）</translation>
+    </message>
+    <message>
+        <source>The report could not be made: %1</source>
+        <translation>无法生成报告：%1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
+    </message>
+    <message>
+        <source>There is no report to save.</source>
+        <translation>没有可保存的报告。</translation>
+    </message>
+    <message>
+        <source>Report saved to %1</source>
+        <translation>报告已保存到 %1</translation>
+    </message>
+    <message>
+        <source>Save report as PDF</source>
+        <translation>将报告另存为 PDF</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report: comparison of sessions %1 and %2</source>
+        <translation>报告：疗程 %1 与 %2 的对比</translation>
+    </message>
+    <message>
+        <source>Report: session %1</source>
+        <translation>报告：疗程 %1</translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise (no name, date of birth or notes)</source>
+        <translation>匿名化(&amp;P)（不含姓名、出生日期和备注）</translation>
+    </message>
+    <message>
+        <source>P&amp;aper:</source>
+        <translation>纸张(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>&amp;Save as PDF...</source>
+        <translation>另存为 PDF(&amp;S)...</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>关闭(&amp;C)</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SensorSetupPage</name>
+    <message>
+        <source>Full body (15 nodes)</source>
+        <translation>全身（15 个节点）</translation>
+    </message>
+    <message>
+        <source>Right arm</source>
+        <translation>右臂</translation>
+    </message>
+    <message>
+        <source>Left leg</source>
+        <translation>左腿</translation>
+    </message>
+    <message>
+        <source>Both legs</source>
+        <translation>双腿</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>预设：</translation>
+    </message>
+    <message>
+        <source>Use preset</source>
+        <translation>使用预设</translation>
+    </message>
+    <message>
+        <source>Assign the nodes to the preset&apos;s segments (then Apply setup).</source>
+        <translation>将节点分配到预设的身体部位（然后应用设置）。</translation>
+    </message>
+    <message>
+        <source>Identify</source>
+        <translation>识别</translation>
+    </message>
+    <message>
+        <source>Make the selected node blink so that you can find it.</source>
+        <translation>让选中的节点闪烁，以便找到它。</translation>
+    </message>
+    <message>
+        <source>Apply setup</source>
+        <translation>应用设置</translation>
+    </message>
+    <message>
+        <source>Use this setup for the live view and remember it for the current patient.</source>
+        <translation>在实时视图中使用此设置，并为当前患者保存。</translation>
+    </message>
+    <message>
+        <source>Calibrate...</source>
+        <translation>校准……</translation>
+    </message>
+    <message>
+        <source>Magnetometer and posture calibration, step by step.</source>
+        <translation>逐步进行磁力计和姿势校准。</translation>
+    </message>
+    <message>
+        <source>Select a node in the list, then click the segment it is strapped to. Grey segments have no node.</source>
+        <translation>在列表中选择一个节点，然后点击它所绑定的身体部位。灰色部位没有节点。</translation>
+    </message>
+    <message>
+        <source>Not assigned</source>
+        <translation>未分配</translation>
+    </message>
+    <message>
+        <source> (simulated suit)</source>
+        <translation>（模拟套装）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) in use%1.</source>
+        <translation>
+            <numerusform>正在使用 %n 个节点%1。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node(s) assigned, not applied yet: press Apply setup.</source>
+        <translation>
+            <numerusform>已分配 %n 个节点，尚未应用：请按“应用设置”。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a node in the list first, then click its segment.</source>
+        <translation>请先在列表中选择一个节点，再点击它的身体部位。</translation>
+    </message>
+    <message>
+        <source>The sensor setup cannot change while recording; stop the recording first.</source>
+        <translation>录制期间不能更改传感器设置；请先停止录制。</translation>
+    </message>
+    <message>
+        <source>The setup is in use but could not be remembered for the patient: %1</source>
+        <translation>设置已在使用，但无法为该患者保存：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Sensor setup applied: %n node(s).</source>
+        <translation>
+            <numerusform>传感器设置已应用：%n 个节点。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The patient&apos;s sensor setup could not be read: %1</source>
+        <translation>无法读取该患者的传感器设置：%1</translation>
+    </message>
+    <message>
+        <source>None of the nodes remembered for this patient is here.</source>
+        <translation>为该患者记住的节点都不在此处。</translation>
+    </message>
+    <message>
+        <source>Select the node to identify in the list.</source>
+        <translation>请在列表中选择要识别的节点。</translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s (simulated).</source>
+        <translation>%1 正在闪烁 %2 秒（模拟）。</translation>
+    </message>
+    <message>
+        <source>%1 is blinking for %2 s.</source>
+        <translation>%1 正在闪烁 %2 秒。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>设置</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>数据库</translation>
+    </message>
+    <message>
+        <source>Clinic and reports</source>
+        <translation>诊所与报告</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>语言(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>The language of the program. It changes when you restart RehabMotion.</source>
+        <translation>程序的语言。重新启动 RehabMotion 后生效。</translation>
+    </message>
+    <message>
+        <source>&amp;Angles in:</source>
+        <translation>角度单位(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>Degrees</source>
+        <translation>度</translation>
+    </message>
+    <message>
+        <source>Radians (research)</source>
+        <translation>弧度（科研）</translation>
+    </message>
+    <message>
+        <source>&amp;Height in:</source>
+        <translation>身高单位(&amp;H)：</translation>
+    </message>
+    <message>
+        <source>Centimetres</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <source>Feet and inches</source>
+        <translation>英尺和英寸</translation>
+    </message>
+    <message>
+        <source>Default &amp;sampling rate:</source>
+        <translation>默认采样率(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>How often each sensor node measures. The simulated suit and the Bluetooth nodes use it from the next start.</source>
+        <translation>每个传感器节点的测量频率。模拟套装和蓝牙节点在下次启动时使用。</translation>
+    </message>
+    <message>
+        <source>A database &amp;file on this computer (SQLite)</source>
+        <translation>本机上的数据库文件(&amp;F)（SQLite）</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>文件：</translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation>浏览(&amp;B)...</translation>
+    </message>
+    <message>
+        <source>The clinic&apos;s database &amp;server (PostgreSQL)</source>
+        <translation>诊所的数据库服务器(&amp;S)（PostgreSQL）</translation>
+    </message>
+    <message>
+        <source>Host:</source>
+        <translation>主机：</translation>
+    </message>
+    <message>
+        <source>The server&apos;s name or address, or the folder of its Unix socket.</source>
+        <translation>服务器的名称或地址，或其 Unix 套接字所在的文件夹。</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>端口：</translation>
+    </message>
+    <message>
+        <source>Database:</source>
+        <translation>数据库：</translation>
+    </message>
+    <message>
+        <source>User:</source>
+        <translation>用户：</translation>
+    </message>
+    <message>
+        <source>RehabMotion never stores a password. The server&apos;s password is read from ~/.pgpass (or the file named by PGPASSFILE); ask your administrator to set it up.</source>
+        <translation>RehabMotion 从不保存密码。服务器密码从 ~/.pgpass（或 PGPASSFILE 指定的文件）读取；请让管理员为您设置。</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>测试连接(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Opens the database once to check that it can be used.</source>
+        <translation>打开一次数据库，检查它是否可用。</translation>
+    </message>
+    <message>
+        <source>Clinic &amp;name:</source>
+        <translation>诊所名称(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Clinic &amp;logo:</source>
+        <translation>诊所标志(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>An image file (PNG, JPEG or SVG) printed at the top of reports.</source>
+        <translation>打印在报告顶部的图像文件（PNG、JPEG 或 SVG）。</translation>
+    </message>
+    <message>
+        <source>B&amp;rowse...</source>
+        <translation>浏览(&amp;R)...</translation>
+    </message>
+    <message>
+        <source>&amp;Clinician:</source>
+        <translation>治疗师(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>Your name, printed on reports and written in the audit log.</source>
+        <translation>您的姓名，打印在报告上并写入审计日志。</translation>
+    </message>
+    <message>
+        <source>Report &amp;paper size:</source>
+        <translation>报告纸张大小(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <source>Letter</source>
+        <translation>Letter（美国信纸）</translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise exports by default (replace the patient&apos;s name)</source>
+        <translation>导出时默认使用化名(&amp;P)（替换患者姓名）</translation>
+    </message>
+    <message>
+        <source>The language, the database and the sampling rate change when you restart RehabMotion.</source>
+        <translation>语言、数据库和采样率在重新启动 RehabMotion 后更改。</translation>
+    </message>
+    <message>
+        <source>Database file</source>
+        <translation>数据库文件</translation>
+    </message>
+    <message>
+        <source>RehabMotion databases (*.sqlite);;All files (*)</source>
+        <translation>RehabMotion 数据库 (*.sqlite);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Clinic logo</source>
+        <translation>诊所标志</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.svg)</source>
+        <translation>图像 (*.png *.jpg *.jpeg *.svg)</translation>
+    </message>
+    <message>
+        <source>Choose the database file.</source>
+        <translation>请选择数据库文件。</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s host and the name of the database on it.</source>
+        <translation>请输入服务器主机及其上的数据库名称。</translation>
+    </message>
+    <message>
+        <source>This database cannot be used: %1 Nothing was changed; correct the location or choose another one.</source>
+        <translation>无法使用此数据库：%1 未做任何更改；请更正位置或选择其他数据库。</translation>
+    </message>
+    <message>
+        <source>The database can be used: %1</source>
+        <translation>此数据库可以使用：%1</translation>
+    </message>
+    <message>
+        <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
+        <translation>标志 %1 不是可读取的图像。请选择 PNG、JPEG 或 SVG 文件，或将此栏留空。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::SkeletonView</name>
+    <message>
+        <source>Front</source>
+        <translation>正面</translation>
+    </message>
+    <message>
+        <source>View the subject from the front: abduction and lateral bending read true</source>
+        <translation>从正面观察受试者：外展和侧屈显示真实角度</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>侧面</translation>
+    </message>
+    <message>
+        <source>View the subject from their right: flexion and extension read true</source>
+        <translation>从受试者右侧观察：屈曲和伸展显示真实角度</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>顶部</translation>
+    </message>
+    <message>
+        <source>View the subject from above</source>
+        <translation>从上方观察受试者</translation>
+    </message>
+    <message>
+        <source>3/4</source>
+        <translation>3/4 视角</translation>
+    </message>
+    <message>
+        <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
+        <translation>默认视角：从右前方略高处观察。按住鼠标右键拖动可旋转视角，滚动滚轮可缩放。</translation>
     </message>
 </context>
 </TS>

@@ -2,24 +2,59 @@
 # No QtBluetooth or QtSql here: the UI reaches devices and data only through rehab_session.
 add_library(rehab_ui STATIC
     include/rehab/ui/skeleton_view.h
+    include/rehab/ui/settings_dialog.h
+    include/rehab/ui/about_dialog.h
     include/rehab/ui/angle_chart.h
     include/rehab/ui/patient_dialog.h
     include/rehab/ui/main_window.h
     include/rehab/ui/node_status_model.h
     include/rehab/ui/node_panel.h
     include/rehab/ui/mag_calibration_dialog.h
+    include/rehab/ui/body_figure.h
+    include/rehab/ui/sensor_setup_page.h
+    include/rehab/ui/calibration_wizard.h
+    include/rehab/ui/workstation_context.h
+    include/rehab/ui/patients_page.h
+    include/rehab/ui/comparison_page.h
+    include/rehab/ui/capture_page.h
+    include/rehab/ui/range_bars.h
+    include/rehab/ui/replay_page.h
+    include/rehab/ui/report_dialog.h
     src/skeleton_view.cpp
+    src/settings_dialog.cpp
+    src/about_dialog.cpp
     src/angle_chart.cpp
     src/patient_dialog.cpp
     src/main_window.cpp
     src/node_status_model.cpp
     src/node_panel.cpp
     src/mag_calibration_dialog.cpp
+    src/body_figure.cpp
+    src/sensor_setup_page.cpp
+    src/calibration_wizard.cpp
+    src/workstation_context.cpp
+    src/patients_page.cpp
+    src/comparison_page.cpp
+    src/capture_page.cpp
+    src/range_bars.cpp
+    src/replay_page.cpp
+    src/report_dialog.cpp
 )
 add_library(Rehab::Ui ALIAS rehab_ui)
+# File > Export session data... and File > Import recording...
+target_sources(rehab_ui PRIVATE
+    include/rehab/ui/export_dialog.h
+    include/rehab/ui/import_dialog.h
+    src/export_dialog.cpp
+    src/import_dialog.cpp
+)
 target_include_directories(rehab_ui PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_ui
     PUBLIC Rehab::Session Qt6::Widgets
     PRIVATE Qt6::Charts Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)
 rehab_set_target_options(rehab_ui)
+# The About box shows the one project version: the same template as the programs' rehab_version.h.
+configure_file(${PROJECT_SOURCE_DIR}/app/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/rehab_version.h
+    @ONLY)
+target_include_directories(rehab_ui PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

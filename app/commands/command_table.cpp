@@ -14,6 +14,12 @@ int calibrateMagCommand(const QStringList& arguments, QTextStream& out, QTextStr
 int calibrationReportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int sessionsCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int importCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 
 std::span<const Command> commands() {
     // {name, one-line summary for the help, function}
@@ -29,6 +35,18 @@ std::span<const Command> commands() {
          orientationCommand},
         {"eval-broad", "Score an orientation filter on the BROAD trials of a folder.",
          evalBroadCommand},
+        {"soak", "Run a long simulated session with radio faults and check what was stored.",
+         soakCommand, true},
+        // {..., true}: a session command, which takes the global --database option.
+        {"patient", "Add a patient to the database (or list the patients).", patientCommand, true},
+        {"sessions", "List a patient's sessions with their headline ranges.", sessionsCommand,
+         true},
+        {"report", "Write the PDF report of a session or of a before/after comparison.",
+         reportCommand, true},
+        {"import", "Import a raw recording CSV into a new session of a patient.", importCommand,
+         true},
+        {"export", "Export a session as CSV, raw CSV, BVH, C3D or OpenSim (.sto/.mot).",
+         exportCommand, true},
     };
     return table;
 }

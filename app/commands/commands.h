@@ -16,6 +16,9 @@ struct Command {
     const char* name;    ///< e.g. "angles"
     const char* summary; ///< one line for the help text
     CommandFunction run;
+    /// True for commands that work on the database: they accept `--database PATH`, and the global
+    /// `rehabmotion-cli --database PATH <command>` hands it to them (as their first arguments).
+    bool usesDatabase = false;
 };
 
 /// Every command, in the order the help lists them.

@@ -4,7 +4,28 @@ add_library(rehab_reporting STATIC
     src/range_summary_csv.cpp
 )
 add_library(Rehab::Reporting ALIAS rehab_reporting)
+# The file exports (CSV, raw CSV, BVH, C3D, OpenSim) of plain session data (export_data.h).
+target_sources(rehab_reporting PRIVATE
+    include/rehab/reporting/export_data.h
+    include/rehab/reporting/csv_export.h
+    include/rehab/reporting/bvh_writer.h
+    include/rehab/reporting/c3d_writer.h
+    include/rehab/reporting/opensim_writer.h
+    src/export_data.cpp
+    src/csv_export.cpp
+    src/bvh_writer.cpp
+    src/c3d_writer.cpp
+    src/opensim_writer.cpp
+)
+# The PDF report (QtGui: QPainter on QPdfWriter, and the same painting for the preview).
+target_sources(rehab_reporting PRIVATE
+    include/rehab/reporting/report_content.h
+    include/rehab/reporting/report_document.h
+    include/rehab/reporting/report_text.h
+    src/report_document.cpp
+    src/report_text.cpp
+)
 target_include_directories(rehab_reporting PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(rehab_reporting PUBLIC Rehab::Motion Qt6::Core)
+target_link_libraries(rehab_reporting PUBLIC Rehab::Motion Qt6::Core Qt6::Gui)
 rehab_set_target_options(rehab_reporting)

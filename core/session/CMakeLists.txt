@@ -1,16 +1,36 @@
 # rehab_session: the live pipeline on a worker thread (source -> fusion -> skeleton -> angles) and the
 # session controller that ties sources, pipeline and storage together. QtCore only.
 add_library(rehab_session STATIC
+    include/rehab/session/app_settings.h
+    include/rehab/session/live_posture_calibration.h
+    include/rehab/session/node_setup.h
     include/rehab/session/pipeline_output.h
     include/rehab/session/pipeline.h
     include/rehab/session/session_controller.h
+    include/rehab/session/session_playback.h
     include/rehab/session/stored_replay.h
+    src/app_settings.cpp
+    src/live_posture_calibration.cpp
+    src/node_setup.cpp
     src/pipeline_output.cpp
     src/pipeline.cpp
     src/session_controller.cpp
+    src/session_playback.cpp
     src/stored_replay.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
+# Exports of stored sessions to files and the import of raw recordings.
+target_sources(rehab_session PRIVATE
+    include/rehab/session/session_export.h
+    include/rehab/session/session_import.h
+    src/session_export.cpp
+    src/session_import.cpp
+)
+# The data of a PDF report, read from the database for rehab_reporting's renderer.
+target_sources(rehab_session PRIVATE
+    include/rehab/session/report_data.h
+    src/report_data.cpp
+)
 target_include_directories(rehab_session PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_session

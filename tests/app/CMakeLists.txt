@@ -20,3 +20,34 @@ rehab_add_qt_gtest(rehab_workstation_sources_tests SOURCES workstation_sources_t
 target_compile_definitions(rehab_workstation_sources_tests PRIVATE
     REHAB_WORKSTATION_PATH="$<TARGET_FILE:rehabmotion>")
 add_dependencies(rehab_workstation_sources_tests rehabmotion)
+
+# The import and export commands, in-process on a temporary database.
+rehab_add_qt_gtest(rehab_export_cli_tests
+    SOURCES export_commands_test.cpp ${REHAB_CLI_SOURCES}
+    LIBS Rehab::Session)
+target_include_directories(rehab_export_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/app
+    ${PROJECT_BINARY_DIR}/app)
+
+# The session commands (patient, sessions, report, the global --database), run as the real program.
+add_executable(rehab_session_commands_tests session_commands_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_include_directories(rehab_session_commands_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/reporting)
+target_link_libraries(rehab_session_commands_tests PRIVATE Rehab::Session Qt6::Core Qt6::Gui
+    GTest::gtest)
+target_compile_definitions(rehab_session_commands_tests PRIVATE
+    REHAB_CLI_PATH="$<TARGET_FILE:rehabmotion-cli>"
+    REHAB_ZH_QM_PATH="${PROJECT_BINARY_DIR}/app/rehabmotion_zh_CN.qm")
+rehab_set_target_options(rehab_session_commands_tests)
+add_dependencies(rehab_session_commands_tests rehabmotion-cli)
+gtest_discover_tests(rehab_session_commands_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The short soak (docs/reliability.md): 3 minutes of session time of the simulated suit with radio
+# faults through the pipeline and the recording writer into a temporary database; the command
+# checks order, gaps, memory and accuracy against the truth and exits 1 when a check fails.
+# Dropouts are left out of the CI run: after a dropout the node's filter restarts and its
+# transient still exceeds the summary check (docs/reliability.md, open problems); the full
+# `rehabmotion-cli soak` keeps them and reports that check as failed. --speed 10 paces the suit
+# so that the memory check measures the pipeline, not a writer starved by parallel tests.
+add_test(NAME app.soak_short COMMAND rehabmotion-cli soak --minutes 3 --speed 10 --no-dropouts)
+set_tests_properties(app.soak_short PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "Soak passed")

@@ -158,3 +158,56 @@ TEST(WorkstationSources, ReplayingAStoredSessionThatDoesNotExistEndsWithAMessage
     ASSERT_TRUE(twoSources.finished);
     EXPECT_EQ(twoSources.exitCode, 2);
 }
+
+TEST(WorkstationSettings, ABadPageOrLanguageIsRefusedWithTheChoices) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const QString database = home.filePath(QStringLiteral("db.sqlite"));
+    const WorkstationRun page = runWorkstation({QStringLiteral("--page"), QStringLiteral("reports"),
+                                                QStringLiteral("--database"), database},
+                                               home, false);
+    ASSERT_TRUE(page.finished);
+    EXPECT_EQ(page.exitCode, 2);
+    EXPECT_TRUE(page.err.contains(QStringLiteral("patients, sensors, capture, replay or compare")))
+        << page.err.toStdString();
+    const WorkstationRun language =
+        runWorkstation({QStringLiteral("--language"), QStringLiteral("fr"),
+                        QStringLiteral("--database"), database},
+                       home, false);
+    ASSERT_TRUE(language.finished);
+    EXPECT_EQ(language.exitCode, 2);
+    EXPECT_TRUE(language.err.contains(QStringLiteral("en, zh_CN, de")))
+        << language.err.toStdString();
+    EXPECT_FALSE(QFile::exists(database)); // both ended before the database was opened
+}
+
+TEST(WorkstationSettings, TheSettingsFileChoosesTheDatabaseReportsABadValueAndKeepsTheLayout) {
+    QTemporaryDir home;
+    ASSERT_TRUE(home.isValid());
+    const QString settings = home.filePath(QStringLiteral("rehab.conf"));
+    const QString database = home.filePath(QStringLiteral("from-settings.sqlite"));
+    {
+        QFile file(settings);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write("[units]\nangle=gradians\n[acquisition]\nsample_rate_hz=50\n[database]\n"
+                   "backend=sqlite\nfile=" +
+                   database.toUtf8() + "\n");
+    }
+    const WorkstationRun run = runWorkstation(
+        {QStringLiteral("--settings"), settings, QStringLiteral("--page"),
+         QStringLiteral("patients"), QStringLiteral("--language"), QStringLiteral("de"),
+         QStringLiteral("--screenshot"), home.filePath(QStringLiteral("shot.png")),
+         QStringLiteral("--screenshot-delay-ms"), QStringLiteral("500")},
+        home, true);
+    ASSERT_TRUE(run.finished) << "the workstation did not exit";
+    EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+    EXPECT_TRUE(QFile::exists(database)); // the database of the settings, not the default one
+    EXPECT_TRUE(run.err.contains(QStringLiteral("units/angle"))) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("gradians")));
+    QFile file(settings);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QByteArray text = file.readAll();
+    EXPECT_TRUE(text.contains("geometry=")) << text.toStdString(); // the layout was saved on quit
+    EXPECT_TRUE(text.contains("state="));
+    EXPECT_FALSE(text.contains("language=")); // --language does not change the setting
+}

@@ -347,8 +347,9 @@ TEST(Pipeline, GroupsJitteredSamplesOfOneInstantIntoOneFrame) {
     EXPECT_EQ(pipeline.droppedSampleCount(), 0u);
 }
 
-TEST(Pipeline, AFrameMissingANodeEndsWhenTimeMovesOnHalfAPeriod) {
-    // Node 6 is silent: frames cannot complete by count, so they end on time.
+TEST(Pipeline, ASilentNodeDoesNotHoldFramesBack) {
+    // Node 6 never sends: the frames go on at the pace of the nodes that do, one per instant,
+    // each published as soon as every streaming node has reached it.
     Fixture f = armAndLegSetup(motion::Exercise::ElbowFlexion);
     auto output = std::make_shared<session::PipelineOutput>();
     session::Pipeline pipeline(output);
@@ -358,8 +359,33 @@ TEST(Pipeline, AFrameMissingANodeEndsWhenTimeMovesOnHalfAPeriod) {
         batch.pop_back();
         pipeline.processBatch(batch);
     }
-    // The last instant stays open until a later sample comes.
-    EXPECT_EQ(output->angleEndIndex(), 49u);
+    EXPECT_EQ(output->angleEndIndex(), 50u);
+}
+
+TEST(Pipeline, AFrameWaitsForANodeWhoseSamplesArriveLate) {
+    // One node's samples arrive 30 ms after the others' (radio delay): no frame may be published
+    // before that node has reached its instant, so every frame takes all nodes at one time.
+    Fixture f = armAndLegSetup(motion::Exercise::ElbowFlexion);
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
+    acquisition::SampleBatch late;
+    for (int i = 0; i < 50; ++i) {
+        acquisition::SampleBatch batch = batchAt(f, i * 0.01);
+        late.push_back(batch.back());
+        batch.pop_back();
+        if (late.size() > 3) { // the late node's sample of three instants ago
+            batch.push_back(late.front());
+            late.erase(late.begin());
+        }
+        pipeline.processBatch(batch);
+    }
+    // Instants 0..46 are complete (the late node has reached 0.46 s); none beyond was published.
+    EXPECT_EQ(output->angleEndIndex(), 47u);
+    const auto frame = output->latestFrame();
+    ASSERT_TRUE(frame.has_value());
+    // Frame times are sample instants; 1e-9 s is far below a period and above rounding.
+    EXPECT_NEAR(frame->timeS, 0.46, 1e-9);
 }
 
 TEST(Pipeline, DoesNotIntegrateAcrossAGap) {

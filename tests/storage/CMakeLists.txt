@@ -11,10 +11,17 @@ add_executable(storage_test_recorder test_recorder.cpp)
 target_link_libraries(storage_test_recorder PRIVATE Rehab::Storage Qt6::Core)
 rehab_set_target_options(storage_test_recorder)
 
+# Another program holding a database file locked (bad_files_test).
+add_executable(storage_lock_holder lock_holder.cpp)
+target_link_libraries(storage_lock_holder PRIVATE Qt6::Core Qt6::Sql)
+rehab_set_target_options(storage_lock_holder)
+
 add_executable(rehab_storage_tests
     chunk_codec_test.cpp
+    bad_files_test.cpp
     database_test.cpp
     migration_test.cpp
+    node_setup_store_test.cpp
     store_test.cpp
     crash_test.cpp
     test_backends.h
@@ -23,10 +30,11 @@ target_link_libraries(rehab_storage_tests PRIVATE Rehab::Storage Qt6::Core Qt6::
     GTest::gtest)
 target_compile_definitions(rehab_storage_tests PRIVATE
     REHAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    REHAB_TEST_RECORDER="$<TARGET_FILE:storage_test_recorder>")
+    REHAB_TEST_RECORDER="$<TARGET_FILE:storage_test_recorder>"
+    REHAB_TEST_LOCK_HOLDER="$<TARGET_FILE:storage_lock_holder>")
 # chunk_codec_test reaches the library's private codec header.
 target_include_directories(rehab_storage_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/storage/src)
-add_dependencies(rehab_storage_tests storage_test_recorder)
+add_dependencies(rehab_storage_tests storage_test_recorder storage_lock_holder)
 rehab_set_target_options(rehab_storage_tests)
 
 gtest_discover_tests(rehab_storage_tests

@@ -65,7 +65,7 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
 
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    EXPECT_EQ((*db)->schemaVersion(), 2);
+    EXPECT_EQ((*db)->schemaVersion(), Database::currentSchemaVersion());
 
     // The backup: beside the file, owner-only, schema 1 and every row of it.
     const QString backup = (*db)->backupFilePath();

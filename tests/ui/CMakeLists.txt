@@ -41,3 +41,136 @@ add_test(NAME ui.calibration
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_calibration_tests>)
 set_tests_properties(ui.calibration PROPERTIES
     ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 120)
+
+# Replay: a stored session opens from a replay request; a marker click moves the 3D skeleton and
+# the chart cursor together; scrubbing and playing at a chosen speed.
+add_executable(rehab_ui_replay_page_tests replay_page_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_replay_page_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_replay_page_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test Qt6::3DRender)
+rehab_set_target_options(rehab_ui_replay_page_tests)
+add_test(NAME ui.replay_page
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_replay_page_tests>)
+set_tests_properties(ui.replay_page PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 180)
+
+# Settings: the dialog round-trips every field through a temporary settings file, reports a corrupt
+# value, refuses a database it cannot open; the About box and the shortcut list. No 3D: offscreen.
+add_executable(rehab_ui_settings_dialog_tests settings_dialog_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_settings_dialog_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_settings_dialog_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_settings_dialog_tests)
+add_test(NAME ui.settings_dialog COMMAND $<TARGET_FILE:rehab_ui_settings_dialog_tests>)
+set_tests_properties(ui.settings_dialog PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# Patients: create (a field's message next to the field, corrected), search as you type, edit,
+# delete after a confirmation naming what goes (audit entry afterwards), sessions with replay and
+# compare requests. Widgets only: offscreen, no X server needed.
+add_executable(rehab_ui_patients_page_tests patients_page_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_patients_page_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_patients_page_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_patients_page_tests)
+add_test(NAME ui.patients_page COMMAND $<TARGET_FILE:rehab_ui_patients_page_tests>)
+set_tests_properties(ui.patients_page PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# Compare: two recorded sessions with known ranges; the table's numbers, the bar chart's sets, the
+# overlaid curves, one trend point per session, the latest pre/post pair. Qt Charts: offscreen.
+add_executable(rehab_ui_comparison_page_tests comparison_page_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_comparison_page_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_comparison_page_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Charts Qt6::Test)
+rehab_set_target_options(rehab_ui_comparison_page_tests)
+add_test(NAME ui.comparison_page COMMAND $<TARGET_FILE:rehab_ui_comparison_page_tests>)
+set_tests_properties(ui.comparison_page PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# Live capture: several curves, range bars and the node status on the simulated suit; a recording
+# with markers (M key and button) and a pause stored into a temporary database.
+add_executable(rehab_ui_capture_page_tests capture_page_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_capture_page_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_capture_page_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_capture_page_tests)
+add_test(NAME ui.capture_page
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_capture_page_tests>)
+set_tests_properties(ui.capture_page PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 180)
+
+# File > Export report...: the preview dialog (pages, paper, save, failures). Offscreen: no 3D.
+add_executable(rehab_ui_report_dialog_tests report_dialog_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_report_dialog_tests PRIVATE REHAB_TEST_GUI)
+target_include_directories(rehab_ui_report_dialog_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(rehab_ui_report_dialog_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_report_dialog_tests)
+add_test(NAME ui.report_dialog COMMAND $<TARGET_FILE:rehab_ui_report_dialog_tests>)
+set_tests_properties(ui.report_dialog PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# The Sensors page and the calibration wizard on the simulated suit (setup by preset, by clicking the
+# body figure and by the list; identify; the setup remembered per patient; the wizard run to the end,
+# and a failed step repeated).
+foreach(name sensor_setup calibration_wizard)
+    add_executable(rehab_ui_${name}_tests ${name}_test.cpp
+        ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+    target_compile_definitions(rehab_ui_${name}_tests PRIVATE REHAB_TEST_GUI)
+    target_link_libraries(rehab_ui_${name}_tests PRIVATE
+        Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+    rehab_set_target_options(rehab_ui_${name}_tests)
+    add_test(NAME ui.${name}
+        COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_${name}_tests>)
+    set_tests_properties(ui.${name} PROPERTIES
+        ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 240)
+endforeach()
+
+# File > Import recording... and File > Export session data...: a bad file refused with its line,
+# a good one stored and selected, exports written (pseudonymised without the name). Offscreen.
+add_executable(rehab_ui_export_import_tests export_import_dialog_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_export_import_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_export_import_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_export_import_tests)
+add_test(NAME ui.export_import_dialogs COMMAND $<TARGET_FILE:rehab_ui_export_import_tests>)
+set_tests_properties(ui.export_import_dialogs PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# Translations on screen: the window in Simplified Chinese (the workstation's own .qm files), a
+# dialog switching language at run time, and every visible string of the main workflows checked
+# against the English sources of rehabmotion_zh_CN.ts.
+add_executable(rehab_ui_translation_tests translation_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_translation_tests PRIVATE REHAB_TEST_GUI
+    REHAB_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations"
+    REHAB_QM_DIR="${PROJECT_BINARY_DIR}/app")
+target_link_libraries(rehab_ui_translation_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test Qt6::Charts)
+add_dependencies(rehab_ui_translation_tests rehabmotion_lrelease)
+rehab_set_target_options(rehab_ui_translation_tests)
+add_test(NAME ui.translation
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_translation_tests>)
+set_tests_properties(ui.translation PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 180)
+
+# The whole workflow through the main window's widgets: patient, sensor setup, calibration wizard,
+# two recordings, finding and replaying a session, the before/after table.
+add_executable(rehab_ui_workflow_tests workflow_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_workflow_tests PRIVATE REHAB_TEST_GUI)
+target_link_libraries(rehab_ui_workflow_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+rehab_set_target_options(rehab_ui_workflow_tests)
+add_test(NAME ui.workflow
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_workflow_tests>)
+set_tests_properties(ui.workflow PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 600)

@@ -8,6 +8,7 @@
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/patient_dialog.h"
+#include "rehab/ui/patients_page.h"
 #include "rehab/ui/skeleton_view.h"
 
 #include <QAction>
@@ -161,20 +162,21 @@ TEST_F(MainWindowTest, ShowsTheAngleCurveAndLabelsSimulatedData) {
 TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
     EXPECT_FALSE(m_window->recordAction()->isEnabled()); // no patient yet
 
-    // The dialog is modal; fill it in like a user once it is up, first with a mistake.
-    bool sawError = false;
-    QTimer::singleShot(0, [&] {
-        auto* dialog = qobject_cast<ui::PatientDialog*>(QApplication::activeModalWidget());
-        ASSERT_NE(dialog, nullptr);
-        dialog->nameEdit()->setText(QStringLiteral("Ada Example"));
-        dialog->heightEdit()->setValue(1.68);
-        dialog->accept(); // no clinic id: refused, the dialog stays open with the reason
-        sawError = dialog->isVisible() && !dialog->errorLabel()->text().isEmpty();
-        dialog->clinicIdEdit()->setText(QStringLiteral("P-0001"));
-        dialog->accept();
-    });
+    // The dialog opens without blocking (the live view goes on); fill it in like a user, first
+    // with a mistake.
     m_window->newPatientAction()->trigger();
-    EXPECT_TRUE(sawError);
+    ui::PatientDialog* dialog = m_window->patientsPage()->patientDialog();
+    ASSERT_NE(dialog, nullptr);
+    ASSERT_TRUE(dialog->isVisible());
+    dialog->nameEdit()->setText(QStringLiteral("Ada Example"));
+    dialog->heightEdit()->setValue(1.68);
+    dialog->accept(); // no clinic id: refused, the dialog stays open with the reason
+    EXPECT_TRUE(dialog->isVisible());
+    EXPECT_FALSE(dialog->errorLabel()->text().isEmpty());
+    EXPECT_FALSE(dialog->fieldErrorLabel(storage::PatientField::ClinicId)->isHidden());
+    dialog->clinicIdEdit()->setText(QStringLiteral("P-0001"));
+    dialog->accept();
+    EXPECT_FALSE(dialog->isVisible());
     ASSERT_EQ(m_window->patientCombo()->count(), 1);
     EXPECT_TRUE(m_window->patientCombo()->currentText().contains(QStringLiteral("P-0001")));
     EXPECT_DOUBLE_EQ(m_controller->subjectHeightM(), 1.68);
@@ -187,10 +189,11 @@ TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
     m_window->stopAction()->trigger();
     EXPECT_FALSE(m_controller->isRecording());
 
-    QTableWidget* table = m_window->sessionTable();
+    QTableWidget* table = m_window->patientsPage()->sessionTable();
     ASSERT_EQ(table->rowCount(), 1);
-    EXPECT_EQ(table->item(0, 4)->text(), QStringLiteral("Simulated"));
-    EXPECT_TRUE(table->item(0, 5)->text().contains(QStringLiteral("elbow")));
+    EXPECT_EQ(table->item(0, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Simulated"));
+    EXPECT_TRUE(table->item(0, ui::PatientsPage::RangesColumn)->text().contains(
+        QStringLiteral("elbow")));
 
     const auto sessions = m_database->sessionsOfPatient(*m_window->currentPatientId());
     ASSERT_TRUE(sessions.has_value());

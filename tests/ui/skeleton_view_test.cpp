@@ -12,9 +12,11 @@
 #include <QImage>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolButton>
 #include <QWindow>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QRenderCaptureReply>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -268,6 +270,79 @@ TEST_F(SkeletonViewTest, RightDragOrbitsTheCamera) {
 
     EXPECT_GT(after.count, kMinBonePixels) << "the subject left the view";
     EXPECT_GT(differingPixels(before, after), 500) << "the camera did not move";
+}
+
+/// The rows from the highest to the lowest bone pixel, 0 without any.
+int boneExtentRows(const BoneMask& mask) {
+    int top = -1;
+    int bottom = -1;
+    for (int y = 0; y < mask.height; ++y) {
+        for (int x = 0; x < mask.width; ++x) {
+            if (mask.isBone[static_cast<std::size_t>(y * mask.width + x)]) {
+                top = top < 0 ? y : top;
+                bottom = y;
+                break;
+            }
+        }
+    }
+    return top < 0 ? 0 : bottom - top + 1;
+}
+
+rehab::motion::SkeletonPoints standingOnTheFloor(double heightM) {
+    // As the pipeline stands a subject: the pelvis as high above the floor as the lowest point of
+    // the neutral pose lies below it.
+    const auto body = rehab::motion::BodyModel::fromHeight(heightM).value();
+    const auto neutral = rehab::motion::forwardKinematics(body, rehab::motion::Pose::neutral());
+    double lowestZ = 0.0;
+    for (std::size_t i = 0; i < rehab::motion::kSegmentCount; ++i) {
+        lowestZ = std::min({lowestZ, neutral.originM[i].z(), neutral.distalEndM[i].z()});
+    }
+    return rehab::motion::forwardKinematics(
+        body, rehab::motion::Pose::neutral(Eigen::Vector3d(0.0, 0.0, -lowestZ)));
+}
+
+TEST_F(SkeletonViewTest, TheFigureIsAsTallAsThePatient) {
+    m_view.setCameraPreset(SkeletonView::CameraPreset::Front);
+    m_view.setSkeleton(standingOnTheFloor(1.50));
+    const int shortRows = boneExtentRows(boneMask(capture("height_150")));
+    m_view.setSkeleton(standingOnTheFloor(1.90));
+    const int tallRows = boneExtentRows(boneMask(capture("height_190")));
+    ASSERT_GT(shortRows, 100);
+    const double ratio = static_cast<double>(tallRows) / shortRows;
+    std::printf("[ height   ] %d rows at 1.50 m, %d at 1.90 m: ratio %.3f\n", shortRows, tallRows,
+                ratio);
+    // 1.90 / 1.50 = 1.267. 5 %: the camera looks from 3.5 m at a fixed 0.9 m, so perspective
+    // stretches the taller figure's top a little (about 2 % here), and each extent is counted in
+    // whole pixel rows with antialiased ends (1-2 rows of ~300).
+    EXPECT_NEAR(ratio, 1.90 / 1.50, 0.05 * 1.90 / 1.50);
+}
+
+TEST_F(SkeletonViewTest, PresetButtonsMoveTheCamera) {
+    m_view.setSkeleton(standing());
+    for (const auto preset : {SkeletonView::CameraPreset::Front, SkeletonView::CameraPreset::Side,
+                              SkeletonView::CameraPreset::Top}) {
+        QToolButton* button = m_view.presetButton(preset);
+        ASSERT_NE(button, nullptr);
+        EXPECT_FALSE(button->text().isEmpty());
+        button->click();
+        const QVector3D eye = m_view.cameraPosition() - m_view.cameraViewCenter();
+        // Scene frame: x east, y up, z south; the subject faces north (-z).
+        switch (preset) {
+        case SkeletonView::CameraPreset::Front:
+            EXPECT_LT(eye.z(), -3.0f) << "the front camera stands north of the subject";
+            break;
+        case SkeletonView::CameraPreset::Side:
+            EXPECT_GT(eye.x(), 3.0f) << "the side camera stands east, at the subject's right";
+            break;
+        case SkeletonView::CameraPreset::Top:
+            EXPECT_GT(eye.y(), 3.0f) << "the top camera looks down";
+            break;
+        case SkeletonView::CameraPreset::FrontSide:
+            break;
+        }
+    }
+    // And the figure is in the picture from above.
+    EXPECT_GT(boneMask(capture("button_top")).count, 200);
 }
 
 // Not a timed assertion (figures belong in docs, see STYLE): reports how many pose updates per

@@ -1,15 +1,21 @@
-// The scrolling joint-angle chart.
+// The joint-angle curves with their Table 1 bands.
 #include "rehab/ui/angle_chart.h"
 
 #include "rehab/motion/units.h"
 
+#include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
+#include <QEvent>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
+#include <QPointer>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 namespace rehab::ui {
 
@@ -72,98 +78,361 @@ QString angleChannelLabel(motion::AngleChannel channel) {
     return {};
 }
 
+namespace {
+
+constexpr double kMinWindowS = 1.0;
+constexpr double kMaxWindowS = 120.0;
+// How much of a curve's colour its band keeps: light enough that the curve reads over it.
+constexpr int kBandAlpha = 45;
+
+void hideFromLegend(QChart* chart, QAbstractSeries* series) {
+    for (QLegendMarker* marker : chart->legend()->markers(series)) {
+        marker->setVisible(false);
+    }
+}
+
+} // namespace
+
+AngleChannelPicker::AngleChannelPicker(QWidget* parent)
+    : QListWidget(parent) {
+    setObjectName(QStringLiteral("angleChannelPicker"));
+    for (const auto& info : motion::angleChannelTable()) {
+        auto* item = new QListWidgetItem(this);
+        item->setData(Qt::UserRole, static_cast<int>(info.channel));
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+        item->setCheckState(Qt::Unchecked);
+    }
+    retranslate();
+    connect(this, &QListWidget::itemChanged, this, [this] {
+        if (!m_updating) {
+            Q_EMIT selectionChanged();
+        }
+    });
+}
+
+void AngleChannelPicker::retranslate() {
+    m_updating = true;
+    setToolTip(tr("Tick the joint angles to draw; several at once"));
+    for (int row = 0; row < count(); ++row) {
+        QListWidgetItem* it = item(row);
+        it->setText(
+            angleChannelLabel(static_cast<motion::AngleChannel>(it->data(Qt::UserRole).toInt())));
+    }
+    m_updating = false;
+}
+
+void AngleChannelPicker::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QListWidget::changeEvent(event);
+}
+
+std::vector<motion::AngleChannel> AngleChannelPicker::checkedChannels() const {
+    std::vector<motion::AngleChannel> out;
+    for (int row = 0; row < count(); ++row) {
+        if (item(row)->checkState() == Qt::Checked) {
+            out.push_back(static_cast<motion::AngleChannel>(item(row)->data(Qt::UserRole).toInt()));
+        }
+    }
+    return out;
+}
+
+void AngleChannelPicker::setCheckedChannels(const std::vector<motion::AngleChannel>& channels) {
+    m_updating = true;
+    for (int row = 0; row < count(); ++row) {
+        const auto channel =
+            static_cast<motion::AngleChannel>(item(row)->data(Qt::UserRole).toInt());
+        const bool on = std::find(channels.begin(), channels.end(), channel) != channels.end();
+        item(row)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+    }
+    m_updating = false;
+    Q_EMIT selectionChanged();
+}
+
+void AngleChannelPicker::setMeasurable(
+    const std::array<bool, motion::kAngleChannelCount>& measurable) {
+    m_updating = true;
+    for (int row = 0; row < count(); ++row) {
+        QListWidgetItem* it = item(row);
+        const auto channel = static_cast<motion::AngleChannel>(it->data(Qt::UserRole).toInt());
+        const bool ok = measurable[motion::index(channel)];
+        it->setFlags(ok ? (Qt::ItemIsEnabled | Qt::ItemIsUserCheckable) : Qt::NoItemFlags);
+        if (!ok) {
+            it->setCheckState(Qt::Unchecked);
+        }
+    }
+    m_updating = false;
+    Q_EMIT selectionChanged();
+}
+
+QColor AngleChart::curveColor(std::size_t i) {
+    // Distinct on white and for the common colour-vision deficiencies (Okabe-Ito palette).
+    static const std::array<QColor, 7> kColors = {
+        QColor(0, 114, 178),  QColor(213, 94, 0),  QColor(0, 158, 115), QColor(204, 121, 167),
+        QColor(86, 180, 233), QColor(230, 159, 0), QColor(0, 0, 0)};
+    return kColors[i % kColors.size()];
+}
+
 AngleChart::AngleChart(QWidget* parent)
     : QWidget(parent)
     , m_chart(new QChart)
-    , m_series(new QLineSeries)
-    , m_lowerLimit(new QLineSeries)
-    , m_upperLimit(new QLineSeries)
+    , m_cursor(new QLineSeries)
     , m_timeAxis(new QValueAxis)
     , m_angleAxis(new QValueAxis) {
-    m_chart->legend()->hide();
     m_chart->setMargins(QMargins(4, 4, 4, 4));
-    m_series->setPen(QPen(QColor(31, 95, 139), 2.0));
-    for (QLineSeries* limit : {m_lowerLimit, m_upperLimit}) {
-        QPen pen(QColor(200, 60, 60), 1.0, Qt::DashLine);
-        limit->setPen(pen);
-    }
-    m_chart->addSeries(m_lowerLimit);
-    m_chart->addSeries(m_upperLimit);
-    m_chart->addSeries(m_series);
+    m_chart->legend()->setAlignment(Qt::AlignBottom);
 
     // Ticks on round numbers whatever the visible range: every second, every 30 degrees.
-    m_timeAxis->setTitleText(tr("Time (s)"));
     m_timeAxis->setLabelFormat(QStringLiteral("%.0f"));
     m_timeAxis->setTickType(QValueAxis::TicksDynamic);
     m_timeAxis->setTickAnchor(0.0);
     m_timeAxis->setTickInterval(1.0);
-    m_angleAxis->setTitleText(tr("Angle (deg)"));
     m_angleAxis->setLabelFormat(QStringLiteral("%.0f"));
     m_angleAxis->setTickType(QValueAxis::TicksDynamic);
     m_angleAxis->setTickAnchor(0.0);
     m_angleAxis->setTickInterval(30.0);
     m_chart->addAxis(m_timeAxis, Qt::AlignBottom);
     m_chart->addAxis(m_angleAxis, Qt::AlignLeft);
-    for (QLineSeries* series : {m_series, m_lowerLimit, m_upperLimit}) {
-        series->attachAxis(m_timeAxis);
-        series->attachAxis(m_angleAxis);
-    }
     m_timeAxis->setRange(0.0, m_windowS);
 
+    // Always visible (a legend marker follows its series' visibility): no cursor is no points.
+    m_cursor->setPen(QPen(QColor(60, 60, 60), 1.5));
+    m_chart->addSeries(m_cursor);
+    m_cursor->attachAxis(m_timeAxis);
+    m_cursor->attachAxis(m_angleAxis);
+    hideFromLegend(m_chart, m_cursor);
+
     m_view = new QChartView(m_chart, this);
+    m_view->setObjectName(QStringLiteral("angleChartView"));
     m_view->setRenderHint(QPainter::Antialiasing);
     m_view->setMinimumHeight(180);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view);
-    setChannel(m_channel);
+    setChannels({motion::AngleChannel::ElbowRFlexion});
 }
 
+AngleChart::~AngleChart() = default;
+
 void AngleChart::setChannel(motion::AngleChannel channel) {
-    m_channel = channel;
-    const auto& info = motion::angleChannelInfo(channel);
-    m_chart->setTitle(tr("%1 (Table 1 limits dashed)").arg(angleChannelLabel(channel)));
-    const double minDeg = motion::radToDeg(info.limitMinRad);
-    const double maxDeg = motion::radToDeg(info.limitMaxRad);
-    // Leave room below and above the normal range so excursions past the limits stay visible.
-    const double marginDeg = std::max(10.0, 0.15 * (maxDeg - minDeg));
-    m_angleAxis->setRange(minDeg - 2.0 * marginDeg, maxDeg + marginDeg);
+    setChannels({channel});
+}
+
+std::vector<motion::AngleChannel> AngleChart::channels() const {
+    std::vector<motion::AngleChannel> out;
+    for (const Curve& curve : m_channels) {
+        out.push_back(curve.channel);
+    }
+    return out;
+}
+
+void AngleChart::setChannels(const std::vector<motion::AngleChannel>& channels) {
+    if (channels.empty()) {
+        return;
+    }
+    for (Curve& curve : m_channels) {
+        // Whether an area series deletes its boundary lines is Qt's business: guard them.
+        const QPointer<QLineSeries> lower(curve.bandLower);
+        const QPointer<QLineSeries> upper(curve.bandUpper);
+        for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(curve.band),
+                                        static_cast<QAbstractSeries*>(curve.series)}) {
+            m_chart->removeSeries(series);
+            delete series;
+        }
+        delete lower.data();
+        delete upper.data();
+    }
+    m_channels.clear();
+    for (const motion::AngleChannel channel : channels) {
+        m_channels.push_back(Curve{channel, {}, nullptr, nullptr, nullptr, nullptr});
+    }
+    rebuildSeries();
+    updateAngleRange();
+    retranslate();
     clear();
 }
 
+void AngleChart::rebuildSeries() {
+    // Bands first so that every curve is drawn over every band, then the cursor on top of all.
+    m_chart->removeSeries(m_cursor);
+    for (std::size_t i = 0; i < m_channels.size(); ++i) {
+        Curve& curve = m_channels[i];
+        const QColor color = curveColor(i);
+        curve.bandLower = new QLineSeries(this);
+        curve.bandUpper = new QLineSeries(this);
+        curve.band = new QAreaSeries(curve.bandUpper, curve.bandLower);
+        QColor tint = color;
+        tint.setAlpha(kBandAlpha);
+        curve.band->setBrush(tint);
+        QColor edge = color;
+        edge.setAlpha(2 * kBandAlpha);
+        curve.band->setPen(QPen(edge, 1.0, Qt::DashLine));
+        m_chart->addSeries(curve.band);
+        curve.band->attachAxis(m_timeAxis);
+        curve.band->attachAxis(m_angleAxis);
+        hideFromLegend(m_chart, curve.band);
+    }
+    for (std::size_t i = 0; i < m_channels.size(); ++i) {
+        Curve& curve = m_channels[i];
+        curve.series = new QLineSeries;
+        curve.series->setPen(QPen(curveColor(i), 2.0));
+        m_chart->addSeries(curve.series);
+        curve.series->attachAxis(m_timeAxis);
+        curve.series->attachAxis(m_angleAxis);
+    }
+    m_chart->addSeries(m_cursor);
+    m_cursor->attachAxis(m_timeAxis);
+    m_cursor->attachAxis(m_angleAxis);
+    hideFromLegend(m_chart, m_cursor);
+    m_chart->legend()->setVisible(m_channels.size() > 1);
+}
+
+void AngleChart::retranslate() {
+    m_timeAxis->setTitleText(tr("Time (s)"));
+    m_angleAxis->setTitleText(tr("Angle (deg)"));
+    if (m_channels.size() == 1) {
+        m_chart->setTitle(tr("%1 (Table 1 normal range shaded)")
+                              .arg(angleChannelLabel(m_channels.front().channel)));
+    } else {
+        m_chart->setTitle(tr("Joint angles (Table 1 normal ranges shaded)"));
+    }
+    for (Curve& curve : m_channels) {
+        curve.series->setName(angleChannelLabel(curve.channel));
+    }
+}
+
+void AngleChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void AngleChart::updateAngleRange() {
+    double lowDeg = 0.0;
+    double highDeg = 0.0;
+    bool first = true;
+    for (const Curve& curve : m_channels) {
+        const auto& info = motion::angleChannelInfo(curve.channel);
+        const double minDeg = motion::radToDeg(info.limitMinRad);
+        const double maxDeg = motion::radToDeg(info.limitMaxRad);
+        // Leave room below and above the normal range so excursions past the limits stay
+        // visible.
+        const double marginDeg = std::max(10.0, 0.15 * (maxDeg - minDeg));
+        lowDeg = first ? minDeg - 2.0 * marginDeg : std::min(lowDeg, minDeg - 2.0 * marginDeg);
+        highDeg = first ? maxDeg + marginDeg : std::max(highDeg, maxDeg + marginDeg);
+        first = false;
+    }
+    m_angleAxis->setRange(lowDeg, highDeg);
+}
+
+void AngleChart::setWindowS(double windowS) {
+    m_windowS = std::clamp(windowS, kMinWindowS, kMaxWindowS);
+}
+
 void AngleChart::clear() {
-    m_points.clear();
-    m_series->clear();
-    updateLimitLines();
+    for (Curve& curve : m_channels) {
+        curve.points.clear();
+        curve.series->clear();
+    }
+    m_timeAxis->setRange(0.0, m_windowS);
+    updateBands();
+    updateCursor();
 }
 
 void AngleChart::appendSamples(const std::vector<session::AngleSample>& samples) {
     if (samples.empty()) {
         return;
     }
-    const std::size_t channelIndex = motion::index(m_channel);
-    for (const auto& sample : samples) {
-        m_points.append(QPointF(sample.timeS, motion::radToDeg(sample.anglesRad[channelIndex])));
-    }
-    const double newestS = m_points.back().x();
+    const double newestS = samples.back().timeS;
     const double oldestVisibleS = newestS - m_windowS;
-    const auto firstKept = std::find_if(m_points.begin(), m_points.end(),
-                                        [&](const QPointF& p) { return p.x() >= oldestVisibleS; });
-    m_points.erase(m_points.begin(), firstKept);
-    // One replace() per display frame is far cheaper than appending point by point.
-    m_series->replace(m_points);
+    for (Curve& curve : m_channels) {
+        const std::size_t channelIndex = motion::index(curve.channel);
+        for (const auto& sample : samples) {
+            const double v = sample.anglesRad[channelIndex];
+            // An angle the setup does not measure (NaN) leaves no point: Qt Charts cannot draw
+            // NaN.
+            if (std::isfinite(v)) {
+                curve.points.append(QPointF(sample.timeS, motion::radToDeg(v)));
+            }
+        }
+        const auto firstKept =
+            std::find_if(curve.points.begin(), curve.points.end(),
+                         [&](const QPointF& p) { return p.x() >= oldestVisibleS; });
+        curve.points.erase(curve.points.begin(), firstKept);
+        // One replace() per display frame is far cheaper than appending point by point.
+        curve.series->replace(curve.points);
+    }
     m_timeAxis->setRange(std::max(0.0, oldestVisibleS), std::max(m_windowS, newestS));
-    updateLimitLines();
+    updateBands();
+    updateCursor();
 }
 
-void AngleChart::updateLimitLines() {
-    const auto& info = motion::angleChannelInfo(m_channel);
-    const double minDeg = motion::radToDeg(info.limitMinRad);
-    const double maxDeg = motion::radToDeg(info.limitMaxRad);
+void AngleChart::showSamples(const std::vector<session::AngleSample>& samples, double fromS,
+                             double toS) {
+    for (Curve& curve : m_channels) {
+        const std::size_t channelIndex = motion::index(curve.channel);
+        curve.points.clear();
+        curve.points.reserve(static_cast<qsizetype>(samples.size()));
+        for (const auto& sample : samples) {
+            const double v = sample.anglesRad[channelIndex];
+            if (std::isfinite(v)) {
+                curve.points.append(QPointF(sample.timeS, motion::radToDeg(v)));
+            }
+        }
+        curve.series->replace(curve.points);
+    }
+    m_timeAxis->setRange(fromS, toS > fromS ? toS : fromS + 1.0);
+    updateBands();
+    updateCursor();
+}
+
+void AngleChart::setCursorTimeS(std::optional<double> timeS) {
+    m_cursorS = timeS;
+    updateCursor();
+}
+
+void AngleChart::updateCursor() {
+    if (!m_cursorS) {
+        m_cursor->clear();
+        return;
+    }
+    m_cursor->replace(
+        QList<QPointF>{{*m_cursorS, m_angleAxis->min()}, {*m_cursorS, m_angleAxis->max()}});
+}
+
+void AngleChart::updateBands() {
     const double t0 = m_timeAxis->min();
     const double t1 = m_timeAxis->max();
-    m_lowerLimit->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});
-    m_upperLimit->replace(QList<QPointF>{{t0, maxDeg}, {t1, maxDeg}});
+    for (Curve& curve : m_channels) {
+        const auto& info = motion::angleChannelInfo(curve.channel);
+        const double minDeg = motion::radToDeg(info.limitMinRad);
+        const double maxDeg = motion::radToDeg(info.limitMaxRad);
+        curve.bandLower->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});
+        curve.bandUpper->replace(QList<QPointF>{{t0, maxDeg}, {t1, maxDeg}});
+    }
+}
+
+qsizetype AngleChart::pointCount() const {
+    return m_channels.empty() ? 0 : m_channels.front().points.size();
+}
+
+QList<QPointF> AngleChart::points(motion::AngleChannel channel) const {
+    for (const Curve& curve : m_channels) {
+        if (curve.channel == channel) {
+            return curve.points;
+        }
+    }
+    return {};
+}
+
+double AngleChart::visibleFromS() const {
+    return m_timeAxis->min();
+}
+
+double AngleChart::visibleToS() const {
+    return m_timeAxis->max();
 }
 
 } // namespace rehab::ui

@@ -1,74 +1,74 @@
-// The workstation's main window.
+// The workstation's main window: the shell around the pages.
 #include "rehab/ui/main_window.h"
 
 #include "rehab/motion/units.h"
 #include "rehab/reporting/range_summary_csv.h"
+#include "rehab/ui/about_dialog.h"
 #include "rehab/ui/angle_chart.h"
+#include "rehab/ui/capture_page.h"
+#include "rehab/ui/comparison_page.h"
+#include "rehab/ui/export_dialog.h"
+#include "rehab/ui/import_dialog.h"
 #include "rehab/ui/mag_calibration_dialog.h"
 #include "rehab/ui/node_panel.h"
 #include "rehab/ui/patient_dialog.h"
+#include "rehab/ui/patients_page.h"
+#include "rehab/ui/report_dialog.h"
+#include "rehab/ui/replay_page.h"
+#include "rehab/ui/sensor_setup_page.h"
+#include "rehab/ui/settings_dialog.h"
 #include "rehab/ui/skeleton_view.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
-#include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <Qt3DRender/QRenderCaptureReply>
 #include <algorithm>
+#include <cstdio>
+#include <memory>
 
 namespace rehab::ui {
 namespace {
 
-constexpr int kDisplayIntervalMs = 33; // about 30 frames per second
-
-QString kindLabel(storage::SessionKind kind) {
-    switch (kind) {
-    case storage::SessionKind::Baseline:
-        return MainWindow::tr("Baseline");
-    case storage::SessionKind::PreTreatment:
-        return MainWindow::tr("Pre-treatment");
-    case storage::SessionKind::PostTreatment:
-        return MainWindow::tr("Post-treatment");
-    case storage::SessionKind::FollowUp:
-        return MainWindow::tr("Follow-up");
-    }
-    return {};
-}
-
-/// The three largest ranges of a session, e.g. "elbow_r_flexion 2-118°".
-QString headlineRanges(const storage::SessionRecord& session) {
-    std::vector<motion::RangeSummary> measured;
-    std::copy_if(session.ranges.begin(), session.ranges.end(), std::back_inserter(measured),
-                 [](const motion::RangeSummary& r) { return r.sampleCount > 0; });
-    std::sort(measured.begin(), measured.end(),
-              [](const auto& a, const auto& b) { return a.rangeRad() > b.rangeRad(); });
-    QStringList parts;
-    for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
-        parts << QStringLiteral("%1 %2–%3°")
-                     .arg(angleChannelLabel(measured[i].channel))
-                     .arg(motion::radToDeg(measured[i].minRad), 0, 'f', 0)
-                     .arg(motion::radToDeg(measured[i].maxRad), 0, 'f', 0);
-    }
-    return parts.join(QStringLiteral(", "));
-}
+/// Bumped when the docks or toolbars change so much that an old saved layout no longer fits;
+/// restoreState() then ignores the old one.
+constexpr int kLayoutVersion = 1;
 
 } // namespace
 
 MainWindow::MainWindow(session::SessionController& controller, storage::Database& database,
                        QWidget* parent)
+    : MainWindow(controller, database, static_cast<session::AppSettings*>(nullptr), parent) {}
+
+MainWindow::MainWindow(session::SessionController& controller, storage::Database& database,
+                       session::AppSettings& settings, QWidget* parent)
+    : MainWindow(controller, database, &settings, parent) {}
+
+MainWindow::MainWindow(session::SessionController& controller, storage::Database& database,
+                       session::AppSettings* settings, QWidget* parent)
     : QMainWindow(parent)
-    , m_controller(controller)
-    , m_database(database) {
+    , m_ownedSettings(settings ? nullptr : std::make_unique<session::AppSettings>())
+    , m_settings(settings ? settings : m_ownedSettings.get())
+    , m_rememberLayout(settings != nullptr)
+    , m_context(controller, database) {
+    m_context.setSettings(m_settings);
+    if (const QString clinician = m_settings->clinicianName(); !clinician.isEmpty()) {
+        database.setClinician(clinician);
+    }
     setWindowTitle(tr("RehabMotion"));
     setWindowIcon(QIcon(QStringLiteral(":/rehab/icons/rehabmotion.svg")));
     buildActions();
@@ -76,151 +76,216 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
     reloadPatients();
     updateActions();
 
-    connect(&m_controller, &session::SessionController::errorOccurred, this,
-            &MainWindow::showError);
-    connect(&m_controller, &session::SessionController::recordingChanged, this,
+    connect(&controller, &session::SessionController::errorOccurred, this, &MainWindow::showError);
+    connect(&controller, &session::SessionController::recordingChanged, this,
             &MainWindow::updateActions);
-    // A failed write (full disk, read-only file, lost server) ends the recording; stopRecording()
-    // says what was kept.
-    connect(&m_controller, &session::SessionController::recordingFailed, this,
-            &MainWindow::stopRecording);
-    m_displayTimer.setInterval(kDisplayIntervalMs);
-    connect(&m_displayTimer, &QTimer::timeout, this, &MainWindow::refreshDisplay);
-    m_displayTimer.start();
+    connect(&controller, &session::SessionController::recordingChanged, this,
+            &MainWindow::updateRecordingStatus);
+    connect(&controller, &session::SessionController::pausedChanged, this,
+            &MainWindow::updateRecordingStatus);
+    connect(&m_context, &WorkstationContext::errorRaised, this, &MainWindow::showError);
+    connect(&m_context, &WorkstationContext::statusMessage, this,
+            [this](const QString& message, int timeoutMs) {
+                statusBar()->showMessage(message, timeoutMs);
+            });
+    connect(&m_context, &WorkstationContext::pageRequested, this,
+            [this](WorkstationPage page) { showPage(page); });
+    connect(&m_context, &WorkstationContext::patientsChanged, this, [this] { reloadPatients(); });
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this, [this] {
+        // Another page chose the patient: follow it in the toolbar.
+        const auto id = m_context.currentPatientId();
+        const int index = id ? m_patientCombo->findData(QVariant::fromValue<qlonglong>(*id)) : -1;
+        if (index != m_patientCombo->currentIndex()) {
+            const QSignalBlocker blocker(m_patientCombo);
+            m_patientCombo->setCurrentIndex(index);
+        }
+        updateActions();
+    });
     resize(1280, 800);
+    restoreLayout();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildActions() {
     m_newPatientAction = new QAction(tr("&New patient..."), this);
+    m_newPatientAction->setObjectName(QStringLiteral("newPatientAction"));
     m_newPatientAction->setShortcut(QKeySequence::New);
     m_newPatientAction->setToolTip(tr("Create a patient record"));
     connect(m_newPatientAction, &QAction::triggered, this, &MainWindow::createPatient);
 
-    m_recordAction = new QAction(tr("&Record"), this);
-    m_recordAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    m_recordAction->setToolTip(tr("Start recording a session for the selected patient (Ctrl+R)"));
-    connect(m_recordAction, &QAction::triggered, this, &MainWindow::startRecording);
-
-    m_stopAction = new QAction(tr("&Stop"), this);
-    m_stopAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-    m_stopAction->setToolTip(tr("Stop recording and save the session (Ctrl+T)"));
-    connect(m_stopAction, &QAction::triggered, this, &MainWindow::stopRecording);
-
     m_exportAction = new QAction(tr("&Export session summary (CSV)..."), this);
+    m_exportAction->setObjectName(QStringLiteral("exportSummaryAction"));
     m_exportAction->setToolTip(tr("Write the ranges of the selected session to a CSV file"));
     connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportSelectedSession);
 
+    m_settingsAction = new QAction(tr("&Settings..."), this);
+    m_settingsAction->setObjectName(QStringLiteral("settingsAction"));
+    m_settingsAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    m_settingsAction->setMenuRole(QAction::PreferencesRole);
+    m_settingsAction->setToolTip(
+        tr("Language, units, database, sampling rate, clinic and report details"));
+    connect(m_settingsAction, &QAction::triggered, this, &MainWindow::openSettings);
+
     auto* quitAction = new QAction(tr("&Quit"), this);
+    quitAction->setObjectName(QStringLiteral("quitAction"));
     quitAction->setShortcut(QKeySequence::Quit);
+    quitAction->setToolTip(tr("Close RehabMotion"));
     connect(quitAction, &QAction::triggered, this, &QWidget::close);
 
-    auto* aboutAction = new QAction(tr("&About RehabMotion"), this);
-    connect(aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+    m_shortcutsAction = new QAction(tr("&Keyboard shortcuts"), this);
+    m_shortcutsAction->setObjectName(QStringLiteral("shortcutsAction"));
+    m_shortcutsAction->setShortcut(QKeySequence(Qt::Key_F1));
+    m_shortcutsAction->setToolTip(tr("List the keyboard shortcuts"));
+    connect(m_shortcutsAction, &QAction::triggered, this, &MainWindow::showKeyboardShortcuts);
 
-    QMenu* fileMenu = menuBar()->addMenu(tr("&File"));
-    fileMenu->addAction(m_newPatientAction);
-    fileMenu->addAction(m_exportAction);
-    fileMenu->addSeparator();
-    fileMenu->addAction(quitAction);
-    QMenu* sessionMenu = menuBar()->addMenu(tr("&Session"));
-    sessionMenu->addAction(m_recordAction);
-    sessionMenu->addAction(m_stopAction);
+    m_aboutAction = new QAction(tr("&About RehabMotion"), this);
+    m_aboutAction->setObjectName(QStringLiteral("aboutAction"));
+    m_aboutAction->setMenuRole(QAction::AboutRole);
+    m_aboutAction->setToolTip(tr("Version, licences and the method"));
+    connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+
+    m_fileMenu = menuBar()->addMenu(tr("&File"));
+    m_fileMenu->addAction(m_newPatientAction);
+    m_fileMenu->addAction(m_exportAction);
+    // FILE MENU: export, report and import actions are added here.
+    auto* exportDataAction = m_fileMenu->addAction(tr("Export session &data..."));
+    exportDataAction->setObjectName(QStringLiteral("exportSessionDataAction"));
+    exportDataAction->setToolTip(
+        tr("Write the selected session as CSV, raw CSV, BVH, C3D or OpenSim files"));
+    connect(exportDataAction, &QAction::triggered, this, [this] {
+        if (const auto session = m_context.selectedSessionId()) {
+            (new ExportDialog(m_context, *session, this))->show(); // non-modal: capture goes on
+        } else {
+            m_context.showError(tr("Choose a session on the Patients page first."));
+        }
+    });
+    auto* importAction = m_fileMenu->addAction(tr("&Import recording..."));
+    importAction->setObjectName(QStringLiteral("importRecordingAction"));
+    importAction->setToolTip(tr("Import a raw recording CSV as a new session of the patient"));
+    connect(importAction, &QAction::triggered, this, [this] {
+        if (const auto patient = m_context.currentPatientId()) {
+            (new ImportDialog(m_context, *patient, this))->show(); // non-modal: capture goes on
+        } else {
+            m_context.showError(tr("Choose or create a patient first."));
+        }
+    });
+    const auto updateDataActions = [this, exportDataAction, importAction] {
+        exportDataAction->setEnabled(m_context.selectedSessionId().has_value());
+        importAction->setEnabled(m_context.currentPatientId().has_value());
+    };
+    connect(&m_context, &WorkstationContext::selectedSessionChanged, this, updateDataActions);
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this, updateDataActions);
+    updateDataActions();
+    m_reportAction = m_fileMenu->addAction(tr("Export &report..."));
+    m_reportAction->setObjectName(QStringLiteral("exportReportAction"));
+    m_reportAction->setToolTip(
+        tr("Preview and save the PDF report of the selected session, or of the comparison shown"));
+    connect(m_reportAction, &QAction::triggered, this, &MainWindow::exportReport);
+    m_fileMenu->addSeparator();
+    m_fileMenu->addAction(m_settingsAction);
+    m_fileMenu->addSeparator();
+    m_fileMenu->addAction(quitAction);
+    // Filled by buildLayout() with the capture page's actions.
+    m_sessionMenu = menuBar()->addMenu(tr("&Session"));
     // Filled by buildLayout() with the docks' toggle actions.
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
-    helpMenu->addAction(aboutAction);
+    m_helpMenu = menuBar()->addMenu(tr("&Help"));
+    m_helpMenu->addAction(m_shortcutsAction);
+    m_helpMenu->addAction(m_aboutAction);
+}
+
+void MainWindow::addPage(QWidget* page, WorkstationPage id, const QString& title) {
+    const int index = m_pages->addTab(page, title);
+    // What each page is for, on its tab.
+    switch (id) {
+    case WorkstationPage::Patients:
+        m_pages->setTabToolTip(index, tr("Find, create and edit patients and see their sessions"));
+        break;
+    case WorkstationPage::Sensors:
+        m_pages->setTabToolTip(index, tr("Assign the sensor nodes to body segments"));
+        break;
+    case WorkstationPage::Capture:
+        m_pages->setTabToolTip(index, tr("Calibrate, watch and record the patient moving"));
+        break;
+    case WorkstationPage::Replay:
+        m_pages->setTabToolTip(index, tr("Play a recorded session back"));
+        break;
+    case WorkstationPage::Compare:
+        m_pages->setTabToolTip(index, tr("Compare two sessions of the patient"));
+        break;
+    }
+    m_pageIds.emplace_back(id, page);
+}
+
+bool MainWindow::showPage(WorkstationPage page) {
+    for (const auto& [id, widget] : m_pageIds) {
+        if (id == page) {
+            m_pages->setCurrentWidget(widget);
+            return true;
+        }
+    }
+    return false;
 }
 
 void MainWindow::buildLayout() {
+    m_capturePage = new CapturePage(m_context, this);
+
     QToolBar* toolBar = addToolBar(tr("Session"));
     toolBar->setObjectName(QStringLiteral("sessionToolBar"));
     toolBar->setMovable(false);
     toolBar->addWidget(new QLabel(tr("Patient: "), toolBar));
     m_patientCombo = new QComboBox(toolBar);
+    m_patientCombo->setObjectName(QStringLiteral("patientCombo"));
     m_patientCombo->setMinimumContentsLength(18);
     m_patientCombo->setToolTip(tr("The patient whose session is recorded"));
-    connect(m_patientCombo, &QComboBox::currentIndexChanged, this, &MainWindow::onPatientChanged);
+    connect(m_patientCombo, &QComboBox::currentIndexChanged, this,
+            &MainWindow::onPatientComboChanged);
     toolBar->addWidget(m_patientCombo);
     toolBar->addAction(m_newPatientAction);
     toolBar->addSeparator();
-    toolBar->addWidget(new QLabel(tr("Session kind: "), toolBar));
-    m_kindCombo = new QComboBox(toolBar);
-    for (auto kind : {storage::SessionKind::Baseline, storage::SessionKind::PreTreatment,
-                      storage::SessionKind::PostTreatment, storage::SessionKind::FollowUp}) {
-        m_kindCombo->addItem(kindLabel(kind), static_cast<int>(kind));
-    }
-    toolBar->addWidget(m_kindCombo);
-    toolBar->addSeparator();
-    toolBar->addAction(m_recordAction);
-    toolBar->addAction(m_stopAction);
-    m_recordingLabel = new QLabel(toolBar);
-    m_recordingLabel->setMinimumWidth(110);
-    toolBar->addWidget(m_recordingLabel);
+    toolBar->addAction(m_capturePage->recordAction());
+    toolBar->addAction(m_capturePage->stopAction());
+    toolBar->addAction(m_capturePage->pauseAction());
+    toolBar->addAction(m_capturePage->markerAction());
+    // TOOLBAR: further recording actions (pause, marker) are added here.
+    toolBar->addWidget(m_capturePage->recordingLabel());
+    m_sessionMenu->addAction(m_capturePage->recordAction());
+    m_sessionMenu->addAction(m_capturePage->stopAction());
+    m_sessionMenu->addAction(m_capturePage->pauseAction());
+    m_sessionMenu->addAction(m_capturePage->markerAction());
+    // SESSION MENU: further recording actions are added here.
 
-    m_skeletonView = new SkeletonView(this);
-    m_skeletonView->setMinimumSize(480, 360);
+    // The patients page lists the current patient's sessions (and exports act on its choice).
+    m_patientsPage = new PatientsPage(m_context, this);
 
-    m_angleCombo = new QComboBox(this);
-    for (const auto& info : motion::angleChannelTable()) {
-        m_angleCombo->addItem(angleChannelLabel(info.channel), static_cast<int>(info.channel));
-    }
-    m_angleCombo->setCurrentIndex(
-        m_angleCombo->findData(static_cast<int>(motion::AngleChannel::ElbowRFlexion)));
-    m_angleCombo->setToolTip(tr("The joint angle drawn in the chart"));
-    m_angleChart = new AngleChart(this);
-    m_angleChart->setChannel(motion::AngleChannel::ElbowRFlexion);
-    connect(m_angleCombo, &QComboBox::currentIndexChanged, this, [this] {
-        m_angleChart->setChannel(
-            static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt()));
-        // Redraw the new channel from the samples the ring buffer still holds.
-        m_angleCursor = 0;
-    });
-    m_angleValueLabel = new QLabel(this);
-    m_angleValueLabel->setStyleSheet(QStringLiteral("font-size: 16pt; font-weight: bold;"));
-
-    auto* angleRow = new QHBoxLayout;
-    angleRow->addWidget(new QLabel(tr("Joint angle:"), this));
-    angleRow->addWidget(m_angleCombo, 1);
-    angleRow->addWidget(m_angleValueLabel);
-
-    m_sessionTable = new QTableWidget(0, 6, this);
-    m_sessionTable->setHorizontalHeaderLabels(
-        {tr("Date"), tr("Kind"), tr("Exercise"), tr("Duration"), tr("Data"), tr("Largest ranges")});
-    m_sessionTable->horizontalHeader()->setStretchLastSection(true);
-    m_sessionTable->verticalHeader()->hide();
-    m_sessionTable->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_sessionTable->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_sessionTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    connect(m_sessionTable, &QTableWidget::itemSelectionChanged, this, &MainWindow::updateActions);
-
-    auto* rightPanel = new QWidget(this);
-    auto* rightLayout = new QVBoxLayout(rightPanel);
-    rightLayout->addLayout(angleRow);
-    rightLayout->addWidget(m_angleChart, 3);
-    rightLayout->addWidget(new QLabel(tr("Sessions of this patient"), rightPanel));
-    rightLayout->addWidget(m_sessionTable, 2);
-
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
-    splitter->addWidget(m_skeletonView);
-    splitter->addWidget(rightPanel);
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 2);
+    m_pages = new QTabWidget(this);
+    m_pages->setObjectName(QStringLiteral("pages"));
+    m_pages->setDocumentMode(true);
+    // PAGES: in the order a session goes: patients, sensors, capture, replay, compare.
+    addPage(m_patientsPage, WorkstationPage::Patients, tr("Patients"));
+    m_sensorSetupPage = new SensorSetupPage(m_context, this);
+    addPage(m_sensorSetupPage, WorkstationPage::Sensors, tr("Sensors"));
+    addPage(m_capturePage, WorkstationPage::Capture, tr("Capture"));
+    m_replayPage = new ReplayPage(m_context, this);
+    addPage(m_replayPage, WorkstationPage::Replay, tr("Replay"));
+    m_comparisonPage = new ComparisonPage(m_context, this);
+    addPage(m_comparisonPage, WorkstationPage::Compare, tr("Compare"));
 
     // The sensor source, always in view above the work area. Simulated data must never pass for a
     // patient's measurement, so a simulated source gets a banner that cannot be missed.
+    const acquisition::SensorSource& source = m_context.controller().source();
     m_sourceLabel = new QLabel(this);
     m_sourceLabel->setObjectName(QStringLiteral("sourceBanner"));
-    if (m_controller.source().isSimulated()) {
+    if (source.isSimulated()) {
         m_sourceLabel->setText(tr("SIMULATED DATA: %1. Nothing shown here is a measurement of a "
                                   "patient.")
-                                   .arg(m_controller.source().description()));
+                                   .arg(source.description()));
         m_sourceLabel->setStyleSheet(QStringLiteral(
             "QLabel { background: #fff3cd; color: #6b4200; border-bottom: 1px solid #e0b000;"
             " padding: 4px 8px; font-weight: bold; }"));
     } else {
-        m_sourceLabel->setText(tr("Sensor source: %1").arg(m_controller.source().description()));
+        m_sourceLabel->setText(tr("Sensor source: %1").arg(source.description()));
         m_sourceLabel->setStyleSheet(QStringLiteral("QLabel { padding: 4px 8px; }"));
     }
     auto* central = new QWidget(this);
@@ -228,16 +293,17 @@ void MainWindow::buildLayout() {
     centralLayout->setContentsMargins(0, 0, 0, 0);
     centralLayout->setSpacing(0);
     centralLayout->addWidget(m_sourceLabel);
-    centralLayout->addWidget(splitter, 1);
+    centralLayout->addWidget(m_pages, 1);
     setCentralWidget(central);
+    showPage(WorkstationPage::Capture);
 
-    const acquisition::SensorSource& source = m_controller.source();
     m_nodePanel = new NodePanel(
-        source, m_database,
+        source, m_context.database(),
         [&source](const acquisition::NodeDescriptor& node) {
             return session::SessionController::nodeKeyOf(source, node.nodeId);
         },
         this);
+    m_nodePanel->setObjectName(QStringLiteral("sensorsDock"));
     addDockWidget(Qt::RightDockWidgetArea, m_nodePanel);
     QAction* sensorsToggle = m_nodePanel->toggleViewAction();
     sensorsToggle->setText(tr("&Sensors"));
@@ -245,14 +311,183 @@ void MainWindow::buildLayout() {
     m_viewMenu->addAction(sensorsToggle);
     connect(m_nodePanel, &NodePanel::magCalibrationRequested, this,
             &MainWindow::openMagCalibration);
+    connect(m_capturePage, &CapturePage::trackedCalibrationsStored, m_nodePanel,
+            &NodePanel::reloadCalibrations);
 
-    m_statusDatabase = new QLabel(tr("Database: %1").arg(m_database.filePath()), this);
+    buildStatusBar();
+}
+
+void MainWindow::buildStatusBar() {
+    // Always in view: where the samples come from, where sessions go, and whether a recording runs.
+    const acquisition::SensorSource& source = m_context.controller().source();
+    m_statusSource = new QLabel(this);
+    m_statusSource->setObjectName(QStringLiteral("statusSource"));
+    m_statusSource->setText(source.isSimulated()
+                                ? tr("Source: %1 (simulated)").arg(source.description())
+                                : tr("Source: %1").arg(source.description()));
+    m_statusSource->setToolTip(tr("Where the sensor samples come from"));
+    m_statusDatabase = new QLabel(tr("Database: %1").arg(m_context.database().filePath()), this);
+    m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
+    m_statusDatabase->setToolTip(
+        tr("Where patients and sessions are stored; change it in File > Settings"));
+    m_statusRecording = new QLabel(this);
+    m_statusRecording->setObjectName(QStringLiteral("statusRecording"));
+    m_statusRecording->setToolTip(tr("Whether a session is being recorded"));
+    statusBar()->addPermanentWidget(m_statusSource);
     statusBar()->addPermanentWidget(m_statusDatabase);
+    statusBar()->addPermanentWidget(m_statusRecording);
+    updateRecordingStatus();
+}
+
+void MainWindow::updateRecordingStatus() {
+    if (!m_statusRecording) {
+        return;
+    }
+    const session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording()) {
+        m_statusRecording->setText(tr("Not recording"));
+        m_statusRecording->setStyleSheet(QString());
+    } else if (controller.isPaused()) {
+        m_statusRecording->setText(tr("Recording paused"));
+        m_statusRecording->setStyleSheet(QStringLiteral("QLabel { color: #6b4200; }"));
+    } else {
+        m_statusRecording->setText(tr("Recording"));
+        m_statusRecording->setStyleSheet(
+            QStringLiteral("QLabel { color: #b00020; font-weight: bold; }"));
+    }
+}
+
+QList<QAction*> MainWindow::shortcutActions() const {
+    QList<QAction*> actions;
+    const auto add = [&actions](QAction* action) {
+        if (action && !action->isSeparator() && !action->shortcut().isEmpty() &&
+            !actions.contains(action)) {
+            actions << action;
+        }
+    };
+    std::function<void(const QList<QAction*>&)> walk = [&](const QList<QAction*>& list) {
+        for (QAction* action : list) {
+            if (QMenu* menu = action->menu()) {
+                walk(menu->actions());
+            } else {
+                add(action);
+            }
+        }
+    };
+    walk(menuBar()->actions());
+    for (const QToolBar* toolBar : findChildren<QToolBar*>()) {
+        walk(toolBar->actions());
+    }
+    return actions;
+}
+
+void MainWindow::restoreLayout() {
+    if (!m_rememberLayout) {
+        return;
+    }
+    // A corrupt or foreign value is ignored by Qt (the default layout stays).
+    if (const QByteArray geometry = m_settings->windowGeometry(); !geometry.isEmpty()) {
+        restoreGeometry(geometry);
+    }
+    if (const QByteArray state = m_settings->windowState(); !state.isEmpty()) {
+        restoreState(state, kLayoutVersion);
+    }
+}
+
+void MainWindow::saveLayout() {
+    m_settings->setWindowGeometry(saveGeometry());
+    m_settings->setWindowState(saveState(kLayoutVersion));
+    if (auto synced = m_settings->sync(); !synced) {
+        std::fprintf(stderr, "rehabmotion: %s\n", synced.error().message.c_str());
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (m_rememberLayout) {
+        saveLayout();
+    }
+    QMainWindow::closeEvent(event);
+}
+
+SettingsDialog* MainWindow::settingsDialog() const {
+    return m_settingsDialog.data();
+}
+
+ReportDialog* MainWindow::reportDialog() const {
+    return m_reportDialog.data();
+}
+
+AboutDialog* MainWindow::aboutDialog() const {
+    return m_aboutDialog.data();
+}
+
+KeyboardShortcutsDialog* MainWindow::shortcutsDialog() const {
+    return m_shortcutsDialog.data();
+}
+
+void MainWindow::openSettings() {
+    if (m_settingsDialog) {
+        m_settingsDialog->raise();
+        m_settingsDialog->activateWindow();
+        return;
+    }
+    auto* dialog = new SettingsDialog(*m_settings, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &SettingsDialog::applied, this, [this](bool restartNeeded) {
+        if (const QString clinician = m_settings->clinicianName(); !clinician.isEmpty()) {
+            m_context.database().setClinician(clinician);
+        }
+        m_context.notifySettingsChanged();
+        statusBar()->showMessage(
+            restartNeeded ? tr("Settings saved. Restart RehabMotion for the new language, "
+                               "database or sampling rate to take effect.")
+                          : tr("Settings saved."),
+            10000);
+    });
+    m_settingsDialog = dialog;
+    // show(), not exec(): capture goes on while the settings are open.
+    dialog->show();
+}
+
+void MainWindow::showKeyboardShortcuts() {
+    if (m_shortcutsDialog) {
+        m_shortcutsDialog->raise();
+        m_shortcutsDialog->activateWindow();
+        return;
+    }
+    auto* dialog = new KeyboardShortcutsDialog(shortcutActions(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    m_shortcutsDialog = dialog;
+    dialog->show();
+}
+
+SkeletonView* MainWindow::skeletonView() const {
+    return m_capturePage->skeletonView();
+}
+
+AngleChart* MainWindow::angleChart() const {
+    return m_capturePage->angleChart();
+}
+
+QComboBox* MainWindow::angleCombo() const {
+    return m_capturePage->angleCombo();
+}
+
+QAction* MainWindow::recordAction() const {
+    return m_capturePage->recordAction();
+}
+
+QAction* MainWindow::stopAction() const {
+    return m_capturePage->stopAction();
+}
+
+std::uint64_t MainWindow::displayedFrameCount() const {
+    return m_capturePage->displayedFrameCount();
 }
 
 void MainWindow::reloadPatients(std::optional<std::int64_t> select) {
     const std::optional<std::int64_t> previous = select ? select : currentPatientId();
-    const auto patients = m_database.patients();
+    const auto patients = m_context.database().patients();
     if (!patients) {
         showError(QString::fromStdString(patients.error().message));
         return;
@@ -270,7 +505,7 @@ void MainWindow::reloadPatients(std::optional<std::int64_t> select) {
             m_patientCombo->setCurrentIndex(std::max(index, 0));
         }
     }
-    onPatientChanged();
+    onPatientComboChanged();
 }
 
 std::optional<std::int64_t> MainWindow::currentPatientId() const {
@@ -289,139 +524,45 @@ bool MainWindow::selectPatient(std::int64_t patientId) {
     return true;
 }
 
-void MainWindow::onPatientChanged() {
-    if (const auto id = currentPatientId()) {
-        const auto patient = m_database.patient(*id);
-        if (patient && !m_controller.setSubjectHeight(patient->heightM)) {
-            showError(tr("The skeleton could not be sized for a height of %1 m.")
-                          .arg(patient->heightM, 0, 'f', 2));
-        }
-        m_angleCursor = 0;
-        m_angleChart->clear();
-    }
-    reloadSessions();
+void MainWindow::onPatientComboChanged() {
+    m_context.setCurrentPatient(currentPatientId());
     updateActions();
 }
 
-void MainWindow::reloadSessions() {
-    m_sessions.clear();
-    m_sessionTable->setRowCount(0);
-    const auto id = currentPatientId();
-    if (!id) {
-        return;
-    }
-    auto sessions = m_database.sessionsOfPatient(*id);
-    if (!sessions) {
-        showError(QString::fromStdString(sessions.error().message));
-        return;
-    }
-    m_sessions = std::move(*sessions);
-    m_sessionTable->setRowCount(static_cast<int>(m_sessions.size()));
-    for (int row = 0; row < static_cast<int>(m_sessions.size()); ++row) {
-        const auto& s = m_sessions[static_cast<std::size_t>(row)];
-        const QStringList cells = {
-            s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
-            kindLabel(s.kind),
-            s.exercise,
-            tr("%1 s").arg(s.durationS, 0, 'f', 0),
-            (s.simulated ? tr("Simulated") : tr("Measured")) +
-                (s.status == storage::SessionStatus::Interrupted ? tr(" (interrupted)")
-                 : s.status == storage::SessionStatus::Recording ? tr(" (recording)")
-                                                                 : QString()),
-            headlineRanges(s)};
-        // The id is what `rehabmotion --replay-session` takes, until replay has its own screen.
-        const QString tip =
-            tr("Session %1. Replay it with: rehabmotion --replay-session %1").arg(s.id);
-        for (int column = 0; column < static_cast<int>(cells.size()); ++column) {
-            auto* item = new QTableWidgetItem(cells[column]);
-            item->setToolTip(tip);
-            m_sessionTable->setItem(row, column, item);
-        }
-    }
-    m_sessionTable->resizeColumnsToContents();
-}
-
 void MainWindow::createPatient() {
-    PatientDialog dialog(
-        [this](const storage::PatientRecord& p) { return m_database.addPatient(p); }, this);
-    if (dialog.exec() == QDialog::Accepted) {
-        reloadPatients(dialog.savedPatientId());
-    }
+    // The patients page's dialog does not block, so the live view and a recording carry on.
+    showPage(WorkstationPage::Patients);
+    m_patientsPage->newPatient();
 }
 
 void MainWindow::startRecording() {
-    if (!currentPatientId()) {
-        showError(tr("Create or choose a patient before recording."));
-        return;
-    }
-    if (!m_controller.isStreaming()) {
-        showError(tr("No sensor data is arriving; check the sensor source."));
-        return;
-    }
-    // The session is stored while it is recorded: raw samples and angles go through a writer on its
-    // own thread, so a crash loses at most the last second.
-    storage::SessionRecord header;
-    header.patientId = *currentPatientId();
-    header.startedAtUtc = QDateTime::currentDateTimeUtc();
-    header.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
-    header.exercise = m_controller.source().isSimulated() ? tr("Simulated exercise circuit")
-                                                          : tr("Free exercise");
-    header.sourceDescription = m_controller.source().description();
-    header.simulated = m_controller.source().isSimulated();
-    header.clinician = m_database.clinician();
-    header.sampleRateHz = m_controller.source().sampleRateHz();
-    for (const auto& node : m_controller.source().nodes()) {
-        storage::SessionNode setup;
-        setup.nodeId = node.nodeId;
-        setup.nodeKey = session::SessionController::nodeKeyOf(m_controller.source(), node.nodeId);
-        const std::string_view segment = motion::segmentName(node.segment);
-        setup.segment = QString::fromUtf8(segment.data(), static_cast<qsizetype>(segment.size()));
-        if (const auto calibration = m_database.latestNodeCalibration(setup.nodeKey);
-            calibration && calibration->has_value()) {
-            setup.calibrationId = (*calibration)->id;
-        }
-        header.nodes.push_back(std::move(setup));
-    }
-    auto writer = std::make_unique<storage::RecordingWriter>(m_database.settings());
-    const auto started = writer->start(header);
-    if (!started) {
-        showError(tr("The recording could not be started: %1")
-                      .arg(QString::fromStdString(started.error().message)));
-        return;
-    }
-    m_controller.startRecording(std::move(writer));
-    statusBar()->showMessage(tr("Recording..."));
+    m_capturePage->startRecording();
 }
 
 void MainWindow::stopRecording() {
-    if (!m_controller.isRecording()) {
-        return;
-    }
-    const session::RecordingSummary summary = m_controller.stopRecording();
-    storeTrackedCalibrations();
-    reloadSessions();
-    if (!summary.storageError.isEmpty()) {
-        showError(tr("The session could not be saved completely: %1").arg(summary.storageError));
-        return;
-    }
-    statusBar()->showMessage(tr("Session saved (%1 s).").arg(summary.durationS, 0, 'f', 0), 5000);
+    m_capturePage->stopRecording();
 }
 
 void MainWindow::exportSelectedSession() {
-    const auto selected = m_sessionTable->selectionModel()->selectedRows();
+    const auto selected = m_context.selectedSessionId();
     const auto patientId = currentPatientId();
-    if (selected.isEmpty() || !patientId) {
+    if (!selected || !patientId) {
         showError(tr("Select a session in the list first."));
         return;
     }
-    const auto& session = m_sessions[static_cast<std::size_t>(selected.front().row())];
+    const auto stored = m_context.database().session(*selected);
+    if (!stored) {
+        showError(QString::fromStdString(stored.error().message));
+        return;
+    }
+    const storage::SessionRecord& session = *stored;
     const QString path = QFileDialog::getSaveFileName(this, tr("Export session summary"),
                                                       QStringLiteral("session-summary.csv"),
                                                       tr("CSV files (*.csv)"));
     if (path.isEmpty()) {
         return;
     }
-    const auto patient = m_database.patient(*patientId);
+    const auto patient = m_context.database().patient(*patientId);
     reporting::SummaryHeader header;
     header.patientLabel = patient ? patient->clinicId : QString();
     header.sessionStartUtc = session.startedAtUtc;
@@ -433,40 +574,6 @@ void MainWindow::exportSelectedSession() {
         return;
     }
     statusBar()->showMessage(tr("Exported to %1").arg(path), 5000);
-}
-
-void MainWindow::storeTrackedCalibrations() {
-    // The gyroscope bias drifts with temperature and age; the bias tracked during this recording
-    // is the best starting point for the node's next session, which then converges at once instead
-    // of waiting for its first rests. It is stored as a new calibration record (history is kept),
-    // dated now so that it becomes the node's latest.
-    const std::int64_t nowUnixMs = QDateTime::currentMSecsSinceEpoch();
-    QStringList failures;
-    for (const motion::SensorCalibration& current : m_controller.currentCalibrations()) {
-        if (!current.gyro.estimated || current.nodeKey.empty()) {
-            continue;
-        }
-        // The pipeline republishes its snapshot at most once a second, so a magnetometer fit
-        // stored moments ago may not be in it yet: keep the stored record's other parts and
-        // replace only the bias.
-        motion::SensorCalibration calibration = current;
-        if (const auto stored =
-                m_database.latestNodeCalibration(QString::fromStdString(current.nodeKey));
-            stored && stored->has_value()) {
-            calibration = (*stored)->calibration;
-            calibration.nodeKey = current.nodeKey;
-            calibration.gyro = current.gyro;
-        }
-        calibration.calibratedAtUnixMs = nowUnixMs;
-        if (const auto stored = m_database.addNodeCalibration(calibration); !stored) {
-            failures << QString::fromStdString(stored.error().message);
-        }
-    }
-    m_nodePanel->reloadCalibrations();
-    if (!failures.isEmpty()) {
-        showError(tr("The gyroscope bias of some nodes could not be stored: %1")
-                      .arg(failures.join(QStringLiteral("; "))));
-    }
 }
 
 MagCalibrationDialog* MainWindow::magCalibrationDialog() const {
@@ -485,7 +592,7 @@ void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKe
     motion::SensorCalibration previous;
     previous.nodeKey = nodeKey.toStdString();
     bool found = false;
-    for (const auto& current : m_controller.currentCalibrations()) {
+    for (const auto& current : m_context.controller().currentCalibrations()) {
         if (current.nodeKey == previous.nodeKey) {
             previous = current;
             found = true;
@@ -493,15 +600,16 @@ void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKe
         }
     }
     if (!found) {
-        if (const auto stored = m_database.latestNodeCalibration(nodeKey);
+        if (const auto stored = m_context.database().latestNodeCalibration(nodeKey);
             stored && stored->has_value()) {
             previous = (*stored)->calibration;
         }
     }
     auto* dialog = new MagCalibrationDialog(
-        m_controller.source(), nodeId, nodeLabel, std::move(previous), m_database,
+        m_context.controller().source(), nodeId, nodeLabel, std::move(previous),
+        m_context.database(),
         [this, nodeId](const motion::MagCalibration& mag) {
-            m_controller.setMagCalibration(nodeId, mag);
+            m_context.controller().setMagCalibration(nodeId, mag);
         },
         this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
@@ -512,40 +620,11 @@ void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKe
     dialog->show();
 }
 
-void MainWindow::refreshDisplay() {
-    if (const auto frame = m_controller.output()->latestFrame();
-        frame && frame->sequence != m_lastFrameSequence) {
-        m_lastFrameSequence = frame->sequence;
-        m_skeletonView->setSkeleton(frame->points);
-        ++m_displayedFrames;
-        const auto channel = m_angleChart->channel();
-        m_angleValueLabel->setText(QStringLiteral("%1°").arg(
-            motion::radToDeg(frame->anglesRad[motion::index(channel)]), 0, 'f', 1));
-    }
-    m_angleScratch.clear();
-    m_controller.output()->anglesSince(m_angleCursor, m_angleScratch);
-    m_angleChart->appendSamples(m_angleScratch);
-    if (m_controller.isRecording()) {
-        const int seconds = static_cast<int>(m_controller.recordingElapsedS());
-        m_recordingLabel->setText(tr("● REC %1:%2")
-                                      .arg(seconds / 60, 2, 10, QLatin1Char('0'))
-                                      .arg(seconds % 60, 2, 10, QLatin1Char('0')));
-    }
-}
-
 void MainWindow::updateActions() {
-    const bool recording = m_controller.isRecording();
-    m_recordAction->setEnabled(!recording && currentPatientId().has_value());
-    m_stopAction->setEnabled(recording);
+    const bool recording = m_context.controller().isRecording();
     m_patientCombo->setEnabled(!recording);
     m_newPatientAction->setEnabled(!recording);
-    m_exportAction->setEnabled(!m_sessionTable->selectionModel()->selectedRows().isEmpty());
-    m_recordingLabel->setStyleSheet(recording ? QStringLiteral("color: #b00020; font-weight: bold;")
-                                              : QString());
-    if (!recording) {
-        m_recordingLabel->setText(currentPatientId() ? QString()
-                                                     : tr("Create a patient to record"));
-    }
+    m_exportAction->setEnabled(m_context.selectedSessionId().has_value());
 }
 
 void MainWindow::showError(const QString& message) {
@@ -559,37 +638,87 @@ void MainWindow::showError(const QString& message) {
 }
 
 void MainWindow::showAbout() {
-    QMessageBox::about(
-        this, tr("About RehabMotion"),
-        tr("<h3>RehabMotion %1</h3><p>Joint range-of-motion measurement with wearable inertial "
-           "sensors, after Chen et al., \"Real-Time Human Motion Capture Driven by a Wireless "
-           "Sensor Network\" (2015).</p><p>Built with Qt %2 and Eigen. Not a certified medical "
-           "device.</p>")
-            .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+    if (m_aboutDialog) {
+        m_aboutDialog->raise();
+        m_aboutDialog->activateWindow();
+        return;
+    }
+    auto* dialog = new AboutDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    m_aboutDialog = dialog;
+    dialog->show();
 }
 
 void MainWindow::saveScreenshot(const QString& filePath, std::function<void(Result<void>)> done) {
-    Qt3DRender::QRenderCaptureReply* reply = m_skeletonView->requestCapture();
-    if (reply == nullptr) {
-        done(fail("The 3D view cannot be captured."));
+    // Every 3D view on screen (the capture page's, the replay page's) is captured on its render
+    // thread; the window is grabbed and the views painted over it once all frames are in.
+    struct Pending {
+        std::vector<std::pair<SkeletonView*, QImage>> views;
+        int outstanding = 0;
+        QString filePath;
+        std::function<void(Result<void>)> done;
+    };
+    auto pending = std::make_shared<Pending>();
+    pending->filePath = filePath;
+    pending->done = std::move(done);
+    const auto finish = [this, pending] {
+        QPixmap window = grab();
+        {
+            QPainter painter(&window);
+            for (const auto& [view, image] : pending->views) {
+                painter.drawImage(QRect(view->mapTo(this, QPoint(0, 0)), view->size()), image);
+            }
+        }
+        if (!window.save(pending->filePath)) {
+            pending->done(
+                fail("Could not write the screenshot to " + pending->filePath.toStdString()));
+            return;
+        }
+        pending->done({});
+    };
+    for (SkeletonView* view : findChildren<SkeletonView*>()) {
+        if (!view->isVisible()) {
+            continue;
+        }
+        Qt3DRender::QRenderCaptureReply* reply = view->requestCapture();
+        if (reply == nullptr) {
+            pending->done(fail("The 3D view cannot be captured."));
+            return;
+        }
+        const std::size_t slot = pending->views.size();
+        pending->views.emplace_back(view, QImage());
+        ++pending->outstanding;
+        connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this,
+                [reply, slot, pending, finish] {
+                    pending->views[slot].second = reply->image();
+                    reply->deleteLater();
+                    if (--pending->outstanding == 0) {
+                        finish();
+                    }
+                });
+    }
+    if (pending->outstanding == 0) {
+        finish();
+    }
+}
+
+void MainWindow::exportReport() {
+    std::optional<std::int64_t> sessionId = m_context.selectedSessionId();
+    std::optional<std::int64_t> compareId;
+    if (m_comparisonPage && m_pages->currentWidget() == m_comparisonPage &&
+        m_comparisonPage->comparison().beforeSessionId != 0) {
+        sessionId = m_comparisonPage->comparison().beforeSessionId;
+        compareId = m_comparisonPage->comparison().afterSessionId;
+    }
+    if (!sessionId) {
+        m_context.showStatus(tr("Select a session, or show a comparison, to report on."));
         return;
     }
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this,
-            [this, reply, filePath, done = std::move(done)] {
-                QPixmap window = grab();
-                {
-                    QPainter painter(&window);
-                    const QRect target(m_skeletonView->mapTo(this, QPoint(0, 0)),
-                                       m_skeletonView->size());
-                    painter.drawImage(target, reply->image());
-                }
-                reply->deleteLater();
-                if (!window.save(filePath)) {
-                    done(fail("Could not write the screenshot to " + filePath.toStdString()));
-                    return;
-                }
-                done({});
-            });
+    if (m_reportDialog)
+        m_reportDialog->close();
+    m_reportDialog = new ReportDialog(m_context, *sessionId, compareId, this);
+    m_reportDialog->setAttribute(Qt::WA_DeleteOnClose);
+    m_reportDialog->show();
 }
 
 } // namespace rehab::ui

@@ -11,15 +11,34 @@ NodeStatusModel::NodeStatusModel(const acquisition::SensorSource& source,
                                  QObject* parent)
     : QAbstractTableModel(parent)
     , m_source(source)
-    , m_database(database) {
+    , m_database(database)
+    , m_nodeKey(std::move(nodeKey)) {
     for (const auto& node : m_source.nodes()) {
         Row row;
         row.node = node;
-        row.key = nodeKey(node);
+        row.key = m_nodeKey(node);
         m_rows.push_back(std::move(row));
     }
     refresh();
     reloadCalibrations();
+}
+
+void NodeStatusModel::setNodes(const std::vector<acquisition::NodeDescriptor>& nodes) {
+    beginResetModel();
+    m_rows.clear();
+    for (const auto& node : nodes) {
+        Row row;
+        row.node = node;
+        row.key = m_nodeKey(node);
+        m_rows.push_back(std::move(row));
+    }
+    endResetModel();
+    refresh();
+    reloadCalibrations();
+}
+
+const acquisition::NodeDescriptor& NodeStatusModel::nodeAt(int row) const {
+    return m_rows.at(static_cast<std::size_t>(row)).node;
 }
 
 int NodeStatusModel::rowCount(const QModelIndex& parent) const {
@@ -47,6 +66,8 @@ QVariant NodeStatusModel::headerData(int section, Qt::Orientation orientation, i
         return tr("Battery");
     case CalibratedColumn:
         return tr("Last calibrated");
+    case RssiColumn:
+        return tr("Signal");
     default:
         return {};
     }
@@ -58,7 +79,8 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
     }
     const Row& row = m_rows[static_cast<std::size_t>(index.row())];
     if (role == Qt::TextAlignmentRole) {
-        return index.column() == LossColumn || index.column() == BatteryColumn
+        return index.column() == LossColumn || index.column() == BatteryColumn ||
+                       index.column() == RssiColumn
                    ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
                    : QVariant();
     }
@@ -75,6 +97,9 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
     case NodeColumn:
         return row.node.label.isEmpty() ? QString::number(row.node.nodeId) : row.node.label;
     case SegmentColumn: {
+        if (!row.node.assigned) {
+            return tr("not assigned");
+        }
         const std::string_view name = motion::segmentName(row.node.segment);
         return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
     }
@@ -86,6 +111,9 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
         return row.status && row.status->batteryPercent >= 0
                    ? tr("%1 %").arg(row.status->batteryPercent)
                    : unknown;
+    case RssiColumn:
+        return row.status && row.status->rssiDbm != 0 ? tr("%1 dBm").arg(row.status->rssiDbm)
+                                                      : unknown;
     case CalibratedColumn:
         if (row.calibrationUnreadable) {
             return tr("unreadable");
@@ -131,7 +159,7 @@ void NodeStatusModel::refresh() {
         }
     }
     if (!m_rows.empty()) {
-        Q_EMIT dataChanged(index(0, LinkColumn), index(rowCount() - 1, BatteryColumn));
+        Q_EMIT dataChanged(index(0, LinkColumn), index(rowCount() - 1, RssiColumn));
     }
 }
 

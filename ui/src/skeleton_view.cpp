@@ -2,7 +2,10 @@
 #include "rehab/ui/skeleton_view.h"
 
 #include <QByteArray>
+#include <QEvent>
+#include <QHBoxLayout>
 #include <QQuaternion>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
@@ -172,17 +175,74 @@ SkeletonView::SkeletonView(QWidget* parent)
     // of continuously: software OpenGL would otherwise spend a core on an unchanged picture.
     m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
     auto* container = QWidget::createWindowContainer(m_window, this);
+    m_container = container;
     container->setMinimumSize(160, 120);
     container->setFocusPolicy(Qt::StrongFocus);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(container);
+    layout->setSpacing(2);
+    auto* presets = new QHBoxLayout;
+    presets->setContentsMargins(2, 2, 2, 0);
+    const std::pair<CameraPreset, const char*> presetNames[] = {
+        {CameraPreset::Front, "cameraPresetFront"},
+        {CameraPreset::Side, "cameraPresetSide"},
+        {CameraPreset::Top, "cameraPresetTop"},
+        {CameraPreset::FrontSide, "cameraPresetFrontSide"},
+    };
+    for (const auto& [preset, name] : presetNames) {
+        auto* button = new QToolButton(this);
+        button->setObjectName(QString::fromLatin1(name));
+        button->setAutoRaise(true);
+        button->setFocusPolicy(Qt::NoFocus);
+        connect(button, &QToolButton::clicked, this, [this, p = preset] { setCameraPreset(p); });
+        m_presetButtons[static_cast<std::size_t>(preset)] = button;
+        presets->addWidget(button);
+    }
+    presets->addStretch(1);
+    layout->addLayout(presets);
+    layout->addWidget(container, 1);
+    retranslate();
 
     buildScene();
     setCameraPreset(CameraPreset::FrontSide);
 }
 
 SkeletonView::~SkeletonView() = default;
+
+void SkeletonView::retranslate() {
+    const auto label = [this](CameraPreset preset, const QString& text, const QString& tip) {
+        QToolButton* button = m_presetButtons[static_cast<std::size_t>(preset)];
+        button->setText(text);
+        button->setToolTip(tip);
+    };
+    label(CameraPreset::Front, tr("Front"),
+          tr("View the subject from the front: abduction and lateral bending read true"));
+    label(CameraPreset::Side, tr("Side"),
+          tr("View the subject from their right: flexion and extension read true"));
+    label(CameraPreset::Top, tr("Top"), tr("View the subject from above"));
+    label(CameraPreset::FrontSide, tr("3/4"),
+          tr("The default view from the front right, slightly above. Drag with the right mouse "
+             "button to orbit, scroll to zoom."));
+}
+
+void SkeletonView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+QToolButton* SkeletonView::presetButton(CameraPreset preset) const {
+    return m_presetButtons[static_cast<std::size_t>(preset)];
+}
+
+QVector3D SkeletonView::cameraPosition() const {
+    return m_camera->position();
+}
+
+QVector3D SkeletonView::cameraViewCenter() const {
+    return m_camera->viewCenter();
+}
 
 QColor SkeletonView::boneColor() {
     return {230, 110, 20};
@@ -399,6 +459,10 @@ void SkeletonView::followPelvis() {
     }
     m_camera->translateWorld(delta, Qt3DRender::QCamera::TranslateViewCenter);
     m_anchor = target;
+}
+
+QRect SkeletonView::renderAreaRect() const {
+    return m_container->geometry();
 }
 
 Qt3DRender::QRenderCaptureReply* SkeletonView::requestCapture() {

@@ -317,6 +317,57 @@ void BleSource::flush() {
     Q_EMIT samplesReady(batch);
 }
 
+std::vector<NodeDescriptor> BleSource::nodes() const {
+    std::vector<NodeDescriptor> result = m_config.nodes;
+    for (const auto& peer : m_peers) {
+        for (const auto id : peer->nodeIds) {
+            const bool listed = std::any_of(result.begin(), result.end(),
+                                            [id](const NodeDescriptor& n) { return n.nodeId == id; });
+            if (!listed) {
+                NodeDescriptor found;
+                found.nodeId = id;
+                found.label = peer->connection->link().deviceName();
+                found.assigned = false;
+                result.push_back(found);
+            }
+        }
+    }
+    return result;
+}
+
+bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
+    if (seconds < 1 || seconds > 30) {
+        Q_EMIT errorOccurred(tr("A node blinks for 1 to 30 seconds, not %1.").arg(seconds));
+        return false;
+    }
+    for (const auto& peer : m_peers) {
+        if (std::find(peer->nodeIds.begin(), peer->nodeIds.end(), nodeId) == peer->nodeIds.end()) {
+            continue;
+        }
+        if (peer->protocol == Protocol::WitMotion) {
+            Q_EMIT errorOccurred(tr("WitMotion sensors have no light to blink; find node %1 by "
+                                    "moving it and watching its row.")
+                                     .arg(nodeId));
+            return false;
+        }
+        protocol::ControlCommand command;
+        command.opcode = protocol::ControlOpcode::Identify;
+        command.identifySeconds = static_cast<std::uint8_t>(seconds);
+        const auto bytes = protocol::encodeControl(command);
+        const QByteArray payload(reinterpret_cast<const char*>(bytes.data()),
+                                 static_cast<qsizetype>(bytes.size()));
+        if (!peer->connection->link().sendControl(payload)) {
+            Q_EMIT errorOccurred(tr("Node %1 is not connected; it can blink once it streams.")
+                                     .arg(nodeId));
+            return false;
+        }
+        Q_EMIT nodeIdentifying(nodeId, seconds);
+        return true;
+    }
+    Q_EMIT errorOccurred(tr("Node %1 has not been found yet.").arg(nodeId));
+    return false;
+}
+
 NodeStatusList BleSource::nodeStatus() const {
     NodeStatusList list;
     for (const auto& peer : m_peers) {

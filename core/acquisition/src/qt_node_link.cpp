@@ -197,6 +197,14 @@ void QtNodeLink::write(const QByteArray& bytes) {
     }
 }
 
+bool QtNodeLink::sendControl(const QByteArray& bytes) {
+    if (!m_service || m_protocol == LinkProtocol::WitMotion) {
+        return false;
+    }
+    write(bytes);
+    return true;
+}
+
 void QtNodeLink::startStreaming(std::uint16_t rateHz) {
     if (m_protocol == LinkProtocol::WitMotion) {
         write(QByteArray::fromHex("ffaa03") +

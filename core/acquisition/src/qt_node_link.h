@@ -31,6 +31,7 @@ public:
     void startStreaming(std::uint16_t rateHz) override;
     void requestBattery() override;
     void requestRssi() override;
+    bool sendControl(const QByteArray& bytes) override;
 
     void updateDevice(const QBluetoothDeviceInfo& device) { m_device = device; }
 

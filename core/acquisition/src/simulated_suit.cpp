@@ -2,6 +2,8 @@
 // workstation's side (reassembly, decoding, the timeline), and the thread that runs them.
 #include "rehab/acquisition/simulated_suit.h"
 
+#include "rehab/motion/quaternion_math.h"
+
 #include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
@@ -19,7 +21,23 @@ SimulatedSuitConfig SimulatedSuitConfig::fullBody() {
     return config;
 }
 
+void SimulatedSuitConfig::randomiseMounting(double maxAngleRad, std::uint64_t seed) {
+    simulator.qSegmentFromSensor = motion::randomMountings(seed, maxAngleRad);
+}
+
 namespace {
+
+/// How a node taken off the body is turned in the hand for the magnetometer calibration: three
+/// incommensurate rates, so that within half a minute its axes have pointed in every direction.
+Eigen::Quaterniond tumblingOrientation(std::size_t node, double sinceStartS) {
+    const double phase = 0.7 * static_cast<double>(node);
+    return (Eigen::Quaterniond(
+                Eigen::AngleAxisd(0.9 * sinceStartS + phase, Eigen::Vector3d::UnitZ())) *
+            Eigen::Quaterniond(
+                Eigen::AngleAxisd(0.55 * sinceStartS + 0.5 * phase, Eigen::Vector3d::UnitX())) *
+            Eigen::Quaterniond(Eigen::AngleAxisd(0.35 * sinceStartS, Eigen::Vector3d::UnitY())))
+        .normalized();
+}
 
 TimelineConfig timelineConfigFor(const SimulatedSuitConfig& config) {
     TimelineConfig t;
@@ -66,6 +84,75 @@ SimulatedSuitEngine::SimulatedSuitEngine(SimulatedSuitConfig config)
         m_nodes.push_back(std::move(node));
     }
     m_sinks.resize(static_cast<std::size_t>(std::max(0, m_config.radio.sinkCount)));
+}
+
+double SimulatedSuitEngine::setActivity(const SimulatedActivity& activity) {
+    // The new activity starts with the next sample; the patient's motion is a new simulator whose
+    // calibration script is placed at that instant (its time is the suit's time throughout).
+    const double startS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
+    m_simulator = motion::MotionSimulator(activityParams(m_config, activity, startS, ++m_activityCount));
+    m_activity = activity;
+    m_activityStartS = startS;
+    return startS;
+}
+
+motion::SimulatorParams SimulatedSuitEngine::activityParams(const SimulatedSuitConfig& config,
+                                                            const SimulatedActivity& activity,
+                                                            double startS,
+                                                            std::uint64_t seedOffset) {
+    motion::SimulatorParams params = config.simulator;
+    params.seed = config.simulator.seed + 1000 * seedOffset;
+    motion::CalibrationScript script;
+    script.enabled = true;
+    script.nposeStartS = startS;
+    script.nposeEndS = startS;
+    script.functionalStartS = startS;
+    script.restBeforeExerciseS = 0.0;
+    // Long enough never to end in a session: the pose is held until the next activity.
+    constexpr double kUntilToldS = 1e7;
+    switch (activity.kind) {
+    case SimulatedActivityKind::Exercise:
+        if (activity.exercise) {
+            params.exercise = *activity.exercise;
+        }
+        break;
+    case SimulatedActivityKind::StaticPose:
+    case SimulatedActivityKind::MagCalibration:
+        script.nposeEndS = startS + kUntilToldS;
+        break;
+    case SimulatedActivityKind::FunctionalMovement:
+        script.functionalSegments = {activity.segment};
+        script.functionalStartS = startS + SimulatedActivity::kFunctionalLeadS;
+        script.functionalPhaseS = SimulatedActivity::kFunctionalPhaseS;
+        script.restBeforeExerciseS = kUntilToldS;
+        break;
+    }
+    params.calibration = script;
+    return params;
+}
+
+motion::ImuSample SimulatedSuitEngine::tumblingReading(std::size_t node, double timeS) {
+    constexpr double kStepS = 1e-4;
+    const double u = timeS - m_activityStartS;
+    const Eigen::Quaterniond q = tumblingOrientation(node, u);
+    const Eigen::Quaterniond qStep =
+        tumblingOrientation(node, u - kStepS).conjugate() * tumblingOrientation(node, u + kStepS);
+    const motion::SimulatorParams& params = m_simulator.params();
+    motion::ImuSample sample;
+    sample.timeS = timeS;
+    sample.gyrRadPerS = motion::rotationVectorFromQuaternion(qStep) / (2.0 * kStepS);
+    sample.accMPerS2 = q.conjugate() * Eigen::Vector3d(0.0, 0.0, params.gravityMPerS2);
+    sample.magMicroT = q.conjugate() * params.earthFieldMicroT;
+    if (m_config.noise) {
+        std::normal_distribution<double> normal(0.0, 1.0);
+        for (Eigen::Index k = 0; k < 3; ++k) {
+            sample.gyrRadPerS[k] += m_noise.gyrNoiseRadPerS * normal(m_rng);
+            sample.accMPerS2[k] += m_noise.accNoiseMPerS2 * normal(m_rng);
+            sample.magMicroT[k] += m_noise.magNoiseMicroT * normal(m_rng);
+        }
+        sample.gyrRadPerS += params.gyrBiasRadPerS[motion::index(m_nodes[node].segment)];
+    }
+    return sample;
 }
 
 bool SimulatedSuitEngine::inDropout(std::size_t node, double timeS) const {
@@ -169,8 +256,10 @@ void SimulatedSuitEngine::advanceTo(double nowS, SampleBatch& out) {
         for (std::size_t i = 0; i < m_nodes.size(); ++i) {
             Node& node = m_nodes[i];
             const motion::ImuSample reading =
-                m_config.noise ? m_simulator.noisyReading(node.segment, trueS, m_noise)
-                               : m_simulator.exactReading(node.segment, trueS);
+                m_activity.kind == SimulatedActivityKind::MagCalibration
+                    ? tumblingReading(i, trueS)
+                : m_config.noise ? m_simulator.noisyReading(node.segment, trueS, m_noise)
+                                 : m_simulator.exactReading(node.segment, trueS);
             protocol::RawSample raw = protocol::fromImuSample(reading, node.info);
             raw.sequence = static_cast<std::uint16_t>(node.firstSequence + m_nextSampleIndex);
             const double nodeUs =
@@ -241,6 +330,7 @@ NodeStatusList SimulatedSuitEngine::status() const {
             s.dropped += m_sinks[i % m_sinks.size()].dropped; // the sink's link is the node's
         }
         s.batteryPercent = 100;
+        s.rssiDbm = -48 - static_cast<int>(i % 7); // a simulated, steady signal
         if (const NodeTimeline* t = m_timeline.node(s.nodeId)) {
             const auto& stats = t->stats();
             s.received = stats.received;
@@ -273,16 +363,26 @@ public:
 public Q_SLOTS:
     void begin() {
         m_engine = std::make_unique<SimulatedSuitEngine>(m_config);
+        if (m_activity) {
+            Q_EMIT activityStarted(m_engine->setActivity(*m_activity));
+        }
         m_ticks = 0;
         m_clock.start();
         m_timer.start();
         emitDueSamples();
     }
     void end() { m_timer.stop(); }
+    void setActivity(const rehab::acquisition::SimulatedActivity& activity) {
+        m_activity = activity;
+        if (m_engine) {
+            Q_EMIT activityStarted(m_engine->setActivity(activity));
+        }
+    }
 
 Q_SIGNALS:
     void samplesReady(const rehab::acquisition::SampleBatch& batch);
     void statusChanged();
+    void activityStarted(double startS);
 
 private:
     void emitDueSamples() {
@@ -304,6 +404,7 @@ private:
     std::shared_ptr<void> m_statusBox;
     std::function<void(NodeStatusList)> m_publish;
     std::unique_ptr<SimulatedSuitEngine> m_engine;
+    std::optional<SimulatedActivity> m_activity;
     QTimer m_timer;
     QElapsedTimer m_clock;
     std::uint64_t m_ticks = 0;
@@ -325,7 +426,11 @@ SimulatedSuit::SimulatedSuit(SimulatedSuitConfig config, QObject* parent)
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     connect(m_worker, &SimulatedSuitWorker::samplesReady, this, &SensorSource::samplesReady);
     connect(m_worker, &SimulatedSuitWorker::statusChanged, this, &SensorSource::nodeStatusChanged);
+    connect(m_worker, &SimulatedSuitWorker::activityStarted, this,
+            &SimulatedSuit::activityStarted);
     m_thread.start();
+    m_blinkUntilMs.assign(m_config.segments.size(), -1);
+    m_blinkClock.start();
 }
 
 SimulatedSuit::~SimulatedSuit() {
@@ -353,6 +458,42 @@ std::vector<NodeDescriptor> SimulatedSuit::nodes() const {
 NodeStatusList SimulatedSuit::nodeStatus() const {
     const std::lock_guard lock(m_status->mutex);
     return m_status->status;
+}
+
+bool SimulatedSuit::identifyNode(motion::NodeId nodeId, int seconds) {
+    if (nodeId == 0 || nodeId > m_config.segments.size()) {
+        Q_EMIT errorOccurred(tr("The simulated suit has no node %1.").arg(nodeId));
+        return false;
+    }
+    // The simulated node decodes the command as firmware would: 1..30 s, else refused.
+    protocol::ControlCommand command;
+    command.opcode = protocol::ControlOpcode::Identify;
+    command.identifySeconds = static_cast<std::uint8_t>(std::clamp(seconds, 0, 255));
+    const auto bytes = protocol::encodeControl(command);
+    const auto decoded = protocol::decodeControl(bytes);
+    if (!decoded || seconds < 1 || seconds > 30) {
+        Q_EMIT errorOccurred(tr("A node blinks for 1 to 30 seconds, not %1.").arg(seconds));
+        return false;
+    }
+    m_blinkUntilMs[nodeId - 1U] = m_blinkClock.elapsed() + 1000LL * decoded->identifySeconds;
+    Q_EMIT nodeIdentifying(nodeId, decoded->identifySeconds);
+    return true;
+}
+
+bool SimulatedSuit::nodeBlinking(motion::NodeId nodeId) const {
+    return nodeId >= 1 && nodeId <= m_blinkUntilMs.size() &&
+           m_blinkClock.elapsed() < m_blinkUntilMs[nodeId - 1U];
+}
+
+void SimulatedSuit::setActivity(const SimulatedActivity& activity) {
+    m_activity = activity;
+    QMetaObject::invokeMethod(
+        m_worker, [worker = m_worker, activity] { worker->setActivity(activity); },
+        Qt::QueuedConnection);
+}
+
+SimulatedActivity SimulatedSuit::activity() const {
+    return m_activity;
 }
 
 void SimulatedSuit::start() {

@@ -36,6 +36,11 @@ void NodeCalibrator::reset() {
     m_magFilter.reset();
 }
 
+void NodeCalibrator::restartSignalFilters() {
+    m_accFilter.reset();
+    m_magFilter.reset();
+}
+
 ImuSample NodeCalibrator::process(const ImuSample& raw) {
     // Stored corrections first: the rest detector judges the corrected accelerometer.
     ImuSample out = raw;

@@ -78,6 +78,9 @@ Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
     if (!nodeOfSegment[index(Segment::Neck)]) {
         nodeOfSegment[index(Segment::Neck)] = nodeOfSegment[index(Segment::Head)];
     }
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+        out.segmentMeasured[s] = nodeOfSegment[s].has_value();
+    }
     for (const AngleChannelInfo& info : angleChannelTable()) {
         const JointInfo& joint = jointInfo(info.joint);
         if (nodeOfSegment[index(joint.parent)] && nodeOfSegment[index(joint.child)]) {
@@ -128,6 +131,9 @@ Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
         out.anglesRad[index(c)].assign(out.timesS.size(), kNaN);
     }
 
+    if (params.keepSegmentOrientations) {
+        out.qWorldFromSegment.reserve(out.timesS.size());
+    }
     Pose pose = Pose::neutral();
     for (std::size_t f = 0; f < out.timesS.size(); ++f) {
         const double timeS = out.timesS[f];
@@ -147,6 +153,9 @@ Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
                 // Without a node a segment moves with its parent (it is not measured).
                 pose.qWorldFromSegment[s] = pose.qWorldFromSegment[index(*info.parent)];
             }
+        }
+        if (params.keepSegmentOrientations) {
+            out.qWorldFromSegment.push_back(pose.qWorldFromSegment);
         }
         const AngleValues angles = clinicalAngles(pose);
         for (AngleChannel c : out.channels) {

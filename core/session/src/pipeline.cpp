@@ -1,8 +1,11 @@
 // The live pipeline's per-sample work.
 #include "rehab/session/pipeline.h"
 
+#include "rehab/session/node_setup.h"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace rehab::session {
@@ -33,7 +36,7 @@ bool Pipeline::configure(const std::vector<acquisition::NodeDescriptor>& nodes, 
     m_nodes.clear();
     m_nodeOfSegment.fill(-1);
     for (const auto& node : nodes) {
-        if (m_nodeOfSegment[motion::index(node.segment)] >= 0) {
+        if (!node.assigned || m_nodeOfSegment[motion::index(node.segment)] >= 0) {
             continue;
         }
         m_nodeOfSegment[motion::index(node.segment)] = static_cast<int>(m_nodes.size());
@@ -48,9 +51,23 @@ bool Pipeline::configure(const std::vector<acquisition::NodeDescriptor>& nodes, 
                 break;
             }
         }
+        for (const auto& entry : settings.mountings) {
+            if (entry.nodeId == node.nodeId) {
+                state.qSensorFromSegment = entry.qSegmentFromSensor.normalized().conjugate();
+                break;
+            }
+        }
         state.calibrator.emplace(std::move(calibration), calibratorParams());
         state.filter = motion::makeOrientationFilter(settings.filterKind, settings.useMagnetometer);
         m_nodes.push_back(std::move(state));
+    }
+
+    std::array<bool, motion::kSegmentCount> tracked{};
+    for (std::size_t i = 0; i < motion::kSegmentCount; ++i) {
+        tracked[i] = m_nodeOfSegment[i] >= 0;
+    }
+    for (const auto& info : motion::angleChannelTable()) {
+        m_angleMeasured[motion::index(info.channel)] = isAngleMeasured(info.channel, tracked);
     }
 
     // Stand the subject on the floor: the pelvis goes as high above the floor as its lowest point
@@ -65,8 +82,8 @@ bool Pipeline::configure(const std::vector<acquisition::NodeDescriptor>& nodes, 
 
     m_frameSequence = 0;
     m_droppedSamples = 0;
-    m_openFrameStartS.reset();
-    m_openFrameNodeCount = 0;
+    m_latestSampleS.reset();
+    m_lastFrameS.reset();
     m_range.reset();
     m_output->clear();
     {
@@ -90,6 +107,15 @@ bool Pipeline::setNodeCalibration(motion::NodeId nodeId,
     const std::size_t i = static_cast<std::size_t>(node - m_nodes.data());
     const std::lock_guard lock(m_snapshotMutex);
     m_snapshot[i] = node->calibrator->calibration();
+    return true;
+}
+
+bool Pipeline::setNodeMounting(motion::NodeId nodeId, const Eigen::Quaterniond& qSegmentFromSensor) {
+    NodeState* node = findNode(nodeId);
+    if (node == nullptr) {
+        return false;
+    }
+    node->qSensorFromSegment = qSegmentFromSensor.normalized().conjugate();
     return true;
 }
 
@@ -155,16 +181,97 @@ const Pipeline::NodeState* Pipeline::findNode(motion::NodeId id) const {
     return nullptr;
 }
 
-void Pipeline::closeOpenFrame() {
-    if (!m_openFrameStartS) {
+namespace {
+
+/// A node that has sent nothing for this long while others have (a dropout, a node far behind)
+/// no longer holds the frames back: it keeps its last orientation until it is back.
+constexpr double kMaxNodeLagS = 0.25;
+/// After a gap longer than this the node's orientation is unknown: a nine-axis filter starts
+/// again from the next sample's gravity and field instead of turning on from where it was.
+constexpr double kRestartAfterGapS = 0.5;
+/// A frame covers at most this much catching up on the sampling grid (e.g. after every node was
+/// out); beyond it the frames jump to the present.
+constexpr double kMaxCatchUpS = 1.0;
+/// A filter started again after a dropout converges from one sample's gravity and field; its
+/// joints count as measured again after this long.
+constexpr double kSettleAfterRestartS = 2.0;
+
+} // namespace
+
+void Pipeline::emitFrameAt(double timeS) {
+    for (auto& node : m_nodes) {
+        node.hasFrameOrientation = false;
+        if (node.historyCount == 0) {
+            continue;
+        }
+        // The ring's entries are in time order, oldest at (next - count).
+        const std::size_t size = node.historyTimeS.size();
+        const auto at = [&](std::size_t k) { // k-th oldest
+            return (node.historyNext + size - node.historyCount + k) % size;
+        };
+        const std::size_t newest = at(node.historyCount - 1);
+        if (node.historyTimeS[newest] < timeS - kMaxNodeLagS ||
+            (node.restartedAtS && timeS - *node.restartedAtS < kSettleAfterRestartS)) {
+            // Out (a dropout): its segment's orientation is unknown now, so the joints it takes
+            // part in are not measured in this frame rather than shown with a stale value.
+            continue;
+        }
+        if (timeS >= node.historyTimeS[newest]) {
+            node.qFrame = node.historyQ[newest];
+        } else if (timeS <= node.historyTimeS[at(0)]) {
+            node.qFrame = node.historyQ[at(0)];
+        } else {
+            std::size_t k = node.historyCount - 1;
+            while (k > 0 && node.historyTimeS[at(k - 1)] > timeS) {
+                --k;
+            }
+            const std::size_t i0 = at(k - 1);
+            const std::size_t i1 = at(k);
+            const double span = node.historyTimeS[i1] - node.historyTimeS[i0];
+            const double u = span > 0.0 ? (timeS - node.historyTimeS[i0]) / span : 1.0;
+            node.qFrame = node.historyQ[i0].slerp(u, node.historyQ[i1]);
+        }
+        node.hasFrameOrientation = true;
+    }
+    for (std::size_t i = 0; i < motion::kSegmentCount; ++i) {
+        const int node = m_nodeOfSegment[i];
+        m_segmentLive[i] =
+            node >= 0 && m_nodes[static_cast<std::size_t>(node)].hasFrameOrientation;
+    }
+    finishFrame(timeS);
+    m_output->publishFrame(m_frame);
+    m_lastFrameS = timeS;
+}
+
+void Pipeline::emitDueFrames() {
+    // The frame instant is the newest time that every live node has reached: a node whose samples
+    // arrive later than the others' (radio delay, reordering, a clock offset) holds the frame back
+    // until it has caught up, so no frame mixes one node's present with another's past.
+    double reachedS = std::numeric_limits<double>::infinity();
+    bool anyLive = false;
+    for (const auto& node : m_nodes) {
+        if (!node.lastTimeS || node.historyCount == 0 ||
+            *node.lastTimeS < *m_latestSampleS - kMaxNodeLagS) {
+            continue;
+        }
+        reachedS = std::min(reachedS, *node.lastTimeS);
+        anyLive = true;
+    }
+    if (!anyLive) {
         return;
     }
-    finishFrame(m_openFrameLatestS);
-    m_output->publishFrame(m_frame);
-    m_openFrameStartS.reset();
-    m_openFrameNodeCount = 0;
-    for (auto& node : m_nodes) {
-        node.inOpenFrame = false;
+    const double periodS = 1.0 / m_sampleRateHz;
+    if (!m_lastFrameS || reachedS - *m_lastFrameS > kMaxCatchUpS ||
+        reachedS < *m_lastFrameS - kMaxCatchUpS) {
+        emitFrameAt(reachedS);
+        return;
+    }
+    // One frame per sampling period, at the sample times where the nodes keep pace, on the
+    // period grid where the frame instant jumped ahead (a late node caught up).
+    while (reachedS - *m_lastFrameS >= 0.75 * periodS) {
+        const double nextS =
+            reachedS - *m_lastFrameS < 1.75 * periodS ? reachedS : *m_lastFrameS + periodS;
+        emitFrameAt(nextS);
     }
 }
 
@@ -174,7 +281,6 @@ void Pipeline::processBatch(const acquisition::SampleBatch& batch) {
         return;
     }
     const double periodS = 1.0 / m_sampleRateHz;
-    const double halfPeriodS = 0.5 * periodS;
     for (const auto& nodeSample : batch) {
         NodeState* node = findNode(nodeSample.nodeId);
         const double timeS = nodeSample.sample.timeS;
@@ -183,17 +289,15 @@ void Pipeline::processBatch(const acquisition::SampleBatch& batch) {
             ++m_droppedSamples;
             continue;
         }
-        if (m_openFrameStartS && (node->inOpenFrame || timeS - *m_openFrameStartS >= halfPeriodS)) {
-            closeOpenFrame();
+        // Only a filter that sees the field can start again with its heading; a six-axis one
+        // keeps the heading it had, the best estimate there is.
+        if (nodeSample.afterGap && node->lastTimeS && node->filter->usesMagnetometer() &&
+            timeS - *node->lastTimeS > kRestartAfterGapS) {
+            node->filter->reset();
+            node->calibrator->restartSignalFilters();
+            node->historyCount = 0;
+            node->restartedAtS = timeS;
         }
-        if (!m_openFrameStartS) {
-            m_openFrameStartS = timeS;
-            m_openFrameLatestS = timeS;
-        }
-        m_openFrameLatestS = std::max(m_openFrameLatestS, timeS);
-        node->inOpenFrame = true;
-        ++m_openFrameNodeCount;
-
         // Across a gap too long to fill the node's motion is unknown: integrating the first rate
         // after it over the whole gap would turn by an invented angle, so it counts as one period.
         const double dtS =
@@ -201,9 +305,14 @@ void Pipeline::processBatch(const acquisition::SampleBatch& batch) {
         const motion::ImuSample calibrated = node->calibrator->process(nodeSample.sample);
         node->filter->update(calibrated, dtS);
         node->lastTimeS = timeS;
-        if (m_openFrameNodeCount == m_nodes.size()) {
-            closeOpenFrame();
+        if (node->filter->isInitialised()) {
+            node->historyTimeS[node->historyNext] = timeS;
+            node->historyQ[node->historyNext] = node->filter->qWorldFromSensor();
+            node->historyNext = (node->historyNext + 1) % node->historyTimeS.size();
+            node->historyCount = std::min(node->historyCount + 1, node->historyTimeS.size());
         }
+        m_latestSampleS = m_latestSampleS ? std::max(*m_latestSampleS, timeS) : timeS;
+        emitDueFrames();
     }
     if (const auto now = std::chrono::steady_clock::now(); now >= m_nextSnapshot) {
         publishCalibrationSnapshot();
@@ -218,7 +327,7 @@ motion::Pose Pipeline::assemblePose(double timeS) const {
     const auto trackedNode = [this](Segment s) -> const NodeState* {
         const int node = m_nodeOfSegment[motion::index(s)];
         const NodeState* state = node >= 0 ? &m_nodes[static_cast<std::size_t>(node)] : nullptr;
-        return state != nullptr && state->filter->isInitialised() ? state : nullptr;
+        return state != nullptr && state->hasFrameOrientation ? state : nullptr;
     };
     const bool headTracked = trackedNode(Segment::Head) != nullptr;
     // Segments in table order visit parents before children, so a segment without a tracked node
@@ -227,9 +336,8 @@ motion::Pose Pipeline::assemblePose(double timeS) const {
     for (const auto& info : motion::segmentTable()) {
         auto& q = pose.qWorldFromSegment[motion::index(info.segment)];
         if (const NodeState* node = trackedNode(info.segment)) {
-            // Identity mounting in the walking skeleton: the posture calibration (body-model
-            // issue) will insert q_SensorFromSegment here.
-            q = node->filter->qWorldFromSensor();
+            // eq. 7: the segment's attitude from its node's and the node's mounting.
+            q = (node->qFrame * node->qSensorFromSegment).normalized();
         } else if (info.parent && !(info.segment == Segment::Neck && headTracked)) {
             q = pose.qWorldFromSegment[motion::index(*info.parent)];
         }
@@ -247,6 +355,12 @@ void Pipeline::finishFrame(double timeS) {
     m_frame.pose = assemblePose(timeS);
     m_frame.points = motion::forwardKinematics(*m_body, m_frame.pose);
     m_frame.anglesRad = motion::hingeAngles(m_frame.pose);
+    for (const auto& info : motion::angleChannelTable()) {
+        const std::size_t i = motion::index(info.channel);
+        if (!m_angleMeasured[i] || !isAngleMeasured(info.channel, m_segmentLive)) {
+            m_frame.anglesRad[i] = std::numeric_limits<double>::quiet_NaN();
+        }
+    }
     m_output->pushAngles(AngleSample{timeS, m_frame.anglesRad});
     if (m_recording) {
         m_range.add(m_frame.anglesRad);

@@ -53,6 +53,29 @@ QString SessionController::nodeKeyOf(const acquisition::SensorSource& source,
 
 namespace {
 
+/// The ranges of two stretches of one recording as one: extremes over both, counts added.
+std::vector<motion::RangeSummary>
+mergedRanges(const std::vector<motion::RangeSummary>& before,
+             const std::array<motion::RangeSummary, motion::kAngleChannelCount>& after) {
+    std::vector<motion::RangeSummary> merged(after.begin(), after.end());
+    for (std::size_t i = 0; i < before.size() && i < merged.size(); ++i) {
+        const motion::RangeSummary& a = before[i];
+        motion::RangeSummary& m = merged[i];
+        if (a.sampleCount == 0) {
+            continue;
+        }
+        if (m.sampleCount == 0) {
+            m = a;
+            continue;
+        }
+        m.minRad = std::min(m.minRad, a.minRad);
+        m.maxRad = std::max(m.maxRad, a.maxRad);
+        m.sampleCount += a.sampleCount;
+        m.outOfRangeCount += a.outOfRangeCount;
+    }
+    return merged;
+}
+
 /// The calibration of `key` among `calibrations`, or an empty one carrying the key.
 motion::SensorCalibration calibrationFor(const std::vector<motion::SensorCalibration>& calibrations,
                                          const QString& key) {
@@ -76,7 +99,7 @@ bool SessionController::configurePipeline(double subjectHeightM) {
 bool SessionController::configurePipeline(double subjectHeightM, motion::FilterKind kind,
                                           bool useMagnetometer) {
     bool ok = false;
-    const auto nodes = m_source->nodes();
+    const auto nodes = configuredNodes();
     const double rateHz = m_source->sampleRateHz();
     PipelineSettings settings;
     settings.filterKind = kind;
@@ -84,6 +107,9 @@ bool SessionController::configurePipeline(double subjectHeightM, motion::FilterK
     for (const auto& node : nodes) {
         settings.calibrations.push_back(
             {node.nodeId, calibrationFor(m_storedCalibrations, nodeKeyOf(*m_source, node.nodeId))});
+        if (const auto q = nodeMounting(node.nodeId)) {
+            settings.mountings.push_back({node.nodeId, *q});
+        }
     }
     // Blocking: the caller may read the output right after, and the pipeline thread never waits on
     // this one, so this cannot deadlock.
@@ -96,6 +122,110 @@ bool SessionController::configurePipeline(double subjectHeightM, motion::FilterK
         m_useMagnetometer = useMagnetometer;
     }
     return ok;
+}
+
+bool SessionController::applyNodeSetup(const std::vector<NodeAssignment>& setup) {
+    if (m_recording) {
+        return false;
+    }
+    const auto previous = m_nodeSetup;
+    m_nodeSetup = setup;
+    if (!configurePipeline(m_subjectHeightM)) {
+        m_nodeSetup = previous;
+        return false;
+    }
+    Q_EMIT nodeSetupChanged();
+    return true;
+}
+
+std::vector<NodeAssignment> SessionController::nodeSetup() const {
+    if (m_nodeSetup) {
+        return *m_nodeSetup;
+    }
+    std::vector<NodeAssignment> setup;
+    for (const auto& node : m_source->nodes()) {
+        if (node.assigned) {
+            setup.push_back({node.nodeId, node.segment});
+        }
+    }
+    return setup;
+}
+
+std::vector<acquisition::NodeDescriptor> SessionController::configuredNodes() const {
+    const auto nodes = m_source->nodes();
+    return m_nodeSetup ? applyAssignments(nodes, *m_nodeSetup) : nodes;
+}
+
+std::array<bool, motion::kAngleChannelCount> SessionController::measuredAngles() const {
+    const auto setup = nodeSetup();
+    const auto tracked = trackedSegments(setup);
+    std::array<bool, motion::kAngleChannelCount> measured{};
+    for (const auto& info : motion::angleChannelTable()) {
+        measured[motion::index(info.channel)] = isAngleMeasured(info.channel, tracked);
+    }
+    return measured;
+}
+
+void SessionController::setNodeMountings(const std::vector<NodeMountingEntry>& mountings) {
+    for (const auto& entry : mountings) {
+        const QString key = nodeKeyOf(*m_source, entry.nodeId);
+        if (key.isEmpty()) {
+            continue;
+        }
+        const auto same = std::find_if(m_storedMountings.begin(), m_storedMountings.end(),
+                                       [&](const StoredMounting& m) { return m.nodeKey == key; });
+        if (same != m_storedMountings.end()) {
+            same->qSegmentFromSensor = entry.qSegmentFromSensor;
+        } else {
+            m_storedMountings.push_back({key, entry.qSegmentFromSensor});
+        }
+    }
+    Pipeline* pipeline = m_pipeline;
+    QMetaObject::invokeMethod(
+        pipeline,
+        [pipeline, mountings] {
+            for (const auto& entry : mountings) {
+                pipeline->setNodeMounting(entry.nodeId, entry.qSegmentFromSensor);
+            }
+        },
+        Qt::QueuedConnection);
+    Q_EMIT nodeSetupChanged();
+}
+
+std::optional<Eigen::Quaterniond> SessionController::nodeMounting(motion::NodeId nodeId) const {
+    const QString key = nodeKeyOf(*m_source, nodeId);
+    for (const auto& m : m_storedMountings) {
+        if (!key.isEmpty() && m.nodeKey == key) {
+            return m.qSegmentFromSensor;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<storage::SessionNode> SessionController::sessionNodes() const {
+    std::vector<storage::SessionNode> out;
+    for (const auto& node : configuredNodes()) {
+        if (!node.assigned) {
+            continue;
+        }
+        storage::SessionNode setup;
+        setup.nodeId = node.nodeId;
+        setup.nodeKey = nodeKeyOf(*m_source, node.nodeId);
+        if (setup.nodeKey.isEmpty()) {
+            setup.nodeKey = QStringLiteral("node-%1").arg(node.nodeId);
+        }
+        const std::string_view segment = motion::segmentName(node.segment);
+        setup.segment = QString::fromUtf8(segment.data(), static_cast<qsizetype>(segment.size()));
+        if (const auto q = nodeMounting(node.nodeId)) {
+            setup.qSegmentFromSensor = std::array<double, 4>{q->w(), q->x(), q->y(), q->z()};
+        }
+        out.push_back(std::move(setup));
+    }
+    return out;
+}
+
+bool SessionController::identifyNode(motion::NodeId nodeId, int seconds) {
+    return m_source->identifyNode(nodeId, seconds);
 }
 
 void SessionController::setNodeCalibrations(
@@ -209,6 +339,9 @@ void SessionController::startRecording(std::unique_ptr<storage::RecordingWriter>
         m_angleFeedTimer.start();
     }
     m_recording = true;
+    m_paused = false;
+    m_pausedTotalMs = 0;
+    m_rangesBeforePause.clear();
     m_recordingStartUtc = QDateTime::currentDateTimeUtc();
     m_recordingClock.start();
     Q_EMIT recordingChanged(true);
@@ -224,11 +357,17 @@ RecordingSummary SessionController::stopRecording() {
         m_pipeline, [&] { range = m_pipeline->endRecording(); }, Qt::BlockingQueuedConnection);
     summary.startedAtUtc = m_recordingStartUtc;
     summary.durationS = recordingElapsedS();
-    summary.ranges.assign(range.summaries().begin(), range.summaries().end());
+    // Stopped while paused: the pipeline's accumulator still holds the stretch before the pause,
+    // already merged into m_rangesBeforePause.
+    summary.ranges = m_paused ? m_rangesBeforePause
+                              : mergedRanges(m_rangesBeforePause, range.summaries());
     if (m_writer) {
         disconnect(m_samplesToWriter);
         m_angleFeedTimer.stop();
-        feedAnglesToWriter();
+        // Stopped while paused: the session ends where the pause began (its last marker).
+        if (!m_paused) {
+            feedAnglesToWriter();
+        }
         if (auto finished = m_writer->finish(summary.durationS, summary.ranges); finished) {
             summary.storedSessionId = m_writer->sessionId();
         } else {
@@ -237,8 +376,87 @@ RecordingSummary SessionController::stopRecording() {
         m_writer.reset();
     }
     m_recording = false;
+    if (m_paused) {
+        m_paused = false;
+        Q_EMIT pausedChanged(false);
+    }
     Q_EMIT recordingChanged(false);
     return summary;
+}
+
+bool SessionController::pauseRecording() {
+    if (!m_recording || m_paused) {
+        return false;
+    }
+    motion::RangeAccumulator range;
+    QMetaObject::invokeMethod(
+        m_pipeline, [&] { range = m_pipeline->endRecording(); }, Qt::BlockingQueuedConnection);
+    m_rangesBeforePause = mergedRanges(m_rangesBeforePause, range.summaries());
+    if (m_writer) {
+        disconnect(m_samplesToWriter);
+        m_angleFeedTimer.stop();
+        feedAnglesToWriter(); // what was computed before the pause is still part of the session
+        if (const auto t = currentSessionTimeS()) {
+            m_writer->addMarker(*t, QString::fromLatin1(kPauseMarkerLabel));
+        }
+    }
+    m_paused = true;
+    m_pauseClock.start();
+    Q_EMIT pausedChanged(true);
+    return true;
+}
+
+bool SessionController::resumeRecording() {
+    if (!m_recording || !m_paused) {
+        return false;
+    }
+    QMetaObject::invokeMethod(
+        m_pipeline, [this] { m_pipeline->beginRecording(); }, Qt::BlockingQueuedConnection);
+    if (m_writer) {
+        if (const auto t = currentSessionTimeS()) {
+            m_writer->addMarker(*t, QString::fromLatin1(kResumeMarkerLabel));
+        }
+        storage::RecordingWriter* target = m_writer.get();
+        m_samplesToWriter = connect(
+            m_source.get(), &acquisition::SensorSource::samplesReady, target,
+            [target](const acquisition::SampleBatch& batch) { target->addSamples(batch); },
+            Qt::DirectConnection);
+        // The angle frames computed during the pause are skipped, like the samples.
+        m_angleFeedCursor = m_output->angleEndIndex();
+        m_angleFeedTimer.start();
+    }
+    m_pausedTotalMs += m_pauseClock.elapsed();
+    m_paused = false;
+    Q_EMIT pausedChanged(false);
+    return true;
+}
+
+double SessionController::recordingActiveS() const {
+    if (!m_recording) {
+        return 0.0;
+    }
+    const qint64 pausedMs = m_pausedTotalMs + (m_paused ? m_pauseClock.elapsed() : 0);
+    return static_cast<double>(m_recordingClock.elapsed() - pausedMs) / 1000.0;
+}
+
+std::optional<double> SessionController::currentSessionTimeS() const {
+    if (const auto frame = m_output->latestFrame()) {
+        return frame->timeS;
+    }
+    return std::nullopt;
+}
+
+std::optional<double> SessionController::addMarker(const QString& label) {
+    if (!m_recording || !m_writer) {
+        return std::nullopt;
+    }
+    const auto t = currentSessionTimeS();
+    if (!t) {
+        return std::nullopt;
+    }
+    m_writer->addMarker(*t, label);
+    Q_EMIT markerAdded(*t, label);
+    return t;
 }
 
 void SessionController::feedAnglesToWriter() {

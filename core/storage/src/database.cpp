@@ -139,23 +139,9 @@ PatientRecord patientFromRow(const QSqlQuery& query) {
 }
 
 Result<void> validatePatient(const PatientRecord& patient) {
-    if (patient.clinicId.trimmed().isEmpty())
-        return failWith(u"Clinic ID is required."_s);
-    if (patient.displayName.trimmed().isEmpty())
-        return failWith(u"Name is required."_s);
-    if (!(patient.heightM >= kMinHeightM && patient.heightM <= kMaxHeightM))
-        return failWith(u"Height must be between 0.5 and 2.5 m."_s);
-    if (patient.weightKg &&
-        !(*patient.weightKg >= kMinWeightKg && *patient.weightKg <= kMaxWeightKg))
-        return failWith(u"Weight must be between 2 and 400 kg."_s);
-    if (patient.dateOfBirth.isValid() && patient.dateOfBirth > QDate::currentDate())
-        return failWith(u"Date of birth cannot be in the future."_s);
-    if (patient.dateOfBirth.isValid() && patient.dateOfBirth.year() < kEarliestBirthYear)
-        return failWith(u"Date of birth cannot be before 1900."_s);
-    if (sexKey(patient.sex).isEmpty())
-        return failWith(u"Sex is not one of the known values."_s);
-    if (affectedSideKey(patient.affectedSide).isEmpty())
-        return failWith(u"Affected side is not one of the known values."_s);
+    const std::vector<PatientProblem> problems = patientProblems(patient);
+    if (!problems.empty())
+        return failWith(problems.front().message);
     return {};
 }
 
@@ -203,6 +189,31 @@ QStringList searchWords(const QString& text) {
 }
 
 } // namespace
+
+std::vector<PatientProblem> patientProblems(const PatientRecord& patient) {
+    std::vector<PatientProblem> problems;
+    const auto refuse = [&](PatientField field, const QString& message) {
+        problems.push_back({field, message});
+    };
+    if (patient.clinicId.trimmed().isEmpty())
+        refuse(PatientField::ClinicId, u"Clinic ID is required."_s);
+    if (patient.displayName.trimmed().isEmpty())
+        refuse(PatientField::DisplayName, u"Name is required."_s);
+    if (patient.dateOfBirth.isValid() && patient.dateOfBirth > QDate::currentDate())
+        refuse(PatientField::DateOfBirth, u"Date of birth cannot be in the future."_s);
+    if (patient.dateOfBirth.isValid() && patient.dateOfBirth.year() < kEarliestBirthYear)
+        refuse(PatientField::DateOfBirth, u"Date of birth cannot be before 1900."_s);
+    if (!(patient.heightM >= kMinHeightM && patient.heightM <= kMaxHeightM))
+        refuse(PatientField::Height, u"Height must be between 0.5 and 2.5 m."_s);
+    if (patient.weightKg &&
+        !(*patient.weightKg >= kMinWeightKg && *patient.weightKg <= kMaxWeightKg))
+        refuse(PatientField::Weight, u"Weight must be between 2 and 400 kg."_s);
+    if (sexKey(patient.sex).isEmpty())
+        refuse(PatientField::Sex, u"Sex is not one of the known values."_s);
+    if (affectedSideKey(patient.affectedSide).isEmpty())
+        refuse(PatientField::AffectedSide, u"Affected side is not one of the known values."_s);
+    return problems;
+}
 
 QString sessionKindKey(SessionKind kind) {
     switch (kind) {
@@ -1145,6 +1156,69 @@ Result<QString> Database::integrityCheck() {
     while (query->next())
         lines << query->value(0).toString();
     return lines.join(u'\n');
+}
+
+Result<void> Database::setPatientNodeSetup(std::int64_t patientId,
+                                           const std::vector<NodeSetupEntry>& setup) {
+    QStringList keys;
+    for (const NodeSetupEntry& entry : setup) {
+        const QString key = entry.nodeKey.trimmed();
+        if (key.isEmpty())
+            return failWith(u"Every node of a setup needs its key."_s);
+        if (keys.contains(key))
+            return failWith(u"Node %1 is listed twice in the setup."_s.arg(key));
+        if (!motion::segmentFromName(entry.segment.toStdString()))
+            return failWith(u"\"%1\" is not a body segment."_s.arg(entry.segment));
+        keys << key;
+    }
+    const SqlConnection& connection = m_impl->connection;
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(true); !r)
+        return r;
+    Result<QVariant> exists = connection.value(
+        u"look up the patient"_s, u"SELECT id FROM patients WHERE id = ?"_s, {sqlInteger(patientId)});
+    if (!exists)
+        return tl::unexpected(exists.error());
+    if (!exists->isValid())
+        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
+    if (Result<QSqlQuery> r = connection.run(u"replace the node setup"_s,
+                                             u"DELETE FROM patient_node_setups WHERE patient_id = ?"_s,
+                                             {sqlInteger(patientId)});
+        !r)
+        return tl::unexpected(r.error());
+    const QString now = detail::utcText(QDateTime::currentDateTimeUtc());
+    for (const NodeSetupEntry& entry : setup) {
+        if (Result<QSqlQuery> r = connection.run(
+                u"store the node setup"_s,
+                u"INSERT INTO patient_node_setups (patient_id, node_key, node_id, segment, "
+                u"updated_at_utc) VALUES (?, ?, ?, ?, ?)"_s,
+                {sqlInteger(patientId), entry.nodeKey.trimmed(), sqlInteger(entry.nodeId),
+                 entry.segment, now});
+            !r)
+            return tl::unexpected(r.error());
+    }
+    if (Result<void> r = m_impl->audit(u"update"_s, patientId, u"node setup changed"_s); !r)
+        return r;
+    return transaction.commit();
+}
+
+Result<std::vector<NodeSetupEntry>> Database::patientNodeSetup(std::int64_t patientId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the node setup"_s,
+        u"SELECT node_id, node_key, segment FROM patient_node_setups WHERE patient_id = ? "
+        u"ORDER BY node_id, node_key"_s,
+        {sqlInteger(patientId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<NodeSetupEntry> setup;
+    while (query->next()) {
+        NodeSetupEntry entry;
+        entry.nodeId = static_cast<motion::NodeId>(query->value(0).toInt());
+        entry.nodeKey = query->value(1).toString();
+        entry.segment = query->value(2).toString();
+        setup.push_back(std::move(entry));
+    }
+    return setup;
 }
 
 } // namespace rehab::storage

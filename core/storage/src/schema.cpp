@@ -175,9 +175,24 @@ constexpr std::array<std::string_view, 1> kVersion2Postgres = {
                    '[[:punct:][:space:]]+', ' ', 'g'))))sql",
 };
 
-constexpr std::array<MigrationStep, 2> kSteps = {
+// Version 3: the node setup remembered per patient (which node on which segment), restored when
+// the patient is chosen again. Keyed by the node's stable key (SessionController::nodeKeyOf), so
+// that the same physical node finds its segment again whatever id it gets.
+constexpr std::array<std::string_view, 1> kVersion3 = {
+    R"sql(CREATE TABLE patient_node_setups (
+    patient_id {int} NOT NULL REFERENCES patients(id) ON DELETE CASCADE,
+    node_key TEXT NOT NULL,
+    node_id {int} NOT NULL CHECK (node_id >= 0 AND node_id <= 65535),
+    segment TEXT NOT NULL,
+    updated_at_utc TEXT NOT NULL,
+    PRIMARY KEY (patient_id, node_key)
+))sql",
+};
+
+constexpr std::array<MigrationStep, 3> kSteps = {
     MigrationStep{0, kCreateVersion1, {}, {}},
     MigrationStep{1, kVersion2, kVersion2Sqlite, kVersion2Postgres},
+    MigrationStep{2, kVersion3, {}, {}},
 };
 
 static_assert(kSteps.size() == kCurrentVersion, "one migration step per schema version");

@@ -1,31 +1,44 @@
-// The workstation's main window: the live 3D skeleton, the curve of a chosen joint angle, the
-// patient and their sessions, and recording. It pulls the pipeline's latest frame on a display-rate
-// timer and never blocks the acquisition.
+// The workstation's main window: a thin shell. It holds the pages (patients, sensors, capture,
+// replay, compare) in tabs under the sensor-source banner, the patient chooser and the recording
+// actions in the toolbar, the Sensors dock and the status bar. The pages share state only through
+// the WorkstationContext.
 #pragma once
 
-#include "rehab/session/pipeline_output.h"
+#include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
+#include "rehab/ui/workstation_context.h"
 
 #include <QMainWindow>
 #include <QPointer>
-#include <QTimer>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 QT_BEGIN_NAMESPACE
 class QAction;
+class QCloseEvent;
 class QComboBox;
 class QLabel;
 class QMenu;
+class QTabWidget;
 class QTableWidget;
 QT_END_NAMESPACE
 
 namespace rehab::ui {
 
+class AboutDialog;
 class AngleChart;
+class KeyboardShortcutsDialog;
+class SettingsDialog;
+class CapturePage;
+class ReplayPage;
+class ComparisonPage;
+class SensorSetupPage;
+class PatientsPage;
+class ReportDialog;
 class MagCalibrationDialog;
 class NodePanel;
 class SkeletonView;
@@ -33,32 +46,65 @@ class SkeletonView;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// The settings in AppSettings::defaultFilePath(); the window layout is not remembered (tests).
     MainWindow(session::SessionController& controller, storage::Database& database,
                QWidget* parent = nullptr);
+    /// The program's settings (the workstation's --settings file): the window restores its
+    /// geometry and dock layout from them and saves both when it closes.
+    MainWindow(session::SessionController& controller, storage::Database& database,
+               session::AppSettings& settings, QWidget* parent = nullptr);
     ~MainWindow() override;
 
+    session::AppSettings& settings() const { return *m_settings; }
+
+    WorkstationContext& context() { return m_context; }
+    QTabWidget* pages() const { return m_pages; }
+    /// Shows a page; false if the window has no such page.
+    bool showPage(WorkstationPage page);
+
+    // Pages
+    ReplayPage* replayPage() const { return m_replayPage; }
+    CapturePage* capturePage() const { return m_capturePage; }
+    PatientsPage* patientsPage() const { return m_patientsPage; }
+    ComparisonPage* comparisonPage() const { return m_comparisonPage; }
+    SensorSetupPage* sensorSetupPage() const { return m_sensorSetupPage; }
+
     // Parts of the window, for tests and the screenshot script.
-    SkeletonView* skeletonView() const { return m_skeletonView; }
-    AngleChart* angleChart() const { return m_angleChart; }
-    QTableWidget* sessionTable() const { return m_sessionTable; }
+    SkeletonView* skeletonView() const;
+    AngleChart* angleChart() const;
     QComboBox* patientCombo() const { return m_patientCombo; }
-    QComboBox* angleCombo() const { return m_angleCombo; }
+    QComboBox* angleCombo() const;
     QAction* newPatientAction() const { return m_newPatientAction; }
-    QAction* recordAction() const { return m_recordAction; }
-    QAction* stopAction() const { return m_stopAction; }
+    QAction* recordAction() const;
+    QAction* stopAction() const;
     NodePanel* nodePanel() const { return m_nodePanel; }
+    QAction* settingsAction() const { return m_settingsAction; }
+    QAction* aboutAction() const { return m_aboutAction; }
+    QAction* shortcutsAction() const { return m_shortcutsAction; }
+    /// The open dialogs (non-modal), if any.
+    SettingsDialog* settingsDialog() const;
+    AboutDialog* aboutDialog() const;
+    KeyboardShortcutsDialog* shortcutsDialog() const;
+    /// The status bar's permanent fields: the sensor source, the database, the recording state.
+    QLabel* statusSourceLabel() const { return m_statusSource; }
+    QLabel* statusDatabaseLabel() const { return m_statusDatabase; }
+    QLabel* statusRecordingLabel() const { return m_statusRecording; }
+    /// Every action of the menus and the toolbar that has a keyboard shortcut, in menu order.
+    QList<QAction*> shortcutActions() const;
+    /// Writes the geometry and the dock/toolbar layout to the settings (also done on close).
+    void saveLayout();
     /// The open magnetometer calibration dialog, if any.
     MagCalibrationDialog* magCalibrationDialog() const;
-    /// Frames drawn so far (display side).
-    std::uint64_t displayedFrameCount() const { return m_displayedFrames; }
+    /// Frames drawn so far by the capture page (display side).
+    std::uint64_t displayedFrameCount() const;
 
     /// Selects the patient in the combo box (and sets the subject height); false if unknown.
     bool selectPatient(std::int64_t patientId);
     std::optional<std::int64_t> currentPatientId() const;
 
-    /// Saves a screenshot of the whole window, including the 3D view (which QWidget::grab() cannot
-    /// see), and calls `done` with the result; asynchronous because the 3D frame is captured on the
-    /// render thread.
+    /// Saves a screenshot of the whole window, including the visible 3D views (which
+    /// QWidget::grab() cannot see), and calls `done` with the result; asynchronous because 3D
+    /// frames are captured on the render thread.
     void saveScreenshot(const QString& filePath, std::function<void(Result<void>)> done);
 
 public Q_SLOTS:
@@ -66,49 +112,73 @@ public Q_SLOTS:
     void startRecording();
     void stopRecording();
     void exportSelectedSession();
+    /// File > Export report...: the preview of the selected session's PDF report, or of the
+    /// comparison shown on the Compare page (non-modal).
+    void exportReport();
+    /// The open report dialog, if any (for tests).
+    ReportDialog* reportDialog() const; // out of line: QPointer needs the full type
+    /// File > Settings (non-modal); raises the open one.
+    void openSettings();
+    /// Help > About (non-modal).
+    void showAbout();
+    /// Help > Keyboard shortcuts (non-modal).
+    void showKeyboardShortcuts();
     /// Opens the (non-modal) magnetometer calibration of the node; raises the open one instead if
     /// a calibration is already running.
     void openMagCalibration(rehab::motion::NodeId nodeId, const QString& nodeKey,
                             const QString& nodeLabel);
 
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
+    MainWindow(session::SessionController& controller, storage::Database& database,
+               session::AppSettings* settings, QWidget* parent);
     void buildActions();
+    void buildStatusBar();
+    void restoreLayout();
+    void updateRecordingStatus();
     void buildLayout();
+    void addPage(QWidget* page, WorkstationPage id, const QString& title);
     void reloadPatients(std::optional<std::int64_t> select = std::nullopt);
-    void reloadSessions();
-    void onPatientChanged();
-    void refreshDisplay();
+    void onPatientComboChanged();
     void updateActions();
     void showError(const QString& message);
-    void showAbout();
-    void storeTrackedCalibrations();
 
-    session::SessionController& m_controller;
-    storage::Database& m_database;
-    QTimer m_displayTimer;
-    std::uint64_t m_angleCursor = 0;
-    std::uint64_t m_lastFrameSequence = 0;
-    std::uint64_t m_displayedFrames = 0;
-    std::vector<session::AngleSample> m_angleScratch;
-    std::vector<storage::SessionRecord> m_sessions;
+    /// Owned only when the window was made without settings.
+    std::unique_ptr<session::AppSettings> m_ownedSettings;
+    session::AppSettings* m_settings = nullptr;
+    bool m_rememberLayout = false;
+    WorkstationContext m_context;
+    std::vector<std::pair<WorkstationPage, QWidget*>> m_pageIds;
 
-    SkeletonView* m_skeletonView = nullptr;
-    AngleChart* m_angleChart = nullptr;
+    QTabWidget* m_pages = nullptr;
+    CapturePage* m_capturePage = nullptr;
+    ReplayPage* m_replayPage = nullptr;
+    PatientsPage* m_patientsPage = nullptr;
+    ComparisonPage* m_comparisonPage = nullptr;
+    SensorSetupPage* m_sensorSetupPage = nullptr;
     QComboBox* m_patientCombo = nullptr;
-    QComboBox* m_kindCombo = nullptr;
-    QComboBox* m_angleCombo = nullptr;
-    QTableWidget* m_sessionTable = nullptr;
     QLabel* m_sourceLabel = nullptr;
-    QLabel* m_recordingLabel = nullptr;
-    QLabel* m_angleValueLabel = nullptr;
+    QLabel* m_statusSource = nullptr;
     QLabel* m_statusDatabase = nullptr;
+    QLabel* m_statusRecording = nullptr;
+    QAction* m_settingsAction = nullptr;
+    QAction* m_aboutAction = nullptr;
+    QAction* m_shortcutsAction = nullptr;
+    QPointer<SettingsDialog> m_settingsDialog;
+    QPointer<AboutDialog> m_aboutDialog;
+    QPointer<KeyboardShortcutsDialog> m_shortcutsDialog;
     QAction* m_newPatientAction = nullptr;
-    QAction* m_recordAction = nullptr;
-    QAction* m_stopAction = nullptr;
     QAction* m_exportAction = nullptr;
+    QMenu* m_fileMenu = nullptr;
+    QMenu* m_sessionMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
+    QMenu* m_helpMenu = nullptr;
     NodePanel* m_nodePanel = nullptr;
     QPointer<MagCalibrationDialog> m_magDialog;
+    QAction* m_reportAction = nullptr;
+    QPointer<ReportDialog> m_reportDialog;
 };
 
 } // namespace rehab::ui

@@ -28,6 +28,7 @@ public:
         LossColumn,
         BatteryColumn,
         CalibratedColumn,
+        RssiColumn, ///< signal strength, dBm
         ColumnCount
     };
 
@@ -46,6 +47,11 @@ public:
     QString nodeLabelAt(int row) const;
     /// The row of a node, -1 if the source has no such node.
     int rowOfNode(motion::NodeId nodeId) const;
+    const acquisition::NodeDescriptor& nodeAt(int row) const;
+
+    /// Replaces the rows by these nodes (the source's nodes with a setup applied; unassigned ones
+    /// show "not assigned"), keeping their status and calibration columns current.
+    void setNodes(const std::vector<acquisition::NodeDescriptor>& nodes);
 
 public Q_SLOTS:
     /// Copies the source's node status snapshot into the rows (link, loss, battery columns).
@@ -64,6 +70,7 @@ private:
 
     const acquisition::SensorSource& m_source;
     storage::Database& m_database;
+    NodeKeyFunction m_nodeKey;
     std::vector<Row> m_rows;
 };
 

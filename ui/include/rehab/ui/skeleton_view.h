@@ -1,5 +1,11 @@
 // The live 3D skeleton view: the subject's 16 bones, their joints and the head drawn as a stick
-// figure over a floor with a 1 m grid (Qt 3D), with an orbiting camera and camera presets.
+// figure over a floor with a 1 m grid (Qt 3D, as in the paper's Fig. 12), with an orbiting camera
+// (right-drag or Alt+left-drag orbits, the wheel zooms) and camera presets chosen by buttons above
+// the view (front, side, top, and the default three-quarter view).
+//
+// Proportions: the figure is drawn exactly from the points handed in; the live pipeline and the
+// playback compute them with the body model sized from the patient's height
+// (BodyModel::fromHeight, SessionController::setSubjectHeight), so nothing is rescaled here.
 //
 // The view pulls nothing itself: the owner hands it the latest SkeletonPoints at display rate (a
 // QTimer in the main window), and setSkeleton() only moves the entities built once in the
@@ -22,6 +28,10 @@
 #include <QWidget>
 #include <array>
 #include <optional>
+
+QT_BEGIN_NAMESPACE
+class QToolButton;
+QT_END_NAMESPACE
 
 namespace Qt3DCore {
 class QEntity;
@@ -66,6 +76,12 @@ public:
 
     /// Puts the camera at a preset around the subject, discarding the user's orbit and zoom.
     void setCameraPreset(CameraPreset preset);
+    /// The button above the 3D area that selects a preset (objectName "cameraPreset<Name>", e.g.
+    /// "cameraPresetFront").
+    QToolButton* presetButton(CameraPreset preset) const;
+    /// Where the camera is and what it looks at (scene frame: x east, y up, z south), for tests.
+    QVector3D cameraPosition() const;
+    QVector3D cameraViewCenter() const;
     /// Whether the camera moves horizontally with the pelvis (on by default) so a walking subject
     /// stays in view. Following keeps the user's orbit and zoom: the camera is moved, not re-aimed.
     void setFollowSubject(bool follow);
@@ -78,6 +94,9 @@ public:
     /// setSkeleton() or a camera change still shows the previous state. Request again once that
     /// reply has completed to be sure the change is in the picture.
     [[nodiscard]] Qt3DRender::QRenderCaptureReply* requestCapture();
+    /// Where the 3D area (what requestCapture() images) lies in this widget: below the preset
+    /// buttons. A screenshot of the window pastes the captured image there.
+    QRect renderAreaRect() const;
 
     /// The colour of the bones, used nowhere else in the scene, so that screenshot tests can find
     /// them.
@@ -87,13 +106,19 @@ public:
     /// The background behind the floor.
     static QColor backgroundColor();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
     void buildScene();
     void buildFloor(Qt3DCore::QEntity* parent);
     void buildSkeleton(Qt3DCore::QEntity* parent);
     void followPelvis();
 
+    std::array<QToolButton*, 4> m_presetButtons{};
     Qt3DExtras::Qt3DWindow* m_window = nullptr;
+    QWidget* m_container = nullptr;
     Qt3DCore::QEntity* m_root = nullptr;
     Qt3DCore::QEntity* m_skeletonRoot = nullptr;
     Qt3DRender::QCamera* m_camera = nullptr;

@@ -45,9 +45,13 @@ public:
 
     QString description() const override;
     bool isSimulated() const override { return false; }
-    std::vector<NodeDescriptor> nodes() const override { return m_config.nodes; }
+    /// The configured nodes, then every node found that the configuration does not list
+    /// (WitMotion sensors from firstWitMotionNodeId, nodes outside the setup), unassigned.
+    std::vector<NodeDescriptor> nodes() const override;
     double sampleRateHz() const override { return m_config.sampleRateHz; }
     NodeStatusList nodeStatus() const override;
+    /// Sends the identify command (0x05) to the node's link; WitMotion sensors cannot blink.
+    bool identifyNode(motion::NodeId nodeId, int seconds) override;
 
     /// Adds a link the scan did not find (a known device, or a fake one in tests); takes
     /// ownership. While streaming it is connected at once.

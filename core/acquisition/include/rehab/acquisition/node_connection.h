@@ -34,6 +34,12 @@ public:
     /// Answers with batteryRead() / rssiRead() when the device or platform can tell.
     virtual void requestBattery() = 0;
     virtual void requestRssi() = 0;
+    /// Writes a control command (docs/protocol.md) to the device; false for a link that cannot
+    /// (not open, or a device family without that characteristic).
+    virtual bool sendControl(const QByteArray& bytes) {
+        static_cast<void>(bytes);
+        return false;
+    }
 
 Q_SIGNALS:
     void ready(const QByteArray& deviceInfo);

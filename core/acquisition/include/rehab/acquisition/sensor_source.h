@@ -22,6 +22,10 @@ struct NodeDescriptor {
     motion::NodeId nodeId = 0;
     motion::Segment segment = motion::Segment::Pelvis;
     QString label; ///< what the user sees, e.g. "Sim 03 (upper_arm_r)"
+    /// False for a node the source has found but nobody has put on a segment yet (a WitMotion
+    /// sensor, a node outside the session's setup): it is listed, not fused; `segment` is then
+    /// meaningless.
+    bool assigned = true;
 };
 
 /// The full-body setup: node ids 1-15 on every segment but the neck, in body-model table order
@@ -51,6 +55,15 @@ public:
     /// at display rate. Sources without links (replay) return an empty list.
     virtual NodeStatusList nodeStatus() const { return {}; }
 
+    /// Makes the node blink its LED for `seconds` (1..30) so that the clinician finds it on the
+    /// patient (protocol command 0x05). True when the request went out; nodeIdentifying() follows.
+    /// Sources without nodes to blink (replay) refuse.
+    virtual bool identifyNode(motion::NodeId nodeId, int seconds) {
+        static_cast<void>(nodeId);
+        static_cast<void>(seconds);
+        return false;
+    }
+
 public Q_SLOTS:
     /// Starts streaming; samplesReady follows on this object's thread. Errors go to errorOccurred.
     virtual void start() = 0;
@@ -62,6 +75,8 @@ Q_SIGNALS:
     void errorOccurred(const QString& message);
     /// Some node's status changed (state, or its loss figures moved on); poll nodeStatus().
     void nodeStatusChanged();
+    /// The node was asked to blink for `seconds` (identifyNode()).
+    void nodeIdentifying(rehab::motion::NodeId nodeId, int seconds);
 
 protected:
     void setState(SourceState state);

@@ -12,9 +12,11 @@
 #include "rehab/acquisition/timeline.h"
 #include "rehab/motion/motion_simulator.h"
 
+#include <QElapsedTimer>
 #include <QThread>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -61,6 +63,47 @@ struct SimulatedSuitConfig {
 
     /// Every segment except the neck (which carries no sensor in the paper's model): 15 nodes.
     static SimulatedSuitConfig fullBody();
+
+    /// Straps every node on at a random angle (about a random axis, up to maxAngleRad; see
+    /// motion::randomMountings), as a clinician's hands do, so that the posture calibration
+    /// matters. The default is every sensor aligned with its segment (identity mounting).
+    void randomiseMounting(double maxAngleRad, std::uint64_t seed);
+};
+
+/// What the simulated patient does, so that the calibration wizard can ask for each step and the
+/// patient performs it.
+enum class SimulatedActivityKind : std::uint8_t {
+    Exercise,         ///< the configured exercise (the default, from t = 0)
+    StaticPose,       ///< stands still in the neutral pose (N-pose), until told otherwise
+    FunctionalMovement, ///< stands still for kFunctionalLeadS, then turns the segment about its
+                      ///< flexion axis and back twice over kFunctionalPhaseS, then stands still
+    MagCalibration,   ///< every node taken off and tumbled slowly through all directions
+};
+
+struct SimulatedActivity {
+    SimulatedActivityKind kind = SimulatedActivityKind::Exercise;
+    motion::Segment segment = motion::Segment::Pelvis; ///< for FunctionalMovement
+    /// For Exercise: which one (the configured one when empty).
+    std::optional<motion::Exercise> exercise;
+
+    static SimulatedActivity doing(SimulatedActivityKind kind) {
+        SimulatedActivity a;
+        a.kind = kind;
+        return a;
+    }
+    static SimulatedActivity functional(motion::Segment segment) {
+        SimulatedActivity a = doing(SimulatedActivityKind::FunctionalMovement);
+        a.segment = segment;
+        return a;
+    }
+    static SimulatedActivity exercising(std::optional<motion::Exercise> exercise = std::nullopt) {
+        SimulatedActivity a = doing(SimulatedActivityKind::Exercise);
+        a.exercise = exercise;
+        return a;
+    }
+
+    static constexpr double kFunctionalLeadS = 1.0;
+    static constexpr double kFunctionalPhaseS = 4.0;
 };
 
 /// The suit without threads or timers: advance it to a simulated instant and it returns what the
@@ -73,6 +116,15 @@ public:
     /// Generates the samples due up to nowS, sends them, and appends what has arrived and left
     /// the timeline by then (in time order) to `out`.
     void advanceTo(double nowS, SampleBatch& out);
+    /// From the next sample on, the simulated patient does `activity` (its time starts then).
+    /// Returns the instant it starts (suit time, s).
+    double setActivity(const SimulatedActivity& activity);
+    /// The motion of the patient doing `activity` from startS on (what setActivity() simulates;
+    /// tests take their ground truth from it).
+    static motion::SimulatorParams activityParams(const SimulatedSuitConfig& config,
+                                                  const SimulatedActivity& activity,
+                                                  double startS, std::uint64_t seedOffset = 0);
+    const SimulatedActivity& activity() const { return m_activity; }
     NodeStatusList status() const;
     /// Payloads dropped by the codec (all nodes).
     const protocol::DropCounters& codecDrops() const { return m_codecDrops; }
@@ -112,6 +164,7 @@ private:
                   std::vector<protocol::RawSample>& samples, std::uint8_t& fragmentCounter,
                   double sampledS, bool down);
     void deliver(const InFlight& packet, SampleBatch& out);
+    motion::ImuSample tumblingReading(std::size_t node, double timeS);
 
     SimulatedSuitConfig m_config;
     motion::MotionSimulator m_simulator;
@@ -124,6 +177,9 @@ private:
     std::int64_t m_nextSampleIndex = 0;
     Timeline m_timeline;
     protocol::DropCounters m_codecDrops;
+    SimulatedActivity m_activity;
+    double m_activityStartS = 0.0;
+    std::uint64_t m_activityCount = 0;
 };
 
 class SimulatedSuitWorker;
@@ -140,12 +196,30 @@ public:
     double sampleRateHz() const override { return m_config.sampleRateHz; }
     const SimulatedSuitConfig& config() const { return m_config; }
     NodeStatusList nodeStatus() const override;
+    /// The simulated node "blinks": it accepts the command (decoded as a node would) and the
+    /// suit reports nodeIdentifying(); nodeBlinking() tells until when.
+    bool identifyNode(motion::NodeId nodeId, int seconds) override;
+    /// True while the node's (simulated) LED blinks.
+    bool nodeBlinking(motion::NodeId nodeId) const;
+
+    /// The simulated patient does this from now on (safe to call from the UI thread, while
+    /// streaming or before).
+    void setActivity(const SimulatedActivity& activity);
+    SimulatedActivity activity() const;
+
+Q_SIGNALS:
+    /// The activity set last started at this instant of the suit's clock (sample time, s): from
+    /// then on the samples show it.
+    void activityStarted(double startS);
 
 public Q_SLOTS:
     void start() override;
     void stop() override;
 
 private:
+    SimulatedActivity m_activity;
+    std::vector<std::int64_t> m_blinkUntilMs; ///< per node, on m_blinkClock
+    QElapsedTimer m_blinkClock;
     SimulatedSuitConfig m_config;
     QThread m_thread;
     SimulatedSuitWorker* m_worker = nullptr; // lives on m_thread; deleted when the thread finishes

@@ -40,6 +40,9 @@ public:
 
     /// Forgets the tracked bias and the filter state; starts again from the stored calibration.
     void reset();
+    /// Forgets only the accelerometer and magnetometer filter state, keeping the tracked bias:
+    /// after a dropout the filtered readings must not blend the present with seconds ago.
+    void restartSignalFilters();
     /// Calibrates one raw sample. Non-finite parts of the sample stay non-finite in the output (the
     /// orientation filter skips such samples) and do not disturb the bias or filter state.
     /// Does not allocate.

@@ -34,6 +34,9 @@ struct RecordingAnglesParams {
     }
     AngleLimits limits = defaultAngleLimits();
     RepetitionParams repetitions;
+    /// Also keep every frame's segment orientations (RecordingAngles::poses), e.g. for exports
+    /// of the skeleton's motion; off by default because a long recording makes them large.
+    bool keepSegmentOrientations = false;
 };
 
 struct RecordingAngles {
@@ -50,6 +53,12 @@ struct RecordingAngles {
     /// the frames from here on.
     double exerciseStartS = 0.0;
     std::array<AngleSummary, kAngleChannelCount> summary;
+    /// With RecordingAnglesParams::keepSegmentOrientations: per frame, qWorldFromSegment of every
+    /// segment (eq. 7; a segment without a node moves with its parent, a neck without a node with
+    /// a head node), one entry per element of timesS; empty otherwise.
+    std::vector<std::array<Eigen::Quaterniond, kSegmentCount>> qWorldFromSegment;
+    /// Which segments carry a node (the neck also when a head node stands for it).
+    std::array<bool, kSegmentCount> segmentMeasured{};
 };
 
 /// Runs the whole batch path over a recording. Fails with the posture calibration's message when

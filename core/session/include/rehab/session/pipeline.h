@@ -11,6 +11,7 @@
 #include "rehab/motion/node_calibrator.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/range_of_motion.h"
+#include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
 
 #include <QObject>
@@ -35,6 +36,8 @@ struct PipelineSettings {
     bool useMagnetometer = true;
     /// Nodes without an entry start from an empty calibration keyed "node-<id>".
     std::vector<NodeCalibrationEntry> calibrations;
+    /// Nodes without an entry are taken to be aligned with their segment (identity mounting).
+    std::vector<NodeMountingEntry> mountings;
 };
 
 class Pipeline : public QObject {
@@ -44,7 +47,8 @@ public:
 
     /// Sets which node sits on which segment, the subject's body, the filter and each node's
     /// calibration; resets every calibrator, filter and the output. Nodes on the same segment: the
-    /// first one wins. Everything the per-sample path needs is allocated here. Returns false (and
+    /// first one wins; nodes not `assigned` are ignored (their samples are dropped), and an angle
+    /// whose joint lacks a node on either of its segments is not measured (NaN). Everything the per-sample path needs is allocated here. Returns false (and
     /// keeps the previous setup) for an invalid body height or sample rate.
     bool configure(const std::vector<acquisition::NodeDescriptor>& nodes, double sampleRateHz,
                    double subjectHeightM, const PipelineSettings& settings = {});
@@ -53,6 +57,13 @@ public:
     /// calibrator's filter restart; the orientation filter keeps its state). False for a node that
     /// is not configured.
     bool setNodeCalibration(motion::NodeId nodeId, const motion::SensorCalibration& calibration);
+    /// Sets one configured node's mounting (q_SegmentFromSensor) from the next frame on; the filter
+    /// keeps its state. False for a node that is not configured.
+    bool setNodeMounting(motion::NodeId nodeId, const Eigen::Quaterniond& qSegmentFromSensor);
+    /// Which angles this setup measures, by AngleChannel.
+    const std::array<bool, motion::kAngleChannelCount>& measuredAngles() const {
+        return m_angleMeasured;
+    }
     /// Replaces one node's magnetometer calibration, keeping the tracked bias and filter state.
     bool setMagCalibration(motion::NodeId nodeId, const motion::MagCalibration& mag);
     /// Every configured node's calibration with the gyroscope bias tracked so far, in node order.
@@ -76,12 +87,13 @@ public:
     /// Samples with unknown node ids or going backwards in time for their node are dropped and
     /// counted.
     ///
-    /// Frames: samples whose times lie within half a sample period of the first sample of the
-    /// frame make one frame (nodes with their own drifting clocks never report exactly the same
-    /// time). A frame is finished when every node has contributed, when a node contributes a
-    /// second time, or when a sample comes half a period or more after the frame's first; a frame
-    /// still open at the end of a batch stays open for the next batch unless complete. The frame's
-    /// time is its latest sample's. A sample flagged afterGap is integrated over one nominal
+    /// Frames: each node's filter runs on its own samples as they come; a frame is published at
+    /// the newest time every live node has reached, about once per sample period, and takes each
+    /// node's orientation at that instant (interpolated between its two nearest samples), so nodes
+    /// whose samples arrive late, out of order or on drifting clocks never mix one node's present
+    /// with another's past. A node silent for 0.25 s while others go on stops holding frames back
+    /// and keeps its last orientation; after a gap of over 0.5 s (a dropout) its filter starts
+    /// again from gravity and the field. A sample flagged afterGap is integrated over one nominal
     /// period, not over the gap.
     std::uint64_t droppedSampleCount() const { return m_droppedSamples; }
 
@@ -95,30 +107,47 @@ private:
         std::optional<motion::NodeCalibrator> calibrator;
         std::unique_ptr<motion::OrientationFilter> filter;
         std::optional<double> lastTimeS;
-        bool inOpenFrame = false;
+        /// The node's recent orientations with their sample times, so that a frame takes every
+        /// node at the same instant although their samples arrive with different delays. A fixed
+        /// ring: processBatch() never allocates.
+        std::array<double, 64> historyTimeS{};
+        std::array<Eigen::Quaterniond, 64> historyQ{};
+        std::size_t historyCount = 0;
+        std::size_t historyNext = 0;
+        /// The node's orientation at the frame being assembled.
+        Eigen::Quaterniond qFrame = Eigen::Quaterniond::Identity();
+        bool hasFrameOrientation = false;
+        /// When the node's filter last started again after a dropout (it settles before its
+        /// joints count as measured).
+        std::optional<double> restartedAtS;
+        /// The conjugate of the node's q_SegmentFromSensor (eq. 7 multiplies by it).
+        Eigen::Quaterniond qSensorFromSegment = Eigen::Quaterniond::Identity();
     };
 
     NodeState* findNode(motion::NodeId id);
     const NodeState* findNode(motion::NodeId id) const;
     motion::NodeCalibratorParams calibratorParams() const;
     void finishFrame(double timeS);
-    void closeOpenFrame();
+    void emitDueFrames();
+    void emitFrameAt(double timeS);
     motion::Pose assemblePose(double timeS) const;
 
     std::shared_ptr<PipelineOutput> m_output;
     std::vector<NodeState> m_nodes;
     /// Index into m_nodes of the node on each segment, or -1.
     std::array<int, motion::kSegmentCount> m_nodeOfSegment{};
+    std::array<bool, motion::kAngleChannelCount> m_angleMeasured{};
+    /// Segments whose node is live in the frame being assembled.
+    std::array<bool, motion::kSegmentCount> m_segmentLive{};
     std::optional<motion::BodyModel> m_body;
     double m_sampleRateHz = 100.0;
     double m_pelvisHeightM = 0.0;
     std::uint64_t m_frameSequence = 0;
     std::uint64_t m_droppedSamples = 0;
     PipelineSettings m_settings;
-    // The frame being gathered: its first and latest sample times and how many nodes are in it.
-    std::optional<double> m_openFrameStartS;
-    double m_openFrameLatestS = 0.0;
-    std::size_t m_openFrameNodeCount = 0;
+    // The newest sample time seen from any node, and the time of the last frame published.
+    std::optional<double> m_latestSampleS;
+    std::optional<double> m_lastFrameS;
     // The calibration snapshot for other threads; its strings are sized in configure(), so the
     // periodic refresh only copies numbers.
     mutable std::mutex m_snapshotMutex;

@@ -7,15 +7,18 @@
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/motion/sensor_calibration.h"
+#include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
 #include "rehab/storage/recording_writer.h"
 
+#include <Eigen/Geometry>
 #include <QDateTime>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
 #include <QTimer>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace rehab::session {
@@ -44,6 +47,8 @@ public:
     /// The source; its samplesReady, nodeStatusChanged and errorOccurred signals are reachable
     /// through it.
     const acquisition::SensorSource& source() const { return *m_source; }
+    /// The source for requests that change it (the simulated patient's activity).
+    acquisition::SensorSource& source() { return *m_source; }
     std::shared_ptr<const PipelineOutput> output() const { return m_output; }
     double subjectHeightM() const { return m_subjectHeightM; }
 
@@ -72,6 +77,28 @@ public:
     rehab::motion::FilterKind orientationFilterKind() const { return m_filterKind; }
     bool usesMagnetometer() const { return m_useMagnetometer; }
 
+    // Node setup and posture calibration -------------------------------------------------------
+    /// Puts the nodes on these segments (nodes not listed are not fused) and reconfigures the
+    /// live pipeline at once, streaming on (filters restart). Refused (false) while recording.
+    /// Until called, the source's own setup applies.
+    bool applyNodeSetup(const std::vector<NodeAssignment>& setup);
+    /// The setup in use: the source's assigned nodes, or the one applyNodeSetup() set.
+    std::vector<NodeAssignment> nodeSetup() const;
+    /// The source's nodes with the setup in use applied (assigned or not).
+    std::vector<acquisition::NodeDescriptor> configuredNodes() const;
+    /// Which angles the setup in use measures (both segments of the joint carry a node).
+    std::array<bool, motion::kAngleChannelCount> measuredAngles() const;
+    /// Sets the posture calibration (q_SegmentFromSensor) of these nodes in the live pipeline from
+    /// the next frame on, and keeps it (by node key) for reconfigurations and sessionNodes().
+    void setNodeMountings(const std::vector<NodeMountingEntry>& mountings);
+    /// The node's mounting if a posture calibration set one.
+    std::optional<Eigen::Quaterniond> nodeMounting(motion::NodeId nodeId) const;
+    /// The setup as a session stores it: each assigned node's id, key, segment and mounting (the
+    /// caller fills in calibrationId).
+    std::vector<storage::SessionNode> sessionNodes() const;
+    /// Asks the source to make the node blink (SensorSource::identifyNode).
+    bool identifyNode(motion::NodeId nodeId, int seconds);
+
     /// Starts the source streaming into the pipeline.
     void start();
     void stop();
@@ -89,8 +116,35 @@ public:
     /// Seconds since startRecording(), 0 when not recording.
     double recordingElapsedS() const;
 
+    // Pause and markers (capture page) ---------------------------------------------------------
+    /// Pauses the recording: from now until resumeRecording() nothing is stored (no raw samples,
+    /// no angle frames) and nothing counts towards the range summary, while the live view goes
+    /// on. The stored session shows the pause twice: a marker kPauseMarkerLabel at the session
+    /// time the pause began and kResumeMarkerLabel where it ended, and the raw samples' gap
+    /// between them (Database::recordingGaps). False when not recording or already paused.
+    bool pauseRecording();
+    bool resumeRecording();
+    bool isPaused() const { return m_paused; }
+    /// Seconds recorded so far, pauses left out (0 when not recording).
+    double recordingActiveS() const;
+    /// Stores a marker with `label` at the session time of the newest frame (the time the user
+    /// sees, on the samples' clock) and returns that time; nullopt when not recording with a writer
+    /// or no frame has arrived yet. Allowed while paused.
+    std::optional<double> addMarker(const QString& label);
+    /// The session time of the newest frame, if any.
+    std::optional<double> currentSessionTimeS() const;
+    /// The labels of the pause markers (stored untranslated so that any program can find them).
+    static constexpr const char* kPauseMarkerLabel = "pause";
+    static constexpr const char* kResumeMarkerLabel = "resume";
+
 Q_SIGNALS:
     void recordingChanged(bool recording);
+    /// pauseRecording() / resumeRecording() took effect.
+    void pausedChanged(bool paused);
+    /// addMarker() stored a marker.
+    void markerAdded(double timeS, const QString& label);
+    /// applyNodeSetup() or setNodeMountings() changed what the pipeline fuses.
+    void nodeSetupChanged();
     void errorOccurred(const QString& message);
     /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
     void recordingFailed(const QString& message);
@@ -106,6 +160,13 @@ private:
     bool m_useMagnetometer = true;
     /// Calibrations handed in by setNodeCalibrations, kept so a reconfiguration keeps them.
     std::vector<motion::SensorCalibration> m_storedCalibrations;
+    /// The setup applyNodeSetup() set; empty optional: the source's own.
+    std::optional<std::vector<NodeAssignment>> m_nodeSetup;
+    struct StoredMounting {
+        QString nodeKey;
+        Eigen::Quaterniond qSegmentFromSensor;
+    };
+    std::vector<StoredMounting> m_storedMountings;
     QThread m_pipelineThread;
     Pipeline* m_pipeline = nullptr; // lives on m_pipelineThread
     double m_subjectHeightM = 1.75;
@@ -117,6 +178,11 @@ private:
     QTimer m_angleFeedTimer;
     std::uint64_t m_angleFeedCursor = 0;
     std::vector<AngleSample> m_angleFeedScratch;
+    bool m_paused = false;
+    QElapsedTimer m_pauseClock;
+    qint64 m_pausedTotalMs = 0;
+    /// The ranges accumulated before the latest pause (merged over every pause).
+    std::vector<motion::RangeSummary> m_rangesBeforePause;
 };
 
 } // namespace rehab::session

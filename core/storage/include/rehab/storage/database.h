@@ -87,6 +87,14 @@ public:
     Result<std::vector<StoredCalibration>> nodeCalibrationHistory(const QString& nodeKey);
     Result<StoredCalibration> nodeCalibration(std::int64_t calibrationId);
 
+    // Node setups (schema 3) ----------------------------------------------------------------
+    /// Replaces the node setup remembered for the patient. Refuses an unknown patient, an empty
+    /// node key, a node listed twice and an unknown segment name, storing nothing.
+    Result<void> setPatientNodeSetup(std::int64_t patientId,
+                                     const std::vector<NodeSetupEntry>& setup);
+    /// The setup remembered for the patient, in node id order (empty if none was stored).
+    Result<std::vector<NodeSetupEntry>> patientNodeSetup(std::int64_t patientId);
+
     // Recordings (audited as views) ----------------------------------------------------------
     /// The raw samples of one node in time order (times to the microsecond, values as float32).
     Result<std::vector<motion::NodeSample>> rawSamples(std::int64_t sessionId,

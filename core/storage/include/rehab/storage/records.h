@@ -40,6 +40,28 @@ struct PatientRecord {
     QString notes;
 };
 
+/// The fields of a PatientRecord that validation can refuse.
+enum class PatientField : std::uint8_t {
+    ClinicId,
+    DisplayName,
+    DateOfBirth,
+    Height,
+    Weight,
+    Sex,
+    AffectedSide
+};
+
+/// Why one field of a patient record is refused (English text; the UI translates it).
+struct PatientProblem {
+    PatientField field = PatientField::ClinicId;
+    QString message;
+};
+
+/// Every problem of the record's fields, in field order; empty when the record is valid. These are
+/// the rules Database::addPatient() and updatePatient() apply (which also refuse a clinic id that
+/// another patient has), so a form can show each message next to its field before saving.
+std::vector<PatientProblem> patientProblems(const PatientRecord& patient);
+
 enum class SessionKind : std::uint8_t { Baseline, PreTreatment, PostTreatment, FollowUp };
 
 /// "baseline", "pre-treatment", "post-treatment", "follow-up": the spelling stored in the database.
@@ -62,6 +84,15 @@ struct SessionNode {
     std::optional<std::int64_t> calibrationId;
     /// The posture calibration used: q_SegmentFromSensor, scalar first (w, x, y, z), if any.
     std::optional<std::array<double, 4>> qSegmentFromSensor;
+};
+
+/// One node of the setup remembered for a patient (Database::patientNodeSetup).
+struct NodeSetupEntry {
+    motion::NodeId nodeId = 0;
+    QString nodeKey; ///< the node's stable key (SessionController::nodeKeyOf), e.g. "sim-3"
+    QString segment; ///< the body segment's name, e.g. "forearm_r"
+
+    friend bool operator==(const NodeSetupEntry&, const NodeSetupEntry&) = default;
 };
 
 /// The clinical summary of one joint angle in a session, keyed by the channel's text name so that

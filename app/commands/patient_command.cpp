@@ -1,0 +1,154 @@
+// `rehabmotion-cli patient add`: registers a patient in the database, for batch work and scripts
+// (e.g. before `import`); `patient list` lists the registered patients.
+#include "commands/command_database.h"
+#include "commands/commands.h"
+
+#include <QDate>
+#include <cmath>
+
+namespace rehab::cli {
+namespace {
+
+// The height the workstation's patient form proposes; stored when the command is given none
+// (the database requires one) and said so in the output.
+constexpr double kDefaultHeightCm = 170.0;
+
+QString patientUsage() {
+    return QStringLiteral(
+        "Usage: rehabmotion-cli [--database PATH] patient add --id CLINIC_ID --name NAME\n"
+        "                       [--birth YYYY-MM-DD] [--height-cm H]\n"
+        "       rehabmotion-cli [--database PATH] patient list\n"
+        "\n"
+        "add: stores a new patient. The clinic identifier must be new; the height (50-250 cm)\n"
+        "sizes the skeleton (170 cm when not given). Prints the new patient's clinic id.\n"
+        "list: one line per patient: clinic id, name, date of birth, height.\n"
+        "\n"
+        "Options:\n"
+        "  --database PATH   the SQLite database (default: the workstation's own database)\n"
+        "  --settings FILE   the settings file naming the database (default: the workstation's)\n"
+        "  --id CLINIC_ID    the clinic's identifier of the patient (required)\n"
+        "  --name NAME       the patient's name (required)\n"
+        "  --birth DATE      date of birth, YYYY-MM-DD\n"
+        "  --height-cm H     body height in centimetres\n"
+        "  -h, --help        show this help\n");
+}
+
+QString fromStd(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+int listPatients(const QString& databasePath, const QString& settingsPath, QTextStream& out,
+                 QTextStream& err) {
+    auto database = openCommandDatabase(databasePath, settingsPath);
+    if (!database) {
+        err << "patient list: " << fromStd(database.error().message) << '\n';
+        return 1;
+    }
+    const auto patients = (*database)->patients();
+    if (!patients) {
+        err << "patient list: " << fromStd(patients.error().message) << '\n';
+        return 1;
+    }
+    for (const storage::PatientRecord& p : *patients) {
+        out << p.clinicId << '\t' << p.displayName << '\t'
+            << (p.dateOfBirth.isValid() ? p.dateOfBirth.toString(Qt::ISODate) : QStringLiteral("-"))
+            << '\t' << QString::number(p.heightM * 100.0, 'f', 0) << " cm\n";
+    }
+    return 0;
+}
+
+} // namespace
+
+int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    QString databasePath;
+    QString settingsPath;
+    QString action;
+    QString clinicId;
+    QString name;
+    QString birth;
+    QString height;
+    bool heightGiven = false;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        QString* target = nullptr;
+        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
+            out << patientUsage();
+            return 0;
+        } else if (a == QStringLiteral("--database")) {
+            target = &databasePath;
+        } else if (a == QStringLiteral("--settings")) {
+            target = &settingsPath;
+        } else if (a == QStringLiteral("--id")) {
+            target = &clinicId;
+        } else if (a == QStringLiteral("--name")) {
+            target = &name;
+        } else if (a == QStringLiteral("--birth")) {
+            target = &birth;
+        } else if (a == QStringLiteral("--height-cm")) {
+            target = &height;
+            heightGiven = true;
+        } else if (action.isEmpty() && !a.startsWith(u'-')) {
+            action = a;
+            continue;
+        } else {
+            err << "patient: unknown argument '" << a << "' (see rehabmotion-cli patient --help)\n";
+            return 2;
+        }
+        if (!takeOptionValue(arguments, i, *target)) {
+            err << "patient: " << a << " needs a value\n";
+            return 2;
+        }
+    }
+    if (action == QStringLiteral("list"))
+        return listPatients(databasePath, settingsPath, out, err);
+    if (action != QStringLiteral("add")) {
+        err << (action.isEmpty()
+                    ? QStringLiteral("patient: say what to do: add or list\n")
+                    : QStringLiteral("patient: unknown action '%1' (add or list)\n").arg(action));
+        return 2;
+    }
+    if (clinicId.trimmed().isEmpty() || name.trimmed().isEmpty()) {
+        err << "patient add: --id CLINIC_ID and --name NAME are required\n";
+        return 2;
+    }
+
+    storage::PatientRecord patient;
+    patient.clinicId = clinicId.trimmed();
+    patient.displayName = name.trimmed();
+    if (!birth.isEmpty()) {
+        patient.dateOfBirth = QDate::fromString(birth, Qt::ISODate);
+        if (!patient.dateOfBirth.isValid() || birth.size() != 10) {
+            err << "patient add: --birth '" << birth << "' is not a date of the form YYYY-MM-DD\n";
+            return 2;
+        }
+    }
+    double heightCm = kDefaultHeightCm;
+    if (heightGiven) {
+        bool ok = false;
+        heightCm = height.toDouble(&ok);
+        if (!ok || !std::isfinite(heightCm)) {
+            err << "patient add: --height-cm '" << height << "' is not a number of centimetres\n";
+            return 2;
+        }
+    }
+    patient.heightM = heightCm / 100.0;
+
+    auto database = openCommandDatabase(databasePath, settingsPath);
+    if (!database) {
+        err << "patient add: " << fromStd(database.error().message) << '\n';
+        return 1;
+    }
+    const Result<std::int64_t> id = (*database)->addPatient(patient);
+    if (!id) {
+        err << "patient add: " << fromStd(id.error().message) << '\n';
+        return 1;
+    }
+    out << patient.clinicId << '\n';
+    if (!heightGiven) {
+        err << "patient add: no --height-cm given; stored " << kDefaultHeightCm
+            << " cm (edit it in the workstation)\n";
+    }
+    return 0;
+}
+
+} // namespace rehab::cli

@@ -1,0 +1,183 @@
+// `rehabmotion-cli report`: the PDF report of a stored session or of a before/after comparison,
+// in the language and on the paper asked for (defaults from the program's settings).
+#include "commands/command_database.h"
+#include "commands/commands.h"
+#include "rehab/reporting/report_document.h"
+#include "rehab/session/app_settings.h"
+#include "rehab/session/report_data.h"
+#include "rehab_version.h"
+
+#include <QGuiApplication>
+#include <QTranslator>
+#include <memory>
+
+namespace rehab::cli {
+namespace {
+
+QString reportUsage() {
+    return QStringLiteral(
+        "Usage: rehabmotion-cli [--database PATH] report --session ID [--compare ID]\n"
+        "                       --output FILE.pdf [options]\n"
+        "\n"
+        "Writes the PDF report of a stored session: patient, session, sensor setup and\n"
+        "calibration, every measured angle against its Table 1 normal range, charts, markers and\n"
+        "notes. With --compare, the report compares two sessions of one patient (the earlier is\n"
+        "'before'). Session ids are listed by 'rehabmotion-cli sessions --patient CLINIC_ID'.\n"
+        "\n"
+        "Options:\n"
+        "  --database PATH      the SQLite database (default: the workstation's own database)\n"
+        "  --session ID         the session to report (required)\n"
+        "  --compare ID         the other session of a before/after comparison\n"
+        "  --output FILE        where to write the PDF (required)\n"
+        "  --pseudonymise       leave out the name, date of birth, diagnosis and notes\n"
+        "  --language CODE      en, zh_CN or de (default: the workstation's language)\n"
+        "  --paper SIZE         a4 or letter (default: the workstation's report paper size)\n"
+        "  --settings FILE      the settings file for the defaults (clinic name and logo,\n"
+        "                       language, paper; default: the workstation's settings)\n"
+        "  -h, --help           show this help\n");
+}
+
+bool parseId(const QString& text, std::int64_t& id) {
+    bool ok = false;
+    id = text.toLongLong(&ok);
+    return ok && id > 0;
+}
+
+} // namespace
+
+int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    QString databasePath;
+    QString settingsPath;
+    QString sessionText;
+    QString compareText;
+    QString output;
+    QString language;
+    QString paperText;
+    bool pseudonymise = false;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        QString* target = nullptr;
+        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
+            out << reportUsage();
+            return 0;
+        } else if (a == QStringLiteral("--pseudonymise") || a == QStringLiteral("--pseudonymize")) {
+            pseudonymise = true;
+            continue;
+        } else if (a == QStringLiteral("--database")) {
+            target = &databasePath;
+        } else if (a == QStringLiteral("--settings")) {
+            target = &settingsPath;
+        } else if (a == QStringLiteral("--session")) {
+            target = &sessionText;
+        } else if (a == QStringLiteral("--compare")) {
+            target = &compareText;
+        } else if (a == QStringLiteral("--output")) {
+            target = &output;
+        } else if (a == QStringLiteral("--language")) {
+            target = &language;
+        } else if (a == QStringLiteral("--paper")) {
+            target = &paperText;
+        } else {
+            err << "report: unknown argument '" << a << "' (see rehabmotion-cli report --help)\n";
+            return 2;
+        }
+        if (!takeOptionValue(arguments, i, *target)) {
+            err << "report: " << a << " needs a value\n";
+            return 2;
+        }
+    }
+
+    session::ReportRequest request;
+    if (sessionText.isEmpty() || !parseId(sessionText, request.sessionId)) {
+        err << (sessionText.isEmpty()
+                    ? QStringLiteral("report: --session ID is required\n")
+                    : QStringLiteral("report: --session '%1' is not a session id\n")
+                          .arg(sessionText));
+        return 2;
+    }
+    if (!compareText.isEmpty()) {
+        std::int64_t other = 0;
+        if (!parseId(compareText, other)) {
+            err << "report: --compare '" << compareText << "' is not a session id\n";
+            return 2;
+        }
+        request.compareSessionId = other;
+    }
+    if (output.isEmpty()) {
+        err << "report: --output FILE.pdf is required\n";
+        return 2;
+    }
+
+    const std::unique_ptr<session::AppSettings> settings =
+        settingsPath.isEmpty() ? std::make_unique<session::AppSettings>()
+                               : std::make_unique<session::AppSettings>(settingsPath);
+    reporting::ReportOptions options;
+    options.language = language.isEmpty() ? settings->language() : language;
+    if (!session::AppSettings::supportedLanguages().contains(options.language)) {
+        err << "report: unknown language '" << options.language << "' (en, zh_CN or de)\n";
+        return 2;
+    }
+    options.paper = settings->paperSize() == session::PaperSize::Letter
+                        ? reporting::PaperSize::Letter
+                        : reporting::PaperSize::A4;
+    if (!paperText.isEmpty() && !reporting::paperSizeFromKey(paperText, options.paper)) {
+        err << "report: unknown paper size '" << paperText << "' (a4 or letter)\n";
+        return 2;
+    }
+    options.softwareVersion = QStringLiteral(REHAB_VERSION_STRING);
+    request.pseudonymise = pseudonymise;
+    request.clinicName = settings->clinicName();
+    request.clinicLogoPath = settings->clinicLogoPath();
+
+    if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
+        err << "report: PDF reports need a QGuiApplication (run the rehabmotion-cli program)\n";
+        return 1;
+    }
+
+    auto database = databasePath.isEmpty() ? storage::Database::open(settings->database())
+                                           : openCommandDatabase(databasePath);
+    if (!database) {
+        err << "report: " << QString::fromStdString(database.error().message) << '\n';
+        return 1;
+    }
+    const QString clinician = settings->clinicianName();
+    if (!clinician.isEmpty())
+        (*database)->setClinician(clinician);
+
+    // The report's texts in the language asked for; the workstation's .qm files are compiled in.
+    QTranslator translator;
+    bool translated = false;
+    if (options.language != QStringLiteral("en")) {
+        translated =
+            translator.load(QStringLiteral(":/i18n/rehabmotion_%1.qm").arg(options.language));
+        if (translated)
+            QCoreApplication::installTranslator(&translator);
+        else
+            err << "report: no " << options.language
+                << " translation in this program; the texts stay in English\n";
+    }
+
+    const Result<reporting::ReportContent> content =
+        session::assembleReportContent(**database, request);
+    Result<void> written;
+    int pages = 0;
+    if (content) {
+        const reporting::ReportDocument document(*content, options);
+        pages = document.pageCount();
+        written = document.writePdf(output);
+    }
+    if (translated)
+        QCoreApplication::removeTranslator(&translator);
+    if (!content) {
+        err << "report: " << QString::fromStdString(content.error().message) << '\n';
+        return 1;
+    }
+    if (!written) {
+        err << "report: " << QString::fromStdString(written.error().message) << '\n';
+        return 1;
+    }
+    out << "Wrote " << output << " (" << pages << (pages == 1 ? " page" : " pages") << ")\n";
+    return 0;
+}
+
+} // namespace rehab::cli

@@ -1,0 +1,461 @@
+// Exports of a stored session (see the header).
+#include "rehab/session/session_export.h"
+
+#include "rehab/motion/skeleton_definition.h"
+#include "rehab/reporting/bvh_writer.h"
+#include "rehab/reporting/c3d_writer.h"
+#include "rehab/reporting/csv_export.h"
+#include "rehab/reporting/opensim_writer.h"
+#include "rehab/session/session_playback.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace rehab::session {
+namespace {
+
+using motion::Segment;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDefaultHeightM = 1.75;
+
+QString translated(const char* text) {
+    return QCoreApplication::translate("rehab::session::SessionExport", text);
+}
+
+QString fromStd(std::string_view s) {
+    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+/// A stored header line back into the recording; false if it is not one the raw format knows.
+bool applyHeaderLine(const QString& line, motion::RawRecording& recording) {
+    const QStringList words = line.mid(1).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    if (words.size() == 2 && words[0] == QStringLiteral("mounting") &&
+        words[1] == QStringLiteral("identity")) {
+        recording.mountingIdentity = true;
+        return true;
+    }
+    if (words.size() >= 4 && words[0] == QStringLiteral("phase")) {
+        bool ok0 = false;
+        bool ok1 = false;
+        motion::RawPhase phase;
+        phase.t0S = words[1].toDouble(&ok0);
+        phase.t1S = words[2].toDouble(&ok1);
+        if (!ok0 || !ok1) {
+            return false;
+        }
+        if (words[3] == QStringLiteral("npose") && words.size() == 4) {
+            phase.kind = motion::RawPhaseKind::NPose;
+        } else if (words[3] == QStringLiteral("functional") && words.size() == 5) {
+            phase.kind = motion::RawPhaseKind::Functional;
+            phase.segment = motion::segmentFromName(words[4].toStdString());
+            if (!phase.segment) {
+                return false;
+            }
+        } else {
+            return false;
+        }
+        recording.phases.push_back(phase);
+        return true;
+    }
+    return false;
+}
+
+std::array<bool, motion::kSegmentCount> segmentsWithNodes(const storage::SessionRecord& session) {
+    std::array<bool, motion::kSegmentCount> measured{};
+    for (const storage::SessionNode& node : session.nodes) {
+        if (const auto segment = motion::segmentFromName(node.segment.toStdString())) {
+            measured[motion::index(*segment)] = true;
+        }
+    }
+    if (measured[motion::index(Segment::Head)]) {
+        measured[motion::index(Segment::Neck)] = true; // the head is rigid on the neck
+    }
+    return measured;
+}
+
+Result<storage::SessionRecord> loadSession(storage::Database& database, std::int64_t sessionId) {
+    auto session = database.session(sessionId);
+    if (!session) {
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                 "Cannot export session %1: %2"))
+                        .arg(sessionId)
+                        .arg(QString::fromStdString(session.error().message))
+                        .toStdString());
+    }
+    return session;
+}
+
+} // namespace
+
+namespace {
+
+/// rawRecordingOfSession(); `fromHeader` tells whether the session kept its recording's
+/// calibration lines (an imported session) or was recorded live.
+Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::int64_t sessionId,
+                                            bool pseudonymise, bool& fromHeader) {
+    auto session = loadSession(database, sessionId);
+    if (!session) {
+        return tl::unexpected(session.error());
+    }
+    motion::RawRecording recording;
+    recording.sampleRateHz = session->sampleRateHz > 0.0 ? session->sampleRateHz : 100.0;
+    for (const storage::SessionNode& node : session->nodes) {
+        const auto segment = motion::segmentFromName(node.segment.toStdString());
+        if (!segment) {
+            return fail(
+                translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                             "Cannot export session %1: node %2 sits on '%3', a "
+                                             "segment this program does not know."))
+                    .arg(sessionId)
+                    .arg(node.nodeId)
+                    .arg(node.segment)
+                    .toStdString());
+        }
+        auto samples = database.rawSamples(sessionId, node.nodeId);
+        if (!samples) {
+            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                     "Cannot export session %1: %2"))
+                            .arg(sessionId)
+                            .arg(QString::fromStdString(samples.error().message))
+                            .toStdString());
+        }
+        if (samples->empty()) {
+            continue; // a node that delivered nothing is not part of the recording
+        }
+        recording.nodes.push_back({node.nodeId, *segment});
+        recording.samples.insert(recording.samples.end(), samples->begin(), samples->end());
+    }
+    if (recording.samples.empty()) {
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                 "Session %1 holds no raw samples to export."))
+                        .arg(sessionId)
+                        .toStdString());
+    }
+    std::stable_sort(recording.samples.begin(), recording.samples.end(),
+                     [](const motion::NodeSample& a, const motion::NodeSample& b) {
+                         return a.sample.timeS < b.sample.timeS;
+                     });
+    auto markers = database.markers(sessionId);
+    if (!markers) {
+        return tl::unexpected(markers.error());
+    }
+    for (const storage::Marker& marker : *markers) {
+        const QString& label = marker.label;
+        if (!label.startsWith(QLatin1String(kHeaderLineMarkerPrefix))) {
+            continue;
+        }
+        if (applyHeaderLine(label, recording)) {
+            continue;
+        }
+        // A previous export's own lines describe that export, not the recording.
+        if (label.startsWith(QStringLiteral("# export "))) {
+            continue;
+        }
+        if (!pseudonymise || label.startsWith(QStringLiteral("# simulated"))) {
+            recording.otherHeaderLines.push_back(label.toStdString());
+        }
+    }
+    fromHeader = !recording.phases.empty() || recording.mountingIdentity;
+    if (!fromHeader) {
+        // Recorded live: the posture calibration was the live one, stored per node. Identity
+        // mountings (or none) are what `# mounting identity` says; any other mounting the format
+        // cannot carry, so it is written down as a note and the file needs an N-pose to import.
+        bool identity = true;
+        for (const storage::SessionNode& node : session->nodes) {
+            if (node.qSegmentFromSensor) {
+                const auto& q = *node.qSegmentFromSensor;
+                if (std::abs(std::abs(q[0]) - 1.0) > 1e-9) {
+                    identity = false;
+                }
+                std::array<char, 160> line{};
+                std::snprintf(line.data(), line.size(),
+                              "# note: live calibration of node %u: q_SegmentFromSensor (w x y z) "
+                              "%.9f %.9f %.9f %.9f",
+                              static_cast<unsigned>(node.nodeId), q[0], q[1], q[2], q[3]);
+                recording.otherHeaderLines.emplace_back(line.data());
+            }
+        }
+        if (identity) {
+            recording.mountingIdentity = true;
+            recording.otherHeaderLines.emplace_back(
+                "# note: recorded live with every sensor frame taken as its segment's frame");
+        } else {
+            recording.otherHeaderLines.emplace_back(
+                "# note: recorded live; the raw format cannot carry these mountings: add an "
+                "N-pose phase before importing this file");
+        }
+    }
+    return recording;
+}
+
+} // namespace
+
+Result<motion::RawRecording> rawRecordingOfSession(storage::Database& database,
+                                                   std::int64_t sessionId, bool pseudonymise) {
+    bool fromHeader = false;
+    return rawRecordingOf(database, sessionId, pseudonymise, fromHeader);
+}
+
+Result<reporting::ExportMetadata> exportMetadataOfSession(storage::Database& database,
+                                                          std::int64_t sessionId,
+                                                          const SessionExportOptions& options) {
+    auto session = loadSession(database, sessionId);
+    if (!session) {
+        return tl::unexpected(session.error());
+    }
+    auto patient = database.exportPatient(
+        session->patientId, options.pseudonymise ? storage::ExportPrivacy::Pseudonymised
+                                                 : storage::ExportPrivacy::Identified);
+    if (!patient) {
+        return tl::unexpected(patient.error());
+    }
+    reporting::ExportMetadata m;
+    m.patientClinicId = patient->patient.clinicId;
+    m.pseudonymised = options.pseudonymise;
+    if (!options.pseudonymise) {
+        m.patientName = patient->patient.displayName;
+        m.birthDate = patient->patient.dateOfBirth;
+    }
+    m.sessionId = sessionId;
+    m.sessionStartUtc = session->startedAtUtc;
+    m.sessionKind = storage::sessionKindKey(session->kind);
+    m.exercise = session->exercise;
+    m.sourceDescription = session->sourceDescription;
+    m.simulated = session->simulated;
+    m.softwareVersion = !options.softwareVersion.isEmpty()
+                            ? options.softwareVersion
+                            : (QCoreApplication::applicationVersion().isEmpty()
+                                   ? QStringLiteral("(version unknown)")
+                                   : QCoreApplication::applicationVersion());
+    return m;
+}
+
+Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& database,
+                                                      std::int64_t sessionId) {
+    auto session = loadSession(database, sessionId);
+    if (!session) {
+        return tl::unexpected(session.error());
+    }
+    const auto measured = segmentsWithNodes(*session);
+    motion::RecordingAngles angles;
+    bool first = true;
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const motion::JointInfo& joint = motion::jointInfo(info.joint);
+        if (!measured[motion::index(joint.parent)] || !measured[motion::index(joint.child)]) {
+            continue;
+        }
+        auto series = database.angleSeries(sessionId, fromStd(info.name));
+        if (!series) {
+            return tl::unexpected(series.error());
+        }
+        if (first) {
+            angles.timesS = series->timeS;
+            first = false;
+        }
+        std::vector<double>& values = angles.anglesRad[motion::index(info.channel)];
+        values.assign(angles.timesS.size(), kNaN);
+        const std::size_t n = std::min(values.size(), series->valuesRad.size());
+        std::copy_n(series->valuesRad.begin(), n, values.begin());
+        angles.channels.push_back(info.channel);
+    }
+    if (angles.channels.empty() || angles.timesS.empty()) {
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                 "Session %1 holds no joint angles to export."))
+                        .arg(sessionId)
+                        .toStdString());
+    }
+    return angles;
+}
+
+namespace {
+
+/// A session recorded live: its raw samples through the live pipeline again, with the
+/// calibrations and mountings it was recorded with (session_playback.h), i.e. the motion the
+/// workstation showed and the angles it stored.
+Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
+                                                   std::int64_t sessionId,
+                                                   const storage::SessionRecord& session,
+                                                   reporting::ExportMetadata metadata) {
+    auto timeline = playStoredSession(database, sessionId);
+    if (!timeline) {
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                 "Cannot compute the motion of session %1: %2"))
+                        .arg(sessionId)
+                        .arg(QString::fromStdString(timeline.error().message))
+                        .toStdString());
+    }
+    auto body = motion::defaultSkeletonDefinition().bodyModel(timeline->subjectHeightM);
+    if (!body) {
+        return tl::unexpected(body.error());
+    }
+    reporting::MotionExport out;
+    out.metadata = std::move(metadata);
+    out.body = *body;
+    out.frameRateHz = timeline->sampleRateHz;
+    out.segmentMeasured = segmentsWithNodes(session);
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const motion::JointInfo& joint = motion::jointInfo(info.joint);
+        if (out.segmentMeasured[motion::index(joint.parent)] &&
+            out.segmentMeasured[motion::index(joint.child)]) {
+            out.channels.push_back(info.channel);
+        }
+    }
+    out.frames.reserve(timeline->frames.size());
+    for (const PlaybackFrame& f : timeline->frames) {
+        reporting::MotionFrame frame;
+        frame.timeS = f.timeS;
+        frame.qWorldFromSegment = f.pose.qWorldFromSegment;
+        frame.points = f.points;
+        frame.anglesRad.fill(kNaN);
+        for (motion::AngleChannel c : out.channels) {
+            frame.anglesRad[motion::index(c)] = f.anglesRad[motion::index(c)];
+        }
+        out.frames.push_back(frame);
+    }
+    return out;
+}
+
+} // namespace
+
+Result<reporting::MotionExport> motionOfSession(storage::Database& database, std::int64_t sessionId,
+                                                const SessionExportOptions& options) {
+    auto metadata = exportMetadataOfSession(database, sessionId, options);
+    if (!metadata) {
+        return tl::unexpected(metadata.error());
+    }
+    auto session = loadSession(database, sessionId);
+    if (!session) {
+        return tl::unexpected(session.error());
+    }
+    auto patient = database.patient(session->patientId); // for the height only
+    if (!patient) {
+        return tl::unexpected(patient.error());
+    }
+    bool fromHeader = false;
+    auto recording = rawRecordingOf(database, sessionId, options.pseudonymise, fromHeader);
+    if (!recording) {
+        return tl::unexpected(recording.error());
+    }
+    if (!fromHeader) {
+        return livePlaybackMotion(database, sessionId, *session, std::move(*metadata));
+    }
+    motion::RecordingAnglesParams params;
+    params.keepSegmentOrientations = true;
+    auto angles = motion::computeRecordingAngles(*recording, params);
+    if (!angles) {
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                                 "Cannot compute the motion of session %1: %2"))
+                        .arg(sessionId)
+                        .arg(QString::fromStdString(angles.error().message))
+                        .toStdString());
+    }
+    const double heightM = patient->heightM >= motion::BodyModel::kMinHeightM &&
+                                   patient->heightM <= motion::BodyModel::kMaxHeightM
+                               ? patient->heightM
+                               : kDefaultHeightM;
+    auto body = motion::defaultSkeletonDefinition().bodyModel(heightM);
+    if (!body) {
+        return tl::unexpected(body.error());
+    }
+
+    reporting::MotionExport out;
+    out.metadata = std::move(*metadata);
+    out.body = *body;
+    out.frameRateHz = recording->sampleRateHz;
+    out.segmentMeasured = angles->segmentMeasured;
+    out.channels = angles->channels;
+    // The pelvis stands at the height that puts the ankles at their height above the floor.
+    const motion::SkeletonPoints standing =
+        motion::forwardKinematics(*body, motion::Pose::neutral());
+    const double pelvisHeightM =
+        body->ankleHeightM() - standing.originM[motion::index(Segment::FootL)].z();
+    out.frames.resize(angles->timesS.size());
+    for (std::size_t f = 0; f < angles->timesS.size(); ++f) {
+        reporting::MotionFrame& frame = out.frames[f];
+        frame.timeS = angles->timesS[f];
+        frame.qWorldFromSegment = angles->qWorldFromSegment[f];
+        motion::Pose pose;
+        pose.timeS = frame.timeS;
+        pose.qWorldFromSegment = frame.qWorldFromSegment;
+        pose.pelvisPositionM = {0.0, 0.0, pelvisHeightM};
+        frame.points = motion::forwardKinematics(*body, pose);
+        frame.anglesRad.fill(kNaN);
+        for (motion::AngleChannel c : angles->channels) {
+            frame.anglesRad[motion::index(c)] = angles->anglesRad[motion::index(c)][f];
+        }
+    }
+    return out;
+}
+
+Result<SessionExportResult> exportSession(storage::Database& database, std::int64_t sessionId,
+                                          const QString& filePath,
+                                          const SessionExportOptions& options) {
+    using reporting::ExportFormat;
+    SessionExportResult result;
+    result.filePath = filePath;
+    result.format = options.format;
+    QByteArray bytes;
+    switch (options.format) {
+    case ExportFormat::AnglesCsv: {
+        auto metadata = exportMetadataOfSession(database, sessionId, options);
+        if (!metadata) {
+            return tl::unexpected(metadata.error());
+        }
+        auto angles = storedAnglesOfSession(database, sessionId);
+        if (!angles) {
+            return tl::unexpected(angles.error());
+        }
+        bytes = reporting::writeAnglesCsvExport(*metadata, *angles);
+        result.frameCount = angles->timesS.size();
+        break;
+    }
+    case ExportFormat::RawCsv: {
+        auto metadata = exportMetadataOfSession(database, sessionId, options);
+        if (!metadata) {
+            return tl::unexpected(metadata.error());
+        }
+        auto recording = rawRecordingOfSession(database, sessionId, options.pseudonymise);
+        if (!recording) {
+            return tl::unexpected(recording.error());
+        }
+        result.frameCount = recording->samples.size();
+        bytes = reporting::writeRawCsvExport(*metadata, std::move(*recording));
+        break;
+    }
+    case ExportFormat::Bvh:
+    case ExportFormat::C3d:
+    case ExportFormat::Sto:
+    case ExportFormat::Mot: {
+        auto motion = motionOfSession(database, sessionId, options);
+        if (!motion) {
+            return tl::unexpected(motion.error());
+        }
+        result.frameCount = motion->frames.size();
+        if (options.format == ExportFormat::Bvh) {
+            bytes = reporting::writeBvh(*motion);
+        } else if (options.format == ExportFormat::Sto) {
+            bytes = reporting::writeOpenSenseOrientations(*motion);
+        } else if (options.format == ExportFormat::Mot) {
+            bytes = reporting::writeOpenSimMotion(*motion);
+        } else {
+            auto c3d = reporting::writeC3d(*motion);
+            if (!c3d) {
+                return tl::unexpected(c3d.error());
+            }
+            bytes = std::move(*c3d);
+        }
+        break;
+    }
+    }
+    if (auto saved = reporting::saveExportFile(filePath, bytes); !saved) {
+        return tl::unexpected(saved.error());
+    }
+    return result;
+}
+
+} // namespace rehab::session

@@ -1,0 +1,186 @@
+// Import of a raw recording into a patient's session (see the header).
+#include "rehab/session/session_import.h"
+
+#include "rehab/session/session_export.h"
+#include "rehab/storage/recording_writer.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace rehab::session {
+namespace {
+
+QString translated(const char* text) {
+    return QCoreApplication::translate("rehab::session::SessionImport", text);
+}
+
+QString phaseLine(const motion::RawPhase& phase) {
+    std::array<char, 128> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "# phase %.9g %.9g ", phase.t0S, phase.t1S);
+    QString line = QString::fromLatin1(buffer.data());
+    if (phase.kind == motion::RawPhaseKind::NPose) {
+        line += QStringLiteral("npose");
+    } else {
+        const std::string_view segment =
+            motion::segmentName(phase.segment.value_or(motion::Segment::Pelvis));
+        line += QStringLiteral("functional ") +
+                QString::fromLatin1(segment.data(), static_cast<qsizetype>(segment.size()));
+    }
+    return line;
+}
+
+} // namespace
+
+Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database,
+                                                     const QString& clinicId) {
+    auto patients = database.patients();
+    if (!patients) {
+        return tl::unexpected(patients.error());
+    }
+    const QString wanted = clinicId.trimmed();
+    for (const storage::PatientRecord& p : *patients) {
+        if (p.clinicId == wanted) {
+            return p;
+        }
+    }
+    return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
+                                             "No patient has the clinic identifier '%1'."))
+                    .arg(wanted)
+                    .toStdString());
+}
+
+Result<ImportResult> importRawRecording(storage::Database& database, std::int64_t patientId,
+                                        const QString& filePath, const ImportOptions& options) {
+    const QString fileName = QFileInfo(filePath).fileName();
+    const auto failed = [&](const std::string& why) {
+        return fail(
+            translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Cannot import '%1': %2"))
+                .arg(fileName, QString::fromStdString(why))
+                .toStdString());
+    };
+    auto patient = database.patient(patientId);
+    if (!patient) {
+        return failed(patient.error().message);
+    }
+    // Everything that can fail with the file is checked here, before the writer stores anything.
+    auto recording = motion::readRawCsvFile(filePath.toStdString());
+    if (!recording) {
+        return failed(recording.error().message);
+    }
+    auto angles = motion::computeRecordingAngles(*recording, options.processing);
+    if (!angles) {
+        return failed(angles.error().message);
+    }
+
+    ImportResult result;
+    result.simulated =
+        std::any_of(recording->otherHeaderLines.begin(), recording->otherHeaderLines.end(),
+                    [](const std::string& l) { return l.rfind("# simulated", 0) == 0; });
+    result.sampleCount = recording->samples.size();
+    result.frameCount = angles->timesS.size();
+    result.angleCount = angles->channels.size();
+    result.notes = angles->calibration.notes;
+
+    storage::SessionRecord header;
+    header.patientId = patientId;
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.kind = options.kind;
+    header.exercise =
+        options.exercise.isEmpty()
+            ? translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Imported recording"))
+            : options.exercise;
+    header.sourceDescription =
+        result.simulated
+            ? translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
+                                           "Imported raw recording %1 (SIMULATED data)"))
+                  .arg(fileName)
+            : translated(
+                  QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Imported raw recording %1"))
+                  .arg(fileName);
+    header.simulated = result.simulated;
+    header.clinician = options.clinician.isEmpty() ? database.clinician() : options.clinician;
+    header.notes = options.notes;
+    header.sampleRateHz = recording->sampleRateHz;
+    for (std::size_t n = 0; n < recording->nodes.size(); ++n) {
+        const motion::RawNode& node = recording->nodes[n];
+        storage::SessionNode setup;
+        setup.nodeId = node.id;
+        setup.nodeKey = QStringLiteral("imported-%1").arg(node.id);
+        const std::string_view segment = motion::segmentName(node.segment);
+        setup.segment = QString::fromLatin1(segment.data(), static_cast<qsizetype>(segment.size()));
+        if (const motion::NodeMounting* mounting = angles->calibration.find(node.id)) {
+            const Eigen::Quaterniond& q = mounting->qSegmentFromSensor;
+            setup.qSegmentFromSensor = std::array<double, 4>{q.w(), q.x(), q.y(), q.z()};
+        }
+        header.nodes.push_back(std::move(setup));
+    }
+
+    storage::RecordingWriter writer(database.settings());
+    auto sessionId = writer.start(header);
+    if (!sessionId) {
+        return failed(sessionId.error().message);
+    }
+    constexpr std::size_t kBatch = 20000;
+    for (std::size_t begin = 0; begin < recording->samples.size(); begin += kBatch) {
+        const std::size_t end = std::min(recording->samples.size(), begin + kBatch);
+        writer.addSamples(std::vector<motion::NodeSample>(
+            recording->samples.begin() + static_cast<std::ptrdiff_t>(begin),
+            recording->samples.begin() + static_cast<std::ptrdiff_t>(end)));
+    }
+    std::vector<storage::AngleFrame> frames;
+    frames.reserve(std::min<std::size_t>(angles->timesS.size(), kBatch));
+    for (std::size_t f = 0; f < angles->timesS.size(); ++f) {
+        storage::AngleFrame frame;
+        frame.timeS = angles->timesS[f];
+        frame.anglesRad.fill(std::numeric_limits<double>::quiet_NaN());
+        for (motion::AngleChannel c : angles->channels) {
+            frame.anglesRad[motion::index(c)] = angles->anglesRad[motion::index(c)][f];
+        }
+        frames.push_back(frame);
+        if (frames.size() == kBatch) {
+            writer.addAngleFrames(frames);
+            frames.clear();
+        }
+    }
+    writer.addAngleFrames(frames);
+    // The header's calibration lines (and other lines) go with the session, so that the raw export
+    // can write them back and the recording is processed again the same way.
+    const double startS = recording->startTimeS();
+    if (recording->mountingIdentity) {
+        writer.addMarker(startS, QStringLiteral("# mounting identity"));
+    }
+    for (const motion::RawPhase& phase : recording->phases) {
+        writer.addMarker(phase.t0S, phaseLine(phase));
+    }
+    for (const std::string& line : recording->otherHeaderLines) {
+        if (line.rfind("# export ", 0) == 0) {
+            continue; // a previous export's description of itself
+        }
+        const QString text = QString::fromStdString(line);
+        writer.addMarker(startS, text.startsWith(QLatin1String(kHeaderLineMarkerPrefix))
+                                     ? text
+                                     : QLatin1String(kHeaderLineMarkerPrefix) + text.mid(1));
+    }
+
+    std::vector<motion::RangeSummary> ranges;
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const motion::AngleSummary& s = angles->summary[motion::index(info.channel)];
+        motion::RangeSummary r;
+        r.channel = info.channel;
+        r.sampleCount = s.sampleCount;
+        r.minRad = s.minRad;
+        r.maxRad = s.maxRad;
+        r.outOfRangeCount = s.outOfRangeCount;
+        ranges.push_back(r);
+    }
+    if (auto finished = writer.finish(recording->endTimeS() - startS, ranges); !finished) {
+        return failed(finished.error().message);
+    }
+    result.sessionId = *sessionId;
+    return result;
+}
+
+} // namespace rehab::session

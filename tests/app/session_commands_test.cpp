@@ -1,0 +1,323 @@
+// The session commands of rehabmotion-cli run as a user runs them: the real program in its own
+// process, on a database in a temporary folder. patient add / list, sessions, report (session,
+// comparison, pseudonymised, Chinese, Letter), the global --database option, and the exit codes
+// with their one-line messages.
+#include "report_fixture.h"
+#include "report_pdf_support.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QTranslator>
+#include <gtest/gtest.h>
+
+namespace rehab::cli {
+namespace {
+
+using rehab::testing::pdfInfo;
+using rehab::testing::pdfText;
+
+struct CliRun {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+class SessionCommandsTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        m_database = m_dir.filePath(QStringLiteral("clinic.sqlite"));
+        // An empty settings file and home, so that no setting of this machine leaks in.
+        m_settings = m_dir.filePath(QStringLiteral("settings.conf"));
+        m_runtime = m_dir.filePath(QStringLiteral("runtime"));
+        ASSERT_TRUE(QDir().mkpath(m_runtime));
+        ASSERT_TRUE(QFile::setPermissions(
+            m_runtime, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner));
+    }
+
+    CliRun cli(const QStringList& arguments) const {
+        QProcess process;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("HOME"), m_dir.path());
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), m_dir.filePath(QStringLiteral("config")));
+        env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("data")));
+        // A runtime folder of the user's own (0700), as a desktop session has: without one Qt
+        // warns on stderr, which the one-line message checks would count.
+        env.insert(QStringLiteral("XDG_RUNTIME_DIR"), m_runtime);
+        process.setProcessEnvironment(env);
+        process.start(QStringLiteral(REHAB_CLI_PATH), arguments);
+        CliRun run;
+        if (!process.waitForStarted(10000) || !process.waitForFinished(120000))
+            return run;
+        run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+        run.out = QString::fromUtf8(process.readAllStandardOutput());
+        run.err = QString::fromUtf8(process.readAllStandardError());
+        return run;
+    }
+
+    /// The global options every command of this test gets.
+    QStringList db() const {
+        return {QStringLiteral("--database"), m_database, QStringLiteral("--settings"), m_settings};
+    }
+
+    /// Two stored sessions of patient P-4711 (written directly through the storage API, as the
+    /// workstation records them).
+    void storeTwoSessions() {
+        const CliRun added = cli(
+            db() + QStringList{QStringLiteral("patient"), QStringLiteral("add"),
+                               QStringLiteral("--id"), QStringLiteral("P-4711"),
+                               QStringLiteral("--name"), QStringLiteral("Annegret Beispielfrau"),
+                               QStringLiteral("--birth"), QStringLiteral("1961-04-23"),
+                               QStringLiteral("--height-cm"), QStringLiteral("168")});
+        ASSERT_EQ(added.exitCode, 0) << added.err.toStdString();
+        auto database = storage::Database::open(m_database);
+        ASSERT_TRUE(database.has_value()) << database.error().message;
+        const auto patients = (*database)->patients();
+        ASSERT_TRUE(patients.has_value());
+        ASSERT_EQ(patients->size(), 1u);
+        testing::FixtureSession before;
+        before.startedAtUtc = QDateTime(QDate(2026, 10, 1), QTime(9, 0), Qt::UTC);
+        before.durationS = 20.0;
+        before.angles = testing::fixtureAngles(1.0);
+        before.markers = {{3.0, QStringLiteral("start")}};
+        testing::FixtureSession after = before;
+        after.startedAtUtc = QDateTime(QDate(2026, 11, 3), QTime(9, 0), Qt::UTC);
+        after.kind = storage::SessionKind::PostTreatment;
+        after.angles = testing::fixtureAngles(1.2);
+        auto b = testing::storeFixtureSession(**database, patients->front().id, before);
+        auto a = testing::storeFixtureSession(**database, patients->front().id, after);
+        ASSERT_TRUE(b.has_value() && a.has_value());
+        m_before = *b;
+        m_after = *a;
+    }
+
+    QTemporaryDir m_dir;
+    QString m_database;
+    QString m_settings;
+    QString m_runtime;
+    std::int64_t m_before = 0;
+    std::int64_t m_after = 0;
+};
+
+TEST_F(SessionCommandsTest, PatientAddStoresThePatientAndListShowsIt) {
+    const CliRun added = cli(
+        db() + QStringList{QStringLiteral("patient"), QStringLiteral("add"), QStringLiteral("--id"),
+                           QStringLiteral("P-1"), QStringLiteral("--name"), QStringLiteral("Bo Li"),
+                           QStringLiteral("--birth"), QStringLiteral("1980-02-29"),
+                           QStringLiteral("--height-cm"), QStringLiteral("181.5")});
+    ASSERT_EQ(added.exitCode, 0) << added.err.toStdString();
+    EXPECT_EQ(added.out, QStringLiteral("P-1\n"));
+    EXPECT_TRUE(QFileInfo::exists(m_database));
+    auto database = storage::Database::open(m_database);
+    ASSERT_TRUE(database.has_value());
+    const auto patients = (*database)->patients();
+    ASSERT_TRUE(patients.has_value());
+    ASSERT_EQ(patients->size(), 1u);
+    EXPECT_EQ(patients->front().displayName, QStringLiteral("Bo Li"));
+    EXPECT_EQ(patients->front().dateOfBirth, QDate(1980, 2, 29));
+    // Stored as a double in metres: 1e-9 m is far below any meaning.
+    EXPECT_NEAR(patients->front().heightM, 1.815, 1e-9);
+
+    const CliRun list = cli(db() + QStringList{QStringLiteral("patient"), QStringLiteral("list")});
+    ASSERT_EQ(list.exitCode, 0);
+    EXPECT_TRUE(list.out.startsWith(QStringLiteral("P-1\tBo Li\t1980-02-29\t182 cm")))
+        << list.out.toStdString();
+}
+
+TEST_F(SessionCommandsTest, PatientAddRefusesBadInputWithOneLineAndKeepsTheStore) {
+    ASSERT_EQ(cli(db() + QStringList{QStringLiteral("patient"), QStringLiteral("add"),
+                                     QStringLiteral("--id"), QStringLiteral("P-1"),
+                                     QStringLiteral("--name"), QStringLiteral("Bo Li")})
+                  .exitCode,
+              0);
+    const std::vector<std::pair<QStringList, int>> bad = {
+        {{QStringLiteral("--id"), QStringLiteral("P-1"), QStringLiteral("--name"),
+          QStringLiteral("Other")},
+         1}, // duplicate clinic id
+        {{QStringLiteral("--id"), QStringLiteral("P-2"), QStringLiteral("--name"),
+          QStringLiteral("X"), QStringLiteral("--height-cm"), QStringLiteral("400")},
+         1}, // height out of range
+        {{QStringLiteral("--id"), QStringLiteral("P-3"), QStringLiteral("--name"),
+          QStringLiteral("X"), QStringLiteral("--birth"), QStringLiteral("23.04.1961")},
+         2},                                                  // not ISO
+        {{QStringLiteral("--name"), QStringLiteral("X")}, 2}, // no id
+        {{QStringLiteral("--id")}, 2},                        // no value
+    };
+    for (const auto& [arguments, code] : bad) {
+        const CliRun run =
+            cli(db() + QStringList{QStringLiteral("patient"), QStringLiteral("add")} + arguments);
+        EXPECT_EQ(run.exitCode, code) << arguments.join(u' ').toStdString();
+        EXPECT_EQ(run.err.count(u'\n'), 1) << run.err.toStdString();
+        EXPECT_TRUE(run.out.isEmpty());
+    }
+    auto database = storage::Database::open(m_database);
+    ASSERT_TRUE(database.has_value());
+    EXPECT_EQ((*database)->patients()->size(), 1u);
+}
+
+TEST_F(SessionCommandsTest, SessionsListsIdDateKindAndHeadlineRanges) {
+    storeTwoSessions();
+    const CliRun run =
+        cli(db() + QStringList{QStringLiteral("sessions"), QStringLiteral("--patient"),
+                               QStringLiteral("P-4711")});
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    const QStringList lines = run.out.split(u'\n', Qt::SkipEmptyParts);
+    ASSERT_EQ(lines.size(), 3);
+    EXPECT_TRUE(lines[0].startsWith(QStringLiteral("id\tstarted_utc\tkind")));
+    // Newest first: the post-treatment session, with its largest range first (elbow 4..124).
+    const QStringList newest = lines[1].split(u'\t');
+    ASSERT_EQ(newest.size(), 8);
+    EXPECT_EQ(newest[0].toLongLong(), m_after);
+    EXPECT_EQ(newest[1], QStringLiteral("2026-11-03T09:00:00Z"));
+    EXPECT_EQ(newest[2], QStringLiteral("post-treatment"));
+    EXPECT_EQ(newest[4], QStringLiteral("simulated"));
+    EXPECT_TRUE(newest[7].startsWith(QStringLiteral("elbow_r_flexion 4.0..124.0")))
+        << newest[7].toStdString();
+    EXPECT_EQ(lines[2].split(u'\t')[0].toLongLong(), m_before);
+
+    const CliRun unknown =
+        cli(db() + QStringList{QStringLiteral("sessions"), QStringLiteral("--patient"),
+                               QStringLiteral("P-9")});
+    EXPECT_EQ(unknown.exitCode, 1);
+    EXPECT_TRUE(unknown.err.contains(QStringLiteral("no patient with the clinic id 'P-9'")));
+    EXPECT_EQ(unknown.err.count(u'\n'), 1);
+}
+
+TEST_F(SessionCommandsTest, ReportWritesSessionAndComparisonPdfs) {
+    storeTwoSessions();
+    const QString single = m_dir.filePath(QStringLiteral("single.pdf"));
+    const CliRun one =
+        cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                               QString::number(m_before), QStringLiteral("--output"), single});
+    ASSERT_EQ(one.exitCode, 0) << one.err.toStdString();
+    const QString text = pdfText(single);
+    EXPECT_TRUE(text.contains(QStringLiteral("P-4711")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Annegret Beispielfrau")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Right elbow flexion")));
+    EXPECT_TRUE(text.contains(QStringLiteral("104.0")));
+    EXPECT_TRUE(text.contains(QStringLiteral("SIMULATED DATA")));
+    EXPECT_TRUE(pdfInfo(single).contains(QStringLiteral("(A4)")));
+
+    const QString comparison = m_dir.filePath(QStringLiteral("comparison.pdf"));
+    const CliRun two =
+        cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                               QString::number(m_after), QStringLiteral("--compare"),
+                               QString::number(m_before), QStringLiteral("--output"), comparison,
+                               QStringLiteral("--paper"), QStringLiteral("letter")});
+    ASSERT_EQ(two.exitCode, 0) << two.err.toStdString();
+    const QString compared = pdfText(comparison);
+    EXPECT_TRUE(compared.contains(QStringLiteral("Before and after comparison")));
+    // Elbow range 100.0 before, 120.0 after: +20.0 deg, +20 %.
+    EXPECT_TRUE(compared.contains(QStringLiteral("+20.0")));
+    EXPECT_TRUE(pdfInfo(comparison).contains(QStringLiteral("(letter)")));
+}
+
+TEST_F(SessionCommandsTest, PseudonymisedReportLeavesNameAndBirthDateOut) {
+    storeTwoSessions();
+    const QString pdf = m_dir.filePath(QStringLiteral("pseudo.pdf"));
+    const CliRun run = cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                                              QString::number(m_before), QStringLiteral("--output"),
+                                              pdf, QStringLiteral("--pseudonymise")});
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    const QString text = pdfText(pdf);
+    const QString info = pdfInfo(pdf);
+    EXPECT_TRUE(text.contains(QStringLiteral("P-4711")));
+    for (const QString& secret : {QStringLiteral("Annegret"), QStringLiteral("Beispielfrau"),
+                                  QStringLiteral("1961"), QStringLiteral("4/23/61")}) {
+        EXPECT_FALSE(text.contains(secret)) << secret.toStdString();
+        EXPECT_FALSE(info.contains(secret)) << secret.toStdString();
+    }
+}
+
+TEST_F(SessionCommandsTest, ChineseReportEmbedsTheCjkFont) {
+    storeTwoSessions();
+    const QString pdf = m_dir.filePath(QStringLiteral("zh.pdf"));
+    const CliRun run =
+        cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                               QString::number(m_before), QStringLiteral("--output"), pdf,
+                               QStringLiteral("--language"), QStringLiteral("zh_CN")});
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    // The translation is compiled into the program (no "no zh_CN translation" note).
+    EXPECT_TRUE(run.err.isEmpty()) << run.err.toStdString();
+    const QString fonts = testing::runTool(QStringLiteral("pdffonts"), {pdf}).out;
+    EXPECT_TRUE(fonts.contains(QStringLiteral("DejaVuSans"))) << fonts.toStdString();
+    const QString text = pdfText(pdf);
+    EXPECT_TRUE(text.contains(QStringLiteral("P-4711")));
+    // The report's own texts in Chinese, as far as translations/rehabmotion_zh_CN.ts has them (the
+    // program compiles in the same .qm this test reads): each translated title must be in the PDF.
+    QTranslator zh;
+    ASSERT_TRUE(zh.load(QStringLiteral(REHAB_ZH_QM_PATH)));
+    for (const char* source : {"Range of motion report", "Patient ID", "Right elbow flexion"}) {
+        const QString translated = zh.translate("rehab::reporting::ReportText", source);
+        if (translated.isEmpty())
+            continue; // not translated yet: the report keeps the English text
+        EXPECT_TRUE(text.contains(translated.normalized(QString::NormalizationForm_KC)))
+            << source << " -> " << translated.toStdString();
+        EXPECT_FALSE(text.contains(QString::fromLatin1(source))) << source;
+    }
+}
+
+TEST_F(SessionCommandsTest, ReportRefusesBadRequestsWithOneLineAndExitCodes) {
+    storeTwoSessions();
+    const QString pdf = m_dir.filePath(QStringLiteral("never.pdf"));
+    const std::vector<std::pair<QStringList, int>> bad = {
+        {{QStringLiteral("--session"), QStringLiteral("999"), QStringLiteral("--output"), pdf}, 1},
+        {{QStringLiteral("--session"), QStringLiteral("abc"), QStringLiteral("--output"), pdf}, 2},
+        {{QStringLiteral("--session"), QString::number(m_before)}, 2},
+        {{QStringLiteral("--session"), QString::number(m_before), QStringLiteral("--output"), pdf,
+          QStringLiteral("--language"), QStringLiteral("fr")},
+         2},
+        {{QStringLiteral("--session"), QString::number(m_before), QStringLiteral("--output"), pdf,
+          QStringLiteral("--paper"), QStringLiteral("a5")},
+         2},
+        {{QStringLiteral("--session"), QString::number(m_before), QStringLiteral("--compare"),
+          QString::number(m_before), QStringLiteral("--output"), pdf},
+         1},
+        {{QStringLiteral("--session"), QString::number(m_before), QStringLiteral("--output"),
+          m_dir.path()},
+         1}, // a folder
+    };
+    for (const auto& [arguments, code] : bad) {
+        const CliRun run = cli(db() + QStringList{QStringLiteral("report")} + arguments);
+        EXPECT_EQ(run.exitCode, code) << arguments.join(u' ').toStdString();
+        EXPECT_EQ(run.err.count(u'\n'), 1) << run.err.toStdString();
+        EXPECT_TRUE(run.err.startsWith(QStringLiteral("report: "))) << run.err.toStdString();
+    }
+    EXPECT_FALSE(QFileInfo::exists(pdf));
+}
+
+TEST_F(SessionCommandsTest, GlobalDatabaseOptionIsRefusedByCommandsWithoutADatabase) {
+    const CliRun run = cli({QStringLiteral("--database"), m_database, QStringLiteral("simulate"),
+                            QStringLiteral("--help")});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_TRUE(run.err.contains(QStringLiteral("does not use a database")));
+    const CliRun missing = cli({QStringLiteral("--database")});
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_EQ(missing.err.count(u'\n'), 1);
+}
+
+TEST_F(SessionCommandsTest, WithoutDatabaseOptionTheSettingsDatabaseIsUsed) {
+    // A settings file naming the database: the session commands use it when --database is not
+    // given.
+    {
+        QFile settings(m_settings);
+        ASSERT_TRUE(settings.open(QIODevice::WriteOnly));
+        settings.write(QStringLiteral("[database]\nbackend=sqlite\nfile=%1\n")
+                           .arg(m_dir.filePath(QStringLiteral("from-settings.sqlite")))
+                           .toUtf8());
+    }
+    const CliRun added = cli({QStringLiteral("--settings"), m_settings, QStringLiteral("patient"),
+                              QStringLiteral("add"), QStringLiteral("--id"), QStringLiteral("S-1"),
+                              QStringLiteral("--name"), QStringLiteral("Via Settings")});
+    ASSERT_EQ(added.exitCode, 0) << added.err.toStdString();
+    EXPECT_TRUE(QFileInfo::exists(m_dir.filePath(QStringLiteral("from-settings.sqlite"))));
+    EXPECT_FALSE(QFileInfo::exists(m_database));
+}
+
+} // namespace
+} // namespace rehab::cli

@@ -1,0 +1,362 @@
+// Import of raw recordings into a patient's sessions and the exports of stored sessions, on a
+// temporary SQLite database: a simulated recording imported gives the angles the batch path gives
+// (stored to 0.01 deg); a bad file is refused with its line and stores nothing; the raw export
+// re-imported reproduces the joint angles; every export of the session reads back with values of
+// the session, and the pseudonymised ones hold neither the patient's name nor their birth date.
+#include "rehab/motion/motion_simulator.h"
+#include "rehab/motion/units.h"
+#include "rehab/session/session_export.h"
+#include "rehab/session/session_import.h"
+#include "rehab/storage/recording_writer.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <sstream>
+
+using namespace rehab;
+using motion::AngleChannel;
+using motion::Segment;
+
+namespace {
+
+/// A short simulated elbow exercise with random mountings and the functional calibration in
+/// front, with nodes on the pelvis, thorax, arms and hands.
+motion::SimulatedRecording simulatedElbow() {
+    motion::SimulatedRecordingParams params;
+    params.simulator.exercise = motion::Exercise::ElbowFlexion;
+    params.simulator.seed = 5;
+    params.simulator.headingRad = motion::degToRad(30.0);
+    params.segments = {Segment::Pelvis,    Segment::Thorax,   Segment::UpperArmL,
+                       Segment::UpperArmR, Segment::ForearmL, Segment::ForearmR};
+    params.exerciseDurationS = 6.0;
+    params.simulator.calibration.enabled = true;
+    for (Segment s : params.segments) {
+        params.simulator.calibration.functionalSegments.push_back(s);
+    }
+    params.simulator.qSegmentFromSensor = motion::randomMountings(77, motion::degToRad(60.0));
+    return motion::simulateRecording(params);
+}
+
+QByteArray readAll(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+class SessionImportTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("import.sqlite")));
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_db = std::move(*db);
+        storage::PatientRecord patient;
+        patient.clinicId = QStringLiteral("IMP-7");
+        patient.displayName = QStringLiteral("Ingrid Importova");
+        patient.dateOfBirth = QDate(1958, 11, 23);
+        patient.heightM = 1.68;
+        auto id = m_db->addPatient(patient);
+        ASSERT_TRUE(id.has_value()) << id.error().message;
+        m_patientId = *id;
+        m_rawPath = m_dir.filePath(QStringLiteral("elbow.csv"));
+        m_simulated = simulatedElbow();
+        ASSERT_TRUE(motion::writeRawCsvFile(m_rawPath.toStdString(), m_simulated.raw).has_value());
+    }
+
+    session::ImportResult importFile(const QString& path) {
+        session::ImportOptions options;
+        options.kind = storage::SessionKind::PreTreatment;
+        auto result = session::importRawRecording(*m_db, m_patientId, path, options);
+        EXPECT_TRUE(result.has_value()) << (result ? std::string() : result.error().message);
+        return result ? *result : session::ImportResult{};
+    }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<storage::Database> m_db;
+    std::int64_t m_patientId = 0;
+    QString m_rawPath;
+    motion::SimulatedRecording m_simulated;
+};
+
+TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
+    const session::ImportResult imported = importFile(m_rawPath);
+    ASSERT_GT(imported.sessionId, 0);
+    EXPECT_TRUE(imported.simulated);
+    auto session = m_db->session(imported.sessionId);
+    ASSERT_TRUE(session.has_value()) << session.error().message;
+    EXPECT_TRUE(session->simulated);
+    EXPECT_EQ(session->kind, storage::SessionKind::PreTreatment);
+    EXPECT_EQ(session->status, storage::SessionStatus::Complete);
+    EXPECT_EQ(session->nodes.size(), m_simulated.raw.nodes.size());
+    EXPECT_TRUE(session->nodes.front().qSegmentFromSensor.has_value());
+    EXPECT_DOUBLE_EQ(session->sampleRateHz, 100.0);
+
+    auto expected = motion::computeRecordingAngles(m_simulated.raw);
+    ASSERT_TRUE(expected.has_value());
+    auto series = m_db->angleSeries(imported.sessionId, QStringLiteral("elbow_r_flexion"));
+    ASSERT_TRUE(series.has_value());
+    const auto& truth = expected->anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
+    ASSERT_EQ(series->valuesRad.size(), truth.size());
+    // Tolerance 0.006 deg: the store keeps angles in steps of 0.01 deg (rounding <= 0.005).
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+        if (std::isfinite(truth[i])) {
+            EXPECT_NEAR(motion::radToDeg(series->valuesRad[i]), motion::radToDeg(truth[i]), 0.006);
+        }
+    }
+    // The range summary is the exercise's (after the calibration phases).
+    bool found = false;
+    for (const storage::AngleSummary& s : session->summaries) {
+        if (s.channel == QStringLiteral("elbow_r_flexion")) {
+            found = true;
+            const motion::AngleSummary& e =
+                expected->summary[motion::index(AngleChannel::ElbowRFlexion)];
+            ASSERT_TRUE(s.maxDeg.has_value());
+            EXPECT_NEAR(*s.maxDeg, motion::radToDeg(e.maxRad), 0.01);
+            EXPECT_GT(s.rangeDeg(), 90.0); // the simulated exercise flexes 0-120 deg
+        }
+    }
+    EXPECT_TRUE(found);
+    // The calibration lines of the header are kept with the session.
+    auto markers = m_db->markers(imported.sessionId);
+    ASSERT_TRUE(markers.has_value());
+    int phases = 0;
+    for (const storage::Marker& m : *markers) {
+        phases += m.label.startsWith(QStringLiteral("# phase")) ? 1 : 0;
+    }
+    EXPECT_EQ(phases, static_cast<int>(m_simulated.raw.phases.size()));
+}
+
+TEST_F(SessionImportTest, ABadFileIsRefusedWithItsLineAndStoresNothing) {
+    std::ifstream in(m_rawPath.toStdString());
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string content = text.str();
+    // Corrupt the 3rd data row's gyr_y.
+    std::size_t at = content.find("time_s,node");
+    for (int row = 0; row < 3; ++row) {
+        at = content.find('\n', at) + 1;
+    }
+    const std::size_t comma = content.find(',', content.find(',', at) + 1);
+    content.replace(comma + 1, content.find(',', comma + 1) - comma - 1, "abc");
+    const QString bad = m_dir.filePath(QStringLiteral("bad.csv"));
+    std::ofstream(bad.toStdString()) << content;
+
+    auto result = session::importRawRecording(*m_db, m_patientId, bad);
+    ASSERT_FALSE(result.has_value());
+    EXPECT_NE(result.error().message.find("bad.csv"), std::string::npos) << result.error().message;
+    EXPECT_NE(result.error().message.find("Line "), std::string::npos) << result.error().message;
+    EXPECT_NE(result.error().message.find("abc"), std::string::npos) << result.error().message;
+
+    // A recording whose calibration fails (no N-pose, no identity mounting) is refused too.
+    motion::RawRecording noPose = m_simulated.raw;
+    noPose.phases.clear();
+    const QString uncalibrated = m_dir.filePath(QStringLiteral("nopose.csv"));
+    ASSERT_TRUE(motion::writeRawCsvFile(uncalibrated.toStdString(), noPose).has_value());
+    EXPECT_FALSE(session::importRawRecording(*m_db, m_patientId, uncalibrated).has_value());
+    EXPECT_FALSE(session::importRawRecording(*m_db, 9999, m_rawPath).has_value());
+
+    auto sessions = m_db->sessionsOfPatient(m_patientId);
+    ASSERT_TRUE(sessions.has_value());
+    EXPECT_TRUE(sessions->empty());
+}
+
+TEST_F(SessionImportTest, RawExportReimportedReproducesTheJointAngles) {
+    const session::ImportResult first = importFile(m_rawPath);
+    ASSERT_GT(first.sessionId, 0);
+    const QString exported = m_dir.filePath(QStringLiteral("exported.csv"));
+    session::SessionExportOptions options;
+    options.format = reporting::ExportFormat::RawCsv;
+    auto written = session::exportSession(*m_db, first.sessionId, exported, options);
+    ASSERT_TRUE(written.has_value()) << written.error().message;
+    EXPECT_TRUE(readAll(exported).contains("# simulated"));
+    const session::ImportResult second = importFile(exported);
+    ASSERT_GT(second.sessionId, 0);
+    EXPECT_TRUE(second.simulated);
+
+    auto a = session::storedAnglesOfSession(*m_db, first.sessionId);
+    auto b = session::storedAnglesOfSession(*m_db, second.sessionId);
+    ASSERT_TRUE(a.has_value() && b.has_value());
+    EXPECT_EQ(a->channels, b->channels);
+    ASSERT_EQ(a->timesS.size(), b->timesS.size());
+    // Tolerance 0.02 deg: both sessions store angles to 0.01 deg (0.005 each way), and the second
+    // import starts from the stored float32 samples (relative 6e-8), which moves an angle by
+    // thousandths of a degree at most.
+    double worst = 0.0;
+    for (AngleChannel c : a->channels) {
+        for (std::size_t i = 0; i < a->timesS.size(); ++i) {
+            const double x = a->anglesRad[motion::index(c)][i];
+            const double y = b->anglesRad[motion::index(c)][i];
+            if (std::isfinite(x) || std::isfinite(y)) {
+                ASSERT_TRUE(std::isfinite(x) && std::isfinite(y));
+                worst = std::max(worst, std::abs(motion::radToDeg(x - y)));
+            }
+        }
+        EXPECT_NEAR(a->timesS.back(), b->timesS.back(), 1e-6);
+    }
+    EXPECT_LT(worst, 0.02);
+    std::cout << "raw export re-import: largest angle difference " << worst << " deg\n";
+}
+
+TEST_F(SessionImportTest, EveryExportCarriesTheSessionsValuesAndPseudonymisedOnesNoIdentity) {
+    const session::ImportResult imported = importFile(m_rawPath);
+    ASSERT_GT(imported.sessionId, 0);
+    auto stored = session::storedAnglesOfSession(*m_db, imported.sessionId);
+    ASSERT_TRUE(stored.has_value());
+
+    for (reporting::ExportFormat format : reporting::allExportFormats()) {
+        for (bool pseudonymise : {false, true}) {
+            const QString path = m_dir.filePath(QStringLiteral("out-%1-%2.%3")
+                                                    .arg(reporting::exportFormatName(format))
+                                                    .arg(pseudonymise ? 1 : 0)
+                                                    .arg(reporting::exportFileSuffix(format)));
+            session::SessionExportOptions options;
+            options.format = format;
+            options.pseudonymise = pseudonymise;
+            options.softwareVersion = QStringLiteral("test");
+            auto result = session::exportSession(*m_db, imported.sessionId, path, options);
+            ASSERT_TRUE(result.has_value()) << result.error().message;
+            const QByteArray bytes = readAll(path);
+            ASSERT_FALSE(bytes.isEmpty());
+            if (pseudonymise) {
+                EXPECT_FALSE(bytes.contains("Ingrid")) << path.toStdString();
+                EXPECT_FALSE(bytes.contains("Importova")) << path.toStdString();
+                EXPECT_FALSE(bytes.contains("1958-11-23")) << path.toStdString();
+                EXPECT_FALSE(bytes.contains("23.11.1958")) << path.toStdString();
+            } else if (format != reporting::ExportFormat::Bvh) {
+                EXPECT_TRUE(bytes.contains("Importova")) << path.toStdString();
+            }
+            // Simulated data says so in each file.
+            EXPECT_TRUE(bytes.contains("SIMULATED") || bytes.contains("simulated"))
+                << path.toStdString();
+            // Frames: one per stored angle frame (raw: one row per sample).
+            if (format != reporting::ExportFormat::RawCsv) {
+                EXPECT_EQ(result->frameCount, stored->timesS.size());
+            } else {
+                EXPECT_EQ(result->frameCount, m_simulated.raw.samples.size());
+            }
+        }
+    }
+
+    // The .mot's elbow_flex_r is the session's stored elbow_r_flexion. Tolerance 0.006 deg: the
+    // store's 0.01 deg steps; the file's 4 decimals add nothing worth counting.
+    std::ifstream mot(m_dir.filePath(QStringLiteral("out-mot-1.mot")).toStdString());
+    std::string line;
+    while (std::getline(mot, line) && line != "endheader") {
+    }
+    std::getline(mot, line);
+    std::vector<std::string> columns;
+    {
+        std::istringstream cells(line);
+        std::string cell;
+        while (std::getline(cells, cell, '\t')) {
+            columns.push_back(cell);
+        }
+    }
+    const auto column = static_cast<std::size_t>(
+        std::find(columns.begin(), columns.end(), "elbow_flex_r") - columns.begin());
+    ASSERT_LT(column, columns.size());
+    const auto& elbow = stored->anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
+    std::size_t row = 0;
+    std::size_t compared = 0;
+    while (std::getline(mot, line)) {
+        std::istringstream cells(line);
+        std::string cell;
+        for (std::size_t k = 0; k <= column; ++k) {
+            std::getline(cells, cell, '\t');
+        }
+        ASSERT_LT(row, elbow.size());
+        if (cell != "NaN" && std::isfinite(elbow[row])) {
+            EXPECT_NEAR(std::stod(cell), motion::radToDeg(elbow[row]), 0.006) << "row " << row;
+            ++compared;
+        }
+        ++row;
+    }
+    EXPECT_EQ(row, elbow.size());
+    EXPECT_GT(compared, elbow.size() / 2);
+
+    // The .sto names the IMUs OpenSense's way, one per node.
+    const QByteArray sto = readAll(m_dir.filePath(QStringLiteral("out-sto-1.sto")));
+    EXPECT_TRUE(sto.contains("DataType=Quaternion"));
+    EXPECT_TRUE(sto.contains("\tradius_r_imu"));
+    EXPECT_TRUE(sto.contains("\thumerus_l_imu"));
+    EXPECT_FALSE(sto.contains("femur_r_imu")); // no leg nodes
+
+    // The BVH has one frame line per frame.
+    const QByteArray bvh = readAll(m_dir.filePath(QStringLiteral("out-bvh-1.bvh")));
+    EXPECT_TRUE(bvh.contains(QByteArray("Frames: ") +
+                             QByteArray::number(static_cast<qulonglong>(stored->timesS.size()))));
+    EXPECT_TRUE(bvh.startsWith("HIERARCHY\nROOT SIMULATED_pelvis"));
+}
+
+TEST_F(SessionImportTest, ALiveSessionExportsThroughTheLivePipelineWithItsMountings) {
+    // A session as the capture page stores it: nodes with their live posture calibration, raw
+    // samples, no calibration lines.
+    const auto mountings = motion::randomMountings(77, motion::degToRad(60.0));
+    storage::SessionRecord header;
+    header.patientId = m_patientId;
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.exercise = QStringLiteral("Elbow flexion");
+    header.sourceDescription = QStringLiteral("Simulated sensor suit");
+    header.simulated = true;
+    header.sampleRateHz = 100.0;
+    for (const motion::RawNode& node : m_simulated.raw.nodes) {
+        storage::SessionNode setup;
+        setup.nodeId = node.id;
+        setup.nodeKey = QStringLiteral("sim-%1").arg(node.id);
+        setup.segment = QString::fromLatin1(motion::segmentName(node.segment).data());
+        const Eigen::Quaterniond& q = mountings[motion::index(node.segment)];
+        setup.qSegmentFromSensor = std::array<double, 4>{q.w(), q.x(), q.y(), q.z()};
+        header.nodes.push_back(setup);
+    }
+    storage::RecordingWriter writer(m_db->settings());
+    auto id = writer.start(header);
+    ASSERT_TRUE(id.has_value()) << id.error().message;
+    writer.addSamples(m_simulated.raw.samples);
+    ASSERT_TRUE(writer.finish(m_simulated.raw.endTimeS(), {}).has_value());
+
+    session::SessionExportOptions options;
+    options.format = reporting::ExportFormat::C3d;
+    auto motion = session::motionOfSession(*m_db, *id, options);
+    ASSERT_TRUE(motion.has_value()) << motion.error().message;
+    EXPECT_GT(motion->frames.size(), 1000U);
+    EXPECT_TRUE(motion->segmentMeasured[motion::index(Segment::ForearmR)]);
+    EXPECT_FALSE(motion->segmentMeasured[motion::index(Segment::ThighR)]);
+    // With the mountings applied the elbow follows the simulated exercise (0-120 deg): its
+    // largest flexion in the exercise lies near 120 deg. Tolerance 10 deg: the live pipeline's
+    // filter converges from the first sample and this checks the mountings are used, not its
+    // accuracy (docs/validation.md has that).
+    double maxElbowDeg = -1e9;
+    for (const reporting::MotionFrame& f : motion->frames) {
+        const double v = f.anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
+        if (f.timeS > m_simulated.exerciseStartS && std::isfinite(v)) {
+            maxElbowDeg = std::max(maxElbowDeg, motion::radToDeg(v));
+        }
+    }
+    EXPECT_NEAR(maxElbowDeg, 120.0, 10.0);
+    EXPECT_TRUE(
+        std::isnan(motion->frames.back().anglesRad[motion::index(AngleChannel::KneeRFlexion)]))
+        << "no leg nodes: no knee angle";
+
+    // Its raw export cannot say "mounting identity": the mountings are written as notes.
+    const QString raw = m_dir.filePath(QStringLiteral("live.csv"));
+    options.format = reporting::ExportFormat::RawCsv;
+    ASSERT_TRUE(session::exportSession(*m_db, *id, raw, options).has_value());
+    const QByteArray bytes = readAll(raw);
+    EXPECT_FALSE(bytes.contains("# mounting identity"));
+    EXPECT_TRUE(bytes.contains("# note: live calibration of node"));
+}
+
+TEST_F(SessionImportTest, AMissingSessionOrFormatProblemIsAMessage) {
+    session::SessionExportOptions options;
+    options.format = reporting::ExportFormat::Bvh;
+    auto result =
+        session::exportSession(*m_db, 4242, m_dir.filePath(QStringLiteral("x.bvh")), options);
+    ASSERT_FALSE(result.has_value());
+    EXPECT_NE(result.error().message.find("4242"), std::string::npos) << result.error().message;
+    EXPECT_FALSE(QFile::exists(m_dir.filePath(QStringLiteral("x.bvh"))));
+}
+
+} // namespace

@@ -1,0 +1,273 @@
+// Offline playback: a recording run in batch through the Pipeline gives the live pipeline's frames
+// (exactly for the same samples, closely for the samples read back from the database), a stored
+// session comes back with its markers, gaps and the patient's height, the timeline finds frames
+// by time, and bad input is refused with a message.
+#include "rehab/motion/motion_simulator.h"
+#include "rehab/motion/units.h"
+#include "rehab/session/pipeline.h"
+#include "rehab/session/session_playback.h"
+#include "rehab/storage/database.h"
+#include "rehab/storage/recording_writer.h"
+
+#include <QDateTime>
+#include <QTemporaryDir>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <map>
+
+using namespace rehab;
+using motion::AngleChannel;
+using motion::Segment;
+
+namespace {
+
+const std::vector<Segment> kSegments = {Segment::Pelvis,   Segment::Thorax, Segment::UpperArmR,
+                                        Segment::ForearmR, Segment::ThighR, Segment::ShankR};
+
+/// An elbow-flexion recording of the simulated subject with the paper's sensor noise.
+acquisition::ReplayRecording simulatedRecording(double durationS) {
+    motion::SimulatedRecordingParams params;
+    params.simulator.exercise = motion::Exercise::ElbowFlexion;
+    params.simulator.heightM = 1.70;
+    params.simulator.seed = 11;
+    params.segments = kSegments;
+    params.exerciseDurationS = durationS;
+    const motion::SimulatedRecording simulated = motion::simulateRecording(params);
+    auto recording = acquisition::ReplayRecording::fromRaw(simulated.raw, QStringLiteral("test"));
+    recording.simulated = true;
+    return recording;
+}
+
+/// The live pipeline's angle samples for `recording`, delivered in uneven batches as a source
+/// would deliver them.
+std::vector<session::AngleSample> liveAngles(const acquisition::ReplayRecording& recording,
+                                             double heightM) {
+    auto output = std::make_shared<session::PipelineOutput>(100000);
+    session::Pipeline pipeline(output);
+    EXPECT_TRUE(pipeline.configure(recording.nodes, recording.sampleRateHz, heightM));
+    std::size_t next = 0;
+    std::size_t batchSize = 1;
+    while (next < recording.samples.size()) {
+        const std::size_t end = std::min(recording.samples.size(), next + batchSize);
+        pipeline.processBatch(acquisition::SampleBatch(recording.samples.begin() + next,
+                                                       recording.samples.begin() + end));
+        next = end;
+        batchSize = batchSize % 37 + 5; // 6, 11, ... : never aligned with the 6-node frames
+    }
+    std::uint64_t cursor = 0;
+    std::vector<session::AngleSample> angles;
+    output->anglesSince(cursor, angles);
+    return angles;
+}
+
+double maxAngleDifferenceRad(const session::SessionTimeline& timeline,
+                             const std::vector<session::AngleSample>& live, std::size_t* compared) {
+    // Frames are matched by time; stored times are rounded to the microsecond.
+    std::map<long long, const session::AngleSample*> byMicros;
+    for (const auto& sample : live) {
+        byMicros[std::llround(sample.timeS * 1e6)] = &sample;
+    }
+    double worst = 0.0;
+    *compared = 0;
+    for (const auto& frame : timeline.frames) {
+        const auto found = byMicros.find(std::llround(frame.timeS * 1e6));
+        if (found == byMicros.end()) {
+            continue;
+        }
+        ++*compared;
+        for (std::size_t c = 0; c < motion::kAngleChannelCount; ++c) {
+            const double a = frame.anglesRad[c];
+            const double b = found->second->anglesRad[c];
+            if (std::isfinite(a) || std::isfinite(b)) {
+                worst = std::max(worst, std::abs(a - b));
+            }
+        }
+    }
+    return worst;
+}
+
+class StoredPlaybackTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        m_path = m_dir.filePath(QStringLiteral("playback.sqlite"));
+        auto db = storage::Database::open(m_path);
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_db = std::move(*db);
+        storage::PatientRecord patient;
+        patient.clinicId = QStringLiteral("P-1");
+        patient.displayName = QStringLiteral("Playback Patient");
+        patient.heightM = 1.70;
+        auto id = m_db->addPatient(patient);
+        ASSERT_TRUE(id.has_value()) << id.error().message;
+        m_patientId = *id;
+    }
+
+    /// Stores `recording` through a RecordingWriter as a live recording would be; returns its id.
+    std::int64_t store(const acquisition::ReplayRecording& recording,
+                       const std::vector<storage::Marker>& markers,
+                       const std::vector<session::AngleSample>& angles) {
+        storage::SessionRecord header;
+        header.patientId = m_patientId;
+        header.startedAtUtc = QDateTime::currentDateTimeUtc();
+        header.exercise = QStringLiteral("Elbow flexion");
+        header.sourceDescription = QStringLiteral("Simulated sensor suit (6 nodes)");
+        header.simulated = true;
+        header.sampleRateHz = recording.sampleRateHz;
+        for (const auto& node : recording.nodes) {
+            const auto name = motion::segmentName(node.segment);
+            header.nodes.push_back({node.nodeId,
+                                    QStringLiteral("sim-%1").arg(node.nodeId),
+                                    QString::fromUtf8(name.data(), qsizetype(name.size())),
+                                    {},
+                                    {}});
+        }
+        storage::RecordingWriter writer(storage::ConnectionSettings::sqlite(m_path));
+        auto id = writer.start(header);
+        EXPECT_TRUE(id.has_value()) << id.error().message;
+        writer.addSamples(recording.samples);
+        std::vector<storage::AngleFrame> frames;
+        for (const auto& a : angles) {
+            frames.push_back({a.timeS, a.anglesRad});
+        }
+        writer.addAngleFrames(frames);
+        for (const auto& marker : markers) {
+            writer.addMarker(marker.timeS, marker.label);
+        }
+        EXPECT_TRUE(writer.finish(recording.samples.back().sample.timeS, {}).has_value());
+        return id.value_or(0);
+    }
+
+    QTemporaryDir m_dir;
+    QString m_path;
+    std::unique_ptr<storage::Database> m_db;
+    std::int64_t m_patientId = 0;
+};
+
+} // namespace
+
+TEST(SessionPlayback, GivesExactlyTheLivePipelinesFramesForTheSameSamples) {
+    const auto recording = simulatedRecording(8.0);
+    const auto live = liveAngles(recording, 1.70);
+    session::PlaybackOptions options;
+    options.subjectHeightM = 1.70;
+    auto timeline = session::playRecording(recording, options);
+    ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
+
+    // One frame per published angle sample, at the same times.
+    ASSERT_EQ(timeline->frames.size(), live.size());
+    std::size_t compared = 0;
+    // Tolerance 0: the same samples through the same code in the same order give the same
+    // numbers; the pipeline's framing does not depend on how the samples were batched.
+    EXPECT_EQ(maxAngleDifferenceRad(*timeline, live, &compared), 0.0);
+    EXPECT_EQ(compared, live.size());
+    EXPECT_TRUE(timeline->simulated);
+    EXPECT_EQ(timeline->nodes.size(), kSegments.size());
+    EXPECT_EQ(timeline->droppedSampleCount, 0u);
+
+    // The frames carry orientations and joint points consistent with the body of 1.70 m: the
+    // pelvis stands on the floor (above it by the leg's length) and the forearm hangs from the
+    // upper arm's distal end.
+    const auto& frame = timeline->frames.back();
+    EXPECT_GT(frame.points.originM[motion::index(Segment::Pelvis)].z(), 0.7);
+    EXPECT_LT(frame.points.originM[motion::index(Segment::Pelvis)].z(), 1.1);
+    // 1 mm: the two points are the same joint computed along two paths of the tree.
+    EXPECT_LT((frame.points.originM[motion::index(Segment::ForearmR)] -
+               frame.points.distalEndM[motion::index(Segment::UpperArmR)])
+                  .norm(),
+              1e-3);
+    EXPECT_NEAR(frame.pose.qWorldFromSegment[motion::index(Segment::ForearmR)].norm(), 1.0, 1e-9);
+}
+
+TEST_F(StoredPlaybackTest, MatchesTheAnglesTheLivePipelineStoredWithTheSession) {
+    const auto recording = simulatedRecording(6.0);
+    const auto live = liveAngles(recording, 1.70);
+    const double t0 = recording.samples.front().sample.timeS;
+    const std::int64_t id =
+        store(recording,
+              {{t0 + 4.0, QStringLiteral("second")}, {t0 + 1.5, QStringLiteral("first")}}, live);
+    ASSERT_GT(id, 0);
+
+    auto timeline = session::playStoredSession(*m_db, id);
+    ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
+    EXPECT_EQ(timeline->sessionId, id);
+    EXPECT_DOUBLE_EQ(timeline->subjectHeightM, 1.70); // the patient's height
+    EXPECT_TRUE(timeline->simulated);
+
+    // Against the angles the live pipeline computed and the writer stored with the session.
+    const auto stored = m_db->angleSeries(id, QStringLiteral("elbow_r_flexion"));
+    ASSERT_TRUE(stored.has_value()) << stored.error().message;
+    ASSERT_FALSE(stored->timeS.empty());
+    std::vector<session::AngleSample> storedAngles;
+    for (std::size_t i = 0; i < stored->timeS.size(); ++i) {
+        session::AngleSample s;
+        s.anglesRad.fill(std::nan(""));
+        s.timeS = stored->timeS[i];
+        s.anglesRad[motion::index(AngleChannel::ElbowRFlexion)] = stored->valuesRad[i];
+        storedAngles.push_back(s);
+    }
+    std::size_t compared = 0;
+    const double worstRad = maxAngleDifferenceRad(*timeline, storedAngles, &compared);
+    // Nearly every stored frame has its replayed twin at the same microsecond.
+    EXPECT_GE(compared, storedAngles.size() * 95 / 100);
+    // 0.05 deg: the database keeps sample values as float32 (7 significant digits) and times to
+    // the microsecond, so the replayed filters see inputs differing by about 1e-7 relative and the
+    // stored angles are float32 too; over a few seconds of fusion these rounding differences stay
+    // orders of magnitude below the 1 deg accuracy the paper reports, which is what matters.
+    EXPECT_LT(motion::radToDeg(worstRad), 0.05) << "worst " << motion::radToDeg(worstRad) << " deg";
+    std::printf("[ replay   ] %zu frames compared, worst elbow difference %.2e deg\n", compared,
+                motion::radToDeg(worstRad));
+
+    ASSERT_EQ(timeline->markers.size(), 2u);
+    EXPECT_EQ(timeline->markers[0].label, QStringLiteral("first")); // in time order
+    EXPECT_NEAR(timeline->markers[0].timeS, t0 + 1.5, 1e-6);
+}
+
+TEST_F(StoredPlaybackTest, ReportsAMissingSessionWithAMessage) {
+    auto timeline = session::playStoredSession(*m_db, 4242);
+    ASSERT_FALSE(timeline.has_value());
+    EXPECT_NE(timeline.error().message.find("4242"), std::string::npos) << timeline.error().message;
+}
+
+TEST(SessionPlayback, RefusesAnImpossibleHeightAndAnEmptyRecording) {
+    const auto recording = simulatedRecording(1.0);
+    session::PlaybackOptions options;
+    options.subjectHeightM = 3.5;
+    EXPECT_FALSE(session::playRecording(recording, options).has_value());
+    acquisition::ReplayRecording empty;
+    EXPECT_FALSE(session::playRecording(empty).has_value());
+}
+
+TEST(SessionPlayback, CanBeCancelledFromItsProgressCallback) {
+    const auto recording = simulatedRecording(10.0); // 6000 samples: progress at 0 and 4096
+    session::PlaybackOptions options;
+    int calls = 0;
+    options.progress = [&](double share) {
+        EXPECT_GE(share, 0.0);
+        EXPECT_LE(share, 1.0);
+        return ++calls < 2;
+    };
+    auto timeline = session::playRecording(recording, options);
+    ASSERT_FALSE(timeline.has_value());
+    EXPECT_EQ(calls, 2);
+}
+
+TEST(SessionPlayback, FindsTheFrameAtAnyTime) {
+    session::SessionTimeline timeline;
+    EXPECT_FALSE(timeline.frameIndexAt(1.0).has_value());
+    EXPECT_EQ(timeline.frameAt(1.0), nullptr);
+    for (double t : {10.0, 10.01, 10.02, 10.03}) {
+        session::PlaybackFrame frame;
+        frame.timeS = t;
+        timeline.frames.push_back(frame);
+    }
+    EXPECT_DOUBLE_EQ(timeline.startS(), 10.0);
+    EXPECT_DOUBLE_EQ(timeline.endS(), 10.03);
+    EXPECT_EQ(timeline.frameIndexAt(0.0), 0u);    // before the start: the first frame
+    EXPECT_EQ(timeline.frameIndexAt(10.0), 0u);   // exactly on a frame
+    EXPECT_EQ(timeline.frameIndexAt(10.015), 1u); // between frames: the earlier one
+    EXPECT_EQ(timeline.frameIndexAt(99.0), 3u);   // after the end: the last frame
+    EXPECT_DOUBLE_EQ(timeline.frameAt(10.029)->timeS, 10.02);
+}

@@ -1,0 +1,323 @@
+// The Compare page on sessions with known ranges, stored through the recording writer in a
+// temporary SQLite database: the numbers read from the table are the known ranges, changes and
+// Table 1 limits; the bar chart has before / after / normal for every angle; the curves are the
+// stored series; the trend has one point per session; the latest pre/post pair is found (and its
+// absence said); simulated data is labelled; a comparison requested through the context is shown.
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/units.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/storage/recording_writer.h"
+#include "rehab/ui/comparison_page.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QBarSeries>
+#include <QBarSet>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
+#include <QLabel>
+#include <QLineSeries>
+#include <QLocale>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace rehab;
+using motion::AngleChannel;
+
+namespace {
+
+// The table shows one decimal, so a number read back is within half a step of the true value
+// (plus float noise far below that).
+constexpr double kTableToleranceDeg = 0.05 + 1e-9;
+constexpr double kFrameRateHz = 50.0;
+constexpr double kDurationS = 8.0;
+
+struct KnownSession {
+    storage::SessionKind kind = storage::SessionKind::Baseline;
+    bool simulated = false;
+    QDateTime startUtc;
+    double elbowMinDeg = 0.0;
+    double elbowMaxDeg = 0.0;
+    double shoulderMinDeg = 0.0;
+    double shoulderMaxDeg = 0.0;
+};
+
+/// The displayed number back as a double ("+12.3" and the locale's decimal point).
+double readNumber(const QTableWidgetItem* item) {
+    QString text = item->text();
+    text.remove(u'+');
+    bool ok = false;
+    const double value = QLocale().toDouble(text, &ok);
+    EXPECT_TRUE(ok) << "not a number: " << text.toStdString();
+    return value;
+}
+
+class ComparisonPageTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        m_path = m_dir.filePath(QStringLiteral("compare.sqlite"));
+        auto db = storage::Database::open(m_path);
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_database = std::move(*db);
+        m_controller = std::make_unique<session::SessionController>(
+            std::make_unique<acquisition::SimulatedSuit>(
+                acquisition::SimulatedSuitConfig::fullBody()),
+            1.75);
+        m_context = std::make_unique<ui::WorkstationContext>(*m_controller, *m_database);
+        storage::PatientRecord patient;
+        patient.clinicId = QStringLiteral("P-0900");
+        patient.displayName = QStringLiteral("Gina Example");
+        patient.heightM = 1.66;
+        auto id = m_database->addPatient(patient);
+        ASSERT_TRUE(id.has_value()) << id.error().message;
+        m_patientId = *id;
+    }
+
+    void TearDown() override {
+        m_page.reset();
+        m_context.reset();
+        m_controller.reset();
+        m_database.reset();
+    }
+
+    /// Records a session through the writer: the elbow and shoulder follow sines between the known
+    /// extremes (reached exactly at t = 1 s and 3 s of each 4 s cycle); only those two channels get
+    /// a summary, as a recording of those joints would.
+    std::int64_t record(const KnownSession& known) {
+        storage::SessionRecord header;
+        header.patientId = m_patientId;
+        header.startedAtUtc = known.startUtc;
+        header.kind = known.kind;
+        header.exercise = QStringLiteral("Elbow and shoulder flexion");
+        header.sourceDescription =
+            known.simulated ? QStringLiteral("Simulated sensor suit") : QStringLiteral("Nodes");
+        header.simulated = known.simulated;
+        header.sampleRateHz = kFrameRateHz;
+        storage::RecordingWriter writer(storage::ConnectionSettings::sqlite(m_path));
+        auto id = writer.start(header);
+        EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
+        if (!id) {
+            return 0;
+        }
+        motion::RangeAccumulator ranges;
+        std::vector<storage::AngleFrame> frames;
+        const auto frameCount = static_cast<int>(kDurationS * kFrameRateHz);
+        for (int i = 0; i < frameCount; ++i) {
+            storage::AngleFrame frame;
+            frame.timeS = i / kFrameRateHz;
+            const double phase = std::sin(2.0 * std::numbers::pi * frame.timeS / 4.0);
+            const auto between = [phase](double lo, double hi) {
+                return motion::degToRad(lo + (hi - lo) * (0.5 + 0.5 * phase));
+            };
+            frame.anglesRad[motion::index(AngleChannel::ElbowRFlexion)] =
+                between(known.elbowMinDeg, known.elbowMaxDeg);
+            frame.anglesRad[motion::index(AngleChannel::ShoulderRFlexion)] =
+                between(known.shoulderMinDeg, known.shoulderMaxDeg);
+            ranges.add(frame.anglesRad);
+            frames.push_back(frame);
+        }
+        writer.addAngleFrames(frames);
+        const std::vector<motion::RangeSummary> summaries = {
+            ranges.summary(AngleChannel::ElbowRFlexion),
+            ranges.summary(AngleChannel::ShoulderRFlexion)};
+        const auto finished = writer.finish(kDurationS, summaries);
+        EXPECT_TRUE(finished.has_value()) << (finished ? "" : finished.error().message);
+        return *id;
+    }
+
+    void openPage() {
+        m_page = std::make_unique<ui::ComparisonPage>(*m_context);
+        m_page->resize(1200, 800);
+        m_page->show();
+    }
+
+    int rowOf(const QString& channel) const {
+        for (int row = 0; row < m_page->table()->rowCount(); ++row) {
+            if (m_page->table()->item(row, 0)->data(Qt::UserRole).toString() == channel) {
+                return row;
+            }
+        }
+        return -1;
+    }
+
+    QTemporaryDir m_dir;
+    QString m_path;
+    std::int64_t m_patientId = 0;
+    std::unique_ptr<storage::Database> m_database;
+    std::unique_ptr<session::SessionController> m_controller;
+    std::unique_ptr<ui::WorkstationContext> m_context;
+    std::unique_ptr<ui::ComparisonPage> m_page;
+};
+
+} // namespace
+
+TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-20);
+    const std::int64_t baseline =
+        record({storage::SessionKind::Baseline, false, start, 20.0, 80.0, 0.0, 60.0});
+    const std::int64_t pre = record(
+        {storage::SessionKind::PreTreatment, false, start.addDays(7), 10.0, 100.0, 0.0, 80.0});
+    const std::int64_t post = record(
+        {storage::SessionKind::PostTreatment, true, start.addDays(14), 5.0, 125.0, 0.0, 80.0});
+    ASSERT_TRUE(baseline && pre && post);
+    const auto stored = m_database->sessionsOfPatient(m_patientId);
+    ASSERT_TRUE(stored.has_value()) << stored.error().message;
+    ASSERT_EQ(stored->size(), 3u);
+    m_context->setCurrentPatient(m_patientId);
+    openPage();
+
+    ASSERT_TRUE(m_page->compareLatestPrePostPair())
+        << m_page->statusLabel()->text().toStdString() << " sessions in chooser "
+        << m_page->beforeCombo()->count();
+    EXPECT_EQ(m_page->beforeCombo()->currentData().toLongLong(), pre);
+    EXPECT_EQ(m_page->afterCombo()->currentData().toLongLong(), post);
+
+    QTableWidget* table = m_page->table();
+    ASSERT_EQ(table->rowCount(), 2); // only the two angles both sessions measured
+    const int elbow = rowOf(QStringLiteral("elbow_r_flexion"));
+    const int shoulder = rowOf(QStringLiteral("shoulder_r_flexion"));
+    ASSERT_GE(elbow, 0);
+    ASSERT_GE(shoulder, 0);
+    EXPECT_EQ(table->item(elbow, ui::ComparisonPage::AngleColumn)->text(),
+              QStringLiteral("Right elbow flexion"));
+    EXPECT_NEAR(readNumber(table->item(elbow, ui::ComparisonPage::BeforeRangeColumn)), 90.0,
+                kTableToleranceDeg);
+    EXPECT_NEAR(readNumber(table->item(elbow, ui::ComparisonPage::AfterRangeColumn)), 120.0,
+                kTableToleranceDeg);
+    EXPECT_NEAR(readNumber(table->item(elbow, ui::ComparisonPage::ChangeDegColumn)), 30.0,
+                kTableToleranceDeg);
+    EXPECT_EQ(table->item(elbow, ui::ComparisonPage::ChangeDegColumn)->text().front(), u'+');
+    // 30 / 90 = 33.33 %: one decimal, so within 0.05 percentage points.
+    EXPECT_NEAR(readNumber(table->item(elbow, ui::ComparisonPage::ChangePercentColumn)),
+                100.0 * 30.0 / 90.0, 0.05 + 1e-9);
+    EXPECT_EQ(table->item(elbow, ui::ComparisonPage::BeforeExtremesColumn)->text(),
+              QStringLiteral("10.0 to 100.0"));
+    EXPECT_EQ(table->item(elbow, ui::ComparisonPage::AfterExtremesColumn)->text(),
+              QStringLiteral("5.0 to 125.0"));
+    // The shoulder did not change.
+    EXPECT_NEAR(readNumber(table->item(shoulder, ui::ComparisonPage::ChangeDegColumn)), 0.0,
+                kTableToleranceDeg);
+
+    // The Table 1 limits of the angle, and the share of them reached.
+    const motion::AngleChannelInfo& info = motion::angleChannelInfo(AngleChannel::ElbowRFlexion);
+    const double normalMinDeg = motion::radToDeg(info.limitMinRad);
+    const double normalMaxDeg = motion::radToDeg(info.limitMaxRad);
+    EXPECT_EQ(table->item(elbow, ui::ComparisonPage::NormalRangeColumn)->text(),
+              QStringLiteral("%1 to %2")
+                  .arg(QLocale().toString(normalMinDeg, 'f', 0),
+                       QLocale().toString(normalMaxDeg, 'f', 0)));
+    const QString afterShare = table->item(elbow, ui::ComparisonPage::AfterShareColumn)->text();
+    EXPECT_EQ(afterShare, QStringLiteral("%1 %").arg(QLocale().toString(
+                              100.0 * 120.0 / (normalMaxDeg - normalMinDeg), 'f', 0)));
+
+    // The bar chart: before / after / normal, one bar per angle in each.
+    QBarSeries* bars = m_page->barSeries();
+    ASSERT_EQ(bars->count(), 3);
+    const QList<QBarSet*> sets = bars->barSets();
+    EXPECT_EQ(sets[0]->label(), QStringLiteral("Before"));
+    EXPECT_EQ(sets[1]->label(), QStringLiteral("After"));
+    EXPECT_EQ(sets[2]->label(), QStringLiteral("Normal (Table 1)"));
+    for (const QBarSet* set : sets) {
+        EXPECT_EQ(set->count(), 2);
+    }
+    EXPECT_NEAR(sets[0]->at(elbow), 90.0, 1e-6); // float32 storage, far below display precision
+    EXPECT_NEAR(sets[1]->at(elbow), 120.0, 1e-6);
+    EXPECT_NEAR(sets[2]->at(elbow), normalMaxDeg - normalMinDeg, 1e-9);
+
+    // The curves: the stored series of the chosen angle of both sessions, time from their start.
+    const int elbowCurve = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    ASSERT_GE(elbowCurve, 0);
+    m_page->curveChannelCombo()->setCurrentIndex(elbowCurve);
+    const auto frames = static_cast<qsizetype>(kDurationS * kFrameRateHz);
+    ASSERT_EQ(m_page->beforeCurve()->count(), frames);
+    ASSERT_EQ(m_page->afterCurve()->count(), frames);
+    EXPECT_NEAR(m_page->beforeCurve()->at(0).x(), 0.0, 1e-6);
+    double afterMaxDeg = -1e9;
+    for (const QPointF& p : m_page->afterCurve()->points()) {
+        afterMaxDeg = std::max(afterMaxDeg, p.y());
+    }
+    EXPECT_NEAR(afterMaxDeg, 125.0, 1e-3); // float32 angles: ~1e-5 deg at 125 deg
+
+    // The trend of the elbow: one point per session, oldest first, at each session's date.
+    const int elbowTrend = m_page->trendChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    ASSERT_GE(elbowTrend, 0);
+    m_page->trendChannelCombo()->setCurrentIndex(elbowTrend);
+    QLineSeries* trend = m_page->trendSeries();
+    ASSERT_EQ(trend->count(), 3);
+    EXPECT_NEAR(trend->at(0).y(), 60.0, 1e-3);
+    EXPECT_NEAR(trend->at(1).y(), 90.0, 1e-3);
+    EXPECT_NEAR(trend->at(2).y(), 120.0, 1e-3);
+    // Stored to the millisecond or better: the x values are the sessions' start times.
+    EXPECT_NEAR(trend->at(0).x(), static_cast<double>(start.toMSecsSinceEpoch()), 1000.0);
+    EXPECT_LT(trend->at(0).x(), trend->at(1).x());
+
+    // The session after is simulated, and the page says so.
+    EXPECT_FALSE(m_page->simulatedLabel()->isHidden());
+    EXPECT_TRUE(m_page->simulatedLabel()->text().contains(QStringLiteral("SIMULATED")));
+
+    // For a person to look at (not checked): the page as the clinician sees it.
+    QCoreApplication::processEvents(); // lets the chart lay out its legend
+    m_page->grab().save(QDir::temp().filePath(QStringLiteral("rehab_comparison_page.png")));
+    m_page->chartTabs()->setCurrentIndex(1);
+    QCoreApplication::processEvents();
+    m_page->chartTabs()->grab().save(
+        QDir::temp().filePath(QStringLiteral("rehab_comparison_curves.png")));
+    m_page->chartTabs()->setCurrentIndex(2);
+    QCoreApplication::processEvents();
+    m_page->chartTabs()->grab().save(
+        QDir::temp().filePath(QStringLiteral("rehab_comparison_trend.png")));
+
+    // Choosing the baseline as "before" by hand compares that pair instead.
+    m_page->beforeCombo()->setCurrentIndex(
+        m_page->beforeCombo()->findData(QVariant::fromValue<qlonglong>(baseline)));
+    EXPECT_EQ(m_page->comparison().beforeSessionId, baseline);
+    EXPECT_NEAR(readNumber(table->item(rowOf(QStringLiteral("elbow_r_flexion")),
+                                       ui::ComparisonPage::ChangeDegColumn)),
+                60.0, kTableToleranceDeg);
+}
+
+TEST_F(ComparisonPageTest, SaysWhenThereIsNoPrePostPair) {
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-5);
+    ASSERT_TRUE(record({storage::SessionKind::Baseline, false, start, 0.0, 50.0, 0.0, 30.0}));
+    ASSERT_TRUE(record(
+        {storage::SessionKind::PreTreatment, false, start.addDays(1), 0.0, 60.0, 0.0, 40.0}));
+    m_context->setCurrentPatient(m_patientId);
+    openPage();
+    EXPECT_FALSE(m_page->compareLatestPrePostPair());
+    EXPECT_TRUE(m_page->statusLabel()->text().contains(QStringLiteral("no post-treatment session")))
+        << m_page->statusLabel()->text().toStdString();
+    // Measured data only: no simulated label.
+    EXPECT_TRUE(m_page->simulatedLabel()->isHidden());
+}
+
+TEST_F(ComparisonPageTest, ShowsAComparisonRequestedByAnotherPage) {
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-3);
+    const std::int64_t first =
+        record({storage::SessionKind::FollowUp, false, start, 0.0, 40.0, 0.0, 30.0});
+    const std::int64_t second =
+        record({storage::SessionKind::FollowUp, false, start.addDays(1), 0.0, 50.0, 0.0, 30.0});
+    openPage(); // no current patient yet: the request brings the patient up
+    EXPECT_EQ(m_page->table()->rowCount(), 0);
+    QSignalSpy pages(m_context.get(), &ui::WorkstationContext::pageRequested);
+    m_context->requestComparison(first, second);
+    EXPECT_EQ(m_context->currentPatientId(), m_patientId);
+    EXPECT_EQ(m_page->comparison().beforeSessionId, first);
+    EXPECT_EQ(m_page->comparison().afterSessionId, second);
+    const int elbow = rowOf(QStringLiteral("elbow_r_flexion"));
+    ASSERT_GE(elbow, 0);
+    EXPECT_NEAR(readNumber(m_page->table()->item(elbow, ui::ComparisonPage::ChangeDegColumn)), 10.0,
+                kTableToleranceDeg);
+    ASSERT_EQ(pages.count(), 1);
+    EXPECT_EQ(pages.at(0).at(0).value<ui::WorkstationPage>(), ui::WorkstationPage::Compare);
+}

@@ -1,0 +1,143 @@
+// File > Import recording... and File > Export session data... worked like a user: a simulated raw
+// recording imported into the current patient (the new session selected), a bad file refused with
+// its line and nothing stored, the session exported as C3D and pseudonymised CSV (no name in the
+// file). (The File menu entries that open them are in ui/src/main_window.cpp.)
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/motion_simulator.h"
+#include "rehab/reporting/export_data.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/ui/export_dialog.h"
+#include "rehab/ui/import_dialog.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+using namespace rehab;
+
+namespace {
+
+class ExportImportDialogTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("dialogs.sqlite")));
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_database = std::move(*db);
+        storage::PatientRecord patient;
+        patient.clinicId = QStringLiteral("UI-9");
+        patient.displayName = QStringLiteral("Dora Dialog");
+        patient.dateOfBirth = QDate(1980, 2, 3);
+        patient.heightM = 1.80;
+        auto id = m_database->addPatient(patient);
+        ASSERT_TRUE(id.has_value());
+        m_patientId = *id;
+        m_controller = std::make_unique<session::SessionController>(
+            std::make_unique<acquisition::SimulatedSuit>(
+                acquisition::SimulatedSuitConfig::fullBody()),
+            1.75);
+        m_context = std::make_unique<ui::WorkstationContext>(*m_controller, *m_database);
+        m_context->setCurrentPatient(m_patientId);
+
+        motion::SimulatedRecordingParams params;
+        params.simulator.exercise = motion::Exercise::ElbowFlexion;
+        params.segments = {motion::Segment::Pelvis, motion::Segment::Thorax,
+                           motion::Segment::UpperArmR, motion::Segment::ForearmR};
+        params.exerciseDurationS = 4.0;
+        params.simulator.calibration.enabled = true;
+        params.declareIdentityMounting = true;
+        m_raw = m_dir.filePath(QStringLiteral("arm.csv"));
+        ASSERT_TRUE(
+            motion::writeRawCsvFile(m_raw.toStdString(), motion::simulateRecording(params).raw)
+                .has_value());
+    }
+
+    void TearDown() override {
+        m_context.reset();
+        m_controller.reset();
+        m_database.reset();
+    }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<storage::Database> m_database;
+    std::unique_ptr<session::SessionController> m_controller;
+    std::unique_ptr<ui::WorkstationContext> m_context;
+    std::int64_t m_patientId = 0;
+    QString m_raw;
+};
+
+TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
+    // A bad file first: the dialog says which line, nothing is stored.
+    const QString bad = m_dir.filePath(QStringLiteral("bad.csv"));
+    {
+        QFile file(bad);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write("# rehabmotion-raw 1\n# rate_hz 0\n");
+    }
+    auto* importDialog = new ui::ImportDialog(*m_context, m_patientId);
+    importDialog->show();
+    importDialog->fileEdit()->setText(bad);
+    QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("Line 2")))
+        << importDialog->statusLabel()->text().toStdString();
+    EXPECT_EQ(importDialog->importedSessionId(), 0);
+    ASSERT_TRUE(m_database->sessionsOfPatient(m_patientId)->empty());
+
+    // The good one, as a post-treatment session.
+    QSignalSpy sessionsChanged(m_context.get(), &ui::WorkstationContext::sessionsChanged);
+    importDialog->fileEdit()->setText(m_raw);
+    importDialog->kindCombo()->setCurrentIndex(
+        importDialog->kindCombo()->findData(static_cast<int>(storage::SessionKind::PostTreatment)));
+    QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    const std::int64_t sessionId = importDialog->importedSessionId();
+    ASSERT_GT(sessionId, 0) << importDialog->statusLabel()->text().toStdString();
+    EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("SIMULATED")));
+    EXPECT_EQ(sessionsChanged.count(), 1);
+    EXPECT_EQ(m_context->selectedSessionId(), sessionId);
+    auto stored = m_database->session(sessionId);
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->kind, storage::SessionKind::PostTreatment);
+    importDialog->close();
+
+    // Export as C3D, then as pseudonymised angles CSV.
+    auto* exportDialog = new ui::ExportDialog(*m_context, sessionId);
+    exportDialog->show();
+    ui::ExportDialog* guard = exportDialog;
+    QSignalSpy exported(exportDialog, &ui::ExportDialog::exported);
+    exportDialog->formatCombo()->setCurrentIndex(
+        exportDialog->formatCombo()->findData(static_cast<int>(reporting::ExportFormat::C3d)));
+    const QString c3d = m_dir.filePath(QStringLiteral("session.c3d"));
+    exportDialog->fileEdit()->setText(c3d);
+    QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    ASSERT_EQ(exported.count(), 1) << exportDialog->statusLabel()->text().toStdString();
+    EXPECT_TRUE(QFile::exists(c3d));
+
+    exportDialog->formatCombo()->setCurrentIndex(exportDialog->formatCombo()->findData(
+        static_cast<int>(reporting::ExportFormat::AnglesCsv)));
+    EXPECT_TRUE(exportDialog->fileEdit()->text().endsWith(QStringLiteral("session.csv")))
+        << "the suffix follows the format";
+    exportDialog->pseudonymiseCheck()->setChecked(true);
+    QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    ASSERT_EQ(exported.count(), 2) << exportDialog->statusLabel()->text().toStdString();
+    QFile csv(exportDialog->fileEdit()->text());
+    ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
+    const QByteArray bytes = csv.readAll();
+    EXPECT_TRUE(bytes.contains("elbow_r_flexion"));
+    EXPECT_TRUE(bytes.contains("SIMULATED"));
+    EXPECT_FALSE(bytes.contains("Dora"));
+    EXPECT_FALSE(bytes.contains("Dialog"));
+    EXPECT_FALSE(bytes.contains("1980-02-03"));
+    ASSERT_EQ(guard, exportDialog);
+    exportDialog->close();
+}
+
+} // namespace

@@ -1,0 +1,389 @@
+// The Patients page worked like a user: create a patient through the dialog (a field's message
+// shown under that field, corrected, saved), search as you type, edit, delete after a confirmation
+// that says what goes and that the audit log records it, and the patient's sessions with replay
+// and compare requests going out through the workstation context.
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/units.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/ui/patient_dialog.h"
+#include "rehab/ui/patients_page.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QAbstractButton>
+#include <QCheckBox>
+#include <QDateEdit>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPointer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+using namespace rehab;
+using storage::PatientField;
+
+namespace {
+
+constexpr int kCloseTimeoutMs = 5000;
+
+class PatientsPageTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("patients.sqlite")));
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_database = std::move(*db);
+        m_database->setClinician(QStringLiteral("Dr Test"));
+        // Never started: the page needs the controller only to know whether it records.
+        m_controller = std::make_unique<session::SessionController>(
+            std::make_unique<acquisition::SimulatedSuit>(
+                acquisition::SimulatedSuitConfig::fullBody()),
+            1.75);
+        m_context = std::make_unique<ui::WorkstationContext>(*m_controller, *m_database);
+    }
+
+    void TearDown() override {
+        m_page.reset();
+        m_context.reset();
+        m_controller.reset();
+        m_database.reset();
+    }
+
+    void openPage() {
+        m_page = std::make_unique<ui::PatientsPage>(*m_context);
+        m_page->resize(1100, 700);
+        m_page->show();
+    }
+
+    std::int64_t addPatient(const QString& clinicId, const QString& name,
+                            const QString& diagnosis = {}) {
+        storage::PatientRecord p;
+        p.clinicId = clinicId;
+        p.displayName = name;
+        p.heightM = 1.70;
+        p.diagnosis = diagnosis;
+        auto id = m_database->addPatient(p);
+        EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
+        return id.value_or(0);
+    }
+
+    std::int64_t addSession(std::int64_t patientId, storage::SessionKind kind, bool simulated,
+                            const QDateTime& startUtc, double elbowMaxDeg) {
+        storage::SessionRecord s;
+        s.patientId = patientId;
+        s.startedAtUtc = startUtc;
+        s.durationS = 30.0;
+        s.kind = kind;
+        s.exercise = QStringLiteral("Elbow flexion");
+        s.sourceDescription =
+            simulated ? QStringLiteral("Simulated sensor suit") : QStringLiteral("Bluetooth nodes");
+        s.simulated = simulated;
+        s.sampleRateHz = 100.0;
+        motion::RangeSummary elbow;
+        elbow.channel = motion::AngleChannel::ElbowRFlexion;
+        elbow.sampleCount = 3000;
+        elbow.minRad = motion::degToRad(5.0);
+        elbow.maxRad = motion::degToRad(elbowMaxDeg);
+        s.ranges.push_back(elbow);
+        auto id = m_database->addSession(s);
+        EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
+        return id.value_or(0);
+    }
+
+    static QAbstractButton* okButton(ui::PatientDialog* dialog) {
+        auto* box = dialog->findChild<QDialogButtonBox*>();
+        return box != nullptr ? box->button(QDialogButtonBox::Ok) : nullptr;
+    }
+
+    QStringList listedTexts() const {
+        QStringList texts;
+        for (int row = 0; row < m_page->patientList()->count(); ++row) {
+            texts << m_page->patientList()->item(row)->text();
+        }
+        return texts;
+    }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<storage::Database> m_database;
+    std::unique_ptr<session::SessionController> m_controller;
+    std::unique_ptr<ui::WorkstationContext> m_context;
+    std::unique_ptr<ui::PatientsPage> m_page;
+};
+
+} // namespace
+
+TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
+    openPage();
+    EXPECT_EQ(m_page->patientList()->count(), 0);
+    QTest::mouseClick(m_page->newButton(), Qt::LeftButton);
+    QPointer<ui::PatientDialog> dialog = m_page->patientDialog();
+    ASSERT_FALSE(dialog.isNull());
+    ASSERT_TRUE(dialog->isVisible());
+
+    // A name and an impossible height, no clinic ID.
+    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Ada Example"));
+    dialog->heightEdit()->setValue(0.3);
+    QTest::mouseClick(okButton(dialog), Qt::LeftButton);
+    ASSERT_FALSE(dialog.isNull());
+    EXPECT_TRUE(dialog->isVisible()); // refused: the form stays with what was typed
+    QLabel* clinicError = dialog->fieldErrorLabel(PatientField::ClinicId);
+    QLabel* heightError = dialog->fieldErrorLabel(PatientField::Height);
+    QLabel* nameError = dialog->fieldErrorLabel(PatientField::DisplayName);
+    ASSERT_NE(clinicError, nullptr);
+    EXPECT_FALSE(clinicError->isHidden());
+    EXPECT_EQ(clinicError->text(), QStringLiteral("Clinic ID is required."));
+    EXPECT_FALSE(heightError->isHidden());
+    EXPECT_EQ(heightError->text(), QStringLiteral("Height must be between 0.5 and 2.5 m."));
+    EXPECT_TRUE(nameError->isHidden());
+    // The message sits right under its field, not in a box of its own.
+    const QPoint fieldBottom =
+        dialog->clinicIdEdit()->mapTo(dialog.data(), QPoint(0, dialog->clinicIdEdit()->height()));
+    const QPoint errorTop = clinicError->mapTo(dialog.data(), QPoint(0, 0));
+    EXPECT_GE(errorTop.y(), fieldBottom.y());
+    EXPECT_LT(errorTop.y() - fieldBottom.y(), 20);
+    EXPECT_EQ(dialog->nameEdit()->text(), QStringLiteral("Ada Example"));
+    EXPECT_TRUE(m_database->patients()->empty());
+
+    // Correcting a field takes its message away at once.
+    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-0001"));
+    EXPECT_TRUE(clinicError->isHidden());
+    dialog->heightEdit()->setValue(1.68);
+    EXPECT_TRUE(heightError->isHidden());
+    QTest::mouseClick(okButton(dialog), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
+
+    const auto patients = m_database->patients();
+    ASSERT_TRUE(patients.has_value());
+    ASSERT_EQ(patients->size(), 1u);
+    EXPECT_EQ(patients->front().clinicId, QStringLiteral("P-0001"));
+    EXPECT_DOUBLE_EQ(patients->front().heightM, 1.68);
+    EXPECT_EQ(m_context->currentPatientId(), patients->front().id);
+    ASSERT_EQ(m_page->patientList()->count(), 1);
+    EXPECT_EQ(m_page->patientList()->currentRow(), 0);
+    EXPECT_TRUE(m_page->patientHeader()->text().contains(QStringLiteral("Ada Example")));
+    EXPECT_TRUE(m_page->patientDetails()->text().contains(QStringLiteral("1.68 m")));
+
+    // A second patient with the same clinic ID: the message is again next to the clinic ID.
+    QTest::mouseClick(m_page->newButton(), Qt::LeftButton);
+    dialog = m_page->patientDialog();
+    ASSERT_FALSE(dialog.isNull());
+    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-0001"));
+    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Bob Example"));
+    QTest::mouseClick(okButton(dialog), Qt::LeftButton);
+    ASSERT_FALSE(dialog.isNull());
+    EXPECT_FALSE(dialog->fieldErrorLabel(PatientField::ClinicId)->isHidden());
+    EXPECT_TRUE(dialog->fieldErrorLabel(PatientField::ClinicId)
+                    ->text()
+                    .contains(QStringLiteral("already has the clinic ID P-0001")));
+    dialog->reject();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
+    EXPECT_EQ(m_database->patients()->size(), 1u);
+}
+
+TEST_F(PatientsPageTest, ChecksTheStoredRulesForDateAndWeight) {
+    openPage();
+    m_page->newPatient();
+    ui::PatientDialog* dialog = m_page->patientDialog();
+    ASSERT_NE(dialog, nullptr);
+    dialog->clinicIdEdit()->setText(QStringLiteral("P-0002"));
+    dialog->nameEdit()->setText(QStringLiteral("Cleo Example"));
+    dialog->dateKnownCheck()->setChecked(true);
+    dialog->dateOfBirthEdit()->setDate(QDate::currentDate().addDays(3));
+    dialog->weightEdit()->setValue(1.0);
+    EXPECT_FALSE(dialog->validate());
+    EXPECT_EQ(dialog->fieldErrorLabel(PatientField::DateOfBirth)->text(),
+              QStringLiteral("Date of birth cannot be in the future."));
+    EXPECT_EQ(dialog->fieldErrorLabel(PatientField::Weight)->text(),
+              QStringLiteral("Weight must be between 2 and 400 kg."));
+    dialog->dateOfBirthEdit()->setDate(QDate(1950, 6, 1));
+    dialog->weightEdit()->setValue(0.0); // "not recorded"
+    EXPECT_TRUE(dialog->validate());
+    EXPECT_FALSE(dialog->patient().weightKg.has_value());
+    dialog->reject();
+}
+
+TEST_F(PatientsPageTest, SearchesAsYouType) {
+    addPatient(QStringLiteral("P-0100"), QStringLiteral("Ada Lovelace"),
+               QStringLiteral("frozen shoulder"));
+    addPatient(QStringLiteral("P-0101"), QStringLiteral("Grace Hopper"),
+               QStringLiteral("knee replacement"));
+    addPatient(QStringLiteral("P-0102"), QStringLiteral("Adam Smith"), QStringLiteral("stroke"));
+    openPage();
+    EXPECT_EQ(m_page->patientList()->count(), 3);
+
+    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("ad"));
+    EXPECT_EQ(m_page->patientList()->count(), 2); // Ada and Adam, by word prefix
+    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("a "));
+    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("shoul"));
+    ASSERT_EQ(m_page->patientList()->count(), 1); // "ada shoul": every word must match
+    EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Ada Lovelace")));
+
+    m_page->searchEdit()->clear();
+    EXPECT_EQ(m_page->patientList()->count(), 3);
+    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("P-0101"));
+    ASSERT_EQ(m_page->patientList()->count(), 1);
+    EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Grace Hopper")));
+
+    m_page->searchEdit()->setText(QStringLiteral("nobody"));
+    EXPECT_EQ(m_page->patientList()->count(), 0);
+}
+
+TEST_F(PatientsPageTest, EditsThePatient) {
+    const std::int64_t id = addPatient(QStringLiteral("P-0200"), QStringLiteral("Dora Example"));
+    openPage();
+    m_page->patientList()->setCurrentRow(0);
+    ASSERT_EQ(m_context->currentPatientId(), id);
+    QTest::mouseClick(m_page->editButton(), Qt::LeftButton);
+    QPointer<ui::PatientDialog> dialog = m_page->patientDialog();
+    ASSERT_FALSE(dialog.isNull());
+    EXPECT_TRUE(dialog->isEditing());
+    EXPECT_EQ(dialog->clinicIdEdit()->text(), QStringLiteral("P-0200"));
+    EXPECT_EQ(dialog->nameEdit()->text(), QStringLiteral("Dora Example"));
+
+    dialog->nameEdit()->clear();
+    QTest::mouseClick(okButton(dialog), Qt::LeftButton);
+    ASSERT_FALSE(dialog.isNull());
+    EXPECT_EQ(dialog->fieldErrorLabel(PatientField::DisplayName)->text(),
+              QStringLiteral("Name is required."));
+    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Dora Changed"));
+    dialog->heightEdit()->setValue(1.55);
+    QTest::mouseClick(okButton(dialog), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
+
+    const auto stored = m_database->patient(id);
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->displayName, QStringLiteral("Dora Changed"));
+    EXPECT_DOUBLE_EQ(stored->heightM, 1.55);
+    ASSERT_EQ(m_page->patientList()->count(), 1);
+    EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Dora Changed")));
+    EXPECT_EQ(m_context->currentPatientId(), id);
+}
+
+TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
+    const std::int64_t keep = addPatient(QStringLiteral("P-0300"), QStringLiteral("Kept Patient"));
+    const std::int64_t id = addPatient(QStringLiteral("P-0301"), QStringLiteral("Erin Example"));
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-2);
+    addSession(id, storage::SessionKind::PreTreatment, true, start, 100.0);
+    addSession(id, storage::SessionKind::PostTreatment, true, start.addDays(1), 120.0);
+    openPage();
+    m_context->setCurrentPatient(id);
+    ASSERT_EQ(m_page->sessionTable()->rowCount(), 2);
+
+    // First cancelled: nothing happens.
+    QTest::mouseClick(m_page->deleteButton(), Qt::LeftButton);
+    QPointer<QMessageBox> box = m_page->deleteConfirmation();
+    ASSERT_FALSE(box.isNull());
+    ASSERT_TRUE(box->isVisible());
+    const QString shown = box->text() + u'\n' + box->informativeText();
+    EXPECT_TRUE(shown.contains(QStringLiteral("Erin Example"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("P-0301")));
+    EXPECT_TRUE(shown.contains(QStringLiteral("2 sessions")));
+    EXPECT_TRUE(shown.contains(QStringLiteral("audit log")));
+    EXPECT_TRUE(shown.contains(QStringLiteral("Dr Test")));
+    QTest::mouseClick(box->button(QMessageBox::Cancel), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return box.isNull(); }, kCloseTimeoutMs));
+    EXPECT_EQ(m_database->patients()->size(), 2u);
+
+    // Then confirmed.
+    QSignalSpy status(m_context.get(), &ui::WorkstationContext::statusMessage);
+    QTest::mouseClick(m_page->deleteButton(), Qt::LeftButton);
+    box = m_page->deleteConfirmation();
+    ASSERT_FALSE(box.isNull());
+    QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return box.isNull(); }, kCloseTimeoutMs));
+
+    const auto patients = m_database->patients();
+    ASSERT_TRUE(patients.has_value());
+    ASSERT_EQ(patients->size(), 1u);
+    EXPECT_EQ(patients->front().id, keep);
+    EXPECT_FALSE(m_context->currentPatientId() == id);
+    EXPECT_EQ(m_page->patientList()->count(), 1);
+
+    const auto log = m_database->auditLog();
+    ASSERT_TRUE(log.has_value());
+    const auto entry = std::find_if(log->begin(), log->end(), [](const storage::AuditEntry& e) {
+        return e.action == QStringLiteral("delete");
+    });
+    ASSERT_NE(entry, log->end());
+    EXPECT_EQ(entry->patientClinicId, QStringLiteral("P-0301"));
+    EXPECT_EQ(entry->clinician, QStringLiteral("Dr Test"));
+    EXPECT_TRUE(entry->detail.contains(QStringLiteral("2 sessions")));
+    ASSERT_GE(status.count(), 1);
+    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("Audit entry")));
+}
+
+TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
+    const std::int64_t id = addPatient(QStringLiteral("P-0400"), QStringLiteral("Finn Example"));
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-7);
+    const std::int64_t pre = addSession(id, storage::SessionKind::PreTreatment, false, start, 90.0);
+    const std::int64_t post =
+        addSession(id, storage::SessionKind::PostTreatment, true, start.addDays(5), 125.0);
+    openPage();
+    QSignalSpy replays(m_context.get(), &ui::WorkstationContext::replayRequested);
+    QSignalSpy comparisons(m_context.get(), &ui::WorkstationContext::comparisonRequested);
+
+    m_page->patientList()->setCurrentRow(0);
+    EXPECT_EQ(m_context->currentPatientId(), id);
+    QTableWidget* table = m_page->sessionTable();
+    ASSERT_EQ(table->rowCount(), 2);
+    // Newest first.
+    EXPECT_EQ(table->item(0, ui::PatientsPage::KindColumn)->text(),
+              QStringLiteral("Post-treatment"));
+    EXPECT_EQ(table->item(0, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Simulated"));
+    EXPECT_EQ(table->item(1, ui::PatientsPage::KindColumn)->text(),
+              QStringLiteral("Pre-treatment"));
+    EXPECT_EQ(table->item(1, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Measured"));
+    EXPECT_EQ(table->item(0, ui::PatientsPage::ExerciseColumn)->text(),
+              QStringLiteral("Elbow flexion"));
+    EXPECT_EQ(table->item(0, ui::PatientsPage::DurationColumn)->text(), QStringLiteral("30 s"));
+    EXPECT_EQ(table->item(0, ui::PatientsPage::StatusColumn)->text(), QStringLiteral("Complete"));
+    EXPECT_TRUE(table->item(0, ui::PatientsPage::RangesColumn)
+                    ->text()
+                    .contains(QStringLiteral("Right elbow flexion 5–125°")));
+    EXPECT_FALSE(m_page->replayButton()->isEnabled());
+    EXPECT_FALSE(m_page->compareButton()->isEnabled());
+
+    // One session chosen: it is the selected session; replay by button and by double-click.
+    table->selectRow(1);
+    EXPECT_EQ(m_context->selectedSessionId(), pre);
+    ASSERT_TRUE(m_page->replayButton()->isEnabled());
+    QTest::mouseClick(m_page->replayButton(), Qt::LeftButton);
+    ASSERT_EQ(replays.count(), 1);
+    EXPECT_EQ(replays.at(0).at(0).toLongLong(), pre);
+    const QRect cell = table->visualItemRect(table->item(0, 0));
+    // A double-click is a press and release followed by the double-click event, as a mouse sends.
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    ASSERT_EQ(replays.count(), 2);
+    EXPECT_EQ(replays.at(1).at(0).toLongLong(), post);
+
+    // Two chosen: compare, the older one as "before".
+    table->clearSelection();
+    ASSERT_TRUE(m_page->selectSession(post));
+    table->selectionModel()->select(table->model()->index(1, 0),
+                                    QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    ASSERT_EQ(m_page->selectedSessionIds().size(), 2u);
+    ASSERT_TRUE(m_page->compareButton()->isEnabled());
+    QTest::mouseClick(m_page->compareButton(), Qt::LeftButton);
+    ASSERT_EQ(comparisons.count(), 1);
+    EXPECT_EQ(comparisons.at(0).at(0).toLongLong(), pre);
+    EXPECT_EQ(comparisons.at(0).at(1).toLongLong(), post);
+
+    // For a person to look at (not checked): the page as the clinician sees it.
+    m_page->grab().save(QDir::temp().filePath(QStringLiteral("rehab_patients_page.png")));
+
+    // A session stored elsewhere (the capture page) appears when the context says so.
+    addSession(id, storage::SessionKind::FollowUp, false, start.addDays(6), 130.0);
+    m_context->notifySessionsChanged();
+    EXPECT_EQ(table->rowCount(), 3);
+    EXPECT_EQ(table->item(0, ui::PatientsPage::KindColumn)->text(), QStringLiteral("Follow-up"));
+}

@@ -1,0 +1,322 @@
+// The whole workflow of a treatment session through the widgets of the main window, under Xvfb, on
+// the simulated suit: create a patient, set up the suit (right-arm preset), run the calibration
+// wizard to the end, record a 10 s pre-treatment session and a post-treatment one, find the
+// session in the patient's list, replay it, compare the two and read the numbers from the table.
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/session/app_settings.h"
+#include "rehab/session/node_setup.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/ui/about_dialog.h"
+#include "rehab/ui/calibration_wizard.h"
+#include "rehab/ui/capture_page.h"
+#include "rehab/ui/comparison_page.h"
+#include "rehab/ui/main_window.h"
+#include "rehab/ui/patient_dialog.h"
+#include "rehab/ui/patients_page.h"
+#include "rehab/ui/replay_page.h"
+#include "rehab/ui/sensor_setup_page.h"
+#include "rehab/ui/settings_dialog.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPointer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+#include <gtest/gtest.h>
+#include <memory>
+
+using namespace rehab;
+
+namespace {
+
+constexpr int kWaitMs = 60000; // generous: a loaded 2-core machine, never a timed assertion
+
+double readNumber(const QTableWidgetItem* item) {
+    if (item == nullptr) {
+        ADD_FAILURE() << "no table cell";
+        return 0.0;
+    }
+    QString text = item->text();
+    text.remove(u'+');
+    text.remove(u'%');
+    bool ok = false;
+    const double value = QLocale().toDouble(text.trimmed(), &ok);
+    EXPECT_TRUE(ok) << "not a number: " << text.toStdString();
+    return value;
+}
+
+class WorkflowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_dir.isValid());
+        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("workflow.sqlite")));
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        m_database = std::move(*db);
+        m_settings =
+            std::make_unique<session::AppSettings>(m_dir.filePath(QStringLiteral("settings.conf")));
+        auto config = acquisition::SimulatedSuitConfig::fullBody();
+        // The wizard and the recordings are timed on the samples' clock: 4x real time keeps the
+        // test short without changing what is recorded.
+        config.timeScale = 4.0;
+        m_controller = std::make_unique<session::SessionController>(
+            std::make_unique<acquisition::SimulatedSuit>(config), 1.75);
+        m_window = std::make_unique<ui::MainWindow>(*m_controller, *m_database, *m_settings);
+        m_window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_controller->start();
+    }
+
+    void TearDown() override {
+        m_window.reset();
+        m_controller.reset();
+        m_database.reset();
+    }
+
+    /// Waits for `seconds` more of session time (the newest frame's time on the stream's clock).
+    bool waitSessionSeconds(double seconds) {
+        const double from = m_controller->currentSessionTimeS().value_or(0.0);
+        return QTest::qWaitFor(
+            [&] { return m_controller->currentSessionTimeS().value_or(0.0) >= from + seconds; },
+            kWaitMs);
+    }
+
+    /// Records a session of `kind` for `seconds` of session time with the toolbar's actions.
+    std::int64_t record(storage::SessionKind kind, double seconds) {
+        m_window->showPage(ui::WorkstationPage::Capture);
+        ui::CapturePage* capture = m_window->capturePage();
+        QComboBox* kinds = capture->kindCombo();
+        const int index = kinds->findData(static_cast<int>(kind));
+        EXPECT_GE(index, 0);
+        kinds->setCurrentIndex(index);
+        QSignalSpy sessions(&m_window->context(), &ui::WorkstationContext::sessionsChanged);
+        EXPECT_TRUE(m_window->recordAction()->isEnabled());
+        m_window->recordAction()->trigger();
+        EXPECT_TRUE(m_controller->isRecording());
+        EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Recording"));
+        EXPECT_TRUE(waitSessionSeconds(seconds));
+        m_window->stopAction()->trigger();
+        EXPECT_FALSE(m_controller->isRecording());
+        EXPECT_TRUE(sessions.count() > 0 || sessions.wait(kWaitMs));
+        EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
+        const auto stored = m_database->sessionsOfPatient(*m_window->currentPatientId());
+        if (!stored || stored->empty()) {
+            ADD_FAILURE() << "no session stored";
+            return 0;
+        }
+        return stored->front().id; // newest first
+    }
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<storage::Database> m_database;
+    std::unique_ptr<session::AppSettings> m_settings;
+    std::unique_ptr<session::SessionController> m_controller;
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+} // namespace
+
+TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
+    // 1. A new patient, through File > New patient and the (non-modal) dialog.
+    m_window->newPatientAction()->trigger();
+    ui::PatientsPage* patients = m_window->patientsPage();
+    ASSERT_NE(patients, nullptr);
+    QPointer<ui::PatientDialog> dialog = patients->patientDialog();
+    ASSERT_FALSE(dialog.isNull());
+    ASSERT_TRUE(dialog->isVisible());
+    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("WF-001"));
+    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Workflow Patient"));
+    dialog->heightEdit()->setValue(1.72);
+    auto* buttons = dialog->findChild<QDialogButtonBox*>();
+    ASSERT_NE(buttons, nullptr);
+    QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull() || !dialog->isVisible(); }, kWaitMs));
+    ASSERT_TRUE(m_window->currentPatientId().has_value());
+    const std::int64_t patientId = *m_window->currentPatientId();
+    EXPECT_EQ(m_database->patient(patientId)->clinicId, QStringLiteral("WF-001"));
+
+    // 2. The simulated suit on the right arm, through the Sensors page.
+    ui::SensorSetupPage* setup = m_window->sensorSetupPage();
+    ASSERT_NE(setup, nullptr);
+    m_window->showPage(ui::WorkstationPage::Sensors);
+    setup->presetCombo()->setCurrentIndex(
+        setup->presetCombo()->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
+    QTest::mouseClick(setup->presetButton(), Qt::LeftButton);
+    QTest::mouseClick(setup->applyButton(), Qt::LeftButton);
+    ASSERT_EQ(m_controller->nodeSetup().size(), 4U); // thorax, upper arm, forearm, hand
+
+    // 3. The calibration wizard, every step to the end (a failed step is repeated, as a
+    // clinician would).
+    QTest::mouseClick(setup->calibrateButton(), Qt::LeftButton);
+    ui::CalibrationWizard* wizard = setup->wizard();
+    ASSERT_NE(wizard, nullptr);
+    EXPECT_FALSE(wizard->isModal());
+    QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
+    const std::size_t steps = wizard->steps().size();
+    ASSERT_GE(steps, 2U);
+    for (std::size_t step = 0; step < steps; ++step) {
+        bool passed = false;
+        for (int attempt = 0; attempt < 3 && !passed; ++attempt) {
+            QSignalSpy finished(wizard, &ui::CalibrationWizard::stepFinished);
+            QPushButton* button = attempt == 0 ? wizard->startButton() : wizard->repeatButton();
+            ASSERT_TRUE(button->isVisible()) << "step " << step;
+            QTest::mouseClick(button, Qt::LeftButton);
+            ASSERT_TRUE(finished.wait(kWaitMs)) << "step " << step << " did not finish";
+            passed = finished.takeFirst().at(1).toBool();
+        }
+        ASSERT_TRUE(passed) << "step " << step << ": "
+                            << wizard->qualityLabel()->text().toStdString();
+    }
+    ASSERT_TRUE(applied.count() == 1 || applied.wait(kWaitMs));
+    EXPECT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished);
+    wizard->close();
+
+    // 4. Record 10 s (pre-treatment), stop; then a post-treatment session to compare with.
+    const std::int64_t preId = record(storage::SessionKind::PreTreatment, 10.0);
+    ASSERT_GT(preId, 0);
+    const std::int64_t postId = record(storage::SessionKind::PostTreatment, 6.0);
+    ASSERT_GT(postId, 0);
+    ASSERT_NE(preId, postId);
+    const auto pre = m_database->session(preId);
+    ASSERT_TRUE(pre.has_value());
+    EXPECT_TRUE(pre->simulated);
+    EXPECT_EQ(pre->kind, storage::SessionKind::PreTreatment);
+
+    // 5. Find the session in the patient's list and replay it.
+    m_window->showPage(ui::WorkstationPage::Patients);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return patients->sessions().size() == 2U; }, kWaitMs));
+    EXPECT_EQ(patients->sessionTable()->rowCount(), 2);
+    ASSERT_TRUE(patients->selectSession(preId));
+    ui::ReplayPage* replay = m_window->replayPage();
+    ASSERT_NE(replay, nullptr);
+    QSignalSpy loaded(replay, &ui::ReplayPage::sessionLoaded);
+    ASSERT_TRUE(patients->replayButton()->isEnabled());
+    QTest::mouseClick(patients->replayButton(), Qt::LeftButton);
+    ASSERT_TRUE(loaded.count() > 0 || loaded.wait(kWaitMs));
+    EXPECT_EQ(loaded.takeFirst().at(0).toLongLong(), preId);
+    EXPECT_EQ(m_window->pages()->currentWidget(), replay);
+    // The stored frames span at least the 10 s of session time recorded (on the samples' clock;
+    // the session's durationS counts wall time, a quarter of it at 4x), less one 10 ms frame.
+    // Stop follows the wait by a few event-loop turns: up to 0.5 s of wall time on a loaded
+    // machine is 2 s of samples at 4x, hence the upper bound.
+    EXPECT_GE(replay->durationS(), 9.99);
+    EXPECT_LT(replay->durationS(), 12.0);
+    replay->setPositionS(5.0);
+    EXPECT_NEAR(replay->positionS(), 5.0, 1e-6);
+    replay->setSpeed(4.0);
+    QTest::mouseClick(replay->playButton(), Qt::LeftButton);
+    ASSERT_TRUE(replay->isPlaying());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return replay->positionS() > 6.0; }, kWaitMs));
+    replay->pause();
+
+    // 6. Compare the two sessions (the latest pre/post pair) and read the table.
+    m_window->showPage(ui::WorkstationPage::Compare);
+    ui::ComparisonPage* compare = m_window->comparisonPage();
+    ASSERT_NE(compare, nullptr);
+    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
+    QTableWidget* table = compare->table();
+    ASSERT_GT(table->rowCount(), 0) << compare->statusLabel()->text().toStdString();
+    const auto post = m_database->session(postId);
+    ASSERT_TRUE(post.has_value());
+    // Every stored range of the right elbow appears in the table as before, after and change,
+    // to the table's 0.1 deg (0.05 either way, plus float noise).
+    int elbowRow = -1;
+    for (int row = 0; row < table->rowCount(); ++row) {
+        if (table->item(row, ui::ComparisonPage::AngleColumn)->data(Qt::UserRole).toString() ==
+            QStringLiteral("elbow_r_flexion")) {
+            elbowRow = row;
+        }
+    }
+    ASSERT_GE(elbowRow, 0) << "no right elbow row";
+    const auto rangeOf = [](const storage::SessionRecord& session) {
+        for (const auto& range : session.summaries) {
+            if (range.channel == QStringLiteral("elbow_r_flexion"))
+                return range.rangeDeg();
+        }
+        return -1.0;
+    };
+    const double beforeDeg = rangeOf(*pre);
+    const double afterDeg = rangeOf(*post);
+    ASSERT_GE(beforeDeg, 0.0);
+    ASSERT_GE(afterDeg, 0.0);
+    constexpr double kTableToleranceDeg = 0.051;
+    EXPECT_NEAR(readNumber(table->item(elbowRow, ui::ComparisonPage::BeforeRangeColumn)), beforeDeg,
+                kTableToleranceDeg);
+    EXPECT_NEAR(readNumber(table->item(elbowRow, ui::ComparisonPage::AfterRangeColumn)), afterDeg,
+                kTableToleranceDeg);
+    EXPECT_NEAR(readNumber(table->item(elbowRow, ui::ComparisonPage::ChangeDegColumn)),
+                afterDeg - beforeDeg, 2 * kTableToleranceDeg);
+    // The elbow flexes in the simulated circuit: its range is a real movement, not noise.
+    EXPECT_GT(beforeDeg, 20.0);
+    EXPECT_TRUE(compare->simulatedLabel()->isVisible()); // simulated data says so
+}
+
+TEST_F(WorkflowTest, TheShellListsShortcutsShowsStatusAndRemembersItsLayout) {
+    // Record, stop and marker have keys, sit in the menus or toolbar and in Help > Keyboard
+    // shortcuts; so do the settings.
+    const QList<QAction*> shortcuts = m_window->shortcutActions();
+    ui::CapturePage* capture = m_window->capturePage();
+    for (QAction* action : {capture->recordAction(), capture->stopAction(), capture->markerAction(),
+                            m_window->settingsAction()}) {
+        EXPECT_FALSE(action->shortcut().isEmpty()) << action->text().toStdString();
+        EXPECT_TRUE(shortcuts.contains(action)) << action->text().toStdString();
+        EXPECT_FALSE(action->toolTip().isEmpty()) << action->text().toStdString();
+    }
+    EXPECT_EQ(m_window->settingsAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    m_window->shortcutsAction()->trigger();
+    ASSERT_NE(m_window->shortcutsDialog(), nullptr);
+    EXPECT_FALSE(m_window->shortcutsDialog()->isModal());
+    EXPECT_EQ(m_window->shortcutsDialog()->table()->rowCount(), shortcuts.size());
+
+    // Settings and About open without blocking the window (capture goes on).
+    m_window->settingsAction()->trigger();
+    ASSERT_NE(m_window->settingsDialog(), nullptr);
+    EXPECT_FALSE(m_window->settingsDialog()->isModal());
+    m_window->aboutAction()->trigger();
+    ASSERT_NE(m_window->aboutDialog(), nullptr);
+    EXPECT_FALSE(m_window->aboutDialog()->isModal());
+    EXPECT_TRUE(m_window->aboutDialog()->text().contains(ui::AboutDialog::version()));
+
+    // The status bar: the source (simulated, and it says so), the database, the recording state.
+    EXPECT_TRUE(m_window->statusSourceLabel()->text().contains(QStringLiteral("simulated")));
+    EXPECT_TRUE(m_window->statusDatabaseLabel()->text().contains(m_database->filePath()));
+    EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
+
+    // Every dock and toolbar has an objectName, without which QMainWindow cannot save its place.
+    const auto docks = m_window->findChildren<QDockWidget*>();
+    ASSERT_FALSE(docks.isEmpty());
+    for (const QDockWidget* dock : docks)
+        EXPECT_FALSE(dock->objectName().isEmpty()) << dock->windowTitle().toStdString();
+    for (const QToolBar* toolBar : m_window->findChildren<QToolBar*>())
+        EXPECT_FALSE(toolBar->objectName().isEmpty()) << toolBar->windowTitle().toStdString();
+
+    // A hidden dock and a new size survive closing and reopening the window.
+    QDockWidget* dock = docks.front();
+    const QString dockName = dock->objectName();
+    dock->hide();
+    m_window->resize(1100, 700);
+    QCoreApplication::processEvents();
+    const QSize closedSize = m_window->size();
+    m_window->close(); // saves the layout into the settings file
+    m_window.reset();
+    m_window = std::make_unique<ui::MainWindow>(*m_controller, *m_database, *m_settings);
+    m_window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    auto* reopened = m_window->findChild<QDockWidget*>(dockName);
+    ASSERT_NE(reopened, nullptr);
+    EXPECT_FALSE(reopened->isVisible());
+    EXPECT_EQ(m_window->size(), closedSize);
+    // And from the file itself, as the next start of the program reads it.
+    EXPECT_FALSE(session::AppSettings(m_settings->filePath()).windowState().isEmpty());
+}

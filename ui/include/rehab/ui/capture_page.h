@@ -1,0 +1,125 @@
+// The live capture page: the 3D skeleton (floor, grid, orbit and preset views), the curves of the
+// chosen joint angles with their Table 1 bands, live range bars per joint, the node status line,
+// and the recording of a session for the current patient with pause, markers and a session timer.
+//
+// The display is pull-based: a display-rate timer takes the pipeline's latest frame and the new
+// angle samples from its ring buffer (SessionController::output()), so drawing never blocks the
+// acquisition, and nothing here opens a modal dialog while capturing.
+//
+// Pause: SessionController::pauseRecording() stores nothing while paused and marks the pause in
+// the session with a "pause" and a "resume" marker (docs/user-guide.md, "Live capture").
+#pragma once
+
+#include "rehab/session/pipeline_output.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QTimer>
+#include <QWidget>
+#include <cstdint>
+#include <vector>
+
+QT_BEGIN_NAMESPACE
+class QAction;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QToolButton;
+QT_END_NAMESPACE
+
+namespace rehab::ui {
+
+class AngleChannelPicker;
+class AngleChart;
+class RangeBars;
+class SkeletonView;
+
+class CapturePage : public QWidget {
+    Q_OBJECT
+public:
+    explicit CapturePage(WorkstationContext& context, QWidget* parent = nullptr);
+    ~CapturePage() override;
+
+    SkeletonView* skeletonView() const { return m_skeletonView; }
+    AngleChart* angleChart() const { return m_angleChart; }
+    /// The headline angle: its value is shown large, and it is always among the curves.
+    QComboBox* angleCombo() const { return m_angleCombo; }
+    /// Which angles the curves and range bars show (several at once).
+    AngleChannelPicker* channelPicker() const { return m_channelPicker; }
+    RangeBars* rangeBars() const { return m_rangeBars; }
+    QComboBox* kindCombo() const { return m_kindCombo; }
+    /// The recording actions; the main window puts them in its menus and toolbar.
+    QAction* recordAction() const { return m_recordAction; }
+    QAction* stopAction() const { return m_stopAction; }
+    /// Checkable: checked while the recording is paused (Ctrl+P).
+    QAction* pauseAction() const { return m_pauseAction; }
+    /// Sets a marker at the current time (key M).
+    QAction* markerAction() const { return m_markerAction; }
+    /// A label for the toolbar: the session timer while recording.
+    QLabel* recordingLabel() const { return m_recordingLabel; }
+    /// The node status line (always on the page, beside the Sensors dock's details).
+    QLabel* nodeStatusLabel() const { return m_nodeStatusLabel; }
+    /// The markers set in the current (or last) recording, newest last.
+    QListWidget* markerList() const { return m_markerList; }
+    /// Frames drawn so far (display side).
+    std::uint64_t displayedFrameCount() const { return m_displayedFrames; }
+
+public Q_SLOTS:
+    void startRecording();
+    void stopRecording();
+    /// Pauses or resumes the recording (the pause action's toggle).
+    void setPaused(bool paused);
+    /// Stores a marker "Marker <n>" at the current session time.
+    void addMarker();
+
+Q_SIGNALS:
+    /// The gyroscope bias tracked during a recording was stored as the nodes' new calibration.
+    void trackedCalibrationsStored();
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void refreshDisplay();
+    void refreshNodeStatus();
+    void updateRecordingLabel();
+    void updateActions();
+    void onPatientChanged();
+    void onChannelsChanged();
+    void storeTrackedCalibrations();
+
+    WorkstationContext& m_context;
+    QTimer m_displayTimer;
+    std::uint64_t m_angleCursor = 0;
+    std::uint64_t m_lastFrameSequence = 0;
+    std::uint64_t m_displayedFrames = 0;
+    std::vector<session::AngleSample> m_angleScratch;
+    int m_markerCount = 0;
+
+    SkeletonView* m_skeletonView = nullptr;
+    AngleChart* m_angleChart = nullptr;
+    AngleChannelPicker* m_channelPicker = nullptr;
+    RangeBars* m_rangeBars = nullptr;
+    QComboBox* m_angleCombo = nullptr;
+    QComboBox* m_kindCombo = nullptr;
+    QLabel* m_kindLabel = nullptr;
+    QLabel* m_angleLabel = nullptr;
+    QLabel* m_angleValueLabel = nullptr;
+    QLabel* m_recordingLabel = nullptr;
+    QLabel* m_nodeStatusLabel = nullptr;
+    QLabel* m_markersTitle = nullptr;
+    QListWidget* m_markerList = nullptr;
+    QToolButton* m_recordButton = nullptr;
+    QToolButton* m_pauseButton = nullptr;
+    QToolButton* m_markerButton = nullptr;
+    QToolButton* m_stopButton = nullptr;
+    QAction* m_recordAction = nullptr;
+    QAction* m_stopAction = nullptr;
+    QAction* m_pauseAction = nullptr;
+    QAction* m_markerAction = nullptr;
+};
+
+/// The name a clinician reads for a kind of session (translated).
+QString sessionKindLabel(storage::SessionKind kind);
+
+} // namespace rehab::ui

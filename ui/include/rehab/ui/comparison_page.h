@@ -1,0 +1,136 @@
+// The Compare page: two sessions of the current patient side by side, as the physiotherapist shows
+// them to the patient and writes them in the report. A table of every angle measured in both (range
+// before and after, change in degrees and percent, the Table 1 normal range and the share of it
+// reached), a grouped bar chart of before / after / normal, the curves of one angle of both
+// sessions overlaid, and the trend of one angle over all of the patient's sessions.
+#pragma once
+
+#include "rehab/storage/records.h"
+
+#include <QWidget>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+QT_BEGIN_NAMESPACE
+class QBarSeries;
+class QChart;
+class QChartView;
+class QComboBox;
+class QLabel;
+class QLineSeries;
+class QPushButton;
+class QScatterSeries;
+class QTableWidget;
+class QTabWidget;
+QT_END_NAMESPACE
+
+namespace rehab::ui {
+
+class WorkstationContext;
+
+class ComparisonPage : public QWidget {
+    Q_OBJECT
+public:
+    /// Columns of table().
+    enum Column {
+        AngleColumn,
+        BeforeRangeColumn, ///< range of motion before, degrees (0.1)
+        BeforeExtremesColumn,
+        AfterRangeColumn, ///< range of motion after, degrees (0.1)
+        AfterExtremesColumn,
+        ChangeDegColumn,     ///< after - before, degrees (0.1), signed
+        ChangePercentColumn, ///< relative to before, percent (0.1), signed
+        NormalRangeColumn,   ///< the Table 1 limits, degrees
+        BeforeShareColumn,   ///< share of the normal range reached before, percent
+        AfterShareColumn,
+        ColumnCount
+    };
+
+    explicit ComparisonPage(WorkstationContext& context, QWidget* parent = nullptr);
+    ~ComparisonPage() override;
+
+    // Widgets, for tests that work the page like a user.
+    QComboBox* beforeCombo() const { return m_beforeCombo; }
+    QComboBox* afterCombo() const { return m_afterCombo; }
+    QPushButton* latestPairButton() const { return m_latestPairButton; }
+    /// What is compared, or why nothing is.
+    QLabel* statusLabel() const { return m_status; }
+    /// Visible when either session holds simulated data.
+    QLabel* simulatedLabel() const { return m_simulated; }
+    QTableWidget* table() const { return m_table; }
+    QTabWidget* chartTabs() const { return m_tabs; }
+    QBarSeries* barSeries() const { return m_barSeries; }
+    QComboBox* curveChannelCombo() const { return m_curveChannel; }
+    QLineSeries* beforeCurve() const { return m_beforeCurve; }
+    QLineSeries* afterCurve() const { return m_afterCurve; }
+    QComboBox* trendChannelCombo() const { return m_trendChannel; }
+    /// One point per session that measured the trend channel: x = start (ms since epoch), y =
+    /// range.
+    QLineSeries* trendSeries() const { return m_trendSeries; }
+
+    /// The comparison shown (empty angles when none).
+    const storage::SessionComparison& comparison() const { return m_comparison; }
+
+public Q_SLOTS:
+    /// Shows the comparison of two sessions (switching to their patient if needed); false with a
+    /// message in statusLabel() when it cannot be made.
+    bool compare(std::int64_t beforeSessionId, std::int64_t afterSessionId);
+    /// Chooses the latest pre-treatment and the latest post-treatment session of the patient;
+    /// false, saying so, when the patient lacks one of them.
+    bool compareLatestPrePostPair();
+    /// Reads the current patient's sessions into the choosers again.
+    void reloadSessions();
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void refresh();
+    void fillTable();
+    void fillBarChart();
+    void fillChannelCombos();
+    void updateCurves();
+    void updateTrend();
+    void clearResults(const QString& why);
+    const storage::SessionRecord* sessionById(std::int64_t id) const;
+    QString sessionText(const storage::SessionRecord& session) const;
+    std::optional<std::int64_t> chosen(const QComboBox* combo) const;
+
+    WorkstationContext& m_context;
+    std::vector<storage::SessionRecord> m_sessions; // of the current patient, newest first
+    storage::SessionComparison m_comparison;
+    bool m_updating = false;
+
+    QLabel* m_beforeLabel = nullptr;
+    QLabel* m_afterLabel = nullptr;
+    QComboBox* m_beforeCombo = nullptr;
+    QComboBox* m_afterCombo = nullptr;
+    QPushButton* m_latestPairButton = nullptr;
+    QLabel* m_status = nullptr;
+    QLabel* m_simulated = nullptr;
+    QTableWidget* m_table = nullptr;
+    QTabWidget* m_tabs = nullptr;
+
+    QChart* m_barChart = nullptr;
+    QChartView* m_barView = nullptr;
+    QBarSeries* m_barSeries = nullptr;
+
+    QLabel* m_curveLabel = nullptr;
+    QComboBox* m_curveChannel = nullptr;
+    QChart* m_curveChart = nullptr;
+    QChartView* m_curveView = nullptr;
+    QLineSeries* m_beforeCurve = nullptr;
+    QLineSeries* m_afterCurve = nullptr;
+
+    QLabel* m_trendLabel = nullptr;
+    QComboBox* m_trendChannel = nullptr;
+    QChart* m_trendChart = nullptr;
+    QChartView* m_trendView = nullptr;
+    QLineSeries* m_trendSeries = nullptr;
+    QScatterSeries* m_trendPoints = nullptr;
+    QLineSeries* m_trendNormal = nullptr;
+};
+
+} // namespace rehab::ui

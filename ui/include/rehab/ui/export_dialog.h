@@ -1,0 +1,53 @@
+// File > Export session data...: one stored session to a file other tools read (CSV of the
+// angles, the raw recording CSV, BVH, C3D, OpenSim .sto/.mot), optionally pseudonymised. Not
+// modal: capture carries on while it is open.
+#pragma once
+
+#include <QDialog>
+#include <cstdint>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+
+namespace rehab::ui {
+
+class WorkstationContext;
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    ExportDialog(WorkstationContext& context, std::int64_t sessionId, QWidget* parent = nullptr);
+
+    std::int64_t sessionId() const { return m_sessionId; }
+    QComboBox* formatCombo() const { return m_format; }
+    QCheckBox* pseudonymiseCheck() const { return m_pseudonymise; }
+    QLineEdit* fileEdit() const { return m_file; }
+    QPushButton* exportButton() const { return m_export; }
+    /// The outcome of the last export: what was written, or why not.
+    QLabel* statusLabel() const { return m_status; }
+
+public Q_SLOTS:
+    /// Writes the export; true on success (the status label says what happened).
+    bool exportNow();
+
+Q_SIGNALS:
+    void exported(const QString& filePath);
+
+private:
+    void browse();
+    void formatChanged();
+
+    WorkstationContext& m_context;
+    std::int64_t m_sessionId = 0;
+    QComboBox* m_format = nullptr;
+    QLabel* m_formatHelp = nullptr;
+    QCheckBox* m_pseudonymise = nullptr;
+    QLineEdit* m_file = nullptr;
+    QPushButton* m_export = nullptr;
+    QLabel* m_status = nullptr;
+};
+
+} // namespace rehab::ui

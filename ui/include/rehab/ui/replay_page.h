@@ -1,0 +1,136 @@
+// The replay page: a recorded session played back. The stored raw samples run in batch through the
+// same pipeline as live data (session::playStoredSession, on a worker thread so that acquisition
+// and the live view never wait), and the timeline that comes out drives the page's own 3D skeleton
+// and the angle curves with a cursor, together: play/pause, speed 0.25x-4x, scrubbing with the
+// slider, and the session's markers listed, a click jumping to a marker's time.
+//
+// Times shown are seconds from the first frame of the session; the timeline and the markers keep
+// the session clock (PlaybackFrame::timeS), positionS() converts.
+#pragma once
+
+#include "rehab/session/session_playback.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+QT_BEGIN_NAMESPACE
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QThread;
+QT_END_NAMESPACE
+
+namespace rehab::ui {
+
+class AngleChannelPicker;
+class AngleChart;
+class SkeletonView;
+
+class ReplayPage : public QWidget {
+    Q_OBJECT
+public:
+    explicit ReplayPage(WorkstationContext& context, QWidget* parent = nullptr);
+    ~ReplayPage() override;
+
+    /// Starts loading a stored session (the context's replayRequested() does the same); the page
+    /// shows progress and then sessionLoaded() or loadFailed() follows. A load in progress is
+    /// abandoned for the new one.
+    void openSession(std::int64_t sessionId);
+    bool isLoading() const { return m_loadThread != nullptr; }
+    /// The timeline shown, nullptr before a session is loaded.
+    const session::SessionTimeline* timeline() const { return m_timeline.get(); }
+
+    /// Moves the playback to `positionS` seconds from the start (clamped): skeleton, cursor, slider
+    /// and time label follow.
+    void setPositionS(double positionS);
+    double positionS() const { return m_positionS; }
+    double durationS() const;
+    /// The session time (PlaybackFrame::timeS) of the frame the skeleton shows; nullopt before.
+    std::optional<double> displayedFrameTimeS() const { return m_displayedFrameTimeS; }
+    /// Jumps to the marker at `row` of the marker list.
+    void jumpToMarker(int row);
+
+    void play();
+    void pause();
+    bool isPlaying() const { return m_playTimer.isActive(); }
+    /// 0.25 to 4 (clamped); the speed combo follows.
+    void setSpeed(double factor);
+    double speed() const { return m_speed; }
+
+    SkeletonView* skeletonView() const { return m_skeletonView; }
+    AngleChart* angleChart() const { return m_angleChart; }
+    AngleChannelPicker* channelPicker() const { return m_channelPicker; }
+    QComboBox* sessionCombo() const { return m_sessionCombo; }
+    QPushButton* openButton() const { return m_openButton; }
+    QPushButton* playButton() const { return m_playButton; }
+    QComboBox* speedCombo() const { return m_speedCombo; }
+    QSlider* slider() const { return m_slider; }
+    QListWidget* markerList() const { return m_markerList; }
+    QLabel* timeLabel() const { return m_timeLabel; }
+    QLabel* simulatedBadge() const { return m_simulatedBadge; }
+
+Q_SIGNALS:
+    void sessionLoaded(qint64 sessionId);
+    void loadFailed(const QString& message);
+    /// The shown position changed (playing, scrubbing or a marker click).
+    void positionChanged(double positionS);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void reloadSessionList();
+    void onLoaded(std::int64_t sessionId, std::shared_ptr<session::SessionTimeline> timeline,
+                  QString error);
+    void advance();
+    void showFrame();
+    void updateChartWindow();
+    void updateTimeLabel();
+    void fillMarkers();
+    void abandonLoad();
+    QString markerText(const storage::Marker& marker) const;
+
+    WorkstationContext& m_context;
+    std::shared_ptr<session::SessionTimeline> m_timeline;
+    double m_positionS = 0.0;
+    double m_speed = 1.0;
+    std::optional<double> m_displayedFrameTimeS;
+    QTimer m_playTimer;
+    QElapsedTimer m_playClock;
+
+    // The load running on its own thread; it reports through a queued call.
+    QThread* m_loadThread = nullptr;
+    std::shared_ptr<std::atomic<bool>> m_cancelLoad;
+    std::shared_ptr<std::atomic<int>> m_loadProgressPercent;
+    QTimer m_progressTimer;
+    std::uint64_t m_loadGeneration = 0;
+
+    QComboBox* m_sessionCombo = nullptr;
+    QPushButton* m_openButton = nullptr;
+    QLabel* m_titleLabel = nullptr;
+    QLabel* m_simulatedBadge = nullptr;
+    QProgressBar* m_progress = nullptr;
+    SkeletonView* m_skeletonView = nullptr;
+    AngleChart* m_angleChart = nullptr;
+    AngleChannelPicker* m_channelPicker = nullptr;
+    QListWidget* m_markerList = nullptr;
+    QLabel* m_markersTitle = nullptr;
+    QLabel* m_channelsTitle = nullptr;
+    QPushButton* m_playButton = nullptr;
+    QComboBox* m_speedCombo = nullptr;
+    QLabel* m_speedLabel = nullptr;
+    QSlider* m_slider = nullptr;
+    QLabel* m_timeLabel = nullptr;
+};
+
+} // namespace rehab::ui

@@ -1,0 +1,85 @@
+// What every page of the workstation shares: the session controller and the database, the patient
+// and session the user is working on, and the requests one page makes of another (open a session
+// in the replay, compare two sessions, show a page). Pages talk to each other only through this
+// object, so each page can be built and tested on its own.
+#pragma once
+
+#include "rehab/session/app_settings.h"
+#include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+
+#include <QObject>
+#include <QString>
+#include <cstdint>
+#include <optional>
+
+namespace rehab::ui {
+
+/// The pages of the main window, in the order a treatment session goes through them.
+enum class WorkstationPage { Patients, Sensors, Capture, Replay, Compare };
+
+/// The page's name on the command line (`--page capture`) and in settings.
+QString workstationPageName(WorkstationPage page);
+/// The page named `name` (as workstationPageName() writes it), if any.
+std::optional<WorkstationPage> workstationPageFromName(const QString& name);
+
+class WorkstationContext : public QObject {
+    Q_OBJECT
+public:
+    WorkstationContext(session::SessionController& controller, storage::Database& database,
+                       QObject* parent = nullptr);
+
+    session::SessionController& controller() const { return m_controller; }
+    storage::Database& database() const { return m_database; }
+
+    /// The program's settings (the main window sets them; null in a page's own tests). Read the
+    /// units through angleUnit()/heightUnit(), which give the defaults without settings.
+    session::AppSettings* settings() const { return m_settings; }
+    void setSettings(session::AppSettings* settings) { m_settings = settings; }
+    session::AngleUnit angleUnit() const;
+    session::HeightUnit heightUnit() const;
+    /// The settings dialog wrote new values: pages showing units refresh.
+    void notifySettingsChanged();
+
+    /// The patient whose sessions are shown and recorded.
+    std::optional<std::int64_t> currentPatientId() const { return m_currentPatientId; }
+    void setCurrentPatient(std::optional<std::int64_t> patientId);
+
+    /// The session chosen in the patient's list (reports and exports act on it).
+    std::optional<std::int64_t> selectedSessionId() const { return m_selectedSessionId; }
+    void setSelectedSession(std::optional<std::int64_t> sessionId);
+
+    /// Something added, changed or deleted patients or sessions: every list reloads.
+    void notifyPatientsChanged();
+    void notifySessionsChanged();
+
+    /// A problem the user must see; shown without a modal dialog so capture goes on.
+    void showError(const QString& message);
+    /// A passing message in the status bar.
+    void showStatus(const QString& message, int timeoutMs = 5000);
+
+    void requestReplay(std::int64_t sessionId);
+    void requestComparison(std::int64_t beforeSessionId, std::int64_t afterSessionId);
+    void requestPage(rehab::ui::WorkstationPage page);
+
+Q_SIGNALS:
+    void currentPatientChanged();
+    void selectedSessionChanged();
+    void patientsChanged();
+    void sessionsChanged();
+    void errorRaised(const QString& message);
+    void statusMessage(const QString& message, int timeoutMs);
+    void replayRequested(qint64 sessionId);
+    void comparisonRequested(qint64 beforeSessionId, qint64 afterSessionId);
+    void pageRequested(rehab::ui::WorkstationPage page);
+    void settingsChanged();
+
+private:
+    session::SessionController& m_controller;
+    storage::Database& m_database;
+    session::AppSettings* m_settings = nullptr;
+    std::optional<std::int64_t> m_currentPatientId;
+    std::optional<std::int64_t> m_selectedSessionId;
+};
+
+} // namespace rehab::ui

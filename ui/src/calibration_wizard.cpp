@@ -1,0 +1,607 @@
+// The calibration wizard: steps, sample windows, quality results and the drawn pictures.
+#include "rehab/ui/calibration_wizard.h"
+
+#include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/units.h"
+#include "rehab/ui/body_figure.h"
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QPainterPath>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::ui {
+
+using motion::Segment;
+
+/// The picture of a step: a stick figure standing still (front view), the same figure turning one
+/// segment forwards and back (side view, animated), or a node waved in a figure of eight.
+class PosePicture : public QWidget {
+public:
+    explicit PosePicture(QWidget* parent)
+        : QWidget(parent) {
+        setObjectName(QStringLiteral("posePicture"));
+        setMinimumSize(180, 240);
+        m_clock.start();
+    }
+    void setStep(const CalibrationWizard::Step& step) {
+        m_step = step;
+        update();
+    }
+
+protected:
+    void paintEvent(QPaintEvent* /*event*/) override {
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.fillRect(rect(), palette().base());
+        const double scale = std::min(width() / 200.0, height() / 400.0);
+        p.translate((width() - 200.0 * scale) / 2.0, (height() - 400.0 * scale) / 2.0);
+        p.scale(scale, scale);
+        const double t = static_cast<double>(m_clock.elapsed()) / 1000.0;
+        switch (m_step.kind) {
+        case CalibrationWizard::StepKind::Magnetometer:
+            drawMagnetometer(p, t);
+            break;
+        case CalibrationWizard::StepKind::StaticPose:
+            drawFront(p);
+            break;
+        case CalibrationWizard::StepKind::Functional:
+            drawSide(p, t);
+            break;
+        }
+    }
+
+private:
+    static QPen limbPen(const QColor& colour, double width = 9.0) {
+        return QPen(colour, width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    }
+
+    void drawFront(QPainter& p) const {
+        const QColor body(0x4a, 0x6f, 0xa5);
+        p.setPen(limbPen(body));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(QPointF(100, 40), 20, 24);
+        p.drawLine(QPointF(100, 66), QPointF(100, 190)); // trunk
+        p.drawLine(QPointF(72, 85), QPointF(128, 85));   // shoulders
+        p.drawLine(QPointF(72, 85), QPointF(66, 240));   // arms at sides
+        p.drawLine(QPointF(128, 85), QPointF(134, 240));
+        p.drawLine(QPointF(86, 190), QPointF(114, 190)); // hips
+        p.drawLine(QPointF(86, 190), QPointF(86, 365));  // legs
+        p.drawLine(QPointF(114, 190), QPointF(114, 365));
+        p.drawLine(QPointF(86, 365), QPointF(76, 372));
+        p.drawLine(QPointF(114, 365), QPointF(124, 372));
+    }
+
+    void drawMagnetometer(QPainter& p, double t) const {
+        // A node drawn along a figure of eight, turning as it goes.
+        p.setPen(QPen(QColor(0xb0, 0xb8, 0xc4), 3.0, Qt::DashLine));
+        QPainterPath path;
+        for (int i = 0; i <= 100; ++i) {
+            const double u = 2.0 * motion::kPi * i / 100.0;
+            const QPointF q(100 + 70 * std::sin(u), 200 + 60 * std::sin(2 * u));
+            i == 0 ? path.moveTo(q) : path.lineTo(q);
+        }
+        p.drawPath(path);
+        const double u = 0.8 * t;
+        const QPointF at(100 + 70 * std::sin(u), 200 + 60 * std::sin(2 * u));
+        p.save();
+        p.translate(at);
+        p.rotate(std::fmod(60.0 * t, 360.0));
+        p.setPen(QPen(QColor(0x30, 0x30, 0x30), 2.0));
+        p.setBrush(QColor(0x2e, 0x8b, 0x57));
+        p.drawRoundedRect(QRectF(-18, -12, 36, 24), 5, 5);
+        p.restore();
+    }
+
+    void drawSide(QPainter& p, double t) const {
+        // The figure faces right. Joint positions of the neutral pose, then the moved segment's
+        // proximal joint turned by the animation angle (everything distal turns with it).
+        const double swing = std::pow(std::sin(motion::kPi * t / 2.0), 2); // 0-1, 2 s a cycle
+        const Segment s = m_step.segment;
+        const auto rotateAbout = [](QPointF point, QPointF centre, double deg) {
+            const double a = motion::degToRad(deg);
+            const QPointF d = point - centre;
+            return centre + QPointF(d.x() * std::cos(a) - d.y() * std::sin(a),
+                                    d.x() * std::sin(a) + d.y() * std::cos(a));
+        };
+        QPointF hip(100, 200), knee(100, 282), ankle(100, 360), toe(126, 364);
+        QPointF shoulder(100, 90), elbow(100, 150), wrist(100, 208), neck(100, 70),
+            headCentre(100, 45);
+        // Screen angles: positive turns clockwise, i.e. forwards for a segment hanging down.
+        const double amplitude = 40.0 * swing;
+        switch (s) {
+        case Segment::Pelvis:
+        case Segment::Thorax: {
+            const double a = amplitude * (s == Segment::Pelvis ? 0.5 : 0.75);
+            for (QPointF* q : {&shoulder, &elbow, &wrist, &neck, &headCentre}) {
+                *q = rotateAbout(*q, hip, a);
+            }
+            break;
+        }
+        case Segment::Head:
+        case Segment::Neck:
+            headCentre = rotateAbout(headCentre, neck, 0.75 * amplitude);
+            break;
+        case Segment::UpperArmL:
+        case Segment::UpperArmR:
+            elbow = rotateAbout(elbow, shoulder, -amplitude);
+            wrist = rotateAbout(wrist, shoulder, -amplitude);
+            break;
+        case Segment::ForearmL:
+        case Segment::ForearmR:
+            wrist = rotateAbout(wrist, elbow, -amplitude);
+            break;
+        case Segment::ThighL:
+        case Segment::ThighR:
+            knee = rotateAbout(knee, hip, -amplitude);
+            ankle = rotateAbout(ankle, hip, -amplitude);
+            toe = rotateAbout(toe, hip, -amplitude);
+            break;
+        case Segment::ShankL:
+        case Segment::ShankR:
+            ankle = rotateAbout(ankle, knee, amplitude);
+            toe = rotateAbout(toe, knee, amplitude);
+            break;
+        case Segment::FootL:
+        case Segment::FootR:
+            toe = rotateAbout(toe, ankle, -0.5 * amplitude);
+            break;
+        default:
+            break;
+        }
+        const QColor body(0x9a, 0xa8, 0xbc);
+        const QColor moving(0xe0, 0x6c, 0x00);
+        const auto limb = [&](QPointF a, QPointF b, bool highlighted) {
+            p.setPen(limbPen(highlighted ? moving : body));
+            p.drawLine(a, b);
+        };
+        const bool trunk = s == Segment::Pelvis || s == Segment::Thorax;
+        limb(hip, knee, s == Segment::ThighL || s == Segment::ThighR);
+        limb(knee, ankle, s == Segment::ShankL || s == Segment::ShankR);
+        limb(ankle, toe, s == Segment::FootL || s == Segment::FootR);
+        limb(hip, neck, trunk);
+        limb(shoulder, elbow, s == Segment::UpperArmL || s == Segment::UpperArmR);
+        limb(elbow, wrist, s == Segment::ForearmL || s == Segment::ForearmR);
+        p.setPen(limbPen(s == Segment::Head ? moving : body));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(headCentre, 18, 20);
+    }
+
+    CalibrationWizard::Step m_step;
+    QElapsedTimer m_clock;
+};
+
+CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* parent)
+    : QDialog(parent)
+    , m_context(context)
+    , m_setup(context.controller().nodeSetup())
+    , m_calibration(m_setup, context.controller().source().sampleRateHz()) {
+    setObjectName(QStringLiteral("calibrationWizard"));
+    setModal(false); // acquisition and the live view go on behind it
+    m_steps.push_back({StepKind::Magnetometer, Segment::Pelvis});
+    m_steps.push_back({StepKind::StaticPose, Segment::Pelvis});
+    for (const Segment s : m_calibration.functionalSegments()) {
+        m_steps.push_back({StepKind::Functional, s});
+    }
+    for (const auto& a : m_setup) {
+        m_mag.push_back({a.nodeId, motion::MagCalibrationCollector()});
+    }
+
+    m_titleLabel = new QLabel(this);
+    m_titleLabel->setObjectName(QStringLiteral("wizardTitle"));
+    QFont titleFont = m_titleLabel->font();
+    titleFont.setBold(true);
+    titleFont.setPointSizeF(titleFont.pointSizeF() * 1.2);
+    m_titleLabel->setFont(titleFont);
+    m_picture = new PosePicture(this);
+    m_instructionLabel = new QLabel(this);
+    m_instructionLabel->setObjectName(QStringLiteral("wizardInstruction"));
+    m_instructionLabel->setWordWrap(true);
+    m_countdownLabel = new QLabel(this);
+    m_countdownLabel->setObjectName(QStringLiteral("wizardCountdown"));
+    QFont countFont = m_countdownLabel->font();
+    countFont.setPointSizeF(countFont.pointSizeF() * 1.6);
+    m_countdownLabel->setFont(countFont);
+    m_progressBar = new QProgressBar(this);
+    m_progressBar->setObjectName(QStringLiteral("wizardProgress"));
+    m_progressBar->setRange(0, 100);
+    m_coverageLabel = new QLabel(this);
+    m_coverageLabel->setObjectName(QStringLiteral("wizardCoverage"));
+    m_qualityLabel = new QLabel(this);
+    m_qualityLabel->setObjectName(QStringLiteral("wizardQuality"));
+    m_qualityLabel->setWordWrap(true);
+    m_simulatedLabel = new QLabel(this);
+    m_simulatedLabel->setObjectName(QStringLiteral("wizardSimulated"));
+    m_startButton = new QPushButton(this);
+    m_startButton->setObjectName(QStringLiteral("wizardStart"));
+    m_repeatButton = new QPushButton(this);
+    m_repeatButton->setObjectName(QStringLiteral("wizardRepeat"));
+    m_skipButton = new QPushButton(this);
+    m_skipButton->setObjectName(QStringLiteral("wizardSkip"));
+    m_closeButton = new QPushButton(this);
+    m_closeButton->setObjectName(QStringLiteral("wizardClose"));
+
+    auto* text = new QVBoxLayout;
+    text->addWidget(m_titleLabel);
+    text->addWidget(m_instructionLabel);
+    text->addWidget(m_countdownLabel);
+    text->addWidget(m_progressBar);
+    text->addWidget(m_coverageLabel);
+    text->addWidget(m_qualityLabel, 1);
+    text->addWidget(m_simulatedLabel);
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_picture, 1);
+    top->addLayout(text, 2);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(m_skipButton);
+    buttons->addStretch(1);
+    buttons->addWidget(m_repeatButton);
+    buttons->addWidget(m_startButton);
+    buttons->addWidget(m_closeButton);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top, 1);
+    layout->addLayout(buttons);
+
+    connect(m_startButton, &QPushButton::clicked, this, &CalibrationWizard::startStep);
+    connect(m_repeatButton, &QPushButton::clicked, this, &CalibrationWizard::startStep);
+    connect(m_skipButton, &QPushButton::clicked, this, &CalibrationWizard::skipStep);
+    connect(m_closeButton, &QPushButton::clicked, this, &QDialog::close);
+    connect(&m_context.controller().source(), &acquisition::SensorSource::samplesReady, this,
+            &CalibrationWizard::addSamples);
+    m_tickTimer.setInterval(100);
+    connect(&m_tickTimer, &QTimer::timeout, this, &CalibrationWizard::tick);
+    m_tickTimer.start();
+    retranslate();
+    resize(640, 420);
+}
+
+CalibrationWizard::~CalibrationWizard() = default;
+
+QWidget* CalibrationWizard::picture() const {
+    return m_picture;
+}
+
+void CalibrationWizard::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QDialog::changeEvent(event);
+}
+
+void CalibrationWizard::retranslate() {
+    setWindowTitle(tr("Calibration"));
+    m_startButton->setText(tr("Start step"));
+    m_repeatButton->setText(tr("Repeat this step"));
+    m_skipButton->setText(tr("Skip"));
+    m_skipButton->setToolTip(tr("Keep the stored magnetometer calibrations."));
+    m_closeButton->setText(tr("Close"));
+    m_simulatedLabel->setText(
+        qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source()) != nullptr
+            ? tr("Simulated patient: performs each step when you start it.")
+            : QString());
+    showStep();
+}
+
+QString CalibrationWizard::stepTitle(const Step& step) const {
+    const int n = static_cast<int>(m_steps.size());
+    const int k = std::min(m_current, n - 1) + 1;
+    switch (step.kind) {
+    case StepKind::Magnetometer:
+        return tr("Step %1 of %2: magnetometers").arg(k).arg(n);
+    case StepKind::StaticPose:
+        return tr("Step %1 of %2: neutral pose").arg(k).arg(n);
+    case StepKind::Functional:
+        return tr("Step %1 of %2: %3").arg(k).arg(n).arg(BodyFigure::segmentTitle(step.segment));
+    }
+    return {};
+}
+
+QString CalibrationWizard::stepInstruction(const Step& step) const {
+    switch (step.kind) {
+    case StepKind::Magnetometer:
+        return tr("Wave each sensor slowly in figures of eight, turning it to face every "
+                  "direction, away from metal.");
+    case StepKind::StaticPose:
+        return tr("Stand still: arms at the sides, palms to the thighs, looking forward.");
+    case StepKind::Functional:
+        switch (step.segment) {
+        case Segment::Pelvis:
+            return tr("Tilt the pelvis forward and back twice, keeping the legs still.");
+        case Segment::Thorax:
+            return tr("Bend the trunk forward and back twice.");
+        case Segment::Head:
+            return tr("Nod the head forward and back twice.");
+        case Segment::UpperArmL:
+        case Segment::UpperArmR:
+            return tr("Raise the straight arm forward and lower it, twice.");
+        case Segment::ForearmL:
+        case Segment::ForearmR:
+            return tr("Bend the elbow and straighten it, twice.");
+        case Segment::ThighL:
+        case Segment::ThighR:
+            return tr("Lift the straight leg forward and lower it, twice.");
+        case Segment::ShankL:
+        case Segment::ShankR:
+            return tr("Bend the knee backwards and straighten it, twice.");
+        case Segment::FootL:
+        case Segment::FootR:
+            return tr("Pull the toes up and lower them, twice.");
+        default:
+            return {};
+        }
+    }
+    return {};
+}
+
+void CalibrationWizard::showStep() {
+    const bool finished = m_state == StepState::Finished;
+    const Step& step = m_steps[static_cast<std::size_t>(
+        std::min<int>(m_current, static_cast<int>(m_steps.size()) - 1))];
+    m_picture->setStep(step);
+    m_titleLabel->setText(finished ? tr("Calibration done") : stepTitle(step));
+    m_instructionLabel->setText(finished ? tr("The live view now uses the calibration.")
+                                         : stepInstruction(step));
+    const bool mag = step.kind == StepKind::Magnetometer && !finished;
+    m_progressBar->setVisible(mag);
+    m_coverageLabel->setVisible(mag);
+    m_skipButton->setVisible(mag && m_state != StepState::Running);
+    m_startButton->setVisible(m_state == StepState::Ready);
+    m_repeatButton->setVisible(m_state == StepState::Failed);
+    if (m_state == StepState::Ready) {
+        m_countdownLabel->setText(tr("Press Start step when the patient is ready."));
+    }
+}
+
+double CalibrationWizard::stepEndS() const {
+    const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    const double start = m_stepStartS.value_or(0.0);
+    switch (step.kind) {
+    case StepKind::Magnetometer:
+        return start + kMagTimeoutS;
+    case StepKind::StaticPose:
+        return start + kLeadInS + kStaticPoseS;
+    case StepKind::Functional:
+        // The movement: a second to get ready, two flexions in four seconds, a moment still.
+        return start + acquisition::SimulatedActivity::kFunctionalLeadS +
+               acquisition::SimulatedActivity::kFunctionalPhaseS + 0.3;
+    }
+    return start;
+}
+
+void CalibrationWizard::askSimulatedPatient(const Step& step) {
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
+    if (suit == nullptr) {
+        return;
+    }
+    switch (step.kind) {
+    case StepKind::Magnetometer:
+        suit->setActivity(acquisition::SimulatedActivity::doing(
+            acquisition::SimulatedActivityKind::MagCalibration));
+        break;
+    case StepKind::StaticPose:
+        suit->setActivity(
+            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
+        break;
+    case StepKind::Functional:
+        suit->setActivity(acquisition::SimulatedActivity::functional(step.segment));
+        break;
+    }
+}
+
+void CalibrationWizard::startStep() {
+    if (m_state == StepState::Running || m_state == StepState::Finished) {
+        return;
+    }
+    const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    m_samples.clear();
+    m_stepStartS.reset();
+    m_lastProgress = 0.0;
+    if (step.kind == StepKind::Magnetometer) {
+        for (auto& node : m_mag) {
+            node.collector.reset();
+        }
+    }
+    m_state = StepState::Running;
+    m_qualityLabel->clear();
+    askSimulatedPatient(step);
+    showStep();
+    m_countdownLabel->setText(tr("Get ready..."));
+}
+
+void CalibrationWizard::skipStep() {
+    if (m_state == StepState::Running ||
+        m_steps[static_cast<std::size_t>(m_current)].kind != StepKind::Magnetometer) {
+        return;
+    }
+    passStep(tr("Skipped: the stored magnetometer calibrations stay in use."));
+}
+
+void CalibrationWizard::addSamples(const acquisition::SampleBatch& batch) {
+    if (m_state != StepState::Running || batch.empty()) {
+        return;
+    }
+    if (!m_stepStartS) {
+        // The step's clock starts with the first samples after Start.
+        m_stepStartS = batch.front().sample.timeS;
+    }
+    const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    const double fromS = *m_stepStartS + kLeadInS;
+    for (const auto& s : batch) {
+        m_latestS = std::max(m_latestS, s.sample.timeS);
+        if (s.sample.timeS < fromS) {
+            continue;
+        }
+        if (step.kind == StepKind::Magnetometer) {
+            for (auto& node : m_mag) {
+                if (node.nodeId == s.nodeId) {
+                    node.collector.add(s.sample.magMicroT);
+                }
+            }
+        } else if (s.sample.timeS <= stepEndS()) {
+            m_samples.push_back(s);
+        }
+    }
+    if (step.kind != StepKind::Magnetometer && m_latestS >= stepEndS()) {
+        finishStep();
+    }
+}
+
+void CalibrationWizard::tick() {
+    m_picture->update();
+    if (m_state != StepState::Running || !m_stepStartS) {
+        return;
+    }
+    const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    if (step.kind == StepKind::Magnetometer) {
+        double progress = 1.0;
+        double coverage = 1.0;
+        for (const auto& node : m_mag) {
+            progress = std::min(progress, node.collector.progress());
+            coverage = std::min(coverage, node.collector.coverageFraction());
+        }
+        if (m_mag.empty()) {
+            progress = coverage = 0.0;
+        }
+        m_lastProgress = progress;
+        m_progressBar->setValue(static_cast<int>(std::lround(100.0 * progress)));
+        m_coverageLabel->setText(tr("Directions covered: %1 % (the least covered sensor)")
+                                     .arg(static_cast<int>(std::lround(100.0 * coverage))));
+        m_countdownLabel->setText(tr("Keep turning the sensors..."));
+        if (progress >= 1.0 || m_latestS >= stepEndS()) {
+            finishStep();
+        }
+        return;
+    }
+    const double remainingS = stepEndS() - m_latestS;
+    if (m_latestS < *m_stepStartS + kLeadInS) {
+        m_countdownLabel->setText(tr("Get ready..."));
+    } else {
+        m_countdownLabel->setText(
+            tr("%1 s").arg(static_cast<int>(std::ceil(std::max(0.0, remainingS)))));
+    }
+}
+
+bool CalibrationWizard::finishMagnetometer(QString& message) {
+    session::SessionController& controller = m_context.controller();
+    std::vector<std::pair<motion::NodeId, motion::MagCalibration>> fits;
+    for (const auto& node : m_mag) {
+        auto fit = node.collector.fit();
+        if (!fit) {
+            message =
+                tr("Node %1: %2").arg(node.nodeId).arg(QString::fromStdString(fit.error().message));
+            return false;
+        }
+        fits.emplace_back(node.nodeId, *fit);
+    }
+    const auto current = controller.currentCalibrations();
+    for (const auto& [nodeId, mag] : fits) {
+        controller.setMagCalibration(nodeId, mag);
+        const QString key = session::SessionController::nodeKeyOf(controller.source(), nodeId);
+        motion::SensorCalibration calibration;
+        for (const auto& c : current) {
+            if (QString::fromStdString(c.nodeKey) == key) {
+                calibration = c;
+            }
+        }
+        calibration.nodeKey = key.toStdString();
+        calibration.mag = mag;
+        calibration.calibratedAtUnixMs = QDateTime::currentMSecsSinceEpoch();
+        if (const auto stored = m_context.database().addNodeCalibration(calibration); !stored) {
+            m_context.showError(tr("The magnetometer calibration of node %1 is in use but could "
+                                   "not be stored: %2")
+                                    .arg(nodeId)
+                                    .arg(QString::fromStdString(stored.error().message)));
+        }
+    }
+    message = tr("%n sensor(s) calibrated.", nullptr, static_cast<int>(fits.size()));
+    return true;
+}
+
+void CalibrationWizard::finishStep() {
+    const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    switch (step.kind) {
+    case StepKind::Magnetometer: {
+        QString message;
+        if (finishMagnetometer(message)) {
+            passStep(message);
+        } else {
+            failStep(message);
+        }
+        return;
+    }
+    case StepKind::StaticPose: {
+        const auto quality = m_calibration.addStaticPose(m_samples);
+        if (quality.passed) {
+            passStep(tr("Stood still (largest sway %1 deg/s).")
+                         .arg(motion::radToDeg(quality.figureRad), 0, 'f', 1));
+        } else {
+            failStep(QString::fromStdString(quality.message));
+        }
+        return;
+    }
+    case StepKind::Functional: {
+        const auto quality = m_calibration.addFunctionalMovement(step.segment, m_samples);
+        if (quality.passed) {
+            passStep(tr("Moved %1 deg, %2 % of it about one axis.")
+                         .arg(motion::radToDeg(quality.figureRad), 0, 'f', 0)
+                         .arg(static_cast<int>(std::lround(100.0 * quality.axisShare))));
+        } else {
+            failStep(QString::fromStdString(quality.message));
+        }
+        return;
+    }
+    }
+}
+
+void CalibrationWizard::passStep(const QString& result) {
+    const int finished = m_current;
+    m_qualityLabel->setText(tr("Passed: %1").arg(result));
+    m_qualityLabel->setStyleSheet(QStringLiteral("color: #1b6e3a;"));
+    ++m_current;
+    m_state = StepState::Ready;
+    if (m_current >= static_cast<int>(m_steps.size())) {
+        m_current = static_cast<int>(m_steps.size()) - 1;
+        finishCalibration();
+    }
+    showStep();
+    Q_EMIT stepFinished(finished, true);
+}
+
+void CalibrationWizard::failStep(const QString& message) {
+    m_state = StepState::Failed;
+    m_qualityLabel->setText(tr("This step failed: %1").arg(message));
+    m_qualityLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_countdownLabel->clear();
+    showStep();
+    Q_EMIT stepFinished(m_current, false);
+}
+
+void CalibrationWizard::finishCalibration() {
+    const auto result = m_calibration.compute();
+    if (!result) {
+        m_state = StepState::Failed;
+        m_qualityLabel->setText(
+            tr("The calibration failed: %1").arg(QString::fromStdString(result.error().message)));
+        return;
+    }
+    m_applied = session::LivePostureCalibration::mountingsOf(*result);
+    m_context.controller().setNodeMountings(m_applied);
+    m_state = StepState::Finished;
+    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
+        suit->setActivity(acquisition::SimulatedActivity::exercising());
+    }
+    m_context.showStatus(
+        tr("Calibration applied to %n node(s).", nullptr, static_cast<int>(m_applied.size())));
+    m_countdownLabel->clear();
+    Q_EMIT calibrationApplied();
+}
+
+} // namespace rehab::ui

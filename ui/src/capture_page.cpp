@@ -1,0 +1,505 @@
+// The live capture page.
+#include "rehab/ui/capture_page.h"
+
+#include "rehab/motion/units.h"
+#include "rehab/ui/angle_chart.h"
+#include "rehab/ui/range_bars.h"
+#include "rehab/ui/skeleton_view.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDateTime>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::ui {
+namespace {
+
+constexpr int kDisplayIntervalMs = 33; // about 30 frames per second
+// The node status line changes slowly; every 15th display frame (twice a second) is plenty.
+constexpr std::uint64_t kNodeStatusEveryTicks = 15;
+
+QString clockText(double seconds) {
+    const int s = static_cast<int>(std::max(0.0, seconds));
+    return QStringLiteral("%1:%2")
+        .arg(s / 60, 2, 10, QLatin1Char('0'))
+        .arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+} // namespace
+
+QString sessionKindLabel(storage::SessionKind kind) {
+    switch (kind) {
+    case storage::SessionKind::Baseline:
+        return CapturePage::tr("Baseline");
+    case storage::SessionKind::PreTreatment:
+        return CapturePage::tr("Pre-treatment");
+    case storage::SessionKind::PostTreatment:
+        return CapturePage::tr("Post-treatment");
+    case storage::SessionKind::FollowUp:
+        return CapturePage::tr("Follow-up");
+    }
+    return {};
+}
+
+CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
+    : QWidget(parent)
+    , m_context(context) {
+    setObjectName(QStringLiteral("capturePage"));
+
+    m_recordAction = new QAction(this);
+    m_recordAction->setObjectName(QStringLiteral("recordAction"));
+    m_recordAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    connect(m_recordAction, &QAction::triggered, this, &CapturePage::startRecording);
+
+    m_stopAction = new QAction(this);
+    m_stopAction->setObjectName(QStringLiteral("stopAction"));
+    m_stopAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    connect(m_stopAction, &QAction::triggered, this, &CapturePage::stopRecording);
+
+    m_pauseAction = new QAction(this);
+    m_pauseAction->setObjectName(QStringLiteral("pauseAction"));
+    m_pauseAction->setCheckable(true);
+    m_pauseAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    connect(m_pauseAction, &QAction::toggled, this, &CapturePage::setPaused);
+
+    m_markerAction = new QAction(this);
+    m_markerAction->setObjectName(QStringLiteral("markerAction"));
+    m_markerAction->setShortcut(QKeySequence(Qt::Key_M));
+    connect(m_markerAction, &QAction::triggered, this, &CapturePage::addMarker);
+    // The page's own buttons carry the actions too, so the shortcuts work with the page alone.
+    addActions({m_recordAction, m_pauseAction, m_markerAction, m_stopAction});
+
+    // Shown in the main window's toolbar, which takes it over.
+    m_recordingLabel = new QLabel(this);
+    m_recordingLabel->setObjectName(QStringLiteral("recordingLabel"));
+    m_recordingLabel->setMinimumWidth(130);
+
+    m_skeletonView = new SkeletonView(this);
+    m_skeletonView->setMinimumSize(480, 360);
+
+    m_kindCombo = new QComboBox(this);
+    m_kindCombo->setObjectName(QStringLiteral("sessionKindCombo"));
+    for (auto kind : {storage::SessionKind::Baseline, storage::SessionKind::PreTreatment,
+                      storage::SessionKind::PostTreatment, storage::SessionKind::FollowUp}) {
+        m_kindCombo->addItem(sessionKindLabel(kind), static_cast<int>(kind));
+    }
+
+    m_angleCombo = new QComboBox(this);
+    m_angleCombo->setObjectName(QStringLiteral("angleCombo"));
+    for (const auto& info : motion::angleChannelTable()) {
+        m_angleCombo->addItem(angleChannelLabel(info.channel), static_cast<int>(info.channel));
+    }
+    m_angleCombo->setCurrentIndex(
+        m_angleCombo->findData(static_cast<int>(motion::AngleChannel::ElbowRFlexion)));
+    m_angleChart = new AngleChart(this);
+    m_channelPicker = new AngleChannelPicker(this);
+    m_channelPicker->setObjectName(QStringLiteral("captureChannelPicker"));
+    m_channelPicker->setMaximumHeight(150);
+    m_rangeBars = new RangeBars(this);
+    m_rangeBars->setObjectName(QStringLiteral("rangeBars"));
+    m_channelPicker->setCheckedChannels({motion::AngleChannel::ElbowRFlexion,
+                                         motion::AngleChannel::ShoulderRAbduction,
+                                         motion::AngleChannel::KneeRFlexion});
+    onChannelsChanged();
+    connect(m_channelPicker, &AngleChannelPicker::selectionChanged, this,
+            &CapturePage::onChannelsChanged);
+    connect(m_angleCombo, &QComboBox::currentIndexChanged, this, [this] {
+        // The headline angle is always drawn: tick it if it was not.
+        const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
+        auto checked = m_channelPicker->checkedChannels();
+        if (std::find(checked.begin(), checked.end(), channel) == checked.end()) {
+            checked.insert(checked.begin(), channel);
+            m_channelPicker->setCheckedChannels(checked); // calls onChannelsChanged()
+        }
+    });
+    m_angleValueLabel = new QLabel(this);
+    m_angleValueLabel->setObjectName(QStringLiteral("angleValueLabel"));
+    m_angleValueLabel->setStyleSheet(QStringLiteral("font-size: 16pt; font-weight: bold;"));
+
+    const auto makeButton = [this](QAction* action) {
+        auto* button = new QToolButton(this);
+        button->setDefaultAction(action);
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        button->setMinimumWidth(80);
+        return button;
+    };
+    m_recordButton = makeButton(m_recordAction);
+    m_recordButton->setObjectName(QStringLiteral("recordButton"));
+    m_pauseButton = makeButton(m_pauseAction);
+    m_pauseButton->setObjectName(QStringLiteral("pauseButton"));
+    m_markerButton = makeButton(m_markerAction);
+    m_markerButton->setObjectName(QStringLiteral("markerButton"));
+    m_stopButton = makeButton(m_stopAction);
+    m_stopButton->setObjectName(QStringLiteral("stopButton"));
+
+    m_nodeStatusLabel = new QLabel(this);
+    m_nodeStatusLabel->setObjectName(QStringLiteral("nodeStatusLabel"));
+    m_nodeStatusLabel->setWordWrap(true);
+    m_markersTitle = new QLabel(this);
+    m_markerList = new QListWidget(this);
+    m_markerList->setObjectName(QStringLiteral("captureMarkerList"));
+    m_markerList->setMaximumHeight(90);
+
+    m_kindLabel = new QLabel(this);
+    auto* kindRow = new QHBoxLayout;
+    kindRow->addWidget(m_kindLabel);
+    kindRow->addWidget(m_kindCombo, 1);
+
+    auto* recordRow = new QHBoxLayout;
+    recordRow->addWidget(m_recordButton);
+    recordRow->addWidget(m_pauseButton);
+    recordRow->addWidget(m_markerButton);
+    recordRow->addWidget(m_stopButton);
+    recordRow->addStretch(1);
+
+    m_angleLabel = new QLabel(this);
+    auto* angleRow = new QHBoxLayout;
+    angleRow->addWidget(m_angleLabel);
+    angleRow->addWidget(m_angleCombo, 1);
+    angleRow->addWidget(m_angleValueLabel);
+
+    auto* rightPanel = new QWidget(this);
+    auto* rightLayout = new QVBoxLayout(rightPanel);
+    rightLayout->addLayout(kindRow);
+    rightLayout->addLayout(recordRow);
+    rightLayout->addWidget(m_nodeStatusLabel);
+    rightLayout->addLayout(angleRow);
+    rightLayout->addWidget(m_angleChart, 3);
+    rightLayout->addWidget(m_rangeBars);
+    rightLayout->addWidget(m_channelPicker, 1);
+    rightLayout->addWidget(m_markersTitle);
+    rightLayout->addWidget(m_markerList);
+
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->setObjectName(QStringLiteral("captureSplitter"));
+    splitter->addWidget(m_skeletonView);
+    splitter->addWidget(rightPanel);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(splitter);
+
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this,
+            &CapturePage::onPatientChanged);
+    connect(&m_context.controller(), &session::SessionController::recordingChanged, this,
+            &CapturePage::updateActions);
+    connect(&m_context.controller(), &session::SessionController::pausedChanged, this,
+            &CapturePage::updateActions);
+    // A failed write (full disk, read-only file, lost server) ends the recording; stopRecording()
+    // says what was kept.
+    connect(&m_context.controller(), &session::SessionController::recordingFailed, this,
+            &CapturePage::stopRecording);
+    m_displayTimer.setInterval(kDisplayIntervalMs);
+    connect(&m_displayTimer, &QTimer::timeout, this, &CapturePage::refreshDisplay);
+    m_displayTimer.start();
+    retranslate();
+    onPatientChanged();
+    refreshNodeStatus();
+}
+
+CapturePage::~CapturePage() = default;
+
+void CapturePage::retranslate() {
+    m_recordAction->setText(tr("&Record"));
+    m_recordAction->setToolTip(tr("Start recording a session for the selected patient (Ctrl+R)"));
+    m_stopAction->setText(tr("&Stop"));
+    m_stopAction->setToolTip(tr("Stop recording and save the session (Ctrl+T)"));
+    m_pauseAction->setText(m_pauseAction->isChecked() ? tr("Res&ume") : tr("&Pause"));
+    m_pauseAction->setToolTip(tr("Pause the recording: nothing is stored until you resume, and "
+                                 "the pause is marked in the session (Ctrl+P)"));
+    m_markerAction->setText(tr("&Marker"));
+    m_markerAction->setToolTip(tr("Mark this moment in the recording, e.g. the start of a "
+                                  "repetition (M)"));
+    m_kindCombo->setToolTip(tr("What the next recording is: baseline, before treatment, after treatment or follow-up"));
+    for (int i = 0; i < m_kindCombo->count(); ++i) {
+        m_kindCombo->setItemText(i, sessionKindLabel(static_cast<storage::SessionKind>(
+                                        m_kindCombo->itemData(i).toInt())));
+    }
+    for (int i = 0; i < m_angleCombo->count(); ++i) {
+        m_angleCombo->setItemText(i, angleChannelLabel(static_cast<motion::AngleChannel>(
+                                         m_angleCombo->itemData(i).toInt())));
+    }
+    m_angleCombo->setToolTip(tr("The joint angle whose value is shown large; it is always drawn"));
+    m_kindLabel->setText(tr("Session kind:"));
+    m_angleLabel->setText(tr("Joint angle:"));
+    m_markersTitle->setText(tr("Markers of this recording:"));
+    m_rangeBars->setToolTip(tr("Each angle within its normal range (Table 1, green band); the "
+                               "bar turns orange outside it"));
+    updateRecordingLabel();
+    refreshNodeStatus();
+}
+
+void CapturePage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void CapturePage::onChannelsChanged() {
+    auto channels = m_channelPicker->checkedChannels();
+    if (channels.empty()) {
+        channels = {static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt())};
+    }
+    m_angleChart->setChannels(channels);
+    m_rangeBars->setChannels(channels);
+    // Redraw the curves from the samples the ring buffer still holds.
+    m_angleCursor = 0;
+}
+
+void CapturePage::onPatientChanged() {
+    if (const auto id = m_context.currentPatientId()) {
+        const auto patient = m_context.database().patient(*id);
+        if (patient && !m_context.controller().setSubjectHeight(patient->heightM)) {
+            m_context.showError(tr("The skeleton could not be sized for a height of %1 m.")
+                                    .arg(patient->heightM, 0, 'f', 2));
+        }
+        m_angleCursor = 0;
+        m_angleChart->clear();
+    }
+    updateActions();
+}
+
+void CapturePage::startRecording() {
+    session::SessionController& controller = m_context.controller();
+    storage::Database& database = m_context.database();
+    if (!m_context.currentPatientId()) {
+        m_context.showError(tr("Create or choose a patient before recording."));
+        return;
+    }
+    if (!controller.isStreaming()) {
+        m_context.showError(tr("No sensor data is arriving; check the sensor source."));
+        return;
+    }
+    // The session is stored while it is recorded: raw samples and angles go through a writer on its
+    // own thread, so a crash loses at most the last second.
+    storage::SessionRecord header;
+    header.patientId = *m_context.currentPatientId();
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
+    header.exercise =
+        controller.source().isSimulated() ? tr("Simulated exercise circuit") : tr("Free exercise");
+    header.sourceDescription = controller.source().description();
+    header.simulated = controller.source().isSimulated();
+    header.clinician = database.clinician();
+    header.sampleRateHz = controller.source().sampleRateHz();
+    // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
+    // calibration each node starts from: what a replay needs to compute the same angles.
+    for (storage::SessionNode setup : controller.sessionNodes()) {
+        if (const auto calibration = database.latestNodeCalibration(setup.nodeKey);
+            calibration && calibration->has_value()) {
+            setup.calibrationId = (*calibration)->id;
+        }
+        header.nodes.push_back(std::move(setup));
+    }
+    auto writer = std::make_unique<storage::RecordingWriter>(database.settings());
+    const auto started = writer->start(header);
+    if (!started) {
+        m_context.showError(tr("The recording could not be started: %1")
+                                .arg(QString::fromStdString(started.error().message)));
+        return;
+    }
+    controller.startRecording(std::move(writer));
+    m_markerCount = 0;
+    m_markerList->clear();
+    m_context.showStatus(tr("Recording..."), 0);
+    m_context.notifySessionsChanged();
+}
+
+void CapturePage::stopRecording() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording()) {
+        return;
+    }
+    const session::RecordingSummary summary = controller.stopRecording();
+    storeTrackedCalibrations();
+    m_context.notifySessionsChanged();
+    if (!summary.storageError.isEmpty()) {
+        m_context.showError(
+            tr("The session could not be saved completely: %1").arg(summary.storageError));
+        return;
+    }
+    m_context.showStatus(tr("Session saved (%1 s).").arg(summary.durationS, 0, 'f', 0), 5000);
+}
+
+void CapturePage::storeTrackedCalibrations() {
+    // The gyroscope bias drifts with temperature and age; the bias tracked during this recording
+    // is the best starting point for the node's next session, which then converges at once instead
+    // of waiting for its first rests. It is stored as a new calibration record (history is kept),
+    // dated now so that it becomes the node's latest.
+    storage::Database& database = m_context.database();
+    const std::int64_t nowUnixMs = QDateTime::currentMSecsSinceEpoch();
+    QStringList failures;
+    for (const motion::SensorCalibration& current : m_context.controller().currentCalibrations()) {
+        if (!current.gyro.estimated || current.nodeKey.empty()) {
+            continue;
+        }
+        // The pipeline republishes its snapshot at most once a second, so a magnetometer fit
+        // stored moments ago may not be in it yet: keep the stored record's other parts and
+        // replace only the bias.
+        motion::SensorCalibration calibration = current;
+        if (const auto stored =
+                database.latestNodeCalibration(QString::fromStdString(current.nodeKey));
+            stored && stored->has_value()) {
+            calibration = (*stored)->calibration;
+            calibration.nodeKey = current.nodeKey;
+            calibration.gyro = current.gyro;
+        }
+        calibration.calibratedAtUnixMs = nowUnixMs;
+        if (const auto stored = database.addNodeCalibration(calibration); !stored) {
+            failures << QString::fromStdString(stored.error().message);
+        }
+    }
+    Q_EMIT trackedCalibrationsStored();
+    if (!failures.isEmpty()) {
+        m_context.showError(tr("The gyroscope bias of some nodes could not be stored: %1")
+                                .arg(failures.join(QStringLiteral("; "))));
+    }
+}
+
+void CapturePage::setPaused(bool paused) {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording()) {
+        updateActions();
+        return;
+    }
+    if (paused && controller.pauseRecording()) {
+        m_markerList->addItem(
+            tr("%1  Recording paused").arg(clockText(controller.recordingActiveS())));
+        m_context.showStatus(tr("Recording paused: nothing is stored until you resume."), 0);
+    } else if (!paused && controller.resumeRecording()) {
+        m_markerList->addItem(
+            tr("%1  Recording resumed").arg(clockText(controller.recordingActiveS())));
+        m_context.showStatus(tr("Recording..."), 0);
+    }
+    updateActions();
+}
+
+void CapturePage::addMarker() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording()) {
+        return;
+    }
+    const QString label = tr("Marker %1").arg(m_markerCount + 1);
+    if (const auto timeS = controller.addMarker(label)) {
+        ++m_markerCount;
+        m_markerList->addItem(tr("%1  %2").arg(clockText(controller.recordingActiveS()), label));
+        m_markerList->scrollToBottom();
+        m_context.showStatus(tr("%1 set.").arg(label), 2000);
+    } else {
+        m_context.showStatus(tr("No marker set: no sensor data has arrived yet."), 3000);
+    }
+}
+
+void CapturePage::refreshDisplay() {
+    session::SessionController& controller = m_context.controller();
+    if (const auto frame = controller.output()->latestFrame();
+        frame && frame->sequence != m_lastFrameSequence) {
+        m_lastFrameSequence = frame->sequence;
+        m_skeletonView->setSkeleton(frame->points);
+        ++m_displayedFrames;
+        const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
+        const double valueRad = frame->anglesRad[motion::index(channel)];
+        m_angleValueLabel->setText(
+            std::isfinite(valueRad)
+                ? QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1)
+                : tr("not measured"));
+        m_rangeBars->setValues(frame->anglesRad);
+        if (m_displayedFrames % kNodeStatusEveryTicks == 0) {
+            refreshNodeStatus();
+        }
+    }
+    m_angleScratch.clear();
+    controller.output()->anglesSince(m_angleCursor, m_angleScratch);
+    m_angleChart->appendSamples(m_angleScratch);
+    if (controller.isRecording()) {
+        updateRecordingLabel();
+    }
+}
+
+void CapturePage::refreshNodeStatus() {
+    const acquisition::NodeStatusList status = m_context.controller().source().nodeStatus();
+    if (status.empty()) {
+        // Sources without links (replay, and the simulated suit when it reports none).
+        const auto nodes = m_context.controller().source().nodes();
+        m_nodeStatusLabel->setText(tr("Nodes: %1 from %2")
+                                       .arg(nodes.size())
+                                       .arg(m_context.controller().source().description()));
+        m_nodeStatusLabel->setStyleSheet(QString());
+        return;
+    }
+    int streaming = 0;
+    int lost = 0;
+    double worstLoss = 0.0;
+    int lowestBattery = -1;
+    for (const auto& node : status) {
+        streaming += node.state == acquisition::NodeLinkState::Streaming ? 1 : 0;
+        lost += node.state == acquisition::NodeLinkState::Lost ||
+                        node.state == acquisition::NodeLinkState::Reconnecting ||
+                        node.state == acquisition::NodeLinkState::Disconnected
+                    ? 1
+                    : 0;
+        worstLoss = std::max(worstLoss, node.lossFraction);
+        if (node.batteryPercent >= 0) {
+            lowestBattery = lowestBattery < 0 ? node.batteryPercent
+                                              : std::min(lowestBattery, node.batteryPercent);
+        }
+    }
+    QString text = tr("Nodes: %1 of %2 streaming, %3 lost; worst packet loss %4 %")
+                       .arg(streaming)
+                       .arg(status.size())
+                       .arg(lost)
+                       .arg(100.0 * worstLoss, 0, 'f', 1);
+    if (lowestBattery >= 0) {
+        text += tr("; lowest battery %1 %").arg(lowestBattery);
+    }
+    m_nodeStatusLabel->setText(text);
+    m_nodeStatusLabel->setToolTip(tr("Details per node in the Sensors panel"));
+    m_nodeStatusLabel->setStyleSheet(lost > 0 ? QStringLiteral("color: #b00020; font-weight: bold;")
+                                              : QString());
+}
+
+void CapturePage::updateRecordingLabel() {
+    const session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording()) {
+        m_recordingLabel->setText(m_context.currentPatientId() ? QString()
+                                                               : tr("Create a patient to record"));
+        return;
+    }
+    const QString time = clockText(controller.recordingActiveS());
+    m_recordingLabel->setText(controller.isPaused() ? tr("PAUSED %1").arg(time)
+                                                    : tr("\u25cf REC %1").arg(time));
+}
+
+void CapturePage::updateActions() {
+    const session::SessionController& controller = m_context.controller();
+    const bool recording = controller.isRecording();
+    const bool paused = controller.isPaused();
+    m_recordAction->setEnabled(!recording && m_context.currentPatientId().has_value());
+    m_stopAction->setEnabled(recording);
+    m_pauseAction->setEnabled(recording);
+    m_markerAction->setEnabled(recording);
+    {
+        const QSignalBlocker block(m_pauseAction);
+        m_pauseAction->setChecked(recording && paused);
+    }
+    m_pauseAction->setText(recording && paused ? tr("Res&ume") : tr("&Pause"));
+    m_kindCombo->setEnabled(!recording);
+    m_recordingLabel->setStyleSheet(
+        recording ? (paused ? QStringLiteral("color: #8a6d00; font-weight: bold;")
+                            : QStringLiteral("color: #b00020; font-weight: bold;"))
+                  : QString());
+    updateRecordingLabel();
+}
+
+} // namespace rehab::ui

@@ -1,0 +1,772 @@
+// The Compare page: choosers, the table of angles, and the bar, curve and trend charts.
+#include "rehab/ui/comparison_page.h"
+
+#include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/units.h"
+#include "rehab/storage/database.h"
+#include "rehab/ui/angle_chart.h"
+#include "rehab/ui/capture_page.h"
+#include "rehab/ui/workstation_context.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDateTimeAxis>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QLocale>
+#include <QPen>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace rehab::ui {
+namespace {
+
+// More points than a chart a few hundred pixels wide can show only cost drawing time.
+constexpr std::size_t kMaxCurvePoints = 4000;
+
+const QColor kBeforeColor(0x5b, 0x7d, 0xb1);
+const QColor kAfterColor(0xe0, 0x8a, 0x1e);
+const QColor kNormalColor(0x9e, 0x9e, 0x9e);
+
+std::optional<motion::AngleChannel> channelOf(const QString& name) {
+    const QByteArray utf8 = name.toUtf8();
+    return motion::angleChannelFromName(std::string_view(utf8.constData(), utf8.size()));
+}
+
+/// The clinician's name of a stored channel; a channel this program does not know keeps its key.
+QString channelLabel(const QString& name) {
+    const auto channel = channelOf(name);
+    return channel ? angleChannelLabel(*channel) : name;
+}
+
+/// The Table 1 limits of a channel, degrees.
+std::optional<std::pair<double, double>> normalLimitsDeg(const QString& name) {
+    const auto channel = channelOf(name);
+    if (!channel) {
+        return std::nullopt;
+    }
+    const motion::AngleChannelInfo& info = motion::angleChannelInfo(*channel);
+    return std::pair{motion::radToDeg(info.limitMinRad), motion::radToDeg(info.limitMaxRad)};
+}
+
+QString number(double value, int decimals = 1) {
+    return QLocale().toString(value, 'f', decimals);
+}
+
+QString signedNumber(double value, int decimals = 1) {
+    const double scale = std::pow(10.0, decimals);
+    const double rounded = std::round(value * scale) / scale;
+    if (rounded == 0.0) {
+        return number(0.0, decimals); // no "-0.0"
+    }
+    return (rounded > 0.0 ? QStringLiteral("+") : QString()) + number(rounded, decimals);
+}
+
+QString extremes(const storage::AngleSummary& summary) {
+    if (!summary.minDeg || !summary.maxDeg) {
+        return QStringLiteral("–");
+    }
+    return ComparisonPage::tr("%1 to %2").arg(number(*summary.minDeg), number(*summary.maxDeg));
+}
+
+std::optional<double> shareOfNormal(const storage::AngleSummary& summary) {
+    if (summary.shareOfNormalRange) {
+        return summary.shareOfNormalRange;
+    }
+    const auto limits = normalLimitsDeg(summary.channel);
+    if (!limits || limits->second <= limits->first) {
+        return std::nullopt;
+    }
+    return summary.rangeDeg() / (limits->second - limits->first);
+}
+
+QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment = Qt::AlignRight) {
+    auto* item = new QTableWidgetItem(text);
+    item->setTextAlignment(alignment | Qt::AlignVCenter);
+    return item;
+}
+
+void setSeriesPoints(QLineSeries* series, const storage::AngleSeries& angles) {
+    QList<QPointF> points;
+    const std::size_t n = std::min(angles.timeS.size(), angles.valuesRad.size());
+    const std::size_t stride =
+        std::max<std::size_t>(1, (n + kMaxCurvePoints - 1) / kMaxCurvePoints);
+    points.reserve(static_cast<qsizetype>(n / stride + 1));
+    for (std::size_t i = 0; i < n; i += stride) {
+        points.append(QPointF(angles.timeS[i], motion::radToDeg(angles.valuesRad[i])));
+    }
+    series->replace(points);
+}
+
+void removeAxes(QChart* chart) {
+    for (QAbstractAxis* axis : chart->axes()) {
+        chart->removeAxis(axis);
+        delete axis;
+    }
+}
+
+} // namespace
+
+ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
+    : QWidget(parent)
+    , m_context(context) {
+    setObjectName(QStringLiteral("comparisonPage"));
+
+    m_beforeLabel = new QLabel(this);
+    m_beforeCombo = new QComboBox(this);
+    m_beforeCombo->setObjectName(QStringLiteral("beforeSessionCombo"));
+    m_beforeCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_afterLabel = new QLabel(this);
+    m_afterCombo = new QComboBox(this);
+    m_afterCombo->setObjectName(QStringLiteral("afterSessionCombo"));
+    m_afterCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_latestPairButton = new QPushButton(this);
+    m_latestPairButton->setObjectName(QStringLiteral("latestPairButton"));
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("comparisonStatus"));
+    m_status->setWordWrap(true);
+    m_simulated = new QLabel(this);
+    m_simulated->setObjectName(QStringLiteral("comparisonSimulated"));
+    m_simulated->setWordWrap(true);
+    m_simulated->setStyleSheet(QStringLiteral(
+        "QLabel { background: #fff3cd; color: #7a4b00; padding: 4px; font-weight: bold; }"));
+    m_simulated->hide();
+
+    m_table = new QTableWidget(0, ColumnCount, this);
+    m_table->setObjectName(QStringLiteral("comparisonTable"));
+    m_table->verticalHeader()->hide();
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->horizontalHeader()->setStretchLastSection(true);
+
+    // Bar chart: before / after / normal per angle.
+    m_barSeries = new QBarSeries;
+    m_barChart = new QChart;
+    m_barChart->addSeries(m_barSeries);
+    m_barChart->legend()->setAlignment(Qt::AlignBottom);
+    m_barView = new QChartView(m_barChart, this);
+    m_barView->setObjectName(QStringLiteral("comparisonBarChart"));
+    m_barView->setRenderHint(QPainter::Antialiasing);
+
+    // Curves of one angle of both sessions, on each session's own clock.
+    m_curveLabel = new QLabel(this);
+    m_curveChannel = new QComboBox(this);
+    m_curveChannel->setObjectName(QStringLiteral("curveChannelCombo"));
+    m_beforeCurve = new QLineSeries;
+    m_beforeCurve->setPen(QPen(kBeforeColor, 2));
+    m_afterCurve = new QLineSeries;
+    m_afterCurve->setPen(QPen(kAfterColor, 2));
+    m_curveChart = new QChart;
+    m_curveChart->addSeries(m_beforeCurve);
+    m_curveChart->addSeries(m_afterCurve);
+    m_curveChart->legend()->setAlignment(Qt::AlignBottom);
+    m_curveView = new QChartView(m_curveChart, this);
+    m_curveView->setObjectName(QStringLiteral("comparisonCurveChart"));
+    m_curveView->setRenderHint(QPainter::Antialiasing);
+    auto* curvePage = new QWidget(this);
+    auto* curveLayout = new QVBoxLayout(curvePage);
+    auto* curveRow = new QHBoxLayout;
+    curveRow->addWidget(m_curveLabel);
+    curveRow->addWidget(m_curveChannel);
+    curveRow->addStretch(1);
+    curveLayout->addLayout(curveRow);
+    curveLayout->addWidget(m_curveView, 1);
+
+    // Trend of one angle over all sessions of the patient.
+    m_trendLabel = new QLabel(this);
+    m_trendChannel = new QComboBox(this);
+    m_trendChannel->setObjectName(QStringLiteral("trendChannelCombo"));
+    m_trendSeries = new QLineSeries;
+    m_trendSeries->setPen(QPen(kAfterColor, 2));
+    m_trendPoints = new QScatterSeries;
+    m_trendPoints->setMarkerSize(9.0);
+    m_trendPoints->setColor(kAfterColor);
+    m_trendNormal = new QLineSeries;
+    m_trendNormal->setPen(QPen(kNormalColor, 1.5, Qt::DashLine));
+    m_trendChart = new QChart;
+    m_trendChart->addSeries(m_trendSeries);
+    m_trendChart->addSeries(m_trendPoints);
+    m_trendChart->addSeries(m_trendNormal);
+    m_trendChart->legend()->setAlignment(Qt::AlignBottom);
+    // The dots are the line's sessions; one legend entry names both.
+    for (QLegendMarker* marker : m_trendChart->legend()->markers(m_trendPoints)) {
+        marker->setVisible(false);
+    }
+    m_trendView = new QChartView(m_trendChart, this);
+    m_trendView->setObjectName(QStringLiteral("comparisonTrendChart"));
+    m_trendView->setRenderHint(QPainter::Antialiasing);
+    auto* trendPage = new QWidget(this);
+    auto* trendLayout = new QVBoxLayout(trendPage);
+    auto* trendRow = new QHBoxLayout;
+    trendRow->addWidget(m_trendLabel);
+    trendRow->addWidget(m_trendChannel);
+    trendRow->addStretch(1);
+    trendLayout->addLayout(trendRow);
+    trendLayout->addWidget(m_trendView, 1);
+
+    m_tabs = new QTabWidget(this);
+    m_tabs->setObjectName(QStringLiteral("comparisonCharts"));
+    m_tabs->addTab(m_barView, QString());
+    m_tabs->addTab(curvePage, QString());
+    m_tabs->addTab(trendPage, QString());
+
+    auto* choosers = new QHBoxLayout;
+    choosers->addWidget(m_beforeLabel);
+    choosers->addWidget(m_beforeCombo, 1);
+    choosers->addWidget(m_afterLabel);
+    choosers->addWidget(m_afterCombo, 1);
+    choosers->addWidget(m_latestPairButton);
+    auto* splitter = new QSplitter(Qt::Vertical, this);
+    splitter->addWidget(m_table);
+    splitter->addWidget(m_tabs);
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(choosers);
+    layout->addWidget(m_simulated);
+    layout->addWidget(m_status);
+    layout->addWidget(splitter, 1);
+
+    connect(m_beforeCombo, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            refresh();
+        }
+    });
+    connect(m_afterCombo, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            refresh();
+        }
+    });
+    connect(m_latestPairButton, &QPushButton::clicked, this,
+            &ComparisonPage::compareLatestPrePostPair);
+    connect(m_curveChannel, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            updateCurves();
+        }
+    });
+    connect(m_trendChannel, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            updateTrend();
+        }
+    });
+    // Choosing a row of the table shows that angle's curves and trend.
+    connect(m_table, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row < 0 || row >= static_cast<int>(m_comparison.angles.size())) {
+            return;
+        }
+        const QString channel = m_comparison.angles[static_cast<std::size_t>(row)].channel;
+        if (const int i = m_curveChannel->findData(channel); i >= 0) {
+            m_curveChannel->setCurrentIndex(i);
+        }
+        if (const int i = m_trendChannel->findData(channel); i >= 0) {
+            m_trendChannel->setCurrentIndex(i);
+        }
+    });
+
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this,
+            &ComparisonPage::reloadSessions);
+    connect(&m_context, &WorkstationContext::sessionsChanged, this,
+            &ComparisonPage::reloadSessions);
+    connect(&m_context, &WorkstationContext::comparisonRequested, this,
+            [this](qint64 before, qint64 after) {
+                compare(before, after);
+                // Shown even when the comparison failed: the page says why.
+                m_context.requestPage(WorkstationPage::Compare);
+            });
+
+    retranslate();
+    reloadSessions();
+}
+
+ComparisonPage::~ComparisonPage() = default;
+
+void ComparisonPage::retranslate() {
+    m_beforeLabel->setText(tr("Before:"));
+    m_beforeCombo->setToolTip(tr("The session measured before the treatment"));
+    m_afterLabel->setText(tr("After:"));
+    m_afterCombo->setToolTip(tr("The session measured after the treatment"));
+    m_latestPairButton->setText(tr("Latest pre/post pair"));
+    m_latestPairButton->setToolTip(
+        tr("Compare the latest pre-treatment session with the latest post-treatment session"));
+    m_table->setHorizontalHeaderLabels(
+        {tr("Angle"), tr("Before: range (°)"), tr("Before: min to max (°)"), tr("After: range (°)"),
+         tr("After: min to max (°)"), tr("Change (°)"), tr("Change (%)"),
+         tr("Normal range, Table 1 (°)"), tr("Normal reached before"), tr("Normal reached after")});
+    m_tabs->setTabText(0, tr("Before / after / normal"));
+    m_tabs->setTabText(1, tr("Curves"));
+    m_tabs->setTabText(2, tr("Trend"));
+    m_barChart->setTitle(tr("Range of motion per angle (°)"));
+    m_curveLabel->setText(tr("Angle:"));
+    m_trendLabel->setText(tr("Angle:"));
+    m_beforeCurve->setName(tr("Before"));
+    m_afterCurve->setName(tr("After"));
+    m_trendSeries->setName(tr("Range of motion"));
+    m_trendPoints->setName(tr("Sessions"));
+    m_trendNormal->setName(tr("Normal range (Table 1)"));
+}
+
+void ComparisonPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        reloadSessions();
+    }
+    QWidget::changeEvent(event);
+}
+
+const storage::SessionRecord* ComparisonPage::sessionById(std::int64_t id) const {
+    const auto it = std::find_if(m_sessions.begin(), m_sessions.end(),
+                                 [id](const storage::SessionRecord& s) { return s.id == id; });
+    return it == m_sessions.end() ? nullptr : &*it;
+}
+
+QString ComparisonPage::sessionText(const storage::SessionRecord& s) const {
+    QString text =
+        tr("%1 · %2 · %3")
+            .arg(s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                 sessionKindLabel(s.kind), s.exercise);
+    if (s.simulated) {
+        text += tr(" (simulated)");
+    }
+    if (s.status == storage::SessionStatus::Interrupted) {
+        text += tr(" (interrupted)");
+    }
+    return text;
+}
+
+std::optional<std::int64_t> ComparisonPage::chosen(const QComboBox* combo) const {
+    if (combo->currentIndex() < 0) {
+        return std::nullopt;
+    }
+    return combo->currentData().toLongLong();
+}
+
+void ComparisonPage::reloadSessions() {
+    const auto previousBefore = chosen(m_beforeCombo);
+    const auto previousAfter = chosen(m_afterCombo);
+    m_sessions.clear();
+    if (const auto patient = m_context.currentPatientId()) {
+        auto sessions = m_context.database().sessionsOfPatient(*patient);
+        if (!sessions) {
+            m_context.showError(tr("The sessions could not be read: %1")
+                                    .arg(QString::fromStdString(sessions.error().message)));
+        } else {
+            m_sessions = std::move(*sessions);
+        }
+    }
+    m_updating = true;
+    for (QComboBox* combo : {m_beforeCombo, m_afterCombo}) {
+        combo->clear();
+        for (const auto& s : m_sessions) {
+            combo->addItem(sessionText(s), QVariant::fromValue<qlonglong>(s.id));
+        }
+    }
+    // Keep the pair on screen if it still exists; otherwise the two newest, older one before.
+    const auto select = [](QComboBox* combo, std::optional<std::int64_t> id) {
+        const int index = id ? combo->findData(QVariant::fromValue<qlonglong>(*id)) : -1;
+        if (index >= 0) {
+            combo->setCurrentIndex(index);
+        }
+        return index >= 0;
+    };
+    const bool kept = select(m_beforeCombo, previousBefore) && select(m_afterCombo, previousAfter);
+    if (!kept && m_sessions.size() >= 2) {
+        m_beforeCombo->setCurrentIndex(1);
+        m_afterCombo->setCurrentIndex(0);
+    }
+    m_updating = false;
+    m_latestPairButton->setEnabled(m_sessions.size() >= 2);
+    refresh();
+}
+
+bool ComparisonPage::compare(std::int64_t beforeSessionId, std::int64_t afterSessionId) {
+    if (sessionById(beforeSessionId) == nullptr) {
+        // Another patient's session: make that patient current first.
+        auto session = m_context.database().session(beforeSessionId);
+        if (!session) {
+            clearResults(tr("The session could not be read: %1")
+                             .arg(QString::fromStdString(session.error().message)));
+            return false;
+        }
+        m_context.setCurrentPatient(session->patientId);
+        if (sessionById(beforeSessionId) == nullptr) {
+            reloadSessions();
+        }
+    }
+    const int before = m_beforeCombo->findData(QVariant::fromValue<qlonglong>(beforeSessionId));
+    const int after = m_afterCombo->findData(QVariant::fromValue<qlonglong>(afterSessionId));
+    if (before < 0 || after < 0) {
+        clearResults(tr("Both sessions must belong to the same patient."));
+        return false;
+    }
+    m_updating = true;
+    m_beforeCombo->setCurrentIndex(before);
+    m_afterCombo->setCurrentIndex(after);
+    m_updating = false;
+    refresh();
+    return !m_comparison.angles.empty();
+}
+
+bool ComparisonPage::compareLatestPrePostPair() {
+    // m_sessions is newest first, so the first of each kind is the latest.
+    const auto latest = [this](storage::SessionKind kind) -> const storage::SessionRecord* {
+        const auto it = std::find_if(m_sessions.begin(), m_sessions.end(),
+                                     [kind](const auto& s) { return s.kind == kind; });
+        return it == m_sessions.end() ? nullptr : &*it;
+    };
+    const storage::SessionRecord* pre = latest(storage::SessionKind::PreTreatment);
+    const storage::SessionRecord* post = latest(storage::SessionKind::PostTreatment);
+    if (pre == nullptr || post == nullptr) {
+        QString missing = pre == nullptr && post == nullptr
+                              ? tr("This patient has neither a pre-treatment nor a "
+                                   "post-treatment session.")
+                          : pre == nullptr ? tr("This patient has no pre-treatment session.")
+                                           : tr("This patient has no post-treatment session.");
+        m_status->setText(missing + u' ' +
+                          tr("Record one (choose the session kind before recording) or pick two "
+                             "sessions above."));
+        m_context.showStatus(missing);
+        return false;
+    }
+    return compare(pre->id, post->id);
+}
+
+void ComparisonPage::clearResults(const QString& why) {
+    m_comparison = {};
+    m_table->setRowCount(0);
+    m_barSeries->clear();
+    removeAxes(m_barChart);
+    m_beforeCurve->clear();
+    m_afterCurve->clear();
+    m_simulated->hide();
+    m_status->setText(why);
+    {
+        const QSignalBlocker blockCurve(m_curveChannel);
+        m_curveChannel->clear();
+    }
+    // The trend belongs to the patient, not to the pair: it stays when there is a patient.
+    fillChannelCombos();
+    updateTrend();
+}
+
+void ComparisonPage::refresh() {
+    if (!m_context.currentPatientId()) {
+        clearResults(tr("Choose a patient on the Patients page."));
+        return;
+    }
+    if (m_sessions.size() < 2) {
+        clearResults(tr("A comparison needs two sessions of this patient; %1 recorded so far.")
+                         .arg(m_sessions.size()));
+        return;
+    }
+    const auto before = chosen(m_beforeCombo);
+    const auto after = chosen(m_afterCombo);
+    if (!before || !after) {
+        clearResults(tr("Choose a session before and a session after."));
+        return;
+    }
+    if (*before == *after) {
+        clearResults(tr("Choose two different sessions."));
+        return;
+    }
+    auto comparison = m_context.database().compareSessions(*before, *after);
+    if (!comparison) {
+        clearResults(tr("The sessions could not be compared: %1")
+                         .arg(QString::fromStdString(comparison.error().message)));
+        return;
+    }
+    m_comparison = std::move(*comparison);
+    const storage::SessionRecord* b = sessionById(*before);
+    const storage::SessionRecord* a = sessionById(*after);
+    if (m_comparison.angles.empty()) {
+        m_status->setText(tr("The two sessions have no angle in common."));
+    } else {
+        m_status->setText(tr("%1 angles measured in both sessions. Before: %2. After: %3.")
+                              .arg(m_comparison.angles.size())
+                              .arg(b != nullptr ? sessionText(*b) : QString::number(*before),
+                                   a != nullptr ? sessionText(*a) : QString::number(*after)));
+    }
+    const bool beforeSimulated = b != nullptr && b->simulated;
+    const bool afterSimulated = a != nullptr && a->simulated;
+    if (beforeSimulated || afterSimulated) {
+        m_simulated->setText(
+            beforeSimulated && afterSimulated
+                ? tr("SIMULATED DATA: both sessions come from the simulated sensor suit. These "
+                     "numbers are not measurements of the patient.")
+            : beforeSimulated
+                ? tr("SIMULATED DATA: the session before comes from the simulated sensor suit; "
+                     "its numbers are not measurements of the patient.")
+                : tr("SIMULATED DATA: the session after comes from the simulated sensor suit; "
+                     "its numbers are not measurements of the patient."));
+        m_simulated->show();
+    } else {
+        m_simulated->hide();
+    }
+    fillTable();
+    fillBarChart();
+    fillChannelCombos();
+    updateCurves();
+    updateTrend();
+}
+
+void ComparisonPage::fillTable() {
+    const QSignalBlocker blocker(m_table);
+    m_table->setRowCount(static_cast<int>(m_comparison.angles.size()));
+    for (int row = 0; row < static_cast<int>(m_comparison.angles.size()); ++row) {
+        const storage::AngleComparison& angle = m_comparison.angles[static_cast<std::size_t>(row)];
+        auto* name = cell(channelLabel(angle.channel), Qt::AlignLeft);
+        name->setData(Qt::UserRole, angle.channel);
+        name->setToolTip(angle.channel);
+        m_table->setItem(row, AngleColumn, name);
+        m_table->setItem(row, BeforeRangeColumn, cell(number(angle.before.rangeDeg())));
+        m_table->setItem(row, BeforeExtremesColumn, cell(extremes(angle.before)));
+        m_table->setItem(row, AfterRangeColumn, cell(number(angle.after.rangeDeg())));
+        m_table->setItem(row, AfterExtremesColumn, cell(extremes(angle.after)));
+        auto* change = cell(signedNumber(angle.rangeChangeDeg));
+        change->setToolTip(
+            tr("Minimum moved by %1°, maximum by %2°.")
+                .arg(signedNumber(angle.minChangeDeg), signedNumber(angle.maxChangeDeg)));
+        m_table->setItem(row, ChangeDegColumn, change);
+        auto* percent = cell(angle.rangeChangePercent ? signedNumber(*angle.rangeChangePercent)
+                                                      : QStringLiteral("–"));
+        if (!angle.rangeChangePercent) {
+            percent->setToolTip(tr("No range before, so no relative change."));
+        }
+        m_table->setItem(row, ChangePercentColumn, percent);
+        const auto limits = normalLimitsDeg(angle.channel);
+        m_table->setItem(
+            row, NormalRangeColumn,
+            cell(limits ? tr("%1 to %2").arg(number(limits->first, 0), number(limits->second, 0))
+                        : QStringLiteral("–")));
+        const auto share = [](const storage::AngleSummary& s) {
+            const auto value = shareOfNormal(s);
+            return value ? tr("%1 %").arg(number(100.0 * *value, 0)) : QStringLiteral("–");
+        };
+        m_table->setItem(row, BeforeShareColumn, cell(share(angle.before)));
+        m_table->setItem(row, AfterShareColumn, cell(share(angle.after)));
+        if (angle.rangeChangeDeg > 0.05) {
+            change->setForeground(QColor(0x1b, 0x7f, 0x3b));
+        } else if (angle.rangeChangeDeg < -0.05) {
+            change->setForeground(QColor(0xb0, 0x00, 0x20));
+        }
+    }
+    m_table->resizeColumnsToContents();
+    m_table->horizontalHeader()->setStretchLastSection(true);
+}
+
+void ComparisonPage::fillBarChart() {
+    m_barSeries->clear();
+    removeAxes(m_barChart);
+    auto* before = new QBarSet(tr("Before"));
+    before->setColor(kBeforeColor);
+    auto* after = new QBarSet(tr("After"));
+    after->setColor(kAfterColor);
+    auto* normal = new QBarSet(tr("Normal (Table 1)"));
+    normal->setColor(kNormalColor);
+    QStringList categories;
+    double top = 10.0;
+    for (const storage::AngleComparison& angle : m_comparison.angles) {
+        categories << channelLabel(angle.channel);
+        const auto limits = normalLimitsDeg(angle.channel);
+        const double normalDeg = limits ? limits->second - limits->first : 0.0;
+        before->append(angle.before.rangeDeg());
+        after->append(angle.after.rangeDeg());
+        normal->append(normalDeg);
+        top = std::max({top, angle.before.rangeDeg(), angle.after.rangeDeg(), normalDeg});
+    }
+    m_barSeries->append(before);
+    m_barSeries->append(after);
+    m_barSeries->append(normal);
+    auto* categoryAxis = new QBarCategoryAxis;
+    categoryAxis->append(categories);
+    categoryAxis->setLabelsAngle(categories.size() > 6 ? -60 : 0);
+    auto* valueAxis = new QValueAxis;
+    valueAxis->setRange(0.0, std::ceil(top * 1.1 / 10.0) * 10.0);
+    valueAxis->setTitleText(tr("Range of motion (°)"));
+    valueAxis->setLabelFormat(QStringLiteral("%.0f"));
+    m_barChart->addAxis(categoryAxis, Qt::AlignBottom);
+    m_barChart->addAxis(valueAxis, Qt::AlignLeft);
+    m_barSeries->attachAxis(categoryAxis);
+    m_barSeries->attachAxis(valueAxis);
+}
+
+void ComparisonPage::fillChannelCombos() {
+    m_updating = true;
+    const QString previousCurve = m_curveChannel->currentData().toString();
+    m_curveChannel->clear();
+    for (const storage::AngleComparison& angle : m_comparison.angles) {
+        m_curveChannel->addItem(channelLabel(angle.channel), angle.channel);
+    }
+    // Default: the angle that moved most in the session after.
+    int curveIndex = m_curveChannel->findData(previousCurve);
+    if (curveIndex < 0 && !m_comparison.angles.empty()) {
+        const auto largest = std::max_element(
+            m_comparison.angles.begin(), m_comparison.angles.end(),
+            [](const auto& x, const auto& y) { return x.after.rangeDeg() < y.after.rangeDeg(); });
+        curveIndex = static_cast<int>(largest - m_comparison.angles.begin());
+    }
+    m_curveChannel->setCurrentIndex(curveIndex);
+
+    // The trend can show any angle some session of the patient measured.
+    const QString previousTrend = m_trendChannel->currentData().toString();
+    std::set<QString> channels;
+    for (const auto& s : m_sessions) {
+        for (const auto& summary : s.summaries) {
+            if (summary.sampleCount > 0) {
+                channels.insert(summary.channel);
+            }
+        }
+    }
+    m_trendChannel->clear();
+    for (const QString& channel : channels) {
+        m_trendChannel->addItem(channelLabel(channel), channel);
+    }
+    int trendIndex = m_trendChannel->findData(previousTrend);
+    if (trendIndex < 0) {
+        trendIndex = m_trendChannel->findData(m_curveChannel->currentData());
+    }
+    if (trendIndex < 0 && m_trendChannel->count() > 0) {
+        trendIndex = 0;
+    }
+    m_trendChannel->setCurrentIndex(trendIndex);
+    m_updating = false;
+}
+
+void ComparisonPage::updateCurves() {
+    m_beforeCurve->clear();
+    m_afterCurve->clear();
+    removeAxes(m_curveChart);
+    const QString channel = m_curveChannel->currentData().toString();
+    if (channel.isEmpty() || m_comparison.angles.empty()) {
+        m_curveChart->setTitle(tr("No angle to draw"));
+        return;
+    }
+    storage::Database& database = m_context.database();
+    auto beforeSeries = database.angleSeries(m_comparison.beforeSessionId, channel);
+    auto afterSeries = database.angleSeries(m_comparison.afterSessionId, channel);
+    if (!beforeSeries || !afterSeries) {
+        const auto& error = !beforeSeries ? beforeSeries.error() : afterSeries.error();
+        m_curveChart->setTitle(
+            tr("The curves could not be read: %1").arg(QString::fromStdString(error.message)));
+        return;
+    }
+    setSeriesPoints(m_beforeCurve, *beforeSeries);
+    setSeriesPoints(m_afterCurve, *afterSeries);
+    if (beforeSeries->timeS.empty() && afterSeries->timeS.empty()) {
+        m_curveChart->setTitle(
+            tr("%1: these sessions stored no curve, only their ranges").arg(channelLabel(channel)));
+        return;
+    }
+    m_curveChart->setTitle(tr("%1 (time from each session's start)").arg(channelLabel(channel)));
+    double lastS = 1.0;
+    double lowDeg = 0.0;
+    double highDeg = 10.0;
+    for (const QLineSeries* series : {m_beforeCurve, m_afterCurve}) {
+        for (const QPointF& p : series->points()) {
+            lastS = std::max(lastS, p.x());
+            lowDeg = std::min(lowDeg, p.y());
+            highDeg = std::max(highDeg, p.y());
+        }
+    }
+    if (const auto limits = normalLimitsDeg(channel)) {
+        lowDeg = std::min(lowDeg, limits->first);
+        highDeg = std::max(highDeg, limits->second);
+    }
+    auto* timeAxis = new QValueAxis;
+    timeAxis->setRange(0.0, lastS);
+    timeAxis->setTitleText(tr("Time (s)"));
+    auto* angleAxis = new QValueAxis;
+    const double marginDeg = 0.05 * (highDeg - lowDeg) + 1.0;
+    angleAxis->setRange(lowDeg - marginDeg, highDeg + marginDeg);
+    angleAxis->setTitleText(tr("Angle (°)"));
+    angleAxis->setLabelFormat(QStringLiteral("%.0f"));
+    timeAxis->setLabelFormat(QStringLiteral("%.0f"));
+    m_curveChart->addAxis(timeAxis, Qt::AlignBottom);
+    m_curveChart->addAxis(angleAxis, Qt::AlignLeft);
+    for (QLineSeries* series : {m_beforeCurve, m_afterCurve}) {
+        series->attachAxis(timeAxis);
+        series->attachAxis(angleAxis);
+    }
+}
+
+void ComparisonPage::updateTrend() {
+    m_trendSeries->clear();
+    m_trendPoints->clear();
+    m_trendNormal->clear();
+    removeAxes(m_trendChart);
+    const auto patient = m_context.currentPatientId();
+    const QString channel = m_trendChannel->currentData().toString();
+    if (!patient || channel.isEmpty()) {
+        m_trendChart->setTitle(tr("No angle to draw"));
+        return;
+    }
+    auto trend = m_context.database().angleTrend(*patient, channel);
+    if (!trend) {
+        m_trendChart->setTitle(tr("The trend could not be read: %1")
+                                   .arg(QString::fromStdString(trend.error().message)));
+        return;
+    }
+    m_trendChart->setTitle(tr("%1: range of motion per session").arg(channelLabel(channel)));
+    QList<QPointF> points;
+    double highDeg = 10.0;
+    for (const storage::TrendPoint& point : *trend) {
+        points.append(QPointF(static_cast<double>(point.startedAtUtc.toMSecsSinceEpoch()),
+                              point.summary.rangeDeg()));
+        highDeg = std::max(highDeg, point.summary.rangeDeg());
+    }
+    m_trendSeries->replace(points);
+    m_trendPoints->replace(points);
+    if (points.isEmpty()) {
+        return;
+    }
+    // A single session still gets an axis some hours wide around it.
+    constexpr double kHalfDayMs = 12.0 * 3600.0 * 1000.0;
+    double firstMs = points.front().x();
+    double lastMs = points.back().x();
+    const double padMs = std::max(kHalfDayMs / 12.0, 0.05 * (lastMs - firstMs));
+    firstMs -= padMs;
+    lastMs += padMs;
+    if (const auto limits = normalLimitsDeg(channel)) {
+        const double normalDeg = limits->second - limits->first;
+        m_trendNormal->append(firstMs, normalDeg);
+        m_trendNormal->append(lastMs, normalDeg);
+        highDeg = std::max(highDeg, normalDeg);
+    }
+    auto* dateAxis = new QDateTimeAxis;
+    dateAxis->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(firstMs)),
+                       QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(lastMs)));
+    dateAxis->setFormat(QStringLiteral("yyyy-MM-dd"));
+    dateAxis->setTitleText(tr("Session date"));
+    auto* valueAxis = new QValueAxis;
+    valueAxis->setRange(0.0, std::ceil(highDeg * 1.1 / 10.0) * 10.0);
+    valueAxis->setTitleText(tr("Range of motion (°)"));
+    valueAxis->setLabelFormat(QStringLiteral("%.0f"));
+    m_trendChart->addAxis(dateAxis, Qt::AlignBottom);
+    m_trendChart->addAxis(valueAxis, Qt::AlignLeft);
+    for (QXYSeries* series :
+         {static_cast<QXYSeries*>(m_trendSeries), static_cast<QXYSeries*>(m_trendPoints),
+          static_cast<QXYSeries*>(m_trendNormal)}) {
+        series->attachAxis(dateAxis);
+        series->attachAxis(valueAxis);
+    }
+}
+
+} // namespace rehab::ui

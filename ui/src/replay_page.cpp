@@ -1,0 +1,526 @@
+// The replay page.
+#include "rehab/ui/replay_page.h"
+
+#include "rehab/motion/units.h"
+#include "rehab/ui/angle_chart.h"
+#include "rehab/ui/skeleton_view.h"
+
+#include <QComboBox>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSlider>
+#include <QSplitter>
+#include <QThread>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace rehab::ui {
+
+namespace {
+
+constexpr int kPlayIntervalMs = 33;   // about 30 frames per second, like the live view
+constexpr int kSliderStepsPerS = 100; // the slider counts hundredths of a second
+constexpr double kChartWindowS = 10.0;
+constexpr double kMinSpeed = 0.25;
+constexpr double kMaxSpeed = 4.0;
+constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+// Channels ticked when a session opens: the ones that moved most.
+constexpr std::size_t kDefaultChannelCount = 3;
+
+QString clockText(double seconds) {
+    const double s = std::max(0.0, seconds);
+    const int minutes = static_cast<int>(s / 60.0);
+    return QStringLiteral("%1:%2")
+        .arg(minutes, 2, 10, QLatin1Char('0'))
+        .arg(s - 60.0 * minutes, 4, 'f', 1, QLatin1Char('0'));
+}
+
+/// The channels with the widest range over the timeline, most first.
+std::vector<motion::AngleChannel> widestChannels(const session::SessionTimeline& timeline,
+                                                 std::size_t count) {
+    std::array<double, motion::kAngleChannelCount> minRad{};
+    std::array<double, motion::kAngleChannelCount> maxRad{};
+    minRad.fill(INFINITY);
+    maxRad.fill(-INFINITY);
+    for (const auto& frame : timeline.frames) {
+        for (std::size_t c = 0; c < motion::kAngleChannelCount; ++c) {
+            const double v = frame.anglesRad[c];
+            if (std::isfinite(v)) {
+                minRad[c] = std::min(minRad[c], v);
+                maxRad[c] = std::max(maxRad[c], v);
+            }
+        }
+    }
+    std::vector<std::pair<double, motion::AngleChannel>> ranges;
+    for (std::size_t c = 0; c < motion::kAngleChannelCount; ++c) {
+        if (maxRad[c] >= minRad[c]) {
+            ranges.emplace_back(maxRad[c] - minRad[c], static_cast<motion::AngleChannel>(c));
+        }
+    }
+    std::stable_sort(ranges.begin(), ranges.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<motion::AngleChannel> out;
+    for (std::size_t i = 0; i < ranges.size() && i < count; ++i) {
+        out.push_back(ranges[i].second);
+    }
+    return out;
+}
+
+} // namespace
+
+ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
+    : QWidget(parent)
+    , m_context(context)
+    , m_cancelLoad(std::make_shared<std::atomic<bool>>(false))
+    , m_loadProgressPercent(std::make_shared<std::atomic<int>>(0)) {
+    setObjectName(QStringLiteral("replayPage"));
+
+    m_sessionCombo = new QComboBox(this);
+    m_sessionCombo->setObjectName(QStringLiteral("replaySessionCombo"));
+    m_sessionCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_openButton = new QPushButton(this);
+    m_openButton->setObjectName(QStringLiteral("replayOpenButton"));
+    connect(m_openButton, &QPushButton::clicked, this, [this] {
+        if (m_sessionCombo->currentIndex() >= 0) {
+            openSession(m_sessionCombo->currentData().toLongLong());
+        }
+    });
+    m_titleLabel = new QLabel(this);
+    m_titleLabel->setObjectName(QStringLiteral("replayTitle"));
+    m_simulatedBadge = new QLabel(this);
+    m_simulatedBadge->setObjectName(QStringLiteral("replaySimulatedBadge"));
+    m_simulatedBadge->setStyleSheet(QStringLiteral(
+        "QLabel { background: #ffd84d; color: #222; font-weight: bold; padding: 2px 8px; }"));
+    m_simulatedBadge->hide();
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName(QStringLiteral("replayProgress"));
+    m_progress->setRange(0, 100);
+    m_progress->setMaximumWidth(200);
+    m_progress->hide();
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_sessionCombo);
+    top->addWidget(m_openButton);
+    top->addWidget(m_progress);
+    top->addSpacing(12);
+    top->addWidget(m_titleLabel, 1);
+    top->addWidget(m_simulatedBadge);
+
+    m_skeletonView = new SkeletonView(this);
+    m_skeletonView->setObjectName(QStringLiteral("replaySkeletonView"));
+    m_skeletonView->setMinimumSize(320, 240);
+    m_angleChart = new AngleChart(this);
+    m_angleChart->setObjectName(QStringLiteral("replayAngleChart"));
+    m_channelPicker = new AngleChannelPicker(this);
+    m_channelPicker->setObjectName(QStringLiteral("replayChannelPicker"));
+    m_channelPicker->setCheckedChannels({motion::AngleChannel::ElbowRFlexion});
+    connect(m_channelPicker, &AngleChannelPicker::selectionChanged, this, [this] {
+        const auto channels = m_channelPicker->checkedChannels();
+        if (!channels.empty()) {
+            m_angleChart->setChannels(channels);
+            updateChartWindow();
+        }
+    });
+    m_markerList = new QListWidget(this);
+    m_markerList->setObjectName(QStringLiteral("replayMarkerList"));
+    connect(m_markerList, &QListWidget::itemClicked, this,
+            [this](QListWidgetItem* item) { jumpToMarker(m_markerList->row(item)); });
+    connect(m_markerList, &QListWidget::itemActivated, this,
+            [this](QListWidgetItem* item) { jumpToMarker(m_markerList->row(item)); });
+    m_markersTitle = new QLabel(this);
+    m_channelsTitle = new QLabel(this);
+
+    auto* side = new QWidget(this);
+    auto* sideLayout = new QVBoxLayout(side);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    sideLayout->addWidget(m_channelsTitle);
+    sideLayout->addWidget(m_channelPicker, 2);
+    sideLayout->addWidget(m_markersTitle);
+    sideLayout->addWidget(m_markerList, 1);
+
+    m_angleChart->setMinimumHeight(280);
+    auto* right = new QSplitter(Qt::Vertical, this);
+    right->addWidget(m_angleChart);
+    right->addWidget(side);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 2);
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(m_skeletonView);
+    splitter->addWidget(right);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+
+    m_playButton = new QPushButton(this);
+    m_playButton->setObjectName(QStringLiteral("replayPlayButton"));
+    m_playButton->setCheckable(true);
+    m_playButton->setShortcut(QKeySequence(Qt::Key_Space));
+    connect(m_playButton, &QPushButton::clicked, this,
+            [this](bool checked) { checked ? play() : pause(); });
+    m_speedLabel = new QLabel(this);
+    m_speedCombo = new QComboBox(this);
+    m_speedCombo->setObjectName(QStringLiteral("replaySpeedCombo"));
+    for (const double factor : kSpeeds) {
+        m_speedCombo->addItem(QString(), factor);
+    }
+    m_speedCombo->setCurrentIndex(2);
+    connect(m_speedCombo, &QComboBox::currentIndexChanged, this,
+            [this] { setSpeed(m_speedCombo->currentData().toDouble()); });
+    m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider->setObjectName(QStringLiteral("replaySlider"));
+    m_slider->setRange(0, 0);
+    m_slider->setSingleStep(kSliderStepsPerS / 10);
+    m_slider->setPageStep(kSliderStepsPerS);
+    connect(m_slider, &QSlider::valueChanged, this,
+            [this](int value) { setPositionS(static_cast<double>(value) / kSliderStepsPerS); });
+    m_timeLabel = new QLabel(this);
+    m_timeLabel->setObjectName(QStringLiteral("replayTimeLabel"));
+    m_timeLabel->setMinimumWidth(130);
+
+    auto* transport = new QHBoxLayout;
+    transport->addWidget(m_playButton);
+    transport->addWidget(m_speedLabel);
+    transport->addWidget(m_speedCombo);
+    transport->addWidget(m_slider, 1);
+    transport->addWidget(m_timeLabel);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addWidget(splitter, 1);
+    layout->addLayout(transport);
+
+    m_playTimer.setInterval(kPlayIntervalMs);
+    connect(&m_playTimer, &QTimer::timeout, this, &ReplayPage::advance);
+    m_progressTimer.setInterval(100);
+    connect(&m_progressTimer, &QTimer::timeout, this,
+            [this] { m_progress->setValue(m_loadProgressPercent->load()); });
+
+    connect(&m_context, &WorkstationContext::replayRequested, this, [this](qint64 id) {
+        m_context.requestPage(WorkstationPage::Replay);
+        openSession(id);
+    });
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this,
+            &ReplayPage::reloadSessionList);
+    connect(&m_context, &WorkstationContext::sessionsChanged, this, &ReplayPage::reloadSessionList);
+
+    retranslate();
+    reloadSessionList();
+    updateTimeLabel();
+}
+
+ReplayPage::~ReplayPage() {
+    abandonLoad();
+}
+
+void ReplayPage::retranslate() {
+    m_openButton->setText(tr("Open"));
+    m_openButton->setToolTip(tr("Play the chosen session back through the pipeline"));
+    m_sessionCombo->setToolTip(tr("The sessions of the current patient, newest first"));
+    m_simulatedBadge->setText(tr("SIMULATED DATA"));
+    m_simulatedBadge->setToolTip(
+        tr("This session was recorded from the simulated sensor suit, not from a patient"));
+    m_channelsTitle->setText(tr("Angles shown"));
+    m_markersTitle->setText(tr("Markers (click to jump)"));
+    m_markerList->setToolTip(tr("Markers set while recording; click one to go to its time"));
+    m_playButton->setText(isPlaying() ? tr("Pause") : tr("Play"));
+    m_playButton->setToolTip(tr("Play or pause the replay (Space)"));
+    m_speedLabel->setText(tr("Speed"));
+    m_speedCombo->setToolTip(tr("Replay speed relative to the recorded pace"));
+    for (int i = 0; i < m_speedCombo->count(); ++i) {
+        m_speedCombo->setItemText(i, tr("%1x").arg(m_speedCombo->itemData(i).toDouble()));
+    }
+    m_slider->setToolTip(tr("Drag to move through the session"));
+    if (!m_timeline) {
+        m_titleLabel->setText(tr("Choose a session of the current patient and press Open."));
+    }
+    fillMarkers();
+    updateTimeLabel();
+}
+
+void ReplayPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void ReplayPage::reloadSessionList() {
+    const QVariant previous = m_sessionCombo->currentData();
+    m_sessionCombo->clear();
+    const auto patientId = m_context.currentPatientId();
+    if (!patientId) {
+        m_openButton->setEnabled(false);
+        return;
+    }
+    auto sessions = m_context.database().sessionsOfPatient(*patientId);
+    if (!sessions) {
+        m_context.showError(QString::fromStdString(sessions.error().message));
+        m_openButton->setEnabled(false);
+        return;
+    }
+    for (const auto& s : *sessions) {
+        m_sessionCombo->addItem(
+            tr("%1, %2 s%3")
+                .arg(s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                .arg(s.durationS, 0, 'f', 0)
+                .arg(s.simulated ? tr(" (simulated)") : QString()),
+            QVariant::fromValue<qlonglong>(s.id));
+    }
+    const int again = m_sessionCombo->findData(previous);
+    if (again >= 0) {
+        m_sessionCombo->setCurrentIndex(again);
+    }
+    m_openButton->setEnabled(m_sessionCombo->count() > 0);
+}
+
+void ReplayPage::abandonLoad() {
+    if (m_loadThread == nullptr) {
+        return;
+    }
+    m_cancelLoad->store(true);
+    m_loadThread->wait();
+    delete m_loadThread;
+    m_loadThread = nullptr;
+    m_progressTimer.stop();
+    m_progress->hide();
+}
+
+void ReplayPage::openSession(std::int64_t sessionId) {
+    pause();
+    abandonLoad();
+    // The database belongs to this thread: read here (a few milliseconds per minute of
+    // recording), compute on the worker.
+    auto input = session::readStoredSession(m_context.database(), sessionId);
+    if (!input) {
+        const QString message = QString::fromStdString(input.error().message);
+        m_context.showError(message);
+        Q_EMIT loadFailed(message);
+        return;
+    }
+    if (const int row = m_sessionCombo->findData(QVariant::fromValue<qlonglong>(sessionId));
+        row >= 0) {
+        const QSignalBlocker block(m_sessionCombo);
+        m_sessionCombo->setCurrentIndex(row);
+    }
+    m_cancelLoad = std::make_shared<std::atomic<bool>>(false);
+    m_loadProgressPercent->store(0);
+    auto cancel = m_cancelLoad;
+    auto progress = m_loadProgressPercent;
+    input->options.progress = [cancel, progress](double share) {
+        progress->store(static_cast<int>(std::lround(100.0 * share)));
+        return !cancel->load();
+    };
+    const std::uint64_t generation = ++m_loadGeneration;
+    QPointer<ReplayPage> self(this);
+    m_loadThread =
+        QThread::create([self, generation, sessionId, cancel, input = std::move(*input)]() mutable {
+            auto result = session::playStoredSession(input);
+            if (cancel->load()) {
+                return;
+            }
+            std::shared_ptr<session::SessionTimeline> timeline;
+            QString error;
+            if (result) {
+                timeline = std::make_shared<session::SessionTimeline>(std::move(*result));
+            } else {
+                error = QString::fromStdString(result.error().message);
+            }
+            // Back on the page's thread; the page waits for this thread before it goes away, so
+            // `self` is alive while the call is queued, and QPointer covers the rest.
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, generation, sessionId, timeline, error] {
+                    if (self && self->m_loadGeneration == generation) {
+                        self->onLoaded(sessionId, timeline, error);
+                    }
+                },
+                Qt::QueuedConnection);
+        });
+    m_progress->setValue(0);
+    m_progress->show();
+    m_progressTimer.start();
+    m_titleLabel->setText(tr("Computing session %1 ...").arg(sessionId));
+    m_loadThread->start();
+}
+
+void ReplayPage::onLoaded(std::int64_t sessionId,
+                          std::shared_ptr<session::SessionTimeline> timeline, QString error) {
+    if (m_loadThread != nullptr) {
+        m_loadThread->wait();
+        delete m_loadThread;
+        m_loadThread = nullptr;
+    }
+    m_progressTimer.stop();
+    m_progress->hide();
+    if (!timeline) {
+        m_titleLabel->setText(tr("Session %1 could not be replayed.").arg(sessionId));
+        m_context.showError(error);
+        Q_EMIT loadFailed(error);
+        return;
+    }
+    m_timeline = std::move(timeline);
+    m_titleLabel->setText(tr("Session %1: %2 s, %3 nodes, subject %4 m")
+                              .arg(sessionId)
+                              .arg(m_timeline->durationS(), 0, 'f', 1)
+                              .arg(m_timeline->nodes.size())
+                              .arg(m_timeline->subjectHeightM, 0, 'f', 2));
+    m_simulatedBadge->setVisible(m_timeline->simulated);
+    const auto widest = widestChannels(*m_timeline, kDefaultChannelCount);
+    if (!widest.empty()) {
+        m_channelPicker->setCheckedChannels(widest);
+    }
+    fillMarkers();
+    {
+        const QSignalBlocker block(m_slider);
+        m_slider->setRange(0, static_cast<int>(std::lround(durationS() * kSliderStepsPerS)));
+        m_slider->setValue(0);
+    }
+    m_positionS = -1.0; // force the first update
+    setPositionS(0.0);
+    Q_EMIT sessionLoaded(sessionId);
+}
+
+double ReplayPage::durationS() const {
+    return m_timeline ? m_timeline->durationS() : 0.0;
+}
+
+QString ReplayPage::markerText(const storage::Marker& marker) const {
+    QString label = marker.label;
+    if (label == QLatin1String(session::SessionController::kPauseMarkerLabel)) {
+        label = tr("Recording paused");
+    } else if (label == QLatin1String(session::SessionController::kResumeMarkerLabel)) {
+        label = tr("Recording resumed");
+    }
+    const double at = m_timeline ? marker.timeS - m_timeline->startS() : marker.timeS;
+    return tr("%1  %2").arg(clockText(at), label);
+}
+
+void ReplayPage::fillMarkers() {
+    m_markerList->clear();
+    if (!m_timeline) {
+        return;
+    }
+    for (const auto& marker : m_timeline->markers) {
+        m_markerList->addItem(markerText(marker));
+    }
+}
+
+void ReplayPage::jumpToMarker(int row) {
+    if (!m_timeline || row < 0 || row >= static_cast<int>(m_timeline->markers.size())) {
+        return;
+    }
+    setPositionS(m_timeline->markers[static_cast<std::size_t>(row)].timeS - m_timeline->startS());
+}
+
+void ReplayPage::setPositionS(double positionS) {
+    if (!m_timeline || m_timeline->empty()) {
+        return;
+    }
+    const double clamped = std::clamp(positionS, 0.0, durationS());
+    if (clamped == m_positionS) {
+        return;
+    }
+    m_positionS = clamped;
+    {
+        const QSignalBlocker block(m_slider);
+        m_slider->setValue(static_cast<int>(std::lround(m_positionS * kSliderStepsPerS)));
+    }
+    showFrame();
+    updateChartWindow();
+    updateTimeLabel();
+    Q_EMIT positionChanged(m_positionS);
+}
+
+void ReplayPage::showFrame() {
+    const session::PlaybackFrame* frame = m_timeline->frameAt(m_timeline->startS() + m_positionS);
+    if (frame == nullptr) {
+        return;
+    }
+    m_skeletonView->setSkeleton(frame->points);
+    m_displayedFrameTimeS = frame->timeS;
+}
+
+void ReplayPage::updateChartWindow() {
+    if (!m_timeline || m_timeline->empty()) {
+        return;
+    }
+    // A window of kChartWindowS around the cursor, the cursor in its middle where possible.
+    const double duration = durationS();
+    double fromS = std::max(0.0, m_positionS - 0.5 * kChartWindowS);
+    double toS = fromS + kChartWindowS;
+    if (toS > duration) {
+        toS = std::max(duration, kChartWindowS);
+        fromS = std::max(0.0, toS - kChartWindowS);
+    }
+    const double t0 = m_timeline->startS();
+    const std::size_t first = m_timeline->frameIndexAt(t0 + fromS).value_or(0);
+    const std::size_t last = m_timeline->frameIndexAt(t0 + toS).value_or(0);
+    std::vector<session::AngleSample> samples;
+    samples.reserve(last - first + 1);
+    for (std::size_t i = first; i <= last && i < m_timeline->frames.size(); ++i) {
+        const auto& frame = m_timeline->frames[i];
+        samples.push_back({frame.timeS - t0, frame.anglesRad});
+    }
+    m_angleChart->showSamples(samples, fromS, toS);
+    // The cursor sits at the time of the frame the skeleton shows, so the two always agree.
+    m_angleChart->setCursorTimeS(m_displayedFrameTimeS ? *m_displayedFrameTimeS - t0 : m_positionS);
+}
+
+void ReplayPage::updateTimeLabel() {
+    m_timeLabel->setText(tr("%1 / %2").arg(clockText(m_positionS), clockText(durationS())));
+}
+
+void ReplayPage::play() {
+    if (!m_timeline || m_timeline->empty()) {
+        m_playButton->setChecked(false);
+        return;
+    }
+    if (m_positionS >= durationS()) {
+        setPositionS(0.0);
+    }
+    m_playClock.start();
+    m_playTimer.start();
+    m_playButton->setChecked(true);
+    m_playButton->setText(tr("Pause"));
+}
+
+void ReplayPage::pause() {
+    m_playTimer.stop();
+    m_playButton->setChecked(false);
+    m_playButton->setText(tr("Play"));
+}
+
+void ReplayPage::setSpeed(double factor) {
+    m_speed = std::clamp(factor, kMinSpeed, kMaxSpeed);
+    // The combo shows the nearest offered speed.
+    int best = 0;
+    for (int i = 0; i < m_speedCombo->count(); ++i) {
+        if (std::abs(m_speedCombo->itemData(i).toDouble() - m_speed) <
+            std::abs(m_speedCombo->itemData(best).toDouble() - m_speed)) {
+            best = i;
+        }
+    }
+    const QSignalBlocker block(m_speedCombo);
+    m_speedCombo->setCurrentIndex(best);
+}
+
+void ReplayPage::advance() {
+    // Wall time since the last step, times the speed: the replay keeps the recorded pace however
+    // long a frame takes to draw.
+    const double elapsedS = static_cast<double>(m_playClock.restart()) / 1000.0;
+    const double next = m_positionS + elapsedS * m_speed;
+    setPositionS(next);
+    if (next >= durationS()) {
+        pause();
+    }
+}
+
+} // namespace rehab::ui
