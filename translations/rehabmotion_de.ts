@@ -1667,6 +1667,10 @@
         <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
         <translation>Was die nächste Aufnahme ist: Ausgangsbefund, vor der Behandlung, nach der Behandlung oder Verlaufskontrolle</translation>
     </message>
+    <message>
+        <source>%1 rad</source>
+        <translation>%1 rad</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2806,10 +2810,6 @@
         <translation>Geburtsdatum nicht erfasst</translation>
     </message>
     <message>
-        <source>height %1 m</source>
-        <translation>Größe %1 m</translation>
-    </message>
-    <message>
         <source>weight %1 kg</source>
         <translation>Gewicht %1 kg</translation>
     </message>
@@ -2900,6 +2900,14 @@
     <message>
         <source>Select two sessions to compare (Ctrl+click).</source>
         <translation>Wählen Sie zwei Sitzungen zum Vergleichen (Strg+Klick).</translation>
+    </message>
+    <message>
+        <source>height %1 ft %2 in</source>
+        <translation>Größe %1 ft %2 in</translation>
+    </message>
+    <message>
+        <source>height %1 cm</source>
+        <translation>Größe %1 cm</translation>
     </message>
 </context>
 <context>
@@ -3388,6 +3396,14 @@
     <message>
         <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
         <translation>Das Logo %1 ist kein lesbares Bild. Wählen Sie eine PNG-, JPEG- oder SVG-Datei, oder lassen Sie das Feld leer.</translation>
+    </message>
+    <message>
+        <source>The unit of the live angle readout on the Capture page; curves, tables and reports stay in degrees, as Table 1 gives them.</source>
+        <translation>Die Einheit der Live-Winkelanzeige auf der Seite „Erfassung“; Kurven, Tabellen und Berichte bleiben in Grad, wie Tabelle 1 sie angibt.</translation>
+    </message>
+    <message>
+        <source>How a patient&apos;s height is shown on the Patients page; it is entered in centimetres.</source>
+        <translation>Wie die Körpergröße auf der Seite „Patienten“ angezeigt wird; eingegeben wird sie in Zentimetern.</translation>
     </message>
 </context>
 <context>

@@ -1667,6 +1667,10 @@
         <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 rad</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2806,10 +2810,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>height %1 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>weight %1 kg</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2899,6 +2899,14 @@
     </message>
     <message>
         <source>Select two sessions to compare (Ctrl+click).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height %1 ft %2 in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height %1 cm</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3387,6 +3395,14 @@
     </message>
     <message>
         <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The unit of the live angle readout on the Capture page; curves, tables and reports stay in degrees, as Table 1 gives them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How a patient&apos;s height is shown on the Patients page; it is entered in centimetres.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

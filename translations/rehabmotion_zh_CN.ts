@@ -1662,6 +1662,10 @@
         <source>What the next recording is: baseline, before treatment, after treatment or follow-up</source>
         <translation>下一次录制的类型：基线、治疗前、治疗后或随访</translation>
     </message>
+    <message>
+        <source>%1 rad</source>
+        <translation>%1 rad</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2801,10 +2805,6 @@
         <translation>出生日期未记录</translation>
     </message>
     <message>
-        <source>height %1 m</source>
-        <translation>身高 %1 米</translation>
-    </message>
-    <message>
         <source>weight %1 kg</source>
         <translation>体重 %1 千克</translation>
     </message>
@@ -2895,6 +2895,14 @@
     <message>
         <source>Select two sessions to compare (Ctrl+click).</source>
         <translation>请选择两次评估进行对比（Ctrl+单击）。</translation>
+    </message>
+    <message>
+        <source>height %1 ft %2 in</source>
+        <translation>身高 %1 英尺 %2 英寸</translation>
+    </message>
+    <message>
+        <source>height %1 cm</source>
+        <translation>身高 %1 厘米</translation>
     </message>
 </context>
 <context>
@@ -3380,6 +3388,14 @@
     <message>
         <source>The logo %1 is not an image that can be read. Choose a PNG, JPEG or SVG file, or leave the field empty.</source>
         <translation>标志 %1 不是可读取的图像。请选择 PNG、JPEG 或 SVG 文件，或将此栏留空。</translation>
+    </message>
+    <message>
+        <source>The unit of the live angle readout on the Capture page; curves, tables and reports stay in degrees, as Table 1 gives them.</source>
+        <translation>“采集”页面实时角度读数的单位；曲线、表格和报告仍使用度，与表 1 一致。</translation>
+    </message>
+    <message>
+        <source>How a patient&apos;s height is shown on the Patients page; it is entered in centimetres.</source>
+        <translation>“患者”页面上患者身高的显示方式；身高以厘米输入。</translation>
     </message>
 </context>
 <context>

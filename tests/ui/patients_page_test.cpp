@@ -170,7 +170,7 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     ASSERT_EQ(m_page->patientList()->count(), 1);
     EXPECT_EQ(m_page->patientList()->currentRow(), 0);
     EXPECT_TRUE(m_page->patientHeader()->text().contains(QStringLiteral("Ada Example")));
-    EXPECT_TRUE(m_page->patientDetails()->text().contains(QStringLiteral("1.68 m")));
+    EXPECT_TRUE(m_page->patientDetails()->text().contains(QStringLiteral("168 cm")));
 
     // A second patient with the same clinic ID: the message is again next to the clinic ID.
     QTest::mouseClick(m_page->newButton(), Qt::LeftButton);

@@ -207,10 +207,12 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     EXPECT_EQ(loaded.takeFirst().at(0).toLongLong(), preId);
     EXPECT_EQ(m_window->pages()->currentWidget(), replay);
     // The stored frames span at least the 10 s of session time recorded (on the samples' clock;
-    // the session's durationS counts wall time, a quarter of it at 4x), less one 10 ms frame.
+    // the session's durationS counts wall time, a quarter of it at 4x), less two 10 ms frames:
+    // the last frame is at the instant every node has reached, up to one period before the
+    // newest sample, and the nodes' first samples differ by up to one period.
     // Stop follows the wait by a few event-loop turns: up to 0.5 s of wall time on a loaded
     // machine is 2 s of samples at 4x, hence the upper bound.
-    EXPECT_GE(replay->durationS(), 9.99);
+    EXPECT_GE(replay->durationS(), 9.98);
     EXPECT_LT(replay->durationS(), 12.0);
     replay->setPositionS(5.0);
     EXPECT_NEAR(replay->positionS(), 5.0, 1e-6);

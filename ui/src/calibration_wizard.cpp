@@ -381,6 +381,10 @@ void CalibrationWizard::askSimulatedPatient(const Step& step) {
     if (suit == nullptr) {
         return;
     }
+    m_awaitingActivity = true;
+    m_activityStartS.reset();
+    connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
+            &CalibrationWizard::onSimulatedActivityStarted, Qt::UniqueConnection);
     switch (step.kind) {
     case StepKind::Magnetometer:
         suit->setActivity(acquisition::SimulatedActivity::doing(
@@ -396,6 +400,12 @@ void CalibrationWizard::askSimulatedPatient(const Step& step) {
     }
 }
 
+void CalibrationWizard::onSimulatedActivityStarted(double startS) {
+    if (m_awaitingActivity) {
+        m_activityStartS = startS;
+    }
+}
+
 void CalibrationWizard::startStep() {
     if (m_state == StepState::Running || m_state == StepState::Finished) {
         return;
@@ -403,6 +413,8 @@ void CalibrationWizard::startStep() {
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
     m_samples.clear();
     m_stepStartS.reset();
+    m_awaitingActivity = false;
+    m_activityStartS.reset();
     m_lastProgress = 0.0;
     if (step.kind == StepKind::Magnetometer) {
         for (auto& node : m_mag) {
@@ -428,9 +440,13 @@ void CalibrationWizard::addSamples(const acquisition::SampleBatch& batch) {
     if (m_state != StepState::Running || batch.empty()) {
         return;
     }
+    if (m_awaitingActivity && !m_activityStartS) {
+        return; // the simulated patient has not started the step yet
+    }
     if (!m_stepStartS) {
-        // The step's clock starts with the first samples after Start.
-        m_stepStartS = batch.front().sample.timeS;
+        // The step's clock starts with the first samples after Start (with the simulated suit,
+        // when its patient starts the step).
+        m_stepStartS = m_activityStartS ? *m_activityStartS : batch.front().sample.timeS;
     }
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
     const double fromS = *m_stepStartS + kLeadInS;

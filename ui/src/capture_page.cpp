@@ -410,10 +410,13 @@ void CapturePage::refreshDisplay() {
         ++m_displayedFrames;
         const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
         const double valueRad = frame->anglesRad[motion::index(channel)];
+        // The readout follows the unit chosen in the settings; curves, tables and reports stay
+        // in degrees, the clinical convention of Table 1.
         m_angleValueLabel->setText(
-            std::isfinite(valueRad)
-                ? QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1)
-                : tr("not measured"));
+            !std::isfinite(valueRad) ? tr("not measured")
+            : m_context.angleUnit() == session::AngleUnit::Radians
+                ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
+                : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
         m_rangeBars->setValues(frame->anglesRad);
         if (m_displayedFrames % kNodeStatusEveryTicks == 0) {
             refreshNodeStatus();

@@ -21,6 +21,7 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <cmath>
 #include <algorithm>
 #include <iterator>
 
@@ -340,7 +341,13 @@ void PatientsPage::showCurrentPatient() {
                       ? tr("born %1").arg(patient->dateOfBirth.toString(Qt::ISODate))
                       : tr("date of birth not recorded"));
         facts << sexLabel(patient->sex);
-        facts << tr("height %1 m").arg(patient->heightM, 0, 'f', 2);
+        if (m_context.heightUnit() == session::HeightUnit::FeetInches) {
+            // 1 in = 2.54 cm exactly.
+            const int totalInches = static_cast<int>(std::lround(patient->heightM / 0.0254));
+            facts << tr("height %1 ft %2 in").arg(totalInches / 12).arg(totalInches % 12);
+        } else {
+            facts << tr("height %1 cm").arg(patient->heightM * 100.0, 0, 'f', 0);
+        }
         facts << (patient->weightKg ? tr("weight %1 kg").arg(*patient->weightKg, 0, 'f', 1)
                                     : tr("weight not recorded"));
         facts << sideLabel(patient->affectedSide);

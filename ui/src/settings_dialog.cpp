@@ -272,7 +272,11 @@ void SettingsDialog::retranslate() {
     m_angleUnitLabel->setText(tr("&Angles in:"));
     m_angleUnit->setItemText(0, tr("Degrees"));
     m_angleUnit->setItemText(1, tr("Radians (research)"));
+    m_angleUnit->setToolTip(tr("The unit of the live angle readout on the Capture page; curves, "
+                               "tables and reports stay in degrees, as Table 1 gives them."));
     m_heightUnitLabel->setText(tr("&Height in:"));
+    m_heightUnit->setToolTip(tr("How a patient's height is shown on the Patients page; it is "
+                                "entered in centimetres."));
     m_heightUnit->setItemText(0, tr("Centimetres"));
     m_heightUnit->setItemText(1, tr("Feet and inches"));
     m_sampleRateLabel->setText(tr("Default &sampling rate:"));

@@ -83,6 +83,7 @@ protected:
 
 private:
     void addSamples(const rehab::acquisition::SampleBatch& batch);
+    void onSimulatedActivityStarted(double startS);
     void tick();
     void finishStep();
     void passStep(const QString& result);
@@ -109,6 +110,10 @@ private:
     std::vector<MagNode> m_mag;
     std::vector<motion::NodeSample> m_samples;
     std::optional<double> m_stepStartS;
+    /// With the simulated suit: the step's samples start when the simulated patient starts the
+    /// step, not with samples still on their way from the activity before.
+    bool m_awaitingActivity = false;
+    std::optional<double> m_activityStartS;
     double m_latestS = 0.0;
     double m_lastProgress = 0.0;
     std::vector<session::NodeMountingEntry> m_applied;
