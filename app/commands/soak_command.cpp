@@ -457,7 +457,14 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
         const double baseline = rssMiB[warm];
         const double maxAfter = *std::max_element(rssMiB.begin() + static_cast<std::ptrdiff_t>(warm),
                                                   rssMiB.end());
+#if defined(__SANITIZE_ADDRESS__)
+        // AddressSanitizer keeps freed memory in quarantine (256 MiB by default) to catch uses
+        // after free, so the resident set grows by design; leaks are LeakSanitizer's check here
+        // (scripts/sanitize), and the flat-memory check counts only in a normal build.
+        const double allowed = std::max(16.0, 0.1 * baseline) + 300.0;
+#else
         const double allowed = std::max(16.0, 0.1 * baseline);
+#endif
         checks.push_back(
             {QStringLiteral("memory stayed flat"), maxAfter - baseline <= allowed,
              QStringLiteral("RSS first %1 MiB, after warm-up %2, last %3, max %4 MiB (%5 samples; "

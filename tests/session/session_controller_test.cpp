@@ -100,7 +100,8 @@ TEST(SessionController, HandsStoredCalibrationsToTheMatchingNodes) {
     // Queued to the pipeline thread: it arrives shortly.
     ASSERT_TRUE(QTest::qWaitFor(
         [&] {
-            const auto* c = findKey(controller.currentCalibrations(), stored.nodeKey);
+            const auto current = controller.currentCalibrations(); // findKey points into it
+            const auto* c = findKey(current, stored.nodeKey);
             return c != nullptr && c->calibratedAtUnixMs == 1234;
         },
         5000));
@@ -120,7 +121,8 @@ TEST(SessionController, HandsStoredCalibrationsToTheMatchingNodes) {
     controller.setMagCalibration(nodes[0].nodeId, mag);
     ASSERT_TRUE(QTest::qWaitFor(
         [&] {
-            const auto* c = findKey(controller.currentCalibrations(), firstKey.toStdString());
+            const auto current = controller.currentCalibrations(); // findKey points into it
+            const auto* c = findKey(current, firstKey.toStdString());
             return c != nullptr && c->mag.fitted;
         },
         5000));
@@ -128,10 +130,13 @@ TEST(SessionController, HandsStoredCalibrationsToTheMatchingNodes) {
     // A reconfiguration (new filter) keeps the stored calibrations.
     EXPECT_TRUE(controller.setOrientationFilter(motion::FilterKind::Complementary, true));
     EXPECT_EQ(controller.orientationFilterKind(), motion::FilterKind::Complementary);
-    const auto* kept = findKey(controller.currentCalibrations(), stored.nodeKey);
+    const auto afterReconfigure = controller.currentCalibrations(); // findKey points into it
+    const auto* kept = findKey(afterReconfigure, stored.nodeKey);
     ASSERT_NE(kept, nullptr);
     EXPECT_EQ(kept->calibratedAtUnixMs, 1234);
-    EXPECT_TRUE(findKey(controller.currentCalibrations(), firstKey.toStdString())->mag.fitted);
+    const auto* first = findKey(afterReconfigure, firstKey.toStdString());
+    ASSERT_NE(first, nullptr);
+    EXPECT_TRUE(first->mag.fitted);
 }
 
 TEST(SessionController, PublishesTheTrackedGyroBiasWhileStreaming) {
