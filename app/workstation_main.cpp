@@ -12,6 +12,7 @@
 #include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
+#include "rehab/ui/skeleton_view.h"
 #include "rehab/ui/workstation_context.h"
 #include "rehab_version.h"
 
@@ -156,6 +157,7 @@ storedCalibrations(rehab::storage::Database& database,
 } // namespace
 
 int main(int argc, char* argv[]) {
+    rehab::ui::keepLargeBuffersInHeap();
     if (!displayAvailable()) {
         std::fputs(
             "rehabmotion: no display found (DISPLAY and WAYLAND_DISPLAY are not set).\n"

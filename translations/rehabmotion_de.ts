@@ -1671,6 +1671,14 @@
         <source>%1 rad</source>
         <translation>%1 rad</translation>
     </message>
+    <message>
+        <source>Simulated patient reaches:</source>
+        <translation>Simulierter Patient erreicht:</translation>
+    </message>
+    <message>
+        <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
+        <translation>Wie viel vom vollen Bewegungsumfang jeder Übung der simulierte Patient durchläuft (nur simulierter Sensoranzug). Nehmen Sie vor der Behandlung mit einem niedrigeren und danach mit einem höheren Wert auf, um im Vergleich eine Verbesserung zu sehen.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -1867,10 +1875,6 @@
         <translation>Minimum verschoben um %1°, Maximum um %2°.</translation>
     </message>
     <message>
-        <source>No range before, so no relative change.</source>
-        <translation>Vorher kein Umfang, daher keine relative Änderung.</translation>
-    </message>
-    <message>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -1917,6 +1921,10 @@
     <message>
         <source>Session date</source>
         <translation>Datum der Sitzung</translation>
+    </message>
+    <message>
+        <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
+        <translation>Der Bereich vorher war kleiner als %1°: ein Prozentwert davon würde vor allem Messrauschen messen. Die Änderung in Grad wird angezeigt.</translation>
     </message>
 </context>
 <context>

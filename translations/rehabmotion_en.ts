@@ -1671,6 +1671,14 @@
         <source>%1 rad</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Simulated patient reaches:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -1867,10 +1875,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>No range before, so no relative change.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 %</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1916,6 +1920,10 @@
     </message>
     <message>
         <source>Session date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1666,6 +1666,14 @@
         <source>%1 rad</source>
         <translation>%1 rad</translation>
     </message>
+    <message>
+        <source>Simulated patient reaches:</source>
+        <translation>模拟患者可达到：</translation>
+    </message>
+    <message>
+        <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
+        <translation>模拟患者在每个练习的完整活动范围中能达到的比例（仅限模拟套装）。治疗前以较低的值录制，治疗后以较高的值录制，即可在对比中看到改善。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -1862,10 +1870,6 @@
         <translation>最小值变化 %1°，最大值变化 %2°。</translation>
     </message>
     <message>
-        <source>No range before, so no relative change.</source>
-        <translation>治疗前没有活动范围，因此无法计算相对变化。</translation>
-    </message>
-    <message>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -1912,6 +1916,10 @@
     <message>
         <source>Session date</source>
         <translation>评估日期</translation>
+    </message>
+    <message>
+        <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
+        <translation>之前的活动范围小于 %1°：其百分比主要反映的是测量噪声。此处显示以度为单位的变化。</translation>
     </message>
 </context>
 <context>

@@ -43,6 +43,8 @@ QString simulateUsage() {
                "  --rate-hz R              sampling rate (default 100)\n"
                "  --heading-deg H          direction the subject faces, from north (default 30)\n"
                "  --seed N                 random seed (default 1)\n"
+               "  --reach F                the share of the exercise's full amplitude the simulated\n"
+               "                           patient reaches, above 0 and at most 1 (default 1)\n"
                "  --no-noise               exact readings (no noise, no bias)\n"
                "  -h, --help               show this help\n")
         .arg(exercises);
@@ -132,6 +134,12 @@ int simulateCommand(const QStringList& arguments, QTextStream& out, QTextStream&
                 return 2;
             }
             params.simulator.headingRad = motion::degToRad(number);
+        } else if (a == QStringLiteral("--reach")) {
+            if (!parseNumber(v, number) || !(number > 0.0 && number <= 1.0)) {
+                err << "simulate: --reach needs a share above 0 and at most 1 (e.g. 0.7)\n";
+                return 2;
+            }
+            params.simulator.reach = number;
         } else if (a == QStringLiteral("--seed")) {
             bool ok = false;
             params.simulator.seed = v.toULongLong(&ok);

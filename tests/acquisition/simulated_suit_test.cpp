@@ -205,6 +205,37 @@ TEST(SimulatedSuitEngine, AnIdealRadioGivesTheSimulatorsReadingsToTheQuantisatio
     }
 }
 
+TEST(SimulatedSuitEngine, APatientWithHalfTheReachTurnsTheForearmAtHalfTheSpeed) {
+    // The elbow flexion exercise turns only the forearm, about one axis; at half the amplitude
+    // and the same timing its angular velocity is half at every instant. Compared over one whole
+    // repetition cycle (8 s); 1 % covers the gyroscope's quantisation at these rates.
+    SimulatedSuitConfig config;
+    config.segments = {Segment::ForearmR};
+    config.noise = false;
+    config.simulator.exercise = rehab::motion::Exercise::ElbowFlexion;
+    const auto peakGyro = [](rehab::acquisition::SimulatedSuitEngine& engine) {
+        SampleBatch batch;
+        engine.advanceTo(8.0, batch);
+        double peak = 0.0;
+        for (const auto& s : batch) {
+            peak = std::max(peak, s.sample.gyrRadPerS.norm());
+        }
+        return peak;
+    };
+    // Both restarted by setReach(), so both ramp into the exercise the same way.
+    rehab::acquisition::SimulatedSuitEngine full(config);
+    full.setReach(1.0);
+    rehab::acquisition::SimulatedSuitEngine half(config);
+    half.setReach(0.5);
+    const double fullPeak = peakGyro(full);
+    ASSERT_GT(fullPeak, 1.0); // rad/s: the exercise moves
+    EXPECT_NEAR(peakGyro(half) / fullPeak, 0.5, 0.01);
+    // Out of range: clamped, not refused.
+    rehab::acquisition::SimulatedSuitEngine none(config);
+    none.setReach(0.0);
+    EXPECT_NEAR(peakGyro(none) / fullPeak, 0.05, 0.01);
+}
+
 TEST(SimulatedSuit, PublishesNodeStatusForTheUi) {
     SimulatedSuit suit(twoNodeArm(20.0));
     QSignalSpy statusChanged(&suit, &SimulatedSuit::nodeStatusChanged);

@@ -164,6 +164,14 @@ TEST(SimulateCommand, RefusesBadOptions) {
                 QStringLiteral("--output"), QStringLiteral("x.csv"),
                 QStringLiteral("--mag-disturbance"), QStringLiteral("forearm_r,30,20")});
     EXPECT_EQ(disturbance.exitCode, 2);
+    for (const char* reach : {"0", "1.2", "most"}) {
+        const Outcome bad =
+            runCli({QStringLiteral("simulate"), QStringLiteral("--exercise"),
+                    QStringLiteral("squat"), QStringLiteral("--output"), QStringLiteral("x.csv"),
+                    QStringLiteral("--reach"), QString::fromLatin1(reach)});
+        EXPECT_EQ(bad.exitCode, 2) << reach;
+        EXPECT_TRUE(bad.err.contains(QStringLiteral("--reach needs a share"))) << reach;
+    }
     const Outcome help = runCli({QStringLiteral("simulate"), QStringLiteral("--help")});
     EXPECT_EQ(help.exitCode, 0);
     EXPECT_TRUE(help.out.contains(QStringLiteral("turning_kicking")));

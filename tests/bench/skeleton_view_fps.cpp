@@ -54,6 +54,7 @@ bool waitFor(Qt3DRender::QRenderCaptureReply* reply, int timeoutMs) {
 } // namespace
 
 int main(int argc, char** argv) {
+    ui::keepLargeBuffersInHeap(); // as the workstation does
     QApplication app(argc, argv);
     QCommandLineParser parser;
     parser.addHelpOption();

@@ -129,6 +129,26 @@ TEST(MotionSimulator, ExercisesReachTheirAngles) {
     EXPECT_NEAR(travelled.x(), 0.0, 1e-9);
 }
 
+TEST(MotionSimulator, APatientWithLessReachMovesThroughAShareOfTheRange) {
+    const double tol = 1e-9; // the pose is built from these angles: rounding only
+    SimulatorParams params = paramsFor(Exercise::ElbowFlexion);
+    params.reach = 0.6;
+    const MotionSimulator limited(params);
+    EXPECT_NEAR(hinge(limited, AngleChannel::ElbowRFlexion, 2.0), degToRad(0.6 * 120.0), tol);
+    EXPECT_NEAR(hinge(limited, AngleChannel::ElbowRFlexion, 0.0), 0.0, tol);
+    // The calibration movements keep their amplitude: they are the clinician's instructions.
+    params.calibration.enabled = true;
+    params.calibration.functionalSegments = {Segment::ForearmR};
+    const MotionSimulator calibrated(params);
+    SimulatorParams full = params;
+    full.reach = 1.0;
+    const MotionSimulator fullReach(full);
+    const double inFunctionalPhaseS = params.calibration.functionalStartS + 1.0;
+    EXPECT_GT(hinge(fullReach, AngleChannel::ElbowRFlexion, inFunctionalPhaseS), degToRad(10.0));
+    EXPECT_NEAR(hinge(calibrated, AngleChannel::ElbowRFlexion, inFunctionalPhaseS),
+                hinge(fullReach, AngleChannel::ElbowRFlexion, inFunctionalPhaseS), tol);
+}
+
 TEST(MotionSimulator, CircuitPassesThroughNeutralBetweenExercises) {
     const MotionSimulator sim(paramsFor(Exercise::Circuit));
     const Pose neutral = Pose::neutral();

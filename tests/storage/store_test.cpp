@@ -544,6 +544,25 @@ TEST_P(StoreTest, SearchFindsPatientsByWordPrefixesOfEveryTextField) {
     EXPECT_TRUE(ids(u"maria"_s).empty());
 }
 
+TEST_P(StoreTest, AJointThatBarelyMovedGetsNoPercentageChange) {
+    // 0.1 deg of range before and 0.13 after is measurement noise; "+30 %" would mislead. The
+    // threshold is motion::kMinRangeForRelativeChangeDeg (5 deg); just above it, a percentage.
+    const std::int64_t patientId = addPatient(u"P-6"_s);
+    auto before = m_db->addSession(session(patientId, at(1), 2.6));   // range 0.1 deg
+    auto after = m_db->addSession(session(patientId, at(2), 2.63));   // range 0.13 deg
+    auto wider = m_db->addSession(session(patientId, at(3), 7.6));    // range 5.1 deg
+    ASSERT_TRUE(before && after && wider);
+    auto noise = m_db->compareSessions(*before, *after);
+    ASSERT_TRUE(noise.has_value()) << noise.error().message;
+    ASSERT_EQ(noise->angles.size(), 1U);
+    EXPECT_NEAR(noise->angles.front().rangeChangeDeg, 0.03, kDoubleRoundTripDeg);
+    EXPECT_FALSE(noise->angles.front().rangeChangePercent.has_value());
+    auto measured = m_db->compareSessions(*wider, *after);
+    ASSERT_TRUE(measured.has_value()) << measured.error().message;
+    ASSERT_TRUE(measured->angles.front().rangeChangePercent.has_value());
+    EXPECT_NEAR(*measured->angles.front().rangeChangePercent, 100.0 * (0.13 - 5.1) / 5.1, 1e-6);
+}
+
 TEST_P(StoreTest, ComparesTwoSessionsAndDrawsTheTrendOfOneAngle) {
     const std::int64_t patientId = addPatient(u"P-5"_s);
     auto before = m_db->addSession(session(patientId, at(1), 90.0));

@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -108,6 +109,18 @@ TEST_F(CapturePageTest, DrawsSeveralCurvesTheRangeBarsAndTheNodeStatus) {
     // Before recording, pause and marker do nothing and say so by being disabled.
     EXPECT_FALSE(m_page->pauseAction()->isEnabled());
     EXPECT_FALSE(m_page->markerAction()->isEnabled());
+}
+
+TEST_F(CapturePageTest, TheSimulatedPatientsReachIsSetOnThePage) {
+    // Shown for the simulated suit (how far its motion goes is the engine's test); the suit
+    // follows the spin box.
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_controller->source());
+    ASSERT_NE(suit, nullptr);
+    ASSERT_TRUE(m_page->reachSpin()->isVisible());
+    EXPECT_EQ(m_page->reachSpin()->value(), 100);
+    m_page->reachSpin()->setValue(60);
+    EXPECT_DOUBLE_EQ(suit->reach(), 0.6);
+    EXPECT_FALSE(m_page->reachSpin()->toolTip().isEmpty());
 }
 
 TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {

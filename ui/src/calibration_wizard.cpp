@@ -491,7 +491,11 @@ void CalibrationWizard::tick() {
         m_coverageLabel->setText(tr("Directions covered: %1 % (the least covered sensor)")
                                      .arg(static_cast<int>(std::lround(100.0 * coverage))));
         m_countdownLabel->setText(tr("Keep turning the sensors..."));
-        if (progress >= 1.0 || m_latestS >= stepEndS()) {
+        // The bar's coverage is measured about a sphere fitted on the fly; the fit's own check
+        // measures it about the fitted ellipsoid, and the two can differ by a percent or so. So
+        // a full bar only ends the step early when every fit would pass; otherwise the patient
+        // keeps turning until they do or the time is up.
+        if (m_latestS >= stepEndS() || (progress >= 1.0 && allMagFitsPass())) {
             finishStep();
         }
         return;
@@ -503,6 +507,11 @@ void CalibrationWizard::tick() {
         m_countdownLabel->setText(
             tr("%1 s").arg(static_cast<int>(std::ceil(std::max(0.0, remainingS)))));
     }
+}
+
+bool CalibrationWizard::allMagFitsPass() const {
+    return std::all_of(m_mag.begin(), m_mag.end(),
+                       [](const MagNode& node) { return node.collector.fit().has_value(); });
 }
 
 bool CalibrationWizard::finishMagnetometer(QString& message) {

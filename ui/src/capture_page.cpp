@@ -1,6 +1,7 @@
 // The live capture page.
 #include "rehab/ui/capture_page.h"
 
+#include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/range_bars.h"
@@ -13,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -22,9 +24,14 @@
 namespace rehab::ui {
 namespace {
 
-constexpr int kDisplayIntervalMs = 33; // about 30 frames per second
-// The node status line changes slowly; every 15th display frame (twice a second) is plenty.
-constexpr std::uint64_t kNodeStatusEveryTicks = 15;
+// The 3D view is offered a new pose every 16 ms and draws as many as it can: with a 33 ms timer it
+// could never exceed 30 frames/s, and timer jitter kept it just under. Qt 3D merges the poses
+// that arrive between two of its frames, so a slow renderer costs no more than a fast one.
+constexpr int kDisplayIntervalMs = 16;
+// The curves, range bars and readout need no more than about 30 updates a second.
+constexpr std::uint64_t kPanelsEveryTicks = 2;
+// The node status line changes slowly; every 30th display tick (twice a second) is plenty.
+constexpr std::uint64_t kNodeStatusEveryTicks = 30;
 
 QString clockText(double seconds) {
     const int s = static_cast<int>(std::max(0.0, seconds));
@@ -153,6 +160,27 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     kindRow->addWidget(m_kindLabel);
     kindRow->addWidget(m_kindCombo, 1);
 
+    // With the simulated suit, how far the simulated patient moves: record a pre-treatment
+    // session at a limited reach and a post-treatment one at a larger, and the comparison shows
+    // the gain. Hidden for real sensors.
+    m_reachLabel = new QLabel(this);
+    m_reachSpin = new QSpinBox(this);
+    m_reachSpin->setObjectName(QStringLiteral("simulatedReachSpin"));
+    m_reachSpin->setRange(20, 100);
+    m_reachSpin->setSingleStep(5);
+    m_reachSpin->setSuffix(QStringLiteral(" %"));
+    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
+        m_reachSpin->setValue(static_cast<int>(std::lround(100.0 * suit->reach())));
+        connect(m_reachSpin, &QSpinBox::valueChanged, this, [suit](int percent) {
+            suit->setReach(static_cast<double>(percent) / 100.0);
+        });
+        kindRow->addWidget(m_reachLabel);
+        kindRow->addWidget(m_reachSpin);
+    } else {
+        m_reachLabel->hide();
+        m_reachSpin->hide();
+    }
+
     auto* recordRow = new QHBoxLayout;
     recordRow->addWidget(m_recordButton);
     recordRow->addWidget(m_pauseButton);
@@ -231,6 +259,11 @@ void CapturePage::retranslate() {
     }
     m_angleCombo->setToolTip(tr("The joint angle whose value is shown large; it is always drawn"));
     m_kindLabel->setText(tr("Session kind:"));
+    m_reachLabel->setText(tr("Simulated patient reaches:"));
+    m_reachSpin->setToolTip(tr("How much of each exercise's full range the simulated patient "
+                               "moves through (simulated suit only). Record before treatment at "
+                               "a lower value and after it at a higher one to see a gain in the "
+                               "comparison."));
     m_angleLabel->setText(tr("Joint angle:"));
     m_markersTitle->setText(tr("Markers of this recording:"));
     m_rangeBars->setToolTip(tr("Each angle within its normal range (Table 1, green band); the "
@@ -403,24 +436,31 @@ void CapturePage::addMarker() {
 
 void CapturePage::refreshDisplay() {
     session::SessionController& controller = m_context.controller();
+    ++m_displayTicks;
     if (const auto frame = controller.output()->latestFrame();
         frame && frame->sequence != m_lastFrameSequence) {
         m_lastFrameSequence = frame->sequence;
         m_skeletonView->setSkeleton(frame->points);
         ++m_displayedFrames;
-        const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
-        const double valueRad = frame->anglesRad[motion::index(channel)];
-        // The readout follows the unit chosen in the settings; curves, tables and reports stay
-        // in degrees, the clinical convention of Table 1.
-        m_angleValueLabel->setText(
-            !std::isfinite(valueRad) ? tr("not measured")
-            : m_context.angleUnit() == session::AngleUnit::Radians
-                ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
-                : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
-        m_rangeBars->setValues(frame->anglesRad);
-        if (m_displayedFrames % kNodeStatusEveryTicks == 0) {
-            refreshNodeStatus();
+        if (m_displayTicks % kPanelsEveryTicks == 0) {
+            const auto channel =
+                static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
+            const double valueRad = frame->anglesRad[motion::index(channel)];
+            // The readout follows the unit chosen in the settings; curves, tables and reports
+            // stay in degrees, the clinical convention of Table 1.
+            m_angleValueLabel->setText(
+                !std::isfinite(valueRad) ? tr("not measured")
+                : m_context.angleUnit() == session::AngleUnit::Radians
+                    ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
+                    : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
+            m_rangeBars->setValues(frame->anglesRad);
         }
+    }
+    if (m_displayTicks % kNodeStatusEveryTicks == 0) {
+        refreshNodeStatus();
+    }
+    if (m_displayTicks % kPanelsEveryTicks != 0) {
+        return;
     }
     m_angleScratch.clear();
     controller.output()->anglesSince(m_angleCursor, m_angleScratch);

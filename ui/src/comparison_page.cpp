@@ -12,6 +12,7 @@
 #include <QBarSeries>
 #include <QBarSet>
 #include <QChart>
+#include <QAbstractItemView>
 #include <QChartView>
 #include <QComboBox>
 #include <QDateTimeAxis>
@@ -133,11 +134,19 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_beforeLabel = new QLabel(this);
     m_beforeCombo = new QComboBox(this);
     m_beforeCombo->setObjectName(QStringLiteral("beforeSessionCombo"));
-    m_beforeCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // Long session titles are elided rather than widening the window past a laptop screen; the
+    // list opens wide enough to read them whole.
+    m_beforeCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_beforeCombo->setMinimumContentsLength(28);
+    m_beforeCombo->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     m_afterLabel = new QLabel(this);
     m_afterCombo = new QComboBox(this);
     m_afterCombo->setObjectName(QStringLiteral("afterSessionCombo"));
-    m_afterCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // Long session titles are elided rather than widening the window past a laptop screen; the
+    // list opens wide enough to read them whole.
+    m_afterCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_afterCombo->setMinimumContentsLength(28);
+    m_afterCombo->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     m_latestPairButton = new QPushButton(this);
     m_latestPairButton->setObjectName(QStringLiteral("latestPairButton"));
     m_status = new QLabel(this);
@@ -377,7 +386,10 @@ void ComparisonPage::reloadSessions() {
         combo->clear();
         for (const auto& s : m_sessions) {
             combo->addItem(sessionText(s), QVariant::fromValue<qlonglong>(s.id));
+            combo->setItemData(combo->count() - 1, sessionText(s), Qt::ToolTipRole);
         }
+        // The list opens wide enough to read the titles the closed box elides.
+        combo->view()->setMinimumWidth(combo->view()->sizeHintForColumn(0) + 24);
     }
     // Keep the pair on screen if it still exists; otherwise the two newest, older one before.
     const auto select = [](QComboBox* combo, std::optional<std::int64_t> id) {
@@ -548,7 +560,9 @@ void ComparisonPage::fillTable() {
         auto* percent = cell(angle.rangeChangePercent ? signedNumber(*angle.rangeChangePercent)
                                                       : QStringLiteral("–"));
         if (!angle.rangeChangePercent) {
-            percent->setToolTip(tr("No range before, so no relative change."));
+            percent->setToolTip(tr("The range before was under %1°: a percentage of it would "
+                                   "mostly measure noise. The change in degrees is shown.")
+                                    .arg(number(motion::kMinRangeForRelativeChangeDeg, 0)));
         }
         m_table->setItem(row, ChangePercentColumn, percent);
         const auto limits = normalLimitsDeg(angle.channel);

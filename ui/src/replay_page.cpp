@@ -13,6 +13,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QSlider>
 #include <QSplitter>
 #include <QThread>
@@ -86,7 +87,8 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
 
     m_sessionCombo = new QComboBox(this);
     m_sessionCombo->setObjectName(QStringLiteral("replaySessionCombo"));
-    m_sessionCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_sessionCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_sessionCombo->setMinimumContentsLength(28);
     m_openButton = new QPushButton(this);
     m_openButton->setObjectName(QStringLiteral("replayOpenButton"));
     connect(m_openButton, &QPushButton::clicked, this, [this] {
@@ -250,6 +252,13 @@ void ReplayPage::changeEvent(QEvent* event) {
         retranslate();
     }
     QWidget::changeEvent(event);
+}
+
+void ReplayPage::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (!m_timeline && !isLoading() && m_sessionCombo->currentIndex() >= 0) {
+        openSession(m_sessionCombo->currentData().toLongLong());
+    }
 }
 
 void ReplayPage::reloadSessionList() {

@@ -28,6 +28,7 @@
 #include <Qt3DRender/QRenderSurfaceSelector>
 #include <Qt3DRender/QViewport>
 #include <algorithm>
+#include <malloc.h>
 #include <cmath>
 #include <vector>
 
@@ -160,6 +161,13 @@ Qt3DCore::QEntity* makeEntity(Qt3DCore::QEntity* parent, Qt3DCore::QComponent* m
 }
 
 } // namespace
+
+void keepLargeBuffersInHeap() {
+    // Setting either threshold turns off glibc's own adjustment of both.
+    constexpr int kThresholdBytes = 32 * 1024 * 1024;
+    mallopt(M_MMAP_THRESHOLD, kThresholdBytes);
+    mallopt(M_TRIM_THRESHOLD, 2 * kThresholdBytes);
+}
 
 SkeletonView::SkeletonView(QWidget* parent)
     : QWidget(parent) {

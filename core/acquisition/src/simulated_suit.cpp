@@ -56,6 +56,12 @@ bool heapLater(const auto& a, const auto& b) {
     return a.arrivalUs != b.arrivalUs ? a.arrivalUs > b.arrivalUs : a.order > b.order;
 }
 
+/// Below 5 % a "movement" is indistinguishable from standing still.
+double clampedReach(double reach) {
+    constexpr double kMinReach = 0.05;
+    return std::isfinite(reach) ? std::clamp(reach, kMinReach, 1.0) : 1.0;
+}
+
 } // namespace
 
 SimulatedSuitEngine::SimulatedSuitEngine(SimulatedSuitConfig config)
@@ -94,6 +100,13 @@ double SimulatedSuitEngine::setActivity(const SimulatedActivity& activity) {
     m_activity = activity;
     m_activityStartS = startS;
     return startS;
+}
+
+void SimulatedSuitEngine::setReach(double reach) {
+    m_config.simulator.reach = clampedReach(reach);
+    if (m_activity.kind == SimulatedActivityKind::Exercise) {
+        setActivity(m_activity);
+    }
 }
 
 motion::SimulatorParams SimulatedSuitEngine::activityParams(const SimulatedSuitConfig& config,
@@ -372,6 +385,12 @@ public Q_SLOTS:
         emitDueSamples();
     }
     void end() { m_timer.stop(); }
+    void setReach(double reach) {
+        m_config.simulator.reach = reach;
+        if (m_engine) {
+            m_engine->setReach(reach);
+        }
+    }
     void setActivity(const rehab::acquisition::SimulatedActivity& activity) {
         m_activity = activity;
         if (m_engine) {
@@ -489,6 +508,13 @@ void SimulatedSuit::setActivity(const SimulatedActivity& activity) {
     m_activity = activity;
     QMetaObject::invokeMethod(
         m_worker, [worker = m_worker, activity] { worker->setActivity(activity); },
+        Qt::QueuedConnection);
+}
+
+void SimulatedSuit::setReach(double reach) {
+    m_config.simulator.reach = clampedReach(reach);
+    QMetaObject::invokeMethod(
+        m_worker, [worker = m_worker, r = m_config.simulator.reach] { worker->setReach(r); },
         Qt::QueuedConnection);
 }
 

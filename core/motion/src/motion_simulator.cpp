@@ -383,15 +383,18 @@ Articulation exerciseArticulation(Exercise exercise, double timeS, const BodyMod
 }
 
 Articulation articulationAt(const SimulatorParams& params, const BodyModel& body, double timeS) {
+    const double reach = std::clamp(params.reach, 0.0, 1.0);
     if (!params.calibration.enabled) {
-        return exerciseArticulation(params.exercise, timeS, body);
+        Articulation a = exerciseArticulation(params.exercise, timeS, body);
+        a.scale(reach);
+        return a;
     }
     const double exerciseTimeS = timeS - params.calibration.exerciseStartS();
     if (exerciseTimeS <= 0.0) {
         return calibrationArticulation(params.calibration, timeS);
     }
     Articulation a = exerciseArticulation(params.exercise, exerciseTimeS, body);
-    a.scale(smoothStep(exerciseTimeS / kExerciseRampS));
+    a.scale(reach * smoothStep(exerciseTimeS / kExerciseRampS));
     return a;
 }
 

@@ -4,6 +4,7 @@
 // table's header row there. Page header (clinic, SIMULATED label) and footer (patient id, date of
 // printing, version, page number) are painted on every page.
 #include "rehab/reporting/report_document.h"
+#include "rehab/motion/clinical_angles.h"
 
 #include "rehab/reporting/report_text.h"
 
@@ -621,7 +622,7 @@ struct ReportDocument::Impl {
                     const double diff = a->rangeDeg() - b->rangeDeg();
                     change =
                         (diff > 0.0 ? QStringLiteral("+") : QString()) + twoDigits(diff, locale, 1);
-                    if (b->rangeDeg() > 0.0) {
+                    if (b->rangeDeg() >= motion::kMinRangeForRelativeChangeDeg) {
                         const double pct = 100.0 * diff / b->rangeDeg();
                         changePercent = (pct > 0.0 ? QStringLiteral("+") : QString()) +
                                         twoDigits(pct, locale, 0);

@@ -6,6 +6,7 @@
 
 #include "calibration_json.h"
 #include "chunk_codec.h"
+#include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/units.h"
 #include "schema.h"
 #include "session_store.h"
@@ -1044,7 +1045,7 @@ Result<SessionComparison> Database::compareSessions(std::int64_t beforeSessionId
         row.before = b;
         row.after = *a;
         row.rangeChangeDeg = a->rangeDeg() - b.rangeDeg();
-        if (b.rangeDeg() > 0.0)
+        if (b.rangeDeg() >= motion::kMinRangeForRelativeChangeDeg)
             row.rangeChangePercent = 100.0 * row.rangeChangeDeg / b.rangeDeg();
         row.minChangeDeg = a->minDeg.value_or(0.0) - b.minDeg.value_or(0.0);
         row.maxChangeDeg = a->maxDeg.value_or(0.0) - b.maxDeg.value_or(0.0);

@@ -96,6 +96,7 @@ private:
     double stepEndS() const;
     void askSimulatedPatient(const Step& step);
     bool finishMagnetometer(QString& message);
+    bool allMagFitsPass() const;
 
     WorkstationContext& m_context;
     std::vector<session::NodeAssignment> m_setup;

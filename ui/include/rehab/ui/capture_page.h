@@ -21,6 +21,7 @@
 QT_BEGIN_NAMESPACE
 class QAction;
 class QComboBox;
+class QSpinBox;
 class QLabel;
 class QListWidget;
 class QToolButton;
@@ -47,6 +48,8 @@ public:
     AngleChannelPicker* channelPicker() const { return m_channelPicker; }
     RangeBars* rangeBars() const { return m_rangeBars; }
     QComboBox* kindCombo() const { return m_kindCombo; }
+    /// The simulated patient's reach in percent; hidden unless the source is the simulated suit.
+    QSpinBox* reachSpin() const { return m_reachSpin; }
     /// The recording actions; the main window puts them in its menus and toolbar.
     QAction* recordAction() const { return m_recordAction; }
     QAction* stopAction() const { return m_stopAction; }
@@ -93,6 +96,7 @@ private:
     std::uint64_t m_angleCursor = 0;
     std::uint64_t m_lastFrameSequence = 0;
     std::uint64_t m_displayedFrames = 0;
+    std::uint64_t m_displayTicks = 0;
     std::vector<session::AngleSample> m_angleScratch;
     int m_markerCount = 0;
 
@@ -103,6 +107,8 @@ private:
     QComboBox* m_angleCombo = nullptr;
     QComboBox* m_kindCombo = nullptr;
     QLabel* m_kindLabel = nullptr;
+    QLabel* m_reachLabel = nullptr;
+    QSpinBox* m_reachSpin = nullptr;
     QLabel* m_angleLabel = nullptr;
     QLabel* m_angleValueLabel = nullptr;
     QLabel* m_recordingLabel = nullptr;

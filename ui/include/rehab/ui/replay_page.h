@@ -86,6 +86,9 @@ Q_SIGNALS:
 
 protected:
     void changeEvent(QEvent* event) override;
+    /// Coming to the page with nothing loaded opens the session chosen in the list (the newest,
+    /// unless another was picked), so that the page never shows an empty timeline.
+    void showEvent(QShowEvent* event) override;
 
 private:
     void retranslate();

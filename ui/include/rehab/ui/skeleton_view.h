@@ -50,6 +50,15 @@ class Qt3DWindow;
 
 namespace rehab::ui {
 
+/// Keeps the large buffers of software OpenGL in the heap instead of fresh mmap()s. Mesa's
+/// llvmpipe allocates a frame-sized buffer (about 2 MB) on every buffer swap and frees it again.
+/// glibc serves such a block from mmap() or from the heap depending on a threshold it adjusts
+/// itself as the program runs, so one start of the program drew at 31 frames/s and the next at
+/// 13-17, spending the difference in page faults and zeroing pages. Fixing the threshold at 32 MB
+/// makes every start the fast one (docs/performance.md, "3D view"). Call it once, first thing in
+/// main(); the cost is that up to a few frames' worth of freed memory stays with the process.
+void keepLargeBuffersInHeap();
+
 class SkeletonView : public QWidget {
     Q_OBJECT
 

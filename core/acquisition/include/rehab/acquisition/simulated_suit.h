@@ -119,6 +119,10 @@ public:
     /// From the next sample on, the simulated patient does `activity` (its time starts then).
     /// Returns the instant it starts (suit time, s).
     double setActivity(const SimulatedActivity& activity);
+    /// How far the simulated patient moves (motion::SimulatorParams::reach, clamped to 0.05-1).
+    /// An exercise in progress starts again from the next sample with the new reach; the
+    /// calibration movements keep theirs.
+    void setReach(double reach);
     /// The motion of the patient doing `activity` from startS on (what setActivity() simulates;
     /// tests take their ground truth from it).
     static motion::SimulatorParams activityParams(const SimulatedSuitConfig& config,
@@ -206,6 +210,10 @@ public:
     /// streaming or before).
     void setActivity(const SimulatedActivity& activity);
     SimulatedActivity activity() const;
+    /// How far the simulated patient moves from now on, as a share of each exercise's full
+    /// amplitude (SimulatedSuitEngine::setReach); safe to call from the UI thread.
+    void setReach(double reach);
+    double reach() const { return m_config.simulator.reach; }
 
 Q_SIGNALS:
     /// The activity set last started at this instant of the suit's clock (sample time, s): from

@@ -127,4 +127,10 @@ inline bool isOutOfRange(double angleRad, const AngleLimit& limit) {
            angleRad > limit.maxRad + kLimitToleranceRad;
 }
 
+/// A change of a range of motion is given in percent only when the range before was at least this
+/// wide. Below it the percentage mostly measures noise: with angles accurate to 1-3 deg, a joint
+/// that barely moved (0.1 deg before, 0.13 deg after) would read "+30 %". The change in degrees
+/// is always given.
+inline constexpr double kMinRangeForRelativeChangeDeg = 5.0;
+
 } // namespace rehab::motion

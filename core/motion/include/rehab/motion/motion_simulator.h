@@ -99,6 +99,10 @@ struct SimulatorParams {
     /// Calibration movements before the exercise (off: the exercise starts at t = 0).
     CalibrationScript calibration;
     std::vector<MagneticDisturbance> magneticDisturbances;
+    /// How far the simulated patient moves: the share of every exercise's full amplitude they
+    /// reach, 1 = all of it (the elbow to 120 deg), 0.6 = a patient with a limited range of motion
+    /// (the elbow to 72 deg). 0 < reach <= 1; the calibration movements are not affected.
+    double reach = 1.0;
     /// Each segment's node's own gyroscope bias, added to SensorNoise::gyrBiasRadPerS.
     std::array<Eigen::Vector3d, kSegmentCount> gyrBiasRadPerS;
 

@@ -173,7 +173,8 @@ struct AngleComparison {
     AngleSummary before;
     AngleSummary after;
     double rangeChangeDeg = 0.0;
-    /// Change of the range relative to the range before, percent; empty when the range before is 0.
+    /// Change of the range relative to the range before, percent; empty when the range before is
+    /// under motion::kMinRangeForRelativeChangeDeg (a percentage of it would measure noise).
     std::optional<double> rangeChangePercent;
     double minChangeDeg = 0.0;
     double maxChangeDeg = 0.0;
