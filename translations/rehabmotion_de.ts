@@ -1926,6 +1926,10 @@
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation>Der Bereich vorher war kleiner als %1°: ein Prozentwert davon würde vor allem Messrauschen messen. Die Änderung in Grad wird angezeigt.</translation>
     </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1° (°)</source>
+        <translation>Bewegungsumfang der Winkel, die sich um mindestens %1° bewegt haben (°)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

@@ -1926,6 +1926,10 @@
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1° (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

@@ -1921,6 +1921,10 @@
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation>之前的活动范围小于 %1°：其百分比主要反映的是测量噪声。此处显示以度为单位的变化。</translation>
     </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1° (°)</source>
+        <translation>活动幅度至少 %1° 的角度的关节活动度（°）</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

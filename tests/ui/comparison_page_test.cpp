@@ -1,6 +1,6 @@
 // The Compare page on sessions with known ranges, stored through the recording writer in a
 // temporary SQLite database: the numbers read from the table are the known ranges, changes and
-// Table 1 limits; the bar chart has before / after / normal for every angle; the curves are the
+// Table 1 limits; the bar chart has before / after / normal for every angle that moved; the curves are the
 // stored series; the trend has one point per session; the latest pre/post pair is found (and its
 // absence said); simulated data is labelled; a comparison requested through the context is shown.
 #include "rehab/acquisition/simulated_suit.h"
@@ -13,7 +13,7 @@
 #include "rehab/ui/comparison_page.h"
 #include "rehab/ui/workstation_context.h"
 
-#include <QBarSeries>
+#include <QHorizontalBarSeries>
 #include <QBarSet>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -221,8 +221,11 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     EXPECT_EQ(afterShare, QStringLiteral("%1 %").arg(QLocale().toString(
                               100.0 * 120.0 / (normalMaxDeg - normalMinDeg), 'f', 0)));
 
-    // The bar chart: before / after / normal, one bar per angle in each.
-    QBarSeries* bars = m_page->barSeries();
+    // The bar chart: before / after / normal, one bar per angle that moved in each (both did).
+    QHorizontalBarSeries* bars = m_page->barSeries();
+    const int elbowBar = static_cast<int>(m_page->barCategories().indexOf(
+        QStringLiteral("Right elbow flexion")));
+    ASSERT_GE(elbowBar, 0);
     ASSERT_EQ(bars->count(), 3);
     const QList<QBarSet*> sets = bars->barSets();
     EXPECT_EQ(sets[0]->label(), QStringLiteral("Before"));
@@ -231,9 +234,9 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     for (const QBarSet* set : sets) {
         EXPECT_EQ(set->count(), 2);
     }
-    EXPECT_NEAR(sets[0]->at(elbow), 90.0, 1e-6); // float32 storage, far below display precision
-    EXPECT_NEAR(sets[1]->at(elbow), 120.0, 1e-6);
-    EXPECT_NEAR(sets[2]->at(elbow), normalMaxDeg - normalMinDeg, 1e-9);
+    EXPECT_NEAR(sets[0]->at(elbowBar), 90.0, 1e-6); // float32 storage, far below display precision
+    EXPECT_NEAR(sets[1]->at(elbowBar), 120.0, 1e-6);
+    EXPECT_NEAR(sets[2]->at(elbowBar), normalMaxDeg - normalMinDeg, 1e-9);
 
     // The curves: the stored series of the chosen angle of both sessions, time from their start.
     const int elbowCurve = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));

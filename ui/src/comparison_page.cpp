@@ -9,7 +9,7 @@
 #include "rehab/ui/workstation_context.h"
 
 #include <QBarCategoryAxis>
-#include <QBarSeries>
+#include <QHorizontalBarSeries>
 #include <QBarSet>
 #include <QChart>
 #include <QAbstractItemView>
@@ -167,8 +167,8 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->horizontalHeader()->setStretchLastSection(true);
 
-    // Bar chart: before / after / normal per angle.
-    m_barSeries = new QBarSeries;
+    // Bar chart: before / after / normal per angle, horizontal so that the names read whole.
+    m_barSeries = new QHorizontalBarSeries;
     m_barChart = new QChart;
     m_barChart->addSeries(m_barSeries);
     m_barChart->legend()->setAlignment(Qt::AlignBottom);
@@ -323,7 +323,7 @@ void ComparisonPage::retranslate() {
     m_tabs->setTabText(0, tr("Before / after / normal"));
     m_tabs->setTabText(1, tr("Curves"));
     m_tabs->setTabText(2, tr("Trend"));
-    m_barChart->setTitle(tr("Range of motion per angle (°)"));
+    fillBarChart(); // its title and legend
     m_curveLabel->setText(tr("Angle:"));
     m_trendLabel->setText(tr("Angle:"));
     m_beforeCurve->setName(tr("Before"));
@@ -595,10 +595,18 @@ void ComparisonPage::fillBarChart() {
     after->setColor(kAfterColor);
     auto* normal = new QBarSet(tr("Normal (Table 1)"));
     normal->setColor(kNormalColor);
-    QStringList categories;
+    // Only the angles that moved: a joint that stayed still in both sessions has nothing to show
+    // but its normal range, and 26 groups of bars would leave no room for the names. The table
+    // lists every angle. Bottom to top, so that the chart reads in the table's order.
+    m_barCategories.clear();
     double top = 10.0;
-    for (const storage::AngleComparison& angle : m_comparison.angles) {
-        categories << channelLabel(angle.channel);
+    for (auto it = m_comparison.angles.rbegin(); it != m_comparison.angles.rend(); ++it) {
+        const storage::AngleComparison& angle = *it;
+        if (std::max(angle.before.rangeDeg(), angle.after.rangeDeg()) <
+            motion::kMinRangeForRelativeChangeDeg) {
+            continue;
+        }
+        m_barCategories << channelLabel(angle.channel);
         const auto limits = normalLimitsDeg(angle.channel);
         const double normalDeg = limits ? limits->second - limits->first : 0.0;
         before->append(angle.before.rangeDeg());
@@ -606,18 +614,22 @@ void ComparisonPage::fillBarChart() {
         normal->append(normalDeg);
         top = std::max({top, angle.before.rangeDeg(), angle.after.rangeDeg(), normalDeg});
     }
+    m_barChart->setTitle(m_barCategories.size() == static_cast<qsizetype>(
+                                                       m_comparison.angles.size())
+                             ? tr("Range of motion per angle (°)")
+                             : tr("Range of motion of the angles that moved at least %1° (°)")
+                                   .arg(number(motion::kMinRangeForRelativeChangeDeg, 0)));
     m_barSeries->append(before);
     m_barSeries->append(after);
     m_barSeries->append(normal);
     auto* categoryAxis = new QBarCategoryAxis;
-    categoryAxis->append(categories);
-    categoryAxis->setLabelsAngle(categories.size() > 6 ? -60 : 0);
+    categoryAxis->append(m_barCategories);
     auto* valueAxis = new QValueAxis;
     valueAxis->setRange(0.0, std::ceil(top * 1.1 / 10.0) * 10.0);
     valueAxis->setTitleText(tr("Range of motion (°)"));
     valueAxis->setLabelFormat(QStringLiteral("%.0f"));
-    m_barChart->addAxis(categoryAxis, Qt::AlignBottom);
-    m_barChart->addAxis(valueAxis, Qt::AlignLeft);
+    m_barChart->addAxis(categoryAxis, Qt::AlignLeft);
+    m_barChart->addAxis(valueAxis, Qt::AlignBottom);
     m_barSeries->attachAxis(categoryAxis);
     m_barSeries->attachAxis(valueAxis);
 }

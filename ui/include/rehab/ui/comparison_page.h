@@ -13,7 +13,7 @@
 #include <vector>
 
 QT_BEGIN_NAMESPACE
-class QBarSeries;
+class QHorizontalBarSeries;
 class QChart;
 class QChartView;
 class QComboBox;
@@ -60,7 +60,11 @@ public:
     QLabel* simulatedLabel() const { return m_simulated; }
     QTableWidget* table() const { return m_table; }
     QTabWidget* chartTabs() const { return m_tabs; }
-    QBarSeries* barSeries() const { return m_barSeries; }
+    /// Before / after / normal bars of the angles that moved (a range of at least
+    /// motion::kMinRangeForRelativeChangeDeg in either session), in barCategories() order.
+    QHorizontalBarSeries* barSeries() const { return m_barSeries; }
+    /// The bars' angle names, bottom to top (the table's order read from the top).
+    QStringList barCategories() const { return m_barCategories; }
     QComboBox* curveChannelCombo() const { return m_curveChannel; }
     QLineSeries* beforeCurve() const { return m_beforeCurve; }
     QLineSeries* afterCurve() const { return m_afterCurve; }
@@ -115,7 +119,8 @@ private:
 
     QChart* m_barChart = nullptr;
     QChartView* m_barView = nullptr;
-    QBarSeries* m_barSeries = nullptr;
+    QHorizontalBarSeries* m_barSeries = nullptr;
+    QStringList m_barCategories;
 
     QLabel* m_curveLabel = nullptr;
     QComboBox* m_curveChannel = nullptr;
