@@ -6,8 +6,9 @@
 // on its worker thread, exactly as in the workstation. The main thread then draws as fast as it
 // can: take the pipeline's newest frame, hand it to SkeletonView::setSkeleton(), and wait until
 // that frame has been rendered (a QRenderCapture of it completes). Frames per second = completed
-// frames / wall time. Reading each frame back costs a little, so the figure is a lower bound of
-// what the view can draw; the workstation asks for 30 (its display timer fires every 33 ms).
+// frames / wall time. Qt 3D returns a capture one 16 ms tick after it drew the frame, so this way
+// of counting cannot exceed 31.25 frames/s; the view's CPU time per frame tells how much room is
+// left below that. The workstation offers the view a new pose every 16 ms.
 //
 //   xvfb-run -a -s "-screen 0 1280x800x24" env QT_QPA_PLATFORM=offscreen QT3D_RENDERER=opengl
 //       build/ci/tests/bench/rehab_skeleton_view_fps [--seconds N] [--width W --height H]

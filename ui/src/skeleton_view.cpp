@@ -22,14 +22,21 @@
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QEffect>
+#include <Qt3DRender/QGraphicsApiFilter>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QParameter>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QShaderProgram>
+#include <Qt3DRender/QTechnique>
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
 #include <Qt3DRender/QViewport>
 #include <algorithm>
-#include <malloc.h>
 #include <cmath>
+#include <malloc.h>
 #include <vector>
 
 namespace rehab::ui {
@@ -56,9 +63,10 @@ constexpr float kFloorSizeM = 10.0f;
 constexpr float kGridSpacingM = 1.0f;
 // Grid lines sit just above the floor plane so that they never z-fight with it.
 constexpr float kGridLiftM = 0.003f;
-// Grid vertices: position, then normal.
-constexpr unsigned kFloatsPerVertex = 6;
-// Displayed as about (190, 193, 197) and (150, 154, 159) under the lights below.
+// Grid vertices: a position each.
+constexpr unsigned kFloatsPerVertex = 3;
+// Surface colours of the floor and its grid, lit like the figure's materials: displayed as
+// (190, 193, 197) and (149, 153, 158) under the lights below (see floorShade()).
 const QColor kFloorColor(193, 196, 200);
 const QColor kGridColor(152, 156, 161);
 constexpr float kFloorAmbient = 0.4f;
@@ -147,6 +155,67 @@ Qt3DExtras::QPhongMaterial* makeMaterial(const QColor& color, float ambientLevel
     material->setDiffuse(color);
     material->setSpecular(QColor::fromRgbF(highlight, highlight, highlight));
     material->setShininess(40.0f);
+    return material;
+}
+
+/// What Qt 3D's Phong shader (above) makes of `color` on a surface facing straight up under the
+/// two fixed lights: a flat floor has this one shade from every camera position.
+QColor floorShade(const QColor& color) {
+    const QVector3D up(0.0f, 1.0f, 0.0f);
+    const auto lit = [&up](const QVector3D& travel, float intensity) {
+        return intensity * std::max(0.0f, QVector3D::dotProduct(up, -travel.normalized()));
+    };
+    const float shade = kFloorAmbient + lit(kKeyLightDirection, kKeyLightIntensity) +
+                        lit(kFillLightDirection, kFillLightIntensity);
+    const auto channel = [shade](float c) { return std::min(1.0f, c * shade); };
+    return QColor::fromRgbF(channel(color.redF()), channel(color.greenF()),
+                            channel(color.blueF()));
+}
+
+/// One colour, no lighting: the floor and grid with their floorShade() already applied. With
+/// software OpenGL the floor covers half the picture, and the Phong shader on it cost about
+/// 13 ms of the 35 ms a frame took (docs/performance.md, "3D view"); this shader costs next to
+/// nothing and draws the same pixels.
+Qt3DRender::QMaterial* makeFlatMaterial(const QColor& color, Qt3DCore::QNode* parent) {
+    auto* material = new Qt3DRender::QMaterial(parent);
+    material->addParameter(new Qt3DRender::QParameter(QStringLiteral("flatColor"), color));
+    auto* effect = new Qt3DRender::QEffect(material);
+    const auto addTechnique = [effect](Qt3DRender::QGraphicsApiFilter::Api api,
+                                       Qt3DRender::QGraphicsApiFilter::OpenGLProfile profile,
+                                       int major, int minor, const char* vertex,
+                                       const char* fragment) {
+        auto* technique = new Qt3DRender::QTechnique(effect);
+        technique->graphicsApiFilter()->setApi(api);
+        technique->graphicsApiFilter()->setProfile(profile);
+        technique->graphicsApiFilter()->setMajorVersion(major);
+        technique->graphicsApiFilter()->setMinorVersion(minor);
+        auto* program = new Qt3DRender::QShaderProgram(technique);
+        program->setVertexShaderCode(QByteArray(vertex));
+        program->setFragmentShaderCode(QByteArray(fragment));
+        auto* pass = new Qt3DRender::QRenderPass(technique);
+        pass->setShaderProgram(program);
+        technique->addRenderPass(pass);
+        effect->addTechnique(technique);
+    };
+    addTechnique(Qt3DRender::QGraphicsApiFilter::OpenGL,
+                 Qt3DRender::QGraphicsApiFilter::CoreProfile, 3, 2,
+                 "#version 150 core\n"
+                 "in vec3 vertexPosition;\n"
+                 "uniform mat4 modelViewProjection;\n"
+                 "void main() { gl_Position = modelViewProjection * vec4(vertexPosition, 1.0); }\n",
+                 "#version 150 core\n"
+                 "uniform vec4 flatColor;\n"
+                 "out vec4 fragColor;\n"
+                 "void main() { fragColor = flatColor; }\n");
+    addTechnique(Qt3DRender::QGraphicsApiFilter::OpenGLES,
+                 Qt3DRender::QGraphicsApiFilter::NoProfile, 2, 0,
+                 "attribute vec3 vertexPosition;\n"
+                 "uniform mat4 modelViewProjection;\n"
+                 "void main() { gl_Position = modelViewProjection * vec4(vertexPosition, 1.0); }\n",
+                 "precision mediump float;\n"
+                 "uniform vec4 flatColor;\n"
+                 "void main() { gl_FragColor = flatColor; }\n");
+    material->setEffect(effect);
     return material;
 }
 
@@ -314,16 +383,14 @@ void SkeletonView::buildFloor(Qt3DCore::QEntity* parent) {
     plane->setWidth(kFloorSizeM);
     plane->setHeight(kFloorSizeM);
     floor->addComponent(plane);
-    floor->addComponent(makeMaterial(kFloorColor, kFloorAmbient, 0.0f, floor));
+    floor->addComponent(makeFlatMaterial(floorShade(kFloorColor), floor));
 
-    // The grid lines carry the floor's normal so that they are lit exactly like it and differ from
-    // it only by their darker colour.
     const int linesPerAxis = static_cast<int>(kFloorSizeM / kGridSpacingM) + 1;
     const float half = kFloorSizeM / 2.0f;
     std::vector<float> vertices;
     vertices.reserve(static_cast<std::size_t>(linesPerAxis) * 4 * kFloatsPerVertex);
     const auto addVertex = [&vertices](float x, float z) {
-        vertices.insert(vertices.end(), {x, kGridLiftM, z, 0.0f, 1.0f, 0.0f});
+        vertices.insert(vertices.end(), {x, kGridLiftM, z});
     };
     for (int i = 0; i < linesPerAxis; ++i) {
         const float at = -half + static_cast<float>(i) * kGridSpacingM;
@@ -351,12 +418,11 @@ void SkeletonView::buildFloor(Qt3DCore::QEntity* parent) {
         geometry->addAttribute(attribute);
     };
     addAttribute(Qt3DCore::QAttribute::defaultPositionAttributeName(), 0);
-    addAttribute(Qt3DCore::QAttribute::defaultNormalAttributeName(), 3 * sizeof(float));
     auto* lines = new Qt3DRender::QGeometryRenderer(grid);
     lines->setGeometry(geometry);
     lines->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
     grid->addComponent(lines);
-    grid->addComponent(makeMaterial(kGridColor, kFloorAmbient, 0.0f, grid));
+    grid->addComponent(makeFlatMaterial(floorShade(kGridColor), grid));
 }
 
 void SkeletonView::buildSkeleton(Qt3DCore::QEntity* parent) {
