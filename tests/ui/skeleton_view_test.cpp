@@ -164,6 +164,20 @@ TEST_F(SkeletonViewTest, ShowsOnlyTheFloorBeforeASkeletonIsSet) {
     const QImage image = capture("empty");
     ASSERT_FALSE(image.isNull()) << "no frame captured";
     EXPECT_EQ(boneMask(image).count, 0);
+    // The floor, drawn unlit in the shade the Phong lighting gave it: (193, 196, 200) under the
+    // two fixed lights is (190, 193, 197). The bottom centre of the default view is floor; 1 of
+    // 255 covers the rounding of the shade to 8 bits.
+    const QColor floor = image.pixelColor(image.width() / 2, image.height() - 20);
+    EXPECT_NEAR(floor.red(), 190, 1);
+    EXPECT_NEAR(floor.green(), 193, 1);
+    EXPECT_NEAR(floor.blue(), 197, 1);
+    // And a grid line crosses it somewhere: a darker grey on the bottom row.
+    bool gridSeen = false;
+    for (int x = 0; x < image.width() && !gridSeen; ++x) {
+        const QColor c = image.pixelColor(x, image.height() - 20);
+        gridSeen = c.red() < 175 && std::abs(c.red() - c.blue()) < 15;
+    }
+    EXPECT_TRUE(gridSeen);
 }
 
 TEST_F(SkeletonViewTest, DrawsTheBonesInTheBoneColour) {
