@@ -2014,10 +2014,6 @@
         <translation>Wählen Sie die Datei, die geschrieben werden soll.</translation>
     </message>
     <message>
-        <source>Exporting...</source>
-        <translation>Wird exportiert...</translation>
-    </message>
-    <message>
         <source>The export failed: %1</source>
         <translation>Der Export ist fehlgeschlagen: %1</translation>
     </message>
@@ -2028,6 +2024,10 @@
     <message>
         <source>Session %1 exported to %2</source>
         <translation>Sitzung %1 nach %2 exportiert</translation>
+    </message>
+    <message>
+        <source>Exporting... (a long session takes a while; the window stays usable)</source>
+        <translation>Wird exportiert ... (eine lange Sitzung dauert eine Weile; das Fenster bleibt bedienbar)</translation>
     </message>
 </context>
 <context>
@@ -2105,10 +2105,6 @@
         <translation>Wählen Sie die Rohaufzeichnung, die importiert werden soll.</translation>
     </message>
     <message>
-        <source>Importing...</source>
-        <translation>Wird importiert...</translation>
-    </message>
-    <message>
         <source>Nothing was stored. %1</source>
         <translation>Es wurde nichts gespeichert. %1</translation>
     </message>
@@ -2123,6 +2119,10 @@
     <message>
         <source>Recording imported as session %1</source>
         <translation>Aufzeichnung als Sitzung %1 importiert</translation>
+    </message>
+    <message>
+        <source>Importing... (a long recording takes a while; the window stays usable)</source>
+        <translation>Wird importiert ... (eine lange Aufnahme dauert eine Weile; das Fenster bleibt bedienbar)</translation>
     </message>
 </context>
 <context>

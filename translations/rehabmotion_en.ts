@@ -2014,10 +2014,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Exporting...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The export failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2027,6 +2023,10 @@
     </message>
     <message>
         <source>Session %1 exported to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting... (a long session takes a while; the window stays usable)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2105,10 +2105,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Importing...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Nothing was stored. %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2122,6 +2118,10 @@
     </message>
     <message>
         <source>Recording imported as session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing... (a long recording takes a while; the window stays usable)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2009,10 +2009,6 @@
         <translation>请选择要写入的文件。</translation>
     </message>
     <message>
-        <source>Exporting...</source>
-        <translation>正在导出...</translation>
-    </message>
-    <message>
         <source>The export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
@@ -2023,6 +2019,10 @@
     <message>
         <source>Session %1 exported to %2</source>
         <translation>会话 %1 已导出到 %2</translation>
+    </message>
+    <message>
+        <source>Exporting... (a long session takes a while; the window stays usable)</source>
+        <translation>正在导出……（较长的会话需要一些时间；窗口仍可继续使用）</translation>
     </message>
 </context>
 <context>
@@ -2100,10 +2100,6 @@
         <translation>请选择要导入的原始记录。</translation>
     </message>
     <message>
-        <source>Importing...</source>
-        <translation>正在导入...</translation>
-    </message>
-    <message>
         <source>Nothing was stored. %1</source>
         <translation>未存储任何内容。%1</translation>
     </message>
@@ -2118,6 +2114,10 @@
     <message>
         <source>Recording imported as session %1</source>
         <translation>记录已导入为会话 %1</translation>
+    </message>
+    <message>
+        <source>Importing... (a long recording takes a while; the window stays usable)</source>
+        <translation>正在导入……（较长的录制需要一些时间；窗口仍可继续使用）</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QPointer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -86,7 +87,14 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     auto* importDialog = new ui::ImportDialog(*m_context, m_patientId);
     importDialog->show();
     importDialog->fileEdit()->setText(bad);
+    QSignalSpy finished(importDialog, &ui::ImportDialog::importFinished);
     QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    // The import runs on its own thread: the window stays usable meanwhile.
+    EXPECT_TRUE(importDialog->isImporting());
+    EXPECT_FALSE(importDialog->importButton()->isEnabled());
+    ASSERT_TRUE(finished.wait(60000));
+    EXPECT_FALSE(finished.takeFirst().at(0).toBool());
+    EXPECT_TRUE(importDialog->importButton()->isEnabled());
     EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("Line 2")))
         << importDialog->statusLabel()->text().toStdString();
     EXPECT_EQ(importDialog->importedSessionId(), 0);
@@ -98,6 +106,8 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     importDialog->kindCombo()->setCurrentIndex(
         importDialog->kindCombo()->findData(static_cast<int>(storage::SessionKind::PostTreatment)));
     QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    ASSERT_TRUE(finished.wait(60000));
+    EXPECT_TRUE(finished.takeFirst().at(0).toBool());
     const std::int64_t sessionId = importDialog->importedSessionId();
     ASSERT_GT(sessionId, 0) << importDialog->statusLabel()->text().toStdString();
     EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("SIMULATED")));
@@ -113,11 +123,14 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     exportDialog->show();
     ui::ExportDialog* guard = exportDialog;
     QSignalSpy exported(exportDialog, &ui::ExportDialog::exported);
+    QSignalSpy exportFinished(exportDialog, &ui::ExportDialog::exportFinished);
     exportDialog->formatCombo()->setCurrentIndex(
         exportDialog->formatCombo()->findData(static_cast<int>(reporting::ExportFormat::C3d)));
     const QString c3d = m_dir.filePath(QStringLiteral("session.c3d"));
     exportDialog->fileEdit()->setText(c3d);
     QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    EXPECT_TRUE(exportDialog->isExporting()); // on its own thread
+    ASSERT_TRUE(exportFinished.wait(60000));
     ASSERT_EQ(exported.count(), 1) << exportDialog->statusLabel()->text().toStdString();
     EXPECT_TRUE(QFile::exists(c3d));
 
@@ -127,6 +140,7 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
         << "the suffix follows the format";
     exportDialog->pseudonymiseCheck()->setChecked(true);
     QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    ASSERT_TRUE(exportFinished.wait(60000));
     ASSERT_EQ(exported.count(), 2) << exportDialog->statusLabel()->text().toStdString();
     QFile csv(exportDialog->fileEdit()->text());
     ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
@@ -138,6 +152,22 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     EXPECT_FALSE(bytes.contains("1980-02-03"));
     ASSERT_EQ(guard, exportDialog);
     exportDialog->close();
+}
+
+TEST_F(ExportImportDialogTest, ClosingDuringAnImportFinishesItFirst) {
+    // Closing the dialog neither abandons a half-stored session nor blocks the window: the
+    // dialog hides at once and goes away when the session is stored.
+    QPointer<ui::ImportDialog> dialog = new ui::ImportDialog(*m_context, m_patientId);
+    dialog->show();
+    dialog->fileEdit()->setText(m_raw);
+    ASSERT_TRUE(dialog->importNow());
+    dialog->close();
+    ASSERT_FALSE(dialog.isNull());
+    EXPECT_FALSE(dialog->isVisible());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, 60000));
+    const auto sessions = m_database->sessionsOfPatient(m_patientId);
+    ASSERT_TRUE(sessions.has_value());
+    EXPECT_EQ(sessions->size(), 1U);
 }
 
 } // namespace

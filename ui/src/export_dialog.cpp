@@ -5,6 +5,7 @@
 #include "rehab/ui/workstation_context.h"
 
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDialogButtonBox>
@@ -15,7 +16,10 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QThread>
 #include <QVBoxLayout>
 
 namespace rehab::ui {
@@ -98,6 +102,10 @@ ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, 
     m_status->setObjectName(QStringLiteral("exportStatusLabel"));
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName(QStringLiteral("exportProgress"));
+    m_progress->setRange(0, 0); // busy: the export does not report how far it is
+    m_progress->hide();
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     m_export = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
@@ -111,6 +119,7 @@ ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, 
     form->addRow(tr("File:"), fileRow);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
+    layout->addWidget(m_progress);
     layout->addWidget(m_status);
     layout->addWidget(buttons);
 
@@ -147,7 +156,29 @@ void ExportDialog::browse() {
     }
 }
 
+ExportDialog::~ExportDialog() {
+    // A file being written is finished, not left half-written.
+    if (m_thread != nullptr) {
+        m_thread->wait();
+    }
+}
+
+void ExportDialog::closeEvent(QCloseEvent* event) {
+    if (m_thread != nullptr) {
+        // Closed while exporting: out of the way now, gone when the file is written (the status
+        // bar, or an error message, says how it went).
+        hide();
+        m_closeWhenDone = true;
+        event->ignore();
+        return;
+    }
+    QDialog::closeEvent(event);
+}
+
 bool ExportDialog::exportNow() {
+    if (m_thread != nullptr) {
+        return false; // one export at a time
+    }
     const QString path = m_file->text().trimmed();
     if (path.isEmpty()) {
         m_status->setText(tr("Choose the file to write."));
@@ -157,22 +188,67 @@ bool ExportDialog::exportNow() {
     options.format = static_cast<ExportFormat>(m_format->currentData().toInt());
     options.pseudonymise = m_pseudonymise->isChecked();
     options.softwareVersion = QCoreApplication::applicationVersion();
-    m_status->setText(tr("Exporting..."));
-    QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
-    const auto result = session::exportSession(m_context.database(), m_sessionId, path, options);
+    m_status->setStyleSheet(QString());
+    m_status->setText(tr("Exporting... (a long session takes a while; the window stays usable)"));
+    m_progress->show();
+    m_export->setEnabled(false);
+
+    // A ten-minute session takes 15-20 s to export in most formats on a small machine (the raw
+    // samples are read back and processed again): on a thread of its own, with a database
+    // connection of its own, reporting back through a queued call.
+    const storage::ConnectionSettings settings = m_context.database().settings();
+    const std::int64_t sessionId = m_sessionId;
+    QPointer<ExportDialog> self(this);
+    m_thread = QThread::create([self, settings, sessionId, path, options] {
+        Result<session::SessionExportResult> result =
+            [&]() -> Result<session::SessionExportResult> {
+            auto database = storage::Database::open(settings);
+            if (!database) {
+                return tl::unexpected(database.error());
+            }
+            return session::exportSession(**database, sessionId, path, options);
+        }();
+        // The dialog waits for this thread before it goes away, so `self` is alive while the
+        // call is queued; QPointer covers the rest.
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, path, result = std::move(result)] {
+                if (self) {
+                    self->onExportFinished(path, result);
+                }
+            },
+            Qt::QueuedConnection);
+    });
+    m_thread->start();
+    return true;
+}
+
+void ExportDialog::onExportFinished(const QString& path,
+                                    const Result<session::SessionExportResult>& result) {
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    m_progress->hide();
+    m_export->setEnabled(true);
     if (!result) {
         m_status->setText(
             tr("The export failed: %1").arg(QString::fromStdString(result.error().message)));
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
-        return false;
+        if (m_closeWhenDone) {
+            m_context.showError(m_status->text());
+        }
+    } else {
+        m_status->setStyleSheet(QString());
+        m_status->setText(tr("Wrote %1 (%2 rows).")
+                              .arg(QDir::toNativeSeparators(path))
+                              .arg(static_cast<qulonglong>(result->frameCount)));
+        m_context.showStatus(tr("Session %1 exported to %2").arg(m_sessionId).arg(path));
+        Q_EMIT exported(path);
     }
-    m_status->setStyleSheet(QString());
-    m_status->setText(tr("Wrote %1 (%2 rows).")
-                          .arg(QDir::toNativeSeparators(path))
-                          .arg(static_cast<qulonglong>(result->frameCount)));
-    m_context.showStatus(tr("Session %1 exported to %2").arg(m_sessionId).arg(path));
-    Q_EMIT exported(path);
-    return true;
+    Q_EMIT exportFinished(result.has_value());
+    if (m_closeWhenDone) {
+        close();
+    }
 }
 
 } // namespace rehab::ui

@@ -4,15 +4,18 @@
 #include "rehab/session/session_import.h"
 #include "rehab/ui/workstation_context.h"
 
+#include <QCloseEvent>
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QThread>
 #include <QVBoxLayout>
 
 namespace rehab::ui {
@@ -55,6 +58,10 @@ ImportDialog::ImportDialog(WorkstationContext& context, std::int64_t patientId, 
     m_status->setObjectName(QStringLiteral("importStatusLabel"));
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName(QStringLiteral("importProgress"));
+    m_progress->setRange(0, 0); // busy: the import does not report how far it is
+    m_progress->hide();
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     m_import = buttons->addButton(tr("Import"), QDialogButtonBox::AcceptRole);
@@ -68,6 +75,7 @@ ImportDialog::ImportDialog(WorkstationContext& context, std::int64_t patientId, 
     form->addRow(tr("Exercise:"), m_exercise);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
+    layout->addWidget(m_progress);
     layout->addWidget(m_status);
     layout->addWidget(buttons);
 
@@ -86,7 +94,30 @@ void ImportDialog::browse() {
     }
 }
 
+ImportDialog::~ImportDialog() {
+    // The import keeps going on its own connection until it has stored the session or failed;
+    // closing the dialog does not abandon a half-stored session.
+    if (m_thread != nullptr) {
+        m_thread->wait();
+    }
+}
+
+void ImportDialog::closeEvent(QCloseEvent* event) {
+    if (m_thread != nullptr) {
+        // Closed while importing: out of the way now, gone when the import has finished (the
+        // status bar, or an error message, says how it went).
+        hide();
+        m_closeWhenDone = true;
+        event->ignore();
+        return;
+    }
+    QDialog::closeEvent(event);
+}
+
 bool ImportDialog::importNow() {
+    if (m_thread != nullptr) {
+        return false; // one import at a time
+    }
     const QString path = m_file->text().trimmed();
     if (path.isEmpty()) {
         m_status->setText(tr("Choose the raw recording to import."));
@@ -95,17 +126,61 @@ bool ImportDialog::importNow() {
     session::ImportOptions options;
     options.kind = static_cast<storage::SessionKind>(m_kind->currentData().toInt());
     options.exercise = m_exercise->text().trimmed();
+    options.clinician = m_context.database().clinician();
     m_status->setStyleSheet(QString());
-    m_status->setText(tr("Importing..."));
-    QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
-    const auto result =
-        session::importRawRecording(m_context.database(), m_patientId, path, options);
+    m_status->setText(
+        tr("Importing... (a long recording takes a while; the window stays usable)"));
+    m_progress->show();
+    m_import->setEnabled(false);
+
+    // Reading, fusing and storing a ten-minute recording takes half a minute on a small machine:
+    // it runs on a thread of its own, with a database connection of its own (a connection belongs
+    // to the thread that opened it), and reports back through a queued call.
+    const storage::ConnectionSettings settings = m_context.database().settings();
+    const std::int64_t patientId = m_patientId;
+    QPointer<ImportDialog> self(this);
+    m_thread = QThread::create([self, settings, patientId, path, options] {
+        Result<session::ImportResult> result = [&]() -> Result<session::ImportResult> {
+            auto database = storage::Database::open(settings);
+            if (!database) {
+                return tl::unexpected(database.error());
+            }
+            return session::importRawRecording(**database, patientId, path, options);
+        }();
+        // The dialog waits for this thread before it goes away, so `self` is alive while the
+        // call is queued; QPointer covers the rest.
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, result = std::move(result)] {
+                if (self) {
+                    self->onImportFinished(result);
+                }
+            },
+            Qt::QueuedConnection);
+    });
+    m_thread->start();
+    return true;
+}
+
+void ImportDialog::onImportFinished(const Result<session::ImportResult>& result) {
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    m_progress->hide();
+    m_import->setEnabled(true);
     if (!result) {
         m_importedSessionId = 0;
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
         m_status->setText(
             tr("Nothing was stored. %1").arg(QString::fromStdString(result.error().message)));
-        return false;
+        if (m_closeWhenDone) {
+            m_context.showError(m_status->text());
+        }
+        Q_EMIT importFinished(false);
+        if (m_closeWhenDone) {
+            close();
+        }
+        return;
     }
     m_importedSessionId = result->sessionId;
     QString text = tr("Stored as session %1: %2 samples, %3 angles.")
@@ -123,7 +198,10 @@ bool ImportDialog::importNow() {
     m_context.setSelectedSession(result->sessionId);
     m_context.showStatus(tr("Recording imported as session %1").arg(result->sessionId));
     Q_EMIT imported(result->sessionId);
-    return true;
+    Q_EMIT importFinished(true);
+    if (m_closeWhenDone) {
+        close();
+    }
 }
 
 } // namespace rehab::ui

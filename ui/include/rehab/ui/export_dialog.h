@@ -3,6 +3,9 @@
 // modal: capture carries on while it is open.
 #pragma once
 
+#include "rehab/motion/result.h"
+#include "rehab/session/session_export.h"
+
 #include <QDialog>
 #include <cstdint>
 
@@ -10,7 +13,9 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QProgressBar;
 class QPushButton;
+class QThread;
 
 namespace rehab::ui {
 
@@ -20,6 +25,7 @@ class ExportDialog : public QDialog {
     Q_OBJECT
 public:
     ExportDialog(WorkstationContext& context, std::int64_t sessionId, QWidget* parent = nullptr);
+    ~ExportDialog() override;
 
     std::int64_t sessionId() const { return m_sessionId; }
     QComboBox* formatCombo() const { return m_format; }
@@ -30,14 +36,23 @@ public:
     QLabel* statusLabel() const { return m_status; }
 
 public Q_SLOTS:
-    /// Writes the export; true on success (the status label says what happened).
+    /// Starts writing the export on a thread of its own (false if there is nothing to start: no
+    /// file chosen, or an export already running). exportFinished() follows, and on success
+    /// exported(); the status label says what happened.
     bool exportNow();
+    bool isExporting() const { return m_thread != nullptr; }
 
 Q_SIGNALS:
     void exported(const QString& filePath);
+    void exportFinished(bool written);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void browse();
+    void onExportFinished(const QString& path,
+                          const Result<session::SessionExportResult>& result);
     void formatChanged();
 
     WorkstationContext& m_context;
@@ -48,6 +63,9 @@ private:
     QLineEdit* m_file = nullptr;
     QPushButton* m_export = nullptr;
     QLabel* m_status = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QThread* m_thread = nullptr;
+    bool m_closeWhenDone = false;
 };
 
 } // namespace rehab::ui

@@ -1,7 +1,11 @@
 // File > Import recording...: a raw recording CSV made elsewhere becomes a processed, stored
 // session of the current patient. The file is checked first (errors name the line) and a file that
-// cannot be imported stores nothing. Not modal: capture carries on while it is open.
+// cannot be imported stores nothing. Not modal, and the import runs on a thread of its own: capture
+// and the rest of the window carry on while a long recording is processed.
 #pragma once
+
+#include "rehab/motion/result.h"
+#include "rehab/session/session_import.h"
 
 #include <QDialog>
 #include <cstdint>
@@ -9,7 +13,9 @@
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QProgressBar;
 class QPushButton;
+class QThread;
 
 namespace rehab::ui {
 
@@ -19,6 +25,7 @@ class ImportDialog : public QDialog {
     Q_OBJECT
 public:
     ImportDialog(WorkstationContext& context, std::int64_t patientId, QWidget* parent = nullptr);
+    ~ImportDialog() override;
 
     QLineEdit* fileEdit() const { return m_file; }
     QComboBox* kindCombo() const { return m_kind; }
@@ -27,16 +34,24 @@ public:
     QLabel* statusLabel() const { return m_status; }
     /// The session the last import stored (0 before, or when it failed).
     std::int64_t importedSessionId() const { return m_importedSessionId; }
+    bool isImporting() const { return m_thread != nullptr; }
 
 public Q_SLOTS:
-    /// Imports the file; true on success (then the new session is selected).
+    /// Starts importing the file on a thread of its own (false if there is nothing to start:
+    /// no file chosen, or an import already running). importFinished() follows; on success
+    /// imported() too, and the new session is selected.
     bool importNow();
 
 Q_SIGNALS:
     void imported(qint64 sessionId);
+    void importFinished(bool stored);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void browse();
+    void onImportFinished(const Result<session::ImportResult>& result);
 
     WorkstationContext& m_context;
     std::int64_t m_patientId = 0;
@@ -46,6 +61,9 @@ private:
     QLineEdit* m_exercise = nullptr;
     QPushButton* m_import = nullptr;
     QLabel* m_status = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QThread* m_thread = nullptr;
+    bool m_closeWhenDone = false;
 };
 
 } // namespace rehab::ui
