@@ -102,6 +102,11 @@ TEST_F(BadFilesTest, AFileCutShortGivesAMessageAndIsNotChanged) {
     const std::string message = openAndRead(m_file);
     std::printf("cut short: %s\n", message.c_str());
     EXPECT_FALSE(message.empty()) << "a truncated file was read as if it were whole";
+    // In a clinician's words first, SQLite's after.
+    EXPECT_EQ(message.rfind("The database file ", 0), 0U) << message;
+    EXPECT_NE(message.find("is damaged. It was not changed. Restore it from your backup"),
+              std::string::npos)
+        << message;
     EXPECT_EQ(contentOf(m_file), truncated) << "the open changed the damaged file";
 }
 
@@ -117,6 +122,7 @@ TEST_F(BadFilesTest, DamagedPagesGiveAMessageAndAreNotChanged) {
     const std::string message = openAndRead(m_file);
     std::printf("damaged pages: %s\n", message.c_str());
     EXPECT_FALSE(message.empty()) << "a damaged file was read as if it were whole";
+    EXPECT_NE(message.find("is damaged. It was not changed."), std::string::npos) << message;
     EXPECT_EQ(contentOf(m_file), damaged) << "the open changed the damaged file";
 }
 
@@ -129,6 +135,10 @@ TEST_F(BadFilesTest, ADamagedHeaderGivesAMessageAndIsNotChanged) {
     const std::string message = openAndRead(m_file);
     std::printf("damaged header: %s\n", message.c_str());
     EXPECT_FALSE(message.empty());
+    EXPECT_NE(message.find("is not a database file, or its beginning is damaged. It was not "
+                           "changed."),
+              std::string::npos)
+        << message;
     EXPECT_EQ(contentOf(m_file), damaged);
 }
 
@@ -157,6 +167,7 @@ TEST_F(BadFilesTest, AFileLockedByAnotherProgramGivesAMessageAndKeepsItsData) {
     const std::string message = openAndRead(m_file);
     std::printf("locked: %s\n", message.c_str());
     EXPECT_FALSE(message.empty());
+    EXPECT_NE(message.find("is in use by another program"), std::string::npos) << message;
     // A recording started on the locked file fails at once with a message, and stores nothing.
     RecordingWriter writer(ConnectionSettings::sqlite(m_file));
     SessionRecord header;
@@ -167,7 +178,9 @@ TEST_F(BadFilesTest, AFileLockedByAnotherProgramGivesAMessageAndKeepsItsData) {
     EXPECT_FALSE(started.has_value());
     if (!started) {
         std::printf("locked, recording: %s\n", started.error().message.c_str());
-        EXPECT_FALSE(started.error().message.empty());
+        EXPECT_NE(started.error().message.find("is in use by another program"),
+                  std::string::npos)
+            << started.error().message;
     }
 
     holder.closeWriteChannel();

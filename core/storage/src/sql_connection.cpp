@@ -4,6 +4,7 @@
 #include "schema.h"
 
 #include <QSqlDatabase>
+#include <QSqlError>
 #include <atomic>
 
 using namespace Qt::StringLiterals;
@@ -19,6 +20,49 @@ constexpr int kPostgresConnectTimeoutS = 10;
 // QtSql connections are looked up by name in a process-wide registry; each SqlConnection gets its
 // own.
 std::atomic<int> nextConnectionNumber{0};
+
+// SQLite's primary result codes (https://www.sqlite.org/rescode.html) that a clinician can act on.
+// Qt reports the code as QSqlError::nativeErrorCode(); extended codes carry the primary one in
+// their low byte.
+constexpr int kSqliteBusy = 5;
+constexpr int kSqliteLocked = 6;
+constexpr int kSqliteReadOnly = 8;
+constexpr int kSqliteCorrupt = 11;
+constexpr int kSqliteFull = 13;
+constexpr int kSqliteNotADatabase = 26;
+
+/// What the person at the workstation can do about an SQLite error, in their words; empty for
+/// errors a person cannot act on (those keep SQLite's text alone).
+QString adviceFor(const QSqlError& error, const QString& where) {
+    bool ok = false;
+    const int code = error.nativeErrorCode().toInt(&ok) & 0xff;
+    if (!ok) {
+        return {};
+    }
+    switch (code) {
+    case kSqliteBusy:
+    case kSqliteLocked:
+        return u"The database %1 is in use by another program (another RehabMotion window, or "
+               u"rehabmotion-cli). Close that program and try again; nothing was changed."_s.arg(
+                   where);
+    case kSqliteCorrupt:
+        return u"The database file %1 is damaged. It was not changed. Restore it from your "
+               u"backup, or give it to your IT support; RehabMotion can start with a new database "
+               u"file meanwhile (Settings, Database)."_s.arg(where);
+    case kSqliteNotADatabase:
+        return u"%1 is not a database file, or its beginning is damaged. It was not changed. "
+               u"Choose the right file in Settings (Database), or restore it from your "
+               u"backup."_s.arg(where);
+    case kSqliteReadOnly:
+        return u"The database file %1 cannot be written (it or its folder is read-only). Nothing "
+               u"was changed; make it writable or choose another file in Settings."_s.arg(where);
+    case kSqliteFull:
+        return u"The disk holding the database %1 is full. What was stored before is kept; free "
+               u"some space and try again."_s.arg(where);
+    default:
+        return {};
+    }
+}
 
 } // namespace
 
@@ -68,8 +112,11 @@ Result<void> SqlConnection::open() {
             u"connect_timeout=%1;application_name=RehabMotion"_s.arg(kPostgresConnectTimeoutS));
     }
     if (!db.open()) {
-        return failWith(
-            u"Could not open the database %1: %2"_s.arg(where(), db.lastError().text()));
+        const QString advice = isSqlite() ? adviceFor(db.lastError(), where()) : QString();
+        return failWith(advice.isEmpty()
+                            ? u"Could not open the database %1: %2"_s.arg(where(),
+                                                                         db.lastError().text())
+                            : u"%1 (SQLite: %2)"_s.arg(advice, db.lastError().text()));
     }
     return {};
 }
@@ -140,6 +187,11 @@ QString SqlConnection::beginStatement(bool forWriting) const {
 }
 
 QString SqlConnection::failure(const QString& what, const QSqlError& error) const {
+    const QString advice = isSqlite() ? adviceFor(error, where()) : QString();
+    if (!advice.isEmpty()) {
+        // The plain words first; what failed, in SQLite's words, for whoever repairs it.
+        return u"%1 (Could not %2: %3)"_s.arg(advice, what, error.text());
+    }
     return u"Could not %1 in the database %2: %3"_s.arg(what, where(), error.text());
 }
 
