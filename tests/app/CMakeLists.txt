@@ -44,10 +44,8 @@ gtest_discover_tests(rehab_session_commands_tests DISCOVERY_TIMEOUT 60 PROPERTIE
 
 # The short soak (docs/reliability.md): 3 minutes of session time of the simulated suit with radio
 # faults through the pipeline and the recording writer into a temporary database; the command
-# checks order, gaps, memory and accuracy against the truth and exits 1 when a check fails.
-# Dropouts are left out of the CI run: after a dropout the node's filter restarts and its
-# transient still exceeds the summary check (docs/reliability.md, open problems); the full
-# `rehabmotion-cli soak` keeps them and reports that check as failed. --speed 10 paces the suit
+# checks order, gaps, memory and accuracy against the truth and exits 1 when a check fails. All
+# the faults are on, the two nodes' dropouts and reconnections included. --speed 10 paces the suit
 # so that the memory check measures the pipeline, not a writer starved by parallel tests.
-add_test(NAME app.soak_short COMMAND rehabmotion-cli soak --minutes 3 --speed 10 --no-dropouts)
+add_test(NAME app.soak_short COMMAND rehabmotion-cli soak --minutes 3 --speed 10)
 set_tests_properties(app.soak_short PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "Soak passed")

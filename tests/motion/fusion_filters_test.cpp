@@ -4,12 +4,15 @@
 #include "allocation_counter.h"
 #include "motion_test_support.h"
 #include "rehab/motion/default_orientation_filter.h"
+#include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/paper_orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <limits>
@@ -325,6 +328,56 @@ TEST(DefaultFilter, WithoutDisturbanceRejectionTheSameNodeLosesItsHeading) {
         }
     }
     EXPECT_GT(worstHeadingDuringRad, degToRad(10.0));
+}
+
+TEST(DefaultFilter, StartedWhileTheLimbMovesItIsRightTwoSecondsLater) {
+    // After a dropout the pipeline starts a node's filter again while the limb moves, and counts
+    // its joints as measured again 2 s later. Here the right forearm of a walking subject, whose
+    // sensor accelerates by up to about 1 g with the arm swing; the filter is started at eight
+    // phases of one swing (1.1 s) and runs 8 s each time.
+    //
+    // From 2 s after the start: within 5 deg of the truth. The start's gravity is then a 2 s
+    // window's weighted mean, which leaves a few degrees of the swing's linear acceleration
+    // (measured 4.2 deg, 3.2 of them inclination). From 3 s, when the low-pass has taken over:
+    // within 3 deg (measured 2.4; a filter running since the walk began is off by up to 1.2 deg
+    // over the same stretch, and the pipeline test of a dropout in motion shows what reaches the
+    // joint angles). The start as it was (a mean of each sample's heading, seen through the tilt
+    // of the first second) was 26 deg off at 2 s and 18 deg at 3 s.
+    SimulatorParams params;
+    params.exercise = Exercise::Walking;
+    params.headingRad = degToRad(30.0);
+    params.seed = 3;
+    MotionSimulator simulator(params);
+    const SensorNoise noise = SensorNoise::mpu9150(100.0);
+    std::vector<ImuSample> samples;
+    std::vector<Eigen::Quaterniond> truth;
+    for (int i = 0; i < 3000; ++i) { // 30 s at 100 Hz
+        const double timeS = i * kDtS;
+        samples.push_back(simulator.noisyReading(Segment::ForearmR, timeS, noise));
+        truth.push_back(simulator.poseAt(timeS).qWorldFromSegment[index(Segment::ForearmR)] *
+                        params.qSegmentFromSensor[index(Segment::ForearmR)]);
+    }
+    double worstFrom2sRad = 0.0;
+    double worstFrom3sRad = 0.0;
+    for (int phase = 0; phase < 8; ++phase) {
+        const int start = 2000 + 14 * phase; // 20 s into the walk, 0.14 s apart
+        DefaultOrientationFilter filter;
+        for (int i = start; i < start + 800; ++i) {
+            filter.update(samples[static_cast<std::size_t>(i)], kDtS);
+            const double errorRad =
+                angleBetweenRad(filter.qWorldFromSensor(), truth[static_cast<std::size_t>(i)]);
+            if (i >= start + 200) {
+                worstFrom2sRad = std::max(worstFrom2sRad, errorRad);
+            }
+            if (i >= start + 300) {
+                worstFrom3sRad = std::max(worstFrom3sRad, errorRad);
+            }
+        }
+    }
+    EXPECT_LT(worstFrom2sRad, degToRad(5.0)) << radToDeg(worstFrom2sRad) << " deg";
+    EXPECT_LT(worstFrom3sRad, degToRad(3.0)) << radToDeg(worstFrom3sRad) << " deg";
+    std::printf("started in motion: worst error %.2f deg from 2 s on, %.2f deg from 3 s on\n",
+                radToDeg(worstFrom2sRad), radToDeg(worstFrom3sRad));
 }
 
 TEST(DefaultFilter, SixAxisModeKeepsTheInclinationAndIgnoresTheMagnetometer) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <optional>
 #include <string>
+#include <vector>
 
 using namespace rehab;
 using motion::AngleChannel;
@@ -405,4 +406,151 @@ TEST(Pipeline, DoesNotIntegrateAcrossAGap) {
     EXPECT_GT(unflaggedDeg, 20.0);
     std::printf("heading error after the gap: %.3f deg flagged, %.3f deg unflagged\n", flaggedDeg,
                 unflaggedDeg);
+}
+
+TEST(Pipeline, ANodeThatFallsSilentLeavesItsJointsUnmeasuredRatherThanStale) {
+    // The right shank's node sends its last sample at 0.99 s, the others go on. The frames after
+    // it must not show the knee with the shank's last orientation (the frames wait 0.25 s for a
+    // silent node, then catch up without it): the knee is not measured from the first frame on
+    // that is later than the shank's last sample by more than half a period.
+    Fixture f = armAndLegSetup(motion::Exercise::KneeFlexion);
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
+    std::uint64_t cursor = output->angleEndIndex();
+    std::vector<session::AngleSample> angles;
+    int measuredAfter = 0;
+    int unmeasuredAfter = 0;
+    int measuredBefore = 0;
+    for (int i = 0; i < 200; ++i) {
+        const double timeS = i * 0.01;
+        acquisition::SampleBatch batch = batchAt(f, timeS);
+        if (timeS > 0.995) {
+            batch.pop_back(); // the shank's node, the last of the setup
+        }
+        pipeline.processBatch(batch);
+        angles.clear();
+        output->anglesSince(cursor, angles);
+        for (const auto& a : angles) {
+            if (a.timeS < 0.095) {
+                continue; // the first frame comes with the first node's first sample alone
+            }
+            const bool measured =
+                std::isfinite(a.anglesRad[motion::index(AngleChannel::KneeRFlexion)]);
+            if (a.timeS <= 0.995) {
+                measuredBefore += measured ? 1 : 0;
+            } else {
+                (measured ? measuredAfter : unmeasuredAfter) += 1;
+            }
+        }
+    }
+    EXPECT_EQ(measuredBefore, 90); // 0.10 to 0.99 s
+    EXPECT_EQ(measuredAfter, 0);
+    EXPECT_GT(unmeasuredAfter, 90); // the frames go on at the other nodes' pace
+}
+
+namespace {
+
+/// The right arm and the trunk (pelvis, thorax, upper arm, forearm, hand) of a walking subject,
+/// whose arms swing: the forearm's sensor then accelerates by up to about 1 g besides gravity.
+Fixture walkingArmSetup() {
+    motion::SimulatorParams params;
+    params.exercise = motion::Exercise::Walking;
+    params.headingRad = motion::degToRad(30.0);
+    params.seed = 11;
+    Fixture f{{}, motion::MotionSimulator(params), motion::SensorNoise::mpu9150(100.0)};
+    motion::NodeId id = 1;
+    for (Segment s : {Segment::Pelvis, Segment::Thorax, Segment::UpperArmR, Segment::ForearmR,
+                      Segment::HandR}) {
+        f.nodes.push_back({id++, s, QString()});
+    }
+    return f;
+}
+
+} // namespace
+
+TEST(Pipeline, AfterADropoutInMotionTheJointsAreRightFromTheFirstFrameTheyCountAgain) {
+    // The forearm's node loses its link for 1 s, five times, at different phases of the gait,
+    // and each time comes back while the arm swings: its nine-axis filter starts again in motion,
+    // and the elbow and the wrist count as measured again 2 s later. From that first frame on they
+    // must be as good as a session's extremes need: within 4 deg of the truth, the allowance of
+    // the soak's summary check for a single frame of a hinge joint (twice the 2 deg RMSE target,
+    // docs/validation.md; every frame can become the session's minimum or maximum). The frames
+    // of each dropout's first 0.25 s count too: they must not show the forearm's last
+    // orientation. With the start the filter had before (a mean of each sample's heading) the
+    // wrist was off by up to 16.6 deg here, and with the last orientation held the elbow by 41.
+    Fixture f = walkingArmSetup();
+    auto output = std::make_shared<session::PipelineOutput>();
+    session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
+    const motion::NodeId forearm = 4;
+    const std::vector<double> dropoutStartsS{20.0, 27.3, 34.6, 41.9, 49.2};
+    const auto inDropout = [&](double timeS) {
+        return std::any_of(dropoutStartsS.begin(), dropoutStartsS.end(),
+                           [&](double s) { return timeS >= s && timeS < s + 1.0; });
+    };
+    std::uint64_t cursor = output->angleEndIndex();
+    std::vector<session::AngleSample> angles;
+    bool gapPending = false;
+    double worstElbowDeg = 0.0;
+    double worstWristDeg = 0.0;
+    int measuredAfterRestart = 0;
+    int measuredTooEarly = 0;
+    for (int i = 0; i < 5600; ++i) { // 56 s at 100 Hz
+        const double timeS = i * 0.01;
+        acquisition::SampleBatch batch;
+        for (const auto& node : f.nodes) {
+            motion::NodeSample s{node.nodeId,
+                                 f.simulator.noisyReading(node.segment, timeS, f.noise)};
+            if (node.nodeId == forearm) {
+                if (inDropout(timeS)) {
+                    gapPending = true;
+                    continue;
+                }
+                s.afterGap = gapPending;
+                gapPending = false;
+            }
+            batch.push_back(s);
+        }
+        pipeline.processBatch(batch);
+        angles.clear();
+        output->anglesSince(cursor, angles);
+        for (const auto& a : angles) {
+            // Time since the forearm came back from the latest dropout before this frame.
+            double sinceRestartS = 1e9;
+            for (double s : dropoutStartsS) {
+                if (a.timeS >= s + 1.0) {
+                    sinceRestartS = a.timeS - (s + 1.0);
+                }
+            }
+            if (sinceRestartS > 7.0) {
+                continue; // before the first dropout: the session's own start
+            }
+            const double elbow = a.anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
+            const double wrist = a.anglesRad[motion::index(AngleChannel::WristRFlexion)];
+            if (!std::isfinite(elbow) || !std::isfinite(wrist)) {
+                continue; // out, or settling
+            }
+            if (sinceRestartS < 1.99) {
+                ++measuredTooEarly;
+            }
+            ++measuredAfterRestart;
+            const auto truth = motion::hingeAngles(f.simulator.poseAt(a.timeS));
+            worstElbowDeg = std::max(
+                worstElbowDeg, std::abs(motion::radToDeg(
+                                   elbow - truth[motion::index(AngleChannel::ElbowRFlexion)])));
+            worstWristDeg = std::max(
+                worstWristDeg, std::abs(motion::radToDeg(
+                                   wrist - truth[motion::index(AngleChannel::WristRFlexion)])));
+        }
+    }
+    // Five restarts, each followed by 4.3 s of measured frames (the last by 4.8 s).
+    EXPECT_EQ(measuredTooEarly, 0);
+    EXPECT_GT(measuredAfterRestart, 2000);
+    EXPECT_LT(worstElbowDeg, 4.0);
+    EXPECT_LT(worstWristDeg, 4.0);
+    RecordProperty("worst_elbow_deg", std::to_string(worstElbowDeg));
+    RecordProperty("worst_wrist_deg", std::to_string(worstWristDeg));
+    std::printf("after restarts in motion: worst elbow %.2f deg, worst wrist %.2f deg\n",
+                worstElbowDeg, worstWristDeg);
 }

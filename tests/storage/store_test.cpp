@@ -419,6 +419,23 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     }
 }
 
+TEST_P(StoreTest, AWriterFedFasterThanRealTimeCommitsWithoutWaitingForItsInterval) {
+    // An hour-long interval: only a full queue (20,000 samples; a 500 ms interval of real time
+    // holds at most 1,500) can make it commit before finish(). Below that it waits.
+    const std::int64_t patientId = addPatient(u"P-7"_s);
+    RecordingWriterOptions options;
+    options.commitIntervalMs = 3600 * 1000;
+    RecordingWriter writer(settings(), options);
+    QSignalSpy committed(&writer, &RecordingWriter::batchCommitted);
+    ASSERT_TRUE(writer.start(session(patientId, QDateTime::currentDateTimeUtc(), 90.0)));
+    writer.addSamples(samplesOf(3, 0.0, 19000, 100.0));
+    EXPECT_FALSE(committed.wait(500)) << "committed before its interval with a small queue";
+    writer.addSamples(samplesOf(4, 0.0, 1000, 100.0));
+    ASSERT_TRUE(committed.wait(10000)) << "a full queue waited for the interval";
+    EXPECT_EQ(writer.stats().committedSamples, 20000U);
+    ASSERT_TRUE(writer.finish(190.0, {}).has_value());
+}
+
 TEST_P(StoreTest, AWriterStoppedWithoutFinishingLeavesAnInterruptedSessionWithItsData) {
     const std::int64_t patientId = addPatient(u"P-4"_s);
     SessionRecord header = session(patientId, QDateTime::currentDateTimeUtc(), 90.0);

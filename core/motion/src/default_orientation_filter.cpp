@@ -240,9 +240,15 @@ void DefaultOrientationFilter::initialise(const ImuSample& sample) {
         s.magRefDip = f.dip;
         s.magRefValid = true;
     }
-    // The running means start with this sample (qGyro is the identity: frame I = sensor frame now).
-    s.accLp1I = sample.accMPerS2;
-    s.accLp2I = sample.accMPerS2;
+    // The start's estimates begin with this sample (qGyro is the identity: frame I = sensor frame
+    // now); the low-pass runs from a zero state during the start (startInclination), or, without
+    // a start, from this sample.
+    s.gravityStartI = sample.accMPerS2;
+    if (!(m_params.accTimeConstantS > 0.0)) {
+        s.accLp1I = sample.accMPerS2;
+        s.accLp2I = sample.accMPerS2;
+    }
+    s.magMeanI = sample.magMicroT;
     s.restGyrLp = sample.gyrRadPerS;
     s.restAccLp = sample.accMPerS2;
     s.qWorld = (s.qHeading * s.qIncl).normalized();
@@ -302,25 +308,22 @@ void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPer
     const Eigen::Vector3d accI = rotate(s.qGyro, accMPerS2);
     const bool starting = s.accStartS < m_params.accTimeConstantS;
     if (starting) {
-        // Running mean: every sample so far weighs the same, so the start is as good as the
-        // samples allow instead of an exponential approach from the first one.
-        s.accStartS += dtS;
-        const double w = dtS / s.accStartS;
-        s.accLp1I += w * (accI - s.accLp1I);
-        s.accLp2I = s.accLp1I;
-        s.diagnostics.accWeight = w;
+        startInclination(accI, dtS);
     } else {
         const double k = m_state.gains.accStage;
         s.accLp1I += k * (accI - s.accLp1I);
         s.accLp2I += k * (s.accLp1I - s.accLp2I);
         s.diagnostics.accWeight = k * k;
     }
-    const double lpNorm = s.accLp2I.norm();
+    // During the start the start's estimate; from the last sample of the start on, the low-pass.
+    const Eigen::Vector3d& gravityI =
+        s.accStartS < m_params.accTimeConstantS ? s.gravityStartI : s.accLp2I;
+    const double lpNorm = gravityI.norm();
     if (!(lpNorm >= kMinAccNormMPerS2)) {
         return;
     }
     const Eigen::Quaterniond qLevelFromSensor = s.qIncl * s.qGyro;
-    const Eigen::Quaterniond correction = rotationOntoUpOfNorm(rotate(s.qIncl, s.accLp2I), lpNorm);
+    const Eigen::Quaterniond correction = rotationOntoUpOfNorm(rotate(s.qIncl, gravityI), lpNorm);
     s.qIncl = correction * s.qIncl;
     normalise(s.qIncl);
     if (!starting && !s.diagnostics.atRest) {
@@ -328,6 +331,47 @@ void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPer
         const Eigen::Vector3d rateLevel =
             ((correction.w() < 0.0 ? -1.0 : 1.0) * s.gains.twoOverDtS) * correction.vec();
         adjustBias(-rotate(qLevelFromSensor.conjugate(), rateLevel));
+    }
+}
+
+void DefaultOrientationFilter::startInclination(const Eigen::Vector3d& accI, double dtS) {
+    DefaultFilterState& s = m_state;
+    // Gravity in frame I is the accelerometer's mean there less the mean linear acceleration, and
+    // the latter is the change of velocity over the window divided by its length. Weights
+    // w(t) = t (T - t) over the start so far [0, T] vanish at both ends, so what the movement
+    // leaves is -int(w' v) / int(w): for a limb swinging with a velocity amplitude A at an angular
+    // frequency omega it falls as 6 A / (omega T^2), where equal weights leave up to 2 A / T
+    // (walking, the right forearm 2.5 s after a restart: 1.3 deg of tilt instead of 5.9 deg). A
+    // single change of velocity dv costs at most 1.5 dv / T (equal weights: dv / T). Each sample
+    // stands for the middle of its interval; the sums give the weights for any T without keeping
+    // the samples.
+    const double tMidS = s.accStartS + 0.5 * dtS;
+    s.accStartS += dtS;
+    const double windowS = s.accStartS;
+    s.accStartSumT += (tMidS * dtS) * accI;
+    s.accStartSumTT += (tMidS * tMidS * dtS) * accI;
+    s.accStartWeightT += tMidS * dtS;
+    s.accStartWeightTT += tMidS * tMidS * dtS;
+    const double norm = windowS * s.accStartWeightT - s.accStartWeightTT;
+    s.gravityStartI = (windowS * s.accStartSumT - s.accStartSumTT) / norm;
+    s.diagnostics.accWeight = tMidS * (windowS - tMidS) * dtS / norm;
+
+    // Meanwhile the two-stage low-pass runs as from a zero state, and its response to a unit
+    // start state alongside (the low-pass is linear). At the end of the start it takes on the
+    // start's estimate through that response: it then holds what it would hold had it started
+    // from that gravity at the first sample, including its memory of the movement since. Nodes
+    // that never stopped have that same memory, and the error it carries (the linear
+    // acceleration of the whole body, e.g. a subject stopping) is common to neighbouring segments
+    // and cancels in their joint angles; a low-pass started from the estimate alone lacks it (the
+    // soak's worst joint angle 3 to 6 s after a restart: 4.5 deg that way, 3.2 deg this way).
+    const double k = m_state.gains.accStage;
+    s.accLp1I += k * (accI - s.accLp1I);
+    s.accLp2I += k * (s.accLp1I - s.accLp2I);
+    s.accStartResponse1 -= k * s.accStartResponse1;
+    s.accStartResponse2 += k * (s.accStartResponse1 - s.accStartResponse2);
+    if (s.accStartS >= m_params.accTimeConstantS) {
+        s.accLp1I += s.accStartResponse1 * s.gravityStartI;
+        s.accLp2I += s.accStartResponse2 * s.gravityStartI;
     }
 }
 
@@ -387,29 +431,46 @@ void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT,
     if (!usable || !(horizontalSq >= kMinHorizontalMagMicroT * kMinHorizontalMagMicroT)) {
         return;
     }
-    const bool starting = s.headingStartS < m_params.magTimeConstantS;
-    double k = 0.0;
-    if (starting) {
-        s.headingStartS += dtS;
-        k = dtS / s.headingStartS;
-    } else {
-        k = m_state.gains.heading;
+    if (s.headingStartS < m_params.magTimeConstantS) {
+        startHeading(magMicroT, dtS);
+        return;
     }
+    const double k = m_state.gains.heading;
     s.diagnostics.magWeight = k;
     // A field seen east of north (positive error) needs a counter-clockwise turn about up.
     const double turnRad = k * headingErrorRad(magWorld.x(), magWorld.y());
     const double halfRad = 0.5 * turnRad;
     // Steady-state turns are micro-radians; the first-order form turns by 2 atan(turn/2), short by
-    // (turn/2)^3 * 2/3: below 1e-9 rad here. Large turns (the start) are exact.
+    // (turn/2)^3 * 2/3: below 1e-9 rad here. Large turns (a large error) are exact.
     const Eigen::Quaterniond turn =
         std::abs(halfRad) < 1e-3
             ? Eigen::Quaterniond(1.0, 0.0, 0.0, halfRad)
             : Eigen::Quaterniond(std::cos(halfRad), 0.0, 0.0, std::sin(halfRad));
     s.qHeading = headingTimes(turn, s.qHeading);
     normalise(s.qHeading);
-    if (m_params.biasFromHeading && !starting && !s.diagnostics.atRest) {
+    if (m_params.biasFromHeading && !s.diagnostics.atRest) {
         adjustBias(-rotate(qLevelFromSensor.conjugate(), Eigen::Vector3d(0.0, 0.0, turnRad / dtS)));
     }
+}
+
+void DefaultOrientationFilter::startHeading(const Eigen::Vector3d& magMicroT, double dtS) {
+    DefaultFilterState& s = m_state;
+    // Running mean of the field in frame I: every sample so far weighs the same. In frame I the
+    // earth's field is constant (as gravity is), so the mean only averages the noise out.
+    s.headingStartS += dtS;
+    const double w = dtS / s.headingStartS;
+    s.magMeanI += w * (rotate(s.qGyro, magMicroT) - s.magMeanI);
+    s.diagnostics.magWeight = w;
+    // The heading that turns the mean field, levelled by the inclination as it is now, to north:
+    // an inclination that was wrong when a sample came (the first second after a start in
+    // motion) does not stay in the heading. (The soak, walking, the right forearm 2 s after a
+    // restart: 27 deg of heading error with a mean of each sample's heading, 0.8 deg this way.)
+    const Eigen::Vector3d meanLevel = rotate(s.qIncl, s.magMeanI);
+    if (!(std::hypot(meanLevel.x(), meanLevel.y()) >= kMinHorizontalMagMicroT)) {
+        return;
+    }
+    const double halfRad = 0.5 * std::atan2(meanLevel.x(), meanLevel.y());
+    s.qHeading = Eigen::Quaterniond(std::cos(halfRad), 0.0, 0.0, std::sin(halfRad));
 }
 
 void DefaultOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS) {

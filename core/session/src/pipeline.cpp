@@ -184,16 +184,26 @@ const Pipeline::NodeState* Pipeline::findNode(motion::NodeId id) const {
 namespace {
 
 /// A node that has sent nothing for this long while others have (a dropout, a node far behind)
-/// no longer holds the frames back: it keeps its last orientation until it is back.
+/// no longer holds the frames back: the frames go on without it until it is back.
 constexpr double kMaxNodeLagS = 0.25;
+/// A frame takes a node's newest orientation for instants at most this many sampling periods
+/// after it (a sample stands for its own period); a frame later than that is out of the node's
+/// reach. Only a node that no longer holds the frames back can be that far behind a frame (every
+/// frame waits for the others), and its last orientation is then stale: held for the 0.25 s
+/// before the pipeline gave up on a node, it put single frames of the soak up to 70 deg off (the
+/// left ankle, walking, as the shank's node dropped out).
+constexpr double kMaxHoldPeriods = 0.5;
 /// After a gap longer than this the node's orientation is unknown: a nine-axis filter starts
 /// again from the next sample's gravity and field instead of turning on from where it was.
 constexpr double kRestartAfterGapS = 0.5;
 /// A frame covers at most this much catching up on the sampling grid (e.g. after every node was
 /// out); beyond it the frames jump to the present.
 constexpr double kMaxCatchUpS = 1.0;
-/// A filter started again after a dropout converges from one sample's gravity and field; its
-/// joints count as measured again after this long.
+/// A filter started again after a dropout averages gravity and the field from its first sample
+/// on; its joints count as measured again after this long. Measured with the soak's suit (four
+/// radio seeds of 10 min, 20 restarts each, some while walking, and one run of 20 min), the worst
+/// single frame of any scored angle was off by up to 177 deg in the first second after a restart,
+/// 6.2 deg in the second, and at most 3.3 deg from 2 s on (docs/reliability.md).
 constexpr double kSettleAfterRestartS = 2.0;
 
 } // namespace
@@ -210,7 +220,7 @@ void Pipeline::emitFrameAt(double timeS) {
             return (node.historyNext + size - node.historyCount + k) % size;
         };
         const std::size_t newest = at(node.historyCount - 1);
-        if (node.historyTimeS[newest] < timeS - kMaxNodeLagS ||
+        if (node.historyTimeS[newest] < timeS - kMaxHoldPeriods / m_sampleRateHz ||
             (node.restartedAtS && timeS - *node.restartedAtS < kSettleAfterRestartS)) {
             // Out (a dropout): its segment's orientation is unknown now, so the joints it takes
             // part in are not measured in this frame rather than shown with a stale value.

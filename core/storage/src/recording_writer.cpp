@@ -26,6 +26,12 @@ using detail::sqlInteger;
 
 namespace {
 
+/// A batch this large is committed at once instead of at the next interval. In real time it is
+/// never reached (the largest suit, 15 nodes at 200 Hz, queues 1,500 samples in 500 ms); it bounds
+/// the queue when a producer runs faster than real time (an import, the soak run unpaced): at
+/// 85 times real time a 500 ms interval held 42 s of session data, some 20 MB.
+constexpr std::size_t kEarlyCommitSamples = 20000;
+
 double threadCpuS() {
     timespec now{};
     if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now) != 0)
@@ -126,6 +132,7 @@ struct RecordingWriter::Impl {
     std::condition_variable wake;     // producers and finish() -> writer
     std::condition_variable progress; // writer -> flush() / finish()
     Batch pending;
+    bool pendingFull = false; // kEarlyCommitSamples queued: commit now
     bool stopRequested = false;
     bool finishRequested = false;
     double finishDurationS = 0.0;
@@ -364,9 +371,11 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
         std::uint64_t flushTarget = 0;
         {
             std::unique_lock lock(mutex);
-            wake.wait_until(lock, deadline,
-                            [&] { return stopRequested || flushRequested > flushServed; });
+            wake.wait_until(lock, deadline, [&] {
+                return stopRequested || pendingFull || flushRequested > flushServed;
+            });
             std::swap(batch, pending);
+            pendingFull = false;
             stopping = stopRequested;
             finishing = finishRequested;
             flushTarget = flushRequested;
@@ -439,11 +448,17 @@ Result<std::int64_t> RecordingWriter::start(const SessionRecord& session) {
 }
 
 void RecordingWriter::addSamples(const std::vector<motion::NodeSample>& batch) {
+    bool full = false;
     {
         const std::lock_guard lock(m_impl->mutex);
         if (m_impl->state != State::Recording || m_impl->stopRequested)
             return;
         m_impl->pending.samples.insert(m_impl->pending.samples.end(), batch.begin(), batch.end());
+        full = !m_impl->pendingFull && m_impl->pending.samples.size() >= kEarlyCommitSamples;
+        m_impl->pendingFull = m_impl->pendingFull || full;
+    }
+    if (full) {
+        m_impl->wake.notify_all();
     }
 }
 

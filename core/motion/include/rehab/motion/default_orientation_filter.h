@@ -11,9 +11,16 @@
 //   in the sensor frame would add during rotation. q_incl is the smallest rotation that makes the
 //   filtered vector vertical; q_heading turns about the world vertical only, so the magnetometer
 //   never tilts.
-// - The filter starts with running means (of the inertial-frame accelerometer and of the heading
-//   error) over its first time constant, so it is in ENU from the first sample and converges at
-//   once instead of exponentially.
+// - The filter starts with averages of the accelerometer and of the magnetometer in frame I over
+//   its first time constants (3 s and 15 s), so it is in ENU from the first sample and converges
+//   at once instead of exponentially. A start may happen in motion (after a dropout the pipeline
+//   starts a node's filter again), so the start is built for it: gravity is a weighted mean that
+//   cancels a swinging limb's linear acceleration much faster than a plain mean; the heading is
+//   that of the mean field levelled by the current inclination, not a mean of the headings each
+//   sample gave, which would keep the first second's wrong inclination (through the field's dip a
+//   few degrees of tilt are tens of degrees of heading) for the whole start; and the low-pass that
+//   takes over after the start has the memory of the movement that the other nodes' filters have
+//   (startInclination in the .cpp says how and what each part measured).
 // - The gyroscope bias is estimated at rest (the mean rate while gyro and accelerometer are steady
 //   for a while: a running mean over the rest) and, slowly, in motion: the inclination corrections
 //   the filter keeps needing are the bias seen through the current orientation (an integral term,
@@ -116,11 +123,23 @@ struct DefaultFilterState {
     FilterGains gains;
     Eigen::Vector3d biasRadPerS = Eigen::Vector3d::Zero();
     double rateRadPerS = 0.0; ///< norm of the bias-corrected rate of the last sample
-    // Two-stage low-pass of the accelerometer in frame I; during the start a running mean.
+    // Two-stage low-pass of the accelerometer in frame I.
     Eigen::Vector3d accLp1I = Eigen::Vector3d::Zero();
     Eigen::Vector3d accLp2I = Eigen::Vector3d::Zero();
-    double accStartS = 0.0;     ///< time the accelerometer filter has run (up to its time constant)
+    double accStartS = 0.0; ///< time the accelerometer filter has run (up to its time constant)
+    // During the start: gravity in frame I from the weighted sums of the accelerometer there
+    // (weights t (T - t), from sum(t a dt), sum(t^2 a dt) and the same sums of 1), and the
+    // low-pass's response to a unit start state.
+    Eigen::Vector3d gravityStartI = Eigen::Vector3d::Zero();
+    Eigen::Vector3d accStartSumT = Eigen::Vector3d::Zero();
+    Eigen::Vector3d accStartSumTT = Eigen::Vector3d::Zero();
+    double accStartWeightT = 0.0;
+    double accStartWeightTT = 0.0;
+    double accStartResponse1 = 1.0;
+    double accStartResponse2 = 1.0;
     double headingStartS = 0.0; ///< time the heading has been corrected (up to its time constant)
+    /// During the heading's start: the running mean of the magnetometer in frame I.
+    Eigen::Vector3d magMeanI = Eigen::Vector3d::Zero();
     // Rest detection.
     Eigen::Vector3d restGyrLp = Eigen::Vector3d::Zero();
     Eigen::Vector3d restAccLp = Eigen::Vector3d::Zero();
@@ -157,6 +176,8 @@ private:
     void correctInclination(const Eigen::Vector3d& accMPerS2, double dtS);
     void correctHeading(const Eigen::Vector3d& magMicroT,
                         const Eigen::Quaterniond& qLevelFromSensor, double dtS);
+    void startInclination(const Eigen::Vector3d& accI, double dtS);
+    void startHeading(const Eigen::Vector3d& magMicroT, double dtS);
     bool magneticFieldUsable(const Eigen::Vector3d& magWorld, double rateRadPerS, double dtS);
     void adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS);
 

@@ -91,10 +91,11 @@ public:
     /// the newest time every live node has reached, about once per sample period, and takes each
     /// node's orientation at that instant (interpolated between its two nearest samples), so nodes
     /// whose samples arrive late, out of order or on drifting clocks never mix one node's present
-    /// with another's past. A node silent for 0.25 s while others go on stops holding frames back
-    /// and keeps its last orientation; after a gap of over 0.5 s (a dropout) its filter starts
-    /// again from gravity and the field. A sample flagged afterGap is integrated over one nominal
-    /// period, not over the gap.
+    /// with another's past. A node silent for 0.25 s while others go on stops holding frames back;
+    /// frames after its newest sample leave its joints unmeasured (NaN) rather than show its last
+    /// orientation. After a gap of over 0.5 s (a dropout) a nine-axis filter starts again from
+    /// gravity and the field, and the node's joints count as measured again 2 s later. A sample
+    /// flagged afterGap is integrated over one nominal period, not over the gap.
     std::uint64_t droppedSampleCount() const { return m_droppedSamples; }
 
 public Q_SLOTS:
