@@ -5,6 +5,7 @@ add_library(rehab_ui STATIC
     include/rehab/ui/settings_dialog.h
     include/rehab/ui/about_dialog.h
     include/rehab/ui/angle_chart.h
+    include/rehab/ui/background_job_dialog.h
     include/rehab/ui/patient_dialog.h
     include/rehab/ui/main_window.h
     include/rehab/ui/node_status_model.h
@@ -24,6 +25,7 @@ add_library(rehab_ui STATIC
     src/settings_dialog.cpp
     src/about_dialog.cpp
     src/angle_chart.cpp
+    src/background_job_dialog.cpp
     src/patient_dialog.cpp
     src/main_window.cpp
     src/node_status_model.cpp

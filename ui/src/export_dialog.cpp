@@ -5,7 +5,6 @@
 #include "rehab/ui/workstation_context.h"
 
 #include <QCheckBox>
-#include <QCloseEvent>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDialogButtonBox>
@@ -16,10 +15,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QThread>
 #include <QVBoxLayout>
 
 namespace rehab::ui {
@@ -71,7 +68,7 @@ QString formatHelp(ExportFormat format) {
 } // namespace
 
 ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, QWidget* parent)
-    : QDialog(parent)
+    : BackgroundJobDialog(parent)
     , m_context(context)
     , m_sessionId(sessionId) {
     setObjectName(QStringLiteral("exportDialog"));
@@ -156,27 +153,8 @@ void ExportDialog::browse() {
     }
 }
 
-ExportDialog::~ExportDialog() {
-    // A file being written is finished, not left half-written.
-    if (m_thread != nullptr) {
-        m_thread->wait();
-    }
-}
-
-void ExportDialog::closeEvent(QCloseEvent* event) {
-    if (m_thread != nullptr) {
-        // Closed while exporting: out of the way now, gone when the file is written (the status
-        // bar, or an error message, says how it went).
-        hide();
-        m_closeWhenDone = true;
-        event->ignore();
-        return;
-    }
-    QDialog::closeEvent(event);
-}
-
 bool ExportDialog::exportNow() {
-    if (m_thread != nullptr) {
+    if (isJobRunning()) {
         return false; // one export at a time
     }
     const QString path = m_file->text().trimmed();
@@ -194,47 +172,32 @@ bool ExportDialog::exportNow() {
     m_export->setEnabled(false);
 
     // A ten-minute session takes 15-20 s to export in most formats on a small machine (the raw
-    // samples are read back and processed again): on a thread of its own, with a database
-    // connection of its own, reporting back through a queued call.
+    // samples are read back and processed again): on the job's thread, with a database
+    // connection of its own.
     const storage::ConnectionSettings settings = m_context.database().settings();
     const std::int64_t sessionId = m_sessionId;
-    QPointer<ExportDialog> self(this);
-    m_thread = QThread::create([self, settings, sessionId, path, options] {
-        Result<session::SessionExportResult> result =
-            [&]() -> Result<session::SessionExportResult> {
+    return startJob<Result<session::SessionExportResult>>(
+        [settings, sessionId, path, options]() -> Result<session::SessionExportResult> {
             auto database = storage::Database::open(settings);
             if (!database) {
                 return tl::unexpected(database.error());
             }
             return session::exportSession(**database, sessionId, path, options);
-        }();
-        // The dialog waits for this thread before it goes away, so `self` is alive while the
-        // call is queued; QPointer covers the rest.
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, path, result = std::move(result)] {
-                if (self) {
-                    self->onExportFinished(path, result);
-                }
-            },
-            Qt::QueuedConnection);
-    });
-    m_thread->start();
-    return true;
+        },
+        [this, path](const Result<session::SessionExportResult>& result) {
+            onExportFinished(path, result);
+        });
 }
 
 void ExportDialog::onExportFinished(const QString& path,
                                     const Result<session::SessionExportResult>& result) {
-    m_thread->wait();
-    delete m_thread;
-    m_thread = nullptr;
     m_progress->hide();
     m_export->setEnabled(true);
     if (!result) {
         m_status->setText(
             tr("The export failed: %1").arg(QString::fromStdString(result.error().message)));
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
-        if (m_closeWhenDone) {
+        if (closedDuringJob()) {
             m_context.showError(m_status->text());
         }
     } else {
@@ -246,9 +209,6 @@ void ExportDialog::onExportFinished(const QString& path,
         Q_EMIT exported(path);
     }
     Q_EMIT exportFinished(result.has_value());
-    if (m_closeWhenDone) {
-        close();
-    }
 }
 
 } // namespace rehab::ui

@@ -4,7 +4,6 @@
 #include "rehab/session/session_import.h"
 #include "rehab/ui/workstation_context.h"
 
-#include <QCloseEvent>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -12,16 +11,14 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QThread>
 #include <QVBoxLayout>
 
 namespace rehab::ui {
 
 ImportDialog::ImportDialog(WorkstationContext& context, std::int64_t patientId, QWidget* parent)
-    : QDialog(parent)
+    : BackgroundJobDialog(parent)
     , m_context(context)
     , m_patientId(patientId) {
     setObjectName(QStringLiteral("importDialog"));
@@ -94,28 +91,8 @@ void ImportDialog::browse() {
     }
 }
 
-ImportDialog::~ImportDialog() {
-    // The import keeps going on its own connection until it has stored the session or failed;
-    // closing the dialog does not abandon a half-stored session.
-    if (m_thread != nullptr) {
-        m_thread->wait();
-    }
-}
-
-void ImportDialog::closeEvent(QCloseEvent* event) {
-    if (m_thread != nullptr) {
-        // Closed while importing: out of the way now, gone when the import has finished (the
-        // status bar, or an error message, says how it went).
-        hide();
-        m_closeWhenDone = true;
-        event->ignore();
-        return;
-    }
-    QDialog::closeEvent(event);
-}
-
 bool ImportDialog::importNow() {
-    if (m_thread != nullptr) {
+    if (isJobRunning()) {
         return false; // one import at a time
     }
     const QString path = m_file->text().trimmed();
@@ -134,38 +111,22 @@ bool ImportDialog::importNow() {
     m_import->setEnabled(false);
 
     // Reading, fusing and storing a ten-minute recording takes half a minute on a small machine:
-    // it runs on a thread of its own, with a database connection of its own (a connection belongs
-    // to the thread that opened it), and reports back through a queued call.
+    // on the job's thread, with a database connection of its own (a connection belongs to the
+    // thread that opened it).
     const storage::ConnectionSettings settings = m_context.database().settings();
     const std::int64_t patientId = m_patientId;
-    QPointer<ImportDialog> self(this);
-    m_thread = QThread::create([self, settings, patientId, path, options] {
-        Result<session::ImportResult> result = [&]() -> Result<session::ImportResult> {
+    return startJob<Result<session::ImportResult>>(
+        [settings, patientId, path, options]() -> Result<session::ImportResult> {
             auto database = storage::Database::open(settings);
             if (!database) {
                 return tl::unexpected(database.error());
             }
             return session::importRawRecording(**database, patientId, path, options);
-        }();
-        // The dialog waits for this thread before it goes away, so `self` is alive while the
-        // call is queued; QPointer covers the rest.
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, result = std::move(result)] {
-                if (self) {
-                    self->onImportFinished(result);
-                }
-            },
-            Qt::QueuedConnection);
-    });
-    m_thread->start();
-    return true;
+        },
+        [this](const Result<session::ImportResult>& result) { onImportFinished(result); });
 }
 
 void ImportDialog::onImportFinished(const Result<session::ImportResult>& result) {
-    m_thread->wait();
-    delete m_thread;
-    m_thread = nullptr;
     m_progress->hide();
     m_import->setEnabled(true);
     if (!result) {
@@ -173,13 +134,10 @@ void ImportDialog::onImportFinished(const Result<session::ImportResult>& result)
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
         m_status->setText(
             tr("Nothing was stored. %1").arg(QString::fromStdString(result.error().message)));
-        if (m_closeWhenDone) {
+        if (closedDuringJob()) {
             m_context.showError(m_status->text());
         }
         Q_EMIT importFinished(false);
-        if (m_closeWhenDone) {
-            close();
-        }
         return;
     }
     m_importedSessionId = result->sessionId;
@@ -199,9 +157,6 @@ void ImportDialog::onImportFinished(const Result<session::ImportResult>& result)
     m_context.showStatus(tr("Recording imported as session %1").arg(result->sessionId));
     Q_EMIT imported(result->sessionId);
     Q_EMIT importFinished(true);
-    if (m_closeWhenDone) {
-        close();
-    }
 }
 
 } // namespace rehab::ui

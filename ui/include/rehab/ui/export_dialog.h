@@ -5,8 +5,8 @@
 
 #include "rehab/motion/result.h"
 #include "rehab/session/session_export.h"
+#include "rehab/ui/background_job_dialog.h"
 
-#include <QDialog>
 #include <cstdint>
 
 class QCheckBox;
@@ -15,17 +15,15 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QThread;
 
 namespace rehab::ui {
 
 class WorkstationContext;
 
-class ExportDialog : public QDialog {
+class ExportDialog : public BackgroundJobDialog {
     Q_OBJECT
 public:
     ExportDialog(WorkstationContext& context, std::int64_t sessionId, QWidget* parent = nullptr);
-    ~ExportDialog() override;
 
     std::int64_t sessionId() const { return m_sessionId; }
     QComboBox* formatCombo() const { return m_format; }
@@ -40,14 +38,11 @@ public Q_SLOTS:
     /// file chosen, or an export already running). exportFinished() follows, and on success
     /// exported(); the status label says what happened.
     bool exportNow();
-    bool isExporting() const { return m_thread != nullptr; }
+    bool isExporting() const { return isJobRunning(); }
 
 Q_SIGNALS:
     void exported(const QString& filePath);
     void exportFinished(bool written);
-
-protected:
-    void closeEvent(QCloseEvent* event) override;
 
 private:
     void browse();
@@ -64,8 +59,6 @@ private:
     QPushButton* m_export = nullptr;
     QLabel* m_status = nullptr;
     QProgressBar* m_progress = nullptr;
-    QThread* m_thread = nullptr;
-    bool m_closeWhenDone = false;
 };
 
 } // namespace rehab::ui

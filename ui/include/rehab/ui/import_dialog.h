@@ -6,8 +6,8 @@
 
 #include "rehab/motion/result.h"
 #include "rehab/session/session_import.h"
+#include "rehab/ui/background_job_dialog.h"
 
-#include <QDialog>
 #include <cstdint>
 
 class QComboBox;
@@ -15,17 +15,15 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QThread;
 
 namespace rehab::ui {
 
 class WorkstationContext;
 
-class ImportDialog : public QDialog {
+class ImportDialog : public BackgroundJobDialog {
     Q_OBJECT
 public:
     ImportDialog(WorkstationContext& context, std::int64_t patientId, QWidget* parent = nullptr);
-    ~ImportDialog() override;
 
     QLineEdit* fileEdit() const { return m_file; }
     QComboBox* kindCombo() const { return m_kind; }
@@ -34,7 +32,7 @@ public:
     QLabel* statusLabel() const { return m_status; }
     /// The session the last import stored (0 before, or when it failed).
     std::int64_t importedSessionId() const { return m_importedSessionId; }
-    bool isImporting() const { return m_thread != nullptr; }
+    bool isImporting() const { return isJobRunning(); }
 
 public Q_SLOTS:
     /// Starts importing the file on a thread of its own (false if there is nothing to start:
@@ -45,9 +43,6 @@ public Q_SLOTS:
 Q_SIGNALS:
     void imported(qint64 sessionId);
     void importFinished(bool stored);
-
-protected:
-    void closeEvent(QCloseEvent* event) override;
 
 private:
     void browse();
@@ -62,8 +57,6 @@ private:
     QPushButton* m_import = nullptr;
     QLabel* m_status = nullptr;
     QProgressBar* m_progress = nullptr;
-    QThread* m_thread = nullptr;
-    bool m_closeWhenDone = false;
 };
 
 } // namespace rehab::ui
