@@ -139,6 +139,10 @@ TEST_F(CrashTest, AFullDiskStopsTheRecordingWithAClearErrorAndKeepsWhatWasWritte
     ASSERT_TRUE(error.startsWith(u"error Recording stopped: "_s)) << error.toStdString();
     EXPECT_TRUE(error.contains(m_file)) << error.toStdString();
     EXPECT_TRUE(error.contains(u"What was recorded until then is kept."_s)) << error.toStdString();
+    // In plain words first: a file size limit gives SQLITE_IOERR (a real full disk SQLITE_FULL),
+    // both mapped in sql_connection.cpp.
+    EXPECT_TRUE(error.contains(u"could not be written to the disk (it may be full"_s))
+        << error.toStdString();
     const QString committed = readLine();
     ASSERT_TRUE(committed.startsWith(u"committed "_s)) << committed.toStdString();
     const qint64 committedSamples = committed.mid(10).toLongLong();
@@ -173,6 +177,8 @@ TEST_F(CrashTest, AReadOnlyFileIsRefusedWithAClearErrorAndLeftUnchanged) {
     const QString open = readLine();
     EXPECT_TRUE(open.startsWith(u"open-error "_s)) << open.toStdString();
     EXPECT_TRUE(open.contains(u"read-only"_s)) << open.toStdString();
+    EXPECT_TRUE(open.contains(u"cannot be written"_s) || open.contains(u"It was not changed"_s))
+        << open.toStdString();
     const QString start = readLine();
     EXPECT_TRUE(start.startsWith(u"start-error "_s)) << start.toStdString();
     EXPECT_TRUE(start.contains(m_file)) << start.toStdString();

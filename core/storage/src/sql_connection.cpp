@@ -27,6 +27,7 @@ std::atomic<int> nextConnectionNumber{0};
 constexpr int kSqliteBusy = 5;
 constexpr int kSqliteLocked = 6;
 constexpr int kSqliteReadOnly = 8;
+constexpr int kSqliteIoError = 10;
 constexpr int kSqliteCorrupt = 11;
 constexpr int kSqliteFull = 13;
 constexpr int kSqliteNotADatabase = 26;
@@ -59,6 +60,12 @@ QString adviceFor(const QSqlError& error, const QString& where) {
     case kSqliteFull:
         return u"The disk holding the database %1 is full. What was stored before is kept; free "
                u"some space and try again."_s.arg(where);
+    case kSqliteIoError:
+        // What a full disk or a file size limit gives while writing, as well as a failing or
+        // removed disk.
+        return u"The database %1 could not be written to the disk (it may be full, removed or "
+               u"failing). What was stored before is kept; free some space or check the disk, "
+               u"and try again."_s.arg(where);
     default:
         return {};
     }
