@@ -437,30 +437,29 @@ void CapturePage::addMarker() {
 void CapturePage::refreshDisplay() {
     session::SessionController& controller = m_context.controller();
     ++m_displayTicks;
-    if (const auto frame = controller.output()->latestFrame();
-        frame && frame->sequence != m_lastFrameSequence) {
+    const auto frame = controller.output()->latestFrame();
+    if (frame && frame->sequence != m_lastFrameSequence) {
         m_lastFrameSequence = frame->sequence;
         m_skeletonView->setSkeleton(frame->points);
         ++m_displayedFrames;
-        if (m_displayTicks % kPanelsEveryTicks == 0) {
-            const auto channel =
-                static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
-            const double valueRad = frame->anglesRad[motion::index(channel)];
-            // The readout follows the unit chosen in the settings; curves, tables and reports
-            // stay in degrees, the clinical convention of Table 1.
-            m_angleValueLabel->setText(
-                !std::isfinite(valueRad) ? tr("not measured")
-                : m_context.angleUnit() == session::AngleUnit::Radians
-                    ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
-                    : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
-            m_rangeBars->setValues(frame->anglesRad);
-        }
     }
     if (m_displayTicks % kNodeStatusEveryTicks == 0) {
         refreshNodeStatus();
     }
     if (m_displayTicks % kPanelsEveryTicks != 0) {
         return;
+    }
+    if (frame) {
+        const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
+        const double valueRad = frame->anglesRad[motion::index(channel)];
+        // The readout follows the unit chosen in the settings; curves, tables and reports stay
+        // in degrees, the clinical convention of Table 1.
+        m_angleValueLabel->setText(
+            !std::isfinite(valueRad) ? tr("not measured")
+            : m_context.angleUnit() == session::AngleUnit::Radians
+                ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
+                : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
+        m_rangeBars->setValues(frame->anglesRad);
     }
     m_angleScratch.clear();
     controller.output()->anglesSince(m_angleCursor, m_angleScratch);

@@ -134,19 +134,16 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_beforeLabel = new QLabel(this);
     m_beforeCombo = new QComboBox(this);
     m_beforeCombo->setObjectName(QStringLiteral("beforeSessionCombo"));
-    // Long session titles are elided rather than widening the window past a laptop screen; the
-    // list opens wide enough to read them whole.
-    m_beforeCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_beforeCombo->setMinimumContentsLength(28);
-    m_beforeCombo->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     m_afterLabel = new QLabel(this);
     m_afterCombo = new QComboBox(this);
     m_afterCombo->setObjectName(QStringLiteral("afterSessionCombo"));
     // Long session titles are elided rather than widening the window past a laptop screen; the
-    // list opens wide enough to read them whole.
-    m_afterCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_afterCombo->setMinimumContentsLength(28);
-    m_afterCombo->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    // list opens wide enough to read them whole (reloadSessions()).
+    for (QComboBox* combo : {m_beforeCombo, m_afterCombo}) {
+        combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        combo->setMinimumContentsLength(28);
+        combo->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    }
     m_latestPairButton = new QPushButton(this);
     m_latestPairButton->setObjectName(QStringLiteral("latestPairButton"));
     m_status = new QLabel(this);

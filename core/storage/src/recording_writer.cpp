@@ -132,7 +132,6 @@ struct RecordingWriter::Impl {
     std::condition_variable wake;     // producers and finish() -> writer
     std::condition_variable progress; // writer -> flush() / finish()
     Batch pending;
-    bool pendingFull = false; // kEarlyCommitSamples queued: commit now
     bool stopRequested = false;
     bool finishRequested = false;
     double finishDurationS = 0.0;
@@ -372,10 +371,10 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
         {
             std::unique_lock lock(mutex);
             wake.wait_until(lock, deadline, [&] {
-                return stopRequested || pendingFull || flushRequested > flushServed;
+                return stopRequested || pending.samples.size() >= kEarlyCommitSamples ||
+                       flushRequested > flushServed;
             });
             std::swap(batch, pending);
-            pendingFull = false;
             stopping = stopRequested;
             finishing = finishRequested;
             flushTarget = flushRequested;
@@ -453,9 +452,10 @@ void RecordingWriter::addSamples(const std::vector<motion::NodeSample>& batch) {
         const std::lock_guard lock(m_impl->mutex);
         if (m_impl->state != State::Recording || m_impl->stopRequested)
             return;
+        const std::size_t before = m_impl->pending.samples.size();
         m_impl->pending.samples.insert(m_impl->pending.samples.end(), batch.begin(), batch.end());
-        full = !m_impl->pendingFull && m_impl->pending.samples.size() >= kEarlyCommitSamples;
-        m_impl->pendingFull = m_impl->pendingFull || full;
+        // Wake the writer once, as the queue reaches the size it commits at.
+        full = before < kEarlyCommitSamples && m_impl->pending.samples.size() >= kEarlyCommitSamples;
     }
     if (full) {
         m_impl->wake.notify_all();
