@@ -1073,6 +1073,17 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::StoredResult</name>
+    <message>
+        <source>Session %1 could not be processed again; its raw samples are kept and it has no summary: %2</source>
+        <translation>Sitzung %1 konnte nicht erneut verarbeitet werden; ihre Rohdaten bleiben erhalten, sie hat keine Zusammenfassung: %2</translation>
+    </message>
+    <message>
+        <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
+        <translation>Das Ergebnis der Sitzung %1 konnte nicht gespeichert werden; die Sitzung behält die während der Aufnahme berechneten Winkel: %2</translation>
+    </message>
+</context>
+<context>
     <name>rehab::ui::AboutDialog</name>
     <message>
         <source>About RehabMotion</source>

@@ -1073,6 +1073,17 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::StoredResult</name>
+    <message>
+        <source>Session %1 could not be processed again; its raw samples are kept and it has no summary: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>rehab::ui::AboutDialog</name>
     <message>
         <source>About RehabMotion</source>

@@ -1070,6 +1070,17 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::StoredResult</name>
+    <message>
+        <source>Session %1 could not be processed again; its raw samples are kept and it has no summary: %2</source>
+        <translation>会话 %1 无法重新处理；其原始数据已保留，但没有摘要：%2</translation>
+    </message>
+    <message>
+        <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
+        <translation>会话 %1 的结果无法保存；该会话保留录制时计算的角度：%2</translation>
+    </message>
+</context>
+<context>
     <name>rehab::ui::AboutDialog</name>
     <message>
         <source>About RehabMotion</source>

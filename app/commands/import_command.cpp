@@ -109,6 +109,10 @@ int importCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     for (const std::string& note : result->notes) {
         err << "import: note: " << QString::fromStdString(note) << '\n';
     }
+    if (!result->resultStored) {
+        // The session and its raw samples are stored; only its processed result is missing.
+        err << "import: " << result->storedResultError << '\n';
+    }
     out << result->sessionId << '\n';
     return 0;
 }

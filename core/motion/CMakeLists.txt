@@ -18,6 +18,7 @@ add_library(rehab_motion STATIC
     src/clinical_angles.cpp
     src/posture_calibration.cpp
     src/recording_angles.cpp
+    src/pose_estimator.cpp
     src/skeleton_definition.cpp
     src/sensor_calibration.cpp
     src/gyro_bias_estimator.cpp

@@ -9,6 +9,7 @@ add_library(rehab_session STATIC
     include/rehab/session/session_controller.h
     include/rehab/session/session_playback.h
     include/rehab/session/stored_replay.h
+    include/rehab/session/stored_result.h
     src/app_settings.cpp
     src/live_posture_calibration.cpp
     src/node_setup.cpp
@@ -17,6 +18,7 @@ add_library(rehab_session STATIC
     src/session_controller.cpp
     src/session_playback.cpp
     src/stored_replay.cpp
+    src/stored_result.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
 # Exports of stored sessions to files and the import of raw recordings.

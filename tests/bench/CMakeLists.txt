@@ -54,3 +54,9 @@ rehab_add_benchmark(rehab_report_bench
     SOURCES report_bench.cpp
     LIBS Rehab::Session Rehab::Reporting Qt6::Gui)
 target_include_directories(rehab_report_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# Reprocessing a finished 10-minute, 15-node recording: the estimator's offline mode and the whole
+# stored-result path of Stop and import (docs/performance.md, "Reprocessing"; target under 10 s).
+rehab_add_benchmark(rehab_estimator_bench
+    SOURCES estimator_bench.cpp
+    LIBS Rehab::Session Qt6::Core)

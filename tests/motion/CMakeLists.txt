@@ -14,6 +14,7 @@ rehab_add_gtest(rehab_motion_tests
         posture_calibration_test.cpp
         skeleton_definition_test.cpp
         clinical_angles_test.cpp
+        pose_estimator_test.cpp
         sensor_calibration_test.cpp
         broad_calibration_test.cpp
     LIBS Rehab::Motion)

@@ -1,10 +1,16 @@
 // The controller runs the simulated suit into the pipeline on its worker thread and turns a
 // recording into a summary, all through real threads and queued connections.
 #include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/session_controller.h"
+#include "rehab/storage/database.h"
+#include "rehab/storage/recording_writer.h"
 
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 using namespace rehab;
@@ -155,4 +161,68 @@ TEST(SessionController, PublishesTheTrackedGyroBiasWhileStreaming) {
         },
         10000));
     controller.stop();
+}
+
+TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("controller.sqlite"));
+    auto db = storage::Database::open(path);
+    ASSERT_TRUE(db.has_value()) << db.error().message;
+    storage::PatientRecord patient;
+    patient.clinicId = QStringLiteral("P-STOP");
+    patient.displayName = QStringLiteral("Stop Patient");
+    patient.heightM = 1.75;
+    auto patientId = (*db)->addPatient(patient);
+    ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
+
+    session::SessionController controller(fastSuit(), 1.75);
+    controller.start();
+    const auto output = controller.output();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return output->angleEndIndex() > 100; }, 10000));
+    storage::SessionRecord header;
+    header.patientId = *patientId;
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.exercise = QStringLiteral("Elbow flexion");
+    header.sourceDescription = QStringLiteral("Simulated sensor suit");
+    header.simulated = true;
+    header.sampleRateHz = 100.0;
+    for (const auto& node : controller.source().nodes()) {
+        const auto name = motion::segmentName(node.segment);
+        header.nodes.push_back(
+            {node.nodeId,
+             session::SessionController::nodeKeyOf(controller.source(), node.nodeId),
+             QString::fromLatin1(name.data(), qsizetype(name.size())),
+             {},
+             {}});
+    }
+    auto writer =
+        std::make_unique<storage::RecordingWriter>(storage::ConnectionSettings::sqlite(path));
+    ASSERT_TRUE(writer->start(header).has_value());
+    controller.startRecording(std::move(writer));
+    const std::uint64_t startIndex = output->angleEndIndex();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return output->angleEndIndex() > startIndex + 300; }, 20000));
+
+    QSignalSpy finished(&controller, &session::SessionController::storedResultFinished);
+    const auto summary = controller.stopRecording();
+    ASSERT_GT(summary.storedSessionId, 0) << summary.storageError.toStdString();
+    EXPECT_TRUE(summary.storedResultPending);
+    // Stop returns before the result is there: the worker thread reports it.
+    ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+    const QList<QVariant> arguments = finished.takeFirst();
+    EXPECT_EQ(arguments.at(0).toLongLong(), summary.storedSessionId);
+    EXPECT_TRUE(arguments.at(1).toBool()) << arguments.at(2).toString().toStdString();
+
+    auto stored = (*db)->session(summary.storedSessionId);
+    ASSERT_TRUE(stored.has_value()) << stored.error().message;
+    ASSERT_TRUE(stored->result.has_value());
+    EXPECT_EQ(stored->result->status, storage::StoredResultStatus::Stored);
+    EXPECT_EQ(stored->result->estimatorVersion, motion::kEstimatorVersion);
+    EXPECT_GT(stored->result->frameCount, 300);
+    const auto elbow = std::find_if(stored->summaries.begin(), stored->summaries.end(),
+                                    [](const storage::AngleSummary& a) {
+                                        return a.channel == QStringLiteral("elbow_r_flexion");
+                                    });
+    ASSERT_NE(elbow, stored->summaries.end());
+    EXPECT_GT(elbow->sampleCount, 300);
 }

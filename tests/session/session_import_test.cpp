@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -94,8 +95,16 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
     EXPECT_TRUE(session->nodes.front().qSegmentFromSensor.has_value());
     EXPECT_DOUBLE_EQ(session->sampleRateHz, 100.0);
 
+    // The stored result: the session processed again from what was stored.
+    EXPECT_TRUE(imported.resultStored) << imported.storedResultError.toStdString();
+    ASSERT_TRUE(session->result.has_value());
+    EXPECT_EQ(session->result->status, storage::StoredResultStatus::Stored);
+    EXPECT_EQ(session->result->estimatorVersion, motion::kEstimatorVersion);
+
+    // What `rehabmotion-cli angles` computes for the file, against the stored result.
     auto expected = motion::computeRecordingAngles(m_simulated.raw);
     ASSERT_TRUE(expected.has_value());
+    EXPECT_EQ(session->result->frameCount, static_cast<std::int64_t>(expected->timesS.size()));
     auto series = m_db->angleSeries(imported.sessionId, QStringLiteral("elbow_r_flexion"));
     ASSERT_TRUE(series.has_value());
     const auto& truth = expected->anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
@@ -113,8 +122,15 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
             found = true;
             const motion::AngleSummary& e =
                 expected->summary[motion::index(AngleChannel::ElbowRFlexion)];
-            ASSERT_TRUE(s.maxDeg.has_value());
-            EXPECT_NEAR(*s.maxDeg, motion::radToDeg(e.maxRad), 0.01);
+            ASSERT_TRUE(s.maxDeg.has_value() && s.minDeg.has_value());
+            // 1e-6 deg: both run the same estimator on the same float32 sample values and times
+            // rounded to the microsecond; the stored times differ from those in their last bits
+            // (a chunk's start plus whole microseconds).
+            EXPECT_NEAR(*s.maxDeg, motion::radToDeg(e.maxRad), 1e-6);
+            EXPECT_NEAR(*s.minDeg, motion::radToDeg(e.minRad), 1e-6);
+            std::printf(
+                "[ cli      ] elbow_r_flexion: stored %.6f..%.6f deg, file %.6f..%.6f deg\n",
+                *s.minDeg, *s.maxDeg, motion::radToDeg(e.minRad), motion::radToDeg(e.maxRad));
             EXPECT_GT(s.rangeDeg(), 90.0); // the simulated exercise flexes 0-120 deg
         }
     }

@@ -1,19 +1,25 @@
-// Offline playback: a recording run in batch through the Pipeline gives the live pipeline's frames
-// (exactly for the same samples, closely for the samples read back from the database), a stored
-// session comes back with its markers, gaps and the patient's height, the timeline finds frames
-// by time, and bad input is refused with a message.
+// Offline playback and the stored result: the estimator's offline mode gives the live pipeline's
+// frames (exactly for the same samples without the start's smoothing, exactly after the settle
+// time with it, closely for the samples read back from the database), a stored session comes back
+// with its markers, gaps and the patient's height, its stored result agrees with the live curve,
+// is reproducible bit for bit, is what Replay and the exports show, and a failed processing keeps
+// the raw samples; the timeline finds frames by time, and bad input is refused with a message.
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/pipeline.h"
+#include "rehab/session/session_export.h"
 #include "rehab/session/session_playback.h"
+#include "rehab/session/stored_result.h"
 #include "rehab/storage/database.h"
 #include "rehab/storage/recording_writer.h"
 
 #include <QDateTime>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <map>
 
@@ -62,8 +68,11 @@ std::vector<session::AngleSample> liveAngles(const acquisition::ReplayRecording&
     return angles;
 }
 
+/// The largest difference of any angle between the timeline's frames from `fromS` on and the live
+/// samples at the same microsecond.
 double maxAngleDifferenceRad(const session::SessionTimeline& timeline,
-                             const std::vector<session::AngleSample>& live, std::size_t* compared) {
+                             const std::vector<session::AngleSample>& live, std::size_t* compared,
+                             double fromS = -1e300) {
     // Frames are matched by time; stored times are rounded to the microsecond.
     std::map<long long, const session::AngleSample*> byMicros;
     for (const auto& sample : live) {
@@ -73,7 +82,7 @@ double maxAngleDifferenceRad(const session::SessionTimeline& timeline,
     *compared = 0;
     for (const auto& frame : timeline.frames) {
         const auto found = byMicros.find(std::llround(frame.timeS * 1e6));
-        if (found == byMicros.end()) {
+        if (found == byMicros.end() || frame.timeS < fromS) {
             continue;
         }
         ++*compared;
@@ -153,6 +162,7 @@ TEST(SessionPlayback, GivesExactlyTheLivePipelinesFramesForTheSameSamples) {
     const auto live = liveAngles(recording, 1.70);
     session::PlaybackOptions options;
     options.subjectHeightM = 1.70;
+    options.offline.smoothStart = false; // the causal estimator alone
     auto timeline = session::playRecording(recording, options);
     ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
 
@@ -209,9 +219,11 @@ TEST_F(StoredPlaybackTest, MatchesTheAnglesTheLivePipelineStoredWithTheSession) 
         storedAngles.push_back(s);
     }
     std::size_t compared = 0;
-    const double worstRad = maxAngleDifferenceRad(*timeline, storedAngles, &compared);
-    // Nearly every stored frame has its replayed twin at the same microsecond.
-    EXPECT_GE(compared, storedAngles.size() * 95 / 100);
+    const double worstRad =
+        maxAngleDifferenceRad(*timeline, storedAngles, &compared, t0 + motion::kFilterSettleS);
+    // Nearly every stored frame after the settle time has its replayed twin at the same
+    // microsecond (the first settle time is smoothed backwards and differs, by design).
+    EXPECT_GE(compared, (storedAngles.size() - 200) * 95 / 100);
     // 0.05 deg: the database keeps sample values as float32 (7 significant digits) and times to
     // the microsecond, so the replayed filters see inputs differing by about 1e-7 relative and the
     // stored angles are float32 too; over a few seconds of fusion these rounding differences stay
@@ -270,4 +282,212 @@ TEST(SessionPlayback, FindsTheFrameAtAnyTime) {
     EXPECT_EQ(timeline.frameIndexAt(10.015), 1u); // between frames: the earlier one
     EXPECT_EQ(timeline.frameIndexAt(99.0), 3u);   // after the end: the last frame
     EXPECT_DOUBLE_EQ(timeline.frameAt(10.029)->timeS, 10.02);
+}
+
+namespace {
+
+/// Every channel's stored series of the session, by channel.
+std::array<storage::AngleSeries, motion::kAngleChannelCount> storedSeries(storage::Database& db,
+                                                                          std::int64_t id) {
+    std::array<storage::AngleSeries, motion::kAngleChannelCount> out;
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        auto series =
+            db.angleSeries(id, QString::fromLatin1(info.name.data(), qsizetype(info.name.size())));
+        EXPECT_TRUE(series.has_value()) << series.error().message;
+        if (series) {
+            out[motion::index(info.channel)] = std::move(*series);
+        }
+    }
+    return out;
+}
+
+/// Bitwise equality of two series of doubles (NaN equals NaN of the same bits).
+bool bitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+} // namespace
+
+TEST(SessionPlayback, SmoothingTheStartChangesNothingAfterTheSettleTime) {
+    const auto recording = simulatedRecording(8.0);
+    const auto live = liveAngles(recording, 1.70);
+    session::PlaybackOptions options;
+    options.subjectHeightM = 1.70;
+    auto timeline = session::playRecording(recording, options);
+    ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
+    ASSERT_EQ(timeline->frames.size(), live.size());
+    const double t0 = recording.samples.front().sample.timeS;
+    std::size_t compared = 0;
+    // Tolerance 0: from the settle time on the offline mode takes the forward (causal) pass's
+    // orientations unchanged, through the same framing.
+    EXPECT_EQ(maxAngleDifferenceRad(*timeline, live, &compared, t0 + motion::kFilterSettleS), 0.0);
+    EXPECT_GT(compared, live.size() / 2);
+}
+
+TEST_F(StoredPlaybackTest, TheStoredResultAgreesWithTheLiveCurveAfterTheSettleTime) {
+    const auto recording = simulatedRecording(20.0);
+    const auto live = liveAngles(recording, 1.70);
+    const std::int64_t id = store(recording, {}, live);
+    ASSERT_GT(id, 0);
+    auto result = session::reprocessStoredSession(*m_db, id);
+    ASSERT_TRUE(result.has_value()) << result.error().message;
+
+    auto session = m_db->session(id);
+    ASSERT_TRUE(session.has_value()) << session.error().message;
+    ASSERT_TRUE(session->result.has_value());
+    EXPECT_EQ(session->result->status, storage::StoredResultStatus::Stored);
+    EXPECT_EQ(session->result->estimatorVersion, motion::kEstimatorVersion);
+    EXPECT_EQ(session->result->frameCount, static_cast<std::int64_t>(result->timesS.size()));
+    EXPECT_FALSE(session->summaries.empty());
+
+    // The stored series (what Replay, Compare, the report and the exports read) against the live
+    // pipeline's angles of the same samples, frame by frame at the same microsecond.
+    const auto stored = storedSeries(*m_db, id);
+    std::map<long long, const session::AngleSample*> byMicros;
+    for (const auto& sample : live) {
+        byMicros[std::llround(sample.timeS * 1e6)] = &sample;
+    }
+    const double settledS = recording.samples.front().sample.timeS + motion::kFilterSettleS;
+    double worstDeg = 0.0;
+    std::size_t compared = 0;
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const storage::AngleSeries& series = stored[motion::index(info.channel)];
+        for (std::size_t k = 0; k < series.timeS.size(); ++k) {
+            const auto found = byMicros.find(std::llround(series.timeS[k] * 1e6));
+            if (series.timeS[k] < settledS || found == byMicros.end()) {
+                continue;
+            }
+            const double liveRad = found->second->anglesRad[motion::index(info.channel)];
+            ASSERT_EQ(std::isfinite(liveRad), std::isfinite(series.valuesRad[k])) << info.name;
+            if (std::isfinite(liveRad)) {
+                worstDeg =
+                    std::max(worstDeg, motion::radToDeg(std::abs(liveRad - series.valuesRad[k])));
+                ++compared;
+            }
+        }
+    }
+    // The same comparison before the store's rounding: what the estimator itself computes from the
+    // stored samples, against the live pipeline.
+    double worstUnroundedDeg = 0.0;
+    double worstStartDeg = 0.0; // in the settle time, where the backward pass takes over
+    for (std::size_t k = 0; k < result->timesS.size(); ++k) {
+        const auto found = byMicros.find(std::llround(result->timesS[k] * 1e6));
+        if (found == byMicros.end()) {
+            continue;
+        }
+        for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+            const double a = result->anglesRad[motion::index(info.channel)][k];
+            const double b = found->second->anglesRad[motion::index(info.channel)];
+            if (std::isfinite(a) && std::isfinite(b)) {
+                double& worst = result->timesS[k] < settledS ? worstStartDeg : worstUnroundedDeg;
+                worst = std::max(worst, motion::radToDeg(std::abs(a - b)));
+            }
+        }
+    }
+    std::printf("[ stored   ] before the store's rounding: worst %.2e deg after the settle time, "
+                "%.3f deg within it\n",
+                worstUnroundedDeg, worstStartDeg);
+    EXPECT_GT(compared, live.size()); // several measured channels, most frames
+    // The bound, 0.5 deg after the settle time. What is left: the store's 0.01 deg step
+    // (at most half of it) and float32 sample values (docs/validation.md has the figure).
+    EXPECT_LT(worstDeg, 0.5);
+    std::printf("[ stored   ] %zu values compared after %.1f s, worst live-stored %.4f deg\n",
+                compared, motion::kFilterSettleS, worstDeg);
+}
+
+TEST_F(StoredPlaybackTest, ProcessingTwiceGivesABitIdenticalResult) {
+    const auto recording = simulatedRecording(6.0);
+    const std::int64_t id = store(recording, {}, liveAngles(recording, 1.70));
+    auto first = session::reprocessStoredSession(*m_db, id);
+    ASSERT_TRUE(first.has_value()) << first.error().message;
+    const auto storedFirst = storedSeries(*m_db, id);
+    auto second = session::reprocessStoredSession(*m_db, id);
+    ASSERT_TRUE(second.has_value()) << second.error().message;
+    const auto storedSecond = storedSeries(*m_db, id);
+
+    EXPECT_TRUE(bitIdentical(first->timesS, second->timesS));
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const std::size_t c = motion::index(info.channel);
+        EXPECT_TRUE(bitIdentical(first->anglesRad[c], second->anglesRad[c])) << info.name;
+        EXPECT_TRUE(bitIdentical(storedFirst[c].timeS, storedSecond[c].timeS)) << info.name;
+        EXPECT_TRUE(bitIdentical(storedFirst[c].valuesRad, storedSecond[c].valuesRad)) << info.name;
+        EXPECT_EQ(first->ranges[c].minRad, second->ranges[c].minRad) << info.name;
+        EXPECT_EQ(first->ranges[c].maxRad, second->ranges[c].maxRad) << info.name;
+        EXPECT_EQ(first->ranges[c].sampleCount, second->ranges[c].sampleCount) << info.name;
+    }
+}
+
+TEST_F(StoredPlaybackTest, ReplayAndTheExportsShowTheStoredResult) {
+    const auto recording = simulatedRecording(6.0);
+    const std::int64_t id = store(recording, {}, liveAngles(recording, 1.70));
+    ASSERT_TRUE(session::reprocessStoredSession(*m_db, id).has_value());
+    const auto stored = storedSeries(*m_db, id);
+
+    // Half the store's step of 0.01 deg, plus rounding of the degrees themselves: the store
+    // rounds each value to that step; the replay computes the same unrounded values again.
+    constexpr double kToleranceDeg = 0.005 + 1e-9;
+    auto timeline = session::playStoredSession(*m_db, id);
+    ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
+    auto motionExport = session::motionOfSession(*m_db, id, {});
+    ASSERT_TRUE(motionExport.has_value()) << motionExport.error().message;
+    auto anglesExport = session::storedAnglesOfSession(*m_db, id);
+    ASSERT_TRUE(anglesExport.has_value()) << anglesExport.error().message;
+    ASSERT_EQ(timeline->frames.size(), motionExport->frames.size());
+    std::size_t measured = 0;
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        const std::size_t c = motion::index(info.channel);
+        ASSERT_EQ(stored[c].timeS.size(), timeline->frames.size()) << info.name;
+        for (std::size_t k = 0; k < timeline->frames.size(); ++k) {
+            const double replayed = timeline->frames[k].anglesRad[c];
+            const double storedRad = stored[c].valuesRad[k];
+            EXPECT_NEAR(timeline->frames[k].timeS, stored[c].timeS[k], 1e-6);
+            ASSERT_EQ(std::isfinite(replayed), std::isfinite(storedRad)) << info.name << " " << k;
+            if (!std::isfinite(replayed)) {
+                continue;
+            }
+            ++measured;
+            EXPECT_LE(motion::radToDeg(std::abs(replayed - storedRad)), kToleranceDeg) << info.name;
+            const double exported = motionExport->frames[k].anglesRad[c];
+            EXPECT_LE(motion::radToDeg(std::abs(exported - storedRad)), kToleranceDeg) << info.name;
+        }
+        // The angles CSV export writes the stored series itself: equal, not close.
+        if (!anglesExport->anglesRad[c].empty()) {
+            EXPECT_TRUE(bitIdentical(anglesExport->anglesRad[c], stored[c].valuesRad)) << info.name;
+        }
+    }
+    EXPECT_GT(measured, timeline->frames.size());
+}
+
+TEST_F(StoredPlaybackTest, AFailedProcessingKeepsTheRawSamplesAndMarksTheSummaryMissing) {
+    const auto recording = simulatedRecording(4.0);
+    const std::int64_t id = store(recording, {}, liveAngles(recording, 1.70));
+    auto before = m_db->recordingInfo(id);
+    ASSERT_TRUE(before.has_value());
+    session::StoredResultOptions options;
+    options.playback.subjectHeightM = 4.0; // no body model for that: the processing fails
+    auto result = session::reprocessStoredSession(*m_db, id, options);
+    ASSERT_FALSE(result.has_value());
+    EXPECT_NE(result.error().message.find("raw samples are kept"), std::string::npos)
+        << result.error().message;
+
+    auto session = m_db->session(id);
+    ASSERT_TRUE(session.has_value());
+    ASSERT_TRUE(session->result.has_value());
+    EXPECT_EQ(session->result->status, storage::StoredResultStatus::Failed);
+    EXPECT_FALSE(session->result->message.isEmpty());
+    EXPECT_TRUE(session->summaries.empty());
+    auto after = m_db->recordingInfo(id);
+    ASSERT_TRUE(after.has_value());
+    ASSERT_EQ(after->size(), before->size());
+    for (std::size_t n = 0; n < after->size(); ++n) {
+        EXPECT_EQ((*after)[n].sampleCount, (*before)[n].sampleCount);
+    }
+    // Processed again with a valid height, the session gets its result.
+    ASSERT_TRUE(session::reprocessStoredSession(*m_db, id).has_value());
+    auto again = m_db->session(id);
+    ASSERT_TRUE(again.has_value());
+    ASSERT_TRUE(again->result.has_value());
+    EXPECT_EQ(again->result->status, storage::StoredResultStatus::Stored);
+    EXPECT_FALSE(again->summaries.empty());
 }

@@ -5,10 +5,12 @@
 #include "rehab/storage/database.h"
 #include "test_backends.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -97,6 +99,8 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     ASSERT_EQ(sessions->front().summaries.size(), 1U);
     EXPECT_EQ(*sessions->front().summaries[0].maxDeg, 97.25);
     EXPECT_FALSE(sessions->front().summaries[0].shareOfNormalRange.has_value());
+    // Schema 4: a session of an older file has no stored result (its angles are the live ones).
+    EXPECT_FALSE(sessions->front().result.has_value());
     // Patients of schema 1 are in the new search index.
     auto found = (*db)->searchPatients(u"otto surg"_s);
     ASSERT_TRUE(found.has_value()) << found.error().message;
@@ -110,6 +114,100 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     ASSERT_TRUE(again.has_value());
     EXPECT_TRUE((*again)->backupFilePath().isEmpty());
     EXPECT_EQ(QDir(dir.path()).entryList({u"*backup*"_s}, QDir::Files).size(), 1);
+}
+
+TEST(MigrationTest, ASchema3SessionTakesAStoredResultInPlaceOfItsOldSummary) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString file = dir.filePath(u"v3.sqlite"_s);
+    std::int64_t sessionId = 0;
+    {
+        auto db = Database::open(file);
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        PatientRecord patient;
+        patient.clinicId = u"P-V3"_s;
+        patient.displayName = u"Vera Three"_s;
+        patient.heightM = 1.62;
+        auto patientId = (*db)->addPatient(patient);
+        ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
+        SessionRecord session;
+        session.patientId = *patientId;
+        session.startedAtUtc = QDateTime::currentDateTimeUtc();
+        session.exercise = u"Elbow"_s;
+        session.sourceDescription = u"Suit"_s;
+        session.sampleRateHz = 100.0;
+        rehab::motion::RangeSummary old;
+        old.channel = rehab::motion::AngleChannel::ElbowRFlexion;
+        old.sampleCount = 200;
+        old.minRad = rehab::motion::degToRad(3.0);
+        old.maxRad = rehab::motion::degToRad(80.0);
+        session.ranges = {old};
+        auto id = (*db)->addSession(session);
+        ASSERT_TRUE(id.has_value()) << id.error().message;
+        sessionId = *id;
+    }
+    // Schema 3 is schema 4 without the results table: take it away again and mark the file 3.
+    const ConnectionSettings settings = ConnectionSettings::sqlite(file);
+    ASSERT_TRUE(
+        runRawSql(settings, {u"DROP TABLE session_results"_s, u"PRAGMA user_version = 3"_s}));
+    auto db = Database::open(file);
+    ASSERT_TRUE(db.has_value()) << db.error().message;
+    ASSERT_EQ((*db)->schemaVersion(), 4);
+    EXPECT_TRUE((*db)->backupFilePath().startsWith(file + u".schema3-backup-"_s))
+        << (*db)->backupFilePath().toStdString();
+    auto migrated = (*db)->session(sessionId);
+    ASSERT_TRUE(migrated.has_value()) << migrated.error().message;
+    EXPECT_FALSE(migrated->result.has_value()); // its angles are the live ones
+    ASSERT_EQ(migrated->summaries.size(), 1U);
+
+    // Two frames of a result: elbow 10 and 20 deg, every other channel not measured.
+    ProcessedSessionResult result;
+    result.estimatorVersion = 1;
+    result.estimator = u"estimator 1, test"_s;
+    result.timesS = {0.0, 0.01};
+    for (const rehab::motion::AngleChannelInfo& info : rehab::motion::angleChannelTable())
+        result.anglesRad[rehab::motion::index(info.channel)].assign(2, std::nan(""));
+    const auto elbow = rehab::motion::AngleChannel::ElbowRFlexion;
+    result.anglesRad[rehab::motion::index(elbow)] = {rehab::motion::degToRad(10.0),
+                                                     rehab::motion::degToRad(20.0)};
+    rehab::motion::RangeSummary range;
+    range.channel = elbow;
+    range.sampleCount = 2;
+    range.minRad = rehab::motion::degToRad(10.0);
+    range.maxRad = rehab::motion::degToRad(20.0);
+    result.ranges = {range};
+    ASSERT_TRUE((*db)->storeSessionResult(sessionId, result).has_value());
+
+    auto session = (*db)->session(sessionId);
+    ASSERT_TRUE(session.has_value()) << session.error().message;
+    ASSERT_TRUE(session->result.has_value());
+    EXPECT_EQ(session->result->status, StoredResultStatus::Stored);
+    EXPECT_EQ(session->result->estimator, u"estimator 1, test"_s);
+    EXPECT_EQ(session->result->frameCount, 2);
+    // The old summary is replaced, not kept beside the new one.
+    ASSERT_EQ(session->summaries.size(), 1U);
+    EXPECT_NEAR(*session->summaries[0].maxDeg, 20.0, 1e-9);
+    auto series = (*db)->angleSeries(sessionId, u"elbow_r_flexion"_s);
+    ASSERT_TRUE(series.has_value()) << series.error().message;
+    ASSERT_EQ(series->valuesRad.size(), 2U);
+    // 0.005 deg: the store keeps angles in steps of 0.01 deg.
+    EXPECT_NEAR(rehab::motion::radToDeg(series->valuesRad[1]), 20.0, 0.005);
+    // A result whose series do not match its frames is refused and changes nothing.
+    ProcessedSessionResult broken = result;
+    broken.anglesRad[rehab::motion::index(elbow)].pop_back();
+    EXPECT_FALSE((*db)->storeSessionResult(sessionId, broken).has_value());
+    EXPECT_EQ((*db)->session(sessionId)->summaries.size(), 1U);
+
+    // A failed processing removes the derived figures and says why.
+    ASSERT_TRUE(
+        (*db)->markSessionResultFailed(sessionId, 1, u"estimator 1, test"_s, u"no nodes"_s));
+    session = (*db)->session(sessionId);
+    ASSERT_TRUE(session.has_value());
+    ASSERT_TRUE(session->result.has_value());
+    EXPECT_EQ(session->result->status, StoredResultStatus::Failed);
+    EXPECT_EQ(session->result->message, u"no nodes"_s);
+    EXPECT_TRUE(session->summaries.empty());
+    EXPECT_EQ(rawValue(settings, u"SELECT count(*) FROM session_results"_s).toInt(), 1);
 }
 
 TEST(MigrationTest, AFailedMigrationLeavesTheFileAtItsOldVersion) {

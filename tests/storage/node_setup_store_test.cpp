@@ -42,14 +42,16 @@ TEST(NodeSetupStore, ASchema2FileMigratesToSchema3AfterABackup) {
         ASSERT_TRUE(id.has_value()) << id.error().message;
         patientId = *id;
     }
-    // Schema 2 is schema 3 without the setups table: take it away again and mark the file 2.
+    // Schema 2 is schema 4 without the setups table (3) and the results table (4): take them
+    // away again and mark the file 2.
     const ConnectionSettings settings = ConnectionSettings::sqlite(file);
     ASSERT_TRUE(
-        runRawSql(settings, {u"DROP TABLE patient_node_setups"_s, u"PRAGMA user_version = 2"_s}));
+        runRawSql(settings, {u"DROP TABLE patient_node_setups"_s, u"DROP TABLE session_results"_s,
+                             u"PRAGMA user_version = 2"_s}));
 
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    EXPECT_EQ((*db)->schemaVersion(), 3);
+    EXPECT_EQ((*db)->schemaVersion(), Database::currentSchemaVersion());
     const QString backup = (*db)->backupFilePath();
     ASSERT_FALSE(backup.isEmpty());
     EXPECT_TRUE(backup.startsWith(file + u".schema2-backup-"_s)) << backup.toStdString();

@@ -11,163 +11,81 @@
 #include <limits>
 #include <optional>
 #include <ostream>
+#include <string>
 #include <string_view>
 
 namespace rehab::motion {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// One node's fused orientation track.
-struct NodeTrack {
-    std::vector<double> timesS;
-    std::vector<Eigen::Quaterniond> qWorldFromSensor;
-    std::size_t cursor = 0; ///< the last bracket found, so that a pass over rising times is linear
-
-    /// The orientation at timeS by slerp between the neighbouring samples (the end samples beyond
-    /// the track); nullopt where the filter had no estimate yet.
-    std::optional<Eigen::Quaterniond> at(double timeS) {
-        if (timesS.empty()) {
-            return std::nullopt;
+EstimatorInput estimatorInputOf(const RawRecording& recording,
+                                const PostureCalibration& calibration,
+                                const RecordingAnglesParams& params) {
+    EstimatorInput input;
+    input.sampleRateHz = recording.sampleRateHz;
+    input.settings = EstimatorSettings{params.filter, params.useMagnetometer};
+    for (const RawNode& node : recording.nodes) {
+        EstimatorNode entry;
+        entry.nodeId = node.id;
+        entry.segment = node.segment;
+        entry.calibration.nodeKey = "imported-" + std::to_string(node.id);
+        if (const NodeMounting* mounting = calibration.find(node.id)) {
+            entry.qSegmentFromSensor = mounting->qSegmentFromSensor;
+            if (params.removeStaticGyroBias && mounting->hasStaticPose) {
+                entry.calibration.gyro.estimated = true;
+                entry.calibration.gyro.biasRadPerS = mounting->gyrBiasRadPerS;
+            }
         }
-        while (cursor + 1 < timesS.size() && timesS[cursor + 1] <= timeS) {
-            ++cursor;
-        }
-        while (cursor > 0 && timesS[cursor] > timeS) {
-            --cursor;
-        }
-        const Eigen::Quaterniond& a = qWorldFromSensor[cursor];
-        if (!a.coeffs().allFinite()) {
-            return std::nullopt;
-        }
-        if (cursor + 1 >= timesS.size() || timeS <= timesS[cursor]) {
-            return a;
-        }
-        const Eigen::Quaterniond& b = qWorldFromSensor[cursor + 1];
-        if (!b.coeffs().allFinite()) {
-            return a;
-        }
-        const double share = (timeS - timesS[cursor]) / (timesS[cursor + 1] - timesS[cursor]);
-        return a.slerp(share, b).normalized();
+        input.nodes.push_back(std::move(entry));
     }
-};
-
-} // namespace
-
-Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
-                                               const RecordingAnglesParams& params) {
-    Result<PostureCalibration> calibration = calibratePosture(recording, params.calibration);
-    if (!calibration) {
-        return tl::unexpected(calibration.error());
+    // At the store's precision (float32 values, times to the microsecond), so that a file and the
+    // session imported from it give the estimator the same numbers.
+    input.samples = recording.samples;
+    for (NodeSample& row : input.samples) {
+        ImuSample& s = row.sample;
+        s.timeS = std::round(s.timeS * 1e6) / 1e6;
+        for (Eigen::Vector3d* v : {&s.gyrRadPerS, &s.accMPerS2, &s.magMicroT}) {
+            *v = v->cast<float>().cast<double>();
+        }
     }
+    return input;
+}
+
+RecordingAngles anglesOfEstimate(const EstimatedRecording& estimate,
+                                 const std::array<bool, kSegmentCount>& segmentTracked,
+                                 double exerciseStartS, const AngleLimits& limits,
+                                 const RepetitionParams& repetitions,
+                                 bool keepSegmentOrientations) {
     RecordingAngles out;
-    out.calibration = std::move(*calibration);
-    for (const RawPhase& phase : recording.phases) {
-        out.exerciseStartS = std::max(out.exerciseStartS, phase.t1S);
-    }
-
-    // Which node stands for which segment; the head is rigid on the neck, so a head node carries
-    // the neck segment when the neck has none.
-    std::array<std::optional<std::size_t>, kSegmentCount> nodeOfSegment;
-    for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
-        std::optional<std::size_t>& slot = nodeOfSegment[index(recording.nodes[n].segment)];
-        if (!slot) {
-            slot = n;
-        }
-    }
-    if (!nodeOfSegment[index(Segment::Neck)]) {
-        nodeOfSegment[index(Segment::Neck)] = nodeOfSegment[index(Segment::Head)];
-    }
+    out.exerciseStartS = exerciseStartS;
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
-        out.segmentMeasured[s] = nodeOfSegment[s].has_value();
+        out.segmentMeasured[s] = segmentTracked[s];
     }
+    // The head is rigid on the neck, so a head node carries the neck segment.
+    out.segmentMeasured[index(Segment::Neck)] =
+        segmentTracked[index(Segment::Neck)] || segmentTracked[index(Segment::Head)];
     for (const AngleChannelInfo& info : angleChannelTable()) {
-        const JointInfo& joint = jointInfo(info.joint);
-        if (nodeOfSegment[index(joint.parent)] && nodeOfSegment[index(joint.child)]) {
+        if (estimate.measured[index(info.channel)]) {
             out.channels.push_back(info.channel);
         }
     }
-    if (out.channels.empty()) {
-        return fail("No joint angle can be measured: no joint of the body model has nodes on both "
-                    "of its segments (e.g. upper_arm_r and forearm_r for the right elbow).");
+    out.timesS.reserve(estimate.frames.size());
+    for (const EstimatedFrame& frame : estimate.frames) {
+        out.timesS.push_back(frame.timeS);
     }
-
-    // Fusion, node by node, over the whole recording.
-    std::vector<NodeTrack> tracks(recording.nodes.size());
-    std::vector<std::vector<ImuSample>> samples(recording.nodes.size());
-    for (const NodeSample& row : recording.samples) {
-        for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
-            if (recording.nodes[n].id == row.nodeId) {
-                samples[n].push_back(row.sample);
-                break;
-            }
-        }
-    }
-    const double nominalDtS = 1.0 / recording.sampleRateHz;
-    for (std::size_t n = 0; n < recording.nodes.size(); ++n) {
-        const NodeMounting& mounting = out.calibration.nodes[n];
-        if (params.removeStaticGyroBias && mounting.hasStaticPose) {
-            for (ImuSample& s : samples[n]) {
-                s.gyrRadPerS -= mounting.gyrBiasRadPerS;
-            }
-        }
-        std::unique_ptr<OrientationFilter> filter =
-            makeOrientationFilter(params.filter, params.useMagnetometer);
-        tracks[n].qWorldFromSensor = runOrientationFilter(*filter, samples[n], nominalDtS);
-        tracks[n].timesS.reserve(samples[n].size());
-        for (const ImuSample& s : samples[n]) {
-            tracks[n].timesS.push_back(s.timeS);
-        }
-    }
-
-    std::size_t reference = 0;
-    for (std::size_t n = 1; n < samples.size(); ++n) {
-        if (samples[n].size() > samples[reference].size()) {
-            reference = n;
-        }
-    }
-    out.timesS = tracks[reference].timesS;
     for (AngleChannel c : out.channels) {
-        out.anglesRad[index(c)].assign(out.timesS.size(), kNaN);
-    }
-
-    if (params.keepSegmentOrientations) {
-        out.qWorldFromSegment.reserve(out.timesS.size());
-    }
-    Pose pose = Pose::neutral();
-    for (std::size_t f = 0; f < out.timesS.size(); ++f) {
-        const double timeS = out.timesS[f];
-        pose.timeS = timeS;
-        std::array<bool, kSegmentCount> known{};
-        for (const SegmentInfo& info : segmentTable()) {
-            const std::size_t s = index(info.segment);
-            std::optional<Eigen::Quaterniond> qSensor;
-            if (nodeOfSegment[s]) {
-                qSensor = tracks[*nodeOfSegment[s]].at(timeS);
-            }
-            if (qSensor) {
-                pose.qWorldFromSegment[s] = segmentAttitude(
-                    *qSensor, out.calibration.nodes[*nodeOfSegment[s]].qSegmentFromSensor);
-                known[s] = true;
-            } else if (info.parent) {
-                // Without a node a segment moves with its parent (it is not measured).
-                pose.qWorldFromSegment[s] = pose.qWorldFromSegment[index(*info.parent)];
-            }
-        }
-        if (params.keepSegmentOrientations) {
-            out.qWorldFromSegment.push_back(pose.qWorldFromSegment);
-        }
-        const AngleValues angles = clinicalAngles(pose);
-        for (AngleChannel c : out.channels) {
-            const JointInfo& joint = jointInfo(angleChannelInfo(c).joint);
-            out.anglesRad[index(c)][f] =
-                known[index(joint.parent)] && known[index(joint.child)] ? angles[index(c)] : kNaN;
+        std::vector<double>& values = out.anglesRad[index(c)];
+        values.reserve(estimate.frames.size());
+        for (const EstimatedFrame& frame : estimate.frames) {
+            values.push_back(frame.anglesRad[index(c)]);
         }
     }
-
+    if (keepSegmentOrientations) {
+        out.qWorldFromSegment.reserve(estimate.frames.size());
+        for (const EstimatedFrame& frame : estimate.frames) {
+            out.qWorldFromSegment.push_back(frame.pose.qWorldFromSegment);
+        }
+    }
     // The summary covers the exercise, not the calibration movements before it.
     const auto first = static_cast<std::size_t>(
-        std::lower_bound(out.timesS.begin(), out.timesS.end(), out.exerciseStartS) -
+        std::lower_bound(out.timesS.begin(), out.timesS.end(), exerciseStartS) -
         out.timesS.begin());
     std::array<std::vector<double>, kAngleChannelCount> exercise;
     for (AngleChannel c : out.channels) {
@@ -176,7 +94,42 @@ Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
     }
     const std::span<const double> exerciseTimes =
         std::span<const double>(out.timesS).subspan(first);
-    out.summary = summarizeAngles(exerciseTimes, exercise, params.limits, params.repetitions);
+    out.summary = summarizeAngles(exerciseTimes, exercise, limits, repetitions);
+    return out;
+}
+
+Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,
+                                               const RecordingAnglesParams& params) {
+    Result<PostureCalibration> calibration = calibratePosture(recording, params.calibration);
+    if (!calibration) {
+        return tl::unexpected(calibration.error());
+    }
+    double exerciseStartS = 0.0;
+    for (const RawPhase& phase : recording.phases) {
+        exerciseStartS = std::max(exerciseStartS, phase.t1S);
+    }
+    std::array<bool, kSegmentCount> tracked{};
+    for (const RawNode& node : recording.nodes) {
+        tracked[index(node.segment)] = true;
+    }
+    bool anyAngle = false;
+    for (const AngleChannelInfo& info : angleChannelTable()) {
+        anyAngle = anyAngle || angleMeasurable(info.channel, tracked);
+    }
+    if (!anyAngle) {
+        return fail("No joint angle can be measured: no joint of the body model has nodes on both "
+                    "of its segments (e.g. upper_arm_r and forearm_r for the right elbow).");
+    }
+    OfflineParams offline;
+    offline.smoothStart = params.smoothStart;
+    Result<EstimatedRecording> estimate =
+        estimateRecording(estimatorInputOf(recording, *calibration, params), offline);
+    if (!estimate) {
+        return tl::unexpected(estimate.error());
+    }
+    RecordingAngles out = anglesOfEstimate(*estimate, tracked, exerciseStartS, params.limits,
+                                           params.repetitions, params.keepSegmentOrientations);
+    out.calibration = std::move(*calibration);
     return out;
 }
 

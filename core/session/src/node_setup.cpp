@@ -1,6 +1,8 @@
 // Node setup presets and the rules that map them onto a source's nodes.
 #include "rehab/session/node_setup.h"
 
+#include "rehab/motion/pose_estimator.h"
+
 #include <algorithm>
 #include <string_view>
 
@@ -101,15 +103,7 @@ std::array<bool, motion::kSegmentCount> trackedSegments(std::span<const NodeAssi
 
 bool isAngleMeasured(motion::AngleChannel channel,
                      const std::array<bool, motion::kSegmentCount>& segmentTracked) {
-    const motion::JointInfo& joint = motion::jointInfo(motion::angleChannelInfo(channel).joint);
-    const auto tracked = [&](Segment s) {
-        if (s == Segment::Neck) {
-            return segmentTracked[motion::index(Segment::Neck)] ||
-                   segmentTracked[motion::index(Segment::Head)];
-        }
-        return segmentTracked[motion::index(s)];
-    };
-    return tracked(joint.parent) && tracked(joint.child);
+    return motion::angleMeasurable(channel, segmentTracked);
 }
 
 std::vector<acquisition::NodeDescriptor>

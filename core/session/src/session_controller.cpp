@@ -2,6 +2,7 @@
 #include "rehab/session/session_controller.h"
 
 #include "rehab/session/pipeline.h"
+#include "rehab/session/stored_result.h"
 
 #include <algorithm>
 #include <string>
@@ -347,6 +348,21 @@ void SessionController::startRecording(std::unique_ptr<storage::RecordingWriter>
     Q_EMIT recordingChanged(true);
 }
 
+void SessionController::processStoredResult(std::int64_t sessionId,
+                                            const storage::ConnectionSettings& database) {
+    if (!m_resultWorker || m_resultWorkerDatabase != database.description()) {
+        m_resultWorker = std::make_unique<StoredResultWorker>(database);
+        m_resultWorkerDatabase = database.description();
+        connect(m_resultWorker.get(), &StoredResultWorker::finished, this,
+                &SessionController::storedResultFinished);
+    }
+    StoredResultOptions options;
+    options.playback.subjectHeightM = m_subjectHeightM;
+    options.playback.pipeline.filterKind = m_filterKind;
+    options.playback.pipeline.useMagnetometer = m_useMagnetometer;
+    m_resultWorker->process(sessionId, options);
+}
+
 RecordingSummary SessionController::stopRecording() {
     RecordingSummary summary;
     if (!m_recording) {
@@ -370,6 +386,8 @@ RecordingSummary SessionController::stopRecording() {
         }
         if (auto finished = m_writer->finish(summary.durationS, summary.ranges); finished) {
             summary.storedSessionId = m_writer->sessionId();
+            processStoredResult(summary.storedSessionId, m_writer->connectionSettings());
+            summary.storedResultPending = true;
         } else {
             summary.storageError = QString::fromStdString(finished.error().message);
         }

@@ -21,7 +21,6 @@ namespace {
 using motion::Segment;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDefaultHeightM = 1.75;
 
 QString translated(const char* text) {
     return QCoreApplication::translate("rehab::session::SessionExport", text);
@@ -274,9 +273,8 @@ Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& databas
 
 namespace {
 
-/// A session recorded live: its raw samples through the live pipeline again, with the
-/// calibrations and mountings it was recorded with (session_playback.h), i.e. the motion the
-/// workstation showed and the angles it stored.
+/// The session's raw samples through the estimator's offline mode, with the calibrations and
+/// mountings stored with it (session_playback.h): the motion of its stored result.
 Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
                                                    std::int64_t sessionId,
                                                    const storage::SessionRecord& session,
@@ -332,64 +330,9 @@ Result<reporting::MotionExport> motionOfSession(storage::Database& database, std
     if (!session) {
         return tl::unexpected(session.error());
     }
-    auto patient = database.patient(session->patientId); // for the height only
-    if (!patient) {
-        return tl::unexpected(patient.error());
-    }
-    bool fromHeader = false;
-    auto recording = rawRecordingOf(database, sessionId, options.pseudonymise, fromHeader);
-    if (!recording) {
-        return tl::unexpected(recording.error());
-    }
-    if (!fromHeader) {
-        return livePlaybackMotion(database, sessionId, *session, std::move(*metadata));
-    }
-    motion::RecordingAnglesParams params;
-    params.keepSegmentOrientations = true;
-    auto angles = motion::computeRecordingAngles(*recording, params);
-    if (!angles) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                 "Cannot compute the motion of session %1: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(angles.error().message))
-                        .toStdString());
-    }
-    const double heightM = patient->heightM >= motion::BodyModel::kMinHeightM &&
-                                   patient->heightM <= motion::BodyModel::kMaxHeightM
-                               ? patient->heightM
-                               : kDefaultHeightM;
-    auto body = motion::defaultSkeletonDefinition().bodyModel(heightM);
-    if (!body) {
-        return tl::unexpected(body.error());
-    }
-
-    reporting::MotionExport out;
-    out.metadata = std::move(*metadata);
-    out.body = *body;
-    out.frameRateHz = recording->sampleRateHz;
-    out.segmentMeasured = angles->segmentMeasured;
-    out.channels = angles->channels;
-    // The pelvis stands at the height that puts the ankles at their height above the floor.
-    const motion::SkeletonPoints standing =
-        motion::forwardKinematics(*body, motion::Pose::neutral());
-    const double pelvisHeightM =
-        body->ankleHeightM() - standing.originM[motion::index(Segment::FootL)].z();
-    out.frames.resize(angles->timesS.size());
-    for (std::size_t f = 0; f < angles->timesS.size(); ++f) {
-        reporting::MotionFrame& frame = out.frames[f];
-        frame.timeS = angles->timesS[f];
-        frame.qWorldFromSegment = angles->qWorldFromSegment[f];
-        motion::Pose pose;
-        pose.timeS = frame.timeS;
-        pose.qWorldFromSegment = frame.qWorldFromSegment;
-        pose.pelvisPositionM = {0.0, 0.0, pelvisHeightM};
-        frame.points = motion::forwardKinematics(*body, pose);
-        frame.anglesRad.fill(kNaN);
-        for (motion::AngleChannel c : angles->channels) {
-            frame.anglesRad[motion::index(c)] = angles->anglesRad[motion::index(c)][f];
-        }
-    }
-    return out;
+    // Every session, recorded live or imported, is played from its stored raw samples with the
+    // calibrations and mountings stored with it: the frames of its stored result.
+    return livePlaybackMotion(database, sessionId, *session, std::move(*metadata));
 }
 
 Result<SessionExportResult> exportSession(storage::Database& database, std::int64_t sessionId,

@@ -2,6 +2,7 @@
 #include "rehab/session/session_import.h"
 
 #include "rehab/session/session_export.h"
+#include "rehab/session/stored_result.h"
 #include "rehab/storage/recording_writer.h"
 
 #include <QCoreApplication>
@@ -117,6 +118,20 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
         }
         header.nodes.push_back(std::move(setup));
     }
+    // The sensor calibration each node starts from (its N-pose gyroscope bias), stored so that
+    // processing the session again starts every node where the file's processing did.
+    const motion::EstimatorInput input =
+        motion::estimatorInputOf(*recording, angles->calibration, options.processing);
+    for (std::size_t n = 0; n < input.nodes.size() && n < header.nodes.size(); ++n) {
+        if (!input.nodes[n].calibration.gyro.estimated) {
+            continue;
+        }
+        auto calibrationId = database.addNodeCalibration(input.nodes[n].calibration);
+        if (!calibrationId) {
+            return failed(calibrationId.error().message);
+        }
+        header.nodes[n].calibrationId = *calibrationId;
+    }
 
     storage::RecordingWriter writer(database.settings());
     auto sessionId = writer.start(header);
@@ -130,22 +145,6 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
             recording->samples.begin() + static_cast<std::ptrdiff_t>(begin),
             recording->samples.begin() + static_cast<std::ptrdiff_t>(end)));
     }
-    std::vector<storage::AngleFrame> frames;
-    frames.reserve(std::min<std::size_t>(angles->timesS.size(), kBatch));
-    for (std::size_t f = 0; f < angles->timesS.size(); ++f) {
-        storage::AngleFrame frame;
-        frame.timeS = angles->timesS[f];
-        frame.anglesRad.fill(std::numeric_limits<double>::quiet_NaN());
-        for (motion::AngleChannel c : angles->channels) {
-            frame.anglesRad[motion::index(c)] = angles->anglesRad[motion::index(c)][f];
-        }
-        frames.push_back(frame);
-        if (frames.size() == kBatch) {
-            writer.addAngleFrames(frames);
-            frames.clear();
-        }
-    }
-    writer.addAngleFrames(frames);
     // The header's calibration lines (and other lines) go with the session, so that the raw export
     // can write them back and the recording is processed again the same way.
     const double startS = recording->startTimeS();
@@ -165,21 +164,23 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
                                      : QLatin1String(kHeaderLineMarkerPrefix) + text.mid(1));
     }
 
-    std::vector<motion::RangeSummary> ranges;
-    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        const motion::AngleSummary& s = angles->summary[motion::index(info.channel)];
-        motion::RangeSummary r;
-        r.channel = info.channel;
-        r.sampleCount = s.sampleCount;
-        r.minRad = s.minRad;
-        r.maxRad = s.maxRad;
-        r.outOfRangeCount = s.outOfRangeCount;
-        ranges.push_back(r);
-    }
+    const std::vector<motion::RangeSummary> ranges = rangeSummariesOf(angles->summary);
     if (auto finished = writer.finish(recording->endTimeS() - startS, ranges); !finished) {
         return failed(finished.error().message);
     }
     result.sessionId = *sessionId;
+
+    StoredResultOptions processing;
+    processing.playback.pipeline.filterKind = options.processing.filter;
+    processing.playback.pipeline.useMagnetometer = options.processing.useMagnetometer;
+    processing.playback.offline.smoothStart = options.processing.smoothStart;
+    processing.limits = options.processing.limits;
+    processing.repetitions = options.processing.repetitions;
+    if (auto stored = reprocessStoredSession(database, *sessionId, processing); stored) {
+        result.resultStored = true;
+    } else {
+        result.storedResultError = QString::fromStdString(stored.error().message);
+    }
     return result;
 }
 

@@ -1,7 +1,8 @@
-// Offline playback: the recording's samples through the live Pipeline, frame by frame.
+// Offline playback: the recording's samples through the estimator's offline mode, frame by frame.
 #include "rehab/session/session_playback.h"
 
-#include "rehab/session/pipeline_output.h"
+#include "rehab/acquisition/timeline.h"
+#include "rehab/session/pipeline.h"
 #include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 
@@ -15,9 +16,6 @@ namespace rehab::session {
 namespace {
 
 constexpr double kDefaultHeightM = 1.75;
-// How many samples between two progress reports: often enough for a progress bar, rarely enough
-// to cost nothing.
-constexpr std::size_t kProgressEverySamples = 4096;
 
 // The texts are marked with QT_TRANSLATE_NOOP at each use so that lupdate finds them.
 QString translated(const char* text) {
@@ -61,11 +59,14 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
                                                  "samples; there is nothing to play."))
                         .toStdString());
     }
-    // The pipeline's ring buffer is not read here (frames come from the one-slot mailbox after each
-    // sample), so it needs no capacity to speak of.
-    auto output = std::make_shared<PipelineOutput>(1);
-    Pipeline pipeline(output);
-    if (!pipeline.configure(recording.nodes, recording.sampleRateHz, heightM, options.pipeline)) {
+    motion::EstimatorInput input;
+    input.nodes = estimatorNodesOf(recording.nodes, options.pipeline);
+    input.sampleRateHz = recording.sampleRateHz;
+    input.subjectHeightM = heightM;
+    input.settings = {options.pipeline.filterKind, options.pipeline.useMagnetometer};
+    input.samples = recording.samples;
+    if (!(recording.sampleRateHz > 0.0) || !std::isfinite(recording.sampleRateHz) ||
+        !motion::BodyModel::fromHeight(heightM)) {
         return fail(
             translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
                                          "The recording cannot be played for a subject of %1 m at "
@@ -75,6 +76,27 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
                 .arg(recording.sampleRateHz)
                 .toStdString());
     }
+    motion::OfflineParams offline = options.offline;
+    bool cancelled = false;
+    offline.progress = [&](double share) {
+        if (options.progress && !options.progress(share)) {
+            cancelled = true;
+            return false;
+        }
+        return true;
+    };
+    auto estimate = motion::estimateRecording(input, offline);
+    if (!estimate) {
+        if (cancelled) {
+            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+                                                     "Playing the recording was cancelled."))
+                            .toStdString());
+        }
+        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+                                                 "No sample of the recording belongs to one of "
+                                                 "its nodes; there is nothing to play."))
+                        .toStdString());
+    }
 
     SessionTimeline timeline;
     timeline.simulated = recording.simulated;
@@ -82,44 +104,11 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     timeline.sampleRateHz = recording.sampleRateHz;
     timeline.subjectHeightM = heightM;
     timeline.nodes = recording.nodes;
-    // About one frame per sample period: the sample count over the node count is a close upper
-    // bound.
-    timeline.frames.reserve(recording.samples.size() / recording.nodes.size() + 1);
-
-    // One sample per batch: the pipeline publishes at most one frame per sample it takes in (a
-    // sample closes the open frame, or completes its own), so reading the mailbox after every
-    // sample sees every frame. The pipeline's framing does not depend on how samples are batched.
-    acquisition::SampleBatch batch(1);
-    std::uint64_t lastSequence = 0;
-    const auto collect = [&] {
-        auto frame = output->latestFrame();
-        if (frame && frame->sequence != lastSequence) {
-            lastSequence = frame->sequence;
-            timeline.frames.push_back(
-                PlaybackFrame{frame->timeS, frame->pose, frame->points, frame->anglesRad});
-        }
-    };
-    const std::size_t total = recording.samples.size();
-    for (std::size_t i = 0; i < total; ++i) {
-        batch[0] = recording.samples[i];
-        pipeline.processBatch(batch);
-        collect();
-        if (options.progress && i % kProgressEverySamples == 0 &&
-            !options.progress(static_cast<double>(i) / static_cast<double>(total))) {
-            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                     "Playing the recording was cancelled."))
-                            .toStdString());
-        }
-    }
-    if (options.progress) {
-        options.progress(1.0);
-    }
-    timeline.droppedSampleCount = pipeline.droppedSampleCount();
-    if (timeline.frames.empty()) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                 "No sample of the recording belongs to one of "
-                                                 "its nodes; there is nothing to play."))
-                        .toStdString());
+    timeline.droppedSampleCount = estimate->droppedSampleCount;
+    timeline.frames.reserve(estimate->frames.size());
+    for (const motion::EstimatedFrame& frame : estimate->frames) {
+        timeline.frames.push_back(
+            PlaybackFrame{frame.timeS, frame.pose, frame.points, frame.anglesRad});
     }
     return timeline;
 }
@@ -178,6 +167,25 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
     }
     if (auto gaps = database.recordingGaps(sessionId)) {
         input.gaps = std::move(*gaps);
+    }
+    // The first sample after a gap longer than the acquisition timeline fills was flagged afterGap
+    // when it came live (the filter then starts again); the store keeps the gap, not the flag.
+    const double kTimelineMaxFillS = acquisition::TimelineConfig{}.maxFillGapS;
+    constexpr double kSameTimeS = 1e-6; // the store's time step
+    std::vector<motion::NodeSample>& samples = input.recording.samples;
+    for (const storage::RecordingGap& gap : input.gaps) {
+        if (gap.toS - gap.fromS <= kTimelineMaxFillS) {
+            continue;
+        }
+        auto it = std::lower_bound(
+            samples.begin(), samples.end(), gap.toS - kSameTimeS,
+            [](const motion::NodeSample& s, double t) { return s.sample.timeS < t; });
+        for (; it != samples.end() && it->sample.timeS <= gap.toS + kSameTimeS; ++it) {
+            if (it->nodeId == gap.nodeId) {
+                it->afterGap = true;
+                break;
+            }
+        }
     }
     return input;
 }

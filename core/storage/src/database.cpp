@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -334,7 +335,9 @@ Result<std::vector<SessionRecord>> Database::Impl::loadSessions(const QString& w
             u"read the sessions"_s,
             u"SELECT s.id, s.patient_id, s.started_at_utc, s.duration_s, s.kind, s.exercise, "
             u"s.source_description, s.simulated, s.clinician, s.notes, s.status, "
-            u"s.sample_rate_hz FROM sessions s WHERE "_s +
+            u"s.sample_rate_hz, res.status, res.estimator_version, res.estimator, "
+            u"res.frame_count, res.message, res.processed_at_utc FROM sessions s "
+            u"LEFT JOIN session_results res ON res.session_id = s.id WHERE "_s +
                 where + u" ORDER BY s.started_at_utc DESC, s.id DESC"_s,
             values);
         if (!query)
@@ -362,6 +365,18 @@ Result<std::vector<SessionRecord>> Database::Impl::loadSessions(const QString& w
                         QString::number(session.id), connection.where(), statusKey));
             }
             session.sampleRateHz = query->value(11).toDouble();
+            if (!query->value(12).isNull()) {
+                StoredResultInfo result;
+                result.status = query->value(12).toString() == u"failed"_s
+                                    ? StoredResultStatus::Failed
+                                    : StoredResultStatus::Stored;
+                result.estimatorVersion = query->value(13).toInt();
+                result.estimator = query->value(14).toString();
+                result.frameCount = query->value(15).toLongLong();
+                result.message = query->value(16).toString();
+                result.processedAtUtc = detail::utcFromText(query->value(17).toString());
+                session.result = std::move(result);
+            }
             indexOfSession.emplace(session.id, sessions.size());
             sessions.push_back(std::move(session));
         }
@@ -987,6 +1002,153 @@ Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString&
         !r)
         return tl::unexpected(r.error());
     return series;
+}
+
+namespace {
+
+/// Session time in one chunk of the stored result: ten times the live writer's second, since the
+/// result is written once and read whole.
+constexpr double kResultChunkDurationS = 10.0;
+
+Result<void> replaceSessionResultRow(const SqlConnection& connection, std::int64_t sessionId,
+                                     const QString& status, int estimatorVersion,
+                                     const QString& estimator, std::int64_t frameCount,
+                                     const QString& message) {
+    if (Result<QSqlQuery> r = connection.run(u"replace the stored result"_s,
+                                             u"DELETE FROM session_results WHERE session_id = ?"_s,
+                                             {sqlInteger(sessionId)});
+        !r)
+        return tl::unexpected(r.error());
+    if (Result<QSqlQuery> r = connection.run(
+            u"record the stored result"_s,
+            u"INSERT INTO session_results (session_id, status, estimator_version, estimator, "
+            u"frame_count, message, processed_at_utc) VALUES (?, ?, ?, ?, ?, ?, ?)"_s,
+            {sqlInteger(sessionId), status, sqlInteger(estimatorVersion),
+             detail::nonNull(estimator), sqlInteger(frameCount), detail::nonNull(message),
+             detail::utcText(QDateTime::currentDateTimeUtc())});
+        !r)
+        return tl::unexpected(r.error());
+    return {};
+}
+
+Result<void> deleteDerivedAngles(const SqlConnection& connection, std::int64_t sessionId) {
+    if (Result<QSqlQuery> r = connection.run(u"replace the joint angles"_s,
+                                             u"DELETE FROM angle_chunks WHERE session_id = ?"_s,
+                                             {sqlInteger(sessionId)});
+        !r)
+        return tl::unexpected(r.error());
+    if (Result<QSqlQuery> r = connection.run(u"replace the summaries"_s,
+                                             u"DELETE FROM range_summaries WHERE session_id = ?"_s,
+                                             {sqlInteger(sessionId)});
+        !r)
+        return tl::unexpected(r.error());
+    return {};
+}
+
+/// In one write transaction: removes the session's derived angles and summaries, lets `write` store
+/// new ones, records the result row and the audit entry.
+Result<void> replaceSessionResult(const SqlConnection& connection, const QString& clinician,
+                                  std::int64_t patientId, std::int64_t sessionId,
+                                  const QString& status, int estimatorVersion,
+                                  const QString& estimator, std::int64_t frameCount,
+                                  const QString& message, const QString& auditDetail,
+                                  const std::function<Result<void>()>& write) {
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(true); !r)
+        return r;
+    if (Result<void> r = deleteDerivedAngles(connection, sessionId); !r)
+        return r;
+    if (Result<void> r = write(); !r)
+        return r;
+    if (Result<void> r = replaceSessionResultRow(connection, sessionId, status, estimatorVersion,
+                                                 estimator, frameCount, message);
+        !r)
+        return r;
+    if (Result<void> r =
+            detail::writeAudit(connection, clinician, u"update"_s, patientId, auditDetail);
+        !r)
+        return r;
+    return transaction.commit();
+}
+
+/// Stores the result's angle series in chunks of up to kResultChunkDurationS, every channel.
+Result<void> insertResultAngles(const SqlConnection& connection, std::int64_t sessionId,
+                                const ProcessedSessionResult& result) {
+    std::vector<double> times;
+    std::vector<double> valuesDeg;
+    std::int64_t chunkIndex = 0;
+    for (std::size_t begin = 0; begin < result.timesS.size();) {
+        const double startS = result.timesS[begin];
+        std::size_t end = begin + 1;
+        while (end < result.timesS.size() && result.timesS[end] >= startS &&
+               result.timesS[end] - startS <= kResultChunkDurationS)
+            ++end;
+        times.assign(result.timesS.begin() + static_cast<std::ptrdiff_t>(begin),
+                     result.timesS.begin() + static_cast<std::ptrdiff_t>(end));
+        for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+            const std::vector<double>& all = result.anglesRad[motion::index(info.channel)];
+            valuesDeg.clear();
+            for (std::size_t k = begin; k < end; ++k)
+                valuesDeg.push_back(motion::radToDeg(all[k]));
+            Result<QSqlQuery> stored = connection.run(
+                u"store the joint angles"_s,
+                u"INSERT INTO angle_chunks (session_id, channel, chunk_index, start_time_s, "
+                u"end_time_s, sample_count, data) VALUES (?, ?, ?, ?, ?, ?, ?)"_s,
+                {sqlInteger(sessionId), detail::angleName(info.channel), sqlInteger(chunkIndex),
+                 startS, times.back(), sqlInteger(static_cast<std::int64_t>(times.size())),
+                 detail::encodeAngleChunk(times, valuesDeg, startS)});
+            if (!stored)
+                return tl::unexpected(stored.error());
+        }
+        ++chunkIndex;
+        begin = end;
+    }
+    return {};
+}
+
+} // namespace
+
+Result<void> Database::storeSessionResult(std::int64_t sessionId,
+                                          const ProcessedSessionResult& result) {
+    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
+        if (result.anglesRad[motion::index(info.channel)].size() != result.timesS.size())
+            return failWith(u"The result for session %1 has %2 frames but %3 values of %4."_s.arg(
+                QString::number(sessionId), QString::number(result.timesS.size()),
+                QString::number(result.anglesRad[motion::index(info.channel)].size()),
+                detail::angleName(info.channel)));
+    }
+    if (result.timesS.empty())
+        return failWith(u"The result for session %1 holds no frame."_s.arg(sessionId));
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    Result<QVariant> rate = m_impl->connection.value(
+        u"look up the session"_s, u"SELECT sample_rate_hz FROM sessions WHERE id = ?"_s,
+        {sqlInteger(sessionId)});
+    if (!rate)
+        return tl::unexpected(rate.error());
+    const SqlConnection& connection = m_impl->connection;
+    return replaceSessionResult(
+        connection, m_impl->clinician, *patientId, sessionId, u"stored"_s, result.estimatorVersion,
+        result.estimator, static_cast<std::int64_t>(result.timesS.size()), QString(),
+        u"stored result of session %1 (%2)"_s.arg(QString::number(sessionId), result.estimator),
+        [&]() -> Result<void> {
+            if (Result<void> r = insertResultAngles(connection, sessionId, result); !r)
+                return r;
+            return detail::insertSummaries(connection, sessionId, result.ranges, rate->toDouble());
+        });
+}
+
+Result<void> Database::markSessionResultFailed(std::int64_t sessionId, int estimatorVersion,
+                                               const QString& estimator, const QString& message) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    return replaceSessionResult(
+        m_impl->connection, m_impl->clinician, *patientId, sessionId, u"failed"_s, estimatorVersion,
+        estimator, 0, message,
+        u"processing session %1 failed: %2"_s.arg(QString::number(sessionId), message),
+        [] { return Result<void>(); });
 }
 
 Result<std::vector<Marker>> Database::markers(std::int64_t sessionId) {

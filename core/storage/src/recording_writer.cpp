@@ -512,6 +512,10 @@ Result<void> RecordingWriter::finish(double durationS,
     return {};
 }
 
+const ConnectionSettings& RecordingWriter::connectionSettings() const {
+    return m_impl->settings;
+}
+
 RecordingWriter::State RecordingWriter::state() const {
     const std::lock_guard lock(m_impl->mutex);
     return m_impl->state;

@@ -189,10 +189,27 @@ constexpr std::array<std::string_view, 1> kVersion3 = {
 ))sql",
 };
 
-constexpr std::array<MigrationStep, 3> kSteps = {
+// Version 4: the stored result. A session's angle_chunks and range_summaries are replaced by the
+// offline estimator's result over its raw samples after Stop and import; this row says which
+// estimator produced them, or that processing failed (then the session has no summary). Sessions
+// of older files have no row: their angles are those the live pipeline wrote.
+constexpr std::array<std::string_view, 1> kVersion4 = {
+    R"sql(CREATE TABLE session_results (
+    session_id {int} NOT NULL PRIMARY KEY REFERENCES sessions(id) ON DELETE CASCADE,
+    status TEXT NOT NULL CHECK (status IN ('stored', 'failed')),
+    estimator_version {int} NOT NULL CHECK (estimator_version >= 0),
+    estimator TEXT NOT NULL,
+    frame_count {int} NOT NULL CHECK (frame_count >= 0),
+    message TEXT NOT NULL DEFAULT '',
+    processed_at_utc TEXT NOT NULL
+))sql",
+};
+
+constexpr std::array<MigrationStep, 4> kSteps = {
     MigrationStep{0, kCreateVersion1, {}, {}},
     MigrationStep{1, kVersion2, kVersion2Sqlite, kVersion2Postgres},
     MigrationStep{2, kVersion3, {}, {}},
+    MigrationStep{3, kVersion4, {}, {}},
 };
 
 static_assert(kSteps.size() == kCurrentVersion, "one migration step per schema version");

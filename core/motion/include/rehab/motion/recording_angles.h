@@ -1,11 +1,13 @@
-// Batch processing of a raw recording into clinical joint angles: per node gyroscope bias from the
-// static pose, orientation fusion over the whole recording, posture calibration from the phases in
-// the header, segment attitudes (eq. 7) on one time base, the clinical angles of every frame and
-// their summary. What `rehabmotion-cli angles` runs.
+// Batch processing of a raw recording into clinical joint angles: posture calibration from the
+// phases in the header (with each node's gyroscope bias in the static pose), then the one
+// estimator's offline mode (pose_estimator.h: the same calibration, fusion and framing as the live
+// pipeline) over the whole recording, the clinical angles of every frame and their summary. What
+// `rehabmotion-cli angles` and the import run; a stored session is processed again the same way.
 #pragma once
 
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/orientation_filter.h"
+#include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/posture_calibration.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/motion/raw_recording.h"
@@ -37,11 +39,13 @@ struct RecordingAnglesParams {
     /// Also keep every frame's segment orientations (RecordingAngles::poses), e.g. for exports
     /// of the skeleton's motion; off by default because a long recording makes them large.
     bool keepSegmentOrientations = false;
+    /// The offline mode's backward pass over the start (OfflineParams::smoothStart).
+    bool smoothStart = true;
 };
 
 struct RecordingAngles {
-    /// The frame times: those of the node with the most samples (the first declared on a tie);
-    /// every other node's orientation is interpolated (slerp) to them.
+    /// The frame times: the estimator's frames (about one per sample period, where every node
+    /// has reached; docs/architecture.md); every node's orientation is interpolated to them.
     std::vector<double> timesS;
     /// The angles measured: those whose joint's parent and child segments both carry a node (the
     /// neck segment may be represented by a head node), in channel order.
@@ -60,6 +64,21 @@ struct RecordingAngles {
     /// Which segments carry a node (the neck also when a head node stands for it).
     std::array<bool, kSegmentCount> segmentMeasured{};
 };
+
+/// The estimator's input for a raw recording and its posture calibration: every node with its
+/// mounting and, with removeStaticGyroBias, its static pose's gyroscope bias as the stored bias
+/// the calibrator starts from (node key "imported-<id>"); the samples in file order, their values
+/// rounded to float32 and their times to the microsecond, as the store keeps them.
+EstimatorInput estimatorInputOf(const RawRecording& recording,
+                                const PostureCalibration& calibration,
+                                const RecordingAnglesParams& params);
+
+/// The angles and their summary over the frames from exerciseStartS on, from the offline mode's
+/// result; `calibration` is left empty. `segmentTracked` says which segments carry a node.
+RecordingAngles anglesOfEstimate(const EstimatedRecording& estimate,
+                                 const std::array<bool, kSegmentCount>& segmentTracked,
+                                 double exerciseStartS, const AngleLimits& limits,
+                                 const RepetitionParams& repetitions, bool keepSegmentOrientations);
 
 /// Runs the whole batch path over a recording. Fails with the posture calibration's message when
 /// that fails, and when no joint has nodes on both of its segments.

@@ -1,15 +1,16 @@
-// The live pipeline: sensor samples -> calibration per node (NodeCalibrator: stored acc/mag
-// corrections, tracked gyroscope bias, jitter filter) -> orientation fusion per node (any
-// OrientationFilter, the default filter unless configured otherwise) -> segment orientations ->
-// forward kinematics -> joint angles, published into a PipelineOutput. It is a QObject so that it
-// can live on a worker thread and receive batches through queued connections, but processBatch()
-// itself is plain computation and is called directly by the tests.
+// The live pipeline: a thin Qt wrapper over motion::PoseEstimator in its causal mode (calibration
+// and fusion per node, frames of segment orientations, forward kinematics, clinical angles), which
+// publishes every frame into a PipelineOutput and accumulates the range while recording. It is a
+// QObject so that it can live on a worker thread and receive batches through queued connections,
+// but processBatch() itself is plain computation and is called directly by the tests. A finished
+// recording is processed again by the same estimator in its offline mode (stored_result.h).
 #pragma once
 
 #include "rehab/acquisition/sensor_source.h"
 #include "rehab/motion/body_model.h"
 #include "rehab/motion/node_calibrator.h"
 #include "rehab/motion/orientation_filter.h"
+#include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
@@ -40,6 +41,12 @@ struct PipelineSettings {
     std::vector<NodeMountingEntry> mountings;
 };
 
+/// The estimator's setup for these nodes and settings: the assigned nodes, each with its stored
+/// calibration (an empty one keyed "node-<id>" without an entry) and mounting (identity without).
+std::vector<motion::EstimatorNode>
+estimatorNodesOf(const std::vector<acquisition::NodeDescriptor>& nodes,
+                 const PipelineSettings& settings);
+
 class Pipeline : public QObject {
     Q_OBJECT
 public:
@@ -48,8 +55,9 @@ public:
     /// Sets which node sits on which segment, the subject's body, the filter and each node's
     /// calibration; resets every calibrator, filter and the output. Nodes on the same segment: the
     /// first one wins; nodes not `assigned` are ignored (their samples are dropped), and an angle
-    /// whose joint lacks a node on either of its segments is not measured (NaN). Everything the per-sample path needs is allocated here. Returns false (and
-    /// keeps the previous setup) for an invalid body height or sample rate.
+    /// whose joint lacks a node on either of its segments is not measured (NaN). Everything the
+    /// per-sample path needs is allocated here. Returns false (and keeps the previous setup) for an
+    /// invalid body height or sample rate.
     bool configure(const std::vector<acquisition::NodeDescriptor>& nodes, double sampleRateHz,
                    double subjectHeightM, const PipelineSettings& settings = {});
 
@@ -62,7 +70,7 @@ public:
     bool setNodeMounting(motion::NodeId nodeId, const Eigen::Quaterniond& qSegmentFromSensor);
     /// Which angles this setup measures, by AngleChannel.
     const std::array<bool, motion::kAngleChannelCount>& measuredAngles() const {
-        return m_angleMeasured;
+        return m_estimator.measuredAngles();
     }
     /// Replaces one node's magnetometer calibration, keeping the tracked bias and filter state.
     bool setMagCalibration(motion::NodeId nodeId, const motion::MagCalibration& mag);
@@ -96,59 +104,17 @@ public:
     /// orientation. After a gap of over 0.5 s (a dropout) a nine-axis filter starts again from
     /// gravity and the field, and the node's joints count as measured again 2 s later. A sample
     /// flagged afterGap is integrated over one nominal period, not over the gap.
-    std::uint64_t droppedSampleCount() const { return m_droppedSamples; }
+    std::uint64_t droppedSampleCount() const { return m_estimator.droppedSampleCount(); }
 
 public Q_SLOTS:
     void processBatch(const rehab::acquisition::SampleBatch& batch);
 
 private:
-    struct NodeState {
-        motion::NodeId nodeId = 0;
-        motion::Segment segment = motion::Segment::Pelvis;
-        std::optional<motion::NodeCalibrator> calibrator;
-        std::unique_ptr<motion::OrientationFilter> filter;
-        std::optional<double> lastTimeS;
-        /// The node's recent orientations with their sample times, so that a frame takes every
-        /// node at the same instant although their samples arrive with different delays. A fixed
-        /// ring: processBatch() never allocates.
-        std::array<double, 64> historyTimeS{};
-        std::array<Eigen::Quaterniond, 64> historyQ{};
-        std::size_t historyCount = 0;
-        std::size_t historyNext = 0;
-        /// The node's orientation at the frame being assembled.
-        Eigen::Quaterniond qFrame = Eigen::Quaterniond::Identity();
-        bool hasFrameOrientation = false;
-        /// When the node's filter last started again after a dropout (it settles before its
-        /// joints count as measured).
-        std::optional<double> restartedAtS;
-        /// The conjugate of the node's q_SegmentFromSensor (eq. 7 multiplies by it).
-        Eigen::Quaterniond qSensorFromSegment = Eigen::Quaterniond::Identity();
-    };
+    class OutputSink;
 
-    NodeState* findNode(motion::NodeId id);
-    const NodeState* findNode(motion::NodeId id) const;
-    motion::NodeCalibratorParams calibratorParams() const;
-    void finishFrame(double timeS);
-    void emitDueFrames();
-    void emitFrameAt(double timeS);
-    motion::Pose assemblePose(double timeS) const;
-
+    motion::PoseEstimator m_estimator;
     std::shared_ptr<PipelineOutput> m_output;
-    std::vector<NodeState> m_nodes;
-    /// Index into m_nodes of the node on each segment, or -1.
-    std::array<int, motion::kSegmentCount> m_nodeOfSegment{};
-    std::array<bool, motion::kAngleChannelCount> m_angleMeasured{};
-    /// Segments whose node is live in the frame being assembled.
-    std::array<bool, motion::kSegmentCount> m_segmentLive{};
-    std::optional<motion::BodyModel> m_body;
-    double m_sampleRateHz = 100.0;
-    double m_pelvisHeightM = 0.0;
-    std::uint64_t m_frameSequence = 0;
-    std::uint64_t m_droppedSamples = 0;
     PipelineSettings m_settings;
-    // The newest sample time seen from any node, and the time of the last frame published.
-    std::optional<double> m_latestSampleS;
-    std::optional<double> m_lastFrameS;
     // The calibration snapshot for other threads; its strings are sized in configure(), so the
     // periodic refresh only copies numbers.
     mutable std::mutex m_snapshotMutex;

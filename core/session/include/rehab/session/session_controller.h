@@ -24,6 +24,7 @@
 namespace rehab::session {
 
 class Pipeline;
+class StoredResultWorker;
 
 struct RecordingSummary {
     QDateTime startedAtUtc;
@@ -33,6 +34,9 @@ struct RecordingSummary {
     std::int64_t storedSessionId = 0;
     /// Why the writer could not store all of it (empty when it did).
     QString storageError;
+    /// The stored session is being processed again on a worker thread; storedResultFinished()
+    /// says when its stored result is there (or why not).
+    bool storedResultPending = false;
 };
 
 class SessionController : public QObject {
@@ -148,11 +152,16 @@ Q_SIGNALS:
     void errorOccurred(const QString& message);
     /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
     void recordingFailed(const QString& message);
+    /// After stopRecording(): the stored session was processed again and its result stored
+    /// (stored true), or why not (the session keeps its raw samples; stored_result.h).
+    void storedResultFinished(qint64 sessionId, bool stored, const QString& message);
 
 private:
     bool configurePipeline(double subjectHeightM);
     bool configurePipeline(double subjectHeightM, motion::FilterKind kind, bool useMagnetometer);
     void feedAnglesToWriter();
+    /// Queues the stopped session on the stored-result worker (made for `database` if needed).
+    void processStoredResult(std::int64_t sessionId, const storage::ConnectionSettings& database);
 
     std::unique_ptr<acquisition::SensorSource> m_source;
     std::shared_ptr<PipelineOutput> m_output;
@@ -174,6 +183,9 @@ private:
     QDateTime m_recordingStartUtc;
     QElapsedTimer m_recordingClock;
     std::unique_ptr<storage::RecordingWriter> m_writer;
+    /// Processes stopped recordings again off the UI thread; made for the writer's database.
+    std::unique_ptr<StoredResultWorker> m_resultWorker;
+    QString m_resultWorkerDatabase;
     QMetaObject::Connection m_samplesToWriter;
     QTimer m_angleFeedTimer;
     std::uint64_t m_angleFeedCursor = 0;

@@ -1,10 +1,13 @@
 // Import of a raw recording CSV (docs/formats.md, "Raw recording CSV"), recorded elsewhere or
 // exported from another workstation, into a new session of a patient: the file is validated (the
 // reader's line-numbered messages), processed by the batch path (motion::computeRecordingAngles:
-// gyroscope bias from the N-pose, fusion, posture calibration from the header's phases, clinical
-// angles and their summary) and stored through storage::RecordingWriter: raw samples, the angle
-// series, the ranges, the node setup with each node's mounting, and the header's calibration and
-// other lines as markers (labels starting "# ", which the raw export writes back as header lines).
+// posture calibration from the header's phases with the N-pose's gyroscope bias, the estimator's
+// offline mode, clinical angles and their summary) and stored through storage::RecordingWriter:
+// raw samples, the node setup with each node's mounting and its N-pose gyroscope bias (as a node
+// calibration), and the header's calibration and other lines as markers (labels starting "# ",
+// which the raw export writes back as header lines). Then the session is processed again from
+// what was stored and that result is stored (stored_result.h): the numbers `rehabmotion-cli
+// angles` prints for the file.
 //
 // Everything that can be wrong with the file or the patient is found before anything is stored,
 // so a failed import stores nothing.
@@ -41,6 +44,10 @@ struct ImportResult {
     std::size_t angleCount = 0; ///< angles measured
     /// Remarks of the posture calibration (e.g. a functional movement replaced by the N-pose).
     std::vector<std::string> notes;
+    /// False when the stored session could not be processed again: it keeps its raw samples,
+    /// has no summary, and storedResultError says why.
+    bool resultStored = false;
+    QString storedResultError;
 };
 
 /// The patient with this clinic identifier (exact, after trimming); a message naming it if none.

@@ -1,9 +1,12 @@
-// Offline playback of a recording: its raw samples run in batch through the same Pipeline as live
-// data, into a timeline of every frame (time, segment orientations, joint points, clinical
-// angles). The replay page scrubs through it; the exports (BVH, C3D, OpenSim) write it out.
+// Offline playback of a recording: its raw samples run through the one estimator's offline mode
+// (motion::estimateRecording: the live pipeline's calibration, fusion and framing, with the start
+// smoothed by a backward pass) into a timeline of every frame (time, segment orientations, joint
+// points, clinical angles). The replay page scrubs through it; the exports (BVH, C3D, OpenSim)
+// write it out. For a stored session these are the frames of its stored result (stored_result.h):
+// the same input through the same deterministic code.
 //
-// Frames and times: a frame is what the live pipeline publishes (Pipeline::processBatch groups the
-// nodes' samples into frames), on the session clock of the recording (the samples' own times, in
+// Frames and times: a frame is what the estimator completes (the live pipeline publishes the same
+// frames), on the session clock of the recording (the samples' own times, in
 // seconds; a stored session's markers use the same clock). Orientations are qWorldFromSegment in
 // the East-North-Up world frame, joint points are in metres in that frame (docs/architecture.md).
 //
@@ -13,6 +16,7 @@
 #include "rehab/acquisition/replay_source.h"
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/pose.h"
+#include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/result.h"
 #include "rehab/session/pipeline.h"
 #include "rehab/storage/records.h"
@@ -47,6 +51,8 @@ struct PlaybackOptions {
     /// (SessionNode::qSegmentFromSensor) recorded with its nodes are filled in unless the caller
     /// gives that node's entry here.
     PipelineSettings pipeline;
+    /// The offline mode: smoothStart false gives exactly the live pipeline's frames.
+    motion::OfflineParams offline;
     /// Called now and then with the share done (0-1); return false to cancel (the result is then an
     /// error saying so). May be empty.
     std::function<bool(double shareDone)> progress;
@@ -78,10 +84,10 @@ struct SessionTimeline {
     const PlaybackFrame* frameAt(double timeS) const;
 };
 
-/// Runs `recording` through a freshly configured Pipeline, one sample at a time in recorded order
-/// (exactly what the live pipeline does with the same samples, whatever batches they came in),
-/// and collects every frame it publishes. Fails with a readable message for an invalid height or
-/// rate, a recording without nodes or samples, or when cancelled.
+/// Runs `recording` through the estimator's offline mode, the samples in recorded order (without
+/// options.offline.smoothStart exactly what the live pipeline publishes for the same samples,
+/// whatever batches they came in), and collects every frame. Fails with a readable message for an
+/// invalid height or rate, a recording without nodes or samples, or when cancelled.
 Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& recording,
                                       const PlaybackOptions& options = {});
 

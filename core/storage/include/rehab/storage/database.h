@@ -102,6 +102,17 @@ public:
     Result<std::vector<NodeRecordingInfo>> recordingInfo(std::int64_t sessionId);
     Result<std::vector<RecordingGap>> recordingGaps(std::int64_t sessionId);
     Result<AngleSeries> angleSeries(std::int64_t sessionId, const QString& channel);
+
+    // The stored result (schema 4) -------------------------------------------------------------
+    /// Replaces the session's angle series and summaries by `result` and records its provenance,
+    /// in one transaction: on failure nothing changes. Refuses series whose lengths differ from
+    /// the frame times'.
+    Result<void> storeSessionResult(std::int64_t sessionId, const ProcessedSessionResult& result);
+    /// Records that processing the session failed with `message`: its summaries and angle series
+    /// are removed (no figure from another algorithm stands in for the result), its raw samples,
+    /// markers and setup stay, so that it can be processed again.
+    Result<void> markSessionResultFailed(std::int64_t sessionId, int estimatorVersion,
+                                         const QString& estimator, const QString& message);
     Result<std::vector<Marker>> markers(std::int64_t sessionId);
 
     // Queries for the UI and reports ---------------------------------------------------------

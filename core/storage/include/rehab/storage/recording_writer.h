@@ -75,6 +75,8 @@ public:
 
     State state() const;
     std::int64_t sessionId() const;
+    /// The database it writes to.
+    const ConnectionSettings& connectionSettings() const;
     RecordingWriterStats stats() const;
     /// The first error, empty while none.
     QString errorMessage() const;

@@ -110,6 +110,34 @@ struct AngleSummary {
     std::optional<double> outOfRangeS;
 };
 
+/// Stored: the session's angle series and summaries are the offline estimator's result
+/// (motion::estimateRecording) over its stored raw samples. Failed: processing failed; the raw
+/// samples are kept, the session has no summary (message says why).
+enum class StoredResultStatus : std::uint8_t { Stored, Failed };
+
+/// What produced a session's stored result (schema 4).
+struct StoredResultInfo {
+    StoredResultStatus status = StoredResultStatus::Stored;
+    int estimatorVersion = 0; ///< motion::kEstimatorVersion of the program that processed it
+    QString estimator; ///< e.g. "estimator 1, default filter, nine-axis, start smoothed backwards"
+    std::int64_t frameCount = 0;
+    QString message; ///< why processing failed (Failed); empty otherwise
+    QDateTime processedAtUtc;
+};
+
+/// The offline estimator's result for one session, stored in place of the angles the live
+/// pipeline wrote while recording (Database::storeSessionResult).
+struct ProcessedSessionResult {
+    int estimatorVersion = 0;
+    QString estimator;
+    std::vector<double> timesS; ///< the frames' times, ascending
+    /// By motion::AngleChannel: one value per frame (radians, NaN where not measured) for every
+    /// channel of motion::angleChannelTable().
+    std::array<std::vector<double>, motion::kAngleChannelCount> anglesRad;
+    /// Every channel, in AngleChannel order, over the exercise.
+    std::vector<motion::RangeSummary> ranges;
+};
+
 struct SessionRecord {
     std::int64_t id = 0;
     std::int64_t patientId = 0;
@@ -129,6 +157,10 @@ struct SessionRecord {
     std::vector<motion::RangeSummary> ranges;
     /// Output of the queries only: every stored channel by name, sorted by name.
     std::vector<AngleSummary> summaries;
+    /// Output of the queries only: the stored result's provenance; empty while the angles are
+    /// the ones the live pipeline wrote (a session recorded before schema 4, being processed, or
+    /// interrupted).
+    std::optional<StoredResultInfo> result;
 };
 
 /// A sensor calibration as stored: the value and when it was stored.
