@@ -6,7 +6,6 @@
 // motion simulator (its circuit of exercises, the full suit, the paper's sensor noise).
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/pose_estimator.h"
-#include "rehab/motion/recording_angles.h"
 #include "rehab/session/stored_result.h"
 #include "rehab/storage/database.h"
 #include "rehab/storage/recording_writer.h"
@@ -34,14 +33,18 @@ const motion::SimulatedRecording& tenMinutes() {
 }
 
 void EstimateRecordingOffline(benchmark::State& state) {
+    // The simulator's nodes sit as declared on their segments (identity mounting), so the input is
+    // the recording's nodes and samples as they are.
     const motion::RawRecording& raw = tenMinutes().raw;
-    auto calibration = motion::calibratePosture(raw, motion::RecordingAnglesParams{}.calibration);
-    if (!calibration) {
-        state.SkipWithError(calibration.error().message.c_str());
-        return;
+    motion::EstimatorInput input;
+    input.sampleRateHz = raw.sampleRateHz;
+    for (const motion::RawNode& node : raw.nodes) {
+        motion::EstimatorNode entry;
+        entry.nodeId = node.id;
+        entry.segment = node.segment;
+        input.nodes.push_back(entry);
     }
-    const motion::EstimatorInput input =
-        motion::estimatorInputOf(raw, *calibration, motion::RecordingAnglesParams{});
+    input.samples = raw.samples;
     for (auto _ : state) {
         auto estimate = motion::estimateRecording(input);
         if (!estimate) {

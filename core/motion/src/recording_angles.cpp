@@ -45,6 +45,11 @@ EstimatorInput estimatorInputOf(const RawRecording& recording,
             *v = v->cast<float>().cast<double>();
         }
     }
+    // In time order, as a stored session is read back (nodes' clocks may interleave differently
+    // from the file's rows).
+    std::stable_sort(
+        input.samples.begin(), input.samples.end(),
+        [](const NodeSample& a, const NodeSample& b) { return a.sample.timeS < b.sample.timeS; });
     return input;
 }
 
@@ -83,19 +88,27 @@ RecordingAngles anglesOfEstimate(const EstimatedRecording& estimate,
             out.qWorldFromSegment.push_back(frame.pose.qWorldFromSegment);
         }
     }
-    // The summary covers the exercise, not the calibration movements before it.
-    const auto first = static_cast<std::size_t>(
-        std::lower_bound(out.timesS.begin(), out.timesS.end(), exerciseStartS) -
-        out.timesS.begin());
-    std::array<std::vector<double>, kAngleChannelCount> exercise;
-    for (AngleChannel c : out.channels) {
-        const std::vector<double>& all = out.anglesRad[index(c)];
-        exercise[index(c)].assign(all.begin() + static_cast<std::ptrdiff_t>(first), all.end());
-    }
-    const std::span<const double> exerciseTimes =
-        std::span<const double>(out.timesS).subspan(first);
-    out.summary = summarizeAngles(exerciseTimes, exercise, limits, repetitions);
+    out.summary = summarizeExercise(out.timesS, out.anglesRad, exerciseStartS, limits, repetitions);
     return out;
+}
+
+std::array<AngleSummary, kAngleChannelCount>
+summarizeExercise(std::span<const double> timesS,
+                  const std::array<std::vector<double>, kAngleChannelCount>& anglesRad,
+                  double exerciseStartS, const AngleLimits& limits,
+                  const RepetitionParams& repetitions) {
+    // The summary covers the exercise, not the calibration movements before it.
+    const double startS = std::round(exerciseStartS * 1e6) / 1e6 - 0.5e-6;
+    const auto first = static_cast<std::size_t>(
+        std::lower_bound(timesS.begin(), timesS.end(), startS) - timesS.begin());
+    std::array<std::vector<double>, kAngleChannelCount> exercise;
+    for (std::size_t c = 0; c < kAngleChannelCount; ++c) {
+        if (anglesRad[c].size() == timesS.size()) {
+            exercise[c].assign(anglesRad[c].begin() + static_cast<std::ptrdiff_t>(first),
+                               anglesRad[c].end());
+        }
+    }
+    return summarizeAngles(timesS.subspan(first), exercise, limits, repetitions);
 }
 
 Result<RecordingAngles> computeRecordingAngles(const RawRecording& recording,

@@ -138,12 +138,14 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     if (!sessionId) {
         return failed(sessionId.error().message);
     }
+    // The samples as the estimator took them (at the store's precision), so that the stored result
+    // below is computed from exactly what `rehabmotion-cli angles` computes from.
     constexpr std::size_t kBatch = 20000;
-    for (std::size_t begin = 0; begin < recording->samples.size(); begin += kBatch) {
-        const std::size_t end = std::min(recording->samples.size(), begin + kBatch);
+    for (std::size_t begin = 0; begin < input.samples.size(); begin += kBatch) {
+        const std::size_t end = std::min(input.samples.size(), begin + kBatch);
         writer.addSamples(std::vector<motion::NodeSample>(
-            recording->samples.begin() + static_cast<std::ptrdiff_t>(begin),
-            recording->samples.begin() + static_cast<std::ptrdiff_t>(end)));
+            input.samples.begin() + static_cast<std::ptrdiff_t>(begin),
+            input.samples.begin() + static_cast<std::ptrdiff_t>(end)));
     }
     // The header's calibration lines (and other lines) go with the session, so that the raw export
     // can write them back and the recording is processed again the same way.

@@ -1,6 +1,8 @@
 // Processing a stored session again and storing the result (see the header).
 #include "rehab/session/stored_result.h"
 
+#include "rehab/motion/recording_angles.h"
+
 #include <QCoreApplication>
 #include <QMetaObject>
 #include <QThread>
@@ -72,19 +74,8 @@ storage::ProcessedSessionResult resultOfTimeline(const SessionTimeline& timeline
             values.push_back(frame.anglesRad[motion::index(info.channel)]);
         }
     }
-    // The summary covers the exercise, not the calibration movements before it.
-    const auto first = static_cast<std::size_t>(
-        std::lower_bound(result.timesS.begin(), result.timesS.end(), exerciseStartS) -
-        result.timesS.begin());
-    std::array<std::vector<double>, motion::kAngleChannelCount> exercise;
-    for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        const std::vector<double>& all = result.anglesRad[motion::index(info.channel)];
-        exercise[motion::index(info.channel)].assign(
-            all.begin() + static_cast<std::ptrdiff_t>(first), all.end());
-    }
-    result.ranges = rangeSummariesOf(
-        motion::summarizeAngles(std::span<const double>(result.timesS).subspan(first), exercise,
-                                options.limits, options.repetitions));
+    result.ranges = rangeSummariesOf(motion::summarizeExercise(
+        result.timesS, result.anglesRad, exerciseStartS, options.limits, options.repetitions));
     return result;
 }
 

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -67,8 +68,9 @@ struct RecordingAngles {
 
 /// The estimator's input for a raw recording and its posture calibration: every node with its
 /// mounting and, with removeStaticGyroBias, its static pose's gyroscope bias as the stored bias
-/// the calibrator starts from (node key "imported-<id>"); the samples in file order, their values
-/// rounded to float32 and their times to the microsecond, as the store keeps them.
+/// the calibrator starts from (node key "imported-<id>"); the samples in time order (as a stored
+/// session is read back), their values rounded to float32 and their times to the microsecond, as
+/// the store keeps them.
 EstimatorInput estimatorInputOf(const RawRecording& recording,
                                 const PostureCalibration& calibration,
                                 const RecordingAnglesParams& params);
@@ -79,6 +81,15 @@ RecordingAngles anglesOfEstimate(const EstimatedRecording& estimate,
                                  const std::array<bool, kSegmentCount>& segmentTracked,
                                  double exerciseStartS, const AngleLimits& limits,
                                  const RepetitionParams& repetitions, bool keepSegmentOrientations);
+
+/// The summary of every channel over the frames from exerciseStartS on (compared at the store's
+/// microsecond, so that a file and its stored copy, whose phase times are written as text, start
+/// the summary at the same frame).
+std::array<AngleSummary, kAngleChannelCount>
+summarizeExercise(std::span<const double> timesS,
+                  const std::array<std::vector<double>, kAngleChannelCount>& anglesRad,
+                  double exerciseStartS, const AngleLimits& limits,
+                  const RepetitionParams& repetitions);
 
 /// Runs the whole batch path over a recording. Fails with the posture calibration's message when
 /// that fails, and when no joint has nodes on both of its segments.
