@@ -17,6 +17,7 @@ rehab_add_gtest(rehab_motion_tests
         xsens_import_test.cpp
         skeleton_definition_test.cpp
         clinical_angles_test.cpp
+        pose_estimator_test.cpp
         sensor_calibration_test.cpp
         broad_calibration_test.cpp
     LIBS Rehab::Motion)
