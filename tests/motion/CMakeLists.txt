@@ -19,6 +19,7 @@ rehab_add_gtest(rehab_motion_tests
         clinical_angles_test.cpp
         clinical_angles_full_range_test.cpp
         normative_ranges_test.cpp
+        pose_estimator_test.cpp
         sensor_calibration_test.cpp
         broad_calibration_test.cpp
     LIBS Rehab::Motion)
