@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace rehab;
@@ -22,6 +23,39 @@ std::unique_ptr<acquisition::SimulatedSuit> fastSuit() {
     config.simulator.exercise = motion::Exercise::ElbowFlexion;
     config.timeScale = 10.0; // ten simulated seconds per second keep the test short
     return std::make_unique<acquisition::SimulatedSuit>(config);
+}
+
+/// A patient in `db` for a recording test; 0 (with a test failure) if it cannot be stored.
+std::int64_t addTestPatient(storage::Database& db, const QString& clinicId) {
+    storage::PatientRecord patient;
+    patient.clinicId = clinicId;
+    patient.displayName = QStringLiteral("Test Patient");
+    patient.heightM = 1.75;
+    auto patientId = db.addPatient(patient);
+    EXPECT_TRUE(patientId.has_value()) << patientId.error().message;
+    return patientId.value_or(0);
+}
+
+/// The session header the capture page writes for the controller's nodes.
+storage::SessionRecord sessionHeaderFor(const session::SessionController& controller,
+                                        std::int64_t patientId, const QString& exercise) {
+    storage::SessionRecord header;
+    header.patientId = patientId;
+    header.startedAtUtc = QDateTime::currentDateTimeUtc();
+    header.exercise = exercise;
+    header.sourceDescription = QStringLiteral("Simulated sensor suit");
+    header.simulated = true;
+    header.sampleRateHz = 100.0;
+    for (const auto& node : controller.source().nodes()) {
+        const auto name = motion::segmentName(node.segment);
+        header.nodes.push_back(
+            {node.nodeId,
+             session::SessionController::nodeKeyOf(controller.source(), node.nodeId),
+             QString::fromLatin1(name.data(), qsizetype(name.size())),
+             {},
+             {}});
+    }
+    return header;
 }
 
 } // namespace
@@ -169,33 +203,15 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
     const QString path = dir.filePath(QStringLiteral("controller.sqlite"));
     auto db = storage::Database::open(path);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    storage::PatientRecord patient;
-    patient.clinicId = QStringLiteral("P-STOP");
-    patient.displayName = QStringLiteral("Stop Patient");
-    patient.heightM = 1.75;
-    auto patientId = (*db)->addPatient(patient);
-    ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
+    const std::int64_t patientId = addTestPatient(**db, QStringLiteral("P-STOP"));
+    ASSERT_GT(patientId, 0);
 
     session::SessionController controller(fastSuit(), 1.75);
     controller.start();
     const auto output = controller.output();
     ASSERT_TRUE(QTest::qWaitFor([&] { return output->angleEndIndex() > 100; }, 10000));
-    storage::SessionRecord header;
-    header.patientId = *patientId;
-    header.startedAtUtc = QDateTime::currentDateTimeUtc();
-    header.exercise = QStringLiteral("Elbow flexion");
-    header.sourceDescription = QStringLiteral("Simulated sensor suit");
-    header.simulated = true;
-    header.sampleRateHz = 100.0;
-    for (const auto& node : controller.source().nodes()) {
-        const auto name = motion::segmentName(node.segment);
-        header.nodes.push_back(
-            {node.nodeId,
-             session::SessionController::nodeKeyOf(controller.source(), node.nodeId),
-             QString::fromLatin1(name.data(), qsizetype(name.size())),
-             {},
-             {}});
-    }
+    const storage::SessionRecord header =
+        sessionHeaderFor(controller, patientId, QStringLiteral("Elbow flexion"));
     auto writer =
         std::make_unique<storage::RecordingWriter>(storage::ConnectionSettings::sqlite(path));
     ASSERT_TRUE(writer->start(header).has_value());
@@ -225,4 +241,98 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
                                     });
     ASSERT_NE(elbow, stored->summaries.end());
     EXPECT_GT(elbow->sampleCount, 300);
+}
+
+TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
+    // Six-axis (no magnetometer): each node's filter has a heading of its own, and the stored
+    // result is computed again from the stored samples by filters that start cold at Record. The
+    // heading anchors taken live at Record and Stop carry the live headings over, so the hip
+    // ranges of the stored result are those the clinician saw live.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("six.sqlite"));
+    auto db = storage::Database::open(path);
+    ASSERT_TRUE(db.has_value()) << db.error().message;
+    const std::int64_t patientId = addTestPatient(**db, QStringLiteral("P-SIX"));
+    ASSERT_GT(patientId, 0);
+
+    auto config = acquisition::SimulatedSuitConfig::fullBody();
+    config.simulator.exercise = motion::Exercise::TurningKicking; // turns 90 deg, kicks to 70 deg
+    config.timeScale = 10.0;
+    session::SessionController controller(std::make_unique<acquisition::SimulatedSuit>(config),
+                                          1.75);
+    ASSERT_TRUE(controller.setOrientationFilter(motion::FilterKind::Default, false));
+    controller.start();
+    const auto output = controller.output();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return output->angleEndIndex() > 100; }, 10000));
+    controller.captureNeutralPose();
+    // Record from mid-exercise on: a few simulated seconds later, after the subject turned.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return output->angleEndIndex() > 600; }, 20000));
+    const storage::SessionRecord header =
+        sessionHeaderFor(controller, patientId, QStringLiteral("turning_kicking"));
+    auto writer =
+        std::make_unique<storage::RecordingWriter>(storage::ConnectionSettings::sqlite(path));
+    ASSERT_TRUE(writer->start(header).has_value());
+    controller.startRecording(std::move(writer));
+    const std::uint64_t startIndex = output->angleEndIndex();
+    // Two of the exercise's 8 s periods.
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return output->angleEndIndex() > startIndex + 1600; }, 60000));
+    QSignalSpy finished(&controller, &session::SessionController::storedResultFinished);
+    const auto summary = controller.stopRecording();
+    ASSERT_GT(summary.storedSessionId, 0) << summary.storageError.toStdString();
+    ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+    EXPECT_TRUE(finished.takeFirst().at(1).toBool());
+
+    // Record and Stop: one anchor per node each.
+    auto anchors = (*db)->headingAnchors(summary.storedSessionId);
+    ASSERT_TRUE(anchors.has_value()) << anchors.error().message;
+    EXPECT_EQ(anchors->size(), 2 * controller.source().nodes().size());
+
+    // The live curve (the pipeline's ring) against the stored series, both from 5 s after Record
+    // (a six-axis filter started cold settles within that: docs/validation.md) to Stop, by their
+    // extremes: the two clocks differ by the session's zero, so samples are not paired by time.
+    std::vector<session::AngleSample> liveSamples;
+    std::uint64_t cursor = startIndex;
+    output->anglesSince(cursor, liveSamples);
+    ASSERT_FALSE(liveSamples.empty());
+    constexpr double kSettledS = 5.0;
+    for (const motion::AngleChannel c :
+         {motion::AngleChannel::HipRFlexion, motion::AngleChannel::HipLFlexion,
+          motion::AngleChannel::HipRAbduction, motion::AngleChannel::HipLAbduction}) {
+        const auto name = motion::angleChannelInfo(c).name;
+        auto series = (*db)->angleSeries(summary.storedSessionId,
+                                         QString::fromLatin1(name.data(), qsizetype(name.size())));
+        ASSERT_TRUE(series.has_value()) << series.error().message;
+        ASSERT_FALSE(series->timeS.empty()) << name;
+        const double storedStartS = series->timeS.front();
+        const double storedEndS = series->timeS.back();
+        double storedMin = 1e9;
+        double storedMax = -1e9;
+        for (std::size_t k = 0; k < series->timeS.size(); ++k) {
+            if (series->timeS[k] >= storedStartS + kSettledS &&
+                std::isfinite(series->valuesRad[k])) {
+                storedMin = std::min(storedMin, series->valuesRad[k]);
+                storedMax = std::max(storedMax, series->valuesRad[k]);
+            }
+        }
+        const double liveStartS = liveSamples.front().timeS;
+        double liveMin = 1e9;
+        double liveMax = -1e9;
+        for (const session::AngleSample& sample : liveSamples) {
+            const double t = sample.timeS - liveStartS;
+            const double v = sample.anglesRad[motion::index(c)];
+            if (t >= kSettledS && t <= storedEndS - storedStartS && std::isfinite(v)) {
+                liveMin = std::min(liveMin, v);
+                liveMax = std::max(liveMax, v);
+            }
+        }
+        ASSERT_LT(storedMin, storedMax) << name;
+        ASSERT_LT(liveMin, liveMax) << name;
+        // 1 deg: the ends of the two windows may fall one frame apart (a kick turns the hip about
+        // 1 deg per frame); the values themselves agree within 0.5 deg after 5 s.
+        EXPECT_NEAR(motion::radToDeg(storedMin), motion::radToDeg(liveMin), 1.0) << name;
+        EXPECT_NEAR(motion::radToDeg(storedMax), motion::radToDeg(liveMax), 1.0) << name;
+    }
+    controller.stop();
 }

@@ -147,10 +147,12 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
         ASSERT_TRUE(id.has_value()) << id.error().message;
         sessionId = *id;
     }
-    // Schema 4 is schema 5 without the results table: take it away again and mark the file 4.
+    // Schema 4 is schema 5 without the results and anchors tables: take them away again and mark
+    // the file 4.
     const ConnectionSettings settings = ConnectionSettings::sqlite(file);
-    ASSERT_TRUE(
-        runRawSql(settings, {u"DROP TABLE session_results"_s, u"PRAGMA user_version = 4"_s}));
+    ASSERT_TRUE(runRawSql(settings,
+                          {u"DROP TABLE session_results"_s, u"DROP TABLE session_heading_anchors"_s,
+                           u"PRAGMA user_version = 4"_s}));
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
     ASSERT_EQ((*db)->schemaVersion(), 5);
@@ -286,7 +288,9 @@ TEST(MigrationTest, Schema3SessionsOnTheSourcesClockMoveToTheirOwnStart) {
         imported = recordSessionFrom(settings, *patientId, 0.0);
     }
     // Schema 3 had neither the stored results nor the heading anchors (schema 5).
-    ASSERT_TRUE(runRawSql(settings, {u"DROP TABLE session_results"_s, u"PRAGMA user_version = 3"_s}));
+    ASSERT_TRUE(runRawSql(settings,
+                          {u"DROP TABLE session_results"_s, u"DROP TABLE session_heading_anchors"_s,
+                           u"PRAGMA user_version = 3"_s}));
 
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;

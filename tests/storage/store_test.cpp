@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 
 using namespace Qt::StringLiterals;
 
@@ -364,6 +365,11 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     writer.addSamples(later);
     writer.addMarker(12.5, u"pain reported"_s);
     EXPECT_EQ(m_db->session(*sessionId)->status, SessionStatus::Recording);
+    // Six-axis heading anchors (stored by finish); the one with a NaN is left out.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    writer.setHeadingAnchors({{3, 14.0, {0.5, 0.5, 0.5, 0.5}},
+                              {4, 10.0, {0.0, 0.0, 0.0, 1.0}},
+                              {4, 14.0, {nan, 0.0, 0.0, 0.0}}});
     auto finished = writer.finish(4.0, {range(AngleChannel::ElbowRFlexion, 300, -90.0, 110.0, 0)});
     ASSERT_TRUE(finished.has_value()) << finished.error().message;
     EXPECT_EQ(writer.state(), RecordingWriter::State::Finished);
@@ -408,6 +414,15 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     ASSERT_EQ(markers->size(), 2U);
     EXPECT_EQ(markers->at(1).label, u"pain reported"_s);
     EXPECT_DOUBLE_EQ(markers->at(0).timeS, 11.0);
+
+    auto anchors = m_db->headingAnchors(*sessionId);
+    ASSERT_TRUE(anchors.has_value()) << anchors.error().message;
+    ASSERT_EQ(anchors->size(), 2U); // in time order
+    EXPECT_EQ(anchors->at(0).nodeId, 4);
+    EXPECT_DOUBLE_EQ(anchors->at(0).qWorldFromSensor[3], 1.0);
+    EXPECT_EQ(anchors->at(1).nodeId, 3);
+    EXPECT_DOUBLE_EQ(anchors->at(1).timeS, 14.0);
+    EXPECT_DOUBLE_EQ(anchors->at(1).qWorldFromSensor[0], 0.5);
 
     auto elbow = m_db->angleSeries(*sessionId, u"elbow_r_flexion"_s);
     ASSERT_TRUE(elbow.has_value()) << elbow.error().message;

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rehab::motion {
 
@@ -43,9 +45,17 @@ double neutralHeadingOffsetRad(const Eigen::Quaterniond& qNeutralSensor,
 
 /// Whether the segment's proximal joint is a hinge whose heading the correction aligns, with
 /// its parent segment.
-std::optional<Segment> correctedHingeParent(const SegmentInfo& info) {
+/// The parent of a segment whose heading the hinge correction keeps to its parent's: below the
+/// elbows and knees always, below the ankles in six-axis mode only. The ankle moves about two axes
+/// (dorsiflexion and inversion), so a hinge constraint takes inversion for heading drift (1 deg
+/// RMSE of inversion in the full-range test); with the field every heading is observed and the
+/// constraint is not needed there, without it the foot has no other heading information.
+std::optional<Segment> correctedHingeParent(const SegmentInfo& info, bool useMagnetometer) {
     const std::optional<Joint> joint = proximalJoint(info.segment);
     if (!joint || !hasAlignableHingeAxis(*joint)) {
+        return std::nullopt;
+    }
+    if (useMagnetometer && (*joint == Joint::AnkleL || *joint == Joint::AnkleR)) {
         return std::nullopt;
     }
     const Segment parent = jointInfo(*joint).parent;
@@ -191,6 +201,28 @@ void PoseEstimator::captureNeutralPose(double bodyHeadingRad) {
             updateHeadingAlignment(node);
         }
     }
+}
+
+std::array<double, kSegmentCount> PoseEstimator::hingeOffsetsRad() const {
+    std::array<double, kSegmentCount> out{};
+    for (std::size_t i = 0; i < kSegmentCount; ++i) {
+        out[i] = m_hinge[i].lastOffsetRad;
+    }
+    return out;
+}
+
+std::vector<HeadingAnchor> PoseEstimator::headingAnchors() const {
+    std::vector<HeadingAnchor> anchors;
+    if (m_settings.useMagnetometer || !m_lastFrameS) {
+        return anchors;
+    }
+    for (const NodeState& node : m_nodes) {
+        if (node.hasFrameOrientation) {
+            anchors.push_back(HeadingAnchor{node.nodeId, *m_lastFrameS,
+                                            (node.qHeadingAlignment * node.qFrame).normalized()});
+        }
+    }
+    return anchors;
 }
 
 void PoseEstimator::updateHeadingAlignment(NodeState& node) const {
@@ -357,6 +389,9 @@ void PoseEstimator::emitFrameAt(double timeS, FrameSink& sink) {
 }
 
 Pose PoseEstimator::assemblePose(double timeS) {
+    for (HingeState& hinge : m_hinge) {
+        hinge.lastOffsetRad = 0.0;
+    }
     Pose pose = Pose::neutral({0.0, 0.0, m_pelvisHeightM});
     pose.timeS = timeS;
     // A node counts once its filter has an estimate; until then its segment moves with its parent.
@@ -374,7 +409,8 @@ Pose PoseEstimator::assemblePose(double timeS) {
         if (const NodeState* node = trackedNode(info.segment)) {
             // eq. 7: the segment's attitude from its node's and the node's mounting.
             q = (node->qHeadingAlignment * node->qFrame * node->qSensorFromSegment).normalized();
-            const std::optional<Segment> parent = correctedHingeParent(info);
+            const std::optional<Segment> parent =
+                correctedHingeParent(info, m_settings.useMagnetometer);
             if (m_settings.hingeHeadingCorrection && parent && trackedNode(*parent) != nullptr) {
                 // The causal heading correction against the parent as already corrected
                 // (parents come first in table order).
@@ -383,6 +419,7 @@ Pose PoseEstimator::assemblePose(double timeS) {
                 hinge.lastTimeS = timeS;
                 const double offsetRad =
                     hinge.corrector.update(pose.qWorldFromSegment[index(*parent)], q, dtS);
+                hinge.lastOffsetRad = offsetRad;
                 q = (headingRotation(offsetRad) * q).normalized();
             }
         } else if (info.parent && !(info.segment == Segment::Neck && headTracked)) {
@@ -508,8 +545,12 @@ std::optional<Eigen::Quaterniond> trackAt(const EstimatorInput& input, const For
 /// The neutral-pose alignment of the offline mode: every node's whole track turned about the
 /// vertical by the offset captureNeutralPose() would have found at input.neutralPoseS.
 void alignTracksAtNeutralPose(const EstimatorInput& input, const PoseEstimator& estimator,
-                              std::vector<ForwardTrack>& tracks, EstimatedRecording& out) {
+                              std::vector<ForwardTrack>& tracks, const std::vector<bool>& anchored,
+                              EstimatedRecording& out) {
     for (std::size_t n = 0; n < tracks.size(); ++n) {
+        if (anchored[n]) {
+            continue; // the live heading, from its anchors
+        }
         const std::optional<Eigen::Quaterniond> qNeutral =
             trackAt(input, tracks[n], *input.neutralPoseS);
         const auto node =
@@ -530,15 +571,106 @@ void alignTracksAtNeutralPose(const EstimatorInput& input, const PoseEstimator& 
     }
 }
 
+/// The heading anchors of a live six-axis session: each node's track turned about the vertical so
+/// that it agrees with the live estimator at every anchor (EstimatorInput::headingAnchors). Returns
+/// the nodes it turned, by position.
+std::vector<bool> alignTracksToAnchors(const EstimatorInput& input, const PoseEstimator& estimator,
+                                       std::vector<ForwardTrack>& tracks, EstimatedRecording& out) {
+    std::vector<bool> anchored(tracks.size(), false);
+    for (std::size_t n = 0; n < tracks.size(); ++n) {
+        const NodeId id = estimator.nodeIdAt(n);
+        // (time, turn): the turn about the vertical from this pass's orientation to the live one.
+        std::vector<std::pair<double, double>> turns;
+        for (const HeadingAnchor& anchor : input.headingAnchors) {
+            if (anchor.nodeId != id || !std::isfinite(anchor.timeS) ||
+                !anchor.qWorldFromSensor.coeffs().allFinite() ||
+                anchor.qWorldFromSensor.norm() < 0.5) {
+                continue;
+            }
+            const std::optional<Eigen::Quaterniond> q = trackAt(input, tracks[n], anchor.timeS);
+            if (!q) {
+                continue;
+            }
+            // Both orientations share their inclination (the filters see the same gravity): the
+            // difference is a turn about the vertical, its twist about z (swing-twist).
+            const Eigen::Quaterniond d = (anchor.qWorldFromSensor.normalized() * q->conjugate());
+            turns.emplace_back(anchor.timeS, 2.0 * std::atan2(d.z(), d.w()));
+        }
+        if (turns.empty()) {
+            continue;
+        }
+        std::sort(turns.begin(), turns.end());
+        // Unwrapped, so that the interpolation between two anchors takes the short way round.
+        for (std::size_t a = 1; a < turns.size(); ++a) {
+            turns[a].second = turns[a - 1].second +
+                              std::remainder(turns[a].second - turns[a - 1].second, 2.0 * kPi);
+        }
+        std::size_t a = 0;
+        for (std::size_t k = 0; k < tracks[n].q.size(); ++k) {
+            Eigen::Quaterniond& q = tracks[n].q[k];
+            if (!q.coeffs().allFinite()) {
+                continue;
+            }
+            const double t = input.samples[tracks[n].sampleIndex[k]].sample.timeS;
+            while (a + 1 < turns.size() && turns[a + 1].first <= t) {
+                ++a;
+            }
+            double turnRad = turns[a].second;
+            if (a + 1 < turns.size() && t > turns[a].first) {
+                const double share = (t - turns[a].first) / (turns[a + 1].first - turns[a].first);
+                turnRad += share * (turns[a + 1].second - turns[a].second);
+            }
+            q = (headingRotation(turnRad) * q).normalized();
+        }
+        anchored[n] = true;
+        const auto node = std::find_if(input.nodes.begin(), input.nodes.end(),
+                                       [&](const EstimatorNode& e) { return e.nodeId == id; });
+        if (node != input.nodes.end()) {
+            out.neutralHeadingOffsetRad[index(node->segment)] = turns.back().second;
+        }
+    }
+    return anchored;
+}
+
+void refreshFrames(const BodyModel& body, EstimatedRecording& out);
+
+/// The live (past-only) hinge heading correction of the causal pass, frame by frame, applied to
+/// the frames of the smoothed tracks: the offsets come from the orientations the live pipeline
+/// had, so that the smoothed start does not carry into the correction's window and the stored
+/// result is the live curve after the settle time. `offsets` holds, per causal frame time, each
+/// segment's offset (PoseEstimator::hingeOffsetsRad()).
+void applyCausalHingeOffsets(const BodyModel& body, const std::vector<double>& offsetTimesS,
+                             const std::vector<std::array<double, kSegmentCount>>& offsets,
+                             EstimatedRecording& out) {
+    std::size_t k = 0;
+    for (EstimatedFrame& frame : out.frames) {
+        while (k < offsetTimesS.size() && offsetTimesS[k] < frame.timeS) {
+            ++k;
+        }
+        if (k == offsetTimesS.size() || offsetTimesS[k] != frame.timeS) {
+            continue; // no causal frame at this instant: left uncorrected
+        }
+        for (std::size_t s = 0; s < kSegmentCount; ++s) {
+            if (offsets[k][s] != 0.0 && frame.segmentLive[s]) {
+                Eigen::Quaterniond& q = frame.pose.qWorldFromSegment[s];
+                q = (headingRotation(offsets[k][s]) * q).normalized();
+                out.hingeOffsetMaxRad[s] =
+                    std::max(out.hingeOffsetMaxRad[s], std::abs(offsets[k][s]));
+            }
+        }
+    }
+    refreshFrames(body, out);
+}
+
 /// The hinge heading correction windowed on both sides of each frame (hingeHeadingOffsets()),
 /// parents before children (the table's order), each child against its parent as already
 /// corrected; then the segments without a node, the skeleton and the angles of every frame again.
 void correctHingeHeadings(const BodyModel& body, const HingeHeadingParams& params,
-                          EstimatedRecording& out) {
+                          bool useMagnetometer, EstimatedRecording& out) {
     std::vector<EstimatedFrame>& frames = out.frames;
     bool corrected = false;
     for (const SegmentInfo& info : segmentTable()) {
-        const std::optional<Segment> parent = correctedHingeParent(info);
+        const std::optional<Segment> parent = correctedHingeParent(info, useMagnetometer);
         if (!parent) {
             continue;
         }
@@ -570,10 +702,15 @@ void correctHingeHeadings(const BodyModel& body, const HingeHeadingParams& param
         out.hingeOffsetRmsRad[c] = std::sqrt(sumSquares / static_cast<double>(used.size()));
         corrected = true;
     }
-    if (!corrected) {
-        return;
+    if (corrected) {
+        refreshFrames(body, out);
     }
-    for (EstimatedFrame& frame : frames) {
+}
+
+/// After the segments below the hinges were turned: the segments without a node, the skeleton
+/// and the angles of every frame again.
+void refreshFrames(const BodyModel& body, EstimatedRecording& out) {
+    for (EstimatedFrame& frame : out.frames) {
         Pose& pose = frame.pose;
         const bool headLive = frame.segmentLive[index(Segment::Head)];
         // As assemblePose(): a segment without a live node moves with its parent, the neck with
@@ -598,6 +735,22 @@ void correctHingeHeadings(const BodyModel& body, const HingeHeadingParams& param
         }
     }
 }
+
+/// Keeps, per frame, the causal hinge correction the framer applied.
+class OffsetSink final : public FrameSink {
+public:
+    explicit OffsetSink(const PoseEstimator& framer)
+        : m_framer(framer) {}
+    void onFrame(const EstimatedFrame& frame) override {
+        timesS.push_back(frame.timeS);
+        offsetsRad.push_back(m_framer.hingeOffsetsRad());
+    }
+    std::vector<double> timesS;
+    std::vector<std::array<double, kSegmentCount>> offsetsRad;
+
+private:
+    const PoseEstimator& m_framer;
+};
 
 class CollectingSink final : public FrameSink {
 public:
@@ -661,15 +814,27 @@ Result<EstimatedRecording> estimateRecording(const EstimatorInput& input,
     for (std::size_t n = 0; n < nodeCount; ++n) {
         out.finalCalibrations.push_back(estimator.fusionAt(n).calibrator().calibration());
     }
-    if (params.smoothStart && input.settings.useMagnetometer &&
-        estimator.fusionAt(0).filter().usesMagnetometer()) {
+    const bool smoothing = params.smoothStart && input.settings.useMagnetometer &&
+                           estimator.fusionAt(0).filter().usesMagnetometer();
+    // The live hinge correction is computed from the live orientations (the causal tracks) and
+    // applied to the smoothed ones (applyCausalHingeOffsets()).
+    const bool causalHinge =
+        smoothing && input.settings.hingeHeadingCorrection && !params.hingeBothSides;
+    std::vector<ForwardTrack> causalTracks;
+    if (causalHinge) {
+        causalTracks = tracks;
+    }
+    if (smoothing) {
         for (std::size_t n = 0; n < nodeCount; ++n) {
             smoothTrackStart(input, tracks[n], out.finalCalibrations[n],
                              estimator.calibratorParams(), params);
         }
     }
-    if (input.neutralPoseS && !input.settings.useMagnetometer) {
-        alignTracksAtNeutralPose(input, estimator, tracks, out);
+    if (!input.settings.useMagnetometer) {
+        const std::vector<bool> anchored = alignTracksToAnchors(input, estimator, tracks, out);
+        if (input.neutralPoseS) {
+            alignTracksAtNeutralPose(input, estimator, tracks, anchored, out);
+        }
     }
     if (cancelled(0.6)) {
         return cancelledError();
@@ -680,7 +845,7 @@ Result<EstimatedRecording> estimateRecording(const EstimatorInput& input,
     // Both sides: the framer's past-only hinge correction is off, the windowed one below runs.
     EstimatorSettings framing = input.settings;
     framing.hingeHeadingCorrection =
-        input.settings.hingeHeadingCorrection && !params.hingeBothSides;
+        input.settings.hingeHeadingCorrection && !params.hingeBothSides && !causalHinge;
     PoseEstimator framer;
     if (auto configured =
             framer.configure(input.nodes, input.sampleRateHz, input.subjectHeightM, framing);
@@ -720,7 +885,30 @@ Result<EstimatedRecording> estimateRecording(const EstimatorInput& input,
     }
     if (input.settings.hingeHeadingCorrection && params.hingeBothSides) {
         correctHingeHeadings(*BodyModel::fromHeight(input.subjectHeightM),
-                             input.settings.hingeHeading, out);
+                             input.settings.hingeHeading, input.settings.useMagnetometer, out);
+    }
+    if (causalHinge) {
+        // The causal tracks through a framer with the live correction, for its offsets alone.
+        PoseEstimator live;
+        if (auto configured = live.configure(input.nodes, input.sampleRateHz, input.subjectHeightM,
+                                             input.settings);
+            !configured) {
+            return tl::unexpected(configured.error());
+        }
+        OffsetSink offsets(live);
+        for (std::size_t i = 0; i < input.samples.size(); ++i) {
+            const std::size_t n = nodeOfSample[i];
+            if (n == nodeCount) {
+                continue;
+            }
+            const Eigen::Quaterniond& q = causalTracks[n].q[kOfSample[i]];
+            live.processFused(input.samples[i].nodeId, input.samples[i].sample.timeS,
+                              q.coeffs().allFinite() ? std::optional<Eigen::Quaterniond>(q)
+                                                     : std::nullopt,
+                              causalTracks[n].restarted[kOfSample[i]] != 0, offsets);
+        }
+        applyCausalHingeOffsets(*BodyModel::fromHeight(input.subjectHeightM), offsets.timesS,
+                                offsets.offsetsRad, out);
     }
     if (params.progress) {
         params.progress(1.0);

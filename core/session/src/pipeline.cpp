@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace rehab::session {
 
@@ -161,11 +162,19 @@ const motion::OrientationFilter* Pipeline::filterOf(motion::NodeId nodeId) const
 void Pipeline::beginRecording() {
     m_range.reset();
     m_recording = true;
+    const std::vector<motion::HeadingAnchor> anchors = m_estimator.headingAnchors();
+    m_headingAnchors.insert(m_headingAnchors.end(), anchors.begin(), anchors.end());
 }
 
 motion::RangeAccumulator Pipeline::endRecording() {
     m_recording = false;
+    const std::vector<motion::HeadingAnchor> anchors = m_estimator.headingAnchors();
+    m_headingAnchors.insert(m_headingAnchors.end(), anchors.begin(), anchors.end());
     return m_range;
+}
+
+std::vector<motion::HeadingAnchor> Pipeline::takeHeadingAnchors() {
+    return std::exchange(m_headingAnchors, {});
 }
 
 void Pipeline::processBatch(const acquisition::SampleBatch& batch) {

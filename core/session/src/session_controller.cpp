@@ -334,8 +334,14 @@ void SessionController::startRecording(std::unique_ptr<storage::RecordingWriter>
     if (m_recording) {
         return;
     }
+    // Anchors left from an earlier recording are dropped; this one's first are taken now.
     QMetaObject::invokeMethod(
-        m_pipeline, [this] { m_pipeline->beginRecording(); }, Qt::BlockingQueuedConnection);
+        m_pipeline,
+        [this] {
+            m_pipeline->takeHeadingAnchors();
+            m_pipeline->beginRecording();
+        },
+        Qt::BlockingQueuedConnection);
     if (writer) {
         m_writer = std::move(writer);
         // Everything stored is on the session's clock: the stream's time of the newest frame at
@@ -377,8 +383,17 @@ RecordingSummary SessionController::stopRecording() {
         return summary;
     }
     motion::RangeAccumulator range;
+    std::vector<motion::HeadingAnchor> anchors;
     QMetaObject::invokeMethod(
-        m_pipeline, [&] { range = m_pipeline->endRecording(); }, Qt::BlockingQueuedConnection);
+        m_pipeline,
+        [&] {
+            // Stopped while paused: the pause already took this stretch's closing anchors.
+            if (m_pipeline->isRecording()) {
+                range = m_pipeline->endRecording();
+            }
+            anchors = m_pipeline->takeHeadingAnchors();
+        },
+        Qt::BlockingQueuedConnection);
     summary.startedAtUtc = m_recordingStartUtc;
     summary.durationS = recordingElapsedS();
     // Stopped while paused: the pipeline's accumulator still holds the stretch before the pause,
@@ -392,6 +407,16 @@ RecordingSummary SessionController::stopRecording() {
         if (!m_paused) {
             feedAnglesToWriter();
         }
+        // Six-axis: the live headings, so that processing the session again keeps them
+        // (motion::HeadingAnchor), on the session's clock like everything stored.
+        std::vector<storage::HeadingAnchorRecord> records;
+        records.reserve(anchors.size());
+        for (const motion::HeadingAnchor& anchor : anchors) {
+            const Eigen::Quaterniond& q = anchor.qWorldFromSensor;
+            records.push_back(
+                {anchor.nodeId, anchor.timeS - m_recordingOriginS, {q.w(), q.x(), q.y(), q.z()}});
+        }
+        m_writer->setHeadingAnchors(std::move(records));
         if (auto finished = m_writer->finish(summary.durationS, summary.ranges); finished) {
             summary.storedSessionId = m_writer->sessionId();
             processStoredResult(summary.storedSessionId, m_writer->connectionSettings());

@@ -68,6 +68,7 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     input.settings = estimatorSettingsOf(options.pipeline);
     input.samples = recording.samples;
     input.neutralPoseS = options.neutralPoseS;
+    input.headingAnchors = options.headingAnchors;
     if (!(recording.sampleRateHz > 0.0) || !std::isfinite(recording.sampleRateHz) ||
         !motion::BodyModel::fromHeight(heightM)) {
         return fail(
@@ -156,6 +157,19 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
         const auto& q = *node.qSegmentFromSensor;
         options.pipeline.mountings.push_back(
             {node.nodeId, Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized()});
+    }
+
+    // Six-axis: the headings each node had live (a live session's anchors; none for an import).
+    if (options.headingAnchors.empty()) {
+        if (auto anchors = database.headingAnchors(sessionId)) {
+            for (const storage::HeadingAnchorRecord& a : *anchors) {
+                const auto& q = a.qWorldFromSensor;
+                options.headingAnchors.push_back(
+                    {a.nodeId, a.timeS, Eigen::Quaterniond(q[0], q[1], q[2], q[3])});
+            }
+        } else {
+            return tl::unexpected(anchors.error());
+        }
     }
 
     StoredSessionInput input;

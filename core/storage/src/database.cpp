@@ -1086,6 +1086,26 @@ Result<std::vector<RecordingGap>> Database::recordingGaps(std::int64_t sessionId
     return result;
 }
 
+Result<std::vector<HeadingAnchorRecord>> Database::headingAnchors(std::int64_t sessionId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the session's heading anchors"_s,
+        u"SELECT node_id, time_s, qw, qx, qy, qz FROM session_heading_anchors "
+        u"WHERE session_id = ? ORDER BY time_s, node_id"_s,
+        {sqlInteger(sessionId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<HeadingAnchorRecord> result;
+    while (query->next()) {
+        HeadingAnchorRecord anchor;
+        anchor.nodeId = static_cast<motion::NodeId>(query->value(0).toInt());
+        anchor.timeS = query->value(1).toDouble();
+        for (int i = 0; i < 4; ++i)
+            anchor.qWorldFromSensor[static_cast<std::size_t>(i)] = query->value(2 + i).toDouble();
+        result.push_back(anchor);
+    }
+    return result;
+}
+
 Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString& channel) {
     Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
     if (!patientId)

@@ -10,6 +10,7 @@
 #include <QThread>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <ctime>
 #include <future>
@@ -136,6 +137,7 @@ struct RecordingWriter::Impl {
     bool finishRequested = false;
     double finishDurationS = 0.0;
     std::vector<motion::RangeSummary> finishRanges;
+    std::vector<HeadingAnchorRecord> finishAnchors;
     std::uint64_t flushRequested = 0;
     std::uint64_t flushServed = 0;
     State state = State::Idle;
@@ -306,6 +308,20 @@ Result<void> RecordingWriter::Impl::commit(const detail::SqlConnection& connecti
                 detail::insertSummaries(connection, sessionId, finishRanges, sampleRateHz);
             !r)
             return r;
+        for (const HeadingAnchorRecord& anchor : finishAnchors) {
+            const auto& quat = anchor.qWorldFromSensor;
+            if (!std::isfinite(anchor.timeS) ||
+                !std::all_of(quat.begin(), quat.end(), [](double v) { return std::isfinite(v); }))
+                continue;
+            if (Result<QSqlQuery> r = connection.run(
+                    u"store a heading anchor"_s,
+                    u"INSERT INTO session_heading_anchors (session_id, node_id, time_s, qw, qx, "
+                    u"qy, qz) VALUES (?, ?, ?, ?, ?, ?, ?)"_s,
+                    {sqlInteger(sessionId), static_cast<int>(anchor.nodeId), anchor.timeS, quat[0],
+                     quat[1], quat[2], quat[3]});
+                !r)
+                return tl::unexpected(r.error());
+        }
     }
     if (Result<QSqlQuery> r = connection.run(
             u"update the session"_s,
@@ -455,7 +471,8 @@ void RecordingWriter::addSamples(const std::vector<motion::NodeSample>& batch) {
         const std::size_t before = m_impl->pending.samples.size();
         m_impl->pending.samples.insert(m_impl->pending.samples.end(), batch.begin(), batch.end());
         // Wake the writer once, as the queue reaches the size it commits at.
-        full = before < kEarlyCommitSamples && m_impl->pending.samples.size() >= kEarlyCommitSamples;
+        full =
+            before < kEarlyCommitSamples && m_impl->pending.samples.size() >= kEarlyCommitSamples;
     }
     if (full) {
         m_impl->wake.notify_all();
@@ -510,6 +527,11 @@ Result<void> RecordingWriter::finish(double durationS,
     if (m_impl->state == State::Failed)
         return failWith(m_impl->error);
     return {};
+}
+
+void RecordingWriter::setHeadingAnchors(std::vector<HeadingAnchorRecord> anchors) {
+    const std::lock_guard lock(m_impl->mutex);
+    m_impl->finishAnchors = std::move(anchors);
 }
 
 const ConnectionSettings& RecordingWriter::connectionSettings() const {

@@ -226,8 +226,9 @@ constexpr std::array<std::string_view, 6> kVersion4 = {
 // Version 5: the stored result. A session's angle_chunks and range_summaries are replaced by the
 // offline estimator's result over its raw samples after Stop and import; this row says which
 // estimator produced them, or that processing failed (then the session has no summary). Sessions
-// of older files have no row: their angles are those the live pipeline wrote.
-constexpr std::array<std::string_view, 1> kVersion5 = {
+// of older files have no row: their angles are those the live pipeline wrote. And the six-axis
+// heading anchors of a session recorded live.
+constexpr std::array<std::string_view, 2> kVersion5 = {
     R"sql(CREATE TABLE session_results (
     session_id {int} NOT NULL PRIMARY KEY REFERENCES sessions(id) ON DELETE CASCADE,
     status TEXT NOT NULL CHECK (status IN ('stored', 'failed')),
@@ -236,6 +237,18 @@ constexpr std::array<std::string_view, 1> kVersion5 = {
     frame_count {int} NOT NULL CHECK (frame_count >= 0),
     message TEXT NOT NULL DEFAULT '',
     processed_at_utc TEXT NOT NULL
+))sql",
+    // Six-axis sessions recorded live: each node's live orientation at each start and end of a
+    // recorded stretch (motion::HeadingAnchor), so that processing the session again gives every
+    // node the heading it had live (a six-axis filter's heading is its own).
+    R"sql(CREATE TABLE session_heading_anchors (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    node_id {int} NOT NULL CHECK (node_id >= 0),
+    time_s {real} NOT NULL,
+    qw {real} NOT NULL,
+    qx {real} NOT NULL,
+    qy {real} NOT NULL,
+    qz {real} NOT NULL
 ))sql",
 };
 

@@ -41,8 +41,9 @@ namespace rehab::motion {
 
 /// The version of the estimator's algorithm, stored with every reprocessed result. Raise it when a
 /// change makes the same raw samples give other angles. 2: the six-axis neutral-pose alignment and
-/// the hinge heading correction (joint_heading.h).
-inline constexpr int kEstimatorVersion = 2;
+/// the hinge heading correction (joint_heading.h). 3: the offline hinge correction past only, as
+/// live; the heading anchors of six-axis sessions recorded live.
+inline constexpr int kEstimatorVersion = 3;
 
 /// After a start or a restart (a dropout), a filter's orientation counts as settled after this
 /// long. Measured with the soak's suit (four radio seeds of 10 min, 20 restarts each, some while
@@ -125,6 +126,18 @@ private:
     bool m_restarted = false;
 };
 
+/// Six-axis: one node's orientation in the live (causal) estimator at one instant, its
+/// neutral-pose alignment included (the hinge heading correction, which acts on segments, is not).
+/// A six-axis filter's heading is its own: a filter started again on a live session's stored
+/// samples has another one. Taken live at each start and end of a recorded stretch and stored with
+/// the session, anchors give each node's offline track the live heading back
+/// (EstimatorInput::headingAnchors).
+struct HeadingAnchor {
+    NodeId nodeId = 0;
+    double timeS = 0.0; ///< the frame's time, on the samples' clock
+    Eigen::Quaterniond qWorldFromSensor = Eigen::Quaterniond::Identity();
+};
+
 /// The causal estimator: samples in, frames out as soon as every live node has reached them.
 ///
 /// Frames: each node's filter runs on its own samples as they come; a frame is completed at the
@@ -177,6 +190,13 @@ public:
     /// one in that pose (each six-axis filter has a heading of its own). Does nothing in nine-axis
     /// mode, where the field gives all nodes one heading. Allocates nothing.
     void captureNeutralPose(double bodyHeadingRad = 0.0);
+    /// Six-axis: every node's aligned orientation at the last frame (HeadingAnchor), for the nodes
+    /// that had one then. Empty in nine-axis mode, where the field gives every filter one heading,
+    /// and before the first frame.
+    std::vector<HeadingAnchor> headingAnchors() const;
+    /// The causal hinge heading correction applied to the last frame, by segment: the turn about
+    /// the vertical of each segment below a corrected hinge (0 where none was applied).
+    std::array<double, kSegmentCount> hingeOffsetsRad() const;
     NodeCalibratorParams calibratorParams() const;
 
 private:
@@ -206,6 +226,7 @@ private:
     struct HingeState {
         HingeHeadingCorrector corrector;
         std::optional<double> lastTimeS;
+        double lastOffsetRad = 0.0; ///< the offset applied to the last frame (0: none applied)
     };
 
     NodeState* findNode(NodeId id);
@@ -246,6 +267,13 @@ struct EstimatorInput {
     /// offline mode). Empty, or nine-axis: no alignment.
     std::optional<double> neutralPoseS;
     double bodyHeadingRad = 0.0;
+    /// Six-axis, a session recorded live: the live estimator's anchors (PoseEstimator::
+    /// headingAnchors() at each start and end of a recorded stretch). Each node's track is turned
+    /// about the vertical so that it agrees with the live orientation at every anchor, by a turn
+    /// interpolated linearly in time between two anchors (the filters' heading drifts apart
+    /// slowly, by the difference of their bias estimates) and held before the first and after the
+    /// last. A node with anchors takes no neutral-pose alignment. Ignored in nine-axis mode.
+    std::vector<HeadingAnchor> headingAnchors;
 };
 
 struct OfflineParams {
@@ -273,8 +301,8 @@ struct EstimatedRecording {
     std::uint64_t droppedSampleCount = 0;
     /// Every node's calibration at the end (the gyroscope bias tracked over the recording).
     std::vector<SensorCalibration> finalCalibrations;
-    /// Six-axis: the heading each segment's filter frame was turned by at the neutral pose (0 in
-    /// nine-axis mode and for segments without a node).
+    /// Six-axis: the heading each segment's filter frame was turned by at the neutral pose, or
+    /// by its last heading anchor (0 in nine-axis mode and for segments without a node).
     std::array<double, kSegmentCount> neutralHeadingOffsetRad{};
     /// The hinge heading correction of each segment below a corrected hinge joint: its rms and
     /// largest absolute value over the recording (0 elsewhere).
@@ -283,7 +311,8 @@ struct EstimatedRecording {
 };
 
 /// The offline mode: the causal pass (without its past-only hinge correction), the backward pass
-/// over the start (nine-axis), the neutral-pose alignment (six-axis, EstimatorInput::neutralPoseS)
+/// over the start (nine-axis), the heading anchors or the neutral-pose alignment (six-axis,
+/// EstimatorInput::headingAnchors, EstimatorInput::neutralPoseS)
 /// and the hinge heading correction windowed on both sides of each frame. Deterministic: the same
 /// input gives bit-identical frames. Fails with a message for an invalid height or rate, no nodes
 /// or samples, no frame, or when cancelled.

@@ -104,6 +104,10 @@ public:
     /// Stops accumulating and returns what was accumulated since beginRecording().
     motion::RangeAccumulator endRecording();
     bool isRecording() const { return m_recording; }
+    /// Six-axis: the heading anchors taken at every beginRecording() and endRecording() since the
+    /// last call (motion::PoseEstimator::headingAnchors(), on the samples' clock), handed over and
+    /// cleared. Empty in nine-axis mode.
+    std::vector<motion::HeadingAnchor> takeHeadingAnchors();
 
     /// Samples with unknown node ids or going backwards in time for their node are dropped and
     /// counted.
@@ -135,6 +139,7 @@ private:
     std::chrono::steady_clock::time_point m_nextSnapshot;
     bool m_recording = false;
     motion::RangeAccumulator m_range;
+    std::vector<motion::HeadingAnchor> m_headingAnchors;
     LiveFrame m_frame; // reused for every frame so the hot path does not allocate
 };
 

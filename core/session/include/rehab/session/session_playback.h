@@ -57,6 +57,9 @@ struct PlaybackOptions {
     /// heading is aligned there (motion::EstimatorInput::neutralPoseS). Empty for a stored session:
     /// the end of its first N-pose phase line (as the import stores a file's header), else none.
     std::optional<double> neutralPoseS;
+    /// Six-axis, a session recorded live: the live estimator's heading anchors (session clock;
+    /// motion::EstimatorInput::headingAnchors). Empty for a stored session: those stored with it.
+    std::vector<motion::HeadingAnchor> headingAnchors;
     /// Called now and then with the share done (0-1); return false to cancel (the result is then an
     /// error saying so). May be empty.
     std::function<bool(double shareDone)> progress;

@@ -123,6 +123,9 @@ public:
     Result<void> markSessionResultFailed(std::int64_t sessionId, int estimatorVersion,
                                          const QString& estimator, const QString& message);
     Result<std::vector<Marker>> markers(std::int64_t sessionId);
+    /// The six-axis heading anchors stored with a session recorded live, in time order (schema 5;
+    /// empty for a nine-axis or imported session).
+    Result<std::vector<HeadingAnchorRecord>> headingAnchors(std::int64_t sessionId);
 
     // Queries for the UI and reports ---------------------------------------------------------
     /// Per angle measured in both: before, after, change in degrees and percent.

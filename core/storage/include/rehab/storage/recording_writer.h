@@ -72,6 +72,9 @@ public:
     /// Commits what is queued, stores the summaries, duration and status "complete", and stops
     /// the thread. After a failure returns the failure.
     Result<void> finish(double durationS, const std::vector<motion::RangeSummary>& ranges);
+    /// Six-axis: the live estimator's heading anchors (session clock), stored by finish() in its
+    /// last transaction. Call before finish(); anchors with a non-finite value are left out.
+    void setHeadingAnchors(std::vector<HeadingAnchorRecord> anchors);
 
     State state() const;
     std::int64_t sessionId() const;

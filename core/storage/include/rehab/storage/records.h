@@ -183,6 +183,15 @@ struct RecordingGap {
     double toS = 0.0;   ///< time of the first sample after it
 };
 
+/// Six-axis: one node's orientation as the live estimator had it at one instant of a session
+/// recorded in the workstation (motion::HeadingAnchor), stored so that processing the session
+/// again gives each node the heading it had live.
+struct HeadingAnchorRecord {
+    motion::NodeId nodeId = 0;
+    double timeS = 0.0;                                         ///< session clock
+    std::array<double, 4> qWorldFromSensor{1.0, 0.0, 0.0, 0.0}; ///< scalar first (w, x, y, z)
+};
+
 /// One joint angle of one session as a time series.
 struct AngleSeries {
     QString channel;
