@@ -43,7 +43,11 @@ if(REHAB_BUILD_UI)
 endif()
 add_subdirectory(app)
 add_subdirectory(architecture)
-add_subdirectory(bench)
+# Benchmarks measure the ci build; under the sanitizers they would measure ASan and only repeat
+# what the tests already run (docs/reliability.md, "CI time").
+if(NOT REHAB_SANITIZE)
+    add_subdirectory(bench)
+endif()
 if(REHAB_BUILD_UI)
     add_subdirectory(packaging)
 endif()
