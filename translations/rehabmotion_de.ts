@@ -958,8 +958,6 @@
         <translation>Rechtes Knie Innenrotation</translation>
     </message>
     <message>
-        <source>Right ankle inversion</source>
-        <translation>Rechtes Sprunggelenk Inversion</translation>
         <source>Simulated exercise circuit</source>
         <translation>Simulierter Übungszirkel</translation>
     </message>
@@ -970,6 +968,10 @@
     <message>
         <source>Imported recording</source>
         <translation>Importierte Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Right ankle inversion</source>
+        <translation>Rechtes Sprunggelenk Inversion</translation>
     </message>
 </context>
 <context>
@@ -1327,14 +1329,6 @@
         <translation>Rechte Hüfte Innenrotation</translation>
     </message>
     <message>
-        <source>%1 (Table 1 normal range shaded)</source>
-        <translation>%1 (Normalbereich nach Tabelle 1 schattiert)</translation>
-    </message>
-    <message>
-        <source>Joint angles (Table 1 normal ranges shaded)</source>
-        <translation>Gelenkwinkel (Normalbereiche nach Tabelle 1 schattiert)</translation>
-    </message>
-    <message>
         <source>Left shoulder elevation</source>
         <translation>Linke Schulter Elevation</translation>
     </message>
@@ -1397,6 +1391,50 @@
     <message>
         <source>Right ankle inversion</source>
         <translation>Rechtes Sprunggelenk Inversion</translation>
+    </message>
+    <message>
+        <source>Show the paper&apos;s Table 1 activity limits (dashed lines)</source>
+        <translation>Aktivitätsgrenzen aus Tabelle 1 der Veröffentlichung zeigen (gestrichelte Linien)</translation>
+    </message>
+    <message>
+        <source>The activity limits of Table 1 of the paper the system implements: the range its exercises use, not a normal range of motion</source>
+        <translation>Die Aktivitätsgrenzen aus Tabelle 1 der Veröffentlichung, die das System umsetzt: der Bereich ihrer Übungen, kein normales Bewegungsausmaß</translation>
+    </message>
+    <message>
+        <source>target range or normal range, AAOS, shaded</source>
+        <translation>Zielbereich bzw. Normalbereich (AAOS) schattiert</translation>
+    </message>
+    <message>
+        <source>patient&apos;s target range shaded</source>
+        <translation>Zielbereich des Patienten schattiert</translation>
+    </message>
+    <message>
+        <source>normal range, AAOS, shaded</source>
+        <translation>Normalbereich, AAOS, schattiert</translation>
+    </message>
+    <message>
+        <source>no published normal range</source>
+        <translation>kein veröffentlichter Normalbereich</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: not measured (%2)</source>
+        <translation>%1: nicht gemessen (%2)</translation>
+    </message>
+    <message>
+        <source>Joint angles (%1)</source>
+        <translation>Gelenkwinkel (%1)</translation>
+    </message>
+    <message>
+        <source>%1 (not measured)</source>
+        <translation>%1 (nicht gemessen)</translation>
+    </message>
+    <message>
+        <source>Table 1 activity limits (paper)</source>
+        <translation>Aktivitätsgrenzen Tabelle 1 (Veröffentlichung)</translation>
     </message>
 </context>
 <context>
@@ -1698,10 +1736,6 @@
         <translation>Markierungen dieser Aufnahme:</translation>
     </message>
     <message>
-        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
-        <translation>Jeder Winkel in seinem Normalbereich (Tabelle 1, grünes Band); außerhalb davon wird der Balken orange</translation>
-    </message>
-    <message>
         <source>The skeleton could not be sized for a height of %1 m.</source>
         <translation>Das Skelett kann nicht auf eine Körpergröße von %1 m skaliert werden.</translation>
     </message>
@@ -1808,6 +1842,18 @@
     <message>
         <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
         <translation>Wie viel vom vollen Bewegungsumfang jeder Übung der simulierte Patient durchläuft (nur simulierter Sensoranzug). Nehmen Sie vor der Behandlung mit einem niedrigeren und danach mit einem höheren Wert auf, um im Vergleich eine Verbesserung zu sehen.</translation>
+    </message>
+    <message>
+        <source>Target ranges...</source>
+        <translation>Zielbereiche...</translation>
+    </message>
+    <message>
+        <source>Set this patient&apos;s own target range of an angle instead of the normal range</source>
+        <translation>Für diesen Patienten einen eigenen Zielbereich eines Winkels statt des Normalbereichs festlegen</translation>
+    </message>
+    <message>
+        <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
+        <translation>Jeder Winkel gegen seinen Normalbereich (AAOS) in beiden Richtungen (grünes Band; der Zielbereich des Patienten, wo einer festgelegt ist); außerhalb wird der Balken orange</translation>
     </message>
 </context>
 <context>
@@ -3211,16 +3257,24 @@
 <context>
     <name>rehab::ui::RangeBars</name>
     <message>
-        <source>n/a</source>
-        <translation>k. A.</translation>
-    </message>
-    <message>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <source>%1: normal range %2° to %3° (Table 1)</source>
-        <translation>%1: Normalbereich %2° bis %3° (Tabelle 1)</translation>
+        <source>%1: no published normal range</source>
+        <translation>%1: kein veröffentlichter Normalbereich</translation>
+    </message>
+    <message>
+        <source>%1: patient&apos;s target range %2 to %3</source>
+        <translation>%1: Zielbereich des Patienten %2 bis %3</translation>
+    </message>
+    <message>
+        <source>%1: normal range %2 to %3 (AAOS)</source>
+        <translation>%1: Normalbereich %2 bis %3 (AAOS)</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>nicht gemessen</translation>
     </message>
 </context>
 <context>
@@ -3756,6 +3810,76 @@
     <message>
         <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
         <translation>Die Standardansicht von vorne rechts, leicht von oben. Mit gedrückter rechter Maustaste ziehen zum Drehen, mit dem Mausrad zoomen.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::TargetRangeDialog</name>
+    <message>
+        <source>Patient&apos;s target ranges</source>
+        <translation>Zielbereiche des Patienten</translation>
+    </message>
+    <message>
+        <source>Set target</source>
+        <translation>Ziel festlegen</translation>
+    </message>
+    <message>
+        <source>Use the normal range</source>
+        <translation>Normalbereich verwenden</translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation>Winkel:</translation>
+    </message>
+    <message>
+        <source>Target minimum:</source>
+        <translation>Ziel-Minimum:</translation>
+    </message>
+    <message>
+        <source>Target maximum:</source>
+        <translation>Ziel-Maximum:</translation>
+    </message>
+    <message>
+        <source>A target replaces the published normal range of this angle for this patient: the curves shade it and the range bars warn outside it. Negative values are the opposite direction (extension, adduction, external rotation, ...).</source>
+        <translation>Ein Ziel ersetzt für diesen Patienten den veröffentlichten Normalbereich dieses Winkels: Die Kurven schattieren es, und die Bereichsbalken warnen außerhalb davon. Negative Werte sind die Gegenrichtung (Extension, Adduktion, Außenrotation, ...).</translation>
+    </message>
+    <message>
+        <source>Normal range, AAOS: %1° to %2°.</source>
+        <translation>Normalbereich, AAOS: %1° bis %2°.</translation>
+    </message>
+    <message>
+        <source>This patient&apos;s target: %1° to %2°.</source>
+        <translation>Ziel dieses Patienten: %1° bis %2°.</translation>
+    </message>
+    <message>
+        <source>No target set: the normal range applies.</source>
+        <translation>Kein Ziel festgelegt: Es gilt der Normalbereich.</translation>
+    </message>
+    <message>
+        <source>Not set: %1</source>
+        <translation>Nicht festgelegt: %1</translation>
+    </message>
+    <message>
+        <source>Target set for %1.</source>
+        <translation>Ziel für %1 festgelegt.</translation>
+    </message>
+    <message>
+        <source>%1 uses the normal range again.</source>
+        <translation>%1 verwendet wieder den Normalbereich.</translation>
+    </message>
+    <message>
+        <source>Not changed: %1</source>
+        <translation>Nicht geändert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::WorkstationContext</name>
+    <message>
+        <source>Target ranges in the settings file that could not be used (the normal range applies): %1</source>
+        <translation>Zielbereiche in der Einstellungsdatei, die nicht verwendet werden konnten (es gilt der Normalbereich): %1</translation>
+    </message>
+    <message>
+        <source>Choose a patient first: a target range belongs to a patient.</source>
+        <translation>Zuerst einen Patienten wählen: Ein Zielbereich gehört zu einem Patienten.</translation>
     </message>
 </context>
 </TS>

@@ -958,7 +958,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Right ankle inversion</source>
         <source>Simulated exercise circuit</source>
         <translation type="unfinished"></translation>
     </message>
@@ -968,6 +967,10 @@
     </message>
     <message>
         <source>Imported recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right ankle inversion</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1326,14 +1329,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 (Table 1 normal range shaded)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Joint angles (Table 1 normal ranges shaded)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Left shoulder elevation</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1395,6 +1390,50 @@
     </message>
     <message>
         <source>Right ankle inversion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the paper&apos;s Table 1 activity limits (dashed lines)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The activity limits of Table 1 of the paper the system implements: the range its exercises use, not a normal range of motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target range or normal range, AAOS, shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>patient&apos;s target range shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normal range, AAOS, shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no published normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not measured (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint angles (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (not measured)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 1 activity limits (paper)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1697,10 +1736,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The skeleton could not be sized for a height of %1 m.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1806,6 +1841,18 @@
     </message>
     <message>
         <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target ranges...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set this patient&apos;s own target range of an angle instead of the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3210,15 +3257,23 @@
 <context>
     <name>rehab::ui::RangeBars</name>
     <message>
-        <source>n/a</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: normal range %2° to %3° (Table 1)</source>
+        <source>%1: no published normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: patient&apos;s target range %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: normal range %2 to %3 (AAOS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3754,6 +3809,76 @@
     </message>
     <message>
         <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::TargetRangeDialog</name>
+    <message>
+        <source>Patient&apos;s target ranges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target minimum:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target maximum:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A target replaces the published normal range of this angle for this patient: the curves shade it and the range bars warn outside it. Negative values are the opposite direction (extension, adduction, external rotation, ...).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range, AAOS: %1° to %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This patient&apos;s target: %1° to %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No target set: the normal range applies.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not set: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target set for %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 uses the normal range again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::WorkstationContext</name>
+    <message>
+        <source>Target ranges in the settings file that could not be used (the normal range applies): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient first: a target range belongs to a patient.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -955,8 +955,6 @@
         <translation>右膝内旋</translation>
     </message>
     <message>
-        <source>Right ankle inversion</source>
-        <translation>右踝内翻</translation>
         <source>Simulated exercise circuit</source>
         <translation>模拟训练循环</translation>
     </message>
@@ -967,6 +965,10 @@
     <message>
         <source>Imported recording</source>
         <translation>导入的记录</translation>
+    </message>
+    <message>
+        <source>Right ankle inversion</source>
+        <translation>右踝内翻</translation>
     </message>
 </context>
 <context>
@@ -1324,14 +1326,6 @@
         <translation>右髋内旋</translation>
     </message>
     <message>
-        <source>%1 (Table 1 normal range shaded)</source>
-        <translation>%1（表 1 正常范围以阴影显示）</translation>
-    </message>
-    <message>
-        <source>Joint angles (Table 1 normal ranges shaded)</source>
-        <translation>关节角度（表 1 正常范围以阴影显示）</translation>
-    </message>
-    <message>
         <source>Left shoulder elevation</source>
         <translation>左肩上举</translation>
     </message>
@@ -1394,6 +1388,50 @@
     <message>
         <source>Right ankle inversion</source>
         <translation>右踝内翻</translation>
+    </message>
+    <message>
+        <source>Show the paper&apos;s Table 1 activity limits (dashed lines)</source>
+        <translation>显示论文表 1 的活动限值（虚线）</translation>
+    </message>
+    <message>
+        <source>The activity limits of Table 1 of the paper the system implements: the range its exercises use, not a normal range of motion</source>
+        <translation>本系统所依据论文表 1 的活动限值：其练习使用的范围，而非正常活动度</translation>
+    </message>
+    <message>
+        <source>target range or normal range, AAOS, shaded</source>
+        <translation>阴影为目标范围或正常范围（AAOS）</translation>
+    </message>
+    <message>
+        <source>patient&apos;s target range shaded</source>
+        <translation>阴影为患者的目标范围</translation>
+    </message>
+    <message>
+        <source>normal range, AAOS, shaded</source>
+        <translation>阴影为正常范围（AAOS）</translation>
+    </message>
+    <message>
+        <source>no published normal range</source>
+        <translation>无已发表的正常范围</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>%1: not measured (%2)</source>
+        <translation>%1：未测量（%2）</translation>
+    </message>
+    <message>
+        <source>Joint angles (%1)</source>
+        <translation>关节角度（%1）</translation>
+    </message>
+    <message>
+        <source>%1 (not measured)</source>
+        <translation>%1（未测量）</translation>
+    </message>
+    <message>
+        <source>Table 1 activity limits (paper)</source>
+        <translation>表 1 活动限值（论文）</translation>
     </message>
 </context>
 <context>
@@ -1693,10 +1731,6 @@
         <translation>本次录制的标记：</translation>
     </message>
     <message>
-        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
-        <translation>每个角度相对于其正常范围（表 1，绿色区域）；超出范围时条形变为橙色</translation>
-    </message>
-    <message>
         <source>The skeleton could not be sized for a height of %1 m.</source>
         <translation>无法按身高 %1 米调整骨架尺寸。</translation>
     </message>
@@ -1803,6 +1837,18 @@
     <message>
         <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
         <translation>模拟患者在每个练习的完整活动范围中能达到的比例（仅限模拟套装）。治疗前以较低的值录制，治疗后以较高的值录制，即可在对比中看到改善。</translation>
+    </message>
+    <message>
+        <source>Target ranges...</source>
+        <translation>目标范围...</translation>
+    </message>
+    <message>
+        <source>Set this patient&apos;s own target range of an angle instead of the normal range</source>
+        <translation>为该患者设定某个角度的目标范围，以替代正常范围</translation>
+    </message>
+    <message>
+        <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
+        <translation>每个角度与其双向正常范围（AAOS）对照（绿色带；如已设定则为患者的目标范围）；超出时条形变为橙色</translation>
     </message>
 </context>
 <context>
@@ -3202,16 +3248,24 @@
 <context>
     <name>rehab::ui::RangeBars</name>
     <message>
-        <source>n/a</source>
-        <translation>无</translation>
-    </message>
-    <message>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <source>%1: normal range %2° to %3° (Table 1)</source>
-        <translation>%1：正常范围 %2° 至 %3°（表 1）</translation>
+        <source>%1: no published normal range</source>
+        <translation>%1：无已发表的正常范围</translation>
+    </message>
+    <message>
+        <source>%1: patient&apos;s target range %2 to %3</source>
+        <translation>%1：患者目标范围 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>%1: normal range %2 to %3 (AAOS)</source>
+        <translation>%1：正常范围 %2 至 %3（AAOS）</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>未测量</translation>
     </message>
 </context>
 <context>
@@ -3744,6 +3798,76 @@
     <message>
         <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
         <translation>默认视角：从右前方略高处观察。按住鼠标右键拖动可旋转视角，滚动滚轮可缩放。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::TargetRangeDialog</name>
+    <message>
+        <source>Patient&apos;s target ranges</source>
+        <translation>患者的目标范围</translation>
+    </message>
+    <message>
+        <source>Set target</source>
+        <translation>设定目标</translation>
+    </message>
+    <message>
+        <source>Use the normal range</source>
+        <translation>使用正常范围</translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation>角度：</translation>
+    </message>
+    <message>
+        <source>Target minimum:</source>
+        <translation>目标最小值：</translation>
+    </message>
+    <message>
+        <source>Target maximum:</source>
+        <translation>目标最大值：</translation>
+    </message>
+    <message>
+        <source>A target replaces the published normal range of this angle for this patient: the curves shade it and the range bars warn outside it. Negative values are the opposite direction (extension, adduction, external rotation, ...).</source>
+        <translation>目标将替代该患者此角度的已发表正常范围：曲线以阴影显示目标，超出时范围条发出警告。负值表示相反方向（伸展、内收、外旋等）。</translation>
+    </message>
+    <message>
+        <source>Normal range, AAOS: %1° to %2°.</source>
+        <translation>正常范围（AAOS）：%1° 至 %2°。</translation>
+    </message>
+    <message>
+        <source>This patient&apos;s target: %1° to %2°.</source>
+        <translation>该患者的目标：%1° 至 %2°。</translation>
+    </message>
+    <message>
+        <source>No target set: the normal range applies.</source>
+        <translation>未设定目标：适用正常范围。</translation>
+    </message>
+    <message>
+        <source>Not set: %1</source>
+        <translation>未设定：%1</translation>
+    </message>
+    <message>
+        <source>Target set for %1.</source>
+        <translation>已为%1设定目标。</translation>
+    </message>
+    <message>
+        <source>%1 uses the normal range again.</source>
+        <translation>%1 重新使用正常范围。</translation>
+    </message>
+    <message>
+        <source>Not changed: %1</source>
+        <translation>未更改：%1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::WorkstationContext</name>
+    <message>
+        <source>Target ranges in the settings file that could not be used (the normal range applies): %1</source>
+        <translation>设置文件中无法使用的目标范围（适用正常范围）：%1</translation>
+    </message>
+    <message>
+        <source>Choose a patient first: a target range belongs to a patient.</source>
+        <translation>请先选择患者：目标范围属于某位患者。</translation>
     </message>
 </context>
 </TS>

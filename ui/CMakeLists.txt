@@ -50,6 +50,13 @@ target_sources(rehab_ui PRIVATE
     src/export_dialog.cpp
     src/import_dialog.cpp
 )
+# A patient's own target ranges (settings file), used by the curves and range bars.
+target_sources(rehab_ui PRIVATE
+    include/rehab/ui/target_ranges.h
+    src/target_ranges.cpp
+    include/rehab/ui/target_range_dialog.h
+    src/target_range_dialog.cpp
+)
 # Correcting a stored session's kind, exercise and notes (Patients page).
 target_sources(rehab_ui PRIVATE
     include/rehab/ui/session_details_dialog.h

@@ -178,3 +178,18 @@ add_test(NAME ui.workflow
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_workflow_tests>)
 set_tests_properties(ui.workflow PROPERTIES
     ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 600)
+
+# The normal values the window draws: the curves' band and the range bars against
+# rom_normative.txt read by the test itself, Table 1 as labelled activity-limit lines, "not
+# measured" and gaps for missing values, a patient's target range set and refused in its dialog.
+add_executable(rehab_ui_normal_ranges_tests normal_ranges_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_normal_ranges_tests PRIVATE REHAB_TEST_GUI
+    REHAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+target_link_libraries(rehab_ui_normal_ranges_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Charts Qt6::Test)
+rehab_set_target_options(rehab_ui_normal_ranges_tests)
+add_test(NAME ui.normal_ranges
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_normal_ranges_tests>)
+set_tests_properties(ui.normal_ranges PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 120)

@@ -1,11 +1,13 @@
-// The joint-angle curves with their Table 1 bands.
+// The joint-angle curves with their normal-range bands and the Table 1 activity limits.
 #include "rehab/ui/angle_chart.h"
 
+#include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
 
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
 #include <QEvent>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace rehab::ui {
 
@@ -116,6 +119,11 @@ constexpr double kMinWindowS = 1.0;
 constexpr double kMaxWindowS = 120.0;
 // How much of a curve's colour its band keeps: light enough that the curve reads over it.
 constexpr int kBandAlpha = 45;
+const QColor kTableOneColor(90, 90, 90);
+
+double finiteOr(double value, double fallback) {
+    return std::isfinite(value) ? value : fallback;
+}
 
 void hideFromLegend(QChart* chart, QAbstractSeries* series) {
     for (QLegendMarker* marker : chart->legend()->markers(series)) {
@@ -239,9 +247,13 @@ AngleChart::AngleChart(QWidget* parent)
     m_view->setObjectName(QStringLiteral("angleChartView"));
     m_view->setRenderHint(QPainter::Antialiasing);
     m_view->setMinimumHeight(180);
+    m_tableOneCheck = new QCheckBox(this);
+    m_tableOneCheck->setObjectName(QStringLiteral("tableOneCheck"));
+    connect(m_tableOneCheck, &QCheckBox::toggled, this, [this] { updateBands(); });
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view);
+    layout->addWidget(m_tableOneCheck);
     setChannels({motion::AngleChannel::ElbowRFlexion});
 }
 
@@ -263,21 +275,12 @@ void AngleChart::setChannels(const std::vector<motion::AngleChannel>& channels) 
     if (channels.empty()) {
         return;
     }
-    for (Curve& curve : m_channels) {
-        // Whether an area series deletes its boundary lines is Qt's business: guard them.
-        const QPointer<QLineSeries> lower(curve.bandLower);
-        const QPointer<QLineSeries> upper(curve.bandUpper);
-        for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(curve.band),
-                                        static_cast<QAbstractSeries*>(curve.series)}) {
-            m_chart->removeSeries(series);
-            delete series;
-        }
-        delete lower.data();
-        delete upper.data();
-    }
+    removeSeries();
     m_channels.clear();
     for (const motion::AngleChannel channel : channels) {
-        m_channels.push_back(Curve{channel, {}, nullptr, nullptr, nullptr, nullptr});
+        Curve curve;
+        curve.channel = channel;
+        m_channels.push_back(std::move(curve));
     }
     rebuildSeries();
     updateAngleRange();
@@ -304,6 +307,15 @@ void AngleChart::rebuildSeries() {
         curve.band->attachAxis(m_timeAxis);
         curve.band->attachAxis(m_angleAxis);
         hideFromLegend(m_chart, curve.band);
+        // The paper's activity limits: thin dashed grey lines, never a band (not a norm).
+        for (QLineSeries** line : {&curve.tableOneMin, &curve.tableOneMax}) {
+            *line = new QLineSeries;
+            (*line)->setPen(QPen(kTableOneColor, 1.0, Qt::DashDotLine));
+            m_chart->addSeries(*line);
+            (*line)->attachAxis(m_timeAxis);
+            (*line)->attachAxis(m_angleAxis);
+            hideFromLegend(m_chart, *line);
+        }
     }
     for (std::size_t i = 0; i < m_channels.size(); ++i) {
         Curve& curve = m_channels[i];
@@ -320,18 +332,63 @@ void AngleChart::rebuildSeries() {
     m_chart->legend()->setVisible(m_channels.size() > 1);
 }
 
+void AngleChart::removeSeries() {
+    for (Curve& curve : m_channels) {
+        // Whether an area series deletes its boundary lines is Qt's business: guard them.
+        const QPointer<QLineSeries> lower(curve.bandLower);
+        const QPointer<QLineSeries> upper(curve.bandUpper);
+        std::vector<QAbstractSeries*> owned = {curve.band, curve.series, curve.tableOneMin,
+                                               curve.tableOneMax};
+        owned.insert(owned.end(), curve.moreSeries.begin(), curve.moreSeries.end());
+        for (QAbstractSeries* series : owned) {
+            m_chart->removeSeries(series);
+            delete series;
+        }
+        delete lower.data();
+        delete upper.data();
+    }
+}
+
 void AngleChart::retranslate() {
     m_timeAxis->setTitleText(tr("Time (s)"));
     m_angleAxis->setTitleText(tr("Angle (deg)"));
+    m_tableOneCheck->setText(tr("Show the paper's Table 1 activity limits (dashed lines)"));
+    m_tableOneCheck->setToolTip(
+        tr("The activity limits of Table 1 of the paper the system implements: the range its "
+           "exercises use, not a normal range of motion"));
+    bool anyTarget = false;
+    bool anyNormal = false;
+    for (const Curve& curve : m_channels) {
+        anyTarget = anyTarget || bandIsTarget(curve.channel);
+        const motion::AngleLimit normal = motion::normativeRange(curve.channel).normal;
+        anyNormal = anyNormal || (!bandIsTarget(curve.channel) &&
+                                  (std::isfinite(normal.minRad) || std::isfinite(normal.maxRad)));
+    }
+    QString shaded = anyTarget && anyNormal ? tr("target range or normal range, AAOS, shaded")
+                     : anyTarget            ? tr("patient's target range shaded")
+                     : anyNormal            ? tr("normal range, AAOS, shaded")
+                                            : tr("no published normal range");
     if (m_channels.size() == 1) {
-        m_chart->setTitle(tr("%1 (Table 1 normal range shaded)")
-                              .arg(angleChannelLabel(m_channels.front().channel)));
+        const Curve& only = m_channels.front();
+        m_chart->setTitle(
+            only.measured
+                ? tr("%1 (%2)").arg(angleChannelLabel(only.channel), shaded)
+                : tr("%1: not measured (%2)").arg(angleChannelLabel(only.channel), shaded));
     } else {
-        m_chart->setTitle(tr("Joint angles (Table 1 normal ranges shaded)"));
+        m_chart->setTitle(tr("Joint angles (%1)").arg(shaded));
     }
     for (Curve& curve : m_channels) {
-        curve.series->setName(angleChannelLabel(curve.channel));
+        curve.series->setName(curve.measured
+                                  ? angleChannelLabel(curve.channel)
+                                  : tr("%1 (not measured)").arg(angleChannelLabel(curve.channel)));
     }
+    for (Curve& curve : m_channels) {
+        curve.tableOneMin->setName(tr("Table 1 activity limits (paper)"));
+    }
+}
+
+QString AngleChart::title() const {
+    return m_chart->title();
 }
 
 void AngleChart::changeEvent(QEvent* event) {
@@ -346,11 +403,17 @@ void AngleChart::updateAngleRange() {
     double highDeg = 0.0;
     bool first = true;
     for (const Curve& curve : m_channels) {
+        // Room for the shaded range, the Table 1 lines and neutral (0), so that switching the
+        // lines on does not rescale the curves.
         const auto& info = motion::angleChannelInfo(curve.channel);
-        const double minDeg = motion::radToDeg(info.limitMinRad);
-        const double maxDeg = motion::radToDeg(info.limitMaxRad);
-        // Leave room below and above the normal range so excursions past the limits stay
-        // visible.
+        const motion::AngleLimit shadedRange = m_targets.effective(curve.channel);
+        const double minDeg =
+            std::min({0.0, motion::radToDeg(info.limitMinRad),
+                      motion::radToDeg(finiteOr(shadedRange.minRad, info.limitMinRad))});
+        const double maxDeg =
+            std::max({0.0, motion::radToDeg(info.limitMaxRad),
+                      motion::radToDeg(finiteOr(shadedRange.maxRad, info.limitMaxRad))});
+        // Leave room below and above the range so excursions past the limits stay visible.
         const double marginDeg = std::max(10.0, 0.15 * (maxDeg - minDeg));
         lowDeg = first ? minDeg - 2.0 * marginDeg : std::min(lowDeg, minDeg - 2.0 * marginDeg);
         highDeg = first ? maxDeg + marginDeg : std::max(highDeg, maxDeg + marginDeg);
@@ -366,8 +429,9 @@ void AngleChart::setWindowS(double windowS) {
 void AngleChart::clear() {
     for (Curve& curve : m_channels) {
         curve.points.clear();
-        curve.series->clear();
+        drawCurve(curve);
     }
+    updateMeasured();
     m_timeAxis->setRange(0.0, m_windowS);
     updateBands();
     updateCursor();
@@ -383,19 +447,21 @@ void AngleChart::appendSamples(const std::vector<session::AngleSample>& samples)
         const std::size_t channelIndex = motion::index(curve.channel);
         for (const auto& sample : samples) {
             const double v = sample.anglesRad[channelIndex];
-            // An angle the setup does not measure (NaN) leaves no point: Qt Charts cannot draw
-            // NaN.
-            if (std::isfinite(v)) {
-                curve.points.append(QPointF(sample.timeS, motion::radToDeg(v)));
-            }
+            // No value (not measured, or not defined in this position) is kept as a gap marker:
+            // the curve breaks there rather than bridging it with a straight line.
+            curve.points.append(
+                QPointF(sample.timeS, std::isfinite(v) ? motion::radToDeg(v)
+                                                       : std::numeric_limits<double>::quiet_NaN()));
         }
         const auto firstKept =
             std::find_if(curve.points.begin(), curve.points.end(),
                          [&](const QPointF& p) { return p.x() >= oldestVisibleS; });
         curve.points.erase(curve.points.begin(), firstKept);
-        // One replace() per display frame is far cheaper than appending point by point.
-        curve.series->replace(curve.points);
     }
+    for (Curve& curve : m_channels) {
+        drawCurve(curve);
+    }
+    updateMeasured();
     m_timeAxis->setRange(std::max(0.0, oldestVisibleS), std::max(m_windowS, newestS));
     updateBands();
     updateCursor();
@@ -409,12 +475,15 @@ void AngleChart::showSamples(const std::vector<session::AngleSample>& samples, d
         curve.points.reserve(static_cast<qsizetype>(samples.size()));
         for (const auto& sample : samples) {
             const double v = sample.anglesRad[channelIndex];
-            if (std::isfinite(v)) {
-                curve.points.append(QPointF(sample.timeS, motion::radToDeg(v)));
-            }
+            curve.points.append(
+                QPointF(sample.timeS, std::isfinite(v) ? motion::radToDeg(v)
+                                                       : std::numeric_limits<double>::quiet_NaN()));
         }
-        curve.series->replace(curve.points);
     }
+    for (Curve& curve : m_channels) {
+        drawCurve(curve);
+    }
+    updateMeasured();
     m_timeAxis->setRange(fromS, toS > fromS ? toS : fromS + 1.0);
     updateBands();
     updateCursor();
@@ -434,29 +503,147 @@ void AngleChart::updateCursor() {
         QList<QPointF>{{*m_cursorS, m_angleAxis->min()}, {*m_cursorS, m_angleAxis->max()}});
 }
 
+void AngleChart::drawCurve(Curve& curve) {
+    // Qt Charts joins every point of a series: each stretch of values between gaps gets its own
+    // series (reused from frame to frame; one replace() per series and display frame).
+    std::vector<QList<QPointF>> stretches(1);
+    for (const QPointF& p : curve.points) {
+        if (std::isfinite(p.y())) {
+            stretches.back().append(p);
+        } else if (!stretches.back().isEmpty()) {
+            stretches.emplace_back();
+        }
+    }
+    curve.series->replace(stretches.front());
+    while (curve.moreSeries.size() + 1 < stretches.size()) {
+        auto* series = new QLineSeries;
+        series->setPen(curve.series->pen());
+        m_chart->addSeries(series);
+        series->attachAxis(m_timeAxis);
+        series->attachAxis(m_angleAxis);
+        hideFromLegend(m_chart, series);
+        curve.moreSeries.push_back(series);
+    }
+    for (std::size_t i = 0; i < curve.moreSeries.size(); ++i) {
+        if (i + 1 < stretches.size()) {
+            curve.moreSeries[i]->replace(stretches[i + 1]);
+        } else {
+            curve.moreSeries[i]->clear();
+        }
+    }
+}
+
+void AngleChart::updateMeasured() {
+    bool changed = false;
+    for (Curve& curve : m_channels) {
+        const bool measured = std::any_of(curve.points.begin(), curve.points.end(),
+                                          [](const QPointF& p) { return std::isfinite(p.y()); });
+        changed = changed || measured != curve.measured;
+        curve.measured = measured;
+    }
+    if (changed) {
+        retranslate();
+    }
+}
+
+std::optional<std::pair<double, double>> AngleChart::bandDeg(motion::AngleChannel channel) const {
+    for (const Curve& curve : m_channels) {
+        if (curve.channel != channel || curve.bandLower->count() == 0) {
+            continue;
+        }
+        return std::pair{curve.bandLower->at(0).y(), curve.bandUpper->at(0).y()};
+    }
+    return std::nullopt;
+}
+
+bool AngleChart::bandIsTarget(motion::AngleChannel channel) const {
+    return m_targets.target(channel).has_value();
+}
+
+std::optional<std::pair<double, double>>
+AngleChart::tableOneLinesDeg(motion::AngleChannel channel) const {
+    for (const Curve& curve : m_channels) {
+        if (curve.channel != channel || curve.tableOneMin->count() == 0) {
+            continue;
+        }
+        return std::pair{curve.tableOneMin->at(0).y(), curve.tableOneMax->at(0).y()};
+    }
+    return std::nullopt;
+}
+
+void AngleChart::setTableOneShown(bool shown) {
+    m_tableOneCheck->setChecked(shown);
+}
+
+bool AngleChart::tableOneShown() const {
+    return m_tableOneCheck->isChecked();
+}
+
+void AngleChart::setTargetRanges(const TargetRanges& targets) {
+    m_targets = targets;
+    updateAngleRange();
+    updateBands();
+    retranslate();
+}
+
+bool AngleChart::isMeasured(motion::AngleChannel channel) const {
+    return std::any_of(m_channels.begin(), m_channels.end(), [&](const Curve& curve) {
+        return curve.channel == channel && curve.measured;
+    });
+}
+
 void AngleChart::updateBands() {
     const double t0 = m_timeAxis->min();
     const double t1 = m_timeAxis->max();
+    const bool tableOne = m_tableOneCheck->isChecked();
     for (Curve& curve : m_channels) {
-        const auto& info = motion::angleChannelInfo(curve.channel);
-        const double minDeg = motion::radToDeg(info.limitMinRad);
-        const double maxDeg = motion::radToDeg(info.limitMaxRad);
-        curve.bandLower->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});
-        curve.bandUpper->replace(QList<QPointF>{{t0, maxDeg}, {t1, maxDeg}});
+        const motion::AngleLimit range = m_targets.effective(curve.channel);
+        if (!std::isfinite(range.minRad) && !std::isfinite(range.maxRad)) {
+            // Nothing published in either direction (the plane of elevation): no band at all.
+            curve.bandLower->clear();
+            curve.bandUpper->clear();
+        } else {
+            // A direction without a published value is never flagged: unbounded to the edge.
+            const double minDeg =
+                std::isfinite(range.minRad) ? motion::radToDeg(range.minRad) : m_angleAxis->min();
+            const double maxDeg =
+                std::isfinite(range.maxRad) ? motion::radToDeg(range.maxRad) : m_angleAxis->max();
+            curve.bandLower->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});
+            curve.bandUpper->replace(QList<QPointF>{{t0, maxDeg}, {t1, maxDeg}});
+        }
+        if (tableOne) {
+            const auto& info = motion::angleChannelInfo(curve.channel);
+            const double minDeg = motion::radToDeg(info.limitMinRad);
+            const double maxDeg = motion::radToDeg(info.limitMaxRad);
+            curve.tableOneMin->replace(QList<QPointF>{{t0, minDeg}, {t1, minDeg}});
+            curve.tableOneMax->replace(QList<QPointF>{{t0, maxDeg}, {t1, maxDeg}});
+        } else {
+            curve.tableOneMin->clear();
+            curve.tableOneMax->clear();
+        }
     }
+    // One legend entry names the dashed lines while they are drawn.
+    for (std::size_t i = 0; i < m_channels.size(); ++i) {
+        for (QLegendMarker* marker : m_chart->legend()->markers(m_channels[i].tableOneMin)) {
+            marker->setVisible(tableOne && i == 0);
+        }
+    }
+    m_chart->legend()->setVisible(m_channels.size() > 1 || tableOne);
 }
 
 qsizetype AngleChart::pointCount() const {
-    return m_channels.empty() ? 0 : m_channels.front().points.size();
+    return m_channels.empty() ? 0 : points(m_channels.front().channel).size();
 }
 
 QList<QPointF> AngleChart::points(motion::AngleChannel channel) const {
+    QList<QPointF> out;
     for (const Curve& curve : m_channels) {
         if (curve.channel == channel) {
-            return curve.points;
+            std::copy_if(curve.points.begin(), curve.points.end(), std::back_inserter(out),
+                         [](const QPointF& p) { return std::isfinite(p.y()); });
         }
     }
-    return {};
+    return out;
 }
 
 double AngleChart::visibleFromS() const {

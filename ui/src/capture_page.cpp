@@ -7,6 +7,7 @@
 #include "rehab/ui/range_bars.h"
 #include "rehab/ui/session_details_dialog.h"
 #include "rehab/ui/skeleton_view.h"
+#include "rehab/ui/target_range_dialog.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -15,6 +16,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QToolButton>
@@ -190,6 +192,15 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     angleRow->addWidget(m_angleLabel);
     angleRow->addWidget(m_angleCombo, 1);
     angleRow->addWidget(m_angleValueLabel);
+    m_targetRangeButton = new QPushButton(this);
+    m_targetRangeButton->setObjectName(QStringLiteral("targetRangeButton"));
+    angleRow->addWidget(m_targetRangeButton);
+    connect(m_targetRangeButton, &QPushButton::clicked, this, [this] {
+        TargetRangeDialog dialog(
+            m_context, static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt()),
+            this);
+        dialog.exec();
+    });
 
     auto* rightPanel = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(rightPanel);
@@ -214,6 +225,10 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(splitter);
 
+    connect(&m_context, &WorkstationContext::targetRangesChanged, this, [this] {
+        m_angleChart->setTargetRanges(m_context.targetRanges());
+        m_rangeBars->setTargetRanges(m_context.targetRanges());
+    });
     connect(&m_context, &WorkstationContext::currentPatientChanged, this,
             &CapturePage::onPatientChanged);
     connect(&m_context.controller(), &session::SessionController::recordingChanged, this,
@@ -264,8 +279,12 @@ void CapturePage::retranslate() {
                                "comparison."));
     m_angleLabel->setText(tr("Joint angle:"));
     m_markersTitle->setText(tr("Markers of this recording:"));
-    m_rangeBars->setToolTip(tr("Each angle within its normal range (Table 1, green band); the "
-                               "bar turns orange outside it"));
+    m_targetRangeButton->setText(tr("Target ranges..."));
+    m_targetRangeButton->setToolTip(tr("Set this patient's own target range of an angle instead "
+                                       "of the normal range"));
+    m_rangeBars->setToolTip(tr("Each angle against its normal range, AAOS, both directions (green "
+                               "band; the patient's target range where one is set); the bar "
+                               "turns orange outside it"));
     updateRecordingLabel();
     refreshNodeStatus();
 }
@@ -453,7 +472,7 @@ void CapturePage::refreshDisplay() {
         const auto channel = static_cast<motion::AngleChannel>(m_angleCombo->currentData().toInt());
         const double valueRad = frame->anglesRad[motion::index(channel)];
         // The readout follows the unit chosen in the settings; curves, tables and reports stay
-        // in degrees, the clinical convention of Table 1.
+        // in degrees, the clinical convention.
         m_angleValueLabel->setText(
             !std::isfinite(valueRad) ? tr("not measured")
             : m_context.angleUnit() == session::AngleUnit::Radians

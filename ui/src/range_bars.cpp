@@ -28,9 +28,10 @@ const QColor kTrackColor(222, 226, 230);
 const QColor kNormalBandColor(190, 222, 196);
 const QColor kWarningRowColor(253, 231, 214);
 
-motion::AngleLimit limitOf(motion::AngleChannel channel) {
-    const auto& info = motion::angleChannelInfo(channel);
-    return {info.limitMinRad, info.limitMaxRad};
+/// The text of one bound, "–" where the direction has no published value.
+QString boundText(double deg) {
+    return std::isfinite(deg) ? RangeBars::tr("%1\u00b0").arg(deg, 0, 'f', 0)
+                              : QStringLiteral("\u2013");
 }
 
 } // namespace
@@ -74,8 +75,29 @@ double RangeBars::valueDeg(motion::AngleChannel channel) const {
 
 bool RangeBars::isOutOfRange(motion::AngleChannel channel) const {
     const double v = m_valuesRad[motion::index(channel)];
-    // Flagged against the published normal range (both directions), not Table 1's limits.
-    return std::isfinite(v) && motion::isOutOfRange(v, motion::normativeRange(channel).normal);
+    // Flagged against the published normal range (both directions) or the patient's target,
+    // never Table 1's activity limits.
+    return std::isfinite(v) && motion::isOutOfRange(v, m_targets.effective(channel));
+}
+
+void RangeBars::setTargetRanges(const TargetRanges& targets) {
+    m_targets = targets;
+    update();
+}
+
+std::pair<double, double> RangeBars::shownRangeDeg(motion::AngleChannel channel) const {
+    const motion::AngleLimit range = m_targets.effective(channel);
+    return {motion::radToDeg(range.minRad), motion::radToDeg(range.maxRad)};
+}
+
+QString RangeBars::toolTipText(motion::AngleChannel channel) const {
+    const auto [minDeg, maxDeg] = shownRangeDeg(channel);
+    if (!std::isfinite(minDeg) && !std::isfinite(maxDeg)) {
+        return tr("%1: no published normal range").arg(angleChannelLabel(channel));
+    }
+    return (m_targets.target(channel) ? tr("%1: patient's target range %2 to %3")
+                                      : tr("%1: normal range %2 to %3 (AAOS)"))
+        .arg(angleChannelLabel(channel), boundText(minDeg), boundText(maxDeg));
 }
 
 int RangeBars::rowHeight() const {
@@ -104,16 +126,21 @@ void RangeBars::paintEvent(QPaintEvent* /*event*/) {
     painter.setRenderHint(QPainter::Antialiasing);
     const QFontMetrics metrics = fontMetrics();
     const int labelWidth = std::min(width() / 2, 230);
-    const int valueWidth = metrics.horizontalAdvance(QStringLiteral("-000.0\u00b0")) + 8;
+    const int valueWidth = std::max(metrics.horizontalAdvance(QStringLiteral("-000.0\u00b0")),
+                                    metrics.horizontalAdvance(tr("not measured"))) +
+                           8;
     for (const motion::AngleChannel channel : m_channels) {
         const QRect row = rowRect(channel);
-        const auto limit = limitOf(channel);
-        const double minDeg = motion::radToDeg(limit.minRad);
-        const double maxDeg = motion::radToDeg(limit.maxRad);
+        // The scale spans the shown range, or the joint's possible range for an unbounded
+        // direction, with a margin so that values a little outside are placed truthfully.
+        const auto [minDeg, maxDeg] = shownRangeDeg(channel);
+        const motion::AngleLimit& possible = motion::normativeRange(channel).possible;
+        const double lowDeg = std::isfinite(minDeg) ? minDeg : motion::radToDeg(possible.minRad);
+        const double highDeg = std::isfinite(maxDeg) ? maxDeg : motion::radToDeg(possible.maxRad);
         const double marginDeg =
-            std::max(kMinScaleMarginDeg, kScaleMarginShare * (maxDeg - minDeg));
-        const double scaleMinDeg = minDeg - marginDeg;
-        const double scaleMaxDeg = maxDeg + marginDeg;
+            std::max(kMinScaleMarginDeg, kScaleMarginShare * (highDeg - lowDeg));
+        const double scaleMinDeg = std::isfinite(minDeg) ? minDeg - marginDeg : lowDeg;
+        const double scaleMaxDeg = std::isfinite(maxDeg) ? maxDeg + marginDeg : highDeg;
         const double valueRad = m_valuesRad[motion::index(channel)];
         const bool measured = std::isfinite(valueRad);
         const bool warning = isOutOfRange(channel);
@@ -136,14 +163,17 @@ void RangeBars::paintEvent(QPaintEvent* /*event*/) {
         painter.setPen(Qt::NoPen);
         painter.setBrush(kTrackColor);
         painter.drawRoundedRect(track, 3, 3);
-        painter.setBrush(kNormalBandColor);
-        painter.drawRect(
-            QRect(QPoint(xOf(minDeg), track.top()), QPoint(xOf(maxDeg), track.bottom())));
+        if (std::isfinite(minDeg) || std::isfinite(maxDeg)) {
+            painter.setBrush(kNormalBandColor);
+            painter.drawRect(
+                QRect(QPoint(xOf(std::isfinite(minDeg) ? minDeg : scaleMinDeg), track.top()),
+                      QPoint(xOf(std::isfinite(maxDeg) ? maxDeg : scaleMaxDeg), track.bottom())));
+        }
 
         const QRect valueBox(track.right() + 4, row.top(), valueWidth - 4, row.height());
         if (!measured) {
             painter.setPen(palette().color(QPalette::PlaceholderText));
-            painter.drawText(valueBox, Qt::AlignVCenter | Qt::AlignRight, tr("n/a"));
+            painter.drawText(valueBox, Qt::AlignVCenter | Qt::AlignRight, tr("not measured"));
             continue;
         }
         const double valueDegrees = motion::radToDeg(valueRad);
@@ -165,13 +195,7 @@ bool RangeBars::event(QEvent* event) {
             if (!rowRect(channel).contains(help->pos())) {
                 continue;
             }
-            const auto limit = limitOf(channel);
-            QToolTip::showText(help->globalPos(),
-                               tr("%1: normal range %2\u00b0 to %3\u00b0 (Table 1)")
-                                   .arg(angleChannelLabel(channel))
-                                   .arg(motion::radToDeg(limit.minRad), 0, 'f', 0)
-                                   .arg(motion::radToDeg(limit.maxRad), 0, 'f', 0),
-                               this);
+            QToolTip::showText(help->globalPos(), toolTipText(channel), this);
             return true;
         }
         QToolTip::hideText();

@@ -216,6 +216,9 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
         reloadSessionList();
     });
     connect(&m_context, &WorkstationContext::sessionsChanged, this, &ReplayPage::reloadSessionList);
+    // The replayed curves shade the patient's own targets as the live ones do.
+    connect(&m_context, &WorkstationContext::targetRangesChanged, this,
+            [this] { m_angleChart->setTargetRanges(m_context.targetRanges()); });
 
     retranslate();
     reloadSessionList();

@@ -48,8 +48,49 @@ void WorkstationContext::setCurrentPatient(std::optional<std::int64_t> patientId
     m_currentPatientId = patientId;
     // A session belongs to one patient: a new patient clears the selection.
     m_selectedSessionId.reset();
+    m_targetRanges = {};
+    if (m_settings != nullptr && patientId) {
+        QString problems;
+        m_targetRanges = TargetRanges::load(m_settings->filePath(), *patientId, &problems);
+        if (!problems.isEmpty()) {
+            showError(tr("Target ranges in the settings file that could not be used (the "
+                         "normal range applies): %1")
+                          .arg(problems));
+        }
+    }
     Q_EMIT currentPatientChanged();
     Q_EMIT selectedSessionChanged();
+    Q_EMIT targetRangesChanged();
+}
+
+Result<void> WorkstationContext::storeTargetRanges(const TargetRanges& targets) {
+    if (!m_currentPatientId) {
+        return fail(
+            tr("Choose a patient first: a target range belongs to a patient.").toStdString());
+    }
+    if (m_settings != nullptr) {
+        if (auto saved = targets.save(m_settings->filePath(), *m_currentPatientId); !saved) {
+            return saved;
+        }
+    }
+    m_targetRanges = targets;
+    Q_EMIT targetRangesChanged();
+    return {};
+}
+
+Result<void> WorkstationContext::setTargetRange(motion::AngleChannel channel, double minDeg,
+                                                double maxDeg) {
+    TargetRanges targets = m_targetRanges;
+    if (auto set = targets.set(channel, minDeg, maxDeg); !set) {
+        return set;
+    }
+    return storeTargetRanges(targets);
+}
+
+Result<void> WorkstationContext::clearTargetRange(motion::AngleChannel channel) {
+    TargetRanges targets = m_targetRanges;
+    targets.clear(channel);
+    return storeTargetRanges(targets);
 }
 
 void WorkstationContext::setSelectedSession(std::optional<std::int64_t> sessionId) {

@@ -1,12 +1,19 @@
 // Qt Charts curves of clinical joint angles, in degrees: one curve per chosen angle (several at
-// once), each with its normal range from the paper's Table 1 drawn as a shaded band of the curve's
-// colour. Live, the owner appends the pipeline's angle samples at display rate and the chart
-// scrolls a fixed time window; in replay, the owner hands it the samples around the playback
-// position and a cursor line marks the current time.
+// once), each with its normal range drawn as a shaded band of the curve's colour: the published
+// normal range of both directions (AAOS, normative_ranges.h), or the patient's own target range
+// when the clinician set one. A direction without a published value is not bounded: its band runs
+// to the edge of the chart. The paper's Table 1 activity limits can be drawn as dashed lines (off
+// by default); they are labelled as what they are, never as "normal". Where an angle has no value
+// (not measured, or a shoulder readout that is not defined in that arm position) the curve has a
+// gap, and an angle with no value in view is named "not measured". Live, the owner appends the
+// pipeline's angle samples at display rate and the chart scrolls a fixed time window; in replay,
+// the owner hands it the samples around the playback position and a cursor line marks the current
+// time.
 #pragma once
 
 #include "rehab/motion/joint_angles.h"
 #include "rehab/session/pipeline_output.h"
+#include "rehab/ui/target_ranges.h"
 
 #include <QList>
 #include <QListWidget>
@@ -17,6 +24,7 @@
 
 QT_BEGIN_NAMESPACE
 class QAreaSeries;
+class QCheckBox;
 class QChart;
 class QChartView;
 class QLineSeries;
@@ -92,26 +100,57 @@ public:
     /// The curve colour of the i-th channel shown (its band is a light tint of it).
     static QColor curveColor(std::size_t i);
 
+    /// The band drawn for a channel, degrees (lower, upper), as the chart draws it: the target
+    /// range if one is set, else the published normal range; a direction without a published
+    /// value reaches the edge of the angle axis. Nullopt for a channel not shown or with no
+    /// published value in either direction (no band).
+    std::optional<std::pair<double, double>> bandDeg(motion::AngleChannel channel) const;
+    /// Whether a channel's band is the patient's target range rather than the normal range.
+    bool bandIsTarget(motion::AngleChannel channel) const;
+    /// The Table 1 activity-limit lines drawn for a channel, degrees; nullopt while they are
+    /// hidden or the channel is not shown.
+    std::optional<std::pair<double, double>> tableOneLinesDeg(motion::AngleChannel channel) const;
+    /// Draws the paper's Table 1 activity limits as dashed lines (the check box under the chart).
+    void setTableOneShown(bool shown);
+    bool tableOneShown() const;
+    QCheckBox* tableOneCheck() const { return m_tableOneCheck; }
+    /// The patient's target ranges: their channels are shaded with the target, not the norm.
+    void setTargetRanges(const TargetRanges& targets);
+    /// Whether the channel had a value in the samples last shown (false: "not measured").
+    bool isMeasured(motion::AngleChannel channel) const;
+    /// The chart's title as shown (for tests).
+    QString title() const;
+
 protected:
     void changeEvent(QEvent* event) override;
 
 private:
     struct Curve {
-        motion::AngleChannel channel;
+        motion::AngleChannel channel = motion::AngleChannel::SpineFlexion;
+        /// The samples in view; a NaN y marks a gap (no value), never drawn.
         QList<QPointF> points;
-        QLineSeries* series = nullptr;
+        bool measured = false;
+        QLineSeries* series = nullptr; ///< the first stretch of values, named in the legend
+        /// Further stretches after gaps, same pen, not in the legend; kept for reuse.
+        std::vector<QLineSeries*> moreSeries;
         QLineSeries* bandLower = nullptr;
         QLineSeries* bandUpper = nullptr;
         QAreaSeries* band = nullptr;
+        QLineSeries* tableOneMin = nullptr;
+        QLineSeries* tableOneMax = nullptr;
     };
 
     void rebuildSeries();
+    void removeSeries();
+    void drawCurve(Curve& curve);
+    void updateMeasured();
     void updateBands();
     void updateCursor();
     void updateAngleRange();
     void retranslate();
 
     std::vector<Curve> m_channels;
+    TargetRanges m_targets;
     double m_windowS = 10.0;
     std::optional<double> m_cursorS;
     QChart* m_chart = nullptr;
@@ -119,6 +158,7 @@ private:
     QLineSeries* m_cursor = nullptr;
     QValueAxis* m_timeAxis = nullptr;
     QValueAxis* m_angleAxis = nullptr;
+    QCheckBox* m_tableOneCheck = nullptr;
 };
 
 } // namespace rehab::ui

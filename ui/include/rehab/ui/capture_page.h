@@ -1,6 +1,7 @@
 // The live capture page: the 3D skeleton (floor, grid, orbit and preset views), the curves of the
-// chosen joint angles with their Table 1 bands, live range bars per joint, the node status line,
-// and the recording of a session for the current patient with pause, markers and a session timer.
+// chosen joint angles with their normal-range (AAOS) bands, live range bars per joint, the node
+// status line, and the recording of a session for the current patient with pause, markers and a
+// session timer.
 //
 // The display is pull-based: a display-rate timer takes the pipeline's latest frame and the new
 // angle samples from its ring buffer (SessionController::output()), so drawing never blocks the
@@ -24,6 +25,7 @@ class QComboBox;
 class QSpinBox;
 class QLabel;
 class QListWidget;
+class QPushButton;
 class QToolButton;
 QT_END_NAMESPACE
 
@@ -47,6 +49,8 @@ public:
     /// Which angles the curves and range bars show (several at once).
     AngleChannelPicker* channelPicker() const { return m_channelPicker; }
     RangeBars* rangeBars() const { return m_rangeBars; }
+    /// Opens the patient's target ranges (TargetRangeDialog) for the headline angle.
+    QPushButton* targetRangeButton() const { return m_targetRangeButton; }
     QComboBox* kindCombo() const { return m_kindCombo; }
     /// The simulated patient's reach in percent; hidden unless the source is the simulated suit.
     QSpinBox* reachSpin() const { return m_reachSpin; }
@@ -119,6 +123,7 @@ private:
     QToolButton* m_pauseButton = nullptr;
     QToolButton* m_markerButton = nullptr;
     QToolButton* m_stopButton = nullptr;
+    QPushButton* m_targetRangeButton = nullptr;
     QAction* m_recordAction = nullptr;
     QAction* m_stopAction = nullptr;
     QAction* m_pauseAction = nullptr;

@@ -1,6 +1,6 @@
 // The Compare page: two sessions of the current patient side by side, as the physiotherapist shows
 // them to the patient and writes them in the report. A table of every angle measured in both (range
-// before and after, change in degrees and percent, the Table 1 normal range and the share of it
+// before and after, change in degrees and percent, the normal range (AAOS) and the share of it
 // reached), a grouped bar chart of before / after / normal, the curves of one angle of both
 // sessions overlaid, and the trend of one angle over all of the patient's sessions.
 #pragma once
@@ -42,7 +42,7 @@ public:
         AfterExtremesColumn,
         ChangeDegColumn,     ///< after - before, degrees (0.1), signed
         ChangePercentColumn, ///< relative to before, percent (0.1), signed
-        NormalRangeColumn,   ///< the Table 1 limits, degrees
+        NormalRangeColumn,   ///< the normal range (AAOS), degrees
         BeforeShareColumn,   ///< share of the normal range reached before, percent
         AfterShareColumn,
         ColumnCount

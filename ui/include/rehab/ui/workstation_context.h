@@ -7,6 +7,7 @@
 #include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
+#include "rehab/ui/target_ranges.h"
 
 #include <QObject>
 #include <QString>
@@ -45,6 +46,15 @@ public:
     std::optional<std::int64_t> currentPatientId() const { return m_currentPatientId; }
     void setCurrentPatient(std::optional<std::int64_t> patientId);
 
+    /// The current patient's own target ranges (empty without a patient). Kept in the settings
+    /// file per patient; without settings (a page's own tests) only while the patient is current.
+    const TargetRanges& targetRanges() const { return m_targetRanges; }
+    /// Sets one target of the current patient, degrees; refused with the core's message (and
+    /// nothing changed) when the joint cannot do it or no patient is chosen.
+    Result<void> setTargetRange(motion::AngleChannel channel, double minDeg, double maxDeg);
+    /// Goes back to the published normal range for this angle.
+    Result<void> clearTargetRange(motion::AngleChannel channel);
+
     /// The session chosen in the patient's list (reports and exports act on it).
     std::optional<std::int64_t> selectedSessionId() const { return m_selectedSessionId; }
     void setSelectedSession(std::optional<std::int64_t> sessionId);
@@ -73,6 +83,7 @@ Q_SIGNALS:
     void comparisonRequested(qint64 beforeSessionId, qint64 afterSessionId);
     void pageRequested(rehab::ui::WorkstationPage page);
     void settingsChanged();
+    void targetRangesChanged();
 
 private:
     session::SessionController& m_controller;
@@ -80,6 +91,9 @@ private:
     session::AppSettings* m_settings = nullptr;
     std::optional<std::int64_t> m_currentPatientId;
     std::optional<std::int64_t> m_selectedSessionId;
+    TargetRanges m_targetRanges;
+
+    Result<void> storeTargetRanges(const TargetRanges& targets);
 };
 
 } // namespace rehab::ui
