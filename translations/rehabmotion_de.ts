@@ -973,6 +973,74 @@
         <source>Right ankle inversion</source>
         <translation>Rechtes Sprunggelenk Inversion</translation>
     </message>
+    <message>
+        <source>Left and right (no affected side recorded)</source>
+        <translation>Links und rechts (keine betroffene Seite erfasst)</translation>
+    </message>
+    <message>
+        <source>Affected right side, unaffected left side as the reference</source>
+        <translation>Betroffene rechte Seite, nicht betroffene linke Seite als Referenz</translation>
+    </message>
+    <message>
+        <source>Affected left side, unaffected right side as the reference</source>
+        <translation>Betroffene linke Seite, nicht betroffene rechte Seite als Referenz</translation>
+    </message>
+    <message>
+        <source>%1, session after</source>
+        <translation>%1, Sitzung danach</translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation>Winkel (betroffene Seite)</translation>
+    </message>
+    <message>
+        <source>Affected min – max (°)</source>
+        <translation>Betroffen Min – Max (°)</translation>
+    </message>
+    <message>
+        <source>Left min – max (°)</source>
+        <translation>Links Min – Max (°)</translation>
+    </message>
+    <message>
+        <source>Affected range (°)</source>
+        <translation>Betroffen Bereich (°)</translation>
+    </message>
+    <message>
+        <source>Left range (°)</source>
+        <translation>Links Bereich (°)</translation>
+    </message>
+    <message>
+        <source>Reference min – max (°)</source>
+        <translation>Referenz Min – Max (°)</translation>
+    </message>
+    <message>
+        <source>Right min – max (°)</source>
+        <translation>Rechts Min – Max (°)</translation>
+    </message>
+    <message>
+        <source>Reference range (°)</source>
+        <translation>Referenz Bereich (°)</translation>
+    </message>
+    <message>
+        <source>Right range (°)</source>
+        <translation>Rechts Bereich (°)</translation>
+    </message>
+    <message>
+        <source>Difference (°)</source>
+        <translation>Differenz (°)</translation>
+    </message>
+    <message>
+        <source>Left − right (°)</source>
+        <translation>Links − rechts (°)</translation>
+    </message>
+    <message>
+        <source>Of the reference (%)</source>
+        <translation>Anteil der Referenz (%)</translation>
+    </message>
+    <message>
+        <source>Left of right (%)</source>
+        <translation>Links im Verhältnis zu rechts (%)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -2151,6 +2219,106 @@
     <message>
         <source>This movement was performed in one of the two sessions only: the sessions are not comparable for this angle.</source>
         <translation>Diese Bewegung wurde nur in einer der beiden Sitzungen ausgeführt: Für diesen Winkel sind die Sitzungen nicht vergleichbar.</translation>
+    </message>
+    <message>
+        <source>Left / right</source>
+        <translation>Links / rechts</translation>
+    </message>
+    <message>
+        <source>Affected side:</source>
+        <translation>Betroffene Seite:</translation>
+    </message>
+    <message>
+        <source>The side the treatment is for; the other side is the patient&apos;s own reference. Chosen here for this comparison only.</source>
+        <translation>Die Seite, die behandelt wird; die andere Seite ist die eigene Referenz des Patienten. Hier nur für diesen Vergleich gewählt.</translation>
+    </message>
+    <message>
+        <source>As in the patient record</source>
+        <translation>Wie in der Patientenakte</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <source>Neither (left and right side by side)</source>
+        <translation>Keine (links und rechts nebeneinander)</translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation>Winkel (betroffene Seite)</translation>
+    </message>
+    <message>
+        <source>Affected before (°)</source>
+        <translation>Betroffen vorher (°)</translation>
+    </message>
+    <message>
+        <source>Unaffected before (°)</source>
+        <translation>Nicht betroffen vorher (°)</translation>
+    </message>
+    <message>
+        <source>Affected after (°)</source>
+        <translation>Betroffen nachher (°)</translation>
+    </message>
+    <message>
+        <source>Unaffected after, reference (°)</source>
+        <translation>Nicht betroffen nachher, Referenz (°)</translation>
+    </message>
+    <message>
+        <source>Affected − unaffected after (°)</source>
+        <translation>Betroffen − nicht betroffen nachher (°)</translation>
+    </message>
+    <message>
+        <source>Affected of reference after (%)</source>
+        <translation>Betroffen im Verhältnis zur Referenz nachher (%)</translation>
+    </message>
+    <message>
+        <source>Left before (°)</source>
+        <translation>Links vorher (°)</translation>
+    </message>
+    <message>
+        <source>Right before (°)</source>
+        <translation>Rechts vorher (°)</translation>
+    </message>
+    <message>
+        <source>Left after (°)</source>
+        <translation>Links nachher (°)</translation>
+    </message>
+    <message>
+        <source>Right after (°)</source>
+        <translation>Rechts nachher (°)</translation>
+    </message>
+    <message>
+        <source>Left − right after (°)</source>
+        <translation>Links − rechts nachher (°)</translation>
+    </message>
+    <message>
+        <source>Left of right after (%)</source>
+        <translation>Links im Verhältnis zu rechts nachher (%)</translation>
+    </message>
+    <message>
+        <source>No affected side set: left and right side by side.</source>
+        <translation>Keine betroffene Seite festgelegt: links und rechts nebeneinander.</translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected right side.</source>
+        <translation>Referenz: die nicht betroffene rechte Seite.</translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected left side.</source>
+        <translation>Referenz: die nicht betroffene linke Seite.</translation>
+    </message>
+    <message>
+        <source>No motion was measured and moved on both sides.</source>
+        <translation>Keine auf beiden Seiten gemessene Bewegung wurde ausgeführt.</translation>
+    </message>
+    <message>
+        <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
+        <translation>Bewegungsausmaße; Bewegungen, die sich in beiden Sitzungen auf beiden Seiten um weniger als %1° bewegten, sind ausgelassen.</translation>
     </message>
 </context>
 <context>

@@ -973,6 +973,74 @@
         <source>Right ankle inversion</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Left and right (no affected side recorded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected right side, unaffected left side as the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected left side, unaffected right side as the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, session after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Difference (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left − right (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Of the reference (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left of right (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -2150,6 +2218,106 @@
     </message>
     <message>
         <source>This movement was performed in one of the two sessions only: the sessions are not comparable for this angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left / right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The side the treatment is for; the other side is the patient&apos;s own reference. Chosen here for this comparison only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>As in the patient record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neither (left and right side by side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unaffected before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unaffected after, reference (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected − unaffected after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected of reference after (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left − right after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left of right after (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No affected side set: left and right side by side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected right side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected left side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No motion was measured and moved on both sides.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -970,6 +970,74 @@
         <source>Right ankle inversion</source>
         <translation>右踝内翻</translation>
     </message>
+    <message>
+        <source>Left and right (no affected side recorded)</source>
+        <translation>左侧与右侧（未记录患侧）</translation>
+    </message>
+    <message>
+        <source>Affected right side, unaffected left side as the reference</source>
+        <translation>患侧为右侧，以未受累的左侧为参照</translation>
+    </message>
+    <message>
+        <source>Affected left side, unaffected right side as the reference</source>
+        <translation>患侧为左侧，以未受累的右侧为参照</translation>
+    </message>
+    <message>
+        <source>%1, session after</source>
+        <translation>%1，后一次会话</translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation>角度（患侧）</translation>
+    </message>
+    <message>
+        <source>Affected min – max (°)</source>
+        <translation>患侧 最小–最大 (°)</translation>
+    </message>
+    <message>
+        <source>Left min – max (°)</source>
+        <translation>左侧 最小–最大 (°)</translation>
+    </message>
+    <message>
+        <source>Affected range (°)</source>
+        <translation>患侧范围 (°)</translation>
+    </message>
+    <message>
+        <source>Left range (°)</source>
+        <translation>左侧范围 (°)</translation>
+    </message>
+    <message>
+        <source>Reference min – max (°)</source>
+        <translation>参照 最小–最大 (°)</translation>
+    </message>
+    <message>
+        <source>Right min – max (°)</source>
+        <translation>右侧 最小–最大 (°)</translation>
+    </message>
+    <message>
+        <source>Reference range (°)</source>
+        <translation>参照范围 (°)</translation>
+    </message>
+    <message>
+        <source>Right range (°)</source>
+        <translation>右侧范围 (°)</translation>
+    </message>
+    <message>
+        <source>Difference (°)</source>
+        <translation>差值 (°)</translation>
+    </message>
+    <message>
+        <source>Left − right (°)</source>
+        <translation>左 − 右 (°)</translation>
+    </message>
+    <message>
+        <source>Of the reference (%)</source>
+        <translation>占参照比例 (%)</translation>
+    </message>
+    <message>
+        <source>Left of right (%)</source>
+        <translation>左侧占右侧 (%)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -2144,6 +2212,106 @@
     <message>
         <source>This movement was performed in one of the two sessions only: the sessions are not comparable for this angle.</source>
         <translation>此动作只在两次会话中的一次中执行：该角度的两次会话无法比较。</translation>
+    </message>
+    <message>
+        <source>Left / right</source>
+        <translation>左 / 右</translation>
+    </message>
+    <message>
+        <source>Affected side:</source>
+        <translation>患侧：</translation>
+    </message>
+    <message>
+        <source>The side the treatment is for; the other side is the patient&apos;s own reference. Chosen here for this comparison only.</source>
+        <translation>接受治疗的一侧；另一侧为患者自身的参照。此处的选择仅用于本次比较。</translation>
+    </message>
+    <message>
+        <source>As in the patient record</source>
+        <translation>按患者档案</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左侧</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右侧</translation>
+    </message>
+    <message>
+        <source>Neither (left and right side by side)</source>
+        <translation>无（左右并列）</translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation>角度（患侧）</translation>
+    </message>
+    <message>
+        <source>Affected before (°)</source>
+        <translation>患侧 之前 (°)</translation>
+    </message>
+    <message>
+        <source>Unaffected before (°)</source>
+        <translation>健侧 之前 (°)</translation>
+    </message>
+    <message>
+        <source>Affected after (°)</source>
+        <translation>患侧 之后 (°)</translation>
+    </message>
+    <message>
+        <source>Unaffected after, reference (°)</source>
+        <translation>健侧 之后，参照 (°)</translation>
+    </message>
+    <message>
+        <source>Affected − unaffected after (°)</source>
+        <translation>患侧 − 健侧 之后 (°)</translation>
+    </message>
+    <message>
+        <source>Affected of reference after (%)</source>
+        <translation>之后患侧占参照 (%)</translation>
+    </message>
+    <message>
+        <source>Left before (°)</source>
+        <translation>左侧 之前 (°)</translation>
+    </message>
+    <message>
+        <source>Right before (°)</source>
+        <translation>右侧 之前 (°)</translation>
+    </message>
+    <message>
+        <source>Left after (°)</source>
+        <translation>左侧 之后 (°)</translation>
+    </message>
+    <message>
+        <source>Right after (°)</source>
+        <translation>右侧 之后 (°)</translation>
+    </message>
+    <message>
+        <source>Left − right after (°)</source>
+        <translation>之后 左 − 右 (°)</translation>
+    </message>
+    <message>
+        <source>Left of right after (%)</source>
+        <translation>之后左侧占右侧 (%)</translation>
+    </message>
+    <message>
+        <source>No affected side set: left and right side by side.</source>
+        <translation>未设定患侧：左右并列显示。</translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected right side.</source>
+        <translation>参照：未受累的右侧。</translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected left side.</source>
+        <translation>参照：未受累的左侧。</translation>
+    </message>
+    <message>
+        <source>No motion was measured and moved on both sides.</source>
+        <translation>没有在两侧都测量到且有活动的动作。</translation>
+    </message>
+    <message>
+        <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
+        <translation>活动范围；两次会话中两侧活动均小于 %1° 的动作未列出。</translation>
     </message>
 </context>
 <context>

@@ -22,6 +22,8 @@ target_sources(rehab_reporting PRIVATE
     include/rehab/reporting/report_content.h
     include/rehab/reporting/report_document.h
     include/rehab/reporting/report_text.h
+    include/rehab/reporting/body_sides.h
+    src/body_sides.cpp
     src/report_document.cpp
     src/report_text.cpp
 )

@@ -1,7 +1,8 @@
 // The PDF report's renderer on content built in the test: the text poppler extracts (patient id,
 // every angle name, the table's numbers), pages pdftoppm renders, pseudonymisation (also in the
 // PDF metadata), Chinese text with an embedded CJK font, A4 and Letter, pagination with repeated
-// table headers and the SIMULATED label on every page, and a write failure that keeps the old file.
+// table headers and the SIMULATED label on every page, a write failure that keeps the old file, and
+// the left/right table with the unaffected side as the reference.
 #include "rehab/reporting/report_document.h"
 #include "rehab/reporting/report_text.h"
 #include "report_pdf_support.h"
@@ -379,6 +380,71 @@ TEST_F(ReportDocumentTest, AFailedWriteKeepsTheEarlierFileAndSaysWhy) {
     EXPECT_NE(missing.error().message.find("Could not write"), std::string::npos);
     ASSERT_TRUE(file.open(QIODevice::ReadOnly));
     EXPECT_EQ(file.readAll(), before);
+}
+
+} // namespace
+} // namespace rehab::reporting
+
+namespace rehab::reporting {
+namespace {
+
+/// The text of the left/right section, lines joined: from its title to the next section's (the
+/// range chart's, "Range reached ...").
+QString sectionOf(const QString& text, const QString& title) {
+    const qsizetype at = text.indexOf(title);
+    if (at < 0)
+        return {};
+    const qsizetype end = text.indexOf(QStringLiteral("Range reached"), at);
+    return text.mid(at, end < 0 ? -1 : end - at).simplified();
+}
+
+TEST_F(ReportDocumentTest, LeftRightTableHasTheUnaffectedSideAsTheReference) {
+    // The right elbow (affected) reaches 3.2-103.2 deg (range 100.0), the left one 0.0-140.0
+    // (140.0): 40.0 deg less, 71 % of the reference. The shoulder and knee have no left side.
+    ReportContent c = singleContent();
+    ASSERT_EQ(c.patient.affectedSideKey, QStringLiteral("right"));
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    const QString text = pdfText(write(c, options(), QStringLiteral("sides.pdf")));
+    const QString title =
+        QStringLiteral("Affected right side, unaffected left side as the reference");
+    const QString section = sectionOf(text, title);
+    ASSERT_FALSE(section.isEmpty()) << text.toStdString();
+    EXPECT_TRUE(section.contains(QStringLiteral("Reference range"))) << section.toStdString();
+    for (const char* cell :
+         {"Right elbow flexion", "3.2 – 103.2", "100.0", "0.0 – 140.0", "140.0", "-40.0", "71"})
+        EXPECT_TRUE(section.contains(QString::fromUtf8(cell)))
+            << cell << ": " << section.toStdString();
+    // One row only: the motions measured on one side have none.
+    EXPECT_FALSE(section.contains(ReportText::angleName(QStringLiteral("knee_r_flexion"))))
+        << section.toStdString();
+
+    // No affected side recorded: left and right side by side, the left first, no reference.
+    c.patient.affectedSideKey = QStringLiteral("unknown");
+    const QString plain = pdfText(write(c, options(), QStringLiteral("sides-none.pdf")));
+    const QString none =
+        sectionOf(plain, QStringLiteral("Left and right (no affected side recorded)"));
+    ASSERT_FALSE(none.isEmpty()) << plain.toStdString();
+    EXPECT_FALSE(none.contains(QStringLiteral("Reference")));
+    for (const char* cell : {"Left elbow flexion", "+40.0", "140"})
+        EXPECT_TRUE(none.contains(QString::fromUtf8(cell))) << cell << ": " << none.toStdString();
+
+    // A session measuring one side only: no left/right section at all.
+    const QString one = pdfText(write(singleContent(), options(), QStringLiteral("one.pdf")));
+    EXPECT_FALSE(one.contains(title));
+}
+
+TEST_F(ReportDocumentTest, ComparisonReportsLeftRightOfTheSessionAfter) {
+    ReportContent c = comparisonContent();
+    // After: right elbow 3.2-123.2 (120.0), left 0.0-150.0 (150.0): -30.0, 80 %.
+    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 150.0, 150.0));
+    const QString text = pdfText(write(c, options(), QStringLiteral("sides-after.pdf")));
+    const QString section = sectionOf(
+        text, QStringLiteral(
+                  "Affected right side, unaffected left side as the reference, session after"));
+    ASSERT_FALSE(section.isEmpty()) << text.toStdString();
+    for (const char* cell : {"3.2 – 123.2", "120.0", "150.0", "-30.0", "80"})
+        EXPECT_TRUE(section.contains(QString::fromUtf8(cell)))
+            << cell << ": " << section.toStdString();
 }
 
 } // namespace

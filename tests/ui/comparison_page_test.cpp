@@ -1,9 +1,9 @@
 // The Compare page on sessions with known ranges, stored through the recording writer in a
 // temporary SQLite database: the numbers read from the table are the known ranges, changes and
-// published normal ranges (AAOS); the bar chart has before / after / normal for every angle that moved; the curves
-// are the stored series; the trend has one point per session; the latest pre/post pair is found
-// (and its absence said); simulated data is labelled; a comparison requested through the context is
-// shown.
+// published normal ranges (AAOS); the bar chart has before / after / normal for every angle that
+// moved; the curves are the stored series; the trend has one point per session; the latest pre/post
+// pair is found (and its absence said); simulated data is labelled; a comparison requested through
+// the context is shown.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/normative_ranges.h"
@@ -216,8 +216,7 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
                 kTableToleranceDeg);
 
     // The published normal range of the angle (AAOS: elbow 0-150 deg), and the share of it reached.
-    const motion::AngleLimit& normal =
-        motion::normativeRange(AngleChannel::ElbowRFlexion).normal;
+    const motion::AngleLimit& normal = motion::normativeRange(AngleChannel::ElbowRFlexion).normal;
     const double normalMinDeg = motion::radToDeg(normal.minRad);
     const double normalMaxDeg = motion::radToDeg(normal.maxRad);
     EXPECT_EQ(table->item(elbow, ui::ComparisonPage::NormalRangeColumn)->text(),
@@ -467,4 +466,85 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
     }
     labels.removeDuplicates();
     EXPECT_EQ(labels.size(), dates->tickCount()) << labels.join(u" | ").toStdString();
+}
+
+TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheReference) {
+    auto patient = m_database->patient(m_patientId);
+    ASSERT_TRUE(patient.has_value());
+    patient->affectedSide = storage::AffectedSide::Right;
+    ASSERT_TRUE(m_database->updatePatient(*patient).has_value());
+    // The right (affected) elbow reaches 60 then 85 deg, the left one 140 then 141; the right
+    // shoulder 100 then 105, the left one 160 then 170. The left knee has no right partner; both
+    // hips barely move (under kMinRangeForRelativeChangeDeg): neither is a row.
+    const QDateTime day(QDate(2026, 6, 2), QTime(9, 0), Qt::UTC);
+    const std::int64_t pre =
+        storeRanges(*m_database, m_patientId, storage::SessionKind::PreTreatment, day,
+                    {{AngleChannel::ElbowRFlexion, 10.0, 70.0},
+                     {AngleChannel::ElbowLFlexion, 0.0, 140.0},
+                     {AngleChannel::ShoulderRFlexion, 0.0, 100.0},
+                     {AngleChannel::ShoulderLFlexion, -10.0, 150.0},
+                     {AngleChannel::KneeLFlexion, 0.0, 30.0},
+                     {AngleChannel::HipRFlexion, 1.0, 2.0},
+                     {AngleChannel::HipLFlexion, 1.0, 2.5}});
+    const std::int64_t post =
+        storeRanges(*m_database, m_patientId, storage::SessionKind::PostTreatment, day.addDays(7),
+                    {{AngleChannel::ElbowRFlexion, 5.0, 90.0},
+                     {AngleChannel::ElbowLFlexion, 0.0, 141.0},
+                     {AngleChannel::ShoulderRFlexion, 0.0, 105.0},
+                     {AngleChannel::ShoulderLFlexion, -10.0, 160.0},
+                     {AngleChannel::KneeLFlexion, 0.0, 90.0},
+                     {AngleChannel::HipRFlexion, 1.0, 2.0},
+                     {AngleChannel::HipLFlexion, 1.0, 2.5}});
+    m_context->setCurrentPatient(m_patientId);
+    openPage();
+    ASSERT_TRUE(m_page->compare(pre, post)) << m_page->statusLabel()->text().toStdString();
+
+    using P = ui::ComparisonPage;
+    QTableWidget* sides = m_page->sidesTable();
+    const auto header = [&](int column) {
+        return sides->horizontalHeaderItem(column)->text();
+    };
+    EXPECT_TRUE(header(P::SecondAfterColumn).contains(QStringLiteral("reference")));
+    EXPECT_TRUE(header(P::FirstAfterColumn).startsWith(QStringLiteral("Affected")));
+    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("unaffected left")))
+        << m_page->sidesLabel()->text().toStdString();
+    // Largest difference after first: the shoulder (105 vs 170: -65) before the elbow (85 vs
+    // 141: -56).
+    ASSERT_EQ(sides->rowCount(), 2);
+    struct Row {
+        const char* channel;
+        double beforeFirst, beforeSecond, afterFirst, afterSecond;
+    };
+    const auto check = [&](int row, const Row& e) {
+        SCOPED_TRACE(e.channel);
+        EXPECT_EQ(sides->item(row, P::SideAngleColumn)->data(Qt::UserRole).toString(),
+                  QString::fromLatin1(e.channel));
+        EXPECT_NEAR(readNumber(sides->item(row, P::FirstBeforeColumn)), e.beforeFirst,
+                    kTableToleranceDeg);
+        EXPECT_NEAR(readNumber(sides->item(row, P::SecondBeforeColumn)), e.beforeSecond,
+                    kTableToleranceDeg);
+        EXPECT_NEAR(readNumber(sides->item(row, P::FirstAfterColumn)), e.afterFirst,
+                    kTableToleranceDeg);
+        EXPECT_NEAR(readNumber(sides->item(row, P::SecondAfterColumn)), e.afterSecond,
+                    kTableToleranceDeg);
+        EXPECT_NEAR(readNumber(sides->item(row, P::SideDifferenceColumn)),
+                    e.afterFirst - e.afterSecond, kTableToleranceDeg);
+        // Whole percent: within half a percent.
+        EXPECT_NEAR(readNumber(sides->item(row, P::SidePercentColumn)),
+                    100.0 * e.afterFirst / e.afterSecond, 0.5 + 1e-9);
+    };
+    check(0, {"shoulder_r_flexion", 100.0, 160.0, 105.0, 170.0});
+    check(1, {"elbow_r_flexion", 60.0, 140.0, 85.0, 141.0});
+
+    // Chosen for this comparison: the left side as the affected one swaps the columns.
+    QComboBox* choice = m_page->affectedSideCombo();
+    choice->setCurrentIndex(choice->findData(static_cast<int>(P::SideLeft)));
+    ASSERT_EQ(sides->rowCount(), 2);
+    check(0, {"shoulder_l_flexion", 160.0, 100.0, 170.0, 105.0});
+    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("unaffected right")));
+    // Neither side affected: left and right, no reference.
+    choice->setCurrentIndex(choice->findData(static_cast<int>(P::SideNeither)));
+    EXPECT_TRUE(header(P::FirstAfterColumn).startsWith(QStringLiteral("Left")));
+    EXPECT_FALSE(header(P::SecondAfterColumn).contains(QStringLiteral("reference")));
+    check(1, {"elbow_l_flexion", 140.0, 60.0, 141.0, 85.0});
 }

@@ -4,6 +4,7 @@
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
+#include "rehab/reporting/body_sides.h"
 #include "rehab/reporting/report_text.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
@@ -261,11 +262,43 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     trendLayout->addLayout(trendRow);
     trendLayout->addWidget(m_trendView, 1);
 
+    // Left vs right: the unaffected side as the patient's own reference.
+    m_sideChoiceLabel = new QLabel(this);
+    m_sideChoice = new QComboBox(this);
+    m_sideChoice->setObjectName(QStringLiteral("affectedSideChoice"));
+    for (const int choice : {SideFromRecord, SideLeft, SideRight, SideNeither}) {
+        m_sideChoice->addItem(QString(), choice);
+    }
+    m_sidesLabel = new QLabel(this);
+    m_sidesLabel->setObjectName(QStringLiteral("sidesLabel"));
+    m_sidesLabel->setWordWrap(true);
+    m_sidesTable = new QTableWidget(0, SideColumnCount, this);
+    m_sidesTable->setObjectName(QStringLiteral("sidesTable"));
+    m_sidesTable->verticalHeader()->hide();
+    m_sidesTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_sidesTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_sidesTable->horizontalHeader()->setStretchLastSection(true);
+    auto* sidesPage = new QWidget(this);
+    auto* sidesLayout = new QVBoxLayout(sidesPage);
+    auto* sidesRow = new QHBoxLayout;
+    sidesRow->addWidget(m_sideChoiceLabel);
+    sidesRow->addWidget(m_sideChoice);
+    sidesRow->addStretch(1);
+    sidesLayout->addLayout(sidesRow);
+    sidesLayout->addWidget(m_sidesLabel);
+    sidesLayout->addWidget(m_sidesTable, 1);
+    connect(m_sideChoice, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            refresh();
+        }
+    });
+
     m_tabs = new QTabWidget(this);
     m_tabs->setObjectName(QStringLiteral("comparisonCharts"));
     m_tabs->addTab(m_barView, QString());
     m_tabs->addTab(curvePage, QString());
     m_tabs->addTab(trendPage, QString());
+    m_tabs->addTab(sidesPage, QString());
 
     auto* choosers = new QHBoxLayout;
     choosers->addWidget(m_beforeLabel);
@@ -359,7 +392,28 @@ void ComparisonPage::retranslate() {
     m_tabs->setTabText(0, tr("Before / after / normal"));
     m_tabs->setTabText(1, tr("Curves"));
     m_tabs->setTabText(2, tr("Trend"));
-    fillBarChart(); // its title and legend
+    m_tabs->setTabText(3, tr("Left / right"));
+    m_sideChoiceLabel->setText(tr("Affected side:"));
+    m_sideChoice->setToolTip(tr("The side the treatment is for; the other side is the patient's "
+                                "own reference. Chosen here for this comparison only."));
+    for (int i = 0; i < m_sideChoice->count(); ++i) {
+        switch (m_sideChoice->itemData(i).toInt()) {
+        case SideFromRecord:
+            m_sideChoice->setItemText(i, tr("As in the patient record"));
+            break;
+        case SideLeft:
+            m_sideChoice->setItemText(i, tr("Left"));
+            break;
+        case SideRight:
+            m_sideChoice->setItemText(i, tr("Right"));
+            break;
+        default:
+            m_sideChoice->setItemText(i, tr("Neither (left and right side by side)"));
+            break;
+        }
+    }
+    fillSidesTable(); // its headers
+    fillBarChart();   // its title and legend
     m_curveLabel->setText(tr("Angle:"));
     m_trendLabel->setText(tr("Angle:"));
     m_beforeCurve->setName(tr("Before"));
@@ -546,6 +600,8 @@ void ComparisonPage::clearResults(const QString& why) {
     removeAxes(m_barChart);
     m_beforeCurve->clear();
     m_afterCurve->clear();
+    m_sidesTable->setRowCount(0);
+    m_sidesLabel->clear();
     m_simulated->hide();
     m_status->setText(why);
     {
@@ -614,6 +670,7 @@ void ComparisonPage::refresh() {
     fillHeadline();
     fillTable();
     fillBarChart();
+    fillSidesTable();
     fillChannelCombos();
     updateCurves();
     updateTrend();
@@ -621,28 +678,14 @@ void ComparisonPage::refresh() {
 
 namespace {
 
-/// The side of a channel from its name's side part ("elbow_r_flexion": right), the body model's
-/// naming rule; nullopt for an angle of the trunk or neck.
+/// The side of a channel as the patient record names it; nullopt for the trunk and neck.
 std::optional<storage::AffectedSide> sideOf(const QString& channel) {
-    if (channel.contains(QStringLiteral("_r_")) || channel.endsWith(QStringLiteral("_r"))) {
-        return storage::AffectedSide::Right;
+    const auto side = reporting::sideOfChannel(channel);
+    if (!side) {
+        return std::nullopt;
     }
-    if (channel.contains(QStringLiteral("_l_")) || channel.endsWith(QStringLiteral("_l"))) {
-        return storage::AffectedSide::Left;
-    }
-    return std::nullopt;
-}
-
-/// The same angle of the other side ("elbow_r_flexion" -> "elbow_l_flexion"); empty if none.
-QString mirrored(const QString& channel) {
-    QString other = channel;
-    if (channel.contains(QStringLiteral("_r_"))) {
-        return other.replace(QStringLiteral("_r_"), QStringLiteral("_l_"));
-    }
-    if (channel.contains(QStringLiteral("_l_"))) {
-        return other.replace(QStringLiteral("_l_"), QStringLiteral("_r_"));
-    }
-    return {};
+    return *side == reporting::BodySide::Left ? storage::AffectedSide::Left
+                                              : storage::AffectedSide::Right;
 }
 
 bool moved(const storage::AngleComparison& angle) {
@@ -660,6 +703,16 @@ bool performedOnce(const storage::AngleComparison& angle) {
 } // namespace
 
 std::optional<storage::AffectedSide> ComparisonPage::affectedSide() const {
+    switch (m_sideChoice->currentData().toInt()) {
+    case SideLeft:
+        return storage::AffectedSide::Left;
+    case SideRight:
+        return storage::AffectedSide::Right;
+    case SideNeither:
+        return std::nullopt;
+    default:
+        break;
+    }
     const auto patient = m_context.currentPatientId();
     if (!patient) {
         return std::nullopt;
@@ -712,7 +765,7 @@ void ComparisonPage::fillHeadline() {
         if (const auto limits = normalLimitsDeg(angle.channel)) {
             line += tr(", normal %1°").arg(number(limits->second - limits->first, 0));
         }
-        const QString other = mirrored(angle.channel);
+        const QString other = reporting::otherSideChannel(angle.channel);
         const auto otherSide = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
                                             [&](const auto& a) { return a.channel == other; });
         if (!other.isEmpty() && otherSide != m_comparison.angles.end() && moved(*otherSide)) {
@@ -861,6 +914,85 @@ void ComparisonPage::fillTable() {
     m_table->resizeColumnsToContents();
     m_table->horizontalHeader()->setStretchLastSection(true);
     applyFolding();
+}
+
+void ComparisonPage::fillSidesTable() {
+    const auto side = affectedSide();
+    const bool left = side == storage::AffectedSide::Left;
+    if (side) {
+        m_sidesTable->setHorizontalHeaderLabels(
+            {tr("Angle (affected side)"), tr("Affected before (°)"), tr("Unaffected before (°)"),
+             tr("Affected after (°)"), tr("Unaffected after, reference (°)"),
+             tr("Affected − unaffected after (°)"), tr("Affected of reference after (%)")});
+    } else {
+        m_sidesTable->setHorizontalHeaderLabels(
+            {tr("Angle"), tr("Left before (°)"), tr("Right before (°)"), tr("Left after (°)"),
+             tr("Right after (°)"), tr("Left − right after (°)"), tr("Left of right after (%)")});
+    }
+    std::vector<QString> channels;
+    for (const storage::AngleComparison& angle : m_comparison.angles) {
+        channels.push_back(angle.channel);
+    }
+    const auto find = [this](const QString& channel) {
+        return &*std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
+                              [&](const auto& a) { return a.channel == channel; });
+    };
+    // Only the motions that moved on either side in either session: the rest compares noise.
+    std::vector<std::pair<const storage::AngleComparison*, const storage::AngleComparison*>> rows;
+    const auto pairs =
+        reporting::sidePairs(channels, side ? std::optional(left ? reporting::BodySide::Left
+                                                                 : reporting::BodySide::Right)
+                                            : std::nullopt);
+    for (const reporting::SidePair& pair : pairs) {
+        const storage::AngleComparison* first = find(pair.first);
+        const storage::AngleComparison* second = find(pair.second);
+        if (moved(*first) || moved(*second)) {
+            rows.emplace_back(first, second);
+        }
+    }
+    // Largest difference after first: where the affected side lags its reference most.
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+        return std::abs(x.first->after.rangeDeg() - x.second->after.rangeDeg()) >
+               std::abs(y.first->after.rangeDeg() - y.second->after.rangeDeg());
+    });
+    m_sidesTable->setRowCount(static_cast<int>(rows.size()));
+    const auto rangeCell = [](const storage::AngleSummary& summary) {
+        QTableWidgetItem* item = cell(number(summary.rangeDeg()));
+        item->setToolTip(extremes(summary));
+        return item;
+    };
+    for (int row = 0; row < static_cast<int>(rows.size()); ++row) {
+        const auto& [first, second] = rows[static_cast<std::size_t>(row)];
+        auto* name = cell(channelLabel(first->channel), Qt::AlignLeft);
+        name->setData(Qt::UserRole, first->channel);
+        m_sidesTable->setItem(row, SideAngleColumn, name);
+        m_sidesTable->setItem(row, FirstBeforeColumn, rangeCell(first->before));
+        m_sidesTable->setItem(row, SecondBeforeColumn, rangeCell(second->before));
+        m_sidesTable->setItem(row, FirstAfterColumn, rangeCell(first->after));
+        m_sidesTable->setItem(row, SecondAfterColumn, rangeCell(second->after));
+        m_sidesTable->setItem(
+            row, SideDifferenceColumn,
+            cell(signedNumber(first->after.rangeDeg() - second->after.rangeDeg())));
+        const auto percent =
+            reporting::percentOfReference(first->after.rangeDeg(), second->after.rangeDeg());
+        m_sidesTable->setItem(row, SidePercentColumn,
+                              cell(percent ? number(*percent, 0) : QStringLiteral("–")));
+    }
+    m_sidesTable->resizeColumnsToContents();
+    m_sidesTable->horizontalHeader()->setStretchLastSection(true);
+    if (m_comparison.angles.empty()) {
+        m_sidesLabel->clear();
+        return;
+    }
+    QString text = !side  ? tr("No affected side set: left and right side by side.")
+                   : left ? tr("Reference: the unaffected right side.")
+                          : tr("Reference: the unaffected left side.");
+    text += u' ';
+    text += rows.empty() ? tr("No motion was measured and moved on both sides.")
+                         : tr("Ranges of motion; motions that moved less than %1° on both sides "
+                              "in both sessions are left out.")
+                               .arg(number(motion::kMinRangeForRelativeChangeDeg, 0));
+    m_sidesLabel->setText(text);
 }
 
 void ComparisonPage::fillBarChart() {

@@ -6,6 +6,7 @@
 #include "rehab/reporting/report_document.h"
 
 #include "rehab/motion/clinical_angles.h"
+#include "rehab/reporting/body_sides.h"
 #include "rehab/reporting/export_privacy.h"
 #include "rehab/reporting/report_text.h"
 
@@ -696,6 +697,59 @@ struct ReportDocument::Impl {
         layouter.addSpace(8.0);
     }
 
+    /// Left vs right of every motion measured on both sides: the affected side next to the
+    /// unaffected one, the patient's own reference (the session after, in a comparison).
+    void addSideTable(Layouter& layouter) const {
+        const ReportSession& s = content.after ? *content.after : content.session;
+        const auto affected = bodySideFromKey(content.patient.affectedSideKey);
+        std::vector<QString> channels;
+        for (const ReportAngle& a : s.angles)
+            channels.push_back(a.channel);
+        const std::vector<SidePair> pairs = sidePairs(channels, affected);
+        if (pairs.empty())
+            return; // nothing measured on both sides: no section
+        std::vector<QStringList> rows;
+        for (const SidePair& pair : pairs) {
+            const ReportAngle* first = findAngle(s, pair.first);
+            const ReportAngle* second = findAngle(s, pair.second);
+            const double diff = first->rangeDeg() - second->rangeDeg();
+            const auto share = percentOfReference(first->rangeDeg(), second->rangeDeg());
+            rows.push_back(
+                {ReportText::angleName(pair.first),
+                 deg(first->minDeg) + QStringLiteral(" – ") + deg(first->maxDeg),
+                 deg(first->rangeDeg()),
+                 deg(second->minDeg) + QStringLiteral(" – ") + deg(second->maxDeg),
+                 deg(second->rangeDeg()),
+                 (diff > 0.0 ? QStringLiteral("+") : QString()) + twoDigits(diff, locale, 1),
+                 share ? locale.toString(*share, 'f', 0) : QStringLiteral("–")});
+        }
+        const QString title =
+            !affected ? ReportText::tr("Left and right (no affected side recorded)")
+            : *affected == BodySide::Right
+                ? ReportText::tr("Affected right side, unaffected left side as the reference")
+                : ReportText::tr("Affected left side, unaffected right side as the reference");
+        const bool ref = affected.has_value();
+        addTable(
+            layouter, content.after ? ReportText::tr("%1, session after").arg(title) : title,
+            {{ref ? ReportText::tr("Angle (affected side)") : ReportText::tr("Angle"), 0.24,
+              Qt::AlignLeft},
+             {ref ? ReportText::tr("Affected min – max (°)") : ReportText::tr("Left min – max (°)"),
+              0.14, Qt::AlignRight},
+             {ref ? ReportText::tr("Affected range (°)") : ReportText::tr("Left range (°)"), 0.1,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Reference min – max (°)")
+                  : ReportText::tr("Right min – max (°)"),
+              0.14, Qt::AlignRight},
+             {ref ? ReportText::tr("Reference range (°)") : ReportText::tr("Right range (°)"), 0.12,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Difference (°)") : ReportText::tr("Left − right (°)"), 0.12,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Of the reference (%)") : ReportText::tr("Left of right (%)"),
+              0.14, Qt::AlignRight}},
+            rows, QString());
+        layouter.addSpace(8.0);
+    }
+
     // Charts -------------------------------------------------------------------------------
     static void drawLegend(QPainter& p, QPointF at, const QFont& f,
                            const std::vector<std::pair<QColor, QString>>& entries) {
@@ -1072,10 +1126,10 @@ struct ReportDocument::Impl {
                 for (const ReportTrendPoint& point : points) {
                     const double x = px(point.startedAtUtc);
                     const QDateTime local = point.startedAtUtc.toLocalTime();
-                    const QString text =
-                        yearOnly  ? QString::number(local.date().year())
-                        : sameDay ? local.toString(QStringLiteral("yyyy-MM-dd HH:mm"))
-                                  : local.date().toString(Qt::ISODate);
+                    const QString text = yearOnly ? QString::number(local.date().year())
+                                         : sameDay
+                                             ? local.toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+                                             : local.date().toString(Qt::ISODate);
                     const double w = QFontMetricsF(small, p.device()).horizontalAdvance(text);
                     if (x - w / 2.0 > lastLabelRight + 4.0) {
                         p.drawText(QRectF(x - w / 2.0 - 2.0, plot.bottom() + 3.0, w + 4.0, 10.0),
@@ -1148,6 +1202,7 @@ struct ReportDocument::Impl {
         addPatient(layouter);
         addSessions(layouter);
         addAngleTable(layouter);
+        addSideTable(layouter);
         addRangeChart(layouter);
         addCurves(layouter);
         addTrend(layouter);

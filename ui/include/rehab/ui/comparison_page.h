@@ -2,7 +2,10 @@
 // them to the patient and writes them in the report. A table of every angle measured in both (range
 // before and after, change in degrees and percent, the normal range (AAOS) and the share of it
 // reached), a grouped bar chart of before / after / normal, the curves of one angle of both
-// sessions overlaid, and the trend of one angle over all of the patient's sessions.
+// sessions overlaid, the trend of one angle over all of the patient's sessions, and left vs right:
+// each motion measured on both sides, the affected side next to the unaffected one (the
+// patient's own reference) with their difference. The affected side is the patient record's,
+// or another chosen for this comparison.
 #pragma once
 
 #include "rehab/storage/records.h"
@@ -48,6 +51,21 @@ public:
         ColumnCount
     };
 
+    /// Columns of sidesTable(): "first" is the affected side (the left one when none is set),
+    /// "second" the unaffected side, the reference.
+    enum SideColumn {
+        SideAngleColumn, ///< the first side's angle
+        FirstBeforeColumn,
+        SecondBeforeColumn,
+        FirstAfterColumn,
+        SecondAfterColumn,
+        SideDifferenceColumn, ///< first - second after, degrees (0.1), signed
+        SidePercentColumn,    ///< first as a share of second after, percent
+        SideColumnCount
+    };
+    /// Items of affectedSideCombo() (its item data).
+    enum SideChoice { SideFromRecord = -1, SideLeft, SideRight, SideNeither };
+
     explicit ComparisonPage(WorkstationContext& context, QWidget* parent = nullptr);
     ~ComparisonPage() override;
 
@@ -77,6 +95,12 @@ public:
     QLineSeries* beforeCurve() const { return m_beforeCurve; }
     QLineSeries* afterCurve() const { return m_afterCurve; }
     QComboBox* trendChannelCombo() const { return m_trendChannel; }
+    /// Left vs right of the motions measured on both sides (the "Left / right" tab).
+    QTableWidget* sidesTable() const { return m_sidesTable; }
+    /// The affected side of this comparison: the patient record's, or another chosen here.
+    QComboBox* affectedSideCombo() const { return m_sideChoice; }
+    /// What the left/right table compares (which side is the reference).
+    QLabel* sidesLabel() const { return m_sidesLabel; }
     /// One point per session that measured the trend channel: x = start (ms since epoch), y =
     /// range.
     QLineSeries* trendSeries() const { return m_trendSeries; }
@@ -112,6 +136,7 @@ private:
     std::optional<storage::AffectedSide> affectedSide() const;
     static double sortKey(const storage::AngleComparison& angle, int column);
     void fillBarChart();
+    void fillSidesTable();
     void fillChannelCombos();
     void updateCurves();
     void updateTrend();
@@ -158,6 +183,11 @@ private:
     QLineSeries* m_trendSeries = nullptr;
     QScatterSeries* m_trendPoints = nullptr;
     QLineSeries* m_trendNormal = nullptr;
+
+    QComboBox* m_sideChoice = nullptr;
+    QLabel* m_sideChoiceLabel = nullptr;
+    QLabel* m_sidesLabel = nullptr;
+    QTableWidget* m_sidesTable = nullptr;
 };
 
 } // namespace rehab::ui
