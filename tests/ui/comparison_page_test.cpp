@@ -3,7 +3,8 @@
 // published normal ranges (AAOS); the bar chart has before / after / normal for every angle that
 // moved; the curves are the stored series; the trend has one point per session; the latest pre/post
 // pair is found (and its absence said); simulated data is labelled; a comparison requested through
-// the context is shown.
+// the context is shown; the left/right table puts each motion's affected side next to the
+// unaffected one (the reference), with the numbers the stored ranges give.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/normative_ranges.h"
