@@ -10,16 +10,22 @@
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/range_bars.h"
+#include "rehab/ui/target_range_dialog.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QToolButton>
 #include <gtest/gtest.h>
 
@@ -219,6 +225,36 @@ TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
     EXPECT_TRUE(std::any_of(gaps->begin(), gaps->end(), [&](const storage::RecordingGap& g) {
         return g.fromS <= quietFrom && g.toS >= quietTo;
     }));
+}
+
+TEST_F(CapturePageTest, ATargetRangeSetFromThePageShadesTheCurveAndFlagsTheBar) {
+    // The headline angle is the right elbow (AAOS normal 0-150 deg); the simulated elbow exercise
+    // bends it well past 60 deg. A target of 0-60 deg, set through the page's button and dialog
+    // as a clinician would, becomes the curve's band and the range bar's limit.
+    ASSERT_EQ(static_cast<AngleChannel>(m_page->angleCombo()->currentData().toInt()),
+              AngleChannel::ElbowRFlexion);
+    bool dialogSeen = false;
+    QTimer::singleShot(0, m_page.get(), [&] {
+        auto* dialog = qobject_cast<ui::TargetRangeDialog*>(QApplication::activeModalWidget());
+        if (dialog == nullptr) {
+            return;
+        }
+        dialogSeen = true;
+        dialog->minSpin()->setValue(0.0);
+        dialog->maxSpin()->setValue(60.0);
+        dialog->setButton()->click();
+        dialog->reject();
+    });
+    m_page->targetRangeButton()->click(); // returns when the dialog closes
+    ASSERT_TRUE(dialogSeen);
+    const auto band = m_page->angleChart()->bandDeg(AngleChannel::ElbowRFlexion);
+    ASSERT_TRUE(band.has_value());
+    EXPECT_NEAR(band->second, 60.0, 1e-9);
+    EXPECT_TRUE(m_page->angleChart()->bandIsTarget(AngleChannel::ElbowRFlexion));
+    // Wait for the simulated elbow to pass the target by more than the 3 deg tolerance.
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] { return m_page->rangeBars()->isOutOfRange(AngleChannel::ElbowRFlexion); }, kWaitMs));
+    EXPECT_GT(m_page->rangeBars()->valueDeg(AngleChannel::ElbowRFlexion), 63.0);
 }
 
 TEST(RangeBars, TurnsARowToTheWarningColourOutsideTheNormalRange) {
