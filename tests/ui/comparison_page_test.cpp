@@ -486,7 +486,8 @@ TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheRefer
                      {AngleChannel::ShoulderLFlexion, -10.0, 150.0},
                      {AngleChannel::KneeLFlexion, 0.0, 30.0},
                      {AngleChannel::HipRFlexion, 1.0, 2.0},
-                     {AngleChannel::HipLFlexion, 1.0, 2.5}});
+                     {AngleChannel::HipLFlexion, 1.0, 2.5},
+                     {AngleChannel::ShoulderRAbduction, 0.0, 80.0}});
     const std::int64_t post =
         storeRanges(*m_database, m_patientId, storage::SessionKind::PostTreatment, day.addDays(7),
                     {{AngleChannel::ElbowRFlexion, 5.0, 90.0},
@@ -495,12 +496,19 @@ TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheRefer
                      {AngleChannel::ShoulderLFlexion, -10.0, 160.0},
                      {AngleChannel::KneeLFlexion, 0.0, 90.0},
                      {AngleChannel::HipRFlexion, 1.0, 2.0},
-                     {AngleChannel::HipLFlexion, 1.0, 2.5}});
+                     {AngleChannel::HipLFlexion, 1.0, 2.5},
+                     {AngleChannel::ShoulderRAbduction, 0.0, 90.0}});
     m_context->setCurrentPatient(m_patientId);
     openPage();
     ASSERT_TRUE(m_page->compare(pre, post)) << m_page->statusLabel()->text().toStdString();
 
     using P = ui::ComparisonPage;
+    // Shoulder abduction (measured on the right only: not a left/right row) has a published
+    // normal value upwards only (AAOS 180 deg; rom_normative.txt has none for adduction).
+    const int abduction = rowOf(QStringLiteral("shoulder_r_abduction"));
+    ASSERT_GE(abduction, 0);
+    EXPECT_EQ(m_page->table()->item(abduction, P::NormalRangeColumn)->text(),
+              QStringLiteral("– to 180"));
     QTableWidget* sides = m_page->sidesTable();
     const auto header = [&](int column) {
         return sides->horizontalHeaderItem(column)->text();

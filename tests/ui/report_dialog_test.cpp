@@ -1,5 +1,6 @@
 // File > Export report...: the dialog previews every page of the report (painted by the PDF's
-// renderer), re-lays it out when the paper changes, saves the PDF, and says why when it cannot;
+// renderer), re-lays it out when the paper changes, saves the PDF, and says why when it cannot; its
+// left/right table follows an affected side chosen on Compare for one comparison;
 // the main window's action opens it non-modally for the selected session.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/session/app_settings.h"
@@ -124,8 +125,8 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
     // program ships: every word is printed whole (not cut at its cell) and no header word overlaps
     // another word on its page (a word too long for its cell runs into its neighbour).
     const char* const headers[] = {
-        "Before min (°)",    "Before max (°)",           "Before range (°)", "After min (°)",
-        "After max (°)",     "After range (°)",          "Change (°)",       "Change (%)",
+        "Before min (°)",    "Before max (°)",        "Before range (°)", "After min (°)",
+        "After max (°)",     "After range (°)",       "Change (°)",       "Change (%)",
         "Reached after (%)", "Normal range, AAOS (°)"};
     for (const QString& language : {QStringLiteral("de"), QStringLiteral("zh_CN")}) {
         SCOPED_TRACE(language.toStdString());
@@ -191,6 +192,36 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
         }
         QCoreApplication::removeTranslator(&translator);
     }
+}
+
+TEST_F(ReportDialogTest, TheLeftRightTableFollowsTheSideChosenForTheComparison) {
+    // Both elbows measured after: the right one (the record's affected side) 4-124 deg, the left
+    // one 0-140 deg.
+    auto patient = m_database->patient(m_database->session(m_before)->patientId);
+    ASSERT_TRUE(patient.has_value());
+    testing::FixtureSession s;
+    s.startedAtUtc = QDateTime(QDate(2026, 12, 1), QTime(9, 0), Qt::UTC);
+    s.durationS = 20.0;
+    s.angles = testing::fixtureAngles(1.2);
+    s.angles.push_back({motion::AngleChannel::ElbowLFlexion, 0.0, 140.0, 2.0});
+    const auto both = testing::storeFixtureSession(*m_database, patient->id, s);
+    ASSERT_TRUE(both.has_value());
+    ReportDialog dialog(*m_context, m_before, *both);
+    const QString recorded = m_dir.filePath(QStringLiteral("record-side.pdf"));
+    ASSERT_TRUE(dialog.saveTo(recorded)) << dialog.messageLabel()->text().toStdString();
+    EXPECT_TRUE(testing::pdfText(recorded).contains(
+        QStringLiteral("Affected right side, unaffected left side as the reference")));
+    // Chosen on Compare for this comparison: the left side.
+    dialog.setAffectedSideOverride(QStringLiteral("left"));
+    const QString chosen = m_dir.filePath(QStringLiteral("chosen-side.pdf"));
+    ASSERT_TRUE(dialog.saveTo(chosen));
+    const QString text = testing::pdfText(chosen).simplified();
+    EXPECT_TRUE(
+        text.contains(QStringLiteral("Affected left side, unaffected right side as the reference")))
+        << text.toStdString();
+    // The left elbow's 140.0 against the right's 120.0: +20.0, 117 % of the reference.
+    EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("117")));
 }
 
 TEST_F(ReportDialogTest, SayWhyWhenTheFileCannotBeWritten) {

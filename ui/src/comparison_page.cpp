@@ -81,6 +81,23 @@ QString number(double value, int decimals = 1) {
     return QLocale().toString(value, 'f', decimals);
 }
 
+/// The published normal range as the table prints it: "-30 to 120"; a direction without a
+/// published value is "–" ("– to 180" for shoulder abduction), no value at all is "–".
+QString normalRangeText(const QString& name) {
+    const auto channel = channelOf(name);
+    if (!channel) {
+        return QStringLiteral("–");
+    }
+    const motion::AngleLimit& normal = motion::normativeRange(*channel).normal;
+    if (!std::isfinite(normal.minRad) && !std::isfinite(normal.maxRad)) {
+        return QStringLiteral("–");
+    }
+    const auto bound = [](double rad) {
+        return std::isfinite(rad) ? number(motion::radToDeg(rad), 0) : QStringLiteral("–");
+    };
+    return ComparisonPage::tr("%1 to %2").arg(bound(normal.minRad), bound(normal.maxRad));
+}
+
 QString signedNumber(double value, int decimals = 1) {
     const double scale = std::pow(10.0, decimals);
     const double rounded = std::round(value * scale) / scale;
@@ -702,6 +719,19 @@ bool performedOnce(const storage::AngleComparison& angle) {
 
 } // namespace
 
+std::optional<QString> ComparisonPage::affectedSideKeyOverride() const {
+    switch (m_sideChoice->currentData().toInt()) {
+    case SideLeft:
+        return storage::affectedSideKey(storage::AffectedSide::Left);
+    case SideRight:
+        return storage::affectedSideKey(storage::AffectedSide::Right);
+    case SideNeither:
+        return storage::affectedSideKey(storage::AffectedSide::None);
+    default:
+        return std::nullopt;
+    }
+}
+
 std::optional<storage::AffectedSide> ComparisonPage::affectedSide() const {
     switch (m_sideChoice->currentData().toInt()) {
     case SideLeft:
@@ -892,11 +922,7 @@ void ComparisonPage::fillTable() {
                                     .arg(number(motion::kMinRangeForRelativeChangeDeg, 0)));
         }
         m_table->setItem(row, ChangePercentColumn, percent);
-        const auto limits = normalLimitsDeg(angle.channel);
-        m_table->setItem(
-            row, NormalRangeColumn,
-            cell(limits ? tr("%1 to %2").arg(number(limits->first, 0), number(limits->second, 0))
-                        : QStringLiteral("–")));
+        m_table->setItem(row, NormalRangeColumn, cell(normalRangeText(angle.channel)));
         const auto share = [](const storage::AngleSummary& s) {
             const auto value = shareOfNormal(s);
             return value ? tr("%1 %").arg(number(100.0 * *value, 0)) : QStringLiteral("–");

@@ -802,6 +802,10 @@ void MainWindow::exportReport() {
     if (m_reportDialog)
         m_reportDialog->close();
     m_reportDialog = new ReportDialog(m_context, *sessionId, compareId, this);
+    if (compareId) {
+        // The left/right table uses the affected side chosen for this comparison, if any.
+        m_reportDialog->setAffectedSideOverride(m_comparisonPage->affectedSideKeyOverride());
+    }
     m_reportDialog->setAttribute(Qt::WA_DeleteOnClose);
     m_reportDialog->show();
 }

@@ -112,8 +112,11 @@ void ReportDialog::refresh() {
         request.clinicName = settings->clinicName();
         request.clinicLogoPath = settings->clinicLogoPath();
     }
-    const Result<reporting::ReportContent> content =
+    Result<reporting::ReportContent> content =
         session::assembleReportContent(m_context.database(), request);
+    if (content && m_affectedSideOverride) {
+        content->patient.affectedSideKey = *m_affectedSideOverride;
+    }
     if (!content) {
         m_document.reset();
         m_message->setText(tr("The report could not be made: %1")
@@ -131,6 +134,11 @@ void ReportDialog::refresh() {
     m_message->hide();
     m_save->setEnabled(true);
     showPages();
+}
+
+void ReportDialog::setAffectedSideOverride(std::optional<QString> sideKey) {
+    m_affectedSideOverride = std::move(sideKey);
+    refresh();
 }
 
 void ReportDialog::showPages() {

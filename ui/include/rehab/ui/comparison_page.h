@@ -99,6 +99,9 @@ public:
     QTableWidget* sidesTable() const { return m_sidesTable; }
     /// The affected side of this comparison: the patient record's, or another chosen here.
     QComboBox* affectedSideCombo() const { return m_sideChoice; }
+    /// The affected side chosen for this comparison as the patient record's key ("left",
+    /// "right", "none"); nullopt when the record's applies.
+    std::optional<QString> affectedSideKeyOverride() const;
     /// What the left/right table compares (which side is the reference).
     QLabel* sidesLabel() const { return m_sidesLabel; }
     /// One point per session that measured the trend channel: x = start (ms since epoch), y =

@@ -39,6 +39,10 @@ public:
     QLabel* messageLabel() const { return m_message; }
     /// The preview's page images, one QLabel each.
     int previewPageCount() const;
+    /// The affected side the report's left/right table and patient section use instead of the
+    /// patient record's ("left", "right", "none"; nullopt: the record's), as chosen on Compare
+    /// for one comparison. Refreshes the preview.
+    void setAffectedSideOverride(std::optional<QString> sideKey);
     /// The laid-out report (null when it could not be made: see messageLabel()).
     const reporting::ReportDocument* document() const { return m_document.get(); }
 
@@ -63,6 +67,7 @@ private:
     WorkstationContext& m_context;
     std::int64_t m_sessionId = 0;
     std::optional<std::int64_t> m_compareSessionId;
+    std::optional<QString> m_affectedSideOverride;
     std::unique_ptr<reporting::ReportDocument> m_document;
     QCheckBox* m_pseudonymise = nullptr;
     QLabel* m_paperLabel = nullptr;
