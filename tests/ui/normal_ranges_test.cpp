@@ -5,7 +5,8 @@
 // dashed lines the user turns on, never a band and never called normal; an angle with no value
 // reads "not measured", and its curve breaks instead of bridging the gap. A patient's own target
 // range set in the dialog replaces the band and the warning; a target the joint cannot do is
-// refused with the core's message and changes nothing.
+// refused with the core's message and changes nothing; a bad target
+// in a hand-edited settings file is named and the good ones are kept.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/session_controller.h"
@@ -25,6 +26,8 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextStream>
@@ -323,3 +326,32 @@ TEST_F(TargetRangeTest, ATargetTheJointCannotDoIsRefusedWithTheCoresMessage) {
 }
 
 } // namespace
+
+TEST_F(TargetRangeTest, ABadTargetInTheSettingsFileIsNamedAndTheOthersAreKept) {
+    // A hand-edited settings file: one good target, one that is not two numbers, one the joint
+    // cannot do (knee flexion to 250 deg).
+    {
+        QSettings settings(m_settings->filePath(), QSettings::IniFormat);
+        settings.beginGroup(QStringLiteral("targetRanges/%1").arg(m_patientId));
+        settings.setValue(QStringLiteral("hip_r_flexion"), QStringLiteral("-10 100"));
+        settings.setValue(QStringLiteral("elbow_r_flexion"), QStringLiteral("abc"));
+        settings.setValue(QStringLiteral("knee_r_flexion"), QStringLiteral("0 250"));
+    }
+    QString problems;
+    const auto loaded = ui::TargetRanges::load(m_settings->filePath(), m_patientId, &problems);
+    ASSERT_TRUE(loaded.target(AngleChannel::HipRFlexion).has_value());
+    EXPECT_NEAR(motion::radToDeg(loaded.target(AngleChannel::HipRFlexion)->minRad), -10.0, 1e-9);
+    EXPECT_FALSE(loaded.target(AngleChannel::ElbowRFlexion).has_value());
+    EXPECT_FALSE(loaded.target(AngleChannel::KneeRFlexion).has_value());
+    EXPECT_TRUE(problems.contains(QStringLiteral("elbow_r_flexion"))) << problems.toStdString();
+    EXPECT_TRUE(problems.contains(QStringLiteral("knee_r_flexion")));
+    EXPECT_FALSE(problems.contains(QStringLiteral("hip_r_flexion")));
+
+    // Choosing the patient again says so, and keeps the good target.
+    QSignalSpy errors(m_context.get(), &ui::WorkstationContext::errorRaised);
+    m_context->setCurrentPatient(std::nullopt);
+    m_context->setCurrentPatient(m_patientId);
+    ASSERT_EQ(errors.count(), 1);
+    EXPECT_TRUE(errors.front().front().toString().contains(QStringLiteral("knee_r_flexion")));
+    EXPECT_TRUE(m_context->targetRanges().target(AngleChannel::HipRFlexion).has_value());
+}
