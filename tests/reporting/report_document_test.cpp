@@ -404,6 +404,12 @@ TEST_F(ReportDocumentTest, LeftRightTableHasTheUnaffectedSideAsTheReference) {
     ReportContent c = singleContent();
     ASSERT_EQ(c.patient.affectedSideKey, QStringLiteral("right"));
     c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    // The wrists barely moved (under 5 deg on both sides): no row. The hips differ by 0.04 deg:
+    // printed as 0.0, without a sign.
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_l_flexion"), 0.0, 2.0, 80.0, -70.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 50.04, 120.0, -30.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_l_flexion"), 0.0, 50.0, 120.0, -30.0));
     const QString text = pdfText(write(c, options(), QStringLiteral("sides.pdf")));
     const QString title =
         QStringLiteral("Affected right side, unaffected left side as the reference");
@@ -414,9 +420,13 @@ TEST_F(ReportDocumentTest, LeftRightTableHasTheUnaffectedSideAsTheReference) {
          {"Right elbow flexion", "3.2 – 103.2", "100.0", "0.0 – 140.0", "140.0", "-40.0", "71"})
         EXPECT_TRUE(section.contains(QString::fromUtf8(cell)))
             << cell << ": " << section.toStdString();
-    // One row only: the motions measured on one side have none.
+    // The motions measured on one side have no row, nor the unmoved wrists.
     EXPECT_FALSE(section.contains(ReportText::angleName(QStringLiteral("knee_r_flexion"))))
         << section.toStdString();
+    EXPECT_FALSE(section.contains(ReportText::angleName(QStringLiteral("wrist_r_flexion"))));
+    EXPECT_TRUE(section.contains(ReportText::angleName(QStringLiteral("hip_r_flexion"))));
+    EXPECT_FALSE(section.contains(QStringLiteral("+0.0")));
+    EXPECT_FALSE(section.contains(QStringLiteral("-0.0")));
 
     // No affected side recorded: left and right side by side, the left first, no reference.
     c.patient.affectedSideKey = QStringLiteral("unknown");

@@ -697,8 +697,9 @@ struct ReportDocument::Impl {
         layouter.addSpace(8.0);
     }
 
-    /// Left vs right of every motion measured on both sides: the affected side next to the
-    /// unaffected one, the patient's own reference (the session after, in a comparison).
+    /// Left vs right of every motion measured on both sides that moved on either: the affected
+    /// side next to the unaffected one, the patient's own reference (the session after, in a
+    /// comparison). No section when there is none.
     void addSideTable(Layouter& layouter) const {
         const ReportSession& s = content.after ? *content.after : content.session;
         const auto affected = bodySideFromKey(content.patient.affectedSideKey);
@@ -706,23 +707,28 @@ struct ReportDocument::Impl {
         for (const ReportAngle& a : s.angles)
             channels.push_back(a.channel);
         const std::vector<SidePair> pairs = sidePairs(channels, affected);
-        if (pairs.empty())
-            return; // nothing measured on both sides: no section
         std::vector<QStringList> rows;
         for (const SidePair& pair : pairs) {
             const ReportAngle* first = findAngle(s, pair.first);
             const ReportAngle* second = findAngle(s, pair.second);
-            const double diff = first->rangeDeg() - second->rangeDeg();
+            // A motion that stayed still on both sides compares noise: left out, as on Compare.
+            if (std::max(first->rangeDeg(), second->rangeDeg()) <
+                motion::kMinRangeForRelativeChangeDeg)
+                continue;
+            // The sign of the printed (rounded) difference: never "+0.0" or "-0.0".
+            const double diff = std::round(10.0 * (first->rangeDeg() - second->rangeDeg())) / 10.0;
             const auto share = percentOfReference(first->rangeDeg(), second->rangeDeg());
-            rows.push_back(
-                {ReportText::angleName(pair.first),
-                 deg(first->minDeg) + QStringLiteral(" – ") + deg(first->maxDeg),
-                 deg(first->rangeDeg()),
-                 deg(second->minDeg) + QStringLiteral(" – ") + deg(second->maxDeg),
-                 deg(second->rangeDeg()),
-                 (diff > 0.0 ? QStringLiteral("+") : QString()) + twoDigits(diff, locale, 1),
-                 share ? locale.toString(*share, 'f', 0) : QStringLiteral("–")});
+            rows.push_back({ReportText::angleName(pair.first),
+                            deg(first->minDeg) + QStringLiteral(" – ") + deg(first->maxDeg),
+                            deg(first->rangeDeg()),
+                            deg(second->minDeg) + QStringLiteral(" – ") + deg(second->maxDeg),
+                            deg(second->rangeDeg()),
+                            (diff > 0.0 ? QStringLiteral("+") : QString()) +
+                                twoDigits(diff == 0.0 ? 0.0 : diff, locale, 1),
+                            share ? locale.toString(*share, 'f', 0) : QStringLiteral("–")});
         }
+        if (rows.empty())
+            return; // nothing moved on both sides
         const QString title =
             !affected ? ReportText::tr("Left and right (no affected side recorded)")
             : *affected == BodySide::Right
