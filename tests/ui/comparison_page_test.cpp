@@ -258,6 +258,14 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
         afterMaxDeg = std::max(afterMaxDeg, p.y());
     }
     EXPECT_NEAR(afterMaxDeg, 125.0, 1e-3); // float32 angles: ~1e-5 deg at 125 deg
+    // With the elbow's normal range, AAOS 0-150 deg (Norkin & White), as dashed lines over both
+    // sessions' time.
+    ASSERT_EQ(m_page->curveNormalMin()->count(), 2);
+    ASSERT_EQ(m_page->curveNormalMax()->count(), 2);
+    EXPECT_NEAR(m_page->curveNormalMin()->at(0).y(), 0.0, 1e-9);
+    EXPECT_NEAR(m_page->curveNormalMax()->at(1).y(), 150.0, 1e-9);
+    EXPECT_NEAR(m_page->curveNormalMax()->at(1).x(), m_page->afterCurve()->points().back().x(),
+                1e-6);
 
     // The trend of the elbow: one point per session, oldest first, at each session's date.
     const int elbowTrend = m_page->trendChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));

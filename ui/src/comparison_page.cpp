@@ -232,8 +232,18 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_afterCurve = new QLineSeries;
     m_afterCurve->setPen(QPen(kAfterColor, 2));
     m_curveChart = new QChart;
+    m_curveNormalMin = new QLineSeries;
+    m_curveNormalMax = new QLineSeries;
+    for (QLineSeries* line : {m_curveNormalMin, m_curveNormalMax}) {
+        line->setPen(QPen(kNormalColor, 1.5, Qt::DashLine));
+        m_curveChart->addSeries(line);
+    }
     m_curveChart->addSeries(m_beforeCurve);
     m_curveChart->addSeries(m_afterCurve);
+    // One legend entry names both dashed lines.
+    for (QLegendMarker* marker : m_curveChart->legend()->markers(m_curveNormalMax)) {
+        marker->setVisible(false);
+    }
     m_curveChart->legend()->setAlignment(Qt::AlignBottom);
     m_curveView = new QChartView(m_curveChart, this);
     m_curveView->setObjectName(QStringLiteral("comparisonCurveChart"));
@@ -438,6 +448,7 @@ void ComparisonPage::retranslate() {
     m_trendSeries->setName(tr("Range of motion"));
     m_trendPoints->setName(tr("Sessions"));
     m_trendNormal->setName(tr("Normal range (AAOS)"));
+    m_curveNormalMin->setName(tr("Normal range (AAOS)"));
 }
 
 void ComparisonPage::changeEvent(QEvent* event) {
@@ -617,6 +628,8 @@ void ComparisonPage::clearResults(const QString& why) {
     removeAxes(m_barChart);
     m_beforeCurve->clear();
     m_afterCurve->clear();
+    m_curveNormalMin->clear();
+    m_curveNormalMax->clear();
     m_sidesTable->setRowCount(0);
     m_sidesLabel->clear();
     m_simulated->hide();
@@ -1112,6 +1125,8 @@ void ComparisonPage::fillChannelCombos() {
 void ComparisonPage::updateCurves() {
     m_beforeCurve->clear();
     m_afterCurve->clear();
+    m_curveNormalMin->clear();
+    m_curveNormalMax->clear();
     removeAxes(m_curveChart);
     const QString channel = m_curveChannel->currentData().toString();
     if (channel.isEmpty() || m_comparison.angles.empty()) {
@@ -1145,9 +1160,18 @@ void ComparisonPage::updateCurves() {
             highDeg = std::max(highDeg, p.y());
         }
     }
-    if (const auto limits = normalLimitsDeg(channel)) {
-        lowDeg = std::min(lowDeg, limits->first);
-        highDeg = std::max(highDeg, limits->second);
+    // The published bounds of both directions, each drawn where it exists.
+    if (const auto channelId = channelOf(channel)) {
+        const motion::AngleLimit& normal = motion::normativeRange(*channelId).normal;
+        for (const auto& [rad, line] : {std::pair{normal.minRad, m_curveNormalMin},
+                                        std::pair{normal.maxRad, m_curveNormalMax}}) {
+            if (std::isfinite(rad)) {
+                const double deg = motion::radToDeg(rad);
+                line->replace(QList<QPointF>{{0.0, deg}, {lastS, deg}});
+                lowDeg = std::min(lowDeg, deg);
+                highDeg = std::max(highDeg, deg);
+            }
+        }
     }
     auto* timeAxis = new QValueAxis;
     timeAxis->setRange(0.0, lastS);
@@ -1160,7 +1184,7 @@ void ComparisonPage::updateCurves() {
     timeAxis->setLabelFormat(QStringLiteral("%.0f"));
     m_curveChart->addAxis(timeAxis, Qt::AlignBottom);
     m_curveChart->addAxis(angleAxis, Qt::AlignLeft);
-    for (QLineSeries* series : {m_beforeCurve, m_afterCurve}) {
+    for (QLineSeries* series : {m_beforeCurve, m_afterCurve, m_curveNormalMin, m_curveNormalMax}) {
         series->attachAxis(timeAxis);
         series->attachAxis(angleAxis);
     }

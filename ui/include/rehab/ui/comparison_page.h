@@ -94,6 +94,10 @@ public:
     QComboBox* curveChannelCombo() const { return m_curveChannel; }
     QLineSeries* beforeCurve() const { return m_beforeCurve; }
     QLineSeries* afterCurve() const { return m_afterCurve; }
+    /// The curves' normal range (AAOS) of the angle, dashed lines at its published bounds (no
+    /// points for a direction without a published value).
+    QLineSeries* curveNormalMin() const { return m_curveNormalMin; }
+    QLineSeries* curveNormalMax() const { return m_curveNormalMax; }
     QComboBox* trendChannelCombo() const { return m_trendChannel; }
     /// Left vs right of the motions measured on both sides (the "Left / right" tab).
     QTableWidget* sidesTable() const { return m_sidesTable; }
@@ -178,6 +182,8 @@ private:
     QChartView* m_curveView = nullptr;
     QLineSeries* m_beforeCurve = nullptr;
     QLineSeries* m_afterCurve = nullptr;
+    QLineSeries* m_curveNormalMin = nullptr;
+    QLineSeries* m_curveNormalMax = nullptr;
 
     QLabel* m_trendLabel = nullptr;
     QComboBox* m_trendChannel = nullptr;
