@@ -1041,6 +1041,74 @@
         <source>Left of right (%)</source>
         <translation>Links im Verhältnis zu rechts (%)</translation>
     </message>
+    <message>
+        <source>%1: %2° → %3° (%4°)</source>
+        <translation>%1: %2° → %3° (%4°)</translation>
+    </message>
+    <message>
+        <source>%1: range %2° (%3° to %4°)</source>
+        <translation>%1: Umfang %2° (%3° bis %4°)</translation>
+    </message>
+    <message>
+        <source>; normal %1–%2° (AAOS)</source>
+        <translation>; normal %1–%2° (AAOS)</translation>
+    </message>
+    <message>
+        <source>; unaffected side %1° after</source>
+        <translation>; nicht betroffene Seite nachher %1°</translation>
+    </message>
+    <message>
+        <source>; unaffected side %1°</source>
+        <translation>; nicht betroffene Seite %1°</translation>
+    </message>
+    <message>
+        <source>; other side %1° after</source>
+        <translation>; andere Seite nachher %1°</translation>
+    </message>
+    <message>
+        <source>; other side %1°</source>
+        <translation>; andere Seite %1°</translation>
+    </message>
+    <message>
+        <source>Result: largest changes first</source>
+        <translation>Ergebnis: größte Änderungen zuerst</translation>
+    </message>
+    <message>
+        <source>Result: affected right side, largest changes first</source>
+        <translation>Ergebnis: betroffene rechte Seite, größte Änderungen zuerst</translation>
+    </message>
+    <message>
+        <source>Result: affected left side, largest changes first</source>
+        <translation>Ergebnis: betroffene linke Seite, größte Änderungen zuerst</translation>
+    </message>
+    <message>
+        <source>Result: ranges reached against the normal range</source>
+        <translation>Ergebnis: erreichter Umfang im Vergleich zum Normbereich</translation>
+    </message>
+    <message>
+        <source>Result: affected right side against the normal range</source>
+        <translation>Ergebnis: betroffene rechte Seite im Vergleich zum Normbereich</translation>
+    </message>
+    <message>
+        <source>Result: affected left side against the normal range</source>
+        <translation>Ergebnis: betroffene linke Seite im Vergleich zum Normbereich</translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation>Kein Winkel der betroffenen Seite hat sich in beiden Sitzungen bewegt (%1° oder mehr); die Tabellen unten führen jeden Winkel auf.</translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation>Kein Winkel hat sich in beiden Sitzungen bewegt (%1° oder mehr); die Tabellen unten führen jeden Winkel auf.</translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more); the tables below list every angle.</source>
+        <translation>Kein Winkel der betroffenen Seite hat sich bewegt (%1° oder mehr); die Tabellen unten führen jeden Winkel auf.</translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more); the tables below list every angle.</source>
+        <translation>Kein Winkel hat sich bewegt (%1° oder mehr); die Tabellen unten führen jeden Winkel auf.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>

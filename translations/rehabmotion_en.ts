@@ -1041,6 +1041,74 @@
         <source>Left of right (%)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1: %2° → %3° (%4°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: range %2° (%3° to %4°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; normal %1–%2° (AAOS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; unaffected side %1° after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; unaffected side %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; other side %1° after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; other side %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected right side, largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected left side, largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: ranges reached against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected right side against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected left side against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more); the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more); the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>

@@ -1038,6 +1038,74 @@
         <source>Left of right (%)</source>
         <translation>左侧占右侧 (%)</translation>
     </message>
+    <message>
+        <source>%1: %2° → %3° (%4°)</source>
+        <translation>%1：%2° → %3°（%4°）</translation>
+    </message>
+    <message>
+        <source>%1: range %2° (%3° to %4°)</source>
+        <translation>%1：活动范围 %2°（%3° 至 %4°）</translation>
+    </message>
+    <message>
+        <source>; normal %1–%2° (AAOS)</source>
+        <translation>；正常范围 %1–%2°（AAOS）</translation>
+    </message>
+    <message>
+        <source>; unaffected side %1° after</source>
+        <translation>；健侧治疗后 %1°</translation>
+    </message>
+    <message>
+        <source>; unaffected side %1°</source>
+        <translation>；健侧 %1°</translation>
+    </message>
+    <message>
+        <source>; other side %1° after</source>
+        <translation>；另一侧治疗后 %1°</translation>
+    </message>
+    <message>
+        <source>; other side %1°</source>
+        <translation>；另一侧 %1°</translation>
+    </message>
+    <message>
+        <source>Result: largest changes first</source>
+        <translation>结果：变化最大者在前</translation>
+    </message>
+    <message>
+        <source>Result: affected right side, largest changes first</source>
+        <translation>结果：右侧患侧，变化最大者在前</translation>
+    </message>
+    <message>
+        <source>Result: affected left side, largest changes first</source>
+        <translation>结果：左侧患侧，变化最大者在前</translation>
+    </message>
+    <message>
+        <source>Result: ranges reached against the normal range</source>
+        <translation>结果：达到的范围与正常范围对比</translation>
+    </message>
+    <message>
+        <source>Result: affected right side against the normal range</source>
+        <translation>结果：右侧患侧与正常范围对比</translation>
+    </message>
+    <message>
+        <source>Result: affected left side against the normal range</source>
+        <translation>结果：左侧患侧与正常范围对比</translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation>患侧没有角度在两次疗程中都活动（%1° 或以上）；下方表格列出所有角度。</translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation>没有角度在两次疗程中都活动（%1° 或以上）；下方表格列出所有角度。</translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more); the tables below list every angle.</source>
+        <translation>患侧没有角度活动（%1° 或以上）；下方表格列出所有角度。</translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more); the tables below list every angle.</source>
+        <translation>没有角度活动（%1° 或以上）；下方表格列出所有角度。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>

@@ -23,7 +23,9 @@ target_sources(rehab_reporting PRIVATE
     include/rehab/reporting/report_document.h
     include/rehab/reporting/report_text.h
     include/rehab/reporting/body_sides.h
+    include/rehab/reporting/report_headline.h
     src/body_sides.cpp
+    src/report_headline.cpp
     src/report_document.cpp
     src/report_text.cpp
 )

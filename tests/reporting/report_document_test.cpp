@@ -459,3 +459,91 @@ TEST_F(ReportDocumentTest, ComparisonReportsLeftRightOfTheSessionAfter) {
 
 } // namespace
 } // namespace rehab::reporting
+
+namespace rehab::reporting {
+namespace {
+
+/// Page 1's text with line breaks as spaces (a headline line may wrap).
+QString pageOne(const QString& pdf) {
+    return pdfText(pdf, 1).simplified();
+}
+
+TEST_F(ReportDocumentTest, ComparisonPageOneOpensWithTheAffectedSidesChangesLargestFirst) {
+    ReportContent c = comparisonContent();
+    ASSERT_EQ(c.patient.affectedSideKey, QStringLiteral("right"));
+    // Ranges the test sets (min-max, deg; AAOS normal): right elbow 100 -> 120 (+20, 0-145),
+    // right shoulder abduction 70 -> 84 (+14, 0-180), right knee 40 -> 48 (+8, 0-140), from
+    // session(); right shoulder flexion 90 -> 80 (-10, 0-180); the unaffected left elbow 138 ->
+    // 141 (0-150); the right wrist 1 -> 3 (unmoved, under 5 deg) and the right hip 1 -> 60 (moved
+    // in the session after only) stay out of the headline.
+    c.session.angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 90.0, 180.0));
+    c.after->angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 80.0, 180.0));
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 138.0, 150.0));
+    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 141.0, 150.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0, 80.0, -70.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 1.0, 120.0, -30.0));
+    c.after->angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 60.0, 120.0, -30.0));
+    const QString page = pageOne(write(c, options(), QStringLiteral("headline.pdf")));
+    const QStringList expected = {
+        QStringLiteral("Result: affected right side, largest changes first"),
+        QStringLiteral("Right elbow flexion: 100° → 120° (+20°); normal 0–145° (AAOS); "
+                       "unaffected side 141° after"),
+        QStringLiteral("Right shoulder abduction: 70° → 84° (+14°); normal 0–180° (AAOS)"),
+        QStringLiteral("Right shoulder flexion: 90° → 80° (-10°); normal 0–180° (AAOS)"),
+        QStringLiteral("Right knee flexion: 40° → 48° (+8°); normal 0–140° (AAOS)"),
+        // The tables follow the headline.
+        QStringLiteral("Range of motion, before and after")};
+    qsizetype last = -1;
+    for (const QString& text : expected) {
+        const qsizetype at = page.indexOf(text);
+        EXPECT_GT(at, last) << text.toStdString() << "\n" << page.toStdString();
+        last = std::max(last, at);
+    }
+    EXPECT_LT(page.indexOf(expected[1]), page.indexOf(QStringLiteral("Patient ID")));
+    for (const char* left : {"Right wrist flexion:", "Right hip flexion:", "Left elbow flexion:"})
+        EXPECT_FALSE(page.contains(QString::fromUtf8(left))) << left;
+    // No sensor table before the results.
+    const qsizetype sensors = page.indexOf(QStringLiteral("Sensor setup"));
+    EXPECT_TRUE(sensors < 0 || sensors > last) << page.toStdString();
+
+    // No affected side recorded: every side's moved angles, the other side named as such.
+    c.patient.affectedSideKey = QStringLiteral("unknown");
+    const QString plain = pageOne(write(c, options(), QStringLiteral("headline-none.pdf")));
+    EXPECT_TRUE(plain.contains(QStringLiteral("Result: largest changes first")));
+    EXPECT_TRUE(plain.contains(QStringLiteral(
+        "Left elbow flexion: 138° → 141° (+3°); normal 0–150° (AAOS); other side 120° after")))
+        << plain.toStdString();
+    EXPECT_TRUE(
+        plain.contains(QStringLiteral("(+20°); normal 0–145° (AAOS); other side 141° after")));
+}
+
+TEST_F(ReportDocumentTest, SessionPageOneOpensWithTheAffectedSidesRangesAgainstNormal) {
+    ReportContent c = singleContent();
+    // Right elbow 3.2-103.2 (3 to 103, 100; AAOS 0-145), shoulder abduction 2.4-72.4 (2 to 72,
+    // 70; 0-180), knee 1.5-41.5 (2 to 42, 40; 0-140); the unaffected left elbow 0-140.
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    const QString page = pageOne(write(c, options(), QStringLiteral("headline-one.pdf")));
+    for (const char* line :
+         {"Result: affected right side against the normal range",
+          "Right shoulder abduction: range 70° (2° to 72°); normal 0–180° (AAOS)",
+          "Right elbow flexion: range 100° (3° to 103°); normal 0–145° (AAOS); unaffected side "
+          "140°",
+          "Right knee flexion: range 40° (2° to 42°); normal 0–140° (AAOS)"})
+        EXPECT_TRUE(page.contains(QString::fromUtf8(line))) << line << "\n" << page.toStdString();
+    EXPECT_FALSE(page.contains(QStringLiteral("Left elbow flexion: range")));
+    // The range table (its header's "Minimum (°)") follows the headline.
+    EXPECT_LT(page.indexOf(QStringLiteral("Result:")), page.indexOf(QStringLiteral("Minimum (°)")));
+
+    // Nothing on the affected side moved: the headline says so instead of listing nothing.
+    for (ReportAngle& a : c.session.angles) {
+        if (a.channel.contains(QStringLiteral("_r_")))
+            a.maxDeg = *a.minDeg + 2.0;
+    }
+    const QString still = pageOne(write(c, options(), QStringLiteral("headline-still.pdf")));
+    EXPECT_TRUE(still.contains(QStringLiteral("No angle of the affected side moved (5° or more)")))
+        << still.toStdString();
+}
+
+} // namespace
+} // namespace rehab::reporting

@@ -8,6 +8,7 @@
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/reporting/body_sides.h"
 #include "rehab/reporting/export_privacy.h"
+#include "rehab/reporting/report_headline.h"
 #include "rehab/reporting/report_text.h"
 
 #include <QCoreApplication>
@@ -490,6 +491,56 @@ struct ReportDocument::Impl {
                 layouter.add(b);
         }
         layouter.addSpace(6.0);
+    }
+
+    static HeadlineAngle headlineAngle(const ReportAngle& a, const ReportAngle* before) {
+        HeadlineAngle h;
+        h.channel = a.channel;
+        if (before)
+            h.beforeRangeDeg = before->rangeDeg();
+        h.minDeg = a.minDeg;
+        h.maxDeg = a.maxDeg;
+        h.normalMinDeg = a.normalMinDeg;
+        h.normalMaxDeg = a.normalMaxDeg;
+        return h;
+    }
+
+    /// The result first: the affected side's changes (or, for one session, its ranges) in plain
+    /// words with the normal range and the unaffected side, before any table.
+    void addHeadline(Layouter& layouter) const {
+        const auto affected = bodySideFromKey(content.patient.affectedSideKey);
+        const ReportSession& s = content.after ? *content.after : content.session;
+        std::vector<HeadlineAngle> candidates;
+        for (const ReportAngle& a : s.angles) {
+            const ReportAngle* before =
+                content.after ? findAngle(content.session, a.channel) : nullptr;
+            if (content.after && !before)
+                continue; // measured after only: nothing to compare
+            candidates.push_back(headlineAngle(a, before));
+        }
+        const double width = pageSize.width() - 2 * kMarginX;
+        std::vector<Block> blocks = {heading(headlineTitle(content.isComparison(), affected))};
+        const std::vector<HeadlineAngle> chosen = headlineAngles(candidates, affected);
+        if (chosen.empty()) {
+            for (const Block& b :
+                 paragraph(headlineEmptyText(content.isComparison(), affected), width))
+                blocks.push_back(b);
+        }
+        for (const HeadlineAngle& angle : chosen) {
+            std::optional<HeadlineAngle> other;
+            if (const ReportAngle* o = findAngle(s, otherSideChannel(angle.channel)))
+                other = headlineAngle(*o, nullptr);
+            for (const Block& b :
+                 paragraph(headlineLine(angle, other, affected, locale), width, kBodySize + 0.5))
+                blocks.push_back(b);
+        }
+        // Title and first line together; the rest follows (it fits page 1 but for a very long
+        // list).
+        layouter.addGroup(
+            {blocks.begin(), blocks.begin() + std::min<std::ptrdiff_t>(2, blocks.size())});
+        for (std::size_t i = 2; i < blocks.size(); ++i)
+            layouter.add(blocks[i]);
+        layouter.addSpace(8.0);
     }
 
     void addPatient(Layouter& layouter) const {
@@ -1205,6 +1256,7 @@ struct ReportDocument::Impl {
                                      kFooterHeight - kContentGap);
         Layouter layouter(contentRect);
         addTitle(layouter);
+        addHeadline(layouter);
         addPatient(layouter);
         addSessions(layouter);
         addAngleTable(layouter);

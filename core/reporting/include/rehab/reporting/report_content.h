@@ -31,7 +31,7 @@ struct ReportAngle {
     std::optional<double> minDeg;
     std::optional<double> maxDeg;
     double rangeDeg() const { return minDeg && maxDeg ? *maxDeg - *minDeg : 0.0; }
-    /// The Table 1 normal limits of the angle, when the channel is known.
+    /// The published normal range of the angle (AAOS, resources/normative), when known.
     std::optional<double> normalMinDeg;
     std::optional<double> normalMaxDeg;
     /// The share of the normal range reached, 0-1 (above 1 past the limits).
