@@ -2250,18 +2250,6 @@
         </translation>
     </message>
     <message>
-        <source>%1: %2° before, %3° after (%4°)</source>
-        <translation>%1: %2° vorher, %3° nachher (%4°)</translation>
-    </message>
-    <message>
-        <source>, normal %1°</source>
-        <translation>, normal %1°</translation>
-    </message>
-    <message>
-        <source>, other side %1° after</source>
-        <translation>, Gegenseite %1° nachher</translation>
-    </message>
-    <message>
         <source>Largest changes:</source>
         <translation>Größte Änderungen:</translation>
     </message>

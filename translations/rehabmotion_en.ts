@@ -2250,18 +2250,6 @@
         </translation>
     </message>
     <message>
-        <source>%1: %2° before, %3° after (%4°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, normal %1°</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, other side %1° after</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Largest changes:</source>
         <translation type="unfinished"></translation>
     </message>

@@ -2244,18 +2244,6 @@
         </translation>
     </message>
     <message>
-        <source>%1: %2° before, %3° after (%4°)</source>
-        <translation>%1：治疗前 %2°，治疗后 %3°（%4°）</translation>
-    </message>
-    <message>
-        <source>, normal %1°</source>
-        <translation>，正常 %1°</translation>
-    </message>
-    <message>
-        <source>, other side %1° after</source>
-        <translation>，对侧治疗后 %1°</translation>
-    </message>
-    <message>
         <source>Largest changes:</source>
         <translation>最大变化：</translation>
     </message>

@@ -398,7 +398,7 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
     ASSERT_TRUE(m_page->compare(pre, post)) << m_page->statusLabel()->text().toStdString();
 
     // The headline: the right side's changes in words, the elbow (+25) before the shoulder (+5);
-    // the elbow's normal range (AAOS: 0-150 deg) and the other side's range after (141 deg).
+    // the elbow's normal range (AAOS: 0-150 deg) and the unaffected side's range after (141 deg).
     QLabel* headline = m_page->headlineLabel();
     ASSERT_TRUE(headline->isVisible());
     const QStringList lines = headline->text().split(u'\n');
@@ -406,10 +406,10 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
     EXPECT_TRUE(lines[0].contains(QStringLiteral("right"))) << lines[0].toStdString();
     EXPECT_TRUE(lines[1].startsWith(QStringLiteral("Right elbow flexion")))
         << lines[1].toStdString();
-    EXPECT_TRUE(lines[1].contains(QStringLiteral("60° before, 85° after (+25°)")))
-        << lines[1].toStdString();
-    EXPECT_TRUE(lines[1].contains(QStringLiteral("normal 150°"))) << lines[1].toStdString();
-    EXPECT_TRUE(lines[1].contains(QStringLiteral("other side 141°"))) << lines[1].toStdString();
+    // The report's words (report_headline.h), written out here from the ranges stored above.
+    EXPECT_EQ(lines[1],
+              QStringLiteral("Right elbow flexion: 60° → 85° (+25°); normal 0–150° (AAOS); "
+                             "unaffected side 141° after"));
     EXPECT_TRUE(lines[2].startsWith(QStringLiteral("Right shoulder flexion")));
     EXPECT_FALSE(headline->text().contains(QStringLiteral("knee"), Qt::CaseInsensitive));
 

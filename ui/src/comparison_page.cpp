@@ -5,6 +5,7 @@
 #include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
 #include "rehab/reporting/body_sides.h"
+#include "rehab/reporting/report_headline.h"
 #include "rehab/reporting/report_text.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
@@ -793,28 +794,41 @@ void ComparisonPage::orderAffectedSideFirst() {
 }
 
 void ComparisonPage::fillHeadline() {
+    // The report's wording and choice of angles (report_headline.h): the window and the paper
+    // say the same; the window shows the three largest changes.
     const auto side = affectedSide();
+    std::optional<reporting::BodySide> bodySide;
+    if (side) {
+        bodySide = *side == storage::AffectedSide::Right ? reporting::BodySide::Right
+                                                         : reporting::BodySide::Left;
+    }
+    std::vector<reporting::HeadlineAngle> angles;
+    for (const storage::AngleComparison& angle : m_comparison.angles) {
+        reporting::HeadlineAngle h;
+        h.channel = angle.channel;
+        h.beforeRangeDeg = angle.before.rangeDeg();
+        h.minDeg = angle.after.minDeg;
+        h.maxDeg = angle.after.maxDeg;
+        if (const auto limits = normalLimitsDeg(angle.channel)) {
+            h.normalMinDeg = limits->first;
+            h.normalMaxDeg = limits->second;
+        }
+        angles.push_back(h);
+    }
     QStringList lines;
     constexpr int kHeadlineAngles = 3;
-    for (const storage::AngleComparison& angle : m_comparison.angles) {
-        if (lines.size() >= kHeadlineAngles || !moved(angle) || performedOnce(angle) ||
-            (side && sideOf(angle.channel) != side)) {
-            continue;
-        }
-        QString line =
-            tr("%1: %2° before, %3° after (%4°)")
-                .arg(channelLabel(angle.channel), number(angle.before.rangeDeg(), 0),
-                     number(angle.after.rangeDeg(), 0), signedNumber(angle.rangeChangeDeg, 0));
-        if (const auto limits = normalLimitsDeg(angle.channel)) {
-            line += tr(", normal %1°").arg(number(limits->second - limits->first, 0));
+    for (const reporting::HeadlineAngle& angle : reporting::headlineAngles(angles, bodySide)) {
+        if (lines.size() >= kHeadlineAngles) {
+            break;
         }
         const QString other = reporting::otherSideChannel(angle.channel);
-        const auto otherSide = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
+        const auto otherSide = std::find_if(angles.begin(), angles.end(),
                                             [&](const auto& a) { return a.channel == other; });
-        if (!other.isEmpty() && otherSide != m_comparison.angles.end() && moved(*otherSide)) {
-            line += tr(", other side %1° after").arg(number(otherSide->after.rangeDeg(), 0));
-        }
-        lines << line;
+        lines << reporting::headlineLine(angle,
+                                         otherSide != angles.end()
+                                             ? std::optional(*otherSide)
+                                             : std::optional<reporting::HeadlineAngle>(),
+                                         bodySide, QLocale());
     }
     if (lines.isEmpty()) {
         m_headline->clear();
