@@ -33,7 +33,7 @@ QString anglesUsage() {
         "                     and ankles (Laidig et al. 2017; on by default)\n"
         "  --hinge-window S   its window, seconds (default 4)\n"
         "  --skeleton FILE    a patient's skeleton definition (resources/skeleton/skeleton.txt\n"
-        "                     format): its angle limits replace Table 1's\n"
+        "                     format): its target ranges replace the normal ranges (AAOS)\n"
         "  --strict           refuse the recording when a functional movement fails its\n"
         "                     checks (default: calibrate that node by the N-pose, with a note)\n"
         "  --quiet            print no summary\n"
@@ -117,8 +117,8 @@ void printCalibration(const motion::RecordingAngles& angles, QTextStream& out) {
 }
 
 void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
-    out << QStringLiteral("Clinical summary from %1 s (degrees; limits of the skeleton definition, "
-                          "Table 1 by default):\n")
+    out << QStringLiteral("Clinical summary from %1 s (degrees; limits: the normal ranges (AAOS), "
+                          "or the skeleton definition's target ranges):\n")
                .arg(angles.exerciseStartS, 0, 'f', 2);
     out << QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8\n")
                .arg(QStringLiteral("angle"), -30)

@@ -41,3 +41,15 @@ TEST(Cli, NoArgumentsIsAUsageError) {
     EXPECT_EQ(o.exitCode, 2);
     EXPECT_TRUE(o.err.contains(QStringLiteral("Usage:")));
 }
+
+// The normal ranges are the AAOS ones (resources/normative); the paper's Table 1 gives activity
+// limits, which neither the report nor the angles summary compares with.
+TEST(Cli, HelpNamesTheNormalRangesTheReportAndAnglesUse) {
+    for (const char* command : {"report", "angles"}) {
+        const Outcome o = runCli({QString::fromLatin1(command), QStringLiteral("--help")});
+        EXPECT_EQ(o.exitCode, 0) << command;
+        EXPECT_TRUE(o.out.contains(QStringLiteral("normal range"))) << command;
+        EXPECT_TRUE(o.out.contains(QStringLiteral("(AAOS"))) << command;
+        EXPECT_FALSE(o.out.contains(QStringLiteral("Table 1"))) << command << o.out.toStdString();
+    }
+}
