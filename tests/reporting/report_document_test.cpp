@@ -523,13 +523,17 @@ TEST_F(ReportDocumentTest, SessionPageOneOpensWithTheAffectedSidesRangesAgainstN
     // Right elbow 3.2-103.2 (3 to 103, 100; AAOS 0-145), shoulder abduction 2.4-72.4 (2 to 72,
     // 70; 0-180), knee 1.5-41.5 (2 to 42, 40; 0-140); the unaffected left elbow 0-140.
     c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    // Into extension: the right hip from -12.6 (13 deg of extension) to 97.4, printed -13 to 97,
+    // range 110 (AAOS -30-120).
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), -12.6, 97.4, 120.0, -30.0));
     const QString page = pageOne(write(c, options(), QStringLiteral("headline-one.pdf")));
     for (const char* line :
          {"Result: affected right side against the normal range",
           "Right shoulder abduction: range 70° (2° to 72°); normal 0–180° (AAOS)",
           "Right elbow flexion: range 100° (3° to 103°); normal 0–145° (AAOS); unaffected side "
           "140°",
-          "Right knee flexion: range 40° (2° to 42°); normal 0–140° (AAOS)"})
+          "Right knee flexion: range 40° (2° to 42°); normal 0–140° (AAOS)",
+          "Right hip flexion: range 110° (-13° to 97°); normal -30–120° (AAOS)"})
         EXPECT_TRUE(page.contains(QString::fromUtf8(line))) << line << "\n" << page.toStdString();
     EXPECT_FALSE(page.contains(QStringLiteral("Left elbow flexion: range")));
     // The range table (its header's "Minimum (°)") follows the headline.
