@@ -958,7 +958,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Right ankle inversion</source>
         <source>Simulated exercise circuit</source>
         <translation type="unfinished"></translation>
     </message>
@@ -968,6 +967,146 @@
     </message>
     <message>
         <source>Imported recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right ankle inversion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left and right (no affected side recorded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected right side, unaffected left side as the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected left side, unaffected right side as the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, session after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right min – max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Difference (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left − right (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Of the reference (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left of right (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2° → %3° (%4°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: range %2° (%3° to %4°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; normal %1–%2° (AAOS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; unaffected side %1° after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; unaffected side %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; other side %1° after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; other side %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected right side, largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected left side, largest changes first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: ranges reached against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected right side against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result: affected left side against the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more) in both sessions; the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle of the affected side moved (%1° or more); the tables below list every angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle moved (%1° or more); the tables below list every angle.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1337,14 +1476,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 (Table 1 normal range shaded)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Joint angles (Table 1 normal ranges shaded)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Left shoulder elevation</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1406,6 +1537,50 @@
     </message>
     <message>
         <source>Right ankle inversion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the paper&apos;s Table 1 activity limits (dashed lines)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The activity limits of Table 1 of the paper the system implements: the range its exercises use, not a normal range of motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target range or normal range, AAOS, shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>patient&apos;s target range shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normal range, AAOS, shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no published normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not measured (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint angles (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (not measured)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 1 activity limits (paper)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1708,10 +1883,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Each angle within its normal range (Table 1, green band); the bar turns orange outside it</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The skeleton could not be sized for a height of %1 m.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1817,6 +1988,18 @@
     </message>
     <message>
         <source>How much of each exercise&apos;s full range the simulated patient moves through (simulated suit only). Record before treatment at a lower value and after it at a higher one to see a gain in the comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target ranges...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set this patient&apos;s own target range of an angle instead of the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2078,18 +2261,6 @@
         </translation>
     </message>
     <message>
-        <source>%1: %2° before, %3° after (%4°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, normal %1°</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, other side %1° after</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Largest changes:</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2114,6 +2285,106 @@
     </message>
     <message>
         <source>This movement was performed in one of the two sessions only: the sessions are not comparable for this angle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left / right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The side the treatment is for; the other side is the patient&apos;s own reference. Chosen here for this comparison only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>As in the patient record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neither (left and right side by side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (affected side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unaffected before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unaffected after, reference (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected − unaffected after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected of reference after (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right before (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left − right after (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left of right after (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No affected side set: left and right side by side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected right side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference: the unaffected left side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No motion was measured and moved on both sides.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3221,15 +3492,23 @@
 <context>
     <name>rehab::ui::RangeBars</name>
     <message>
-        <source>n/a</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: normal range %2° to %3° (Table 1)</source>
+        <source>%1: no published normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: patient&apos;s target range %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: normal range %2 to %3 (AAOS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3765,6 +4044,76 @@
     </message>
     <message>
         <source>The default view from the front right, slightly above. Drag with the right mouse button to orbit, scroll to zoom.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::TargetRangeDialog</name>
+    <message>
+        <source>Patient&apos;s target ranges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the normal range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target minimum:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target maximum:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A target replaces the published normal range of this angle for this patient: the curves shade it and the range bars warn outside it. Negative values are the opposite direction (extension, adduction, external rotation, ...).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal range, AAOS: %1° to %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This patient&apos;s target: %1° to %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No target set: the normal range applies.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not set: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target set for %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 uses the normal range again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::WorkstationContext</name>
+    <message>
+        <source>Target ranges in the settings file that could not be used (the normal range applies): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient first: a target range belongs to a patient.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -6,7 +6,9 @@
 #include "rehab/reporting/report_document.h"
 
 #include "rehab/motion/clinical_angles.h"
+#include "rehab/reporting/body_sides.h"
 #include "rehab/reporting/export_privacy.h"
+#include "rehab/reporting/report_headline.h"
 #include "rehab/reporting/report_text.h"
 
 #include <QCoreApplication>
@@ -491,6 +493,56 @@ struct ReportDocument::Impl {
         layouter.addSpace(6.0);
     }
 
+    static HeadlineAngle headlineAngle(const ReportAngle& a, const ReportAngle* before) {
+        HeadlineAngle h;
+        h.channel = a.channel;
+        if (before)
+            h.beforeRangeDeg = before->rangeDeg();
+        h.minDeg = a.minDeg;
+        h.maxDeg = a.maxDeg;
+        h.normalMinDeg = a.normalMinDeg;
+        h.normalMaxDeg = a.normalMaxDeg;
+        return h;
+    }
+
+    /// The result first: the affected side's changes (or, for one session, its ranges) in plain
+    /// words with the normal range and the unaffected side, before any table.
+    void addHeadline(Layouter& layouter) const {
+        const auto affected = bodySideFromKey(content.patient.affectedSideKey);
+        const ReportSession& s = content.after ? *content.after : content.session;
+        std::vector<HeadlineAngle> candidates;
+        for (const ReportAngle& a : s.angles) {
+            const ReportAngle* before =
+                content.after ? findAngle(content.session, a.channel) : nullptr;
+            if (content.after && !before)
+                continue; // measured after only: nothing to compare
+            candidates.push_back(headlineAngle(a, before));
+        }
+        const double width = pageSize.width() - 2 * kMarginX;
+        std::vector<Block> blocks = {heading(headlineTitle(content.isComparison(), affected))};
+        const std::vector<HeadlineAngle> chosen = headlineAngles(candidates, affected);
+        if (chosen.empty()) {
+            for (const Block& b :
+                 paragraph(headlineEmptyText(content.isComparison(), affected), width))
+                blocks.push_back(b);
+        }
+        for (const HeadlineAngle& angle : chosen) {
+            std::optional<HeadlineAngle> other;
+            if (const ReportAngle* o = findAngle(s, otherSideChannel(angle.channel)))
+                other = headlineAngle(*o, nullptr);
+            for (const Block& b :
+                 paragraph(headlineLine(angle, other, affected, locale), width, kBodySize + 0.5))
+                blocks.push_back(b);
+        }
+        // Title and first line together; the rest follows (it fits page 1 but for a very long
+        // list).
+        layouter.addGroup(
+            {blocks.begin(), blocks.begin() + std::min<std::ptrdiff_t>(2, blocks.size())});
+        for (std::size_t i = 2; i < blocks.size(); ++i)
+            layouter.add(blocks[i]);
+        layouter.addSpace(8.0);
+    }
+
     void addPatient(Layouter& layouter) const {
         const ReportPatient& patient = content.patient;
         std::vector<std::pair<QString, QString>> pairs;
@@ -693,6 +745,65 @@ struct ReportDocument::Impl {
                       {ReportText::tr("Reached after (%)"), 0.085, Qt::AlignRight}},
                      rows, ReportText::tr("No angle was measured in these sessions."));
         }
+        layouter.addSpace(8.0);
+    }
+
+    /// Left vs right of every motion measured on both sides that moved on either: the affected
+    /// side next to the unaffected one, the patient's own reference (the session after, in a
+    /// comparison). No section when there is none.
+    void addSideTable(Layouter& layouter) const {
+        const ReportSession& s = content.after ? *content.after : content.session;
+        const auto affected = bodySideFromKey(content.patient.affectedSideKey);
+        std::vector<QString> channels;
+        for (const ReportAngle& a : s.angles)
+            channels.push_back(a.channel);
+        const std::vector<SidePair> pairs = sidePairs(channels, affected);
+        std::vector<QStringList> rows;
+        for (const SidePair& pair : pairs) {
+            const ReportAngle* first = findAngle(s, pair.first);
+            const ReportAngle* second = findAngle(s, pair.second);
+            // A motion that stayed still on both sides compares noise: left out, as on Compare.
+            if (std::max(first->rangeDeg(), second->rangeDeg()) <
+                motion::kMinRangeForRelativeChangeDeg)
+                continue;
+            // The sign of the printed (rounded) difference: never "+0.0" or "-0.0".
+            const double diff = std::round(10.0 * (first->rangeDeg() - second->rangeDeg())) / 10.0;
+            const auto share = percentOfReference(first->rangeDeg(), second->rangeDeg());
+            rows.push_back({ReportText::angleName(pair.first),
+                            deg(first->minDeg) + QStringLiteral(" – ") + deg(first->maxDeg),
+                            deg(first->rangeDeg()),
+                            deg(second->minDeg) + QStringLiteral(" – ") + deg(second->maxDeg),
+                            deg(second->rangeDeg()),
+                            (diff > 0.0 ? QStringLiteral("+") : QString()) +
+                                twoDigits(diff == 0.0 ? 0.0 : diff, locale, 1),
+                            share ? locale.toString(*share, 'f', 0) : QStringLiteral("–")});
+        }
+        if (rows.empty())
+            return; // nothing moved on both sides
+        const QString title =
+            !affected ? ReportText::tr("Left and right (no affected side recorded)")
+            : *affected == BodySide::Right
+                ? ReportText::tr("Affected right side, unaffected left side as the reference")
+                : ReportText::tr("Affected left side, unaffected right side as the reference");
+        const bool ref = affected.has_value();
+        addTable(
+            layouter, content.after ? ReportText::tr("%1, session after").arg(title) : title,
+            {{ref ? ReportText::tr("Angle (affected side)") : ReportText::tr("Angle"), 0.24,
+              Qt::AlignLeft},
+             {ref ? ReportText::tr("Affected min – max (°)") : ReportText::tr("Left min – max (°)"),
+              0.14, Qt::AlignRight},
+             {ref ? ReportText::tr("Affected range (°)") : ReportText::tr("Left range (°)"), 0.1,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Reference min – max (°)")
+                  : ReportText::tr("Right min – max (°)"),
+              0.14, Qt::AlignRight},
+             {ref ? ReportText::tr("Reference range (°)") : ReportText::tr("Right range (°)"), 0.12,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Difference (°)") : ReportText::tr("Left − right (°)"), 0.12,
+              Qt::AlignRight},
+             {ref ? ReportText::tr("Of the reference (%)") : ReportText::tr("Left of right (%)"),
+              0.14, Qt::AlignRight}},
+            rows, QString());
         layouter.addSpace(8.0);
     }
 
@@ -1072,10 +1183,10 @@ struct ReportDocument::Impl {
                 for (const ReportTrendPoint& point : points) {
                     const double x = px(point.startedAtUtc);
                     const QDateTime local = point.startedAtUtc.toLocalTime();
-                    const QString text =
-                        yearOnly  ? QString::number(local.date().year())
-                        : sameDay ? local.toString(QStringLiteral("yyyy-MM-dd HH:mm"))
-                                  : local.date().toString(Qt::ISODate);
+                    const QString text = yearOnly ? QString::number(local.date().year())
+                                         : sameDay
+                                             ? local.toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+                                             : local.date().toString(Qt::ISODate);
                     const double w = QFontMetricsF(small, p.device()).horizontalAdvance(text);
                     if (x - w / 2.0 > lastLabelRight + 4.0) {
                         p.drawText(QRectF(x - w / 2.0 - 2.0, plot.bottom() + 3.0, w + 4.0, 10.0),
@@ -1145,9 +1256,11 @@ struct ReportDocument::Impl {
                                      kFooterHeight - kContentGap);
         Layouter layouter(contentRect);
         addTitle(layouter);
+        addHeadline(layouter);
         addPatient(layouter);
         addSessions(layouter);
         addAngleTable(layouter);
+        addSideTable(layouter);
         addRangeChart(layouter);
         addCurves(layouter);
         addTrend(layouter);

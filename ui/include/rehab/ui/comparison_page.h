@@ -1,8 +1,11 @@
 // The Compare page: two sessions of the current patient side by side, as the physiotherapist shows
 // them to the patient and writes them in the report. A table of every angle measured in both (range
-// before and after, change in degrees and percent, the Table 1 normal range and the share of it
+// before and after, change in degrees and percent, the normal range (AAOS) and the share of it
 // reached), a grouped bar chart of before / after / normal, the curves of one angle of both
-// sessions overlaid, and the trend of one angle over all of the patient's sessions.
+// sessions overlaid, the trend of one angle over all of the patient's sessions, and left vs right:
+// each motion measured on both sides, the affected side next to the unaffected one (the
+// patient's own reference) with their difference. The affected side is the patient record's,
+// or another chosen for this comparison.
 #pragma once
 
 #include "rehab/storage/records.h"
@@ -42,11 +45,26 @@ public:
         AfterExtremesColumn,
         ChangeDegColumn,     ///< after - before, degrees (0.1), signed
         ChangePercentColumn, ///< relative to before, percent (0.1), signed
-        NormalRangeColumn,   ///< the Table 1 limits, degrees
+        NormalRangeColumn,   ///< the normal range (AAOS), degrees
         BeforeShareColumn,   ///< share of the normal range reached before, percent
         AfterShareColumn,
         ColumnCount
     };
+
+    /// Columns of sidesTable(): "first" is the affected side (the left one when none is set),
+    /// "second" the unaffected side, the reference.
+    enum SideColumn {
+        SideAngleColumn, ///< the first side's angle
+        FirstBeforeColumn,
+        SecondBeforeColumn,
+        FirstAfterColumn,
+        SecondAfterColumn,
+        SideDifferenceColumn, ///< first - second after, degrees (0.1), signed
+        SidePercentColumn,    ///< first as a share of second after, percent
+        SideColumnCount
+    };
+    /// Items of affectedSideCombo() (its item data).
+    enum SideChoice { SideFromRecord = -1, SideLeft, SideRight, SideNeither };
 
     explicit ComparisonPage(WorkstationContext& context, QWidget* parent = nullptr);
     ~ComparisonPage() override;
@@ -76,7 +94,20 @@ public:
     QComboBox* curveChannelCombo() const { return m_curveChannel; }
     QLineSeries* beforeCurve() const { return m_beforeCurve; }
     QLineSeries* afterCurve() const { return m_afterCurve; }
+    /// The curves' normal range (AAOS) of the angle, dashed lines at its published bounds (no
+    /// points for a direction without a published value).
+    QLineSeries* curveNormalMin() const { return m_curveNormalMin; }
+    QLineSeries* curveNormalMax() const { return m_curveNormalMax; }
     QComboBox* trendChannelCombo() const { return m_trendChannel; }
+    /// Left vs right of the motions measured on both sides (the "Left / right" tab).
+    QTableWidget* sidesTable() const { return m_sidesTable; }
+    /// The affected side of this comparison: the patient record's, or another chosen here.
+    QComboBox* affectedSideCombo() const { return m_sideChoice; }
+    /// The affected side chosen for this comparison as the patient record's key ("left",
+    /// "right", "none"); nullopt when the record's applies.
+    std::optional<QString> affectedSideKeyOverride() const;
+    /// What the left/right table compares (which side is the reference).
+    QLabel* sidesLabel() const { return m_sidesLabel; }
     /// One point per session that measured the trend channel: x = start (ms since epoch), y =
     /// range.
     QLineSeries* trendSeries() const { return m_trendSeries; }
@@ -112,6 +143,7 @@ private:
     std::optional<storage::AffectedSide> affectedSide() const;
     static double sortKey(const storage::AngleComparison& angle, int column);
     void fillBarChart();
+    void fillSidesTable();
     void fillChannelCombos();
     void updateCurves();
     void updateTrend();
@@ -150,6 +182,8 @@ private:
     QChartView* m_curveView = nullptr;
     QLineSeries* m_beforeCurve = nullptr;
     QLineSeries* m_afterCurve = nullptr;
+    QLineSeries* m_curveNormalMin = nullptr;
+    QLineSeries* m_curveNormalMax = nullptr;
 
     QLabel* m_trendLabel = nullptr;
     QComboBox* m_trendChannel = nullptr;
@@ -158,6 +192,11 @@ private:
     QLineSeries* m_trendSeries = nullptr;
     QScatterSeries* m_trendPoints = nullptr;
     QLineSeries* m_trendNormal = nullptr;
+
+    QComboBox* m_sideChoice = nullptr;
+    QLabel* m_sideChoiceLabel = nullptr;
+    QLabel* m_sidesLabel = nullptr;
+    QTableWidget* m_sidesTable = nullptr;
 };
 
 } // namespace rehab::ui
