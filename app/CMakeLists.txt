@@ -29,6 +29,7 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/import_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/export_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/import_xsens_command.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/audit_command.cpp
     CACHE INTERNAL "rehabmotion-cli sources")
 # Compiled once, as a library that the program and the CLI tests (tests/app) link.
 add_library(rehab_cli_commands STATIC ${REHAB_CLI_SOURCES})

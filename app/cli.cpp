@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include "commands/commands.h"
+#include "rehab/session/clinician_identity.h"
 #include "rehab_version.h"
 
 namespace rehab::cli {
@@ -18,9 +19,14 @@ QString usage() {
         "  -h, --help       Show this help and exit.\n"
         "  -v, --version    Show the version and exit.\n"
         "  --database PATH  The SQLite database of the session commands (patient, sessions,\n"
-        "                   report, import, export); default: the workstation's own database.\n"
+        "                   report, import, export, audit), or a PostgreSQL URI such as\n"
+        "                   postgresql://user@host/db?sslmode=verify-full; default: the\n"
+        "                   workstation's own database.\n"
         "  --settings FILE  The settings file the session commands take their defaults from\n"
         "                   (database, clinic, language); default: the workstation's.\n"
+        "  --clinician NAME Who acts, named in the audit log and on sessions and reports\n"
+        "                   (as REHAB_CLINICIAN; default: the settings' clinician, else the\n"
+        "                   login name).\n"
         "\n"
         "Commands:\n"
         "  help             Show this help.\n"
@@ -46,8 +52,21 @@ int run(const QStringList& allArguments, QTextStream& out, QTextStream& err) {
     // Global options before the command name; they are handed on to the command.
     QStringList globalOptions;
     QStringList arguments = allArguments;
+    // --clinician NAME names who acts, for every command; handed on as REHAB_CLINICIAN, the one
+    // variable session::ClinicianIdentity reads, so that the command and any program it starts
+    // agree.
     while (!arguments.isEmpty() && (arguments.front() == QStringLiteral("--database") ||
-                                    arguments.front() == QStringLiteral("--settings"))) {
+                                    arguments.front() == QStringLiteral("--settings") ||
+                                    arguments.front() == QStringLiteral("--clinician"))) {
+        if (arguments.front() == QStringLiteral("--clinician")) {
+            if (arguments.size() < 2 || arguments[1].trimmed().isEmpty()) {
+                err << "rehabmotion-cli: --clinician needs a name\n";
+                return 2;
+            }
+            qputenv(session::kClinicianEnvironmentVariable, arguments[1].trimmed().toLocal8Bit());
+            arguments = arguments.mid(2);
+            continue;
+        }
         if (arguments.size() < 2) {
             err << "rehabmotion-cli: " << arguments.front()
                 << (arguments.front() == QStringLiteral("--database")

@@ -2,6 +2,7 @@
 #include "commands/command_database.h"
 
 #include "rehab/session/app_settings.h"
+#include "rehab/session/clinician_identity.h"
 
 namespace rehab::cli {
 
@@ -16,17 +17,30 @@ storage::ConnectionSettings commandConnection(const QString& databasePath,
 
 Result<std::unique_ptr<storage::Database>> openCommandDatabase(const QString& databasePath,
                                                                const QString& settingsPath) {
-    return storage::Database::open(commandConnection(databasePath, settingsPath));
+    const std::unique_ptr<session::AppSettings> settings =
+        settingsPath.isEmpty() ? std::make_unique<session::AppSettings>()
+                               : std::make_unique<session::AppSettings>(settingsPath);
+    storage::ConnectionSettings connection = settings->database();
+    if (storage::ConnectionSettings::isUri(databasePath)) {
+        Result<storage::ConnectionSettings> fromUri =
+            storage::ConnectionSettings::fromUri(databasePath);
+        if (!fromUri)
+            return tl::unexpected(fromUri.error());
+        connection = *fromUri;
+    } else if (!databasePath.isEmpty()) {
+        connection = storage::ConnectionSettings::sqlite(databasePath);
+    }
+    auto database = storage::Database::open(connection);
+    if (database) {
+        (*database)->setClinician(session::ClinicianIdentity::resolve({}, settings.get()).name);
+    }
+    return database;
 }
 
 Result<std::int64_t> patientIdByClinicId(storage::Database& database, const QString& clinicId) {
-    const auto patients = database.patients();
-    if (!patients)
-        return tl::unexpected(patients.error());
-    for (const storage::PatientRecord& p : *patients) {
-        if (p.clinicId == clinicId.trimmed())
-            return p.id;
-    }
+    // Not through patients(): that reads (and audits) every patient's name.
+    if (const std::optional<std::int64_t> id = database.findPatientId(clinicId))
+        return *id;
     return fail(QStringLiteral("no patient with the clinic id '%1' in %2")
                     .arg(clinicId, database.filePath())
                     .toStdString());

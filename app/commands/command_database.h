@@ -18,8 +18,10 @@ namespace rehab::cli {
 storage::ConnectionSettings commandConnection(const QString& databasePath,
                                               const QString& settingsPath = {});
 
-/// Opens (creating if needed) the database commandConnection() names; the message says which file
-/// could not be opened and why.
+/// Opens (creating if needed) the database commandConnection() names, or the PostgreSQL database
+/// of a connection URI (postgresql://user@host/db?sslmode=verify-full) given as `databasePath`;
+/// the message says which could not be opened and why. Its clinician() is
+/// session::ClinicianIdentity's (--clinician, REHAB_CLINICIAN, the settings, the login).
 Result<std::unique_ptr<storage::Database>> openCommandDatabase(const QString& databasePath,
                                                                const QString& settingsPath = {});
 

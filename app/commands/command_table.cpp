@@ -21,6 +21,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
 int importCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int importXsensCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
+int auditCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 
 std::span<const Command> commands() {
     // {name, one-line summary for the help, function}
@@ -50,6 +51,7 @@ std::span<const Command> commands() {
          importXsensCommand},
         {"export", "Export a session as CSV, raw CSV, BVH, C3D or OpenSim (.sto/.mot).",
          exportCommand, true},
+        {"audit", "Verify the audit log's hash chain, or list its entries.", auditCommand, true},
     };
     return table;
 }

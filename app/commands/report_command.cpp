@@ -7,6 +7,7 @@
 #include "rehab/session/report_data.h"
 #include "rehab_version.h"
 
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QTranslator>
 #include <memory>
@@ -136,15 +137,11 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
         return 1;
     }
 
-    auto database = databasePath.isEmpty() ? storage::Database::open(settings->database())
-                                           : openCommandDatabase(databasePath);
+    auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
         err << "report: " << QString::fromStdString(database.error().message) << '\n';
         return 1;
     }
-    const QString clinician = settings->clinicianName();
-    if (!clinician.isEmpty())
-        (*database)->setClinician(clinician);
 
     // The report's texts in the language asked for; the workstation's .qm files are compiled in.
     QTranslator translator;
@@ -176,6 +173,16 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     }
     if (!written) {
         err << "report: " << QString::fromStdString(written.error().message) << '\n';
+        return 1;
+    }
+    if (auto logged = (*database)->logSessionAudit(
+            QStringLiteral("export"), request.sessionId,
+            QStringLiteral("session %1 report as PDF%2 to %3")
+                .arg(request.sessionId)
+                .arg(pseudonymise ? QStringLiteral(" (pseudonymised)") : QString(),
+                     QFileInfo(output).absoluteFilePath()));
+        !logged) {
+        err << "report: " << QString::fromStdString(logged.error().message) << '\n';
         return 1;
     }
     out << "Wrote " << output << " (" << pages << (pages == 1 ? " page" : " pages") << ")\n";

@@ -2,6 +2,7 @@
 # session controller that ties sources, pipeline and storage together. QtCore only.
 add_library(rehab_session STATIC
     include/rehab/session/app_settings.h
+    include/rehab/session/clinician_identity.h
     include/rehab/session/live_posture_calibration.h
     include/rehab/session/node_setup.h
     include/rehab/session/pipeline_output.h
@@ -11,6 +12,7 @@ add_library(rehab_session STATIC
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
     src/app_settings.cpp
+    src/clinician_identity.cpp
     src/live_posture_calibration.cpp
     src/node_setup.cpp
     src/pipeline_output.cpp

@@ -6,6 +6,8 @@ add_library(rehab_storage STATIC
     include/rehab/storage/database.h
     include/rehab/storage/recording_writer.h
     include/rehab/storage/records.h
+    src/audit_chain.cpp
+    src/audit_chain.h
     src/calibration_json.cpp
     src/calibration_json.h
     src/chunk_codec.cpp

@@ -10,6 +10,7 @@
 #include "rehab/session/session_playback.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
@@ -415,6 +416,18 @@ Result<SessionExportResult> exportSession(storage::Database& database, std::int6
     }
     if (auto saved = reporting::saveExportFile(filePath, bytes); !saved) {
         return tl::unexpected(saved.error());
+    }
+    // What left the database, in which form and where to (issue 18): the file is written, so the
+    // entry records a disclosure that happened.
+    if (auto logged = database.logSessionAudit(
+            QStringLiteral("export"), sessionId,
+            QStringLiteral("session %1 exported as %2%3 to %4")
+                .arg(sessionId)
+                .arg(reporting::exportFormatName(options.format),
+                     options.pseudonymise ? QStringLiteral(" (pseudonymised)") : QString(),
+                     QFileInfo(filePath).absoluteFilePath()));
+        !logged) {
+        return tl::unexpected(logged.error());
     }
     return result;
 }

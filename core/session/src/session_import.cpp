@@ -6,6 +6,8 @@
 #include "rehab/storage/recording_writer.h"
 
 #include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QFile>
 #include <QFileInfo>
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +15,15 @@
 
 namespace rehab::session {
 namespace {
+
+/// Hex SHA-256 of the file's bytes ("unreadable" if it cannot be read again).
+QString fileSha256(const QString& filePath) {
+    QFile file(filePath);
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!file.open(QIODevice::ReadOnly) || !hash.addData(&file))
+        return QStringLiteral("unreadable");
+    return QString::fromLatin1(hash.result().toHex());
+}
 
 QString translated(const char* text) {
     return QCoreApplication::translate("rehab::session::SessionImport", text);
@@ -172,6 +183,20 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
         result.resultStored = true;
     } else {
         result.storedResultError = QString::fromStdString(stored.error().message);
+    }
+    // The file's path may name the patient and the entry outlives them: its size and SHA-256
+    // identify the file without naming anyone.
+    if (auto logged = database.logSessionAudit(
+            QStringLiteral("import"), *sessionId,
+            QStringLiteral("raw recording of %1 bytes (SHA-256 %2) imported as session %3, "
+                           "%4 samples%5")
+                .arg(QFileInfo(filePath).size())
+                .arg(fileSha256(filePath))
+                .arg(*sessionId)
+                .arg(static_cast<qulonglong>(result.sampleCount))
+                .arg(result.simulated ? QStringLiteral(", simulated") : QString()));
+        !logged) {
+        return failed(logged.error().message);
     }
     return result;
 }

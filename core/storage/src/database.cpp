@@ -4,6 +4,7 @@
 // connection it must be used from the thread that opened it.
 #include "rehab/storage/database.h"
 
+#include "audit_chain.h"
 #include "calibration_json.h"
 #include "chunk_codec.h"
 #include "rehab/motion/clinical_angles.h"
@@ -322,6 +323,17 @@ QString affectedSideKey(AffectedSide side) {
 
 bool affectedSideFromKey(const QString& key, AffectedSide& side) {
     return enumFromKey(kAllSides, &affectedSideKey, key, side);
+}
+
+/// "3 patients (ids 1, 4, 9)" for the audit log: internal numbers only, never names.
+static QString patientIdList(const std::vector<PatientRecord>& patients) {
+    constexpr std::size_t kMaxListed = 50;
+    QStringList ids;
+    for (std::size_t i = 0; i < patients.size() && i < kMaxListed; ++i)
+        ids << QString::number(patients[i].id);
+    if (patients.size() > kMaxListed)
+        ids << u"..."_s;
+    return u"%1 patients (ids %2)"_s.arg(patients.size()).arg(ids.join(u", "_s));
 }
 
 struct Database::Impl {
@@ -698,7 +710,22 @@ Result<std::vector<PatientRecord>> Database::patients() {
     std::vector<PatientRecord> result;
     while (query->next())
         result.push_back(patientFromRow(*query));
+    query->finish();
+    // The list shows names: a read of patient records like any other.
+    if (Result<void> r = m_impl->audit(u"view"_s, std::nullopt,
+                                       u"list of patients: %1"_s.arg(patientIdList(result)));
+        !r)
+        return tl::unexpected(r.error());
     return result;
+}
+
+std::optional<std::int64_t> Database::findPatientId(const QString& clinicId) {
+    Result<QVariant> id = m_impl->connection.value(u"look up the clinic ID"_s,
+                                                   u"SELECT id FROM patients WHERE clinic_id = ?"_s,
+                                                   {clinicId.trimmed()});
+    if (!id || !id->isValid())
+        return std::nullopt;
+    return id->toLongLong();
 }
 
 Result<PatientRecord> Database::patient(std::int64_t id) {
@@ -751,6 +778,13 @@ Result<std::vector<PatientRecord>> Database::searchPatients(const QString& text)
         return tl::unexpected(query.error());
     while (query->next())
         result.push_back(patientFromRow(*query));
+    query->finish();
+    // Not the words searched for: they may be a name, and the entry outlives the patient.
+    if (Result<void> r = m_impl->audit(
+            u"search"_s, std::nullopt,
+            u"search for %1 words found: %2"_s.arg(words.size()).arg(patientIdList(result)));
+        !r)
+        return tl::unexpected(r.error());
     return result;
 }
 
@@ -801,7 +835,6 @@ Result<DeletionPreview> Database::deletePatient(std::int64_t patientId) {
     Result<DeletionPreview> preview = deletionPreview(patientId);
     if (!preview)
         return preview;
-    // The audit entry names the clinic id; written before the row goes so the lookup finds it.
     if (Result<void> r =
             m_impl->audit(u"delete"_s, patientId,
                           u"patient deleted with %1 sessions, %2 raw samples, %3 markers"_s
@@ -816,14 +849,8 @@ Result<DeletionPreview> Database::deletePatient(std::int64_t patientId) {
                            {sqlInteger(patientId)});
         !r)
         return tl::unexpected(r.error());
-    // The audit log keeps what was done, when and by whom, and the patient's internal number;
-    // not the clinic id, which identifies the patient outside this database.
-    if (Result<QSqlQuery> r =
-            connection.run(u"remove the clinic id from the audit log"_s,
-                           u"UPDATE audit_log SET patient_clinic_id = '' WHERE patient_id = ?"_s,
-                           {sqlInteger(patientId)});
-        !r)
-        return tl::unexpected(r.error());
+    // The audit log keeps what was done, when and by whom, and the patient's internal number; the
+    // clinic id was never in its entries (schema 6), only joined while the patient exists.
     if (Result<void> r = transaction.commit(); !r)
         return tl::unexpected(r.error());
     if (connection.isSqlite()) {
@@ -1416,11 +1443,14 @@ Result<PatientExport> Database::exportPatient(std::int64_t patientId, ExportPriv
 }
 
 Result<std::vector<AuditEntry>> Database::auditLog(std::optional<std::int64_t> patientId) {
+    // A patient created after an entry cannot be its subject: SQLite may give a deleted patient's
+    // id to a new one, whose clinic id must not appear on the old entries.
     Result<QSqlQuery> query = m_impl->connection.run(
         u"read the audit log"_s,
-        u"SELECT id, at_utc, clinician, action, patient_id, patient_clinic_id, detail "
-        u"FROM audit_log"_s +
-            (patientId ? u" WHERE patient_id = ?"_s : QString()) + u" ORDER BY id DESC"_s,
+        u"SELECT a.id, a.at_utc, a.clinician, a.action, a.patient_id, p.clinic_id, a.detail, "
+        u"a.prev_hash, a.row_hash FROM audit_log a LEFT JOIN patients p "
+        u"ON p.id = a.patient_id AND p.created_at_utc <= a.at_utc"_s +
+            (patientId ? u" WHERE a.patient_id = ?"_s : QString()) + u" ORDER BY a.id DESC"_s,
         patientId ? QVariantList{sqlInteger(*patientId)} : QVariantList{});
     if (!query)
         return tl::unexpected(query.error());
@@ -1435,9 +1465,33 @@ Result<std::vector<AuditEntry>> Database::auditLog(std::optional<std::int64_t> p
             entry.patientId = query->value(4).toLongLong();
         entry.patientClinicId = query->value(5).toString();
         entry.detail = query->value(6).toString();
+        entry.prevHash = query->value(7).toString();
+        entry.rowHash = query->value(8).toString();
         entries.push_back(std::move(entry));
     }
     return entries;
+}
+
+Result<void> Database::logAudit(const QString& action, std::optional<std::int64_t> patientId,
+                                const QString& detailText) {
+    static const QStringList kActions = {u"view"_s,   u"search"_s, u"export"_s, u"import"_s,
+                                         u"delete"_s, u"create"_s, u"update"_s, u"recover"_s};
+    if (!kActions.contains(action))
+        return failWith(
+            u"'%1' is not an audit action (one of %2)."_s.arg(action, kActions.join(u", "_s)));
+    return m_impl->audit(action, patientId, detailText);
+}
+
+Result<void> Database::logSessionAudit(const QString& action, std::int64_t sessionId,
+                                       const QString& detailText) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    return logAudit(action, *patientId, detailText);
+}
+
+Result<AuditVerification> Database::verifyAuditChain() {
+    return detail::verifyAuditChain(m_impl->connection);
 }
 
 Result<QString> Database::integrityCheck() {

@@ -2,6 +2,7 @@
 // own connection and commits a batch transaction at least every commitIntervalMs.
 #include "rehab/storage/recording_writer.h"
 
+#include "audit_chain.h"
 #include "chunk_codec.h"
 #include "rehab/motion/units.h"
 #include "session_store.h"
@@ -363,6 +364,12 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
                 connection, session, SessionStatus::Recording, detail::recorderIdentity());
             if (!inserted)
                 return inserted;
+            // Every session created is audited, by whoever the session names as its clinician.
+            if (Result<void> r = detail::writeAudit(
+                    connection, session.clinician, u"create"_s, session.patientId,
+                    u"session %1 recording started"_s.arg(*inserted));
+                !r)
+                return tl::unexpected(r.error());
             if (Result<void> r = transaction.commit(); !r)
                 return tl::unexpected(r.error());
             return inserted;

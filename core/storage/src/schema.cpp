@@ -2,6 +2,8 @@
 // Released steps never change: a file written by an older release must migrate exactly as it did.
 #include "schema.h"
 
+#include "audit_chain.h"
+
 #include <array>
 
 namespace rehab::storage::schema {
@@ -252,12 +254,115 @@ constexpr std::array<std::string_view, 2> kVersion5 = {
 ))sql",
 };
 
-constexpr std::array<MigrationStep, 5> kSteps = {
+// Version 6: the audit log becomes append-only and a hash chain (audit_chain.h has the canonical
+// form; docs/data-model.md "Audit log"). The table is rebuilt: its entries gain prev_hash and
+// row_hash, the action list gains "search" and "import", and the clinic id leaves the entry (an
+// entry that can never change must not name a patient who may later be deleted; the log shows the
+// clinic id of a patient who still exists by a join). The id is no longer auto-numbered: the
+// writer of the chain's next entry numbers it, under the write lock, so that order and chain agree.
+constexpr std::array<std::string_view, 2> kVersion6 = {
+    R"sql(ALTER TABLE audit_log RENAME TO audit_log_v5)sql",
+    R"sql(CREATE TABLE audit_log (
+    id {int} NOT NULL PRIMARY KEY,
+    at_utc TEXT NOT NULL,
+    clinician TEXT NOT NULL,
+    action TEXT NOT NULL CHECK (action IN
+        ('view', 'search', 'export', 'import', 'delete', 'create', 'update', 'recover')),
+    patient_id {int} NULL,
+    detail TEXT NOT NULL DEFAULT '',
+    prev_hash TEXT NOT NULL CHECK (length(prev_hash) = 64),
+    row_hash TEXT NOT NULL CHECK (length(row_hash) = 64)
+))sql",
+};
+
+// SQLite: the old entries were copied with their hashes (sealLegacyAuditRows); triggers refuse
+// every change and deletion, whoever asks.
+constexpr std::array<std::string_view, 3> kVersion6Sqlite = {
+    R"sql(CREATE INDEX audit_log_by_patient ON audit_log (patient_id, id))sql",
+    R"sql(CREATE TRIGGER audit_log_no_update BEFORE UPDATE ON audit_log BEGIN
+    SELECT RAISE(ABORT, 'The audit log is append-only: its entries cannot be changed.');
+END)sql",
+    R"sql(CREATE TRIGGER audit_log_no_delete BEFORE DELETE ON audit_log BEGIN
+    SELECT RAISE(ABORT, 'The audit log is append-only: its entries cannot be deleted.');
+END)sql",
+};
+
+// PostgreSQL: the server chains every entry in its insert trigger, with its own clock, so that no
+// workstation can choose an entry's time or hash; UPDATE, DELETE and TRUNCATE are refused by
+// triggers and revoked from PUBLIC. A clinic that wants the refusal to hold against the
+// workstation's own login too lets another role own the tables (docs/reliability.md, "Audit
+// trail").
+constexpr std::array<std::string_view, 11> kVersion6Postgres = {
+    R"sql(CREATE FUNCTION rehab_audit_field(value text) RETURNS text
+    LANGUAGE sql IMMUTABLE AS $f$
+    SELECT chr(10) || octet_length(convert_to(value, 'UTF8'))::text || ':' || value
+$f$)sql",
+    R"sql(CREATE FUNCTION rehab_audit_hash(prev text, row_id bigint, at text, who text, act text,
+                                 patient bigint, what text) RETURNS text
+    LANGUAGE sql IMMUTABLE AS $f$
+    SELECT encode(sha256(convert_to(prev || 'rehabmotion-audit-1'
+        || rehab_audit_field(row_id::text) || rehab_audit_field(at) || rehab_audit_field(who)
+        || rehab_audit_field(act) || rehab_audit_field(coalesce(patient::text, ''))
+        || rehab_audit_field(what), 'UTF8')), 'hex')
+$f$)sql",
+    R"sql(DO $d$
+DECLARE
+    r record;
+    prev text := repeat('0', 64);
+    h text;
+BEGIN
+    FOR r IN SELECT id, at_utc, clinician, action, patient_id, detail
+             FROM audit_log_v5 ORDER BY id LOOP
+        h := rehab_audit_hash(prev, r.id, r.at_utc, r.clinician, r.action, r.patient_id, r.detail);
+        INSERT INTO audit_log (id, at_utc, clinician, action, patient_id, detail, prev_hash,
+                               row_hash)
+        VALUES (r.id, r.at_utc, r.clinician, r.action, r.patient_id, r.detail, prev, h);
+        prev := h;
+    END LOOP;
+END
+$d$)sql",
+    R"sql(DROP TABLE audit_log_v5)sql",
+    R"sql(CREATE INDEX audit_log_by_patient ON audit_log (patient_id, id))sql",
+    // One writer at a time extends the chain: the advisory lock ('RHM2') lasts until the inserting
+    // transaction ends, and each statement of a READ COMMITTED transaction sees what committed
+    // before it, so the end read below is the chain's real end.
+    R"sql(CREATE FUNCTION rehab_audit_append() RETURNS trigger LANGUAGE plpgsql AS $f$
+DECLARE
+    last_id bigint;
+    last_hash text;
+BEGIN
+    PERFORM pg_advisory_xact_lock(1380470066);
+    SELECT id, row_hash INTO last_id, last_hash FROM audit_log ORDER BY id DESC LIMIT 1;
+    NEW.id := coalesce(last_id, 0) + 1;
+    NEW.prev_hash := coalesce(last_hash, repeat('0', 64));
+    NEW.at_utc := to_char(clock_timestamp() AT TIME ZONE 'UTC', 'YYYY-MM-DD"T"HH24:MI:SS.MS"Z"');
+    NEW.row_hash := rehab_audit_hash(NEW.prev_hash, NEW.id, NEW.at_utc, NEW.clinician,
+                                     NEW.action, NEW.patient_id, NEW.detail);
+    RETURN NEW;
+END
+$f$)sql",
+    R"sql(CREATE TRIGGER audit_log_append BEFORE INSERT ON audit_log
+    FOR EACH ROW EXECUTE FUNCTION rehab_audit_append())sql",
+    R"sql(CREATE FUNCTION rehab_audit_refuse() RETURNS trigger LANGUAGE plpgsql AS $f$
+BEGIN
+    RAISE EXCEPTION 'The audit log is append-only: its entries cannot be changed or deleted (%).',
+        TG_OP USING ERRCODE = 'insufficient_privilege';
+END
+$f$)sql",
+    R"sql(CREATE TRIGGER audit_log_refuse BEFORE UPDATE OR DELETE ON audit_log
+    FOR EACH ROW EXECUTE FUNCTION rehab_audit_refuse())sql",
+    R"sql(CREATE TRIGGER audit_log_refuse_truncate BEFORE TRUNCATE ON audit_log
+    FOR EACH STATEMENT EXECUTE FUNCTION rehab_audit_refuse())sql",
+    R"sql(REVOKE UPDATE, DELETE, TRUNCATE ON audit_log FROM PUBLIC)sql",
+};
+
+constexpr std::array<MigrationStep, 6> kSteps = {
     MigrationStep{0, kCreateVersion1, {}, {}},
     MigrationStep{1, kVersion2, kVersion2Sqlite, kVersion2Postgres},
     MigrationStep{2, kVersion3, {}, {}},
     MigrationStep{3, kVersion4, {}, {}},
     MigrationStep{4, kVersion5, {}, {}},
+    MigrationStep{5, kVersion6, kVersion6Sqlite, kVersion6Postgres, &detail::sealLegacyAuditRows},
 };
 
 static_assert(kSteps.size() == kCurrentVersion, "one migration step per schema version");

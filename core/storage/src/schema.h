@@ -8,9 +8,15 @@
 // 8601 UTC text with milliseconds, so they sort as text.
 #pragma once
 
+#include "rehab/motion/result.h"
+
 #include <cstdint>
 #include <span>
 #include <string_view>
+
+namespace rehab::storage::detail {
+class SqlConnection;
+}
 
 namespace rehab::storage::schema {
 
@@ -20,17 +26,20 @@ namespace rehab::storage::schema {
 inline constexpr std::int32_t kApplicationId = 0x52484d31;
 
 /// The version this program writes.
-inline constexpr int kCurrentVersion = 5;
+inline constexpr int kCurrentVersion = 6;
 
 /// The statements that migrate a database from `fromVersion` to `fromVersion + 1`. Version 0 is the
 /// empty database, so the first step creates schema 1. Steps run inside one transaction together
 /// with the update of the version, with SQLite's foreign keys off (as SQLite recommends for table
 /// rebuilds). `sqliteOnly` and `postgresOnly` run after `statements` on that dialect only.
+/// `sqliteRewrite`, when set, runs on SQLite between `statements` and `sqliteOnly`: row rewrites
+/// SQL cannot express there (SQLite has no SHA-256; PostgreSQL does them in SQL).
 struct MigrationStep {
     int fromVersion;
     std::span<const std::string_view> statements;
     std::span<const std::string_view> sqliteOnly;
     std::span<const std::string_view> postgresOnly;
+    Result<void> (*sqliteRewrite)(const detail::SqlConnection&) = nullptr;
 };
 
 /// All steps in order: migrationSteps()[k].fromVersion == k, and its size == kCurrentVersion.

@@ -1,6 +1,7 @@
-// Session rows, summaries, audit entries and recovery; see session_store.h.
+// Session rows, summaries and recovery; see session_store.h.
 #include "session_store.h"
 
+#include "audit_chain.h"
 #include "chunk_codec.h"
 #include "rehab/motion/input_limits.h"
 #include "rehab/motion/units.h"
@@ -206,29 +207,6 @@ Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessi
         if (!stored)
             return tl::unexpected(stored.error());
     }
-    return {};
-}
-
-Result<void> writeAudit(const SqlConnection& connection, const QString& clinician,
-                        const QString& action, std::optional<std::int64_t> patientId,
-                        const QString& detail) {
-    QString clinicId;
-    if (patientId) {
-        Result<QVariant> found = connection.value(u"look up the patient for the audit log"_s,
-                                                  u"SELECT clinic_id FROM patients WHERE id = ?"_s,
-                                                  {sqlInteger(*patientId)});
-        if (!found)
-            return tl::unexpected(found.error());
-        clinicId = found->toString();
-    }
-    Result<QSqlQuery> stored = connection.run(
-        u"write the audit log"_s,
-        u"INSERT INTO audit_log (at_utc, clinician, action, patient_id, patient_clinic_id, "
-        u"detail) VALUES (?, ?, ?, ?, ?, ?)"_s,
-        {utcText(QDateTime::currentDateTimeUtc()), nonNull(clinician), action,
-         patientId ? sqlInteger(*patientId) : QVariant(), nonNull(clinicId), nonNull(detail)});
-    if (!stored)
-        return tl::unexpected(stored.error());
     return {};
 }
 

@@ -1,5 +1,5 @@
 // Session rows shared by Database (complete sessions, recovery) and RecordingWriter (live ones):
-// validation, insertion with the node setup, summaries, the audit log and the recovery of sessions
+// validation, insertion with the node setup, summaries and the recovery of sessions
 // whose writer died. Private to rehab_storage.
 #pragma once
 
@@ -36,11 +36,6 @@ Result<std::int64_t> insertSession(const SqlConnection& connection, const Sessio
 /// Inserts one summary row per range (the caller holds a write transaction).
 Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessionId,
                              const std::vector<motion::RangeSummary>& ranges, double sampleRateHz);
-
-/// One audit entry; the clinic id of the patient is looked up (empty if none).
-Result<void> writeAudit(const SqlConnection& connection, const QString& clinician,
-                        const QString& action, std::optional<std::int64_t> patientId,
-                        const QString& detail);
 
 /// Marks sessions left "recording" by a writer that no longer runs as interrupted, and completes
 /// interrupted sessions left without summaries (a writer that failed or was destroyed unfinished):

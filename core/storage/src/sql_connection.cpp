@@ -104,6 +104,8 @@ Result<void> SqlConnection::open() {
                                    : u"Could not open %1: the PostgreSQL driver of Qt is not "
                                      u"installed (Debian package libqt6sql6-psql)."_s.arg(where()));
     }
+    if (const QString problem = m_settings.problem(); !problem.isEmpty())
+        return failWith(u"Could not open %1: %2"_s.arg(where(), problem));
     QSqlDatabase db = QSqlDatabase::addDatabase(driver, m_name);
     m_added = true;
     if (isSqlite()) {
@@ -115,15 +117,19 @@ Result<void> SqlConnection::open() {
         db.setDatabaseName(m_settings.databaseName);
         db.setUserName(m_settings.userName);
         // No password here: libpq reads PGPASSFILE / ~/.pgpass / PGPASSWORD itself.
-        db.setConnectOptions(
-            u"connect_timeout=%1;application_name=RehabMotion"_s.arg(kPostgresConnectTimeoutS));
+        QString options =
+            u"connect_timeout=%1;application_name=RehabMotion"_s.arg(kPostgresConnectTimeoutS);
+        if (!m_settings.sslMode.isEmpty())
+            options += u";sslmode="_s + m_settings.sslMode;
+        if (!m_settings.sslRootCertPath.isEmpty())
+            options += u";sslrootcert="_s + m_settings.sslRootCertPath;
+        db.setConnectOptions(options);
     }
     if (!db.open()) {
         const QString advice = isSqlite() ? adviceFor(db.lastError(), where()) : QString();
-        return failWith(advice.isEmpty()
-                            ? u"Could not open the database %1: %2"_s.arg(where(),
-                                                                         db.lastError().text())
-                            : u"%1 (SQLite: %2)"_s.arg(advice, db.lastError().text()));
+        return failWith(advice.isEmpty() ? u"Could not open the database %1: %2"_s.arg(
+                                               where(), db.lastError().text())
+                                         : u"%1 (SQLite: %2)"_s.arg(advice, db.lastError().text()));
     }
     return {};
 }
@@ -203,8 +209,10 @@ QString SqlConnection::failure(const QString& what, const QSqlError& error) cons
 }
 
 Transaction::~Transaction() {
-    if (m_open)
+    if (m_open) {
         (void)m_connection.run(u"undo an unfinished change"_s, u"ROLLBACK"_s);
+        --m_connection.m_openTransactions;
+    }
 }
 
 Result<void> Transaction::begin(bool forWriting) {
@@ -213,6 +221,7 @@ Result<void> Transaction::begin(bool forWriting) {
     if (!begun)
         return tl::unexpected(begun.error());
     m_open = true;
+    ++m_connection.m_openTransactions;
     return {};
 }
 
@@ -221,6 +230,7 @@ Result<void> Transaction::commit() {
     if (!committed)
         return tl::unexpected(committed.error());
     m_open = false;
+    --m_connection.m_openTransactions;
     return {};
 }
 
@@ -326,6 +336,10 @@ Result<void> migrate(const SqlConnection& connection) {
         };
         if (Result<void> r = runAll(step.statements); !r)
             return r;
+        if (connection.isSqlite() && step.sqliteRewrite != nullptr) {
+            if (Result<void> r = step.sqliteRewrite(connection); !r)
+                return r;
+        }
         if (Result<void> r = runAll(connection.isSqlite() ? step.sqliteOnly : step.postgresOnly);
             !r)
             return r;

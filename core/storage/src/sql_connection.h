@@ -58,10 +58,15 @@ public:
 
     QString failure(const QString& what, const QSqlError& error) const;
 
+    /// True while a Transaction on this connection is open.
+    bool inTransaction() const { return m_openTransactions > 0; }
+
 private:
+    friend class Transaction;
     ConnectionSettings m_settings;
     QString m_name;
     bool m_added = false;
+    mutable int m_openTransactions = 0;
 };
 
 /// A transaction that rolls back unless committed, so that every early error return leaves the

@@ -59,17 +59,21 @@ public:
     Result<std::int64_t> addPatient(const PatientRecord& patient);
     /// Validates as addPatient() and replaces the stored fields of patient.id.
     Result<void> updatePatient(const PatientRecord& patient);
-    /// The list of patients (no audit entry: the list shows who exists, not their data).
+    /// The list of patients (audited as a view: the list shows names).
     Result<std::vector<PatientRecord>> patients();
+    /// The internal id of the patient with this clinic id, if any (not audited: it reads no
+    /// record; what the caller then reads is).
+    std::optional<std::int64_t> findPatientId(const QString& clinicId);
     /// One patient's record (audited as a view).
     Result<PatientRecord> patient(std::int64_t id);
     /// Patients whose clinic id, name, diagnosis or notes contain words starting with every word
-    /// of `text` (case-insensitive), best match first; an empty text finds nobody.
+    /// of `text` (case-insensitive), best match first; an empty text finds nobody. Audited as a
+    /// search with the ids found (not the words, which may be a name).
     Result<std::vector<PatientRecord>> searchPatients(const QString& text);
     /// What deletePatient() would delete.
     Result<DeletionPreview> deletionPreview(std::int64_t patientId);
     /// Deletes the patient and all of their sessions, recordings and markers; returns what was
-    /// deleted. The audit entry keeps the clinic id (and nothing else of the patient).
+    /// deleted. The audit entries keep the patient's internal number only.
     Result<DeletionPreview> deletePatient(std::int64_t patientId);
 
     // Sessions -------------------------------------------------------------------------------
@@ -135,8 +139,19 @@ public:
     Result<std::vector<TrendPoint>> angleTrend(std::int64_t patientId, const QString& channel);
     /// The patient and their sessions for an export (audited as an export).
     Result<PatientExport> exportPatient(std::int64_t patientId, ExportPrivacy privacy);
+    // Audit log (schema 6: append-only, a hash chain; docs/data-model.md) ---------------------
     /// Audit entries, newest first; of one patient when patientId is given.
     Result<std::vector<AuditEntry>> auditLog(std::optional<std::int64_t> patientId = std::nullopt);
+    /// The one way to write an entry from outside the library (exports to files, imports): action
+    /// is one of view, search, export, import, delete, create, update, recover; the clinician is
+    /// clinician(). The detail must not hold a patient's name or free text.
+    Result<void> logAudit(const QString& action, std::optional<std::int64_t> patientId,
+                          const QString& detail);
+    /// logAudit() for an entry about a session: the patient is the session's.
+    Result<void> logSessionAudit(const QString& action, std::int64_t sessionId,
+                                 const QString& detail);
+    /// Recomputes the whole hash chain and reports the first entry that does not match.
+    Result<AuditVerification> verifyAuditChain();
 
     /// SQLite: PRAGMA integrity_check ("ok" when sound). PostgreSQL: "ok" (the server keeps its
     /// own integrity).

@@ -261,14 +261,31 @@ struct PatientExport {
     std::vector<SessionRecord> sessions;
 };
 
+/// One entry of the append-only audit log (docs/data-model.md, "Audit log").
 struct AuditEntry {
     std::int64_t id = 0;
     QDateTime atUtc;
     QString clinician;
-    QString action; ///< "view", "export", "delete", "create", "update", "recover"
+    /// "view", "search", "export", "import", "delete", "create", "update", "recover"
+    QString action;
     std::optional<std::int64_t> patientId;
+    /// The patient's clinic id while the patient exists (not stored in the entry itself, so that
+    /// a deleted patient's entries name no one outside this database).
     QString patientClinicId;
     QString detail;
+    QString prevHash; ///< row_hash of the entry before (64 zeros for the first), hex
+    QString rowHash;  ///< SHA-256 of prevHash and this entry's canonical content, hex
+};
+
+/// What a walk along the audit log's hash chain found.
+struct AuditVerification {
+    std::int64_t rowCount = 0;
+    /// The first entry whose stored hashes do not match what its content and its predecessor
+    /// give; empty when the whole chain is intact.
+    std::optional<std::int64_t> firstBrokenId;
+    /// What differs there, e.g. "row_hash is 3f2a..., its content gives 9b1c...".
+    QString problem;
+    bool intact() const { return !firstBrokenId.has_value(); }
 };
 
 } // namespace rehab::storage

@@ -1,0 +1,139 @@
+// `rehabmotion-cli audit verify`: walks the audit log's hash chain and names the first entry that
+// does not match; `audit list`: the entries, newest first. The chain is described in
+// docs/data-model.md ("Audit log").
+#include "commands/command_database.h"
+#include "commands/commands.h"
+
+namespace rehab::cli {
+namespace {
+
+QString auditUsage() {
+    return QStringLiteral(
+        "Usage: rehabmotion-cli [--database PATH] audit verify\n"
+        "       rehabmotion-cli [--database PATH] audit list [--patient CLINIC_ID] [--limit N]\n"
+        "\n"
+        "verify: recomputes the SHA-256 hash chain of the audit log from the first entry to the\n"
+        "last. Prints \"N rows, chain intact\" and exits 0, or names the first entry that was\n"
+        "changed or whose predecessor was removed, and exits 1.\n"
+        "list: one line per entry, newest first: id, time (UTC), clinician, action, patient\n"
+        "(clinic id while the patient exists, else the internal number), detail.\n"
+        "\n"
+        "Options:\n"
+        "  --database PATH      the SQLite database or a PostgreSQL URI (default: the\n"
+        "                       workstation's own database)\n"
+        "  --settings FILE      the settings file naming the database (default: the "
+        "workstation's)\n"
+        "  --patient CLINIC_ID  only the entries of this patient\n"
+        "  --limit N            at most N entries (default: all)\n"
+        "  -h, --help           show this help\n");
+}
+
+QString oneLine(QString text) {
+    return text.replace(u'\n', u' ').replace(u'\t', u' ');
+}
+
+int verify(storage::Database& database, QTextStream& out, QTextStream& err) {
+    const Result<storage::AuditVerification> result = database.verifyAuditChain();
+    if (!result) {
+        err << "audit verify: " << QString::fromStdString(result.error().message) << '\n';
+        return 1;
+    }
+    if (result->intact()) {
+        out << result->rowCount << " rows, chain intact\n";
+        return 0;
+    }
+    err << "audit verify: chain broken at row " << *result->firstBrokenId << " of "
+        << result->rowCount << ": " << result->problem << '\n';
+    return 1;
+}
+
+int list(storage::Database& database, const QString& clinicId, qsizetype limit, QTextStream& out,
+         QTextStream& err) {
+    std::optional<std::int64_t> patientId;
+    if (!clinicId.isEmpty()) {
+        const Result<std::int64_t> id = patientIdByClinicId(database, clinicId);
+        if (!id) {
+            err << "audit list: " << QString::fromStdString(id.error().message) << '\n';
+            return 1;
+        }
+        patientId = *id;
+    }
+    const auto entries = database.auditLog(patientId);
+    if (!entries) {
+        err << "audit list: " << QString::fromStdString(entries.error().message) << '\n';
+        return 1;
+    }
+    out << "id\tat_utc\tclinician\taction\tpatient\tdetail\n";
+    qsizetype shown = 0;
+    for (const storage::AuditEntry& e : *entries) {
+        if (limit >= 0 && shown++ >= limit)
+            break;
+        const QString patient = !e.patientClinicId.isEmpty() ? e.patientClinicId
+                                : e.patientId ? QStringLiteral("#%1").arg(*e.patientId)
+                                              : QStringLiteral("-");
+        out << e.id << '\t' << e.atUtc.toString(Qt::ISODateWithMs) << '\t' << oneLine(e.clinician)
+            << '\t' << e.action << '\t' << oneLine(patient) << '\t' << oneLine(e.detail) << '\n';
+    }
+    return 0;
+}
+
+} // namespace
+
+int auditCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    QString databasePath;
+    QString settingsPath;
+    QString clinicId;
+    QString subcommand;
+    qsizetype limit = -1;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        QString value;
+        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
+            out << auditUsage();
+            return 0;
+        }
+        if (a == QStringLiteral("--database") || a == QStringLiteral("--settings") ||
+            a == QStringLiteral("--patient") || a == QStringLiteral("--limit")) {
+            if (!takeOptionValue(arguments, i, value)) {
+                err << "audit: " << a << " needs a value\n\n" << auditUsage();
+                return 2;
+            }
+            if (a == QStringLiteral("--database"))
+                databasePath = value;
+            else if (a == QStringLiteral("--settings"))
+                settingsPath = value;
+            else if (a == QStringLiteral("--patient"))
+                clinicId = value;
+            else {
+                bool ok = false;
+                limit = value.toLongLong(&ok);
+                if (!ok || limit < 0) {
+                    err << "audit: --limit needs a number of entries, not '" << value << "'\n";
+                    return 2;
+                }
+            }
+        } else if (subcommand.isEmpty() && !a.startsWith(u'-')) {
+            subcommand = a;
+        } else {
+            err << "audit: unknown argument '" << a << "'\n\n" << auditUsage();
+            return 2;
+        }
+    }
+    if (subcommand != QStringLiteral("verify") && subcommand != QStringLiteral("list")) {
+        err << (subcommand.isEmpty()
+                    ? QStringLiteral("audit: say verify or list\n\n")
+                    : QStringLiteral("audit: unknown subcommand '%1'\n\n").arg(subcommand))
+            << auditUsage();
+        return 2;
+    }
+    auto database = openCommandDatabase(databasePath, settingsPath);
+    if (!database) {
+        err << "audit: " << QString::fromStdString(database.error().message) << '\n';
+        return 1;
+    }
+    if (subcommand == QStringLiteral("verify"))
+        return verify(**database, out, err);
+    return list(**database, clinicId, limit, out, err);
+}
+
+} // namespace rehab::cli
