@@ -2655,6 +2655,30 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
+        <source>Samples of further unknown nodes are ignored. Assign the suit&apos;s nodes on the Sensors page.</source>
+        <translation>Samples weiterer unbekannter Knoten werden ignoriert. Ordnen Sie die Knoten des Anzugs auf der Seite Sensoren zu.</translation>
+    </message>
+    <message>
+        <source>Unknown node %1 ignored. Assign it to a segment on the Sensors page to use it.</source>
+        <translation>Unbekannter Knoten %1 ignoriert. Ordnen Sie ihn auf der Seite Sensoren einem Segment zu, um ihn zu verwenden.</translation>
+    </message>
+    <message>
+        <source>Clinician: %1</source>
+        <translation>Therapeut: %1</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; taken from the environment variable REHAB_CLINICIAN</source>
+        <translation>Wird im Audit-Protokoll genannt; aus der Umgebungsvariablen REHAB_CLINICIAN</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; change it in File &gt; Settings</source>
+        <translation>Wird im Audit-Protokoll genannt; änderbar unter Datei &gt; Einstellungen</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; the login name, as no clinician is set in File &gt; Settings</source>
+        <translation>Wird im Audit-Protokoll genannt; der Anmeldename, da unter Datei &gt; Einstellungen kein Therapeut eingetragen ist</translation>
+    </message>
+    <message>
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>

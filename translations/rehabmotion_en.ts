@@ -2655,6 +2655,30 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
+        <source>Samples of further unknown nodes are ignored. Assign the suit&apos;s nodes on the Sensors page.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown node %1 ignored. Assign it to a segment on the Sensors page to use it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clinician: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Named in the audit log; taken from the environment variable REHAB_CLINICIAN</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Named in the audit log; change it in File &gt; Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Named in the audit log; the login name, as no clinician is set in File &gt; Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>RehabMotion</source>
         <translation type="unfinished"></translation>
     </message>

@@ -2648,6 +2648,30 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
+        <source>Samples of further unknown nodes are ignored. Assign the suit&apos;s nodes on the Sensors page.</source>
+        <translation>更多未知节点的数据被忽略。请在“传感器”页面分配传感服的节点。</translation>
+    </message>
+    <message>
+        <source>Unknown node %1 ignored. Assign it to a segment on the Sensors page to use it.</source>
+        <translation>已忽略未知节点 %1。如需使用，请在“传感器”页面将其分配到一个身体节段。</translation>
+    </message>
+    <message>
+        <source>Clinician: %1</source>
+        <translation>治疗师：%1</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; taken from the environment variable REHAB_CLINICIAN</source>
+        <translation>记录在审计日志中；取自环境变量 REHAB_CLINICIAN</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; change it in File &gt; Settings</source>
+        <translation>记录在审计日志中；可在“文件 &gt; 设置”中更改</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; the login name, as no clinician is set in File &gt; Settings</source>
+        <translation>记录在审计日志中；因“文件 &gt; 设置”中未设定治疗师，使用登录名</translation>
+    </message>
+    <message>
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>

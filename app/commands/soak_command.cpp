@@ -57,6 +57,9 @@ QString soakUsage() {
         "  --no-dropouts     no node loses its link (to tell the faults' effects apart)\n"
         "  --no-disturbances no magnetic disturbance episodes\n"
         "  --ideal-clocks    node clocks without offset or drift\n"
+        "  --stray-node ID   also deliver a sample of node ID (not in the setup) every 10 ms,\n"
+        "                    as a neighbouring suit or a crafted packet would: it must be\n"
+        "                    ignored and counted, never stored\n"
         "  --verbose         print every angle's error against the truth\n"
         "  -h, --help        show this help\n");
 }
@@ -107,6 +110,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     bool disturbances = true;
     bool verbose = false;
     bool idealClocks = false;
+    std::optional<motion::NodeId> strayNode;
     for (qsizetype i = 0; i < arguments.size(); ++i) {
         const QString& a = arguments[i];
         if (a == QLatin1String("-h") || a == QLatin1String("--help")) {
@@ -152,6 +156,14 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
                     << value << "'\n";
                 return 2;
             }
+        } else if (a == QLatin1String("--stray-node")) {
+            const uint id = value.toUInt(&ok);
+            if (!ok || id > 65535) {
+                err << "soak: --stray-node must be a node id from 0 to 65535, not '" << value
+                    << "'\n";
+                return 2;
+            }
+            strayNode = static_cast<motion::NodeId>(id);
         } else if (a == QLatin1String("--database")) {
             databasePath = value;
         } else if (a == QLatin1String("--seed")) {
@@ -285,7 +297,8 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     std::vector<session::AngleSample> angleScratch;
     std::vector<storage::AngleFrame> frames;
     std::uint64_t angleCursor = output->angleEndIndex();
-    std::uint64_t delivered = 0;
+    std::uint64_t delivered = 0; // by the suit (not the stray node's)
+    std::uint64_t straysSent = 0;
     std::vector<double> rssMiB;
     std::vector<int> lostEpisodes(nodeCount, 0);
     std::vector<bool> wasLost(nodeCount, false);
@@ -297,6 +310,12 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
         batch.clear();
         engine.advanceTo(nowS, batch);
         delivered += batch.size();
+        if (strayNode && !batch.empty()) {
+            motion::NodeSample stray = batch.front();
+            stray.nodeId = *strayNode;
+            batch.push_back(stray);
+            ++straysSent;
+        }
         pipeline.processBatch(batch);
         writer.addSamples(batch);
         angleScratch.clear();
@@ -334,6 +353,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     const double wallS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const auto writerStats = writer.stats();
+    const storage::UnknownNodeTally unknownNodes = writer.unknownNodes();
     const auto finalStatus = engine.status();
 
     std::vector<Check> checks;
@@ -343,11 +363,12 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
                                      .arg(writerStats.committedAngleFrames)
                                      .arg(writerStats.committedBatches)
                                : QString::fromStdString(finished.error().message)});
-    checks.push_back({QStringLiteral("no sample out of time order in the live path"),
-                      pipeline.droppedSampleCount() == 0 && writerStats.droppedSamples == 0,
-                      QStringLiteral("pipeline dropped %1, writer dropped %2")
-                          .arg(pipeline.droppedSampleCount())
-                          .arg(writerStats.droppedSamples)});
+    checks.push_back(
+        {QStringLiteral("no sample out of time order in the live path"),
+         pipeline.droppedSampleCount() == straysSent && writerStats.droppedSamples == 0,
+         QStringLiteral("pipeline dropped %1, writer dropped %2")
+             .arg(pipeline.droppedSampleCount() - straysSent)
+             .arg(writerStats.droppedSamples)});
 
     // Stored samples: in order per node, every hole marked as a gap, every dropout a gap.
     const double periodS = 1.0 / config.sampleRateHz;
@@ -617,6 +638,22 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
              .arg(worstHingeExtreme)
              .arg(worstUniversalExtremeDeg, 0, 'f', 2)
              .arg(worstUniversalExtreme)});
+    if (strayNode) {
+        // Nothing of the stray node may be stored, and every one of its samples is counted.
+        const auto strays = database.rawSamples(*sessionId, *strayNode);
+        const auto entries = unknownNodes.entries();
+        const std::uint64_t counted = entries.size() == 1 && entries.front().nodeId == *strayNode
+                                          ? entries.front().sampleCount
+                                          : 0;
+        checks.push_back(
+            {QStringLiteral("samples of a node outside the setup are ignored"),
+             strays && strays->empty() && counted == straysSent && counted > 0 &&
+                 counted == unknownNodes.refusedSampleCount(),
+             QStringLiteral("node %1: %2 samples ignored, %3 stored")
+                 .arg(*strayNode)
+                 .arg(counted)
+                 .arg(strays ? QString::number(strays->size()) : QStringLiteral("?"))});
+    }
     const auto integrity = database.integrityCheck();
     checks.push_back({QStringLiteral("database integrity"),
                       integrity && *integrity == QLatin1String("ok"),
@@ -628,6 +665,12 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
         << " %, writer CPU " << QString::number(writerStats.writerCpuS, 'f', 1) << " s, database "
         << QString::number(static_cast<double>(QFileInfo(databasePath).size()) / 1048576.0, 'f', 1)
         << " MiB\n";
+    for (const storage::UnknownNodeTally::Entry& entry : unknownNodes.entries())
+        out << "unknown node " << entry.nodeId << " ignored (" << entry.sampleCount
+            << " samples)\n";
+    if (unknownNodes.untrackedSampleCount() > 0)
+        out << "further unknown nodes ignored (" << unknownNodes.untrackedSampleCount()
+            << " samples)\n";
     bool allPassed = true;
     for (const auto& check : checks) {
         out << (check.passed ? "PASS  " : "FAIL  ") << check.name << ": " << check.detail << "\n";

@@ -6,6 +6,7 @@ add_library(rehab_storage STATIC
     include/rehab/storage/database.h
     include/rehab/storage/recording_writer.h
     include/rehab/storage/records.h
+    include/rehab/storage/unknown_nodes.h
     src/audit_chain.cpp
     src/audit_chain.h
     src/calibration_json.cpp
@@ -21,6 +22,7 @@ add_library(rehab_storage STATIC
     src/session_store.h
     src/sql_connection.cpp
     src/sql_connection.h
+    src/unknown_nodes.cpp
 )
 add_library(Rehab::Storage ALIAS rehab_storage)
 target_include_directories(rehab_storage PUBLIC

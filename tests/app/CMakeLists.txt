@@ -34,7 +34,7 @@ add_executable(rehab_session_commands_tests session_commands_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
 target_include_directories(rehab_session_commands_tests PRIVATE
     ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/reporting)
-target_link_libraries(rehab_session_commands_tests PRIVATE Rehab::Session Qt6::Core Qt6::Gui
+target_link_libraries(rehab_session_commands_tests PRIVATE Rehab::Session Qt6::Core Qt6::Gui Qt6::Sql
     GTest::gtest)
 target_compile_definitions(rehab_session_commands_tests PRIVATE
     REHAB_CLI_PATH="$<TARGET_FILE:rehabmotion-cli>"
@@ -50,3 +50,8 @@ gtest_discover_tests(rehab_session_commands_tests DISCOVERY_TIMEOUT 60 PROPERTIE
 # so that the memory check measures the pipeline, not a writer starved by parallel tests.
 add_test(NAME app.soak_short COMMAND rehabmotion-cli soak --minutes 3 --speed 10)
 set_tests_properties(app.soak_short PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "Soak passed")
+# Issue 18, item 6: a node outside the session's setup is ignored, counted and said, never stored.
+add_test(NAME app.soak_stray_node
+    COMMAND rehabmotion-cli soak --minutes 1.5 --stray-node 4711)
+set_tests_properties(app.soak_stray_node PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION
+    "unknown node 4711 ignored \\([1-9][0-9]* samples\\).*PASS  samples of a node outside the setup are ignored: node 4711: [1-9][0-9]* samples ignored, 0 stored.*Soak passed")

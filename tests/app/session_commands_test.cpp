@@ -12,6 +12,9 @@
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QRegularExpression>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTranslator>
 #include <gtest/gtest.h>
@@ -395,4 +398,66 @@ TEST_F(SessionCommandsTest, WithoutDatabaseOptionTheSettingsDatabaseIsUsed) {
 }
 
 } // namespace
+
+namespace {
+
+/// Runs one statement on the SQLite file behind the program's back.
+bool rawSqlite(const QString& file, const QString& sql) {
+    bool ok = false;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"),
+                                                    QStringLiteral("session-commands-raw"));
+        db.setDatabaseName(file);
+        ok = db.open();
+        QSqlQuery query(db);
+        ok = ok && query.exec(sql);
+        EXPECT_TRUE(ok) << sql.toStdString() << ": " << query.lastError().text().toStdString();
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("session-commands-raw"));
+    return ok;
+}
+
+} // namespace
+
+// Issue 18, item 5: `audit verify` says "N rows, chain intact", or names the first edited row with
+// a non-zero exit; `--clinician` (and REHAB_CLINICIAN) names who acted in every entry.
+TEST_F(SessionCommandsTest, AuditVerifyNamesTheEditedRowAndTheClinicianComesFromTheOption) {
+    const CliRun added =
+        cli(QStringList{QStringLiteral("--clinician"), QStringLiteral("Dr. Cli")} + db() +
+            QStringList{QStringLiteral("patient"), QStringLiteral("add"), QStringLiteral("--id"),
+                        QStringLiteral("P-77"), QStringLiteral("--name"),
+                        QStringLiteral("Audrey Audit"), QStringLiteral("--height-cm"),
+                        QStringLiteral("170")});
+    ASSERT_EQ(added.exitCode, 0) << added.err.toStdString();
+    ASSERT_EQ(cli(db() + QStringList{QStringLiteral("patient"), QStringLiteral("list")}).exitCode,
+              0);
+
+    const CliRun listed = cli(db() + QStringList{QStringLiteral("audit"), QStringLiteral("list")});
+    ASSERT_EQ(listed.exitCode, 0) << listed.err.toStdString();
+    const QStringList lines = listed.out.split(u'\n', Qt::SkipEmptyParts);
+    ASSERT_EQ(lines.size(), 3) << listed.out.toStdString(); // header, list view, creation
+    EXPECT_TRUE(lines[2].contains(QStringLiteral("\tDr. Cli\tcreate\tP-77\t")))
+        << lines[2].toStdString();
+    EXPECT_TRUE(lines[1].contains(QStringLiteral("\tview\t-\tlist of patients")))
+        << lines[1].toStdString();
+
+    const CliRun intact =
+        cli(db() + QStringList{QStringLiteral("audit"), QStringLiteral("verify")});
+    EXPECT_EQ(intact.exitCode, 0) << intact.err.toStdString();
+    EXPECT_EQ(intact.out, QStringLiteral("2 rows, chain intact\n"));
+
+    // Behind the trigger's back: the first entry now claims another clinician.
+    ASSERT_TRUE(rawSqlite(m_database, QStringLiteral("DROP TRIGGER audit_log_no_update")));
+    ASSERT_TRUE(rawSqlite(
+        m_database, QStringLiteral("UPDATE audit_log SET clinician = 'Dr. Other' WHERE id = 1")));
+    const CliRun broken =
+        cli(db() + QStringList{QStringLiteral("audit"), QStringLiteral("verify")});
+    EXPECT_EQ(broken.exitCode, 1);
+    EXPECT_TRUE(broken.err.startsWith(QStringLiteral("audit verify: chain broken at row 1 of 2: ")))
+        << broken.err.toStdString();
+    EXPECT_TRUE(broken.err.contains(QStringLiteral("changed"))) << broken.err.toStdString();
+    EXPECT_EQ(broken.err.count(u'\n'), 1);
+}
+
 } // namespace rehab::cli

@@ -1,6 +1,7 @@
 // AppSettings on a temporary INI file: defaults, round trips, refused values, and a hand-edited
 // file whose bad keys fall back to their defaults and are reported by name.
 #include "rehab/session/app_settings.h"
+#include "rehab/session/clinician_identity.h"
 #include "rehab/storage/database.h"
 
 #include <QFile>
@@ -71,7 +72,8 @@ TEST(AppSettings, EveryValueSurvivesAWriteAndARead) {
         ASSERT_TRUE(settings.sync());
     }
     AppSettings settings(path);
-    EXPECT_TRUE(settings.problems().empty()) << settings.problemMessages().join(u'\n').toStdString();
+    EXPECT_TRUE(settings.problems().empty())
+        << settings.problemMessages().join(u'\n').toStdString();
     EXPECT_EQ(settings.language(), QStringLiteral("zh_CN"));
     EXPECT_EQ(settings.angleUnit(), AngleUnit::Radians);
     EXPECT_EQ(settings.heightUnit(), HeightUnit::FeetInches);
@@ -125,9 +127,9 @@ TEST(AppSettings, AHandEditedFileFallsBackToDefaultsAndNamesEachBadKey) {
                                         "logo=/no/such/logo.png\n"
                                         "[database]\nbackend=oracle\nport=99999\n");
     AppSettings settings(path);
-    for (const char* key : {"ui/language", "units/angle", "acquisition/sample_rate_hz",
-                            "reports/paper_size", "exports/pseudonymise", "clinic/logo",
-                            "database/backend", "database/port"}) {
+    for (const char* key :
+         {"ui/language", "units/angle", "acquisition/sample_rate_hz", "reports/paper_size",
+          "exports/pseudonymise", "clinic/logo", "database/backend", "database/port"}) {
         EXPECT_TRUE(reports(settings, QString::fromLatin1(key))) << key;
     }
     EXPECT_FALSE(reports(settings, QStringLiteral("units/height")));
@@ -170,4 +172,43 @@ TEST(AppSettings, AnUnwritableFileSaysSoWhenSynced) {
     const auto result = settings.sync();
     ASSERT_FALSE(result);
     EXPECT_NE(result.error().message.find("Cannot write"), std::string::npos);
+}
+
+// Issue 18, item 5: one place names the acting clinician for the window, its dialogs and the CLI,
+// in the documented order: --clinician, REHAB_CLINICIAN, the settings, the login.
+TEST(ClinicianIdentity, TheOptionThenTheEnvironmentThenTheSettingsThenTheLogin) {
+    using rehab::session::ClinicianIdentity;
+    const QByteArray saved = qgetenv(rehab::session::kClinicianEnvironmentVariable);
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    AppSettings settings(dir.filePath(QStringLiteral("c.conf")));
+    qunsetenv(rehab::session::kClinicianEnvironmentVariable);
+
+    ClinicianIdentity identity = ClinicianIdentity::resolve(QString(), &settings);
+    EXPECT_EQ(identity.source, ClinicianIdentity::Source::OsLogin);
+    EXPECT_EQ(identity.name, ClinicianIdentity::osLoginName());
+    EXPECT_FALSE(identity.name.isEmpty());
+
+    settings.setClinicianName(QStringLiteral("Dr. Settings"));
+    identity = ClinicianIdentity::resolve(QString(), &settings);
+    EXPECT_EQ(identity.source, ClinicianIdentity::Source::Settings);
+    EXPECT_EQ(identity.name, QStringLiteral("Dr. Settings"));
+
+    qputenv(rehab::session::kClinicianEnvironmentVariable, "  Dr. Environment ");
+    identity = ClinicianIdentity::resolve(QString(), &settings);
+    EXPECT_EQ(identity.source, ClinicianIdentity::Source::Environment);
+    EXPECT_EQ(identity.name, QStringLiteral("Dr. Environment"));
+    EXPECT_EQ(identity.sourceText(), QStringLiteral("REHAB_CLINICIAN"));
+
+    identity = ClinicianIdentity::resolve(QStringLiteral("Dr. Option"), &settings);
+    EXPECT_EQ(identity.source, ClinicianIdentity::Source::Option);
+    EXPECT_EQ(identity.name, QStringLiteral("Dr. Option"));
+    // Blank is not a name: the next source answers.
+    identity = ClinicianIdentity::resolve(QStringLiteral("   "), nullptr);
+    EXPECT_EQ(identity.source, ClinicianIdentity::Source::Environment);
+
+    if (saved.isNull())
+        qunsetenv(rehab::session::kClinicianEnvironmentVariable);
+    else
+        qputenv(rehab::session::kClinicianEnvironmentVariable, saved);
 }

@@ -336,3 +336,49 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
     }
     controller.stop();
 }
+
+// Issue 18, item 6: samples of a node id the setup does not assign are ignored and said once per
+// id ("unknown node 4711 ignored"), for at most UnknownNodeTally::kMaxTrackedIds ids and then
+// once for all further ones, however many ids a crafted stream makes up.
+TEST(SessionController, SaysOncePerUnknownNodeAndBoundsWhatItTracks) {
+    auto suit = fastSuit();
+    acquisition::SimulatedSuit* source = suit.get();
+    const auto declared = source->nodes();
+    ASSERT_FALSE(declared.empty());
+    session::SessionController controller(std::move(suit), 1.75);
+    QSignalSpy said(&controller, &session::SessionController::unknownNodeIgnored);
+
+    auto sampleOf = [](motion::NodeId id) {
+        motion::NodeSample s;
+        s.nodeId = id;
+        s.sample.timeS = 1.0;
+        s.sample.accMPerS2 = {0.0, 0.0, 9.81};
+        return s;
+    };
+    acquisition::SampleBatch batch;
+    batch.push_back(sampleOf(declared.front().nodeId)); // assigned: accepted silently
+    batch.push_back(sampleOf(4711));
+    batch.push_back(sampleOf(4711));
+    Q_EMIT source->samplesReady(batch);
+    ASSERT_EQ(said.count(), 1);
+    EXPECT_EQ(said.at(0).at(0).value<quint16>(), 4711);
+    EXPECT_FALSE(said.at(0).at(1).toBool());
+    Q_EMIT source->samplesReady(batch);
+    EXPECT_EQ(said.count(), 1) << "4711 is said once";
+
+    // Every other id (65,534 of them): 15 more said one by one, then one "further" message.
+    batch.clear();
+    for (std::uint32_t id = 0; id <= 65535; ++id) {
+        const bool assigned = std::any_of(declared.begin(), declared.end(),
+                                          [&](const auto& n) { return n.nodeId == id; });
+        if (!assigned && id != 4711)
+            batch.push_back(sampleOf(static_cast<motion::NodeId>(id)));
+    }
+    Q_EMIT source->samplesReady(batch);
+    ASSERT_EQ(said.count(), static_cast<int>(storage::UnknownNodeTally::kMaxTrackedIds) + 1);
+    for (int i = 1; i < said.count() - 1; ++i)
+        EXPECT_FALSE(said.at(i).at(1).toBool()) << i;
+    EXPECT_TRUE(said.back().at(1).toBool());
+    Q_EMIT source->samplesReady(batch);
+    EXPECT_EQ(said.count(), static_cast<int>(storage::UnknownNodeTally::kMaxTrackedIds) + 1);
+}

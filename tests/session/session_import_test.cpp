@@ -9,11 +9,13 @@
 #include "rehab/session/session_import.h"
 #include "rehab/storage/recording_writer.h"
 
+#include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QSet>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -468,3 +470,50 @@ TEST_F(SessionImportTest, AMissingSessionOrFormatProblemIsAMessage) {
 }
 
 } // namespace
+
+// Issue 18, item 5: an import and every export to a file are in the audit log: the export with
+// its format and absolute destination, the import by the file's size and SHA-256 (its path may
+// name the patient, and the entry outlives them). The hash is recomputed here from the file.
+TEST_F(SessionImportTest, TheImportAndEveryExportAreAuditedWithFormatAndDestination) {
+    m_db->setClinician(QStringLiteral("Dr. Import"));
+    const session::ImportResult imported = importFile(m_rawPath);
+    ASSERT_GT(imported.sessionId, 0);
+    QFile raw(m_rawPath);
+    ASSERT_TRUE(raw.open(QIODevice::ReadOnly));
+    const QByteArray rawBytes = raw.readAll();
+    const QString sha256 =
+        QString::fromLatin1(QCryptographicHash::hash(rawBytes, QCryptographicHash::Sha256).toHex());
+
+    auto log = m_db->auditLog(m_patientId);
+    ASSERT_TRUE(log.has_value()) << log.error().message;
+    const auto importEntry = std::find_if(log->begin(), log->end(), [](const auto& e) {
+        return e.action == QStringLiteral("import");
+    });
+    ASSERT_NE(importEntry, log->end());
+    EXPECT_EQ(importEntry->clinician, QStringLiteral("Dr. Import"));
+    EXPECT_TRUE(importEntry->detail.contains(sha256)) << importEntry->detail.toStdString();
+    EXPECT_TRUE(importEntry->detail.contains(QString::number(rawBytes.size())));
+    EXPECT_FALSE(importEntry->detail.contains(QStringLiteral("elbow.csv")));
+
+    for (const reporting::ExportFormat format :
+         {reporting::ExportFormat::AnglesCsv, reporting::ExportFormat::RawCsv,
+          reporting::ExportFormat::Bvh, reporting::ExportFormat::C3d, reporting::ExportFormat::Sto,
+          reporting::ExportFormat::Mot}) {
+        SCOPED_TRACE(reporting::exportFormatName(format).toStdString());
+        const QString path = exportAs(imported.sessionId, format, true, QStringLiteral("audit"));
+        ASSERT_FALSE(path.isEmpty());
+        log = m_db->auditLog(m_patientId);
+        ASSERT_TRUE(log.has_value());
+        const storage::AuditEntry& newest = log->front();
+        EXPECT_EQ(newest.action, QStringLiteral("export"));
+        EXPECT_EQ(newest.clinician, QStringLiteral("Dr. Import"));
+        EXPECT_TRUE(newest.detail.contains(
+            QStringLiteral(" as %1 (pseudonymised) to ").arg(reporting::exportFormatName(format))))
+            << newest.detail.toStdString();
+        EXPECT_TRUE(newest.detail.endsWith(QFileInfo(path).absoluteFilePath()))
+            << newest.detail.toStdString();
+    }
+    auto verified = m_db->verifyAuditChain();
+    ASSERT_TRUE(verified.has_value());
+    EXPECT_TRUE(verified->intact()) << verified->problem.toStdString();
+}

@@ -17,6 +17,7 @@ target_link_libraries(storage_lock_holder PRIVATE Qt6::Core Qt6::Sql)
 rehab_set_target_options(storage_lock_holder)
 
 add_executable(rehab_storage_tests
+    audit_trail_test.cpp
     calibration_json_test.cpp
     chunk_codec_test.cpp
     bad_files_test.cpp
@@ -25,6 +26,7 @@ add_executable(rehab_storage_tests
     node_setup_store_test.cpp
     power_loss_test.cpp
     store_test.cpp
+    unknown_nodes_test.cpp
     crash_test.cpp
     test_backends.h
     ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)

@@ -73,6 +73,22 @@ inline PostgresServer postgresServer() {
     return server;
 }
 
+/// A QtSql connection of the test's own to the database of `settings` (not opened yet).
+inline QSqlDatabase addRawConnection(const ConnectionSettings& settings, const QString& name) {
+    QSqlDatabase db = QSqlDatabase::addDatabase(
+        settings.backend == Backend::Sqlite ? QStringLiteral("QSQLITE") : QStringLiteral("QPSQL"),
+        name);
+    if (settings.backend == Backend::Sqlite) {
+        db.setDatabaseName(settings.filePath);
+    } else {
+        db.setHostName(settings.host);
+        db.setPort(settings.port);
+        db.setDatabaseName(settings.databaseName);
+        db.setUserName(settings.userName);
+    }
+    return db;
+}
+
 /// Runs statements through a connection of the test's own, behind the library's back.
 inline bool runRawSql(const ConnectionSettings& settings, const QStringList& statements,
                       QVariant* lastValue = nullptr) {
@@ -80,18 +96,7 @@ inline bool runRawSql(const ConnectionSettings& settings, const QStringList& sta
     const QString name = QStringLiteral("test-raw-sql-%1").arg(++number);
     bool ok = true;
     {
-        QSqlDatabase db = QSqlDatabase::addDatabase(settings.backend == Backend::Sqlite
-                                                        ? QStringLiteral("QSQLITE")
-                                                        : QStringLiteral("QPSQL"),
-                                                    name);
-        if (settings.backend == Backend::Sqlite) {
-            db.setDatabaseName(settings.filePath);
-        } else {
-            db.setHostName(settings.host);
-            db.setPort(settings.port);
-            db.setDatabaseName(settings.databaseName);
-            db.setUserName(settings.userName);
-        }
+        QSqlDatabase db = addRawConnection(settings, name);
         ok = db.open();
         EXPECT_TRUE(ok) << db.lastError().text().toStdString();
         for (const QString& statement : statements) {

@@ -175,13 +175,16 @@ bool ExportDialog::exportNow() {
     // samples are read back and processed again): on the job's thread, with a database
     // connection of its own.
     const storage::ConnectionSettings settings = m_context.database().settings();
+    // The job's connection acts for the same clinician as the window's (its audit entries).
+    const QString clinician = m_context.database().clinician();
     const std::int64_t sessionId = m_sessionId;
     return startJob<Result<session::SessionExportResult>>(
-        [settings, sessionId, path, options]() -> Result<session::SessionExportResult> {
+        [settings, clinician, sessionId, path, options]() -> Result<session::SessionExportResult> {
             auto database = storage::Database::open(settings);
             if (!database) {
                 return tl::unexpected(database.error());
             }
+            (*database)->setClinician(clinician);
             return session::exportSession(**database, sessionId, path, options);
         },
         [this, path](const Result<session::SessionExportResult>& result) {

@@ -105,8 +105,7 @@ bool ImportDialog::importNow() {
     options.exercise = m_exercise->text().trimmed();
     options.clinician = m_context.database().clinician();
     m_status->setStyleSheet(QString());
-    m_status->setText(
-        tr("Importing... (a long recording takes a while; the window stays usable)"));
+    m_status->setText(tr("Importing... (a long recording takes a while; the window stays usable)"));
     m_progress->show();
     m_import->setEnabled(false);
 
@@ -114,13 +113,16 @@ bool ImportDialog::importNow() {
     // on the job's thread, with a database connection of its own (a connection belongs to the
     // thread that opened it).
     const storage::ConnectionSettings settings = m_context.database().settings();
+    // The job's connection acts for the same clinician as the window's (its audit entries).
+    const QString clinician = m_context.database().clinician();
     const std::int64_t patientId = m_patientId;
     return startJob<Result<session::ImportResult>>(
-        [settings, patientId, path, options]() -> Result<session::ImportResult> {
+        [settings, clinician, patientId, path, options]() -> Result<session::ImportResult> {
             auto database = storage::Database::open(settings);
             if (!database) {
                 return tl::unexpected(database.error());
             }
+            (*database)->setClinician(clinician);
             return session::importRawRecording(**database, patientId, path, options);
         },
         [this](const Result<session::ImportResult>& result) { onImportFinished(result); });

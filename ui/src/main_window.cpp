@@ -3,6 +3,7 @@
 
 #include "rehab/motion/units.h"
 #include "rehab/reporting/range_summary_csv.h"
+#include "rehab/session/clinician_identity.h"
 #include "rehab/ui/about_dialog.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
@@ -68,17 +69,26 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
     , m_rememberLayout(settings != nullptr)
     , m_context(controller, database) {
     m_context.setSettings(m_settings);
-    if (const QString clinician = m_settings->clinicianName(); !clinician.isEmpty()) {
-        database.setClinician(clinician);
-    }
     setWindowTitle(tr("RehabMotion"));
     setWindowIcon(QIcon(QStringLiteral(":/rehab/icons/rehabmotion.svg")));
     buildActions();
     buildLayout();
+    applyClinicianIdentity();
     reloadPatients();
     updateActions();
 
     connect(&controller, &session::SessionController::errorOccurred, this, &MainWindow::showError);
+    // Samples of a node the setup does not assign are ignored; the user is told once per node.
+    connect(&controller, &session::SessionController::unknownNodeIgnored, this,
+            [this](quint16 nodeId, bool moreIds) {
+                statusBar()->showMessage(
+                    moreIds ? tr("Samples of further unknown nodes are ignored. Assign the suit's "
+                                 "nodes on the Sensors page.")
+                            : tr("Unknown node %1 ignored. Assign it to a segment on the Sensors "
+                                 "page to use it.")
+                                  .arg(nodeId),
+                    10000);
+            });
     connect(&controller, &session::SessionController::recordingChanged, this,
             &MainWindow::updateActions);
     connect(&controller, &session::SessionController::recordingChanged, this,
@@ -409,13 +419,40 @@ void MainWindow::buildStatusBar() {
     m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
     m_statusDatabase->setToolTip(
         tr("Where patients and sessions are stored; change it in File > Settings"));
+    m_statusClinician = new QLabel(this);
+    m_statusClinician->setObjectName(QStringLiteral("statusClinician"));
     m_statusRecording = new QLabel(this);
     m_statusRecording->setObjectName(QStringLiteral("statusRecording"));
     m_statusRecording->setToolTip(tr("Whether a session is being recorded"));
     statusBar()->addPermanentWidget(m_statusSource);
     statusBar()->addPermanentWidget(m_statusDatabase);
+    statusBar()->addPermanentWidget(m_statusClinician);
     statusBar()->addPermanentWidget(m_statusRecording);
     updateRecordingStatus();
+}
+
+void MainWindow::applyClinicianIdentity() {
+    // The one place the window, its dialogs (which copy the database's clinician) and the CLI
+    // take the acting clinician from.
+    const session::ClinicianIdentity identity =
+        session::ClinicianIdentity::resolve(QString(), m_settings);
+    m_context.database().setClinician(identity.name);
+    m_statusClinician->setText(tr("Clinician: %1").arg(identity.name));
+    switch (identity.source) {
+    case session::ClinicianIdentity::Source::Environment:
+        m_statusClinician->setToolTip(
+            tr("Named in the audit log; taken from the environment variable REHAB_CLINICIAN"));
+        break;
+    case session::ClinicianIdentity::Source::Settings:
+        m_statusClinician->setToolTip(tr("Named in the audit log; change it in File > Settings"));
+        break;
+    case session::ClinicianIdentity::Source::Option:
+    case session::ClinicianIdentity::Source::OsLogin:
+        m_statusClinician->setToolTip(
+            tr("Named in the audit log; the login name, as no clinician is set in File > "
+               "Settings"));
+        break;
+    }
 }
 
 void MainWindow::updateRecordingStatus() {
@@ -519,9 +556,7 @@ void MainWindow::openSettings() {
     auto* dialog = new SettingsDialog(*m_settings, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &SettingsDialog::applied, this, [this](bool restartNeeded) {
-        if (const QString clinician = m_settings->clinicianName(); !clinician.isEmpty()) {
-            m_context.database().setClinician(clinician);
-        }
+        applyClinicianIdentity();
         m_context.notifySettingsChanged();
         statusBar()->showMessage(
             restartNeeded ? tr("Settings saved. Restart RehabMotion for the new language, "

@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPixmap>
@@ -172,6 +173,16 @@ bool ReportDialog::saveTo(const QString& filePath) {
         m_message->show();
         m_context.showStatus(message, 10000);
         return false;
+    }
+    // A report that leaves the database is an export: logged with its destination.
+    if (const Result<void> logged = m_context.database().logSessionAudit(
+            QStringLiteral("export"), m_sessionId,
+            QStringLiteral("session %1 report as PDF%2 to %3")
+                .arg(m_sessionId)
+                .arg(m_pseudonymise->isChecked() ? QStringLiteral(" (pseudonymised)") : QString(),
+                     QFileInfo(filePath).absoluteFilePath()));
+        !logged) {
+        m_context.showError(QString::fromStdString(logged.error().message));
     }
     m_message->hide();
     m_context.showStatus(tr("Report saved to %1").arg(filePath));

@@ -5,6 +5,7 @@
 #include "rehab/session/stored_result.h"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 namespace rehab::session {
@@ -22,6 +23,24 @@ SessionController::SessionController(std::unique_ptr<acquisition::SensorSource> 
             &Pipeline::processBatch, Qt::QueuedConnection);
     connect(m_source.get(), &acquisition::SensorSource::errorOccurred, this,
             &SessionController::errorOccurred);
+    // Direct, on the source's thread: the watch only reads ids under a short lock, and says so
+    // once per stranger (issue 18, item 6). The pipeline and the writer refuse them themselves.
+    connect(
+        m_source.get(), &acquisition::SensorSource::samplesReady, this,
+        [this, watch = m_nodeWatch](const acquisition::SampleBatch& batch) {
+            std::vector<std::pair<motion::NodeId, bool>> firstSeen;
+            {
+                const std::lock_guard lock(watch->mutex);
+                for (const motion::NodeSample& sample : batch) {
+                    if (watch->tally.isAllowed(sample.nodeId) || !watch->tally.note(sample.nodeId))
+                        continue;
+                    firstSeen.emplace_back(sample.nodeId, watch->tally.untrackedSampleCount() > 0);
+                }
+            }
+            for (const auto& [id, more] : firstSeen)
+                Q_EMIT unknownNodeIgnored(id, more);
+        },
+        Qt::DirectConnection);
     m_pipelineThread.start();
     if (!configurePipeline(subjectHeightM)) {
         configurePipeline(m_subjectHeightM);
@@ -126,6 +145,17 @@ bool SessionController::configurePipeline(double subjectHeightM, motion::FilterK
         m_subjectHeightM = subjectHeightM;
         m_filterKind = kind;
         m_useMagnetometer = useMagnetometer;
+        std::vector<motion::NodeId> assigned;
+        for (const auto& node : nodes) {
+            if (node.assigned)
+                assigned.push_back(node.nodeId);
+        }
+        // A setup with no node assigned would accept every id (UnknownNodeTally); it fuses
+        // nothing, so it accepts none: an id no node can have stands in.
+        if (assigned.empty())
+            assigned.push_back(std::numeric_limits<motion::NodeId>::max());
+        const std::lock_guard lock(m_nodeWatch->mutex);
+        m_nodeWatch->tally.setAllowed(assigned);
     }
     return ok;
 }

@@ -145,6 +145,7 @@ struct RecordingWriter::Impl {
     std::int64_t sessionId = 0;
     QString error;
     RecordingWriterStats stats;
+    UnknownNodeTally unknownNodes;
 
     // Writer thread only.
     std::map<motion::NodeId, NodeTrack> nodes;
@@ -378,7 +379,11 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
             started.set_value(id);
             return;
         }
+        std::vector<motion::NodeId> allowed;
+        for (const SessionNode& node : session.nodes)
+            allowed.push_back(node.nodeId);
         const std::lock_guard lock(mutex);
+        unknownNodes.setAllowed(allowed);
         sessionId = *id;
         state = State::Recording;
         started.set_value(id);
@@ -476,7 +481,12 @@ void RecordingWriter::addSamples(const std::vector<motion::NodeSample>& batch) {
         if (m_impl->state != State::Recording || m_impl->stopRequested)
             return;
         const std::size_t before = m_impl->pending.samples.size();
-        m_impl->pending.samples.insert(m_impl->pending.samples.end(), batch.begin(), batch.end());
+        for (const motion::NodeSample& sample : batch) {
+            if (m_impl->unknownNodes.isAllowed(sample.nodeId))
+                m_impl->pending.samples.push_back(sample);
+            else
+                (void)m_impl->unknownNodes.note(sample.nodeId);
+        }
         // Wake the writer once, as the queue reaches the size it commits at.
         full =
             before < kEarlyCommitSamples && m_impl->pending.samples.size() >= kEarlyCommitSamples;
@@ -484,6 +494,11 @@ void RecordingWriter::addSamples(const std::vector<motion::NodeSample>& batch) {
     if (full) {
         m_impl->wake.notify_all();
     }
+}
+
+UnknownNodeTally RecordingWriter::unknownNodes() const {
+    const std::lock_guard lock(m_impl->mutex);
+    return m_impl->unknownNodes;
 }
 
 void RecordingWriter::addAngleFrames(const std::vector<AngleFrame>& frames) {

@@ -90,6 +90,8 @@ public:
     QLabel* statusSourceLabel() const { return m_statusSource; }
     QLabel* statusDatabaseLabel() const { return m_statusDatabase; }
     QLabel* statusRecordingLabel() const { return m_statusRecording; }
+    /// "Clinician: NAME", the acting clinician named in the audit log.
+    QLabel* statusClinicianLabel() const { return m_statusClinician; }
     /// The question asked when the window is closed (File > Quit, Ctrl+Q, the window's close
     /// button) while recording: "Stop and save" or "Keep recording". Null when not asked.
     QMessageBox* quitQuestion() const;
@@ -139,6 +141,8 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    /// Resolves session::ClinicianIdentity, hands it to the database and shows it.
+    void applyClinicianIdentity();
     MainWindow(session::SessionController& controller, storage::Database& database,
                session::AppSettings* settings, QWidget* parent);
     void buildActions();
@@ -172,6 +176,7 @@ private:
     QLabel* m_statusSource = nullptr;
     QLabel* m_statusDatabase = nullptr;
     QLabel* m_statusRecording = nullptr;
+    QLabel* m_statusClinician = nullptr;
     QAction* m_settingsAction = nullptr;
     QAction* m_aboutAction = nullptr;
     QAction* m_shortcutsAction = nullptr;

@@ -10,6 +10,7 @@
 #include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
 #include "rehab/storage/recording_writer.h"
+#include "rehab/storage/unknown_nodes.h"
 
 #include <Eigen/Geometry>
 #include <QDateTime>
@@ -18,6 +19,7 @@
 #include <QThread>
 #include <QTimer>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -163,6 +165,11 @@ Q_SIGNALS:
     /// After stopRecording(): the stored session was processed again and its result stored
     /// (stored true), or why not (the session keeps its raw samples; stored_result.h).
     void storedResultFinished(qint64 sessionId, bool stored, const QString& message);
+    /// Samples of a node id the setup in use does not assign arrived, and are ignored (not fused,
+    /// not stored). Emitted from the source's thread once per id, for the first
+    /// storage::UnknownNodeTally::kMaxTrackedIds ids, and once more (moreIds true) when ids past
+    /// those arrive, so that a stream of made-up ids cannot flood the window.
+    void unknownNodeIgnored(quint16 nodeId, bool moreIds);
 
 private:
     bool configurePipeline(double subjectHeightM);
@@ -172,7 +179,15 @@ private:
     /// Queues the stopped session on the stored-result worker (made for `database` if needed).
     void processStoredResult(std::int64_t sessionId, const storage::ConnectionSettings& database);
 
+    /// The ids the setup in use assigns, and the samples of others, shared with the source's
+    /// thread (the watch runs there, on every batch).
+    struct NodeWatch {
+        std::mutex mutex;
+        storage::UnknownNodeTally tally;
+    };
+
     std::unique_ptr<acquisition::SensorSource> m_source;
+    std::shared_ptr<NodeWatch> m_nodeWatch = std::make_shared<NodeWatch>();
     std::shared_ptr<PipelineOutput> m_output;
     motion::FilterKind m_filterKind = motion::FilterKind::Default;
     bool m_useMagnetometer = true;

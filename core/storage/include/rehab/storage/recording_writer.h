@@ -12,6 +12,7 @@
 #include "rehab/motion/result.h"
 #include "rehab/storage/connection_settings.h"
 #include "rehab/storage/records.h"
+#include "rehab/storage/unknown_nodes.h"
 
 #include <QObject>
 #include <QString>
@@ -63,6 +64,8 @@ public:
     Result<std::int64_t> start(const SessionRecord& session);
 
     // Producers (any thread; cheap: they only append to the queue). Ignored unless recording.
+    /// Samples of a node the session's setup (SessionRecord::nodes) does not list are not stored
+    /// but counted (unknownNodes()); a session without a setup takes every node.
     void addSamples(const std::vector<motion::NodeSample>& batch);
     void addAngleFrames(const std::vector<AngleFrame>& frames);
     void addMarker(double timeS, const QString& label);
@@ -81,6 +84,8 @@ public:
     /// The database it writes to.
     const ConnectionSettings& connectionSettings() const;
     RecordingWriterStats stats() const;
+    /// The samples refused because their node is not in the session's setup, by node id.
+    UnknownNodeTally unknownNodes() const;
     /// The first error, empty while none.
     QString errorMessage() const;
 
