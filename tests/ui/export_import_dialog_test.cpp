@@ -14,13 +14,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPushButton>
 #include <QPointer>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 using namespace rehab;
@@ -77,6 +79,9 @@ protected:
 };
 
 TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
+    // The dialogs' jobs open connections of their own; their audit entries must still name the
+    // window's clinician (issue 18, item 5), not the login name.
+    m_database->setClinician(QStringLiteral("Dr. Dialog-Clinician"));
     // A bad file first: the dialog says which line, nothing is stored.
     const QString bad = m_dir.filePath(QStringLiteral("bad.csv"));
     {
@@ -152,6 +157,24 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     EXPECT_FALSE(bytes.contains("1980-02-03"));
     ASSERT_EQ(guard, exportDialog);
     exportDialog->close();
+
+    const auto log = m_database->auditLog(m_patientId);
+    ASSERT_TRUE(log.has_value());
+    int imports = 0;
+    int exports = 0;
+    for (const storage::AuditEntry& entry : *log) {
+        if (entry.action == QStringLiteral("import") || entry.action == QStringLiteral("export")) {
+            EXPECT_EQ(entry.clinician, QStringLiteral("Dr. Dialog-Clinician"))
+                << entry.detail.toStdString();
+            (entry.action == QStringLiteral("import") ? imports : exports) += 1;
+        }
+    }
+    EXPECT_EQ(imports, 1);
+    // The two files; the angles CSV also reads the patient for its header (an export too).
+    EXPECT_GE(exports, 2);
+    EXPECT_TRUE(std::any_of(log->begin(), log->end(), [&](const storage::AuditEntry& e) {
+        return e.detail.endsWith(QFileInfo(c3d).absoluteFilePath());
+    }));
 }
 
 TEST_F(ExportImportDialogTest, ClosingDuringAnImportFinishesItFirst) {
