@@ -17,6 +17,7 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <vector>
 
 using namespace Qt::StringLiterals;
@@ -384,6 +385,63 @@ std::string backendParamName(const ::testing::TestParamInfo<Backend>& info) {
 INSTANTIATE_TEST_SUITE_P(Sqlite, AuditTrailTest, ::testing::Values(Backend::Sqlite),
                          backendParamName);
 INSTANTIATE_TEST_SUITE_P(PostgreSql, AuditTrailTest, ::testing::Values(Backend::PostgreSql),
+                         backendParamName);
+
+// PostgreSQL as a clinic sets it up (docs/data-model.md, "Audit log"): the schema owned by an
+// administrator role, the workstations logging in as a role that may only SELECT and INSERT on the
+// audit log. That role can append (the server chains its entries) but cannot change, delete or
+// unprotect the log, even by dropping the trigger.
+using AuditRoleTest = AuditTrailTest;
+
+TEST_P(AuditRoleTest, AnInsertOnlyRoleAppendsButCannotChangeDeleteOrUnprotectTheLog) {
+    writeSomeEntries();
+    const QString role = u"rehab_ws_%1"_s.arg(::getpid());
+    const QString password = u"ws-%1-pw"_s.arg(::getpid());
+    ASSERT_TRUE(runRawSql(settings(), {u"DROP ROLE IF EXISTS %1"_s.arg(role),
+                                       u"CREATE ROLE %1 LOGIN PASSWORD '%2'"_s.arg(role, password),
+                                       u"GRANT USAGE ON SCHEMA public TO %1"_s.arg(role),
+                                       u"GRANT SELECT, INSERT ON audit_log TO %1"_s.arg(role)}));
+    ConnectionSettings asWorkstation = settings();
+    asWorkstation.userName = role;
+    const auto asRole = [&](const QString& sql) {
+        QString error;
+        {
+            QSqlDatabase db =
+                rehab::storage::testing::addRawConnection(asWorkstation, u"audit-role"_s);
+            db.setPassword(password);
+            if (!db.open()) {
+                error = u"open: "_s + db.lastError().text();
+            } else {
+                QSqlQuery query(db);
+                if (!query.exec(sql))
+                    error = query.lastError().text();
+            }
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(u"audit-role"_s);
+        return error;
+    };
+    const std::size_t before = rawRows(settings()).size();
+    EXPECT_EQ(asRole(u"INSERT INTO audit_log (clinician, action, detail) VALUES "
+                     u"('Dr. Workstation', 'view', 'by the workstation role')"_s),
+              QString());
+    for (const QString& sql :
+         {u"UPDATE audit_log SET clinician = 'Mallory'"_s, u"DELETE FROM audit_log"_s,
+          u"TRUNCATE audit_log"_s, u"DROP TRIGGER audit_log_refuse ON audit_log"_s,
+          u"ALTER TABLE audit_log DISABLE TRIGGER ALL"_s}) {
+        const QString error = asRole(sql);
+        EXPECT_TRUE(error.contains(u"permission denied"_s) || error.contains(u"must be owner"_s))
+            << sql.toStdString() << ": " << error.toStdString();
+    }
+    const std::vector<RawRow> rows = rawRows(settings());
+    ASSERT_EQ(rows.size(), before + 1);
+    EXPECT_EQ(rows.back().clinician, u"Dr. Workstation"_s);
+    EXPECT_EQ(firstMismatch(rows), std::nullopt);
+    EXPECT_TRUE(
+        runRawSql(settings(), {u"DROP OWNED BY %1"_s.arg(role), u"DROP ROLE %1"_s.arg(role)}));
+}
+
+INSTANTIATE_TEST_SUITE_P(PostgreSql, AuditRoleTest, ::testing::Values(Backend::PostgreSql),
                          backendParamName);
 
 // Connection settings: sslmode from the settings file and from a connection URI.
