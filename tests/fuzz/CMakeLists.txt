@@ -7,6 +7,7 @@
 #   rehab_broad_fuzz      the BROAD CSV(.gz) reader (motion::readBroadTrial)
 #   rehab_skeleton_fuzz   the skeleton-definition loader (motion::parseSkeletonDefinition)
 #   rehab_chunk_codec_fuzz  the stored-chunk decoder (storage::detail::decodeSampleChunk, ...Angle...)
+#   rehab_import_end_to_end_fuzz  reader, posture calibration, storage (SQLite) and replay
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "REHAB_FUZZ needs clang (libFuzzer); run scripts/fuzz")
 endif()
@@ -60,3 +61,14 @@ rehab_add_fuzzer(rehab_chunk_codec_fuzz
     SOURCES chunk_codec_fuzz.cpp ${_storage}/src/chunk_codec.cpp
     INCLUDES ${_storage}/src ${PROJECT_SOURCE_DIR}/core/motion/include
     LIBS Qt6::Core Eigen3::Eigen tl::expected)
+
+# The whole import (issue 18, item 1): the raw CSV reader, the posture calibration and angles, the
+# storage library (instrumented here, with its QObject writer moc'ed) on a real SQLite file, and
+# the replay of what was stored.
+get_target_property(_storage_sources rehab_storage SOURCES)
+list(TRANSFORM _storage_sources PREPEND ${_storage}/)
+rehab_add_fuzzer(rehab_import_end_to_end_fuzz
+    SOURCES import_end_to_end_fuzz.cpp ${_storage_sources}
+    INCLUDES ${_storage}/include ${_storage}/src
+    LIBS rehab_motion_fuzzable Qt6::Core Qt6::Sql)
+set_target_properties(rehab_import_end_to_end_fuzz PROPERTIES AUTOMOC ON)

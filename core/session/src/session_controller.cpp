@@ -151,7 +151,7 @@ bool SessionController::configurePipeline(double subjectHeightM, motion::FilterK
                 assigned.push_back(node.nodeId);
         }
         // A setup with no node assigned would accept every id (UnknownNodeTally); it fuses
-        // nothing, so it accepts none: an id no node can have stands in.
+        // nothing, so it accepts none: 65535, which the protocol reserves, stands in.
         if (assigned.empty())
             assigned.push_back(std::numeric_limits<motion::NodeId>::max());
         const std::lock_guard lock(m_nodeWatch->mutex);
