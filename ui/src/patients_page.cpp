@@ -580,13 +580,9 @@ void PatientsPage::openDialog(PatientDialog* dialog) {
     m_dialog = dialog;
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setClinicIdTaken([this](const QString& clinicId, std::int64_t exceptId) {
-        auto all = m_context.database().patients();
-        if (!all) {
-            return false; // the save will say what is wrong
-        }
-        return std::any_of(all->begin(), all->end(), [&](const storage::PatientRecord& p) {
-            return p.id != exceptId && p.clinicId.compare(clinicId, Qt::CaseSensitive) == 0;
-        });
+        // The id alone: listing every patient to check one id would read (and audit) all names.
+        const std::optional<std::int64_t> id = m_context.database().findPatientId(clinicId);
+        return id && *id != exceptId;
     });
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
         const std::int64_t id = dialog->savedPatientId();
@@ -707,9 +703,10 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
         }
         m_context.notifyPatientsChanged();
         m_context.notifySessionsChanged();
-        // Say what the audit log now holds, read back from it.
+        // Say what the audit log now holds, read back from it (the patient's own entries: the
+        // reloaded list has written a newer entry of its own).
         QString audit;
-        if (auto log = m_context.database().auditLog();
+        if (auto log = m_context.database().auditLog(patientId);
             log && !log->empty() && log->front().action == QStringLiteral("delete")) {
             audit = tr(" Audit entry: %1 by %2.")
                         .arg(log->front().atUtc.toLocalTime().toString(Qt::ISODate),

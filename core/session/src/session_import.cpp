@@ -37,15 +37,10 @@ QString phaseLine(const motion::RawPhase& phase) {
 
 Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database,
                                                      const QString& clinicId) {
-    auto patients = database.patients();
-    if (!patients) {
-        return tl::unexpected(patients.error());
-    }
+    // One record, not the list: the list would read (and audit) every patient's name.
     const QString wanted = clinicId.trimmed();
-    for (const storage::PatientRecord& p : *patients) {
-        if (p.clinicId == wanted) {
-            return p;
-        }
+    if (const std::optional<std::int64_t> id = database.findPatientId(wanted)) {
+        return database.patient(*id);
     }
     return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
                                              "No patient has the clinic identifier '%1'."))
