@@ -20,8 +20,9 @@ REHAB_PACKAGES=(
     xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0
     # fonts (Latin and CJK) and PDF tools for reports
     fonts-dejavu-core fonts-noto-cjk poppler-utils
-    # the clinic database server (storage tests run against a real PostgreSQL) and its Qt driver
-    postgresql libqt6sql6-psql
+    # the clinic database server (storage tests run against a real PostgreSQL) and its Qt driver;
+    # openssl makes the test server's TLS certificates (sslmode=verify-full is tested)
+    postgresql libqt6sql6-psql openssl
     # SQLite's own headers: the power-loss test's VFS in the libsqlite3 Qt's driver uses
     libsqlite3-dev
     # compressed recordings (BROAD trials are .csv.gz)

@@ -444,6 +444,51 @@ TEST_P(AuditRoleTest, AnInsertOnlyRoleAppendsButCannotChangeDeleteOrUnprotectThe
 INSTANTIATE_TEST_SUITE_P(PostgreSql, AuditRoleTest, ::testing::Values(Backend::PostgreSql),
                          backendParamName);
 
+// sslmode=verify-full for real: the fixture's server listens on 127.0.0.1 with TLS and a
+// certificate for "localhost" signed by a CA of its own (postgres_server.sh). The library connects
+// with that CA and that name, and refuses a server whose certificate another CA would have to
+// vouch for, or whose name is not the one asked for, before any patient data moves.
+using PostgresTlsTest = AuditTrailTest;
+
+TEST_P(PostgresTlsTest, VerifyFullConnectsToTheRightServerAndRefusesAWrongCaOrName) {
+    const auto server = rehab::storage::testing::postgresServer();
+    ASSERT_TRUE(server.error.isEmpty()) << server.error.toStdString();
+    ConnectionSettings tls = ConnectionSettings::postgreSql(u"localhost"_s, server.port,
+                                                            settings().databaseName, server.user);
+    tls.sslMode = u"verify-full"_s;
+    tls.sslRootCertPath = server.stateDir + u"/ca.crt"_s;
+    {
+        auto db = Database::open(tls);
+        ASSERT_TRUE(db.has_value()) << db.error().message;
+        const std::int64_t before = m_db->verifyAuditChain()->rowCount;
+        PatientRecord p;
+        p.clinicId = u"P-TLS"_s;
+        p.displayName = u"Tilda Tls"_s;
+        p.heightM = 1.6;
+        ASSERT_TRUE((*db)->addPatient(p).has_value());
+        auto verified = (*db)->verifyAuditChain();
+        ASSERT_TRUE(verified.has_value());
+        EXPECT_TRUE(verified->intact());
+        EXPECT_EQ(verified->rowCount, before + 1);
+    }
+    ConnectionSettings otherCa = tls;
+    otherCa.sslRootCertPath = server.stateDir + u"/other-ca.crt"_s;
+    auto refused = Database::open(otherCa);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_NE(refused.error().message.find("certificate verify failed"), std::string::npos)
+        << refused.error().message;
+
+    ConnectionSettings otherName = tls;
+    otherName.host = u"127.0.0.1"_s;
+    refused = Database::open(otherName);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_NE(refused.error().message.find("does not match host name"), std::string::npos)
+        << refused.error().message;
+}
+
+INSTANTIATE_TEST_SUITE_P(PostgreSql, PostgresTlsTest, ::testing::Values(Backend::PostgreSql),
+                         backendParamName);
+
 // Connection settings: sslmode from the settings file and from a connection URI.
 TEST(PostgresConnectionSettingsTest, SslModeComesFromAUriOrTheSettingsAndABadOneIsRefused) {
     auto uri = ConnectionSettings::fromUri(

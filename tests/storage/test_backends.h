@@ -32,6 +32,8 @@ struct PostgresServer {
     QString socketDir;
     int port = 0;
     QString user;
+    /// The fixture's folder: pgpass, and the TLS test's CA certificates ca.crt and other-ca.crt.
+    QString stateDir;
     QString error;
 };
 
@@ -47,6 +49,7 @@ inline PostgresServer postgresServer() {
     // The password is found by libpq in the file PGPASSFILE names, as on a clinic's workstation.
     if (qEnvironmentVariableIsEmpty("PGPASSFILE"))
         qputenv("PGPASSFILE", (state + QStringLiteral("/pgpass")).toLocal8Bit());
+    server.stateDir = state;
     QFile file(state + QStringLiteral("/connection"));
     if (!file.open(QIODevice::ReadOnly)) {
         server.error = QStringLiteral("The PostgreSQL test server is not running (%1 is missing): "
