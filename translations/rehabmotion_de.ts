@@ -3840,6 +3840,26 @@
 <context>
     <name>rehab::ui::SettingsDialog</name>
     <message>
+        <source>Encryption (sslmode):</source>
+        <translation>Verschlüsselung (sslmode):</translation>
+    </message>
+    <message>
+        <source>Default (prefer)</source>
+        <translation>Standard (prefer)</translation>
+    </message>
+    <message>
+        <source>Over a clinic&apos;s network choose verify-full: the connection is encrypted and the server must prove it is the one named above.</source>
+        <translation>Im Netz einer Klinik verify-full wählen: Die Verbindung wird verschlüsselt, und der Server muss nachweisen, dass er der oben genannte ist.</translation>
+    </message>
+    <message>
+        <source>CA certificate:</source>
+        <translation>CA-Zertifikat:</translation>
+    </message>
+    <message>
+        <source>The certificate of the authority that signed the server&apos;s certificate (empty: ~/.postgresql/root.crt).</source>
+        <translation>Das Zertifikat der Stelle, die das Zertifikat des Servers signiert hat (leer: ~/.postgresql/root.crt).</translation>
+    </message>
+    <message>
         <source>Settings</source>
         <translation>Einstellungen</translation>
     </message>

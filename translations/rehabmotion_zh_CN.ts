@@ -3828,6 +3828,26 @@
 <context>
     <name>rehab::ui::SettingsDialog</name>
     <message>
+        <source>Encryption (sslmode):</source>
+        <translation>加密（sslmode）：</translation>
+    </message>
+    <message>
+        <source>Default (prefer)</source>
+        <translation>默认（prefer）</translation>
+    </message>
+    <message>
+        <source>Over a clinic&apos;s network choose verify-full: the connection is encrypted and the server must prove it is the one named above.</source>
+        <translation>在诊所网络中请选择 verify-full：连接会被加密，且服务器必须证明它就是上面所填的服务器。</translation>
+    </message>
+    <message>
+        <source>CA certificate:</source>
+        <translation>CA 证书：</translation>
+    </message>
+    <message>
+        <source>The certificate of the authority that signed the server&apos;s certificate (empty: ~/.postgresql/root.crt).</source>
+        <translation>为服务器证书签名的证书颁发机构的证书（留空：~/.postgresql/root.crt）。</translation>
+    </message>
+    <message>
         <source>Settings</source>
         <translation>设置</translation>
     </message>

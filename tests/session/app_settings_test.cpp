@@ -67,8 +67,11 @@ TEST(AppSettings, EveryValueSurvivesAWriteAndARead) {
         settings.setPseudonymiseExports(false);
         settings.setWindowGeometry(QByteArray("\x01\x02geometry", 10));
         settings.setWindowState(QByteArray("state"));
-        ASSERT_TRUE(settings.setDatabase(ConnectionSettings::postgreSql(
-            QStringLiteral("db.clinic"), 6543, QStringLiteral("rehab"), QStringLiteral("physio"))));
+        ConnectionSettings server = ConnectionSettings::postgreSql(
+            QStringLiteral("db.clinic"), 6543, QStringLiteral("rehab"), QStringLiteral("physio"));
+        server.sslMode = QStringLiteral("verify-full");
+        server.sslRootCertPath = QStringLiteral("/etc/rehab/ca.crt");
+        ASSERT_TRUE(settings.setDatabase(server));
         ASSERT_TRUE(settings.sync());
     }
     AppSettings settings(path);
@@ -90,6 +93,8 @@ TEST(AppSettings, EveryValueSurvivesAWriteAndARead) {
     EXPECT_EQ(database.port, 6543);
     EXPECT_EQ(database.databaseName, QStringLiteral("rehab"));
     EXPECT_EQ(database.userName, QStringLiteral("physio"));
+    EXPECT_EQ(database.sslMode, QStringLiteral("verify-full"));
+    EXPECT_EQ(database.sslRootCertPath, QStringLiteral("/etc/rehab/ca.crt"));
 
     // No password key is ever written.
     QFile file(path);

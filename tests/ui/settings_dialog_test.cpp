@@ -182,13 +182,13 @@ TEST_F(SettingsDialogTest, AServerIsCheckedBeforeItIsSavedAndNoPasswordIsAsked) 
     AppSettings settings(path("settings.conf"));
     SettingsDialog dialog(settings);
     std::vector<rehab::storage::ConnectionSettings> checked;
-    dialog.setDatabaseCheck([&checked](const rehab::storage::ConnectionSettings& connection)
-                                -> rehab::Result<void> {
-        checked.push_back(connection);
-        if (connection.host == QStringLiteral("down.clinic"))
-            return rehab::fail("the server does not answer.");
-        return {};
-    });
+    dialog.setDatabaseCheck(
+        [&checked](const rehab::storage::ConnectionSettings& connection) -> rehab::Result<void> {
+            checked.push_back(connection);
+            if (connection.host == QStringLiteral("down.clinic"))
+                return rehab::fail("the server does not answer.");
+            return {};
+        });
     dialog.serverRadio()->setChecked(true);
     EXPECT_FALSE(dialog.databaseFileEdit()->isEnabled());
     EXPECT_TRUE(dialog.hostEdit()->isEnabled());
@@ -202,13 +202,26 @@ TEST_F(SettingsDialogTest, AServerIsCheckedBeforeItIsSavedAndNoPasswordIsAsked) 
               rehab::storage::Backend::Sqlite);
 
     dialog.hostEdit()->setText(QStringLiteral("db.clinic"));
+    // TLS as a clinic wants it (issue 18): verify-full against the clinic's CA.
+    dialog.sslModeCombo()->setCurrentIndex(
+        dialog.sslModeCombo()->findData(QStringLiteral("verify-full")));
+    dialog.sslRootCertEdit()->setText(QStringLiteral("/etc/rehab/clinic-ca.crt"));
     ASSERT_TRUE(dialog.apply());
     ASSERT_EQ(checked.size(), 2U);
     EXPECT_EQ(checked.back().port, 6543);
+    EXPECT_EQ(checked.back().sslMode, QStringLiteral("verify-full"));
     const auto stored = AppSettings(path("settings.conf")).database();
     EXPECT_EQ(stored.backend, rehab::storage::Backend::PostgreSql);
     EXPECT_EQ(stored.host, QStringLiteral("db.clinic"));
     EXPECT_EQ(stored.userName, QStringLiteral("physio"));
+    EXPECT_EQ(stored.sslMode, QStringLiteral("verify-full"));
+    EXPECT_EQ(stored.sslRootCertPath, QStringLiteral("/etc/rehab/clinic-ca.crt"));
+    {
+        // Opened again, the dialog shows what is stored.
+        SettingsDialog again(settings);
+        EXPECT_EQ(again.sslModeCombo()->currentData().toString(), QStringLiteral("verify-full"));
+        EXPECT_EQ(again.sslRootCertEdit()->text(), QStringLiteral("/etc/rehab/clinic-ca.crt"));
+    }
     // An unchanged location is not opened again.
     ASSERT_TRUE(dialog.apply());
     EXPECT_EQ(checked.size(), 2U);
@@ -240,8 +253,9 @@ TEST(AboutDialog, ShowsVersionLicencesAndTheMedicalDeviceNotice) {
     EXPECT_FALSE(rehab::ui::AboutDialog::version().isEmpty());
     EXPECT_TRUE(text.contains(rehab::ui::AboutDialog::version()));
     EXPECT_TRUE(text.contains(QString::fromLatin1(qVersion())));
-    for (const char* needle : {"LGPL-3.0", "MPL-2.0", "CC0", "OFL-1.1", "CC BY 4.0",
-                               "doi:10.3390/data6070072", "Chen", "not a certified medical device"}) {
+    for (const char* needle :
+         {"LGPL-3.0", "MPL-2.0", "CC0", "OFL-1.1", "CC BY 4.0", "doi:10.3390/data6070072", "Chen",
+          "not a certified medical device"}) {
         EXPECT_TRUE(text.contains(QString::fromLatin1(needle))) << needle;
     }
 }

@@ -186,6 +186,20 @@ QWidget* SettingsDialog::buildDatabaseTab() {
     serverForm->addRow(m_portLabel, m_port);
     serverForm->addRow(m_nameLabel, m_databaseName);
     serverForm->addRow(m_userLabel, m_user);
+    // TLS as libpq spells it (docs/data-model.md): the modes are libpq's own words, not ours.
+    m_sslMode = new QComboBox;
+    m_sslMode->setObjectName(u"sslModeCombo"_s);
+    m_sslMode->addItem(QString(), QString());
+    for (const QString& mode : storage::ConnectionSettings::sslModes())
+        m_sslMode->addItem(mode, mode);
+    m_sslModeLabel = new QLabel;
+    m_sslModeLabel->setBuddy(m_sslMode);
+    serverForm->addRow(m_sslModeLabel, m_sslMode);
+    m_sslRootCert = new QLineEdit;
+    m_sslRootCert->setObjectName(u"sslRootCertEdit"_s);
+    m_sslRootCertLabel = new QLabel;
+    m_sslRootCertLabel->setBuddy(m_sslRootCert);
+    serverForm->addRow(m_sslRootCertLabel, m_sslRootCert);
     layout->addLayout(serverForm);
     m_passwordNote = new QLabel;
     m_passwordNote->setWordWrap(true);
@@ -203,13 +217,14 @@ QWidget* SettingsDialog::buildDatabaseTab() {
     layout->addStretch(1);
 
     connect(m_sqlite, &QRadioButton::toggled, this, &SettingsDialog::updateDatabaseFields);
-    for (QLineEdit* edit : {m_databaseFile, m_host, m_databaseName, m_user}) {
+    for (QLineEdit* edit : {m_databaseFile, m_host, m_databaseName, m_user, m_sslRootCert}) {
         connect(edit, &QLineEdit::textEdited, this, [this] {
             showMessage(m_databaseMessage, QString(), false);
             updateRestartNote();
         });
     }
     connect(m_port, &QSpinBox::valueChanged, this, &SettingsDialog::updateRestartNote);
+    connect(m_sslMode, &QComboBox::currentIndexChanged, this, &SettingsDialog::updateRestartNote);
     connect(m_server, &QRadioButton::toggled, this, &SettingsDialog::updateRestartNote);
     return page;
 }
@@ -294,6 +309,13 @@ void SettingsDialog::retranslate() {
     m_portLabel->setText(tr("Port:"));
     m_nameLabel->setText(tr("Database:"));
     m_userLabel->setText(tr("User:"));
+    m_sslModeLabel->setText(tr("Encryption (sslmode):"));
+    m_sslMode->setItemText(0, tr("Default (prefer)"));
+    m_sslMode->setToolTip(tr("Over a clinic's network choose verify-full: the connection is "
+                             "encrypted and the server must prove it is the one named above."));
+    m_sslRootCertLabel->setText(tr("CA certificate:"));
+    m_sslRootCert->setToolTip(tr("The certificate of the authority that signed the server's "
+                                 "certificate (empty: ~/.postgresql/root.crt)."));
     m_passwordNote->setText(tr("RehabMotion never stores a password. The server's password is "
                                "read from ~/.pgpass (or the file named by PGPASSFILE); ask your "
                                "administrator to set it up."));
@@ -337,6 +359,8 @@ void SettingsDialog::reload() {
     m_port->setValue(database.port);
     m_databaseName->setText(database.databaseName);
     m_user->setText(database.userName);
+    selectData(m_sslMode, database.sslMode);
+    m_sslRootCert->setText(database.sslRootCertPath);
     showMessage(m_databaseMessage, QString(), false);
 
     m_clinicName->setText(m_settings.clinicName());
@@ -355,9 +379,10 @@ void SettingsDialog::updateDatabaseFields() {
          std::initializer_list<QWidget*>{m_fileLabel, m_databaseFile, m_browseDatabase}) {
         widget->setEnabled(sqlite);
     }
-    for (QWidget* widget :
-         std::initializer_list<QWidget*>{m_hostLabel, m_host, m_portLabel, m_port, m_nameLabel,
-                                         m_databaseName, m_userLabel, m_user, m_passwordNote}) {
+    for (QWidget* widget : std::initializer_list<QWidget*>{
+             m_hostLabel, m_host, m_portLabel, m_port, m_nameLabel, m_databaseName, m_userLabel,
+             m_user, m_sslModeLabel, m_sslMode, m_sslRootCertLabel, m_sslRootCert,
+             m_passwordNote}) {
         widget->setEnabled(!sqlite);
     }
 }
@@ -365,9 +390,12 @@ void SettingsDialog::updateDatabaseFields() {
 storage::ConnectionSettings SettingsDialog::enteredDatabase() const {
     if (m_sqlite->isChecked())
         return storage::ConnectionSettings::sqlite(m_databaseFile->text().trimmed());
-    return storage::ConnectionSettings::postgreSql(m_host->text().trimmed(), m_port->value(),
-                                                   m_databaseName->text().trimmed(),
-                                                   m_user->text().trimmed());
+    storage::ConnectionSettings server = storage::ConnectionSettings::postgreSql(
+        m_host->text().trimmed(), m_port->value(), m_databaseName->text().trimmed(),
+        m_user->text().trimmed());
+    server.sslMode = m_sslMode->currentData().toString();
+    server.sslRootCertPath = m_sslRootCert->text().trimmed();
+    return server;
 }
 
 bool SettingsDialog::restartSettingsChanged() const {
@@ -379,7 +407,8 @@ bool SettingsDialog::restartSettingsChanged() const {
              ? stored.filePath != entered.filePath
              : stored.host != entered.host || stored.port != entered.port ||
                    stored.databaseName != entered.databaseName ||
-                   stored.userName != entered.userName);
+                   stored.userName != entered.userName || stored.sslMode != entered.sslMode ||
+                   stored.sslRootCertPath != entered.sslRootCertPath);
     return databaseChanged || m_language->currentData().toString() != m_settings.language() ||
            m_sampleRate->currentData().toInt() != m_settings.sampleRateHz();
 }

@@ -35,6 +35,8 @@ constexpr auto kHostKey = "database/host";
 constexpr auto kPortKey = "database/port";
 constexpr auto kNameKey = "database/name";
 constexpr auto kUserKey = "database/user";
+constexpr auto kSslModeKey = "database/sslmode";
+constexpr auto kSslRootCertKey = "database/sslrootcert";
 
 constexpr int kDefaultSampleRateHz = 100;
 constexpr int kDefaultPort = 5432;
@@ -292,8 +294,13 @@ storage::ConnectionSettings AppSettings::database() const {
     if (host.isEmpty() || name.isEmpty())
         return fallback;
     const int port = readParsed(*m_settings, kPortKey, parsePort).value_or(kDefaultPort);
-    return storage::ConnectionSettings::postgreSql(
+    storage::ConnectionSettings server = storage::ConnectionSettings::postgreSql(
         host, port, name, readText(*m_settings, kUserKey).value_or(QString()).trimmed());
+    // An unknown mode is kept as written: opening the database then refuses it with a message
+    // naming the mode, rather than connecting with less protection than was asked for.
+    server.sslMode = readText(*m_settings, kSslModeKey).value_or(QString()).trimmed();
+    server.sslRootCertPath = readText(*m_settings, kSslRootCertKey).value_or(QString()).trimmed();
+    return server;
 }
 
 Result<void> AppSettings::setDatabase(const storage::ConnectionSettings& connection) {

@@ -59,6 +59,9 @@ public:
     QSpinBox* portSpin() const { return m_port; }
     QLineEdit* databaseNameEdit() const { return m_databaseName; }
     QLineEdit* userEdit() const { return m_user; }
+    /// libpq's sslmode ("" for its default) and the CA file verify-ca / verify-full check against.
+    QComboBox* sslModeCombo() const { return m_sslMode; }
+    QLineEdit* sslRootCertEdit() const { return m_sslRootCert; }
     QLabel* databaseMessage() const { return m_databaseMessage; }
     QLineEdit* clinicNameEdit() const { return m_clinicName; }
     QLineEdit* clinicLogoEdit() const { return m_clinicLogo; }
@@ -118,6 +121,10 @@ private:
     QSpinBox* m_port = nullptr;
     QLineEdit* m_databaseName = nullptr;
     QLineEdit* m_user = nullptr;
+    QLabel* m_sslModeLabel = nullptr;
+    QComboBox* m_sslMode = nullptr;
+    QLabel* m_sslRootCertLabel = nullptr;
+    QLineEdit* m_sslRootCert = nullptr;
     QLabel* m_passwordNote = nullptr;
     QPushButton* m_testDatabase = nullptr;
     QLabel* m_databaseMessage = nullptr;
