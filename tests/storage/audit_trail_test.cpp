@@ -59,12 +59,15 @@ QString expectedHash(const QString& prevHash, const RawRow& row) {
 
 /// A connection of the test's own, behind the library's back; returns the error text ("" when the
 /// statement ran) instead of failing the test, for statements that are meant to be refused.
-QString rawError(const ConnectionSettings& settings, const QString& sql) {
+QString rawError(const ConnectionSettings& settings, const QString& sql,
+                 const QString& password = {}) {
     static int number = 0;
     const QString name = u"audit-raw-%1"_s.arg(++number);
     QString error;
     {
         QSqlDatabase db = rehab::storage::testing::addRawConnection(settings, name);
+        if (!password.isEmpty())
+            db.setPassword(password);
         if (!db.open()) {
             error = u"open: "_s + db.lastError().text();
         } else {
@@ -404,22 +407,7 @@ TEST_P(AuditRoleTest, AnInsertOnlyRoleAppendsButCannotChangeDeleteOrUnprotectThe
     ConnectionSettings asWorkstation = settings();
     asWorkstation.userName = role;
     const auto asRole = [&](const QString& sql) {
-        QString error;
-        {
-            QSqlDatabase db =
-                rehab::storage::testing::addRawConnection(asWorkstation, u"audit-role"_s);
-            db.setPassword(password);
-            if (!db.open()) {
-                error = u"open: "_s + db.lastError().text();
-            } else {
-                QSqlQuery query(db);
-                if (!query.exec(sql))
-                    error = query.lastError().text();
-            }
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(u"audit-role"_s);
-        return error;
+        return rawError(asWorkstation, sql, password);
     };
     const std::size_t before = rawRows(settings()).size();
     EXPECT_EQ(asRole(u"INSERT INTO audit_log (clinician, action, detail) VALUES "

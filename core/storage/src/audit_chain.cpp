@@ -25,6 +25,19 @@ void appendField(QByteArray& out, const QString& value) {
     out.append(utf8);
 }
 
+/// The hashed fields of a row selected as id, at_utc, clinician, action, patient_id, detail.
+AuditRowContent contentOfRow(const QSqlQuery& query) {
+    AuditRowContent row;
+    row.id = query.value(0).toLongLong();
+    row.atUtc = query.value(1).toString();
+    row.clinician = query.value(2).toString();
+    row.action = query.value(3).toString();
+    if (!query.value(4).isNull())
+        row.patientId = query.value(4).toLongLong();
+    row.detail = query.value(5).toString();
+    return row;
+}
+
 QString shortHash(const QString& hash) {
     return hash.size() > 12 ? hash.left(12) + u"..."_s : hash;
 }
@@ -129,14 +142,7 @@ Result<AuditVerification> verifyAuditChain(const SqlConnection& connection) {
     QString expectedPrev = auditGenesisHash();
     std::optional<std::int64_t> previousId;
     while (query->next()) {
-        AuditRowContent row;
-        row.id = query->value(0).toLongLong();
-        row.atUtc = query->value(1).toString();
-        row.clinician = query->value(2).toString();
-        row.action = query->value(3).toString();
-        if (!query->value(4).isNull())
-            row.patientId = query->value(4).toLongLong();
-        row.detail = query->value(5).toString();
+        AuditRowContent row = contentOfRow(*query);
         const QString prevHash = query->value(6).toString();
         const QString rowHash = query->value(7).toString();
         ++result.rowCount;
@@ -176,14 +182,7 @@ Result<void> sealLegacyAuditRows(const SqlConnection& connection) {
         return tl::unexpected(query.error());
     std::vector<AuditRowContent> rows;
     while (query->next()) {
-        AuditRowContent row;
-        row.id = query->value(0).toLongLong();
-        row.atUtc = query->value(1).toString();
-        row.clinician = query->value(2).toString();
-        row.action = query->value(3).toString();
-        if (!query->value(4).isNull())
-            row.patientId = query->value(4).toLongLong();
-        row.detail = query->value(5).toString();
+        AuditRowContent row = contentOfRow(*query);
         rows.push_back(std::move(row));
     }
     query->finish();
