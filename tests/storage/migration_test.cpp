@@ -155,7 +155,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
                            u"PRAGMA user_version = 4"_s}));
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    ASSERT_EQ((*db)->schemaVersion(), 5);
+    ASSERT_EQ((*db)->schemaVersion(), Database::currentSchemaVersion());
     EXPECT_TRUE((*db)->backupFilePath().startsWith(file + u".schema4-backup-"_s))
         << (*db)->backupFilePath().toStdString();
     auto migrated = (*db)->session(sessionId);
