@@ -2648,6 +2648,30 @@
 <context>
     <name>rehab::ui::MainWindow</name>
     <message>
+        <source>Samples of further unknown nodes are ignored. Assign the suit&apos;s nodes on the Sensors page.</source>
+        <translation>更多未知节点的数据被忽略。请在“传感器”页面分配传感服的节点。</translation>
+    </message>
+    <message>
+        <source>Unknown node %1 ignored. Assign it to a segment on the Sensors page to use it.</source>
+        <translation>已忽略未知节点 %1。如需使用，请在“传感器”页面将其分配到一个身体节段。</translation>
+    </message>
+    <message>
+        <source>Clinician: %1</source>
+        <translation>治疗师：%1</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; taken from the environment variable REHAB_CLINICIAN</source>
+        <translation>记录在审计日志中；取自环境变量 REHAB_CLINICIAN</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; change it in File &gt; Settings</source>
+        <translation>记录在审计日志中；可在“文件 &gt; 设置”中更改</translation>
+    </message>
+    <message>
+        <source>Named in the audit log; the login name, as no clinician is set in File &gt; Settings</source>
+        <translation>记录在审计日志中；因“文件 &gt; 设置”中未设定治疗师，使用登录名</translation>
+    </message>
+    <message>
         <source>RehabMotion</source>
         <translation>RehabMotion</translation>
     </message>
@@ -3803,6 +3827,26 @@
 </context>
 <context>
     <name>rehab::ui::SettingsDialog</name>
+    <message>
+        <source>Encryption (sslmode):</source>
+        <translation>加密（sslmode）：</translation>
+    </message>
+    <message>
+        <source>Default (prefer)</source>
+        <translation>默认（prefer）</translation>
+    </message>
+    <message>
+        <source>Over a clinic&apos;s network choose verify-full: the connection is encrypted and the server must prove it is the one named above.</source>
+        <translation>在诊所网络中请选择 verify-full：连接会被加密，且服务器必须证明它就是上面所填的服务器。</translation>
+    </message>
+    <message>
+        <source>CA certificate:</source>
+        <translation>CA 证书：</translation>
+    </message>
+    <message>
+        <source>The certificate of the authority that signed the server&apos;s certificate (empty: ~/.postgresql/root.crt).</source>
+        <translation>为服务器证书签名的证书颁发机构的证书（留空：~/.postgresql/root.crt）。</translation>
+    </message>
     <message>
         <source>Settings</source>
         <translation>设置</translation>
