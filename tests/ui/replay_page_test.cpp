@@ -193,6 +193,11 @@ TEST_F(ReplayPageTest, OpensTheRequestedSessionAndListsItsMarkers) {
     const auto channels = m_page->angleChart()->channels();
     EXPECT_NE(std::find(channels.begin(), channels.end(), motion::AngleChannel::ElbowRFlexion),
               channels.end());
+    // Not the plane of elevation: a direction, which swings through its circle near the vertical.
+    for (const motion::AngleChannel c : channels) {
+        EXPECT_NE(motion::angleChannelInfo(c).kind, motion::AngleKind::PlaneOfElevation)
+            << motion::angleChannelInfo(c).name;
+    }
 }
 
 TEST_F(ReplayPageTest, AMarkerClickMovesTheSkeletonAndTheCursorTogether) {

@@ -63,6 +63,13 @@ std::vector<motion::AngleChannel> widestChannels(const session::SessionTimeline&
     }
     std::vector<std::pair<double, motion::AngleChannel>> ranges;
     for (std::size_t c = 0; c < motion::kAngleChannelCount; ++c) {
+        // The plane of elevation is a direction, not a motion: it swings through its whole circle
+        // whenever the arm passes near the vertical, so it would always look the widest. The
+        // clinician can still pick it.
+        if (motion::angleChannelInfo(static_cast<motion::AngleChannel>(c)).kind ==
+            motion::AngleKind::PlaneOfElevation) {
+            continue;
+        }
         if (maxRad[c] >= minRad[c]) {
             ranges.emplace_back(maxRad[c] - minRad[c], static_cast<motion::AngleChannel>(c));
         }
