@@ -445,29 +445,38 @@ TEST_F(Bluez, TheSuitsNotificationsDriveThePipeline) {
     QObject::connect(&source, &BleSource::samplesReady, &pipeline,
                      &rehab::session::Pipeline::processBatch);
     ASSERT_TRUE(streams(source, 15, 30000));
+    // Every channel is measured; each has a value except the shoulder readouts, which are "not
+    // measured" by definition in some arm positions (clinical_angles.h: e.g. abduction while the
+    // arm moves in the sagittal plane), so only their elevation must always have one.
+    const auto alwaysDefined = [](const rehab::motion::AngleChannelInfo& info) {
+        return !info.name.starts_with("shoulder_") ||
+               (info.name.ends_with("_elevation") && !info.name.ends_with("plane_of_elevation"));
+    };
+    // A frame in which every node is live: under a sanitizer on a loaded machine the nodes'
+    // first notifications may come seconds apart, and a node not yet heard from leaves its
+    // joints without a value (docs/architecture.md), so the test waits for the frame rather than
+    // taking frame 200 whatever it holds. The 20 s bound fails the test if one never comes.
+    const auto everyNodeLive = [&](const rehab::session::LiveFrame& frame) {
+        for (std::size_t c = 0; c < rehab::motion::kAngleChannelCount; ++c) {
+            if (alwaysDefined(rehab::motion::angleChannelTable()[c]) &&
+                !std::isfinite(frame.anglesRad[c])) {
+                return false;
+            }
+        }
+        return true;
+    };
     ASSERT_TRUE(waitUntil(
         &source, &BleSource::samplesReady,
         [&] {
             const auto frame = output->latestFrame();
-            return frame && frame->sequence >= 200;
+            return frame && frame->sequence >= 200 && everyNodeLive(*frame);
         },
-        20000));
+        20000))
+        << "no frame with every node live within 20 s";
     EXPECT_EQ(pipeline.droppedSampleCount(), 0U);
-    const auto frame = output->latestFrame();
-    ASSERT_TRUE(frame.has_value());
-    // Every channel is measured; each has a value except the shoulder readouts, which are "not
-    // measured" by definition in some arm positions (clinical_angles.h: e.g. abduction while the
-    // arm moves in the sagittal plane), so only their elevation must always have one.
     int measured = 0;
     for (std::size_t c = 0; c < rehab::motion::kAngleChannelCount; ++c) {
         if (pipeline.measuredAngles()[c]) {
-            const auto& info = rehab::motion::angleChannelTable()[c];
-            const bool alwaysDefined =
-                !info.name.starts_with("shoulder_") ||
-                (info.name.ends_with("_elevation") && !info.name.ends_with("plane_of_elevation"));
-            if (alwaysDefined) {
-                EXPECT_TRUE(std::isfinite(frame->anglesRad[c])) << info.name;
-            }
             ++measured;
         }
     }
