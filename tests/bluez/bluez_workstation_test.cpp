@@ -67,7 +67,9 @@ TEST(BluezWorkstation, ShowsTheSuitsNodesStreamingAndRecordsASession) {
         return true;
     };
     ASSERT_TRUE(QTest::qWaitFor(allStreaming, 30000)) << "rows: " << model->rowCount();
-    EXPECT_GT(window->displayedFrameCount(), 0U);
+    // The 3D view draws on its own timer: on a loaded machine its first frame may come a little
+    // after the last node reports streaming (seen once in a fresh clone's run).
+    EXPECT_TRUE(QTest::qWaitFor([&] { return window->displayedFrameCount() > 0U; }, 10000));
 
     window->newPatientAction()->trigger();
     ui::PatientDialog* dialog = window->patientsPage()->patientDialog();
