@@ -125,6 +125,11 @@ TEST(SimulatedAccuracy, SixAxisTwoMinuteCircuitKeepsHingesAndHipFlexionWithinTwo
     params.useMagnetometer = false;
     const Result<RecordingAngles> angles = computeRecordingAngles(sim.raw, params);
     ASSERT_TRUE(angles) << angles.error().message;
+    // The correction ran and says how much it turned (what `angles` prints per node).
+    for (Segment s : {Segment::ForearmR, Segment::ShankL, Segment::ShankR}) {
+        EXPECT_GT(angles->hingeOffsetMaxRad[index(s)], 0.0) << segmentName(s);
+        EXPECT_LE(angles->hingeOffsetRmsRad[index(s)], angles->hingeOffsetMaxRad[index(s)]);
+    }
     for (AngleChannel c : angles->channels) {
         const AngleChannelInfo& info = angleChannelInfo(c);
         const bool hinge = jointInfo(info.joint).type == JointType::Hinge;

@@ -639,6 +639,26 @@ void refreshFrames(const BodyModel& body, EstimatedRecording& out);
 /// had, so that the smoothed start does not carry into the correction's window and the stored
 /// result is the live curve after the settle time. `offsets` holds, per causal frame time, each
 /// segment's offset (PoseEstimator::hingeOffsetsRad()).
+/// The rms and largest absolute value of each segment's causal hinge correction over the frames
+/// it was applied in (EstimatedRecording::hingeOffsetRmsRad, hingeOffsetMaxRad).
+void hingeOffsetStats(const std::vector<std::array<double, kSegmentCount>>& offsets,
+                      EstimatedRecording& out) {
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+        double sumSquares = 0.0;
+        std::size_t count = 0;
+        for (const auto& frame : offsets) {
+            if (frame[s] != 0.0) {
+                sumSquares += frame[s] * frame[s];
+                ++count;
+                out.hingeOffsetMaxRad[s] = std::max(out.hingeOffsetMaxRad[s], std::abs(frame[s]));
+            }
+        }
+        if (count > 0) {
+            out.hingeOffsetRmsRad[s] = std::sqrt(sumSquares / static_cast<double>(count));
+        }
+    }
+}
+
 void applyCausalHingeOffsets(const BodyModel& body, const std::vector<double>& offsetTimesS,
                              const std::vector<std::array<double, kSegmentCount>>& offsets,
                              EstimatedRecording& out) {
@@ -654,8 +674,6 @@ void applyCausalHingeOffsets(const BodyModel& body, const std::vector<double>& o
             if (offsets[k][s] != 0.0 && frame.segmentLive[s]) {
                 Eigen::Quaterniond& q = frame.pose.qWorldFromSegment[s];
                 q = (headingRotation(offsets[k][s]) * q).normalized();
-                out.hingeOffsetMaxRad[s] =
-                    std::max(out.hingeOffsetMaxRad[s], std::abs(offsets[k][s]));
             }
         }
     }
@@ -736,30 +754,26 @@ void refreshFrames(const BodyModel& body, EstimatedRecording& out) {
     }
 }
 
-/// Keeps, per frame, the causal hinge correction the framer applied.
+/// Keeps, per frame, the causal hinge correction the framer applied, and the frames themselves
+/// when given somewhere to put them.
 class OffsetSink final : public FrameSink {
 public:
-    explicit OffsetSink(const PoseEstimator& framer)
-        : m_framer(framer) {}
+    explicit OffsetSink(const PoseEstimator& framer, std::vector<EstimatedFrame>* frames = nullptr)
+        : m_framer(framer)
+        , m_frames(frames) {}
     void onFrame(const EstimatedFrame& frame) override {
         timesS.push_back(frame.timeS);
         offsetsRad.push_back(m_framer.hingeOffsetsRad());
+        if (m_frames != nullptr) {
+            m_frames->push_back(frame);
+        }
     }
     std::vector<double> timesS;
     std::vector<std::array<double, kSegmentCount>> offsetsRad;
 
 private:
     const PoseEstimator& m_framer;
-};
-
-class CollectingSink final : public FrameSink {
-public:
-    explicit CollectingSink(std::vector<EstimatedFrame>& frames)
-        : m_frames(frames) {}
-    void onFrame(const EstimatedFrame& frame) override { m_frames.push_back(frame); }
-
-private:
-    std::vector<EstimatedFrame>& m_frames;
+    std::vector<EstimatedFrame>* m_frames;
 };
 
 } // namespace
@@ -861,7 +875,7 @@ Result<EstimatedRecording> estimateRecording(const EstimatorInput& input,
         }
     }
     out.frames.reserve(input.samples.size() / nodeCount + 1);
-    CollectingSink sink(out.frames);
+    OffsetSink sink(framer, &out.frames);
     std::uint64_t dropped = 0;
     for (std::size_t i = 0; i < input.samples.size(); ++i) {
         const std::size_t n = nodeOfSample[i];
@@ -909,6 +923,9 @@ Result<EstimatedRecording> estimateRecording(const EstimatorInput& input,
         }
         applyCausalHingeOffsets(*BodyModel::fromHeight(input.subjectHeightM), offsets.timesS,
                                 offsets.offsetsRad, out);
+        hingeOffsetStats(offsets.offsetsRad, out);
+    } else if (framing.hingeHeadingCorrection) {
+        hingeOffsetStats(sink.offsetsRad, out); // the framer applied the live correction itself
     }
     if (params.progress) {
         params.progress(1.0);
