@@ -355,3 +355,12 @@ TEST_F(TargetRangeTest, ABadTargetInTheSettingsFileIsNamedAndTheOthersAreKept) {
     EXPECT_TRUE(errors.front().front().toString().contains(QStringLiteral("knee_r_flexion")));
     EXPECT_TRUE(m_context->targetRanges().target(AngleChannel::HipRFlexion).has_value());
 }
+
+TEST(ShownDegrees, RoundsToATenthAndNeverShowsMinusZero) {
+    // What a reading of each value must look like on the range bars and the Capture readout.
+    EXPECT_EQ(QString::number(rehab::ui::shownDegrees(-0.04), 'f', 1), QStringLiteral("0.0"));
+    EXPECT_FALSE(std::signbit(rehab::ui::shownDegrees(-0.04)));
+    EXPECT_EQ(QString::number(rehab::ui::shownDegrees(-0.06), 'f', 1), QStringLiteral("-0.1"));
+    EXPECT_EQ(QString::number(rehab::ui::shownDegrees(179.96), 'f', 1), QStringLiteral("180.0"));
+    EXPECT_EQ(QString::number(rehab::ui::shownDegrees(-12.34), 'f', 1), QStringLiteral("-12.3"));
+}

@@ -13,6 +13,7 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QEvent>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -130,6 +131,15 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_angleValueLabel = new QLabel(this);
     m_angleValueLabel->setObjectName(QStringLiteral("angleValueLabel"));
     m_angleValueLabel->setStyleSheet(QStringLiteral("font-size: 16pt; font-weight: bold;"));
+    {
+        // Wide enough for the widest reading ("-180.0°"), so that a sign never clips the unit.
+        QFont big = m_angleValueLabel->font();
+        big.setPointSizeF(16.0);
+        big.setBold(true);
+        m_angleValueLabel->setMinimumWidth(
+            QFontMetrics(big).horizontalAdvance(QStringLiteral("-180.0\u00b0")) + 8);
+        m_angleValueLabel->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    }
 
     const auto makeButton = [this](QAction* action) {
         auto* button = new QToolButton(this);
@@ -477,7 +487,8 @@ void CapturePage::refreshDisplay() {
             !std::isfinite(valueRad) ? tr("not measured")
             : m_context.angleUnit() == session::AngleUnit::Radians
                 ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
-                : QStringLiteral("%1\u00b0").arg(motion::radToDeg(valueRad), 0, 'f', 1));
+                : QStringLiteral("%1\u00b0")
+                      .arg(shownDegrees(motion::radToDeg(valueRad)), 0, 'f', 1));
         m_rangeBars->setValues(frame->anglesRad);
     }
     m_angleScratch.clear();

@@ -15,6 +15,11 @@
 
 namespace rehab::ui {
 
+double shownDegrees(double degrees) {
+    const double tenths = std::round(degrees * 10.0) / 10.0;
+    return tenths == 0.0 ? 0.0 : tenths; // -0.0 == 0.0: the sign of a zero goes
+}
+
 namespace {
 
 constexpr int kRowPaddingPx = 3;
@@ -184,7 +189,7 @@ void RangeBars::paintEvent(QPaintEvent* /*event*/) {
                                row.height() - 2 * kRowPaddingPx));
         painter.setPen(color);
         painter.drawText(valueBox, Qt::AlignVCenter | Qt::AlignRight,
-                         tr("%1\u00b0").arg(valueDegrees, 0, 'f', 1));
+                         tr("%1\u00b0").arg(shownDegrees(valueDegrees), 0, 'f', 1));
     }
 }
 

@@ -19,6 +19,9 @@
 
 namespace rehab::ui {
 
+/// A reading in degrees as the window shows it, to a tenth: rounded, and never "-0.0".
+double shownDegrees(double degrees);
+
 class RangeBars : public QWidget {
     Q_OBJECT
 public:
