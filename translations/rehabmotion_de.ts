@@ -1662,10 +1662,6 @@
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <source>Start step</source>
-        <translation>Schritt starten</translation>
-    </message>
-    <message>
         <source>Repeat this step</source>
         <translation>Diesen Schritt wiederholen</translation>
     </message>
@@ -1680,10 +1676,6 @@
     <message>
         <source>Close</source>
         <translation>Schließen</translation>
-    </message>
-    <message>
-        <source>Simulated patient: performs each step when you start it.</source>
-        <translation>Simulierter Patient: führt jeden Schritt aus, wenn Sie ihn starten.</translation>
     </message>
     <message>
         <source>Step %1 of %2: magnetometers</source>
@@ -1742,14 +1734,6 @@
         <translation>Kalibrierung abgeschlossen</translation>
     </message>
     <message>
-        <source>The live view now uses the calibration.</source>
-        <translation>Die Live-Ansicht verwendet jetzt die Kalibrierung.</translation>
-    </message>
-    <message>
-        <source>Press Start step when the patient is ready.</source>
-        <translation>Drücken Sie „Schritt starten“, wenn der Patient bereit ist.</translation>
-    </message>
-    <message>
         <source>Get ready...</source>
         <translation>Bereit machen...</translation>
     </message>
@@ -1758,16 +1742,8 @@
         <translation>Übersprungen: die gespeicherten Magnetometer-Kalibrierungen bleiben in Gebrauch.</translation>
     </message>
     <message>
-        <source>Directions covered: %1 % (the least covered sensor)</source>
-        <translation>Abgedeckte Richtungen: %1 % (der am wenigsten abgedeckte Sensor)</translation>
-    </message>
-    <message>
         <source>Keep turning the sensors...</source>
         <translation>Sensoren weiter drehen...</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
     <message>
         <source>Node %1: %2</source>
@@ -1785,22 +1761,6 @@
         </translation>
     </message>
     <message>
-        <source>Stood still (largest sway %1 deg/s).</source>
-        <translation>Stillgestanden (größtes Schwanken %1 Grad/s).</translation>
-    </message>
-    <message>
-        <source>Moved %1 deg, %2 % of it about one axis.</source>
-        <translation>%1 Grad bewegt, davon %2 % um eine Achse.</translation>
-    </message>
-    <message>
-        <source>Passed: %1</source>
-        <translation>Bestanden: %1</translation>
-    </message>
-    <message>
-        <source>This step failed: %1</source>
-        <translation>Dieser Schritt ist fehlgeschlagen: %1</translation>
-    </message>
-    <message>
         <source>The calibration failed: %1</source>
         <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
     </message>
@@ -1810,6 +1770,131 @@
             <numerusform>Kalibrierung auf %n Knoten angewendet.</numerusform>
             <numerusform>Kalibrierung auf %n Knoten angewendet.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Runs every step in turn, each after a short countdown.</source>
+        <translation>Führt alle Schritte nacheinander aus, jeden nach einem kurzen Countdown.</translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when its countdown ends.</source>
+        <translation>Simulierter Patient: führt jeden Schritt aus, wenn sein Countdown endet.</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Qualität</translation>
+    </message>
+    <message>
+        <source>Refused or skipped</source>
+        <translation>Abgelehnt oder übersprungen</translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration. What each sensor got:</source>
+        <translation>Die Live-Ansicht verwendet jetzt die Kalibrierung. Was jeder Sensor erhalten hat:</translation>
+    </message>
+    <message>
+        <source>Press Start when the patient is ready: the steps then follow one another.</source>
+        <translation>Drücken Sie Start, wenn der Patient bereit ist: die Schritte folgen dann aufeinander.</translation>
+    </message>
+    <message>
+        <source>Go!</source>
+        <translation>Los!</translation>
+    </message>
+    <message>
+        <source>Get ready... %1</source>
+        <translation>Bereit machen... %1</translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor; %2 % needed)</source>
+        <translation>Abgedeckte Richtungen: %1 % (der am wenigsten abgedeckte Sensor; %2 % nötig)</translation>
+    </message>
+    <message>
+        <source>Recording: %1 s left</source>
+        <translation>Aufnahme: noch %1 s</translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees about one axis.</source>
+        <translation>Gut: %1 hat sich um %2 Grad um eine Achse gedreht.</translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees, mostly about one axis (%3 % of the movement).</source>
+        <translation>Gut: %1 hat sich um %2 Grad gedreht, überwiegend um eine Achse (%3 % der Bewegung).</translation>
+    </message>
+    <message>
+        <source>Good: the patient stood still (the most any sensor turned was %1 degrees a second).</source>
+        <translation>Gut: der Patient stand still (kein Sensor drehte sich schneller als %1 Grad pro Sekunde).</translation>
+    </message>
+    <message>
+        <source>Not accepted: %1</source>
+        <translation>Nicht angenommen: %1</translation>
+    </message>
+    <message>
+        <source>The steps have stopped. Repeat this step to go on.</source>
+        <translation>Die Schritte wurden angehalten. Wiederholen Sie diesen Schritt, um fortzufahren.</translation>
+    </message>
+    <message>
+        <source>As strapped (no calibration)</source>
+        <translation>Wie angelegt (keine Kalibrierung)</translation>
+    </message>
+    <message>
+        <source>Neutral pose</source>
+        <translation>Neutralhaltung</translation>
+    </message>
+    <message>
+        <source>Direction from the body&apos;s heading; %1 degrees from the neutral pose.</source>
+        <translation>Richtung aus der Blickrichtung des Körpers; %1 Grad von der Neutralhaltung entfernt.</translation>
+    </message>
+    <message>
+        <source>Neutral pose and movement</source>
+        <translation>Neutralhaltung und Bewegung</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, %2 % of it about one axis.</source>
+        <translation>Um %1 Grad gedreht, davon %2 % um eine Achse.</translation>
+    </message>
+    <message>
+        <source>Neutral pose and walk</source>
+        <translation>Neutralhaltung und Gehen</translation>
+    </message>
+    <message>
+        <source>Walked %1 m, %2 % of it straight ahead.</source>
+        <translation>%1 m gegangen, davon %2 % geradeaus.</translation>
+    </message>
+    <message>
+        <source>Neutral pose and knee axis from walking</source>
+        <translation>Neutralhaltung und Kniegelenkachse aus dem Gehen</translation>
+    </message>
+    <message>
+        <source>The knee bent %1 degrees; the axis fits within %2 %.</source>
+        <translation>Das Knie wurde um %1 Grad gebeugt; die Achse passt auf %2 % genau.</translation>
+    </message>
+    <message>
+        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
+        <translation>Magnetometer-Schritt übersprungen: die gespeicherte Kalibrierung bleibt in Gebrauch.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <source>lower</source>
+        <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
+        <translation>keep</translation>
     </message>
 </context>
 <context>

@@ -1662,10 +1662,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Start step</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Repeat this step</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1679,10 +1675,6 @@
     </message>
     <message>
         <source>Close</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated patient: performs each step when you start it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1742,14 +1734,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The live view now uses the calibration.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Press Start step when the patient is ready.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Get ready...</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1758,15 +1742,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Directions covered: %1 % (the least covered sensor)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Keep turning the sensors...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1785,22 +1761,6 @@
         </translation>
     </message>
     <message>
-        <source>Stood still (largest sway %1 deg/s).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Moved %1 deg, %2 % of it about one axis.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Passed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This step failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The calibration failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1810,6 +1770,131 @@
             <numerusform></numerusform>
             <numerusform></numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs every step in turn, each after a short countdown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when its countdown ends.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refused or skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration. What each sensor got:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Press Start when the patient is ready: the steps then follow one another.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Get ready... %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor; %2 % needed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording: %1 s left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees about one axis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees, mostly about one axis (%3 % of the movement).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Good: the patient stood still (the most any sensor turned was %1 degrees a second).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not accepted: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The steps have stopped. Repeat this step to go on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>As strapped (no calibration)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neutral pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction from the body&apos;s heading; %1 degrees from the neutral pose.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neutral pose and movement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, %2 % of it about one axis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neutral pose and walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Walked %1 m, %2 % of it straight ahead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neutral pose and knee axis from walking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The knee bent %1 degrees; the axis fits within %2 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lower</source>
+        <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -1659,10 +1659,6 @@
         <translation>校准</translation>
     </message>
     <message>
-        <source>Start step</source>
-        <translation>开始此步</translation>
-    </message>
-    <message>
         <source>Repeat this step</source>
         <translation>重复此步</translation>
     </message>
@@ -1677,10 +1673,6 @@
     <message>
         <source>Close</source>
         <translation>关闭</translation>
-    </message>
-    <message>
-        <source>Simulated patient: performs each step when you start it.</source>
-        <translation>模拟患者：您开始每一步时，模拟患者会执行该步。</translation>
     </message>
     <message>
         <source>Step %1 of %2: magnetometers</source>
@@ -1739,14 +1731,6 @@
         <translation>校准完成</translation>
     </message>
     <message>
-        <source>The live view now uses the calibration.</source>
-        <translation>实时视图现在使用此校准。</translation>
-    </message>
-    <message>
-        <source>Press Start step when the patient is ready.</source>
-        <translation>患者准备好后请按“开始此步”。</translation>
-    </message>
-    <message>
         <source>Get ready...</source>
         <translation>准备……</translation>
     </message>
@@ -1755,16 +1739,8 @@
         <translation>已跳过：继续使用已存储的磁力计校准。</translation>
     </message>
     <message>
-        <source>Directions covered: %1 % (the least covered sensor)</source>
-        <translation>方向覆盖率：%1 %（覆盖最少的传感器）</translation>
-    </message>
-    <message>
         <source>Keep turning the sensors...</source>
         <translation>继续转动传感器……</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 秒</translation>
     </message>
     <message>
         <source>Node %1: %2</source>
@@ -1781,22 +1757,6 @@
         </translation>
     </message>
     <message>
-        <source>Stood still (largest sway %1 deg/s).</source>
-        <translation>保持静止（最大晃动 %1 度/秒）。</translation>
-    </message>
-    <message>
-        <source>Moved %1 deg, %2 % of it about one axis.</source>
-        <translation>运动了 %1 度，其中 %2 % 绕同一轴。</translation>
-    </message>
-    <message>
-        <source>Passed: %1</source>
-        <translation>通过：%1</translation>
-    </message>
-    <message>
-        <source>This step failed: %1</source>
-        <translation>此步失败：%1</translation>
-    </message>
-    <message>
         <source>The calibration failed: %1</source>
         <translation>校准失败：%1</translation>
     </message>
@@ -1805,6 +1765,131 @@
         <translation>
             <numerusform>校准已应用于 %n 个节点。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <source>Runs every step in turn, each after a short countdown.</source>
+        <translation>依次执行每个步骤，每步之前有简短倒计时。</translation>
+    </message>
+    <message>
+        <source>Simulated patient: performs each step when its countdown ends.</source>
+        <translation>模拟患者：每个步骤在倒计时结束时执行。</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>传感器</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>质量</translation>
+    </message>
+    <message>
+        <source>Refused or skipped</source>
+        <translation>被拒绝或跳过</translation>
+    </message>
+    <message>
+        <source>The live view now uses the calibration. What each sensor got:</source>
+        <translation>实时视图现已使用此校准。各传感器的结果：</translation>
+    </message>
+    <message>
+        <source>Press Start when the patient is ready: the steps then follow one another.</source>
+        <translation>患者准备好后按“开始”：各步骤将依次进行。</translation>
+    </message>
+    <message>
+        <source>Go!</source>
+        <translation>开始！</translation>
+    </message>
+    <message>
+        <source>Get ready... %1</source>
+        <translation>准备…… %1</translation>
+    </message>
+    <message>
+        <source>Directions covered: %1 % (the least covered sensor; %2 % needed)</source>
+        <translation>已覆盖方向：%1 %（覆盖最少的传感器；需要 %2 %）</translation>
+    </message>
+    <message>
+        <source>Recording: %1 s left</source>
+        <translation>记录中：剩余 %1 秒</translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees about one axis.</source>
+        <translation>良好：%1 绕一个轴转动了 %2 度。</translation>
+    </message>
+    <message>
+        <source>Good: the %1 turned %2 degrees, mostly about one axis (%3 % of the movement).</source>
+        <translation>良好：%1 转动了 %2 度，主要绕一个轴（占运动的 %3 %）。</translation>
+    </message>
+    <message>
+        <source>Good: the patient stood still (the most any sensor turned was %1 degrees a second).</source>
+        <translation>良好：患者保持静止（任一传感器的最大转速为每秒 %1 度）。</translation>
+    </message>
+    <message>
+        <source>Not accepted: %1</source>
+        <translation>未通过：%1</translation>
+    </message>
+    <message>
+        <source>The steps have stopped. Repeat this step to go on.</source>
+        <translation>步骤已停止。请重复此步骤以继续。</translation>
+    </message>
+    <message>
+        <source>As strapped (no calibration)</source>
+        <translation>按佩戴方向（未校准）</translation>
+    </message>
+    <message>
+        <source>Neutral pose</source>
+        <translation>中立姿势</translation>
+    </message>
+    <message>
+        <source>Direction from the body&apos;s heading; %1 degrees from the neutral pose.</source>
+        <translation>方向取自身体朝向；与中立姿势相差 %1 度。</translation>
+    </message>
+    <message>
+        <source>Neutral pose and movement</source>
+        <translation>中立姿势和运动</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, %2 % of it about one axis.</source>
+        <translation>转动 %1 度，其中 %2 % 绕一个轴。</translation>
+    </message>
+    <message>
+        <source>Neutral pose and walk</source>
+        <translation>中立姿势和行走</translation>
+    </message>
+    <message>
+        <source>Walked %1 m, %2 % of it straight ahead.</source>
+        <translation>行走 %1 米，其中 %2 % 为直线前进。</translation>
+    </message>
+    <message>
+        <source>Neutral pose and knee axis from walking</source>
+        <translation>中立姿势和由行走得出的膝关节轴</translation>
+    </message>
+    <message>
+        <source>The knee bent %1 degrees; the axis fits within %2 %.</source>
+        <translation>膝关节屈曲 %1 度；轴的拟合误差在 %2 % 以内。</translation>
+    </message>
+    <message>
+        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
+        <translation>已跳过磁力计步骤：继续使用已存储的校准。</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>lower</source>
+        <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
+        <translation>keep</translation>
     </message>
 </context>
 <context>

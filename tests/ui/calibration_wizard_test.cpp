@@ -1,7 +1,8 @@
-// The calibration wizard driven to the end on the simulated suit (strapped on at random angles):
-// magnetometers, neutral pose and every functional movement pass as the simulated patient performs
-// them, and the mountings reach the live pipeline and the next session's nodes. A step the patient
-// does not perform fails with "Repeat this step", and passes when repeated.
+// The calibration wizard driven to the end on the simulated suit (strapped on at random angles)
+// with one Start: magnetometers, neutral pose and every functional movement pass in sequence as the
+// simulated patient performs them, each result in plain words, a summary per node, and the
+// mountings reach the live pipeline and the next session's nodes. A step the patient does not
+// perform stops the sequence with "Repeat this step"; repeated, it passes and the sequence goes on.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/session_controller.h"
@@ -13,6 +14,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -44,21 +46,32 @@ struct Bench {
     ui::WorkstationContext context;
 };
 
-/// Starts the current step and waits for its result.
-bool runStep(ui::CalibrationWizard& wizard, QPushButton* button) {
-    QSignalSpy finished(&wizard, &ui::CalibrationWizard::stepFinished);
-    QTest::mouseClick(button, Qt::LeftButton);
-    // Generous: 90 simulated seconds at most for the magnetometers, at 5x on a loaded machine.
-    if (!finished.wait(60000)) {
-        ADD_FAILURE() << "step " << wizard.currentStep() << " did not finish";
-        return false;
+/// What the wizard said about each step as it finished: (step, passed, the quality text).
+struct StepLog {
+    explicit StepLog(ui::CalibrationWizard& wizard) {
+        QObject::connect(
+            &wizard, &ui::CalibrationWizard::stepFinished, &wizard,
+            [this, &wizard](int step, bool passed) {
+                entries.push_back({step, passed, wizard.qualityLabel()->text().toStdString()});
+            });
     }
-    return finished.takeFirst().at(1).toBool();
+    struct Entry {
+        int step;
+        bool passed;
+        std::string text;
+    };
+    std::vector<Entry> entries;
+};
+
+/// The text of a summary cell.
+QString cell(const ui::CalibrationWizard& wizard, int row, int column) {
+    const QTableWidgetItem* item = wizard.summaryTable()->item(row, column);
+    return item != nullptr ? item->text() : QString();
 }
 
 } // namespace
 
-TEST(CalibrationWizard, RunsToTheEndOnTheSimulatedSuitAndAppliesTheMountings) {
+TEST(CalibrationWizard, OneStartRunsEveryStepToTheSummaryAndAppliesTheMountings) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     Bench bench(dir.filePath(QStringLiteral("wizard.sqlite")));
@@ -69,27 +82,63 @@ TEST(CalibrationWizard, RunsToTheEndOnTheSimulatedSuitAndAppliesTheMountings) {
     // Magnetometers, neutral pose, then thorax, upper arm and forearm (the hand: by the pose).
     ASSERT_EQ(wizard.steps().size(), 5U);
     EXPECT_TRUE(wizard.simulatedLabel()->text().contains(QStringLiteral("Simulated")));
-
-    // Magnetometers: the progress bar and the coverage grow while the patient turns the nodes.
-    EXPECT_TRUE(wizard.progressBar()->isVisible());
-    QSignalSpy finished(&wizard, &ui::CalibrationWizard::stepFinished);
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
-    ASSERT_TRUE(QTest::qWaitFor([&] { return wizard.progressBar()->value() > 20; }, 30000));
-    EXPECT_TRUE(wizard.coverageLabel()->text().contains(QStringLiteral("%")));
-    ASSERT_TRUE(finished.count() > 0 || finished.wait(60000));
-    ASSERT_TRUE(finished.takeFirst().at(1).toBool()) << wizard.qualityLabel()->text().toStdString();
-    EXPECT_TRUE(wizard.qualityLabel()->text().startsWith(QStringLiteral("Passed")));
-
+    EXPECT_FALSE(wizard.summaryTable()->isVisible());
+    StepLog log(wizard);
+    QSignalSpy recording(&wizard, &ui::CalibrationWizard::stepRecordingStarted);
     QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
-    for (std::size_t step = 1; step < wizard.steps().size(); ++step) {
-        EXPECT_FALSE(wizard.instructionLabel()->text().isEmpty());
-        ASSERT_TRUE(wizard.startButton()->isVisible());
-        ASSERT_TRUE(runStep(wizard, wizard.startButton()))
-            << "step " << step << ": " << wizard.qualityLabel()->text().toStdString();
-        EXPECT_TRUE(wizard.qualityLabel()->text().startsWith(QStringLiteral("Passed")));
+
+    // One click. First the countdown: nothing is recorded and the patient is not asked yet.
+    EXPECT_TRUE(wizard.progressBar()->isVisible());
+    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    EXPECT_TRUE(wizard.isGettingReady());
+    EXPECT_TRUE(wizard.countdownLabel()->text().startsWith(QStringLiteral("Get ready")));
+    EXPECT_FALSE(wizard.startButton()->isVisible());
+    EXPECT_EQ(recording.count(), 0);
+
+    // Magnetometers: the bar shows the coverage the label states (not a separate progress).
+    ASSERT_TRUE(QTest::qWaitFor([&] { return wizard.progressBar()->value() > 20; }, 60000));
+    const QString coverage = wizard.coverageLabel()->text();
+    ASSERT_TRUE(coverage.startsWith(QStringLiteral("Directions covered: ")))
+        << coverage.toStdString();
+    const int stated = coverage.section(QLatin1Char(' '), 2, 2).toInt();
+    EXPECT_NEAR(stated, wizard.progressBar()->value(), 1) << coverage.toStdString();
+
+    // Then every step follows without another click.
+    ASSERT_TRUE(applied.count() == 1 || applied.wait(120000))
+        << wizard.qualityLabel()->text().toStdString();
+    EXPECT_EQ(recording.count(), 5);
+    ASSERT_EQ(log.entries.size(), 5U);
+    for (std::size_t i = 0; i < log.entries.size(); ++i) {
+        EXPECT_EQ(log.entries[i].step, static_cast<int>(i));
+        EXPECT_TRUE(log.entries[i].passed) << log.entries[i].text;
     }
-    EXPECT_EQ(applied.count(), 1);
+    // Plain words: "Good: the thorax turned 30 degrees about one axis.", never "deg" or "%" alone.
+    EXPECT_TRUE(QString::fromStdString(log.entries[1].text)
+                    .startsWith(QStringLiteral("Good: the patient stood still")))
+        << log.entries[1].text;
+    for (std::size_t i = 2; i < 5; ++i) {
+        const QString text = QString::fromStdString(log.entries[i].text);
+        EXPECT_TRUE(text.startsWith(QStringLiteral("Good: the ")) &&
+                    text.contains(QStringLiteral(" degrees")))
+            << log.entries[i].text;
+    }
+    EXPECT_TRUE(QString::fromStdString(log.entries[2].text).contains(QStringLiteral("thorax")));
     EXPECT_EQ(wizard.state(), ui::CalibrationWizard::StepState::Finished);
+
+    // The summary: a row per node with its method and quality; nothing refused.
+    ASSERT_TRUE(wizard.summaryTable()->isVisible());
+    ASSERT_GE(wizard.summaryTable()->rowCount(), 4);
+    int functional = 0;
+    int npose = 0;
+    for (int row = 0; row < 4; ++row) {
+        functional += cell(wizard, row, 1) == QStringLiteral("Neutral pose and movement") ? 1 : 0;
+        npose += cell(wizard, row, 1) == QStringLiteral("Neutral pose") ? 1 : 0;
+        EXPECT_FALSE(cell(wizard, row, 2).isEmpty()) << row;
+        EXPECT_EQ(cell(wizard, row, 3), QStringLiteral("none")) << row;
+    }
+    EXPECT_EQ(functional, 3); // thorax, upper arm, forearm
+    EXPECT_EQ(npose, 1);      // the hand
+
     ASSERT_EQ(wizard.appliedMountings().size(), 4U);
     for (const auto& a : bench.controller.nodeSetup()) {
         EXPECT_TRUE(bench.controller.nodeMounting(a.nodeId).has_value());
@@ -114,7 +163,7 @@ TEST(CalibrationWizard, RunsToTheEndOnTheSimulatedSuitAndAppliesTheMountings) {
     EXPECT_TRUE((*stored)->calibration.mag.fitted);
 }
 
-TEST(CalibrationWizard, AStepThePatientDoesNotPerformFailsAndPassesWhenRepeated) {
+TEST(CalibrationWizard, AFailedStepStopsTheSequenceWhichGoesOnAfterARepeat) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     Bench bench(dir.filePath(QStringLiteral("repeat.sqlite")));
@@ -122,26 +171,51 @@ TEST(CalibrationWizard, AStepThePatientDoesNotPerformFailsAndPassesWhenRepeated)
     wizard.show();
     QTest::mouseClick(wizard.skipButton(), Qt::LeftButton); // magnetometers: keep the stored ones
     ASSERT_EQ(wizard.currentStep(), 1);
-    ASSERT_TRUE(runStep(wizard, wizard.startButton())); // neutral pose
-    ASSERT_EQ(wizard.currentStep(), 2);                 // the thorax's functional movement
+    EXPECT_EQ(wizard.state(), ui::CalibrationWizard::StepState::Ready);
 
-    // The patient stays still instead of bending the trunk (asked right after the wizard asks).
-    QSignalSpy finished(&wizard, &ui::CalibrationWizard::stepFinished);
+    // The patient stays still instead of bending the trunk (step 2, asked right after the wizard
+    // asks the simulated patient to do it).
+    bool disobeyed = false;
+    QObject::connect(&wizard, &ui::CalibrationWizard::stepRecordingStarted, &wizard, [&](int step) {
+        if (step == 2 && !disobeyed) {
+            disobeyed = true;
+            bench.simulatedSuit().setActivity(acquisition::SimulatedActivity::doing(
+                acquisition::SimulatedActivityKind::StaticPose));
+        }
+    });
+    StepLog log(wizard);
     QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
-    bench.simulatedSuit().setActivity(
-        acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
-    ASSERT_TRUE(finished.wait(60000));
-    EXPECT_FALSE(finished.takeFirst().at(1).toBool());
-    EXPECT_EQ(wizard.state(), ui::CalibrationWizard::StepState::Failed);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return wizard.state() == ui::CalibrationWizard::StepState::Failed; }, 60000));
+    ASSERT_EQ(log.entries.size(), 2U);
+    EXPECT_TRUE(log.entries[0].passed); // the neutral pose
+    EXPECT_FALSE(log.entries[1].passed);
+    EXPECT_EQ(wizard.currentStep(), 2);
     EXPECT_TRUE(wizard.repeatButton()->isVisible());
     EXPECT_EQ(wizard.repeatButton()->text(), QStringLiteral("Repeat this step"));
     EXPECT_TRUE(wizard.qualityLabel()->text().contains(QStringLiteral("too small")))
         << wizard.qualityLabel()->text().toStdString();
-    EXPECT_EQ(wizard.currentStep(), 2);
-
-    // Repeated, the patient does it.
-    ASSERT_TRUE(runStep(wizard, wizard.repeatButton()))
-        << wizard.qualityLabel()->text().toStdString();
-    EXPECT_EQ(wizard.currentStep(), 3);
+    // Repeated, the patient does it, and the remaining steps follow.
+    QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
+    QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
     EXPECT_FALSE(wizard.repeatButton()->isVisible());
+    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    ASSERT_EQ(log.entries.size(), 5U); // neutral pose, thorax twice, upper arm, forearm
+    // The sequence had stopped: the next step to finish is the repeated one.
+    EXPECT_EQ(log.entries[2].step, 2);
+    EXPECT_TRUE(log.entries[2].passed) << log.entries[2].text;
+    EXPECT_EQ(log.entries[3].step, 3);
+    EXPECT_TRUE(log.entries[3].passed) << log.entries[3].text;
+
+    // The summary names the refused attempt on the thorax's row and the skipped magnetometers.
+    bool thoraxRow = false;
+    for (int row = 0; row < wizard.summaryTable()->rowCount(); ++row) {
+        if (cell(wizard, row, 0).startsWith(QStringLiteral("Thorax"))) {
+            thoraxRow = true;
+            EXPECT_TRUE(cell(wizard, row, 3).contains(QStringLiteral("too small")))
+                << cell(wizard, row, 3).toStdString();
+            EXPECT_TRUE(cell(wizard, row, 3).contains(QStringLiteral("skipped")));
+        }
+    }
+    EXPECT_TRUE(thoraxRow);
 }

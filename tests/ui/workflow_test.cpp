@@ -164,28 +164,32 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     QTest::mouseClick(setup->applyButton(), Qt::LeftButton);
     ASSERT_EQ(m_controller->nodeSetup().size(), 4U); // thorax, upper arm, forearm, hand
 
-    // 3. The calibration wizard, every step to the end (a failed step is repeated, as a
-    // clinician would).
+    // 3. The calibration wizard: one Start runs every step to the end (a failed step is
+    // repeated, as a clinician would; the sequence goes on from there).
     QTest::mouseClick(setup->calibrateButton(), Qt::LeftButton);
     ui::CalibrationWizard* wizard = setup->wizard();
     ASSERT_NE(wizard, nullptr);
     EXPECT_FALSE(wizard->isModal());
     QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
-    const std::size_t steps = wizard->steps().size();
-    ASSERT_GE(steps, 2U);
-    for (std::size_t step = 0; step < steps; ++step) {
-        bool passed = false;
-        for (int attempt = 0; attempt < 3 && !passed; ++attempt) {
-            QSignalSpy finished(wizard, &ui::CalibrationWizard::stepFinished);
-            QPushButton* button = attempt == 0 ? wizard->startButton() : wizard->repeatButton();
-            ASSERT_TRUE(button->isVisible()) << "step " << step;
-            QTest::mouseClick(button, Qt::LeftButton);
-            ASSERT_TRUE(finished.wait(kWaitMs)) << "step " << step << " did not finish";
-            passed = finished.takeFirst().at(1).toBool();
+    ASSERT_GE(wizard->steps().size(), 2U);
+    ASSERT_TRUE(wizard->startButton()->isVisible());
+    QTest::mouseClick(wizard->startButton(), Qt::LeftButton);
+    for (int repeats = 0; repeats < 3; ++repeats) {
+        ASSERT_TRUE(QTest::qWaitFor(
+            [&] {
+                return wizard->state() == ui::CalibrationWizard::StepState::Finished ||
+                       wizard->state() == ui::CalibrationWizard::StepState::Failed;
+            },
+            kWaitMs))
+            << "step " << wizard->currentStep() << " did not finish";
+        if (wizard->state() == ui::CalibrationWizard::StepState::Finished) {
+            break;
         }
-        ASSERT_TRUE(passed) << "step " << step << ": "
-                            << wizard->qualityLabel()->text().toStdString();
+        ASSERT_TRUE(wizard->repeatButton()->isVisible());
+        QTest::mouseClick(wizard->repeatButton(), Qt::LeftButton);
     }
+    ASSERT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished)
+        << wizard->qualityLabel()->text().toStdString();
     ASSERT_TRUE(applied.count() == 1 || applied.wait(kWaitMs));
     EXPECT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished);
     wizard->close();

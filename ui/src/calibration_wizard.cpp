@@ -9,11 +9,13 @@
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
 #include <QPainterPath>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -194,6 +196,8 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     for (const auto& a : m_setup) {
         m_mag.push_back({a.nodeId, motion::MagCalibrationCollector()});
     }
+    m_refusals.resize(m_steps.size());
+    m_results.resize(m_steps.size());
 
     m_titleLabel = new QLabel(this);
     m_titleLabel->setObjectName(QStringLiteral("wizardTitle"));
@@ -228,6 +232,14 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     m_skipButton->setObjectName(QStringLiteral("wizardSkip"));
     m_closeButton = new QPushButton(this);
     m_closeButton->setObjectName(QStringLiteral("wizardClose"));
+    m_summaryTable = new QTableWidget(this);
+    m_summaryTable->setObjectName(QStringLiteral("wizardSummary"));
+    m_summaryTable->setColumnCount(4);
+    m_summaryTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_summaryTable->verticalHeader()->hide();
+    m_summaryTable->horizontalHeader()->setStretchLastSection(true);
+    m_summaryTable->setWordWrap(true);
+    m_summaryTable->hide();
 
     auto* text = new QVBoxLayout;
     text->addWidget(m_titleLabel);
@@ -237,6 +249,7 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     text->addWidget(m_coverageLabel);
     text->addWidget(m_qualityLabel, 1);
     text->addWidget(m_simulatedLabel);
+    text->addWidget(m_summaryTable, 3);
     auto* top = new QHBoxLayout;
     top->addWidget(m_picture, 1);
     top->addLayout(text, 2);
@@ -260,7 +273,7 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     connect(&m_tickTimer, &QTimer::timeout, this, &CalibrationWizard::tick);
     m_tickTimer.start();
     retranslate();
-    resize(640, 420);
+    resize(760, 480);
 }
 
 CalibrationWizard::~CalibrationWizard() = default;
@@ -278,16 +291,22 @@ void CalibrationWizard::changeEvent(QEvent* event) {
 
 void CalibrationWizard::retranslate() {
     setWindowTitle(tr("Calibration"));
-    m_startButton->setText(tr("Start step"));
+    m_startButton->setText(tr("Start"));
+    m_startButton->setToolTip(tr("Runs every step in turn, each after a short countdown."));
     m_repeatButton->setText(tr("Repeat this step"));
     m_skipButton->setText(tr("Skip"));
     m_skipButton->setToolTip(tr("Keep the stored magnetometer calibrations."));
     m_closeButton->setText(tr("Close"));
     m_simulatedLabel->setText(
         qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source()) != nullptr
-            ? tr("Simulated patient: performs each step when you start it.")
+            ? tr("Simulated patient: performs each step when its countdown ends.")
             : QString());
+    m_summaryTable->setHorizontalHeaderLabels(
+        {tr("Sensor"), tr("Method"), tr("Quality"), tr("Refused or skipped")});
     showStep();
+    if (m_state == StepState::Finished && m_result) {
+        fillSummary(*m_result);
+    }
 }
 
 QString CalibrationWizard::stepTitle(const Step& step) const {
@@ -346,17 +365,22 @@ void CalibrationWizard::showStep() {
     const Step& step = m_steps[static_cast<std::size_t>(
         std::min<int>(m_current, static_cast<int>(m_steps.size()) - 1))];
     m_picture->setStep(step);
+    m_picture->setVisible(!finished);
     m_titleLabel->setText(finished ? tr("Calibration done") : stepTitle(step));
-    m_instructionLabel->setText(finished ? tr("The live view now uses the calibration.")
-                                         : stepInstruction(step));
+    m_instructionLabel->setText(
+        finished ? tr("The live view now uses the calibration. What each sensor got:")
+                 : stepInstruction(step));
     const bool mag = step.kind == StepKind::Magnetometer && !finished;
     m_progressBar->setVisible(mag);
     m_coverageLabel->setVisible(mag);
-    m_skipButton->setVisible(mag && m_state != StepState::Running);
+    // The stored magnetometer calibrations can be kept before, during or after the step.
+    m_skipButton->setVisible(mag);
     m_startButton->setVisible(m_state == StepState::Ready);
     m_repeatButton->setVisible(m_state == StepState::Failed);
+    m_summaryTable->setVisible(finished);
     if (m_state == StepState::Ready) {
-        m_countdownLabel->setText(tr("Press Start step when the patient is ready."));
+        m_countdownLabel->setText(
+            tr("Press Start when the patient is ready: the steps then follow one another."));
     }
 }
 
@@ -410,7 +434,25 @@ void CalibrationWizard::startStep() {
     if (m_state == StepState::Running || m_state == StepState::Finished) {
         return;
     }
+    beginStep();
+}
+
+void CalibrationWizard::beginStep() {
+    // The countdown: the step's picture and instruction are on screen, the patient gets ready.
+    // It runs on the samples' clock from the first samples that arrive after now.
+    m_state = StepState::Running;
+    m_gettingReady = true;
+    m_countdownStartS.reset();
+    m_awaitingActivity = false;
+    m_activityStartS.reset();
+    m_stepStartS.reset();
+    showStep();
+    m_countdownLabel->setText(tr("Get ready..."));
+}
+
+void CalibrationWizard::beginRecording() {
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
+    m_gettingReady = false;
     m_samples.clear();
     m_stepStartS.reset();
     m_awaitingActivity = false;
@@ -421,37 +463,57 @@ void CalibrationWizard::startStep() {
             node.collector.reset();
         }
     }
-    m_state = StepState::Running;
-    m_qualityLabel->clear();
     askSimulatedPatient(step);
-    showStep();
-    m_countdownLabel->setText(tr("Get ready..."));
+    m_countdownLabel->setText(tr("Go!"));
+    Q_EMIT stepRecordingStarted(m_current);
 }
 
 void CalibrationWizard::skipStep() {
-    if (m_state == StepState::Running ||
+    if (m_state == StepState::Finished ||
         m_steps[static_cast<std::size_t>(m_current)].kind != StepKind::Magnetometer) {
         return;
     }
+    // Skipped while the sequence runs (or after the step failed), the sequence goes on; skipped
+    // before Start, Start begins at the next step.
+    const bool running = m_state != StepState::Ready;
+    m_magSkipped = true;
+    m_state = StepState::Ready;
     passStep(tr("Skipped: the stored magnetometer calibrations stay in use."));
+    if (running && m_state == StepState::Ready) {
+        beginStep();
+    }
 }
 
 void CalibrationWizard::addSamples(const acquisition::SampleBatch& batch) {
-    if (m_state != StepState::Running || batch.empty()) {
+    if (batch.empty()) {
+        return;
+    }
+    for (const auto& s : batch) {
+        m_latestS = std::max(m_latestS, s.sample.timeS);
+    }
+    if (m_state != StepState::Running) {
+        return;
+    }
+    if (m_gettingReady) {
+        if (!m_countdownStartS) {
+            m_countdownStartS = batch.front().sample.timeS;
+        }
+        if (m_latestS >= *m_countdownStartS + kGetReadyS) {
+            beginRecording();
+        }
         return;
     }
     if (m_awaitingActivity && !m_activityStartS) {
         return; // the simulated patient has not started the step yet
     }
     if (!m_stepStartS) {
-        // The step's clock starts with the first samples after Start (with the simulated suit,
-        // when its patient starts the step).
+        // The step's clock starts with the first samples after the countdown (with the simulated
+        // suit, when its patient starts the step).
         m_stepStartS = m_activityStartS ? *m_activityStartS : batch.front().sample.timeS;
     }
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
     const double fromS = *m_stepStartS + kLeadInS;
     for (const auto& s : batch) {
-        m_latestS = std::max(m_latestS, s.sample.timeS);
         if (s.sample.timeS < fromS) {
             continue;
         }
@@ -472,7 +534,17 @@ void CalibrationWizard::addSamples(const acquisition::SampleBatch& batch) {
 
 void CalibrationWizard::tick() {
     m_picture->update();
-    if (m_state != StepState::Running || !m_stepStartS) {
+    if (m_state != StepState::Running) {
+        return;
+    }
+    if (m_gettingReady) {
+        const double leftS =
+            m_countdownStartS ? *m_countdownStartS + kGetReadyS - m_latestS : kGetReadyS;
+        m_countdownLabel->setText(
+            tr("Get ready... %1").arg(static_cast<int>(std::ceil(std::max(0.0, leftS)))));
+        return;
+    }
+    if (!m_stepStartS) {
         return;
     }
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
@@ -487,14 +559,21 @@ void CalibrationWizard::tick() {
             progress = coverage = 0.0;
         }
         m_lastProgress = progress;
-        m_progressBar->setValue(static_cast<int>(std::lround(100.0 * progress)));
-        m_coverageLabel->setText(tr("Directions covered: %1 % (the least covered sensor)")
-                                     .arg(static_cast<int>(std::lround(100.0 * coverage))));
+        // The bar shows what the label says: the directions covered by the least covered sensor.
+        const int coveragePercent = static_cast<int>(std::lround(100.0 * coverage));
+        m_progressBar->setValue(coveragePercent);
+        m_coverageLabel->setText(
+            tr("Directions covered: %1 % (the least covered sensor; %2 % needed)")
+                .arg(coveragePercent)
+                .arg(static_cast<int>(
+                    std::lround(100.0 * (m_mag.empty() ? motion::MagFitParams{}
+                                                       : m_mag.front().collector.params())
+                                            .minCoverageFraction))));
         m_countdownLabel->setText(tr("Keep turning the sensors..."));
         // The bar's coverage is measured about a sphere fitted on the fly; the fit's own check
         // measures it about the fitted ellipsoid, and the two can differ by a percent or so. So
-        // a full bar only ends the step early when every fit would pass; otherwise the patient
-        // keeps turning until they do or the time is up.
+        // enough coverage only ends the step early when every fit would pass; otherwise the
+        // patient keeps turning until they do or the time is up.
         if (m_latestS >= stepEndS() || (progress >= 1.0 && allMagFitsPass())) {
             finishStep();
         }
@@ -502,10 +581,10 @@ void CalibrationWizard::tick() {
     }
     const double remainingS = stepEndS() - m_latestS;
     if (m_latestS < *m_stepStartS + kLeadInS) {
-        m_countdownLabel->setText(tr("Get ready..."));
+        m_countdownLabel->setText(tr("Go!"));
     } else {
         m_countdownLabel->setText(
-            tr("%1 s").arg(static_cast<int>(std::ceil(std::max(0.0, remainingS)))));
+            tr("Recording: %1 s left").arg(static_cast<int>(std::ceil(std::max(0.0, remainingS)))));
     }
 }
 
@@ -550,12 +629,43 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
     return true;
 }
 
+QString CalibrationWizard::segmentName(motion::Segment segment) const {
+    // Inside a sentence English writes "the right thigh"; German keeps its nouns capitalised and
+    // Chinese has no case, so the translation says which (the trick Qt uses for its layout
+    // direction).
+    QString name = BodyFigure::segmentTitle(segment);
+    if (tr("lower", "How a body segment's name is written inside a sentence: 'lower' (first "
+                    "letter lowercased, as in English) or 'keep' (as the body figure writes it)") ==
+            QStringLiteral("lower") &&
+        !name.isEmpty()) {
+        name[0] = name[0].toLower();
+    }
+    return name;
+}
+
+QString CalibrationWizard::functionalResult(motion::Segment segment,
+                                            const session::PostureStepQuality& q) const {
+    const int degrees = static_cast<int>(std::lround(motion::radToDeg(q.figureRad)));
+    const int share = static_cast<int>(std::lround(100.0 * q.axisShare));
+    // 95 % of the rate energy about one axis is as clean as a person's movement gets.
+    return q.axisShare >= 0.95
+               ? tr("Good: the %1 turned %2 degrees about one axis.")
+                     .arg(segmentName(segment))
+                     .arg(degrees)
+               : tr("Good: the %1 turned %2 degrees, mostly about one axis (%3 % of the "
+                    "movement).")
+                     .arg(segmentName(segment))
+                     .arg(degrees)
+                     .arg(share);
+}
+
 void CalibrationWizard::finishStep() {
     const Step& step = m_steps[static_cast<std::size_t>(m_current)];
     switch (step.kind) {
     case StepKind::Magnetometer: {
         QString message;
         if (finishMagnetometer(message)) {
+            m_magSkipped = false;
             passStep(message);
         } else {
             failStep(message);
@@ -567,7 +677,8 @@ void CalibrationWizard::finishStep() {
         if (quality.passed) {
             // The subject still stands in the neutral pose: six-axis filters align to it.
             m_context.controller().captureNeutralPose();
-            passStep(tr("Stood still (largest sway %1 deg/s).")
+            passStep(tr("Good: the patient stood still (the most any sensor turned was %1 "
+                        "degrees a second).")
                          .arg(motion::radToDeg(quality.figureRad), 0, 'f', 1));
         } else {
             failStep(QString::fromStdString(quality.message));
@@ -577,9 +688,7 @@ void CalibrationWizard::finishStep() {
     case StepKind::Functional: {
         const auto quality = m_calibration.addFunctionalMovement(step.segment, m_samples);
         if (quality.passed) {
-            passStep(tr("Moved %1 deg, %2 % of it about one axis.")
-                         .arg(motion::radToDeg(quality.figureRad), 0, 'f', 0)
-                         .arg(static_cast<int>(std::lround(100.0 * quality.axisShare))));
+            passStep(functionalResult(step.segment, quality));
         } else {
             failStep(QString::fromStdString(quality.message));
         }
@@ -590,45 +699,127 @@ void CalibrationWizard::finishStep() {
 
 void CalibrationWizard::passStep(const QString& result) {
     const int finished = m_current;
-    m_qualityLabel->setText(tr("Passed: %1").arg(result));
+    m_results[static_cast<std::size_t>(finished)] = result;
+    m_qualityLabel->setText(result);
     m_qualityLabel->setStyleSheet(QStringLiteral("color: #1b6e3a;"));
-    ++m_current;
-    m_state = StepState::Ready;
-    if (m_current >= static_cast<int>(m_steps.size())) {
-        m_current = static_cast<int>(m_steps.size()) - 1;
+    if (m_current + 1 >= static_cast<int>(m_steps.size())) {
+        Q_EMIT stepFinished(finished, true);
         finishCalibration();
+        showStep();
+        return;
     }
-    showStep();
+    ++m_current;
+    if (m_state == StepState::Running) {
+        beginStep(); // the next step's countdown: the sequence goes on
+    } else {
+        m_state = StepState::Ready;
+        showStep();
+    }
     Q_EMIT stepFinished(finished, true);
 }
 
 void CalibrationWizard::failStep(const QString& message) {
     m_state = StepState::Failed;
-    m_qualityLabel->setText(tr("This step failed: %1").arg(message));
+    m_gettingReady = false;
+    m_refusals[static_cast<std::size_t>(m_current)].push_back(message);
+    m_qualityLabel->setText(tr("Not accepted: %1").arg(message));
     m_qualityLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
-    m_countdownLabel->clear();
+    m_countdownLabel->setText(tr("The steps have stopped. Repeat this step to go on."));
     showStep();
     Q_EMIT stepFinished(m_current, false);
 }
 
 void CalibrationWizard::finishCalibration() {
-    const auto result = m_calibration.compute();
+    auto result = m_calibration.compute();
     if (!result) {
         m_state = StepState::Failed;
         m_qualityLabel->setText(
             tr("The calibration failed: %1").arg(QString::fromStdString(result.error().message)));
         return;
     }
+    m_result = *result;
     m_applied = session::LivePostureCalibration::mountingsOf(*result);
     m_context.controller().setNodeMountings(m_applied);
     m_state = StepState::Finished;
     if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
         suit->setActivity(acquisition::SimulatedActivity::exercising());
     }
+    fillSummary(*result);
     m_context.showStatus(
         tr("Calibration applied to %n node(s).", nullptr, static_cast<int>(m_applied.size())));
     m_countdownLabel->clear();
+    m_qualityLabel->clear();
     Q_EMIT calibrationApplied();
+}
+
+void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibration) {
+    m_summaryTable->setRowCount(static_cast<int>(calibration.nodes.size()));
+    int row = 0;
+    for (const motion::NodeMounting& m : calibration.nodes) {
+        QString method;
+        QString quality;
+        QStringList refused;
+        switch (m.method) {
+        case motion::MountingMethod::Identity:
+            method = tr("As strapped (no calibration)");
+            break;
+        case motion::MountingMethod::NPose:
+            method = tr("Neutral pose");
+            quality = tr("Direction from the body's heading; %1 degrees from the neutral pose.")
+                          .arg(motion::radToDeg(m.neutralPoseDeviationRad), 0, 'f', 1);
+            break;
+        case motion::MountingMethod::Functional:
+            method = tr("Neutral pose and movement");
+            quality =
+                tr("Turned %1 degrees, %2 % of it about one axis.")
+                    .arg(static_cast<int>(std::lround(motion::radToDeg(m.functionalRangeRad))))
+                    .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
+            break;
+        case motion::MountingMethod::Walk:
+            method = tr("Neutral pose and walk");
+            quality = tr("Walked %1 m, %2 % of it straight ahead.")
+                          .arg(m.functionalRangeRad, 0, 'f', 1)
+                          .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
+            break;
+        case motion::MountingMethod::HingeAxis:
+            method = tr("Neutral pose and knee axis from walking");
+            quality =
+                tr("The knee bent %1 degrees; the axis fits within %2 %.")
+                    .arg(static_cast<int>(std::lround(motion::radToDeg(m.functionalRangeRad))))
+                    .arg(static_cast<int>(std::lround(100.0 * m.hingeRelativeResidual)));
+            break;
+        }
+        // The failed attempts of this segment's own steps, and the magnetometers (every node).
+        for (std::size_t i = 0; i < m_steps.size(); ++i) {
+            const Step& step = m_steps[i];
+            const bool mine = step.kind == StepKind::Magnetometer ||
+                              step.kind == StepKind::StaticPose ||
+                              (step.kind == StepKind::Functional && step.segment == m.segment);
+            if (mine) {
+                refused.append(m_refusals[i]);
+            }
+        }
+        if (m_magSkipped) {
+            refused.append(tr("Magnetometer step skipped: the stored calibration stays in use."));
+        }
+        const QString name =
+            QStringLiteral("%1 (%2)").arg(BodyFigure::segmentTitle(m.segment)).arg(m.node);
+        const QStringList cells{name, method, quality,
+                                refused.isEmpty() ? tr("none") : refused.join(QLatin1Char('\n'))};
+        for (int column = 0; column < cells.size(); ++column) {
+            m_summaryTable->setItem(row, column, new QTableWidgetItem(cells[column]));
+        }
+        ++row;
+    }
+    // Remarks of the calibration as a whole (e.g. a node whose pose deviates from the neutral one).
+    for (const std::string& note : calibration.notes) {
+        m_summaryTable->insertRow(row);
+        m_summaryTable->setItem(row, 0, new QTableWidgetItem(tr("Note")));
+        m_summaryTable->setItem(row, 3, new QTableWidgetItem(QString::fromStdString(note)));
+        ++row;
+    }
+    m_summaryTable->resizeColumnsToContents();
+    m_summaryTable->resizeRowsToContents();
 }
 
 } // namespace rehab::ui

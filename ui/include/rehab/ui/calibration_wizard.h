@@ -1,11 +1,14 @@
 // The guided calibration: a non-modal wizard that walks the clinician through the magnetometer
-// calibration of every assigned node (progress and coverage growing), the static neutral pose and
-// one functional movement per segment (the paper's posture calibration, §3.3.1). Each step has a
-// picture (drawn, animated), a one-line instruction, a countdown, its quality result from the
-// calibration's checks, and "Repeat this step" when it failed. At the end each node's mounting
-// (q_SegmentFromSensor) goes to the live pipeline and with the next sessions' nodes. Steps are
-// timed on the samples' own clock, so the wizard never blocks or waits on acquisition; with the
-// simulated suit, the simulated patient performs each step when asked.
+// calibration of every assigned node (the bar shows the directions covered), the static neutral
+// pose and one functional movement per segment (the paper's posture calibration, §3.3.1). One
+// Start runs the steps in sequence: each shows its picture (drawn, animated) and instruction, a
+// short get-ready countdown, then records and says in plain words how it went. A step that fails
+// stops the sequence with its reason and "Repeat this step"; after a successful repeat the
+// sequence goes on. At the end a summary table lists each node's method, its quality and what was
+// refused, and each node's mounting (q_SegmentFromSensor) goes to the live pipeline and with the
+// next sessions' nodes. Steps and countdowns are timed on the samples' own clock, so the wizard
+// never blocks or waits on acquisition; with the simulated suit, the simulated patient performs
+// each step when its countdown ends.
 #pragma once
 
 #include "rehab/motion/mag_calibration.h"
@@ -13,6 +16,7 @@
 #include "rehab/ui/workstation_context.h"
 
 #include <QDialog>
+#include <QStringList>
 #include <QTimer>
 #include <optional>
 #include <vector>
@@ -21,6 +25,7 @@ QT_BEGIN_NAMESPACE
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QTableWidget;
 QT_END_NAMESPACE
 
 namespace rehab::ui {
@@ -44,12 +49,16 @@ public:
     const std::vector<Step>& steps() const { return m_steps; }
     int currentStep() const { return m_current; }
     StepState state() const { return m_state; }
+    /// Running, and still in the get-ready countdown (not recording yet).
+    bool isGettingReady() const { return m_state == StepState::Running && m_gettingReady; }
     /// The mountings applied at the end (empty before).
     const std::vector<session::NodeMountingEntry>& appliedMountings() const { return m_applied; }
 
     /// Seconds of samples a step records (the lead-in before it not counted).
     static constexpr double kStaticPoseS = 3.0;
     static constexpr double kLeadInS = 0.5;
+    /// The get-ready countdown before each step records (samples' clock).
+    static constexpr double kGetReadyS = 3.0;
     /// The magnetometer step gives up after this long without enough coverage.
     static constexpr double kMagTimeoutS = 90.0;
 
@@ -64,15 +73,21 @@ public:
     QPushButton* startButton() const { return m_startButton; }
     QPushButton* repeatButton() const { return m_repeatButton; }
     QPushButton* skipButton() const { return m_skipButton; }
+    /// The table of the end: one row per node (method, quality, what was refused).
+    QTableWidget* summaryTable() const { return m_summaryTable; }
     QWidget* picture() const;
 
 public Q_SLOTS:
-    /// Starts the current step (Ready) or repeats it (Failed).
+    /// Starts the sequence at the current step (Ready), or repeats the failed step and goes on
+    /// from there (Failed).
     void startStep();
     /// Skips the magnetometer step (the stored calibrations stay in use).
     void skipStep();
 
 Q_SIGNALS:
+    /// A step's countdown ended and it records now (with the simulated suit, its patient has
+    /// just been asked to perform it).
+    void stepRecordingStarted(int step);
     /// A step finished; passed or not (then "Repeat this step" shows).
     void stepFinished(int step, bool passed);
     /// Every step passed and the mountings are in the live pipeline.
@@ -85,10 +100,13 @@ private:
     void addSamples(const rehab::acquisition::SampleBatch& batch);
     void onSimulatedActivityStarted(double startS);
     void tick();
+    void beginStep();
+    void beginRecording();
     void finishStep();
     void passStep(const QString& result);
     void failStep(const QString& message);
     void finishCalibration();
+    void fillSummary(const motion::PostureCalibration& calibration);
     void showStep();
     void retranslate();
     QString stepTitle(const Step& step) const;
@@ -97,12 +115,17 @@ private:
     void askSimulatedPatient(const Step& step);
     bool finishMagnetometer(QString& message);
     bool allMagFitsPass() const;
+    QString segmentName(motion::Segment segment) const;
+    QString functionalResult(motion::Segment segment, const session::PostureStepQuality& q) const;
 
     WorkstationContext& m_context;
     std::vector<session::NodeAssignment> m_setup;
     std::vector<Step> m_steps;
     int m_current = 0;
     StepState m_state = StepState::Ready;
+    bool m_gettingReady = false;
+    /// The samples' time the current countdown started at (first samples after it began).
+    std::optional<double> m_countdownStartS;
     session::LivePostureCalibration m_calibration;
     struct MagNode {
         motion::NodeId nodeId = 0;
@@ -118,6 +141,12 @@ private:
     double m_latestS = 0.0;
     double m_lastProgress = 0.0;
     std::vector<session::NodeMountingEntry> m_applied;
+    std::optional<motion::PostureCalibration> m_result;
+    /// Per step, the reasons its failed attempts gave (for the summary).
+    std::vector<QStringList> m_refusals;
+    /// Per step, the plain result of its accepted attempt.
+    std::vector<QString> m_results;
+    bool m_magSkipped = false;
     QTimer m_tickTimer;
 
     QLabel* m_titleLabel = nullptr;
@@ -132,6 +161,7 @@ private:
     QPushButton* m_repeatButton = nullptr;
     QPushButton* m_skipButton = nullptr;
     QPushButton* m_closeButton = nullptr;
+    QTableWidget* m_summaryTable = nullptr;
 };
 
 } // namespace rehab::ui
