@@ -1,18 +1,22 @@
 // The Sensors page as the user meets it, on the simulated suit: a preset, then a node moved by
 // clicking the body figure and another by its combo, applied to the live pipeline while it streams;
 // "Identify" makes the node blink (labelled simulated); the setup is remembered for the patient and
-// restored when the patient is chosen again after the database was reopened.
+// restored when the patient is chosen again after the database was reopened; "Last calibrated"
+// shows the calibration wizard's calibration as soon as it is applied.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/body_figure.h"
+#include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/node_status_model.h"
 #include "rehab/ui/sensor_setup_page.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QComboBox>
+#include <QDateTime>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -168,4 +172,41 @@ TEST(SensorSetupPage, TheSetupIsRestoredForThePatientAfterReopeningTheDatabase) 
     EXPECT_EQ(w.page.draftSetup(), leftLeg);
     EXPECT_FALSE(w.page.bodyFigure()->segmentLabel(Segment::ShankL).isEmpty());
     EXPECT_TRUE(w.page.bodyFigure()->segmentLabel(Segment::ShankR).isEmpty());
+}
+
+TEST(SensorSetupPage, LastCalibratedShowsTheWizardsCalibrationAsSoonAsItIsApplied) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    Workstation w(dir.filePath(QStringLiteral("calibrated.sqlite")));
+    w.page.applyPreset(session::NodeSetupPreset::RightArm);
+    ASSERT_TRUE(w.page.applySetup());
+    const auto calibratedText = [&](Segment s) {
+        const int row = w.page.model()->rowOfNode(nodeOf(s));
+        return w.page.model()
+            ->data(w.page.model()->index(row, ui::NodeStatusModel::CalibratedColumn))
+            .toString();
+    };
+    EXPECT_EQ(calibratedText(Segment::ForearmR), QStringLiteral("never"));
+
+    // The wizard from the page's button; the magnetometers skipped, so that only the posture
+    // calibration can make the column change.
+    QTest::mouseClick(w.page.calibrateButton(), Qt::LeftButton);
+    ui::CalibrationWizard* wizard = w.page.wizard();
+    ASSERT_NE(wizard, nullptr);
+    QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
+    const QDateTime before = QDateTime::currentDateTime();
+    QTest::mouseClick(wizard->skipButton(), Qt::LeftButton);
+    QTest::mouseClick(wizard->startButton(), Qt::LeftButton);
+    ASSERT_TRUE(applied.wait(120000)) << wizard->qualityLabel()->text().toStdString();
+
+    // The column shows when (to the minute), for the calibrated nodes only.
+    const QString format = QStringLiteral("yyyy-MM-dd HH:mm");
+    for (const Segment s :
+         {Segment::Thorax, Segment::UpperArmR, Segment::ForearmR, Segment::HandR}) {
+        const QDateTime shown = QDateTime::fromString(calibratedText(s), format);
+        ASSERT_TRUE(shown.isValid()) << calibratedText(s).toStdString();
+        EXPECT_GE(shown, QDateTime::fromString(before.toString(format), format));
+        EXPECT_LE(shown, QDateTime::currentDateTime());
+    }
+    EXPECT_EQ(calibratedText(Segment::ThighL), QStringLiteral("never"));
 }

@@ -607,7 +607,6 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
     }
     const auto current = controller.currentCalibrations();
     for (const auto& [nodeId, mag] : fits) {
-        controller.setMagCalibration(nodeId, mag);
         const QString key = session::SessionController::nodeKeyOf(controller.source(), nodeId);
         motion::SensorCalibration calibration;
         for (const auto& c : current) {
@@ -624,6 +623,8 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
                                     .arg(nodeId)
                                     .arg(QString::fromStdString(stored.error().message)));
         }
+        // Stored first, so that "Last calibrated" (reloaded on the controller's signal) sees it.
+        controller.setMagCalibration(nodeId, mag);
     }
     message = tr("%n sensor(s) calibrated.", nullptr, static_cast<int>(fits.size()));
     return true;

@@ -390,6 +390,7 @@ void MainWindow::buildLayout() {
         },
         this);
     m_nodePanel->setObjectName(QStringLiteral("sensorsDock"));
+    m_nodePanel->model()->followCalibrationsOf(m_context.controller());
     addDockWidget(Qt::RightDockWidgetArea, m_nodePanel);
     // Hidden until asked for (View > Sensors): the Sensors page shows the same nodes, and the dock
     // would take a fifth of a 1280 px screen. A layout the user saved restores it.

@@ -37,6 +37,18 @@ void NodeStatusModel::setNodes(const std::vector<acquisition::NodeDescriptor>& n
     reloadCalibrations();
 }
 
+void NodeStatusModel::setPostureCalibrationTimes(CalibratedAtFunction postureCalibratedAt) {
+    m_postureCalibratedAt = std::move(postureCalibratedAt);
+    reloadCalibrations();
+}
+
+void NodeStatusModel::followCalibrationsOf(session::SessionController& controller) {
+    setPostureCalibrationTimes(
+        [&controller](const QString& key) { return controller.mountingCalibratedAtUnixMs(key); });
+    connect(&controller, &session::SessionController::calibrationChanged, this,
+            &NodeStatusModel::reloadCalibrations);
+}
+
 const acquisition::NodeDescriptor& NodeStatusModel::nodeAt(int row) const {
     return m_rows.at(static_cast<std::size_t>(row)).node;
 }
@@ -167,18 +179,26 @@ void NodeStatusModel::reloadCalibrations() {
     for (Row& row : m_rows) {
         row.calibratedAtUtc.reset();
         row.calibrationUnreadable = false;
+        if (m_postureCalibratedAt) {
+            if (const auto atMs = m_postureCalibratedAt(row.key)) {
+                row.calibratedAtUtc = QDateTime::fromMSecsSinceEpoch(*atMs, Qt::UTC);
+            }
+        }
         const auto latest = m_database.latestNodeCalibration(row.key);
         if (!latest) {
-            row.calibrationUnreadable = true;
+            row.calibrationUnreadable = !row.calibratedAtUtc;
             continue;
         }
         if (latest->has_value()) {
             const auto& stored = **latest;
             // The time the calibration was made; records without one fall back to when stored.
-            row.calibratedAtUtc =
+            const QDateTime storedAt =
                 stored.calibration.calibratedAtUnixMs > 0
                     ? QDateTime::fromMSecsSinceEpoch(stored.calibration.calibratedAtUnixMs, Qt::UTC)
                     : stored.storedAtUtc;
+            if (!row.calibratedAtUtc || storedAt > *row.calibratedAtUtc) {
+                row.calibratedAtUtc = storedAt;
+            }
         }
     }
     if (!m_rows.empty()) {

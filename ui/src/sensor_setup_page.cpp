@@ -47,6 +47,9 @@ SensorSetupPage::SensorSetupPage(WorkstationContext& context, QWidget* parent)
             return session::SessionController::nodeKeyOf(controller.source(), node.nodeId);
         },
         this);
+    // "Last calibrated": the stored sensor calibrations and this run's posture calibration, new
+    // as soon as the wizard (or the magnetometer dialog) calibrates a node.
+    m_model->followCalibrationsOf(controller);
     m_table = new QTableView(this);
     m_table->setObjectName(QStringLiteral("sensorTable"));
     m_table->setModel(m_model);

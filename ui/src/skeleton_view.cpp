@@ -23,16 +23,16 @@
 #include <Qt3DRender/QClearBuffers>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QEffect>
+#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QGraphicsApiFilter>
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QParameter>
-#include <Qt3DRender/QRenderPass>
-#include <Qt3DRender/QShaderProgram>
-#include <Qt3DRender/QTechnique>
-#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QShaderProgram>
+#include <Qt3DRender/QTechnique>
 #include <Qt3DRender/QViewport>
 #include <algorithm>
 #include <cmath>
@@ -167,9 +167,10 @@ QColor floorShade(const QColor& color) {
     };
     const float shade = kFloorAmbient + lit(kKeyLightDirection, kKeyLightIntensity) +
                         lit(kFillLightDirection, kFillLightIntensity);
-    const auto channel = [shade](float c) { return std::min(1.0f, c * shade); };
-    return QColor::fromRgbF(channel(color.redF()), channel(color.greenF()),
-                            channel(color.blueF()));
+    const auto channel = [shade](float c) {
+        return std::min(1.0f, c * shade);
+    };
+    return QColor::fromRgbF(channel(color.redF()), channel(color.greenF()), channel(color.blueF()));
 }
 
 /// One colour, no lighting: the floor and grid with their floorShade() already applied. With

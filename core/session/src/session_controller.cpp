@@ -4,6 +4,7 @@
 #include "rehab/session/pipeline.h"
 #include "rehab/session/stored_result.h"
 
+#include <QDateTime>
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -203,6 +204,7 @@ std::array<bool, motion::kAngleChannelCount> SessionController::measuredAngles()
 }
 
 void SessionController::setNodeMountings(const std::vector<NodeMountingEntry>& mountings) {
+    const qint64 nowMs = QDateTime::currentMSecsSinceEpoch();
     for (const auto& entry : mountings) {
         const QString key = nodeKeyOf(*m_source, entry.nodeId);
         if (key.isEmpty()) {
@@ -212,8 +214,9 @@ void SessionController::setNodeMountings(const std::vector<NodeMountingEntry>& m
                                        [&](const StoredMounting& m) { return m.nodeKey == key; });
         if (same != m_storedMountings.end()) {
             same->qSegmentFromSensor = entry.qSegmentFromSensor;
+            same->calibratedAtUnixMs = nowMs;
         } else {
-            m_storedMountings.push_back({key, entry.qSegmentFromSensor});
+            m_storedMountings.push_back({key, entry.qSegmentFromSensor, nowMs});
         }
     }
     Pipeline* pipeline = m_pipeline;
@@ -226,6 +229,16 @@ void SessionController::setNodeMountings(const std::vector<NodeMountingEntry>& m
         },
         Qt::QueuedConnection);
     Q_EMIT nodeSetupChanged();
+    Q_EMIT calibrationChanged();
+}
+
+std::optional<qint64> SessionController::mountingCalibratedAtUnixMs(const QString& nodeKey) const {
+    for (const auto& m : m_storedMountings) {
+        if (m.nodeKey == nodeKey) {
+            return m.calibratedAtUnixMs;
+        }
+    }
+    return std::nullopt;
 }
 
 void SessionController::captureNeutralPose() {
@@ -328,6 +341,7 @@ void SessionController::setMagCalibration(motion::NodeId nodeId,
     QMetaObject::invokeMethod(
         pipeline, [pipeline, nodeId, mag] { pipeline->setMagCalibration(nodeId, mag); },
         Qt::QueuedConnection);
+    Q_EMIT calibrationChanged();
 }
 
 std::vector<motion::SensorCalibration> SessionController::currentCalibrations() const {

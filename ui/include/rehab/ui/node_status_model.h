@@ -1,10 +1,12 @@
 // The table behind the "Sensors" dock: one row per node of the sensor source with its body segment,
-// link state, packet loss, battery and when it was last calibrated. The model only holds values:
+// link state, packet loss, battery and when it was last calibrated (the newer of its stored sensor
+// calibration and, where given, this run's posture calibration). The model only holds values:
 // refresh() copies the source's status snapshot, reloadCalibrations() asks the database; views
 // never reach into the source or the database themselves.
 #pragma once
 
 #include "rehab/acquisition/sensor_source.h"
+#include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 
 #include <QAbstractTableModel>
@@ -17,6 +19,8 @@ namespace rehab::ui {
 
 /// The stable key under which a node's calibrations are stored (e.g. "sim-3").
 using NodeKeyFunction = std::function<QString(const acquisition::NodeDescriptor&)>;
+/// When a node (by key) was last given a posture calibration (ms since the epoch), if it was.
+using CalibratedAtFunction = std::function<std::optional<qint64>(const QString& nodeKey)>;
 
 class NodeStatusModel : public QAbstractTableModel {
     Q_OBJECT
@@ -52,6 +56,12 @@ public:
     /// Replaces the rows by these nodes (the source's nodes with a setup applied; unassigned ones
     /// show "not assigned"), keeping their status and calibration columns current.
     void setNodes(const std::vector<acquisition::NodeDescriptor>& nodes);
+    /// Where the posture calibrations' times come from; "Last calibrated" shows the newer of the
+    /// two. Reloads.
+    void setPostureCalibrationTimes(CalibratedAtFunction postureCalibratedAt);
+    /// "Last calibrated" from this controller's posture calibrations too, reloaded whenever it
+    /// calibrates a node (its calibrationChanged signal). The controller must outlive the model.
+    void followCalibrationsOf(session::SessionController& controller);
 
 public Q_SLOTS:
     /// Copies the source's node status snapshot into the rows (link, loss, battery columns).
@@ -71,6 +81,7 @@ private:
     const acquisition::SensorSource& m_source;
     storage::Database& m_database;
     NodeKeyFunction m_nodeKey;
+    CalibratedAtFunction m_postureCalibratedAt;
     std::vector<Row> m_rows;
 };
 

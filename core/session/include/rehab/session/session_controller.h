@@ -102,6 +102,9 @@ public:
     void captureNeutralPose();
     /// The node's mounting if a posture calibration set one.
     std::optional<Eigen::Quaterniond> nodeMounting(motion::NodeId nodeId) const;
+    /// When setNodeMountings() last set the mounting of the node with this key (ms since the
+    /// epoch, UTC); nullopt if no posture calibration did this run.
+    std::optional<qint64> mountingCalibratedAtUnixMs(const QString& nodeKey) const;
     /// The setup as a session stores it: each assigned node's id, key, segment and mounting (the
     /// caller fills in calibrationId).
     std::vector<storage::SessionNode> sessionNodes() const;
@@ -159,6 +162,8 @@ Q_SIGNALS:
     void markerAdded(double timeS, const QString& label);
     /// applyNodeSetup() or setNodeMountings() changed what the pipeline fuses.
     void nodeSetupChanged();
+    /// setNodeMountings() or setMagCalibration() calibrated nodes: "last calibrated" is newer.
+    void calibrationChanged();
     void errorOccurred(const QString& message);
     /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
     void recordingFailed(const QString& message);
@@ -198,6 +203,7 @@ private:
     struct StoredMounting {
         QString nodeKey;
         Eigen::Quaterniond qSegmentFromSensor;
+        qint64 calibratedAtUnixMs = 0;
     };
     std::vector<StoredMounting> m_storedMountings;
     QThread m_pipelineThread;
