@@ -1896,6 +1896,34 @@
         <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
         <translation>keep</translation>
     </message>
+    <message>
+        <source>Also calibrate from a few steps of walking (the pelvis node may be strapped any way; calibrates the knees)</source>
+        <translation>Zusätzlich aus einigen Schritten Gehen kalibrieren (der Beckensensor darf beliebig angelegt sein; kalibriert die Knie)</translation>
+    </message>
+    <message>
+        <source>Adds a walk after the neutral pose: the patient walks a few steps straight ahead and stops.</source>
+        <translation>Fügt nach der Neutralhaltung ein Gehen hinzu: der Patient geht einige Schritte geradeaus und bleibt stehen.</translation>
+    </message>
+    <message>
+        <source>Needs a sensor on the pelvis.</source>
+        <translation>Benötigt einen Sensor am Becken.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: a few steps of walking</source>
+        <translation>Schritt %1 von %2: einige Schritte gehen</translation>
+    </message>
+    <message>
+        <source>Stay standing until Go, then walk about four steps straight ahead at an ordinary pace, stop, and stand still until the time is up.</source>
+        <translation>Bis „Los!“ stehen bleiben, dann etwa vier Schritte in normalem Tempo geradeaus gehen, anhalten und still stehen, bis die Zeit um ist.</translation>
+    </message>
+    <message>
+        <source>Repeat the neutral pose and the walk</source>
+        <translation>Neutralhaltung und Gehen wiederholen</translation>
+    </message>
+    <message>
+        <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
+        <translation>Gut: der Patient ist %1 m gegangen, davon %2 % geradeaus.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>

@@ -1896,6 +1896,34 @@
         <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Also calibrate from a few steps of walking (the pelvis node may be strapped any way; calibrates the knees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adds a walk after the neutral pose: the patient walks a few steps straight ahead and stops.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Needs a sensor on the pelvis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: a few steps of walking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stay standing until Go, then walk about four steps straight ahead at an ordinary pace, stop, and stand still until the time is up.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeat the neutral pose and the walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>

@@ -1891,6 +1891,34 @@
         <comment>How a body segment&apos;s name is written inside a sentence: &apos;lower&apos; (first letter lowercased, as in English) or &apos;keep&apos; (as the body figure writes it)</comment>
         <translation>keep</translation>
     </message>
+    <message>
+        <source>Also calibrate from a few steps of walking (the pelvis node may be strapped any way; calibrates the knees)</source>
+        <translation>同时通过几步行走进行校准（骨盆传感器可任意方向佩戴；可校准膝关节）</translation>
+    </message>
+    <message>
+        <source>Adds a walk after the neutral pose: the patient walks a few steps straight ahead and stops.</source>
+        <translation>在中立姿势之后增加行走：患者向正前方走几步后停下。</translation>
+    </message>
+    <message>
+        <source>Needs a sensor on the pelvis.</source>
+        <translation>需要在骨盆上佩戴一个传感器。</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: a few steps of walking</source>
+        <translation>第 %1 步，共 %2 步：行走几步</translation>
+    </message>
+    <message>
+        <source>Stay standing until Go, then walk about four steps straight ahead at an ordinary pace, stop, and stand still until the time is up.</source>
+        <translation>保持站立直到“开始！”，然后以正常步速向正前方走约四步，停下并保持静止直到时间结束。</translation>
+    </message>
+    <message>
+        <source>Repeat the neutral pose and the walk</source>
+        <translation>重复中立姿势和行走</translation>
+    </message>
+    <message>
+        <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
+        <translation>良好：患者行走了 %1 米，其中 %2 % 为直线前进。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>

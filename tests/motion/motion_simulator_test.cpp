@@ -451,5 +451,58 @@ TEST(MotionSimulator, ElbowAngleFromNoisySensorsMatchesTheTruth) {
     EXPECT_LT(radToDeg(worstRad), 5.0); // no excursion beyond what a clinician would notice
 }
 
+TEST(MotionSimulator, TheCalibrationWalkGoesItsDistanceStraightAheadFromRestToRest) {
+    // The calibration script's short walk (the wizard's walk step): standing still until it
+    // starts, walkDistanceM straight ahead (north, the way the subject faces), standing still at
+    // the end. Checked against the poses' own positions and the readings' own physics.
+    for (const double distanceM : {2.5, 0.4}) {
+        SimulatorParams params = paramsFor(Exercise::Walking);
+        params.calibration.enabled = true;
+        params.calibration.nposeStartS = 0.0;
+        params.calibration.nposeEndS = 1.0;
+        params.calibration.functionalStartS = 1.0;
+        params.calibration.walkStartS = 1.5;
+        params.calibration.walkDistanceM = distanceM;
+        params.calibration.restBeforeExerciseS = 100.0;
+        const MotionSimulator sim(params);
+        const double endS = 1.5 + params.calibration.walkDurationS();
+        const auto phases = params.calibration.phases();
+        ASSERT_EQ(phases.size(), 2U);
+        EXPECT_EQ(phases[1].kind, RawPhaseKind::Walk);
+        EXPECT_DOUBLE_EQ(phases[1].t0S, 1.5);
+        EXPECT_DOUBLE_EQ(phases[1].t1S, endS);
+        const Eigen::Vector3d start = sim.poseAt(1.5).pelvisPositionM;
+        const Eigen::Vector3d end = sim.poseAt(endS).pelvisPositionM;
+        // The walk's own distance, to rounding; straight ahead (north is +y in ENU).
+        EXPECT_NEAR((end - start).norm(), distanceM, 1e-9);
+        EXPECT_NEAR((end - start).y(), distanceM, 1e-9);
+        // At rest before and after: the pelvis does not move, every segment is in the neutral
+        // pose, and the accelerometer reads gravity alone (1e-6 m/s^2: rounding of the
+        // simulator's finite differences).
+        for (const double t : {0.5, 1.4, endS + 0.1, endS + 3.0}) {
+            const Pose pose = sim.poseAt(t);
+            EXPECT_NEAR((pose.pelvisPositionM - (t < 1.5 ? start : end)).norm(), 0.0, 1e-9) << t;
+            const ImuSample r = sim.exactReading(Segment::Pelvis, t);
+            EXPECT_NEAR(
+                (qWorldFromSensor(sim, Segment::Pelvis, t) * r.accMPerS2 - kGravityWorld).norm(),
+                0.0, 1e-6)
+                << t;
+            EXPECT_LT(r.gyrRadPerS.norm(), 1e-6) << t;
+        }
+        // While walking the knees bend (the hinge-axis fit needs 20 deg of flexion at 2.5 m).
+        double kneeMaxRad = 0.0;
+        for (double t = 1.5; t < endS; t += 0.01) {
+            const Pose pose = sim.poseAt(t);
+            const Eigen::Quaterniond knee =
+                pose.qWorldFromSegment[index(Segment::ThighL)].conjugate() *
+                pose.qWorldFromSegment[index(Segment::ShankL)];
+            kneeMaxRad = std::max(kneeMaxRad, knee.angularDistance(Eigen::Quaterniond::Identity()));
+        }
+        if (distanceM > 2.0) {
+            EXPECT_GT(radToDeg(kneeMaxRad), 20.0);
+        }
+    }
+}
+
 } // namespace
 } // namespace rehab::motion

@@ -1,8 +1,11 @@
 // Node setup presets, applying a setup to the live pipeline while it streams, and the live posture
 // calibration on the simulated suit: with the sensors strapped on at random angles, the calibration
-// brings the measured elbow angle to the truth.
+// brings the measured elbow angle to the truth; a few steps of walking calibrate the pelvis and the
+// knees exactly as a recorded file's walk phase does.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/joint_angles.h"
+#include "rehab/motion/motion_simulator.h"
+#include "rehab/motion/posture_calibration.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/live_posture_calibration.h"
 #include "rehab/session/node_setup.h"
@@ -270,4 +273,95 @@ TEST(LivePostureCalibration, BringsTheElbowAngleOfARandomlyMountedSuitUnderTheTa
     std::printf("elbow_r_flexion RMSE: %.2f deg uncalibrated, %.2f deg after the live posture "
                 "calibration\n",
                 uncalibratedDeg, calibratedDeg);
+}
+
+TEST(LivePostureCalibration, AWalkGivesTheCalibrationOfARecordedFilesWalkPhase) {
+    // A simulated recording (legs strapped on at random angles, the pelvis node turned 100 deg
+    // about the vertical): the N-pose, then a 2.5 m walk (CalibrationScript's walk), then the
+    // exercise. The batch path calibrates it from its phases (calibratePosture, as
+    // `rehabmotion-cli angles` does); the live calibration gets the same samples step by step, as
+    // the wizard hands them over.
+    motion::SimulatedRecordingParams params;
+    params.segments = {Segment::Pelvis, Segment::ThighL, Segment::ShankL, Segment::ThighR,
+                       Segment::ShankR};
+    params.simulator.qSegmentFromSensor = motion::randomMountings(5, motion::degToRad(60.0));
+    params.simulator.qSegmentFromSensor[motion::index(Segment::Pelvis)] =
+        Eigen::Quaterniond(Eigen::AngleAxisd(motion::degToRad(100.0), Eigen::Vector3d::UnitY()));
+    params.simulator.exercise = motion::Exercise::KneeFlexion;
+    params.simulator.calibration.enabled = true;
+    params.simulator.calibration.nposeStartS = 0.5;
+    params.simulator.calibration.nposeEndS = 3.5;
+    params.simulator.calibration.functionalStartS = 3.5;
+    params.simulator.calibration.walkStartS = 4.5;
+    params.simulator.calibration.walkDistanceM = 2.5;
+    params.exerciseDurationS = 2.0;
+    const motion::SimulatedRecording recording = motion::simulateRecording(params);
+    const auto& phases = recording.raw.phases;
+    ASSERT_EQ(phases.size(), 2U);
+    ASSERT_EQ(phases[1].kind, motion::RawPhaseKind::Walk);
+
+    const auto batch = motion::calibratePosture(recording.raw);
+    ASSERT_TRUE(batch.has_value()) << batch.error().message;
+
+    std::vector<session::NodeAssignment> setup;
+    for (const auto& node : recording.raw.nodes) {
+        setup.push_back({node.id, node.segment});
+    }
+    session::LivePostureCalibration live(setup, recording.raw.sampleRateHz);
+    std::vector<motion::NodeSample> pose;
+    std::vector<motion::NodeSample> sincePose;
+    for (const auto& s : recording.raw.samples) {
+        if (s.sample.timeS >= phases[0].t0S && s.sample.timeS <= phases[0].t1S) {
+            pose.push_back(s);
+        } else if (s.sample.timeS > phases[0].t1S && s.sample.timeS <= phases[1].t1S) {
+            sincePose.push_back(s);
+        }
+    }
+    ASSERT_TRUE(live.addStaticPose(pose).passed);
+    const auto walk = live.addWalk(sincePose, phases[1].t0S);
+    ASSERT_TRUE(walk.passed) << walk.message;
+    // The walk's figures: 2.5 m straight ahead (within 5 cm and 2 %: the pelvis sways 3 cm to the
+    // sides and the double integration starts from a noisy gravity direction).
+    EXPECT_NEAR(walk.distanceM, 2.5, 0.05);
+    EXPECT_GT(walk.straightness, 0.98);
+    const auto result = live.compute();
+    ASSERT_TRUE(result.has_value()) << result.error().message;
+
+    // The same calibration as the batch path's (the same samples through the same core code; 1e-9
+    // rad is rounding), found by the walk, and close to the truth: within 2 deg (the walking
+    // direction from noisy accelerations, the knee axes from noisy rates).
+    ASSERT_EQ(result->nodes.size(), batch->nodes.size());
+    for (std::size_t i = 0; i < result->nodes.size(); ++i) {
+        const auto& m = result->nodes[i];
+        EXPECT_EQ(m.method, batch->nodes[i].method) << motion::segmentName(m.segment);
+        EXPECT_LT(m.qSegmentFromSensor.angularDistance(batch->nodes[i].qSegmentFromSensor), 1e-9)
+            << motion::segmentName(m.segment);
+        EXPECT_EQ(m.method, m.segment == Segment::Pelvis ? motion::MountingMethod::Walk
+                                                         : motion::MountingMethod::HingeAxis)
+            << motion::segmentName(m.segment);
+        const double errorDeg = motion::radToDeg(m.qSegmentFromSensor.angularDistance(
+            params.simulator.qSegmentFromSensor[motion::index(m.segment)]));
+        EXPECT_LT(errorDeg, 2.0) << motion::segmentName(m.segment);
+    }
+
+    // A walk of 40 cm is refused, saying how far the pelvis went and how far it must.
+    params.simulator.calibration.walkDistanceM = 0.4;
+    const motion::SimulatedRecording shortWalk = motion::simulateRecording(params);
+    session::LivePostureCalibration again(setup, shortWalk.raw.sampleRateHz);
+    pose.clear();
+    sincePose.clear();
+    for (const auto& s : shortWalk.raw.samples) {
+        if (s.sample.timeS >= phases[0].t0S && s.sample.timeS <= phases[0].t1S) {
+            pose.push_back(s);
+        } else if (s.sample.timeS > phases[0].t1S &&
+                   s.sample.timeS <= shortWalk.raw.phases[1].t1S) {
+            sincePose.push_back(s);
+        }
+    }
+    ASSERT_TRUE(again.addStaticPose(pose).passed);
+    const auto refused = again.addWalk(sincePose, phases[1].t0S);
+    EXPECT_FALSE(refused.passed);
+    EXPECT_NE(refused.message.find("moved only 0.4"), std::string::npos) << refused.message;
+    EXPECT_NE(refused.message.find("at least 1.0 m"), std::string::npos) << refused.message;
+    EXPECT_FALSE(again.hasWalk());
 }

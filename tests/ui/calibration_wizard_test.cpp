@@ -4,12 +4,14 @@
 // mountings reach the live pipeline and the next session's nodes. A step the patient does not
 // perform stops the sequence with "Repeat this step"; repeated, it passes and the sequence goes on.
 #include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/workstation_context.h"
 
+#include <QCheckBox>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -17,24 +19,41 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <gtest/gtest.h>
+#include <iostream>
+#include <tuple>
 
 using namespace rehab;
 using motion::Segment;
 
 namespace {
 
+const std::vector<Segment> kRightArm{Segment::Thorax, Segment::UpperArmR, Segment::ForearmR,
+                                     Segment::HandR};
+const std::vector<Segment> kLegs{Segment::Pelvis, Segment::ThighL, Segment::ShankL, Segment::ThighR,
+                                 Segment::ShankR};
+
 struct Bench {
-    explicit Bench(const QString& file)
+    explicit Bench(const QString& file, const std::vector<Segment>& segments = kRightArm)
         : database(std::move(*storage::Database::open(file)))
-        , controller(suit(), 1.75)
+        , controller(suit(segments), 1.75)
         , context(controller, *database) {
         controller.start();
     }
-    static std::unique_ptr<acquisition::SimulatedSuit> suit() {
+    static std::unique_ptr<acquisition::SimulatedSuit> suit(const std::vector<Segment>& segments) {
         auto config = acquisition::SimulatedSuitConfig::fullBody();
-        config.segments = {Segment::Thorax, Segment::UpperArmR, Segment::ForearmR, Segment::HandR};
+        config.segments = segments;
+        // Every node strapped on rotated by up to 60 deg about a random axis, the pelvis too.
         config.randomiseMounting(motion::degToRad(60.0), 9);
+        if (std::find(segments.begin(), segments.end(), Segment::Pelvis) != segments.end()) {
+            // The pelvis node strapped on the side of the belt: turned 100 deg about the body's
+            // vertical and tilted 20 deg, which an N-pose alone
+            // takes for the body facing another way.
+            config.simulator.qSegmentFromSensor[motion::index(Segment::Pelvis)] =
+                Eigen::AngleAxisd(motion::degToRad(100.0), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(motion::degToRad(20.0), Eigen::Vector3d::UnitX());
+        }
         config.timeScale = 5.0; // the steps are timed on the samples' clock
         return std::make_unique<acquisition::SimulatedSuit>(config);
     }
@@ -67,6 +86,16 @@ struct StepLog {
 QString cell(const ui::CalibrationWizard& wizard, int row, int column) {
     const QTableWidgetItem* item = wizard.summaryTable()->item(row, column);
     return item != nullptr ? item->text() : QString();
+}
+
+/// The summary's "refused or skipped" text of the segment's row (empty without such a row).
+QString refusedOn(const ui::CalibrationWizard& wizard, const QString& segmentTitle) {
+    for (int row = 0; row < wizard.summaryTable()->rowCount(); ++row) {
+        if (cell(wizard, row, 0).startsWith(segmentTitle)) {
+            return cell(wizard, row, 3);
+        }
+    }
+    return {};
 }
 
 } // namespace
@@ -208,14 +237,197 @@ TEST(CalibrationWizard, AFailedStepStopsTheSequenceWhichGoesOnAfterARepeat) {
     EXPECT_TRUE(log.entries[3].passed) << log.entries[3].text;
 
     // The summary names the refused attempt on the thorax's row and the skipped magnetometers.
-    bool thoraxRow = false;
-    for (int row = 0; row < wizard.summaryTable()->rowCount(); ++row) {
-        if (cell(wizard, row, 0).startsWith(QStringLiteral("Thorax"))) {
-            thoraxRow = true;
-            EXPECT_TRUE(cell(wizard, row, 3).contains(QStringLiteral("too small")))
-                << cell(wizard, row, 3).toStdString();
-            EXPECT_TRUE(cell(wizard, row, 3).contains(QStringLiteral("skipped")));
-        }
+    const QString thorax = refusedOn(wizard, QStringLiteral("Thorax"));
+    EXPECT_TRUE(thorax.contains(QStringLiteral("too small"))) << thorax.toStdString();
+    EXPECT_TRUE(thorax.contains(QStringLiteral("skipped"))) << thorax.toStdString();
+}
+
+namespace {
+
+/// The twist of qB relative to qA about their common z axis (the segments' flexion axis), from
+/// the quaternions alone: the definition of flexion of a hinge, independent of the angle code.
+double flexionRad(const Eigen::Quaterniond& qA, const Eigen::Quaterniond& qB) {
+    const Eigen::Quaterniond r = qA.conjugate() * qB;
+    return 2.0 * std::atan2(r.z(), r.w());
+}
+
+/// RMS differences (deg) between the simulator's true walking poses and the same poses seen
+/// through the wizard's mountings: each segment's estimate is its true sensor orientation times
+/// the estimated sensor-from-segment rotation, so the difference is the calibration's alone (no
+/// fusion error). Flexion is the twist about the segments' common z axis; "whole" is the angle of
+/// the whole joint rotation's error (flexion, abduction and rotation together), which a heading
+/// error of the pelvis node shows at once (flexion alone only to second order).
+struct JointErrors {
+    double hipFlexionDeg = 0.0;
+    double kneeFlexionDeg = 0.0;
+    double hipWholeDeg = 0.0;
+    double kneeWholeDeg = 0.0;
+};
+JointErrors walkingJointErrors(const acquisition::SimulatedSuit& suit,
+                               const std::vector<session::NodeMountingEntry>& mountings) {
+    motion::SimulatorParams params = suit.config().simulator;
+    params.exercise = motion::Exercise::Walking;
+    params.calibration.enabled = false;
+    const motion::MotionSimulator simulator(params);
+    const auto& truth = params.qSegmentFromSensor;
+    std::array<Eigen::Quaterniond, motion::kSegmentCount> estimated = truth;
+    for (const auto& m : mountings) {
+        estimated[motion::index(suit.config().segments[m.nodeId - 1U])] = m.qSegmentFromSensor;
     }
-    EXPECT_TRUE(thoraxRow);
+    const auto seen = [&](const motion::Pose& pose, Segment s) {
+        const Eigen::Quaterniond qWorldFromSensor =
+            pose.qWorldFromSegment[motion::index(s)] * truth[motion::index(s)];
+        return (qWorldFromSensor * estimated[motion::index(s)].conjugate()).normalized();
+    };
+    std::array<double, 4> sums{};
+    int n = 0;
+    for (double t = 0.0; t < 10.0; t += 0.01) {
+        const motion::Pose pose = simulator.poseAt(t);
+        const auto& q = pose.qWorldFromSegment;
+        for (const auto& [parent, child, joint] :
+             {std::tuple{Segment::Pelvis, Segment::ThighL, 0},
+              std::tuple{Segment::Pelvis, Segment::ThighR, 0},
+              std::tuple{Segment::ThighL, Segment::ShankL, 1},
+              std::tuple{Segment::ThighR, Segment::ShankR, 1}}) {
+            const Eigen::Quaterniond trueRel =
+                q[motion::index(parent)].conjugate() * q[motion::index(child)];
+            const Eigen::Quaterniond seenRel = seen(pose, parent).conjugate() * seen(pose, child);
+            const Eigen::Quaterniond one = Eigen::Quaterniond::Identity();
+            const double flexion = flexionRad(one, seenRel) - flexionRad(one, trueRel);
+            sums[static_cast<std::size_t>(joint)] += flexion * flexion;
+            sums[static_cast<std::size_t>(joint) + 2] +=
+                std::pow(seenRel.angularDistance(trueRel), 2);
+        }
+        n += 2;
+    }
+    const auto rmsDeg = [&](double sum) {
+        return motion::radToDeg(std::sqrt(sum / n));
+    };
+    return {rmsDeg(sums[0]), rmsDeg(sums[1]), rmsDeg(sums[2]), rmsDeg(sums[3])};
+}
+
+} // namespace
+
+TEST(CalibrationWizard, TheWalkStepCalibratesARotatedPelvisAndTheKneesFromAFewSteps) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    Bench bench(dir.filePath(QStringLiteral("walk.sqlite")), kLegs);
+    ui::CalibrationWizard wizard(bench.context);
+    wizard.show();
+    ASSERT_TRUE(wizard.walkCheckBox()->isVisible());
+    ASSERT_TRUE(wizard.walkCheckBox()->isEnabled());
+    ASSERT_EQ(wizard.steps().size(), 7U); // magnetometers, neutral pose, five movements
+    QTest::mouseClick(wizard.walkCheckBox(), Qt::LeftButton);
+    // The walk replaces the pelvis's, the thighs' and the shanks' movements.
+    ASSERT_EQ(wizard.steps().size(), 3U);
+    EXPECT_EQ(wizard.steps()[2].kind, ui::CalibrationWizard::StepKind::Walk);
+
+    StepLog log(wizard);
+    QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
+    QTest::mouseClick(wizard.skipButton(), Qt::LeftButton);
+    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    EXPECT_FALSE(wizard.walkCheckBox()->isVisible());
+    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    ASSERT_EQ(log.entries.size(), 3U);
+    const QString walked = QString::fromStdString(log.entries[2].text);
+    EXPECT_TRUE(walked.startsWith(QStringLiteral("Good: the patient walked")))
+        << log.entries[2].text;
+
+    // The summary: the pelvis by the walk, the four leg segments by the knees' axes.
+    int byWalk = 0;
+    int byKnee = 0;
+    for (int row = 0; row < 5; ++row) {
+        byWalk += cell(wizard, row, 1) == QStringLiteral("Neutral pose and walk") ? 1 : 0;
+        byKnee += cell(wizard, row, 1) == QStringLiteral("Neutral pose and knee axis from walking")
+                      ? 1
+                      : 0;
+    }
+    EXPECT_EQ(byWalk, 1);
+    EXPECT_EQ(byKnee, 4);
+
+    // Hip and knee through the wizard's mountings against the simulator's truth, over 10 s of
+    // walking. Tolerance 2 deg rms: the knee axes from a 2.5 m walk and the walking direction
+    // from the double-integrated pelvis acceleration are each good to about a degree with the
+    // simulated sensor noise and gyroscope bias; an N-pose calibration of the same pelvis,
+    // strapped on turned 100 deg, is off by tens of degrees (checked below).
+    ASSERT_EQ(wizard.appliedMountings().size(), 5U);
+    const JointErrors errors = walkingJointErrors(bench.simulatedSuit(), wizard.appliedMountings());
+    std::cout << "walk calibration, rms over 10 s of walking: hip flexion " << errors.hipFlexionDeg
+              << " deg, knee flexion " << errors.kneeFlexionDeg << " deg; whole hip rotation "
+              << errors.hipWholeDeg << " deg, whole knee rotation " << errors.kneeWholeDeg
+              << " deg\n";
+    EXPECT_LT(errors.hipFlexionDeg, 2.0);
+    EXPECT_LT(errors.kneeFlexionDeg, 2.0);
+    EXPECT_LT(errors.hipWholeDeg, 2.0);
+    EXPECT_LT(errors.kneeWholeDeg, 2.0);
+
+    // The same neutral pose without the walk (the N-pose alone: heading from the pelvis node's x
+    // axis) misses the rotated pelvis: the comparison can fail.
+    session::LivePostureCalibration nposeOnly(bench.controller.nodeSetup(),
+                                              bench.controller.source().sampleRateHz());
+    std::vector<session::NodeMountingEntry> nposeMountings;
+    {
+        motion::SimulatorParams still = bench.simulatedSuit().config().simulator;
+        still.calibration.enabled = false;
+        still.exercise = motion::Exercise::Walking;
+        still.reach = 1e-9; // standing
+        const motion::MotionSimulator simulator(still);
+        std::vector<motion::NodeSample> samples;
+        for (double t = 0.0; t < 2.0; t += 0.01) {
+            for (std::size_t i = 0; i < kLegs.size(); ++i) {
+                samples.push_back(
+                    {static_cast<motion::NodeId>(i + 1), simulator.exactReading(kLegs[i], t)});
+            }
+        }
+        ASSERT_TRUE(nposeOnly.addStaticPose(samples).passed);
+        const auto calibration = nposeOnly.compute();
+        ASSERT_TRUE(calibration.has_value());
+        nposeMountings = session::LivePostureCalibration::mountingsOf(*calibration);
+    }
+    const JointErrors npose = walkingJointErrors(bench.simulatedSuit(), nposeMountings);
+    std::cout << "N-pose only: whole hip rotation " << npose.hipWholeDeg << " deg\n";
+    EXPECT_GT(npose.hipWholeDeg, 10.0);
+}
+
+TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    Bench bench(dir.filePath(QStringLiteral("short-walk.sqlite")), kLegs);
+    ui::CalibrationWizard wizard(bench.context);
+    wizard.show();
+    QTest::mouseClick(wizard.walkCheckBox(), Qt::LeftButton);
+    // The first time, the patient takes only half a step.
+    bool shortWalk = false;
+    QObject::connect(&wizard, &ui::CalibrationWizard::stepRecordingStarted, &wizard, [&](int step) {
+        if (step == 2 && !shortWalk) {
+            shortWalk = true;
+            bench.simulatedSuit().setActivity(acquisition::SimulatedActivity::walking(0.4));
+        }
+    });
+    StepLog log(wizard);
+    QTest::mouseClick(wizard.skipButton(), Qt::LeftButton);
+    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return wizard.state() == ui::CalibrationWizard::StepState::Failed; }, 60000));
+    EXPECT_EQ(wizard.currentStep(), 2);
+    const QString reason = wizard.qualityLabel()->text();
+    EXPECT_TRUE(reason.contains(QStringLiteral("moved only")) &&
+                reason.contains(QStringLiteral("1.0 m are needed")))
+        << reason.toStdString();
+    EXPECT_EQ(wizard.repeatButton()->text(),
+              QStringLiteral("Repeat the neutral pose and the walk"));
+
+    // Repeated: the neutral pose again, then the walk, now long enough.
+    QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
+    QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
+    EXPECT_EQ(wizard.currentStep(), 1);
+    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    ASSERT_EQ(log.entries.size(), 5U); // skipped, pose, short walk, pose, walk
+    EXPECT_FALSE(log.entries[2].passed);
+    EXPECT_EQ(log.entries[3].step, 1);
+    EXPECT_EQ(log.entries[4].step, 2);
+    EXPECT_TRUE(log.entries[4].passed) << log.entries[4].text;
+    // The pelvis's row names the refused walk.
+    const QString pelvis = refusedOn(wizard, QStringLiteral("Pelvis"));
+    EXPECT_TRUE(pelvis.contains(QStringLiteral("moved only"))) << pelvis.toStdString();
 }

@@ -5,6 +5,7 @@
 #include "rehab/motion/units.h"
 #include "rehab/ui/body_figure.h"
 
+#include <QCheckBox>
 #include <QDateTime>
 #include <QElapsedTimer>
 #include <QEvent>
@@ -55,6 +56,9 @@ protected:
         case CalibrationWizard::StepKind::StaticPose:
             drawFront(p);
             break;
+        case CalibrationWizard::StepKind::Walk:
+            drawWalk(p, t);
+            break;
         case CalibrationWizard::StepKind::Functional:
             drawSide(p, t);
             break;
@@ -80,6 +84,30 @@ private:
         p.drawLine(QPointF(114, 190), QPointF(114, 365));
         p.drawLine(QPointF(86, 365), QPointF(76, 372));
         p.drawLine(QPointF(114, 365), QPointF(124, 372));
+    }
+
+    void drawWalk(QPainter& p, double t) const {
+        // Side view, facing right: the legs swing in turn, an arrow shows the way.
+        const double swing = 25.0 * std::sin(motion::kPi * t);
+        const QPointF hip(100, 200);
+        const auto leg = [&](double deg, const QColor& colour) {
+            const double a = motion::degToRad(deg);
+            const QPointF foot = hip + QPointF(160 * std::sin(a), 160 * std::cos(a));
+            p.setPen(limbPen(colour));
+            p.drawLine(hip, foot);
+        };
+        const QColor body(0x9a, 0xa8, 0xbc);
+        leg(-swing, body);
+        leg(swing, QColor(0xe0, 0x6c, 0x00));
+        p.setPen(limbPen(body));
+        p.drawLine(hip, QPointF(100, 70));
+        p.drawLine(QPointF(100, 90), QPointF(100 - 0.6 * swing, 208));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(QPointF(100, 45), 18, 20);
+        p.setPen(QPen(QColor(0x2e, 0x8b, 0x57), 4.0));
+        p.drawLine(QPointF(40, 390), QPointF(170, 390));
+        p.drawLine(QPointF(170, 390), QPointF(155, 380));
+        p.drawLine(QPointF(170, 390), QPointF(155, 400));
     }
 
     void drawMagnetometer(QPainter& p, double t) const {
@@ -188,16 +216,10 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     , m_calibration(m_setup, context.controller().source().sampleRateHz()) {
     setObjectName(QStringLiteral("calibrationWizard"));
     setModal(false); // acquisition and the live view go on behind it
-    m_steps.push_back({StepKind::Magnetometer, Segment::Pelvis});
-    m_steps.push_back({StepKind::StaticPose, Segment::Pelvis});
-    for (const Segment s : m_calibration.functionalSegments()) {
-        m_steps.push_back({StepKind::Functional, s});
-    }
+    buildSteps(false);
     for (const auto& a : m_setup) {
         m_mag.push_back({a.nodeId, motion::MagCalibrationCollector()});
     }
-    m_refusals.resize(m_steps.size());
-    m_results.resize(m_steps.size());
 
     m_titleLabel = new QLabel(this);
     m_titleLabel->setObjectName(QStringLiteral("wizardTitle"));
@@ -232,6 +254,13 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     m_skipButton->setObjectName(QStringLiteral("wizardSkip"));
     m_closeButton = new QPushButton(this);
     m_closeButton->setObjectName(QStringLiteral("wizardClose"));
+    m_walkCheck = new QCheckBox(this);
+    m_walkCheck->setObjectName(QStringLiteral("wizardWalk"));
+    m_walkCheck->setEnabled(!m_calibration.walkSegments().empty());
+    connect(m_walkCheck, &QCheckBox::toggled, this, [this](bool on) {
+        buildSteps(on);
+        showStep();
+    });
     m_summaryTable = new QTableWidget(this);
     m_summaryTable->setObjectName(QStringLiteral("wizardSummary"));
     m_summaryTable->setColumnCount(4);
@@ -248,6 +277,7 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     text->addWidget(m_progressBar);
     text->addWidget(m_coverageLabel);
     text->addWidget(m_qualityLabel, 1);
+    text->addWidget(m_walkCheck);
     text->addWidget(m_simulatedLabel);
     text->addWidget(m_summaryTable, 3);
     auto* top = new QHBoxLayout;
@@ -278,6 +308,26 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
 
 CalibrationWizard::~CalibrationWizard() = default;
 
+void CalibrationWizard::buildSteps(bool withWalk) {
+    // The walk calibrates the pelvis (its heading from the walking direction) and the knees
+    // (their flexion axes from the gait), so their functional movements are left out.
+    const std::vector<Segment> walked =
+        withWalk ? m_calibration.walkSegments() : std::vector<Segment>{};
+    m_steps.clear();
+    m_steps.push_back({StepKind::Magnetometer, Segment::Pelvis});
+    m_steps.push_back({StepKind::StaticPose, Segment::Pelvis});
+    if (!walked.empty()) {
+        m_steps.push_back({StepKind::Walk, Segment::Pelvis});
+    }
+    for (const Segment s : m_calibration.functionalSegments()) {
+        if (std::find(walked.begin(), walked.end(), s) == walked.end()) {
+            m_steps.push_back({StepKind::Functional, s});
+        }
+    }
+    m_refusals.assign(m_steps.size(), {});
+    m_results.assign(m_steps.size(), {});
+}
+
 QWidget* CalibrationWizard::picture() const {
     return m_picture;
 }
@@ -297,6 +347,12 @@ void CalibrationWizard::retranslate() {
     m_skipButton->setText(tr("Skip"));
     m_skipButton->setToolTip(tr("Keep the stored magnetometer calibrations."));
     m_closeButton->setText(tr("Close"));
+    m_walkCheck->setText(tr("Also calibrate from a few steps of walking (the pelvis node may be "
+                            "strapped any way; calibrates the knees)"));
+    m_walkCheck->setToolTip(m_walkCheck->isEnabled()
+                                ? tr("Adds a walk after the neutral pose: the patient walks a few "
+                                     "steps straight ahead and stops.")
+                                : tr("Needs a sensor on the pelvis."));
     m_simulatedLabel->setText(
         qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source()) != nullptr
             ? tr("Simulated patient: performs each step when its countdown ends.")
@@ -317,6 +373,8 @@ QString CalibrationWizard::stepTitle(const Step& step) const {
         return tr("Step %1 of %2: magnetometers").arg(k).arg(n);
     case StepKind::StaticPose:
         return tr("Step %1 of %2: neutral pose").arg(k).arg(n);
+    case StepKind::Walk:
+        return tr("Step %1 of %2: a few steps of walking").arg(k).arg(n);
     case StepKind::Functional:
         return tr("Step %1 of %2: %3").arg(k).arg(n).arg(BodyFigure::segmentTitle(step.segment));
     }
@@ -330,6 +388,9 @@ QString CalibrationWizard::stepInstruction(const Step& step) const {
                   "direction, away from metal.");
     case StepKind::StaticPose:
         return tr("Stand still: arms at the sides, palms to the thighs, looking forward.");
+    case StepKind::Walk:
+        return tr("Stay standing until Go, then walk about four steps straight ahead at an "
+                  "ordinary pace, stop, and stand still until the time is up.");
     case StepKind::Functional:
         switch (step.segment) {
         case Segment::Pelvis:
@@ -377,6 +438,11 @@ void CalibrationWizard::showStep() {
     m_skipButton->setVisible(mag);
     m_startButton->setVisible(m_state == StepState::Ready);
     m_repeatButton->setVisible(m_state == StepState::Failed);
+    // A failed walk is repeated from the neutral pose: it is measured from the end of the pose.
+    m_repeatButton->setText(step.kind == StepKind::Walk ? tr("Repeat the neutral pose and the walk")
+                                                        : tr("Repeat this step"));
+    // The walk is chosen before the posture steps begin.
+    m_walkCheck->setVisible(m_state == StepState::Ready && m_current <= 1);
     m_summaryTable->setVisible(finished);
     if (m_state == StepState::Ready) {
         m_countdownLabel->setText(
@@ -392,6 +458,8 @@ double CalibrationWizard::stepEndS() const {
         return start + kMagTimeoutS;
     case StepKind::StaticPose:
         return start + kLeadInS + kStaticPoseS;
+    case StepKind::Walk:
+        return start + kLeadInS + kWalkRecordS;
     case StepKind::Functional:
         // The movement: a second to get ready, two flexions in four seconds, a moment still.
         return start + acquisition::SimulatedActivity::kFunctionalLeadS +
@@ -418,6 +486,9 @@ void CalibrationWizard::askSimulatedPatient(const Step& step) {
         suit->setActivity(
             acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
         break;
+    case StepKind::Walk:
+        suit->setActivity(acquisition::SimulatedActivity::walking());
+        break;
     case StepKind::Functional:
         suit->setActivity(acquisition::SimulatedActivity::functional(step.segment));
         break;
@@ -433,6 +504,10 @@ void CalibrationWizard::onSimulatedActivityStarted(double startS) {
 void CalibrationWizard::startStep() {
     if (m_state == StepState::Running || m_state == StepState::Finished) {
         return;
+    }
+    if (m_state == StepState::Failed &&
+        m_steps[static_cast<std::size_t>(m_current)].kind == StepKind::Walk) {
+        m_current = 1; // the neutral pose, then the walk again
     }
     beginStep();
 }
@@ -462,6 +537,14 @@ void CalibrationWizard::beginRecording() {
         for (auto& node : m_mag) {
             node.collector.reset();
         }
+    }
+    if (step.kind == StepKind::StaticPose) {
+        // With a walk next, every sample from here on is kept until the walk ends.
+        const auto next = static_cast<std::size_t>(m_current) + 1;
+        m_collectingSinceStatic = next < m_steps.size() && m_steps[next].kind == StepKind::Walk;
+        m_sinceStatic.clear();
+    } else if (step.kind != StepKind::Walk) {
+        m_collectingSinceStatic = false;
     }
     askSimulatedPatient(step);
     m_countdownLabel->setText(tr("Go!"));
@@ -493,6 +576,9 @@ void CalibrationWizard::addSamples(const acquisition::SampleBatch& batch) {
     }
     if (m_state != StepState::Running) {
         return;
+    }
+    if (m_collectingSinceStatic) {
+        m_sinceStatic.insert(m_sinceStatic.end(), batch.begin(), batch.end());
     }
     if (m_gettingReady) {
         if (!m_countdownStartS) {
@@ -686,6 +772,22 @@ void CalibrationWizard::finishStep() {
         }
         return;
     }
+    case StepKind::Walk: {
+        m_collectingSinceStatic = false;
+        const double endS = stepEndS();
+        std::erase_if(m_sinceStatic,
+                      [endS](const motion::NodeSample& s) { return s.sample.timeS > endS; });
+        const auto quality = m_calibration.addWalk(m_sinceStatic, *m_stepStartS + kLeadInS);
+        m_sinceStatic.clear();
+        if (quality.passed) {
+            passStep(tr("Good: the patient walked %1 m, %2 % of it straight ahead.")
+                         .arg(quality.distanceM, 0, 'f', 1)
+                         .arg(static_cast<int>(std::lround(100.0 * quality.straightness))));
+        } else {
+            failStep(QString::fromStdString(quality.message));
+        }
+        return;
+    }
     case StepKind::Functional: {
         const auto quality = m_calibration.addFunctionalMovement(step.segment, m_samples);
         if (quality.passed) {
@@ -793,9 +895,12 @@ void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibratio
         // The failed attempts of this segment's own steps, and the magnetometers (every node).
         for (std::size_t i = 0; i < m_steps.size(); ++i) {
             const Step& step = m_steps[i];
-            const bool mine = step.kind == StepKind::Magnetometer ||
-                              step.kind == StepKind::StaticPose ||
-                              (step.kind == StepKind::Functional && step.segment == m.segment);
+            const auto walked = m_calibration.walkSegments();
+            const bool mine =
+                step.kind == StepKind::Magnetometer || step.kind == StepKind::StaticPose ||
+                (step.kind == StepKind::Walk &&
+                 std::find(walked.begin(), walked.end(), m.segment) != walked.end()) ||
+                (step.kind == StepKind::Functional && step.segment == m.segment);
             if (mine) {
                 refused.append(m_refusals[i]);
             }

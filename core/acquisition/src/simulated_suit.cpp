@@ -96,7 +96,8 @@ double SimulatedSuitEngine::setActivity(const SimulatedActivity& activity) {
     // The new activity starts with the next sample; the patient's motion is a new simulator whose
     // calibration script is placed at that instant (its time is the suit's time throughout).
     const double startS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
-    m_simulator = motion::MotionSimulator(activityParams(m_config, activity, startS, ++m_activityCount));
+    m_simulator =
+        motion::MotionSimulator(activityParams(m_config, activity, startS, ++m_activityCount));
     m_activity = activity;
     m_activityStartS = startS;
     return startS;
@@ -137,6 +138,11 @@ motion::SimulatorParams SimulatedSuitEngine::activityParams(const SimulatedSuitC
         script.functionalSegments = {activity.segment};
         script.functionalStartS = startS + SimulatedActivity::kFunctionalLeadS;
         script.functionalPhaseS = SimulatedActivity::kFunctionalPhaseS;
+        script.restBeforeExerciseS = kUntilToldS;
+        break;
+    case SimulatedActivityKind::Walk:
+        script.walkStartS = startS + SimulatedActivity::kWalkLeadS;
+        script.walkDistanceM = activity.walkDistanceM;
         script.restBeforeExerciseS = kUntilToldS;
         break;
     }
@@ -269,8 +275,7 @@ void SimulatedSuitEngine::advanceTo(double nowS, SampleBatch& out) {
         for (std::size_t i = 0; i < m_nodes.size(); ++i) {
             Node& node = m_nodes[i];
             const motion::ImuSample reading =
-                m_activity.kind == SimulatedActivityKind::MagCalibration
-                    ? tumblingReading(i, trueS)
+                m_activity.kind == SimulatedActivityKind::MagCalibration ? tumblingReading(i, trueS)
                 : m_config.noise ? m_simulator.noisyReading(node.segment, trueS, m_noise)
                                  : m_simulator.exactReading(node.segment, trueS);
             protocol::RawSample raw = protocol::fromImuSample(reading, node.info);
@@ -445,8 +450,7 @@ SimulatedSuit::SimulatedSuit(SimulatedSuitConfig config, QObject* parent)
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     connect(m_worker, &SimulatedSuitWorker::samplesReady, this, &SensorSource::samplesReady);
     connect(m_worker, &SimulatedSuitWorker::statusChanged, this, &SensorSource::nodeStatusChanged);
-    connect(m_worker, &SimulatedSuitWorker::activityStarted, this,
-            &SimulatedSuit::activityStarted);
+    connect(m_worker, &SimulatedSuitWorker::activityStarted, this, &SimulatedSuit::activityStarted);
     m_thread.start();
     m_blinkUntilMs.assign(m_config.segments.size(), -1);
     m_blinkClock.start();

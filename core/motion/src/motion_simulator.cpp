@@ -337,8 +337,59 @@ double functionalAmplitudeShare(Segment segment) {
     }
 }
 
+/// The speed profile of the calibration's short walk: the share of its top speed at time t, and
+/// the distance covered by then. Speeding up and slowing down follow the quintic smoothstep
+/// 6u^5 - 15u^4 + 10u^3, whose integral u^6 - 3u^5 + 2.5u^4 gives the distance in closed form, so
+/// that the velocity, acceleration and jerk of the pelvis are continuous and zero at both ends.
+struct WalkProfile {
+    double speedShare = 0.0;
+    double distanceM = 0.0;
+};
+
+WalkProfile walkProfile(const CalibrationScript& script, double timeS) {
+    const double rampS = CalibrationScript::kWalkRampS;
+    const double durationS = script.walkDurationS();
+    const double topSpeedMPerS = std::min(kWalkingSpeedMPerS, script.walkDistanceM / rampS);
+    const auto rise = [](double u) {
+        return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+    };
+    const auto risen = [](double u) {
+        return u * u * u * u * (2.5 + u * (-3.0 + u));
+    };
+    const double t = timeS - script.walkStartS;
+    WalkProfile out;
+    if (durationS <= 0.0 || t <= 0.0) {
+        return out;
+    }
+    if (t >= durationS) {
+        out.distanceM = script.walkDistanceM;
+        return out;
+    }
+    if (t < rampS) {
+        out.speedShare = rise(t / rampS);
+        out.distanceM = topSpeedMPerS * rampS * risen(t / rampS);
+    } else if (t > durationS - rampS) {
+        const double u = (durationS - t) / rampS;
+        out.speedShare = rise(u);
+        out.distanceM = script.walkDistanceM - topSpeedMPerS * rampS * risen(u);
+    } else {
+        out.speedShare = 1.0;
+        out.distanceM = topSpeedMPerS * (0.5 * rampS + (t - rampS));
+    }
+    // Slower walking (a short walk never reaches 1 m/s) takes smaller steps.
+    out.speedShare *= topSpeedMPerS / kWalkingSpeedMPerS;
+    return out;
+}
+
 Articulation calibrationArticulation(const CalibrationScript& script, double timeS) {
     Articulation a;
+    if (script.walkDistanceM > 0.0 && timeS > script.walkStartS) {
+        // The gait in place, scaled by the speed, carried forward by the profile's distance.
+        const WalkProfile walk = walkProfile(script, timeS);
+        a = walking(timeS - script.walkStartS, true);
+        a.scale(walk.speedShare);
+        a.pelvisOffsetM.y() += walk.distanceM;
+    }
     for (std::size_t i = 0; i < script.functionalSegments.size(); ++i) {
         const double startS =
             script.functionalStartS + static_cast<double>(i) * script.functionalPhaseS;
@@ -485,13 +536,25 @@ std::optional<Exercise> exerciseFromName(std::string_view name) {
     return std::nullopt;
 }
 
+double CalibrationScript::walkDurationS() const {
+    if (!(walkDistanceM > 0.0)) {
+        return 0.0;
+    }
+    // The two ramps cover kWalkingSpeedMPerS * kWalkRampS together; a shorter walk is slower.
+    const double rampsM = kWalkingSpeedMPerS * kWalkRampS;
+    return 2.0 * kWalkRampS + std::max(0.0, walkDistanceM - rampsM) / kWalkingSpeedMPerS;
+}
+
 double CalibrationScript::exerciseStartS() const {
     if (!enabled) {
         return 0.0;
     }
-    const double lastS =
+    double lastS =
         std::max(nposeEndS, functionalStartS +
                                 static_cast<double>(functionalSegments.size()) * functionalPhaseS);
+    if (walkDistanceM > 0.0) {
+        lastS = std::max(lastS, walkStartS + walkDurationS());
+    }
     return lastS + restBeforeExerciseS;
 }
 
@@ -505,6 +568,9 @@ std::vector<RawPhase> CalibrationScript::phases() const {
         const double startS = functionalStartS + static_cast<double>(i) * functionalPhaseS;
         out.push_back(
             {startS, startS + functionalPhaseS, RawPhaseKind::Functional, functionalSegments[i]});
+    }
+    if (walkDistanceM > 0.0) {
+        out.push_back({walkStartS, walkStartS + walkDurationS(), RawPhaseKind::Walk, std::nullopt});
     }
     return out;
 }

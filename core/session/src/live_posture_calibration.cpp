@@ -84,6 +84,7 @@ LivePostureCalibration::addStaticPose(std::span<const motion::NodeSample> sample
     m_static = std::move(window);
     m_staticStats = std::move(stats);
     m_functionalWindows.clear();
+    m_walk.reset();
     quality.passed = true;
     return quality;
 }
@@ -136,6 +137,83 @@ LivePostureCalibration::addFunctionalMovement(motion::Segment segment,
     return quality;
 }
 
+PostureStepQuality
+LivePostureCalibration::addWalk(std::span<const motion::NodeSample> sinceStaticPose,
+                                double walkStartS) {
+    PostureStepQuality quality;
+    const auto pelvis = nodeOn(motion::Segment::Pelvis);
+    if (!m_static) {
+        quality.message = "Do the static pose first: the walk is measured from it.";
+        return quality;
+    }
+    if (!pelvis) {
+        quality.message = "The walk calibrates the pelvis node, and none is assigned to the "
+                          "pelvis.";
+        return quality;
+    }
+    std::size_t index = 0;
+    while (m_setup[index].nodeId != *pelvis) {
+        ++index;
+    }
+    // From the static pose's end (its last sample, the orientation's start) to the walk's end.
+    const double fromS = m_static->phase.t1S;
+    std::vector<motion::NodeSample> window;
+    for (const auto& s : sinceStaticPose) {
+        if (s.sample.timeS > fromS) {
+            window.push_back(s);
+        }
+    }
+    if (window.empty()) {
+        quality.message = "No samples arrived during the walk; check that the sensors stream and "
+                          "repeat the neutral pose and the walk.";
+        return quality;
+    }
+    // The static pose's last sample too, as the recorded file's walk phase reads from there.
+    std::vector<motion::ImuSample> pelvisSamples = samplesOf(m_static->samples, *pelvis);
+    if (pelvisSamples.size() > 1) {
+        pelvisSamples.erase(pelvisSamples.begin(), pelvisSamples.end() - 1);
+    }
+    const auto walkSamples = samplesOf(window, *pelvis);
+    pelvisSamples.insert(pelvisSamples.end(), walkSamples.begin(), walkSamples.end());
+    const auto start = static_cast<std::size_t>(
+        std::find_if(pelvisSamples.begin(), pelvisSamples.end(),
+                     [&](const motion::ImuSample& s) { return s.timeS >= walkStartS; }) -
+        pelvisSamples.begin());
+    const auto heading =
+        motion::estimateWalkHeading(pelvisSamples, start, m_staticStats[index].meanAccMPerS2,
+                                    m_staticStats[index].meanGyrRadPerS, m_params.walk);
+    if (!heading) {
+        quality.message = heading.error().message;
+        return quality;
+    }
+    quality.distanceM = heading->distanceM;
+    quality.straightness = heading->straightness;
+    const auto [t0, t1] = timeSpan(window);
+    Window walk;
+    walk.phase = {std::max(walkStartS, t0), t1, motion::RawPhaseKind::Walk, std::nullopt};
+    walk.samples = std::move(window);
+    m_walk = std::move(walk);
+    quality.passed = true;
+    return quality;
+}
+
+std::vector<motion::Segment> LivePostureCalibration::walkSegments() const {
+    std::vector<motion::Segment> out;
+    if (!nodeOn(motion::Segment::Pelvis)) {
+        return out;
+    }
+    out.push_back(motion::Segment::Pelvis);
+    for (const auto& [thigh, shank] :
+         {std::pair{motion::Segment::ThighL, motion::Segment::ShankL},
+          std::pair{motion::Segment::ThighR, motion::Segment::ShankR}}) {
+        if (nodeOn(thigh) && nodeOn(shank)) {
+            out.push_back(thigh);
+            out.push_back(shank);
+        }
+    }
+    return out;
+}
+
 bool LivePostureCalibration::hasFunctional(motion::Segment segment) const {
     return std::any_of(m_functionalWindows.begin(), m_functionalWindows.end(),
                        [segment](const Window& w) { return w.phase.segment == segment; });
@@ -162,6 +240,9 @@ Result<motion::PostureCalibration> LivePostureCalibration::compute() const {
         recording.samples.insert(recording.samples.end(), w.samples.begin(), w.samples.end());
     };
     add(*m_static);
+    if (m_walk) {
+        add(*m_walk);
+    }
     for (const auto& w : m_functionalWindows) {
         add(w);
     }

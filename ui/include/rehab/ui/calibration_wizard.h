@@ -22,6 +22,7 @@
 #include <vector>
 
 QT_BEGIN_NAMESPACE
+class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -35,7 +36,7 @@ class PosePicture;
 class CalibrationWizard : public QDialog {
     Q_OBJECT
 public:
-    enum class StepKind { Magnetometer, StaticPose, Functional };
+    enum class StepKind { Magnetometer, StaticPose, Walk, Functional };
     struct Step {
         StepKind kind = StepKind::StaticPose;
         motion::Segment segment = motion::Segment::Pelvis; ///< for Functional
@@ -61,9 +62,14 @@ public:
     static constexpr double kGetReadyS = 3.0;
     /// The magnetometer step gives up after this long without enough coverage.
     static constexpr double kMagTimeoutS = 90.0;
+    /// The walk step records this long (after the lead-in): a few steps and standing still.
+    static constexpr double kWalkRecordS = 7.0;
 
     // Parts of the wizard, for tests.
     QLabel* titleLabel() const { return m_titleLabel; }
+    /// "Also calibrate from a few steps of walking": adds the walk step after the neutral pose
+    /// (before the sequence starts; needs a pelvis node).
+    QCheckBox* walkCheckBox() const { return m_walkCheck; }
     QLabel* instructionLabel() const { return m_instructionLabel; }
     QLabel* countdownLabel() const { return m_countdownLabel; }
     QLabel* qualityLabel() const { return m_qualityLabel; }
@@ -100,6 +106,7 @@ private:
     void addSamples(const rehab::acquisition::SampleBatch& batch);
     void onSimulatedActivityStarted(double startS);
     void tick();
+    void buildSteps(bool withWalk);
     void beginStep();
     void beginRecording();
     void finishStep();
@@ -133,6 +140,10 @@ private:
     };
     std::vector<MagNode> m_mag;
     std::vector<motion::NodeSample> m_samples;
+    /// From the neutral pose's recording through the walk, without a gap (the walk integrates the
+    /// pelvis's orientation from the end of the pose).
+    std::vector<motion::NodeSample> m_sinceStatic;
+    bool m_collectingSinceStatic = false;
     std::optional<double> m_stepStartS;
     /// With the simulated suit: the step's samples start when the simulated patient starts the
     /// step, not with samples still on their way from the activity before.
@@ -162,6 +173,7 @@ private:
     QPushButton* m_skipButton = nullptr;
     QPushButton* m_closeButton = nullptr;
     QTableWidget* m_summaryTable = nullptr;
+    QCheckBox* m_walkCheck = nullptr;
 };
 
 } // namespace rehab::ui

@@ -73,11 +73,13 @@ struct SimulatedSuitConfig {
 /// What the simulated patient does, so that the calibration wizard can ask for each step and the
 /// patient performs it.
 enum class SimulatedActivityKind : std::uint8_t {
-    Exercise,         ///< the configured exercise (the default, from t = 0)
-    StaticPose,       ///< stands still in the neutral pose (N-pose), until told otherwise
+    Exercise,           ///< the configured exercise (the default, from t = 0)
+    StaticPose,         ///< stands still in the neutral pose (N-pose), until told otherwise
     FunctionalMovement, ///< stands still for kFunctionalLeadS, then turns the segment about its
-                      ///< flexion axis and back twice over kFunctionalPhaseS, then stands still
-    MagCalibration,   ///< every node taken off and tumbled slowly through all directions
+                        ///< flexion axis and back twice over kFunctionalPhaseS, then stands still
+    MagCalibration,     ///< every node taken off and tumbled slowly through all directions
+    Walk, ///< stands still for kWalkLeadS, walks walkDistanceM straight ahead (a few steps,
+          ///< speeding up and slowing down smoothly) and stands still there until told otherwise
 };
 
 struct SimulatedActivity {
@@ -85,6 +87,8 @@ struct SimulatedActivity {
     motion::Segment segment = motion::Segment::Pelvis; ///< for FunctionalMovement
     /// For Exercise: which one (the configured one when empty).
     std::optional<motion::Exercise> exercise;
+    /// For Walk: how far (motion::CalibrationScript::walkDistanceM).
+    double walkDistanceM = kWalkDistanceM;
 
     static SimulatedActivity doing(SimulatedActivityKind kind) {
         SimulatedActivity a;
@@ -96,6 +100,11 @@ struct SimulatedActivity {
         a.segment = segment;
         return a;
     }
+    static SimulatedActivity walking(double distanceM = kWalkDistanceM) {
+        SimulatedActivity a = doing(SimulatedActivityKind::Walk);
+        a.walkDistanceM = distanceM;
+        return a;
+    }
     static SimulatedActivity exercising(std::optional<motion::Exercise> exercise = std::nullopt) {
         SimulatedActivity a = doing(SimulatedActivityKind::Exercise);
         a.exercise = exercise;
@@ -104,6 +113,9 @@ struct SimulatedActivity {
 
     static constexpr double kFunctionalLeadS = 1.0;
     static constexpr double kFunctionalPhaseS = 4.0;
+    static constexpr double kWalkLeadS = 1.0;
+    /// Four steps or so; the walk then takes 3.5 s.
+    static constexpr double kWalkDistanceM = 2.5;
 };
 
 /// The suit without threads or timers: advance it to a simulated instant and it returns what the
@@ -126,8 +138,8 @@ public:
     /// The motion of the patient doing `activity` from startS on (what setActivity() simulates;
     /// tests take their ground truth from it).
     static motion::SimulatorParams activityParams(const SimulatedSuitConfig& config,
-                                                  const SimulatedActivity& activity,
-                                                  double startS, std::uint64_t seedOffset = 0);
+                                                  const SimulatedActivity& activity, double startS,
+                                                  std::uint64_t seedOffset = 0);
     const SimulatedActivity& activity() const { return m_activity; }
     NodeStatusList status() const;
     /// Payloads dropped by the codec (all nodes).

@@ -67,12 +67,21 @@ struct CalibrationScript {
     double functionalStartS = 4.0;
     double functionalPhaseS = 4.0;
     double functionalAmplitudeRad = 0.7; ///< 40 deg
+    /// A short straight walk after the functional phases (none when walkDistanceM is 0): from
+    /// standing at walkStartS the subject walks walkDistanceM straight ahead, speeding up and
+    /// slowing down smoothly (kWalkRampS each, 1 m/s between), and stands still again there.
+    double walkStartS = 0.0;
+    double walkDistanceM = 0.0;
+    static constexpr double kWalkRampS = 1.0;
     /// Still time between the last phase and the exercise.
     double restBeforeExerciseS = 1.0;
 
+    /// How long the walk takes (0 without one).
+    double walkDurationS() const;
+
     /// Where the exercise's own time 0 lies (0 when disabled).
     double exerciseStartS() const;
-    /// The N-pose and functional phases as a raw recording's header marks them.
+    /// The N-pose, functional and walk phases as a raw recording's header marks them.
     std::vector<RawPhase> phases() const;
 };
 

@@ -1,8 +1,9 @@
 // The posture calibration of a live session (the paper's §3.3.1), step by step as the calibration
-// wizard walks through it: the static neutral pose, then one functional movement per segment. Each
-// step is checked as soon as its samples are in (the checks of motion/posture_calibration.h), so a
-// failed step can be repeated on its own; at the end the whole calibration is computed from the
-// accepted steps with the same code as for a recorded file (calibratePosture), and gives each
+// wizard walks through it: the static neutral pose, optionally a few steps of walking (the pelvis's
+// heading and the knees' axes, movement_calibration.h), then one functional movement per segment.
+// Each step is checked as soon as its samples are in (the checks of motion/posture_calibration.h),
+// so a failed step can be repeated on its own; at the end the whole calibration is computed from
+// the accepted steps with the same code as for a recorded file (calibratePosture), and gives each
 // node's q_SegmentFromSensor. Plain computation: no threads, no Qt.
 #pragma once
 
@@ -24,6 +25,9 @@ struct PostureStepQuality {
     double figureRad = 0.0;
     /// Functional: the share of the movement about one axis (0-1).
     double axisShare = 0.0;
+    /// Walk: the distance walked and its straightness (displacement / path, 0-1).
+    double distanceM = 0.0;
+    double straightness = 0.0;
 };
 
 class LivePostureCalibration {
@@ -43,7 +47,21 @@ public:
     PostureStepQuality addFunctionalMovement(motion::Segment segment,
                                              std::span<const motion::NodeSample> samples);
 
+    /// The walk: every sample from the end of the accepted static pose on, with no gap (the
+    /// pelvis's orientation is integrated from there), the walk itself starting at walkStartS
+    /// with the subject standing, and ending with them standing again. Checked at once with the
+    /// core's walk heading (estimateWalkHeading) on the pelvis node; at compute() it is the raw
+    /// format's `walk` phase, so the pelvis's heading and, where walking moved them enough, the
+    /// knees' flexion axes come from it exactly as for a recorded file. Needs an accepted static
+    /// pose and a pelvis node; replaces an earlier walk.
+    PostureStepQuality addWalk(std::span<const motion::NodeSample> sinceStaticPose,
+                               double walkStartS);
+    /// The segments a walk calibrates (the pelvis, and the thighs and shanks of the knees whose two
+    /// segments both carry a node), so that their functional movements are not needed.
+    std::vector<motion::Segment> walkSegments() const;
+
     bool hasStaticPose() const { return m_static.has_value(); }
+    bool hasWalk() const { return m_walk.has_value(); }
     bool hasFunctional(motion::Segment segment) const;
     /// Every step done and accepted.
     bool isComplete() const;
@@ -71,6 +89,7 @@ private:
     std::optional<Window> m_static;
     std::vector<motion::StaticPoseStats> m_staticStats; ///< by m_setup index
     std::vector<Window> m_functionalWindows;            ///< one per accepted segment
+    std::optional<Window> m_walk;
 };
 
 } // namespace rehab::session
