@@ -15,6 +15,7 @@
 #include <QTest>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <iostream>
 
 using namespace rehab;
 using motion::Segment;
@@ -331,6 +332,7 @@ TEST(LivePostureCalibration, AWalkGivesTheCalibrationOfARecordedFilesWalkPhase) 
     // rad is rounding), found by the walk, and close to the truth: within 2 deg (the walking
     // direction from noisy accelerations, the knee axes from noisy rates).
     ASSERT_EQ(result->nodes.size(), batch->nodes.size());
+    double worstDeg = 0.0;
     for (std::size_t i = 0; i < result->nodes.size(); ++i) {
         const auto& m = result->nodes[i];
         EXPECT_EQ(m.method, batch->nodes[i].method) << motion::segmentName(m.segment);
@@ -342,7 +344,10 @@ TEST(LivePostureCalibration, AWalkGivesTheCalibrationOfARecordedFilesWalkPhase) 
         const double errorDeg = motion::radToDeg(m.qSegmentFromSensor.angularDistance(
             params.simulator.qSegmentFromSensor[motion::index(m.segment)]));
         EXPECT_LT(errorDeg, 2.0) << motion::segmentName(m.segment);
+        worstDeg = std::max(worstDeg, errorDeg);
     }
+    std::cout << "live walk calibration: walked " << walk.distanceM << " m, straightness "
+              << walk.straightness << ", worst mounting error " << worstDeg << " deg\n";
 
     // A walk of 40 cm is refused, saying how far the pelvis went and how far it must.
     params.simulator.calibration.walkDistanceM = 0.4;
