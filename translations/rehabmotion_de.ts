@@ -1880,10 +1880,6 @@
         <translation>Das Knie wurde um %1 Grad gebeugt; die Achse passt auf %2 % genau.</translation>
     </message>
     <message>
-        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
-        <translation>Magnetometer-Schritt übersprungen: die gespeicherte Kalibrierung bleibt in Gebrauch.</translation>
-    </message>
-    <message>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1923,6 +1919,26 @@
     <message>
         <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
         <translation>Gut: der Patient ist %1 m gegangen, davon %2 % geradeaus.</translation>
+    </message>
+    <message>
+        <source>Magnetometers</source>
+        <translation>Magnetometer</translation>
+    </message>
+    <message>
+        <source>Skipped: the stored calibrations stay in use</source>
+        <translation>Übersprungen: die gespeicherten Kalibrierungen bleiben in Gebrauch</translation>
+    </message>
+    <message>
+        <source>Fitted to the sensors&apos; turns</source>
+        <translation>An die Drehungen der Sensoren angepasst</translation>
+    </message>
+    <message>
+        <source>Walk (pelvis and knees)</source>
+        <translation>Gehen (Becken und Knie)</translation>
+    </message>
+    <message>
+        <source>Neutral pose (every sensor)</source>
+        <translation>Neutralhaltung (alle Sensoren)</translation>
     </message>
 </context>
 <context>

@@ -1880,10 +1880,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>none</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1922,6 +1918,26 @@
     </message>
     <message>
         <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skipped: the stored calibrations stay in use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitted to the sensors&apos; turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Walk (pelvis and knees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Neutral pose (every sensor)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

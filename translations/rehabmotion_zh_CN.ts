@@ -1875,10 +1875,6 @@
         <translation>膝关节屈曲 %1 度；轴的拟合误差在 %2 % 以内。</translation>
     </message>
     <message>
-        <source>Magnetometer step skipped: the stored calibration stays in use.</source>
-        <translation>已跳过磁力计步骤：继续使用已存储的校准。</translation>
-    </message>
-    <message>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1918,6 +1914,26 @@
     <message>
         <source>Good: the patient walked %1 m, %2 % of it straight ahead.</source>
         <translation>良好：患者行走了 %1 米，其中 %2 % 为直线前进。</translation>
+    </message>
+    <message>
+        <source>Magnetometers</source>
+        <translation>磁力计</translation>
+    </message>
+    <message>
+        <source>Skipped: the stored calibrations stay in use</source>
+        <translation>已跳过：继续使用已存储的校准</translation>
+    </message>
+    <message>
+        <source>Fitted to the sensors&apos; turns</source>
+        <translation>根据传感器的转动拟合</translation>
+    </message>
+    <message>
+        <source>Walk (pelvis and knees)</source>
+        <translation>行走（骨盆和膝关节）</translation>
+    </message>
+    <message>
+        <source>Neutral pose (every sensor)</source>
+        <translation>中立姿势（所有传感器）</translation>
     </message>
 </context>
 <context>

@@ -88,14 +88,20 @@ QString cell(const ui::CalibrationWizard& wizard, int row, int column) {
     return item != nullptr ? item->text() : QString();
 }
 
-/// The summary's "refused or skipped" text of the segment's row (empty without such a row).
-QString refusedOn(const ui::CalibrationWizard& wizard, const QString& segmentTitle) {
+/// The summary's row whose first cell starts with `title`, -1 without one.
+int rowOf(const ui::CalibrationWizard& wizard, const QString& title) {
     for (int row = 0; row < wizard.summaryTable()->rowCount(); ++row) {
-        if (cell(wizard, row, 0).startsWith(segmentTitle)) {
-            return cell(wizard, row, 3);
+        if (cell(wizard, row, 0).startsWith(title)) {
+            return row;
         }
     }
-    return {};
+    return -1;
+}
+
+/// The summary's "refused or skipped" text of the segment's row (empty without such a row).
+QString refusedOn(const ui::CalibrationWizard& wizard, const QString& segmentTitle) {
+    const int row = rowOf(wizard, segmentTitle);
+    return row >= 0 ? cell(wizard, row, 3) : QString();
 }
 
 } // namespace
@@ -167,6 +173,9 @@ TEST(CalibrationWizard, OneStartRunsEveryStepToTheSummaryAndAppliesTheMountings)
     }
     EXPECT_EQ(functional, 3); // thorax, upper arm, forearm
     EXPECT_EQ(npose, 1);      // the hand
+    const int magnetometers = rowOf(wizard, QStringLiteral("Magnetometers"));
+    ASSERT_GE(magnetometers, 0);
+    EXPECT_EQ(cell(wizard, magnetometers, 2), QStringLiteral("4 sensor(s) calibrated."));
 
     ASSERT_EQ(wizard.appliedMountings().size(), 4U);
     for (const auto& a : bench.controller.nodeSetup()) {
@@ -236,10 +245,12 @@ TEST(CalibrationWizard, AFailedStepStopsTheSequenceWhichGoesOnAfterARepeat) {
     EXPECT_EQ(log.entries[3].step, 3);
     EXPECT_TRUE(log.entries[3].passed) << log.entries[3].text;
 
-    // The summary names the refused attempt on the thorax's row and the skipped magnetometers.
+    // The summary names the refused attempt on the thorax's row, and the skipped magnetometers.
     const QString thorax = refusedOn(wizard, QStringLiteral("Thorax"));
     EXPECT_TRUE(thorax.contains(QStringLiteral("too small"))) << thorax.toStdString();
-    EXPECT_TRUE(thorax.contains(QStringLiteral("skipped"))) << thorax.toStdString();
+    const int magnetometers = rowOf(wizard, QStringLiteral("Magnetometers"));
+    ASSERT_GE(magnetometers, 0);
+    EXPECT_TRUE(cell(wizard, magnetometers, 1).startsWith(QStringLiteral("Skipped")));
 }
 
 namespace {
@@ -427,7 +438,8 @@ TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
     EXPECT_EQ(log.entries[3].step, 1);
     EXPECT_EQ(log.entries[4].step, 2);
     EXPECT_TRUE(log.entries[4].passed) << log.entries[4].text;
-    // The pelvis's row names the refused walk.
-    const QString pelvis = refusedOn(wizard, QStringLiteral("Pelvis"));
-    EXPECT_TRUE(pelvis.contains(QStringLiteral("moved only"))) << pelvis.toStdString();
+    // The walk's row names the refused attempt (the sensors' rows their own movements' only).
+    const QString walk = refusedOn(wizard, QStringLiteral("Walk"));
+    EXPECT_TRUE(walk.contains(QStringLiteral("moved only"))) << walk.toStdString();
+    EXPECT_EQ(refusedOn(wizard, QStringLiteral("Pelvis")), QStringLiteral("none"));
 }

@@ -244,6 +244,7 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     m_qualityLabel = new QLabel(this);
     m_qualityLabel->setObjectName(QStringLiteral("wizardQuality"));
     m_qualityLabel->setWordWrap(true);
+    m_qualityLabel->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_simulatedLabel = new QLabel(this);
     m_simulatedLabel->setObjectName(QStringLiteral("wizardSimulated"));
     m_startButton = new QPushButton(this);
@@ -266,7 +267,11 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     m_summaryTable->setColumnCount(4);
     m_summaryTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_summaryTable->verticalHeader()->hide();
-    m_summaryTable->horizontalHeader()->setStretchLastSection(true);
+    // The first three columns as wide as their words, the reasons wrapped in the rest.
+    m_summaryTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_summaryTable->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+    connect(m_summaryTable->horizontalHeader(), &QHeaderView::sectionResized, m_summaryTable,
+            &QTableWidget::resizeRowsToContents);
     m_summaryTable->setWordWrap(true);
     m_summaryTable->hide();
 
@@ -444,6 +449,8 @@ void CalibrationWizard::showStep() {
     // The walk is chosen before the posture steps begin.
     m_walkCheck->setVisible(m_state == StepState::Ready && m_current <= 1);
     m_summaryTable->setVisible(finished);
+    m_qualityLabel->setVisible(!finished);
+    m_countdownLabel->setVisible(!finished);
     if (m_state == StepState::Ready) {
         m_countdownLabel->setText(
             tr("Press Start when the patient is ready: the steps then follow one another."));
@@ -856,8 +863,17 @@ void CalibrationWizard::finishCalibration() {
 }
 
 void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibration) {
-    m_summaryTable->setRowCount(static_cast<int>(calibration.nodes.size()));
-    int row = 0;
+    m_summaryTable->setRowCount(0);
+    const auto addRow = [this](const QStringList& cells) {
+        const int row = m_summaryTable->rowCount();
+        m_summaryTable->insertRow(row);
+        for (int column = 0; column < cells.size(); ++column) {
+            m_summaryTable->setItem(row, column, new QTableWidgetItem(cells[column]));
+        }
+    };
+    const auto refusedText = [this](const QStringList& refused) {
+        return refused.isEmpty() ? tr("none") : refused.join(QLatin1Char('\n'));
+    };
     for (const motion::NodeMounting& m : calibration.nodes) {
         QString method;
         QString quality;
@@ -892,39 +908,36 @@ void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibratio
                     .arg(static_cast<int>(std::lround(100.0 * m.hingeRelativeResidual)));
             break;
         }
-        // The failed attempts of this segment's own steps, and the magnetometers (every node).
+        // The failed attempts of this segment's own movement (the steps for every sensor, and
+        // the walk, have rows of their own below).
         for (std::size_t i = 0; i < m_steps.size(); ++i) {
-            const Step& step = m_steps[i];
-            const auto walked = m_calibration.walkSegments();
-            const bool mine =
-                step.kind == StepKind::Magnetometer || step.kind == StepKind::StaticPose ||
-                (step.kind == StepKind::Walk &&
-                 std::find(walked.begin(), walked.end(), m.segment) != walked.end()) ||
-                (step.kind == StepKind::Functional && step.segment == m.segment);
-            if (mine) {
+            if (m_steps[i].kind == StepKind::Functional && m_steps[i].segment == m.segment) {
                 refused.append(m_refusals[i]);
             }
         }
-        if (m_magSkipped) {
-            refused.append(tr("Magnetometer step skipped: the stored calibration stays in use."));
-        }
         const QString name =
             QStringLiteral("%1 (%2)").arg(BodyFigure::segmentTitle(m.segment)).arg(m.node);
-        const QStringList cells{name, method, quality,
-                                refused.isEmpty() ? tr("none") : refused.join(QLatin1Char('\n'))};
-        for (int column = 0; column < cells.size(); ++column) {
-            m_summaryTable->setItem(row, column, new QTableWidgetItem(cells[column]));
+        addRow({name, method, quality, refusedText(refused)});
+    }
+    // The magnetometers, for every sensor at once.
+    addRow({tr("Magnetometers"),
+            m_magSkipped ? tr("Skipped: the stored calibrations stay in use")
+                         : tr("Fitted to the sensors' turns"),
+            m_magSkipped ? QString() : m_results.front(), refusedText(m_refusals.front())});
+    // The neutral pose and the walk, when an attempt was refused.
+    for (std::size_t i = 0; i < m_steps.size(); ++i) {
+        const StepKind kind = m_steps[i].kind;
+        if ((kind != StepKind::StaticPose && kind != StepKind::Walk) || m_refusals[i].isEmpty()) {
+            continue;
         }
-        ++row;
+        addRow({kind == StepKind::Walk ? tr("Walk (pelvis and knees)")
+                                       : tr("Neutral pose (every sensor)"),
+                QString(), m_results[i], refusedText(m_refusals[i])});
     }
     // Remarks of the calibration as a whole (e.g. a node whose pose deviates from the neutral one).
     for (const std::string& note : calibration.notes) {
-        m_summaryTable->insertRow(row);
-        m_summaryTable->setItem(row, 0, new QTableWidgetItem(tr("Note")));
-        m_summaryTable->setItem(row, 3, new QTableWidgetItem(QString::fromStdString(note)));
-        ++row;
+        addRow({tr("Note"), QString(), QString(), QString::fromStdString(note)});
     }
-    m_summaryTable->resizeColumnsToContents();
     m_summaryTable->resizeRowsToContents();
 }
 
