@@ -1940,6 +1940,10 @@
         <source>Neutral pose (every sensor)</source>
         <translation>Neutralhaltung (alle Sensoren)</translation>
     </message>
+    <message>
+        <source>The steps have stopped. Repeat the neutral pose and the walk to go on.</source>
+        <translation>Die Schritte wurden angehalten. Wiederholen Sie Neutralhaltung und Gehen, um fortzufahren.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>

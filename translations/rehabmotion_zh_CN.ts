@@ -1935,6 +1935,10 @@
         <source>Neutral pose (every sensor)</source>
         <translation>中立姿势（所有传感器）</translation>
     </message>
+    <message>
+        <source>The steps have stopped. Repeat the neutral pose and the walk to go on.</source>
+        <translation>步骤已停止。请重复中立姿势和行走以继续。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>

@@ -834,7 +834,10 @@ void CalibrationWizard::failStep(const QString& message) {
     m_refusals[static_cast<std::size_t>(m_current)].push_back(message);
     m_qualityLabel->setText(tr("Not accepted: %1").arg(message));
     m_qualityLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
-    m_countdownLabel->setText(tr("The steps have stopped. Repeat this step to go on."));
+    m_countdownLabel->setText(
+        m_steps[static_cast<std::size_t>(m_current)].kind == StepKind::Walk
+            ? tr("The steps have stopped. Repeat the neutral pose and the walk to go on.")
+            : tr("The steps have stopped. Repeat this step to go on."));
     showStep();
     Q_EMIT stepFinished(m_current, false);
 }
