@@ -1,6 +1,7 @@
 // The guided calibration: a non-modal wizard that walks the clinician through the magnetometer
 // calibration of every assigned node (the bar shows the directions covered), the static neutral
-// pose and one functional movement per segment (the paper's posture calibration, §3.3.1). One
+// pose, optionally a few steps of walking (the pelvis's heading and the knees' axes from the gait,
+// issue 17), and one functional movement per segment (the paper's posture calibration, §3.3.1). One
 // Start runs the steps in sequence: each shows its picture (drawn, animated) and instruction, a
 // short get-ready countdown, then records and says in plain words how it went. A step that fails
 // stops the sequence with its reason and "Repeat this step"; after a successful repeat the

@@ -56,8 +56,9 @@ struct SensorNoise {
 
 /// The calibration movements of issue 5 performed before the exercise: a static N-pose, then one
 /// functional movement per listed segment (the segment flexes about its z axis and back, twice,
-/// starting in the direction of flexion of its proximal joint), then the exercise. The phases it
-/// produces are those a raw recording's header marks.
+/// starting in the direction of flexion of its proximal joint), optionally a short straight walk
+/// from rest to rest (issue 17's walk calibration), then the exercise. The phases it produces are
+/// those a raw recording's header marks.
 struct CalibrationScript {
     bool enabled = false;
     double nposeStartS = 0.5;
