@@ -267,8 +267,9 @@ CalibrationWizard::CalibrationWizard(WorkstationContext& context, QWidget* paren
     m_summaryTable->setColumnCount(4);
     m_summaryTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_summaryTable->verticalHeader()->hide();
-    // The first three columns as wide as their words, the reasons wrapped in the rest.
+    // Sensor and method as wide as their words; quality and reasons share the rest, wrapped.
     m_summaryTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_summaryTable->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     m_summaryTable->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
     connect(m_summaryTable->horizontalHeader(), &QHeaderView::sectionResized, m_summaryTable,
             &QTableWidget::resizeRowsToContents);
