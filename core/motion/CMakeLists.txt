@@ -6,6 +6,7 @@ add_library(rehab_motion STATIC
     src/pose.cpp
     src/joint_angles.cpp
     src/range_of_motion.cpp
+    src/movement_protocol.cpp
     src/orientation_filter.cpp
     src/broad_trial.cpp
     src/broad_evaluation.cpp

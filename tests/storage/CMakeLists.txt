@@ -24,6 +24,7 @@ add_executable(rehab_storage_tests
     database_test.cpp
     migration_test.cpp
     node_setup_store_test.cpp
+    protocol_store_test.cpp
     power_loss_test.cpp
     store_test.cpp
     unknown_nodes_test.cpp

@@ -278,6 +278,8 @@ TEST_P(AuditTrailTest, SchemaFiveEntriesAreChainedByTheMigrationWithTheirContent
     // Turn the fresh database back into schema 5's audit log (schema 2's table) with three
     // entries.
     QStringList statements;
+    // Schema 7's tables did not exist in schema 5.
+    statements << u"DROP TABLE session_protocol_steps"_s << u"DROP TABLE patient_protocols"_s;
     if (isSqlite()) {
         statements << u"DROP TABLE audit_log"_s
                    << u"CREATE TABLE audit_log (id INTEGER PRIMARY KEY, at_utc TEXT NOT NULL, "

@@ -147,12 +147,13 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
         ASSERT_TRUE(id.has_value()) << id.error().message;
         sessionId = *id;
     }
-    // Schema 4 is schema 5 without the results and anchors tables: take them away again and mark
-    // the file 4.
+    // Schema 4 is the current schema without the results and anchors tables (5) and the protocol
+    // tables (7): take them away again and mark the file 4.
     const ConnectionSettings settings = ConnectionSettings::sqlite(file);
     ASSERT_TRUE(runRawSql(settings,
                           {u"DROP TABLE session_results"_s, u"DROP TABLE session_heading_anchors"_s,
-                           u"PRAGMA user_version = 4"_s}));
+                           u"DROP TABLE session_protocol_steps"_s,
+                           u"DROP TABLE patient_protocols"_s, u"PRAGMA user_version = 4"_s}));
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
     ASSERT_EQ((*db)->schemaVersion(), Database::currentSchemaVersion());
@@ -287,10 +288,12 @@ TEST(MigrationTest, Schema3SessionsOnTheSourcesClockMoveToTheirOwnStart) {
         late = recordSessionFrom(settings, *patientId, 760.25);
         imported = recordSessionFrom(settings, *patientId, 0.0);
     }
-    // Schema 3 had neither the stored results nor the heading anchors (schema 5).
+    // Schema 3 had neither the stored results nor the heading anchors (schema 5) nor the
+    // protocol tables (schema 7).
     ASSERT_TRUE(runRawSql(settings,
                           {u"DROP TABLE session_results"_s, u"DROP TABLE session_heading_anchors"_s,
-                           u"PRAGMA user_version = 3"_s}));
+                           u"DROP TABLE session_protocol_steps"_s,
+                           u"DROP TABLE patient_protocols"_s, u"PRAGMA user_version = 3"_s}));
 
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;

@@ -42,12 +42,13 @@ TEST(NodeSetupStore, ASchema2FileMigratesToSchema3AfterABackup) {
         ASSERT_TRUE(id.has_value()) << id.error().message;
         patientId = *id;
     }
-    // Schema 2 is the current schema without the setups table (3) and the results and anchors
-    // tables (5): take them away again and mark the file 2.
+    // Schema 2 is the current schema without the setups table (3), the results and anchors
+    // tables (5) and the protocol tables (7): take them away again and mark the file 2.
     const ConnectionSettings settings = ConnectionSettings::sqlite(file);
-    ASSERT_TRUE(runRawSql(settings,
-                          {u"DROP TABLE patient_node_setups"_s, u"DROP TABLE session_results"_s,
-                           u"DROP TABLE session_heading_anchors"_s, u"PRAGMA user_version = 2"_s}));
+    ASSERT_TRUE(runRawSql(
+        settings, {u"DROP TABLE patient_node_setups"_s, u"DROP TABLE session_results"_s,
+                   u"DROP TABLE session_heading_anchors"_s, u"DROP TABLE session_protocol_steps"_s,
+                   u"DROP TABLE patient_protocols"_s, u"PRAGMA user_version = 2"_s}));
 
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;

@@ -1133,11 +1133,12 @@ Result<std::vector<HeadingAnchorRecord>> Database::headingAnchors(std::int64_t s
     return result;
 }
 
-Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString& channel) {
-    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
-    if (!patientId)
-        return tl::unexpected(patientId.error());
-    Result<QSqlQuery> query = m_impl->connection.run(
+namespace {
+
+/// One channel's stored angle series, radians (no audit entry: the callers write theirs).
+Result<AngleSeries> readAngleSeries(const SqlConnection& connection, std::int64_t sessionId,
+                                    const QString& channel) {
+    Result<QSqlQuery> query = connection.run(
         u"read the joint angle"_s,
         u"SELECT start_time_s, data FROM angle_chunks WHERE session_id = ? AND channel = ? "
         u"ORDER BY chunk_index"_s,
@@ -1156,6 +1157,18 @@ Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString&
     query->finish();
     for (double& value : series.valuesRad)
         value = motion::degToRad(value); // decoded in degrees, the file's unit
+    return series;
+}
+
+} // namespace
+
+Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString& channel) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    Result<AngleSeries> series = readAngleSeries(m_impl->connection, sessionId, channel);
+    if (!series)
+        return series;
     if (Result<void> r = m_impl->audit(u"view"_s, *patientId,
                                        u"angle %1 of session %2"_s.arg(channel).arg(sessionId));
         !r)
@@ -1331,6 +1344,133 @@ Result<std::vector<Marker>> Database::markers(std::int64_t sessionId) {
     return result;
 }
 
+namespace {
+
+Result<std::vector<ProtocolStep>> readProtocol(const SqlConnection& connection,
+                                               std::int64_t sessionId) {
+    Result<QSqlQuery> query =
+        connection.run(u"read the protocol"_s,
+                       u"SELECT movement, start_s, end_s FROM session_protocol_steps "
+                       u"WHERE session_id = ? ORDER BY step_index"_s,
+                       {sqlInteger(sessionId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    std::vector<ProtocolStep> steps;
+    const auto optional = [&](int column) -> std::optional<double> {
+        const QVariant v = query->value(column);
+        return v.isNull() ? std::nullopt : std::optional<double>(v.toDouble());
+    };
+    while (query->next())
+        steps.push_back({query->value(0).toString(), optional(1), optional(2)});
+    return steps;
+}
+
+/// The range of `step`'s angle over its window with the accumulator every session summary uses
+/// (motion::RangeAccumulator: non-finite samples skipped, out-of-range counted against the
+/// default limits), as a stored summary would show it.
+Result<AngleSummary> stepSummary(const SqlConnection& connection, std::int64_t sessionId,
+                                 const ProtocolStep& step, double sampleRateHz) {
+    AngleSummary summary;
+    summary.channel = step.movement;
+    const std::optional<motion::AngleChannel> channel = detail::angleFromName(step.movement);
+    if (!channel || !step.startS || !step.endS)
+        return summary;
+    Result<AngleSeries> series = readAngleSeries(connection, sessionId, step.movement);
+    if (!series)
+        return tl::unexpected(series.error());
+    motion::RangeAccumulator accumulator;
+    motion::AngleValues values;
+    values.fill(std::nan(""));
+    for (std::size_t k = 0; k < series->timeS.size() && k < series->valuesRad.size(); ++k) {
+        if (series->timeS[k] < *step.startS || series->timeS[k] > *step.endS)
+            continue;
+        values[motion::index(*channel)] = series->valuesRad[k];
+        accumulator.add(values);
+    }
+    const motion::RangeSummary& range = accumulator.summary(*channel);
+    summary.sampleCount = range.sampleCount;
+    summary.outOfRangeCount = range.outOfRangeCount;
+    if (range.sampleCount > 0) {
+        summary.minDeg = motion::radToDeg(range.minRad);
+        summary.maxDeg = motion::radToDeg(range.maxRad);
+        if (const double share = range.shareOfNormalRange(); std::isfinite(share))
+            summary.shareOfNormalRange = share;
+        if (sampleRateHz > 0.0)
+            summary.outOfRangeS = static_cast<double>(range.outOfRangeCount) / sampleRateHz;
+    }
+    return summary;
+}
+
+Result<std::vector<ProtocolStepRange>> readStepRanges(const SqlConnection& connection,
+                                                      std::int64_t sessionId, double sampleRateHz) {
+    Result<std::vector<ProtocolStep>> steps = readProtocol(connection, sessionId);
+    if (!steps)
+        return tl::unexpected(steps.error());
+    std::vector<ProtocolStepRange> ranges;
+    for (std::size_t i = 0; i < steps->size(); ++i) {
+        Result<AngleSummary> summary =
+            stepSummary(connection, sessionId, (*steps)[i], sampleRateHz);
+        if (!summary)
+            return tl::unexpected(summary.error());
+        ranges.push_back({static_cast<int>(i), (*steps)[i], std::move(*summary)});
+    }
+    return ranges;
+}
+
+AngleComparison comparisonRow(const QString& channel, const AngleSummary& before,
+                              const AngleSummary& after) {
+    AngleComparison row;
+    row.channel = channel;
+    row.before = before;
+    row.after = after;
+    if (before.sampleCount == 0 || after.sampleCount == 0)
+        return row; // performed in one session only: no change to speak of
+    row.rangeChangeDeg = after.rangeDeg() - before.rangeDeg();
+    if (before.rangeDeg() >= motion::kMinRangeForRelativeChangeDeg)
+        row.rangeChangePercent = 100.0 * row.rangeChangeDeg / before.rangeDeg();
+    row.minChangeDeg = after.minDeg.value_or(0.0) - before.minDeg.value_or(0.0);
+    row.maxChangeDeg = after.maxDeg.value_or(0.0) - before.maxDeg.value_or(0.0);
+    return row;
+}
+
+/// One row per movement of either protocol, the before session's order first. A movement asked
+/// for twice in one protocol is measured over its first step there.
+Result<std::vector<AngleComparison>> compareByStep(const SqlConnection& connection,
+                                                   const SessionRecord& before,
+                                                   const SessionRecord& after) {
+    Result<std::vector<ProtocolStepRange>> b =
+        readStepRanges(connection, before.id, before.sampleRateHz);
+    if (!b)
+        return tl::unexpected(b.error());
+    Result<std::vector<ProtocolStepRange>> a =
+        readStepRanges(connection, after.id, after.sampleRateHz);
+    if (!a)
+        return tl::unexpected(a.error());
+    const auto find = [](const std::vector<ProtocolStepRange>& steps, const QString& movement) {
+        const auto it = std::find_if(steps.begin(), steps.end(),
+                                     [&](const auto& s) { return s.step.movement == movement; });
+        return it == steps.end() ? nullptr : &*it;
+    };
+    std::vector<AngleComparison> rows;
+    QStringList seen;
+    for (const auto* list : {&*b, &*a}) {
+        for (const ProtocolStepRange& step : *list) {
+            if (seen.contains(step.step.movement))
+                continue;
+            seen << step.step.movement;
+            AngleSummary missing;
+            missing.channel = step.step.movement;
+            const ProtocolStepRange* inBefore = find(*b, step.step.movement);
+            const ProtocolStepRange* inAfter = find(*a, step.step.movement);
+            rows.push_back(comparisonRow(step.step.movement, inBefore ? inBefore->summary : missing,
+                                         inAfter ? inAfter->summary : missing));
+        }
+    }
+    return rows;
+}
+
+} // namespace
+
 Result<SessionComparison> Database::compareSessions(std::int64_t beforeSessionId,
                                                     std::int64_t afterSessionId) {
     Result<std::vector<SessionRecord>> sessions = m_impl->loadSessions(
@@ -1356,21 +1496,30 @@ Result<SessionComparison> Database::compareSessions(std::int64_t beforeSessionId
     SessionComparison comparison;
     comparison.beforeSessionId = beforeSessionId;
     comparison.afterSessionId = afterSessionId;
-    for (const AngleSummary& b : before->summaries) {
-        const auto a = std::find_if(after->summaries.begin(), after->summaries.end(),
-                                    [&](const AngleSummary& s) { return s.channel == b.channel; });
-        if (a == after->summaries.end() || b.sampleCount == 0 || a->sampleCount == 0)
-            continue;
-        AngleComparison row;
-        row.channel = b.channel;
-        row.before = b;
-        row.after = *a;
-        row.rangeChangeDeg = a->rangeDeg() - b.rangeDeg();
-        if (b.rangeDeg() >= motion::kMinRangeForRelativeChangeDeg)
-            row.rangeChangePercent = 100.0 * row.rangeChangeDeg / b.rangeDeg();
-        row.minChangeDeg = a->minDeg.value_or(0.0) - b.minDeg.value_or(0.0);
-        row.maxChangeDeg = a->maxDeg.value_or(0.0) - b.maxDeg.value_or(0.0);
-        comparison.angles.push_back(std::move(row));
+    Result<std::vector<ProtocolStep>> beforeProtocol =
+        readProtocol(m_impl->connection, beforeSessionId);
+    Result<std::vector<ProtocolStep>> afterProtocol =
+        readProtocol(m_impl->connection, afterSessionId);
+    if (!beforeProtocol)
+        return tl::unexpected(beforeProtocol.error());
+    if (!afterProtocol)
+        return tl::unexpected(afterProtocol.error());
+    if (!beforeProtocol->empty() && !afterProtocol->empty()) {
+        Result<std::vector<AngleComparison>> rows =
+            compareByStep(m_impl->connection, *before, *after);
+        if (!rows)
+            return tl::unexpected(rows.error());
+        comparison.byProtocolStep = true;
+        comparison.angles = std::move(*rows);
+    } else {
+        for (const AngleSummary& b : before->summaries) {
+            const auto a =
+                std::find_if(after->summaries.begin(), after->summaries.end(),
+                             [&](const AngleSummary& s) { return s.channel == b.channel; });
+            if (a == after->summaries.end() || b.sampleCount == 0 || a->sampleCount == 0)
+                continue;
+            comparison.angles.push_back(comparisonRow(b.channel, b, *a));
+        }
     }
     if (Result<void> r = m_impl->audit(
             u"view"_s, before->patientId,
@@ -1507,6 +1656,39 @@ Result<QString> Database::integrityCheck() {
     return lines.join(u'\n');
 }
 
+namespace {
+
+/// Replaces every row a per-patient table holds for the patient, in one transaction with its
+/// audit entry: `insertRows` writes the new rows (given the time of the change). Refuses an
+/// unknown patient, changing nothing.
+Result<void> replacePatientRows(const SqlConnection& connection, std::int64_t patientId,
+                                const QString& table, const QString& what,
+                                const std::function<Result<void>(const QString&)>& insertRows,
+                                const std::function<Result<void>()>& audit) {
+    Transaction transaction(connection);
+    if (Result<void> r = transaction.begin(true); !r)
+        return r;
+    Result<QVariant> exists =
+        connection.value(u"look up the patient"_s, u"SELECT id FROM patients WHERE id = ?"_s,
+                         {sqlInteger(patientId)});
+    if (!exists)
+        return tl::unexpected(exists.error());
+    if (!exists->isValid())
+        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
+    if (Result<QSqlQuery> r = connection.run(u"replace the "_s + what,
+                                             u"DELETE FROM "_s + table + u" WHERE patient_id = ?"_s,
+                                             {sqlInteger(patientId)});
+        !r)
+        return tl::unexpected(r.error());
+    if (Result<void> r = insertRows(detail::utcText(QDateTime::currentDateTimeUtc())); !r)
+        return r;
+    if (Result<void> r = audit(); !r)
+        return r;
+    return transaction.commit();
+}
+
+} // namespace
+
 Result<void> Database::setPatientNodeSetup(std::int64_t patientId,
                                            const std::vector<NodeSetupEntry>& setup) {
     QStringList keys;
@@ -1521,35 +1703,22 @@ Result<void> Database::setPatientNodeSetup(std::int64_t patientId,
         keys << key;
     }
     const SqlConnection& connection = m_impl->connection;
-    Transaction transaction(connection);
-    if (Result<void> r = transaction.begin(true); !r)
-        return r;
-    Result<QVariant> exists =
-        connection.value(u"look up the patient"_s, u"SELECT id FROM patients WHERE id = ?"_s,
-                         {sqlInteger(patientId)});
-    if (!exists)
-        return tl::unexpected(exists.error());
-    if (!exists->isValid())
-        return failWith(u"There is no patient with the id %1."_s.arg(patientId));
-    if (Result<QSqlQuery> r = connection.run(
-            u"replace the node setup"_s, u"DELETE FROM patient_node_setups WHERE patient_id = ?"_s,
-            {sqlInteger(patientId)});
-        !r)
-        return tl::unexpected(r.error());
-    const QString now = detail::utcText(QDateTime::currentDateTimeUtc());
-    for (const NodeSetupEntry& entry : setup) {
-        if (Result<QSqlQuery> r = connection.run(
-                u"store the node setup"_s,
-                u"INSERT INTO patient_node_setups (patient_id, node_key, node_id, segment, "
-                u"updated_at_utc) VALUES (?, ?, ?, ?, ?)"_s,
-                {sqlInteger(patientId), entry.nodeKey.trimmed(), sqlInteger(entry.nodeId),
-                 entry.segment, now});
-            !r)
-            return tl::unexpected(r.error());
-    }
-    if (Result<void> r = m_impl->audit(u"update"_s, patientId, u"node setup changed"_s); !r)
-        return r;
-    return transaction.commit();
+    return replacePatientRows(
+        connection, patientId, u"patient_node_setups"_s, u"node setup"_s,
+        [&](const QString& now) -> Result<void> {
+            for (const NodeSetupEntry& entry : setup) {
+                if (Result<QSqlQuery> r = connection.run(
+                        u"store the node setup"_s,
+                        u"INSERT INTO patient_node_setups (patient_id, node_key, node_id, "
+                        u"segment, updated_at_utc) VALUES (?, ?, ?, ?, ?)"_s,
+                        {sqlInteger(patientId), entry.nodeKey.trimmed(), sqlInteger(entry.nodeId),
+                         entry.segment, now});
+                    !r)
+                    return tl::unexpected(r.error());
+            }
+            return {};
+        },
+        [&] { return m_impl->audit(u"update"_s, patientId, u"node setup changed"_s); });
 }
 
 Result<std::vector<NodeSetupEntry>> Database::patientNodeSetup(std::int64_t patientId) {
@@ -1569,6 +1738,62 @@ Result<std::vector<NodeSetupEntry>> Database::patientNodeSetup(std::int64_t pati
         setup.push_back(std::move(entry));
     }
     return setup;
+}
+
+Result<void> Database::setPatientProtocol(std::int64_t patientId, const QStringList& movements) {
+    QStringList keys;
+    for (const QString& movement : movements) {
+        const QString key = movement.trimmed();
+        if (key.isEmpty())
+            return failWith(u"Every step of a protocol needs its movement."_s);
+        if (keys.contains(key))
+            return failWith(u"The movement %1 is listed twice in the protocol."_s.arg(key));
+        keys << key;
+    }
+    const SqlConnection& connection = m_impl->connection;
+    return replacePatientRows(
+        connection, patientId, u"patient_protocols"_s, u"protocol"_s,
+        [&](const QString& now) -> Result<void> {
+            for (qsizetype i = 0; i < keys.size(); ++i) {
+                if (Result<QSqlQuery> r = connection.run(
+                        u"store the protocol"_s,
+                        u"INSERT INTO patient_protocols (patient_id, step_index, movement, "
+                        u"updated_at_utc) VALUES (?, ?, ?, ?)"_s,
+                        {sqlInteger(patientId), sqlInteger(static_cast<std::int64_t>(i)), keys[i],
+                         now});
+                    !r)
+                    return tl::unexpected(r.error());
+            }
+            return {};
+        },
+        [&] { return m_impl->audit(u"update"_s, patientId, u"recording protocol changed"_s); });
+}
+
+Result<QStringList> Database::patientProtocol(std::int64_t patientId) {
+    Result<QSqlQuery> query = m_impl->connection.run(
+        u"read the protocol"_s,
+        u"SELECT movement FROM patient_protocols WHERE patient_id = ? ORDER BY step_index"_s,
+        {sqlInteger(patientId)});
+    if (!query)
+        return tl::unexpected(query.error());
+    QStringList movements;
+    while (query->next())
+        movements << query->value(0).toString();
+    return movements;
+}
+
+Result<std::vector<ProtocolStep>> Database::sessionProtocol(std::int64_t sessionId) {
+    Result<std::int64_t> patientId = m_impl->patientOfSession(sessionId);
+    if (!patientId)
+        return tl::unexpected(patientId.error());
+    return readProtocol(m_impl->connection, sessionId);
+}
+
+Result<std::vector<ProtocolStepRange>> Database::protocolStepRanges(std::int64_t sessionId) {
+    Result<SessionRecord> record = session(sessionId); // audited as a view of the session
+    if (!record)
+        return tl::unexpected(record.error());
+    return readStepRanges(m_impl->connection, sessionId, record->sampleRateHz);
 }
 
 } // namespace rehab::storage

@@ -139,6 +139,7 @@ struct RecordingWriter::Impl {
     double finishDurationS = 0.0;
     std::vector<motion::RangeSummary> finishRanges;
     std::vector<HeadingAnchorRecord> finishAnchors;
+    std::optional<std::vector<ProtocolStep>> finishProtocol;
     std::uint64_t flushRequested = 0;
     std::uint64_t flushServed = 0;
     State state = State::Idle;
@@ -310,6 +311,12 @@ Result<void> RecordingWriter::Impl::commit(const detail::SqlConnection& connecti
                 detail::insertSummaries(connection, sessionId, finishRanges, sampleRateHz);
             !r)
             return r;
+        if (finishProtocol) {
+            if (Result<void> r =
+                    detail::replaceProtocolSteps(connection, sessionId, *finishProtocol);
+                !r)
+                return r;
+        }
         for (const HeadingAnchorRecord& anchor : finishAnchors) {
             const auto& quat = anchor.qWorldFromSensor;
             if (!std::isfinite(anchor.timeS) ||
@@ -549,6 +556,11 @@ Result<void> RecordingWriter::finish(double durationS,
     if (m_impl->state == State::Failed)
         return failWith(m_impl->error);
     return {};
+}
+
+void RecordingWriter::setProtocolSteps(std::vector<ProtocolStep> steps) {
+    const std::lock_guard lock(m_impl->mutex);
+    m_impl->finishProtocol = std::move(steps);
 }
 
 void RecordingWriter::setHeadingAnchors(std::vector<HeadingAnchorRecord> anchors) {

@@ -356,13 +356,37 @@ $f$)sql",
     R"sql(REVOKE UPDATE, DELETE, TRUNCATE ON audit_log FROM PUBLIC)sql",
 };
 
-constexpr std::array<MigrationStep, 6> kSteps = {
+// Version 7: the recording protocol (issue 20). A session's protocol steps, each the movement
+// (angle channel name) asked for and the stretch of the session clock in which it was performed
+// (empty when the recording stopped before the step was reached); and the protocol remembered per
+// patient, offered again at the next recording. Additions only: older sessions have no protocol.
+constexpr std::array<std::string_view, 2> kVersion7 = {
+    R"sql(CREATE TABLE session_protocol_steps (
+    session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+    step_index {int} NOT NULL CHECK (step_index >= 0),
+    movement TEXT NOT NULL CHECK (movement <> ''),
+    start_s {real} NULL,
+    end_s {real} NULL,
+    CHECK (end_s IS NULL OR (start_s IS NOT NULL AND end_s >= start_s)),
+    PRIMARY KEY (session_id, step_index)
+))sql",
+    R"sql(CREATE TABLE patient_protocols (
+    patient_id {int} NOT NULL REFERENCES patients(id) ON DELETE CASCADE,
+    step_index {int} NOT NULL CHECK (step_index >= 0),
+    movement TEXT NOT NULL CHECK (movement <> ''),
+    updated_at_utc TEXT NOT NULL,
+    PRIMARY KEY (patient_id, step_index)
+))sql",
+};
+
+constexpr std::array<MigrationStep, 7> kSteps = {
     MigrationStep{0, kCreateVersion1, {}, {}},
     MigrationStep{1, kVersion2, kVersion2Sqlite, kVersion2Postgres},
     MigrationStep{2, kVersion3, {}, {}},
     MigrationStep{3, kVersion4, {}, {}},
     MigrationStep{4, kVersion5, {}, {}},
     MigrationStep{5, kVersion6, kVersion6Sqlite, kVersion6Postgres, &detail::sealLegacyAuditRows},
+    MigrationStep{6, kVersion7, {}, {}},
 };
 
 static_assert(kSteps.size() == kCurrentVersion, "one migration step per schema version");

@@ -26,7 +26,7 @@ namespace rehab::storage::schema {
 inline constexpr std::int32_t kApplicationId = 0x52484d31;
 
 /// The version this program writes.
-inline constexpr int kCurrentVersion = 6;
+inline constexpr int kCurrentVersion = 7;
 
 /// The statements that migrate a database from `fromVersion` to `fromVersion + 1`. Version 0 is the
 /// empty database, so the first step creates schema 1. Steps run inside one transaction together

@@ -124,6 +124,9 @@ Result<void> validateSession(const SessionRecord& session) {
         }
     }
 
+    if (const auto problem = protocolProblem(session.protocol))
+        return failWith(*problem);
+
     std::array<bool, motion::kAngleChannelCount> seen{};
     for (const motion::RangeSummary& range : session.ranges) {
         if (!isKnownChannel(range.channel))
@@ -182,7 +185,49 @@ Result<std::int64_t> insertSession(const SqlConnection& connection, const Sessio
         if (!stored)
             return tl::unexpected(stored.error());
     }
+    if (Result<void> r = replaceProtocolSteps(connection, *id, session.protocol); !r)
+        return tl::unexpected(r.error());
     return *id;
+}
+
+std::optional<QString> protocolProblem(const std::vector<ProtocolStep>& steps) {
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const ProtocolStep& step = steps[i];
+        const QString which = u"Step %1 of the protocol"_s.arg(i + 1);
+        if (step.movement.trimmed().isEmpty())
+            return which + u" names no movement."_s;
+        const auto valid = [](const std::optional<double>& t) {
+            return !t || (std::isfinite(*t) && *t >= 0.0);
+        };
+        if (!valid(step.startS) || !valid(step.endS))
+            return which + u" has a time that is not a session time (0 s or later)."_s;
+        if (step.endS && (!step.startS || *step.endS < *step.startS))
+            return which + u" ends before it starts."_s;
+    }
+    return std::nullopt;
+}
+
+Result<void> replaceProtocolSteps(const SqlConnection& connection, std::int64_t sessionId,
+                                  const std::vector<ProtocolStep>& steps) {
+    if (const auto problem = protocolProblem(steps))
+        return failWith(*problem);
+    if (Result<QSqlQuery> r = connection.run(
+            u"replace the protocol"_s, u"DELETE FROM session_protocol_steps WHERE session_id = ?"_s,
+            {sqlInteger(sessionId)});
+        !r)
+        return tl::unexpected(r.error());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const ProtocolStep& step = steps[i];
+        if (Result<QSqlQuery> r = connection.run(
+                u"store protocol step %1"_s.arg(i + 1),
+                u"INSERT INTO session_protocol_steps (session_id, step_index, movement, start_s, "
+                u"end_s) VALUES (?, ?, ?, ?, ?)"_s,
+                {sqlInteger(sessionId), sqlInteger(static_cast<std::int64_t>(i)),
+                 step.movement.trimmed(), optionalReal(step.startS), optionalReal(step.endS)});
+            !r)
+            return tl::unexpected(r.error());
+    }
+    return {};
 }
 
 Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessionId,

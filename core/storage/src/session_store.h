@@ -33,6 +33,12 @@ Result<void> validateSession(const SessionRecord& session);
 /// Inserts the session row and its node setup (the caller holds a write transaction).
 Result<std::int64_t> insertSession(const SqlConnection& connection, const SessionRecord& session,
                                    SessionStatus status, const QString& recorder);
+/// Replaces the protocol steps of a session (the caller holds a write transaction).
+Result<void> replaceProtocolSteps(const SqlConnection& connection, std::int64_t sessionId,
+                                  const std::vector<ProtocolStep>& steps);
+/// The problem of a protocol, empty when it can be stored.
+std::optional<QString> protocolProblem(const std::vector<ProtocolStep>& steps);
+
 /// Inserts one summary row per range (the caller holds a write transaction).
 Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessionId,
                              const std::vector<motion::RangeSummary>& ranges, double sampleRateHz);

@@ -108,6 +108,18 @@ public:
     /// The setup remembered for the patient, in node id order (empty if none was stored).
     Result<std::vector<NodeSetupEntry>> patientNodeSetup(std::int64_t patientId);
 
+    // Recording protocols (schema 7) -----------------------------------------------------------
+    /// Replaces the protocol remembered for the patient (movement keys in step order; empty
+    /// forgets it). Refuses an unknown patient, an empty key and a movement listed twice.
+    Result<void> setPatientProtocol(std::int64_t patientId, const QStringList& movements);
+    /// The protocol remembered for the patient, in step order (empty if none was stored).
+    Result<QStringList> patientProtocol(std::int64_t patientId);
+    /// The session's protocol steps in step order (empty when recorded without one).
+    Result<std::vector<ProtocolStep>> sessionProtocol(std::int64_t sessionId);
+    /// Each protocol step's range of motion: its movement's angle from the session's stored angle
+    /// series (the stored result when there is one) over the step's window, in step order.
+    Result<std::vector<ProtocolStepRange>> protocolStepRanges(std::int64_t sessionId);
+
     // Recordings (audited as views) ----------------------------------------------------------
     /// The raw samples of one node in time order (times to the microsecond, values as float32).
     Result<std::vector<motion::NodeSample>> rawSamples(std::int64_t sessionId,
@@ -132,7 +144,9 @@ public:
     Result<std::vector<HeadingAnchorRecord>> headingAnchors(std::int64_t sessionId);
 
     // Queries for the UI and reports ---------------------------------------------------------
-    /// Per angle measured in both: before, after, change in degrees and percent.
+    /// Per angle measured in both: before, after, change in degrees and percent. When both
+    /// sessions have a protocol, per movement of either protocol over its steps' windows
+    /// (SessionComparison::byProtocolStep).
     Result<SessionComparison> compareSessions(std::int64_t beforeSessionId,
                                               std::int64_t afterSessionId);
     /// One angle over all of a patient's sessions, oldest first (sessions without it left out).

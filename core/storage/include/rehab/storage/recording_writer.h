@@ -78,6 +78,10 @@ public:
     /// Six-axis: the live estimator's heading anchors (session clock), stored by finish() in its
     /// last transaction. Call before finish(); anchors with a non-finite value are left out.
     void setHeadingAnchors(std::vector<HeadingAnchorRecord> anchors);
+    /// The recording protocol's steps with the times they were performed (session clock),
+    /// stored by finish() in its last transaction in place of those start() stored. Call before
+    /// finish(); a protocol that cannot be stored (protocol times out of order) fails finish().
+    void setProtocolSteps(std::vector<ProtocolStep> steps);
 
     State state() const;
     std::int64_t sessionId() const;

@@ -138,6 +138,25 @@ struct ProcessedSessionResult {
     std::vector<motion::RangeSummary> ranges;
 };
 
+/// One step of a session's recording protocol (schema 7): the movement asked for and the stretch
+/// of the session clock in which it was performed.
+struct ProtocolStep {
+    QString movement; ///< the angle channel that measures it, e.g. "elbow_r_flexion"
+    /// Session clock, seconds; empty when the recording ended before the step was reached.
+    std::optional<double> startS;
+    std::optional<double> endS; ///< empty while the step is in progress or when not reached
+
+    friend bool operator==(const ProtocolStep&, const ProtocolStep&) = default;
+};
+
+/// The range of motion of one protocol step: its movement's angle over the step's time window.
+struct ProtocolStepRange {
+    int stepIndex = 0;
+    ProtocolStep step;
+    /// sampleCount 0 when the step was not reached or its angle has no sample in its window.
+    AngleSummary summary;
+};
+
 struct SessionRecord {
     std::int64_t id = 0;
     std::int64_t patientId = 0;
@@ -155,6 +174,9 @@ struct SessionRecord {
     /// Input of addSession() and output of the queries: the channels this program knows, in
     /// AngleChannel order.
     std::vector<motion::RangeSummary> ranges;
+    /// Input of addSession() only (read with Database::sessionProtocol): the recording protocol,
+    /// in the order its steps were asked for; empty when the session was recorded without one.
+    std::vector<ProtocolStep> protocol;
     /// Output of the queries only: every stored channel by name, sorted by name.
     std::vector<AngleSummary> summaries;
     /// Output of the queries only: the stored result's provenance; empty while the angles are
@@ -224,7 +246,12 @@ struct AngleComparison {
 struct SessionComparison {
     std::int64_t beforeSessionId = 0;
     std::int64_t afterSessionId = 0;
-    /// Channels measured (sampleCount > 0) in both sessions, sorted by name.
+    /// True when both sessions were recorded with a protocol: then `angles` has one row per
+    /// movement of either protocol (in the before session's order, then the after session's
+    /// others), each side's range taken over its step's window; a side whose session did not
+    /// perform the movement has sampleCount 0 and the row no change (0, no percentage).
+    bool byProtocolStep = false;
+    /// Without protocols: channels measured (sampleCount > 0) in both sessions, sorted by name.
     std::vector<AngleComparison> angles;
 };
 
