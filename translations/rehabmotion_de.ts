@@ -1109,6 +1109,10 @@
         <source>No angle moved (%1° or more); the tables below list every angle.</source>
         <translation>Kein Winkel hat sich bewegt (%1° oder mehr); die Tabellen unten führen jeden Winkel auf.</translation>
     </message>
+    <message>
+        <source>not performed</source>
+        <translation>nicht ausgeführt</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -2002,6 +2006,10 @@
         <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
         <translation>Jeder Winkel gegen seinen Normalbereich (AAOS) in beiden Richtungen (grünes Band; der Zielbereich des Patienten, wo einer festgelegt ist); außerhalb wird der Balken orange</translation>
     </message>
+    <message>
+        <source>The protocol could not be remembered for this patient: %1</source>
+        <translation>Das Protokoll konnte für diesen Patienten nicht gespeichert werden: %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2386,6 +2394,17 @@
     <message>
         <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
         <translation>Bewegungsausmaße; Bewegungen, die sich in beiden Sitzungen auf beiden Seiten um weniger als %1° bewegten, sind ausgelassen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Compared by protocol step: %n movement(s), each over its own step in each session. Before: %1. After: %2.</source>
+        <translation>
+            <numerusform>Nach Protokollschritt verglichen: %n Bewegung, jede über ihren eigenen Schritt in jeder Sitzung. Vorher: %1. Nachher: %2.</numerusform>
+            <numerusform>Nach Protokollschritt verglichen: %n Bewegungen, jede über ihren eigenen Schritt in jeder Sitzung. Vorher: %1. Nachher: %2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not performed</source>
+        <translation>nicht ausgeführt</translation>
     </message>
 </context>
 <context>
@@ -3511,6 +3530,115 @@
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
         <translation>Sitzung vom %1 gelöscht (im Prüfprotokoll vermerkt).</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ProtocolPanel</name>
+    <message>
+        <source>Upper limb, right</source>
+        <translation>Obere Extremität, rechts</translation>
+    </message>
+    <message>
+        <source>Upper limb, left</source>
+        <translation>Obere Extremität, links</translation>
+    </message>
+    <message>
+        <source>Lower limb, right</source>
+        <translation>Untere Extremität, rechts</translation>
+    </message>
+    <message>
+        <source>Lower limb, left</source>
+        <translation>Untere Extremität, links</translation>
+    </message>
+    <message>
+        <source>raise the straight arm forwards and up as far as you can, then lower it</source>
+        <translation>den gestreckten Arm so weit wie möglich nach vorn und oben heben, dann senken</translation>
+    </message>
+    <message>
+        <source>raise the straight arm sideways and up as far as you can, then lower it</source>
+        <translation>den gestreckten Arm so weit wie möglich seitlich nach oben heben, dann senken</translation>
+    </message>
+    <message>
+        <source>bend and straighten the elbow as far as you can</source>
+        <translation>den Ellenbogen so weit wie möglich beugen und strecken</translation>
+    </message>
+    <message>
+        <source>squat down as far as is comfortable and stand up again</source>
+        <translation>so tief in die Hocke gehen, wie es angenehm ist, und wieder aufstehen</translation>
+    </message>
+    <message>
+        <source>standing, bend the knee to bring the heel towards the buttock, then straighten it</source>
+        <translation>im Stand das Knie beugen, die Ferse zum Gesäß führen, dann strecken</translation>
+    </message>
+    <message>
+        <source>move the joint through its whole range</source>
+        <translation>das Gelenk durch seinen ganzen Bewegungsumfang bewegen</translation>
+    </message>
+    <message>
+        <source>No protocol: the recording asks for no particular movement.</source>
+        <translation>Kein Protokoll: Die Aufnahme fragt keine bestimmte Bewegung ab.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Record will ask for %n movement(s), one after the other.</source>
+        <translation>
+            <numerusform>Aufnehmen fragt %n Bewegung ab.</numerusform>
+            <numerusform>Aufnehmen fragt %n Bewegungen nacheinander ab.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Recording without a protocol.</source>
+        <translation>Aufnahme ohne Protokoll.</translation>
+    </message>
+    <message numerus="yes">
+        <source>All %n step(s) done: Stop saves the session.</source>
+        <translation>
+            <numerusform>%n Schritt erledigt: Stopp speichert die Sitzung.</numerusform>
+            <numerusform>Alle %n Schritte erledigt: Stopp speichert die Sitzung.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3 — %4</source>
+        <translation>Schritt %1 von %2: %3 — %4</translation>
+    </message>
+    <message>
+        <source>Protocol:</source>
+        <translation>Protokoll:</translation>
+    </message>
+    <message>
+        <source>Preset...</source>
+        <translation>Vorlage...</translation>
+    </message>
+    <message>
+        <source>Start from a ready-made list of movements, then tick, untick and reorder</source>
+        <translation>Mit einer fertigen Liste von Bewegungen beginnen, dann an- und abhaken und umordnen</translation>
+    </message>
+    <message>
+        <source>The movements the recording asks for, in this order (ticked ones only). Two sessions recorded with the same protocol are compared movement by movement.</source>
+        <translation>Die Bewegungen, die die Aufnahme abfragt, in dieser Reihenfolge (nur die angehakten). Zwei mit demselben Protokoll aufgenommene Sitzungen werden Bewegung für Bewegung verglichen.</translation>
+    </message>
+    <message>
+        <source>Move the selected movement up</source>
+        <translation>Ausgewählte Bewegung nach oben verschieben</translation>
+    </message>
+    <message>
+        <source>Move the selected movement down</source>
+        <translation>Ausgewählte Bewegung nach unten verschieben</translation>
+    </message>
+    <message>
+        <source>Previous step</source>
+        <translation>Vorheriger Schritt</translation>
+    </message>
+    <message>
+        <source>Go back and perform the previous movement again</source>
+        <translation>Zurückgehen und die vorherige Bewegung noch einmal ausführen</translation>
+    </message>
+    <message>
+        <source>Next step</source>
+        <translation>Nächster Schritt</translation>
+    </message>
+    <message>
+        <source>This movement is done: ask for the next one</source>
+        <translation>Diese Bewegung ist erledigt: die nächste abfragen</translation>
     </message>
 </context>
 <context>

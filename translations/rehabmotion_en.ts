@@ -1109,6 +1109,10 @@
         <source>No angle moved (%1° or more); the tables below list every angle.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>not performed</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -2002,6 +2006,10 @@
         <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The protocol could not be remembered for this patient: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2385,6 +2393,17 @@
     </message>
     <message>
         <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Compared by protocol step: %n movement(s), each over its own step in each session. Before: %1. After: %2.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not performed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3510,6 +3529,115 @@
     </message>
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ProtocolPanel</name>
+    <message>
+        <source>Upper limb, right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper limb, left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower limb, right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower limb, left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raise the straight arm forwards and up as far as you can, then lower it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raise the straight arm sideways and up as far as you can, then lower it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bend and straighten the elbow as far as you can</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>squat down as far as is comfortable and stand up again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>standing, bend the knee to bring the heel towards the buttock, then straighten it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>move the joint through its whole range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No protocol: the recording asks for no particular movement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Record will ask for %n movement(s), one after the other.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Recording without a protocol.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>All %n step(s) done: Stop saves the session.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3 — %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protocol:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preset...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start from a ready-made list of movements, then tick, untick and reorder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The movements the recording asks for, in this order (ticked ones only). Two sessions recorded with the same protocol are compared movement by movement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the selected movement up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the selected movement down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go back and perform the previous movement again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This movement is done: ask for the next one</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1106,6 +1106,10 @@
         <source>No angle moved (%1° or more); the tables below list every angle.</source>
         <translation>没有角度活动（%1° 或以上）；下方表格列出所有角度。</translation>
     </message>
+    <message>
+        <source>not performed</source>
+        <translation>未执行</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -1997,6 +2001,10 @@
         <source>Each angle against its normal range, AAOS, both directions (green band; the patient&apos;s target range where one is set); the bar turns orange outside it</source>
         <translation>每个角度与其双向正常范围（AAOS）对照（绿色带；如已设定则为患者的目标范围）；超出时条形变为橙色</translation>
     </message>
+    <message>
+        <source>The protocol could not be remembered for this patient: %1</source>
+        <translation>无法为该患者保存此方案：%1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ComparisonPage</name>
@@ -2379,6 +2387,16 @@
     <message>
         <source>Ranges of motion; motions that moved less than %1° on both sides in both sessions are left out.</source>
         <translation>活动范围；两次会话中两侧活动均小于 %1° 的动作未列出。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Compared by protocol step: %n movement(s), each over its own step in each session. Before: %1. After: %2.</source>
+        <translation>
+            <numerusform>按方案步骤比较：%n 个动作，每个动作取各次评估中其自身步骤的时段。之前：%1。之后：%2。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not performed</source>
+        <translation>未执行</translation>
     </message>
 </context>
 <context>
@@ -3502,6 +3520,113 @@
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
         <translation>%1 的会话已删除（已记录在审计日志中）。</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::ProtocolPanel</name>
+    <message>
+        <source>Upper limb, right</source>
+        <translation>上肢，右侧</translation>
+    </message>
+    <message>
+        <source>Upper limb, left</source>
+        <translation>上肢，左侧</translation>
+    </message>
+    <message>
+        <source>Lower limb, right</source>
+        <translation>下肢，右侧</translation>
+    </message>
+    <message>
+        <source>Lower limb, left</source>
+        <translation>下肢，左侧</translation>
+    </message>
+    <message>
+        <source>raise the straight arm forwards and up as far as you can, then lower it</source>
+        <translation>将伸直的手臂尽量向前上方抬起，然后放下</translation>
+    </message>
+    <message>
+        <source>raise the straight arm sideways and up as far as you can, then lower it</source>
+        <translation>将伸直的手臂尽量向侧上方抬起，然后放下</translation>
+    </message>
+    <message>
+        <source>bend and straighten the elbow as far as you can</source>
+        <translation>尽量弯曲并伸直肘关节</translation>
+    </message>
+    <message>
+        <source>squat down as far as is comfortable and stand up again</source>
+        <translation>在舒适范围内尽量下蹲，然后站起</translation>
+    </message>
+    <message>
+        <source>standing, bend the knee to bring the heel towards the buttock, then straighten it</source>
+        <translation>站立，屈膝使脚跟靠近臀部，然后伸直</translation>
+    </message>
+    <message>
+        <source>move the joint through its whole range</source>
+        <translation>使关节活动到其全部范围</translation>
+    </message>
+    <message>
+        <source>No protocol: the recording asks for no particular movement.</source>
+        <translation>无方案：本次录制不要求特定动作。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Record will ask for %n movement(s), one after the other.</source>
+        <translation>
+            <numerusform>“录制”将依次要求 %n 个动作。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Recording without a protocol.</source>
+        <translation>正在无方案录制。</translation>
+    </message>
+    <message numerus="yes">
+        <source>All %n step(s) done: Stop saves the session.</source>
+        <translation>
+            <numerusform>全部 %n 个步骤已完成：点击“停止”保存本次评估。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3 — %4</source>
+        <translation>第 %1 步，共 %2 步：%3 — %4</translation>
+    </message>
+    <message>
+        <source>Protocol:</source>
+        <translation>方案：</translation>
+    </message>
+    <message>
+        <source>Preset...</source>
+        <translation>预设...</translation>
+    </message>
+    <message>
+        <source>Start from a ready-made list of movements, then tick, untick and reorder</source>
+        <translation>从现成的动作列表开始，然后勾选、取消勾选并调整顺序</translation>
+    </message>
+    <message>
+        <source>The movements the recording asks for, in this order (ticked ones only). Two sessions recorded with the same protocol are compared movement by movement.</source>
+        <translation>录制时按此顺序要求的动作（仅限已勾选的）。以相同方案录制的两次评估将逐个动作进行比较。</translation>
+    </message>
+    <message>
+        <source>Move the selected movement up</source>
+        <translation>将所选动作上移</translation>
+    </message>
+    <message>
+        <source>Move the selected movement down</source>
+        <translation>将所选动作下移</translation>
+    </message>
+    <message>
+        <source>Previous step</source>
+        <translation>上一步</translation>
+    </message>
+    <message>
+        <source>Go back and perform the previous movement again</source>
+        <translation>返回并重新执行上一个动作</translation>
+    </message>
+    <message>
+        <source>Next step</source>
+        <translation>下一步</translation>
+    </message>
+    <message>
+        <source>This movement is done: ask for the next one</source>
+        <translation>此动作已完成：要求下一个动作</translation>
     </message>
 </context>
 <context>

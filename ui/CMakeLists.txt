@@ -18,6 +18,7 @@ add_library(rehab_ui STATIC
     include/rehab/ui/patients_page.h
     include/rehab/ui/comparison_page.h
     include/rehab/ui/capture_page.h
+    include/rehab/ui/protocol_panel.h
     include/rehab/ui/range_bars.h
     include/rehab/ui/replay_page.h
     include/rehab/ui/report_dialog.h
@@ -38,6 +39,7 @@ add_library(rehab_ui STATIC
     src/patients_page.cpp
     src/comparison_page.cpp
     src/capture_page.cpp
+    src/protocol_panel.cpp
     src/range_bars.cpp
     src/replay_page.cpp
     src/report_dialog.cpp

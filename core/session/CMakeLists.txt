@@ -11,6 +11,7 @@ add_library(rehab_session STATIC
     include/rehab/session/session_playback.h
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
+    include/rehab/session/protocol_run.h
     src/app_settings.cpp
     src/clinician_identity.cpp
     src/live_posture_calibration.cpp
@@ -21,6 +22,7 @@ add_library(rehab_session STATIC
     src/session_playback.cpp
     src/stored_replay.cpp
     src/stored_result.cpp
+    src/protocol_run.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
 # Exports of stored sessions to files and the import of raw recordings.

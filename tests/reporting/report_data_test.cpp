@@ -1,8 +1,10 @@
 // Reading a report's data from a real database (sessions stored through the RecordingWriter):
 // the single-session and the comparison content, pseudonymisation, thinned curves, the trend,
 // calibrations, and the refusals (unknown session, sessions of two patients, one session twice).
+#include "rehab/reporting/report_document.h"
 #include "rehab/session/report_data.h"
 #include "report_fixture.h"
+#include "report_pdf_support.h"
 
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -103,6 +105,52 @@ TEST_F(ReportDataTest, ComparisonPutsTheEarlierSessionFirst) {
     EXPECT_EQ(content->session.id, m_beforeId);
     EXPECT_EQ(content->after->id, m_afterId);
     EXPECT_EQ(content->after->curves.size(), 4u);
+}
+
+TEST_F(ReportDataTest, SessionsWithProtocolsAreReportedStepByStepAndAMissingStepIsNotPerformed) {
+    // The fixture moves every angle through its whole range in each 10 s (periods 3-6 s). Before:
+    // elbow, shoulder abduction and knee steps; after: elbow and shoulder abduction only.
+    FixtureSession before;
+    before.startedAtUtc = QDateTime(QDate(2026, 12, 1), QTime(9, 0), Qt::UTC);
+    before.durationS = 30.0;
+    before.angles = testing::fixtureAngles(1.0);
+    before.protocol = {{QStringLiteral("elbow_r_flexion"), 0.0, 10.0},
+                       {QStringLiteral("shoulder_r_abduction"), 10.0, 20.0},
+                       {QStringLiteral("knee_r_flexion"), 20.0, 30.0}};
+    FixtureSession after = before;
+    after.startedAtUtc = before.startedAtUtc.addDays(7);
+    after.kind = storage::SessionKind::PostTreatment;
+    after.angles = testing::fixtureAngles(1.2);
+    after.protocol.pop_back();
+    const auto beforeId = testing::storeFixtureSession(*m_db, m_patientId, before);
+    const auto afterId = testing::storeFixtureSession(*m_db, m_patientId, after);
+    ASSERT_TRUE(beforeId && afterId);
+    ReportRequest request;
+    request.sessionId = *beforeId;
+    request.compareSessionId = *afterId;
+    const auto content = assembleReportContent(*m_db, request);
+    ASSERT_TRUE(content.has_value()) << content.error().message;
+    EXPECT_TRUE(content->byProtocolStep);
+    // Each session's angles are its steps' movements, in step order: the shoulder flexion the
+    // fixture also moves is in no protocol and not reported.
+    std::vector<QString> channels;
+    for (const auto& a : content->session.angles)
+        channels.push_back(a.channel);
+    EXPECT_EQ(channels, (std::vector<QString>{QStringLiteral("elbow_r_flexion"),
+                                              QStringLiteral("shoulder_r_abduction"),
+                                              QStringLiteral("knee_r_flexion")}));
+    ASSERT_EQ(content->after->angles.size(), 2U);
+    // The elbow's step range is its fixture range, 4-104 deg before and 4-124 deg after, to the
+    // store's 0.01 deg steps (and the raised cosine's sampled peak, 0.01 deg at 100 Hz).
+    EXPECT_NEAR(content->session.angles[0].rangeDeg(), 100.0, 0.02);
+    EXPECT_NEAR(content->after->angles[0].rangeDeg(), 120.0, 0.02);
+
+    // The PDF: the knee reads "not performed" after, with no change.
+    const QString pdf = m_dir.filePath(QStringLiteral("protocol.pdf"));
+    ASSERT_TRUE(reporting::ReportDocument(*content, reporting::ReportOptions{}).writePdf(pdf));
+    const QString text = testing::pdfText(pdf).simplified();
+    EXPECT_TRUE(text.contains(QStringLiteral("not performed"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString(); // the elbow's gain
 }
 
 TEST_F(ReportDataTest, PseudonymisedContentHasNoNameBirthDateNotesOrNameInMarkers) {

@@ -37,6 +37,8 @@ struct FixtureSession {
     QString notes = QStringLiteral("Moved freely; slight pain at the end of elbow flexion.");
     std::vector<FixtureAngle> angles;
     std::vector<std::pair<double, QString>> markers;
+    /// The recording protocol with its steps' times (none: recorded without one).
+    std::vector<storage::ProtocolStep> protocol;
 };
 
 /// The default patient of the fixtures.
@@ -118,6 +120,7 @@ inline Result<std::int64_t> storeFixtureSession(storage::Database& database, std
     header.notes = fixture.notes;
     header.sampleRateHz = fixture.rateHz;
     header.nodes = nodes;
+    header.protocol = fixture.protocol;
 
     storage::RecordingWriter writer(database.settings());
     const Result<std::int64_t> id = writer.start(header);

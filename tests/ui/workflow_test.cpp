@@ -19,6 +19,7 @@
 #include "rehab/ui/replay_page.h"
 #include "rehab/ui/sensor_setup_page.h"
 #include "rehab/ui/settings_dialog.h"
+#include "simulated_workstation.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -65,29 +66,16 @@ double readNumber(const QTableWidgetItem* item) {
 class WorkflowTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(m_dir.isValid());
-        auto db = storage::Database::open(m_dir.filePath(QStringLiteral("workflow.sqlite")));
-        ASSERT_TRUE(db.has_value()) << db.error().message;
-        m_database = std::move(*db);
-        m_settings =
-            std::make_unique<session::AppSettings>(m_dir.filePath(QStringLiteral("settings.conf")));
-        auto config = acquisition::SimulatedSuitConfig::fullBody();
         // The wizard and the recordings are timed on the samples' clock: 4x real time keeps the
         // test short without changing what is recorded.
-        config.timeScale = 4.0;
-        m_controller = std::make_unique<session::SessionController>(
-            std::make_unique<acquisition::SimulatedSuit>(config), 1.75);
-        m_window = std::make_unique<ui::MainWindow>(*m_controller, *m_database, *m_settings);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
-        m_controller->start();
+        ASSERT_TRUE(m_workstation.open(4.0));
+        m_database = m_workstation.database.get();
+        m_settings = m_workstation.settings.get();
+        m_controller = m_workstation.controller.get();
+        m_window = m_workstation.window.get();
     }
 
-    void TearDown() override {
-        m_window.reset();
-        m_controller.reset();
-        m_database.reset();
-    }
+    void TearDown() override { m_workstation.close(); }
 
     /// Waits for `seconds` more of session time (the newest frame's time on the stream's clock).
     bool waitSessionSeconds(double seconds) {
@@ -126,11 +114,11 @@ protected:
         return stored->front().id; // newest first
     }
 
-    QTemporaryDir m_dir;
-    std::unique_ptr<storage::Database> m_database;
-    std::unique_ptr<session::AppSettings> m_settings;
-    std::unique_ptr<session::SessionController> m_controller;
-    std::unique_ptr<ui::MainWindow> m_window;
+    rehab::testing::SimulatedWorkstation m_workstation;
+    storage::Database* m_database = nullptr;
+    session::AppSettings* m_settings = nullptr;
+    session::SessionController* m_controller = nullptr;
+    ui::MainWindow* m_window = nullptr;
 };
 
 } // namespace
@@ -319,7 +307,7 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
         }
     }
     // The files: the angles CSV's time_s and the raw recording's times.
-    const QString csvPath = m_dir.filePath(QStringLiteral("pre-angles.csv"));
+    const QString csvPath = m_workstation.dir.filePath(QStringLiteral("pre-angles.csv"));
     session::SessionExportOptions options;
     options.format = reporting::ExportFormat::AnglesCsv;
     const auto written = session::exportSession(*m_database, preId, csvPath, options);
@@ -400,10 +388,12 @@ TEST_F(WorkflowTest, TheShellListsShortcutsShowsStatusAndRemembersItsLayout) {
     QCoreApplication::processEvents();
     const QSize closedSize = m_window->size();
     m_window->close(); // saves the layout into the settings file
-    m_window.reset();
-    m_window = std::make_unique<ui::MainWindow>(*m_controller, *m_database, *m_settings);
+    m_workstation.window.reset();
+    m_workstation.window =
+        std::make_unique<ui::MainWindow>(*m_controller, *m_database, *m_settings);
+    m_window = m_workstation.window.get();
     m_window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window));
     auto* reopened = m_window->findChild<QDockWidget*>(dockName);
     ASSERT_NE(reopened, nullptr);
     EXPECT_FALSE(reopened->isVisible());

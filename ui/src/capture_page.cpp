@@ -4,6 +4,7 @@
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
+#include "rehab/ui/protocol_panel.h"
 #include "rehab/ui/range_bars.h"
 #include "rehab/ui/session_details_dialog.h"
 #include "rehab/ui/skeleton_view.h"
@@ -190,6 +191,17 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
         m_reachSpin->hide();
     }
 
+    m_protocolPanel = new ProtocolPanel(this);
+    connect(m_protocolPanel, &ProtocolPanel::protocolEdited, this, &CapturePage::rememberProtocol);
+    connect(m_protocolPanel, &ProtocolPanel::nextStepRequested, this,
+            &CapturePage::nextProtocolStep);
+    connect(m_protocolPanel, &ProtocolPanel::previousStepRequested, this,
+            &CapturePage::previousProtocolStep);
+    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
+        connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
+                &CapturePage::onSimulatedActivityStarted);
+    }
+
     auto* recordRow = new QHBoxLayout;
     recordRow->addWidget(m_recordButton);
     recordRow->addWidget(m_pauseButton);
@@ -215,6 +227,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     auto* rightPanel = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(rightPanel);
     rightLayout->addLayout(kindRow);
+    rightLayout->addWidget(m_protocolPanel);
     rightLayout->addLayout(recordRow);
     rightLayout->addWidget(m_nodeStatusLabel);
     rightLayout->addLayout(angleRow);
@@ -326,8 +339,75 @@ void CapturePage::onPatientChanged() {
         }
         m_angleCursor = 0;
         m_angleChart->clear();
+        // The protocol this patient was recorded with last time is offered again.
+        const auto protocol = m_context.database().patientProtocol(*id);
+        m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
     }
     updateActions();
+}
+
+void CapturePage::rememberProtocol() {
+    if (const auto id = m_context.currentPatientId()) {
+        if (const auto stored =
+                m_context.database().setPatientProtocol(*id, m_protocolPanel->protocolKeys());
+            !stored) {
+            m_context.showError(tr("The protocol could not be remembered for this patient: %1")
+                                    .arg(QString::fromStdString(stored.error().message)));
+        }
+    }
+}
+
+void CapturePage::askSimulatedPatient() {
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
+    if (suit == nullptr) {
+        return;
+    }
+    const auto step = m_protocolRun.currentStep();
+    m_awaitingActivityStep = step;
+    if (step) {
+        suit->setActivity(acquisition::SimulatedActivity::exercising(
+            m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise));
+    } else if (m_protocolRun.stepCount() > 0) {
+        // Every step done: the simulated patient waits, moving nothing, until Stop.
+        suit->setActivity(
+            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
+    } else {
+        // No protocol: the configured exercise from its beginning, so that every session
+        // recorded without a protocol holds the same sequence from Record on.
+        suit->setActivity(acquisition::SimulatedActivity::exercising());
+    }
+}
+
+void CapturePage::onSimulatedActivityStarted(double streamTimeS) {
+    // The movement starts with the next sample generated after it was asked for; the frames
+    // before it still show the previous one and belong to no step.
+    if (!m_awaitingActivityStep || m_awaitingActivityStep != m_protocolRun.currentStep()) {
+        return;
+    }
+    m_awaitingActivityStep.reset();
+    if (const auto t = m_context.controller().toRecordingTimeS(streamTimeS)) {
+        m_protocolRun.setCurrentStartS(*t);
+    }
+}
+
+void CapturePage::nextProtocolStep() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording() || !m_protocolRun.currentStep()) {
+        return;
+    }
+    m_protocolRun.next(controller.recordingTimeS().value_or(0.0));
+    askSimulatedPatient();
+    m_protocolPanel->showStep(m_protocolRun.currentStep().value_or(m_protocolRun.stepCount()));
+}
+
+void CapturePage::previousProtocolStep() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording() ||
+        !m_protocolRun.previous(controller.recordingTimeS().value_or(0.0))) {
+        return;
+    }
+    askSimulatedPatient();
+    m_protocolPanel->showStep(m_protocolRun.currentStep().value_or(m_protocolRun.stepCount()));
 }
 
 void CapturePage::startRecording() {
@@ -355,6 +435,10 @@ void CapturePage::startRecording() {
     header.simulated = controller.source().isSimulated();
     header.clinician = database.clinician();
     header.sampleRateHz = controller.source().sampleRateHz();
+    // The protocol is stored at once, so that an interrupted session keeps it; the steps' times
+    // replace it at Stop.
+    m_protocolRun = session::ProtocolRun(m_protocolPanel->protocol());
+    header.protocol = m_protocolRun.steps();
     // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
     // calibration each node starts from: what a replay needs to compute the same angles.
     for (storage::SessionNode setup : controller.sessionNodes()) {
@@ -372,6 +456,9 @@ void CapturePage::startRecording() {
         return;
     }
     controller.startRecording(std::move(writer));
+    m_protocolRun.start(0.0);
+    askSimulatedPatient();
+    m_protocolPanel->showStep(0);
     m_markerCount = 0;
     m_markerList->clear();
     m_context.showStatus(tr("Recording..."), 0);
@@ -383,7 +470,16 @@ void CapturePage::stopRecording() {
     if (!controller.isRecording()) {
         return;
     }
+    if (m_protocolRun.stepCount() > 0) {
+        m_protocolRun.finish(controller.recordingTimeS().value_or(0.0));
+        controller.setRecordingProtocol(m_protocolRun.steps());
+    }
     const session::RecordingSummary summary = controller.stopRecording();
+    m_awaitingActivityStep.reset();
+    m_protocolPanel->showEditing();
+    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&controller.source())) {
+        suit->setActivity(acquisition::SimulatedActivity::exercising());
+    }
     storeTrackedCalibrations();
     m_context.notifySessionsChanged();
     if (!summary.storageError.isEmpty()) {

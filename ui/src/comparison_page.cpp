@@ -673,7 +673,13 @@ void ComparisonPage::refresh() {
     m_comparison = std::move(*comparison);
     const storage::SessionRecord* b = sessionById(*before);
     const storage::SessionRecord* a = sessionById(*after);
-    if (m_comparison.angles.empty()) {
+    if (m_comparison.byProtocolStep) {
+        m_status->setText(tr("Compared by protocol step: %n movement(s), each over its own step "
+                             "in each session. Before: %1. After: %2.",
+                             nullptr, static_cast<int>(m_comparison.angles.size()))
+                              .arg(b != nullptr ? sessionText(*b) : QString::number(*before),
+                                   a != nullptr ? sessionText(*a) : QString::number(*after)));
+    } else if (m_comparison.angles.empty()) {
         m_status->setText(tr("The two sessions have no angle in common."));
     } else {
         m_status->setText(tr("%1 angles measured in both sessions. Before: %2. After: %3.")
@@ -724,9 +730,13 @@ bool moved(const storage::AngleComparison& angle) {
            motion::kMinRangeForRelativeChangeDeg;
 }
 
-/// Moved in one session and stayed still in the other: the movement was performed once only, and
-/// a change between the two would compare different exercises.
+/// Moved in one session and stayed still in the other, or (comparing by protocol step) asked for
+/// and performed in one session only: a change between the two would compare different
+/// exercises.
 bool performedOnce(const storage::AngleComparison& angle) {
+    if ((angle.before.sampleCount == 0) != (angle.after.sampleCount == 0)) {
+        return true;
+    }
     return moved(angle) && std::min(angle.before.rangeDeg(), angle.after.rangeDeg()) <
                                motion::kMinRangeForRelativeChangeDeg;
 }
@@ -923,6 +933,9 @@ void ComparisonPage::fillTable() {
         m_table->setItem(row, AngleColumn, name);
         const bool once = performedOnce(angle);
         const auto rangeText = [&](const storage::AngleSummary& summary) {
+            if (summary.sampleCount == 0) {
+                return tr("not performed");
+            }
             return once && summary.rangeDeg() < motion::kMinRangeForRelativeChangeDeg
                        ? tr("not performed (%1°)").arg(number(summary.rangeDeg()))
                        : number(summary.rangeDeg());

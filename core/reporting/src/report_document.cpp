@@ -712,7 +712,19 @@ struct ReportDocument::Impl {
                 const ReportAngle* limits = b ? b : a;
                 QString change = QStringLiteral("–");
                 QString changePercent = QStringLiteral("–");
-                if (a && b) {
+                // Measured in one session only (a protocol step not performed in the other), or
+                // moved in one and held still in the other (under kMinRangeForRelativeChangeDeg,
+                // what noise and sway give a still joint): the sessions did not do this movement
+                // alike, and a change between them would compare different exercises.
+                const auto moved = [](const ReportAngle* x) {
+                    return x && x->rangeDeg() >= motion::kMinRangeForRelativeChangeDeg;
+                };
+                const bool once = (a == nullptr) != (b == nullptr) || moved(a) != moved(b);
+                const auto rangeText = [&](const ReportAngle* x) {
+                    return !x || (once && !moved(x)) ? ReportText::tr("not performed")
+                                                     : deg(x->rangeDeg());
+                };
+                if (a && b && !once) {
                     const double diff = a->rangeDeg() - b->rangeDeg();
                     change =
                         (diff > 0.0 ? QStringLiteral("+") : QString()) + twoDigits(diff, locale, 1);
@@ -724,11 +736,9 @@ struct ReportDocument::Impl {
                 }
                 rows.push_back(
                     {ReportText::angleName(channel), b ? deg(b->minDeg) : QStringLiteral("–"),
-                     b ? deg(b->maxDeg) : QStringLiteral("–"),
-                     b ? deg(b->rangeDeg()) : QStringLiteral("–"),
+                     b ? deg(b->maxDeg) : QStringLiteral("–"), rangeText(b),
                      a ? deg(a->minDeg) : QStringLiteral("–"),
-                     a ? deg(a->maxDeg) : QStringLiteral("–"),
-                     a ? deg(a->rangeDeg()) : QStringLiteral("–"), change, changePercent,
+                     a ? deg(a->maxDeg) : QStringLiteral("–"), rangeText(a), change, changePercent,
                      normalRange(*limits), a ? percent(a->shareOfNormal) : QStringLiteral("–")});
             }
             addTable(layouter, ReportText::tr("Range of motion, before and after"),

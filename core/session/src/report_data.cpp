@@ -130,6 +130,12 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
     return s;
 }
 
+const reporting::ReportAngle* findAngle(const reporting::ReportSession& s, const QString& channel) {
+    const auto it = std::find_if(s.angles.begin(), s.angles.end(),
+                                 [&](const auto& a) { return a.channel == channel; });
+    return it == s.angles.end() ? nullptr : &*it;
+}
+
 /// The channels with the largest ranges in the session, largest first.
 std::vector<QString> largestRanges(const reporting::ReportSession& s, int count) {
     std::vector<reporting::ReportAngle> angles = s.angles;
@@ -147,9 +153,7 @@ std::vector<QString> largestRanges(const reporting::ReportSession& s, int count)
 Result<void> addCurves(storage::Database& database, reporting::ReportSession& s,
                        const std::vector<QString>& channels, int points) {
     for (const QString& channel : channels) {
-        const bool measured = std::any_of(s.angles.begin(), s.angles.end(),
-                                          [&](const auto& a) { return a.channel == channel; });
-        if (!measured)
+        if (!findAngle(s, channel))
             continue;
         const Result<storage::AngleSeries> series = database.angleSeries(s.id, channel);
         if (!series)
@@ -309,6 +313,29 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
         if (!after)
             return tl::unexpected(after.error());
         content.after = std::move(*after);
+    }
+
+    // Two sessions recorded with a protocol compare movement by movement: each one's angles are
+    // its steps' movements over their own steps (a step not reached has none).
+    if (content.after) {
+        Result<std::vector<storage::ProtocolStepRange>> b = database.protocolStepRanges(first->id);
+        if (!b)
+            return tl::unexpected(b.error());
+        Result<std::vector<storage::ProtocolStepRange>> a = database.protocolStepRanges(second->id);
+        if (!a)
+            return tl::unexpected(a.error());
+        if (!b->empty() && !a->empty()) {
+            content.byProtocolStep = true;
+            for (const auto& [session, steps] :
+                 {std::pair{&content.session, &*b}, std::pair{&*content.after, &*a}}) {
+                session->angles.clear();
+                for (const storage::ProtocolStepRange& step : *steps) {
+                    if (step.summary.sampleCount > 0 && step.summary.minDeg &&
+                        step.summary.maxDeg && !findAngle(*session, step.step.movement))
+                        session->angles.push_back(angleOf(step.summary));
+                }
+            }
+        }
     }
 
     // The curves and trends of the angles the (latest) session moved most.

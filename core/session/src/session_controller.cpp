@@ -562,6 +562,21 @@ std::optional<double> SessionController::recordingTimeS() const {
     return std::nullopt;
 }
 
+std::optional<double> SessionController::toRecordingTimeS(double streamTimeS) const {
+    if (!m_recording) {
+        return std::nullopt;
+    }
+    return std::max(0.0, streamTimeS - m_recordingOriginS);
+}
+
+bool SessionController::setRecordingProtocol(std::vector<storage::ProtocolStep> steps) {
+    if (!m_recording || !m_writer) {
+        return false;
+    }
+    m_writer->setProtocolSteps(std::move(steps));
+    return true;
+}
+
 void SessionController::connectSamplesToWriter() {
     // Direct: the writer's queue is thread-safe and cheap, whichever thread the source emits on.
     // Samples older than the session's zero (a batch in flight at Record) are not part of it.

@@ -12,11 +12,13 @@
 #pragma once
 
 #include "rehab/session/pipeline_output.h"
+#include "rehab/session/protocol_run.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QTimer>
 #include <QWidget>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 QT_BEGIN_NAMESPACE
@@ -33,6 +35,7 @@ namespace rehab::ui {
 
 class AngleChannelPicker;
 class AngleChart;
+class ProtocolPanel;
 class RangeBars;
 class SkeletonView;
 
@@ -67,6 +70,10 @@ public:
     QLabel* nodeStatusLabel() const { return m_nodeStatusLabel; }
     /// The markers set in the current (or last) recording, newest last.
     QListWidget* markerList() const { return m_markerList; }
+    /// The recording protocol: chosen before Record, its steps prompted while recording.
+    ProtocolPanel* protocolPanel() const { return m_protocolPanel; }
+    /// The protocol of the current (or last) recording with its steps' times so far.
+    const session::ProtocolRun& protocolRun() const { return m_protocolRun; }
     /// Frames drawn so far (display side).
     std::uint64_t displayedFrameCount() const { return m_displayedFrames; }
 
@@ -77,6 +84,10 @@ public Q_SLOTS:
     void setPaused(bool paused);
     /// Stores a marker "Marker <n>" at the current session time.
     void addMarker();
+    /// While recording with a protocol: the current step is done, the next one begins.
+    void nextProtocolStep();
+    /// While recording with a protocol: the previous step is performed again.
+    void previousProtocolStep();
 
 Q_SIGNALS:
     /// The gyroscope bias tracked during a recording was stored as the nodes' new calibration.
@@ -94,6 +105,11 @@ private:
     void onPatientChanged();
     void onChannelsChanged();
     void storeTrackedCalibrations();
+    void rememberProtocol();
+    /// The simulated patient performs the protocol's current step (stands still once all are
+    /// done); nothing for real sensors.
+    void askSimulatedPatient();
+    void onSimulatedActivityStarted(double streamTimeS);
 
     WorkstationContext& m_context;
     QTimer m_displayTimer;
@@ -128,6 +144,10 @@ private:
     QAction* m_stopAction = nullptr;
     QAction* m_pauseAction = nullptr;
     QAction* m_markerAction = nullptr;
+    ProtocolPanel* m_protocolPanel = nullptr;
+    session::ProtocolRun m_protocolRun;
+    /// The protocol step whose simulated movement was asked for and has not started yet.
+    std::optional<int> m_awaitingActivityStep;
 };
 
 /// The name a clinician reads for a kind of session (translated).

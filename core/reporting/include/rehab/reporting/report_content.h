@@ -114,6 +114,10 @@ struct ReportContent {
     /// The session after, in a comparison report.
     std::optional<ReportSession> after;
     std::vector<ReportTrend> trends; ///< over all of the patient's sessions
+    /// A comparison of two sessions recorded with a protocol: each session's `angles` are its
+    /// protocol steps' movements, each over its own step, and a movement measured in one session
+    /// only was not performed in the other.
+    bool byProtocolStep = false;
     bool isComparison() const { return after.has_value(); }
     bool anySimulated() const { return session.simulated || (after && after->simulated); }
 };

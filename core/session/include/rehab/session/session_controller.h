@@ -147,6 +147,13 @@ public:
     /// Record. Every time a recording stores (raw samples, angle frames, markers, gaps) is on this
     /// clock, so that a session's curves, markers and exports run from its own start.
     std::optional<double> recordingTimeS() const;
+    /// While recording: an instant on the stream's clock (e.g. when the simulated patient began
+    /// an activity, SimulatedSuit::activityStarted) on the session's clock, 0 at Record; nullopt
+    /// when not recording.
+    std::optional<double> toRecordingTimeS(double streamTimeS) const;
+    /// While recording with a writer: the protocol's steps with their times (session clock), which
+    /// stopRecording() stores with the session. False when not recording with a writer.
+    bool setRecordingProtocol(std::vector<storage::ProtocolStep> steps);
     /// The labels of the pause markers (stored untranslated so that any program can find them).
     static constexpr const char* kPauseMarkerLabel = "pause";
     static constexpr const char* kResumeMarkerLabel = "resume";
