@@ -6,6 +6,7 @@ rehab_add_gtest(rehab_motion_tests
         kinematics_test.cpp
         joint_angles_test.cpp
         range_of_motion_test.cpp
+        movement_protocol_test.cpp
         orientation_filter_test.cpp
         motion_simulator_test.cpp
         raw_recording_test.cpp

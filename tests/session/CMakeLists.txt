@@ -4,6 +4,7 @@ rehab_add_qt_gtest(rehab_session_tests
         live_calibration_test.cpp
         pipeline_output_test.cpp
         pipeline_test.cpp
+        protocol_run_test.cpp
         session_controller_test.cpp
         session_playback_test.cpp
         stored_replay_test.cpp
