@@ -3579,17 +3579,6 @@
         <translation>Kein Protokoll: Die Aufnahme fragt keine bestimmte Bewegung ab.</translation>
     </message>
     <message numerus="yes">
-        <source>Record will ask for %n movement(s), one after the other.</source>
-        <translation>
-            <numerusform>Aufnehmen fragt %n Bewegung ab.</numerusform>
-            <numerusform>Aufnehmen fragt %n Bewegungen nacheinander ab.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Recording without a protocol.</source>
-        <translation>Aufnahme ohne Protokoll.</translation>
-    </message>
-    <message numerus="yes">
         <source>All %n step(s) done: Stop saves the session.</source>
         <translation>
             <numerusform>%n Schritt erledigt: Stopp speichert die Sitzung.</numerusform>
@@ -3639,6 +3628,18 @@
     <message>
         <source>This movement is done: ask for the next one</source>
         <translation>Diese Bewegung ist erledigt: die nächste abfragen</translation>
+    </message>
+    <message>
+        <source>Record will ask for, in this order: %1.</source>
+        <translation>Aufnehmen fragt in dieser Reihenfolge ab: %1.</translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation>Bearbeiten</translation>
+    </message>
+    <message>
+        <source>Tick, untick and reorder the movements of the protocol</source>
+        <translation>Die Bewegungen des Protokolls an- und abhaken und umordnen</translation>
     </message>
 </context>
 <context>

@@ -3579,17 +3579,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <source>Record will ask for %n movement(s), one after the other.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Recording without a protocol.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
         <source>All %n step(s) done: Stop saves the session.</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -3638,6 +3627,18 @@
     </message>
     <message>
         <source>This movement is done: ask for the next one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record will ask for, in this order: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tick, untick and reorder the movements of the protocol</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

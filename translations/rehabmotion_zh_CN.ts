@@ -3569,16 +3569,6 @@
         <translation>无方案：本次录制不要求特定动作。</translation>
     </message>
     <message numerus="yes">
-        <source>Record will ask for %n movement(s), one after the other.</source>
-        <translation>
-            <numerusform>“录制”将依次要求 %n 个动作。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Recording without a protocol.</source>
-        <translation>正在无方案录制。</translation>
-    </message>
-    <message numerus="yes">
         <source>All %n step(s) done: Stop saves the session.</source>
         <translation>
             <numerusform>全部 %n 个步骤已完成：点击“停止”保存本次评估。</numerusform>
@@ -3627,6 +3617,18 @@
     <message>
         <source>This movement is done: ask for the next one</source>
         <translation>此动作已完成：要求下一个动作</translation>
+    </message>
+    <message>
+        <source>Record will ask for, in this order: %1.</source>
+        <translation>“录制”将按此顺序要求：%1。</translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation>编辑</translation>
+    </message>
+    <message>
+        <source>Tick, untick and reorder the movements of the protocol</source>
+        <translation>勾选、取消勾选并调整方案中动作的顺序</translation>
     </message>
 </context>
 <context>

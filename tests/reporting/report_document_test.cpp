@@ -181,6 +181,22 @@ TEST_F(ReportDocumentTest, ComparisonReportHasBeforeAfterAndChange) {
     EXPECT_TRUE(text.contains(QStringLiteral("session 9")));
 }
 
+TEST_F(ReportDocumentTest, AnAngleHeldStillInOneSessionIsNotPerformedThereWithNoChange) {
+    // The knee moved 40 deg before and 0.3 deg after (under the 5 deg of a still joint): without
+    // a protocol, "-99 %" would compare a movement with none.
+    ReportContent c = comparisonContent();
+    for (ReportAngle& a : c.after->angles) {
+        if (a.channel == QStringLiteral("knee_r_flexion"))
+            a.maxDeg = *a.minDeg + 0.3;
+    }
+    const QString text = pdfText(write(c, options(), QStringLiteral("still.pdf"))).simplified();
+    EXPECT_TRUE(text.contains(QStringLiteral("not performed"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("-39.7"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("-99"))) << text.toStdString();
+    // The angles moved in both keep their change.
+    EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString();
+}
+
 TEST_F(ReportDocumentTest, EveryPageRendersWithInkAndIsLabelledSimulated) {
     const QString pdf = write(comparisonContent(), options(), QStringLiteral("pages.pdf"));
     const int pages = pdfPageCount(pdf);

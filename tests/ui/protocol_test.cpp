@@ -26,6 +26,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <map>
@@ -85,10 +86,18 @@ protected:
 
     ui::ProtocolPanel* panel() const { return m_window->capturePage()->protocolPanel(); }
 
-    bool waitSessionSeconds(double seconds) {
-        const double from = m_controller->currentSessionTimeS().value_or(0.0);
+    /// Waits until the recording has run `seconds` past the start of protocol step `step` (the
+    /// simulated patient begins its movement a few samples after it is asked for, which moves
+    /// the step's start later).
+    bool waitStepSeconds(int step, double seconds) {
+        const ui::CapturePage* capture = m_window->capturePage();
         return QTest::qWaitFor(
-            [&] { return m_controller->currentSessionTimeS().value_or(0.0) >= from + seconds; },
+            [&] {
+                const auto steps = capture->protocolRun().steps();
+                const auto start = steps[static_cast<std::size_t>(step)].startS;
+                const auto now = m_controller->recordingTimeS();
+                return start && now && *now >= *start + seconds;
+            },
             kWaitMs);
     }
 
@@ -109,7 +118,7 @@ protected:
             EXPECT_TRUE(
                 prompt.startsWith(QStringLiteral("Step %1 of %2: ").arg(step + 1).arg(count)))
                 << prompt.toStdString();
-            EXPECT_TRUE(waitSessionSeconds(kStepS));
+            EXPECT_TRUE(waitStepSeconds(step, kStepS));
             if (step + 1 < steps || steps == count) {
                 EXPECT_TRUE(panel()->nextButton()->isEnabled());
                 QTest::mouseClick(panel()->nextButton(), Qt::LeftButton);
@@ -173,7 +182,7 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
     ASSERT_GT(post, 0);
 
     // Both sessions hold the three steps, one after the other, each at least the time recorded
-    // for it (less the few samples before the simulated patient began the movement).
+    // for it from when the simulated patient began the movement.
     for (const std::int64_t id : {pre, post}) {
         const auto steps = m_database->sessionProtocol(id);
         ASSERT_TRUE(steps.has_value()) << steps.error().message;
@@ -182,7 +191,7 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
             const storage::ProtocolStep& step = (*steps)[i];
             EXPECT_EQ(step.movement, keys[static_cast<qsizetype>(i)]);
             ASSERT_TRUE(step.startS && step.endS);
-            EXPECT_GT(*step.endS - *step.startS, kStepS - 0.5);
+            EXPECT_GE(*step.endS - *step.startS, kStepS);
             if (i > 0) {
                 EXPECT_GE(*step.startS, *(*steps)[i - 1].endS);
             }
@@ -215,8 +224,11 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
 }
 
 TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
-    // The clinician ticks two movements by hand: right elbow, then right shoulder abduction.
+    // The clinician opens the list and ticks two movements by hand.
+    EXPECT_FALSE(panel()->movementList()->isVisible()); // folded away until Edit
+    QTest::mouseClick(panel()->editButton(), Qt::LeftButton);
     QListWidget* list = panel()->movementList();
+    ASSERT_TRUE(list->isVisible());
     const auto tick = [&](const QString& label) {
         const auto found = list->findItems(label, Qt::MatchExactly);
         ASSERT_EQ(found.size(), 1);

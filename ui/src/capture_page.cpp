@@ -208,6 +208,10 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     recordRow->addWidget(m_markerButton);
     recordRow->addWidget(m_stopButton);
     recordRow->addStretch(1);
+    // The protocol's choice beside Record, in the row's free room: the curves keep theirs.
+    recordRow->addWidget(m_protocolPanel->headerWidget());
+    // No taller than the buttons, or the row takes height from the curves.
+    m_protocolPanel->headerWidget()->setMaximumHeight(m_recordButton->sizeHint().height());
 
     m_angleLabel = new QLabel(this);
     auto* angleRow = new QHBoxLayout;

@@ -70,6 +70,9 @@ ProtocolPanel::ProtocolPanel(QWidget* parent)
     m_title = new QLabel(this);
     m_presetCombo = new QComboBox(this);
     m_presetCombo->setObjectName(QStringLiteral("protocolPresetCombo"));
+    // As narrow as a short preset name: the row it sits in is shared (German names are long).
+    m_presetCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_presetCombo->setMinimumContentsLength(14);
     m_presetCombo->addItem(QString(), -1);
     for (const motion::ProtocolPreset preset : motion::allProtocolPresets()) {
         m_presetCombo->addItem(protocolPresetLabel(preset), static_cast<int>(preset));
@@ -83,7 +86,7 @@ ProtocolPanel::ProtocolPanel(QWidget* parent)
 
     m_list = new QListWidget(this);
     m_list->setObjectName(QStringLiteral("protocolMovementList"));
-    m_list->setMaximumHeight(120);
+    m_list->setMaximumHeight(100);
     for (const motion::ProtocolMovement& movement : motion::protocolMovements()) {
         auto* item = new QListWidgetItem(angleChannelLabel(movement.channel), m_list);
         item->setData(kChannelRole, static_cast<int>(movement.channel));
@@ -97,6 +100,12 @@ ProtocolPanel::ProtocolPanel(QWidget* parent)
             Q_EMIT protocolEdited();
         }
     });
+
+    m_editButton = new QToolButton(this);
+    m_editButton->setObjectName(QStringLiteral("protocolEditButton"));
+    m_editButton->setCheckable(true);
+    m_editButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    connect(m_editButton, &QToolButton::toggled, this, [this] { refreshPrompt(); });
 
     m_upButton = new QToolButton(this);
     m_upButton->setObjectName(QStringLiteral("protocolUpButton"));
@@ -117,19 +126,28 @@ ProtocolPanel::ProtocolPanel(QWidget* parent)
     m_nextButton->setObjectName(QStringLiteral("protocolNextButton"));
     connect(m_nextButton, &QPushButton::clicked, this, &ProtocolPanel::nextStepRequested);
 
-    auto* header = new QHBoxLayout;
+    // The choice is a row of its own widget, which the owner places (the Capture page: beside
+    // Record); the list (folded away until Edit) and the prompt are the panel's body.
+    m_header = new QWidget(this);
+    auto* header = new QHBoxLayout(m_header);
+    header->setContentsMargins(0, 0, 0, 0);
     header->addWidget(m_title);
     header->addWidget(m_presetCombo, 1);
-    header->addWidget(m_upButton);
-    header->addWidget(m_downButton);
+    header->addWidget(m_editButton);
+    auto* arrows = new QVBoxLayout;
+    arrows->addWidget(m_upButton);
+    arrows->addWidget(m_downButton);
+    arrows->addStretch(1);
+    auto* editor = new QHBoxLayout;
+    editor->addWidget(m_list, 1);
+    editor->addLayout(arrows);
     auto* steps = new QHBoxLayout;
     steps->addWidget(m_prompt, 1);
     steps->addWidget(m_previousButton);
     steps->addWidget(m_nextButton);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addLayout(header);
-    layout->addWidget(m_list);
+    layout->addLayout(editor);
     layout->addLayout(steps);
     retranslate();
     showEditing();
@@ -227,10 +245,15 @@ void ProtocolPanel::showEditing() {
 void ProtocolPanel::refreshPrompt() {
     const std::vector<motion::ProtocolMovement> movements = protocol();
     const int count = static_cast<int>(movements.size());
+    const bool editing = !m_recording && m_editButton->isChecked();
     m_presetCombo->setEnabled(!m_recording);
-    m_list->setEnabled(!m_recording);
-    m_upButton->setEnabled(!m_recording);
-    m_downButton->setEnabled(!m_recording);
+    m_editButton->setEnabled(!m_recording);
+    m_list->setVisible(editing);
+    m_upButton->setVisible(editing);
+    m_downButton->setVisible(editing);
+    // Without a protocol the page keeps the room for its curves: no line at all (the panel's
+    // body hides; the header is the owner's), unless the list is open.
+    setVisible(count > 0 || editing);
     m_previousButton->setVisible(m_recording && count > 0);
     m_nextButton->setVisible(m_recording && count > 0);
     m_previousButton->setEnabled(m_step > 0);
@@ -239,13 +262,16 @@ void ProtocolPanel::refreshPrompt() {
     font.setBold(m_recording && count > 0);
     m_prompt->setFont(font);
     if (!m_recording) {
-        m_prompt->setText(count == 0 ? tr("No protocol: the recording asks for no particular "
-                                          "movement.")
-                                     : tr("Record will ask for %n movement(s), one after the "
-                                          "other.",
-                                          nullptr, count));
+        QStringList names;
+        for (const motion::ProtocolMovement& movement : movements) {
+            names << angleChannelLabel(movement.channel);
+        }
+        m_prompt->setText(count == 0
+                              ? tr("No protocol: the recording asks for no particular movement.")
+                              : tr("Record will ask for, in this order: %1.")
+                                    .arg(names.join(QStringLiteral(", "))));
     } else if (count == 0) {
-        m_prompt->setText(tr("Recording without a protocol."));
+        m_prompt->clear();
     } else if (m_step >= count) {
         m_prompt->setText(tr("All %n step(s) done: Stop saves the session.", nullptr, count));
     } else {
@@ -259,6 +285,8 @@ void ProtocolPanel::refreshPrompt() {
 
 void ProtocolPanel::retranslate() {
     m_title->setText(tr("Protocol:"));
+    m_editButton->setText(tr("Edit"));
+    m_editButton->setToolTip(tr("Tick, untick and reorder the movements of the protocol"));
     m_presetCombo->setItemText(0, tr("Preset..."));
     for (int i = 1; i < m_presetCombo->count(); ++i) {
         m_presetCombo->setItemText(i, protocolPresetLabel(static_cast<motion::ProtocolPreset>(

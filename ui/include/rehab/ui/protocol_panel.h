@@ -31,9 +31,16 @@ class ProtocolPanel : public QWidget {
 public:
     explicit ProtocolPanel(QWidget* parent = nullptr);
 
+    /// The protocol's choice (title, preset, Edit) in one row. Not in the panel's own layout: the
+    /// owner places it (the Capture page: beside Record).
+    QWidget* headerWidget() const { return m_header; }
+
     // Widgets, for tests that work the panel like a user.
     /// Item 0 applies nothing; the others are the presets in allProtocolPresets() order.
     QComboBox* presetCombo() const { return m_presetCombo; }
+    /// Shows the movement list and its arrows (checkable; the list is folded away otherwise, so
+    /// that the page keeps its room for the curves).
+    QToolButton* editButton() const { return m_editButton; }
     /// Every movement, checkable; the ticked ones in list order are the protocol.
     QListWidget* movementList() const { return m_list; }
     QToolButton* moveUpButton() const { return m_upButton; }
@@ -70,8 +77,10 @@ private:
     void moveCurrent(int by);
     void refreshPrompt();
 
+    QWidget* m_header = nullptr;
     QLabel* m_title = nullptr;
     QComboBox* m_presetCombo = nullptr;
+    QToolButton* m_editButton = nullptr;
     QListWidget* m_list = nullptr;
     QToolButton* m_upButton = nullptr;
     QToolButton* m_downButton = nullptr;
