@@ -295,3 +295,45 @@ TEST(SimulatedSuitEngine, TwoSinksForwardTheirSubNodesInSinkFrames) {
     EXPECT_EQ(
         engine.codecDrops()[rehab::acquisition::protocol::DropReason::MixedNodesInSensorFrame], 0u);
 }
+
+TEST(SimulatedSuitEngine, AfterTheRepetitionTheNextActivityStartsWhereTheExerciseRests) {
+    using rehab::acquisition::SimulatedActivity;
+    using rehab::acquisition::SimulatedActivityKind;
+    SimulatedSuitConfig config;
+    config.segments = {Segment::ForearmR};
+    config.noise = false;
+    config.simulator.exercise = rehab::motion::Exercise::ElbowFlexion;
+    rehab::acquisition::SimulatedSuitEngine engine(config);
+    SampleBatch batch;
+    engine.advanceTo(5.3, batch);
+    SimulatedActivity still = SimulatedActivity::doing(SimulatedActivityKind::StaticPose);
+    still.afterRepetition = true;
+    // The elbow flexes and extends with a 4 s period from 0 (motion_simulator.h): at rest again
+    // at 8 s, where the patient stops.
+    EXPECT_NEAR(engine.setActivity(still), 8.0, 1e-9);
+    EXPECT_EQ(engine.activity().kind, SimulatedActivityKind::Exercise); // not yet
+    batch.clear();
+    engine.advanceTo(12.0, batch);
+    double movingBefore = 0.0;
+    double aroundHandOver = 0.0;
+    double movingAfter = 0.0;
+    for (const auto& s : batch) {
+        const double t = s.sample.timeS;
+        if (t >= 7.5 && t < 7.95)
+            continue;
+        double& peak = t < 7.5 ? movingBefore : t <= 8.1 ? aroundHandOver : movingAfter;
+        peak = std::max(peak, s.sample.gyrRadPerS.norm());
+    }
+    EXPECT_EQ(engine.activity().kind, SimulatedActivityKind::StaticPose);
+    // rad/s: the forearm turns at up to 120 deg * pi / 4 s = 1.6 rad/s before; it slows to rest
+    // (the raised cosine's derivative goes to 0 at the period's end: 0.13 rad/s at 7.95 s) instead
+    // of jumping; afterwards it is still, to the gyroscope's quantisation (about 0.001 rad/s).
+    EXPECT_GT(movingBefore, 1.0);
+    EXPECT_LT(aroundHandOver, 0.2);
+    EXPECT_LT(movingAfter, 0.005);
+    // An activity in progress that is no exercise: the next one starts with the next sample.
+    SimulatedActivity abduction =
+        SimulatedActivity::exercising(rehab::motion::Exercise::ShoulderAbduction);
+    abduction.afterRepetition = true;
+    EXPECT_NEAR(engine.setActivity(abduction), 12.01, 1e-9);
+}

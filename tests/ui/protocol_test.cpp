@@ -46,10 +46,11 @@ constexpr double kStepS = 6.0;
 const std::map<QString, double> kFullRangeDeg = {{QStringLiteral("shoulder_r_flexion"), 150.0},
                                                  {QStringLiteral("shoulder_r_abduction"), 90.0},
                                                  {QStringLiteral("elbow_r_flexion"), 120.0}};
-// Each range end carries the estimator's error on the noisy simulated suit (a few degrees) and
-// the clinical angle's decomposition of the raised arm; 10 deg keeps 60 % and 90 % of the
-// smallest movement (54 and 81 deg of abduction) apart.
-constexpr double kRangeToleranceDeg = 10.0;
+// Each range end carries the estimator's error on the noisy simulated suit and the clinical
+// angle's decomposition of the raised arm: the six ranges here come out 0-1.7 deg off (see
+// docs/validation.md, "Protocol steps"); 5 deg leaves room for other seeds and timings and still
+// tells 60 % from 90 % of the smallest movement (54 and 81 deg of abduction) by far.
+constexpr double kRangeToleranceDeg = 5.0;
 
 double readNumber(const QTableWidgetItem* item) {
     if (item == nullptr) {
@@ -171,8 +172,12 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
                            QStringLiteral("shoulder_r_abduction"),
                            QStringLiteral("elbow_r_flexion")};
     ASSERT_EQ(panel()->protocolKeys(), keys);
-    // Remembered for the patient at once.
+    // Remembered for the patient at once; the simulated patient gets ready (standing still,
+    // after the repetition in progress).
     EXPECT_EQ(m_database->patientProtocol(m_patientId).value_or(QStringList()), keys);
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_controller->source());
+    ASSERT_NE(suit, nullptr);
+    EXPECT_EQ(suit->activity().kind, acquisition::SimulatedActivityKind::StaticPose);
 
     const std::int64_t pre = record(storage::SessionKind::PreTreatment, 60, 3);
     ASSERT_GT(pre, 0);
@@ -191,7 +196,8 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
             const storage::ProtocolStep& step = (*steps)[i];
             EXPECT_EQ(step.movement, keys[static_cast<qsizetype>(i)]);
             ASSERT_TRUE(step.startS && step.endS);
-            EXPECT_GE(*step.endS - *step.startS, kStepS);
+            // 1e-9 s: the difference of two session times that are kStepS apart.
+            EXPECT_GE(*step.endS - *step.startS, kStepS - 1e-9);
             if (i > 0) {
                 EXPECT_GE(*step.startS, *(*steps)[i - 1].endS);
             }

@@ -346,11 +346,13 @@ void CapturePage::onPatientChanged() {
         // The protocol this patient was recorded with last time is offered again.
         const auto protocol = m_context.database().patientProtocol(*id);
         m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
+        prepareSimulatedPatient();
     }
     updateActions();
 }
 
 void CapturePage::rememberProtocol() {
+    prepareSimulatedPatient();
     if (const auto id = m_context.currentPatientId()) {
         if (const auto stored =
                 m_context.database().setPatientProtocol(*id, m_protocolPanel->protocolKeys());
@@ -363,21 +365,39 @@ void CapturePage::rememberProtocol() {
 
 void CapturePage::askSimulatedPatient() {
     auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr) {
+    if (suit == nullptr || m_protocolRun.stepCount() == 0) {
         return;
     }
     const auto step = m_protocolRun.currentStep();
     m_awaitingActivityStep = step;
-    if (step) {
-        suit->setActivity(acquisition::SimulatedActivity::exercising(
-            m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise));
-    } else if (m_protocolRun.stepCount() > 0) {
-        // Every step done: the simulated patient waits, moving nothing, until Stop.
-        suit->setActivity(
-            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
-    } else {
-        // No protocol: the configured exercise from its beginning, so that every session
-        // recorded without a protocol holds the same sequence from Record on.
+    // Each movement after the repetition in progress, as a patient does: a simulated pose that
+    // jumped would take the orientation filters seconds to follow, inside the step.
+    acquisition::SimulatedActivity activity =
+        step
+            ? acquisition::SimulatedActivity::exercising(
+                  m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
+            // Every step done: the simulated patient waits, moving nothing, until Stop.
+            : acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    activity.afterRepetition = true;
+    suit->setActivity(activity);
+}
+
+void CapturePage::prepareSimulatedPatient() {
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
+    if (suit == nullptr || m_context.controller().isRecording()) {
+        return;
+    }
+    // With a protocol chosen the simulated patient stands ready in the neutral pose (after the
+    // repetition in progress) for the first movement; without one it does the configured
+    // exercise, as before.
+    const bool protocol = !m_protocolPanel->protocol().empty();
+    const acquisition::SimulatedActivityKind kind = suit->activity().kind;
+    if (protocol && kind != acquisition::SimulatedActivityKind::StaticPose) {
+        acquisition::SimulatedActivity ready =
+            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+        ready.afterRepetition = true;
+        suit->setActivity(ready);
+    } else if (!protocol && kind == acquisition::SimulatedActivityKind::StaticPose) {
         suit->setActivity(acquisition::SimulatedActivity::exercising());
     }
 }
@@ -481,9 +501,7 @@ void CapturePage::stopRecording() {
     const session::RecordingSummary summary = controller.stopRecording();
     m_awaitingActivityStep.reset();
     m_protocolPanel->showEditing();
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&controller.source())) {
-        suit->setActivity(acquisition::SimulatedActivity::exercising());
-    }
+    prepareSimulatedPatient();
     storeTrackedCalibrations();
     m_context.notifySessionsChanged();
     if (!summary.storageError.isEmpty()) {

@@ -95,17 +95,39 @@ SimulatedSuitEngine::SimulatedSuitEngine(SimulatedSuitConfig config)
 double SimulatedSuitEngine::setActivity(const SimulatedActivity& activity) {
     // The new activity starts with the next sample; the patient's motion is a new simulator whose
     // calibration script is placed at that instant (its time is the suit's time throughout).
-    const double startS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
-    m_simulator = motion::MotionSimulator(activityParams(m_config, activity, startS, ++m_activityCount));
+    const double nextS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
+    m_pendingActivity.reset();
+    if (activity.afterRepetition && m_activity.kind == SimulatedActivityKind::Exercise) {
+        const motion::Exercise current = m_activity.exercise.value_or(m_config.simulator.exercise);
+        if (const auto periodS = motion::exerciseRestPeriodS(current)) {
+            // The exercise rests at multiples of its period from its start (1e-9: an instant
+            // that is one already counts).
+            const double repetitions = std::ceil((nextS - m_activityStartS) / *periodS - 1e-9);
+            m_pendingStartS = m_activityStartS + std::max(0.0, repetitions) * *periodS;
+            m_pendingActivity = activity;
+            return m_pendingStartS;
+        }
+    }
+    startActivity(activity, nextS);
+    return nextS;
+}
+
+void SimulatedSuitEngine::startActivity(const SimulatedActivity& activity, double startS) {
+    m_simulator =
+        motion::MotionSimulator(activityParams(m_config, activity, startS, ++m_activityCount));
     m_activity = activity;
     m_activityStartS = startS;
-    return startS;
 }
 
 void SimulatedSuitEngine::setReach(double reach) {
     m_config.simulator.reach = clampedReach(reach);
-    if (m_activity.kind == SimulatedActivityKind::Exercise) {
-        setActivity(m_activity);
+    const double nextS = static_cast<double>(m_nextSampleIndex) / m_config.sampleRateHz;
+    if (m_pendingActivity) {
+        // The repetition's end moves with the restart: the activity asked for starts now.
+        startActivity(*m_pendingActivity, nextS);
+        m_pendingActivity.reset();
+    } else if (m_activity.kind == SimulatedActivityKind::Exercise) {
+        startActivity(m_activity, nextS);
     }
 }
 
@@ -266,6 +288,10 @@ void SimulatedSuitEngine::advanceTo(double nowS, SampleBatch& out) {
         m_config.radio.samplesPerFrame, 1, static_cast<int>(protocol::kMaxSamplesPerFrame)));
     for (; m_nextSampleIndex <= lastDue; ++m_nextSampleIndex) {
         const double trueS = static_cast<double>(m_nextSampleIndex) / rateHz;
+        if (m_pendingActivity && trueS >= m_pendingStartS - 1e-9) {
+            startActivity(*m_pendingActivity, m_pendingStartS);
+            m_pendingActivity.reset();
+        }
         for (std::size_t i = 0; i < m_nodes.size(); ++i) {
             Node& node = m_nodes[i];
             const motion::ImuSample reading =

@@ -446,6 +446,27 @@ Eigen::Vector3d addNoise(const Eigen::Vector3d& v, double stdDev, std::mt19937_6
 
 } // namespace
 
+std::optional<double> exerciseRestPeriodS(Exercise e) {
+    switch (e) {
+    case Exercise::ElbowFlexion:
+        return kElbowPeriodS;
+    case Exercise::ShoulderAbduction:
+        return kShoulderPeriodS;
+    case Exercise::KneeFlexion:
+        return kKneeCycleS; // one side's flexion, then the other's: at rest between the two
+    case Exercise::ShoulderFlexion:
+        return kShoulderFlexionPeriodS;
+    case Exercise::Squat:
+        return kSquatPeriodS;
+    case Exercise::Circuit:
+        return kCircuitBlockS;
+    case Exercise::Walking:
+    case Exercise::TurningKicking:
+        return std::nullopt;
+    }
+    return std::nullopt;
+}
+
 std::string_view exerciseName(Exercise e) {
     switch (e) {
     case Exercise::ElbowFlexion:

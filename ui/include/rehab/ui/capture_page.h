@@ -107,8 +107,11 @@ private:
     void storeTrackedCalibrations();
     void rememberProtocol();
     /// The simulated patient performs the protocol's current step (stands still once all are
-    /// done); nothing for real sensors.
+    /// done); nothing for real sensors or without a protocol.
     void askSimulatedPatient();
+    /// Not recording: the simulated patient stands ready when a protocol is chosen, and does the
+    /// configured exercise otherwise.
+    void prepareSimulatedPatient();
     void onSimulatedActivityStarted(double streamTimeS);
 
     WorkstationContext& m_context;

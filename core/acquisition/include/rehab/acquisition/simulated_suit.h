@@ -85,6 +85,13 @@ struct SimulatedActivity {
     motion::Segment segment = motion::Segment::Pelvis; ///< for FunctionalMovement
     /// For Exercise: which one (the configured one when empty).
     std::optional<motion::Exercise> exercise;
+    /// The simulated patient first finishes the repetition of the exercise in progress, as a
+    /// person asked for the next movement does: the activity starts at the next instant the
+    /// exercise is back in its neutral pose (motion::exerciseRestPeriodS). At once when the
+    /// activity in progress is not an exercise or never rests. Without it the pose jumps to the
+    /// new activity's start, which no body does and which the orientation filters take seconds
+    /// to follow.
+    bool afterRepetition = false;
 
     static SimulatedActivity doing(SimulatedActivityKind kind) {
         SimulatedActivity a;
@@ -116,7 +123,8 @@ public:
     /// Generates the samples due up to nowS, sends them, and appends what has arrived and left
     /// the timeline by then (in time order) to `out`.
     void advanceTo(double nowS, SampleBatch& out);
-    /// From the next sample on, the simulated patient does `activity` (its time starts then).
+    /// From the next sample on (or, with SimulatedActivity::afterRepetition, from the end of the
+    /// repetition in progress), the simulated patient does `activity` (its time starts then).
     /// Returns the instant it starts (suit time, s).
     double setActivity(const SimulatedActivity& activity);
     /// How far the simulated patient moves (motion::SimulatorParams::reach, clamped to 0.05-1).
@@ -181,8 +189,14 @@ private:
     std::int64_t m_nextSampleIndex = 0;
     Timeline m_timeline;
     protocol::DropCounters m_codecDrops;
+    /// Starts `activity` at startS (a sample's time or later).
+    void startActivity(const SimulatedActivity& activity, double startS);
+
     SimulatedActivity m_activity;
     double m_activityStartS = 0.0;
+    /// An activity asked for after the repetition in progress, and when it starts.
+    std::optional<SimulatedActivity> m_pendingActivity;
+    double m_pendingStartS = 0.0;
     std::uint64_t m_activityCount = 0;
 };
 

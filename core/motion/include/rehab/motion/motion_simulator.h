@@ -43,6 +43,11 @@ std::span<const Exercise> allExercises();
 
 std::string_view exerciseName(Exercise e);
 
+/// The exercise is back in the neutral pose at every multiple of this time from its start (the
+/// end of each repetition; of each 20 s block of the circuit); empty for walking and turning,
+/// which never rest.
+std::optional<double> exerciseRestPeriodS(Exercise e);
+
 struct SensorNoise {
     double gyrNoiseRadPerS = 0.0; ///< white noise standard deviation per sample
     double accNoiseMPerS2 = 0.0;
