@@ -4,6 +4,7 @@
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
+#include "rehab/ui/protocol_panel.h"
 #include "rehab/ui/range_bars.h"
 #include "rehab/ui/session_details_dialog.h"
 #include "rehab/ui/skeleton_view.h"
@@ -190,12 +191,27 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
         m_reachSpin->hide();
     }
 
+    m_protocolPanel = new ProtocolPanel(this);
+    connect(m_protocolPanel, &ProtocolPanel::protocolEdited, this, &CapturePage::rememberProtocol);
+    connect(m_protocolPanel, &ProtocolPanel::nextStepRequested, this,
+            &CapturePage::nextProtocolStep);
+    connect(m_protocolPanel, &ProtocolPanel::previousStepRequested, this,
+            &CapturePage::previousProtocolStep);
+    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
+        connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
+                &CapturePage::onSimulatedActivityStarted);
+    }
+
     auto* recordRow = new QHBoxLayout;
     recordRow->addWidget(m_recordButton);
     recordRow->addWidget(m_pauseButton);
     recordRow->addWidget(m_markerButton);
     recordRow->addWidget(m_stopButton);
     recordRow->addStretch(1);
+    // The protocol's choice beside Record, in the row's free room: the curves keep theirs.
+    recordRow->addWidget(m_protocolPanel->headerWidget());
+    // No taller than the buttons, or the row takes height from the curves.
+    m_protocolPanel->headerWidget()->setMaximumHeight(m_recordButton->sizeHint().height());
 
     m_angleLabel = new QLabel(this);
     auto* angleRow = new QHBoxLayout;
@@ -215,6 +231,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     auto* rightPanel = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(rightPanel);
     rightLayout->addLayout(kindRow);
+    rightLayout->addWidget(m_protocolPanel);
     rightLayout->addLayout(recordRow);
     rightLayout->addWidget(m_nodeStatusLabel);
     rightLayout->addLayout(angleRow);
@@ -326,8 +343,95 @@ void CapturePage::onPatientChanged() {
         }
         m_angleCursor = 0;
         m_angleChart->clear();
+        // The protocol this patient was recorded with last time is offered again.
+        const auto protocol = m_context.database().patientProtocol(*id);
+        m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
+        prepareSimulatedPatient();
     }
     updateActions();
+}
+
+void CapturePage::rememberProtocol() {
+    prepareSimulatedPatient();
+    if (const auto id = m_context.currentPatientId()) {
+        if (const auto stored =
+                m_context.database().setPatientProtocol(*id, m_protocolPanel->protocolKeys());
+            !stored) {
+            m_context.showError(tr("The protocol could not be remembered for this patient: %1")
+                                    .arg(QString::fromStdString(stored.error().message)));
+        }
+    }
+}
+
+void CapturePage::askSimulatedPatient() {
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
+    if (suit == nullptr || m_protocolRun.stepCount() == 0) {
+        return;
+    }
+    const auto step = m_protocolRun.currentStep();
+    m_awaitingActivityStep = step;
+    // Each movement after the repetition in progress, as a patient does: a simulated pose that
+    // jumped would take the orientation filters seconds to follow, inside the step.
+    acquisition::SimulatedActivity activity =
+        step
+            ? acquisition::SimulatedActivity::exercising(
+                  m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
+            // Every step done: the simulated patient waits, moving nothing, until Stop.
+            : acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    activity.afterRepetition = true;
+    suit->setActivity(activity);
+}
+
+void CapturePage::prepareSimulatedPatient() {
+    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
+    if (suit == nullptr || m_context.controller().isRecording()) {
+        return;
+    }
+    // With a protocol chosen the simulated patient stands ready in the neutral pose (after the
+    // repetition in progress) for the first movement; without one it does the configured
+    // exercise, as before.
+    const bool protocol = !m_protocolPanel->protocol().empty();
+    const acquisition::SimulatedActivityKind kind = suit->activity().kind;
+    if (protocol && kind != acquisition::SimulatedActivityKind::StaticPose) {
+        acquisition::SimulatedActivity ready =
+            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+        ready.afterRepetition = true;
+        suit->setActivity(ready);
+    } else if (!protocol && kind == acquisition::SimulatedActivityKind::StaticPose) {
+        suit->setActivity(acquisition::SimulatedActivity::exercising());
+    }
+}
+
+void CapturePage::onSimulatedActivityStarted(double streamTimeS) {
+    // The movement starts with the next sample generated after it was asked for; the frames
+    // before it still show the previous one and belong to no step.
+    if (!m_awaitingActivityStep || m_awaitingActivityStep != m_protocolRun.currentStep()) {
+        return;
+    }
+    m_awaitingActivityStep.reset();
+    if (const auto t = m_context.controller().toRecordingTimeS(streamTimeS)) {
+        m_protocolRun.setCurrentStartS(*t);
+    }
+}
+
+void CapturePage::nextProtocolStep() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording() || !m_protocolRun.currentStep()) {
+        return;
+    }
+    m_protocolRun.next(controller.recordingTimeS().value_or(0.0));
+    askSimulatedPatient();
+    m_protocolPanel->showStep(m_protocolRun.currentStep().value_or(m_protocolRun.stepCount()));
+}
+
+void CapturePage::previousProtocolStep() {
+    session::SessionController& controller = m_context.controller();
+    if (!controller.isRecording() ||
+        !m_protocolRun.previous(controller.recordingTimeS().value_or(0.0))) {
+        return;
+    }
+    askSimulatedPatient();
+    m_protocolPanel->showStep(m_protocolRun.currentStep().value_or(m_protocolRun.stepCount()));
 }
 
 void CapturePage::startRecording() {
@@ -355,6 +459,10 @@ void CapturePage::startRecording() {
     header.simulated = controller.source().isSimulated();
     header.clinician = database.clinician();
     header.sampleRateHz = controller.source().sampleRateHz();
+    // The protocol is stored at once, so that an interrupted session keeps it; the steps' times
+    // replace it at Stop.
+    m_protocolRun = session::ProtocolRun(m_protocolPanel->protocol());
+    header.protocol = m_protocolRun.steps();
     // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
     // calibration each node starts from: what a replay needs to compute the same angles.
     for (storage::SessionNode setup : controller.sessionNodes()) {
@@ -372,6 +480,9 @@ void CapturePage::startRecording() {
         return;
     }
     controller.startRecording(std::move(writer));
+    m_protocolRun.start(0.0);
+    askSimulatedPatient();
+    m_protocolPanel->showStep(0);
     m_markerCount = 0;
     m_markerList->clear();
     m_context.showStatus(tr("Recording..."), 0);
@@ -383,7 +494,14 @@ void CapturePage::stopRecording() {
     if (!controller.isRecording()) {
         return;
     }
+    if (m_protocolRun.stepCount() > 0) {
+        m_protocolRun.finish(controller.recordingTimeS().value_or(0.0));
+        controller.setRecordingProtocol(m_protocolRun.steps());
+    }
     const session::RecordingSummary summary = controller.stopRecording();
+    m_awaitingActivityStep.reset();
+    m_protocolPanel->showEditing();
+    prepareSimulatedPatient();
     storeTrackedCalibrations();
     m_context.notifySessionsChanged();
     if (!summary.storageError.isEmpty()) {
