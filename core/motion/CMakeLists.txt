@@ -10,7 +10,7 @@ add_library(rehab_motion STATIC
     src/broad_trial.cpp
     src/broad_evaluation.cpp
     src/fqa.cpp
-    src/default_orientation_filter.cpp
+    src/legacy_orientation_filter.cpp
     src/paper_orientation_filter.cpp
     src/vqf_orientation_filter.cpp
     src/orientation_filter_registry.cpp

@@ -3,6 +3,7 @@
 // branch), otherwise a generated wobbling recording at the same rate. One core, double precision.
 #include "rehab/motion/broad_trial.h"
 #include "rehab/motion/default_orientation_filter.h"
+#include "rehab/motion/legacy_orientation_filter.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/vqf_orientation_filter.h"
@@ -63,10 +64,10 @@ void runFilter(benchmark::State& state, FilterKind kind, bool useMagnetometer) {
 }
 
 /// A filter called directly (no virtual call), as a pipeline holding it by value would.
-template <typename Filter>
-void runDirect(benchmark::State& state) {
+template <typename Filter, typename... Args>
+void runDirect(benchmark::State& state, Args... args) {
     const std::vector<ImuSample>& samples = input();
-    Filter filter;
+    Filter filter(args...);
     std::size_t i = 0;
     for (auto _ : state) {
         filter.update(samples[i], kDtS);
@@ -79,11 +80,15 @@ void runDirect(benchmark::State& state) {
 }
 
 void BM_DefaultFilter9AxisDirect(benchmark::State& s) {
-    runDirect<DefaultOrientationFilter>(s);
+    runDirect<VqfOrientationFilter>(s, defaultFilterParams(true));
 }
 /// VQF called the same way: the reference the default's speed is compared with.
 void BM_VqfFilter9AxisDirect(benchmark::State& s) {
     runDirect<VqfOrientationFilter>(s);
+}
+/// The default of estimator versions 1-3.
+void BM_LegacyFilter9AxisDirect(benchmark::State& s) {
+    runDirect<LegacyOrientationFilter>(s);
 }
 
 void BM_DefaultFilter9Axis(benchmark::State& s) {
@@ -112,6 +117,7 @@ BENCHMARK(BM_DefaultFilter9AxisDirect);
 BENCHMARK(BM_DefaultFilter9Axis);
 BENCHMARK(BM_DefaultFilter6Axis);
 BENCHMARK(BM_VqfFilter9AxisDirect);
+BENCHMARK(BM_LegacyFilter9AxisDirect);
 BENCHMARK(BM_VqfFilter9Axis);
 BENCHMARK(BM_VqfFilter6Axis);
 BENCHMARK(BM_PaperFilter9Axis);

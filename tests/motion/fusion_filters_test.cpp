@@ -4,6 +4,7 @@
 #include "allocation_counter.h"
 #include "motion_test_support.h"
 #include "rehab/motion/default_orientation_filter.h"
+#include "rehab/motion/legacy_orientation_filter.h"
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/paper_orientation_filter.h"
@@ -36,7 +37,7 @@ double headingDifferenceRad(const Eigen::Quaterniond& a, const Eigen::Quaternion
 }
 
 TEST(FusionFilters, NamesRoundTrip) {
-    ASSERT_EQ(allFilterKinds().size(), 5U);
+    ASSERT_EQ(allFilterKinds().size(), 6U);
     for (FilterKind kind : allFilterKinds()) {
         EXPECT_EQ(filterKindFromName(filterKindName(kind)), kind);
         for (bool mag : {true, false}) {
@@ -270,7 +271,7 @@ SimulatedNode simulateNode(std::uint64_t seed) {
 
 TEST(DefaultFilter, SimulatedNodeWithBiasBurstsAndAMagneticDisturbance) {
     const SimulatedNode node = simulateNode(506);
-    DefaultOrientationFilter filter;
+    VqfOrientationFilter filter(defaultFilterParams(true), FilterKind::Default);
     double worstInclinationRad = 0.0;
     double worstHeadingBeforeRad = 0.0;
     double worstHeadingDuringRad = 0.0;
@@ -319,10 +320,9 @@ TEST(DefaultFilter, SimulatedNodeWithBiasBurstsAndAMagneticDisturbance) {
 TEST(DefaultFilter, WithoutDisturbanceRejectionTheSameNodeLosesItsHeading) {
     // The control for the test above: the disturbance really would have mattered.
     const SimulatedNode node = simulateNode(506);
-    DefaultFilterParams p;
-    p.magNormTolerance = 1e9;
-    p.magDipToleranceRad = 1e9;
-    DefaultOrientationFilter filter(p);
+    VqfParams p = defaultFilterParams(true);
+    p.magDisturbanceRejection = false;
+    VqfOrientationFilter filter(p);
     double worstHeadingDuringRad = 0.0;
     for (std::size_t i = 0; i < node.samples.size(); ++i) {
         filter.update(node.samples[i], kDtS);
@@ -334,6 +334,46 @@ TEST(DefaultFilter, WithoutDisturbanceRejectionTheSameNodeLosesItsHeading) {
         }
     }
     EXPECT_GT(worstHeadingDuringRad, degToRad(10.0));
+}
+
+TEST(DefaultFilter, ARestartDuringAMagneticDisturbanceKeepsTheFieldsReference) {
+    // After a dropout the pipeline starts a node's orientation again (restartOrientation). Here it
+    // happens 5 s into the simulated node's 20 s magnetic disturbance. The radio dropout changed
+    // neither the sensor nor the room, so the filter keeps its bias and the field's reference:
+    // when the disturbance ends, the matching field takes over the heading at once. The control
+    // forgets everything (reset()): it learns the disturbed field as its reference, then rejects
+    // the real one. Measured from 2 s after the disturbance's end to the end of the run (48 s):
+    // within 2 deg of the truth (noise plus residual bias drift, as in the test above), the control
+    // beyond 10 deg.
+    const SimulatedNode node = simulateNode(506);
+    const auto worstHeadingAfterRad = [&](bool keepKnowledge) {
+        VqfOrientationFilter filter(defaultFilterParams(true), FilterKind::Default);
+        double worstRad = 0.0;
+        bool restarted = false;
+        for (std::size_t i = 0; i < node.samples.size(); ++i) {
+            const double t = node.samples[i].timeS;
+            if (!restarted && t >= kDisturbanceStartS + 5.0) {
+                if (keepKnowledge) {
+                    filter.restartOrientation();
+                } else {
+                    filter.reset();
+                }
+                restarted = true;
+            }
+            filter.update(node.samples[i], kDtS);
+            if (t > kDisturbanceEndS + 2.0) {
+                worstRad = std::max(worstRad,
+                                    headingDifferenceRad(filter.qWorldFromSensor(), node.truth[i]));
+            }
+        }
+        return worstRad;
+    };
+    const double keptRad = worstHeadingAfterRad(true);
+    const double forgottenRad = worstHeadingAfterRad(false);
+    EXPECT_LT(keptRad, degToRad(2.0)) << radToDeg(keptRad) << " deg";
+    EXPECT_GT(forgottenRad, degToRad(10.0)) << radToDeg(forgottenRad) << " deg";
+    std::printf("restart during a disturbance: heading after it within %.2f deg (reset: %.2f)\n",
+                radToDeg(keptRad), radToDeg(forgottenRad));
 }
 
 TEST(DefaultFilter, StartedWhileTheLimbMovesItIsRightTwoSecondsLater) {
@@ -363,34 +403,43 @@ TEST(DefaultFilter, StartedWhileTheLimbMovesItIsRightTwoSecondsLater) {
         truth.push_back(simulator.poseAt(timeS).qWorldFromSegment[index(Segment::ForearmR)] *
                         params.qSegmentFromSensor[index(Segment::ForearmR)]);
     }
-    double worstFrom2sRad = 0.0;
-    double worstFrom3sRad = 0.0;
-    for (int phase = 0; phase < 8; ++phase) {
-        const int start = 2000 + 14 * phase; // 20 s into the walk, 0.14 s apart
-        DefaultOrientationFilter filter;
-        for (int i = start; i < start + 800; ++i) {
-            filter.update(samples[static_cast<std::size_t>(i)], kDtS);
-            const double errorRad =
-                angleBetweenRad(filter.qWorldFromSensor(), truth[static_cast<std::size_t>(i)]);
-            if (i >= start + 200) {
-                worstFrom2sRad = std::max(worstFrom2sRad, errorRad);
-            }
-            if (i >= start + 300) {
-                worstFrom3sRad = std::max(worstFrom3sRad, errorRad);
+    const auto worstErrors = [&](const VqfParams& p) {
+        double worstFrom2sRad = 0.0;
+        double worstFrom3sRad = 0.0;
+        for (int phase = 0; phase < 8; ++phase) {
+            const int start = 2000 + 14 * phase; // 20 s into the walk, 0.14 s apart
+            VqfOrientationFilter filter(p);
+            for (int i = start; i < start + 800; ++i) {
+                filter.update(samples[static_cast<std::size_t>(i)], kDtS);
+                const double errorRad =
+                    angleBetweenRad(filter.qWorldFromSensor(), truth[static_cast<std::size_t>(i)]);
+                if (i >= start + 200) {
+                    worstFrom2sRad = std::max(worstFrom2sRad, errorRad);
+                }
+                if (i >= start + 300) {
+                    worstFrom3sRad = std::max(worstFrom3sRad, errorRad);
+                }
             }
         }
-    }
+        return std::pair{worstFrom2sRad, worstFrom3sRad};
+    };
+    const auto [worstFrom2sRad, worstFrom3sRad] = worstErrors(defaultFilterParams(true));
     EXPECT_LT(worstFrom2sRad, degToRad(5.0)) << radToDeg(worstFrom2sRad) << " deg";
     EXPECT_LT(worstFrom3sRad, degToRad(3.0)) << radToDeg(worstFrom3sRad) << " deg";
-    std::printf("started in motion: worst error %.2f deg from 2 s on, %.2f deg from 3 s on\n",
-                radToDeg(worstFrom2sRad), radToDeg(worstFrom3sRad));
+    // The control: the same filter with the paper's start.
+    VqfParams paperStart = defaultFilterParams(true);
+    paperStart.startInMotion = false;
+    const auto [paperFrom2sRad, paperFrom3sRad] = worstErrors(paperStart);
+    EXPECT_GT(paperFrom2sRad, degToRad(5.0)) << radToDeg(paperFrom2sRad) << " deg";
+    std::printf("started in motion: worst error %.2f deg from 2 s on, %.2f deg from 3 s on; with "
+                "the paper's start %.2f / %.2f deg\n",
+                radToDeg(worstFrom2sRad), radToDeg(worstFrom3sRad), radToDeg(paperFrom2sRad),
+                radToDeg(paperFrom3sRad));
 }
 
 TEST(DefaultFilter, SixAxisModeKeepsTheInclinationAndIgnoresTheMagnetometer) {
     SimulatedNode node = simulateNode(507);
-    DefaultFilterParams p;
-    p.useMagnetometer = false;
-    DefaultOrientationFilter filter(p);
+    VqfOrientationFilter filter(defaultFilterParams(false), FilterKind::Default);
     double worstInclinationRad = 0.0;
     for (std::size_t i = 0; i < node.samples.size(); ++i) {
         ImuSample s = node.samples[i];

@@ -300,9 +300,11 @@ TEST(PoseEstimator, SixAxisHeadingAnchorsGiveTheStoredResultTheLiveHeadings) {
                 rmsDeg(anchoredSq), rmsDeg(unanchoredSq));
     // Issue 16: live and stored within 0.5 deg after the filter's settle time. A six-axis filter
     // started cold during a kick settles its inclination more slowly than the 2 s measured for
-    // the default filter (the worst difference, 1.7 deg, falls at 2.1 s): within 2 deg from 2 s,
-    // within the issue's 0.5 deg from 5 s on (docs/validation.md).
-    EXPECT_LT(liveWorstDeg, 2.0);
+    // nine-axis restarts: the stored pass starts at Record, within tauAcc (3 s) of the movement,
+    // where the live filter has run for a while. Measured 2.15 deg at worst from 2 s with the VQF
+    // default (1.75 with the legacy filter), so within 2.5 deg from 2 s, and within the issue's
+    // 0.5 deg from 5 s on (docs/validation.md).
+    EXPECT_LT(liveWorstDeg, 2.5);
     EXPECT_LT(laterWorstDeg, 0.5);
     // The stored result is as right as the live curve was (within 0.1 deg RMSE) ...
     EXPECT_LT(rmsDeg(anchoredSq), rmsDeg(liveSq) + 0.1);

@@ -2,6 +2,7 @@
 #include "rehab/motion/broad_evaluation.h"
 
 #include "rehab/motion/default_orientation_filter.h"
+#include "rehab/motion/legacy_orientation_filter.h"
 #include "rehab/motion/paper_orientation_filter.h"
 #include "rehab/motion/vqf_orientation_filter.h"
 
@@ -113,19 +114,19 @@ std::string joinLabel(const std::string& kindName, const std::string& a, const s
 constexpr double kFactors[] = {1.0, 0.5, 2.0};
 
 /// The defaults and every combination of the two time constants halved, kept and doubled.
-template <typename Params, typename Filter>
-void addTimeConstantGrid(std::vector<BroadCandidate>& out, const std::string& name,
-                         double Params::*accTauS, double Params::*magTauS) {
+template <typename Filter, typename Params, typename... Extra>
+void addTimeConstantGrid(std::vector<BroadCandidate>& out, const std::string& name, Params base,
+                         double Params::*accTauS, double Params::*magTauS, Extra... extra) {
     for (double fa : kFactors) {
         for (double fm : kFactors) {
             out.push_back({joinLabel(name, scaledLabel("tauAcc", fa), scaledLabel("tauMag", fm)),
                            [=](bool useMagnetometer) {
-                               Params p;
+                               Params p = base;
                                p.useMagnetometer = useMagnetometer;
                                p.*accTauS *= fa;
                                p.*magTauS *= fm;
                                return std::unique_ptr<OrientationFilter>(
-                                   std::make_unique<Filter>(p));
+                                   std::make_unique<Filter>(p, extra...));
                            }});
         }
     }
@@ -138,13 +139,18 @@ std::vector<BroadCandidate> broadCandidates(FilterKind kind) {
     const std::string name(filterKindName(kind));
     switch (kind) {
     case FilterKind::Default:
-        addTimeConstantGrid<DefaultFilterParams, DefaultOrientationFilter>(
-            out, name, &DefaultFilterParams::accTimeConstantS,
-            &DefaultFilterParams::magTimeConstantS);
+        addTimeConstantGrid<VqfOrientationFilter>(out, name, defaultFilterParams(true),
+                                                  &VqfParams::tauAccS, &VqfParams::tauMagS,
+                                                  FilterKind::Default);
+        break;
+    case FilterKind::Legacy:
+        addTimeConstantGrid<LegacyOrientationFilter>(out, name, LegacyFilterParams{},
+                                                     &LegacyFilterParams::accTimeConstantS,
+                                                     &LegacyFilterParams::magTimeConstantS);
         break;
     case FilterKind::Vqf:
-        addTimeConstantGrid<VqfParams, VqfOrientationFilter>(out, name, &VqfParams::tauAccS,
-                                                             &VqfParams::tauMagS);
+        addTimeConstantGrid<VqfOrientationFilter>(out, name, VqfParams{}, &VqfParams::tauAccS,
+                                                  &VqfParams::tauMagS);
         break;
     case FilterKind::Paper:
         for (double f : kFactors) {

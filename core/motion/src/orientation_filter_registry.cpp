@@ -2,6 +2,7 @@
 // gyroscope integration behind the OrientationFilter interface, and the batch runner.
 #include "rehab/motion/default_orientation_filter.h"
 #include "rehab/motion/fqa.h"
+#include "rehab/motion/legacy_orientation_filter.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/paper_orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
@@ -14,9 +15,9 @@
 namespace rehab::motion {
 namespace {
 
-constexpr std::array<FilterKind, 5> kKinds = {FilterKind::Default, FilterKind::Vqf,
-                                              FilterKind::Paper, FilterKind::Complementary,
-                                              FilterKind::Gyro};
+constexpr std::array<FilterKind, 6> kKinds = {FilterKind::Default, FilterKind::Vqf,
+                                              FilterKind::Paper,   FilterKind::Complementary,
+                                              FilterKind::Gyro,    FilterKind::Legacy};
 
 class ComplementaryAdapter final : public OrientationFilter {
 public:
@@ -114,6 +115,8 @@ std::string_view filterKindName(FilterKind kind) {
         return "gyro";
     case FilterKind::Vqf:
         return "vqf";
+    case FilterKind::Legacy:
+        return "legacy";
     }
     return "default";
 }
@@ -133,10 +136,13 @@ std::span<const FilterKind> allFilterKinds() {
 
 std::unique_ptr<OrientationFilter> makeOrientationFilter(FilterKind kind, bool useMagnetometer) {
     switch (kind) {
-    case FilterKind::Default: {
-        DefaultFilterParams p;
+    case FilterKind::Default:
+        return std::make_unique<VqfOrientationFilter>(defaultFilterParams(useMagnetometer),
+                                                      FilterKind::Default);
+    case FilterKind::Legacy: {
+        LegacyFilterParams p;
         p.useMagnetometer = useMagnetometer;
-        return std::make_unique<DefaultOrientationFilter>(p);
+        return std::make_unique<LegacyOrientationFilter>(p);
     }
     case FilterKind::Paper: {
         PaperFilterParams p;

@@ -98,7 +98,7 @@ bool NodeFusion::update(const NodeSample& sample, double nominalPeriodS) {
     // the heading it had, the best estimate there is.
     if (sample.afterGap && m_lastTimeS && m_filter->usesMagnetometer() &&
         timeS - *m_lastTimeS > kRestartAfterGapS) {
-        m_filter->reset();
+        m_filter->restartOrientation();
         m_calibrator->restartSignalFilters();
         m_restarted = true;
     }

@@ -90,13 +90,25 @@ ButterworthCoeffs butterworthLowPass(double tauS, double dtS) {
     return c;
 }
 
-VqfOrientationFilter::VqfOrientationFilter(VqfParams params)
-    : m_params(params) {
+VqfOrientationFilter::VqfOrientationFilter(VqfParams params, FilterKind kind)
+    : m_params(params)
+    , m_kind(kind) {
     reset();
 }
 
 void VqfOrientationFilter::reset() {
     m_state = VqfState{};
+}
+
+void VqfOrientationFilter::restartOrientation() {
+    VqfState kept = m_state;
+    m_state = VqfState{};
+    m_state.coeffs = kept.coeffs;
+    m_state.biasRadPerS = kept.biasRadPerS;
+    m_state.biasP = kept.biasP;
+    m_state.magRefNormMicroT = kept.magRefNormMicroT;
+    m_state.magRefDipRad = kept.magRefDipRad;
+    m_state.magRejectS = kept.magRejectS;
 }
 
 void VqfOrientationFilter::deriveCoefficients(double dtS) {
@@ -136,14 +148,21 @@ void VqfOrientationFilter::update(const ImuSample& sample, double dtS) {
     detectRest(sample, dtS);
     integrateGyroscope(sample.gyrRadPerS - m_state.biasRadPerS, dtS);
     const Eigen::Vector3d accLevelUnit = correctInclination(sample.accMPerS2, dtS);
-    estimateBias(accLevelUnit, dtS);
-    if (m_params.useMagnetometer) {
-        correctHeading(sample.magMicroT, dtS);
-    }
     VqfState& s = m_state;
-    const double half = 0.5 * s.deltaRad;
-    const Eigen::Quaterniond qHeading(std::cos(half), 0.0, 0.0, std::sin(half));
-    s.qWorld = (qHeading * s.qIncl * s.qGyro).normalized();
+    // The six-axis estimate, used by the bias estimate and the heading correction alike.
+    const Eigen::Quaterniond qLevel = s.qIncl * s.qGyro;
+    const Eigen::Matrix3d rLevelFromSensor = qLevel.toRotationMatrix();
+    estimateBias(accLevelUnit, rLevelFromSensor, dtS);
+    if (m_params.useMagnetometer) {
+        correctHeading(rLevelFromSensor * sample.magMicroT, dtS);
+    }
+    if (s.deltaRad == 0.0) {
+        s.qWorld = qLevel.normalized(); // six-axis: no heading offset
+    } else {
+        const double half = 0.5 * s.deltaRad;
+        const Eigen::Quaterniond qHeading(std::cos(half), 0.0, 0.0, std::sin(half));
+        s.qWorld = (qHeading * qLevel).normalized();
+    }
     s.initialised = true;
     s.diagnostics.atRest = s.atRest;
     s.diagnostics.gyrBiasRadPerS = s.biasRadPerS;
@@ -155,10 +174,21 @@ void VqfOrientationFilter::integrateGyroscope(const Eigen::Vector3d& gyrRadPerS,
         return;
     }
     const double half = 0.5 * rate * dtS;
-    const Eigen::Vector3d v = (std::sin(half) / rate) * gyrRadPerS;
+    // The step's quaternion (cos h, sin(h) / rate * w). Below h = 0.05 rad (5.7 deg per sample)
+    // the Taylor series to h^6 are exact to about 1e-15, and save the sine and cosine.
+    double cosHalf = 0.0;
+    double sinHalfOverRate = 0.0;
+    if (half < 0.05) {
+        const double h2 = half * half;
+        cosHalf = 1.0 - 0.5 * h2 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0));
+        sinHalfOverRate = 0.5 * dtS * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0)));
+    } else {
+        cosHalf = std::cos(half);
+        sinHalfOverRate = std::sin(half) / rate;
+    }
+    const Eigen::Vector3d v = sinHalfOverRate * gyrRadPerS;
     // The rate is measured in the sensor frame: the step multiplies on the right.
-    m_state.qGyro =
-        (m_state.qGyro * Eigen::Quaterniond(std::cos(half), v.x(), v.y(), v.z())).normalized();
+    m_state.qGyro = (m_state.qGyro * Eigen::Quaterniond(cosHalf, v.x(), v.y(), v.z())).normalized();
 }
 
 void VqfOrientationFilter::detectRest(const ImuSample& sample, double dtS) {
@@ -178,8 +208,15 @@ void VqfOrientationFilter::detectRest(const ImuSample& sample, double dtS) {
 Eigen::Vector3d VqfOrientationFilter::correctInclination(const Eigen::Vector3d& accMPerS2,
                                                          double dtS) {
     VqfState& s = m_state;
-    lowPass(s.accLp, s.qGyro * accMPerS2, s.coeffs.accLp, m_params.tauAccS, dtS);
-    Eigen::Vector3d accLevel = s.qIncl * s.accLp.out;
+    const Eigen::Vector3d accI = s.qGyro * accMPerS2;
+    Eigen::Vector3d gravityI;
+    if (m_params.startInMotion && !s.accStartDone) {
+        gravityI = startInclination(accI, dtS);
+    } else {
+        lowPass(s.accLp, accI, s.coeffs.accLp, m_params.tauAccS, dtS);
+        gravityI = s.accLp.out;
+    }
+    Eigen::Vector3d accLevel = s.qIncl * gravityI;
     const double n = accLevel.norm();
     if (!(n > 0.0)) {
         return Eigen::Vector3d::UnitZ();
@@ -191,7 +228,62 @@ Eigen::Vector3d VqfOrientationFilter::correctInclination(const Eigen::Vector3d& 
     return accLevel;
 }
 
-void VqfOrientationFilter::estimateBias(const Eigen::Vector3d& accLevelUnit, double dtS) {
+Eigen::Vector3d VqfOrientationFilter::startInclination(const Eigen::Vector3d& accI, double dtS) {
+    VqfState& s = m_state;
+    const ButterworthCoeffs& c = s.coeffs.accLp;
+    if (s.accStartS == 0.0) {
+        // The low-pass from a zero state, and its free response from the steady state of a unit
+        // input (y = b0 y + s1 and s2 = (b2 - a2) y, as in lowPass()).
+        s.accLp = VqfLowPass<3>{};
+        s.accLp.meanCount = -1.0;
+        s.accStartResponse = Eigen::Vector2d(1.0 - c.b0, c.b2 - c.a2);
+    }
+    // Gravity: the weighted mean of start_gravity_mean.h.
+    s.accStartS += dtS;
+    s.accStart.add(accI, dtS);
+
+    lowPass(s.accLp, accI, c, m_params.tauAccS, dtS);
+    const double yFree = s.accStartResponse.x();
+    s.accStartResponse = Eigen::Vector2d(-c.a1 * yFree + s.accStartResponse.y(), -c.a2 * yFree);
+    // The start ends with the sample nearest to tauAcc: half a sampling interval early, so that
+    // times rounded to the microsecond (as stored) end it at the same sample as the live ones.
+    if (s.accStartS < m_params.tauAccS - 0.5 * dtS) {
+        return s.accStart.mean;
+    }
+    s.accStartDone = true;
+    // The end of the start: the low-pass as if started from the start's gravity at the first
+    // sample, with the memory of the movement since.
+    s.accLp.out += yFree * s.accStart.mean;
+    s.accLp.s1 += s.accStartResponse.x() * s.accStart.mean;
+    s.accLp.s2 += s.accStartResponse.y() * s.accStart.mean;
+    return s.accLp.out;
+}
+
+void VqfOrientationFilter::startHeading(const Eigen::Vector3d& magLevel, double dtS,
+                                        bool matchesReference) {
+    VqfState& s = m_state;
+    // A running mean of the field in frame I, where the earth's field is constant as gravity is,
+    // and the heading that turns it, levelled by the inclination as it is now, to north. The
+    // fields that match the reference are used while there are any.
+    const Eigen::Vector3d magI = s.qIncl.conjugate() * magLevel;
+    s.magStartS += dtS;
+    s.magMeanAllI += (dtS / s.magStartS) * (magI - s.magMeanAllI);
+    if (matchesReference) {
+        s.magStartUndisturbedS += dtS;
+        s.magMeanI += (dtS / s.magStartUndisturbedS) * (magI - s.magMeanI);
+    }
+    const Eigen::Vector3d meanLevel =
+        s.qIncl * (s.magStartUndisturbedS > 0.0 ? s.magMeanI : s.magMeanAllI);
+    if (meanLevel.head<2>().squaredNorm() > 0.0) {
+        s.deltaRad = std::atan2(meanLevel.x(), meanLevel.y());
+    }
+    s.kMagInit = 0.0;
+    s.diagnostics.magDisturbed = !matchesReference;
+    s.diagnostics.magWeight = matchesReference ? dtS / s.magStartUndisturbedS : 0.0;
+}
+
+void VqfOrientationFilter::estimateBias(const Eigen::Vector3d& accLevelUnit,
+                                        const Eigen::Matrix3d& r, double dtS) {
     VqfState& s = m_state;
     const VqfParams& p = m_params;
     const VqfCoefficients& c = s.coeffs;
@@ -200,7 +292,6 @@ void VqfOrientationFilter::estimateBias(const Eigen::Vector3d& accLevelUnit, dou
     }
     // R_LevelFromSensor and R b, low-passed like the accelerometer: the inclination correction
     // sees the drift that bias causes through that low-pass.
-    const Eigen::Matrix3d r = (s.qIncl * s.qGyro).toRotationMatrix();
     const Eigen::Vector2d rotatedBias = (r * s.biasRadPerS).head<2>();
     lowPass(s.rotationLp, Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data()), c.accLp,
             p.tauAccS, dtS);
@@ -211,11 +302,12 @@ void VqfOrientationFilter::estimateBias(const Eigen::Vector3d& accLevelUnit, dou
     Eigen::Vector3d e;
     Eigen::Vector3d w;
     bool measured = true;
-    if (s.atRest && p.restBiasEstimation) {
+    const bool rest = s.atRest && p.restBiasEstimation;
+    if (rest) {
         h.setIdentity();
         e = s.restGyrLp.out - s.biasRadPerS;
         w.setConstant(c.biasRestW);
-    } else if (p.motionBiasEstimation) {
+    } else if (p.motionBiasEstimation && !(p.startInMotion && !s.accStartDone)) {
         // The correction rotated the level frame by about (a_y, -a_x, 0) this step: a rate error
         // of (-a_y, a_x) / dt in the level frame, whose low-passed bias part is rLp * b.
         const Eigen::Vector3d rLpBias = rLp * s.biasRadPerS;
@@ -238,11 +330,22 @@ void VqfOrientationFilter::estimateBias(const Eigen::Vector3d& accLevelUnit, dou
     }
     // A disagreement beyond the clip is not bias (the first correction, a long disturbance).
     clipEach(e, p.biasClipRadPerS);
-    Eigen::Matrix3d innovation = h * s.biasP * h.transpose();
+    // K = P H^T (H P H^T + W)^-1, b += K e, P -= K H P, with H P = (P H^T)^T (P is symmetric);
+    // at rest H is the identity.
+    Eigen::Matrix3d pht;
+    Eigen::Matrix3d innovation;
+    if (rest) {
+        pht = s.biasP;
+        innovation = s.biasP;
+    } else {
+        pht.noalias() = s.biasP * h.transpose();
+        innovation.noalias() = h * pht;
+    }
     innovation.diagonal() += w;
-    const Eigen::Matrix3d gain = s.biasP * h.transpose() * innovation.inverse();
-    s.biasRadPerS += gain * e;
-    s.biasP -= gain * h * s.biasP;
+    Eigen::Matrix3d gain;
+    gain.noalias() = pht * innovation.inverse();
+    s.biasRadPerS.noalias() += gain * e;
+    s.biasP.noalias() -= gain * pht.transpose();
     clipEach(s.biasRadPerS, p.biasClipRadPerS);
 }
 
@@ -295,15 +398,20 @@ void VqfOrientationFilter::detectMagneticDisturbance(const Eigen::Vector3d& magL
     }
 }
 
-void VqfOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT, double dtS) {
+void VqfOrientationFilter::correctHeading(const Eigen::Vector3d& magLevel, double dtS) {
     VqfState& s = m_state;
     const VqfParams& p = m_params;
-    if (!(magMicroT.squaredNorm() > 0.0)) {
+    if (!(magLevel.squaredNorm() > 0.0)) {
         return; // no field reading
     }
-    const Eigen::Vector3d magLevel = (s.qIncl * s.qGyro) * magMicroT;
     if (p.magDisturbanceRejection) {
         detectMagneticDisturbance(magLevel, dtS);
+    }
+    if (p.startInMotion && s.magStartS < p.tauMagS) {
+        const bool referenceKnown = s.magRefNormMicroT > 0.0;
+        startHeading(magLevel, dtS,
+                     !(referenceKnown && p.magDisturbanceRejection && s.magDisturbed));
+        return;
     }
     // The field's angle east of north after the current heading offset.
     const double disagreementRad = wrapPi(std::atan2(magLevel.x(), magLevel.y()) - s.deltaRad);

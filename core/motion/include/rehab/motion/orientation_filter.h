@@ -4,12 +4,12 @@
 // heading seen by the magnetometer; the heading correction turns about the vertical only, so the
 // magnetometer never tilts the inclination).
 //
-// The filters: "default" (DefaultOrientationFilter, default_orientation_filter.h: bias estimation,
-// inertial-frame accelerometer filtering, magnetic disturbance rejection), "paper" (the paper's
-// §3.2 adaptive complementary filter, paper_orientation_filter.h), "complementary" (the filter
-// below), "gyro" (gyroscope integration from an FQA start, a baseline) and "vqf" (Laidig & Seel
-// 2023, written from its paper, vqf_orientation_filter.h: the reference the default is measured
-// against).
+// The filters: "default" (VQF with the parameters cross-validation chose and a start built for a
+// start in motion, default_orientation_filter.h), "vqf" (Laidig & Seel 2023, written from its
+// paper with its published parameters, vqf_orientation_filter.h), "paper" (the paper's §3.2
+// adaptive complementary filter, paper_orientation_filter.h), "complementary" (the filter below),
+// "gyro" (gyroscope integration from an FQA start, a baseline) and "legacy" (the default of
+// estimator versions 1-3, legacy_orientation_filter.h).
 //
 // Every estimate is q_WorldFromSensor with the world frame East-North-Up.
 #pragma once
@@ -26,13 +26,13 @@
 
 namespace rehab::motion {
 
-enum class FilterKind : std::uint8_t { Default, Paper, Complementary, Gyro, Vqf };
+enum class FilterKind : std::uint8_t { Default, Paper, Complementary, Gyro, Vqf, Legacy };
 
-/// "default", "paper", "complementary", "gyro", "vqf".
+/// "default", "paper", "complementary", "gyro", "vqf", "legacy".
 std::string_view filterKindName(FilterKind kind);
 /// The kind named `name` (as filterKindName writes it), or nullopt.
 std::optional<FilterKind> filterKindFromName(std::string_view name);
-/// Every kind: default, vqf, paper, complementary, gyro.
+/// Every kind: default, vqf, paper, complementary, gyro, legacy.
 std::span<const FilterKind> allFilterKinds();
 
 /// What a filter did with the last sample, for display and tests. Filters fill what they have.
@@ -60,6 +60,10 @@ public:
     virtual FilterKind kind() const = 0;
     /// Forgets the state; the next usable sample initialises the filter again.
     virtual void reset() = 0;
+    /// After a gap in the samples: forgets the orientation (the next usable sample starts it
+    /// again), and keeps what the filter knows of the sensor and the place, which a radio dropout
+    /// does not change (e.g. the gyroscope bias, the field's reference). By default as reset().
+    virtual void restartOrientation() { reset(); }
     /// Advances the estimate by one sample taken dtS after the previous one (the first sample's
     /// dtS only needs to be positive).
     virtual void update(const ImuSample& sample, double dtS) = 0;

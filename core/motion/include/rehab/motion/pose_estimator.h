@@ -42,8 +42,9 @@ namespace rehab::motion {
 /// The version of the estimator's algorithm, stored with every reprocessed result. Raise it when a
 /// change makes the same raw samples give other angles. 2: the six-axis neutral-pose alignment and
 /// the hinge heading correction (joint_heading.h). 3: the offline hinge correction past only, as
-/// live; the heading anchors of six-axis sessions recorded live.
-inline constexpr int kEstimatorVersion = 3;
+/// live; the heading anchors of six-axis sessions recorded live. 4: the default filter is VQF
+/// (default_orientation_filter.h); the earlier default is `legacy`.
+inline constexpr int kEstimatorVersion = 4;
 
 /// After a start or a restart (a dropout), a filter's orientation counts as settled after this
 /// long. Measured with the soak's suit (four radio seeds of 10 min, 20 restarts each, some while

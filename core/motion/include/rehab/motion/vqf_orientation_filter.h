@@ -36,9 +36,31 @@
 //   (the OrientationFilter contract), where the paper's per-sensor updates would use its parts.
 // - Rest needs the gyroscope and the accelerometer steady in the same sample: one counter, reset
 //   by either.
+//
+// One option that is not in the paper, `startInMotion` (off for `--filter vqf`, on in the product's
+// default filter, default_orientation_filter.h): a start built for a start in motion, as after a
+// dropout, when the pipeline starts a node's filter again while the limb moves. The paper's start
+// (a running mean of the accelerometer over tauAcc, a running mean of each sample's heading over
+// tauMag) keeps a swinging limb's linear acceleration as dv / T and, through the field's dip, the
+// first second's wrong inclination in the heading for the whole tauMag (docs/reliability.md,
+// "The restarted filter's transient", measured these on the soak). With the option:
+// - gravity during the first tauAcc is a weighted mean in frame I with weights t (T - t), which
+//   cancels a swinging limb's linear acceleration as 1 / T^2 instead of 1 / T;
+// - the Butterworth low-pass runs from a zero state meanwhile, and its free response to a unit
+//   steady state alongside (the filter is linear); at the end of the start it takes on the start's
+//   gravity through that response, so it holds what it would hold had it started from that
+//   gravity at the first sample, with the same memory of the movement as the other nodes' filters;
+// - the heading during the first tauMag is that of the mean field in frame I, levelled by the
+//   inclination as it is now (so an early inclination error does not stay in it); after a
+//   restart (restartOrientation(), which keeps the field's reference) only fields that match the
+//   reference enter that mean while there are any, so a restart during a magnetic disturbance
+//   does not take its heading from the disturbance;
+// - the in-motion bias update waits for the end of the inclination start (its corrections are the
+//   start's, not bias).
 #pragma once
 
 #include "rehab/motion/orientation_filter.h"
+#include "rehab/motion/start_gravity_mean.h"
 #include "rehab/motion/units.h"
 
 #include <Eigen/Core>
@@ -78,6 +100,9 @@ struct VqfParams {
     double magMinUndisturbedTimeS = 0.5;         ///< magMinUndisturbedTime
     double magMaxRejectionTimeS = 60.0;          ///< magMaxRejectionTime
     double magRejectionFactor = 2.0;             ///< magRejectionFactor
+
+    /// Not in the paper: the start built for a start in motion (see above).
+    bool startInMotion = false;
 };
 
 /// A second-order Butterworth low-pass (bilinear transform, direct form II transposed).
@@ -150,15 +175,29 @@ struct VqfState {
     double magCandS = 0.0;
     bool magDisturbed = true;
     double kMagInit = 1.0; ///< 1/N during the heading's start, then 0
+
+    // The start in motion (VqfParams::startInMotion).
+    double accStartS = 0.0; ///< time into the inclination start
+    bool accStartDone = false;
+    StartGravityMean accStart;                                  ///< gravity during the start
+    Eigen::Vector2d accStartResponse = Eigen::Vector2d::Zero(); ///< free response, unit state
+    double magStartS = 0.0;                                     ///< time into the heading start
+    double magStartUndisturbedS = 0.0; ///< of it with a field that matched the reference
+    Eigen::Vector3d magMeanI = Eigen::Vector3d::Zero();    ///< mean of the matching fields
+    Eigen::Vector3d magMeanAllI = Eigen::Vector3d::Zero(); ///< mean of every field
     FusionDiagnostics diagnostics;
 };
 
 class VqfOrientationFilter final : public OrientationFilter {
 public:
-    explicit VqfOrientationFilter(VqfParams params = {});
+    /// `kind`: the name it is known by (FilterKind::Default when it is the product's default).
+    explicit VqfOrientationFilter(VqfParams params = {}, FilterKind kind = FilterKind::Vqf);
 
-    FilterKind kind() const override { return FilterKind::Vqf; }
+    FilterKind kind() const override { return m_kind; }
     void reset() override;
+    /// Keeps the bias estimate with its covariance, the coefficients, the field's reference and
+    /// the rejection time used up; everything else starts again.
+    void restartOrientation() override;
     void update(const ImuSample& sample, double dtS) override;
     Eigen::Quaterniond qWorldFromSensor() const override { return m_state.qWorld; }
     bool isInitialised() const override { return m_state.initialised; }
@@ -174,11 +213,17 @@ private:
     void detectRest(const ImuSample& sample, double dtS);
     /// Returns the normalised low-passed accelerometer in the level frame before the correction.
     Eigen::Vector3d correctInclination(const Eigen::Vector3d& accMPerS2, double dtS);
-    void estimateBias(const Eigen::Vector3d& accLevelUnit, double dtS);
+    /// `r`: R_LevelFromSensor of the six-axis estimate after the inclination correction.
+    void estimateBias(const Eigen::Vector3d& accLevelUnit, const Eigen::Matrix3d& r, double dtS);
     void detectMagneticDisturbance(const Eigen::Vector3d& magLevelMicroT, double dtS);
-    void correctHeading(const Eigen::Vector3d& magMicroT, double dtS);
+    /// `magLevel`: the field in the six-axis level frame.
+    void correctHeading(const Eigen::Vector3d& magLevel, double dtS);
+    /// The start in motion: one step of the weighted gravity mean; the vector to align.
+    Eigen::Vector3d startInclination(const Eigen::Vector3d& accI, double dtS);
+    void startHeading(const Eigen::Vector3d& magLevel, double dtS, bool matchesReference);
 
     VqfParams m_params;
+    FilterKind m_kind;
     VqfState m_state;
 };
 

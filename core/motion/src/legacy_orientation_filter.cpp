@@ -1,5 +1,5 @@
-// The default orientation filter: see default_orientation_filter.h for the design.
-#include "rehab/motion/default_orientation_filter.h"
+// The default orientation filter: see legacy_orientation_filter.h for the design.
+#include "rehab/motion/legacy_orientation_filter.h"
 
 #include "rehab/motion/fqa.h"
 #include "rehab/motion/quaternion_math.h"
@@ -170,18 +170,18 @@ double headingErrorRad(double eastMicroT, double northMicroT) {
 
 } // namespace
 
-DefaultOrientationFilter::DefaultOrientationFilter(DefaultFilterParams params)
+LegacyOrientationFilter::LegacyOrientationFilter(LegacyFilterParams params)
     : m_params(params) {}
 
-void DefaultOrientationFilter::reset() {
-    m_state = DefaultFilterState{};
+void LegacyOrientationFilter::reset() {
+    m_state = LegacyFilterState{};
 }
 
-Eigen::Quaterniond DefaultOrientationFilter::qWorldFromSensor() const {
+Eigen::Quaterniond LegacyOrientationFilter::qWorldFromSensor() const {
     return m_state.qWorld;
 }
 
-void DefaultOrientationFilter::update(const ImuSample& sample, double dtS) {
+void LegacyOrientationFilter::update(const ImuSample& sample, double dtS) {
     if (!isFiniteFor(sample, m_params.useMagnetometer) || !std::isfinite(dtS) || !(dtS > 0.0)) {
         return;
     }
@@ -220,12 +220,12 @@ void DefaultOrientationFilter::update(const ImuSample& sample, double dtS) {
     m_state.qWorld = headingTimes(m_state.qHeading, qLevelFromSensor);
 }
 
-void DefaultOrientationFilter::initialise(const ImuSample& sample) {
+void LegacyOrientationFilter::initialise(const ImuSample& sample) {
     const double accNorm = sample.accMPerS2.norm();
     if (!(accNorm >= kMinAccNormMPerS2)) {
         return;
     }
-    DefaultFilterState s;
+    LegacyFilterState s;
     s.qIncl = rotationOntoUp(sample.accMPerS2 / accNorm);
     if (m_params.useMagnetometer) {
         const Eigen::Vector3d magLevel = s.qIncl * sample.magMicroT;
@@ -258,8 +258,8 @@ void DefaultOrientationFilter::initialise(const ImuSample& sample) {
     m_state = s;
 }
 
-void DefaultOrientationFilter::updateRestDetection(const ImuSample& sample, double dtS) {
-    DefaultFilterState& s = m_state;
+void LegacyOrientationFilter::updateRestDetection(const ImuSample& sample, double dtS) {
+    LegacyFilterState& s = m_state;
     const double k = m_state.gains.rest;
     s.restGyrLp += k * (sample.gyrRadPerS - s.restGyrLp);
     s.restAccLp += k * (sample.accMPerS2 - s.restAccLp);
@@ -290,8 +290,8 @@ void DefaultOrientationFilter::updateRestDetection(const ImuSample& sample, doub
     }
 }
 
-void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPerS2, double dtS) {
-    DefaultFilterState& s = m_state;
+void LegacyOrientationFilter::correctInclination(const Eigen::Vector3d& accMPerS2, double dtS) {
+    LegacyFilterState& s = m_state;
     // The norm itself only for a finite rejection threshold: against the default, infinity, every
     // norm of finite components passes (an overflowed one, infinity, too).
     const double accNormSq = accMPerS2.squaredNorm();
@@ -334,27 +334,12 @@ void DefaultOrientationFilter::correctInclination(const Eigen::Vector3d& accMPer
     }
 }
 
-void DefaultOrientationFilter::startInclination(const Eigen::Vector3d& accI, double dtS) {
-    DefaultFilterState& s = m_state;
-    // Gravity in frame I is the accelerometer's mean there less the mean linear acceleration, and
-    // the latter is the change of velocity over the window divided by its length. Weights
-    // w(t) = t (T - t) over the start so far [0, T] vanish at both ends, so what the movement
-    // leaves is -int(w' v) / int(w): for a limb swinging with a velocity amplitude A at an angular
-    // frequency omega it falls as 6 A / (omega T^2), where equal weights leave up to 2 A / T
-    // (walking, the right forearm 2.5 s after a restart: 1.3 deg of tilt instead of 5.9 deg). A
-    // single change of velocity dv costs at most 1.5 dv / T (equal weights: dv / T). Each sample
-    // stands for the middle of its interval; the sums give the weights for any T without keeping
-    // the samples.
-    const double tMidS = s.accStartS + 0.5 * dtS;
+void LegacyOrientationFilter::startInclination(const Eigen::Vector3d& accI, double dtS) {
+    LegacyFilterState& s = m_state;
+    // Gravity: the weighted mean of start_gravity_mean.h.
     s.accStartS += dtS;
-    const double windowS = s.accStartS;
-    s.accStartSumT += (tMidS * dtS) * accI;
-    s.accStartSumTT += (tMidS * tMidS * dtS) * accI;
-    s.accStartWeightT += tMidS * dtS;
-    s.accStartWeightTT += tMidS * tMidS * dtS;
-    const double norm = windowS * s.accStartWeightT - s.accStartWeightTT;
-    s.gravityStartI = (windowS * s.accStartSumT - s.accStartSumTT) / norm;
-    s.diagnostics.accWeight = tMidS * (windowS - tMidS) * dtS / norm;
+    s.diagnostics.accWeight = s.accStart.add(accI, dtS);
+    s.gravityStartI = s.accStart.mean;
 
     // Meanwhile the two-stage low-pass runs as from a zero state, and its response to a unit
     // start state alongside (the low-pass is linear). At the end of the start it takes on the
@@ -375,9 +360,9 @@ void DefaultOrientationFilter::startInclination(const Eigen::Vector3d& accI, dou
     }
 }
 
-bool DefaultOrientationFilter::magneticFieldUsable(const Eigen::Vector3d& magWorld,
-                                                   double rateRadPerS, double dtS) {
-    DefaultFilterState& s = m_state;
+bool LegacyOrientationFilter::magneticFieldUsable(const Eigen::Vector3d& magWorld,
+                                                  double rateRadPerS, double dtS) {
+    LegacyFilterState& s = m_state;
     const FieldShape f = fieldShape(magWorld);
     if (s.headingStartS < m_params.magTimeConstantS) {
         // Learning the reference: a running mean over the start, like the heading itself.
@@ -419,10 +404,10 @@ bool DefaultOrientationFilter::magneticFieldUsable(const Eigen::Vector3d& magWor
     return false;
 }
 
-void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT,
-                                              const Eigen::Quaterniond& qLevelFromSensor,
-                                              double dtS) {
-    DefaultFilterState& s = m_state;
+void LegacyOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT,
+                                             const Eigen::Quaterniond& qLevelFromSensor,
+                                             double dtS) {
+    LegacyFilterState& s = m_state;
     const Eigen::Vector3d magWorld = rotate(headingTimes(s.qHeading, qLevelFromSensor), magMicroT);
     s.diagnostics.magWeight = 0.0;
     const bool usable = magneticFieldUsable(magWorld, s.rateRadPerS, dtS);
@@ -453,8 +438,8 @@ void DefaultOrientationFilter::correctHeading(const Eigen::Vector3d& magMicroT,
     }
 }
 
-void DefaultOrientationFilter::startHeading(const Eigen::Vector3d& magMicroT, double dtS) {
-    DefaultFilterState& s = m_state;
+void LegacyOrientationFilter::startHeading(const Eigen::Vector3d& magMicroT, double dtS) {
+    LegacyFilterState& s = m_state;
     // Running mean of the field in frame I: every sample so far weighs the same. In frame I the
     // earth's field is constant (as gravity is), so the mean only averages the noise out.
     s.headingStartS += dtS;
@@ -473,7 +458,7 @@ void DefaultOrientationFilter::startHeading(const Eigen::Vector3d& magMicroT, do
     s.qHeading = Eigen::Quaterniond(std::cos(halfRad), 0.0, 0.0, std::sin(halfRad));
 }
 
-void DefaultOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS) {
+void LegacyOrientationFilter::adjustBias(const Eigen::Vector3d& rateErrorSensorRadPerS) {
     if (!m_params.estimateBias || !(m_state.rateRadPerS <= m_params.biasMotionMaxRateRadPerS) ||
         !(rateErrorSensorRadPerS.squaredNorm() <= kBiasOutlierFactor * kBiasOutlierFactor *
                                                       m_params.maxBiasRadPerS *
