@@ -25,7 +25,8 @@ QString anglesUsage() {
         "Options:\n"
         "  --input FILE       the raw recording (required)\n"
         "  --output FILE      where to write the angles CSV (required)\n"
-        "  --filter NAME      orientation filter: default, vqf, paper, complementary, gyro\n"
+        "  --filter NAME      orientation filter: default, vqf, legacy, paper, complementary, "
+        "gyro\n"
         "                     (default: default)\n"
         "  --no-mag           six-axis fusion (no magnetometer): every node's heading is\n"
         "                     aligned to the body's at the end of the N-pose\n"
@@ -224,14 +225,15 @@ int anglesCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
             }
         } else if (a == QStringLiteral("--filter")) {
             if (!value(filterName)) {
-                err << "angles: --filter needs a name (default, vqf, paper, complementary, gyro)\n";
+                err << "angles: --filter needs a name (default, vqf, legacy, paper, complementary, "
+                       "gyro)\n";
                 return 2;
             }
             const std::optional<motion::FilterKind> kind =
                 motion::filterKindFromName(filterName.toStdString());
             if (!kind) {
                 err << "angles: unknown filter '" << filterName
-                    << "' (known: default, vqf, paper, complementary, gyro)\n";
+                    << "' (known: default, vqf, legacy, paper, complementary, gyro)\n";
                 return 2;
             }
             params.filter = *kind;

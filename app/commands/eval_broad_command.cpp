@@ -26,7 +26,7 @@ QString evalBroadUsage() {
         "and the six-axis inclination error.\n"
         "\n"
         "Options:\n"
-        "  --filter NAME      default, vqf, paper, complementary or gyro\n"
+        "  --filter NAME      default, vqf, legacy, paper, complementary or gyro\n"
         "                     (default: default)\n"
         "  --markdown         print the tables as Markdown\n"
         "  --cross-validate   also leave-one-motion-group-out cross-validation: for each\n"
@@ -149,7 +149,7 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
     for (const QString& name : filterName.split(QLatin1Char(','))) {
         const auto k = motion::filterKindFromName(name.trimmed().toStdString());
         if (!k) {
-            err << QStringLiteral("eval-broad: unknown filter '%1' (default, vqf, paper, "
+            err << QStringLiteral("eval-broad: unknown filter '%1' (default, vqf, legacy, paper, "
                                   "complementary, gyro)\n")
                        .arg(name);
             return 2;

@@ -23,7 +23,7 @@ QString orientationUsage() {
         "Options:\n"
         "  --input FILE       the trial (required)\n"
         "  --output FILE      where to write the orientations (required)\n"
-        "  --filter NAME      default, vqf, paper, complementary or gyro\n"
+        "  --filter NAME      default, vqf, legacy, paper, complementary or gyro\n"
         "                     (default: default)\n"
         "  --no-mag           six-axis fusion: no magnetometer, heading relative to the start\n"
         "  -h, --help         show this help\n");
@@ -69,7 +69,7 @@ int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStre
     }
     const auto kind = motion::filterKindFromName(filterName.toStdString());
     if (!kind) {
-        err << QStringLiteral("orientation: unknown filter '%1' (default, vqf, paper, "
+        err << QStringLiteral("orientation: unknown filter '%1' (default, vqf, legacy, paper, "
                               "complementary, gyro)\n")
                    .arg(filterName);
         return 2;
