@@ -16,6 +16,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTranslator>
@@ -75,6 +76,20 @@ TEST_F(ReportDialogTest, PreviewShowsEveryPageAndFollowsThePaper) {
     EXPECT_DOUBLE_EQ(dialog.document()->pageSizePt().width(), 595.0);
     dialog.paperCombo()->setCurrentIndex(1); // Letter
     EXPECT_DOUBLE_EQ(dialog.document()->pageSizePt().width(), 612.0);
+}
+
+TEST_F(ReportDialogTest, TheDialogFitsTheScreen) {
+    // Issue 20: the preview was 860 px tall on an 800 px screen, its buttons off the bottom.
+    ReportDialog dialog(*m_context, m_before, std::nullopt);
+    dialog.show();
+    const QRect available = dialog.screen()->availableGeometry();
+    EXPECT_LE(dialog.height(), available.height() - 48) << available.height();
+    EXPECT_LE(dialog.width(), available.width() - 48) << available.width();
+    // Still a usable preview where there is room: at least 400 px of it.
+    EXPECT_GE(dialog.height(), std::min(400, available.height() - 48));
+    auto* save = dialog.findChild<QPushButton*>();
+    ASSERT_NE(save, nullptr);
+    EXPECT_TRUE(save->isVisible());
 }
 
 TEST_F(ReportDialogTest, SavesThePdfOfAComparison) {

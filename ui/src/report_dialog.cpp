@@ -11,10 +11,12 @@
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -23,6 +25,11 @@ namespace rehab::ui {
 namespace {
 // Preview resolution: a page about as wide as the dialog on an ordinary screen.
 constexpr double kPreviewDpi = 80.0;
+// The dialog's size where the screen has room: about one page wide, most of a page tall.
+constexpr int kPreferredWidthPx = 720;
+constexpr int kPreferredHeightPx = 860;
+// Left for the window frame and title bar, which the available geometry does not include.
+constexpr int kFrameAllowancePx = 48;
 } // namespace
 
 ReportDialog::ReportDialog(WorkstationContext& context, std::int64_t sessionId,
@@ -87,8 +94,16 @@ ReportDialog::ReportDialog(WorkstationContext& context, std::int64_t sessionId,
     connect(m_close, &QPushButton::clicked, this, &QDialog::close);
 
     retranslate();
-    // About one page wide, and as tall as a screen allows.
-    resize(720, 860);
+    // About one page wide, and as tall as the screen allows: on a 1280x800 screen the whole dialog,
+    // its buttons included, stays on the screen (the preview scrolls).
+    const QScreen* screen = parent != nullptr ? parent->screen() : QGuiApplication::primaryScreen();
+    QSize size(kPreferredWidthPx, kPreferredHeightPx);
+    if (screen != nullptr) {
+        const QRect available = screen->availableGeometry();
+        size = size.boundedTo(
+            QSize(available.width() - kFrameAllowancePx, available.height() - kFrameAllowancePx));
+    }
+    resize(size);
     refresh();
 }
 
