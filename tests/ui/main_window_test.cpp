@@ -25,11 +25,13 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <Qt3DRender/QRenderCaptureReply>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace rehab;
@@ -123,6 +125,27 @@ protected:
 };
 
 } // namespace
+
+TEST_F(MainWindowTest, AStatusMessageHasRoomBesideThePermanentLabelsAt1280Pixels) {
+    // Issue 20: status messages were cut, the permanent labels (a database's full path among
+    // them) taking the room. At 1280 px a typical message (an export's destination) must fit in
+    // what they leave: the bar's width less every permanent label and 16 px of spacing per label.
+    m_window->resize(1280, 800);
+    QCoreApplication::processEvents();
+    QStatusBar* bar = m_window->statusBar();
+    int taken = 0;
+    for (QLabel* label : {m_window->statusSourceLabel(), m_window->statusDatabaseLabel(),
+                          m_window->statusClinicianLabel(), m_window->statusRecordingLabel()}) {
+        taken += label->sizeHint().width() + 16;
+    }
+    const QString message =
+        QStringLiteral("Exported to /home/physio/RehabMotion/exports/DEMO-1_2026-12-21_post.csv");
+    EXPECT_LE(bar->fontMetrics().horizontalAdvance(message), bar->width() - taken)
+        << "permanent labels take " << taken << " of " << bar->width() << " px";
+    std::printf("[ status   ] permanent labels %d px of %d; the message needs %d px\n", taken,
+                bar->width(), bar->fontMetrics().horizontalAdvance(message));
+    EXPECT_TRUE(m_window->statusDatabaseLabel()->toolTip().contains(m_database->filePath()));
+}
 
 TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
     ASSERT_TRUE(waitForFrames(5));

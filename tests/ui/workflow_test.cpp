@@ -27,6 +27,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -373,7 +374,12 @@ TEST_F(WorkflowTest, TheShellListsShortcutsShowsStatusAndRemembersItsLayout) {
 
     // The status bar: the source (simulated, and it says so), the database, the recording state.
     EXPECT_TRUE(m_window->statusSourceLabel()->text().contains(QStringLiteral("simulated")));
-    EXPECT_TRUE(m_window->statusDatabaseLabel()->text().contains(m_database->filePath()));
+    // The database by its file name; the full path in the tooltip.
+    EXPECT_TRUE(m_window->statusDatabaseLabel()->text().contains(
+        QFileInfo(m_database->filePath()).fileName()));
+    EXPECT_FALSE(m_window->statusDatabaseLabel()->text().contains(
+        QFileInfo(m_database->filePath()).absolutePath()));
+    EXPECT_TRUE(m_window->statusDatabaseLabel()->toolTip().contains(m_database->filePath()));
     EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
 
     // Every dock and toolbar has an objectName, without which QMainWindow cannot save its place.

@@ -26,6 +26,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
@@ -416,9 +417,15 @@ void MainWindow::buildStatusBar() {
                                 ? tr("Source: %1 (simulated)").arg(source.description())
                                 : tr("Source: %1").arg(source.description()));
     m_statusSource->setToolTip(tr("Where the sensor samples come from"));
-    m_statusDatabase = new QLabel(tr("Database: %1").arg(m_context.database().filePath()), this);
+    // The status bar shows a database file by its name (the full path is in the tooltip), so that
+    // a long path does not take the room the status messages need (issue 20: they were cut).
+    const QString where = m_context.database().filePath();
+    const QFileInfo file(where);
+    const QString shown = file.isAbsolute() && file.exists() ? file.fileName() : where;
+    m_statusDatabase = new QLabel(tr("Database: %1").arg(shown), this);
     m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
     m_statusDatabase->setToolTip(
+        where + QLatin1Char('\n') +
         tr("Where patients and sessions are stored; change it in File > Settings"));
     m_statusClinician = new QLabel(this);
     m_statusClinician->setObjectName(QStringLiteral("statusClinician"));
