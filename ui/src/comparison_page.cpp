@@ -726,8 +726,7 @@ std::optional<storage::AffectedSide> sideOf(const QString& channel) {
 }
 
 bool moved(const storage::AngleComparison& angle) {
-    return std::max(angle.before.rangeDeg(), angle.after.rangeDeg()) >=
-           motion::kMinRangeForRelativeChangeDeg;
+    return motion::isMovementRange(std::max(angle.before.rangeDeg(), angle.after.rangeDeg()));
 }
 
 /// Moved in one session and stayed still in the other, or (comparing by protocol step) asked for
@@ -737,8 +736,8 @@ bool performedOnce(const storage::AngleComparison& angle) {
     if ((angle.before.sampleCount == 0) != (angle.after.sampleCount == 0)) {
         return true;
     }
-    return moved(angle) && std::min(angle.before.rangeDeg(), angle.after.rangeDeg()) <
-                               motion::kMinRangeForRelativeChangeDeg;
+    return moved(angle) &&
+           !motion::isMovementRange(std::min(angle.before.rangeDeg(), angle.after.rangeDeg()));
 }
 
 } // namespace
@@ -936,7 +935,7 @@ void ComparisonPage::fillTable() {
             if (summary.sampleCount == 0) {
                 return tr("not performed");
             }
-            return once && summary.rangeDeg() < motion::kMinRangeForRelativeChangeDeg
+            return once && !motion::isMovementRange(summary.rangeDeg())
                        ? tr("not performed (%1°)").arg(number(summary.rangeDeg()))
                        : number(summary.rangeDeg());
         };

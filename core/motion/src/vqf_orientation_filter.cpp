@@ -231,7 +231,7 @@ Eigen::Vector3d VqfOrientationFilter::correctInclination(const Eigen::Vector3d& 
 Eigen::Vector3d VqfOrientationFilter::startInclination(const Eigen::Vector3d& accI, double dtS) {
     VqfState& s = m_state;
     const ButterworthCoeffs& c = s.coeffs.accLp;
-    if (s.accStartS == 0.0) {
+    if (s.accStart.windowS == 0.0) {
         // The low-pass from a zero state, and its free response from the steady state of a unit
         // input (y = b0 y + s1 and s2 = (b2 - a2) y, as in lowPass()).
         s.accLp = VqfLowPass<3>{};
@@ -239,7 +239,6 @@ Eigen::Vector3d VqfOrientationFilter::startInclination(const Eigen::Vector3d& ac
         s.accStartResponse = Eigen::Vector2d(1.0 - c.b0, c.b2 - c.a2);
     }
     // Gravity: the weighted mean of start_gravity_mean.h.
-    s.accStartS += dtS;
     s.accStart.add(accI, dtS);
 
     lowPass(s.accLp, accI, c, m_params.tauAccS, dtS);
@@ -247,7 +246,7 @@ Eigen::Vector3d VqfOrientationFilter::startInclination(const Eigen::Vector3d& ac
     s.accStartResponse = Eigen::Vector2d(-c.a1 * yFree + s.accStartResponse.y(), -c.a2 * yFree);
     // The start ends with the sample nearest to tauAcc: half a sampling interval early, so that
     // times rounded to the microsecond (as stored) end it at the same sample as the live ones.
-    if (s.accStartS < m_params.tauAccS - 0.5 * dtS) {
+    if (s.accStart.windowS < m_params.tauAccS - 0.5 * dtS) {
         return s.accStart.mean;
     }
     s.accStartDone = true;

@@ -55,7 +55,7 @@ std::vector<SidePair> sidePairs(const std::vector<QString>& channels,
 }
 
 std::optional<double> percentOfReference(double rangeDeg, double referenceRangeDeg) {
-    if (referenceRangeDeg < motion::kMinRangeForRelativeChangeDeg) {
+    if (!motion::isMovementRange(referenceRangeDeg)) {
         return std::nullopt;
     }
     return 100.0 * rangeDeg / referenceRangeDeg;

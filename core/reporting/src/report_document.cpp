@@ -717,7 +717,7 @@ struct ReportDocument::Impl {
                 // what noise and sway give a still joint): the sessions did not do this movement
                 // alike, and a change between them would compare different exercises.
                 const auto moved = [](const ReportAngle* x) {
-                    return x && x->rangeDeg() >= motion::kMinRangeForRelativeChangeDeg;
+                    return x && motion::isMovementRange(x->rangeDeg());
                 };
                 const bool once = (a == nullptr) != (b == nullptr) || moved(a) != moved(b);
                 const auto rangeText = [&](const ReportAngle* x) {
@@ -728,7 +728,7 @@ struct ReportDocument::Impl {
                     const double diff = a->rangeDeg() - b->rangeDeg();
                     change =
                         (diff > 0.0 ? QStringLiteral("+") : QString()) + twoDigits(diff, locale, 1);
-                    if (b->rangeDeg() >= motion::kMinRangeForRelativeChangeDeg) {
+                    if (motion::isMovementRange(b->rangeDeg())) {
                         const double pct = 100.0 * diff / b->rangeDeg();
                         changePercent = (pct > 0.0 ? QStringLiteral("+") : QString()) +
                                         twoDigits(pct, locale, 0);
@@ -773,8 +773,7 @@ struct ReportDocument::Impl {
             const ReportAngle* first = findAngle(s, pair.first);
             const ReportAngle* second = findAngle(s, pair.second);
             // A motion that stayed still on both sides compares noise: left out, as on Compare.
-            if (std::max(first->rangeDeg(), second->rangeDeg()) <
-                motion::kMinRangeForRelativeChangeDeg)
+            if (!motion::isMovementRange(std::max(first->rangeDeg(), second->rangeDeg())))
                 continue;
             // The sign of the printed (rounded) difference: never "+0.0" or "-0.0".
             const double diff = std::round(10.0 * (first->rangeDeg() - second->rangeDeg())) / 10.0;

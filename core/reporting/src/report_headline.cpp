@@ -10,10 +10,6 @@
 namespace rehab::reporting {
 namespace {
 
-bool movedDeg(double rangeDeg) {
-    return rangeDeg >= motion::kMinRangeForRelativeChangeDeg;
-}
-
 /// Whole degrees, rounded half away from zero.
 long wholeDegrees(double deg) {
     return std::lround(deg);
@@ -31,10 +27,10 @@ std::vector<HeadlineAngle> headlineAngles(const std::vector<HeadlineAngle>& angl
     for (const HeadlineAngle& a : angles) {
         if (affected && sideOfChannel(a.channel) != affected)
             continue;
-        if (!movedDeg(a.rangeDeg()))
+        if (!motion::isMovementRange(a.rangeDeg()))
             continue;
         // Moved in one session only: not performed in the other, no change to speak of.
-        if (a.beforeRangeDeg && !movedDeg(*a.beforeRangeDeg))
+        if (a.beforeRangeDeg && !motion::isMovementRange(*a.beforeRangeDeg))
             continue;
         out.push_back(a);
     }
@@ -70,7 +66,7 @@ QString headlineLine(const HeadlineAngle& angle, const std::optional<HeadlineAng
                     .arg(degrees(wholeDegrees(*angle.normalMinDeg), locale),
                          degrees(wholeDegrees(*angle.normalMaxDeg), locale));
     }
-    if (otherSide && movedDeg(otherSide->rangeDeg())) {
+    if (otherSide && motion::isMovementRange(otherSide->rangeDeg())) {
         const QString other = degrees(wholeDegrees(otherSide->rangeDeg()), locale);
         if (affected) {
             line += comparison ? ReportText::tr("; unaffected side %1° after").arg(other)

@@ -1426,7 +1426,7 @@ AngleComparison comparisonRow(const QString& channel, const AngleSummary& before
     if (before.sampleCount == 0 || after.sampleCount == 0)
         return row; // performed in one session only: no change to speak of
     row.rangeChangeDeg = after.rangeDeg() - before.rangeDeg();
-    if (before.rangeDeg() >= motion::kMinRangeForRelativeChangeDeg)
+    if (motion::isMovementRange(before.rangeDeg()))
         row.rangeChangePercent = 100.0 * row.rangeChangeDeg / before.rangeDeg();
     row.minChangeDeg = after.minDeg.value_or(0.0) - before.minDeg.value_or(0.0);
     row.maxChangeDeg = after.maxDeg.value_or(0.0) - before.maxDeg.value_or(0.0);

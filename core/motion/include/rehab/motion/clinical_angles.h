@@ -213,5 +213,10 @@ inline bool isOutOfRange(double angleRad, const AngleLimit& limit) {
 /// that barely moved (0.1 deg before, 0.13 deg after) would read "+30 %". The change in degrees
 /// is always given.
 inline constexpr double kMinRangeForRelativeChangeDeg = 5.0;
+/// Whether a range of motion shows a movement rather than a joint held still (noise and sway):
+/// the rule the comparisons, the report and its headline share.
+inline constexpr bool isMovementRange(double rangeDeg) {
+    return rangeDeg >= kMinRangeForRelativeChangeDeg;
+}
 
 } // namespace rehab::motion

@@ -177,7 +177,6 @@ struct VqfState {
     double kMagInit = 1.0; ///< 1/N during the heading's start, then 0
 
     // The start in motion (VqfParams::startInMotion).
-    double accStartS = 0.0; ///< time into the inclination start
     bool accStartDone = false;
     StartGravityMean accStart;                                  ///< gravity during the start
     Eigen::Vector2d accStartResponse = Eigen::Vector2d::Zero(); ///< free response, unit state
