@@ -17,9 +17,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(REHAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(REHAB_BUILD_TESTS "Build the test suite" ON)
 option(REHAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The workstation (ui/, the rehabmotion program, its UI tests and the package). The sanitizer build
-# turns it off: ASan runs over the core libraries, the CLI and their tests (docs/reliability.md).
+# The workstation (ui/, the rehabmotion program, its UI tests and the package).
 option(REHAB_BUILD_UI "Build the workstation, its UI tests and the package" ON)
+# The programs (rehabmotion-cli, the workstation) and the tests that run them as a user would
+# (tests/app, the Bluetooth integration tests of tests/bluez). The sanitizer build turns this and
+# REHAB_BUILD_UI off: ASan runs over the core libraries and their own tests (docs/reliability.md).
+option(REHAB_BUILD_PROGRAMS "Build the programs and their integration tests" ON)
+if(REHAB_BUILD_UI AND NOT REHAB_BUILD_PROGRAMS)
+    message(STATUS "REHAB_BUILD_PROGRAMS is off, so the workstation's UI is not built either")
+    set(REHAB_BUILD_UI OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(RehabCompileOptions)
@@ -41,8 +48,10 @@ add_subdirectory(resources)
 if(REHAB_BUILD_UI)
     add_subdirectory(ui)
 endif()
-add_subdirectory(app)
-if(REHAB_BUILD_UI)
+if(REHAB_BUILD_PROGRAMS)
+    add_subdirectory(app)
+endif()
+if(REHAB_BUILD_UI AND REHAB_BUILD_PROGRAMS)
     add_subdirectory(packaging)
 endif()
 

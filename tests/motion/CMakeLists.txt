@@ -40,3 +40,8 @@ rehab_add_gtest(rehab_fusion_tests
         broad_trial_test.cpp
     LIBS Rehab::Motion)
 set_target_properties(rehab_fusion_tests PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# The allocation counter replaces the global operator new and delete; in a unity build GCC would
+# see them beside the tests' own allocations and warn about mismatched pairs, so it stays a file of
+# its own.
+set_source_files_properties(allocation_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

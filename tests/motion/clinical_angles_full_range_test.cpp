@@ -11,6 +11,7 @@
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/recording_angles.h"
+#include "test_rotations.h"
 
 #include <cmath>
 #include <functional>
@@ -26,9 +27,9 @@ namespace {
 using test::about;
 using Joints = std::array<Eigen::Quaterniond, kJointCount>;
 
-const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
-const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
-const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+using testsupport::kX;
+using testsupport::kY;
+using testsupport::kZ;
 constexpr double kNotScored = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPeriodS = 8.0;
 constexpr double kDurationS = 16.0; // two repetitions

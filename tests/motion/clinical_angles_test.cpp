@@ -4,6 +4,7 @@
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/motion/units.h"
+#include "test_rotations.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -42,9 +43,9 @@ void expectOnly(const AngleValues& angles,
     }
 }
 
-const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
-const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
-const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+using testsupport::kX;
+using testsupport::kY;
+using testsupport::kZ;
 
 TEST(ClinicalAngles, NeutralStandingIsZeroEverywhere) {
     expectOnly(clinicalAngles(Pose::neutral()), {});

@@ -10,6 +10,7 @@
 #include "rehab/motion/paper_orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"
+#include "test_rotations.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,12 +30,7 @@ using test::staticReading;
 
 constexpr double kDtS = 0.01;
 
-/// The heading of an orientation: the angle about up of its error against another, as BROAD
-/// measures it (2 atan |e_z / e_w| of e = a b^-1).
-double headingDifferenceRad(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-    const Eigen::Quaterniond e = a * b.conjugate();
-    return 2.0 * std::atan2(std::abs(e.z()), std::abs(e.w()));
-}
+using testsupport::headingDifferenceRad;
 
 TEST(FusionFilters, NamesRoundTrip) {
     ASSERT_EQ(allFilterKinds().size(), 6U);

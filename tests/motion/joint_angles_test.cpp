@@ -2,6 +2,7 @@
 #include "motion_test_support.h"
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/units.h"
+#include "test_rotations.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,7 @@ namespace {
 // One quaternion product and one atan2 per angle: rounding only.
 constexpr double kAngleTolRad = 1e-9;
 
-Eigen::Quaterniond aboutAxis(double angleRad, const Eigen::Vector3d& axis) {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, axis.normalized()));
-}
+using testsupport::aboutAxis;
 
 /// Rotates the child of a joint (and, rigidly, everything below it) by q_ParentFromChild.
 void setJoint(Pose& pose, Joint joint, const Eigen::Quaterniond& qParentFromChild) {

@@ -2,6 +2,7 @@
 #include "motion_test_support.h"
 #include "rehab/motion/pose.h"
 #include "rehab/motion/units.h"
+#include "test_rotations.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +13,7 @@ constexpr double kH = 1.75;
 // Sums and rotations of a handful of decimetre offsets: rounding only.
 constexpr double kExactTolM = 1e-9;
 
-Eigen::Quaterniond aboutAxis(double angleRad, const Eigen::Vector3d& axis) {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, axis));
-}
+using testsupport::aboutAxis;
 
 class Kinematics : public ::testing::Test {
 protected:

@@ -5,6 +5,7 @@
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"
+#include "test_rotations.h"
 
 #include <cmath>
 #include <cstring>
@@ -23,9 +24,7 @@ using test::uniform;
 
 constexpr double kDtS = 0.01; // 100 Hz, the suit's rate
 
-Eigen::Quaterniond aboutAxis(double angleRad, const Eigen::Vector3d& axis) {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, axis.normalized()));
-}
+using testsupport::aboutAxis;
 
 /// The heading difference of two orientations: the angle about the vertical between the
 /// horizontal projections of their sensor x axes (well defined while x is not near vertical).

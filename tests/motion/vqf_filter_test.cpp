@@ -7,6 +7,7 @@
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"
 #include "rehab/motion/vqf_orientation_filter.h"
+#include "test_rotations.h"
 
 #include <cmath>
 #include <complex>
@@ -20,13 +21,10 @@ namespace {
 using test::inclinationDifferenceRad;
 using test::randomQuaternion;
 
-constexpr double kDtS = 0.01;
+constexpr double kVqfTestDtS = 0.01;
 const Eigen::Vector3d kGravityWorld(0.0, 0.0, kStandardGravityMPerS2);
 
-double headingDifferenceRad(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-    const Eigen::Quaterniond e = a * b.conjugate();
-    return 2.0 * std::atan2(std::abs(e.z()), std::abs(e.w()));
-}
+using testsupport::headingDifferenceRad;
 
 Eigen::Quaterniond aboutUp(double angleRad) {
     return Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, Eigen::Vector3d::UnitZ()));
@@ -51,20 +49,20 @@ VqfParams withoutBiasEstimation(bool useMagnetometer) {
 
 TEST(Vqf, ButterworthHasUnityGainMeanDelayTauAndItsCutOff) {
     for (double tauS : {0.05, 0.5, 3.0, 9.0}) {
-        const ButterworthCoeffs c = butterworthLowPass(tauS, kDtS);
+        const ButterworthCoeffs c = butterworthLowPass(tauS, kVqfTestDtS);
         // The difference equation y[n] = b0 x[n] + b1 x[n-1] + b2 x[n-2] - a1 y[n-1] - a2 y[n-2]
         // driven by a unit impulse: its sum is the DC gain, its first moment the mean delay.
         double y1 = 0.0;
         double y2 = 0.0;
         double sum = 0.0;
         double moment = 0.0;
-        for (int n = 0; n < static_cast<int>(200.0 * tauS / kDtS); ++n) {
+        for (int n = 0; n < static_cast<int>(200.0 * tauS / kVqfTestDtS); ++n) {
             const double x0 = n == 0 ? 1.0 : 0.0;
             const double x1 = n == 1 ? 1.0 : 0.0;
             const double x2 = n == 2 ? 1.0 : 0.0;
             const double y = c.b0 * x0 + c.b1 * x1 + c.b2 * x2 - c.a1 * y1 - c.a2 * y2;
             sum += y;
-            moment += n * kDtS * y;
+            moment += n * kVqfTestDtS * y;
             y2 = y1;
             y1 = y;
         }
@@ -74,7 +72,7 @@ TEST(Vqf, ButterworthHasUnityGainMeanDelayTauAndItsCutOff) {
         EXPECT_NEAR(moment / sum, tauS, 0.01 * tauS) << tauS;
         // |H| at the cut-off sqrt(2) / (2 pi tau) is 1 / sqrt(2) exactly (pre-warped).
         const double fcHz = std::sqrt(2.0) / (2.0 * kPi * tauS);
-        const std::complex<double> z1 = std::polar(1.0, -2.0 * kPi * fcHz * kDtS);
+        const std::complex<double> z1 = std::polar(1.0, -2.0 * kPi * fcHz * kVqfTestDtS);
         const std::complex<double> h =
             (c.b0 + c.b1 * z1 + c.b2 * z1 * z1) / (1.0 + c.a1 * z1 + c.a2 * z1 * z1);
         EXPECT_NEAR(std::abs(h), 1.0 / std::sqrt(2.0), 1e-9) << tauS;
@@ -93,7 +91,7 @@ TEST(Vqf, InclinationLagsAnUncorrectedBiasByBiasTimesTauAcc) {
             biasRadPerS * upSensor.cross(test::randomUnitVector(rng)).normalized();
         VqfOrientationFilter filter(withoutBiasEstimation(false));
         for (int k = 0; k < 4000; ++k) {
-            filter.update(reading(qTrue, biasSensor, test::kEarthFieldMicroT), kDtS);
+            filter.update(reading(qTrue, biasSensor, test::kEarthFieldMicroT), kVqfTestDtS);
         }
         const double expectedRad = biasRadPerS * filter.params().tauAccS;
         // Beyond the first order: the lag of a vector turning on a great circle is exact to
@@ -117,15 +115,15 @@ TEST(Vqf, AnUnseenTiltConvergesAlongTheButterworthStepResponse) {
         VqfOrientationFilter filter(withoutBiasEstimation(false));
         const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
         for (int k = 0; k < 500; ++k) {
-            filter.update(reading(q1, zero, test::kEarthFieldMicroT), kDtS);
+            filter.update(reading(q1, zero, test::kEarthFieldMicroT), kVqfTestDtS);
         }
         const double tauS = filter.params().tauAccS;
         const Eigen::Vector3d g1 = q1.conjugate() * Eigen::Vector3d::UnitZ();
         const Eigen::Vector3d g2 = q2.conjugate() * Eigen::Vector3d::UnitZ();
         double worstDeviationRad = 0.0;
         for (int k = 1; k <= 3000; ++k) {
-            filter.update(reading(q2, zero, test::kEarthFieldMicroT), kDtS);
-            const double t = k * kDtS;
+            filter.update(reading(q2, zero, test::kEarthFieldMicroT), kVqfTestDtS);
+            const double t = k * kVqfTestDtS;
             const double step =
                 1.0 - std::exp(-t / tauS) * (std::cos(t / tauS) + std::sin(t / tauS));
             const Eigen::Vector3d lp = step * g2 + (1.0 - step) * g1;
@@ -151,7 +149,7 @@ TEST(Vqf, AHeadingErrorDecaysWithTauMag) {
         VqfOrientationFilter filter(p);
         const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
         for (int k = 0; k < 1500; ++k) { // past the start's running mean (tauMag)
-            filter.update(reading(qTrue, zero, test::kEarthFieldMicroT), kDtS);
+            filter.update(reading(qTrue, zero, test::kEarthFieldMicroT), kVqfTestDtS);
         }
         EXPECT_LT(headingDifferenceRad(filter.qWorldFromSensor(), qTrue), 1e-9);
         // The field turns by phi about up; the filter's north turns with it, so its estimate
@@ -160,13 +158,14 @@ TEST(Vqf, AHeadingErrorDecaysWithTauMag) {
         const Eigen::Vector3d field = aboutUp(phiRad) * test::kEarthFieldMicroT;
         const Eigen::Quaterniond target = aboutUp(-phiRad) * qTrue;
         for (int k = 1; k <= 2700; ++k) {
-            filter.update(reading(qTrue, zero, field), kDtS);
+            filter.update(reading(qTrue, zero, field), kVqfTestDtS);
             if (k % 900 == 0) {
-                const double expectedRad = std::abs(phiRad) * std::exp(-k * kDtS / p.tauMagS);
+                const double expectedRad =
+                    std::abs(phiRad) * std::exp(-k * kVqfTestDtS / p.tauMagS);
                 // Per sample the error shrinks by exp(-dt / tau) exactly: rounding only.
                 EXPECT_NEAR(headingDifferenceRad(filter.qWorldFromSensor(), target), expectedRad,
                             1e-9)
-                    << turnDeg << " deg at " << k * kDtS << " s";
+                    << turnDeg << " deg at " << k * kVqfTestDtS << " s";
                 EXPECT_LT(inclinationDifferenceRad(filter.qWorldFromSensor(), qTrue), 1e-9);
             }
         }
@@ -194,7 +193,7 @@ TEST(Vqf, AtRestTheBiasConvergesToTheTrueBias) {
                 s.gyrRadPerS[i] += gyrNoise * normal(rng);
                 s.accMPerS2[i] += accNoise * normal(rng);
             }
-            filter.update(s, kDtS);
+            filter.update(s, kVqfTestDtS);
             restSeen = restSeen || filter.diagnostics().atRest;
         }
         EXPECT_TRUE(restSeen);
@@ -231,11 +230,11 @@ TEST(Vqf, InMotionTheBiasConvergesToTheTrueBias) {
         double errorAt100S = 0.0;
         bool restSeen = false;
         for (int k = 0; k < 30000; ++k) {
-            const double t = k * kDtS + phase;
+            const double t = k * kVqfTestDtS + phase;
             const Eigen::Vector3d w(1.2 * std::sin(0.8 * t), 0.9 * std::cos(1.1 * t + 0.3),
                                     0.7 * std::sin(0.5 * t + 1.0));
-            q = q * quaternionFromRotationVector(w * kDtS);
-            filter.update(reading(q, w + bias, test::kEarthFieldMicroT), kDtS);
+            q = q * quaternionFromRotationVector(w * kVqfTestDtS);
+            filter.update(reading(q, w + bias, test::kEarthFieldMicroT), kVqfTestDtS);
             restSeen = restSeen || filter.diagnostics().atRest;
             if (k == 10000) {
                 errorAt100S = (filter.diagnostics().gyrBiasRadPerS - bias).norm();
@@ -258,7 +257,7 @@ struct TurningNode {
     Eigen::Quaterniond q0;
     Eigen::Vector3d wRadPerS;
     Eigen::Quaterniond at(int k) const {
-        return q0 * quaternionFromRotationVector(wRadPerS * (k * kDtS));
+        return q0 * quaternionFromRotationVector(wRadPerS * (k * kVqfTestDtS));
     }
 };
 
@@ -276,11 +275,11 @@ TEST(Vqf, ADisturbedFieldIsRejectedAndANewSteadyFieldAcceptedAfterMagNewTime) {
         // The node moved: the field is 50 % stronger and points 40 deg further east; same dip.
         const Eigen::Vector3d newField = 1.5 * (aboutUp(phiRad) * test::kEarthFieldMicroT);
         for (int k = 0; k <= 9000; ++k) {
-            const double t = k * kDtS;
+            const double t = k * kVqfTestDtS;
             const Eigen::Quaterniond qTrue = node.at(k);
             filter.update(
                 reading(qTrue, node.wRadPerS, t < changeS ? test::kEarthFieldMicroT : newField),
-                kDtS);
+                kVqfTestDtS);
             const FusionDiagnostics d = filter.diagnostics();
             const Eigen::Quaterniond q = filter.qWorldFromSensor();
             if (k == 1500) {
@@ -315,17 +314,18 @@ TEST(Vqf, ALongDisturbanceIsRejectedForMagMaxRejectionTimeThenUsedAtAReducedGain
     const Eigen::Vector3d axis = test::randomUnitVector(rng);
     VqfOrientationFilter filter;
     const VqfParams& p = filter.params();
-    const double kMag = 1.0 - std::exp(-kDtS / p.tauMagS);
+    const double kMag = 1.0 - std::exp(-kVqfTestDtS / p.tauMagS);
     Eigen::Quaterniond q = randomQuaternion(rng);
     const double disturbanceS = 15.0;
     // A magnet near the node (norm 1.25 times, dip changed); the node turns at 10 deg/s, below
     // magNewMinGyr, so the disturbed field is never taken as a new one.
     const Eigen::Vector3d disturbed = test::kEarthFieldMicroT + Eigen::Vector3d(8.0, 0.0, -8.0);
     for (int k = 0; k <= 9000; ++k) {
-        const double t = k * kDtS;
+        const double t = k * kVqfTestDtS;
         const Eigen::Vector3d w = (t < disturbanceS ? degToRad(40.0) : degToRad(10.0)) * axis;
-        q = q * quaternionFromRotationVector(w * kDtS);
-        filter.update(reading(q, w, t < disturbanceS ? test::kEarthFieldMicroT : disturbed), kDtS);
+        q = q * quaternionFromRotationVector(w * kVqfTestDtS);
+        filter.update(reading(q, w, t < disturbanceS ? test::kEarthFieldMicroT : disturbed),
+                      kVqfTestDtS);
         const FusionDiagnostics d = filter.diagnostics();
         if (k == 1400) {
             ASSERT_FALSE(d.magDisturbed);

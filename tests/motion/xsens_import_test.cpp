@@ -8,27 +8,27 @@
 namespace rehab::motion {
 namespace {
 
-const char* kHeader = "// General information:\n"
-                      "//  MT Manager version: 2022.0.0\n"
-                      "// Update Rate: 100.0Hz\n"
-                      "// Filter Profile: general\n";
+const char* kXsensHeader = "// General information:\n"
+                           "//  MT Manager version: 2022.0.0\n"
+                           "// Update Rate: 100.0Hz\n"
+                           "// Filter Profile: general\n";
 
 std::string exportText(const std::string& rows) {
-    return std::string(kHeader) +
+    return std::string(kXsensHeader) +
            "PacketCounter,SampleTimeFine,Acc_X,Acc_Y,Acc_Z,Gyr_X,Gyr_Y,Gyr_Z,Mag_X,Mag_Y,Mag_Z,"
            "Quat_q0,Quat_q1,Quat_q2,Quat_q3\n" +
            rows;
 }
 
-Result<XsensExport> parse(const std::string& text) {
+Result<XsensExport> parseXsens(const std::string& text) {
     std::istringstream in(text);
     return readXsensExport(in, "thigh.txt");
 }
 
 TEST(XsensImport, ReadsTheLayoutAndUnits) {
     const Result<XsensExport> e =
-        parse(exportText("100,1000,0.1,0.2,9.8,0.01,0.02,0.03,0.4,-0.2,-0.8,1,0,0,0\n"
-                         "101,1100,0.2,0.3,9.7,0.02,0.03,0.04,0.41,-0.21,-0.81,1,0,0,0\n"));
+        parseXsens(exportText("100,1000,0.1,0.2,9.8,0.01,0.02,0.03,0.4,-0.2,-0.8,1,0,0,0\n"
+                              "101,1100,0.2,0.3,9.7,0.02,0.03,0.04,0.41,-0.21,-0.81,1,0,0,0\n"));
     ASSERT_TRUE(e) << e.error().message;
     EXPECT_DOUBLE_EQ(e->updateRateHz, 100.0);
     ASSERT_EQ(e->samples.size(), 2U);
@@ -41,10 +41,10 @@ TEST(XsensImport, ReadsTheLayoutAndUnits) {
 
 TEST(XsensImport, UnwrapsThePacketCounterAndCountsDropouts) {
     // 65534, 65535, (0 missing), 1, 2: one packet lost across the wrap.
-    const Result<XsensExport> e = parse(exportText("65534,,0,0,9.81,0,0,0,1,0,0,,,,\n"
-                                                   "65535,,0,0,9.81,0,0,0,1,0,0,,,,\n"
-                                                   "1,,0,0,9.81,0,0,0,1,0,0,,,,\n"
-                                                   "2,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
+    const Result<XsensExport> e = parseXsens(exportText("65534,,0,0,9.81,0,0,0,1,0,0,,,,\n"
+                                                        "65535,,0,0,9.81,0,0,0,1,0,0,,,,\n"
+                                                        "1,,0,0,9.81,0,0,0,1,0,0,,,,\n"
+                                                        "2,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
     ASSERT_TRUE(e) << e.error().message;
     ASSERT_EQ(e->packetCounters.size(), 4U);
     EXPECT_EQ(e->packetCounters[2], 65537);
@@ -52,10 +52,10 @@ TEST(XsensImport, UnwrapsThePacketCounterAndCountsDropouts) {
 }
 
 TEST(XsensImport, EmptyMagHoldsTheLastReadingAndEmptyInertialRowsAreSkipped) {
-    const Result<XsensExport> e = parse(exportText("10,,0,0,9.81,0,0,0,0.5,0.1,-0.8,,,,\n"
-                                                   "11,,0,0,9.81,0,0,0,,,,,,,\n"
-                                                   "12,,,,,,,,0.5,0.1,-0.8,,,,\n"
-                                                   "13,,1,0,9.81,0,0,0,0.6,0.1,-0.8,,,,\n"));
+    const Result<XsensExport> e = parseXsens(exportText("10,,0,0,9.81,0,0,0,0.5,0.1,-0.8,,,,\n"
+                                                        "11,,0,0,9.81,0,0,0,,,,,,,\n"
+                                                        "12,,,,,,,,0.5,0.1,-0.8,,,,\n"
+                                                        "13,,1,0,9.81,0,0,0,0.6,0.1,-0.8,,,,\n"));
     ASSERT_TRUE(e) << e.error().message;
     ASSERT_EQ(e->samples.size(), 3U);
     EXPECT_DOUBLE_EQ(e->samples[1].magMicroT.x(), 0.5);
@@ -66,14 +66,14 @@ TEST(XsensImport, EmptyMagHoldsTheLastReadingAndEmptyInertialRowsAreSkipped) {
 TEST(XsensImport, BadInputNamesTheFileAndLine) {
     const std::string bad = exportText("10,,0,0,9.81,0,0,0,1,0,0,,,,\n"
                                        "11,,0,abc,9.81,0,0,0,1,0,0,,,,\n");
-    const Result<XsensExport> e = parse(bad);
+    const Result<XsensExport> e = parseXsens(bad);
     ASSERT_FALSE(e);
     // Four header lines, the column line, then the rows: the bad row is line 7.
     EXPECT_NE(e.error().message.find("thigh.txt line 7"), std::string::npos) << e.error().message;
     EXPECT_NE(e.error().message.find("Acc_Y"), std::string::npos) << e.error().message;
 
-    const Result<XsensExport> repeated = parse(exportText("10,,0,0,9.81,0,0,0,1,0,0,,,,\n"
-                                                          "10,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
+    const Result<XsensExport> repeated = parseXsens(exportText("10,,0,0,9.81,0,0,0,1,0,0,,,,\n"
+                                                               "10,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
     ASSERT_FALSE(repeated);
     EXPECT_NE(repeated.error().message.find("line 7"), std::string::npos);
 
@@ -83,18 +83,18 @@ TEST(XsensImport, BadInputNamesTheFileAndLine) {
     const Result<XsensExport> missing = readXsensExport(noGyro, "x.txt");
     ASSERT_FALSE(missing);
     EXPECT_NE(missing.error().message.find("Gyr_X"), std::string::npos);
-    const Result<XsensExport> counter = parse(exportText("70000,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
+    const Result<XsensExport> counter = parseXsens(exportText("70000,,0,0,9.81,0,0,0,1,0,0,,,,\n"));
     ASSERT_FALSE(counter);
     EXPECT_NE(counter.error().message.find("PacketCounter"), std::string::npos);
 }
 
 TEST(XsensImport, CombinesSensorsOnOneTimeBaseWithTheFieldScaled) {
-    const Result<XsensExport> a = parse(exportText("5,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
-                                                   "6,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
-                                                   "8,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"));
-    const Result<XsensExport> b = parse(exportText("6,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
-                                                   "7,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
-                                                   "8,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"));
+    const Result<XsensExport> a = parseXsens(exportText("5,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
+                                                        "6,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
+                                                        "8,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"));
+    const Result<XsensExport> b = parseXsens(exportText("6,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
+                                                        "7,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"
+                                                        "8,,0,0,9.81,0,0,0,0.4,0.1,-0.9,,,,\n"));
     ASSERT_TRUE(a && b);
     XsensImportParams params;
     params.localFieldMicroT = 48.0;

@@ -21,7 +21,7 @@ rehab_add_gtest(rehab_export_format_tests
 
 # Optional: Blender (Debian's blender package) imports a BVH export (only when it is installed).
 find_program(REHAB_BLENDER blender)
-if(REHAB_BLENDER)
+if(REHAB_BLENDER AND REHAB_BUILD_PROGRAMS)
     add_test(NAME reporting.bvh_blender_import
         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/export_blender_test.sh $<TARGET_FILE:rehabmotion-cli>)
     set_tests_properties(reporting.bvh_blender_import PROPERTIES TIMEOUT 300)

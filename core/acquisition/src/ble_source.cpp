@@ -11,9 +11,6 @@
 namespace rehab::acquisition {
 
 namespace {
-QBluetoothUuid uuid(std::string_view text) {
-    return QBluetoothUuid(QString::fromLatin1(text.data(), static_cast<qsizetype>(text.size())));
-}
 protocol::Bytes bytesOf(const QByteArray& a) {
     return {reinterpret_cast<const std::uint8_t*>(a.constData()),
             static_cast<std::size_t>(a.size())};

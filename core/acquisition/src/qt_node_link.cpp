@@ -10,9 +10,6 @@
 namespace rehab::acquisition {
 
 namespace {
-QBluetoothUuid uuid(std::string_view text) {
-    return QBluetoothUuid(QString::fromLatin1(text.data(), static_cast<qsizetype>(text.size())));
-}
 QByteArray bytesOf(const std::vector<std::uint8_t>& v) {
     return QByteArray(reinterpret_cast<const char*>(v.data()), static_cast<qsizetype>(v.size()));
 }

@@ -11,10 +11,16 @@
 #include <QLowEnergyService>
 #include <QPointer>
 #include <QTimer>
+#include <string_view>
 
 namespace rehab::acquisition {
 
 enum class LinkProtocol { RehabSensor, RehabSink, WitMotion };
+
+/// A Bluetooth UUID from its text form (the protocols' UUIDs are kept as text).
+inline QBluetoothUuid uuid(std::string_view text) {
+    return QBluetoothUuid(QString::fromLatin1(text.data(), static_cast<qsizetype>(text.size())));
+}
 
 class QtNodeLink : public NodeLink {
     Q_OBJECT

@@ -2,6 +2,7 @@
 #include "rehab/motion/acc_calibration.h"
 
 #include "rehab/motion/ellipsoid_fit.h"
+#include "text_fields.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -32,12 +33,6 @@ int distinctOrientations(std::span<const StaticPose> poses, double minSeparation
         }
     }
     return static_cast<int>(seen.size());
-}
-
-std::string number(double value, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-    return buffer;
 }
 
 } // namespace
@@ -130,8 +125,9 @@ Result<AccCalibration> fitAccCalibration(std::span<const StaticPose> poses,
         scaleEig.minCoeff() < 1.0 - params.maxScaleError ||
         scaleEig.maxCoeff() > 1.0 + params.maxScaleError) {
         return fail("Accelerometer calibration refused: the fitted offset (" +
-                    number(acc.offsetMPerS2.norm(), 2) + " m/s^2) or scale (" +
-                    number(scaleEig.minCoeff(), 3) + " to " + number(scaleEig.maxCoeff(), 3) +
+                    text::fixed(acc.offsetMPerS2.norm(), 2) + " m/s^2) or scale (" +
+                    text::fixed(scaleEig.minCoeff(), 3) + " to " +
+                    text::fixed(scaleEig.maxCoeff(), 3) +
                     ") is beyond what a working accelerometer shows; the sensor probably moved "
                     "during a pose. Hold it still against a firm surface in each pose.");
     }

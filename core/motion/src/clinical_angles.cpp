@@ -120,7 +120,6 @@ constexpr bool channelTableIsConsistent() {
 }
 static_assert(channelTableIsConsistent());
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Below this angle from the vertical the arm's azimuth (plane of elevation) is not defined.
 constexpr double kVerticalConeRad = degToRad(15.0);

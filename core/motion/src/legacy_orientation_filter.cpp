@@ -3,6 +3,7 @@
 
 #include "rehab/motion/fqa.h"
 #include "rehab/motion/quaternion_math.h"
+#include "sample_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -113,11 +114,6 @@ inline void clampNorm(Eigen::Vector3d& v, double maxNorm) {
     if (normSq > maxNorm * maxNorm) {
         v *= maxNorm / std::sqrt(normSq);
     }
-}
-
-bool isFiniteFor(const ImuSample& s, bool useMagnetometer) {
-    return s.gyrRadPerS.allFinite() && s.accMPerS2.allFinite() &&
-           (!useMagnetometer || s.magMicroT.allFinite());
 }
 
 /// The field's norm and the direction of its dip angle as (cos dip, sin dip): comparing and

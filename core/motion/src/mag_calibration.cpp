@@ -3,6 +3,7 @@
 
 #include "rehab/motion/ellipsoid_fit.h"
 #include "rehab/motion/units.h"
+#include "text_fields.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -36,12 +37,6 @@ const DirectionLattice& directionLattice() {
 std::string percent(double fraction) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.0f %%", 100.0 * fraction);
-    return buffer;
-}
-
-std::string number(double value, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
     return buffer;
 }
 
@@ -232,15 +227,15 @@ Result<MagCalibration> checkMagCalibration(const MagCalibration& candidate, cons
     }
     if (!(mag.conditionNumber <= p.maxConditionNumber)) {
         return refuse("the readings leave the fit undetermined (condition number " +
-                          number(mag.conditionNumber, 0) + ", at most " +
-                          number(p.maxConditionNumber, 0) + ").",
+                          text::fixed(mag.conditionNumber, 0) + ", at most " +
+                          text::fixed(p.maxConditionNumber, 0) + ").",
                       true);
     }
     if (!(mag.fieldStrengthMicroT >= p.minFieldMicroT &&
           mag.fieldStrengthMicroT <= p.maxFieldMicroT)) {
-        return refuse("the fitted field strength is " + number(mag.fieldStrengthMicroT, 1) +
-                          " uT, not the earth's field (" + number(p.minFieldMicroT, 0) + "-" +
-                          number(p.maxFieldMicroT, 0) +
+        return refuse("the fitted field strength is " + text::fixed(mag.fieldStrengthMicroT, 1) +
+                          " uT, not the earth's field (" + text::fixed(p.minFieldMicroT, 0) + "-" +
+                          text::fixed(p.maxFieldMicroT, 0) +
                           " uT): a magnet, iron or electronics near the sensor distort it.",
                       true);
     }
@@ -249,16 +244,16 @@ Result<MagCalibration> checkMagCalibration(const MagCalibration& candidate, cons
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(mag.softIron).eigenvalues();
     const double axisRatio = gains.maxCoeff() / gains.minCoeff();
     if (!(axisRatio <= p.maxAxisRatio)) {
-        return refuse("the readings are distorted " + number(axisRatio, 2) + ":1 (at most " +
-                          number(p.maxAxisRatio, 1) +
+        return refuse("the readings are distorted " + text::fixed(axisRatio, 2) + ":1 (at most " +
+                          text::fixed(p.maxAxisRatio, 1) +
                           ":1), more than the sensor's own iron can cause: move it away from "
                           "metal and magnets.",
                       true);
     }
     if (mag.residualPercent > mag.rawResidualPercent) {
         return refuse("the correction would make the field strength vary more (" +
-                          number(mag.residualPercent, 2) + " % instead of " +
-                          number(mag.rawResidualPercent, 2) +
+                          text::fixed(mag.residualPercent, 2) + " % instead of " +
+                          text::fixed(mag.rawResidualPercent, 2) +
                           " % uncorrected), so the capture does not describe the sensor well.",
                       true);
     }

@@ -16,7 +16,6 @@
 namespace rehab::motion {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// "hip_r_flexion" -> "hip_flexion": the motion a channel measures, without its side.
 std::string motionName(std::string_view channelName) {

@@ -7,6 +7,7 @@
 #include "rehab/motion/paper_orientation_filter.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/vqf_orientation_filter.h"
+#include "sample_checks.h"
 
 #include <array>
 #include <cmath>
@@ -69,9 +70,7 @@ public:
         m_q = Eigen::Quaterniond::Identity();
     }
     void update(const ImuSample& sample, double dtS) override {
-        if (!sample.gyrRadPerS.allFinite() || !sample.accMPerS2.allFinite() ||
-            (m_useMagnetometer && !sample.magMicroT.allFinite()) || !std::isfinite(dtS) ||
-            !(dtS > 0.0)) {
+        if (!isFiniteFor(sample, m_useMagnetometer) || !std::isfinite(dtS) || !(dtS > 0.0)) {
             return;
         }
         if (!m_initialised) {

@@ -3,17 +3,13 @@
 
 #include "rehab/motion/fqa.h"
 #include "rehab/motion/quaternion_math.h"
+#include "sample_checks.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace rehab::motion {
 namespace {
-
-bool isFiniteFor(const ImuSample& s, bool useMagnetometer) {
-    return s.gyrRadPerS.allFinite() && s.accMPerS2.allFinite() &&
-           (!useMagnetometer || s.magMicroT.allFinite());
-}
 
 /// The dip angle of the field below the horizontal, from the accelerometer and magnetometer in
 /// the sensor frame: up . m = -|m| sin(dip). Taken from the readings rather than from the

@@ -436,7 +436,6 @@ Pose PoseEstimator::assemblePose(double timeS) {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One node's forward track: per input sample of the node, its fused orientation (NaN while the
 /// filter has none) and whether the filter started again there.

@@ -4,7 +4,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -39,6 +41,13 @@ inline std::optional<double> number(std::string_view s) {
         return std::nullopt;
     }
     return value;
+}
+
+/// A number with a fixed count of decimals, for messages ("%.*f").
+inline std::string fixed(double value, int decimals) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
 }
 
 } // namespace rehab::motion::text

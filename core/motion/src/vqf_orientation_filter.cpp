@@ -1,6 +1,8 @@
 // VQF (Laidig & Seel 2023), written from the paper: see vqf_orientation_filter.h.
 #include "rehab/motion/vqf_orientation_filter.h"
 
+#include "sample_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -60,7 +62,7 @@ void lowPass(VqfLowPass<N>& lp, const typename VqfLowPass<N>::Vec& x, const Butt
 
 /// The smallest rotation taking the unit vector v onto +z: half the angle between them, about
 /// v x z.
-Eigen::Quaterniond rotationOntoUp(const Eigen::Vector3d& v) {
+Eigen::Quaterniond halfAngleRotationOntoUp(const Eigen::Vector3d& v) {
     const double w = std::sqrt(std::max(0.0, 0.5 * (v.z() + 1.0)));
     if (!(w > kUpsideDownW)) {
         return {0.0, 1.0, 0.0, 0.0};
@@ -137,9 +139,8 @@ void VqfOrientationFilter::deriveCoefficients(double dtS) {
 }
 
 void VqfOrientationFilter::update(const ImuSample& sample, double dtS) {
-    if (!sample.gyrRadPerS.allFinite() || !sample.accMPerS2.allFinite() ||
-        (m_params.useMagnetometer && !sample.magMicroT.allFinite()) || !std::isfinite(dtS) ||
-        !(dtS > 0.0) || !(sample.accMPerS2.squaredNorm() > 0.0)) {
+    if (!isFiniteFor(sample, m_params.useMagnetometer) || !std::isfinite(dtS) || !(dtS > 0.0) ||
+        !(sample.accMPerS2.squaredNorm() > 0.0)) {
         return;
     }
     if (dtS != m_state.coeffs.dtS) {
@@ -222,7 +223,7 @@ Eigen::Vector3d VqfOrientationFilter::correctInclination(const Eigen::Vector3d& 
         return Eigen::Vector3d::UnitZ();
     }
     accLevel /= n;
-    s.qIncl = (rotationOntoUp(accLevel) * s.qIncl).normalized();
+    s.qIncl = (halfAngleRotationOntoUp(accLevel) * s.qIncl).normalized();
     s.diagnostics.accRejected = false;
     s.diagnostics.accWeight = 1.0; // the low-passed vector is aligned in full every sample
     return accLevel;
