@@ -2,6 +2,7 @@
 # interface. QtCore + QtBluetooth; never includes storage.
 add_library(rehab_acquisition STATIC
     include/rehab/acquisition/ble_source.h
+    include/rehab/acquisition/movella_dot_protocol.h
     include/rehab/acquisition/node_connection.h
     include/rehab/acquisition/node_protocol.h
     include/rehab/acquisition/node_status.h
@@ -11,6 +12,7 @@ add_library(rehab_acquisition STATIC
     include/rehab/acquisition/timeline.h
     include/rehab/acquisition/witmotion_protocol.h
     src/ble_source.cpp
+    src/movella_dot_protocol.cpp
     src/node_connection.cpp
     src/node_protocol.cpp
     src/qt_node_link.cpp

@@ -4,6 +4,7 @@ rehab_add_qt_gtest(rehab_acquisition_tests
         ble_source_test.cpp
         replay_source_test.cpp
         fake_node_link.h
+        movella_dot_protocol_test.cpp
         node_connection_test.cpp
         node_protocol_test.cpp
         simulated_suit_test.cpp

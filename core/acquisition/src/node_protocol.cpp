@@ -130,6 +130,12 @@ std::string_view describe(DropReason reason) {
         return "WitMotion frame does not start with 0x55 and a known flag";
     case DropReason::WitTooShort:
         return "WitMotion frame is shorter than 20 bytes";
+    case DropReason::DotWrongLength:
+        return "Movella DOT payload does not have the length of the payload mode that was started";
+    case DropReason::DotBadPadding:
+        return "Movella DOT payload has non-zero unused bytes (the sensor streams another mode)";
+    case DropReason::DotNotFinite:
+        return "Movella DOT payload holds a value that is not a finite number";
     case DropReason::Count_:
         break;
     }
@@ -178,6 +184,12 @@ std::string_view name(DropReason reason) {
         return "wit_bad_header";
     case DropReason::WitTooShort:
         return "wit_too_short";
+    case DropReason::DotWrongLength:
+        return "dot_wrong_length";
+    case DropReason::DotBadPadding:
+        return "dot_bad_padding";
+    case DropReason::DotNotFinite:
+        return "dot_not_finite";
     case DropReason::Count_:
         break;
     }

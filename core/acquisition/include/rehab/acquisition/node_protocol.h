@@ -102,6 +102,9 @@ enum class DropReason : std::uint8_t {
     LateSample,             ///< timeline: arrived after its gap had been closed
     WitBadHeader,           ///< WitMotion: not 0x55 followed by a known flag
     WitTooShort,
+    DotWrongLength, ///< Movella DOT: not the length of the payload mode that was started
+    DotBadPadding,  ///< Movella DOT: the unused trailing bytes are not zero (another mode)
+    DotNotFinite,   ///< Movella DOT: a float that is NaN or infinite
     Count_
 };
 inline constexpr std::size_t kDropReasonCount = static_cast<std::size_t>(DropReason::Count_);
