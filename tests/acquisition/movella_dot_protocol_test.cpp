@@ -4,6 +4,7 @@
 // with 12 fraction bits (the DOT SDK's description of the same field).
 #include "rehab/acquisition/movella_dot_protocol.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <numbers>
 
@@ -158,6 +159,12 @@ TEST(MovellaDot, ControlWritesFollowTables7And13) {
         }
     }
     EXPECT_EQ(dot::outputRateCommand(120)[24], 120);
+    // Identify: visit bit 0 and the identifying field (offset 1) set to 0x01.
+    const auto identify = dot::identifyCommand();
+    ASSERT_EQ(identify.size(), 32u);
+    EXPECT_EQ(identify[0], 0x01);
+    EXPECT_EQ(identify[1], 0x01);
+    EXPECT_EQ(std::count(identify.begin(), identify.end(), 0), 30);
 }
 
 TEST(MovellaDot, BatteryCharacteristic) {

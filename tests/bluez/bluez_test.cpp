@@ -3,22 +3,28 @@
 // the workstation's BleSource -- QBluetoothDeviceDiscoveryAgent, QLowEnergyController and
 // QLowEnergyService over D-Bus, the codec, the timeline -- against it: discovery of a full suit,
 // connection, GATT discovery, notifications into the timeline and the pipeline, dropouts and
-// reconnection, a WitMotion unit, an unrelated device, the adapter switched off and on.
+// reconnection, a WitMotion unit, Movella DOTs, an unrelated device, the adapter switched off and
+// on.
 // The truth is the look-alike's own account of what it sent (its Stats), never BleSource's.
 // Every wait is on a signal with a timeout; none sleeps.
 #include "private_bus.h"
 #include "rehab/acquisition/ble_source.h"
 #include "rehab/session/pipeline.h"
 
+#include <Eigen/Geometry>
 #include <QCoreApplication>
 #include <QDBusConnection>
 #include <QEventLoop>
+#include <QSignalSpy>
 #include <QTimer>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <gtest/gtest.h>
 #include <map>
+#include <numbers>
 
 using namespace rehab::acquisition;
 using rehab::bluez_test::FakeBluez;
@@ -98,6 +104,21 @@ struct Collector {
     std::size_t count(rehab::motion::NodeId id) const {
         const auto it = byNode.find(id);
         return it == byNode.end() ? 0 : it->second.size();
+    }
+};
+
+/// A pipeline fed by the source (a 100 Hz session, a 1.75 m subject), as a session runs it.
+struct FusingPipeline {
+    std::shared_ptr<rehab::session::PipelineOutput> output =
+        std::make_shared<rehab::session::PipelineOutput>();
+    rehab::session::Pipeline pipeline{output};
+    bool feed(BleSource& source, const std::vector<NodeDescriptor>& nodes) {
+        if (!pipeline.configure(nodes, 100.0, 1.75)) {
+            return false;
+        }
+        QObject::connect(&source, &BleSource::samplesReady, &pipeline,
+                         &rehab::session::Pipeline::processBatch);
+        return true;
     }
 };
 
@@ -495,11 +516,10 @@ TEST_F(Bluez, AWitMotionUnitStreamsAndIsFusedLikeANode) {
     BleSource source(config);
     Collector collected;
     collected.attach(source);
-    auto output = std::make_shared<rehab::session::PipelineOutput>();
-    rehab::session::Pipeline pipeline(output);
-    ASSERT_TRUE(pipeline.configure(config.nodes, 100.0, 1.75));
-    QObject::connect(&source, &BleSource::samplesReady, &pipeline,
-                     &rehab::session::Pipeline::processBatch);
+    FusingPipeline fusing;
+    ASSERT_TRUE(fusing.feed(source, config.nodes));
+    auto& pipeline = fusing.pipeline;
+    const auto& output = fusing.output;
     ASSERT_TRUE(streams(source, 1));
     ASSERT_TRUE(waitUntil(
         &source, &BleSource::samplesReady, [&] { return collected.count(101) >= 200; }, 10000));
@@ -512,6 +532,102 @@ TEST_F(Bluez, AWitMotionUnitStreamsAndIsFusedLikeANode) {
     const auto frame = output->latestFrame();
     ASSERT_TRUE(frame.has_value());
     EXPECT_GT(frame->sequence, 100U);
+}
+
+TEST_F(Bluez, MovellaDotsAreFoundStreamedAndFusedAgainstTheSimulatorsTruth) {
+    const std::array<rehab::motion::NodeId, 2> dots{101, 102};
+    // Two DOTs (on the forearms in the look-alike), a RehabMotion node and a heart-rate
+    // belt: the DOTs are found by name and company identifier, started in payload mode 20 at
+    // 60 Hz, and fused; the belt is left alone. Their clocks wrap 5 s after the look-alike starts.
+    startFake({QStringLiteral("--sensors"), QStringLiteral("1"), QStringLiteral("--movella-dot"),
+               QStringLiteral("2"), QStringLiteral("--unknown"), QStringLiteral("1")});
+    BleSourceConfig config = testConfig();
+    config.nodes.resize(1); // node 1, on the pelvis
+    for (const auto& [id, segment] :
+         {std::pair{rehab::motion::NodeId{101}, rehab::motion::Segment::ForearmR},
+          std::pair{rehab::motion::NodeId{102}, rehab::motion::Segment::ForearmL}}) {
+        NodeDescriptor dot;
+        dot.nodeId = id;
+        dot.segment = segment;
+        dot.label = QStringLiteral("Movella DOT");
+        config.nodes.push_back(dot);
+    }
+    BleSource source(config);
+    FusingPipeline fusing;
+    ASSERT_TRUE(fusing.feed(source, config.nodes));
+    const auto& pipeline = fusing.pipeline;
+    Collector collected;
+    collected.attach(source);
+    ASSERT_TRUE(streams(source, 3, 30000));
+    EXPECT_EQ(source.linkCount(), 3U);
+    EXPECT_EQ(m_fake.stats(FakeBluez::unknownAddress(1)).connects, 0U);
+    // Past the clocks' wrap and long enough for the fusion to settle: 8 s of samples each.
+    ASSERT_TRUE(waitUntil(
+        &source, &BleSource::samplesReady,
+        [&] { return collected.count(101) >= 480 && collected.count(102) >= 480; }, 20000));
+
+    // The rate is the DOT's 60 Hz: successive samples 1/60 s apart on the session clock (within
+    // 2 ms: the timeline's clock fit against arrival jitter), nothing missing across the wrap.
+    for (const rehab::motion::NodeId id : dots) {
+        const auto& samples = collected.byNode[id];
+        const double spanS = samples.back().sample.timeS - samples.front().sample.timeS;
+        EXPECT_NEAR(spanS / static_cast<double>(samples.size() - 1), 1.0 / 60.0, 0.002) << id;
+        EXPECT_FALSE(hasSampleAfterGap(samples)) << id;
+        EXPECT_TRUE(std::none_of(samples.begin(), samples.end(),
+                                 [](const rehab::motion::NodeSample& s) { return s.interpolated; }))
+            << id;
+        EXPECT_NEAR(samples.back().sample.magMicroT.norm(), 47.0, 0.1) << id; // |(0, 21, -42)| uT
+    }
+    EXPECT_EQ(source.codecDrops().total(), 0U);
+    EXPECT_EQ(pipeline.droppedSampleCount(), 0U);
+
+    // Orientation against the simulator's pose: after a batch the pipeline has fused, the
+    // look-alike is asked for the true q_WorldFromSensor of its latest sample; compared when that
+    // is the sample the pipeline fused last (the counts agree), 20 times per DOT.
+    std::map<rehab::motion::NodeId, double> worstDeg;
+    std::map<rehab::motion::NodeId, int> compared;
+    std::map<rehab::motion::NodeId, double> fastestRadPerS; // that the arm moved meanwhile
+    const auto compare = [&] {
+        for (const rehab::motion::NodeId id : dots) {
+            const auto reply =
+                m_fake.call(QStringLiteral("Truth"), {FakeBluez::movellaDotAddress(id - 100)});
+            const auto* filter = pipeline.filterOf(id);
+            if (reply.type() != QDBusMessage::ReplyMessage || filter == nullptr ||
+                reply.arguments().at(0).toULongLong() != collected.count(id)) {
+                continue;
+            }
+            const auto a = reply.arguments();
+            const Eigen::Quaterniond truth(a.at(1).toDouble(), a.at(2).toDouble(),
+                                           a.at(3).toDouble(), a.at(4).toDouble());
+            const double deg =
+                truth.angularDistance(filter->qWorldFromSensor()) * 180.0 / std::numbers::pi;
+            worstDeg[id] = std::max(worstDeg[id], deg);
+            fastestRadPerS[id] =
+                std::max(fastestRadPerS[id], collected.byNode[id].back().sample.gyrRadPerS.norm());
+            ++compared[id];
+        }
+    };
+    const auto c = QObject::connect(&source, &BleSource::samplesReady, &source, compare);
+    EXPECT_TRUE(waitUntil(
+        &source, &BleSource::samplesReady,
+        [&] { return compared[101] >= 300 && compared[102] >= 300; }, 30000));
+    QObject::disconnect(c);
+    // 5 deg: the nine-axis fusion of noise-free readings tracks within a few degrees (the
+    // accelerometer's share sees the arm's own acceleration); a wrong axis, unit, scale or byte
+    // offset in the decoder puts it tens of degrees off or makes it diverge.
+    for (const rehab::motion::NodeId id : dots) {
+        EXPECT_LT(worstDeg[id], 5.0) << "DOT " << id << ", " << compared[id] << " compared";
+        EXPECT_GT(fastestRadPerS[id], 0.5) << "DOT " << id << " hardly moved";
+        std::printf("DOT %d: worst orientation error %.2f deg over %d comparisons, up to %.0f "
+                    "deg/s\n",
+                    id, worstDeg[id], compared[id], fastestRadPerS[id] * 180.0 / std::numbers::pi);
+    }
+    // Identify: the DOT blinks for its own 10 s, whatever was asked.
+    QSignalSpy identifying(&source, &SensorSource::nodeIdentifying);
+    EXPECT_TRUE(source.identifyNode(101, 5));
+    ASSERT_EQ(identifying.count(), 1);
+    EXPECT_EQ(identifying.at(0).at(1).toInt(), 10);
+    source.stop();
 }
 
 int main(int argc, char* argv[]) {

@@ -3,12 +3,14 @@
 // adapter (org.bluez.Adapter1) and peripherals (org.bluez.Device1) through the ObjectManager and
 // the Properties interface as BlueZ 5 does (doc/adapter-api.txt, device-api.txt, gatt-api.txt in
 // BlueZ), each with the GATT database of docs/protocol.md (RehabMotion sensor nodes) or of the
-// WitMotion BWT901BLE (ffe5/ffe4/ffe9), and streams notifications of the motion simulator at each
-// node's rate, so that Qt Bluetooth's own Linux backend runs end to end without an adapter.
-// A test steers it through org.rehabmotion.FakeBluez1 at /org/rehabmotion/FakeBluez: drop a node
-// (Connected=false, or the device removed), lose, reorder and delay notifications, change a
-// battery level, power the adapter off and on. Written from BlueZ's D-Bus API documents and what
-// Qt 6.4's BlueZ backend calls; no BlueZ or Qt code is copied.
+// WitMotion BWT901BLE (ffe5/ffe4/ffe9) or of the Movella DOT (fake_movella_dot.h), and streams
+// notifications of the motion simulator at each node's rate, so that Qt Bluetooth's own Linux
+// backend runs end to end without an adapter. A test steers it through org.rehabmotion.FakeBluez1
+// at /org/rehabmotion/FakeBluez: drop a node (Connected=false, or the device removed), lose,
+// reorder and delay notifications, change a battery level, power the adapter off and on. Written
+// from BlueZ's D-Bus API documents and what Qt 6.4's BlueZ backend calls; no BlueZ or Qt code is
+// copied.
+#include "fake_movella_dot.h"
 #include "rehab/acquisition/node_protocol.h"
 #include "rehab/acquisition/sensor_source.h"
 #include "rehab/acquisition/witmotion_protocol.h"
@@ -82,6 +84,7 @@ std::int16_t saturate(double counts) {
 struct Options {
     int sensors = 15;
     int witmotion = 0;
+    int movellaDot = 0;
     int unknown = 0;
     std::size_t attMtu = 247;
     std::uint64_t seed = 7;
@@ -90,7 +93,7 @@ struct Options {
     bool monotonicTimestamps = false;
 };
 
-enum class Kind { Sensor, WitMotion, Unknown };
+enum class Kind { Sensor, WitMotion, MovellaDot, Unknown };
 
 struct Peripheral {
     Kind kind = Kind::Sensor;
@@ -114,6 +117,8 @@ struct Peripheral {
     std::uint16_t sequence = 0;
     std::uint8_t fragmentCounter = 0;
     std::array<std::int16_t, 3> witMag{};
+    rehab::fake_dot::State dot;
+    double lastSentS = -1.0; ///< simulator time of the latest sample sent (the test's truth)
     // statistics, for the test
     std::uint64_t samplesSent = 0;
     std::uint64_t notificationsSent = 0;
@@ -324,6 +329,14 @@ private:
                 setup[static_cast<std::size_t>(i % static_cast<int>(setup.size()))].segment;
             p->info = protocol::DeviceInfo::mpu9150(0, 100);
         }
+        for (int i = 1; i <= m_options.movellaDot; ++i) {
+            Peripheral* p = add(Kind::MovellaDot, i, 3);
+            p->name = rehab::fake_dot::kName;
+            // on the forearms, right first; the sensor's clock wraps (2^32 us) 5 s in
+            p->segment = i % 2 == 1 ? Segment::ForearmR : Segment::ForearmL;
+            p->clockOffsetUs = 4294967296.0 - 5.0e6 + 1.0e5 * i;
+            p->info = protocol::DeviceInfo::mpu9150(0, p->dot.outputRateHz);
+        }
         for (int i = 1; i <= m_options.unknown; ++i) {
             Peripheral* p = add(Kind::Unknown, i, 2);
             p->name = QStringLiteral("HRM belt %1").arg(i);
@@ -348,6 +361,9 @@ private:
         }
         case Kind::WitMotion:
             uuids << text(witmotion::kServiceUuid);
+            break;
+        case Kind::MovellaDot: // by name and company identifier (section 1.2), with no UUIDs
+            manufacturer.insert(rehab::fake_dot::kCompanyId, QDBusVariant(QByteArray(2, '\0')));
             break;
         case Kind::Unknown:
             uuids << kHeartRateServiceUuid;
@@ -426,6 +442,17 @@ private:
                       charObject(
                           p.servicePath(), text(witmotion::kWriteUuid),
                           {QStringLiteral("write-without-response"), QStringLiteral("write")}, {}));
+            break;
+        case Kind::MovellaDot:
+            for (const auto& service : rehab::fake_dot::gattDatabase(p.path)) {
+                addObject(service.path, serviceObject(p, service.uuid));
+                for (const auto& c : service.characteristics) {
+                    addObject(c.path, charObject(service.path, c.uuid, c.flags, {}));
+                    if (c.notifies) {
+                        addObject(rehab::fake_dot::cccdPath(c), cccdObject(c.path));
+                    }
+                }
+            }
             break;
         case Kind::Unknown:
             addObject(p.servicePath(), serviceObject(p, kHeartRateServiceUuid));
@@ -639,10 +666,14 @@ private:
         // BlueZ reports the link down first, then forgets the remote GATT database
         setProperty(p.path, kDeviceIface, QStringLiteral("ServicesResolved"), false);
         setProperty(p.path, kDeviceIface, QStringLiteral("Connected"), false);
-        for (const auto& child : {p.servicePath(), p.batteryServicePath()}) {
-            if (m_objects.count(child) != 0) {
-                removeObjects(child);
+        QStringList services;
+        for (const auto& [path, ifaces] : m_objects) {
+            if (path.startsWith(p.path + QLatin1Char('/')) && ifaces.contains(kServiceIface)) {
+                services << path;
             }
+        }
+        for (const auto& service : services) {
+            removeObjects(service);
         }
         std::erase_if(m_delayed, [&p](const Pending& d) { return d.peripheral == &p; });
         m_heldBack.erase(&p);
@@ -658,6 +689,30 @@ private:
         const QString member = m.member();
         const QString path = m.path();
         const auto args = m.arguments();
+        const QString charUuid =
+            m_objects[path][kCharIface].value(QStringLiteral("UUID")).toString();
+        if (p->kind == Kind::MovellaDot && member == QStringLiteral("ReadValue") &&
+            !charUuid.isEmpty()) {
+            const auto value =
+                rehab::fake_dot::read(p->dot, charUuid, p->address, p->batteryPercent);
+            return value ? m.createReply(*value)
+                         : m.createErrorReply(QStringLiteral("org.bluez.Error.NotPermitted"),
+                                              QStringLiteral("Read not permitted"));
+        }
+        if (p->kind == Kind::MovellaDot && member == QStringLiteral("WriteValue")) {
+            const QString refused = rehab::fake_dot::write(
+                p->dot, charUuid, args.isEmpty() ? QByteArray() : args.at(0).toByteArray(),
+                p->address);
+            if (!refused.isEmpty()) {
+                return m.createErrorReply(QStringLiteral("org.bluez.Error.Failed"), refused);
+            }
+            if (!p->streaming && p->dot.measuring) {
+                p->nextSampleS = std::max(p->nextSampleS, elapsedS());
+            }
+            p->streaming = p->dot.measuring;
+            p->info.rateHz = p->dot.outputRateHz;
+            return m.createReply();
+        }
         if (member == QStringLiteral("ReadValue")) {
             QByteArray value;
             if (path == p->infoPath() && p->kind == Kind::Sensor) {
@@ -666,7 +721,7 @@ private:
                 value = QByteArray(1, static_cast<char>(p->batteryPercent));
             } else if (path.endsWith(QStringLiteral("/desc0013"))) {
                 value = p->notifying ? QByteArray::fromHex("0100") : QByteArray::fromHex("0000");
-            } else if (path.endsWith(QStringLiteral("/desc0023"))) {
+            } else if (m_objects[path].contains(kDescIface)) {
                 value = QByteArray::fromHex("0000");
             } else {
                 return m.createErrorReply(QStringLiteral("org.bluez.Error.NotPermitted"),
@@ -820,6 +875,16 @@ private:
             sendNotification(p, p.streamPath(), bytesOf(witmotion::encodeDataFrame(counts)));
             return;
         }
+        if (p.kind == Kind::MovellaDot) {
+            const auto timestampUs = static_cast<std::uint32_t>(
+                static_cast<std::uint64_t>(std::llround(p.clockOffsetUs + t * 1e6)) &
+                0xFFFFFFFFULL);
+            ++p.samplesSent;
+            p.lastSentS = t;
+            sendNotification(p, p.streamPath(),
+                             rehab::fake_dot::rateQuantitiesWithMag(timestampUs, reading));
+            return;
+        }
         protocol::RawSample raw = protocol::fromImuSample(reading, p.info);
         raw.nodeId = p.info.nodeId;
         raw.sequence = sequence;
@@ -931,7 +996,10 @@ private:
             }
             p->batteryPercent = static_cast<std::uint8_t>(std::min(args.at(1).toUInt(), 100U));
             if (p->connected) {
-                emitValue(p->batteryPath(), QByteArray(1, static_cast<char>(p->batteryPercent)));
+                emitValue(p->batteryPath(),
+                          p->kind == Kind::MovellaDot
+                              ? rehab::fake_dot::batteryValue(p->dot, p->batteryPercent)
+                              : QByteArray(1, static_cast<char>(p->batteryPercent)));
             }
             return m.createReply();
         }
@@ -951,6 +1019,23 @@ private:
                   << QVariant::fromValue(quint64(p->notificationsSent))
                   << QVariant::fromValue(quint64(p->notificationsLost))
                   << QVariant::fromValue(quint32(p->connects));
+            return reply;
+        }
+        if (member == QStringLiteral("Truth") && !args.isEmpty()) {
+            // -> (t samplesSent, d qw, d qx, d qy, d qz): the true q_WorldFromSensor of the
+            // device's latest sample, from the simulator's pose (no sensor reading involved)
+            Peripheral* p = byAddress(argString(0));
+            if (p == nullptr || p->lastSentS < 0.0) {
+                return m.createErrorReply(QStringLiteral("org.rehabmotion.Error.NoSuchNode"),
+                                          argString(0));
+            }
+            const auto q =
+                m_simulator.poseAt(p->lastSentS)
+                    .qWorldFromSegment[rehab::motion::index(p->segment)] *
+                m_simulator.params().qSegmentFromSensor[rehab::motion::index(p->segment)];
+            QDBusMessage reply = m.createReply();
+            reply << QVariant::fromValue(quint64(p->samplesSent)) << q.w() << q.x() << q.y()
+                  << q.z();
             return reply;
         }
         if (member == QStringLiteral("Quit")) {
@@ -984,11 +1069,11 @@ int main(int argc, char* argv[]) {
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rehab-fake-bluez"));
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("A BlueZ look-alike on a private D-Bus system bus, for tests and demos: "
-                       "RehabMotion sensor nodes, WitMotion BWT901BLE units and an unrelated "
-                       "device, streaming simulated motion. Never run it on the machine's own "
-                       "system bus."));
+    parser.setApplicationDescription(QStringLiteral(
+        "A BlueZ look-alike on a private D-Bus system bus, for tests and demos: "
+        "RehabMotion sensor nodes, WitMotion BWT901BLE units, Movella DOTs and an "
+        "unrelated device, streaming simulated motion. Never run it on the machine's own "
+        "system bus."));
     parser.addHelpOption();
     const QCommandLineOption sensors(QStringLiteral("sensors"),
                                      QStringLiteral("RehabMotion sensor nodes (ids 1..n)."),
@@ -996,6 +1081,9 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption wit(QStringLiteral("witmotion"),
                                  QStringLiteral("WitMotion BWT901BLE units."), QStringLiteral("n"),
                                  QStringLiteral("0"));
+    const QCommandLineOption dots(QStringLiteral("movella-dot"),
+                                  QStringLiteral("Movella DOT sensors (payload mode 20, 60 Hz)."),
+                                  QStringLiteral("n"), QStringLiteral("0"));
     const QCommandLineOption unknown(QStringLiteral("unknown"),
                                      QStringLiteral("Unrelated devices (a heart-rate belt)."),
                                      QStringLiteral("n"), QStringLiteral("0"));
@@ -1006,7 +1094,7 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption monotonic(
         QStringLiteral("monotonic-timestamps"),
         QStringLiteral("Node timestamps from CLOCK_MONOTONIC (for latency benchmarks)."));
-    parser.addOptions({sensors, wit, unknown, mtu, seed, monotonic});
+    parser.addOptions({sensors, wit, dots, unknown, mtu, seed, monotonic});
     parser.process(app);
 
     if (qEnvironmentVariableIsEmpty("DBUS_SYSTEM_BUS_ADDRESS")) {
@@ -1022,6 +1110,7 @@ int main(int argc, char* argv[]) {
     Options options;
     options.sensors = std::clamp(parser.value(sensors).toInt(), 0, 64);
     options.witmotion = std::clamp(parser.value(wit).toInt(), 0, 16);
+    options.movellaDot = std::clamp(parser.value(dots).toInt(), 0, 16);
     options.unknown = std::clamp(parser.value(unknown).toInt(), 0, 16);
     options.attMtu = static_cast<std::size_t>(std::clamp(parser.value(mtu).toInt(), 23, 517));
     options.seed = parser.value(seed).toULongLong();
@@ -1043,8 +1132,8 @@ int main(int argc, char* argv[]) {
                      qPrintable(bus.lastError().message()));
         return 1;
     }
-    std::printf("ready %d sensors, %d witmotion, %d unknown\n", options.sensors, options.witmotion,
-                options.unknown);
+    std::printf("ready %d sensors, %d witmotion, %d movella dot, %d unknown\n", options.sensors,
+                options.witmotion, options.movellaDot, options.unknown);
     std::fflush(stdout);
     return QCoreApplication::exec();
 }

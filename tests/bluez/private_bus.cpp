@@ -101,6 +101,9 @@ QString FakeBluez::sensorAddress(int nodeId) {
 QString FakeBluez::witMotionAddress(int index) {
     return QStringLiteral("C0:FF:EE:01:00:%1").arg(index, 2, 16, QLatin1Char('0')).toUpper();
 }
+QString FakeBluez::movellaDotAddress(int index) {
+    return QStringLiteral("C0:FF:EE:03:00:%1").arg(index, 2, 16, QLatin1Char('0')).toUpper();
+}
 QString FakeBluez::unknownAddress(int index) {
     return QStringLiteral("C0:FF:EE:02:00:%1").arg(index, 2, 16, QLatin1Char('0')).toUpper();
 }

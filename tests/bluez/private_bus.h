@@ -53,6 +53,7 @@ public:
     /// The addresses it gives its devices (docs/protocol.md, "Trying it without hardware").
     static QString sensorAddress(int nodeId);
     static QString witMotionAddress(int index);
+    static QString movellaDotAddress(int index);
     static QString unknownAddress(int index);
 
 private:

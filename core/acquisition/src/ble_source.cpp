@@ -2,6 +2,7 @@
 #include "rehab/acquisition/ble_source.h"
 
 #include "qt_node_link.h"
+#include "rehab/acquisition/movella_dot_protocol.h"
 #include "rehab/acquisition/witmotion_protocol.h"
 
 #include <QBluetoothDeviceDiscoveryAgent>
@@ -18,6 +19,16 @@ protocol::Bytes bytesOf(const QByteArray& a) {
     return {reinterpret_cast<const std::uint8_t*>(a.constData()),
             static_cast<std::size_t>(a.size())};
 }
+/// A Movella DOT by what it advertises: the name the specification gives for its firmware
+/// ("Movella DOT" from 2.x, "Xsens DOT" before, section 1.4), or its measurement service, or
+/// Movella's company identifier on a device whose name the scan did not get.
+bool isMovellaDot(const QBluetoothDeviceInfo& device) {
+    const QString name = device.name();
+    return name.startsWith(QStringLiteral("Movella DOT"), Qt::CaseInsensitive) ||
+           name.startsWith(QStringLiteral("Xsens DOT"), Qt::CaseInsensitive) ||
+           device.serviceUuids().contains(uuid(movella_dot::kMeasurementServiceUuid)) ||
+           (name.isEmpty() && device.manufacturerIds().contains(movella_dot::kCompanyId));
+}
 TimelineConfig timelineFor(const BleSourceConfig& config) {
     TimelineConfig t;
     t.sampleRateHz = config.sampleRateHz;
@@ -33,8 +44,9 @@ struct BleSource::Peer {
     bool haveInfo = false;
     std::vector<motion::NodeId> nodeIds; ///< the nodes seen on this link (a sink has several)
     std::uint64_t dropped = 0;
-    // WitMotion: no counters or clock of its own
+    // WitMotion and Movella DOT: no node id; WitMotion no counters or clock either
     motion::NodeId witNodeId = 0;
+    movella_dot::TimestampUnwrapper dotClock;
     std::uint16_t witSequence = 0;
     std::array<std::int16_t, 3> witMag{};
 
@@ -75,11 +87,15 @@ std::int64_t BleSource::nowUs() const {
 void BleSource::attach(NodeLink* link, Protocol protocol) {
     auto peer = std::make_unique<Peer>();
     peer->protocol = protocol;
-    peer->connection = new NodeConnection(link, m_config.sampleRateHz, m_config.reconnect, this);
-    if (protocol == Protocol::WitMotion) {
+    // A DOT streams at its own output rate, whatever the session's.
+    const std::uint16_t rateHz =
+        protocol == Protocol::MovellaDot ? movella_dot::kStreamingRateHz : m_config.sampleRateHz;
+    peer->connection = new NodeConnection(link, rateHz, m_config.reconnect, this);
+    if (protocol == Protocol::WitMotion || protocol == Protocol::MovellaDot) {
         peer->witNodeId = m_nextWitMotionId++;
-        peer->info = protocol::DeviceInfo::mpu9150(peer->witNodeId, m_config.sampleRateHz);
+        peer->info = protocol::DeviceInfo::mpu9150(peer->witNodeId, rateHz);
         peer->sawNode(peer->witNodeId);
+        m_timeline.addNode(peer->witNodeId, rateHz);
     }
     Peer* p = peer.get();
     connect(peer->connection, &NodeConnection::notification, this,
@@ -194,6 +210,9 @@ void BleSource::startScan() {
                         // Many WitMotion units advertise their name but not the service.
                         linkProtocol = LinkProtocol::WitMotion;
                         kind = Protocol::WitMotion;
+                    } else if (m_config.includeMovellaDot && isMovellaDot(device)) {
+                        linkProtocol = LinkProtocol::MovellaDot;
+                        kind = Protocol::MovellaDot;
                     } else {
                         return;
                     }
@@ -249,7 +268,7 @@ void BleSource::stop() {
 }
 
 void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
-    if (peer.protocol == Protocol::WitMotion) {
+    if (peer.protocol == Protocol::WitMotion || peer.protocol == Protocol::MovellaDot) {
         return;
     }
     const auto info = protocol::decodeDeviceInfo(bytesOf(bytes));
@@ -276,26 +295,47 @@ void BleSource::onNotification(Peer& peer, const QByteArray& bytes) {
     }
 }
 
+void BleSource::decodeWitMotion(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs) {
+    std::vector<witmotion::Frame> frames;
+    protocol::DropCounters drops;
+    witmotion::decodeNotification(bytesOf(bytes), frames, drops);
+    m_codecDrops.merge(drops);
+    peer.dropped += drops.total();
+    for (const auto& f : frames) {
+        if (f.kind == witmotion::Frame::Kind::Register) {
+            if (f.registers.firstRegister == witmotion::kRegisterMagX) {
+                peer.witMag = {f.registers.values[0], f.registers.values[1], f.registers.values[2]};
+            }
+            continue;
+        }
+        // No node clock: the arrival time is the timestamp, a counter the sequence.
+        m_timeline.push(peer.witNodeId, peer.witSequence++,
+                        static_cast<std::uint32_t>(arrivalUs & 0xFFFFFFFF),
+                        witmotion::toImuSample(f.data, peer.witMag), arrivalUs, m_pending);
+    }
+}
+
+void BleSource::decodeMovellaDot(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs) {
+    const auto m = movella_dot::decodePayload(movella_dot::kStreamingMode, bytesOf(bytes));
+    if (!m) {
+        m_codecDrops.add(m.error());
+        ++peer.dropped;
+        return;
+    }
+    // The sensor's clock stamps every sample; it counts none, so the counter is the time in
+    // periods (the timeline unwraps both again and checks them against each other).
+    const std::int64_t us = peer.dotClock.unwrap(m->timestampUs);
+    m_timeline.push(peer.witNodeId, movella_dot::sequenceOf(us, movella_dot::kStreamingRateHz),
+                    m->timestampUs, movella_dot::toImuSample(*m), arrivalUs, m_pending);
+}
+
 void BleSource::decode(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs) {
     if (peer.protocol == Protocol::WitMotion) {
-        std::vector<witmotion::Frame> frames;
-        protocol::DropCounters drops;
-        witmotion::decodeNotification(bytesOf(bytes), frames, drops);
-        m_codecDrops.merge(drops);
-        peer.dropped += drops.total();
-        for (const auto& f : frames) {
-            if (f.kind == witmotion::Frame::Kind::Register) {
-                if (f.registers.firstRegister == witmotion::kRegisterMagX) {
-                    peer.witMag = {f.registers.values[0], f.registers.values[1],
-                                   f.registers.values[2]};
-                }
-                continue;
-            }
-            // No node clock: the arrival time is the timestamp, a counter the sequence.
-            m_timeline.push(peer.witNodeId, peer.witSequence++,
-                            static_cast<std::uint32_t>(arrivalUs & 0xFFFFFFFF),
-                            witmotion::toImuSample(f.data, peer.witMag), arrivalUs, m_pending);
-        }
+        decodeWitMotion(peer, bytes, arrivalUs);
+        return;
+    }
+    if (peer.protocol == Protocol::MovellaDot) {
+        decodeMovellaDot(peer, bytes, arrivalUs);
         return;
     }
     if (!peer.haveInfo) {
@@ -385,10 +425,17 @@ bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
                                      .arg(nodeId));
             return false;
         }
-        protocol::ControlCommand command;
-        command.opcode = protocol::ControlOpcode::Identify;
-        command.identifySeconds = static_cast<std::uint8_t>(seconds);
-        const auto bytes = protocol::encodeControl(command);
+        std::vector<std::uint8_t> bytes;
+        int blinkSeconds = seconds;
+        if (peer->protocol == Protocol::MovellaDot) {
+            bytes = movella_dot::identifyCommand();
+            blinkSeconds = movella_dot::kIdentifySeconds; // the sensor's own, not settable
+        } else {
+            protocol::ControlCommand command;
+            command.opcode = protocol::ControlOpcode::Identify;
+            command.identifySeconds = static_cast<std::uint8_t>(seconds);
+            bytes = protocol::encodeControl(command);
+        }
         const QByteArray payload(reinterpret_cast<const char*>(bytes.data()),
                                  static_cast<qsizetype>(bytes.size()));
         if (!peer->connection->link().sendControl(payload)) {
@@ -396,7 +443,7 @@ bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
                 tr("Node %1 is not connected; it can blink once it streams.").arg(nodeId));
             return false;
         }
-        Q_EMIT nodeIdentifying(nodeId, seconds);
+        Q_EMIT nodeIdentifying(nodeId, blinkSeconds);
         return true;
     }
     Q_EMIT errorOccurred(tr("Node %1 has not been found yet.").arg(nodeId));

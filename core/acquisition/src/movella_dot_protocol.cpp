@@ -114,6 +114,13 @@ std::vector<std::uint8_t> outputRateCommand(std::uint16_t rateHz) {
     return out;
 }
 
+std::vector<std::uint8_t> identifyCommand() {
+    std::vector<std::uint8_t> out(kDeviceControlBytes, 0x00);
+    out[0] = 0x01; // visit index b0: identifying
+    out[1] = 0x01;
+    return out;
+}
+
 std::optional<Battery> decodeBattery(protocol::Bytes bytes) {
     if (bytes.size() != 2 || bytes[0] > 100 || bytes[1] > 1) {
         return std::nullopt;

@@ -2,6 +2,7 @@
 // battery, write the control commands.
 #include "qt_node_link.h"
 
+#include "rehab/acquisition/movella_dot_protocol.h"
 #include "rehab/acquisition/node_protocol.h"
 #include "rehab/acquisition/witmotion_protocol.h"
 
@@ -51,6 +52,11 @@ QtNodeLink::QtNodeLink(const QBluetoothDeviceInfo& device, LinkProtocol protocol
         m_streamUuid = uuid(witmotion::kNotifyUuid);
         m_controlUuid = uuid(witmotion::kWriteUuid);
         break;
+    case LinkProtocol::MovellaDot:
+        m_serviceUuid = uuid(movella_dot::kMeasurementServiceUuid);
+        m_streamUuid = uuid(movella_dot::payloadCharacteristicUuid(movella_dot::kStreamingMode));
+        m_controlUuid = uuid(movella_dot::kControlUuid);
+        break;
     }
     m_magTimer.setInterval(100);
     connect(&m_magTimer, &QTimer::timeout, this,
@@ -95,6 +101,10 @@ void QtNodeLink::close() {
     if (m_battery) {
         m_battery->deleteLater();
     }
+    if (m_dotConfig) {
+        m_dotConfig->deleteLater();
+    }
+    m_dotPartsReady = 0;
     if (m_controller) {
         m_controller->disconnect(this);
         m_controller->disconnectFromDevice();
@@ -111,14 +121,26 @@ void QtNodeLink::fail(const QString& reason) {
     Q_EMIT disconnected(reason);
 }
 
-void QtNodeLink::onServicesDiscovered() {
-    if (!m_controller->services().contains(m_serviceUuid)) {
-        fail(tr("the device does not offer the expected service %1").arg(m_serviceUuid.toString()));
-        return;
+QLowEnergyService* QtNodeLink::openService(const QBluetoothUuid& serviceUuid) {
+    if (!m_controller->services().contains(serviceUuid)) {
+        fail(tr("the device does not offer the expected service %1").arg(serviceUuid.toString()));
+        return nullptr;
     }
-    m_service = m_controller->createServiceObject(m_serviceUuid, this);
-    if (!m_service) {
+    QLowEnergyService* service = m_controller->createServiceObject(serviceUuid, this);
+    if (service == nullptr) {
         fail(tr("the service could not be opened"));
+        return nullptr;
+    }
+    connect(service, &QLowEnergyService::errorOccurred, this,
+            [this](QLowEnergyService::ServiceError e) {
+                fail(tr("GATT error %1").arg(static_cast<int>(e)));
+            });
+    return service;
+}
+
+void QtNodeLink::onServicesDiscovered() {
+    m_service = openService(m_serviceUuid);
+    if (!m_service) {
         return;
     }
     connect(m_service, &QLowEnergyService::stateChanged, this, &QtNodeLink::onServiceState);
@@ -126,24 +148,68 @@ void QtNodeLink::onServicesDiscovered() {
             &QtNodeLink::onCharacteristicChanged);
     connect(m_service, &QLowEnergyService::characteristicRead, this,
             &QtNodeLink::onCharacteristicRead);
-    connect(m_service, &QLowEnergyService::errorOccurred, this,
-            [this](QLowEnergyService::ServiceError e) {
-                fail(tr("GATT error %1").arg(static_cast<int>(e)));
-            });
     m_service->discoverDetails();
 
-    const QBluetoothUuid batteryUuid(QBluetoothUuid::ServiceClassUuid::BatteryService);
+    const QBluetoothUuid batteryUuid =
+        m_protocol == LinkProtocol::MovellaDot
+            ? uuid(movella_dot::kBatteryServiceUuid)
+            : QBluetoothUuid(QBluetoothUuid::ServiceClassUuid::BatteryService);
     if (m_controller->services().contains(batteryUuid)) {
         m_battery = m_controller->createServiceObject(batteryUuid, this);
         if (m_battery) {
             connect(m_battery, &QLowEnergyService::characteristicRead, this,
                     [this](const QLowEnergyCharacteristic&, const QByteArray& value) {
-                        if (value.size() == 1) {
-                            Q_EMIT batteryRead(static_cast<unsigned char>(value.at(0)));
-                        }
+                        onBatteryRead(value);
                     });
             m_battery->discoverDetails();
         }
+    }
+    if (m_protocol == LinkProtocol::MovellaDot) {
+        openDotConfiguration();
+    }
+}
+
+void QtNodeLink::onBatteryRead(const QByteArray& value) {
+    if (m_protocol == LinkProtocol::MovellaDot) {
+        const auto battery =
+            movella_dot::decodeBattery({reinterpret_cast<const std::uint8_t*>(value.constData()),
+                                        static_cast<std::size_t>(value.size())});
+        if (battery) {
+            Q_EMIT batteryRead(battery->percent);
+        }
+    } else if (value.size() == 1) {
+        Q_EMIT batteryRead(static_cast<unsigned char>(value.at(0)));
+    }
+}
+
+void QtNodeLink::openDotConfiguration() {
+    m_dotConfig = openService(uuid(movella_dot::kConfigServiceUuid));
+    if (!m_dotConfig) {
+        return;
+    }
+    connect(m_dotConfig, &QLowEnergyService::stateChanged, this,
+            [this](QLowEnergyService::ServiceState state) {
+                if (state == QLowEnergyService::RemoteServiceDiscovered) {
+                    dotPartReady();
+                }
+            });
+    m_dotConfig->discoverDetails();
+}
+
+void QtNodeLink::dotPartReady() {
+    if (++m_dotPartsReady == 2 && m_open) {
+        Q_EMIT ready({}); // no device info the decoder needs: the specification's units apply
+    }
+}
+
+void QtNodeLink::writeDotDeviceControl(const QByteArray& bytes) {
+    if (!m_dotConfig) {
+        return;
+    }
+    const QLowEnergyCharacteristic control =
+        m_dotConfig->characteristic(uuid(movella_dot::kDeviceControlUuid));
+    if (control.isValid()) {
+        m_dotConfig->writeCharacteristic(control, bytes);
     }
 }
 
@@ -164,6 +230,10 @@ void QtNodeLink::onServiceState(QLowEnergyService::ServiceState state) {
     m_service->writeDescriptor(cccd, QLowEnergyCharacteristic::CCCDEnableNotification);
     if (m_protocol == LinkProtocol::WitMotion) {
         Q_EMIT ready({}); // no device info characteristic: the documented scales apply
+        return;
+    }
+    if (m_protocol == LinkProtocol::MovellaDot) {
+        dotPartReady();
         return;
     }
     const QLowEnergyCharacteristic info = m_service->characteristic(m_infoUuid);
@@ -201,6 +271,13 @@ bool QtNodeLink::sendControl(const QByteArray& bytes) {
     if (!m_service || m_protocol == LinkProtocol::WitMotion) {
         return false;
     }
+    if (m_protocol == LinkProtocol::MovellaDot) {
+        if (!m_dotConfig) {
+            return false;
+        }
+        writeDotDeviceControl(bytes); // identify is a device control write
+        return true;
+    }
     write(bytes);
     return true;
 }
@@ -210,6 +287,13 @@ void QtNodeLink::startStreaming(std::uint16_t rateHz) {
         write(QByteArray::fromHex("ffaa03") +
               QByteArray(1, static_cast<char>(witRateCode(rateHz))) + QByteArray(1, '\0'));
         m_magTimer.start();
+        return;
+    }
+    if (m_protocol == LinkProtocol::MovellaDot) {
+        // The rate first (it cannot change once measuring), then start; notifications are on
+        // already, as the specification's best practice (section 3.8) asks.
+        writeDotDeviceControl(bytesOf(movella_dot::outputRateCommand(rateHz)));
+        write(bytesOf(movella_dot::startCommand(movella_dot::kStreamingMode)));
         return;
     }
     protocol::ControlCommand rate;
@@ -225,8 +309,10 @@ void QtNodeLink::requestBattery() {
     if (!m_battery) {
         return;
     }
-    const QLowEnergyCharacteristic level =
-        m_battery->characteristic(QBluetoothUuid(QBluetoothUuid::CharacteristicType::BatteryLevel));
+    const QLowEnergyCharacteristic level = m_battery->characteristic(
+        m_protocol == LinkProtocol::MovellaDot
+            ? uuid(movella_dot::kBatteryUuid)
+            : QBluetoothUuid(QBluetoothUuid::CharacteristicType::BatteryLevel));
     if (level.isValid()) {
         m_battery->readCharacteristic(level);
     }

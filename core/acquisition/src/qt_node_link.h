@@ -1,6 +1,6 @@
 // The real NodeLink: one QLowEnergyController and its GATT services, for a RehabMotion sensor or
-// sink node or a WitMotion BWT901BLE. Private to the library: nothing outside acquisition sees a
-// Qt Bluetooth type.
+// sink node, a WitMotion BWT901BLE or a Movella DOT. Private to the library: nothing outside
+// acquisition sees a Qt Bluetooth type.
 #pragma once
 
 #include "rehab/acquisition/node_connection.h"
@@ -14,7 +14,7 @@
 
 namespace rehab::acquisition {
 
-enum class LinkProtocol { RehabSensor, RehabSink, WitMotion };
+enum class LinkProtocol { RehabSensor, RehabSink, WitMotion, MovellaDot };
 
 class QtNodeLink : public NodeLink {
     Q_OBJECT
@@ -36,12 +36,21 @@ public:
     void updateDevice(const QBluetoothDeviceInfo& device) { m_device = device; }
 
 private:
+    /// The remote service, its errors failing the link; nullptr (and the link failed) if the
+    /// device lacks it.
+    QLowEnergyService* openService(const QBluetoothUuid& serviceUuid);
     void onServicesDiscovered();
     void onServiceState(QLowEnergyService::ServiceState state);
     void onCharacteristicRead(const QLowEnergyCharacteristic& c, const QByteArray& value);
     void onCharacteristicChanged(const QLowEnergyCharacteristic& c, const QByteArray& value);
     void fail(const QString& reason);
     void write(const QByteArray& bytes);
+    /// Movella DOT: the configuration service (0x1000) sets the output rate and identifies.
+    void openDotConfiguration();
+    void writeDotDeviceControl(const QByteArray& bytes);
+    /// Movella DOT: ready once notifications are on and the configuration service is known.
+    void dotPartReady();
+    void onBatteryRead(const QByteArray& value);
 
     QBluetoothDeviceInfo m_device;
     LinkProtocol m_protocol;
@@ -52,6 +61,8 @@ private:
     QPointer<QLowEnergyController> m_controller;
     QPointer<QLowEnergyService> m_service;
     QPointer<QLowEnergyService> m_battery;
+    QPointer<QLowEnergyService> m_dotConfig;
+    int m_dotPartsReady = 0;
     QTimer m_magTimer; ///< WitMotion: the magnetometer is read by register, ten times a second
     bool m_open = false;
 };

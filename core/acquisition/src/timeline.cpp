@@ -292,6 +292,19 @@ NodeTimeline* Timeline::nodeFor(motion::NodeId id) {
     return &m_nodes.back();
 }
 
+bool Timeline::addNode(motion::NodeId nodeId, double sampleRateHz) {
+    if (const NodeTimeline* existing = node(nodeId)) {
+        return existing->periodUs() == 1e6 / sampleRateHz;
+    }
+    if (m_nodes.size() >= kMaxNodes || !(sampleRateHz > 0.0)) {
+        return false;
+    }
+    TimelineConfig config = m_config;
+    config.sampleRateHz = sampleRateHz;
+    m_nodes.emplace_back(nodeId, config);
+    return true;
+}
+
 const NodeTimeline* Timeline::node(motion::NodeId id) const {
     for (const auto& node : m_nodes) {
         if (node.nodeId() == id) {

@@ -1,8 +1,9 @@
 // Bluetooth LE nodes as a sensor source: scans for RehabMotion sensor and sink nodes (by their
-// service UUIDs) and WitMotion BWT901BLE devices, connects to every one found, keeps each link up
-// for the whole session (NodeConnection reconnects with backoff), decodes the notifications and
-// puts the samples on one timeline. With no Bluetooth adapter it says so in a sentence the user can
-// act on; the simulated suit and replay work without one. No Qt Bluetooth type appears here.
+// service UUIDs), WitMotion BWT901BLE and Movella DOT devices, connects to every one found, keeps
+// each link up for the whole session (NodeConnection reconnects with backoff), decodes the
+// notifications and puts the samples on one timeline. With no Bluetooth adapter it says so in a
+// sentence the user can act on; the simulated suit and replay work without one. No Qt Bluetooth
+// type appears here.
 #pragma once
 
 #include "rehab/acquisition/node_connection.h"
@@ -27,7 +28,9 @@ struct BleSourceConfig {
     bool scan = true;               ///< false: only the links given to attach()
     int discoveryTimeoutMs = 10000; ///< how long a scan runs
     bool includeWitMotion = true;
-    /// WitMotion devices carry no node id: they get ids from this one upwards, in the order found.
+    bool includeMovellaDot = true;
+    /// WitMotion and Movella DOT devices carry no node id: they get ids from this one upwards, in
+    /// the order found.
     motion::NodeId firstWitMotionNodeId = 101;
     ReconnectPolicy reconnect;
     /// 0: every notification's samples go to the pipeline at once (the lowest latency); more:
@@ -38,7 +41,7 @@ struct BleSourceConfig {
 class BleSource : public SensorSource {
     Q_OBJECT
 public:
-    enum class Protocol { RehabSensor, RehabSink, WitMotion };
+    enum class Protocol { RehabSensor, RehabSink, WitMotion, MovellaDot };
 
     explicit BleSource(BleSourceConfig config, QObject* parent = nullptr);
     ~BleSource() override;
@@ -48,11 +51,13 @@ public:
     /// simulated suit's nodes and the BlueZ look-alike's), so that its data is labelled so.
     bool isSimulated() const override;
     /// The configured nodes, then every node found that the configuration does not list
-    /// (WitMotion sensors from firstWitMotionNodeId, nodes outside the setup), unassigned.
+    /// (WitMotion and Movella DOT sensors from firstWitMotionNodeId, nodes outside the setup),
+    /// unassigned.
     std::vector<NodeDescriptor> nodes() const override;
     double sampleRateHz() const override { return m_config.sampleRateHz; }
     NodeStatusList nodeStatus() const override;
-    /// Sends the identify command (0x05) to the node's link; WitMotion sensors cannot blink.
+    /// Sends the identify command (0x05) to the node's link; a Movella DOT blinks for its fixed
+    /// 10 s; WitMotion sensors cannot blink.
     bool identifyNode(motion::NodeId nodeId, int seconds) override;
 
     /// Adds a link the scan did not find (a known device, or a fake one in tests); takes
@@ -74,6 +79,8 @@ private:
     void rescan();
     void onNotification(Peer& peer, const QByteArray& bytes);
     void decode(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs);
+    void decodeWitMotion(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs);
+    void decodeMovellaDot(Peer& peer, const QByteArray& bytes, std::int64_t arrivalUs);
     void onDeviceInfo(Peer& peer, const QByteArray& bytes);
     void flush();
     std::int64_t nowUs() const;

@@ -55,6 +55,9 @@ enum class PayloadMode : std::uint8_t {
     CustomMode5 = 26,           ///< long: timestamp, quaternion, acceleration, angular vel. (44 B)
 };
 
+/// The mode the workstation streams: the only one with the magnetic field.
+inline constexpr PayloadMode kStreamingMode = PayloadMode::RateQuantitiesWithMag;
+
 /// The bytes a mode's data take (tables 14, 15).
 std::size_t payloadBytes(PayloadMode mode);
 /// The characteristic that notifies the mode's data: the medium (0x2003) or long (0x2002) one.
@@ -88,6 +91,10 @@ std::vector<std::uint8_t> stopCommand(PayloadMode mode);
 /// The device control write (0x1002) that sets the output rate (visit index bit 4, the rate as a
 /// little-endian u16 at offset 24; every other field is ignored by the sensor).
 std::vector<std::uint8_t> outputRateCommand(std::uint16_t rateHz);
+/// The device control write that makes the sensor's LED blink (visit index bit 0, identifying
+/// 0x01); the specification fixes the blinking at 10 s.
+std::vector<std::uint8_t> identifyCommand();
+inline constexpr int kIdentifySeconds = 10;
 
 /// The battery characteristic (0x3001): level in percent and whether it charges (table 21).
 struct Battery {

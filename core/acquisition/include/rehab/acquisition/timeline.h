@@ -58,6 +58,7 @@ public:
     NodeTimeline(motion::NodeId nodeId, TimelineConfig config);
 
     motion::NodeId nodeId() const { return m_nodeId; }
+    double periodUs() const { return m_periodUs; }
 
     /// One received sample; `arrivalUs` is the session clock when its bytes arrived. Samples
     /// that are due (this one, and any waiting behind it) are appended to `out` in order.
@@ -126,6 +127,10 @@ public:
     explicit Timeline(TimelineConfig config);
 
     const TimelineConfig& config() const { return m_config; }
+    /// Gives a node its own sampling rate (a device family with a fixed rate, such as the Movella
+    /// DOT's 60 Hz), before its first sample; the others keep the configured one. False if the
+    /// node already has a timeline at another rate, or kMaxNodes exist.
+    bool addNode(motion::NodeId nodeId, double sampleRateHz);
     void push(motion::NodeId nodeId, std::uint16_t sequence, std::uint32_t timestampUs,
               const motion::ImuSample& reading, std::int64_t arrivalUs,
               std::vector<motion::NodeSample>& out);
