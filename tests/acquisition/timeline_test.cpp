@@ -275,3 +275,42 @@ TEST(Timeline, AStreamOfNodeIdsCreatesAtMostSixtyFourTimelines) {
     timeline.push(1, 1, 10000, reading(0), 10000, out);
     EXPECT_EQ(timeline.node(1)->stats().received, 2u);
 }
+
+TEST(Timeline, ANodeWithItsOwnRateIsCountedAndFilledAtThatRate) {
+    // A 60 Hz node (a Movella DOT) in a 100 Hz session: four lost samples are 66.7 ms, longer
+    // than the 50 ms that may be filled, so they stay a gap (at the session's 10 ms period they
+    // would count as 40 ms and be invented); one lost sample is filled between its neighbours.
+    TimelineConfig config; // 100 Hz
+    Timeline timeline(config);
+    ASSERT_TRUE(timeline.addNode(101, 60.0));
+    EXPECT_TRUE(timeline.addNode(101, 60.0));   // again at the same rate: fine
+    EXPECT_FALSE(timeline.addNode(101, 120.0)); // not at another
+    std::vector<NodeSample> out;
+    const double periodUs = 1e6 / 60.0;
+    for (int k = 0; k < 30; ++k) {
+        if ((k >= 12 && k <= 15) || k == 20) {
+            continue; // lost
+        }
+        const double trueUs = k * periodUs;
+        timeline.push(101, static_cast<std::uint16_t>(k), static_cast<std::uint32_t>(trueUs),
+                      reading(k), static_cast<std::int64_t>(trueUs) + 3000, out);
+    }
+    timeline.advance(static_cast<std::int64_t>(40 * periodUs), out);
+    const auto* node = timeline.node(101);
+    ASSERT_NE(node, nullptr);
+    EXPECT_DOUBLE_EQ(node->periodUs(), periodUs);
+    EXPECT_EQ(node->stats().missing, 5u);
+    EXPECT_EQ(node->stats().interpolated, 1u);
+    EXPECT_EQ(node->stats().longGaps, 1u);
+    ASSERT_EQ(out.size(), 26u);
+    EXPECT_TRUE(std::any_of(out.begin(), out.end(),
+                            [](const NodeSample& s) { return s.afterGap; }));
+    const auto filled =
+        std::find_if(out.begin(), out.end(), [](const NodeSample& s) { return s.interpolated; });
+    ASSERT_NE(filled, out.end());
+    // linear interpolation of readings 19 and 21 (1e-9: double arithmetic on small values)
+    EXPECT_NEAR(filled->sample.gyrRadPerS.x(), 20.0, 1e-9);
+    // and the node that was not given a rate keeps the session's
+    timeline.push(7, 0, 0, reading(0), 0, out);
+    EXPECT_DOUBLE_EQ(timeline.node(7)->periodUs(), 10000.0);
+}

@@ -3,6 +3,7 @@
 # (tests/fuzz/corpus/<target>/). Every target is compiled with the fuzzer's coverage, AddressSanitizer
 # and UndefinedBehaviorSanitizer (no recovery: the first report is a crash).
 #   rehab_protocol_fuzz   the node protocol and WitMotion decoders and the timeline behind them
+#   rehab_movella_dot_fuzz  the Movella DOT payload decoder, its timestamp unwrap and the timeline
 #   rehab_raw_csv_fuzz    the raw CSV importer (motion::readRawCsv)
 #   rehab_broad_fuzz      the BROAD CSV(.gz) reader (motion::readBroadTrial)
 #   rehab_skeleton_fuzz   the skeleton-definition loader (motion::parseSkeletonDefinition)
@@ -49,6 +50,11 @@ set(_acq ${PROJECT_SOURCE_DIR}/core/acquisition)
 rehab_add_fuzzer(rehab_protocol_fuzz
     SOURCES protocol_fuzz.cpp ${_acq}/src/node_protocol.cpp ${_acq}/src/timeline.cpp
         ${_acq}/src/witmotion_protocol.cpp
+    INCLUDES ${_acq}/include ${PROJECT_SOURCE_DIR}/core/motion/include
+    LIBS Eigen3::Eigen tl::expected)
+rehab_add_fuzzer(rehab_movella_dot_fuzz
+    SOURCES movella_dot_fuzz.cpp ${_acq}/src/movella_dot_protocol.cpp ${_acq}/src/node_protocol.cpp
+        ${_acq}/src/timeline.cpp
     INCLUDES ${_acq}/include ${PROJECT_SOURCE_DIR}/core/motion/include
     LIBS Eigen3::Eigen tl::expected)
 rehab_add_fuzzer(rehab_raw_csv_fuzz SOURCES raw_csv_fuzz.cpp LIBS rehab_motion_fuzzable)
