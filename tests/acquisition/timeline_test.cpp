@@ -303,8 +303,8 @@ TEST(Timeline, ANodeWithItsOwnRateIsCountedAndFilledAtThatRate) {
     EXPECT_EQ(node->stats().interpolated, 1u);
     EXPECT_EQ(node->stats().longGaps, 1u);
     ASSERT_EQ(out.size(), 26u);
-    EXPECT_TRUE(std::any_of(out.begin(), out.end(),
-                            [](const NodeSample& s) { return s.afterGap; }));
+    EXPECT_TRUE(
+        std::any_of(out.begin(), out.end(), [](const NodeSample& s) { return s.afterGap; }));
     const auto filled =
         std::find_if(out.begin(), out.end(), [](const NodeSample& s) { return s.interpolated; });
     ASSERT_NE(filled, out.end());
