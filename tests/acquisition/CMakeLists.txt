@@ -1,6 +1,7 @@
 rehab_add_qt_gtest(rehab_acquisition_tests
     SOURCES
         ble_identify_test.cpp
+        ble_movella_dot_test.cpp
         ble_source_test.cpp
         replay_source_test.cpp
         fake_node_link.h

@@ -13,17 +13,6 @@ using namespace rehab::acquisition;
 
 namespace {
 
-/// A fake link that also keeps the control commands written to it.
-class ControlRecordingLink : public FakeNodeLink {
-public:
-    using FakeNodeLink::FakeNodeLink;
-    bool sendControl(const QByteArray& bytes) override {
-        written.push_back(bytes);
-        return true;
-    }
-    std::vector<QByteArray> written;
-};
-
 QByteArray infoOf(std::uint16_t nodeId) {
     const auto bytes = protocol::encodeDeviceInfo(protocol::DeviceInfo::mpu9150(nodeId, 100));
     return QByteArray(reinterpret_cast<const char*>(bytes.data()),

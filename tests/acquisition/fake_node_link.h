@@ -34,3 +34,14 @@ private:
     QString m_name;
     QByteArray m_deviceInfo;
 };
+
+/// A fake link that also keeps the control commands written to it.
+class ControlRecordingLink : public FakeNodeLink {
+public:
+    using FakeNodeLink::FakeNodeLink;
+    bool sendControl(const QByteArray& bytes) override {
+        written.push_back(bytes);
+        return true;
+    }
+    std::vector<QByteArray> written;
+};

@@ -203,3 +203,25 @@ TEST(MovellaDot, TheTimestampKeepsGoingAcrossItsWrap) {
     clock.reset();
     EXPECT_EQ(clock.unwrap(7u), 7);
 }
+
+TEST(MovellaDot, DeviceInfoFollowsTable6) {
+    // MAC D4:22:CD:01:02:03 (BD_ADDR, least significant byte first), firmware 2.6.1, built
+    // 2023-07-14 09:30:05, SoftDevice 7002000 (0x006AD690), serial 0x0102030405060708, "XS-T02".
+    const std::vector<std::uint8_t> bytes = {0x03, 0x02, 0x01, 0xCD, 0x22, 0xD4, 0x02, 0x06, 0x01,
+                                             0xE7, 0x07, 0x07, 0x0E, 0x09, 0x1E, 0x05, 0x90, 0xD6,
+                                             0x6A, 0x00, 0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02,
+                                             0x01, 'X',  'S',  '-',  'T',  '0',  '2'};
+    ASSERT_EQ(bytes.size(), 34u);
+    const auto info = dot::decodeDeviceInfo(bytes);
+    ASSERT_TRUE(info.has_value()) << info.error();
+    EXPECT_EQ(info->firmwareMajor, 2);
+    EXPECT_EQ(info->firmwareMinor, 6);
+    EXPECT_EQ(info->firmwareRevision, 1);
+    EXPECT_EQ(info->serialNumber, 0x0102030405060708ULL);
+    EXPECT_EQ(info->productCode, "XS-T02");
+    EXPECT_FALSE(dot::decodeDeviceInfo(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 1))
+                     .has_value());
+    auto binary = bytes;
+    binary[30] = 0x01;
+    EXPECT_FALSE(dot::decodeDeviceInfo(binary).has_value());
+}

@@ -101,7 +101,7 @@ std::optional<QByteArray> read(const State& state, const QString& charUuid, cons
     }
     if (charUuid == uuid(0x1001)) {
         // table 6: MAC (6), firmware 2.6.0, build 2023-07-01 12:00:00, SoftDevice (4), serial (8),
-        // short product code (6)
+        // short product code (6): not a Movella one, so that the workstation labels it simulated
         QByteArray v;
         for (const auto& part : address.split(QLatin1Char(':'))) {
             v.prepend(static_cast<char>(part.toUInt(nullptr, 16))); // BD_ADDR, little-endian
@@ -118,7 +118,7 @@ std::optional<QByteArray> read(const State& state, const QString& charUuid, cons
         v.append(char(0));
         putU32(v, 7002000);
         v.append(QByteArray(8, '\x01'));
-        v.append("XS-T02", 6);
+        v.append("XS-SIM", 6);
         return v;
     }
     if (charUuid == uuid(0x1002)) {

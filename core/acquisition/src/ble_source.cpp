@@ -268,7 +268,16 @@ void BleSource::stop() {
 }
 
 void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
-    if (peer.protocol == Protocol::WitMotion || peer.protocol == Protocol::MovellaDot) {
+    if (peer.protocol == Protocol::WitMotion) {
+        return;
+    }
+    if (peer.protocol == Protocol::MovellaDot) {
+        // Only to tell the look-alike's simulated DOTs from real ones; the samples need nothing.
+        const auto info = movella_dot::decodeDeviceInfo(bytesOf(bytes));
+        peer.haveInfo = info.has_value();
+        peer.info.sensorType = info && info->productCode == movella_dot::kSimulatedProductCode
+                                   ? protocol::SensorType::Simulated
+                                   : protocol::DeviceInfo{}.sensorType;
         return;
     }
     const auto info = protocol::decodeDeviceInfo(bytesOf(bytes));

@@ -121,6 +121,28 @@ std::vector<std::uint8_t> identifyCommand() {
     return out;
 }
 
+tl::expected<DeviceInfo, std::string_view> decodeDeviceInfo(protocol::Bytes bytes) {
+    if (bytes.size() != kDeviceInfoBytes) {
+        return tl::unexpected(std::string_view("the device info is not 34 bytes long"));
+    }
+    // MAC (6), firmware major, minor, revision (3), build date and time (7), SoftDevice (4),
+    // serial number (8), short product code (6)
+    DeviceInfo info;
+    info.firmwareMajor = bytes[6];
+    info.firmwareMinor = bytes[7];
+    info.firmwareRevision = bytes[8];
+    for (std::size_t i = 0; i < 8; ++i) {
+        info.serialNumber |= static_cast<std::uint64_t>(bytes[20 + i]) << (8 * i);
+    }
+    for (std::size_t i = 28; i < 34 && bytes[i] != 0; ++i) {
+        if (bytes[i] < 0x20 || bytes[i] > 0x7E) {
+            return tl::unexpected(std::string_view("the product code is not printable text"));
+        }
+        info.productCode.push_back(static_cast<char>(bytes[i]));
+    }
+    return info;
+}
+
 std::optional<Battery> decodeBattery(protocol::Bytes bytes) {
     if (bytes.size() != 2 || bytes[0] > 100 || bytes[1] > 1) {
         return std::nullopt;

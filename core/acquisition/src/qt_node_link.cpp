@@ -189,7 +189,21 @@ void QtNodeLink::openDotConfiguration() {
     }
     connect(m_dotConfig, &QLowEnergyService::stateChanged, this,
             [this](QLowEnergyService::ServiceState state) {
-                if (state == QLowEnergyService::RemoteServiceDiscovered) {
+                if (state != QLowEnergyService::RemoteServiceDiscovered) {
+                    return;
+                }
+                const QLowEnergyCharacteristic info =
+                    m_dotConfig->characteristic(uuid(movella_dot::kDeviceInfoUuid));
+                if (!info.isValid()) {
+                    fail(tr("the device info characteristic is missing"));
+                    return;
+                }
+                m_dotConfig->readCharacteristic(info);
+            });
+    connect(m_dotConfig, &QLowEnergyService::characteristicRead, this,
+            [this](const QLowEnergyCharacteristic& c, const QByteArray& value) {
+                if (c.uuid() == uuid(movella_dot::kDeviceInfoUuid)) {
+                    m_dotInfo = value;
                     dotPartReady();
                 }
             });
@@ -198,7 +212,7 @@ void QtNodeLink::openDotConfiguration() {
 
 void QtNodeLink::dotPartReady() {
     if (++m_dotPartsReady == 2 && m_open) {
-        Q_EMIT ready({}); // no device info the decoder needs: the specification's units apply
+        Q_EMIT ready(m_dotInfo); // the decoder needs none of it: the specification's units apply
     }
 }
 

@@ -48,7 +48,7 @@ private:
     /// Movella DOT: the configuration service (0x1000) sets the output rate and identifies.
     void openDotConfiguration();
     void writeDotDeviceControl(const QByteArray& bytes);
-    /// Movella DOT: ready once notifications are on and the configuration service is known.
+    /// Movella DOT: ready once notifications are on and the device info (0x1001) was read.
     void dotPartReady();
     void onBatteryRead(const QByteArray& value);
 
@@ -63,6 +63,7 @@ private:
     QPointer<QLowEnergyService> m_battery;
     QPointer<QLowEnergyService> m_dotConfig;
     int m_dotPartsReady = 0;
+    QByteArray m_dotInfo;
     QTimer m_magTimer; ///< WitMotion: the magnetometer is read by register, ten times a second
     bool m_open = false;
 };

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <tl/expected.hpp>
 #include <vector>
@@ -38,6 +39,7 @@ inline constexpr std::string_view kMessageServiceUuid = "15177000-4947-11e9-8646
 inline constexpr std::uint16_t kCompanyId = 2182; // 0x0886
 
 inline constexpr std::size_t kControlBytes = 3;        ///< table 13
+inline constexpr std::size_t kDeviceInfoBytes = 34;    ///< table 6
 inline constexpr std::size_t kDeviceControlBytes = 32; ///< table 7
 inline constexpr std::size_t kLongPayloadBytes = 63;   ///< table 12
 inline constexpr std::size_t kMediumPayloadBytes = 40;
@@ -95,6 +97,19 @@ std::vector<std::uint8_t> outputRateCommand(std::uint16_t rateHz);
 /// 0x01); the specification fixes the blinking at 10 s.
 std::vector<std::uint8_t> identifyCommand();
 inline constexpr int kIdentifySeconds = 10;
+
+/// The device info characteristic (0x1001, table 6), the parts the workstation uses.
+struct DeviceInfo {
+    int firmwareMajor = 0;
+    int firmwareMinor = 0;
+    int firmwareRevision = 0;
+    std::uint64_t serialNumber = 0;
+    std::string productCode; ///< "XS-T01" (DOT v1), "XS-T02" (v2)
+};
+tl::expected<DeviceInfo, std::string_view> decodeDeviceInfo(protocol::Bytes bytes);
+/// The product code the BlueZ look-alike's simulated DOTs report, so that their data is labelled
+/// simulated (the RehabMotion nodes' sensor type 0x7F); not a Movella product code.
+inline constexpr std::string_view kSimulatedProductCode = "XS-SIM";
 
 /// The battery characteristic (0x3001): level in percent and whether it charges (table 21).
 struct Battery {
