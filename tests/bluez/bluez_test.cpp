@@ -622,6 +622,18 @@ TEST_F(Bluez, MovellaDotsAreFoundStreamedAndFusedAgainstTheSimulatorsTruth) {
                     "deg/s\n",
                     id, worstDeg[id], compared[id], fastestRadPerS[id] * 180.0 / std::numbers::pi);
     }
+    // The battery through the DOT's own battery service (0x3001: percent, charging): the
+    // look-alike gives DOT n 95 - n percent.
+    EXPECT_TRUE(waitUntil(
+        &source, &BleSource::nodeStatusChanged,
+        [&] {
+            const auto list = source.nodeStatus();
+            const NodeStatus* a = statusOf(list, 101);
+            const NodeStatus* b = statusOf(list, 102);
+            return a != nullptr && b != nullptr && a->batteryPercent == 94 &&
+                   b->batteryPercent == 93;
+        },
+        5000));
     // Identify: the DOT blinks for its own 10 s, whatever was asked.
     QSignalSpy identifying(&source, &SensorSource::nodeIdentifying);
     EXPECT_TRUE(source.identifyNode(101, 5));
