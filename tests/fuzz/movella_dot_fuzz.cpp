@@ -1,8 +1,9 @@
 // libFuzzer entry point for the Movella DOT decoder: any bytes, as a payload of each supported
-// mode and as a stream of 40-byte medium-payload notifications, give either a measurement or a
-// drop reason, without a crash or a sanitizer report. What decodes must convert to finite SI
-// values (the field may be NaN only in the modes without one), and the stream, unwrapped and
-// put on the timeline as BleSource does, must keep the node's time going forward.
+// mode, a battery value, a device info and as a stream of 40-byte medium-payload notifications,
+// give either a measurement or a drop reason, without a crash or a sanitizer report. What decodes
+// must convert to finite SI values (the field may be NaN only in the modes without one), and the
+// stream, unwrapped and put on the timeline as BleSource does, must keep the node's time going
+// forward.
 #include "rehab/acquisition/movella_dot_protocol.h"
 #include "rehab/acquisition/timeline.h"
 
@@ -42,7 +43,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                             dot::PayloadMode::RateQuantities, dot::PayloadMode::CustomMode5}) {
         decodeAs(mode, bytes);
     }
-    (void)dot::decodeBattery(bytes);
+    if (const auto battery = dot::decodeBattery(bytes)) {
+        check(battery->percent >= 0 && battery->percent <= 100);
+    }
+    if (const auto info = dot::decodeDeviceInfo(bytes)) {
+        check(size == dot::kDeviceInfoBytes && info->productCode.size() <= 6);
+    }
 
     // As notifications of the streaming mode, 40 bytes each, 1/60 s apart on the arrival clock.
     TimelineConfig config;
