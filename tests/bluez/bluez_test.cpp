@@ -634,6 +634,23 @@ TEST_F(Bluez, MovellaDotsAreFoundStreamedAndFusedAgainstTheSimulatorsTruth) {
                    b->batteryPercent == 93;
         },
         5000));
+    // A dropout: DOT 1's link goes down for 300 ms; the look-alike's DOT measures on meanwhile
+    // (what a real one does is not specified), so the workstation stops it before setting the
+    // rate again. It comes back with one reconnection and its gap marked.
+    const std::size_t before = collected.count(101);
+    const auto drop =
+        m_fake.call(QStringLiteral("DropNode"), {FakeBluez::movellaDotAddress(1), 300U, false});
+    ASSERT_EQ(drop.type(), QDBusMessage::ReplyMessage) << drop.errorMessage().toStdString();
+    ASSERT_TRUE(waitUntil(
+        &source, &BleSource::samplesReady,
+        [&] {
+            const auto list = source.nodeStatus();
+            const NodeStatus* s = statusOf(list, 101);
+            return s != nullptr && s->reconnects == 1 && s->state == NodeLinkState::Streaming &&
+                   collected.count(101) >= before + 60;
+        },
+        20000));
+    EXPECT_TRUE(hasSampleAfterGap(collected.byNode[101]));
     // Identify: the DOT blinks for its own 10 s, whatever was asked.
     QSignalSpy identifying(&source, &SensorSource::nodeIdentifying);
     EXPECT_TRUE(source.identifyNode(101, 5));

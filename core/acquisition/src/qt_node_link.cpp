@@ -304,8 +304,10 @@ void QtNodeLink::startStreaming(std::uint16_t rateHz) {
         return;
     }
     if (m_protocol == LinkProtocol::MovellaDot) {
-        // The rate first (it cannot change once measuring), then start; notifications are on
-        // already, as the specification's best practice (section 3.8) asks.
+        // Stop (a DOT that measured on while the link was down refuses a new rate), the rate
+        // (it cannot change once measuring, table 7), then start; notifications are on already,
+        // as the specification's best practice (section 3.8) asks.
+        write(bytesOf(movella_dot::stopCommand(movella_dot::kStreamingMode)));
         writeDotDeviceControl(bytesOf(movella_dot::outputRateCommand(rateHz)));
         write(bytesOf(movella_dot::startCommand(movella_dot::kStreamingMode)));
         return;
