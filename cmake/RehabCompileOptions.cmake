@@ -4,6 +4,12 @@
 function(rehab_set_target_options target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
         -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wconversion -Wno-sign-conversion)
+    # A unity build includes each source into a combined file, so GCC takes a test fixture in an
+    # anonymous namespace for one defined in a header and warns about the TEST_F types derived
+    # from it; within one unity file there is no second definition to disagree with.
+    if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    endif()
     if(REHAB_WARNINGS_AS_ERRORS)
         target_compile_options(${target} PRIVATE -Werror)
     endif()

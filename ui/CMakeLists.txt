@@ -45,6 +45,9 @@ add_library(rehab_ui STATIC
     src/report_dialog.cpp
 )
 add_library(Rehab::Ui ALIAS rehab_ui)
+# Not a unity build (CONTRIBUTING.md, "Build"): several pages still define helpers of the same name
+# in their anonymous namespaces (clockText, keyOf), which a unity build would merge.
+set_target_properties(rehab_ui PROPERTIES UNITY_BUILD OFF)
 # File > Export session data... and File > Import recording...
 target_sources(rehab_ui PRIVATE
     include/rehab/ui/export_dialog.h

@@ -28,7 +28,7 @@ QString auditUsage() {
         "  -h, --help           show this help\n");
 }
 
-QString oneLine(QString text) {
+QString entryLine(QString text) {
     return text.replace(u'\n', u' ').replace(u'\t', u' ');
 }
 
@@ -71,8 +71,9 @@ int list(storage::Database& database, const QString& clinicId, qsizetype limit, 
         const QString patient = !e.patientClinicId.isEmpty() ? e.patientClinicId
                                 : e.patientId ? QStringLiteral("#%1").arg(*e.patientId)
                                               : QStringLiteral("-");
-        out << e.id << '\t' << e.atUtc.toString(Qt::ISODateWithMs) << '\t' << oneLine(e.clinician)
-            << '\t' << e.action << '\t' << oneLine(patient) << '\t' << oneLine(e.detail) << '\n';
+        out << e.id << '\t' << e.atUtc.toString(Qt::ISODateWithMs) << '\t' << entryLine(e.clinician)
+            << '\t' << e.action << '\t' << entryLine(patient) << '\t' << entryLine(e.detail)
+            << '\n';
     }
     return 0;
 }

@@ -30,14 +30,6 @@ QString calibrateMagUsage() {
         "node's capture was refused, 2 on a usage error.\n");
 }
 
-QString fromStd(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
-QString fixed(double v, int decimals) {
-    return QString::number(v, 'f', decimals);
-}
-
 void printCalibration(const motion::MagCalibration& mag, QTextStream& out) {
     const Eigen::Vector3d& h = mag.hardIronMicroT;
     out << QStringLiteral("  hard iron (uT):        %1 %2 %3\n")

@@ -29,13 +29,6 @@ QString calibrationReportUsage() {
         "  -h, --help   show this help\n");
 }
 
-QString fixed(double v, int decimals) {
-    return QString::number(v, 'f', decimals);
-}
-QString fromStd(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
 QString optionalFixed(const std::optional<double>& v, int decimals) {
     return v ? fixed(*v, decimals) : QStringLiteral("-");
 }

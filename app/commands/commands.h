@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <QTextStream>
 #include <span>
+#include <string>
 
 namespace rehab::cli {
 
@@ -23,5 +24,14 @@ struct Command {
 
 /// Every command, in the order the help lists them.
 std::span<const Command> commands();
+
+/// Text from the core (UTF-8 std::string) for printing.
+inline QString fromStd(const std::string& s) {
+    return QString::fromStdString(s);
+}
+/// A number with a fixed count of decimals, in the C locale (the CLI's output is for scripts too).
+inline QString fixed(double v, int decimals) {
+    return QString::number(v, 'f', decimals);
+}
 
 } // namespace rehab::cli

@@ -31,10 +31,6 @@ QString importXsensUsage() {
         "  -h, --help              show this help\n");
 }
 
-QString fromStd(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
 /// "T0:T1" -> the two numbers.
 bool parseSpan(const QString& text, double& t0, double& t1) {
     const QStringList parts = text.split(QLatin1Char(':'));

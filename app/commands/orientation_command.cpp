@@ -29,10 +29,6 @@ QString orientationUsage() {
         "  -h, --help         show this help\n");
 }
 
-QString fromStd(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
 } // namespace
 
 int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {

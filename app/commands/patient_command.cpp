@@ -41,10 +41,6 @@ QString patientUsage() {
         "  -h, --help        show this help\n");
 }
 
-QString fromStd(const std::string& s) {
-    return QString::fromStdString(s);
-}
-
 int listPatients(const QString& databasePath, const QString& settingsPath, QTextStream& out,
                  QTextStream& err) {
     auto database = openCommandDatabase(databasePath, settingsPath);

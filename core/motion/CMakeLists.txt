@@ -25,6 +25,7 @@ add_library(rehab_motion STATIC
     src/xsens_import.cpp
     src/movement_calibration.cpp
     src/pose_estimator.cpp
+    src/pose_estimator_offline.cpp
     src/skeleton_definition.cpp
     src/sensor_calibration.cpp
     src/gyro_bias_estimator.cpp

@@ -11,22 +11,12 @@
 
 using namespace rehab::acquisition;
 
-namespace {
-
-QByteArray infoOf(std::uint16_t nodeId) {
-    const auto bytes = protocol::encodeDeviceInfo(protocol::DeviceInfo::mpu9150(nodeId, 100));
-    return QByteArray(reinterpret_cast<const char*>(bytes.data()),
-                      static_cast<qsizetype>(bytes.size()));
-}
-
-} // namespace
-
 TEST(BleIdentify, SendsTheIdentifyCommandAndRefusesWhatCannotBlink) {
     BleSourceConfig config;
     config.scan = false;
     config.nodes = {{7, rehab::motion::Segment::ForearmR, QStringLiteral("Node 07"), true}};
     BleSource source(config);
-    auto* node = new ControlRecordingLink(QStringLiteral("node seven"), infoOf(7));
+    auto* node = new ControlRecordingLink(QStringLiteral("node seven"), deviceInfoOf(7));
     auto* wit = new ControlRecordingLink(QStringLiteral("WT901BLE"));
     source.attach(node, BleSource::Protocol::RehabSensor);
     source.attach(wit, BleSource::Protocol::WitMotion);

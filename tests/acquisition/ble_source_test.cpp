@@ -19,12 +19,6 @@ QByteArray qbytes(const std::vector<std::uint8_t>& v) {
     return QByteArray(reinterpret_cast<const char*>(v.data()), static_cast<qsizetype>(v.size()));
 }
 
-QByteArray infoOf(std::uint16_t nodeId, std::uint8_t subNodes = 0) {
-    auto info = protocol::DeviceInfo::mpu9150(nodeId, 100);
-    info.subNodeCount = subNodes;
-    return qbytes(protocol::encodeDeviceInfo(info));
-}
-
 /// One notification (MTU 247: the whole frame) of the given samples.
 QByteArray notificationOf(protocol::FrameType type, const std::vector<protocol::RawSample>& s,
                           std::uint8_t& counter) {
@@ -78,8 +72,8 @@ TEST(BleSource, StreamsSensorsAndASinkAndKeepsGoingWhenANodeDrops) {
     config.reconnect.stallTimeoutMs = 5000;
     config.batchIntervalMs = 5;
     BleSource source(config);
-    auto* a = new FakeNodeLink(QStringLiteral("node A"), infoOf(1));
-    auto* sink = new FakeNodeLink(QStringLiteral("sink"), infoOf(50, 2));
+    auto* a = new FakeNodeLink(QStringLiteral("node A"), deviceInfoOf(1));
+    auto* sink = new FakeNodeLink(QStringLiteral("sink"), deviceInfoOf(50, 2));
     source.attach(a, BleSource::Protocol::RehabSensor);
     source.attach(sink, BleSource::Protocol::RehabSink);
 

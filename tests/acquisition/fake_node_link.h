@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rehab/acquisition/node_connection.h"
+#include "rehab/acquisition/node_protocol.h"
 
 #include <QByteArray>
 #include <vector>
@@ -45,3 +46,13 @@ public:
     }
     std::vector<QByteArray> written;
 };
+
+/// The device-info characteristic of a RehabMotion node (docs/protocol.md) with this id, 100 Hz,
+/// and `subNodes` nodes behind it when it is a sink.
+inline QByteArray deviceInfoOf(std::uint16_t nodeId, std::uint8_t subNodes = 0) {
+    auto info = rehab::acquisition::protocol::DeviceInfo::mpu9150(nodeId, 100);
+    info.subNodeCount = subNodes;
+    const auto bytes = rehab::acquisition::protocol::encodeDeviceInfo(info);
+    return QByteArray(reinterpret_cast<const char*>(bytes.data()),
+                      static_cast<qsizetype>(bytes.size()));
+}

@@ -15,13 +15,13 @@ namespace {
 using rehab::cli::testing::Outcome;
 using rehab::cli::testing::runCli;
 
-const char* const kHeader =
+const char* const kOrientationHeader =
     "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,gt_qw,gt_qx,gt_qy,gt_qz,movement\n";
 
 /// A node lying level and facing north for 2 s at 100 Hz, the reference the identity, all of it
 /// "movement" so that it is evaluated.
 std::string levelTrial() {
-    std::string text = kHeader;
+    std::string text = kOrientationHeader;
     for (int k = 0; k < 200; ++k) {
         text += std::to_string(0.01 * k) + ",0,0,0,0,0,9.81,0,21,-42,1,0,0,0,1\n";
     }

@@ -216,7 +216,7 @@ TEST(MotionSimulator, IntegratedExactGyroReproducesTheOrientationChange) {
         double t0S;
     };
     constexpr double kDurationS = 5.0;
-    constexpr double kDtS = 1e-3;
+    constexpr double kSimStepS = 1e-3;
     for (const Case& c : {Case{Exercise::Circuit, Segment::ForearmL, 17.5},
                           Case{Exercise::Circuit, Segment::ShankR, 57.5},
                           Case{Exercise::Walking, Segment::FootR, 0.37}}) {
@@ -224,16 +224,16 @@ TEST(MotionSimulator, IntegratedExactGyroReproducesTheOrientationChange) {
         const Segment s = c.segment;
         const Eigen::Quaterniond q0 = qWorldFromSensor(sim, s, c.t0S);
         const Eigen::Quaterniond qEnd = qWorldFromSensor(sim, s, c.t0S + kDurationS);
-        const int steps = static_cast<int>(std::lround(kDurationS / kDtS));
+        const int steps = static_cast<int>(std::lround(kDurationS / kSimStepS));
         Eigen::Quaterniond q = q0;
         Eigen::Quaterniond qWrongFrame = q0; // the rate taken as a world-frame rate
         Eigen::Vector3d previous = sim.exactReading(s, c.t0S).gyrRadPerS;
         for (int k = 1; k <= steps; ++k) {
-            const Eigen::Vector3d current = sim.exactReading(s, c.t0S + k * kDtS).gyrRadPerS;
+            const Eigen::Vector3d current = sim.exactReading(s, c.t0S + k * kSimStepS).gyrRadPerS;
             // The trapezoidal rate makes the integration second order in dt.
             const Eigen::Vector3d meanRadPerS = 0.5 * (previous + current);
-            q = integrateGyro(q, meanRadPerS, kDtS);
-            qWrongFrame = quaternionFromRotationVector(meanRadPerS * kDtS) * qWrongFrame;
+            q = integrateGyro(q, meanRadPerS, kSimStepS);
+            qWrongFrame = quaternionFromRotationVector(meanRadPerS * kSimStepS) * qWrongFrame;
             previous = current;
         }
         const double errorDeg = radToDeg(angleBetweenRad(q, qEnd));
@@ -309,11 +309,11 @@ TEST(MotionSimulator, AccelerometerMinusGravityIsTheSiteAcceleration) {
             const ImuSample r = sim.exactReading(s, t);
             const Eigen::Vector3d measured =
                 qWorldFromSensor(sim, s, t) * r.accMPerS2 - kGravityWorld;
-            constexpr double kH = 5e-4; // finer than the simulator's 1e-3
+            constexpr double kFineStepS = 5e-4; // finer than the simulator's 1e-3
             const Eigen::Vector3d fd =
-                (sim.sensorPositionM(s, t + kH) - 2.0 * sim.sensorPositionM(s, t) +
-                 sim.sensorPositionM(s, t - kH)) /
-                (kH * kH);
+                (sim.sensorPositionM(s, t + kFineStepS) - 2.0 * sim.sensorPositionM(s, t) +
+                 sim.sensorPositionM(s, t - kFineStepS)) /
+                (kFineStepS * kFineStepS);
             // The two second differences differ by (h1^2 - h2^2) / 12 times the fourth derivative
             // of the position (a few thousand m/s^4 for the foot): up to ~3e-4 m/s^2; 1e-3 m/s^2
             // bounds that and is a fortieth of the accelerometer noise per sample at 100 Hz.
@@ -414,7 +414,7 @@ TEST(MotionSimulator, ElbowAngleFromNoisySensorsMatchesTheTruth) {
     params.headingRad = degToRad(37.0);
     MotionSimulator sim(params);
     constexpr double kRateHz = 100.0;
-    constexpr double kDtS = 1.0 / kRateHz;
+    constexpr double kSimStepS = 1.0 / kRateHz;
     SensorNoise upperNoise = SensorNoise::mpu9150(kRateHz);
     SensorNoise foreNoise = upperNoise;
     upperNoise.gyrBiasRadPerS = Eigen::Vector3d(0.3, -0.2, 0.25) * kRadPerDeg;
@@ -426,9 +426,9 @@ TEST(MotionSimulator, ElbowAngleFromNoisySensorsMatchesTheTruth) {
     double worstRad = 0.0;
     int count = 0;
     for (int k = 0; k < static_cast<int>(30.0 * kRateHz); ++k) {
-        const double t = k * kDtS;
-        upperFilter.update(sim.noisyReading(Segment::UpperArmR, t, upperNoise), kDtS);
-        foreFilter.update(sim.noisyReading(Segment::ForearmR, t, foreNoise), kDtS);
+        const double t = k * kSimStepS;
+        upperFilter.update(sim.noisyReading(Segment::UpperArmR, t, upperNoise), kSimStepS);
+        foreFilter.update(sim.noisyReading(Segment::ForearmR, t, foreNoise), kSimStepS);
         if (t < 2.0) {
             continue; // settling from the first sample's TRIAD
         }

@@ -16,7 +16,7 @@
 namespace rehab::session {
 namespace {
 
-QString translated(const char* text) {
+QString trReportData(const char* text) {
     return QCoreApplication::translate("rehab::session::ReportData", text);
 }
 
@@ -252,7 +252,7 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
     if (request.compareSessionId) {
         if (*request.compareSessionId == request.sessionId) {
             return failWith(
-                translated(QT_TRANSLATE_NOOP("rehab::session::ReportData",
+                trReportData(QT_TRANSLATE_NOOP("rehab::session::ReportData",
                                              "A comparison needs two different sessions; both are "
                                              "session %1."))
                     .arg(request.sessionId));
@@ -262,7 +262,7 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
             return tl::unexpected(other.error());
         if (other->patientId != first->patientId) {
             return failWith(
-                translated(QT_TRANSLATE_NOOP("rehab::session::ReportData",
+                trReportData(QT_TRANSLATE_NOOP("rehab::session::ReportData",
                                              "Sessions %1 and %2 belong to different patients; a "
                                              "comparison needs two sessions of one patient."))
                     .arg(request.sessionId)

@@ -24,7 +24,7 @@ using motion::Segment;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-QString translated(const char* text) {
+QString trSessionExport(const char* text) {
     return QCoreApplication::translate("rehab::session::SessionExport", text);
 }
 
@@ -94,7 +94,7 @@ std::array<bool, motion::kSegmentCount> segmentsWithNodes(const storage::Session
 Result<storage::SessionRecord> loadSession(storage::Database& database, std::int64_t sessionId) {
     auto session = database.session(sessionId);
     if (!session) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                                  "Cannot export session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(session.error().message))
@@ -121,7 +121,7 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
         const auto segment = motion::segmentFromName(node.segment.toStdString());
         if (!segment) {
             return fail(
-                translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                              "Cannot export session %1: node %2 sits on '%3', a "
                                              "segment this program does not know."))
                     .arg(sessionId)
@@ -131,7 +131,7 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
         }
         auto samples = database.rawSamples(sessionId, node.nodeId);
         if (!samples) {
-            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+            return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                                      "Cannot export session %1: %2"))
                             .arg(sessionId)
                             .arg(QString::fromStdString(samples.error().message))
@@ -144,7 +144,7 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
         recording.samples.insert(recording.samples.end(), samples->begin(), samples->end());
     }
     if (recording.samples.empty()) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                                  "Session %1 holds no raw samples to export."))
                         .arg(sessionId)
                         .toStdString());
@@ -282,7 +282,7 @@ Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& databas
         angles.channels.push_back(info.channel);
     }
     if (angles.channels.empty() || angles.timesS.empty()) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                                  "Session %1 holds no joint angles to export."))
                         .arg(sessionId)
                         .toStdString());
@@ -300,7 +300,7 @@ Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
                                                    reporting::ExportMetadata metadata) {
     auto timeline = playStoredSession(database, sessionId);
     if (!timeline) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
                                                  "Cannot compute the motion of session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(timeline.error().message))

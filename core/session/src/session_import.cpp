@@ -25,7 +25,7 @@ QString fileSha256(const QString& filePath) {
     return QString::fromLatin1(hash.result().toHex());
 }
 
-QString translated(const char* text) {
+QString trSessionImport(const char* text) {
     return QCoreApplication::translate("rehab::session::SessionImport", text);
 }
 
@@ -42,7 +42,7 @@ Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database
     if (const std::optional<std::int64_t> id = database.findPatientId(wanted)) {
         return database.patient(*id);
     }
-    return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
+    return fail(trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
                                              "No patient has the clinic identifier '%1'."))
                     .arg(wanted)
                     .toStdString());
@@ -53,7 +53,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     const QString fileName = QFileInfo(filePath).fileName();
     const auto failed = [&](const std::string& why) {
         return fail(
-            translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Cannot import '%1': %2"))
+            trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Cannot import '%1': %2"))
                 .arg(fileName, QString::fromStdString(why))
                 .toStdString());
     };
@@ -89,10 +89,10 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
         options.exercise.isEmpty() ? QStringLiteral("imported_recording") : options.exercise;
     header.sourceDescription =
         result.simulated
-            ? translated(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
+            ? trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
                                            "Imported raw recording %1 (SIMULATED data)"))
                   .arg(fileName)
-            : translated(
+            : trSessionImport(
                   QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Imported raw recording %1"))
                   .arg(fileName);
     header.simulated = result.simulated;

@@ -20,7 +20,7 @@ namespace {
 constexpr double kDefaultHeightM = 1.75;
 
 // The texts are marked with QT_TRANSLATE_NOOP at each use so that lupdate finds them.
-QString translated(const char* text) {
+QString trSessionPlayback(const char* text) {
     return QCoreApplication::translate("rehab::session::SessionPlayback", text);
 }
 
@@ -56,7 +56,7 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
                                       const PlaybackOptions& options) {
     const double heightM = options.subjectHeightM > 0.0 ? options.subjectHeightM : kDefaultHeightM;
     if (recording.nodes.empty() || recording.samples.empty()) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+        return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
                                                  "The recording holds no sensor nodes or no "
                                                  "samples; there is nothing to play."))
                         .toStdString());
@@ -72,7 +72,7 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     if (!(recording.sampleRateHz > 0.0) || !std::isfinite(recording.sampleRateHz) ||
         !motion::BodyModel::fromHeight(heightM)) {
         return fail(
-            translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+            trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
                                          "The recording cannot be played for a subject of %1 m at "
                                          "%2 Hz: the height must lie between 0.5 and 2.5 m and the "
                                          "rate must be positive."))
@@ -92,11 +92,11 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     auto estimate = motion::estimateRecording(input, offline);
     if (!estimate) {
         if (cancelled) {
-            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+            return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
                                                      "Playing the recording was cancelled."))
                             .toStdString());
         }
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+        return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
                                                  "No sample of the recording belongs to one of "
                                                  "its nodes; there is nothing to play."))
                         .toStdString());

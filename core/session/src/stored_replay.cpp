@@ -14,7 +14,7 @@ namespace rehab::session {
 namespace {
 
 // The texts are marked with QT_TRANSLATE_NOOP at each use so that lupdate finds them.
-QString translated(const char* text) {
+QString trStoredReplay(const char* text) {
     return QCoreApplication::translate("rehab::session::StoredReplay", text);
 }
 
@@ -48,14 +48,14 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
                                                               std::int64_t sessionId) {
     auto session = database.session(sessionId);
     if (!session) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
+        return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
                                                  "Cannot replay session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(session.error().message))
                         .toStdString());
     }
     const auto cannotReplay = [sessionId](const std::string& why) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
+        return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
                                                  "Cannot replay session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(why))
@@ -76,14 +76,14 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
     recording.sampleRateHz = session->sampleRateHz > 0.0 ? session->sampleRateHz : 100.0;
     recording.simulated = session->simulated;
     recording.name =
-        translated(QT_TRANSLATE_NOOP("rehab::session::StoredReplay", "session %1 of %2"))
+        trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay", "session %1 of %2"))
             .arg(sessionId)
             .arg(session->startedAtUtc.toLocalTime().toString(Qt::ISODate));
     for (const storage::SessionNode& node : session->nodes) {
         const auto segment = motion::segmentFromName(node.segment.toStdString());
         if (!segment) {
             return fail(
-                translated(QT_TRANSLATE_NOOP(
+                trStoredReplay(QT_TRANSLATE_NOOP(
                                "rehab::session::StoredReplay",
                                "Cannot replay session %1: node %2 sits on '%3', a segment this "
                                "program does not know."))
@@ -94,7 +94,7 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
         }
         auto samples = database.rawSamples(sessionId, node.nodeId);
         if (!samples) {
-            return fail(translated(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
+            return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
                                                      "Cannot replay session %1: %2"))
                             .arg(sessionId)
                             .arg(QString::fromStdString(samples.error().message))
@@ -108,7 +108,7 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
     }
     if (recording.samples.empty()) {
         return fail(
-            translated(QT_TRANSLATE_NOOP(
+            trStoredReplay(QT_TRANSLATE_NOOP(
                            "rehab::session::StoredReplay",
                            "Session %1 holds no raw samples to replay (it was recorded before "
                            "recordings kept them, or nothing was committed)."))

@@ -16,7 +16,7 @@ namespace rehab::session {
 
 namespace {
 
-QString translated(const char* text) {
+QString trStoredResult(const char* text) {
     return QCoreApplication::translate("rehab::session::StoredResult", text);
 }
 
@@ -93,7 +93,7 @@ Result<storage::ProcessedSessionResult> reprocessStoredSession(storage::Database
             (void)database.markSessionResultFailed(sessionId, motion::kEstimatorVersion, estimator,
                                                    why);
         }
-        return fail(translated(QT_TRANSLATE_NOOP(
+        return fail(trStoredResult(QT_TRANSLATE_NOOP(
                                    "rehab::session::StoredResult",
                                    "Session %1 could not be processed again; its raw samples are "
                                    "kept and it has no summary: %2"))
@@ -106,7 +106,7 @@ Result<storage::ProcessedSessionResult> reprocessStoredSession(storage::Database
     storage::ProcessedSessionResult result =
         resultOfTimeline(*timeline, exerciseStartOf(input->markers, firstS), options);
     if (auto stored = database.storeSessionResult(sessionId, result); !stored) {
-        return fail(translated(QT_TRANSLATE_NOOP("rehab::session::StoredResult",
+        return fail(trStoredResult(QT_TRANSLATE_NOOP("rehab::session::StoredResult",
                                                  "The result of session %1 could not be stored; "
                                                  "the session keeps the angles computed while "
                                                  "recording: %2"))
