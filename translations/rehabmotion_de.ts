@@ -570,10 +570,6 @@
         <translation>Normgrenzen</translation>
     </message>
     <message>
-        <source>Angle curves, before and after (time from each session&apos;s start)</source>
-        <translation>Winkelverläufe, vorher und nachher (Zeit ab Beginn jeder Sitzung)</translation>
-    </message>
-    <message>
         <source>Angle curves (dotted lines: markers)</source>
         <translation>Winkelverläufe (gepunktete Linien: Marker)</translation>
     </message>
@@ -1112,6 +1108,14 @@
     <message>
         <source>not performed</source>
         <translation>nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>Angle curves by protocol step (time from the step&apos;s start)</source>
+        <translation>Winkelverläufe nach Protokollschritt (Zeit ab Beginn des Schritts)</translation>
+    </message>
+    <message>
+        <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
+        <translation>Winkelverläufe, ganze Sitzungen (Zeit ab Beginn jeder Sitzung)</translation>
     </message>
 </context>
 <context>
@@ -1948,6 +1952,22 @@
         <source>The steps have stopped. Repeat the neutral pose and the walk to go on.</source>
         <translation>Die Schritte wurden angehalten. Wiederholen Sie Neutralhaltung und Gehen, um fortzufahren.</translation>
     </message>
+    <message>
+        <source>Repeat the neutral pose, then, when told to go, walk four steps or more straight ahead at an easy pace and stand still again.</source>
+        <translation>Wiederholen Sie die Neutralhaltung; gehen Sie dann auf das Startzeichen hin in ruhigem Tempo mindestens vier Schritte geradeaus und bleiben Sie wieder still stehen.</translation>
+    </message>
+    <message>
+        <source>The walk was too short to measure.</source>
+        <translation>Der Gang war zu kurz, um ihn zu messen.</translation>
+    </message>
+    <message>
+        <source>The patient moved only %1 m forward; at least %2 m are needed.</source>
+        <translation>Der Patient hat sich nur %1 m vorwärts bewegt; mindestens %2 m sind nötig.</translation>
+    </message>
+    <message>
+        <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
+        <translation>Der Gang war nicht gerade: %1 % davon gingen geradeaus, mindestens %2 % sind nötig.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>
@@ -2227,10 +2247,6 @@
         <translation>Verlauf</translation>
     </message>
     <message>
-        <source>Range of motion per angle (°)</source>
-        <translation>Bewegungsumfang je Winkel (°)</translation>
-    </message>
-    <message>
         <source>Angle:</source>
         <translation>Winkel:</translation>
     </message>
@@ -2363,10 +2379,6 @@
         <translation>%1: Diese Sitzungen haben keine Kurve gespeichert, nur ihre Umfänge</translation>
     </message>
     <message>
-        <source>%1 (time from each session&apos;s start)</source>
-        <translation>%1 (Zeit ab Beginn jeder Sitzung)</translation>
-    </message>
-    <message>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2389,10 +2401,6 @@
     <message>
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation>Der Bereich vorher war kleiner als %1°: ein Prozentwert davon würde vor allem Messrauschen messen. Die Änderung in Grad wird angezeigt.</translation>
-    </message>
-    <message>
-        <source>Range of motion of the angles that moved at least %1° (°)</source>
-        <translation>Bewegungsumfang der Winkel, die sich um mindestens %1° bewegt haben (°)</translation>
     </message>
     <message numerus="yes">
         <source>%n interrupted or very short session(s) (under %1 s) left out.</source>
@@ -2538,6 +2546,50 @@
     <message>
         <source>not performed</source>
         <translation>nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>The other side could not be read: %1</source>
+        <translation>Die andere Seite konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>By protocol step: each side over the step of its movement, or over the other side&apos;s step when the protocol does not ask for it.</source>
+        <translation>Nach Protokollschritt: jede Seite über den Schritt ihrer Bewegung oder, wenn das Protokoll sie nicht verlangt, über den Schritt der anderen Seite.</translation>
+    </message>
+    <message>
+        <source>Whole sessions (not both recorded with a protocol).</source>
+        <translation>Ganze Sitzungen (nicht beide mit einem Protokoll aufgezeichnet).</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
+    </message>
+    <message>
+        <source>Range of motion per protocol step, each session over its own step (°)</source>
+        <translation>Bewegungsumfang je Protokollschritt, jede Sitzung über ihren eigenen Schritt (°)</translation>
+    </message>
+    <message>
+        <source>Range of motion per angle, whole sessions (°)</source>
+        <translation>Bewegungsumfang je Winkel, ganze Sitzungen (°)</translation>
+    </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1°, whole sessions (°)</source>
+        <translation>Bewegungsumfang der Winkel, die sich um mindestens %1° bewegten, ganze Sitzungen (°)</translation>
+    </message>
+    <message>
+        <source>%1, whole sessions (time from each session&apos;s start; not both recorded with a protocol)</source>
+        <translation>%1, ganze Sitzungen (Zeit ab Beginn jeder Sitzung; nicht beide mit einem Protokoll aufgezeichnet)</translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed before</source>
+        <translation>%1, sein Protokollschritt (Zeit ab Beginn des Schritts); vorher nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed after</source>
+        <translation>%1, sein Protokollschritt (Zeit ab Beginn des Schritts); nachher nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
+        <translation>%1, Protokollschritt %2 vorher und Schritt %3 nachher (Zeit ab Beginn des Schritts)</translation>
     </message>
 </context>
 <context>
@@ -3099,6 +3151,49 @@
     <message>
         <source>Keep recording</source>
         <translation>Weiter aufnehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Messages...</source>
+        <translation>&amp;Meldungen...</translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages of this run, to read again one that was cut or went by</source>
+        <translation>Die Meldungen der Statusleiste seit dem Programmstart, um eine abgeschnittene oder verschwundene noch einmal zu lesen</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation>Meldungen</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::MessageLogDialog</name>
+    <message>
+        <source>Messages</source>
+        <translation>Meldungen</translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages since the program started, newest first (the last %1).</source>
+        <translation>Die Meldungen der Statusleiste seit dem Programmstart, die neueste zuerst (die letzten %1).</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Meldung</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <source>Forget the messages listed (they are not stored anywhere)</source>
+        <translation>Die aufgeführten Meldungen verwerfen (sie werden nirgends gespeichert)</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
     </message>
 </context>
 <context>
@@ -3899,6 +3994,34 @@
     <message>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Protocol steps (click to jump)</source>
+        <translation>Protokollschritte (zum Springen klicken)</translation>
+    </message>
+    <message>
+        <source>The recording protocol&apos;s steps and when each was performed; click one to go to its start</source>
+        <translation>Die Schritte des Aufnahmeprotokolls und wann jeder ausgeführt wurde; klicken Sie auf einen, um zu seinem Beginn zu gehen</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
+    </message>
+    <message>
+        <source>%1: not performed</source>
+        <translation>%1: nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>%1  %2 to %3</source>
+        <translation>%1  %2 bis %3</translation>
+    </message>
+    <message>
+        <source>Between protocol steps</source>
+        <translation>Zwischen Protokollschritten</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>Schritt %1 von %2: %3</translation>
     </message>
 </context>
 <context>

@@ -570,10 +570,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Angle curves, before and after (time from each session&apos;s start)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Angle curves (dotted lines: markers)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1111,6 +1107,14 @@
     </message>
     <message>
         <source>not performed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle curves by protocol step (time from the step&apos;s start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1948,6 +1952,22 @@
         <source>The steps have stopped. Repeat the neutral pose and the walk to go on.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Repeat the neutral pose, then, when told to go, walk four steps or more straight ahead at an easy pace and stand still again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The walk was too short to measure.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient moved only %1 m forward; at least %2 m are needed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>
@@ -2227,10 +2247,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Range of motion per angle (°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Angle:</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2363,10 +2379,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 (time from each session&apos;s start)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Time (s)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2388,10 +2400,6 @@
     </message>
     <message>
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Range of motion of the angles that moved at least %1° (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
@@ -2537,6 +2545,50 @@
     </message>
     <message>
         <source>not performed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The other side could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>By protocol step: each side over the step of its movement, or over the other side&apos;s step when the protocol does not ask for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whole sessions (not both recorded with a protocol).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion per protocol step, each session over its own step (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion per angle, whole sessions (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1°, whole sessions (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, whole sessions (time from each session&apos;s start; not both recorded with a protocol)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3098,6 +3150,49 @@
     </message>
     <message>
         <source>Keep recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Messages...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages of this run, to read again one that was cut or went by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::MessageLogDialog</name>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages since the program started, newest first (the last %1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forget the messages listed (they are not stored anywhere)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3898,6 +3993,34 @@
     </message>
     <message>
         <source>%1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protocol steps (click to jump)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording protocol&apos;s steps and when each was performed; click one to go to its start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not performed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Between protocol steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

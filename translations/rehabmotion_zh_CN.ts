@@ -567,10 +567,6 @@
         <translation>正常界限</translation>
     </message>
     <message>
-        <source>Angle curves, before and after (time from each session&apos;s start)</source>
-        <translation>角度曲线，治疗前后（时间从各疗程开始计）</translation>
-    </message>
-    <message>
         <source>Angle curves (dotted lines: markers)</source>
         <translation>角度曲线（虚线：标记）</translation>
     </message>
@@ -1109,6 +1105,14 @@
     <message>
         <source>not performed</source>
         <translation>未执行</translation>
+    </message>
+    <message>
+        <source>Angle curves by protocol step (time from the step&apos;s start)</source>
+        <translation>按协议步骤的角度曲线（自该步骤开始计时）</translation>
+    </message>
+    <message>
+        <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
+        <translation>角度曲线，整个会话（自各会话开始计时）</translation>
     </message>
 </context>
 <context>
@@ -1943,6 +1947,22 @@
         <source>The steps have stopped. Repeat the neutral pose and the walk to go on.</source>
         <translation>步骤已停止。请重复中立姿势和行走以继续。</translation>
     </message>
+    <message>
+        <source>Repeat the neutral pose, then, when told to go, walk four steps or more straight ahead at an easy pace and stand still again.</source>
+        <translation>请重复中立姿势，然后在提示开始时以轻松的步速向正前方走四步或更多，再静止站立。</translation>
+    </message>
+    <message>
+        <source>The walk was too short to measure.</source>
+        <translation>行走太短，无法测量。</translation>
+    </message>
+    <message>
+        <source>The patient moved only %1 m forward; at least %2 m are needed.</source>
+        <translation>患者只向前移动了 %1 米；至少需要 %2 米。</translation>
+    </message>
+    <message>
+        <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
+        <translation>行走不够直：只有 %1 % 是向正前方，至少需要 %2 %。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::CapturePage</name>
@@ -2222,10 +2242,6 @@
         <translation>趋势</translation>
     </message>
     <message>
-        <source>Range of motion per angle (°)</source>
-        <translation>各角度的活动范围 (°)</translation>
-    </message>
-    <message>
         <source>Angle:</source>
         <translation>角度：</translation>
     </message>
@@ -2358,10 +2374,6 @@
         <translation>%1：这些评估只保存了活动范围，没有保存曲线</translation>
     </message>
     <message>
-        <source>%1 (time from each session&apos;s start)</source>
-        <translation>%1（时间从各次评估开始算起）</translation>
-    </message>
-    <message>
         <source>Time (s)</source>
         <translation>时间 (秒)</translation>
     </message>
@@ -2384,10 +2396,6 @@
     <message>
         <source>The range before was under %1°: a percentage of it would mostly measure noise. The change in degrees is shown.</source>
         <translation>之前的活动范围小于 %1°：其百分比主要反映的是测量噪声。此处显示以度为单位的变化。</translation>
-    </message>
-    <message>
-        <source>Range of motion of the angles that moved at least %1° (°)</source>
-        <translation>活动幅度至少 %1° 的角度的关节活动度（°）</translation>
     </message>
     <message numerus="yes">
         <source>%n interrupted or very short session(s) (under %1 s) left out.</source>
@@ -2530,6 +2538,50 @@
     <message>
         <source>not performed</source>
         <translation>未执行</translation>
+    </message>
+    <message>
+        <source>The other side could not be read: %1</source>
+        <translation>无法读取另一侧：%1</translation>
+    </message>
+    <message>
+        <source>By protocol step: each side over the step of its movement, or over the other side&apos;s step when the protocol does not ask for it.</source>
+        <translation>按协议步骤：每一侧取其动作所在的步骤；协议未要求该侧时，取另一侧的步骤。</translation>
+    </message>
+    <message>
+        <source>Whole sessions (not both recorded with a protocol).</source>
+        <translation>整个会话（并非两个会话都按协议记录）。</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>步骤 %1：%2</translation>
+    </message>
+    <message>
+        <source>Range of motion per protocol step, each session over its own step (°)</source>
+        <translation>每个协议步骤的活动范围，各会话取其自身的步骤（°）</translation>
+    </message>
+    <message>
+        <source>Range of motion per angle, whole sessions (°)</source>
+        <translation>每个角度的活动范围，整个会话（°）</translation>
+    </message>
+    <message>
+        <source>Range of motion of the angles that moved at least %1°, whole sessions (°)</source>
+        <translation>活动至少 %1° 的角度的活动范围，整个会话（°）</translation>
+    </message>
+    <message>
+        <source>%1, whole sessions (time from each session&apos;s start; not both recorded with a protocol)</source>
+        <translation>%1，整个会话（自各会话开始计时；并非两个会话都按协议记录）</translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed before</source>
+        <translation>%1，其协议步骤（自该步骤开始计时）；治疗前未执行</translation>
+    </message>
+    <message>
+        <source>%1, its protocol step (time from the step&apos;s start); not performed after</source>
+        <translation>%1，其协议步骤（自该步骤开始计时）；治疗后未执行</translation>
+    </message>
+    <message>
+        <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
+        <translation>%1，治疗前协议步骤 %2、治疗后步骤 %3（自该步骤开始计时）</translation>
     </message>
 </context>
 <context>
@@ -3089,6 +3141,49 @@
     <message>
         <source>Keep recording</source>
         <translation>继续录制</translation>
+    </message>
+    <message>
+        <source>&amp;Messages...</source>
+        <translation>消息(&amp;M)...</translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages of this run, to read again one that was cut or went by</source>
+        <translation>本次运行中状态栏的消息，可重新阅读被截断或一闪而过的消息</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation>消息</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::ui::MessageLogDialog</name>
+    <message>
+        <source>Messages</source>
+        <translation>消息</translation>
+    </message>
+    <message>
+        <source>The status bar&apos;s messages since the program started, newest first (the last %1).</source>
+        <translation>程序启动以来状态栏的消息，最新的在前（最近 %1 条）。</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>消息</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <source>Forget the messages listed (they are not stored anywhere)</source>
+        <translation>清除列出的消息（它们不会保存在任何地方）</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
     </message>
 </context>
 <context>
@@ -3888,6 +3983,34 @@
     <message>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Protocol steps (click to jump)</source>
+        <translation>协议步骤（点击跳转）</translation>
+    </message>
+    <message>
+        <source>The recording protocol&apos;s steps and when each was performed; click one to go to its start</source>
+        <translation>记录协议的步骤及各步骤的执行时间；点击某一步骤可跳到其开始处</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>步骤 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1: not performed</source>
+        <translation>%1：未执行</translation>
+    </message>
+    <message>
+        <source>%1  %2 to %3</source>
+        <translation>%1  %2 至 %3</translation>
+    </message>
+    <message>
+        <source>Between protocol steps</source>
+        <translation>协议步骤之间</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>步骤 %1/%2：%3</translation>
     </message>
 </context>
 <context>

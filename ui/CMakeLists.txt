@@ -22,6 +22,7 @@ add_library(rehab_ui STATIC
     include/rehab/ui/range_bars.h
     include/rehab/ui/replay_page.h
     include/rehab/ui/report_dialog.h
+    include/rehab/ui/message_log.h
     src/skeleton_view.cpp
     src/settings_dialog.cpp
     src/about_dialog.cpp
@@ -43,6 +44,7 @@ add_library(rehab_ui STATIC
     src/range_bars.cpp
     src/replay_page.cpp
     src/report_dialog.cpp
+    src/message_log.cpp
 )
 add_library(Rehab::Ui ALIAS rehab_ui)
 # File > Export session data... and File > Import recording...

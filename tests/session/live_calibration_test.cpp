@@ -368,5 +368,10 @@ TEST(LivePostureCalibration, AWalkGivesTheCalibrationOfARecordedFilesWalkPhase) 
     EXPECT_FALSE(refused.passed);
     EXPECT_NE(refused.message.find("moved only 0.4"), std::string::npos) << refused.message;
     EXPECT_NE(refused.message.find("at least 1.0 m"), std::string::npos) << refused.message;
+    // The reason and the distance, for the wizard's own words.
+    ASSERT_TRUE(refused.walkRefusal.has_value());
+    EXPECT_EQ(*refused.walkRefusal, motion::WalkRefusal::TooLittleDistance);
+    EXPECT_GE(refused.distanceM, 0.4);
+    EXPECT_LT(refused.distanceM, 0.5);
     EXPECT_FALSE(again.hasWalk());
 }

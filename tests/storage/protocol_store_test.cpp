@@ -201,6 +201,7 @@ TEST(ProtocolStore, EachStepsRangeIsItsAngleOverItsOwnWindow) {
 }
 
 TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange) {
+    // Also: each row's step windows, a step's curve from its start, any angle's range in it.
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     const QString file = dir.filePath(u"p.sqlite"_s);
@@ -231,6 +232,38 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
     EXPECT_EQ(knee.rangeChangeDeg, 0.0);
     EXPECT_FALSE(knee.rangeChangePercent.has_value());
 
+    // Each row names the step it was measured over; the knee was not performed after.
+    ASSERT_TRUE(knee.beforeStep.has_value());
+    EXPECT_EQ(knee.beforeStep->stepIndex, 1);
+    EXPECT_DOUBLE_EQ(knee.beforeStep->startS, 4.0);
+    EXPECT_DOUBLE_EQ(knee.beforeStep->endS, 8.0);
+    EXPECT_FALSE(knee.afterStep.has_value());
+    ASSERT_TRUE(comparison->angles[0].afterStep.has_value());
+    EXPECT_EQ(comparison->angles[0].afterStep->stepIndex, 0);
+
+    // The knee's curve over its step: 4-8 s of the session as 0-4 s, the formula's values.
+    const auto curve = (*db)->angleSeriesInWindow(before, u"knee_r_flexion"_s, 4.0, 8.0);
+    ASSERT_TRUE(curve.has_value()) << curve.error().message;
+    ASSERT_EQ(curve->timeS.size(), 401U); // 4.00 ... 8.00 s at 100 Hz
+    // 1e-6 s: the store's time step, far below a sample period.
+    EXPECT_NEAR(curve->timeS.front(), 0.0, 1e-6);
+    EXPECT_NEAR(curve->timeS.back(), 4.0, 1e-6);
+    for (std::size_t k = 0; k < curve->timeS.size(); k += 50) {
+        EXPECT_NEAR(rehab::motion::radToDeg(curve->valuesRad[k]),
+                    kneeDeg(4.0 + curve->timeS[k], 60.0), kStoredAngleToleranceDeg);
+    }
+    // Another angle's range during that step: the elbow rests at 5 deg from 4 s on.
+    const auto elbowDuringKnee = (*db)->rangeInWindow(before, u"elbow_r_flexion"_s, 4.5, 8.0);
+    ASSERT_TRUE(elbowDuringKnee.has_value()) << elbowDuringKnee.error().message;
+    EXPECT_EQ(elbowDuringKnee->sampleCount, 351);
+    EXPECT_NEAR(*elbowDuringKnee->minDeg, 5.0, kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*elbowDuringKnee->maxDeg, 5.0, kStoredAngleToleranceDeg);
+    // A window with no sample: no range.
+    const auto empty = (*db)->rangeInWindow(before, u"elbow_r_flexion"_s, 50.0, 60.0);
+    ASSERT_TRUE(empty.has_value());
+    EXPECT_EQ(empty->sampleCount, 0);
+    EXPECT_FALSE((*db)->angleSeriesInWindow(999, u"knee_r_flexion"_s, 0.0, 1.0).has_value());
+
     // Without a protocol on one side: the whole-session comparison of before.
     SessionRecord plain = sessionOf(patientId);
     rehab::motion::RangeSummary elbowRange;
@@ -244,6 +277,9 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
     const auto mixed = (*db)->compareSessions(*plainId, after);
     ASSERT_TRUE(mixed.has_value()) << mixed.error().message;
     EXPECT_FALSE(mixed->byProtocolStep);
+    for (const AngleComparison& angle : mixed->angles) {
+        EXPECT_FALSE(angle.beforeStep || angle.afterStep) << angle.channel.toStdString();
+    }
 }
 
 TEST(ProtocolStore, ASchema6FileMigratesAndItsSessionsHaveNoProtocol) {

@@ -196,12 +196,13 @@ set_tests_properties(ui.normal_ranges PROPERTIES
 
 # The recording protocol through the main window: a preset chosen on the Capture page, two
 # sessions stepped through its prompts on the simulated suit, Compare pairing their steps, and a
-# step performed in one session only shown as "not performed".
+# step performed in one session only shown as "not performed"; Compare's bars, curves and
+# left/right view and the report's curves by step.
 add_executable(rehab_ui_protocol_tests protocol_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
 target_compile_definitions(rehab_ui_protocol_tests PRIVATE REHAB_TEST_GUI)
 target_link_libraries(rehab_ui_protocol_tests PRIVATE
-    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Test)
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Charts Qt6::Test)
 rehab_set_target_options(rehab_ui_protocol_tests)
 add_test(NAME ui.protocol
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_protocol_tests>)

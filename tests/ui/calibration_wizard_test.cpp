@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -425,6 +426,17 @@ TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
     EXPECT_TRUE(reason.contains(QStringLiteral("moved only")) &&
                 reason.contains(QStringLiteral("1.0 m are needed")))
         << reason.toStdString();
+    // In the window's words, not the recorded file's (the core's "mark that as the walk phase"
+    // is for the command line): what to do, and the distance the simulated patient walked.
+    EXPECT_FALSE(reason.contains(QStringLiteral("phase"))) << reason.toStdString();
+    EXPECT_TRUE(reason.contains(QStringLiteral("walk four steps or more straight ahead")))
+        << reason.toStdString();
+    const QRegularExpressionMatch moved =
+        QRegularExpression(QStringLiteral("moved only ([0-9.]+) m")).match(reason);
+    ASSERT_TRUE(moved.hasMatch()) << reason.toStdString();
+    // The simulated patient walked 0.4 m; 0.15 m for the double integration over a walk this
+    // short and the rounding to 0.1 m (session.live_calibration measures 0.40-0.49 m for it).
+    EXPECT_NEAR(moved.captured(1).toDouble(), 0.4, 0.15);
     EXPECT_EQ(wizard.repeatButton()->text(),
               QStringLiteral("Repeat the neutral pose and the walk"));
 

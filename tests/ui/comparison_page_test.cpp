@@ -253,6 +253,11 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     ASSERT_EQ(m_page->beforeCurve()->count(), frames);
     ASSERT_EQ(m_page->afterCurve()->count(), frames);
     EXPECT_NEAR(m_page->beforeCurve()->at(0).x(), 0.0, 1e-6);
+    // Recorded without a protocol: the whole sessions, and the page says so.
+    EXPECT_TRUE(m_page->curveTitle().contains(QStringLiteral("whole sessions")))
+        << m_page->curveTitle().toStdString();
+    EXPECT_TRUE(m_page->barTitle().contains(QStringLiteral("whole sessions")))
+        << m_page->barTitle().toStdString();
     double afterMaxDeg = -1e9;
     for (const QPointF& p : m_page->afterCurve()->points()) {
         afterMaxDeg = std::max(afterMaxDeg, p.y());

@@ -9,6 +9,7 @@
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/comparison_page.h"
 #include "rehab/ui/main_window.h"
+#include "rehab/ui/message_log.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
 #include "rehab/ui/skeleton_view.h"
@@ -30,6 +31,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <Qt3DRender/QRenderCaptureReply>
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -145,6 +147,70 @@ TEST_F(MainWindowTest, AStatusMessageHasRoomBesideThePermanentLabelsAt1280Pixels
     std::printf("[ status   ] permanent labels %d px of %d; the message needs %d px\n", taken,
                 bar->width(), bar->fontMetrics().horizontalAdvance(message));
     EXPECT_TRUE(m_window->statusDatabaseLabel()->toolTip().contains(m_database->filePath()));
+}
+
+TEST_F(MainWindowTest, StatusMessagesThatWentByCanBeReadAgainInTheMessageList) {
+    QStatusBar* bar = m_window->statusBar();
+    const QDateTime before = QDateTime::currentDateTime().addSecs(-1);
+    // A message a user causes: File > Export report with no session chosen.
+    m_window->pages()->setCurrentIndex(0);
+    QAction* report = m_window->findChild<QAction*>(QStringLiteral("exportReportAction"));
+    ASSERT_NE(report, nullptr);
+    report->trigger();
+    const QString chooseFirst = bar->currentMessage();
+    ASSERT_FALSE(chooseFirst.isEmpty());
+    // One longer than the bar, gone after a millisecond: wait until the bar has cleared it.
+    QString longMessage;
+    for (int i = 0; i < 12; ++i) {
+        longMessage +=
+            QStringLiteral("Part %1 of a long status message that the bar cuts. ").arg(i);
+    }
+    longMessage = longMessage.trimmed();
+    QSignalSpy changed(bar, &QStatusBar::messageChanged);
+    bar->showMessage(longMessage, 1);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentMessage().isEmpty(); }, 10000));
+    // The same message shown twice in a row is listed once.
+    bar->showMessage(longMessage, 1);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentMessage().isEmpty(); }, 10000));
+    const QDateTime after = QDateTime::currentDateTime().addSecs(1);
+
+    // Once the message has gone, the status bar's button is there (a message covers it, and it
+    // takes none of the room the messages need) and opens the list: newest first, each whole
+    // with its time.
+    ASSERT_TRUE(m_window->messagesButton()->isVisible());
+    QTest::mouseClick(m_window->messagesButton(), Qt::LeftButton);
+    ui::MessageLogDialog* dialog = m_window->messageLogDialog();
+    ASSERT_NE(dialog, nullptr);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(dialog));
+    QTableWidget* table = dialog->table();
+    ASSERT_GE(table->rowCount(), 2);
+    EXPECT_EQ(table->item(0, 1)->text(), longMessage);
+    EXPECT_EQ(table->item(1, 1)->text(), chooseFirst);
+    for (int row = 0; row < 2; ++row) {
+        const QTime shown =
+            QTime::fromString(table->item(row, 0)->text(), QStringLiteral("HH:mm:ss"));
+        ASSERT_TRUE(shown.isValid()) << table->item(row, 0)->text().toStdString();
+        EXPECT_GE(shown, before.time());
+        EXPECT_LE(shown, after.time());
+    }
+    // View > Messages raises the same list; a new message appears in it at once.
+    m_window->messagesAction()->trigger();
+    EXPECT_EQ(m_window->messageLogDialog(), dialog);
+    const int rows = table->rowCount();
+    bar->showMessage(QStringLiteral("Another message"), 5000);
+    EXPECT_EQ(table->rowCount(), rows + 1);
+    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("Another message"));
+    // Clear empties it.
+    QTest::mouseClick(dialog->clearButton(), Qt::LeftButton);
+    EXPECT_EQ(table->rowCount(), 0);
+    // The list keeps the last kCapacity messages of the run, dropping the oldest.
+    for (std::size_t i = 0; i < ui::MessageLog::kCapacity + 5; ++i) {
+        bar->showMessage(QStringLiteral("Message %1").arg(i), 5000);
+    }
+    EXPECT_EQ(table->rowCount(), static_cast<int>(ui::MessageLog::kCapacity));
+    EXPECT_EQ(table->item(0, 1)->text(),
+              QStringLiteral("Message %1").arg(ui::MessageLog::kCapacity + 4));
+    EXPECT_EQ(table->item(table->rowCount() - 1, 1)->text(), QStringLiteral("Message 5"));
 }
 
 TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {

@@ -5,28 +5,38 @@
 // shows each movement's range over its own step. A third session stopped before its last step
 // shows that movement as "not performed", never as a change.
 #include "rehab/acquisition/simulated_suit.h"
+#include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/units.h"
 #include "rehab/session/app_settings.h"
+#include "rehab/session/report_data.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
+#include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/comparison_page.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/protocol_panel.h"
+#include "rehab/ui/replay_page.h"
 #include "simulated_workstation.h"
 
 #include <QAction>
+#include <QBarSet>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QHorizontalBarSeries>
 #include <QLabel>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QLocale>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <map>
@@ -141,6 +151,108 @@ protected:
         return processed.front().at(0).toLongLong();
     }
 
+    /// A step's curve: from the step's start (time 0) over one step of about kStepS, not the
+    /// whole session of three such steps, sweeping the simulated patient's range at this reach.
+    static void expectStepCurve(const std::vector<double>& timeS,
+                                const std::vector<double>& valuesDeg, double rangeDeg) {
+        ASSERT_FALSE(timeS.empty());
+        // 0.1 s: the first frame of the step lies within a frame or two of its start.
+        EXPECT_GE(timeS.front(), 0.0);
+        EXPECT_LT(timeS.front(), 0.1);
+        // The test clicks Next step kStepS after the step began (a little later on a loaded
+        // machine); the session lasts three steps, so 2 kStepS tells a step from the session.
+        EXPECT_GE(timeS.back(), kStepS - 0.1);
+        EXPECT_LT(timeS.back(), 2.0 * kStepS);
+        const auto [lo, hi] = std::minmax_element(valuesDeg.begin(), valuesDeg.end());
+        EXPECT_NEAR(*hi - *lo, rangeDeg, kRangeToleranceDeg);
+    }
+
+    static std::vector<double> xs(const QLineSeries* series) {
+        std::vector<double> v;
+        for (const QPointF& p : series->points()) {
+            v.push_back(p.x());
+        }
+        return v;
+    }
+    static std::vector<double> ys(const QLineSeries* series) {
+        std::vector<double> v;
+        for (const QPointF& p : series->points()) {
+            v.push_back(p.y());
+        }
+        return v;
+    }
+
+    /// Compare's bar chart, curves and left/right view of a pre (60 %) / post (90 %) pair recorded
+    /// with the protocol `keys`: each shows the steps, not the whole sessions.
+    void checkChartsByStep(ui::ComparisonPage* compare, const QStringList& keys) {
+        QTabWidget* tabs = compare->chartTabs();
+        QTableWidget* table = compare->table();
+
+        // The bars: one group per step, named by its number, each session over its own step.
+        tabs->setCurrentIndex(0);
+        EXPECT_TRUE(compare->barTitle().contains(QStringLiteral("protocol step")))
+            << compare->barTitle().toStdString();
+        const QStringList categories = compare->barCategories();
+        ASSERT_EQ(categories.size(), keys.size());
+        const QList<QBarSet*> sets = compare->barSeries()->barSets();
+        ASSERT_EQ(sets.size(), 3);
+        for (qsizetype i = 0; i < keys.size(); ++i) {
+            SCOPED_TRACE(keys[i].toStdString());
+            const QString label =
+                table->item(rowOf(table, keys[i]), ui::ComparisonPage::AngleColumn)->text();
+            const auto bar = static_cast<int>(
+                categories.indexOf(QStringLiteral("Step %1: %2").arg(i + 1).arg(label)));
+            ASSERT_GE(bar, 0) << categories.join(u'|').toStdString();
+            EXPECT_NEAR(sets[0]->at(bar), 0.6 * kFullRangeDeg.at(keys[i]), kRangeToleranceDeg);
+            EXPECT_NEAR(sets[1]->at(bar), 0.9 * kFullRangeDeg.at(keys[i]), kRangeToleranceDeg);
+        }
+
+        // The curves: each movement over its step in each session, from the step's start.
+        tabs->setCurrentIndex(1);
+        QComboBox* channels = compare->curveChannelCombo();
+        for (const QString& key : keys) {
+            SCOPED_TRACE(key.toStdString());
+            const int index = channels->findData(key);
+            ASSERT_GE(index, 0);
+            channels->setCurrentIndex(index);
+            EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("protocol step")))
+                << compare->curveTitle().toStdString();
+            expectStepCurve(xs(compare->beforeCurve()), ys(compare->beforeCurve()),
+                            0.6 * kFullRangeDeg.at(key));
+            expectStepCurve(xs(compare->afterCurve()), ys(compare->afterCurve()),
+                            0.9 * kFullRangeDeg.at(key));
+        }
+
+        // Left / right: the protocol asks for the right side only; the simulated patient moves
+        // both arms alike (motion_simulator.h), so the left side during the same step is the
+        // reference at the same reach.
+        tabs->setCurrentIndex(3);
+        QTableWidget* sides = compare->sidesTable();
+        EXPECT_TRUE(compare->sidesLabel()->text().contains(QStringLiteral("protocol step")))
+            << compare->sidesLabel()->text().toStdString();
+        for (const QString& key : keys) {
+            SCOPED_TRACE(key.toStdString());
+            int row = -1;
+            for (int r = 0; r < sides->rowCount(); ++r) {
+                if (sides->item(r, ui::ComparisonPage::SideAngleColumn)
+                        ->data(Qt::UserRole)
+                        .toString() == key) {
+                    row = r;
+                }
+            }
+            ASSERT_GE(row, 0);
+            const double full = kFullRangeDeg.at(key);
+            for (const auto& [column, reach] :
+                 {std::pair{ui::ComparisonPage::FirstBeforeColumn, 0.6},
+                  std::pair{ui::ComparisonPage::SecondBeforeColumn, 0.6},
+                  std::pair{ui::ComparisonPage::FirstAfterColumn, 0.9},
+                  std::pair{ui::ComparisonPage::SecondAfterColumn, 0.9}}) {
+                EXPECT_NEAR(readNumber(sides->item(row, column)), reach * full, kRangeToleranceDeg)
+                    << "column " << column;
+            }
+        }
+    }
+
     /// The table's row of `channel`, or -1.
     static int rowOf(const QTableWidget* table, const QString& channel) {
         for (int row = 0; row < table->rowCount(); ++row) {
@@ -227,6 +339,26 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
         EXPECT_NE(table->item(row, ui::ComparisonPage::ChangePercentColumn)->text(),
                   QStringLiteral("–"));
     }
+    checkChartsByStep(compare, keys);
+
+    // The report's curves are the steps too (the data its renderer draws).
+    session::ReportRequest request;
+    request.sessionId = pre;
+    request.compareSessionId = post;
+    request.curveCount = 3;
+    const auto content = session::assembleReportContent(*m_database, request);
+    ASSERT_TRUE(content.has_value()) << content.error().message;
+    ASSERT_TRUE(content->byProtocolStep);
+    ASSERT_TRUE(content->after.has_value());
+    for (const auto& [session, reach] :
+         {std::pair{&content->session, 0.6}, std::pair{&*content->after, 0.9}}) {
+        ASSERT_EQ(session->curves.size(), 3U);
+        for (const reporting::ReportCurve& curve : session->curves) {
+            SCOPED_TRACE(curve.channel.toStdString());
+            ASSERT_FALSE(curve.timeS.empty());
+            expectStepCurve(curve.timeS, curve.valuesDeg, reach * kFullRangeDeg.at(curve.channel));
+        }
+    }
 }
 
 TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
@@ -272,4 +404,87 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     ASSERT_GE(both, 0);
     EXPECT_NE(table->item(both, ui::ComparisonPage::ChangePercentColumn)->text(),
               QStringLiteral("–"));
+}
+
+TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
+    QComboBox* presets = panel()->presetCombo();
+    const int upperRight = presets->findText(QStringLiteral("Upper limb, right"));
+    ASSERT_GT(upperRight, 0);
+    presets->setCurrentIndex(upperRight);
+    Q_EMIT presets->activated(upperRight);
+    const QStringList keys = panel()->protocolKeys();
+    ASSERT_EQ(keys.size(), 3);
+    const std::int64_t id = record(storage::SessionKind::PreTreatment, 60, 3);
+    ASSERT_GT(id, 0);
+
+    m_window->showPage(ui::WorkstationPage::Replay);
+    ui::ReplayPage* replay = m_window->replayPage();
+    QSignalSpy loaded(replay, &ui::ReplayPage::sessionLoaded);
+    replay->openSession(id);
+    ASSERT_TRUE(loaded.wait(kWaitMs));
+    const session::SessionTimeline* timeline = replay->timeline();
+    ASSERT_NE(timeline, nullptr);
+
+    // One line per step, named as the Capture page asked for it.
+    QListWidget* steps = replay->stepList();
+    ASSERT_TRUE(steps->isVisible());
+    ASSERT_EQ(steps->count(), 3);
+    const std::vector<ui::ChartSpan>& spans = replay->angleChart()->spans();
+    ASSERT_EQ(spans.size(), 3U);
+    for (int i = 0; i < 3; ++i) {
+        SCOPED_TRACE(keys[i].toStdString());
+        const auto channel = motion::angleChannelFromName(keys[i].toStdString());
+        ASSERT_TRUE(channel.has_value());
+        const QString name =
+            QStringLiteral("Step %1: %2").arg(i + 1).arg(ui::angleChannelLabel(*channel));
+        EXPECT_TRUE(steps->item(i)->text().startsWith(name))
+            << steps->item(i)->text().toStdString();
+        const ui::ChartSpan& span = spans[static_cast<std::size_t>(i)];
+        EXPECT_EQ(span.label, name);
+        // The shaded stretch is where the simulated patient performed that movement: its angle
+        // sweeps the movement's range at 60 % reach there (tolerance as for the ranges above).
+        double lo = 1e9;
+        double hi = -1e9;
+        for (const session::PlaybackFrame& frame : timeline->frames) {
+            const double t = frame.timeS - timeline->startS();
+            const double v = frame.anglesRad[motion::index(*channel)];
+            if (t >= span.fromS && t <= span.toS && std::isfinite(v)) {
+                lo = std::min(lo, motion::radToDeg(v));
+                hi = std::max(hi, motion::radToDeg(v));
+            }
+        }
+        EXPECT_NEAR(hi - lo, 0.6 * kFullRangeDeg.at(keys[i]), kRangeToleranceDeg);
+        EXPECT_GE(span.toS - span.fromS, kStepS - 1e-6);
+        if (i > 0) {
+            EXPECT_GE(span.fromS, spans[static_cast<std::size_t>(i - 1)].toS - 1e-6);
+        }
+    }
+
+    // A click on the second step goes to its start; the curve names it, the label too.
+    QListWidgetItem* second = steps->item(1);
+    steps->scrollToItem(second);
+    QTest::mouseClick(steps->viewport(), Qt::LeftButton, {},
+                      steps->visualItemRect(second).center());
+    EXPECT_NEAR(replay->positionS(), spans[1].fromS, 0.011); // the slider's 0.01 s steps
+    EXPECT_TRUE(replay->stepLabel()->isVisible());
+    const auto abduction = motion::angleChannelFromName(keys[1].toStdString());
+    EXPECT_EQ(replay->stepLabel()->text(),
+              QStringLiteral("Step 2 of 3: %1").arg(ui::angleChannelLabel(*abduction)));
+    EXPECT_TRUE(replay->angleChart()->visibleSpanLabels().contains(spans[1].label));
+
+    // Playing: the label follows the position into whichever step it is in.
+    replay->setPositionS(spans[2].fromS - 0.5);
+    QSignalSpy moved(replay, &ui::ReplayPage::positionChanged);
+    QTest::mouseClick(replay->playButton(), Qt::LeftButton);
+    ASSERT_TRUE(replay->isPlaying());
+    const bool reached =
+        QTest::qWaitFor([&] { return replay->positionS() > spans[2].fromS + 0.05; }, kWaitMs);
+    replay->pause();
+    ASSERT_TRUE(reached);
+    EXPECT_GT(moved.count(), 0);
+    const auto elbow = motion::angleChannelFromName(keys[2].toStdString());
+    // The third step lasts kStepS of replay at 1x: the playback stopped within it.
+    ASSERT_LT(replay->positionS(), spans[2].toS);
+    EXPECT_EQ(replay->stepLabel()->text(),
+              QStringLiteral("Step 3 of 3: %1").arg(ui::angleChannelLabel(*elbow)));
 }

@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QCheckBox>
 #include <QEvent>
+#include <QGraphicsSimpleTextItem>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
@@ -243,6 +244,8 @@ AngleChart::AngleChart(QWidget* parent)
     m_cursor->attachAxis(m_angleAxis);
     hideFromLegend(m_chart, m_cursor);
 
+    // The span names sit at fixed places of the plot: they move when it does.
+    connect(m_chart, &QChart::plotAreaChanged, this, [this] { updateSpans(); });
     m_view = new QChartView(m_chart, this);
     m_view->setObjectName(QStringLiteral("angleChartView"));
     m_view->setRenderHint(QPainter::Antialiasing);
@@ -289,8 +292,17 @@ void AngleChart::setChannels(const std::vector<motion::AngleChannel>& channels) 
 }
 
 void AngleChart::rebuildSeries() {
-    // Bands first so that every curve is drawn over every band, then the cursor on top of all.
+    // Spans and bands first so that every curve is drawn over them, then the cursor on top.
     m_chart->removeSeries(m_cursor);
+    for (QAreaSeries* area : m_spanAreas) {
+        if (area->chart() == m_chart) {
+            m_chart->removeSeries(area);
+        }
+        m_chart->addSeries(area);
+        area->attachAxis(m_timeAxis);
+        area->attachAxis(m_angleAxis);
+        hideFromLegend(m_chart, area);
+    }
     for (std::size_t i = 0; i < m_channels.size(); ++i) {
         Curve& curve = m_channels[i];
         const QColor color = curveColor(i);
@@ -489,12 +501,82 @@ void AngleChart::showSamples(const std::vector<session::AngleSample>& samples, d
     updateCursor();
 }
 
+void AngleChart::setSpans(std::vector<ChartSpan> spans) {
+    for (QAreaSeries* area : m_spanAreas) {
+        if (area->chart() == m_chart) {
+            m_chart->removeSeries(area);
+        }
+        delete area; // its boundary lines are its children
+    }
+    m_spanAreas.clear();
+    for (QGraphicsSimpleTextItem* label : m_spanLabels) {
+        delete label;
+    }
+    m_spanLabels.clear();
+    m_spans = std::move(spans);
+    for (std::size_t i = 0; i < m_spans.size(); ++i) {
+        auto* area = new QAreaSeries;
+        area->setUpperSeries(new QLineSeries(area));
+        area->setLowerSeries(new QLineSeries(area));
+        // Two greys in turn, so that steps one after the other stay apart.
+        area->setBrush(i % 2 == 0 ? QColor(120, 120, 120, 28) : QColor(120, 120, 120, 52));
+        area->setPen(QPen(QColor(120, 120, 120, 120), 1.0, Qt::DashLine));
+        m_spanAreas.push_back(area);
+        auto* label = new QGraphicsSimpleTextItem(m_spans[i].label, m_chart);
+        label->setBrush(QColor(70, 70, 70));
+        label->setZValue(10.0);
+        m_spanLabels.push_back(label);
+    }
+    // Behind the curves: the chart draws its series in the order they were added.
+    removeSeries();
+    for (Curve& curve : m_channels) {
+        curve.moreSeries.clear(); // deleted with the rest
+    }
+    rebuildSeries();
+    retranslate();
+    for (Curve& curve : m_channels) {
+        drawCurve(curve);
+    }
+    updateMeasured();
+    updateBands();
+    updateCursor();
+}
+
+QStringList AngleChart::visibleSpanLabels() const {
+    QStringList labels;
+    for (const QGraphicsSimpleTextItem* label : m_spanLabels) {
+        if (label->isVisible()) {
+            labels << label->text();
+        }
+    }
+    return labels;
+}
+
+void AngleChart::updateSpans() {
+    const double lo = m_angleAxis->min();
+    const double hi = m_angleAxis->max();
+    for (std::size_t i = 0; i < m_spans.size(); ++i) {
+        const ChartSpan& span = m_spans[i];
+        m_spanAreas[i]->upperSeries()->replace(QList<QPointF>{{span.fromS, hi}, {span.toS, hi}});
+        m_spanAreas[i]->lowerSeries()->replace(QList<QPointF>{{span.fromS, lo}, {span.toS, lo}});
+        QGraphicsSimpleTextItem* label = m_spanLabels[i];
+        const bool inView = span.toS > m_timeAxis->min() && span.fromS < m_timeAxis->max();
+        label->setVisible(inView);
+        if (inView) {
+            const QPointF at = m_chart->mapToPosition(
+                QPointF(std::max(span.fromS, m_timeAxis->min()), hi), m_spanAreas[i]);
+            label->setPos(at + QPointF(4.0, 2.0));
+        }
+    }
+}
+
 void AngleChart::setCursorTimeS(std::optional<double> timeS) {
     m_cursorS = timeS;
     updateCursor();
 }
 
 void AngleChart::updateCursor() {
+    updateSpans();
     if (!m_cursorS) {
         m_cursor->clear();
         return;

@@ -12,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QProgressBar>
@@ -792,7 +793,7 @@ void CalibrationWizard::finishStep() {
                          .arg(quality.distanceM, 0, 'f', 1)
                          .arg(static_cast<int>(std::lround(100.0 * quality.straightness))));
         } else {
-            failStep(QString::fromStdString(quality.message));
+            failStep(walkRefusalText(quality));
         }
         return;
     }
@@ -827,6 +828,35 @@ void CalibrationWizard::passStep(const QString& result) {
         showStep();
     }
     Q_EMIT stepFinished(finished, true);
+}
+
+QString CalibrationWizard::walkRefusalText(const session::PostureStepQuality& quality) const {
+    // The core's words speak of a recorded file's "walk phase"; here the patient is told what to
+    // do, in the window's language.
+    if (!quality.walkRefusal) {
+        return QString::fromStdString(quality.message);
+    }
+    const motion::WalkHeadingParams& walk = m_calibration.params().walk;
+    const QString again =
+        tr("Repeat the neutral pose, then, when told to go, walk four steps or more straight "
+           "ahead at an easy pace and stand still again.");
+    switch (*quality.walkRefusal) {
+    case motion::WalkRefusal::TooFewSamples:
+    case motion::WalkRefusal::TooShort:
+        return tr("The walk was too short to measure.") + u' ' + again;
+    case motion::WalkRefusal::TooLittleDistance:
+        return tr("The patient moved only %1 m forward; at least %2 m are needed.")
+                   .arg(QLocale().toString(quality.distanceM, 'f', 1),
+                        QLocale().toString(walk.minDistanceM, 'f', 1)) +
+               u' ' + again;
+    case motion::WalkRefusal::NotStraight:
+        return tr("The walk was not straight: %1 % of it went straight ahead, at least %2 % are "
+                  "needed.")
+                   .arg(static_cast<int>(std::lround(100.0 * quality.straightness)))
+                   .arg(static_cast<int>(std::lround(100.0 * walk.minStraightness))) +
+               u' ' + again;
+    }
+    return QString::fromStdString(quality.message);
 }
 
 void CalibrationWizard::failStep(const QString& message) {

@@ -632,6 +632,7 @@ void ComparisonPage::clearResults(const QString& why) {
     m_curveNormalMin->clear();
     m_curveNormalMax->clear();
     m_sidesTable->setRowCount(0);
+    m_sideAngles.clear();
     m_sidesLabel->clear();
     m_simulated->hide();
     m_status->setText(why);
@@ -707,6 +708,7 @@ void ComparisonPage::refresh() {
     fillHeadline();
     fillTable();
     fillBarChart();
+    fillSideAngles();
     fillSidesTable();
     fillChannelCombos();
     updateCurves();
@@ -981,6 +983,53 @@ void ComparisonPage::fillTable() {
     applyFolding();
 }
 
+void ComparisonPage::fillSideAngles() {
+    m_sideAngles = m_comparison.angles;
+    if (!m_comparison.byProtocolStep) {
+        return;
+    }
+    // A protocol that asks for one side only: the other side during that same step is the
+    // reference (the patient may move both, as the simulated patient does).
+    storage::Database& database = m_context.database();
+    for (const storage::AngleComparison& angle : m_comparison.angles) {
+        const QString other = reporting::otherSideChannel(angle.channel);
+        if (other.isEmpty() || std::any_of(m_sideAngles.begin(), m_sideAngles.end(),
+                                           [&](const auto& a) { return a.channel == other; })) {
+            continue;
+        }
+        const auto during = [&](std::int64_t sessionId,
+                                const std::optional<storage::StepWindow>& step) {
+            storage::AngleSummary summary;
+            summary.channel = other;
+            if (step) {
+                auto range = database.rangeInWindow(sessionId, other, step->startS, step->endS);
+                if (range) {
+                    summary = std::move(*range);
+                } else {
+                    m_context.showStatus(tr("The other side could not be read: %1")
+                                             .arg(QString::fromStdString(range.error().message)));
+                }
+            }
+            return summary;
+        };
+        storage::AngleComparison row;
+        row.channel = other;
+        row.before = during(m_comparison.beforeSessionId, angle.beforeStep);
+        row.after = during(m_comparison.afterSessionId, angle.afterStep);
+        row.beforeStep = angle.beforeStep;
+        row.afterStep = angle.afterStep;
+        m_sideAngles.push_back(std::move(row));
+    }
+}
+
+QString ComparisonPage::barTitle() const {
+    return m_barChart->title();
+}
+
+QString ComparisonPage::curveTitle() const {
+    return m_curveChart->title();
+}
+
 void ComparisonPage::fillSidesTable() {
     const auto side = affectedSide();
     const bool left = side == storage::AffectedSide::Left;
@@ -995,11 +1044,11 @@ void ComparisonPage::fillSidesTable() {
              tr("Right after (°)"), tr("Left − right after (°)"), tr("Left of right after (%)")});
     }
     std::vector<QString> channels;
-    for (const storage::AngleComparison& angle : m_comparison.angles) {
+    for (const storage::AngleComparison& angle : m_sideAngles) {
         channels.push_back(angle.channel);
     }
     const auto find = [this](const QString& channel) {
-        return &*std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
+        return &*std::find_if(m_sideAngles.begin(), m_sideAngles.end(),
                               [&](const auto& a) { return a.channel == channel; });
     };
     // Only the motions that moved on either side in either session: the rest compares noise.
@@ -1022,7 +1071,8 @@ void ComparisonPage::fillSidesTable() {
     });
     m_sidesTable->setRowCount(static_cast<int>(rows.size()));
     const auto rangeCell = [](const storage::AngleSummary& summary) {
-        QTableWidgetItem* item = cell(number(summary.rangeDeg()));
+        QTableWidgetItem* item =
+            cell(summary.sampleCount == 0 ? tr("not performed") : number(summary.rangeDeg()));
         item->setToolTip(extremes(summary));
         return item;
     };
@@ -1035,13 +1085,16 @@ void ComparisonPage::fillSidesTable() {
         m_sidesTable->setItem(row, SecondBeforeColumn, rangeCell(second->before));
         m_sidesTable->setItem(row, FirstAfterColumn, rangeCell(first->after));
         m_sidesTable->setItem(row, SecondAfterColumn, rangeCell(second->after));
+        const bool bothAfter = first->after.sampleCount > 0 && second->after.sampleCount > 0;
         m_sidesTable->setItem(
             row, SideDifferenceColumn,
-            cell(signedNumber(first->after.rangeDeg() - second->after.rangeDeg())));
+            cell(bothAfter ? signedNumber(first->after.rangeDeg() - second->after.rangeDeg())
+                           : QStringLiteral("–")));
         const auto percent =
             reporting::percentOfReference(first->after.rangeDeg(), second->after.rangeDeg());
-        m_sidesTable->setItem(row, SidePercentColumn,
-                              cell(percent ? number(*percent, 0) : QStringLiteral("–")));
+        m_sidesTable->setItem(
+            row, SidePercentColumn,
+            cell(percent && bothAfter ? number(*percent, 0) : QStringLiteral("–")));
     }
     m_sidesTable->resizeColumnsToContents();
     m_sidesTable->horizontalHeader()->setStretchLastSection(true);
@@ -1053,6 +1106,14 @@ void ComparisonPage::fillSidesTable() {
                    : left ? tr("Reference: the unaffected right side.")
                           : tr("Reference: the unaffected left side.");
     text += u' ';
+    if (m_comparison.byProtocolStep) {
+        text += tr("By protocol step: each side over the step of its movement, or over the "
+                   "other side's step when the protocol does not ask for it.");
+        text += u' ';
+    } else {
+        text += tr("Whole sessions (not both recorded with a protocol).");
+        text += u' ';
+    }
     text += rows.empty() ? tr("No motion was measured and moved on both sides.")
                          : tr("Ranges of motion; motions that moved less than %1° on both sides "
                               "in both sessions are left out.")
@@ -1072,15 +1133,22 @@ void ComparisonPage::fillBarChart() {
     // Only the angles that moved: a joint that stayed still in both sessions has nothing to show
     // but its normal range, and 26 groups of bars would leave no room for the names. The table
     // lists every angle. Bottom to top, so that the chart reads in the table's order.
+    // By protocol step, every step has its group (each was asked for), named by its number in
+    // the session before (after, when only that one performed it).
     m_barCategories.clear();
     double top = 10.0;
     for (auto it = m_comparison.angles.rbegin(); it != m_comparison.angles.rend(); ++it) {
         const storage::AngleComparison& angle = *it;
-        if (std::max(angle.before.rangeDeg(), angle.after.rangeDeg()) <
-            motion::kMinRangeForRelativeChangeDeg) {
+        if (!m_comparison.byProtocolStep &&
+            std::max(angle.before.rangeDeg(), angle.after.rangeDeg()) <
+                motion::kMinRangeForRelativeChangeDeg) {
             continue;
         }
-        m_barCategories << channelLabel(angle.channel);
+        const auto& step = angle.beforeStep ? angle.beforeStep : angle.afterStep;
+        m_barCategories
+            << (m_comparison.byProtocolStep && step
+                    ? tr("Step %1: %2").arg(step->stepIndex + 1).arg(channelLabel(angle.channel))
+                    : channelLabel(angle.channel));
         const auto limits = normalLimitsDeg(angle.channel);
         const double normalDeg = limits ? limits->second - limits->first : 0.0;
         before->append(angle.before.rangeDeg());
@@ -1088,11 +1156,13 @@ void ComparisonPage::fillBarChart() {
         normal->append(normalDeg);
         top = std::max({top, angle.before.rangeDeg(), angle.after.rangeDeg(), normalDeg});
     }
-    m_barChart->setTitle(m_barCategories.size() ==
-                                 static_cast<qsizetype>(m_comparison.angles.size())
-                             ? tr("Range of motion per angle (°)")
-                             : tr("Range of motion of the angles that moved at least %1° (°)")
-                                   .arg(number(motion::kMinRangeForRelativeChangeDeg, 0)));
+    m_barChart->setTitle(
+        m_comparison.byProtocolStep
+            ? tr("Range of motion per protocol step, each session over its own step (°)")
+        : m_barCategories.size() == static_cast<qsizetype>(m_comparison.angles.size())
+            ? tr("Range of motion per angle, whole sessions (°)")
+            : tr("Range of motion of the angles that moved at least %1°, whole sessions (°)")
+                  .arg(number(motion::kMinRangeForRelativeChangeDeg, 0)));
     m_barSeries->append(before);
     m_barSeries->append(after);
     m_barSeries->append(normal);
@@ -1160,8 +1230,27 @@ void ComparisonPage::updateCurves() {
         return;
     }
     storage::Database& database = m_context.database();
-    auto beforeSeries = database.angleSeries(m_comparison.beforeSessionId, channel);
-    auto afterSeries = database.angleSeries(m_comparison.afterSessionId, channel);
+    const auto row = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
+                                  [&](const auto& a) { return a.channel == channel; });
+    // By protocol step: each session's curve is its step of the movement (none where that session
+    // did not perform it), on the step's own clock, so that the two repetitions lie one over the
+    // other; without protocols, the whole sessions.
+    const auto seriesOf =
+        [&](std::int64_t sessionId,
+            const std::optional<storage::StepWindow>& step) -> Result<storage::AngleSeries> {
+        if (!m_comparison.byProtocolStep) {
+            return database.angleSeries(sessionId, channel);
+        }
+        if (!step) {
+            return storage::AngleSeries{channel, {}, {}};
+        }
+        return database.angleSeriesInWindow(sessionId, channel, step->startS, step->endS);
+    };
+    const bool hasRow = row != m_comparison.angles.end();
+    auto beforeSeries = seriesOf(m_comparison.beforeSessionId,
+                                 hasRow ? row->beforeStep : std::optional<storage::StepWindow>());
+    auto afterSeries = seriesOf(m_comparison.afterSessionId,
+                                hasRow ? row->afterStep : std::optional<storage::StepWindow>());
     if (!beforeSeries || !afterSeries) {
         const auto& error = !beforeSeries ? beforeSeries.error() : afterSeries.error();
         m_curveChart->setTitle(
@@ -1175,7 +1264,24 @@ void ComparisonPage::updateCurves() {
             tr("%1: these sessions stored no curve, only their ranges").arg(channelLabel(channel)));
         return;
     }
-    m_curveChart->setTitle(tr("%1 (time from each session's start)").arg(channelLabel(channel)));
+    if (!m_comparison.byProtocolStep) {
+        m_curveChart->setTitle(
+            tr("%1, whole sessions (time from each session's start; not both recorded with a "
+               "protocol)")
+                .arg(channelLabel(channel)));
+    } else if (beforeSeries->timeS.empty() || afterSeries->timeS.empty()) {
+        m_curveChart->setTitle(
+            (beforeSeries->timeS.empty()
+                 ? tr("%1, its protocol step (time from the step's start); not performed before")
+                 : tr("%1, its protocol step (time from the step's start); not performed after"))
+                .arg(channelLabel(channel)));
+    } else {
+        m_curveChart->setTitle(
+            tr("%1, protocol step %2 before and step %3 after (time from the step's start)")
+                .arg(channelLabel(channel))
+                .arg(row->beforeStep->stepIndex + 1)
+                .arg(row->afterStep->stepIndex + 1));
+    }
     double lastS = 1.0;
     double lowDeg = 0.0;
     double highDeg = 10.0;

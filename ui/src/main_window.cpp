@@ -11,6 +11,7 @@
 #include "rehab/ui/export_dialog.h"
 #include "rehab/ui/import_dialog.h"
 #include "rehab/ui/mag_calibration_dialog.h"
+#include "rehab/ui/message_log.h"
 #include "rehab/ui/node_panel.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
@@ -39,6 +40,7 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <Qt3DRender/QRenderCaptureReply>
 #include <algorithm>
@@ -277,6 +279,13 @@ void MainWindow::buildActions() {
     m_sessionMenu = menuBar()->addMenu(tr("&Session"));
     // Filled by buildLayout() with the docks' toggle actions.
     m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_messagesAction = new QAction(tr("&Messages..."), this);
+    m_messagesAction->setObjectName(QStringLiteral("messagesAction"));
+    m_messagesAction->setToolTip(
+        tr("The status bar's messages of this run, to read again one that was cut or went by"));
+    m_messagesAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+    connect(m_messagesAction, &QAction::triggered, this, &MainWindow::showMessages);
+    m_viewMenu->addAction(m_messagesAction);
     m_helpMenu = menuBar()->addMenu(tr("&Help"));
     m_helpMenu->addAction(m_shortcutsAction);
     m_helpMenu->addAction(m_aboutAction);
@@ -432,6 +441,19 @@ void MainWindow::buildStatusBar() {
     m_statusRecording = new QLabel(this);
     m_statusRecording->setObjectName(QStringLiteral("statusRecording"));
     m_statusRecording->setToolTip(tr("Whether a session is being recorded"));
+    // Every message the bar shows, from any part of the window, is kept for View > Messages.
+    m_messageLog = new MessageLog(this);
+    connect(statusBar(), &QStatusBar::messageChanged, m_messageLog,
+            [this](const QString& text) { m_messageLog->add(text); });
+    m_messagesButton = new QToolButton(this);
+    m_messagesButton->setObjectName(QStringLiteral("messagesButton"));
+    m_messagesButton->setAutoRaise(true);
+    m_messagesButton->setText(tr("Messages"));
+    m_messagesButton->setToolTip(m_messagesAction->toolTip());
+    connect(m_messagesButton, &QToolButton::clicked, this, &MainWindow::showMessages);
+    // Where the messages go, shown when none is: it takes none of their room (issue 20: they
+    // were cut), and it is there once one has gone by.
+    statusBar()->addWidget(m_messagesButton);
     statusBar()->addPermanentWidget(m_statusSource);
     statusBar()->addPermanentWidget(m_statusDatabase);
     statusBar()->addPermanentWidget(m_statusClinician);
@@ -763,6 +785,22 @@ void MainWindow::showError(const QString& message) {
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->setModal(false);
     box->show();
+}
+
+void MainWindow::showMessages() {
+    if (m_messageLogDialog) {
+        m_messageLogDialog->raise();
+        m_messageLogDialog->activateWindow();
+        return;
+    }
+    auto* dialog = new MessageLogDialog(*m_messageLog, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    m_messageLogDialog = dialog;
+    dialog->show();
+}
+
+MessageLogDialog* MainWindow::messageLogDialog() const {
+    return m_messageLogDialog.data();
 }
 
 void MainWindow::showAbout() {

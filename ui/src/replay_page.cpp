@@ -1,6 +1,7 @@
 // The replay page.
 #include "rehab/ui/replay_page.h"
 
+#include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/skeleton_view.h"
@@ -148,6 +149,15 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
             [this](QListWidgetItem* item) { jumpToMarker(m_markerList->row(item)); });
     m_markersTitle = new QLabel(this);
     m_channelsTitle = new QLabel(this);
+    m_stepList = new QListWidget(this);
+    m_stepList->setObjectName(QStringLiteral("replayStepList"));
+    connect(m_stepList, &QListWidget::itemClicked, this,
+            [this](QListWidgetItem* item) { jumpToStep(m_stepList->row(item)); });
+    connect(m_stepList, &QListWidget::itemActivated, this,
+            [this](QListWidgetItem* item) { jumpToStep(m_stepList->row(item)); });
+    m_stepsTitle = new QLabel(this);
+    m_stepList->hide();
+    m_stepsTitle->hide();
 
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
@@ -156,6 +166,8 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
     sideLayout->addWidget(m_channelPicker, 2);
     sideLayout->addWidget(m_markersTitle);
     sideLayout->addWidget(m_markerList, 1);
+    sideLayout->addWidget(m_stepsTitle);
+    sideLayout->addWidget(m_stepList, 1);
 
     m_angleChart->setMinimumHeight(280);
     auto* right = new QSplitter(Qt::Vertical, this);
@@ -194,6 +206,10 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
     m_timeLabel = new QLabel(this);
     m_timeLabel->setObjectName(QStringLiteral("replayTimeLabel"));
     m_timeLabel->setMinimumWidth(130);
+    m_stepLabel = new QLabel(this);
+    m_stepLabel->setObjectName(QStringLiteral("replayStepLabel"));
+    m_stepLabel->setStyleSheet(QStringLiteral("QLabel { font-weight: bold; }"));
+    m_stepLabel->hide();
 
     auto* transport = new QHBoxLayout;
     transport->addWidget(m_playButton);
@@ -205,6 +221,7 @@ ReplayPage::ReplayPage(WorkstationContext& context, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(splitter, 1);
+    layout->addWidget(m_stepLabel);
     layout->addLayout(transport);
 
     m_playTimer.setInterval(kPlayIntervalMs);
@@ -246,6 +263,10 @@ void ReplayPage::retranslate() {
     m_channelsTitle->setText(tr("Angles shown"));
     m_markersTitle->setText(tr("Markers (click to jump)"));
     m_markerList->setToolTip(tr("Markers set while recording; click one to go to its time"));
+    m_stepsTitle->setText(tr("Protocol steps (click to jump)"));
+    m_stepList->setToolTip(
+        tr("The recording protocol's steps and when each was performed; click one to go to its "
+           "start"));
     m_playButton->setText(isPlaying() ? tr("Pause") : tr("Play"));
     m_playButton->setToolTip(tr("Play or pause the replay (Space)"));
     m_speedLabel->setText(tr("Speed"));
@@ -258,6 +279,7 @@ void ReplayPage::retranslate() {
         m_titleLabel->setText(tr("Choose a session of the current patient and press Open."));
     }
     fillMarkers();
+    fillSteps();
     updateTimeLabel();
 }
 
@@ -408,6 +430,7 @@ void ReplayPage::onLoaded(std::int64_t sessionId,
         m_channelPicker->setCheckedChannels(widest);
     }
     fillMarkers();
+    fillSteps();
     {
         const QSignalBlocker block(m_slider);
         m_slider->setRange(0, static_cast<int>(std::lround(durationS() * kSliderStepsPerS)));
@@ -442,6 +465,74 @@ void ReplayPage::fillMarkers() {
     for (const auto& marker : m_timeline->markers) {
         m_markerList->addItem(markerText(marker));
     }
+}
+
+QString ReplayPage::movementName(std::size_t index) const {
+    const QString& movement = m_timeline->protocol[index].movement;
+    const QByteArray key = movement.toUtf8();
+    const auto channel =
+        motion::angleChannelFromName(std::string_view(key.constData(), key.size()));
+    return channel ? angleChannelLabel(*channel) : movement;
+}
+
+QString ReplayPage::stepName(std::size_t index) const {
+    return tr("Step %1: %2").arg(index + 1).arg(movementName(index));
+}
+
+void ReplayPage::fillSteps() {
+    m_stepList->clear();
+    std::vector<ChartSpan> spans;
+    const bool any = m_timeline && !m_timeline->protocol.empty();
+    m_stepList->setVisible(any);
+    m_stepsTitle->setVisible(any);
+    if (any) {
+        const double t0 = m_timeline->startS();
+        for (std::size_t i = 0; i < m_timeline->protocol.size(); ++i) {
+            const storage::ProtocolStep& step = m_timeline->protocol[i];
+            if (!step.startS) {
+                m_stepList->addItem(tr("%1: not performed").arg(stepName(i)));
+                continue;
+            }
+            // A step still in progress when the recording ended runs to its end.
+            const double fromS = *step.startS - t0;
+            const double toS = step.endS ? *step.endS - t0 : durationS();
+            m_stepList->addItem(
+                tr("%1  %2 to %3").arg(stepName(i), clockText(fromS), clockText(toS)));
+            spans.push_back({fromS, toS, stepName(i)});
+        }
+    }
+    m_angleChart->setSpans(std::move(spans));
+    updateStepLabel();
+}
+
+void ReplayPage::jumpToStep(int row) {
+    if (!m_timeline || row < 0 || row >= static_cast<int>(m_timeline->protocol.size())) {
+        return;
+    }
+    const storage::ProtocolStep& step = m_timeline->protocol[static_cast<std::size_t>(row)];
+    if (step.startS) {
+        setPositionS(*step.startS - m_timeline->startS());
+    }
+}
+
+void ReplayPage::updateStepLabel() {
+    if (!m_timeline || m_timeline->protocol.empty()) {
+        m_stepLabel->hide();
+        return;
+    }
+    const double atS = m_timeline->startS() + m_positionS;
+    const auto& steps = m_timeline->protocol;
+    const auto count = static_cast<int>(steps.size());
+    QString text = tr("Between protocol steps");
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const double endS = steps[i].endS.value_or(m_timeline->endS());
+        // A step's end is the next one's start: the later step takes that instant.
+        if (steps[i].startS && atS >= *steps[i].startS && atS < endS) {
+            text = tr("Step %1 of %2: %3").arg(i + 1).arg(count).arg(movementName(i));
+        }
+    }
+    m_stepLabel->setText(text);
+    m_stepLabel->show();
 }
 
 void ReplayPage::jumpToMarker(int row) {
@@ -507,6 +598,7 @@ void ReplayPage::updateChartWindow() {
 
 void ReplayPage::updateTimeLabel() {
     m_timeLabel->setText(tr("%1 / %2").arg(clockText(m_positionS), clockText(durationS())));
+    updateStepLabel();
 }
 
 void ReplayPage::play() {

@@ -178,15 +178,21 @@ double rmsNorm(std::span<const Eigen::Vector3d> g) {
 
 } // namespace
 
-Result<WalkHeading> estimateWalkHeading(std::span<const ImuSample> fromNPoseEnd,
-                                        std::size_t walkStartIndex,
-                                        const Eigen::Vector3d& accAtRestInSensor,
-                                        const Eigen::Vector3d& gyrBias,
-                                        const WalkHeadingParams& params) {
+tl::expected<WalkHeading, WalkRefused> measureWalkHeading(std::span<const ImuSample> fromNPoseEnd,
+                                                          std::size_t walkStartIndex,
+                                                          const Eigen::Vector3d& accAtRestInSensor,
+                                                          const Eigen::Vector3d& gyrBias,
+                                                          const WalkHeadingParams& params) {
     const std::string repeat = " Ask the subject to stand still, walk at least three steps "
                                "straight ahead and stop, and mark that as the walk phase.";
+    const auto refuse = [](WalkRefusal reason, std::string message, double distanceM = 0.0,
+                           double straightness = 0.0) {
+        return tl::unexpected<WalkRefused>(
+            WalkRefused{reason, distanceM, straightness, std::move(message)});
+    };
     if (fromNPoseEnd.size() < walkStartIndex + 10 || accAtRestInSensor.norm() < 1.0) {
-        return fail("The walk phase holds too few pelvis samples." + repeat);
+        return refuse(WalkRefusal::TooFewSamples,
+                      "The walk phase holds too few pelvis samples." + repeat);
     }
     const double gravity = accAtRestInSensor.norm();
     // Strapdown integration from the N-pose's gravity direction (heading arbitrary: the result
@@ -220,7 +226,8 @@ Result<WalkHeading> estimateWalkHeading(std::span<const ImuSample> fromNPoseEnd,
     }
     const double durationS = timesS.back() - timesS.front();
     if (!(durationS > 0.5)) {
-        return fail("The walk phase lasts less than half a second." + repeat);
+        return refuse(WalkRefusal::TooShort,
+                      "The walk phase lasts less than half a second." + repeat);
     }
     for (std::size_t k = 0; k < n; ++k) {
         velocity[k] -= velocity.back() * (timesS[k] - timesS.front()) / durationS;
@@ -237,17 +244,34 @@ Result<WalkHeading> estimateWalkHeading(std::span<const ImuSample> fromNPoseEnd,
     out.distanceM = position.norm();
     out.straightness = pathM > 0.0 ? out.distanceM / pathM : 0.0;
     if (out.distanceM < params.minDistanceM) {
-        return fail("During the walk phase the pelvis moved only " + fixed(out.distanceM, 2) +
-                    " m (at least " + fixed(params.minDistanceM, 1) + " m are needed)." + repeat);
+        return refuse(WalkRefusal::TooLittleDistance,
+                      "During the walk phase the pelvis moved only " + fixed(out.distanceM, 2) +
+                          " m (at least " + fixed(params.minDistanceM, 1) + " m are needed)." +
+                          repeat,
+                      out.distanceM, out.straightness);
     }
     if (out.straightness < params.minStraightness) {
-        return fail("The walk was not straight: the pelvis covered " + fixed(pathM, 2) +
-                    " m to get " + fixed(out.distanceM, 2) + " m away." + repeat);
+        return refuse(WalkRefusal::NotStraight,
+                      "The walk was not straight: the pelvis covered " + fixed(pathM, 2) +
+                          " m to get " + fixed(out.distanceM, 2) + " m away." + repeat,
+                      out.distanceM, out.straightness);
     }
     const Eigen::Vector3d forwardWorld(position.x() / out.distanceM, position.y() / out.distanceM,
                                        0.0);
     out.forwardInSensor = qNPose.conjugate() * forwardWorld;
     return out;
+}
+
+Result<WalkHeading> estimateWalkHeading(std::span<const ImuSample> fromNPoseEnd,
+                                        std::size_t walkStartIndex,
+                                        const Eigen::Vector3d& accAtRestInSensor,
+                                        const Eigen::Vector3d& gyrBias,
+                                        const WalkHeadingParams& params) {
+    auto walk =
+        measureWalkHeading(fromNPoseEnd, walkStartIndex, accAtRestInSensor, gyrBias, params);
+    if (!walk)
+        return fail(std::move(walk.error().message));
+    return *walk;
 }
 
 Result<HingeAxisEstimate> estimateHingeAxes(std::span<const Eigen::Vector3d> gyrParent,

@@ -1101,9 +1101,12 @@ struct ReportDocument::Impl {
             const Block chart = curveChart(channel, b, a, limits, markers);
             if (first) {
                 const QString title =
-                    content.isComparison()
+                    content.byProtocolStep
                         ? ReportText::tr(
-                              "Angle curves, before and after (time from each session's start)")
+                              "Angle curves by protocol step (time from the step's start)")
+                    : content.isComparison()
+                        ? ReportText::tr(
+                              "Angle curves, whole sessions (time from each session's start)")
                         : ReportText::tr("Angle curves (dotted lines: markers)");
                 layouter.addGroup({heading(title), chart});
                 first = false;

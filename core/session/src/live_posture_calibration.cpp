@@ -180,10 +180,13 @@ LivePostureCalibration::addWalk(std::span<const motion::NodeSample> sinceStaticP
                      [&](const motion::ImuSample& s) { return s.timeS >= walkStartS; }) -
         pelvisSamples.begin());
     const auto heading =
-        motion::estimateWalkHeading(pelvisSamples, start, m_staticStats[index].meanAccMPerS2,
-                                    m_staticStats[index].meanGyrRadPerS, m_params.walk);
+        motion::measureWalkHeading(pelvisSamples, start, m_staticStats[index].meanAccMPerS2,
+                                   m_staticStats[index].meanGyrRadPerS, m_params.walk);
     if (!heading) {
         quality.message = heading.error().message;
+        quality.walkRefusal = heading.error().reason;
+        quality.distanceM = heading.error().distanceM;
+        quality.straightness = heading.error().straightness;
         return quality;
     }
     quality.distanceM = heading->distanceM;

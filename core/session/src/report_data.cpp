@@ -150,12 +150,27 @@ std::vector<QString> largestRanges(const reporting::ReportSession& s, int count)
     return channels;
 }
 
+/// The curves of `channels` over the whole session, or with `steps` (comparing by protocol
+/// step) each over the first step of its movement, time from the step's start; a movement whose
+/// step was not performed has no curve.
 Result<void> addCurves(storage::Database& database, reporting::ReportSession& s,
-                       const std::vector<QString>& channels, int points) {
+                       const std::vector<QString>& channels, int points,
+                       const std::vector<storage::ProtocolStepRange>* steps) {
     for (const QString& channel : channels) {
         if (!findAngle(s, channel))
             continue;
-        const Result<storage::AngleSeries> series = database.angleSeries(s.id, channel);
+        Result<storage::AngleSeries> series = storage::AngleSeries{};
+        if (steps == nullptr) {
+            series = database.angleSeries(s.id, channel);
+        } else {
+            const auto step = std::find_if(steps->begin(), steps->end(), [&](const auto& r) {
+                return r.step.movement == channel;
+            });
+            if (step == steps->end() || !step->step.startS || !step->step.endS)
+                continue;
+            series =
+                database.angleSeriesInWindow(s.id, channel, *step->step.startS, *step->step.endS);
+        }
         if (!series)
             return tl::unexpected(series.error());
         if (series->timeS.empty())
@@ -317,6 +332,8 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
 
     // Two sessions recorded with a protocol compare movement by movement: each one's angles are
     // its steps' movements over their own steps (a step not reached has none).
+    std::vector<storage::ProtocolStepRange> beforeSteps;
+    std::vector<storage::ProtocolStepRange> afterSteps;
     if (content.after) {
         Result<std::vector<storage::ProtocolStepRange>> b = database.protocolStepRanges(first->id);
         if (!b)
@@ -324,6 +341,8 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
         Result<std::vector<storage::ProtocolStepRange>> a = database.protocolStepRanges(second->id);
         if (!a)
             return tl::unexpected(a.error());
+        beforeSteps = *b;
+        afterSteps = *a;
         if (!b->empty() && !a->empty()) {
             content.byProtocolStep = true;
             for (const auto& [session, steps] :
@@ -348,10 +367,15 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
                 channels.push_back(c);
         }
     }
-    if (Result<void> r = addCurves(database, content.session, channels, request.curvePoints); !r)
+    const bool bySteps = content.byProtocolStep;
+    if (Result<void> r = addCurves(database, content.session, channels, request.curvePoints,
+                                   bySteps ? &beforeSteps : nullptr);
+        !r)
         return tl::unexpected(r.error());
     if (content.after) {
-        if (Result<void> r = addCurves(database, *content.after, channels, request.curvePoints); !r)
+        if (Result<void> r = addCurves(database, *content.after, channels, request.curvePoints,
+                                       bySteps ? &afterSteps : nullptr);
+            !r)
             return tl::unexpected(r.error());
     }
 

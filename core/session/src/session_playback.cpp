@@ -185,6 +185,11 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
     if (auto gaps = database.recordingGaps(sessionId)) {
         input.gaps = std::move(*gaps);
     }
+    Result<std::vector<storage::ProtocolStep>> protocol = database.sessionProtocol(sessionId);
+    if (!protocol) {
+        return tl::unexpected(protocol.error());
+    }
+    input.protocol = std::move(*protocol);
     // The first sample after a gap longer than the acquisition timeline fills was flagged afterGap
     // when it came live (the filter then starts again); the store keeps the gap, not the flag.
     const double kTimelineMaxFillS = acquisition::TimelineConfig{}.maxFillGapS;
@@ -232,6 +237,7 @@ Result<SessionTimeline> playStoredSession(const StoredSessionInput& input) {
     timeline->sessionId = input.sessionId;
     timeline->markers = input.markers;
     timeline->gaps = input.gaps;
+    timeline->protocol = input.protocol;
     return timeline;
 }
 

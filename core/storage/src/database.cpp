@@ -1176,6 +1176,22 @@ Result<AngleSeries> Database::angleSeries(std::int64_t sessionId, const QString&
     return series;
 }
 
+Result<AngleSeries> Database::angleSeriesInWindow(std::int64_t sessionId, const QString& channel,
+                                                  double fromS, double toS) {
+    Result<AngleSeries> whole = angleSeries(sessionId, channel);
+    if (!whole)
+        return whole;
+    AngleSeries part;
+    part.channel = channel;
+    for (std::size_t k = 0; k < whole->timeS.size() && k < whole->valuesRad.size(); ++k) {
+        if (whole->timeS[k] >= fromS && whole->timeS[k] <= toS) {
+            part.timeS.push_back(whole->timeS[k] - fromS);
+            part.valuesRad.push_back(whole->valuesRad[k]);
+        }
+    }
+    return part;
+}
+
 namespace {
 
 /// Session time in one chunk of the stored result: ten times the live writer's second, since the
@@ -1368,21 +1384,22 @@ Result<std::vector<ProtocolStep>> readProtocol(const SqlConnection& connection,
 /// The range of `step`'s angle over its window with the accumulator every session summary uses
 /// (motion::RangeAccumulator: non-finite samples skipped, out-of-range counted against the
 /// default limits), as a stored summary would show it.
-Result<AngleSummary> stepSummary(const SqlConnection& connection, std::int64_t sessionId,
-                                 const ProtocolStep& step, double sampleRateHz) {
+Result<AngleSummary> windowSummary(const SqlConnection& connection, std::int64_t sessionId,
+                                   const QString& name, double fromS, double toS,
+                                   double sampleRateHz) {
     AngleSummary summary;
-    summary.channel = step.movement;
-    const std::optional<motion::AngleChannel> channel = detail::angleFromName(step.movement);
-    if (!channel || !step.startS || !step.endS)
+    summary.channel = name;
+    const std::optional<motion::AngleChannel> channel = detail::angleFromName(name);
+    if (!channel)
         return summary;
-    Result<AngleSeries> series = readAngleSeries(connection, sessionId, step.movement);
+    Result<AngleSeries> series = readAngleSeries(connection, sessionId, name);
     if (!series)
         return tl::unexpected(series.error());
     motion::RangeAccumulator accumulator;
     motion::AngleValues values;
     values.fill(std::nan(""));
     for (std::size_t k = 0; k < series->timeS.size() && k < series->valuesRad.size(); ++k) {
-        if (series->timeS[k] < *step.startS || series->timeS[k] > *step.endS)
+        if (series->timeS[k] < fromS || series->timeS[k] > toS)
             continue;
         values[motion::index(*channel)] = series->valuesRad[k];
         accumulator.add(values);
@@ -1399,6 +1416,17 @@ Result<AngleSummary> stepSummary(const SqlConnection& connection, std::int64_t s
             summary.outOfRangeS = static_cast<double>(range.outOfRangeCount) / sampleRateHz;
     }
     return summary;
+}
+
+Result<AngleSummary> stepSummary(const SqlConnection& connection, std::int64_t sessionId,
+                                 const ProtocolStep& step, double sampleRateHz) {
+    if (!step.startS || !step.endS) {
+        AngleSummary summary;
+        summary.channel = step.movement;
+        return summary;
+    }
+    return windowSummary(connection, sessionId, step.movement, *step.startS, *step.endS,
+                         sampleRateHz);
 }
 
 Result<std::vector<ProtocolStepRange>> readStepRanges(const SqlConnection& connection,
@@ -1433,6 +1461,13 @@ AngleComparison comparisonRow(const QString& channel, const AngleSummary& before
     return row;
 }
 
+/// The window a step's range was taken over; empty for a step not performed.
+std::optional<StepWindow> windowOf(const ProtocolStepRange* step) {
+    if (step == nullptr || !step->step.startS || !step->step.endS)
+        return std::nullopt;
+    return StepWindow{step->stepIndex, *step->step.startS, *step->step.endS};
+}
+
 /// One row per movement of either protocol, the before session's order first. A movement asked
 /// for twice in one protocol is measured over its first step there.
 Result<std::vector<AngleComparison>> compareByStep(const SqlConnection& connection,
@@ -1462,8 +1497,12 @@ Result<std::vector<AngleComparison>> compareByStep(const SqlConnection& connecti
             missing.channel = step.step.movement;
             const ProtocolStepRange* inBefore = find(*b, step.step.movement);
             const ProtocolStepRange* inAfter = find(*a, step.step.movement);
-            rows.push_back(comparisonRow(step.step.movement, inBefore ? inBefore->summary : missing,
-                                         inAfter ? inAfter->summary : missing));
+            AngleComparison row =
+                comparisonRow(step.step.movement, inBefore ? inBefore->summary : missing,
+                              inAfter ? inAfter->summary : missing);
+            row.beforeStep = windowOf(inBefore);
+            row.afterStep = windowOf(inAfter);
+            rows.push_back(std::move(row));
         }
     }
     return rows;
@@ -1787,6 +1826,14 @@ Result<std::vector<ProtocolStep>> Database::sessionProtocol(std::int64_t session
     if (!patientId)
         return tl::unexpected(patientId.error());
     return readProtocol(m_impl->connection, sessionId);
+}
+
+Result<AngleSummary> Database::rangeInWindow(std::int64_t sessionId, const QString& channel,
+                                             double fromS, double toS) {
+    Result<SessionRecord> record = session(sessionId); // audited as a view of the session
+    if (!record)
+        return tl::unexpected(record.error());
+    return windowSummary(m_impl->connection, sessionId, channel, fromS, toS, record->sampleRateHz);
 }
 
 Result<std::vector<ProtocolStepRange>> Database::protocolStepRanges(std::int64_t sessionId) {

@@ -18,12 +18,14 @@
 #include <QList>
 #include <QListWidget>
 #include <QPointF>
+#include <QStringList>
 #include <QWidget>
 #include <optional>
 #include <vector>
 
 QT_BEGIN_NAMESPACE
 class QAreaSeries;
+class QGraphicsSimpleTextItem;
 class QCheckBox;
 class QChart;
 class QChartView;
@@ -59,6 +61,13 @@ private:
     bool m_updating = false;
 };
 
+/// A named stretch of the chart's time axis, e.g. a recording protocol's step in replay.
+struct ChartSpan {
+    double fromS = 0.0;
+    double toS = 0.0;
+    QString label;
+};
+
 class AngleChart : public QWidget {
     Q_OBJECT
 public:
@@ -84,6 +93,13 @@ public:
     /// The length of the live scrolling window, seconds (clamped to 1-120 s).
     void setWindowS(double windowS);
     double windowS() const { return m_windowS; }
+
+    /// Shades these stretches of time behind the curves, each named at its top left where it is
+    /// in view (replay: the protocol's steps); an empty list removes them.
+    void setSpans(std::vector<ChartSpan> spans);
+    const std::vector<ChartSpan>& spans() const { return m_spans; }
+    /// The span names drawn in the visible time range, in span order.
+    QStringList visibleSpanLabels() const;
 
     /// Draws the vertical cursor at this time (replay); nullopt hides it.
     void setCursorTimeS(std::optional<double> timeS);
@@ -146,6 +162,7 @@ private:
     void updateMeasured();
     void updateBands();
     void updateCursor();
+    void updateSpans();
     void updateAngleRange();
     void retranslate();
 
@@ -159,6 +176,10 @@ private:
     QValueAxis* m_timeAxis = nullptr;
     QValueAxis* m_angleAxis = nullptr;
     QCheckBox* m_tableOneCheck = nullptr;
+    std::vector<ChartSpan> m_spans;
+    /// One shaded area and one name per span; the areas' boundary lines are their children.
+    std::vector<QAreaSeries*> m_spanAreas;
+    std::vector<QGraphicsSimpleTextItem*> m_spanLabels;
 };
 
 } // namespace rehab::ui

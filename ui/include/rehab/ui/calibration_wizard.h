@@ -113,6 +113,8 @@ private:
     void finishStep();
     void passStep(const QString& result);
     void failStep(const QString& message);
+    /// A refused walk's reason in plain words with what the patient is to do.
+    QString walkRefusalText(const session::PostureStepQuality& quality) const;
     void finishCalibration();
     void fillSummary(const motion::PostureCalibration& calibration);
     void showStep();

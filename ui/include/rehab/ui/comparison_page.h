@@ -91,7 +91,12 @@ public:
     QHorizontalBarSeries* barSeries() const { return m_barSeries; }
     /// The bars' angle names, bottom to top (the table's order read from the top).
     QStringList barCategories() const { return m_barCategories; }
+    /// The bar chart's title: per angle, or per protocol step when both sessions have one.
+    QString barTitle() const;
     QComboBox* curveChannelCombo() const { return m_curveChannel; }
+    /// Comparing by protocol step, each curve is the angle over its step in that session, time
+    /// from the step's start; otherwise over the whole session, time from its start.
+    QString curveTitle() const;
     QLineSeries* beforeCurve() const { return m_beforeCurve; }
     QLineSeries* afterCurve() const { return m_afterCurve; }
     /// The curves' normal range (AAOS) of the angle, dashed lines at its published bounds (no
@@ -101,6 +106,9 @@ public:
     QComboBox* trendChannelCombo() const { return m_trendChannel; }
     /// Left vs right of the motions measured on both sides (the "Left / right" tab).
     QTableWidget* sidesTable() const { return m_sidesTable; }
+    /// What the left/right table compares: m_comparison's rows, and comparing by protocol step
+    /// the other side of each step's movement over that step when the protocol lacks it.
+    const std::vector<storage::AngleComparison>& sideAngles() const { return m_sideAngles; }
     /// The affected side of this comparison: the patient record's, or another chosen here.
     QComboBox* affectedSideCombo() const { return m_sideChoice; }
     /// The affected side chosen for this comparison as the patient record's key ("left",
@@ -143,6 +151,7 @@ private:
     std::optional<storage::AffectedSide> affectedSide() const;
     static double sortKey(const storage::AngleComparison& angle, int column);
     void fillBarChart();
+    void fillSideAngles();
     void fillSidesTable();
     void fillChannelCombos();
     void updateCurves();
@@ -155,6 +164,7 @@ private:
     WorkstationContext& m_context;
     std::vector<storage::SessionRecord> m_sessions; // of the current patient, newest first
     storage::SessionComparison m_comparison;
+    std::vector<storage::AngleComparison> m_sideAngles; // see sideAngles()
     bool m_updating = false;
 
     QLabel* m_beforeLabel = nullptr;

@@ -26,6 +26,7 @@ class QMenu;
 class QMessageBox;
 class QTabWidget;
 class QTableWidget;
+class QToolButton;
 QT_END_NAMESPACE
 
 namespace rehab::ui {
@@ -41,6 +42,8 @@ class SensorSetupPage;
 class PatientsPage;
 class ReportDialog;
 class MagCalibrationDialog;
+class MessageLog;
+class MessageLogDialog;
 class NodePanel;
 class SkeletonView;
 
@@ -82,6 +85,13 @@ public:
     QAction* settingsAction() const { return m_settingsAction; }
     QAction* aboutAction() const { return m_aboutAction; }
     QAction* shortcutsAction() const { return m_shortcutsAction; }
+    /// View > Messages: the status bar's messages of this run, listed again.
+    QAction* messagesAction() const { return m_messagesAction; }
+    /// The status bar's button that opens the same list (shown when no message is).
+    QToolButton* messagesButton() const { return m_messagesButton; }
+    MessageLog* messageLog() const { return m_messageLog; }
+    /// The open message list (non-modal), if any.
+    MessageLogDialog* messageLogDialog() const;
     /// The open dialogs (non-modal), if any.
     SettingsDialog* settingsDialog() const;
     AboutDialog* aboutDialog() const;
@@ -132,6 +142,8 @@ public Q_SLOTS:
     void showAbout();
     /// Help > Keyboard shortcuts (non-modal).
     void showKeyboardShortcuts();
+    /// View > Messages (non-modal); raises the open one.
+    void showMessages();
     /// Opens the (non-modal) magnetometer calibration of the node; raises the open one instead if
     /// a calibration is already running.
     void openMagCalibration(rehab::motion::NodeId nodeId, const QString& nodeKey,
@@ -189,6 +201,10 @@ private:
     QMenu* m_sessionMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QMenu* m_helpMenu = nullptr;
+    QAction* m_messagesAction = nullptr;
+    QToolButton* m_messagesButton = nullptr;
+    MessageLog* m_messageLog = nullptr;
+    QPointer<MessageLogDialog> m_messageLogDialog;
     NodePanel* m_nodePanel = nullptr;
     QPointer<MagCalibrationDialog> m_magDialog;
     QAction* m_reportAction = nullptr;

@@ -2,7 +2,9 @@
 // same pipeline as live data (session::playStoredSession, on a worker thread so that acquisition
 // and the live view never wait), and the timeline that comes out drives the page's own 3D skeleton
 // and the angle curves with a cursor, together: play/pause, speed 0.25x-4x, scrubbing with the
-// slider, and the session's markers listed, a click jumping to a marker's time.
+// slider, and the session's markers listed, a click jumping to a marker's time. A session recorded
+// with a protocol shows its steps: listed with their times, shaded and named on the curves, and
+// the step at the playback position named beside the time.
 //
 // Times shown are seconds from the first frame of the session; the timeline and the markers keep
 // the session clock (PlaybackFrame::timeS), positionS() converts.
@@ -75,6 +77,14 @@ public:
     QComboBox* speedCombo() const { return m_speedCombo; }
     QSlider* slider() const { return m_slider; }
     QListWidget* markerList() const { return m_markerList; }
+    /// The session's protocol steps with their times (hidden without a protocol); a click jumps
+    /// to a step's start.
+    QListWidget* stepList() const { return m_stepList; }
+    /// The protocol step at the shown position ("Step 2 of 3: ..."); hidden without a protocol.
+    QLabel* stepLabel() const { return m_stepLabel; }
+    /// Jumps to the start of the protocol step at `row` of the step list (a step not performed
+    /// has none: nothing happens).
+    void jumpToStep(int row);
     QLabel* timeLabel() const { return m_timeLabel; }
     QLabel* simulatedBadge() const { return m_simulatedBadge; }
 
@@ -100,6 +110,10 @@ private:
     void updateChartWindow();
     void updateTimeLabel();
     void fillMarkers();
+    void fillSteps();
+    void updateStepLabel();
+    QString movementName(std::size_t index) const;
+    QString stepName(std::size_t index) const;
     void abandonLoad();
     QString markerText(const storage::Marker& marker) const;
 
@@ -132,6 +146,9 @@ private:
     AngleChannelPicker* m_channelPicker = nullptr;
     QListWidget* m_markerList = nullptr;
     QLabel* m_markersTitle = nullptr;
+    QListWidget* m_stepList = nullptr;
+    QLabel* m_stepsTitle = nullptr;
+    QLabel* m_stepLabel = nullptr;
     QLabel* m_channelsTitle = nullptr;
     QPushButton* m_playButton = nullptr;
     QComboBox* m_speedCombo = nullptr;

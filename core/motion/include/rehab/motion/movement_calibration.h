@@ -36,7 +36,9 @@
 #include "rehab/motion/result.h"
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <span>
+#include <string>
 
 namespace rehab::motion {
 
@@ -53,6 +55,30 @@ struct WalkHeading {
     double distanceM = 0.0;
     double straightness = 0.0;
 };
+
+/// Why a walk was refused, for a caller that gives its own advice in its own words (the
+/// workstation's calibration wizard): estimateWalkHeading()'s message speaks of a recorded file's
+/// walk phase.
+enum class WalkRefusal : std::uint8_t {
+    TooFewSamples,     ///< under ten pelvis samples after the walk began
+    TooShort,          ///< the walk lasted less than half a second
+    TooLittleDistance, ///< the pelvis moved less than WalkHeadingParams::minDistanceM
+    NotStraight,       ///< displacement / path under WalkHeadingParams::minStraightness
+};
+
+struct WalkRefused {
+    WalkRefusal reason = WalkRefusal::TooFewSamples;
+    double distanceM = 0.0;    ///< the horizontal displacement (where it was measured)
+    double straightness = 0.0; ///< displacement / path (where it was measured)
+    std::string message;       ///< worded for a recorded file (the CLI's)
+};
+
+/// estimateWalkHeading() with the reason of a refusal.
+tl::expected<WalkHeading, WalkRefused> measureWalkHeading(std::span<const ImuSample> fromNPoseEnd,
+                                                          std::size_t walkStartIndex,
+                                                          const Eigen::Vector3d& accAtRestInSensor,
+                                                          const Eigen::Vector3d& gyrBias,
+                                                          const WalkHeadingParams& params = {});
 
 /// `fromNPoseEnd`: the pelvis node's samples from the end of the N-pose to the end of the walk,
 /// `walkStartIndex`: where in them the walk starts; `accAtRestInSensor`: the N-pose's mean

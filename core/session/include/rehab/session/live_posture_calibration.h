@@ -28,6 +28,9 @@ struct PostureStepQuality {
     /// Walk: the distance walked and its straightness (displacement / path, 0-1).
     double distanceM = 0.0;
     double straightness = 0.0;
+    /// Walk: why it was refused (message is then worded for a recorded file's walk phase; the
+    /// wizard says it in its own words); empty when passed or refused for another reason.
+    std::optional<motion::WalkRefusal> walkRefusal;
 };
 
 class LivePostureCalibration {
@@ -36,6 +39,7 @@ public:
                            motion::PostureCalibrationParams params = {});
 
     const std::vector<NodeAssignment>& setup() const { return m_setup; }
+    const motion::PostureCalibrationParams& params() const { return m_params; }
     /// The functional movements to do, in order (functionalCalibrationSegments()).
     const std::vector<motion::Segment>& functionalSegments() const { return m_functional; }
 

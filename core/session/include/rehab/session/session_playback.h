@@ -76,6 +76,8 @@ struct SessionTimeline {
     std::vector<PlaybackFrame> frames;
     std::vector<storage::Marker> markers;    ///< session clock, time order (stored sessions)
     std::vector<storage::RecordingGap> gaps; ///< where nodes delivered nothing (stored sessions)
+    /// The recording protocol's steps, session clock (stored sessions; empty without one).
+    std::vector<storage::ProtocolStep> protocol;
     /// Samples the pipeline dropped (unknown node, time going backwards).
     std::uint64_t droppedSampleCount = 0;
 
@@ -106,10 +108,11 @@ struct StoredSessionInput {
     PlaybackOptions options;
     std::vector<storage::Marker> markers; ///< time order
     std::vector<storage::RecordingGap> gaps;
+    std::vector<storage::ProtocolStep> protocol; ///< step order
 };
 
 /// Reads a stored session (replayRecordingOfSession), its calibrations, its patient's height,
-/// markers and gaps from `database`. Call on the database's thread.
+/// markers, gaps and protocol steps from `database`. Call on the database's thread.
 Result<StoredSessionInput> readStoredSession(storage::Database& database, std::int64_t sessionId,
                                              PlaybackOptions options = {});
 /// Plays what readStoredSession() read; touches no database, so it may run on any thread (a long

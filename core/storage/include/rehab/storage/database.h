@@ -127,6 +127,14 @@ public:
     Result<std::vector<NodeRecordingInfo>> recordingInfo(std::int64_t sessionId);
     Result<std::vector<RecordingGap>> recordingGaps(std::int64_t sessionId);
     Result<AngleSeries> angleSeries(std::int64_t sessionId, const QString& channel);
+    /// The part of `channel` from fromS to toS of the session clock (a protocol step's window),
+    /// times from fromS: what a step's curve shows.
+    Result<AngleSeries> angleSeriesInWindow(std::int64_t sessionId, const QString& channel,
+                                            double fromS, double toS);
+    /// The range of `channel` from fromS to toS of the session clock, taken as a protocol step's
+    /// range is (protocolStepRanges): e.g. the other side's motion during a step.
+    Result<AngleSummary> rangeInWindow(std::int64_t sessionId, const QString& channel, double fromS,
+                                       double toS);
 
     // The stored result (schema 4) -------------------------------------------------------------
     /// Replaces the session's angle series and summaries by `result` and records its provenance,

@@ -230,6 +230,13 @@ struct NodeRecordingInfo {
     double lastTimeS = 0.0;
 };
 
+/// A protocol step's stretch of the session clock, as a comparison row took its range.
+struct StepWindow {
+    int stepIndex = 0; ///< in the session's protocol, from 0
+    double startS = 0.0;
+    double endS = 0.0;
+};
+
 /// One row of the comparison of two sessions: an angle before and after.
 struct AngleComparison {
     QString channel;
@@ -241,6 +248,10 @@ struct AngleComparison {
     std::optional<double> rangeChangePercent;
     double minChangeDeg = 0.0;
     double maxChangeDeg = 0.0;
+    /// Comparing by protocol step: the step of each session the range was taken over; empty
+    /// when that session did not perform the movement, and without protocols.
+    std::optional<StepWindow> beforeStep;
+    std::optional<StepWindow> afterStep;
 };
 
 struct SessionComparison {
