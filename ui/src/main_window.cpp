@@ -448,6 +448,8 @@ void MainWindow::buildStatusBar() {
     m_messagesButton = new QToolButton(this);
     m_messagesButton->setObjectName(QStringLiteral("messagesButton"));
     m_messagesButton->setAutoRaise(true);
+    // No taller than a line of the bar's text, so that the bar keeps its height.
+    m_messagesButton->setMaximumHeight(statusBar()->fontMetrics().height() + 4);
     m_messagesButton->setText(tr("Messages"));
     m_messagesButton->setToolTip(m_messagesAction->toolTip());
     connect(m_messagesButton, &QToolButton::clicked, this, &MainWindow::showMessages);
