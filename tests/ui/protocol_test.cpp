@@ -404,6 +404,35 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     ASSERT_GE(both, 0);
     EXPECT_NE(table->item(both, ui::ComparisonPage::ChangePercentColumn)->text(),
               QStringLiteral("–"));
+
+    // The curves of the step not performed after: the session before's step only, and the title
+    // says so.
+    compare->chartTabs()->setCurrentIndex(1);
+    QComboBox* channels = compare->curveChannelCombo();
+    ASSERT_GE(channels->findData(missing), 0);
+    channels->setCurrentIndex(channels->findData(missing));
+    EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("not performed after")))
+        << compare->curveTitle().toStdString();
+    EXPECT_EQ(compare->afterCurve()->count(), 0);
+    ASSERT_GT(compare->beforeCurve()->count(), 0);
+    EXPECT_LT(compare->beforeCurve()->at(0).x(), 0.1); // from the step's start
+    // Left / right: the left side during that step reads "not performed" after as well.
+    compare->chartTabs()->setCurrentIndex(3);
+    QTableWidget* sides = compare->sidesTable();
+    int sideRow = -1;
+    for (int r = 0; r < sides->rowCount(); ++r) {
+        if (sides->item(r, ui::ComparisonPage::SideAngleColumn)->data(Qt::UserRole).toString() ==
+            missing) {
+            sideRow = r;
+        }
+    }
+    ASSERT_GE(sideRow, 0);
+    EXPECT_EQ(sides->item(sideRow, ui::ComparisonPage::FirstAfterColumn)->text(),
+              QStringLiteral("not performed"));
+    EXPECT_EQ(sides->item(sideRow, ui::ComparisonPage::SecondAfterColumn)->text(),
+              QStringLiteral("not performed"));
+    EXPECT_EQ(sides->item(sideRow, ui::ComparisonPage::SideDifferenceColumn)->text(),
+              QStringLiteral("–"));
 }
 
 TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
