@@ -2591,6 +2591,14 @@
         <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
         <translation>%1, Protokollschritt %2 vorher und Schritt %3 nachher (Zeit ab Beginn des Schritts)</translation>
     </message>
+    <message>
+        <source>Compared over the whole sessions: the session after was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation>Über die ganzen Sitzungen verglichen: Die Sitzung nachher wurde ohne Protokoll aufgezeichnet, daher lassen sich die Schritte nicht paaren.</translation>
+    </message>
+    <message>
+        <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation>Über die ganzen Sitzungen verglichen: Die Sitzung vorher wurde ohne Protokoll aufgezeichnet, daher lassen sich die Schritte nicht paaren.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

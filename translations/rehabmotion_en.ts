@@ -2591,6 +2591,14 @@
         <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Compared over the whole sessions: the session after was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

@@ -2583,6 +2583,14 @@
         <source>%1, protocol step %2 before and step %3 after (time from the step&apos;s start)</source>
         <translation>%1，治疗前协议步骤 %2、治疗后步骤 %3（自该步骤开始计时）</translation>
     </message>
+    <message>
+        <source>Compared over the whole sessions: the session after was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation>按整个会话比较：治疗后的会话未按协议记录，因此无法按步骤配对。</translation>
+    </message>
+    <message>
+        <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation>按整个会话比较：治疗前的会话未按协议记录，因此无法按步骤配对。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

@@ -101,7 +101,9 @@ protected:
     /// Records a session through the writer: the elbow and shoulder follow sines between the known
     /// extremes (reached exactly at t = 1 s and 3 s of each 4 s cycle); only those two channels get
     /// a summary, as a recording of those joints would.
-    std::int64_t record(const KnownSession& known) {
+    /// `protocol`: the recording protocol's steps (session clock); empty: recorded without one.
+    std::int64_t record(const KnownSession& known,
+                        const std::vector<storage::ProtocolStep>& protocol = {}) {
         storage::SessionRecord header;
         header.patientId = m_patientId;
         header.startedAtUtc = known.startUtc;
@@ -111,6 +113,9 @@ protected:
             known.simulated ? QStringLiteral("Simulated sensor suit") : QStringLiteral("Nodes");
         header.simulated = known.simulated;
         header.sampleRateHz = kFrameRateHz;
+        for (const storage::ProtocolStep& step : protocol) {
+            header.protocol.push_back({step.movement, std::nullopt, std::nullopt});
+        }
         storage::RecordingWriter writer(storage::ConnectionSettings::sqlite(m_path));
         auto id = writer.start(header);
         EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
@@ -135,6 +140,9 @@ protected:
             frames.push_back(frame);
         }
         writer.addAngleFrames(frames);
+        if (!protocol.empty()) {
+            writer.setProtocolSteps(protocol);
+        }
         const std::vector<motion::RangeSummary> summaries = {
             ranges.summary(AngleChannel::ElbowRFlexion),
             ranges.summary(AngleChannel::ShoulderRFlexion)};
@@ -308,6 +316,37 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     EXPECT_NEAR(readNumber(table->item(rowOf(QStringLiteral("elbow_r_flexion")),
                                        ui::ComparisonPage::ChangeDegColumn)),
                 60.0, kTableToleranceDeg);
+}
+
+TEST_F(ComparisonPageTest, OneSessionWithoutAProtocolComparesTheWholeSessionsAndSaysWhy) {
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-1);
+    KnownSession plain{storage::SessionKind::PreTreatment, false, start, 10, 100, 0, 60};
+    KnownSession stepped{
+        storage::SessionKind::PostTreatment, false, start.addSecs(3600), 5, 125, 0, 90};
+    const std::int64_t before = record(plain);
+    // The elbow's step: the first 2 s, half a cycle of its 4 s sine.
+    const std::int64_t after = record(stepped, {{QStringLiteral("elbow_r_flexion"), 0.0, 2.0}});
+    ASSERT_GT(before, 0);
+    ASSERT_GT(after, 0);
+    m_context->setCurrentPatient(m_patientId);
+    openPage();
+    ASSERT_TRUE(m_page->compare(before, after));
+    EXPECT_FALSE(m_page->comparison().byProtocolStep);
+    EXPECT_TRUE(m_page->statusLabel()->text().contains(
+        QStringLiteral("whole sessions: the session before was recorded without a protocol")))
+        << m_page->statusLabel()->text().toStdString();
+    // The whole sessions: the after curve is all 8 s, not the elbow's 2 s step, and its range is
+    // the session's (5-125 deg) where the step's would be only half of the sine.
+    const int elbow = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    ASSERT_GE(elbow, 0);
+    m_page->curveChannelCombo()->setCurrentIndex(elbow);
+    EXPECT_TRUE(m_page->curveTitle().contains(QStringLiteral("whole sessions")));
+    ASSERT_EQ(m_page->afterCurve()->count(), static_cast<qsizetype>(kDurationS * kFrameRateHz));
+    EXPECT_NEAR(readNumber(m_page->table()->item(rowOf(QStringLiteral("elbow_r_flexion")),
+                                                 ui::ComparisonPage::AfterRangeColumn)),
+                120.0, kTableToleranceDeg);
+    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("Whole sessions")))
+        << m_page->sidesLabel()->text().toStdString();
 }
 
 TEST_F(ComparisonPageTest, SaysWhenThereIsNoPrePostPair) {

@@ -687,6 +687,20 @@ void ComparisonPage::refresh() {
                               .arg(m_comparison.angles.size())
                               .arg(b != nullptr ? sessionText(*b) : QString::number(*before),
                                    a != nullptr ? sessionText(*a) : QString::number(*after)));
+        // One session followed a protocol and the other did not: the steps cannot be paired.
+        const auto hasProtocol = [this](std::int64_t id) {
+            const auto steps = m_context.database().sessionProtocol(id);
+            return steps && !steps->empty();
+        };
+        const bool beforeHas = hasProtocol(*before);
+        if (beforeHas != hasProtocol(*after)) {
+            m_status->setText(
+                m_status->text() + u' ' +
+                (beforeHas ? tr("Compared over the whole sessions: the session after was "
+                                "recorded without a protocol, so the steps cannot be paired.")
+                           : tr("Compared over the whole sessions: the session before was "
+                                "recorded without a protocol, so the steps cannot be paired.")));
+        }
     }
     const bool beforeSimulated = b != nullptr && b->simulated;
     const bool afterSimulated = a != nullptr && a->simulated;
