@@ -394,6 +394,7 @@ int main(int argc, char* argv[]) {
                          std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(message));
                      });
     rehab::ui::MainWindow window(controller, **database, settings);
+    window.context().setDisplayLanguage(language);
     if (startPage) {
         window.showPage(*startPage);
     }

@@ -1381,35 +1381,35 @@
     </message>
     <message>
         <source>Left elbow flexion</source>
-        <translation>Flexion linker Ellenbogen</translation>
+        <translation>Linker Ellenbogen Flexion</translation>
     </message>
     <message>
         <source>Right elbow flexion</source>
-        <translation>Flexion rechter Ellenbogen</translation>
+        <translation>Rechter Ellenbogen Flexion</translation>
     </message>
     <message>
         <source>Left wrist flexion</source>
-        <translation>Flexion linkes Handgelenk</translation>
+        <translation>Linkes Handgelenk Flexion</translation>
     </message>
     <message>
         <source>Right wrist flexion</source>
-        <translation>Flexion rechtes Handgelenk</translation>
+        <translation>Rechtes Handgelenk Flexion</translation>
     </message>
     <message>
         <source>Left knee flexion</source>
-        <translation>Flexion linkes Knie</translation>
+        <translation>Linkes Knie Flexion</translation>
     </message>
     <message>
         <source>Right knee flexion</source>
-        <translation>Flexion rechtes Knie</translation>
+        <translation>Rechtes Knie Flexion</translation>
     </message>
     <message>
         <source>Left ankle dorsiflexion</source>
-        <translation>Dorsalextension linkes Sprunggelenk</translation>
+        <translation>Linkes Sprunggelenk Dorsalextension</translation>
     </message>
     <message>
         <source>Right ankle dorsiflexion</source>
-        <translation>Dorsalextension rechtes Sprunggelenk</translation>
+        <translation>Rechtes Sprunggelenk Dorsalextension</translation>
     </message>
     <message>
         <source>Spine flexion</source>
@@ -1868,10 +1868,6 @@
         <translation>Neutralhaltung und Bewegung</translation>
     </message>
     <message>
-        <source>Turned %1 degrees, %2 % of it about one axis.</source>
-        <translation>Um %1 Grad gedreht, davon %2 % um eine Achse.</translation>
-    </message>
-    <message>
         <source>Neutral pose and walk</source>
         <translation>Neutralhaltung und Gehen</translation>
     </message>
@@ -1967,6 +1963,14 @@
     <message>
         <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
         <translation>Der Gang war nicht gerade: %1 % davon gingen geradeaus, mindestens %2 % sind nötig.</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees about one axis.</source>
+        <translation>Um %1 Grad um eine Achse gedreht.</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, mostly about one axis (%2 % of the movement).</source>
+        <translation>Um %1 Grad gedreht, überwiegend um eine Achse (%2 % der Bewegung).</translation>
     </message>
 </context>
 <context>
@@ -2598,6 +2602,10 @@
     <message>
         <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
         <translation>Über die ganzen Sitzungen verglichen: Die Sitzung vorher wurde ohne Protokoll aufgezeichnet, daher lassen sich die Schritte nicht paaren.</translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation>Umfang (°)</translation>
     </message>
 </context>
 <context>

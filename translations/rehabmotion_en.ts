@@ -1868,10 +1868,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Turned %1 degrees, %2 % of it about one axis.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Neutral pose and walk</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1966,6 +1962,14 @@
     </message>
     <message>
         <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees about one axis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, mostly about one axis (%2 % of the movement).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2597,6 +2601,10 @@
     </message>
     <message>
         <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1863,10 +1863,6 @@
         <translation>中立姿势和运动</translation>
     </message>
     <message>
-        <source>Turned %1 degrees, %2 % of it about one axis.</source>
-        <translation>转动 %1 度，其中 %2 % 绕一个轴。</translation>
-    </message>
-    <message>
         <source>Neutral pose and walk</source>
         <translation>中立姿势和行走</translation>
     </message>
@@ -1962,6 +1958,14 @@
     <message>
         <source>The walk was not straight: %1 % of it went straight ahead, at least %2 % are needed.</source>
         <translation>行走不够直：只有 %1 % 是向正前方，至少需要 %2 %。</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees about one axis.</source>
+        <translation>绕一个轴转动了 %1 度。</translation>
+    </message>
+    <message>
+        <source>Turned %1 degrees, mostly about one axis (%2 % of the movement).</source>
+        <translation>转动了 %1 度，主要绕一个轴（占运动的 %2 %）。</translation>
     </message>
 </context>
 <context>
@@ -2590,6 +2594,10 @@
     <message>
         <source>Compared over the whole sessions: the session before was recorded without a protocol, so the steps cannot be paired.</source>
         <translation>按整个会话比较：治疗前的会话未按协议记录，因此无法按步骤配对。</translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation>活动范围（°）</translation>
     </message>
 </context>
 <context>

@@ -208,3 +208,20 @@ add_test(NAME ui.protocol
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_protocol_tests>)
 set_tests_properties(ui.protocol PROPERTIES
     ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 300)
+
+# The user guide's walkthrough at 1280x800 in English, German and Chinese on the simulated suit:
+# patient, calibration wizard, two recordings, Replay, Compare's tabs, the report preview; no text
+# cut off, no window larger than the screen, one decimal mark per language. REHAB_WALKTHROUGH_DIR
+# saves a picture of each stage.
+add_executable(rehab_ui_walkthrough_tests walkthrough_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/qt_gtest_main.cpp)
+target_compile_definitions(rehab_ui_walkthrough_tests PRIVATE REHAB_TEST_GUI
+    REHAB_QM_DIR="${PROJECT_BINARY_DIR}/app")
+add_dependencies(rehab_ui_walkthrough_tests rehabmotion_lrelease)
+target_link_libraries(rehab_ui_walkthrough_tests PRIVATE
+    Rehab::Ui GTest::gtest Qt6::Widgets Qt6::Charts Qt6::Test)
+rehab_set_target_options(rehab_ui_walkthrough_tests)
+add_test(NAME ui.walkthrough
+    COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_walkthrough_tests>)
+set_tests_properties(ui.walkthrough PROPERTIES
+    ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 600)

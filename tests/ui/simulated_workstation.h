@@ -8,10 +8,13 @@
 #include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
+#include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/main_window.h"
 
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
+#include <functional>
 #include <gtest/gtest.h>
 #include <memory>
 
@@ -59,5 +62,33 @@ struct SimulatedWorkstation {
         database.reset();
     }
 };
+
+/// Clicks the calibration wizard's Start and waits for its end, pressing Repeat after a refused
+/// step (up to twice, as a clinician would); `refused` runs before each Repeat. True when the
+/// wizard finished.
+inline bool runCalibrationWizard(ui::CalibrationWizard& wizard, int waitMs,
+                                 const std::function<void()>& refused = {}) {
+    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    for (int repeats = 0; repeats < 3; ++repeats) {
+        const bool ended = QTest::qWaitFor(
+            [&] {
+                return wizard.state() == ui::CalibrationWizard::StepState::Finished ||
+                       wizard.state() == ui::CalibrationWizard::StepState::Failed;
+            },
+            waitMs);
+        if (!ended) {
+            ADD_FAILURE() << "step " << wizard.currentStep() << " did not finish";
+            return false;
+        }
+        if (wizard.state() == ui::CalibrationWizard::StepState::Finished) {
+            return true;
+        }
+        if (refused) {
+            refused();
+        }
+        QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
+    }
+    return wizard.state() == ui::CalibrationWizard::StepState::Finished;
+}
 
 } // namespace rehab::testing

@@ -162,21 +162,8 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
     ASSERT_GE(wizard->steps().size(), 2U);
     ASSERT_TRUE(wizard->startButton()->isVisible());
-    QTest::mouseClick(wizard->startButton(), Qt::LeftButton);
-    for (int repeats = 0; repeats < 3; ++repeats) {
-        ASSERT_TRUE(QTest::qWaitFor(
-            [&] {
-                return wizard->state() == ui::CalibrationWizard::StepState::Finished ||
-                       wizard->state() == ui::CalibrationWizard::StepState::Failed;
-            },
-            kWaitMs))
-            << "step " << wizard->currentStep() << " did not finish";
-        if (wizard->state() == ui::CalibrationWizard::StepState::Finished) {
-            break;
-        }
-        ASSERT_TRUE(wizard->repeatButton()->isVisible());
-        QTest::mouseClick(wizard->repeatButton(), Qt::LeftButton);
-    }
+    EXPECT_TRUE(rehab::testing::runCalibrationWizard(
+        *wizard, kWaitMs, [&] { EXPECT_TRUE(wizard->repeatButton()->isVisible()); }));
     ASSERT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished)
         << wizard->qualityLabel()->text().toStdString();
     ASSERT_TRUE(applied.count() == 1 || applied.wait(kWaitMs));

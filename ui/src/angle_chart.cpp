@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QCheckBox>
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QGraphicsSimpleTextItem>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -246,6 +247,10 @@ AngleChart::AngleChart(QWidget* parent)
 
     // The span names sit at fixed places of the plot: they move when it does.
     connect(m_chart, &QChart::plotAreaChanged, this, [this] { updateSpans(); });
+    // Queued: a new tick interval recreates the axis's labels, which must not happen inside the
+    // chart's own layout pass (that reports the plot area).
+    connect(m_chart, &QChart::plotAreaChanged, this, &AngleChart::updateAngleTicks,
+            Qt::QueuedConnection);
     m_view = new QChartView(m_chart, this);
     m_view->setObjectName(QStringLiteral("angleChartView"));
     m_view->setRenderHint(QPainter::Antialiasing);
@@ -432,6 +437,27 @@ void AngleChart::updateAngleRange() {
         first = false;
     }
     m_angleAxis->setRange(lowDeg, highDeg);
+    updateAngleTicks();
+}
+
+void AngleChart::updateAngleTicks() {
+    const double spanDeg = m_angleAxis->max() - m_angleAxis->min();
+    const double plotPx = m_chart->plotArea().height();
+    if (!(spanDeg > 0.0) || !(plotPx > 0.0)) {
+        return;
+    }
+    const double minSpacingPx = 2.0 * QFontMetricsF(m_angleAxis->labelsFont()).height();
+    double intervalDeg = 30.0;
+    for (const double candidateDeg : {30.0, 60.0, 90.0, 180.0}) {
+        intervalDeg = candidateDeg;
+        if (plotPx * candidateDeg / spanDeg >= minSpacingPx) {
+            break;
+        }
+    }
+    // Only on a change: a new interval lays the chart out again, which reports its plot area.
+    if (intervalDeg != m_angleAxis->tickInterval()) {
+        m_angleAxis->setTickInterval(intervalDeg);
+    }
 }
 
 void AngleChart::setWindowS(double windowS) {
@@ -618,7 +644,10 @@ void AngleChart::drawCurve(Curve& curve) {
 void AngleChart::updateMeasured() {
     bool changed = false;
     for (Curve& curve : m_channels) {
-        const bool measured = std::any_of(curve.points.begin(), curve.points.end(),
+        // Before the first sample nothing is known: no "not measured" yet (three of them at
+        // start filled the legend and cut its German names).
+        const bool measured = curve.points.empty() ||
+                              std::any_of(curve.points.begin(), curve.points.end(),
                                           [](const QPointF& p) { return std::isfinite(p.y()); });
         changed = changed || measured != curve.measured;
         curve.measured = measured;

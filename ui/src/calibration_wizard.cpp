@@ -775,7 +775,7 @@ void CalibrationWizard::finishStep() {
             m_context.controller().captureNeutralPose();
             passStep(tr("Good: the patient stood still (the most any sensor turned was %1 "
                         "degrees a second).")
-                         .arg(motion::radToDeg(quality.figureRad), 0, 'f', 1));
+                         .arg(QLocale().toString(motion::radToDeg(quality.figureRad), 'f', 1)));
         } else {
             failStep(QString::fromStdString(quality.message));
         }
@@ -790,7 +790,7 @@ void CalibrationWizard::finishStep() {
         m_sinceStatic.clear();
         if (quality.passed) {
             passStep(tr("Good: the patient walked %1 m, %2 % of it straight ahead.")
-                         .arg(quality.distanceM, 0, 'f', 1)
+                         .arg(QLocale().toString(quality.distanceM, 'f', 1))
                          .arg(static_cast<int>(std::lround(100.0 * quality.straightness))));
         } else {
             failStep(walkRefusalText(quality));
@@ -918,20 +918,24 @@ void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibratio
             break;
         case motion::MountingMethod::NPose:
             method = tr("Neutral pose");
-            quality = tr("Direction from the body's heading; %1 degrees from the neutral pose.")
-                          .arg(motion::radToDeg(m.neutralPoseDeviationRad), 0, 'f', 1);
+            quality =
+                tr("Direction from the body's heading; %1 degrees from the neutral pose.")
+                    .arg(QLocale().toString(motion::radToDeg(m.neutralPoseDeviationRad), 'f', 1));
             break;
         case motion::MountingMethod::Functional:
             method = tr("Neutral pose and movement");
-            quality =
-                tr("Turned %1 degrees, %2 % of it about one axis.")
-                    .arg(static_cast<int>(std::lround(motion::radToDeg(m.functionalRangeRad))))
-                    .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
+            // In the words of the step's own result (functionalResult).
+            quality = m.functionalAxisShare >= 0.95
+                          ? tr("Turned %1 degrees about one axis.")
+                                .arg(std::lround(motion::radToDeg(m.functionalRangeRad)))
+                          : tr("Turned %1 degrees, mostly about one axis (%2 % of the movement).")
+                                .arg(std::lround(motion::radToDeg(m.functionalRangeRad)))
+                                .arg(std::lround(100.0 * m.functionalAxisShare));
             break;
         case motion::MountingMethod::Walk:
             method = tr("Neutral pose and walk");
             quality = tr("Walked %1 m, %2 % of it straight ahead.")
-                          .arg(m.functionalRangeRad, 0, 'f', 1)
+                          .arg(QLocale().toString(m.functionalRangeRad, 'f', 1))
                           .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
             break;
         case motion::MountingMethod::HingeAxis:

@@ -18,6 +18,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
@@ -339,7 +340,7 @@ void CapturePage::onPatientChanged() {
         const auto patient = m_context.database().patient(*id);
         if (patient && !m_context.controller().setSubjectHeight(patient->heightM)) {
             m_context.showError(tr("The skeleton could not be sized for a height of %1 m.")
-                                    .arg(patient->heightM, 0, 'f', 2));
+                                    .arg(QLocale().toString(patient->heightM, 'f', 2)));
         }
         m_angleCursor = 0;
         m_angleChart->clear();
@@ -509,7 +510,8 @@ void CapturePage::stopRecording() {
             tr("The session could not be saved completely: %1").arg(summary.storageError));
         return;
     }
-    m_context.showStatus(tr("Session saved (%1 s).").arg(summary.durationS, 0, 'f', 0), 5000);
+    m_context.showStatus(
+        tr("Session saved (%1 s).").arg(QLocale().toString(summary.durationS, 'f', 0)), 5000);
 }
 
 void CapturePage::storeTrackedCalibrations() {
@@ -604,9 +606,9 @@ void CapturePage::refreshDisplay() {
         m_angleValueLabel->setText(
             !std::isfinite(valueRad) ? tr("not measured")
             : m_context.angleUnit() == session::AngleUnit::Radians
-                ? tr("%1 rad").arg(valueRad, 0, 'f', 3)
+                ? tr("%1 rad").arg(QLocale().toString(valueRad, 'f', 3))
                 : QStringLiteral("%1\u00b0")
-                      .arg(shownDegrees(motion::radToDeg(valueRad)), 0, 'f', 1));
+                      .arg(QLocale().toString(shownDegrees(motion::radToDeg(valueRad)), 'f', 1)));
         m_rangeBars->setValues(frame->anglesRad);
     }
     m_angleScratch.clear();
@@ -649,7 +651,7 @@ void CapturePage::refreshNodeStatus() {
                        .arg(streaming)
                        .arg(status.size())
                        .arg(lost)
-                       .arg(100.0 * worstLoss, 0, 'f', 1);
+                       .arg(QLocale().toString(100.0 * worstLoss, 'f', 1));
     if (lowestBattery >= 0) {
         text += tr("; lowest battery %1 %").arg(lowestBattery);
     }

@@ -1384,12 +1384,13 @@ void ComparisonPage::updateTrend() {
                        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(lastMs)));
     // Sessions of one day or two would all be labelled with the same date: show the time too.
     constexpr double kThreeDaysMs = 3.0 * 24.0 * 3600.0 * 1000.0;
-    dateAxis->setFormat(lastMs - firstMs < kThreeDaysMs ? QStringLiteral("MM-dd HH:mm")
+    dateAxis->setFormat(lastMs - firstMs < kThreeDaysMs ? QStringLiteral("yyyy-MM-dd HH:mm")
                                                         : QStringLiteral("yyyy-MM-dd"));
     dateAxis->setTitleText(tr("Session date"));
     auto* valueAxis = new QValueAxis;
     valueAxis->setRange(0.0, std::ceil(highDeg * 1.1 / 10.0) * 10.0);
-    valueAxis->setTitleText(tr("Range of motion (°)"));
+    // Short: the title runs along the trend's plot, which is low at 1280x800.
+    valueAxis->setTitleText(tr("Range (°)"));
     valueAxis->setLabelFormat(QStringLiteral("%.0f"));
     m_trendChart->addAxis(dateAxis, Qt::AlignBottom);
     m_trendChart->addAxis(valueAxis, Qt::AlignLeft);

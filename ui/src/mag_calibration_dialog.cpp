@@ -4,6 +4,7 @@
 #include <QDateTime>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -104,9 +105,10 @@ void MagCalibrationDialog::updateProgress() {
         return;
     }
     m_progressBar->setValue(static_cast<int>(std::lround(100.0 * m_collector.progress())));
-    m_coverageLabel->setText(tr("Directions covered: %1 % (%2 readings)")
-                                 .arg(100.0 * m_collector.coverageFraction(), 0, 'f', 0)
-                                 .arg(m_collector.sampleCount()));
+    m_coverageLabel->setText(
+        tr("Directions covered: %1 % (%2 readings)")
+            .arg(QLocale().toString(100.0 * m_collector.coverageFraction(), 'f', 0))
+            .arg(m_collector.sampleCount()));
 }
 
 void MagCalibrationDialog::finish() {
@@ -164,19 +166,19 @@ void MagCalibrationDialog::showResult(const motion::MagCalibration& mag,
     m_state = State::Accepted;
     m_progressBar->setValue(100);
     m_coverageLabel->setText(tr("Directions covered: %1 % (%2 readings)")
-                                 .arg(100.0 * mag.coverageFraction, 0, 'f', 0)
+                                 .arg(QLocale().toString(100.0 * mag.coverageFraction, 'f', 0))
                                  .arg(mag.sampleCount));
     QString text =
         tr("Calibrated. Hard iron: (%1, %2, %3) µT. Field strength: %4 µT. Spread of the field "
            "strength: %5 % raw -> %6 % corrected. Directions covered: %7 %. Condition number: "
            "%8.")
-            .arg(mag.hardIronMicroT.x(), 0, 'f', 1)
-            .arg(mag.hardIronMicroT.y(), 0, 'f', 1)
-            .arg(mag.hardIronMicroT.z(), 0, 'f', 1)
-            .arg(mag.fieldStrengthMicroT, 0, 'f', 1)
-            .arg(mag.rawResidualPercent, 0, 'f', 2)
-            .arg(mag.residualPercent, 0, 'f', 2)
-            .arg(100.0 * mag.coverageFraction, 0, 'f', 0)
+            .arg(QLocale().toString(mag.hardIronMicroT.x(), 'f', 1))
+            .arg(QLocale().toString(mag.hardIronMicroT.y(), 'f', 1))
+            .arg(QLocale().toString(mag.hardIronMicroT.z(), 'f', 1))
+            .arg(QLocale().toString(mag.fieldStrengthMicroT, 'f', 1))
+            .arg(QLocale().toString(mag.rawResidualPercent, 'f', 2))
+            .arg(QLocale().toString(mag.residualPercent, 'f', 2))
+            .arg(QLocale().toString(100.0 * mag.coverageFraction, 'f', 0))
             .arg(mag.conditionNumber, 0, 'g', 3);
     if (storageError.isEmpty()) {
         m_messageLabel->setStyleSheet(kResultStyle);

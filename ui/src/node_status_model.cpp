@@ -118,7 +118,9 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
     case LinkColumn:
         return row.status ? acquisition::linkStateName(row.status->state) : unknown;
     case LossColumn:
-        return row.status ? tr("%1 %").arg(100.0 * row.status->lossFraction, 0, 'f', 1) : unknown;
+        return row.status
+                   ? tr("%1 %").arg(QLocale().toString(100.0 * row.status->lossFraction, 'f', 1))
+                   : unknown;
     case BatteryColumn:
         return row.status && row.status->batteryPercent >= 0
                    ? tr("%1 %").arg(row.status->batteryPercent)

@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -83,8 +84,8 @@ QString headlineRanges(const storage::SessionRecord& session) {
     for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
         parts << PatientsPage::tr("%1 %2–%3°")
                      .arg(angleChannelLabel(measured[i].channel))
-                     .arg(motion::radToDeg(measured[i].minRad), 0, 'f', 0)
-                     .arg(motion::radToDeg(measured[i].maxRad), 0, 'f', 0);
+                     .arg(QLocale().toString(motion::radToDeg(measured[i].minRad), 'f', 0))
+                     .arg(QLocale().toString(motion::radToDeg(measured[i].maxRad), 'f', 0));
     }
     return parts.join(QStringLiteral(", "));
 }
@@ -363,10 +364,11 @@ void PatientsPage::showCurrentPatient() {
             const int totalInches = static_cast<int>(std::lround(patient->heightM / 0.0254));
             facts << tr("height %1 ft %2 in").arg(totalInches / 12).arg(totalInches % 12);
         } else {
-            facts << tr("height %1 cm").arg(patient->heightM * 100.0, 0, 'f', 0);
+            facts << tr("height %1 cm").arg(QLocale().toString(patient->heightM * 100.0, 'f', 0));
         }
-        facts << (patient->weightKg ? tr("weight %1 kg").arg(*patient->weightKg, 0, 'f', 1)
-                                    : tr("weight not recorded"));
+        facts << (patient->weightKg
+                      ? tr("weight %1 kg").arg(QLocale().toString(*patient->weightKg, 'f', 1))
+                      : tr("weight not recorded"));
         facts << sideLabel(patient->affectedSide);
         QString text = facts.join(QStringLiteral(" · "));
         if (!patient->diagnosis.isEmpty()) {
@@ -407,7 +409,7 @@ void PatientsPage::reloadSessions() {
                 s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
                 sessionKindLabel(s.kind),
                 reporting::ReportText::exerciseName(s.exercise),
-                tr("%1 s").arg(s.durationS, 0, 'f', 0),
+                tr("%1 s").arg(QLocale().toString(s.durationS, 'f', 0)),
                 s.simulated ? tr("Simulated") : tr("Measured"),
                 headlineRanges(s),
                 statusLabel(s.status)};

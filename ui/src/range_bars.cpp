@@ -7,6 +7,7 @@
 
 #include <QEvent>
 #include <QHelpEvent>
+#include <QLocale>
 #include <QPainter>
 #include <QToolTip>
 #include <algorithm>
@@ -35,7 +36,7 @@ const QColor kWarningRowColor(253, 231, 214);
 
 /// The text of one bound, "–" where the direction has no published value.
 QString boundText(double deg) {
-    return std::isfinite(deg) ? RangeBars::tr("%1\u00b0").arg(deg, 0, 'f', 0)
+    return std::isfinite(deg) ? RangeBars::tr("%1\u00b0").arg(QLocale().toString(deg, 'f', 0))
                               : QStringLiteral("\u2013");
 }
 
@@ -188,8 +189,9 @@ void RangeBars::paintEvent(QPaintEvent* /*event*/) {
         painter.drawRect(QRect(x - kMarkerWidthPx / 2, row.top() + kRowPaddingPx, kMarkerWidthPx,
                                row.height() - 2 * kRowPaddingPx));
         painter.setPen(color);
-        painter.drawText(valueBox, Qt::AlignVCenter | Qt::AlignRight,
-                         tr("%1\u00b0").arg(shownDegrees(valueDegrees), 0, 'f', 1));
+        painter.drawText(
+            valueBox, Qt::AlignVCenter | Qt::AlignRight,
+            tr("%1\u00b0").arg(QLocale().toString(shownDegrees(valueDegrees), 'f', 1)));
     }
 }
 

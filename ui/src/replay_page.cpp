@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -43,7 +44,7 @@ QString clockText(double seconds) {
     const int minutes = static_cast<int>(s / 60.0);
     return QStringLiteral("%1:%2")
         .arg(minutes, 2, 10, QLatin1Char('0'))
-        .arg(s - 60.0 * minutes, 4, 'f', 1, QLatin1Char('0'));
+        .arg(QLocale().toString(s - 60.0 * minutes, 'f', 1), 4, QLatin1Char('0'));
 }
 
 /// The channels with the widest range over the timeline, most first.
@@ -320,7 +321,7 @@ void ReplayPage::reloadSessionList() {
         m_sessionCombo->addItem(
             tr("%1, %2 s%3")
                 .arg(s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
-                .arg(s.durationS, 0, 'f', 0)
+                .arg(QLocale().toString(s.durationS, 'f', 0))
                 .arg(s.simulated ? tr(" (simulated)") : QString()),
             QVariant::fromValue<qlonglong>(s.id));
     }
@@ -421,9 +422,9 @@ void ReplayPage::onLoaded(std::int64_t sessionId,
     m_timeline = std::move(timeline);
     m_titleLabel->setText(tr("Session %1: %2 s, %3 nodes, subject %4 m")
                               .arg(sessionId)
-                              .arg(m_timeline->durationS(), 0, 'f', 1)
+                              .arg(QLocale().toString(m_timeline->durationS(), 'f', 1))
                               .arg(m_timeline->nodes.size())
-                              .arg(m_timeline->subjectHeightM, 0, 'f', 2));
+                              .arg(QLocale().toString(m_timeline->subjectHeightM, 'f', 2)));
     m_simulatedBadge->setVisible(m_timeline->simulated);
     const auto widest = widestChannels(*m_timeline, kDefaultChannelCount);
     if (!widest.empty()) {

@@ -114,6 +114,8 @@ int ReportDialog::previewPageCount() const {
 }
 
 QString ReportDialog::language() const {
+    if (!m_context.displayLanguage().isEmpty())
+        return m_context.displayLanguage();
     if (session::AppSettings* settings = m_context.settings())
         return settings->language();
     return QStringLiteral("en");

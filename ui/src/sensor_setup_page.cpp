@@ -11,6 +11,7 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -101,8 +102,9 @@ SensorSetupPage::SensorSetupPage(WorkstationContext& context, QWidget* parent)
     right->addWidget(m_figure, 1);
     right->addWidget(m_hintLabel);
     auto* layout = new QHBoxLayout(this);
-    layout->addLayout(left, 3);
-    layout->addLayout(right, 2);
+    // The table needs more room than the figure: its columns are sized to their texts.
+    layout->addLayout(left, 2);
+    layout->addLayout(right, 1);
 
     connect(m_figure, &BodyFigure::segmentClicked, this, &SensorSetupPage::assignSelectedNode);
     connect(m_presetButton, &QPushButton::clicked, this, [this] {
@@ -192,6 +194,30 @@ void SensorSetupPage::rebuildRows() {
         });
         m_table->setIndexWidget(m_model->index(row, NodeStatusModel::SegmentColumn), combo);
     }
+    // Every column as wide as its title and its texts, the segment's as its widest choice: at
+    // 1280 px in German ("Rechter Unterschenkel", "Zuletzt kalibriert") nothing is cut.
+    m_table->resizeColumnsToContents();
+    int segmentWidth = m_table->horizontalHeader()->sectionSize(NodeStatusModel::SegmentColumn);
+    for (int row = 0; row < m_model->rowCount(); ++row) {
+        if (const QWidget* combo =
+                m_table->indexWidget(m_model->index(row, NodeStatusModel::SegmentColumn))) {
+            segmentWidth = std::max(segmentWidth, combo->sizeHint().width());
+        }
+    }
+    m_table->horizontalHeader()->resizeSection(NodeStatusModel::SegmentColumn, segmentWidth);
+    // Readings that arrive later ("100 %", a calibration time) must not wrap in a column sized
+    // for the "–" shown before them.
+    const QFontMetrics metrics = m_table->fontMetrics();
+    const auto atLeast = [this, &metrics](int column, const QString& widest) {
+        const int width = metrics.horizontalAdvance(widest) + 16; // the cell's margins
+        if (m_table->horizontalHeader()->sectionSize(column) < width) {
+            m_table->horizontalHeader()->resizeSection(column, width);
+        }
+    };
+    atLeast(NodeStatusModel::LossColumn, QLocale().toString(100.0, 'f', 1) + QStringLiteral(" %"));
+    atLeast(NodeStatusModel::BatteryColumn, QStringLiteral("100 %"));
+    atLeast(NodeStatusModel::CalibratedColumn, QStringLiteral("2026-12-31 23:59"));
+    atLeast(NodeStatusModel::RssiColumn, QStringLiteral("-100 dBm"));
     if (selected) {
         selectNode(*selected);
     }

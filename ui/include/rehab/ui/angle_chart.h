@@ -145,7 +145,7 @@ private:
         motion::AngleChannel channel = motion::AngleChannel::SpineFlexion;
         /// The samples in view; a NaN y marks a gap (no value), never drawn.
         QList<QPointF> points;
-        bool measured = false;
+        bool measured = true; // until samples say otherwise
         QLineSeries* series = nullptr; ///< the first stretch of values, named in the legend
         /// Further stretches after gaps, same pen, not in the legend; kept for reuse.
         std::vector<QLineSeries*> moreSeries;
@@ -164,6 +164,9 @@ private:
     void updateCursor();
     void updateSpans();
     void updateAngleRange();
+    /// Ticks every 30 degrees while they are two text lines apart on the plot, else every 60, 90
+    /// or 180: Qt Charts shortens a vertical axis's labels to "..." when they are closer.
+    void updateAngleTicks();
     void retranslate();
 
     std::vector<Curve> m_channels;

@@ -43,6 +43,9 @@ public:
     /// patient record's ("left", "right", "none"; nullopt: the record's), as chosen on Compare
     /// for one comparison. Refreshes the preview.
     void setAffectedSideOverride(std::optional<QString> sideKey);
+    /// The report's language (en, de, zh_CN): the window's (WorkstationContext::displayLanguage),
+    /// else the settings'.
+    QString language() const;
     /// The laid-out report (null when it could not be made: see messageLabel()).
     const reporting::ReportDocument* document() const { return m_document.get(); }
 
@@ -62,7 +65,6 @@ private:
     void changeEvent(QEvent* event) override;
     void retranslate();
     void showPages();
-    QString language() const;
 
     WorkstationContext& m_context;
     std::int64_t m_sessionId = 0;

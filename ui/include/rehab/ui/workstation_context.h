@@ -37,6 +37,11 @@ public:
     /// units through angleUnit()/heightUnit(), which give the defaults without settings.
     session::AppSettings* settings() const { return m_settings; }
     void setSettings(session::AppSettings* settings) { m_settings = settings; }
+    /// The language the window is shown in (en, de, zh_CN), when it is not the settings' one
+    /// (`rehabmotion --language de`); empty otherwise. Reports follow it, so that their numbers
+    /// and their words are of one language.
+    QString displayLanguage() const { return m_displayLanguage; }
+    void setDisplayLanguage(const QString& language) { m_displayLanguage = language; }
     session::AngleUnit angleUnit() const;
     session::HeightUnit heightUnit() const;
     /// The settings dialog wrote new values: pages showing units refresh.
@@ -89,6 +94,7 @@ private:
     session::SessionController& m_controller;
     storage::Database& m_database;
     session::AppSettings* m_settings = nullptr;
+    QString m_displayLanguage;
     std::optional<std::int64_t> m_currentPatientId;
     std::optional<std::int64_t> m_selectedSessionId;
     TargetRanges m_targetRanges;
