@@ -219,7 +219,10 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_barSeries = new QHorizontalBarSeries;
     m_barChart = new QChart;
     m_barChart->addSeries(m_barSeries);
-    m_barChart->legend()->setAlignment(Qt::AlignBottom);
+    // Beside the bars, not under them: every pixel of height goes to the groups, whose names Qt
+    // Charts cuts to "..." when a group is lower than a line of text (Chinese, six groups,
+    // 1280x800).
+    m_barChart->legend()->setAlignment(Qt::AlignRight);
     m_barView = new QChartView(m_barChart, this);
     m_barView->setObjectName(QStringLiteral("comparisonBarChart"));
     m_barView->setRenderHint(QPainter::Antialiasing);
@@ -1184,7 +1187,8 @@ void ComparisonPage::fillBarChart() {
     categoryAxis->append(m_barCategories);
     auto* valueAxis = new QValueAxis;
     valueAxis->setRange(0.0, std::ceil(top * 1.1 / 10.0) * 10.0);
-    valueAxis->setTitleText(tr("Range of motion (°)"));
+    // No axis title: the chart's title names the range and its unit, and the height is the
+    // groups' (see the legend).
     valueAxis->setLabelFormat(QStringLiteral("%.0f"));
     m_barChart->addAxis(categoryAxis, Qt::AlignLeft);
     m_barChart->addAxis(valueAxis, Qt::AlignBottom);
