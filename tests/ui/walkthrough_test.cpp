@@ -179,7 +179,25 @@ private:
         const int rows = std::min(model->rowCount(), 40);
         for (int row = 0; row < rows; ++row) {
             for (int column = 0; column < model->columnCount(); ++column) {
-                inspectNumber(model->index(row, column).data().toString(), stage, view);
+                const QString text = model->index(row, column).data().toString();
+                inspectNumber(text, stage, view);
+                if (view->isColumnHidden(column) || text.isEmpty() ||
+                    view->indexWidget(model->index(row, column)) != nullptr) {
+                    continue;
+                }
+                // A cell wraps at spaces (word wrap) but never inside a word: a word wider than
+                // its column is cut to "...". Cell margins: about 3 px either side.
+                int widestWord = 0;
+                for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+                    widestWord = std::max(widestWord, view->fontMetrics().horizontalAdvance(word));
+                }
+                if (view->columnWidth(column) < widestWord + 6) {
+                    add(stage, view,
+                        QStringLiteral("cell \"%1\" cut (%2 px for %3)")
+                            .arg(text)
+                            .arg(view->columnWidth(column))
+                            .arg(widestWord + 6));
+                }
             }
             // A combo box in a cell (the Sensors page's segment) must show its choice whole.
             for (int column = 0; column < model->columnCount(); ++column) {

@@ -1,6 +1,7 @@
 // The Sensors page: node list, body figure, presets, identify, apply and remember.
 #include "rehab/ui/sensor_setup_page.h"
 
+#include "rehab/acquisition/node_status.h"
 #include "rehab/ui/body_figure.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/node_status_model.h"
@@ -214,6 +215,17 @@ void SensorSetupPage::rebuildRows() {
             m_table->horizontalHeader()->resizeSection(column, width);
         }
     };
+    QString widestState;
+    for (const auto state :
+         {acquisition::NodeLinkState::Discovered, acquisition::NodeLinkState::Connecting,
+          acquisition::NodeLinkState::Streaming, acquisition::NodeLinkState::Lost,
+          acquisition::NodeLinkState::Reconnecting, acquisition::NodeLinkState::Disconnected}) {
+        const QString name = acquisition::linkStateName(state);
+        if (metrics.horizontalAdvance(name) > metrics.horizontalAdvance(widestState)) {
+            widestState = name;
+        }
+    }
+    atLeast(NodeStatusModel::LinkColumn, widestState);
     atLeast(NodeStatusModel::LossColumn, QLocale().toString(100.0, 'f', 1) + QStringLiteral(" %"));
     atLeast(NodeStatusModel::BatteryColumn, QStringLiteral("100 %"));
     atLeast(NodeStatusModel::CalibratedColumn, QStringLiteral("2026-12-31 23:59"));
