@@ -116,6 +116,11 @@ private:
         if (m_language == QStringLiteral("de") && englishDecimal.match(text).hasMatch()) {
             add(stage, widget, QStringLiteral("English decimal point in \"%1\"").arg(text));
         }
+        // A value rounded to "-0" (from -0.2) reads as a sign error.
+        static const QRegularExpression negativeZero(QStringLiteral("(?<![\\d.,])-0(?![\\d.,])"));
+        if (negativeZero.match(text).hasMatch()) {
+            add(stage, widget, QStringLiteral("negative zero in \"%1\"").arg(text));
+        }
     }
 
     void inspectLabel(QLabel* label, const QString& stage) {
@@ -377,6 +382,10 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     look(m_window, QStringLiteral("capture"));
     record(storage::SessionKind::PreTreatment, 70, QStringLiteral("recording-pre"));
     record(storage::SessionKind::PostTreatment, 90, QStringLiteral("recording-post"));
+
+    // The patient's sessions with their largest ranges.
+    m_window->showPage(ui::WorkstationPage::Patients);
+    look(m_window, QStringLiteral("patients-sessions"));
 
     // Replay opens the newest session.
     m_window->showPage(ui::WorkstationPage::Replay);

@@ -73,6 +73,11 @@ QString statusLabel(storage::SessionStatus status) {
     return PatientsPage::tr("Complete");
 }
 
+/// Whole degrees in the window's language; -0.2 is "0", never "-0".
+QString wholeDegrees(double rad) {
+    return QLocale().toString(std::round(motion::radToDeg(rad)) + 0.0, 'f', 0);
+}
+
 /// The three largest ranges of a session, e.g. "Right elbow flexion 2–118°".
 QString headlineRanges(const storage::SessionRecord& session) {
     std::vector<motion::RangeSummary> measured;
@@ -84,8 +89,7 @@ QString headlineRanges(const storage::SessionRecord& session) {
     for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
         parts << PatientsPage::tr("%1 %2–%3°")
                      .arg(angleChannelLabel(measured[i].channel))
-                     .arg(QLocale().toString(motion::radToDeg(measured[i].minRad), 'f', 0))
-                     .arg(QLocale().toString(motion::radToDeg(measured[i].maxRad), 'f', 0));
+                     .arg(wholeDegrees(measured[i].minRad), wholeDegrees(measured[i].maxRad));
     }
     return parts.join(QStringLiteral(", "));
 }
