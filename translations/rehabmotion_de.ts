@@ -2367,10 +2367,6 @@
         <translation>Normal (AAOS)</translation>
     </message>
     <message>
-        <source>Range of motion (°)</source>
-        <translation>Bewegungsumfang (°)</translation>
-    </message>
-    <message>
         <source>No angle to draw</source>
         <translation>Kein Winkel zum Zeichnen</translation>
     </message>
@@ -3516,14 +3512,6 @@
         <translation>%1 %2–%3°</translation>
     </message>
     <message>
-        <source>Search by clinic ID, name, diagnosis or notes</source>
-        <translation>Nach Klinik-ID, Name, Diagnose oder Notizen suchen</translation>
-    </message>
-    <message>
-        <source>Type any words; the list shows the patients matching all of them.</source>
-        <translation>Beliebige Wörter eingeben; die Liste zeigt die Patienten, auf die alle zutreffen.</translation>
-    </message>
-    <message>
         <source>Patients</source>
         <translation>Patienten</translation>
     </message>
@@ -3774,6 +3762,14 @@
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
         <translation>Sitzung vom %1 gelöscht (im Prüfprotokoll vermerkt).</translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation>Patienten suchen</translation>
+    </message>
+    <message>
+        <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
+        <translation>Beliebige Wörter eingeben (Klinik-ID, Name, Diagnose, Notizen); die Liste zeigt die Patienten, auf die alle zutreffen.</translation>
     </message>
 </context>
 <context>

@@ -2367,10 +2367,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Range of motion (°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>No angle to draw</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3516,14 +3512,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Search by clinic ID, name, diagnosis or notes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Type any words; the list shows the patients matching all of them.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Patients</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3773,6 +3761,14 @@
     </message>
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2362,10 +2362,6 @@
         <translation>正常（AAOS）</translation>
     </message>
     <message>
-        <source>Range of motion (°)</source>
-        <translation>活动范围 (°)</translation>
-    </message>
-    <message>
         <source>No angle to draw</source>
         <translation>没有可绘制的角度</translation>
     </message>
@@ -3506,14 +3502,6 @@
         <translation>%1 %2–%3°</translation>
     </message>
     <message>
-        <source>Search by clinic ID, name, diagnosis or notes</source>
-        <translation>按诊所编号、姓名、诊断或备注搜索</translation>
-    </message>
-    <message>
-        <source>Type any words; the list shows the patients matching all of them.</source>
-        <translation>输入任意词语；列表显示与所有词语都匹配的患者。</translation>
-    </message>
-    <message>
         <source>Patients</source>
         <translation>患者</translation>
     </message>
@@ -3764,6 +3752,14 @@
     <message>
         <source>Session of %1 deleted (recorded in the audit log).</source>
         <translation>%1 的会话已删除（已记录在审计日志中）。</translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation>搜索患者</translation>
+    </message>
+    <message>
+        <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
+        <translation>输入任意词语（诊所编号、姓名、诊断、备注）；列表显示与所有词语都匹配的患者。</translation>
     </message>
 </context>
 <context>

@@ -87,6 +87,17 @@ public:
                             .arg(button->width())
                             .arg(button->minimumSizeHint().width()));
                 }
+            } else if (auto* edit = qobject_cast<QLineEdit*>(widget)) {
+                const int needed =
+                    edit->fontMetrics().horizontalAdvance(edit->placeholderText()) + 12;
+                if (edit->text().isEmpty() && !edit->placeholderText().isEmpty() &&
+                    edit->width() < needed) {
+                    add(stage, edit,
+                        QStringLiteral("placeholder \"%1\" cut (%2 px for %3)")
+                            .arg(edit->placeholderText())
+                            .arg(edit->width())
+                            .arg(needed));
+                }
             } else if (auto* view = qobject_cast<QTableView*>(widget)) {
                 inspectHeader(view, stage);
                 inspectCells(view, stage);

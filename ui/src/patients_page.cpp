@@ -231,8 +231,10 @@ QMessageBox* PatientsPage::deleteConfirmation() const {
 }
 
 void PatientsPage::retranslate() {
-    m_search->setPlaceholderText(tr("Search by clinic ID, name, diagnosis or notes"));
-    m_search->setToolTip(tr("Type any words; the list shows the patients matching all of them."));
+    // Short enough for the list's width in German and Chinese; the tooltip says what is searched.
+    m_search->setPlaceholderText(tr("Search patients"));
+    m_search->setToolTip(tr("Type any words (clinic ID, name, diagnosis, notes); the list shows "
+                            "the patients matching all of them."));
     m_listLabel->setText(tr("Patients"));
     m_newButton->setText(tr("&New..."));
     m_newButton->setToolTip(tr("Create a patient record"));
