@@ -12,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QProgressBar>
@@ -774,7 +775,7 @@ void CalibrationWizard::finishStep() {
             m_context.controller().captureNeutralPose();
             passStep(tr("Good: the patient stood still (the most any sensor turned was %1 "
                         "degrees a second).")
-                         .arg(motion::radToDeg(quality.figureRad), 0, 'f', 1));
+                         .arg(QLocale().toString(motion::radToDeg(quality.figureRad), 'f', 1)));
         } else {
             failStep(QString::fromStdString(quality.message));
         }
@@ -789,10 +790,10 @@ void CalibrationWizard::finishStep() {
         m_sinceStatic.clear();
         if (quality.passed) {
             passStep(tr("Good: the patient walked %1 m, %2 % of it straight ahead.")
-                         .arg(quality.distanceM, 0, 'f', 1)
+                         .arg(QLocale().toString(quality.distanceM, 'f', 1))
                          .arg(static_cast<int>(std::lround(100.0 * quality.straightness))));
         } else {
-            failStep(QString::fromStdString(quality.message));
+            failStep(walkRefusalText(quality));
         }
         return;
     }
@@ -827,6 +828,35 @@ void CalibrationWizard::passStep(const QString& result) {
         showStep();
     }
     Q_EMIT stepFinished(finished, true);
+}
+
+QString CalibrationWizard::walkRefusalText(const session::PostureStepQuality& quality) const {
+    // The core's words speak of a recorded file's "walk phase"; here the patient is told what to
+    // do, in the window's language.
+    if (!quality.walkRefusal) {
+        return QString::fromStdString(quality.message);
+    }
+    const motion::WalkHeadingParams& walk = m_calibration.params().walk;
+    const QString again =
+        tr("Repeat the neutral pose, then, when told to go, walk four steps or more straight "
+           "ahead at an easy pace and stand still again.");
+    switch (*quality.walkRefusal) {
+    case motion::WalkRefusal::TooFewSamples:
+    case motion::WalkRefusal::TooShort:
+        return tr("The walk was too short to measure.") + u' ' + again;
+    case motion::WalkRefusal::TooLittleDistance:
+        return tr("The patient moved only %1 m forward; at least %2 m are needed.")
+                   .arg(QLocale().toString(quality.distanceM, 'f', 1),
+                        QLocale().toString(walk.minDistanceM, 'f', 1)) +
+               u' ' + again;
+    case motion::WalkRefusal::NotStraight:
+        return tr("The walk was not straight: %1 % of it went straight ahead, at least %2 % are "
+                  "needed.")
+                   .arg(static_cast<int>(std::lround(100.0 * quality.straightness)))
+                   .arg(static_cast<int>(std::lround(100.0 * walk.minStraightness))) +
+               u' ' + again;
+    }
+    return QString::fromStdString(quality.message);
 }
 
 void CalibrationWizard::failStep(const QString& message) {
@@ -888,20 +918,24 @@ void CalibrationWizard::fillSummary(const motion::PostureCalibration& calibratio
             break;
         case motion::MountingMethod::NPose:
             method = tr("Neutral pose");
-            quality = tr("Direction from the body's heading; %1 degrees from the neutral pose.")
-                          .arg(motion::radToDeg(m.neutralPoseDeviationRad), 0, 'f', 1);
+            quality =
+                tr("Direction from the body's heading; %1 degrees from the neutral pose.")
+                    .arg(QLocale().toString(motion::radToDeg(m.neutralPoseDeviationRad), 'f', 1));
             break;
         case motion::MountingMethod::Functional:
             method = tr("Neutral pose and movement");
-            quality =
-                tr("Turned %1 degrees, %2 % of it about one axis.")
-                    .arg(static_cast<int>(std::lround(motion::radToDeg(m.functionalRangeRad))))
-                    .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
+            // In the words of the step's own result (functionalResult).
+            quality = m.functionalAxisShare >= 0.95
+                          ? tr("Turned %1 degrees about one axis.")
+                                .arg(std::lround(motion::radToDeg(m.functionalRangeRad)))
+                          : tr("Turned %1 degrees, mostly about one axis (%2 % of the movement).")
+                                .arg(std::lround(motion::radToDeg(m.functionalRangeRad)))
+                                .arg(std::lround(100.0 * m.functionalAxisShare));
             break;
         case motion::MountingMethod::Walk:
             method = tr("Neutral pose and walk");
             quality = tr("Walked %1 m, %2 % of it straight ahead.")
-                          .arg(m.functionalRangeRad, 0, 'f', 1)
+                          .arg(QLocale().toString(m.functionalRangeRad, 'f', 1))
                           .arg(static_cast<int>(std::lround(100.0 * m.functionalAxisShare)));
             break;
         case motion::MountingMethod::HingeAxis:

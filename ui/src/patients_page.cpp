@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -72,6 +73,11 @@ QString statusLabel(storage::SessionStatus status) {
     return PatientsPage::tr("Complete");
 }
 
+/// Whole degrees in the window's language; -0.2 is "0", never "-0".
+QString wholeDegrees(double rad) {
+    return QLocale().toString(std::round(motion::radToDeg(rad)) + 0.0, 'f', 0);
+}
+
 /// The three largest ranges of a session, e.g. "Right elbow flexion 2–118°".
 QString headlineRanges(const storage::SessionRecord& session) {
     std::vector<motion::RangeSummary> measured;
@@ -83,8 +89,7 @@ QString headlineRanges(const storage::SessionRecord& session) {
     for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
         parts << PatientsPage::tr("%1 %2–%3°")
                      .arg(angleChannelLabel(measured[i].channel))
-                     .arg(motion::radToDeg(measured[i].minRad), 0, 'f', 0)
-                     .arg(motion::radToDeg(measured[i].maxRad), 0, 'f', 0);
+                     .arg(wholeDegrees(measured[i].minRad), wholeDegrees(measured[i].maxRad));
     }
     return parts.join(QStringLiteral(", "));
 }
@@ -226,8 +231,10 @@ QMessageBox* PatientsPage::deleteConfirmation() const {
 }
 
 void PatientsPage::retranslate() {
-    m_search->setPlaceholderText(tr("Search by clinic ID, name, diagnosis or notes"));
-    m_search->setToolTip(tr("Type any words; the list shows the patients matching all of them."));
+    // Short enough for the list's width in German and Chinese; the tooltip says what is searched.
+    m_search->setPlaceholderText(tr("Search patients"));
+    m_search->setToolTip(tr("Type any words (clinic ID, name, diagnosis, notes); the list shows "
+                            "the patients matching all of them."));
     m_listLabel->setText(tr("Patients"));
     m_newButton->setText(tr("&New..."));
     m_newButton->setToolTip(tr("Create a patient record"));
@@ -363,10 +370,11 @@ void PatientsPage::showCurrentPatient() {
             const int totalInches = static_cast<int>(std::lround(patient->heightM / 0.0254));
             facts << tr("height %1 ft %2 in").arg(totalInches / 12).arg(totalInches % 12);
         } else {
-            facts << tr("height %1 cm").arg(patient->heightM * 100.0, 0, 'f', 0);
+            facts << tr("height %1 cm").arg(QLocale().toString(patient->heightM * 100.0, 'f', 0));
         }
-        facts << (patient->weightKg ? tr("weight %1 kg").arg(*patient->weightKg, 0, 'f', 1)
-                                    : tr("weight not recorded"));
+        facts << (patient->weightKg
+                      ? tr("weight %1 kg").arg(QLocale().toString(*patient->weightKg, 'f', 1))
+                      : tr("weight not recorded"));
         facts << sideLabel(patient->affectedSide);
         QString text = facts.join(QStringLiteral(" · "));
         if (!patient->diagnosis.isEmpty()) {
@@ -407,7 +415,7 @@ void PatientsPage::reloadSessions() {
                 s.startedAtUtc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
                 sessionKindLabel(s.kind),
                 reporting::ReportText::exerciseName(s.exercise),
-                tr("%1 s").arg(s.durationS, 0, 'f', 0),
+                tr("%1 s").arg(QLocale().toString(s.durationS, 'f', 0)),
                 s.simulated ? tr("Simulated") : tr("Measured"),
                 headlineRanges(s),
                 statusLabel(s.status)};
