@@ -240,7 +240,10 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
                                         return a.channel == QStringLiteral("elbow_r_flexion");
                                     });
     ASSERT_NE(elbow, stored->summaries.end());
-    EXPECT_GT(elbow->sampleCount, 300);
+    // The live output was past 300 frames after Record when Stop came. The stored result frames
+    // the stored samples again, and its last frame is the last instant every node has reached, so
+    // it may end one frame before the live one did (seen in about one run of five: 300).
+    EXPECT_GE(elbow->sampleCount, 300);
 }
 
 TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
