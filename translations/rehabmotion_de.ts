@@ -236,10 +236,10 @@
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>
     <message numerus="yes">
-        <source>Simulated sensor suit (%n nodes, simulated data)</source>
+        <source>Simulated sensor suit (%n nodes)</source>
         <translation>
-            <numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform>
-            <numerusform>Simulierter Sensoranzug (%n Knoten, simulierte Daten)</numerusform>
+            <numerusform>Simulierter Sensoranzug (%n Knoten)</numerusform>
+            <numerusform>Simulierter Sensoranzug (%n Knoten)</numerusform>
         </translation>
     </message>
     <message>
@@ -540,6 +540,14 @@
     <message>
         <source>No angle was measured in these sessions.</source>
         <translation>In diesen Sitzungen wurde kein Winkel gemessen.</translation>
+    </message>
+    <message>
+        <source>No angle moved in these sessions.</source>
+        <translation>In diesen Sitzungen hat sich kein Winkel bewegt.</translation>
+    </message>
+    <message>
+        <source>Not moved in either session (range under %1°): %2.</source>
+        <translation>In keiner der beiden Sitzungen bewegt (Bewegungsumfang unter %1°): %2.</translation>
     </message>
     <message>
         <source>Normal range (AAOS)</source>

@@ -236,10 +236,10 @@
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>
     <message numerus="yes">
-        <source>Simulated sensor suit (%n nodes, simulated data)</source>
+        <source>Simulated sensor suit (%n nodes)</source>
         <translation>
-            <numerusform>Simulated sensor suit (%n node, simulated data)</numerusform>
-            <numerusform>Simulated sensor suit (%n nodes, simulated data)</numerusform>
+            <numerusform>Simulated sensor suit (%n node)</numerusform>
+            <numerusform>Simulated sensor suit (%n nodes)</numerusform>
         </translation>
     </message>
     <message>
@@ -539,6 +539,14 @@
     </message>
     <message>
         <source>No angle was measured in these sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No angle moved in these sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not moved in either session (range under %1°): %2.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -234,9 +234,9 @@
 <context>
     <name>rehab::acquisition::SimulatedSuit</name>
     <message numerus="yes">
-        <source>Simulated sensor suit (%n nodes, simulated data)</source>
+        <source>Simulated sensor suit (%n nodes)</source>
         <translation>
-            <numerusform>模拟传感器套装（%n 个节点，模拟数据）</numerusform>
+            <numerusform>模拟传感器套装（%n 个节点）</numerusform>
         </translation>
     </message>
     <message>
@@ -537,6 +537,14 @@
     <message>
         <source>No angle was measured in these sessions.</source>
         <translation>这些疗程未测量任何角度。</translation>
+    </message>
+    <message>
+        <source>No angle moved in these sessions.</source>
+        <translation>这些疗程中没有任何角度发生活动。</translation>
+    </message>
+    <message>
+        <source>Not moved in either session (range under %1°): %2.</source>
+        <translation>两次疗程中均未活动（活动范围小于 %1°）：%2。</translation>
     </message>
     <message>
         <source>Normal range (AAOS)</source>

@@ -197,6 +197,30 @@ TEST_F(ReportDocumentTest, AnAngleHeldStillInOneSessionIsNotPerformedThereWithNo
     EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString();
 }
 
+TEST_F(ReportDocumentTest, AnglesHeldStillInBothSessionsAreNamedUnderTheTableNotListed) {
+    // The right wrist 1 -> 3 deg and the left ankle 0.5 -> 0.8 deg: under the 5 deg of a still
+    // joint in both sessions. They get no row of the before/after table (its rows would read
+    // 1.0 -> 3.0, "+2.0"), and are named once, under it.
+    ReportContent c = comparisonContent();
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0, 80.0, -70.0));
+    c.session.angles.push_back(
+        angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.5, 20.0, -50.0));
+    c.after->angles.push_back(angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.8, 20.0, -50.0));
+    const QString text = pdfText(write(c, options(), QStringLiteral("unmoved.pdf"))).simplified();
+    const QString note = QStringLiteral("Not moved in either session (range under 5°): ");
+    const qsizetype at = text.indexOf(note);
+    ASSERT_GE(at, 0) << text.toStdString();
+    const QString named = text.mid(at + note.size(), 80);
+    EXPECT_TRUE(named.contains(QStringLiteral("Right wrist flexion"))) << named.toStdString();
+    EXPECT_TRUE(named.contains(QStringLiteral("Left ankle dorsiflexion"))) << named.toStdString();
+    // Named there only: the wrist has no row (its name appears once in the whole report).
+    EXPECT_EQ(text.count(QStringLiteral("Right wrist flexion")), 1) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("+2.0"))) << text.toStdString();
+    // The angles moved in both keep their rows and change.
+    EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString();
+}
+
 TEST_F(ReportDocumentTest, EveryPageRendersWithInkAndIsLabelledSimulated) {
     const QString pdf = write(comparisonContent(), options(), QStringLiteral("pages.pdf"));
     const int pages = pdfPageCount(pdf);

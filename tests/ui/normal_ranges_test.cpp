@@ -191,8 +191,9 @@ TEST(NormalRangesUi, AnAngleWithoutAValueIsNotMeasuredNotZeroAndItsCurveBreaks) 
     chart.setChannel(AngleChannel::ShoulderRFlexion);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<session::AngleSample> samples;
-    // Defined, then not defined (an arm out sideways has no flexion), then defined again.
-    for (int i = 0; i < 30; ++i) {
+    // Defined, then not defined (an arm out sideways has no flexion), then defined again; 5 s,
+    // longer than the filters' settle time, within which a missing value is still coming.
+    for (int i = 0; i < 50; ++i) {
         session::AngleSample s;
         s.timeS = 0.1 * i;
         s.anglesRad.fill(nan);
@@ -200,9 +201,9 @@ TEST(NormalRangesUi, AnAngleWithoutAValueIsNotMeasuredNotZeroAndItsCurveBreaks) 
             i >= 10 && i < 20 ? nan : motion::degToRad(40.0);
         samples.push_back(s);
     }
-    chart.showSamples(samples, 0.0, 3.0);
+    chart.showSamples(samples, 0.0, 5.0);
     EXPECT_TRUE(chart.isMeasured(AngleChannel::ShoulderRFlexion));
-    EXPECT_EQ(chart.points(AngleChannel::ShoulderRFlexion).size(), 20);
+    EXPECT_EQ(chart.points(AngleChannel::ShoulderRFlexion).size(), 40);
     for (const QPointF& p : chart.points(AngleChannel::ShoulderRFlexion)) {
         EXPECT_NEAR(p.y(), 40.0, 1e-9) << "no sample drawn at 0 for a missing value";
     }
@@ -211,7 +212,7 @@ TEST(NormalRangesUi, AnAngleWithoutAValueIsNotMeasuredNotZeroAndItsCurveBreaks) 
     for (auto& s : samples) {
         s.anglesRad[motion::index(AngleChannel::ShoulderRFlexion)] = nan;
     }
-    chart.showSamples(samples, 0.0, 3.0);
+    chart.showSamples(samples, 0.0, 5.0);
     EXPECT_FALSE(chart.isMeasured(AngleChannel::ShoulderRFlexion));
     EXPECT_TRUE(chart.title().contains(QStringLiteral("not measured")))
         << chart.title().toStdString();

@@ -2,6 +2,7 @@
 #include "rehab/ui/angle_chart.h"
 
 #include "rehab/motion/normative_ranges.h"
+#include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/units.h"
 
 #include <QAreaSeries>
@@ -644,11 +645,16 @@ void AngleChart::drawCurve(Curve& curve) {
 void AngleChart::updateMeasured() {
     bool changed = false;
     for (Curve& curve : m_channels) {
-        // Before the first sample nothing is known: no "not measured" yet (three of them at
-        // start filled the legend and cut its German names).
-        const bool measured = curve.points.empty() ||
-                              std::any_of(curve.points.begin(), curve.points.end(),
-                                          [](const QPointF& p) { return std::isfinite(p.y()); });
+        // Before the first sample nothing is known, and until the filters have settled
+        // (kFilterSettleS after a node's first sample, plus a second for the frames to arrive)
+        // an angle without a value is still coming: no "not measured" then (three of them at
+        // start filled the legend and cut its German names, on a loaded machine too).
+        const bool settling =
+            curve.points.empty() ||
+            curve.points.back().x() - curve.points.front().x() < motion::kFilterSettleS + 1.0;
+        const bool measured =
+            settling || std::any_of(curve.points.begin(), curve.points.end(),
+                                    [](const QPointF& p) { return std::isfinite(p.y()); });
         changed = changed || measured != curve.measured;
         curve.measured = measured;
     }

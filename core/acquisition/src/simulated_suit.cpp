@@ -487,7 +487,7 @@ SimulatedSuit::~SimulatedSuit() {
 }
 
 QString SimulatedSuit::description() const {
-    return tr("Simulated sensor suit (%n nodes, simulated data)", nullptr,
+    return tr("Simulated sensor suit (%n nodes)", nullptr,
               static_cast<int>(m_config.segments.size()));
 }
 

@@ -679,6 +679,22 @@ struct ReportDocument::Impl {
         return channels;
     }
 
+    /// comparisonChannels() without, in a comparison, the angles held still in both sessions
+    /// (the angle table names those in one line under it).
+    std::vector<QString> chartedChannels() const {
+        std::vector<QString> channels = comparisonChannels();
+        if (!content.after)
+            return channels;
+        const auto moved = [](const ReportAngle* x) {
+            return x && motion::isMovementRange(x->rangeDeg());
+        };
+        std::erase_if(channels, [&](const QString& channel) {
+            return !moved(findAngle(content.session, channel)) &&
+                   !moved(findAngle(*content.after, channel));
+        });
+        return channels;
+    }
+
     static const ReportAngle* findAngle(const ReportSession& s, const QString& channel) {
         for (const ReportAngle& a : s.angles) {
             if (a.channel == channel)
@@ -706,6 +722,7 @@ struct ReportDocument::Impl {
                       {ReportText::tr("Outside normal (s)"), 0.12, Qt::AlignRight}},
                      rows, ReportText::tr("No angle was measured in this session."));
         } else {
+            QStringList unmoved;
             for (const QString& channel : comparisonChannels()) {
                 const ReportAngle* b = findAngle(content.session, channel);
                 const ReportAngle* a = findAngle(*content.after, channel);
@@ -719,6 +736,12 @@ struct ReportDocument::Impl {
                 const auto moved = [](const ReportAngle* x) {
                     return x && motion::isMovementRange(x->rangeDeg());
                 };
+                // Held still in both sessions: no row (as on Compare, whose "show all" lists
+                // them); they are named in one line under the table instead.
+                if (!moved(a) && !moved(b)) {
+                    unmoved << ReportText::angleName(channel);
+                    continue;
+                }
                 const bool once = (a == nullptr) != (b == nullptr) || moved(a) != moved(b);
                 const auto rangeText = [&](const ReportAngle* x) {
                     return !x || (once && !moved(x)) ? ReportText::tr("not performed")
@@ -753,7 +776,18 @@ struct ReportDocument::Impl {
                       {ReportText::tr("Change (%)"), 0.085, Qt::AlignRight},
                       {ReportText::tr("Normal range, AAOS (°)"), 0.1, Qt::AlignRight},
                       {ReportText::tr("Reached after (%)"), 0.085, Qt::AlignRight}},
-                     rows, ReportText::tr("No angle was measured in these sessions."));
+                     rows,
+                     unmoved.isEmpty() ? ReportText::tr("No angle was measured in these sessions.")
+                                       : ReportText::tr("No angle moved in these sessions."));
+            if (!unmoved.isEmpty()) {
+                const QString text =
+                    ReportText::tr("Not moved in either session (range under %1°): %2.")
+                        .arg(locale.toString(motion::kMinRangeForRelativeChangeDeg, 'f', 0),
+                             unmoved.join(QStringLiteral(", ")));
+                for (const Block& line :
+                     paragraph(text, pageSize.width() - 2 * kMarginX, kBodySize, kMuted))
+                    layouter.add(line);
+            }
         }
         layouter.addSpace(8.0);
     }
@@ -834,7 +868,7 @@ struct ReportDocument::Impl {
     /// Bars of the range reached per angle over the normal range: one row block per angle under
     /// a header with the degree axis.
     void addRangeChart(Layouter& layouter) const {
-        const std::vector<QString> channels = comparisonChannels();
+        const std::vector<QString> channels = chartedChannels();
         if (channels.empty())
             return;
         double lo = 0.0;
