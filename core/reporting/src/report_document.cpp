@@ -685,15 +685,15 @@ struct ReportDocument::Impl {
         std::vector<QString> channels = comparisonChannels();
         if (!content.after)
             return channels;
-        const auto moved = [](const ReportAngle* x) {
-            return x && motion::isMovementRange(x->rangeDeg());
-        };
         std::erase_if(channels, [&](const QString& channel) {
             return !moved(findAngle(content.session, channel)) &&
                    !moved(findAngle(*content.after, channel));
         });
         return channels;
     }
+
+    /// Measured and moved (motion::isMovementRange) in that session.
+    static bool moved(const ReportAngle* x) { return x && motion::isMovementRange(x->rangeDeg()); }
 
     static const ReportAngle* findAngle(const ReportSession& s, const QString& channel) {
         for (const ReportAngle& a : s.angles) {
@@ -733,9 +733,6 @@ struct ReportDocument::Impl {
                 // moved in one and held still in the other (under kMinRangeForRelativeChangeDeg,
                 // what noise and sway give a still joint): the sessions did not do this movement
                 // alike, and a change between them would compare different exercises.
-                const auto moved = [](const ReportAngle* x) {
-                    return x && motion::isMovementRange(x->rangeDeg());
-                };
                 // Held still in both sessions: no row (as on Compare, whose "show all" lists
                 // them); they are named in one line under the table instead.
                 if (!moved(a) && !moved(b)) {
