@@ -17,6 +17,7 @@ add_library(rehab_ui STATIC
     include/rehab/ui/workstation_context.h
     include/rehab/ui/patients_page.h
     include/rehab/ui/comparison_page.h
+    include/rehab/ui/eliding_combo_box.h
     include/rehab/ui/capture_page.h
     include/rehab/ui/protocol_panel.h
     include/rehab/ui/range_bars.h
@@ -39,6 +40,7 @@ add_library(rehab_ui STATIC
     src/workstation_context.cpp
     src/patients_page.cpp
     src/comparison_page.cpp
+    src/eliding_combo_box.cpp
     src/capture_page.cpp
     src/protocol_panel.cpp
     src/range_bars.cpp

@@ -242,3 +242,19 @@ TEST(ClinicalSummary, CountsRepetitionsWithTheirRangeAndDuration) {
 
 } // namespace
 } // namespace rehab::motion
+
+TEST(PairedMovement, AnAngleIsComparedOnlyWhenItMovedInBothSessions) {
+    // The definition: a range under kMinRangeForRelativeChangeDeg (5 deg) is a joint held still;
+    // a session that did not measure the angle did not perform it.
+    using rehab::motion::PairedMovement;
+    using rehab::motion::pairedMovement;
+    EXPECT_EQ(pairedMovement(40.0, 60.0), PairedMovement::Both);
+    EXPECT_EQ(pairedMovement(5.0, 180.0), PairedMovement::Both); // the limit counts as moved
+    EXPECT_EQ(pairedMovement(4.9, 180.0), PairedMovement::OneSessionOnly);
+    EXPECT_EQ(pairedMovement(170.0, 0.3), PairedMovement::OneSessionOnly);
+    EXPECT_EQ(pairedMovement(std::nullopt, 60.0), PairedMovement::OneSessionOnly);
+    EXPECT_EQ(pairedMovement(60.0, std::nullopt), PairedMovement::OneSessionOnly);
+    EXPECT_EQ(pairedMovement(1.0, 3.0), PairedMovement::HeldStill);
+    EXPECT_EQ(pairedMovement(std::nullopt, 2.0), PairedMovement::HeldStill);
+    EXPECT_EQ(pairedMovement(std::nullopt, std::nullopt), PairedMovement::HeldStill);
+}

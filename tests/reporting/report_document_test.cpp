@@ -197,6 +197,24 @@ TEST_F(ReportDocumentTest, AnAngleHeldStillInOneSessionIsNotPerformedThereWithNo
     EXPECT_TRUE(text.contains(QStringLiteral("+20.0"))) << text.toStdString();
 }
 
+TEST_F(ReportDocumentTest, AnAngleMeasuredAfterOnlyIsNotPerformedBeforeAndNotInTheHeadline) {
+    // The right wrist moved 60 deg in the session after and was not measured before: the table
+    // says "not performed" for before, and the headline (changes only) leaves it out.
+    ReportContent c = comparisonContent();
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 60.0, 80.0, -70.0));
+    const QString text =
+        pdfText(write(c, options(), QStringLiteral("after-only.pdf"))).simplified();
+    const qsizetype table = text.indexOf(QStringLiteral("Range of motion, before and after"));
+    ASSERT_GE(table, 0) << text.toStdString();
+    const qsizetype wrist = text.indexOf(QStringLiteral("Right wrist flexion"));
+    ASSERT_GE(wrist, 0) << text.toStdString();
+    EXPECT_GT(wrist, table) << "in the headline: " << text.left(table).toStdString();
+    EXPECT_TRUE(text.mid(wrist, 120).contains(QStringLiteral("not performed")))
+        << text.mid(wrist, 120).toStdString();
+    // The elbow, moved in both, is still the headline's first line.
+    EXPECT_LT(text.indexOf(QStringLiteral("Right elbow flexion")), table);
+}
+
 TEST_F(ReportDocumentTest, AnglesHeldStillInBothSessionsAreNamedUnderTheTableNotListed) {
     // The right wrist 1 -> 3 deg and the left ankle 0.5 -> 0.8 deg: under the 5 deg of a still
     // joint in both sessions. They get no row of the before/after table (its rows would read

@@ -7,6 +7,7 @@
 #include "rehab/motion/units.h"
 #include "rehab/session/session_export.h"
 #include "rehab/session/session_import.h"
+#include "rehab/session/session_playback.h"
 #include "rehab/storage/recording_writer.h"
 
 #include <QCryptographicHash>
@@ -169,6 +170,11 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
         phases += m.label.startsWith(QStringLiteral("# phase")) ? 1 : 0;
     }
     EXPECT_EQ(phases, static_cast<int>(m_simulated.raw.phases.size()));
+    // ... but they are the file's lines, not moments anyone marked: Replay lists none of them.
+    auto timeline = session::playStoredSession(*m_db, imported.sessionId);
+    ASSERT_TRUE(timeline.has_value()) << timeline.error().message;
+    EXPECT_TRUE(timeline->markers.empty())
+        << "a header line listed as a marker: " << timeline->markers.front().label.toStdString();
 }
 
 TEST_F(SessionImportTest, ABadFileIsRefusedWithItsLineAndStoresNothing) {

@@ -14,6 +14,7 @@
 #include "rehab/storage/database.h"
 #include "rehab/storage/recording_writer.h"
 #include "rehab/ui/comparison_page.h"
+#include "rehab/ui/eliding_combo_box.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QBarSet>
@@ -608,4 +609,32 @@ TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheRefer
     EXPECT_TRUE(header(P::FirstAfterColumn).startsWith(QStringLiteral("Left")));
     EXPECT_FALSE(header(P::SecondAfterColumn).contains(QStringLiteral("reference")));
     check(1, {"elbow_l_flexion", 140.0, 60.0, 141.0, 85.0});
+}
+
+TEST_F(ComparisonPageTest, ASessionTitleTooLongForItsPickerEndsInAnEllipsisAndShowsWholeAsItsTip) {
+    // Issue 20: the closed session pickers cut a long title off mid-letter.
+    const QDateTime start = QDateTime::currentDateTimeUtc().addDays(-9);
+    ASSERT_TRUE(record({storage::SessionKind::PreTreatment, false, start, 10.0, 90.0, 0.0, 60.0}));
+    ASSERT_TRUE(record(
+        {storage::SessionKind::PostTreatment, false, start.addDays(7), 5.0, 120.0, 0.0, 80.0}));
+    m_context->setCurrentPatient(m_patientId);
+    openPage();
+    auto* picker = qobject_cast<ui::ElidingComboBox*>(m_page->beforeCombo());
+    ASSERT_NE(picker, nullptr);
+    const QString whole = picker->currentText();
+    ASSERT_FALSE(whole.isEmpty());
+    EXPECT_EQ(picker->toolTip(), whole);
+
+    // Half the width its title needs: the start of the title, then "…".
+    picker->setFixedWidth(picker->fontMetrics().horizontalAdvance(whole) / 2);
+    QCoreApplication::processEvents();
+    const QString shown = picker->shownText();
+    ASSERT_TRUE(shown.endsWith(QChar(0x2026))) << shown.toStdString();
+    EXPECT_TRUE(whole.startsWith(shown.chopped(1).trimmed())) << shown.toStdString();
+    EXPECT_LT(shown.size(), whole.size());
+
+    // Room to spare: the whole title.
+    picker->setFixedWidth(picker->fontMetrics().horizontalAdvance(whole) + 80);
+    QCoreApplication::processEvents();
+    EXPECT_EQ(picker->shownText(), whole);
 }

@@ -23,6 +23,7 @@
 #include <QXmlStreamReader>
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <map>
 
 namespace rehab::ui {
 namespace {
@@ -135,14 +136,66 @@ std::vector<PdfWord> pdfWords(const QString& pdf) {
     return words;
 }
 
-TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
+/// Page `page` (1-based) as pdftoppm renders it, in grey at `dpi` (independent of Qt's painter).
+QImage renderedPage(const QString& pdf, int page, int dpi) {
+    const QString prefix = pdf + QStringLiteral("-page%1").arg(page);
+    const testing::ToolRun run = testing::runTool(
+        QStringLiteral("pdftoppm"),
+        {QStringLiteral("-r"), QString::number(dpi), QStringLiteral("-f"), QString::number(page),
+         QStringLiteral("-l"), QString::number(page), QStringLiteral("-singlefile"),
+         QStringLiteral("-gray"), QStringLiteral("-png"), pdf, prefix});
+    EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+    return QImage(prefix + QStringLiteral(".png"));
+}
+
+/// True when the last third of the word's box holds ink on the rendered page: a word cut at its
+/// cell's edge keeps its full box in the PDF's text (pdftotext ignores the clip), but nothing is
+/// drawn at its end. A third, not less: a full-width "）" inks only the left of its advance.
+bool endIsDrawn(const QImage& page, const QRectF& boxPt, double pxPerPt) {
+    const double endWidthPt = std::max(1.5, boxPt.width() / 3.0);
+    const QRectF end(boxPt.right() - endWidthPt, boxPt.top() + boxPt.height() * 0.2, endWidthPt,
+                     boxPt.height() * 0.6);
+    const QRect px(QPoint(int(end.left() * pxPerPt), int(end.top() * pxPerPt)),
+                   QPoint(int(end.right() * pxPerPt), int(end.bottom() * pxPerPt)));
+    for (int y = std::max(0, px.top()); y <= std::min(page.height() - 1, px.bottom()); ++y) {
+        for (int x = std::max(0, px.left()); x <= std::min(page.width() - 1, px.right()); ++x) {
+            if (qGray(page.pixel(x, y)) < 150) // text is ink or grey (#6b7280 is 115), never paler
+                return true;
+        }
+    }
+    return false;
+}
+
+TEST_F(ReportDialogTest, TheComparisonTablesWordsFitTheirColumnsInGermanAndChinese) {
     // Both languages' column headers of the comparison table, from the translation files the
-    // program ships: every word is printed whole (not cut at its cell) and no header word overlaps
-    // another word on its page (a word too long for its cell runs into its neighbour).
+    // program ships: every word is printed whole (not cut at its cell), and no word of the report
+    // overlaps another word on its page (a word too long for its cell runs into its neighbour).
     const char* const headers[] = {
         "Before min (°)",    "Before max (°)",        "Before range (°)", "After min (°)",
         "After max (°)",     "After range (°)",       "Change (°)",       "Change (%)",
         "Reached after (%)", "Normal range, AAOS (°)"};
+    // With the angles whose German names hold the longest single words ("Horizontalabduktion",
+    // "Innenrotation") beside the usual four.
+    auto patient = m_database->patient(m_database->session(m_before)->patientId);
+    ASSERT_TRUE(patient.has_value());
+    testing::FixtureSession s;
+    s.startedAtUtc = QDateTime(QDate(2026, 11, 2), QTime(9, 0), Qt::UTC);
+    s.durationS = 20.0;
+    const auto longNames = [](double gain) {
+        std::vector<testing::FixtureAngle> angles = testing::fixtureAngles(gain);
+        angles.push_back(
+            {motion::AngleChannel::ShoulderRHorizontalAbduction, 0.0, 30.0 * gain, 2.0});
+        angles.push_back({motion::AngleChannel::HipRInternalRotation, 0.0, 25.0 * gain, 2.0});
+        return angles;
+    };
+    s.angles = longNames(1.0);
+    const auto longNamesBeforeId = testing::storeFixtureSession(*m_database, patient->id, s);
+    s.startedAtUtc = s.startedAtUtc.addDays(20);
+    s.angles = longNames(1.3);
+    const auto longNamesAfterId = testing::storeFixtureSession(*m_database, patient->id, s);
+    ASSERT_TRUE(longNamesBeforeId.has_value() && longNamesAfterId.has_value());
+    const std::int64_t longNamesBefore = *longNamesBeforeId;
+    const std::int64_t longNamesAfter = *longNamesAfterId;
     for (const QString& language : {QStringLiteral("de"), QStringLiteral("zh_CN")}) {
         SCOPED_TRACE(language.toStdString());
         QTranslator translator;
@@ -154,7 +207,7 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
         m_context->setSettings(&settings);
         const QString pdf = m_dir.filePath(language + QStringLiteral(".pdf"));
         {
-            ReportDialog dialog(*m_context, m_after, m_before);
+            ReportDialog dialog(*m_context, longNamesAfter, longNamesBefore);
             ASSERT_TRUE(dialog.saveTo(pdf));
         }
         m_context->setSettings(nullptr);
@@ -164,7 +217,6 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
         QString all;
         for (const PdfWord& w : words)
             all += w.text;
-        QStringList headerWords;
         for (const char* source : headers) {
             const QString header =
                 QCoreApplication::translate("rehab::reporting::ReportText", source)
@@ -172,7 +224,6 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
             SCOPED_TRACE(header.toStdString());
             EXPECT_NE(header, QString::fromUtf8(source)) << "not translated";
             for (const QString& word : header.split(u' ', Qt::SkipEmptyParts)) {
-                headerWords << word;
                 if (language == QStringLiteral("zh_CN")) {
                     // Chinese wraps between any two characters, so a header's line break may fall
                     // inside a "word": every character is printed (the overlap check below finds
@@ -187,20 +238,31 @@ TEST_F(ReportDialogTest, TheComparisonTablesHeadersFitInGermanAndChinese) {
                 }
             }
         }
-        // 0.3 pt: boxes of neighbouring glyph runs touch, drawn text over text overlaps by far
-        // more.
+        // Every word of three letters or more is drawn to its end (not cut at its cell's edge).
+        constexpr int kDpi = 144;
+        std::map<int, QImage> pages;
+        for (const PdfWord& w : words) {
+            if (w.text.size() < 3)
+                continue;
+            if (pages.count(w.page) == 0)
+                pages[w.page] = renderedPage(pdf, w.page, kDpi);
+            ASSERT_FALSE(pages[w.page].isNull());
+            EXPECT_TRUE(endIsDrawn(pages[w.page], w.box, kDpi / 72.0))
+                << "page " << w.page << ": \"" << w.text.toStdString() << "\" is cut";
+        }
+        // No word overlaps another on its page: a header or a cell's word too long for its column
+        // (German compounds such as "Schulterinnenrotation") would run into its neighbour.
+        // 0.3 pt wide and half a line high: boxes of neighbouring glyph runs touch, and a CJK
+        // font's boxes reach a little into the lines above and below; text drawn over text on one
+        // line overlaps by far more.
         constexpr double kOverlapPt = 0.3;
-        const auto inHeader = [&](const PdfWord& w) {
-            return std::any_of(headerWords.begin(), headerWords.end(), [&](const QString& h) {
-                return w.text.size() > 1 && h.contains(w.text);
-            });
-        };
         for (std::size_t i = 0; i < words.size(); ++i) {
             for (std::size_t j = i + 1; j < words.size(); ++j) {
-                if (words[i].page != words[j].page || !(inHeader(words[i]) || inHeader(words[j])))
+                if (words[i].page != words[j].page)
                     continue;
                 const QRectF common = words[i].box.intersected(words[j].box);
-                EXPECT_FALSE(common.width() > kOverlapPt && common.height() > kOverlapPt)
+                const double lineHeight = std::min(words[i].box.height(), words[j].box.height());
+                EXPECT_FALSE(common.width() > kOverlapPt && common.height() > 0.5 * lineHeight)
                     << "page " << words[i].page << ": \"" << words[i].text.toStdString()
                     << "\" overlaps \"" << words[j].text.toStdString() << "\"";
             }

@@ -13,6 +13,7 @@
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/comparison_page.h"
+#include "rehab/ui/eliding_combo_box.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
@@ -41,6 +42,7 @@
 #include <QScreen>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStyleOptionComboBox>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -98,6 +100,8 @@ public:
                             .arg(edit->width())
                             .arg(needed));
                 }
+            } else if (auto* combo = qobject_cast<QComboBox*>(widget)) {
+                inspectCombo(combo, stage);
             } else if (auto* view = qobject_cast<QTableView*>(widget)) {
                 inspectHeader(view, stage);
                 inspectCells(view, stage);
@@ -131,6 +135,34 @@ private:
         static const QRegularExpression negativeZero(QStringLiteral("(?<![\\d.,])-0(?![\\d.,])"));
         if (negativeZero.match(text).hasMatch()) {
             add(stage, widget, QStringLiteral("negative zero in \"%1\"").arg(text));
+        }
+    }
+
+    /// A closed combo box shows its choice whole, or (an ElidingComboBox) ends it with "…";
+    /// a QComboBox cuts a long one off mid-letter.
+    void inspectCombo(QComboBox* combo, const QString& stage) {
+        if (combo->currentText().isEmpty()) {
+            return;
+        }
+        if (auto* eliding = qobject_cast<rehab::ui::ElidingComboBox*>(combo)) {
+            const QString shown = eliding->shownText();
+            if (shown != combo->currentText() && !shown.endsWith(QChar(0x2026))) {
+                add(stage, combo, QStringLiteral("choice \"%1\" cut").arg(combo->currentText()));
+            }
+            return;
+        }
+        QStyleOptionComboBox option;
+        option.initFrom(combo);
+        option.editable = combo->isEditable();
+        const QRect field = combo->style()->subControlRect(QStyle::CC_ComboBox, &option,
+                                                           QStyle::SC_ComboBoxEditField, combo);
+        const int needed = combo->fontMetrics().horizontalAdvance(combo->currentText());
+        if (needed > field.width() + 1) {
+            add(stage, combo,
+                QStringLiteral("choice \"%1\" cut (%2 px for %3)")
+                    .arg(combo->currentText())
+                    .arg(field.width())
+                    .arg(needed));
         }
     }
 
@@ -213,24 +245,6 @@ private:
                             .arg(text)
                             .arg(view->columnWidth(column))
                             .arg(widestWord + 6));
-                }
-            }
-            // A combo box in a cell (the Sensors page's segment) must show its choice whole.
-            for (int column = 0; column < model->columnCount(); ++column) {
-                auto* combo =
-                    qobject_cast<QComboBox*>(view->indexWidget(model->index(row, column)));
-                if (combo == nullptr || !combo->isVisible()) {
-                    continue;
-                }
-                // Text, the arrow and the frame: the combo's own size hint for its longest item.
-                const int needed = combo->fontMetrics().horizontalAdvance(combo->currentText()) +
-                                   combo->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 12;
-                if (combo->width() < needed) {
-                    add(stage, view,
-                        QStringLiteral("choice \"%1\" cut (%2 px for %3)")
-                            .arg(combo->currentText())
-                            .arg(combo->width())
-                            .arg(needed));
                 }
             }
         }

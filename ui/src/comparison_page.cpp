@@ -10,6 +10,7 @@
 #include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
+#include "rehab/ui/eliding_combo_box.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QAbstractItemView>
@@ -159,13 +160,13 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     setObjectName(QStringLiteral("comparisonPage"));
 
     m_beforeLabel = new QLabel(this);
-    m_beforeCombo = new QComboBox(this);
+    m_beforeCombo = new ElidingComboBox(this);
     m_beforeCombo->setObjectName(QStringLiteral("beforeSessionCombo"));
     m_afterLabel = new QLabel(this);
-    m_afterCombo = new QComboBox(this);
+    m_afterCombo = new ElidingComboBox(this);
     m_afterCombo->setObjectName(QStringLiteral("afterSessionCombo"));
-    // Long session titles are elided rather than widening the window past a laptop screen; the
-    // list opens wide enough to read them whole (reloadSessions()).
+    // Long session titles end in "…" rather than widening the window past a laptop screen (the
+    // tool tip and the open list, reloadSessions(), show them whole).
     for (QComboBox* combo : {m_beforeCombo, m_afterCombo}) {
         combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         combo->setMinimumContentsLength(28);
@@ -744,19 +745,25 @@ std::optional<storage::AffectedSide> sideOf(const QString& channel) {
                                               : storage::AffectedSide::Right;
 }
 
+/// The angle's range in one session, nullopt where the session did not measure it.
+std::optional<double> measuredRangeDeg(const storage::AngleSummary& summary) {
+    return summary.sampleCount > 0 ? std::optional<double>(summary.rangeDeg()) : std::nullopt;
+}
+
+/// The report's rule (motion::pairedMovement()) for one row.
+motion::PairedMovement pairing(const storage::AngleComparison& angle) {
+    return motion::pairedMovement(measuredRangeDeg(angle.before), measuredRangeDeg(angle.after));
+}
+
 bool moved(const storage::AngleComparison& angle) {
-    return motion::isMovementRange(std::max(angle.before.rangeDeg(), angle.after.rangeDeg()));
+    return pairing(angle) != motion::PairedMovement::HeldStill;
 }
 
 /// Moved in one session and stayed still in the other, or (comparing by protocol step) asked for
 /// and performed in one session only: a change between the two would compare different
 /// exercises.
 bool performedOnce(const storage::AngleComparison& angle) {
-    if ((angle.before.sampleCount == 0) != (angle.after.sampleCount == 0)) {
-        return true;
-    }
-    return moved(angle) &&
-           !motion::isMovementRange(std::min(angle.before.rangeDeg(), angle.after.rangeDeg()));
+    return pairing(angle) == motion::PairedMovement::OneSessionOnly;
 }
 
 } // namespace
@@ -834,7 +841,8 @@ void ComparisonPage::fillHeadline() {
     for (const storage::AngleComparison& angle : m_comparison.angles) {
         reporting::HeadlineAngle h;
         h.channel = angle.channel;
-        h.beforeRangeDeg = angle.before.rangeDeg();
+        h.comparison = true;
+        h.beforeRangeDeg = measuredRangeDeg(angle.before);
         h.minDeg = angle.after.minDeg;
         h.maxDeg = angle.after.maxDeg;
         if (const auto limits = normalLimitsDeg(angle.channel)) {

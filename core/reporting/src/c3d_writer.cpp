@@ -1,9 +1,8 @@
 // C3D export (see the header; section and word numbers below are the C3D User Guide's).
 #include "rehab/reporting/c3d_writer.h"
 
-#include "rehab/reporting/export_privacy.h"
-
 #include "rehab/motion/units.h"
+#include "rehab/reporting/export_privacy.h"
 
 #include <QtEndian>
 #include <algorithm>

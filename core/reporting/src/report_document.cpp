@@ -24,7 +24,9 @@
 #include <QPainterPath>
 #include <QPdfWriter>
 #include <QSaveFile>
+#include <QTextBoundaryFinder>
 #include <QTextLayout>
+#include <QTextOption>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -46,6 +48,7 @@ constexpr double kTitleSize = 16.0;
 constexpr double kHeadingSize = 11.5;
 constexpr double kBodySize = 9.0;
 constexpr double kTableSize = 7.8;
+constexpr double kCellPadPt = 2.5; // a table cell's inner margin, each side
 constexpr double kSmallSize = 7.0;
 
 const QColor kInk(0x1a, 0x20, 0x2c);
@@ -256,6 +259,21 @@ struct ReportDocument::Impl {
             .boundingRect(QRectF(0, 0, std::max(1.0, width), 1e6), Qt::TextWordWrap, text)
             .height();
     }
+    /// A table cell wraps between words and, only where one word is wider than its cell (a German
+    /// compound in a narrow column), inside that word: never cut at the cell's edge.
+    static QTextOption cellOption(Qt::Alignment align) {
+        QTextOption option(align);
+        option.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+        return option;
+    }
+    double cellHeight(const QFont& f, double width, const QString& text) const {
+        QPainter painter(const_cast<QImage*>(&measure));
+        painter.setFont(f);
+        return painter
+            .boundingRect(QRectF(0, 0, std::max(1.0, width), 1e6), text,
+                          cellOption(Qt::AlignLeft | Qt::AlignTop))
+            .height();
+    }
     /// The lines the text wraps into at `width`.
     QStringList wrapLines(const QFont& f, double width, const QString& text) const {
         QStringList lines;
@@ -355,9 +373,10 @@ struct ReportDocument::Impl {
         const double half = width / 2.0;
         const double labelWidth = 92.0;
         for (std::size_t i = 0; i < pairs.size(); i += 2) {
-            std::vector<std::pair<QString, QString>> cells = {pairs[i]};
-            if (i + 1 < pairs.size())
-                cells.push_back(pairs[i + 1]);
+            const auto first = pairs.begin() + static_cast<std::ptrdiff_t>(i);
+            const std::vector<std::pair<QString, QString>> cells(
+                first,
+                first + static_cast<std::ptrdiff_t>(std::min<std::size_t>(2, pairs.size() - i)));
             double h = metrics(valueFont).lineSpacing();
             for (const auto& cell : cells)
                 h = std::max(h, textHeight(valueFont, half - labelWidth - 8.0, cell.second));
@@ -382,18 +401,20 @@ struct ReportDocument::Impl {
         return rows;
     }
 
-    Block tableRow(const std::vector<Column>& columns, const QStringList& cells, bool header,
+    Block tableRow(const std::vector<Column>& columns, const QStringList& given, bool header,
                    bool stripe) const {
         const QFont f = font(kTableSize, header);
         const double width = pageSize.width() - 2 * kMarginX;
-        constexpr double kPad = 2.5;
         double h = metrics(f).lineSpacing();
         std::vector<double> widths;
+        QStringList cells;
         for (std::size_t c = 0; c < columns.size(); ++c) {
             widths.push_back(columns[c].widthShare * width);
-            h = std::max(h, textHeight(f, widths.back() - 2 * kPad, cells.value(qsizetype(c))));
+            const double inner = widths.back() - 2 * kCellPadPt;
+            cells << hyphenated(f, inner, given.value(qsizetype(c)));
+            h = std::max(h, cellHeight(f, inner, cells.back()));
         }
-        h += 2 * kPad;
+        h += 2 * kCellPadPt;
         return {h, [=](QPainter& p, const QRectF& r) {
                     if (header)
                         p.fillRect(r, kHeaderFill);
@@ -403,12 +424,11 @@ struct ReportDocument::Impl {
                     p.setPen(kInk);
                     double x = r.left();
                     for (std::size_t c = 0; c < columns.size(); ++c) {
-                        const QRectF cell(x + kPad, r.top() + kPad, widths[c] - 2 * kPad,
-                                          r.height() - 2 * kPad);
+                        const QRectF cell(x + kCellPadPt, r.top() + kCellPadPt,
+                                          widths[c] - 2 * kCellPadPt, r.height() - 2 * kCellPadPt);
                         const Qt::Alignment align = header ? (columns[c].align | Qt::AlignBottom)
                                                            : (columns[c].align | Qt::AlignTop);
-                        p.drawText(cell, static_cast<int>(align) | Qt::TextWordWrap,
-                                   cells.value(qsizetype(c)));
+                        p.drawText(cell, cells.value(qsizetype(c)), cellOption(align));
                         x += widths[c];
                     }
                     p.setPen(QPen(kRule, 0.5));
@@ -416,20 +436,25 @@ struct ReportDocument::Impl {
                 }};
     }
 
-    /// The columns with their shares moved so that every header's longest word fits its column
-    /// (German "Änderung", "Nachher" are single words that word wrap cannot break): a column too
-    /// narrow takes what it needs from the columns with room to spare, in proportion to it.
-    std::vector<Column> fitted(std::vector<Column> columns) const {
-        const QFont f = font(kTableSize, true);
-        const QFontMetricsF m = metrics(f);
-        const double width = pageSize.width() - 2 * kMarginX;
-        constexpr double kPad = 2.5;
-        std::vector<double> need(columns.size(), 0.0);
+    /// The widest stretch of `text` between two line-break opportunities (Unicode UAX #14:
+    /// spaces in German, between any two characters in Chinese).
+    static double widestWord(const QFontMetricsF& m, const QString& text) {
+        double widest = 0.0;
+        QTextBoundaryFinder breaks(QTextBoundaryFinder::Line, text);
+        qsizetype from = 0;
+        for (qsizetype at = breaks.toNextBoundary(); at != -1; at = breaks.toNextBoundary()) {
+            widest = std::max(widest, m.horizontalAdvance(text.mid(from, at - from).trimmed()));
+            from = at;
+        }
+        return widest;
+    }
+
+    /// The shares moved towards `need` (each column's share of the width): a column too narrow
+    /// takes what it lacks from the columns with room above their own need, in proportion.
+    static void widen(std::vector<Column>& columns, const std::vector<double>& need) {
         double missing = 0.0;
         double spare = 0.0;
         for (std::size_t c = 0; c < columns.size(); ++c) {
-            for (const QString& word : columns[c].header.split(u' ', Qt::SkipEmptyParts))
-                need[c] = std::max(need[c], (m.horizontalAdvance(word) + 2 * kPad + 1.0) / width);
             const double have = columns[c].widthShare;
             if (need[c] > have)
                 missing += need[c] - have;
@@ -437,7 +462,7 @@ struct ReportDocument::Impl {
                 spare += have - need[c];
         }
         if (missing <= 0.0 || spare <= 0.0)
-            return columns;
+            return;
         const double take = std::min(1.0, missing / spare);
         for (std::size_t c = 0; c < columns.size(); ++c) {
             double& share = columns[c].widthShare;
@@ -446,12 +471,64 @@ struct ReportDocument::Impl {
             else
                 share -= (share - need[c]) * take;
         }
+    }
+
+    /// The columns with their shares moved so that words are not broken: first every header's
+    /// longest word (German "Änderung", "Normbereich," are single words that word wrap cannot
+    /// break, and a header broken inside a word misreads every row), then, from the room left,
+    /// every cell's longest word ("Horizontalabduktion"). A cell word that still does not fit is
+    /// hyphenated (hyphenated()).
+    std::vector<Column> fitted(std::vector<Column> columns,
+                               const std::vector<QStringList>& rows) const {
+        const QFontMetricsF headerMetrics = metrics(font(kTableSize, true));
+        const QFontMetricsF cellMetrics = metrics(font(kTableSize, false));
+        const double width = pageSize.width() - 2 * kMarginX;
+        const auto share = [width](double widthPt) {
+            return (widthPt + 2 * kCellPadPt + 1.0) / width;
+        };
+        std::vector<double> need(columns.size(), 0.0);
+        for (std::size_t c = 0; c < columns.size(); ++c)
+            need[c] = share(widestWord(headerMetrics, columns[c].header));
+        widen(columns, need);
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            for (const QStringList& row : rows)
+                need[c] =
+                    std::max(need[c], share(widestWord(cellMetrics, row.value(qsizetype(c)))));
+        }
+        widen(columns, need);
         return columns;
+    }
+
+    /// `text` with every unbreakable stretch wider than `widthPt` split by hyphens into pieces
+    /// that fit, so that a cell wraps it there rather than cutting it at its edge.
+    QString hyphenated(const QFont& f, double widthPt, const QString& text) const {
+        const QFontMetricsF m = metrics(f);
+        if (widestWord(m, text) <= widthPt)
+            return text;
+        QString result;
+        QTextBoundaryFinder breaks(QTextBoundaryFinder::Line, text);
+        qsizetype from = 0;
+        for (qsizetype at = breaks.toNextBoundary(); at != -1; at = breaks.toNextBoundary()) {
+            QString piece = text.mid(from, at - from);
+            from = at;
+            while (m.horizontalAdvance(piece.trimmed()) > widthPt && piece.size() > 2) {
+                // At least three letters go to the next line ("Innenrota-tion", not "-ion").
+                const qsizetype most = std::max<qsizetype>(1, piece.trimmed().size() - 3);
+                qsizetype fit = 1;
+                while (fit + 1 <= most &&
+                       m.horizontalAdvance(piece.left(fit + 1) + u'-') <= widthPt)
+                    ++fit;
+                result += piece.left(fit) + QStringLiteral("- ");
+                piece = piece.mid(fit);
+            }
+            result += piece;
+        }
+        return result;
     }
 
     void addTable(Layouter& layouter, const QString& title, const std::vector<Column>& given,
                   const std::vector<QStringList>& rows, const QString& emptyText) const {
-        const std::vector<Column> columns = fitted(given);
+        const std::vector<Column> columns = fitted(given, rows);
         QStringList headers;
         for (const Column& c : columns)
             headers << c.header;
@@ -493,9 +570,13 @@ struct ReportDocument::Impl {
         layouter.addSpace(6.0);
     }
 
-    static HeadlineAngle headlineAngle(const ReportAngle& a, const ReportAngle* before) {
+    /// `comparison`: the report compares two sessions, and `before` is the angle in the first
+    /// (nullptr where it did not measure it).
+    static HeadlineAngle headlineAngle(const ReportAngle& a, bool comparison,
+                                       const ReportAngle* before) {
         HeadlineAngle h;
         h.channel = a.channel;
+        h.comparison = comparison;
         if (before)
             h.beforeRangeDeg = before->rangeDeg();
         h.minDeg = a.minDeg;
@@ -514,9 +595,7 @@ struct ReportDocument::Impl {
         for (const ReportAngle& a : s.angles) {
             const ReportAngle* before =
                 content.after ? findAngle(content.session, a.channel) : nullptr;
-            if (content.after && !before)
-                continue; // measured after only: nothing to compare
-            candidates.push_back(headlineAngle(a, before));
+            candidates.push_back(headlineAngle(a, content.after.has_value(), before));
         }
         const double width = pageSize.width() - 2 * kMarginX;
         std::vector<Block> blocks = {heading(headlineTitle(content.isComparison(), affected))};
@@ -529,7 +608,7 @@ struct ReportDocument::Impl {
         for (const HeadlineAngle& angle : chosen) {
             std::optional<HeadlineAngle> other;
             if (const ReportAngle* o = findAngle(s, otherSideChannel(angle.channel)))
-                other = headlineAngle(*o, nullptr);
+                other = headlineAngle(*o, false, nullptr);
             for (const Block& b :
                  paragraph(headlineLine(angle, other, affected, locale), width, kBodySize + 0.5))
                 blocks.push_back(b);
@@ -735,11 +814,14 @@ struct ReportDocument::Impl {
                 // alike, and a change between them would compare different exercises.
                 // Held still in both sessions: no row (as on Compare, whose "show all" lists
                 // them); they are named in one line under the table instead.
-                if (!moved(a) && !moved(b)) {
+                const motion::PairedMovement pairing =
+                    motion::pairedMovement(b ? std::optional(b->rangeDeg()) : std::nullopt,
+                                           a ? std::optional(a->rangeDeg()) : std::nullopt);
+                if (pairing == motion::PairedMovement::HeldStill) {
                     unmoved << ReportText::angleName(channel);
                     continue;
                 }
-                const bool once = (a == nullptr) != (b == nullptr) || moved(a) != moved(b);
+                const bool once = pairing == motion::PairedMovement::OneSessionOnly;
                 const auto rangeText = [&](const ReportAngle* x) {
                     return !x || (once && !moved(x)) ? ReportText::tr("not performed")
                                                      : deg(x->rangeDeg());

@@ -27,12 +27,13 @@ std::vector<HeadlineAngle> headlineAngles(const std::vector<HeadlineAngle>& angl
     for (const HeadlineAngle& a : angles) {
         if (affected && sideOfChannel(a.channel) != affected)
             continue;
-        if (!motion::isMovementRange(a.rangeDeg()))
-            continue;
-        // Moved in one session only: not performed in the other, no change to speak of.
-        if (a.beforeRangeDeg && !motion::isMovementRange(*a.beforeRangeDeg))
-            continue;
-        out.push_back(a);
+        // In a comparison, moved in one session only: not performed in the other, no change to
+        // speak of (the rule Compare and the report's table use too).
+        const bool chosen = a.comparison ? motion::pairedMovement(a.beforeRangeDeg, a.rangeDeg()) ==
+                                               motion::PairedMovement::Both
+                                         : motion::isMovementRange(a.rangeDeg());
+        if (chosen)
+            out.push_back(a);
     }
     std::stable_sort(out.begin(), out.end(), [](const HeadlineAngle& x, const HeadlineAngle& y) {
         const double cx = x.beforeRangeDeg ? std::abs(x.rangeDeg() - *x.beforeRangeDeg) : 0.0;
@@ -44,7 +45,7 @@ std::vector<HeadlineAngle> headlineAngles(const std::vector<HeadlineAngle>& angl
 
 QString headlineLine(const HeadlineAngle& angle, const std::optional<HeadlineAngle>& otherSide,
                      std::optional<BodySide> affected, const QLocale& locale) {
-    const bool comparison = angle.beforeRangeDeg.has_value();
+    const bool comparison = angle.comparison && angle.beforeRangeDeg.has_value();
     QString line;
     if (comparison) {
         const long before = wholeDegrees(*angle.beforeRangeDeg);

@@ -5,6 +5,7 @@
 #include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
 #include "rehab/reporting/export_privacy.h"
+#include "rehab/session/session_export.h"
 
 #include <QCoreApplication>
 #include <QImage>
@@ -125,8 +126,10 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
     const Result<std::vector<storage::Marker>> markers = database.markers(record.id);
     if (!markers)
         return tl::unexpected(markers.error());
-    for (const storage::Marker& m : *markers)
-        s.markers.push_back({m.timeS, withoutName(m.label, nameToHide)});
+    for (const storage::Marker& m : *markers) {
+        if (!isHeaderLineMarker(m.label)) // an imported file's header line, not a marker
+            s.markers.push_back({m.timeS, withoutName(m.label, nameToHide)});
+    }
     return s;
 }
 

@@ -3,6 +3,7 @@
 
 #include "rehab/acquisition/timeline.h"
 #include "rehab/session/pipeline.h"
+#include "rehab/session/session_export.h"
 #include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 
@@ -235,7 +236,12 @@ Result<SessionTimeline> playStoredSession(const StoredSessionInput& input) {
         return timeline;
     }
     timeline->sessionId = input.sessionId;
-    timeline->markers = input.markers;
+    // The header lines an import stored as markers are the file's, not moments anyone marked.
+    for (const storage::Marker& marker : input.markers) {
+        if (!isHeaderLineMarker(marker.label)) {
+            timeline->markers.push_back(marker);
+        }
+    }
     timeline->gaps = input.gaps;
     timeline->protocol = input.protocol;
     return timeline;

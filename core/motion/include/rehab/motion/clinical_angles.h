@@ -219,4 +219,24 @@ inline constexpr bool isMovementRange(double rangeDeg) {
     return rangeDeg >= kMinRangeForRelativeChangeDeg;
 }
 
+/// How one angle was exercised in two sessions set side by side.
+enum class PairedMovement {
+    Unknown = 0,    ///< the zero value; pairedMovement() never returns it
+    HeldStill,      ///< held still (or not measured) in both: nothing to compare
+    Both,           ///< moved in both: a change between them compares like with like
+    OneSessionOnly, ///< moved in one, not measured or held still in the other: "not performed"
+};
+
+/// The rule Compare, the report's table and the headline share (issue 20): an angle's ranges in
+/// the session before and after, nullopt where that session did not measure it.
+inline constexpr PairedMovement pairedMovement(std::optional<double> beforeRangeDeg,
+                                               std::optional<double> afterRangeDeg) {
+    const bool before = beforeRangeDeg && isMovementRange(*beforeRangeDeg);
+    const bool after = afterRangeDeg && isMovementRange(*afterRangeDeg);
+    if (before && after) {
+        return PairedMovement::Both;
+    }
+    return before || after ? PairedMovement::OneSessionOnly : PairedMovement::HeldStill;
+}
+
 } // namespace rehab::motion

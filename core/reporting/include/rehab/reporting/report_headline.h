@@ -14,10 +14,12 @@
 
 namespace rehab::reporting {
 
-/// One angle as the headline needs it, degrees. In a single-session report `beforeRangeDeg` is
-/// nullopt and the other values are the session's; in a comparison they are the session after's.
+/// One angle as the headline needs it, degrees. In a single-session report the values are the
+/// session's; in a comparison (`comparison` set) they are the session after's, and
+/// `beforeRangeDeg` is the range before (nullopt: not measured before).
 struct HeadlineAngle {
     QString channel;
+    bool comparison = false;
     std::optional<double> beforeRangeDeg;
     std::optional<double> minDeg;
     std::optional<double> maxDeg;
@@ -28,8 +30,9 @@ struct HeadlineAngle {
 
 /// The angles of the headline, in the order to print them: the affected side's (every side's when
 /// `affected` is nullopt) that moved, at least motion::kMinRangeForRelativeChangeDeg of range; in
-/// a comparison only those that moved in both sessions (an angle moved in one session only was not
-/// performed in the other) and largest change first, in a single session report the order given.
+/// a comparison only those that moved in both sessions (motion::pairedMovement(): an angle moved
+/// in one session only was not performed in the other) and largest change first, in a single
+/// session report the order given.
 std::vector<HeadlineAngle> headlineAngles(const std::vector<HeadlineAngle>& angles,
                                           std::optional<BodySide> affected);
 

@@ -43,6 +43,12 @@ struct SessionExportResult {
 /// the header line itself follows: "# phase 0.5 3.5 npose", "# mounting identity").
 inline constexpr const char* kHeaderLineMarkerPrefix = "# ";
 
+/// True for a marker that carries an imported file's header line rather than a moment someone
+/// marked: kept for the raw export and for reprocessing, never listed to a user as a marker.
+inline bool isHeaderLineMarker(const QString& label) {
+    return label.startsWith(QLatin1String(kHeaderLineMarkerPrefix));
+}
+
 /// The session as a raw recording: its nodes, every raw sample, and the header lines stored with
 /// it (calibration phases, mounting, other lines; other lines are left out when pseudonymising).
 /// A session recorded live gets `# mounting identity` or notes (see above).
