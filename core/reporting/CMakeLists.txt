@@ -26,7 +26,11 @@ target_sources(rehab_reporting PRIVATE
     include/rehab/reporting/report_headline.h
     src/body_sides.cpp
     src/report_headline.cpp
+    src/report_charts.cpp
     src/report_document.cpp
+    src/report_document_impl.h
+    src/report_layout.cpp
+    src/report_layout.h
     src/report_text.cpp
 )
 target_include_directories(rehab_reporting PUBLIC
