@@ -39,7 +39,10 @@ add_library(rehab_ui STATIC
     src/calibration_wizard.cpp
     src/workstation_context.cpp
     src/patients_page.cpp
+    src/comparison_charts.cpp
     src/comparison_page.cpp
+    src/comparison_support.h
+    src/comparison_table.cpp
     src/eliding_combo_box.cpp
     src/capture_page.cpp
     src/protocol_panel.cpp
