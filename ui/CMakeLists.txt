@@ -37,6 +37,8 @@ add_library(rehab_ui STATIC
     src/body_figure.cpp
     src/sensor_setup_page.cpp
     src/calibration_wizard.cpp
+    src/pose_picture.cpp
+    src/pose_picture.h
     src/workstation_context.cpp
     src/patients_page.cpp
     src/comparison_charts.cpp
