@@ -5,3 +5,35 @@ add_test(NAME architecture.library_boundaries
 add_test(NAME translations.complete
     COMMAND ${CMAKE_COMMAND} -DTS_DIR=${PROJECT_SOURCE_DIR}/translations
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)
+
+# The boundary check must name a broken rule: each case plants one violation in a small tree of its
+# own (a clean motion file beside it) and passes only when the check reports that very line.
+function(rehab_planted_boundary_case name file text)
+    set(root ${CMAKE_CURRENT_BINARY_DIR}/planted/${name})
+    file(REMOVE_RECURSE ${root})
+    file(WRITE ${root}/core/motion/src/clean.cpp "#include <cmath>\n")
+    file(WRITE ${root}/${file} "${text}\n")
+    string(REGEX REPLACE "([][.*+?()^$|\\\\])" "\\\\\\1" escaped "${file}: ${text}")
+    add_test(NAME architecture.catches_${name}
+        COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${root}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_boundaries.cmake)
+    set_tests_properties(architecture.catches_${name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "${escaped}")
+endfunction()
+
+rehab_planted_boundary_case(qt_in_motion core/motion/src/pose.cpp "#include <QString>")
+rehab_planted_boundary_case(storage_in_acquisition core/acquisition/src/ble.cpp
+    "#include \"rehab/storage/database.h\"")
+rehab_planted_boundary_case(acquisition_in_storage core/storage/src/db.cpp
+    "#include \"rehab/acquisition/timeline.h\"")
+rehab_planted_boundary_case(session_in_reporting core/reporting/src/report.cpp
+    "#include \"rehab/session/report_data.h\"")
+rehab_planted_boundary_case(ui_in_session core/session/src/controller.cpp
+    "#include \"rehab/ui/main_window.h\"")
+rehab_planted_boundary_case(widgets_in_core core/session/src/pipeline.cpp "#include <QWidget>")
+rehab_planted_boundary_case(sql_in_ui ui/src/page.cpp "#include <QSqlQuery>")
+rehab_planted_boundary_case(bluetooth_in_ui ui/src/page.cpp "#include <QLowEnergyController>")
+rehab_planted_boundary_case(storage_in_new_ui_file ui/src/new_page.cpp
+    "#include \"rehab/storage/database.h\"")
+rehab_planted_boundary_case(global_include_directories core/motion/CMakeLists.txt
+    "include_directories(/usr/include)")

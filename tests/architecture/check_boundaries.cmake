@@ -1,16 +1,29 @@
-# Checks the library boundaries of docs/architecture.md by reading the sources:
-#   core/motion includes no Qt header; ui/ includes no QtBluetooth or QtSql header; acquisition and
-#   storage do not include each other. Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
+# Checks the library boundaries of docs/architecture.md and ../shared/STYLE.md by reading the
+# sources (tests/architecture/CMakeLists.txt plants a violation of each rule in a tree of its own
+# and expects this check to name it):
+#   dependencies point one way, app -> ui -> session -> {acquisition, storage, reporting} -> motion;
+#   core/motion includes no Qt header; no library below ui includes Qt Widgets; ui/ includes no
+#   QtBluetooth or QtSql header; acquisition and storage do not include each other; ui/ reaches
+#   storage and acquisition only from the files listed below (the debt issue 21 item 2 pays off:
+#   no file joins the list); no CMakeLists.txt sets global include directories or link libraries.
+# Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
+cmake_minimum_required(VERSION 3.25)
+
 if(NOT SOURCE_DIR)
     message(FATAL_ERROR "SOURCE_DIR is not set")
 endif()
 
 set(violations "")
 
-# check(<glob root> <regex> <why>)
+# check(<glob root> <regex> <why> [<file relative to SOURCE_DIR> ...allowed])
 function(check root regex why)
     file(GLOB_RECURSE files "${SOURCE_DIR}/${root}/*.h" "${SOURCE_DIR}/${root}/*.cpp")
     foreach(file IN LISTS files)
+        file(RELATIVE_PATH rel_file "${SOURCE_DIR}" "${file}")
+        set(allowed ${ARGN})
+        if(rel_file IN_LIST allowed)
+            continue()
+        endif()
         file(STRINGS "${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
         foreach(line IN LISTS lines)
             if(line MATCHES "${regex}")
@@ -27,6 +40,42 @@ check(ui "[<\"](QtBluetooth|QtSql|QBluetooth|QLowEnergy|QSql)" "the UI reaches d
 check(core/acquisition "rehab/storage/" "acquisition never includes storage")
 check(core/storage "rehab/acquisition/" "storage never includes acquisition")
 check(core/motion "rehab/(acquisition|storage|session|reporting|ui)/" "motion depends on nothing above it")
+check(core/acquisition "rehab/(session|reporting|ui)/" "acquisition depends on motion only")
+check(core/storage "rehab/(session|reporting|ui)/" "storage depends on motion only")
+check(core/reporting "rehab/(acquisition|storage|session|ui)/" "reporting depends on motion only")
+check(core/session "rehab/ui/" "the session never includes the UI")
+check(core "[<\"](QtWidgets|QWidget|QApplication|QMainWindow|QDialog)" "no library below ui uses Qt Widgets")
+check(core/reporting "[<\"](QtSql|QSql|QtBluetooth|QBluetooth|QLowEnergy)" "reporting writes files from plain data")
+check(ui "rehab/(storage|acquisition)/" "ui/ reaches storage and acquisition through the session (issue 21 item 2)"
+    # Known debt, to shrink: the files that still include storage or acquisition headers.
+    ui/include/rehab/ui/comparison_page.h
+    ui/include/rehab/ui/mag_calibration_dialog.h
+    ui/include/rehab/ui/main_window.h
+    ui/include/rehab/ui/node_status_model.h
+    ui/include/rehab/ui/patient_dialog.h
+    ui/include/rehab/ui/patients_page.h
+    ui/include/rehab/ui/session_details_dialog.h
+    ui/include/rehab/ui/workstation_context.h
+    ui/src/calibration_wizard.cpp
+    ui/src/capture_page.cpp
+    ui/src/comparison_support.h
+    ui/src/patients_page.cpp
+    ui/src/sensor_setup_page.cpp
+    ui/src/settings_dialog.cpp)
+
+# Targets carry their own include directories and libraries (STYLE.md: no global
+# include_directories).
+file(GLOB_RECURSE cmake_lists "${SOURCE_DIR}/CMakeLists.txt" "${SOURCE_DIR}/*/CMakeLists.txt")
+foreach(file IN LISTS cmake_lists)
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+    if(rel MATCHES "^build/")
+        continue()
+    endif()
+    file(STRINGS "${file}" lines REGEX "^[ \t]*(include_directories|link_libraries|link_directories)[ \t]*\\(")
+    foreach(line IN LISTS lines)
+        set(violations "${violations}\n  ${rel}: ${line}  (targets carry their own include directories and libraries)")
+    endforeach()
+endforeach()
 
 file(GLOB_RECURSE motion_files "${SOURCE_DIR}/core/motion/*.h" "${SOURCE_DIR}/core/motion/*.cpp")
 list(LENGTH motion_files motion_count)
