@@ -2,7 +2,8 @@
 # D-Bus daemon) and the integration tests that run Qt Bluetooth against it (ctest -R bluez).
 find_package(Qt6 6.4 REQUIRED COMPONENTS DBus)
 
-add_executable(rehab-fake-bluez fake_bluez.cpp fake_movella_dot.cpp fake_movella_dot.h)
+add_executable(rehab-fake-bluez fake_bluez.cpp fake_bluez.h fake_bluez_bus.cpp fake_bluez_objects.cpp
+    fake_bluez_streaming.cpp fake_movella_dot.cpp fake_movella_dot.h)
 target_link_libraries(rehab-fake-bluez PRIVATE Rehab::Acquisition Rehab::Motion Qt6::Core Qt6::DBus)
 rehab_set_target_options(rehab-fake-bluez)
 
