@@ -2710,6 +2710,10 @@
         <source>Exporting... (a long session takes a while; the window stays usable)</source>
         <translation>Wird exportiert ... (eine lange Sitzung dauert eine Weile; das Fenster bleibt bedienbar)</translation>
     </message>
+    <message>
+        <source>Session:</source>
+        <translation>Sitzung:</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ImportDialog</name>
@@ -3183,6 +3187,14 @@
     <message>
         <source>Messages</source>
         <translation>Meldungen</translation>
+    </message>
+    <message>
+        <source>Before: session %1</source>
+        <translation>Vorher: Sitzung %1</translation>
+    </message>
+    <message>
+        <source>After: session %1</source>
+        <translation>Nachher: Sitzung %1</translation>
     </message>
 </context>
 <context>

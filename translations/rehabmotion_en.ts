@@ -2710,6 +2710,10 @@
         <source>Exporting... (a long session takes a while; the window stays usable)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Session:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ImportDialog</name>
@@ -3182,6 +3186,14 @@
     </message>
     <message>
         <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before: session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After: session %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2702,6 +2702,10 @@
         <source>Exporting... (a long session takes a while; the window stays usable)</source>
         <translation>正在导出……（较长的会话需要一些时间；窗口仍可继续使用）</translation>
     </message>
+    <message>
+        <source>Session:</source>
+        <translation>疗程：</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ImportDialog</name>
@@ -3173,6 +3177,14 @@
     <message>
         <source>Messages</source>
         <translation>消息</translation>
+    </message>
+    <message>
+        <source>Before: session %1</source>
+        <translation>治疗前：疗程 %1</translation>
+    </message>
+    <message>
+        <source>After: session %1</source>
+        <translation>治疗后：疗程 %1</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/reporting/export_data.h"
 #include "rehab/session/session_controller.h"
+#include "rehab/session/session_import.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/export_dialog.h"
 #include "rehab/ui/import_dialog.h"
@@ -175,6 +176,62 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     EXPECT_TRUE(std::any_of(log->begin(), log->end(), [&](const storage::AuditEntry& e) {
         return e.detail.endsWith(QFileInfo(c3d).absoluteFilePath());
     }));
+}
+
+TEST_F(ExportImportDialogTest, TheTwoSessionsOfAComparisonAreOfferedAndTheChosenOneIsWritten) {
+    // Issue 20: from Compare, the export dialog named a session other than the two compared.
+    session::ImportOptions options;
+    options.kind = storage::SessionKind::PreTreatment;
+    const auto before = session::importRawRecording(*m_database, m_patientId, m_raw, options);
+    options.kind = storage::SessionKind::PostTreatment;
+    const auto after = session::importRawRecording(*m_database, m_patientId, m_raw, options);
+    ASSERT_TRUE(before.has_value() && after.has_value());
+
+    auto* dialog = new ui::ExportDialog(*m_context, after->sessionId);
+    dialog->offerSessions({{before->sessionId, QStringLiteral("Before")},
+                           {after->sessionId, QStringLiteral("After")}});
+    dialog->show();
+    auto* choice = dialog->findChild<QComboBox*>(QStringLiteral("exportSessionCombo"));
+    ASSERT_NE(choice, nullptr);
+    EXPECT_TRUE(choice->isVisible());
+    EXPECT_EQ(choice->currentText(), QStringLiteral("After"));
+    EXPECT_EQ(dialog->sessionId(), after->sessionId);
+    const QString afterStem = QStringLiteral("session-%1").arg(after->sessionId);
+    EXPECT_EQ(QFileInfo(dialog->fileEdit()->text()).completeBaseName(), afterStem);
+
+    // Before chosen: the dialog's title and its made-up file name follow.
+    choice->setCurrentIndex(choice->findText(QStringLiteral("Before")));
+    EXPECT_EQ(dialog->sessionId(), before->sessionId);
+    EXPECT_TRUE(dialog->windowTitle().contains(QString::number(before->sessionId)));
+    EXPECT_EQ(QFileInfo(dialog->fileEdit()->text()).completeBaseName(),
+              QStringLiteral("session-%1").arg(before->sessionId));
+    const QString path = m_dir.filePath(QStringLiteral("chosen.csv"));
+    dialog->fileEdit()->setText(path);
+    QSignalSpy finished(dialog, &ui::ExportDialog::exportFinished);
+    ASSERT_TRUE(dialog->exportNow());
+    ASSERT_TRUE(finished.wait(60000));
+    ASSERT_TRUE(finished.takeFirst().at(0).toBool()) << dialog->statusLabel()->text().toStdString();
+    // The audit log says which session left the database: the one chosen.
+    const auto log = m_database->auditLog(m_patientId);
+    ASSERT_TRUE(log.has_value());
+    const auto exportOf = [&](std::int64_t id) {
+        return std::count_if(log->begin(), log->end(), [&](const storage::AuditEntry& e) {
+            return e.action == QStringLiteral("export") &&
+                   e.detail.startsWith(QStringLiteral("session %1 exported").arg(id));
+        });
+    };
+    EXPECT_EQ(exportOf(before->sessionId), 1);
+    EXPECT_EQ(exportOf(after->sessionId), 0);
+    // A file name the user chose stays when the session changes.
+    choice->setCurrentIndex(choice->findText(QStringLiteral("After")));
+    EXPECT_EQ(dialog->fileEdit()->text(), path);
+    dialog->close();
+
+    // One session only: no choice shown.
+    auto* single = new ui::ExportDialog(*m_context, after->sessionId);
+    single->show();
+    EXPECT_FALSE(single->findChild<QComboBox*>(QStringLiteral("exportSessionCombo"))->isVisible());
+    single->close();
 }
 
 TEST_F(ExportImportDialogTest, ClosingDuringAnImportFinishesItFirst) {

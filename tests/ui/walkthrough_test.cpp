@@ -14,6 +14,7 @@
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/comparison_page.h"
 #include "rehab/ui/eliding_combo_box.h"
+#include "rehab/ui/export_dialog.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
@@ -438,6 +439,26 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     EXPECT_EQ(report->language(), QString::fromLatin1(GetParam()));
     look(report, QStringLiteral("report"));
     report->close();
+
+    // The export dialog, from Compare: one of the two sessions compared, the other offered.
+    auto* exportAction = m_window->findChild<QAction*>(QStringLiteral("exportSessionDataAction"));
+    ASSERT_NE(exportAction, nullptr);
+    ASSERT_TRUE(exportAction->isEnabled());
+    exportAction->trigger();
+    auto* exportDialog = m_window->findChild<ui::ExportDialog*>(QStringLiteral("exportDialog"));
+    ASSERT_NE(exportDialog, nullptr);
+    EXPECT_EQ(exportDialog->sessionId(), compare->comparison().afterSessionId);
+    auto* exportSessions =
+        exportDialog->findChild<QComboBox*>(QStringLiteral("exportSessionCombo"));
+    ASSERT_NE(exportSessions, nullptr);
+    EXPECT_EQ(exportSessions->count(), 2);
+    auto* formats = exportDialog->findChild<QComboBox*>(QStringLiteral("exportFormatCombo"));
+    ASSERT_NE(formats, nullptr);
+    for (int format = 0; format < formats->count(); ++format) {
+        formats->setCurrentIndex(format);
+        look(exportDialog, QStringLiteral("export-%1").arg(format));
+    }
+    exportDialog->close();
 
     for (const QString& defect : m_finder.defects()) {
         ADD_FAILURE() << defect.toStdString();

@@ -499,6 +499,7 @@ void ComparisonPage::clearResults(const QString& why) {
     // The trend belongs to the patient, not to the pair: it stays when there is a patient.
     fillChannelCombos();
     updateTrend();
+    Q_EMIT comparisonChanged();
 }
 
 void ComparisonPage::refresh() {
@@ -583,6 +584,7 @@ void ComparisonPage::refresh() {
     fillChannelCombos();
     updateCurves();
     updateTrend();
+    Q_EMIT comparisonChanged();
 }
 
 std::optional<QString> ComparisonPage::affectedSideKeyOverride() const {

@@ -17,6 +17,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace rehab::ui {
@@ -109,7 +110,13 @@ ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, 
     m_export->setObjectName(QStringLiteral("exportButton"));
     m_export->setDefault(true);
 
+    m_session = new QComboBox(this);
+    m_session->setObjectName(QStringLiteral("exportSessionCombo"));
+
     auto* form = new QFormLayout;
+    m_form = form;
+    form->addRow(tr("Session:"), m_session);
+    form->setRowVisible(m_session, false);
     form->addRow(tr("Format:"), m_format);
     form->addRow(QString(), m_formatHelp);
     form->addRow(QString(), m_pseudonymise);
@@ -121,6 +128,7 @@ ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, 
     layout->addWidget(buttons);
 
     connect(m_format, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
+    connect(m_session, &QComboBox::currentIndexChanged, this, &ExportDialog::sessionChanged);
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
     // The dialog stays open after an export so that several formats can be written in a row.
     connect(m_export, &QPushButton::clicked, this, &ExportDialog::exportNow);
@@ -129,12 +137,43 @@ ExportDialog::ExportDialog(WorkstationContext& context, std::int64_t sessionId, 
     resize(560, sizeHint().height());
 }
 
+void ExportDialog::offerSessions(const std::vector<std::pair<std::int64_t, QString>>& choices) {
+    const QSignalBlocker quiet(m_session);
+    m_session->clear();
+    for (const auto& [id, title] : choices) {
+        m_session->addItem(title, QVariant::fromValue<qlonglong>(id));
+    }
+    const int current = m_session->findData(QVariant::fromValue<qlonglong>(m_sessionId));
+    m_session->setCurrentIndex(std::max(0, current));
+    m_form->setRowVisible(m_session, m_session->count() > 1);
+    sessionChanged();
+}
+
+QString ExportDialog::defaultFileStem() const {
+    return QStringLiteral("session-%1").arg(m_sessionId);
+}
+
+void ExportDialog::sessionChanged() {
+    if (m_session->count() == 0 || isJobRunning()) {
+        return;
+    }
+    const QString before = defaultFileStem();
+    m_sessionId = m_session->currentData().toLongLong();
+    setWindowTitle(tr("Export session %1").arg(m_sessionId));
+    // A file name the dialog made up follows the session; one the user chose stays.
+    const QFileInfo file(m_file->text());
+    if (file.completeBaseName() == before ||
+        file.completeBaseName() == before + QStringLiteral(".raw")) {
+        m_file->setText(file.dir().filePath(defaultFileStem() + QLatin1Char('.') + file.suffix()));
+    }
+    formatChanged();
+}
+
 void ExportDialog::formatChanged() {
     const auto format = static_cast<ExportFormat>(m_format->currentData().toInt());
     m_formatHelp->setText(formatHelp(format));
-    const QString base = m_file->text().isEmpty()
-                             ? QDir::home().filePath(QStringLiteral("session-%1").arg(m_sessionId))
-                             : m_file->text();
+    const QString base =
+        m_file->text().isEmpty() ? QDir::home().filePath(defaultFileStem()) : m_file->text();
     const QFileInfo info(base);
     QString stem = info.completeBaseName();
     if (stem.endsWith(QStringLiteral(".raw"))) {

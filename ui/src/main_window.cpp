@@ -243,8 +243,17 @@ void MainWindow::buildActions() {
     exportDataAction->setToolTip(
         tr("Write the selected session as CSV, raw CSV, BVH, C3D or OpenSim files"));
     connect(exportDataAction, &QAction::triggered, this, [this] {
-        if (const auto session = m_context.selectedSessionId()) {
-            (new ExportDialog(m_context, *session, this))->show(); // non-modal: capture goes on
+        // On Compare, one of the two sessions compared (the one after, to begin with); elsewhere
+        // the session chosen on the Patients page.
+        if (comparisonShown()) {
+            const auto& shown = m_comparisonPage->comparison();
+            auto* dialog = new ExportDialog(m_context, shown.afterSessionId, this);
+            dialog->offerSessions(
+                {{shown.beforeSessionId, tr("Before: session %1").arg(shown.beforeSessionId)},
+                 {shown.afterSessionId, tr("After: session %1").arg(shown.afterSessionId)}});
+            dialog->show(); // non-modal: capture goes on
+        } else if (const auto session = m_context.selectedSessionId()) {
+            (new ExportDialog(m_context, *session, this))->show();
         } else {
             m_context.showError(tr("Choose a session on the Patients page first."));
         }
@@ -259,12 +268,12 @@ void MainWindow::buildActions() {
             m_context.showError(tr("Choose or create a patient first."));
         }
     });
-    const auto updateDataActions = [this, exportDataAction, importAction] {
-        exportDataAction->setEnabled(m_context.selectedSessionId().has_value());
-        importAction->setEnabled(m_context.currentPatientId().has_value());
-    };
-    connect(&m_context, &WorkstationContext::selectedSessionChanged, this, updateDataActions);
-    connect(&m_context, &WorkstationContext::currentPatientChanged, this, updateDataActions);
+    m_exportDataAction = exportDataAction;
+    m_importAction = importAction;
+    connect(&m_context, &WorkstationContext::selectedSessionChanged, this,
+            &MainWindow::updateDataActions);
+    connect(&m_context, &WorkstationContext::currentPatientChanged, this,
+            &MainWindow::updateDataActions);
     updateDataActions();
     m_reportAction = m_fileMenu->addAction(tr("Export &report..."));
     m_reportAction->setObjectName(QStringLiteral("exportReportAction"));
@@ -367,6 +376,10 @@ void MainWindow::buildLayout() {
     addPage(m_replayPage, WorkstationPage::Replay, tr("Replay"));
     m_comparisonPage = new ComparisonPage(m_context, this);
     addPage(m_comparisonPage, WorkstationPage::Compare, tr("Compare"));
+    // Exports from Compare act on the sessions compared.
+    connect(m_comparisonPage, &ComparisonPage::comparisonChanged, this,
+            &MainWindow::updateDataActions);
+    connect(m_pages, &QTabWidget::currentChanged, this, &MainWindow::updateDataActions);
 
     // The sensor source, always in view above the work area. Simulated data must never pass for a
     // patient's measurement, so a simulated source gets a banner that cannot be missed.
@@ -870,11 +883,21 @@ void MainWindow::saveScreenshot(const QString& filePath, std::function<void(Resu
     }
 }
 
+bool MainWindow::comparisonShown() const {
+    return m_comparisonPage != nullptr && m_pages != nullptr &&
+           m_pages->currentWidget() == m_comparisonPage &&
+           m_comparisonPage->comparison().beforeSessionId != 0;
+}
+
+void MainWindow::updateDataActions() {
+    m_exportDataAction->setEnabled(m_context.selectedSessionId().has_value() || comparisonShown());
+    m_importAction->setEnabled(m_context.currentPatientId().has_value());
+}
+
 void MainWindow::exportReport() {
     std::optional<std::int64_t> sessionId = m_context.selectedSessionId();
     std::optional<std::int64_t> compareId;
-    if (m_comparisonPage && m_pages->currentWidget() == m_comparisonPage &&
-        m_comparisonPage->comparison().beforeSessionId != 0) {
+    if (comparisonShown()) {
         sessionId = m_comparisonPage->comparison().beforeSessionId;
         compareId = m_comparisonPage->comparison().afterSessionId;
     }

@@ -124,6 +124,10 @@ QString ReportDocument::Impl::duration(double seconds) const {
     return ReportText::tr("%1 min %2 s").arg(total / 60).arg(total % 60);
 }
 
+QString ReportDocument::Impl::simulatedLabel() const {
+    return ReportText::tr("SIMULATED DATA");
+}
+
 QString ReportDocument::Impl::reportKind() const {
     return content.isComparison() ? ReportText::tr("Before and after comparison")
                                   : ReportText::tr("Range of motion report");

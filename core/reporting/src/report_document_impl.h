@@ -34,7 +34,7 @@ struct ReportDocument::Impl : layout::Typesetter {
     QString normalRange(const ReportAngle& a) const;
     QString duration(double seconds) const;
     QString reportKind() const;
-    QString simulatedLabel() const { return ReportText::tr("SIMULATED DATA"); }
+    QString simulatedLabel() const;
     // Sections -----------------------------------------------------------------------------
     void addTitle(Layouter& layouter) const;
     /// `comparison`: the report compares two sessions, and `before` is the angle in the first

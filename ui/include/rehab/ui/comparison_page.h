@@ -138,6 +138,10 @@ public Q_SLOTS:
     /// Reads the current patient's sessions into the choosers again.
     void reloadSessions();
 
+Q_SIGNALS:
+    /// The comparison shown changed (another pair, or none: comparison().beforeSessionId is 0).
+    void comparisonChanged();
+
 protected:
     void changeEvent(QEvent* event) override;
 

@@ -7,10 +7,14 @@
 #include "rehab/session/session_export.h"
 #include "rehab/ui/background_job_dialog.h"
 
+#include <QString>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -24,6 +28,10 @@ class ExportDialog : public BackgroundJobDialog {
     Q_OBJECT
 public:
     ExportDialog(WorkstationContext& context, std::int64_t sessionId, QWidget* parent = nullptr);
+
+    /// Lets the user choose which of `choices` (session id, what to call it) to export, e.g. the
+    /// two sessions Compare shows; the dialog's session is preselected among them.
+    void offerSessions(const std::vector<std::pair<std::int64_t, QString>>& choices);
 
     std::int64_t sessionId() const { return m_sessionId; }
     QComboBox* formatCombo() const { return m_format; }
@@ -46,12 +54,15 @@ Q_SIGNALS:
 
 private:
     void browse();
-    void onExportFinished(const QString& path,
-                          const Result<session::SessionExportResult>& result);
+    void onExportFinished(const QString& path, const Result<session::SessionExportResult>& result);
     void formatChanged();
+    void sessionChanged();
+    QString defaultFileStem() const;
 
     WorkstationContext& m_context;
     std::int64_t m_sessionId = 0;
+    QFormLayout* m_form = nullptr;
+    QComboBox* m_session = nullptr; ///< shown when offerSessions() gave a choice
     QComboBox* m_format = nullptr;
     QLabel* m_formatHelp = nullptr;
     QCheckBox* m_pseudonymise = nullptr;

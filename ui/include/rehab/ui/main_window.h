@@ -166,6 +166,11 @@ private:
     void reloadPatients(std::optional<std::int64_t> select = std::nullopt);
     void onPatientComboChanged();
     void updateActions();
+    /// Export session data and Import recording follow the session chosen, the comparison shown
+    /// on Compare and the current patient.
+    void updateDataActions();
+    /// Compare is the page in view and shows a comparison (exports then act on its sessions).
+    bool comparisonShown() const;
     void showError(const QString& message);
     void announceRecoveredSessions();
     void askBeforeClosingWhileRecording();
@@ -197,6 +202,8 @@ private:
     QPointer<KeyboardShortcutsDialog> m_shortcutsDialog;
     QAction* m_newPatientAction = nullptr;
     QAction* m_exportAction = nullptr;
+    QAction* m_exportDataAction = nullptr; ///< File > Export session data
+    QAction* m_importAction = nullptr;
     QMenu* m_fileMenu = nullptr;
     QMenu* m_sessionMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
