@@ -189,7 +189,7 @@ storedCalibrations(rehab::storage::Database& database,
     std::vector<rehab::motion::SensorCalibration> calibrations;
     for (const auto& node : source.nodes()) {
         const QString key = rehab::session::SessionController::nodeKeyOf(source, node.nodeId);
-        auto latest = database.latestNodeCalibration(key);
+        auto latest = database.calibrations().latest(key);
         if (!latest) {
             std::fprintf(stderr, "rehabmotion: cannot read the calibration of %s: %s\n",
                          qPrintable(key), latest.error().message.c_str());

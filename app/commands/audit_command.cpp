@@ -33,7 +33,7 @@ QString entryLine(QString text) {
 }
 
 int verify(storage::Database& database, QTextStream& out, QTextStream& err) {
-    const Result<storage::AuditVerification> result = database.verifyAuditChain();
+    const Result<storage::AuditVerification> result = database.audit().verifyChain();
     if (!result) {
         err << "audit verify: " << QString::fromStdString(result.error().message) << '\n';
         return 1;
@@ -58,7 +58,7 @@ int list(storage::Database& database, const QString& clinicId, qsizetype limit, 
         }
         patientId = *id;
     }
-    const auto entries = database.auditLog(patientId);
+    const auto entries = database.audit().entries(patientId);
     if (!entries) {
         err << "audit list: " << QString::fromStdString(entries.error().message) << '\n';
         return 1;

@@ -39,7 +39,7 @@ Result<std::unique_ptr<storage::Database>> openCommandDatabase(const QString& da
 
 Result<std::int64_t> patientIdByClinicId(storage::Database& database, const QString& clinicId) {
     // Not through patients(): that reads (and audits) every patient's name.
-    if (const std::optional<std::int64_t> id = database.findPatientId(clinicId))
+    if (const std::optional<std::int64_t> id = database.patients().findId(clinicId))
         return *id;
     return fail(QStringLiteral("no patient with the clinic id '%1' in %2")
                     .arg(clinicId, database.filePath())

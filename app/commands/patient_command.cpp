@@ -48,7 +48,7 @@ int listPatients(const QString& databasePath, const QString& settingsPath, QText
         err << "patient list: " << fromStd(database.error().message) << '\n';
         return 1;
     }
-    const auto patients = (*database)->patients();
+    const auto patients = (*database)->patients().all();
     if (!patients) {
         err << "patient list: " << fromStd(patients.error().message) << '\n';
         return 1;
@@ -72,7 +72,7 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
         err << "patient delete: " << fromStd(database.error().message) << '\n';
         return 1;
     }
-    const auto patients = (*database)->patients();
+    const auto patients = (*database)->patients().all();
     if (!patients) {
         err << "patient delete: " << fromStd(patients.error().message) << '\n';
         return 1;
@@ -85,7 +85,7 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
         err << "patient delete: no patient has the clinic id '" << clinicId.trimmed() << "'\n";
         return 1;
     }
-    const auto preview = (*database)->deletionPreview(found->id);
+    const auto preview = (*database)->patients().deletionPreview(found->id);
     if (!preview) {
         err << "patient delete: " << fromStd(preview.error().message) << '\n';
         return 1;
@@ -101,7 +101,7 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
             return 1;
         }
     }
-    const auto deleted = (*database)->deletePatient(found->id);
+    const auto deleted = (*database)->patients().remove(found->id);
     if (!deleted) {
         err << "patient delete: " << fromStd(deleted.error().message) << '\n';
         return 1;
@@ -199,7 +199,7 @@ int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& 
         err << "patient add: " << fromStd(database.error().message) << '\n';
         return 1;
     }
-    const Result<std::int64_t> id = (*database)->addPatient(patient);
+    const Result<std::int64_t> id = (*database)->patients().add(patient);
     if (!id) {
         err << "patient add: " << fromStd(id.error().message) << '\n';
         return 1;

@@ -175,7 +175,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
         err << "report: " << QString::fromStdString(written.error().message) << '\n';
         return 1;
     }
-    if (auto logged = (*database)->logSessionAudit(
+    if (auto logged = (*database)->audit().logForSession(
             QStringLiteral("export"), request.sessionId,
             QStringLiteral("session %1 report as PDF%2 to %3")
                 .arg(request.sessionId)

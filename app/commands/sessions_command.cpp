@@ -94,7 +94,7 @@ int sessionsCommand(const QStringList& arguments, QTextStream& out, QTextStream&
         err << "sessions: " << QString::fromStdString(patientId.error().message) << '\n';
         return 1;
     }
-    const auto sessions = (*database)->sessionsOfPatient(*patientId);
+    const auto sessions = (*database)->sessions().ofPatient(*patientId);
     if (!sessions) {
         err << "sessions: " << QString::fromStdString(sessions.error().message) << '\n';
         return 1;

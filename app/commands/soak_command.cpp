@@ -240,7 +240,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     patient.displayName = QStringLiteral("Simulated soak subject");
     patient.heightM = config.simulator.heightM;
     patient.notes = QStringLiteral("Created by rehabmotion-cli soak: simulated data.");
-    const auto patientId = database.addPatient(patient);
+    const auto patientId = database.patients().add(patient);
     if (!patientId) {
         err << "soak: " << QString::fromStdString(patientId.error().message) << "\n";
         return 1;
@@ -373,7 +373,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     // Stored samples: in order per node, every hole marked as a gap, every dropout a gap.
     const double periodS = 1.0 / config.sampleRateHz;
     const double holeS = writerOptions.gapFactor * periodS;
-    const auto gaps = database.recordingGaps(*sessionId);
+    const auto gaps = database.recordings().gaps(*sessionId);
     std::map<motion::NodeId, std::vector<storage::RecordingGap>> gapsOf;
     if (gaps) {
         for (const auto& g : *gaps) {
@@ -387,7 +387,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     std::int64_t interpolated = 0;
     QString storageProblem = gaps ? QString() : QString::fromStdString(gaps.error().message);
     for (const auto& node : nodes) {
-        const auto samples = database.rawSamples(*sessionId, node.nodeId);
+        const auto samples = database.recordings().rawSamples(*sessionId, node.nodeId);
         if (!samples) {
             storageProblem = QString::fromStdString(samples.error().message);
             continue;
@@ -494,7 +494,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     // filter starts from one sample and converges.
     const double settleS = 10.0;
     const double lagS = config.radio.latencyS;
-    const auto stored = database.session(*sessionId);
+    const auto stored = database.sessions().get(*sessionId);
     std::vector<double> truthTimes;
     std::vector<motion::AngleValues> truthAngles;
     QString truthProblem;
@@ -514,7 +514,8 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
         if (!isScored(info.channel)) {
             continue;
         }
-        const auto series = database.angleSeries(*sessionId, channelName(info.channel));
+        const auto series =
+            database.recordings().angleSeries(*sessionId, channelName(info.channel));
         if (!series) {
             truthProblem = QString::fromStdString(series.error().message);
             break;
@@ -640,7 +641,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
              .arg(worstUniversalExtreme)});
     if (strayNode) {
         // Nothing of the stray node may be stored, and every one of its samples is counted.
-        const auto strays = database.rawSamples(*sessionId, *strayNode);
+        const auto strays = database.recordings().rawSamples(*sessionId, *strayNode);
         const auto entries = unknownNodes.entries();
         const std::uint64_t counted = entries.size() == 1 && entries.front().nodeId == *strayNode
                                           ? entries.front().sampleCount

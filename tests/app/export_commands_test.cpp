@@ -27,7 +27,7 @@ protected:
             patient.displayName = QStringLiteral("Carla Kommandozeile");
             patient.dateOfBirth = QDate(1970, 5, 6);
             patient.heightM = 1.72;
-            ASSERT_TRUE((*db)->addPatient(patient).has_value());
+            ASSERT_TRUE((*db)->patients().add(patient).has_value());
         }
         m_raw = m_dir.filePath(QStringLiteral("elbow.csv"));
         const Outcome sim = runCli({QStringLiteral("simulate"), QStringLiteral("--exercise"),
@@ -77,7 +77,7 @@ TEST_F(ExportCommandsTest, ImportPrintsTheSessionIdAloneAndEveryFormatExports) {
     {
         auto db = rehab::storage::Database::open(m_database);
         ASSERT_TRUE(db.has_value());
-        auto session = (*db)->session(id.toLongLong());
+        auto session = (*db)->sessions().get(id.toLongLong());
         ASSERT_TRUE(session.has_value());
         EXPECT_EQ(session->kind, rehab::storage::SessionKind::PreTreatment);
         EXPECT_TRUE(session->simulated);
@@ -125,9 +125,9 @@ TEST_F(ExportCommandsTest, BadInputGetsAOneLineMessageAndTheRightExitCode) {
     {
         auto db = rehab::storage::Database::open(m_database);
         ASSERT_TRUE(db.has_value());
-        auto patients = (*db)->patients();
+        auto patients = (*db)->patients().all();
         ASSERT_TRUE(patients.has_value());
-        auto sessions = (*db)->sessionsOfPatient(patients->front().id);
+        auto sessions = (*db)->sessions().ofPatient(patients->front().id);
         ASSERT_TRUE(sessions.has_value());
         EXPECT_TRUE(sessions->empty());
     }

@@ -85,7 +85,7 @@ protected:
         ASSERT_EQ(added.exitCode, 0) << added.err.toStdString();
         auto database = storage::Database::open(m_database);
         ASSERT_TRUE(database.has_value()) << database.error().message;
-        const auto patients = (*database)->patients();
+        const auto patients = (*database)->patients().all();
         ASSERT_TRUE(patients.has_value());
         ASSERT_EQ(patients->size(), 1u);
         testing::FixtureSession before;
@@ -123,7 +123,7 @@ TEST_F(SessionCommandsTest, PatientAddStoresThePatientAndListShowsIt) {
     EXPECT_TRUE(QFileInfo::exists(m_database));
     auto database = storage::Database::open(m_database);
     ASSERT_TRUE(database.has_value());
-    const auto patients = (*database)->patients();
+    const auto patients = (*database)->patients().all();
     ASSERT_TRUE(patients.has_value());
     ASSERT_EQ(patients->size(), 1u);
     EXPECT_EQ(patients->front().displayName, QStringLiteral("Bo Li"));
@@ -165,7 +165,7 @@ TEST_F(SessionCommandsTest, PatientAddRefusesBadInputWithOneLineAndKeepsTheStore
     }
     auto database = storage::Database::open(m_database);
     ASSERT_TRUE(database.has_value());
-    EXPECT_EQ((*database)->patients()->size(), 1u);
+    EXPECT_EQ((*database)->patients().all()->size(), 1u);
 }
 
 // patient delete: asks and deletes only on "yes", or at once with --yes; an unknown clinic id is

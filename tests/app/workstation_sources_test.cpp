@@ -199,7 +199,7 @@ TEST(WorkstationSources, AnImplausibleRateIsRefusedOnReplayOfAFileAndOfAStoredSe
         patient.clinicId = QStringLiteral("C-1");
         patient.displayName = QStringLiteral("Crafted Rate");
         patient.heightM = 1.7;
-        auto patientId = (*db)->addPatient(patient);
+        auto patientId = (*db)->patients().add(patient);
         ASSERT_TRUE(patientId.has_value());
         rehab::storage::SessionRecord header;
         header.patientId = *patientId;

@@ -80,7 +80,7 @@ StoredSession* storedSession() {
         patient.clinicId = QStringLiteral("BENCH-1");
         patient.displayName = QStringLiteral("Benchmark Patient");
         patient.heightM = 1.75;
-        auto patientId = s->db->addPatient(patient);
+        auto patientId = s->db->patients().add(patient);
         if (!patientId) {
             return std::unique_ptr<StoredSession>();
         }

@@ -35,7 +35,7 @@ Stored& stored() {
             std::abort();
         }
         r.database = std::move(*db);
-        const auto patient = r.database->addPatient(testing::fixturePatient());
+        const auto patient = r.database->patients().add(testing::fixturePatient());
         testing::FixtureSession session;
         session.durationS = kSessionS;
         session.rateHz = 100.0;

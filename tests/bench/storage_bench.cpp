@@ -111,7 +111,7 @@ struct BenchDatabase {
         patient.clinicId = u"P-BENCH"_s;
         patient.displayName = u"Bench Patient"_s;
         patient.heightM = 1.75;
-        patientId = db->addPatient(patient).value_or(0);
+        patientId = db->patients().add(patient).value_or(0);
         if (!keepOpen)
             db.reset();
     }
@@ -209,14 +209,14 @@ void OpenPatientWith100SessionsAndTrend(benchmark::State& state) {
         session.startedAtUtc = QDateTime::currentDateTimeUtc().addDays(-200 + s);
         session.durationS = 600.0;
         session.ranges = rangesOf(s);
-        if (!bench.db->addSession(session)) {
+        if (!bench.db->sessions().add(session)) {
             state.SkipWithError("could not store the sessions");
             return;
         }
     }
     for (auto _ : state) {
-        auto sessions = bench.db->sessionsOfPatient(bench.patientId);
-        auto trend = bench.db->angleTrend(bench.patientId, u"elbow_r_flexion"_s);
+        auto sessions = bench.db->sessions().ofPatient(bench.patientId);
+        auto trend = bench.db->queries().trend(bench.patientId, u"elbow_r_flexion"_s);
         if (!sessions || !trend || sessions->size() != 100 || trend->size() != 100) {
             state.SkipWithError("wrong result");
             return;
@@ -266,7 +266,7 @@ void CompareTwo30MinuteSessions(benchmark::State& state) {
         return;
     }
     for (auto _ : state) {
-        auto comparison = sessions.bench.db->compareSessions(sessions.ids[0], sessions.ids[1]);
+        auto comparison = sessions.bench.db->queries().compare(sessions.ids[0], sessions.ids[1]);
         if (!comparison || comparison->angles.empty()) {
             state.SkipWithError("wrong result");
             return;
@@ -284,7 +284,8 @@ void ReadOneAngleOf30MinuteSession(benchmark::State& state) {
         return;
     }
     for (auto _ : state) {
-        auto series = sessions.bench.db->angleSeries(sessions.ids[1], u"elbow_r_flexion"_s);
+        auto series =
+            sessions.bench.db->recordings().angleSeries(sessions.ids[1], u"elbow_r_flexion"_s);
         if (!series || series->valuesRad.size() != 180000) {
             state.SkipWithError("wrong result");
             return;

@@ -88,7 +88,7 @@ TEST(BluezWorkstation, ShowsTheSuitsNodesStreamingAndRecordsASession) {
     QTableWidget* table = window->patientsPage()->sessionTable();
     ASSERT_EQ(table->rowCount(), 1);
     EXPECT_EQ(table->item(0, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Simulated"));
-    const auto sessions = (*db)->sessionsOfPatient(*window->currentPatientId());
+    const auto sessions = (*db)->sessions().ofPatient(*window->currentPatientId());
     ASSERT_TRUE(sessions.has_value());
     ASSERT_EQ(sessions->size(), 1U);
     EXPECT_TRUE(sessions->front().simulated);

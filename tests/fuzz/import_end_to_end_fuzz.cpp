@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
     patient.clinicId = QStringLiteral("FUZZ-1");
     patient.displayName = QStringLiteral("Fuzz Patient");
     patient.heightM = 1.7;
-    const auto id = (*db)->addPatient(patient);
+    const auto id = (*db)->patients().add(patient);
     check(id.has_value());
     g_patientId = *id;
     return 0;
@@ -126,7 +126,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     replayed.nodes = recording->nodes;
     std::size_t stored = 0;
     for (const motion::RawNode& node : recording->nodes) {
-        const auto back = (*db)->rawSamples(*sessionId, node.id);
+        const auto back = (*db)->recordings().rawSamples(*sessionId, node.id);
         check(back.has_value());
         double lastS = -INFINITY;
         for (const motion::NodeSample& s : *back) {
@@ -141,6 +141,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                      [](const auto& a, const auto& b) { return a.sample.timeS < b.sample.timeS; });
     (void)motion::computeRecordingAngles(replayed); // may refuse (phases are not stored here)
     // Nothing accumulates across inputs: the session goes again.
-    check((*db)->deleteSession(*sessionId).has_value());
+    check((*db)->sessions().remove(*sessionId).has_value());
     return 0;
 }

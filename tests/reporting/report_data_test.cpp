@@ -22,7 +22,7 @@ protected:
         auto db = storage::Database::open(m_dir.filePath(QStringLiteral("report.sqlite")));
         ASSERT_TRUE(db.has_value()) << db.error().message;
         m_db = std::move(*db);
-        auto patient = m_db->addPatient(testing::fixturePatient());
+        auto patient = m_db->patients().add(testing::fixturePatient());
         ASSERT_TRUE(patient.has_value()) << patient.error().message;
         m_patientId = *patient;
         m_beforeId = store(QDateTime(QDate(2026, 10, 1), QTime(9, 0), Qt::UTC), 1.0,
@@ -186,7 +186,7 @@ TEST_F(ReportDataTest, RefusesUnknownSessionsAndSessionsOfTwoPatients) {
     unknown.sessionId = 9999;
     EXPECT_FALSE(assembleReportContent(*m_db, unknown).has_value());
 
-    auto other = m_db->addPatient(testing::fixturePatient(QStringLiteral("P-0002")));
+    auto other = m_db->patients().add(testing::fixturePatient(QStringLiteral("P-0002")));
     ASSERT_TRUE(other.has_value());
     const std::int64_t foreign = store(QDateTime(QDate(2026, 11, 5), QTime(9, 0), Qt::UTC), 1.0,
                                        storage::SessionKind::Baseline, *other);

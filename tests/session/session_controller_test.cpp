@@ -31,7 +31,7 @@ std::int64_t addTestPatient(storage::Database& db, const QString& clinicId) {
     patient.clinicId = clinicId;
     patient.displayName = QStringLiteral("Test Patient");
     patient.heightM = 1.75;
-    auto patientId = db.addPatient(patient);
+    auto patientId = db.patients().add(patient);
     EXPECT_TRUE(patientId.has_value()) << patientId.error().message;
     return patientId.value_or(0);
 }
@@ -229,7 +229,7 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
     EXPECT_EQ(arguments.at(0).toLongLong(), summary.storedSessionId);
     EXPECT_TRUE(arguments.at(1).toBool()) << arguments.at(2).toString().toStdString();
 
-    auto stored = (*db)->session(summary.storedSessionId);
+    auto stored = (*db)->sessions().get(summary.storedSessionId);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_TRUE(stored->result.has_value());
     EXPECT_EQ(stored->result->status, storage::StoredResultStatus::Stored);
@@ -288,7 +288,7 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
     EXPECT_TRUE(finished.takeFirst().at(1).toBool());
 
     // Record and Stop: one anchor per node each.
-    auto anchors = (*db)->headingAnchors(summary.storedSessionId);
+    auto anchors = (*db)->recordings().headingAnchors(summary.storedSessionId);
     ASSERT_TRUE(anchors.has_value()) << anchors.error().message;
     EXPECT_EQ(anchors->size(), 2 * controller.source().nodes().size());
 
@@ -304,8 +304,8 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
          {motion::AngleChannel::HipRFlexion, motion::AngleChannel::HipLFlexion,
           motion::AngleChannel::HipRAbduction, motion::AngleChannel::HipLAbduction}) {
         const auto name = motion::angleChannelInfo(c).name;
-        auto series = (*db)->angleSeries(summary.storedSessionId,
-                                         QString::fromLatin1(name.data(), qsizetype(name.size())));
+        auto series = (*db)->recordings().angleSeries(
+            summary.storedSessionId, QString::fromLatin1(name.data(), qsizetype(name.size())));
         ASSERT_TRUE(series.has_value()) << series.error().message;
         ASSERT_FALSE(series->timeS.empty()) << name;
         const double storedStartS = series->timeS.front();

@@ -65,7 +65,7 @@ protected:
         patient.displayName = QStringLiteral("Ingrid Importova");
         patient.dateOfBirth = QDate(1958, 11, 23);
         patient.heightM = 1.68;
-        auto id = m_db->addPatient(patient);
+        auto id = m_db->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
         m_rawPath = m_dir.filePath(QStringLiteral("elbow.csv"));
@@ -113,7 +113,7 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
     const session::ImportResult imported = importFile(m_rawPath);
     ASSERT_GT(imported.sessionId, 0);
     EXPECT_TRUE(imported.simulated);
-    auto session = m_db->session(imported.sessionId);
+    auto session = m_db->sessions().get(imported.sessionId);
     ASSERT_TRUE(session.has_value()) << session.error().message;
     EXPECT_TRUE(session->simulated);
     EXPECT_EQ(session->kind, storage::SessionKind::PreTreatment);
@@ -132,7 +132,8 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
     auto expected = motion::computeRecordingAngles(m_simulated.raw);
     ASSERT_TRUE(expected.has_value());
     EXPECT_EQ(session->result->frameCount, static_cast<std::int64_t>(expected->timesS.size()));
-    auto series = m_db->angleSeries(imported.sessionId, QStringLiteral("elbow_r_flexion"));
+    auto series =
+        m_db->recordings().angleSeries(imported.sessionId, QStringLiteral("elbow_r_flexion"));
     ASSERT_TRUE(series.has_value());
     const auto& truth = expected->anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
     ASSERT_EQ(series->valuesRad.size(), truth.size());
@@ -163,7 +164,7 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
     }
     EXPECT_TRUE(found);
     // The calibration lines of the header are kept with the session.
-    auto markers = m_db->markers(imported.sessionId);
+    auto markers = m_db->recordings().markers(imported.sessionId);
     ASSERT_TRUE(markers.has_value());
     int phases = 0;
     for (const storage::Marker& m : *markers) {
@@ -227,7 +228,7 @@ TEST_F(SessionImportTest, ABadFileIsRefusedWithItsLineAndStoresNothing) {
     crafted.samples[7].sample.magMicroT.z() = -9000.0;
     refusedAt(crafted, "mag.csv", "mag_z = -9000");
 
-    auto sessions = m_db->sessionsOfPatient(m_patientId);
+    auto sessions = m_db->sessions().ofPatient(m_patientId);
     ASSERT_TRUE(sessions.has_value());
     EXPECT_TRUE(sessions->empty());
 }
@@ -490,7 +491,7 @@ TEST_F(SessionImportTest, TheImportAndEveryExportAreAuditedWithFormatAndDestinat
     const QString sha256 =
         QString::fromLatin1(QCryptographicHash::hash(rawBytes, QCryptographicHash::Sha256).toHex());
 
-    auto log = m_db->auditLog(m_patientId);
+    auto log = m_db->audit().entries(m_patientId);
     ASSERT_TRUE(log.has_value()) << log.error().message;
     const auto importEntry = std::find_if(log->begin(), log->end(), [](const auto& e) {
         return e.action == QStringLiteral("import");
@@ -508,7 +509,7 @@ TEST_F(SessionImportTest, TheImportAndEveryExportAreAuditedWithFormatAndDestinat
         SCOPED_TRACE(reporting::exportFormatName(format).toStdString());
         const QString path = exportAs(imported.sessionId, format, true, QStringLiteral("audit"));
         ASSERT_FALSE(path.isEmpty());
-        log = m_db->auditLog(m_patientId);
+        log = m_db->audit().entries(m_patientId);
         ASSERT_TRUE(log.has_value());
         const storage::AuditEntry& newest = log->front();
         EXPECT_EQ(newest.action, QStringLiteral("export"));
@@ -519,7 +520,7 @@ TEST_F(SessionImportTest, TheImportAndEveryExportAreAuditedWithFormatAndDestinat
         EXPECT_TRUE(newest.detail.endsWith(QFileInfo(path).absoluteFilePath()))
             << newest.detail.toStdString();
     }
-    auto verified = m_db->verifyAuditChain();
+    auto verified = m_db->audit().verifyChain();
     ASSERT_TRUE(verified.has_value());
     EXPECT_TRUE(verified->intact()) << verified->problem.toStdString();
 }

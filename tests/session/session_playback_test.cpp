@@ -110,7 +110,7 @@ protected:
         patient.clinicId = QStringLiteral("P-1");
         patient.displayName = QStringLiteral("Playback Patient");
         patient.heightM = 1.70;
-        auto id = m_db->addPatient(patient);
+        auto id = m_db->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
     }
@@ -209,7 +209,7 @@ TEST_F(StoredPlaybackTest, MatchesTheAnglesTheLivePipelineStoredWithTheSession) 
     EXPECT_TRUE(timeline->simulated);
 
     // Against the angles the live pipeline computed and the writer stored with the session.
-    const auto stored = m_db->angleSeries(id, QStringLiteral("elbow_r_flexion"));
+    const auto stored = m_db->recordings().angleSeries(id, QStringLiteral("elbow_r_flexion"));
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_FALSE(stored->timeS.empty());
     std::vector<session::AngleSample> storedAngles;
@@ -293,8 +293,8 @@ std::array<storage::AngleSeries, motion::kAngleChannelCount> storedSeries(storag
                                                                           std::int64_t id) {
     std::array<storage::AngleSeries, motion::kAngleChannelCount> out;
     for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        auto series =
-            db.angleSeries(id, QString::fromLatin1(info.name.data(), qsizetype(info.name.size())));
+        auto series = db.recordings().angleSeries(
+            id, QString::fromLatin1(info.name.data(), qsizetype(info.name.size())));
         EXPECT_TRUE(series.has_value()) << series.error().message;
         if (series) {
             out[motion::index(info.channel)] = std::move(*series);
@@ -340,7 +340,7 @@ TEST_F(StoredPlaybackTest, TheStoredResultAgreesWithTheLiveCurveAfterTheSettleTi
     auto result = session::reprocessStoredSession(*m_db, id);
     ASSERT_TRUE(result.has_value()) << result.error().message;
 
-    auto session = m_db->session(id);
+    auto session = m_db->sessions().get(id);
     ASSERT_TRUE(session.has_value()) << session.error().message;
     ASSERT_TRUE(session->result.has_value());
     EXPECT_EQ(session->result->status, storage::StoredResultStatus::Stored);
@@ -469,7 +469,7 @@ TEST_F(StoredPlaybackTest, ReplayAndTheExportsShowTheStoredResult) {
 TEST_F(StoredPlaybackTest, AFailedProcessingKeepsTheRawSamplesAndMarksTheSummaryMissing) {
     const auto recording = simulatedRecording(4.0);
     const std::int64_t id = store(recording, {}, liveAngles(recording, 1.70));
-    auto before = m_db->recordingInfo(id);
+    auto before = m_db->recordings().info(id);
     ASSERT_TRUE(before.has_value());
     session::StoredResultOptions options;
     options.playback.subjectHeightM = 4.0; // no body model for that: the processing fails
@@ -478,13 +478,13 @@ TEST_F(StoredPlaybackTest, AFailedProcessingKeepsTheRawSamplesAndMarksTheSummary
     EXPECT_NE(result.error().message.find("raw samples are kept"), std::string::npos)
         << result.error().message;
 
-    auto session = m_db->session(id);
+    auto session = m_db->sessions().get(id);
     ASSERT_TRUE(session.has_value());
     ASSERT_TRUE(session->result.has_value());
     EXPECT_EQ(session->result->status, storage::StoredResultStatus::Failed);
     EXPECT_FALSE(session->result->message.isEmpty());
     EXPECT_TRUE(session->summaries.empty());
-    auto after = m_db->recordingInfo(id);
+    auto after = m_db->recordings().info(id);
     ASSERT_TRUE(after.has_value());
     ASSERT_EQ(after->size(), before->size());
     for (std::size_t n = 0; n < after->size(); ++n) {
@@ -492,7 +492,7 @@ TEST_F(StoredPlaybackTest, AFailedProcessingKeepsTheRawSamplesAndMarksTheSummary
     }
     // Processed again with a valid height, the session gets its result.
     ASSERT_TRUE(session::reprocessStoredSession(*m_db, id).has_value());
-    auto again = m_db->session(id);
+    auto again = m_db->sessions().get(id);
     ASSERT_TRUE(again.has_value());
     ASSERT_TRUE(again->result.has_value());
     EXPECT_EQ(again->result->status, storage::StoredResultStatus::Stored);

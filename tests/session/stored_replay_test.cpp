@@ -41,7 +41,7 @@ protected:
         patient.clinicId = QStringLiteral("R-1");
         patient.displayName = QStringLiteral("Replay Patient");
         patient.heightM = 1.70;
-        auto id = m_db->addPatient(patient);
+        auto id = m_db->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
     }
@@ -164,7 +164,7 @@ TEST_F(StoredReplayTest, TheWriterRefusesAnImplausibleRateBeforeStoringAnything)
     ASSERT_FALSE(sessionId.has_value());
     EXPECT_NE(sessionId.error().message.find("outside 10-2000 Hz"), std::string::npos)
         << sessionId.error().message;
-    auto sessions = m_db->sessionsOfPatient(m_patientId);
+    auto sessions = m_db->sessions().ofPatient(m_patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     EXPECT_TRUE(sessions->empty());
 }

@@ -1,6 +1,6 @@
 // The audit trail (issue 18, item 5) on SQLite and on a real PostgreSQL server: the log refuses
 // UPDATE and DELETE, every entry is chained by SHA-256 exactly as docs/data-model.md ("Audit log")
-// defines it, `verifyAuditChain` names the first entry edited or removed behind the triggers'
+// defines it, `AuditLog::verifyChain` names the first entry edited or removed behind the triggers'
 // back, PostgreSQL takes the time and chain from the server, schema 5 entries are chained by the
 // migration, and the reads, searches and sessions a clinician causes are logged.
 //
@@ -149,7 +149,7 @@ protected:
         p.clinicId = clinicId;
         p.displayName = name;
         p.heightM = 1.7;
-        auto id = m_db->addPatient(p);
+        auto id = m_db->patients().add(p);
         EXPECT_TRUE(id.has_value()) << id.error().message;
         return id.value_or(0);
     }
@@ -158,9 +158,9 @@ protected:
     void writeSomeEntries() {
         const std::int64_t a = addPatient(u"P-A1"_s, u"Anna Audit"_s);
         addPatient(u"P-B2"_s, u"Bert Audit"_s);
-        ASSERT_TRUE(m_db->patient(a).has_value());
-        ASSERT_TRUE(m_db->patients().has_value());
-        ASSERT_TRUE(m_db->searchPatients(u"Audit"_s).has_value());
+        ASSERT_TRUE(m_db->patients().get(a).has_value());
+        ASSERT_TRUE(m_db->patients().all().has_value());
+        ASSERT_TRUE(m_db->patients().search(u"Audit"_s).has_value());
     }
 
     std::unique_ptr<TestDatabase> m_database;
@@ -178,7 +178,7 @@ TEST_P(AuditTrailTest, EveryEntryIsChainedByTheDocumentedCanonicalForm) {
         EXPECT_EQ(rows[i].id, rows[i - 1].id + 1);
     EXPECT_EQ(rows.front().clinician, u"Dr. Ölçü 中文\n3:x"_s);
 
-    auto verified = m_db->verifyAuditChain();
+    auto verified = m_db->audit().verifyChain();
     ASSERT_TRUE(verified.has_value()) << verified.error().message;
     EXPECT_TRUE(verified->intact()) << verified->problem.toStdString();
     EXPECT_EQ(verified->rowCount, static_cast<std::int64_t>(rows.size()));
@@ -219,7 +219,7 @@ TEST_P(AuditTrailTest, AnEntryEditedBehindTheTriggersBackIsTheOneVerifyNames) {
     EXPECT_EQ(firstMismatch(rows), target);
     EXPECT_NE(expectedHash(rows[2].prevHash, rows[2]), rows[2].rowHash);
 
-    auto verified = m_db->verifyAuditChain();
+    auto verified = m_db->audit().verifyChain();
     ASSERT_TRUE(verified.has_value()) << verified.error().message;
     EXPECT_FALSE(verified->intact());
     EXPECT_EQ(verified->firstBrokenId, target);
@@ -234,7 +234,7 @@ TEST_P(AuditTrailTest, ARemovedEntryIsNamedAtTheEntryAfterIt) {
     ASSERT_TRUE(runRawSql(settings(), {isSqlite() ? u"DROP TRIGGER audit_log_no_delete"_s
                                                   : u"DROP TRIGGER audit_log_refuse ON audit_log"_s,
                                        u"DELETE FROM audit_log WHERE id = %1"_s.arg(rows[1].id)}));
-    auto verified = m_db->verifyAuditChain();
+    auto verified = m_db->audit().verifyChain();
     ASSERT_TRUE(verified.has_value()) << verified.error().message;
     EXPECT_EQ(verified->firstBrokenId, rows[2].id);
     EXPECT_TRUE(verified->problem.contains(u"removed"_s)) << verified->problem.toStdString();
@@ -253,7 +253,7 @@ TEST_P(AuditTrailTest, AnEntryInsertedBehindTheLibrarysBackCannotChooseItsTimeOr
     const std::vector<RawRow> after = rawRows(settings());
     ASSERT_EQ(after.size(), before.size() + 1);
     const RawRow& row = after.back();
-    auto verified = m_db->verifyAuditChain();
+    auto verified = m_db->audit().verifyChain();
     ASSERT_TRUE(verified.has_value()) << verified.error().message;
     if (isSqlite()) {
         // SQLite computes nothing itself: the forged hash stays and verify names the entry.
@@ -343,8 +343,8 @@ TEST_P(AuditTrailTest, SchemaFiveEntriesAreChainedByTheMigrationWithTheirContent
 TEST_P(AuditTrailTest, ReadsSearchesAndSessionsAreLoggedWithTheClinician) {
     const std::int64_t a = addPatient(u"P-R1"_s, u"Rita Read"_s);
     m_db->setClinician(u"Dr. Who"_s);
-    ASSERT_TRUE(m_db->patients().has_value());
-    ASSERT_TRUE(m_db->searchPatients(u"Rita"_s).has_value());
+    ASSERT_TRUE(m_db->patients().all().has_value());
+    ASSERT_TRUE(m_db->patients().search(u"Rita"_s).has_value());
     SessionRecord header;
     header.patientId = a;
     header.clinician = u"Dr. Recorder"_s;
@@ -359,11 +359,12 @@ TEST_P(AuditTrailTest, ReadsSearchesAndSessionsAreLoggedWithTheClinician) {
         ASSERT_TRUE(writer.finish(1.0, {}).has_value());
     }
     ASSERT_TRUE(
-        m_db->logSessionAudit(u"export"_s, sessionId, u"session exported as C3D to /tmp/x.c3d"_s)
+        m_db->audit()
+            .logForSession(u"export"_s, sessionId, u"session exported as C3D to /tmp/x.c3d"_s)
             .has_value());
-    EXPECT_FALSE(m_db->logAudit(u"rewrite"_s, a, u"x"_s).has_value());
+    EXPECT_FALSE(m_db->audit().log(u"rewrite"_s, a, u"x"_s).has_value());
 
-    const auto log = m_db->auditLog();
+    const auto log = m_db->audit().entries();
     ASSERT_TRUE(log.has_value()) << log.error().message;
     ASSERT_GE(log->size(), 4u);
     // Newest first: export, session created, search, list.
@@ -450,13 +451,13 @@ TEST_P(PostgresTlsTest, VerifyFullConnectsToTheRightServerAndRefusesAWrongCaOrNa
     {
         auto db = Database::open(tls);
         ASSERT_TRUE(db.has_value()) << db.error().message;
-        const std::int64_t before = m_db->verifyAuditChain()->rowCount;
+        const std::int64_t before = m_db->audit().verifyChain()->rowCount;
         PatientRecord p;
         p.clinicId = u"P-TLS"_s;
         p.displayName = u"Tilda Tls"_s;
         p.heightM = 1.6;
-        ASSERT_TRUE((*db)->addPatient(p).has_value());
-        auto verified = (*db)->verifyAuditChain();
+        ASSERT_TRUE((*db)->patients().add(p).has_value());
+        auto verified = (*db)->audit().verifyChain();
         ASSERT_TRUE(verified.has_value());
         EXPECT_TRUE(verified->intact());
         EXPECT_EQ(verified->rowCount, before + 1);

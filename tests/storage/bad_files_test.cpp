@@ -45,7 +45,7 @@ protected:
             patient.displayName = u"Patient %1"_s.arg(i);
             patient.heightM = 1.7;
             patient.notes = QString(400, QLatin1Char('n'));
-            auto id = (*db)->addPatient(patient);
+            auto id = (*db)->patients().add(patient);
             ASSERT_TRUE(id.has_value()) << id.error().message;
             SessionRecord session;
             session.patientId = *id;
@@ -53,7 +53,7 @@ protected:
             session.exercise = u"Elbow flexion"_s;
             session.durationS = 60.0;
             session.sampleRateHz = 100.0;
-            auto sid = (*db)->addSession(session);
+            auto sid = (*db)->sessions().add(session);
             ASSERT_TRUE(sid.has_value()) << sid.error().message;
         }
         // Closing checkpoints the write-ahead log into the file.
@@ -65,7 +65,7 @@ protected:
         if (!db) {
             return db.error().message;
         }
-        auto patients = (*db)->patients();
+        auto patients = (*db)->patients().all();
         if (!patients) {
             return patients.error().message;
         }
@@ -73,7 +73,7 @@ protected:
             *patientCount = patients->size();
         }
         for (const auto& p : *patients) {
-            if (auto sessions = (*db)->sessionsOfPatient(p.id); !sessions) {
+            if (auto sessions = (*db)->sessions().ofPatient(p.id); !sessions) {
                 return sessions.error().message;
             }
         }
@@ -178,8 +178,7 @@ TEST_F(BadFilesTest, AFileLockedByAnotherProgramGivesAMessageAndKeepsItsData) {
     EXPECT_FALSE(started.has_value());
     if (!started) {
         std::printf("locked, recording: %s\n", started.error().message.c_str());
-        EXPECT_NE(started.error().message.find("is in use by another program"),
-                  std::string::npos)
+        EXPECT_NE(started.error().message.find("is in use by another program"), std::string::npos)
             << started.error().message;
     }
 

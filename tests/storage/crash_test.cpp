@@ -36,7 +36,7 @@ void createDatabaseWithPatient(const QString& file, const QString& clinicId,
     patient.clinicId = clinicId;
     patient.displayName = u"Crash Test"_s;
     patient.heightM = 1.7;
-    auto id = (*db)->addPatient(patient);
+    auto id = (*db)->patients().add(patient);
     ASSERT_TRUE(id.has_value()) << id.error().message;
     patientId = *id;
 }
@@ -108,12 +108,12 @@ TEST_F(CrashTest, KilledDuringARecordingLosesAtMostTheLastSecond) {
     ASSERT_TRUE(integrity.has_value());
     EXPECT_EQ(integrity->toStdString(), "ok");
     EXPECT_EQ((*db)->recoveredSessionIds(), std::vector<std::int64_t>{sessionId});
-    auto session = (*db)->session(sessionId);
+    auto session = (*db)->sessions().get(sessionId);
     ASSERT_TRUE(session.has_value()) << session.error().message;
     EXPECT_EQ(session->status, SessionStatus::Interrupted);
     EXPECT_GT(session->durationS, 1.0);
 
-    auto info = (*db)->recordingInfo(sessionId);
+    auto info = (*db)->recordings().info(sessionId);
     ASSERT_TRUE(info.has_value());
     ASSERT_EQ(info->size(), 15U);
     qint64 survived = 0;
@@ -121,7 +121,7 @@ TEST_F(CrashTest, KilledDuringARecordingLosesAtMostTheLastSecond) {
         survived += node.sampleCount;
     // Everything reported committed survived; the child may have committed more after its report.
     EXPECT_GE(survived, committedSamples);
-    auto samples = (*db)->rawSamples(sessionId, 7);
+    auto samples = (*db)->recordings().rawSamples(sessionId, 7);
     ASSERT_TRUE(samples.has_value()) << samples.error().message;
     EXPECT_EQ(static_cast<qint64>(samples->size()), info->at(7).sampleCount);
     // The summaries were rebuilt from the committed angles.
@@ -165,10 +165,10 @@ TEST_F(CrashTest, AFullDiskStopsTheRecordingWithAClearErrorAndKeepsWhatWasWritte
     auto db = Database::open(m_file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
     EXPECT_EQ((*db)->integrityCheck().value_or(QString()).toStdString(), "ok");
-    auto session = (*db)->session(sessionId);
+    auto session = (*db)->sessions().get(sessionId);
     ASSERT_TRUE(session.has_value());
     EXPECT_EQ(session->status, SessionStatus::Interrupted);
-    auto info = (*db)->recordingInfo(sessionId);
+    auto info = (*db)->recordings().info(sessionId);
     ASSERT_TRUE(info.has_value());
     qint64 survived = 0;
     for (const NodeRecordingInfo& node : *info)
@@ -225,7 +225,7 @@ TEST_F(CrashTest, AReallyFullFileSystemStopsTheRecordingAndKeepsWhatWasCommitted
     auto db = Database::open(rescued);
     ASSERT_TRUE(db.has_value()) << db.error().message;
     EXPECT_EQ((*db)->integrityCheck().value_or(QString()).toStdString(), "ok");
-    auto info = (*db)->recordingInfo(sessionId);
+    auto info = (*db)->recordings().info(sessionId);
     ASSERT_TRUE(info.has_value()) << info.error().message;
     qint64 survived = 0;
     for (const NodeRecordingInfo& node : *info)

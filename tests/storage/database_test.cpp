@@ -177,8 +177,8 @@ TEST_F(DatabaseTest, CreatesFolderAndFileWithCurrentSchemaReadableByOwnerOnly) {
         ASSERT_NE(db, nullptr);
         EXPECT_EQ(db->schemaVersion(), Database::currentSchemaVersion());
         EXPECT_EQ(db->filePath(), QFileInfo(file).absoluteFilePath());
-        ASSERT_TRUE(db->patients().has_value());
-        EXPECT_TRUE(db->patients()->empty());
+        ASSERT_TRUE(db->patients().all().has_value());
+        EXPECT_TRUE(db->patients().all()->empty());
     }
     struct stat status {};
     ASSERT_EQ(::stat(QFile::encodeName(file).constData(), &status), 0);
@@ -207,20 +207,20 @@ TEST_F(DatabaseTest, PatientAndSessionRoundTripAndSurviveReopening) {
     {
         auto db = openOrFail(file);
         ASSERT_NE(db, nullptr);
-        auto added = db->addPatient(patient);
+        auto added = db->patients().add(patient);
         ASSERT_TRUE(added.has_value()) << added.error().message;
         patientId = *added;
         EXPECT_GT(patientId, 0);
         session = sessionOf(patientId, start);
-        auto addedSession = db->addSession(session);
+        auto addedSession = db->sessions().add(session);
         ASSERT_TRUE(addedSession.has_value()) << addedSession.error().message;
         sessionId = *addedSession;
 
-        auto read = db->patient(patientId);
+        auto read = db->patients().get(patientId);
         ASSERT_TRUE(read.has_value()) << read.error().message;
         EXPECT_EQ(read->id, patientId);
         expectSamePatient(*read, patient);
-        auto sessions = db->sessionsOfPatient(patientId);
+        auto sessions = db->sessions().ofPatient(patientId);
         ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
         ASSERT_EQ(sessions->size(), 1u);
         EXPECT_EQ(sessions->front().id, sessionId);
@@ -228,12 +228,12 @@ TEST_F(DatabaseTest, PatientAndSessionRoundTripAndSurviveReopening) {
     }
     auto db = openOrFail(file);
     ASSERT_NE(db, nullptr);
-    auto patients = db->patients();
+    auto patients = db->patients().all();
     ASSERT_TRUE(patients.has_value()) << patients.error().message;
     ASSERT_EQ(patients->size(), 1u);
     EXPECT_EQ(patients->front().id, patientId);
     expectSamePatient(patients->front(), patient);
-    auto sessions = db->sessionsOfPatient(patientId);
+    auto sessions = db->sessions().ofPatient(patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 1u);
     EXPECT_EQ(sessions->front().id, sessionId);
@@ -245,12 +245,12 @@ TEST_F(DatabaseTest, StoresDegreesInTheFile) {
     {
         auto db = openOrFail(file);
         ASSERT_NE(db, nullptr);
-        auto patientId = db->addPatient(patientWithId(u"P-1"_s));
+        auto patientId = db->patients().add(patientWithId(u"P-1"_s));
         ASSERT_TRUE(patientId.has_value());
         SessionRecord session = sessionOf(*patientId, QDateTime::currentDateTimeUtc());
         session.ranges = {
             range(AngleChannel::ElbowRFlexion, 10, degToRad(-5.0), degToRad(140.0), 0)};
-        ASSERT_TRUE(db->addSession(session).has_value());
+        ASSERT_TRUE(db->sessions().add(session).has_value());
     }
     // The conversion is one multiplication each way; 1e-9 deg covers its rounding.
     EXPECT_NEAR(rawValue(file, u"SELECT max_deg FROM range_summaries"_s).toDouble(), 140.0, 1e-9);
@@ -265,9 +265,9 @@ TEST_F(DatabaseTest, PatientWithoutDateOfBirthOrNotes) {
     patient.clinicId = u"  P-7 "_s; // blanks around the id are typing accidents and are dropped
     patient.displayName = u"B"_s;
     patient.heightM = 0.5; // the limits themselves are allowed
-    auto id = db->addPatient(patient);
+    auto id = db->patients().add(patient);
     ASSERT_TRUE(id.has_value()) << id.error().message;
-    auto read = db->patient(*id);
+    auto read = db->patients().get(*id);
     ASSERT_TRUE(read.has_value());
     EXPECT_EQ(read->clinicId, u"P-7"_s);
     EXPECT_TRUE(read->dateOfBirth.isNull());
@@ -279,7 +279,7 @@ TEST_F(DatabaseTest, RefusesInvalidPatientsNamingTheField) {
     auto db = openOrFail(path(u"validation.sqlite"_s));
     ASSERT_NE(db, nullptr);
     const auto expectRefused = [&](PatientRecord patient, const std::string& message) {
-        auto added = db->addPatient(patient);
+        auto added = db->patients().add(patient);
         ASSERT_FALSE(added.has_value());
         EXPECT_EQ(added.error().message, message);
     };
@@ -308,9 +308,9 @@ TEST_F(DatabaseTest, RefusesInvalidPatientsNamingTheField) {
     p.dateOfBirth = QDate::currentDate().addDays(1);
     expectRefused(p, "Date of birth cannot be in the future.");
     p.dateOfBirth = QDate::currentDate(); // born today is possible
-    EXPECT_TRUE(db->addPatient(p).has_value());
+    EXPECT_TRUE(db->patients().add(p).has_value());
 
-    auto patients = db->patients();
+    auto patients = db->patients().all();
     ASSERT_TRUE(patients.has_value());
     EXPECT_EQ(patients->size(), 1u);
 }
@@ -318,13 +318,13 @@ TEST_F(DatabaseTest, RefusesInvalidPatientsNamingTheField) {
 TEST_F(DatabaseTest, RefusesADuplicateClinicId) {
     auto db = openOrFail(path(u"duplicate.sqlite"_s));
     ASSERT_NE(db, nullptr);
-    ASSERT_TRUE(db->addPatient(patientWithId(u"P-0001"_s)).has_value());
+    ASSERT_TRUE(db->patients().add(patientWithId(u"P-0001"_s)).has_value());
     for (const QString& clinicId : {u"P-0001"_s, u" P-0001 "_s}) {
-        auto again = db->addPatient(patientWithId(clinicId));
+        auto again = db->patients().add(patientWithId(clinicId));
         ASSERT_FALSE(again.has_value());
         EXPECT_EQ(again.error().message, "A patient with clinic ID P-0001 already exists.");
     }
-    auto patients = db->patients();
+    auto patients = db->patients().all();
     ASSERT_TRUE(patients.has_value());
     EXPECT_EQ(patients->size(), 1u);
 }
@@ -341,18 +341,18 @@ TEST_F(DatabaseTest, SqlInjectionIsStoredAsPlainText) {
     PatientRecord patient = patientWithId(attack);
     patient.displayName = attack;
     patient.notes = attack2;
-    auto id = db->addPatient(patient);
+    auto id = db->patients().add(patient);
     ASSERT_TRUE(id.has_value()) << id.error().message;
     SessionRecord session = sessionOf(*id, QDateTime::currentDateTimeUtc());
     session.exercise = attack;
     session.sourceDescription = attack2;
-    ASSERT_TRUE(db->addSession(session).has_value());
+    ASSERT_TRUE(db->sessions().add(session).has_value());
 
-    auto patients = db->patients();
+    auto patients = db->patients().all();
     ASSERT_TRUE(patients.has_value()) << patients.error().message;
     ASSERT_EQ(patients->size(), 1u);
     expectSamePatient(patients->front(), patient);
-    auto sessions = db->sessionsOfPatient(*id);
+    auto sessions = db->sessions().ofPatient(*id);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 1u);
     EXPECT_EQ(sessions->front().exercise, attack);
@@ -364,9 +364,9 @@ TEST_F(DatabaseTest, SqlInjectionIsStoredAsPlainText) {
 TEST_F(DatabaseTest, SessionsAreListedNewestFirstWithRangesInChannelOrder) {
     auto db = openOrFail(path(u"order.sqlite"_s));
     ASSERT_NE(db, nullptr);
-    auto patientId = db->addPatient(patientWithId(u"P-1"_s));
+    auto patientId = db->patients().add(patientWithId(u"P-1"_s));
     ASSERT_TRUE(patientId.has_value());
-    auto otherId = db->addPatient(patientWithId(u"P-2"_s));
+    auto otherId = db->patients().add(patientWithId(u"P-2"_s));
     ASSERT_TRUE(otherId.has_value());
 
     const QDateTime base(QDate(2024, 1, 10), QTime(8, 0), Qt::UTC);
@@ -375,10 +375,10 @@ TEST_F(DatabaseTest, SessionsAreListedNewestFirstWithRangesInChannelOrder) {
     const std::vector<QDateTime> starts = {base.addDays(7), base, base.addDays(30).toLocalTime(),
                                            base.addMSecs(1), base.addDays(-400)};
     for (const QDateTime& start : starts)
-        ASSERT_TRUE(db->addSession(sessionOf(*patientId, start)).has_value());
-    ASSERT_TRUE(db->addSession(sessionOf(*otherId, base.addDays(1))).has_value());
+        ASSERT_TRUE(db->sessions().add(sessionOf(*patientId, start)).has_value());
+    ASSERT_TRUE(db->sessions().add(sessionOf(*otherId, base.addDays(1))).has_value());
 
-    auto sessions = db->sessionsOfPatient(*patientId);
+    auto sessions = db->sessions().ofPatient(*patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), starts.size());
     const std::vector<QDateTime> expected = {base.addDays(30), base.addDays(7), base.addMSecs(1),
@@ -395,32 +395,32 @@ TEST_F(DatabaseTest, SessionsAreListedNewestFirstWithRangesInChannelOrder) {
 TEST_F(DatabaseTest, RefusesInvalidSessions) {
     auto db = openOrFail(path(u"sessions.sqlite"_s));
     ASSERT_NE(db, nullptr);
-    auto patientId = db->addPatient(patientWithId(u"P-1"_s));
+    auto patientId = db->patients().add(patientWithId(u"P-1"_s));
     ASSERT_TRUE(patientId.has_value());
     const QDateTime start = QDateTime::currentDateTimeUtc();
 
-    auto unknownPatient = db->addSession(sessionOf(*patientId + 1000, start));
+    auto unknownPatient = db->sessions().add(sessionOf(*patientId + 1000, start));
     ASSERT_FALSE(unknownPatient.has_value());
     EXPECT_NE(unknownPatient.error().message.find("no patient"), std::string::npos);
 
     SessionRecord twice = sessionOf(*patientId, start);
     twice.ranges.push_back(twice.ranges.front());
-    auto duplicate = db->addSession(twice);
+    auto duplicate = db->sessions().add(twice);
     ASSERT_FALSE(duplicate.has_value());
     EXPECT_NE(duplicate.error().message.find("twice"), std::string::npos);
 
     SessionRecord noStart = sessionOf(*patientId, QDateTime());
-    EXPECT_FALSE(db->addSession(noStart).has_value());
+    EXPECT_FALSE(db->sessions().add(noStart).has_value());
 
     SessionRecord negative = sessionOf(*patientId, start);
     negative.durationS = -1.0;
-    EXPECT_FALSE(db->addSession(negative).has_value());
+    EXPECT_FALSE(db->sessions().add(negative).has_value());
 
-    auto sessions = db->sessionsOfPatient(*patientId);
+    auto sessions = db->sessions().ofPatient(*patientId);
     ASSERT_TRUE(sessions.has_value());
     EXPECT_TRUE(sessions->empty());
-    EXPECT_FALSE(db->sessionsOfPatient(*patientId + 1000).has_value());
-    EXPECT_FALSE(db->patient(*patientId + 1000).has_value());
+    EXPECT_FALSE(db->sessions().ofPatient(*patientId + 1000).has_value());
+    EXPECT_FALSE(db->patients().get(*patientId + 1000).has_value());
 }
 
 TEST_F(DatabaseTest, SkipsRangesOfAnglesThisVersionDoesNotKnow) {
@@ -429,10 +429,10 @@ TEST_F(DatabaseTest, SkipsRangesOfAnglesThisVersionDoesNotKnow) {
     {
         auto db = openOrFail(file);
         ASSERT_NE(db, nullptr);
-        auto id = db->addPatient(patientWithId(u"P-1"_s));
+        auto id = db->patients().add(patientWithId(u"P-1"_s));
         ASSERT_TRUE(id.has_value());
         patientId = *id;
-        ASSERT_TRUE(db->addSession(sessionOf(patientId, QDateTime::currentDateTimeUtc())));
+        ASSERT_TRUE(db->sessions().add(sessionOf(patientId, QDateTime::currentDateTimeUtc())));
     }
     // As a later version might write it: a channel this one has no name for.
     ASSERT_TRUE(runRaw(file, {u"INSERT INTO range_summaries (session_id, angle, sample_count, "
@@ -440,7 +440,7 @@ TEST_F(DatabaseTest, SkipsRangesOfAnglesThisVersionDoesNotKnow) {
                               u"'tail_r_wag', 5, 0, 90, 0 FROM sessions"_s}));
     auto db = openOrFail(file);
     ASSERT_NE(db, nullptr);
-    auto sessions = db->sessionsOfPatient(patientId);
+    auto sessions = db->sessions().ofPatient(patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 1u);
     EXPECT_EQ(sessions->front().ranges.size(), 4u);
@@ -513,12 +513,12 @@ TEST_F(DatabaseTest, TwoInstancesOnOneFileUseTheirOwnConnections) {
     auto reader = openOrFail(file);
     ASSERT_NE(writer, nullptr);
     ASSERT_NE(reader, nullptr);
-    ASSERT_TRUE(writer->addPatient(patientWithId(u"P-1"_s)).has_value());
-    auto patients = reader->patients();
+    ASSERT_TRUE(writer->patients().add(patientWithId(u"P-1"_s)).has_value());
+    auto patients = reader->patients().all();
     ASSERT_TRUE(patients.has_value());
     EXPECT_EQ(patients->size(), 1u);
     writer.reset(); // closing one must leave the other working
-    EXPECT_TRUE(reader->patients().has_value());
+    EXPECT_TRUE(reader->patients().all().has_value());
 }
 
 TEST(SessionKindTest, KeysRoundTrip) {

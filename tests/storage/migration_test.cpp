@@ -84,7 +84,7 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     EXPECT_EQ(rawValue(backupSettings, u"SELECT max_deg FROM range_summaries"_s).toDouble(), 97.25);
 
     // The migrated data.
-    auto patient = (*db)->patient(7);
+    auto patient = (*db)->patients().get(7);
     ASSERT_TRUE(patient.has_value()) << patient.error().message;
     EXPECT_EQ(patient->clinicId, u"P-OLD-1"_s);
     EXPECT_EQ(patient->dateOfBirth, QDate(1950, 2, 3));
@@ -92,7 +92,7 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     EXPECT_EQ(patient->affectedSide, AffectedSide::Unknown);
     EXPECT_FALSE(patient->weightKg.has_value());
     EXPECT_TRUE(patient->diagnosis.isEmpty());
-    auto sessions = (*db)->sessionsOfPatient(7);
+    auto sessions = (*db)->sessions().ofPatient(7);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 1U);
     EXPECT_EQ(sessions->front().status, SessionStatus::Complete);
@@ -103,7 +103,7 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     // Schema 4: a session of an older file has no stored result (its angles are the live ones).
     EXPECT_FALSE(sessions->front().result.has_value());
     // Patients of schema 1 are in the new search index.
-    auto found = (*db)->searchPatients(u"otto surg"_s);
+    auto found = (*db)->patients().search(u"otto surg"_s);
     ASSERT_TRUE(found.has_value()) << found.error().message;
     ASSERT_EQ(found->size(), 1U);
     EXPECT_EQ(found->front().id, 7);
@@ -129,7 +129,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
         patient.clinicId = u"P-V3"_s;
         patient.displayName = u"Vera Three"_s;
         patient.heightM = 1.62;
-        auto patientId = (*db)->addPatient(patient);
+        auto patientId = (*db)->patients().add(patient);
         ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
         SessionRecord session;
         session.patientId = *patientId;
@@ -143,7 +143,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
         old.minRad = rehab::motion::degToRad(3.0);
         old.maxRad = rehab::motion::degToRad(80.0);
         session.ranges = {old};
-        auto id = (*db)->addSession(session);
+        auto id = (*db)->sessions().add(session);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         sessionId = *id;
     }
@@ -159,7 +159,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     ASSERT_EQ((*db)->schemaVersion(), Database::currentSchemaVersion());
     EXPECT_TRUE((*db)->backupFilePath().startsWith(file + u".schema4-backup-"_s))
         << (*db)->backupFilePath().toStdString();
-    auto migrated = (*db)->session(sessionId);
+    auto migrated = (*db)->sessions().get(sessionId);
     ASSERT_TRUE(migrated.has_value()) << migrated.error().message;
     EXPECT_FALSE(migrated->result.has_value()); // its angles are the live ones
     ASSERT_EQ(migrated->summaries.size(), 1U);
@@ -180,9 +180,9 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     range.minRad = rehab::motion::degToRad(10.0);
     range.maxRad = rehab::motion::degToRad(20.0);
     result.ranges = {range};
-    ASSERT_TRUE((*db)->storeSessionResult(sessionId, result).has_value());
+    ASSERT_TRUE((*db)->sessions().storeResult(sessionId, result).has_value());
 
-    auto session = (*db)->session(sessionId);
+    auto session = (*db)->sessions().get(sessionId);
     ASSERT_TRUE(session.has_value()) << session.error().message;
     ASSERT_TRUE(session->result.has_value());
     EXPECT_EQ(session->result->status, StoredResultStatus::Stored);
@@ -191,7 +191,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     // The old summary is replaced, not kept beside the new one.
     ASSERT_EQ(session->summaries.size(), 1U);
     EXPECT_NEAR(*session->summaries[0].maxDeg, 20.0, 1e-9);
-    auto series = (*db)->angleSeries(sessionId, u"elbow_r_flexion"_s);
+    auto series = (*db)->recordings().angleSeries(sessionId, u"elbow_r_flexion"_s);
     ASSERT_TRUE(series.has_value()) << series.error().message;
     ASSERT_EQ(series->valuesRad.size(), 2U);
     // 0.005 deg: the store keeps angles in steps of 0.01 deg.
@@ -199,13 +199,13 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     // A result whose series do not match its frames is refused and changes nothing.
     ProcessedSessionResult broken = result;
     broken.anglesRad[rehab::motion::index(elbow)].pop_back();
-    EXPECT_FALSE((*db)->storeSessionResult(sessionId, broken).has_value());
-    EXPECT_EQ((*db)->session(sessionId)->summaries.size(), 1U);
+    EXPECT_FALSE((*db)->sessions().storeResult(sessionId, broken).has_value());
+    EXPECT_EQ((*db)->sessions().get(sessionId)->summaries.size(), 1U);
 
     // A failed processing removes the derived figures and says why.
     ASSERT_TRUE(
-        (*db)->markSessionResultFailed(sessionId, 1, u"estimator 1, test"_s, u"no nodes"_s));
-    session = (*db)->session(sessionId);
+        (*db)->sessions().markResultFailed(sessionId, 1, u"estimator 1, test"_s, u"no nodes"_s));
+    session = (*db)->sessions().get(sessionId);
     ASSERT_TRUE(session.has_value());
     ASSERT_TRUE(session->result.has_value());
     EXPECT_EQ(session->result->status, StoredResultStatus::Failed);
@@ -283,7 +283,7 @@ TEST(MigrationTest, Schema3SessionsOnTheSourcesClockMoveToTheirOwnStart) {
         patient.clinicId = u"P-V3"_s;
         patient.displayName = u"Vera Three"_s;
         patient.heightM = 1.7;
-        const auto patientId = (*db)->addPatient(patient);
+        const auto patientId = (*db)->patients().add(patient);
         ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
         late = recordSessionFrom(settings, *patientId, 760.25);
         imported = recordSessionFrom(settings, *patientId, 0.0);
@@ -303,27 +303,27 @@ TEST(MigrationTest, Schema3SessionsOnTheSourcesClockMoveToTheirOwnStart) {
     constexpr double kToleranceS = 1e-6;
     for (const std::int64_t id : {late, imported}) {
         SCOPED_TRACE(id);
-        const auto samples = (*db)->rawSamples(id, 1);
+        const auto samples = (*db)->recordings().rawSamples(id, 1);
         ASSERT_TRUE(samples.has_value()) << samples.error().message;
         ASSERT_EQ(samples->size(), 200U);
         EXPECT_NEAR(samples->front().sample.timeS, 0.0, kToleranceS);
         EXPECT_NEAR(samples->back().sample.timeS, 2.49, kToleranceS);
-        const auto elbow = (*db)->angleSeries(id, u"elbow_r_flexion"_s);
+        const auto elbow = (*db)->recordings().angleSeries(id, u"elbow_r_flexion"_s);
         ASSERT_TRUE(elbow.has_value()) << elbow.error().message;
         ASSERT_EQ(elbow->timeS.size(), 200U);
         EXPECT_NEAR(elbow->timeS.front(), 0.0, kToleranceS);
         EXPECT_NEAR(elbow->timeS[150], 2.0, kToleranceS);
         EXPECT_NEAR(rehab::motion::radToDeg(elbow->valuesRad[150]), 180.0, 1e-3);
-        const auto markers = (*db)->markers(id);
+        const auto markers = (*db)->recordings().markers(id);
         ASSERT_TRUE(markers.has_value());
         ASSERT_EQ(markers->size(), 1U);
         EXPECT_NEAR(markers->front().timeS, 0.75, kToleranceS);
-        const auto gaps = (*db)->recordingGaps(id);
+        const auto gaps = (*db)->recordings().gaps(id);
         ASSERT_TRUE(gaps.has_value());
         ASSERT_EQ(gaps->size(), 1U);
         EXPECT_NEAR(gaps->front().fromS, 0.99, kToleranceS);
         EXPECT_NEAR(gaps->front().toS, 1.5, kToleranceS);
-        const auto info = (*db)->recordingInfo(id);
+        const auto info = (*db)->recordings().info(id);
         ASSERT_TRUE(info.has_value());
         ASSERT_EQ(info->size(), 1U);
         EXPECT_NEAR(info->front().firstTimeS, 0.0, kToleranceS);
@@ -387,8 +387,8 @@ TEST(MigrationTest, DeletingAPatientLeavesNoneOfTheirWordsInTheFilesAndRemovesTh
     other.clinicId = u"KEEP-1"_s;
     other.displayName = u"Berta Bleibtreu"_s;
     other.heightM = 1.6;
-    ASSERT_TRUE((*db)->addPatient(other).has_value());
-    auto patients = (*db)->patients();
+    ASSERT_TRUE((*db)->patients().add(other).has_value());
+    auto patients = (*db)->patients().all();
     ASSERT_TRUE(patients.has_value());
     PatientRecord quentin;
     for (const PatientRecord& p : *patients)
@@ -397,9 +397,9 @@ TEST(MigrationTest, DeletingAPatientLeavesNoneOfTheirWordsInTheFilesAndRemovesTh
     ASSERT_EQ(quentin.id, 7);
     // Edited (the index gets a delete and an insert) and searched for, as a clinic would.
     quentin.diagnosis = u"Chondromalacia patellae"_s;
-    ASSERT_TRUE((*db)->updatePatient(quentin).has_value());
-    ASSERT_EQ((*db)->searchPatients(u"Zweistein"_s)->size(), 1u);
-    ASSERT_TRUE((*db)->patient(quentin.id).has_value()); // an audited view
+    ASSERT_TRUE((*db)->patients().update(quentin).has_value());
+    ASSERT_EQ((*db)->patients().search(u"Zweistein"_s)->size(), 1u);
+    ASSERT_TRUE((*db)->patients().get(quentin.id).has_value()); // an audited view
 
     const QDir folder(dir.path());
     const QList<QByteArray> words = {"quentin",   "zweistein",      "qz-31415",
@@ -407,13 +407,13 @@ TEST(MigrationTest, DeletingAPatientLeavesNoneOfTheirWordsInTheFilesAndRemovesTh
     for (const QByteArray& word : words)
         EXPECT_GT(occurrencesInFolder(folder, word), 0) << word.toStdString() << " never stored";
 
-    auto deleted = (*db)->deletePatient(quentin.id);
+    auto deleted = (*db)->patients().remove(quentin.id);
     ASSERT_TRUE(deleted.has_value()) << deleted.error().message;
     EXPECT_EQ(deleted->sessionCount, 1);
     EXPECT_FALSE(QFileInfo::exists(backup));
     for (const QByteArray& word : words)
         EXPECT_EQ(occurrencesInFolder(folder, word), 0) << word.toStdString() << " (open)";
-    auto log = (*db)->auditLog();
+    auto log = (*db)->audit().entries();
     ASSERT_TRUE(log.has_value());
     ASSERT_FALSE(log->empty());
     EXPECT_EQ(log->front().action, u"delete"_s);
@@ -428,10 +428,10 @@ TEST(MigrationTest, DeletingAPatientLeavesNoneOfTheirWordsInTheFilesAndRemovesTh
 
     auto again = Database::open(file);
     ASSERT_TRUE(again.has_value()) << again.error().message;
-    auto left = (*again)->patients();
+    auto left = (*again)->patients().all();
     ASSERT_TRUE(left.has_value());
     ASSERT_EQ(left->size(), 1u);
     EXPECT_EQ(left->front().displayName, u"Berta Bleibtreu"_s);
-    EXPECT_EQ((*again)->searchPatients(u"Bleibtreu"_s)->size(), 1u);
-    EXPECT_TRUE((*again)->searchPatients(u"Zweistein"_s)->empty());
+    EXPECT_EQ((*again)->patients().search(u"Bleibtreu"_s)->size(), 1u);
+    EXPECT_TRUE((*again)->patients().search(u"Zweistein"_s)->empty());
 }

@@ -38,7 +38,7 @@ TEST(NodeSetupStore, ASchema2FileMigratesToSchema3AfterABackup) {
     {
         auto db = Database::open(file);
         ASSERT_TRUE(db.has_value()) << db.error().message;
-        auto id = (*db)->addPatient(somePatient(u"P-V2"_s));
+        auto id = (*db)->patients().add(somePatient(u"P-V2"_s));
         ASSERT_TRUE(id.has_value()) << id.error().message;
         patientId = *id;
     }
@@ -60,13 +60,13 @@ TEST(NodeSetupStore, ASchema2FileMigratesToSchema3AfterABackup) {
     EXPECT_EQ(rawValue(backupSettings, u"PRAGMA user_version"_s).toInt(), 2);
     EXPECT_EQ(rawValue(backupSettings, u"SELECT clinic_id FROM patients"_s).toString(), u"P-V2"_s);
     // The data is still there and the new table works.
-    auto patient = (*db)->patient(patientId);
+    auto patient = (*db)->patients().get(patientId);
     ASSERT_TRUE(patient.has_value()) << patient.error().message;
     EXPECT_EQ(patient->clinicId, u"P-V2"_s);
-    auto empty = (*db)->patientNodeSetup(patientId);
+    auto empty = (*db)->patients().nodeSetup(patientId);
     ASSERT_TRUE(empty.has_value()) << empty.error().message;
     EXPECT_TRUE(empty->empty());
-    ASSERT_TRUE((*db)->setPatientNodeSetup(patientId, rightArm()));
+    ASSERT_TRUE((*db)->patients().setNodeSetup(patientId, rightArm()));
     EXPECT_EQ((*db)->integrityCheck().value_or(QString()).toStdString(), "ok");
 }
 
@@ -79,36 +79,37 @@ TEST(NodeSetupStore, TheSetupIsRememberedReplacedAndRefusedWhole) {
     {
         auto db = Database::open(file);
         ASSERT_TRUE(db.has_value()) << db.error().message;
-        ada = *(*db)->addPatient(somePatient(u"P-1"_s));
-        bert = *(*db)->addPatient(somePatient(u"P-2"_s));
-        ASSERT_TRUE((*db)->setPatientNodeSetup(ada, rightArm()));
-        ASSERT_TRUE((*db)->setPatientNodeSetup(bert, {{101, u"WT901 (AA:BB)"_s, u"thigh_l"_s}}));
+        ada = *(*db)->patients().add(somePatient(u"P-1"_s));
+        bert = *(*db)->patients().add(somePatient(u"P-2"_s));
+        ASSERT_TRUE((*db)->patients().setNodeSetup(ada, rightArm()));
+        ASSERT_TRUE(
+            (*db)->patients().setNodeSetup(bert, {{101, u"WT901 (AA:BB)"_s, u"thigh_l"_s}}));
     }
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    auto restored = (*db)->patientNodeSetup(ada);
+    auto restored = (*db)->patients().nodeSetup(ada);
     ASSERT_TRUE(restored.has_value()) << restored.error().message;
     EXPECT_EQ(*restored, rightArm());
 
     // A wrong entry refuses the whole setup and keeps the stored one.
     auto badSegment = rightArm();
     badSegment[1].segment = u"left_ear"_s;
-    const auto refused = (*db)->setPatientNodeSetup(ada, badSegment);
+    const auto refused = (*db)->patients().setNodeSetup(ada, badSegment);
     ASSERT_FALSE(refused);
     EXPECT_NE(refused.error().message.find("left_ear"), std::string::npos);
     auto twice = rightArm();
     twice[2].nodeKey = u"sim-5"_s;
-    EXPECT_FALSE((*db)->setPatientNodeSetup(ada, twice));
-    EXPECT_FALSE((*db)->setPatientNodeSetup(999, rightArm()));
-    EXPECT_EQ(*(*db)->patientNodeSetup(ada), rightArm());
+    EXPECT_FALSE((*db)->patients().setNodeSetup(ada, twice));
+    EXPECT_FALSE((*db)->patients().setNodeSetup(999, rightArm()));
+    EXPECT_EQ(*(*db)->patients().nodeSetup(ada), rightArm());
 
     // Replaced by a smaller one; the other patient's is untouched.
-    ASSERT_TRUE((*db)->setPatientNodeSetup(ada, {{7, u"sim-7"_s, u"forearm_r"_s}}));
-    EXPECT_EQ((*db)->patientNodeSetup(ada)->size(), 1U);
-    EXPECT_EQ((*db)->patientNodeSetup(bert)->front().nodeId, 101);
+    ASSERT_TRUE((*db)->patients().setNodeSetup(ada, {{7, u"sim-7"_s, u"forearm_r"_s}}));
+    EXPECT_EQ((*db)->patients().nodeSetup(ada)->size(), 1U);
+    EXPECT_EQ((*db)->patients().nodeSetup(bert)->front().nodeId, 101);
 
     // It goes with its patient.
-    ASSERT_TRUE((*db)->deletePatient(ada));
+    ASSERT_TRUE((*db)->patients().remove(ada));
     EXPECT_EQ(rawValue(ConnectionSettings::sqlite(file),
                        u"SELECT count(*) FROM patient_node_setups WHERE patient_id = %1"_s.arg(ada))
                   .toInt(),

@@ -207,7 +207,7 @@ PatientRecord patientNumber(int n) {
 struct Cut {
     QString folder;
     std::int64_t committedSamples = 0; ///< reported committed by flush() before the cut
-    std::size_t patients = 0;          ///< addPatient() calls that had returned
+    std::size_t patients = 0;          ///< patients().add() calls that had returned
     std::size_t auditEntries = 0;      ///< audit entries the log held before the cut
 };
 
@@ -222,7 +222,7 @@ TEST(PowerLossTest, EveryCommitReportedDoneSurvivesACutDuringARecording) {
     const QString path = live.filePath(u"clinic.sqlite"_s);
     auto db = Database::open(path);
     ASSERT_TRUE(db.has_value()) << db.error().message;
-    auto patientId = (*db)->addPatient(patientNumber(0));
+    auto patientId = (*db)->patients().add(patientNumber(0));
     ASSERT_TRUE(patientId.has_value());
     std::size_t patients = 1;
 
@@ -246,13 +246,13 @@ TEST(PowerLossTest, EveryCommitReportedDoneSurvivesACutDuringARecording) {
         timeS += 1.5;
         ASSERT_TRUE(writer.flush().has_value());
         if (c % 5 == 0) { // a clinical row and its audit entry on the UI's connection
-            ASSERT_TRUE((*db)->addPatient(patientNumber(c + 1)).has_value());
+            ASSERT_TRUE((*db)->patients().add(patientNumber(c + 1)).has_value());
             ++patients;
         }
         Cut cut;
         cut.committedSamples = writer.stats().committedSamples;
         cut.patients = patients;
-        cut.auditEntries = (*db)->auditLog()->size();
+        cut.auditEntries = (*db)->audit().entries()->size();
         writer.addSamples(batch(timeS, 150)); // queued: inside the window
         timeS += 1.5;
         cut.folder = cuts.filePath(u"cut-%1"_s.arg(c));
@@ -267,13 +267,13 @@ TEST(PowerLossTest, EveryCommitReportedDoneSurvivesACutDuringARecording) {
         auto after = Database::open(QDir(cut.folder).filePath(u"clinic.sqlite"_s));
         ASSERT_TRUE(after.has_value()) << after.error().message;
         EXPECT_EQ((*after)->integrityCheck().value_or(u"failed"_s), u"ok"_s);
-        auto stored = (*after)->rawSamples(*sessionId, 3);
+        auto stored = (*after)->recordings().rawSamples(*sessionId, 3);
         ASSERT_TRUE(stored.has_value()) << stored.error().message;
         lost += std::max<std::int64_t>(0, cut.committedSamples -
                                               static_cast<std::int64_t>(stored->size()));
         EXPECT_GE(static_cast<std::int64_t>(stored->size()), cut.committedSamples);
-        EXPECT_GE((*after)->patients()->size(), cut.patients);
-        EXPECT_GE((*after)->auditLog()->size(), cut.auditEntries);
+        EXPECT_GE((*after)->patients().all()->size(), cut.patients);
+        EXPECT_GE((*after)->audit().entries()->size(), cut.auditEntries);
     }
     EXPECT_EQ(lost, 0);
     std::printf("[ power loss ] %d cuts, %lld committed samples lost\n", kCuts,

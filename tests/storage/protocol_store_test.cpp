@@ -1,6 +1,6 @@
 // Schema 7: the recording protocol. A session's steps and their times round-trip through
-// addSession() and through a RecordingWriter; the protocol remembered per patient; each step's
-// range over its own window of the stored angles; the comparison by protocol step, with a
+// SessionRepository::add() and through a RecordingWriter; the protocol remembered per patient; each
+// step's range over its own window of the stored angles; the comparison by protocol step, with a
 // movement performed in one session only left without a change; and a schema 6 file migrating.
 #include "rehab/motion/units.h"
 #include "rehab/storage/database.h"
@@ -31,12 +31,12 @@ std::int64_t addPatient(Database& db, const QString& clinicId) {
     p.clinicId = clinicId;
     p.displayName = u"Pia Protocol"_s;
     p.heightM = 1.7;
-    const auto id = db.addPatient(p);
+    const auto id = db.patients().add(p);
     EXPECT_TRUE(id.has_value()) << id.error().message;
     return id.value_or(0);
 }
 
-/// A session of the patient stored with addSession(), without angles.
+/// A session of the patient stored with SessionRepository::add(), without angles.
 SessionRecord sessionOf(std::int64_t patientId) {
     SessionRecord session;
     session.patientId = patientId;
@@ -102,9 +102,9 @@ TEST(ProtocolStore, StepsAndTheirTimesRoundTripThroughAddSessionAndTheWriter) {
     session.protocol = {{u"shoulder_r_flexion"_s, 0.0, 12.5},
                         {u"elbow_r_flexion"_s, 12.5, 30.25},
                         {u"knee_r_flexion"_s, std::nullopt, std::nullopt}};
-    const auto id = (*db)->addSession(session);
+    const auto id = (*db)->sessions().add(session);
     ASSERT_TRUE(id.has_value()) << id.error().message;
-    auto stored = (*db)->sessionProtocol(*id);
+    auto stored = (*db)->sessions().protocol(*id);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     EXPECT_EQ(*stored, session.protocol);
 
@@ -112,16 +112,16 @@ TEST(ProtocolStore, StepsAndTheirTimesRoundTripThroughAddSessionAndTheWriter) {
     const std::int64_t recorded =
         record(file, patientId, {{u"elbow_r_flexion"_s, 0.0, 4.0}, {u"knee_r_flexion"_s, 4.0, 8.0}},
                110.0, 80.0);
-    stored = (*db)->sessionProtocol(recorded);
+    stored = (*db)->sessions().protocol(recorded);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_EQ(stored->size(), 2U);
     EXPECT_EQ((*stored)[1], (ProtocolStep{u"knee_r_flexion"_s, 4.0, 8.0}));
 
     // A session without a protocol has none; bad steps are refused and nothing is stored.
     session.protocol.clear();
-    const auto plain = (*db)->addSession(session);
+    const auto plain = (*db)->sessions().add(session);
     ASSERT_TRUE(plain.has_value());
-    EXPECT_TRUE((*db)->sessionProtocol(*plain)->empty());
+    EXPECT_TRUE((*db)->sessions().protocol(*plain)->empty());
     const auto before =
         rawValue(ConnectionSettings::sqlite(file), u"SELECT count(*) FROM sessions"_s);
     for (const ProtocolStep& bad :
@@ -130,7 +130,7 @@ TEST(ProtocolStore, StepsAndTheirTimesRoundTripThroughAddSessionAndTheWriter) {
           ProtocolStep{u"elbow_r_flexion"_s, std::nullopt, 2.0},
           ProtocolStep{u"elbow_r_flexion"_s, 0.0, std::nan("")}}) {
         session.protocol = {bad};
-        const auto refused = (*db)->addSession(session);
+        const auto refused = (*db)->sessions().add(session);
         ASSERT_FALSE(refused.has_value());
         EXPECT_NE(refused.error().message.find("Step 1 of the protocol"), std::string::npos)
             << refused.error().message;
@@ -150,21 +150,23 @@ TEST(ProtocolStore, TheProtocolIsRememberedPerPatient) {
         ASSERT_TRUE(db.has_value()) << db.error().message;
         ada = addPatient(**db, u"P-ADA"_s);
         ben = addPatient(**db, u"P-BEN"_s);
-        ASSERT_TRUE((*db)->setPatientProtocol(ada, {u"elbow_r_flexion"_s, u"knee_r_flexion"_s}));
-        ASSERT_TRUE((*db)->setPatientProtocol(ada, {u"hip_l_flexion"_s, u"elbow_l_flexion"_s}));
-        const auto twice = (*db)->setPatientProtocol(ben, {u"hip_l_flexion"_s, u"hip_l_flexion"_s});
+        ASSERT_TRUE(
+            (*db)->patients().setProtocol(ada, {u"elbow_r_flexion"_s, u"knee_r_flexion"_s}));
+        ASSERT_TRUE((*db)->patients().setProtocol(ada, {u"hip_l_flexion"_s, u"elbow_l_flexion"_s}));
+        const auto twice =
+            (*db)->patients().setProtocol(ben, {u"hip_l_flexion"_s, u"hip_l_flexion"_s});
         ASSERT_FALSE(twice.has_value());
         EXPECT_NE(twice.error().message.find("twice"), std::string::npos);
-        EXPECT_FALSE((*db)->setPatientProtocol(ben, {u""_s}).has_value());
-        EXPECT_FALSE((*db)->setPatientProtocol(999, {u"hip_l_flexion"_s}).has_value());
+        EXPECT_FALSE((*db)->patients().setProtocol(ben, {u""_s}).has_value());
+        EXPECT_FALSE((*db)->patients().setProtocol(999, {u"hip_l_flexion"_s}).has_value());
     }
     auto db = Database::open(file);
     ASSERT_TRUE(db.has_value());
-    EXPECT_EQ((*db)->patientProtocol(ada).value(),
+    EXPECT_EQ((*db)->patients().protocol(ada).value(),
               (QStringList{u"hip_l_flexion"_s, u"elbow_l_flexion"_s}));
-    EXPECT_TRUE((*db)->patientProtocol(ben).value().isEmpty());
-    ASSERT_TRUE((*db)->setPatientProtocol(ada, {}));
-    EXPECT_TRUE((*db)->patientProtocol(ada).value().isEmpty());
+    EXPECT_TRUE((*db)->patients().protocol(ben).value().isEmpty());
+    ASSERT_TRUE((*db)->patients().setProtocol(ada, {}));
+    EXPECT_TRUE((*db)->patients().protocol(ada).value().isEmpty());
 }
 
 TEST(ProtocolStore, EachStepsRangeIsItsAngleOverItsOwnWindow) {
@@ -181,7 +183,7 @@ TEST(ProtocolStore, EachStepsRangeIsItsAngleOverItsOwnWindow) {
                                     {u"knee_r_flexion"_s, 4.0, 6.0},
                                     {u"hip_r_flexion"_s, std::nullopt, std::nullopt}},
                                    110.0, 80.0);
-    const auto ranges = (*db)->protocolStepRanges(id);
+    const auto ranges = (*db)->sessions().stepRanges(id);
     ASSERT_TRUE(ranges.has_value()) << ranges.error().message;
     ASSERT_EQ(ranges->size(), 3U);
     const AngleSummary& elbow = (*ranges)[0].summary;
@@ -214,7 +216,7 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
     // After: the elbow only (the knee step left out of the protocol, though the knee moved).
     const std::int64_t after =
         record(file, patientId, {{u"elbow_r_flexion"_s, 0.0, 4.0}}, 110.0, 90.0);
-    const auto comparison = (*db)->compareSessions(before, after);
+    const auto comparison = (*db)->queries().compare(before, after);
     ASSERT_TRUE(comparison.has_value()) << comparison.error().message;
     EXPECT_TRUE(comparison->byProtocolStep);
     ASSERT_EQ(comparison->angles.size(), 2U);
@@ -242,7 +244,8 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
     EXPECT_EQ(comparison->angles[0].afterStep->stepIndex, 0);
 
     // The knee's curve over its step: 4-8 s of the session as 0-4 s, the formula's values.
-    const auto curve = (*db)->angleSeriesInWindow(before, u"knee_r_flexion"_s, 4.0, 8.0);
+    const auto curve =
+        (*db)->recordings().angleSeriesInWindow(before, u"knee_r_flexion"_s, 4.0, 8.0);
     ASSERT_TRUE(curve.has_value()) << curve.error().message;
     ASSERT_EQ(curve->timeS.size(), 401U); // 4.00 ... 8.00 s at 100 Hz
     // 1e-6 s: the store's time step, far below a sample period.
@@ -253,16 +256,18 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
                     kneeDeg(4.0 + curve->timeS[k], 60.0), kStoredAngleToleranceDeg);
     }
     // Another angle's range during that step: the elbow rests at 5 deg from 4 s on.
-    const auto elbowDuringKnee = (*db)->rangeInWindow(before, u"elbow_r_flexion"_s, 4.5, 8.0);
+    const auto elbowDuringKnee =
+        (*db)->queries().rangeInWindow(before, u"elbow_r_flexion"_s, 4.5, 8.0);
     ASSERT_TRUE(elbowDuringKnee.has_value()) << elbowDuringKnee.error().message;
     EXPECT_EQ(elbowDuringKnee->sampleCount, 351);
     EXPECT_NEAR(*elbowDuringKnee->minDeg, 5.0, kStoredAngleToleranceDeg);
     EXPECT_NEAR(*elbowDuringKnee->maxDeg, 5.0, kStoredAngleToleranceDeg);
     // A window with no sample: no range.
-    const auto empty = (*db)->rangeInWindow(before, u"elbow_r_flexion"_s, 50.0, 60.0);
+    const auto empty = (*db)->queries().rangeInWindow(before, u"elbow_r_flexion"_s, 50.0, 60.0);
     ASSERT_TRUE(empty.has_value());
     EXPECT_EQ(empty->sampleCount, 0);
-    EXPECT_FALSE((*db)->angleSeriesInWindow(999, u"knee_r_flexion"_s, 0.0, 1.0).has_value());
+    EXPECT_FALSE(
+        (*db)->recordings().angleSeriesInWindow(999, u"knee_r_flexion"_s, 0.0, 1.0).has_value());
 
     // Without a protocol on one side: the whole-session comparison of before.
     SessionRecord plain = sessionOf(patientId);
@@ -272,9 +277,9 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
     elbowRange.minRad = degToRad(10.0);
     elbowRange.maxRad = degToRad(100.0);
     plain.ranges = {elbowRange};
-    const auto plainId = (*db)->addSession(plain);
+    const auto plainId = (*db)->sessions().add(plain);
     ASSERT_TRUE(plainId.has_value()) << plainId.error().message;
-    const auto mixed = (*db)->compareSessions(*plainId, after);
+    const auto mixed = (*db)->queries().compare(*plainId, after);
     ASSERT_TRUE(mixed.has_value()) << mixed.error().message;
     EXPECT_FALSE(mixed->byProtocolStep);
     for (const AngleComparison& angle : mixed->angles) {
@@ -292,7 +297,7 @@ TEST(ProtocolStore, ASchema6FileMigratesAndItsSessionsHaveNoProtocol) {
         auto db = Database::open(file);
         ASSERT_TRUE(db.has_value()) << db.error().message;
         patientId = addPatient(**db, u"P-V6"_s);
-        const auto id = (*db)->addSession(sessionOf(patientId));
+        const auto id = (*db)->sessions().add(sessionOf(patientId));
         ASSERT_TRUE(id.has_value()) << id.error().message;
         sessionId = *id;
     }
@@ -305,12 +310,12 @@ TEST(ProtocolStore, ASchema6FileMigratesAndItsSessionsHaveNoProtocol) {
     ASSERT_TRUE(db.has_value()) << db.error().message;
     EXPECT_EQ((*db)->schemaVersion(), 7);
     EXPECT_TRUE((*db)->backupFilePath().startsWith(file + u".schema6-backup-"_s));
-    EXPECT_TRUE((*db)->sessionProtocol(sessionId).value().empty());
-    EXPECT_TRUE((*db)->patientProtocol(patientId).value().isEmpty());
-    ASSERT_TRUE((*db)->setPatientProtocol(patientId, {u"elbow_r_flexion"_s}));
-    EXPECT_EQ((*db)->patientProtocol(patientId).value(), QStringList{u"elbow_r_flexion"_s});
+    EXPECT_TRUE((*db)->sessions().protocol(sessionId).value().empty());
+    EXPECT_TRUE((*db)->patients().protocol(patientId).value().isEmpty());
+    ASSERT_TRUE((*db)->patients().setProtocol(patientId, {u"elbow_r_flexion"_s}));
+    EXPECT_EQ((*db)->patients().protocol(patientId).value(), QStringList{u"elbow_r_flexion"_s});
     // Deleting the patient takes the protocol and the session's steps with it.
-    ASSERT_TRUE((*db)->deletePatient(patientId).has_value());
+    ASSERT_TRUE((*db)->patients().remove(patientId).has_value());
     EXPECT_EQ(rawValue(settings, u"SELECT count(*) FROM patient_protocols"_s).toInt(), 0);
     EXPECT_EQ((*db)->integrityCheck().value_or(QString()).toStdString(), "ok");
 }

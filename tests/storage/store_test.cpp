@@ -69,7 +69,7 @@ protected:
     }
 
     std::int64_t addPatient(const QString& clinicId) {
-        auto id = m_db->addPatient(patient(clinicId));
+        auto id = m_db->patients().add(patient(clinicId));
         EXPECT_TRUE(id.has_value()) << id.error().message;
         return id.value_or(0);
     }
@@ -132,7 +132,7 @@ TEST_P(StoreTest, OpensWithTheCurrentSchemaAndAgain) {
 
 TEST_P(StoreTest, PatientRoundTripWithEveryFieldAndUpdate) {
     const std::int64_t id = addPatient(u"P-0001"_s);
-    auto read = m_db->patient(id);
+    auto read = m_db->patients().get(id);
     ASSERT_TRUE(read.has_value()) << read.error().message;
     const PatientRecord expected = patient(u"P-0001"_s);
     EXPECT_EQ(read->clinicId, expected.clinicId);
@@ -152,8 +152,8 @@ TEST_P(StoreTest, PatientRoundTripWithEveryFieldAndUpdate) {
     changed.sex = Sex::Diverse;
     changed.affectedSide = AffectedSide::Both;
     changed.dateOfBirth = QDate();
-    ASSERT_TRUE(m_db->updatePatient(changed).has_value());
-    auto reread = m_db->patient(id);
+    ASSERT_TRUE(m_db->patients().update(changed).has_value());
+    auto reread = m_db->patients().get(id);
     ASSERT_TRUE(reread.has_value());
     EXPECT_EQ(reread->displayName, u"Anna Changed"_s);
     EXPECT_FALSE(reread->weightKg.has_value());
@@ -161,7 +161,7 @@ TEST_P(StoreTest, PatientRoundTripWithEveryFieldAndUpdate) {
     EXPECT_EQ(reread->sex, Sex::Diverse);
     EXPECT_EQ(reread->affectedSide, AffectedSide::Both);
 
-    auto all = m_db->patients();
+    auto all = m_db->patients().all();
     ASSERT_TRUE(all.has_value());
     ASSERT_EQ(all->size(), 1U);
     EXPECT_EQ(all->front().id, id);
@@ -169,7 +169,7 @@ TEST_P(StoreTest, PatientRoundTripWithEveryFieldAndUpdate) {
 
 TEST_P(StoreTest, RefusesInvalidPatientsNamingTheField) {
     const auto refused = [&](PatientRecord p, const std::string& message) {
-        auto added = m_db->addPatient(p);
+        auto added = m_db->patients().add(p);
         ASSERT_FALSE(added.has_value());
         EXPECT_EQ(added.error().message, message);
     };
@@ -194,12 +194,12 @@ TEST_P(StoreTest, RefusesInvalidPatientsNamingTheField) {
     refused(p, "Date of birth cannot be in the future.");
     p.dateOfBirth = QDate(1899, 12, 31);
     refused(p, "Date of birth cannot be before 1900.");
-    auto all = m_db->patients();
+    auto all = m_db->patients().all();
     ASSERT_TRUE(all.has_value());
     EXPECT_TRUE(all->empty());
 
     addPatient(u"P-1"_s);
-    auto again = m_db->addPatient(patient(u" P-1 "_s));
+    auto again = m_db->patients().add(patient(u" P-1 "_s));
     ASSERT_FALSE(again.has_value());
     EXPECT_EQ(again.error().message, "A patient with clinic ID P-1 already exists.");
 }
@@ -209,14 +209,14 @@ TEST_P(StoreTest, SessionRoundTripWithSetupCalibrationsAndSummaries) {
     rehab::motion::SensorCalibration calibration;
     calibration.nodeKey = "AA:BB:CC:DD:EE:03";
     calibration.calibratedAtUnixMs = 1767225600123;
-    auto calibrationId = m_db->addNodeCalibration(calibration);
+    auto calibrationId = m_db->calibrations().add(calibration);
     ASSERT_TRUE(calibrationId.has_value()) << calibrationId.error().message;
 
     SessionRecord s = session(patientId, at(2), 118.25);
     s.nodes[0].calibrationId = *calibrationId;
-    auto id = m_db->addSession(s);
+    auto id = m_db->sessions().add(s);
     ASSERT_TRUE(id.has_value()) << id.error().message;
-    auto read = m_db->session(*id);
+    auto read = m_db->sessions().get(*id);
     ASSERT_TRUE(read.has_value()) << read.error().message;
     EXPECT_EQ(read->startedAtUtc, s.startedAtUtc);
     EXPECT_DOUBLE_EQ(read->durationS, 61.5);
@@ -280,18 +280,18 @@ TEST_P(StoreTest, NodeCalibrationsKeepTheirHistoryAndTheLatestIsFound) {
     rehab::motion::SensorCalibration otherNode = older;
     otherNode.nodeKey = "sim-4";
     otherNode.calibratedAtUnixMs = 5000;
-    ASSERT_TRUE(m_db->addNodeCalibration(newer).has_value());
-    auto olderId = m_db->addNodeCalibration(older);
+    ASSERT_TRUE(m_db->calibrations().add(newer).has_value());
+    auto olderId = m_db->calibrations().add(older);
     ASSERT_TRUE(olderId.has_value());
-    ASSERT_TRUE(m_db->addNodeCalibration(otherNode).has_value());
+    ASSERT_TRUE(m_db->calibrations().add(otherNode).has_value());
 
-    auto latest = m_db->latestNodeCalibration(u"sim-3"_s);
+    auto latest = m_db->calibrations().latest(u"sim-3"_s);
     ASSERT_TRUE(latest.has_value()) << latest.error().message;
     ASSERT_TRUE(latest->has_value());
     EXPECT_EQ((*latest)->calibration.calibratedAtUnixMs, 2000);
     EXPECT_EQ((*latest)->calibration.gyro.biasRadPerS.x(), -0.5);
 
-    auto stored = m_db->nodeCalibration(*olderId);
+    auto stored = m_db->calibrations().get(*olderId);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     const rehab::motion::SensorCalibration& c = stored->calibration;
     // JSON keeps doubles exactly (shortest round-trip text), so equality, not a tolerance.
@@ -308,16 +308,16 @@ TEST_P(StoreTest, NodeCalibrationsKeepTheirHistoryAndTheLatestIsFound) {
     EXPECT_EQ(c.mag.coverageFraction, 0.83);
     EXPECT_TRUE(c.gyro.estimated && c.acc.fitted && c.mag.fitted);
 
-    auto history = m_db->nodeCalibrationHistory(u"sim-3"_s);
+    auto history = m_db->calibrations().history(u"sim-3"_s);
     ASSERT_TRUE(history.has_value());
     ASSERT_EQ(history->size(), 2U);
     EXPECT_EQ((*history)[0].calibration.calibratedAtUnixMs, 2000);
     EXPECT_EQ((*history)[1].calibration.calibratedAtUnixMs, 1000);
-    auto none = m_db->latestNodeCalibration(u"unknown-node"_s);
+    auto none = m_db->calibrations().latest(u"unknown-node"_s);
     ASSERT_TRUE(none.has_value());
     EXPECT_FALSE(none->has_value());
     rehab::motion::SensorCalibration nameless;
-    EXPECT_FALSE(m_db->addNodeCalibration(nameless).has_value());
+    EXPECT_FALSE(m_db->calibrations().add(nameless).has_value());
 }
 
 std::vector<rehab::motion::NodeSample> samplesOf(rehab::motion::NodeId node, double fromS,
@@ -364,7 +364,7 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     ASSERT_TRUE(writer.flush().has_value());
     writer.addSamples(later);
     writer.addMarker(12.5, u"pain reported"_s);
-    EXPECT_EQ(m_db->session(*sessionId)->status, SessionStatus::Recording);
+    EXPECT_EQ(m_db->sessions().get(*sessionId)->status, SessionStatus::Recording);
     // Six-axis heading anchors (stored by finish); the one with a NaN is left out.
     const double nan = std::numeric_limits<double>::quiet_NaN();
     writer.setHeadingAnchors({{3, 14.0, {0.5, 0.5, 0.5, 0.5}},
@@ -376,13 +376,13 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     EXPECT_GE(committed.count(), 2);
     EXPECT_EQ(writer.stats().committedSamples, 650);
 
-    auto read = m_db->session(*sessionId);
+    auto read = m_db->sessions().get(*sessionId);
     ASSERT_TRUE(read.has_value());
     EXPECT_EQ(read->status, SessionStatus::Complete);
     EXPECT_DOUBLE_EQ(read->durationS, 4.0);
     ASSERT_EQ(read->ranges.size(), 1U);
 
-    auto node3 = m_db->rawSamples(*sessionId, 3);
+    auto node3 = m_db->recordings().rawSamples(*sessionId, 3);
     ASSERT_TRUE(node3.has_value()) << node3.error().message;
     ASSERT_EQ(node3->size(), 350U);
     for (std::size_t i = 0; i < node3->size(); ++i) {
@@ -395,27 +395,27 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
             ASSERT_TRUE(nearFloat(expected.magMicroT[axis], got.magMicroT[axis])) << i;
         }
     }
-    auto info = m_db->recordingInfo(*sessionId);
+    auto info = m_db->recordings().info(*sessionId);
     ASSERT_TRUE(info.has_value());
     ASSERT_EQ(info->size(), 2U);
     EXPECT_EQ((*info)[1].sampleCount, 300);
     // Chunks hold at most 1 s of session time: 3 s of node 4 need at least 3 chunks.
     EXPECT_GE((*info)[1].chunkCount, 3);
 
-    auto gaps = m_db->recordingGaps(*sessionId);
+    auto gaps = m_db->recordings().gaps(*sessionId);
     ASSERT_TRUE(gaps.has_value());
     ASSERT_EQ(gaps->size(), 1U);
     EXPECT_EQ(gaps->front().nodeId, 3);
     EXPECT_NEAR(gaps->front().fromS, 12.49, 1e-9);
     EXPECT_NEAR(gaps->front().toS, 13.0, 1e-9);
 
-    auto markers = m_db->markers(*sessionId);
+    auto markers = m_db->recordings().markers(*sessionId);
     ASSERT_TRUE(markers.has_value());
     ASSERT_EQ(markers->size(), 2U);
     EXPECT_EQ(markers->at(1).label, u"pain reported"_s);
     EXPECT_DOUBLE_EQ(markers->at(0).timeS, 11.0);
 
-    auto anchors = m_db->headingAnchors(*sessionId);
+    auto anchors = m_db->recordings().headingAnchors(*sessionId);
     ASSERT_TRUE(anchors.has_value()) << anchors.error().message;
     ASSERT_EQ(anchors->size(), 2U); // in time order
     EXPECT_EQ(anchors->at(0).nodeId, 4);
@@ -424,7 +424,7 @@ TEST_P(StoreTest, RecordingWriterStoresSamplesAnglesMarkersAndGaps) {
     EXPECT_DOUBLE_EQ(anchors->at(1).timeS, 14.0);
     EXPECT_DOUBLE_EQ(anchors->at(1).qWorldFromSensor[0], 0.5);
 
-    auto elbow = m_db->angleSeries(*sessionId, u"elbow_r_flexion"_s);
+    auto elbow = m_db->recordings().angleSeries(*sessionId, u"elbow_r_flexion"_s);
     ASSERT_TRUE(elbow.has_value()) << elbow.error().message;
     ASSERT_EQ(elbow->valuesRad.size(), 300U);
     for (std::size_t i = 0; i < 300; ++i) {
@@ -464,10 +464,10 @@ TEST_P(StoreTest, AWriterStoppedWithoutFinishingLeavesAnInterruptedSessionWithIt
         writer.addSamples(samplesOf(3, 0.0, 120, 100.0));
         ASSERT_TRUE(writer.flush().has_value());
     } // destroyed while recording
-    auto read = m_db->session(sessionId);
+    auto read = m_db->sessions().get(sessionId);
     ASSERT_TRUE(read.has_value());
     EXPECT_EQ(read->status, SessionStatus::Interrupted);
-    auto samples = m_db->rawSamples(sessionId, 3);
+    auto samples = m_db->recordings().rawSamples(sessionId, 3);
     ASSERT_TRUE(samples.has_value());
     EXPECT_EQ(samples->size(), 120U);
 }
@@ -479,7 +479,7 @@ TEST_P(StoreTest, SqlInjectionThroughEveryTextFieldIsStoredAsText) {
     p.displayName = evil2;
     p.diagnosis = evil;
     p.notes = evil2;
-    auto patientId = m_db->addPatient(p);
+    auto patientId = m_db->patients().add(p);
     ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
     SessionRecord s = session(*patientId, at(3), 100.0);
     s.exercise = evil;
@@ -488,11 +488,11 @@ TEST_P(StoreTest, SqlInjectionThroughEveryTextFieldIsStoredAsText) {
     s.notes = evil2;
     s.nodes[0].nodeKey = evil;
     s.nodes[0].segment = evil2;
-    auto sessionId = m_db->addSession(s);
+    auto sessionId = m_db->sessions().add(s);
     ASSERT_TRUE(sessionId.has_value()) << sessionId.error().message;
     rehab::motion::SensorCalibration calibration;
     calibration.nodeKey = evil.toStdString();
-    ASSERT_TRUE(m_db->addNodeCalibration(calibration).has_value());
+    ASSERT_TRUE(m_db->calibrations().add(calibration).has_value());
     m_db->setClinician(evil2);
 
     RecordingWriter writer(settings());
@@ -503,13 +503,13 @@ TEST_P(StoreTest, SqlInjectionThroughEveryTextFieldIsStoredAsText) {
     writer.addMarker(1.0, evil);
     ASSERT_TRUE(writer.finish(1.0, {}).has_value());
 
-    auto read = m_db->patient(*patientId);
+    auto read = m_db->patients().get(*patientId);
     ASSERT_TRUE(read.has_value()) << read.error().message;
     EXPECT_EQ(read->clinicId, evil);
     EXPECT_EQ(read->displayName, evil2);
     EXPECT_EQ(read->diagnosis, evil);
     EXPECT_EQ(read->notes, evil2);
-    auto sessions = m_db->sessionsOfPatient(*patientId);
+    auto sessions = m_db->sessions().ofPatient(*patientId);
     ASSERT_TRUE(sessions.has_value()) << sessions.error().message;
     ASSERT_EQ(sessions->size(), 2U);
     const SessionRecord& stored = sessions->at(1);
@@ -520,19 +520,19 @@ TEST_P(StoreTest, SqlInjectionThroughEveryTextFieldIsStoredAsText) {
     EXPECT_EQ(stored.nodes[0].nodeKey, evil);
     EXPECT_EQ(stored.nodes[0].segment, evil2);
     EXPECT_EQ(sessions->at(0).notes, evil);
-    auto markers = m_db->markers(*recordedId);
+    auto markers = m_db->recordings().markers(*recordedId);
     ASSERT_TRUE(markers.has_value());
     EXPECT_EQ(markers->at(0).label, evil);
-    EXPECT_TRUE(m_db->latestNodeCalibration(evil)->has_value());
-    EXPECT_TRUE(m_db->angleTrend(*patientId, evil).has_value());
-    EXPECT_TRUE(m_db->searchPatients(evil).has_value());
-    EXPECT_TRUE(m_db->searchPatients(evil2).has_value());
-    auto audit = m_db->auditLog(*patientId);
+    EXPECT_TRUE(m_db->calibrations().latest(evil)->has_value());
+    EXPECT_TRUE(m_db->queries().trend(*patientId, evil).has_value());
+    EXPECT_TRUE(m_db->patients().search(evil).has_value());
+    EXPECT_TRUE(m_db->patients().search(evil2).has_value());
+    auto audit = m_db->audit().entries(*patientId);
     ASSERT_TRUE(audit.has_value());
     EXPECT_EQ(audit->front().clinician, evil2);
     EXPECT_EQ(audit->front().patientClinicId, evil);
     // Every table is still there and whole.
-    auto all = m_db->patients();
+    auto all = m_db->patients().all();
     ASSERT_TRUE(all.has_value());
     EXPECT_EQ(all->size(), 1U);
 }
@@ -546,11 +546,11 @@ TEST_P(StoreTest, SearchFindsPatientsByWordPrefixesOfEveryTextField) {
     b.displayName = u"Mario Rossi"_s;
     b.diagnosis = u"Knee replacement"_s;
     b.notes = QString();
-    auto idA = m_db->addPatient(a);
-    auto idB = m_db->addPatient(b);
+    auto idA = m_db->patients().add(a);
+    auto idB = m_db->patients().add(b);
     ASSERT_TRUE(idA && idB);
     const auto ids = [&](const QString& text) {
-        auto found = m_db->searchPatients(text);
+        auto found = m_db->patients().search(text);
         EXPECT_TRUE(found.has_value()) << (found ? std::string() : found.error().message);
         std::vector<std::int64_t> out;
         for (const PatientRecord& p : found.value_or(std::vector<PatientRecord>{}))
@@ -568,12 +568,12 @@ TEST_P(StoreTest, SearchFindsPatientsByWordPrefixesOfEveryTextField) {
     EXPECT_TRUE(ids(u"maria rossi"_s).empty());
     EXPECT_TRUE(ids(u"  "_s).empty());
     // The index follows updates and deletions.
-    PatientRecord renamed = *m_db->patient(*idB);
+    PatientRecord renamed = *m_db->patients().get(*idB);
     renamed.displayName = u"Luigi Verdi"_s;
-    ASSERT_TRUE(m_db->updatePatient(renamed).has_value());
+    ASSERT_TRUE(m_db->patients().update(renamed).has_value());
     EXPECT_EQ(ids(u"mari"_s), std::vector<std::int64_t>{*idA});
     EXPECT_EQ(ids(u"luigi"_s), std::vector<std::int64_t>{*idB});
-    ASSERT_TRUE(m_db->deletePatient(*idA).has_value());
+    ASSERT_TRUE(m_db->patients().remove(*idA).has_value());
     EXPECT_TRUE(ids(u"maria"_s).empty());
 }
 
@@ -581,16 +581,16 @@ TEST_P(StoreTest, AJointThatBarelyMovedGetsNoPercentageChange) {
     // 0.1 deg of range before and 0.13 after is measurement noise; "+30 %" would mislead. The
     // threshold is motion::kMinRangeForRelativeChangeDeg (5 deg); just above it, a percentage.
     const std::int64_t patientId = addPatient(u"P-6"_s);
-    auto before = m_db->addSession(session(patientId, at(1), 2.6)); // range 0.1 deg
-    auto after = m_db->addSession(session(patientId, at(2), 2.63)); // range 0.13 deg
-    auto wider = m_db->addSession(session(patientId, at(3), 7.6));  // range 5.1 deg
+    auto before = m_db->sessions().add(session(patientId, at(1), 2.6)); // range 0.1 deg
+    auto after = m_db->sessions().add(session(patientId, at(2), 2.63)); // range 0.13 deg
+    auto wider = m_db->sessions().add(session(patientId, at(3), 7.6));  // range 5.1 deg
     ASSERT_TRUE(before && after && wider);
-    auto noise = m_db->compareSessions(*before, *after);
+    auto noise = m_db->queries().compare(*before, *after);
     ASSERT_TRUE(noise.has_value()) << noise.error().message;
     ASSERT_EQ(noise->angles.size(), 1U);
     EXPECT_NEAR(noise->angles.front().rangeChangeDeg, 0.03, kDoubleRoundTripDeg);
     EXPECT_FALSE(noise->angles.front().rangeChangePercent.has_value());
-    auto measured = m_db->compareSessions(*wider, *after);
+    auto measured = m_db->queries().compare(*wider, *after);
     ASSERT_TRUE(measured.has_value()) << measured.error().message;
     ASSERT_TRUE(measured->angles.front().rangeChangePercent.has_value());
     EXPECT_NEAR(*measured->angles.front().rangeChangePercent, 100.0 * (0.13 - 5.1) / 5.1, 1e-6);
@@ -598,15 +598,15 @@ TEST_P(StoreTest, AJointThatBarelyMovedGetsNoPercentageChange) {
 
 TEST_P(StoreTest, ComparesTwoSessionsAndDrawsTheTrendOfOneAngle) {
     const std::int64_t patientId = addPatient(u"P-5"_s);
-    auto before = m_db->addSession(session(patientId, at(1), 90.0));
+    auto before = m_db->sessions().add(session(patientId, at(1), 90.0));
     SessionRecord laterSession = session(patientId, at(8), 120.0);
     laterSession.kind = SessionKind::PostTreatment;
     laterSession.ranges[0].minRad = degToRad(0.5);
-    auto after = m_db->addSession(laterSession);
-    auto middle = m_db->addSession(session(patientId, at(4), 100.0));
+    auto after = m_db->sessions().add(laterSession);
+    auto middle = m_db->sessions().add(session(patientId, at(4), 100.0));
     ASSERT_TRUE(before && after && middle);
 
-    auto comparison = m_db->compareSessions(*before, *after);
+    auto comparison = m_db->queries().compare(*before, *after);
     ASSERT_TRUE(comparison.has_value()) << comparison.error().message;
     ASSERT_EQ(comparison->angles.size(), 1U); // the knee was not measured
     const AngleComparison& elbow = comparison->angles.front();
@@ -618,7 +618,7 @@ TEST_P(StoreTest, ComparesTwoSessionsAndDrawsTheTrendOfOneAngle) {
     EXPECT_NEAR(elbow.minChangeDeg, -2.0, kDoubleRoundTripDeg);
     EXPECT_NEAR(elbow.maxChangeDeg, 30.0, kDoubleRoundTripDeg);
 
-    auto trend = m_db->angleTrend(patientId, u"elbow_r_flexion"_s);
+    auto trend = m_db->queries().trend(patientId, u"elbow_r_flexion"_s);
     ASSERT_TRUE(trend.has_value()) << trend.error().message;
     ASSERT_EQ(trend->size(), 3U);
     EXPECT_EQ((*trend)[0].sessionId, *before);
@@ -626,22 +626,22 @@ TEST_P(StoreTest, ComparesTwoSessionsAndDrawsTheTrendOfOneAngle) {
     EXPECT_EQ((*trend)[2].sessionId, *after);
     EXPECT_EQ((*trend)[2].kind, SessionKind::PostTreatment);
     EXPECT_NEAR(*(*trend)[1].summary.maxDeg, 100.0, kDoubleRoundTripDeg);
-    auto knee = m_db->angleTrend(patientId, u"knee_l_flexion"_s);
+    auto knee = m_db->queries().trend(patientId, u"knee_l_flexion"_s);
     ASSERT_TRUE(knee.has_value());
     EXPECT_TRUE(knee->empty()); // never measured
 
     const std::int64_t otherPatient = addPatient(u"P-6"_s);
-    auto foreign = m_db->addSession(session(otherPatient, at(2), 80.0));
+    auto foreign = m_db->sessions().add(session(otherPatient, at(2), 80.0));
     ASSERT_TRUE(foreign.has_value());
-    EXPECT_FALSE(m_db->compareSessions(*before, *foreign).has_value());
-    EXPECT_FALSE(m_db->compareSessions(*before, 987654).has_value());
+    EXPECT_FALSE(m_db->queries().compare(*before, *foreign).has_value());
+    EXPECT_FALSE(m_db->queries().compare(*before, 987654).has_value());
 }
 
 TEST_P(StoreTest, DeletingAPatientSaysWhatFirstThenDeletesAllOfTheirData) {
     const std::int64_t patientId = addPatient(u"P-7"_s);
     const std::int64_t keptPatient = addPatient(u"P-8"_s);
-    ASSERT_TRUE(m_db->addSession(session(patientId, at(1), 90.0)).has_value());
-    auto kept = m_db->addSession(session(keptPatient, at(1), 90.0));
+    ASSERT_TRUE(m_db->sessions().add(session(patientId, at(1), 90.0)).has_value());
+    auto kept = m_db->sessions().add(session(keptPatient, at(1), 90.0));
     ASSERT_TRUE(kept.has_value());
     RecordingWriter writer(settings());
     auto recorded = writer.start(session(patientId, QDateTime::currentDateTimeUtc(), 90.0));
@@ -650,7 +650,7 @@ TEST_P(StoreTest, DeletingAPatientSaysWhatFirstThenDeletesAllOfTheirData) {
     writer.addMarker(0.5, u"m"_s);
     ASSERT_TRUE(writer.finish(1.5, {}).has_value());
 
-    auto preview = m_db->deletionPreview(patientId);
+    auto preview = m_db->patients().deletionPreview(patientId);
     ASSERT_TRUE(preview.has_value()) << preview.error().message;
     EXPECT_EQ(preview->clinicId, u"P-7"_s);
     EXPECT_EQ(preview->sessionCount, 2);
@@ -658,14 +658,14 @@ TEST_P(StoreTest, DeletingAPatientSaysWhatFirstThenDeletesAllOfTheirData) {
     EXPECT_GE(preview->sampleChunkCount, 2);
     EXPECT_EQ(preview->markerCount, 1);
     // The preview deletes nothing.
-    EXPECT_TRUE(m_db->patient(patientId).has_value());
+    EXPECT_TRUE(m_db->patients().get(patientId).has_value());
 
-    auto deleted = m_db->deletePatient(patientId);
+    auto deleted = m_db->patients().remove(patientId);
     ASSERT_TRUE(deleted.has_value()) << deleted.error().message;
     EXPECT_EQ(deleted->sessionCount, 2);
-    EXPECT_FALSE(m_db->patient(patientId).has_value());
-    EXPECT_FALSE(m_db->session(*recorded).has_value());
-    auto samples = m_db->recordingInfo(*recorded);
+    EXPECT_FALSE(m_db->patients().get(patientId).has_value());
+    EXPECT_FALSE(m_db->sessions().get(*recorded).has_value());
+    auto samples = m_db->recordings().info(*recorded);
     ASSERT_TRUE(samples.has_value());
     EXPECT_TRUE(samples->empty());
     EXPECT_EQ(
@@ -674,9 +674,9 @@ TEST_P(StoreTest, DeletingAPatientSaysWhatFirstThenDeletesAllOfTheirData) {
     EXPECT_EQ(rehab::storage::testing::rawValue(settings(), u"SELECT count(*) FROM session_nodes"_s)
                   .toInt(),
               2); // P-8's
-    EXPECT_TRUE(m_db->session(*kept).has_value());
+    EXPECT_TRUE(m_db->sessions().get(*kept).has_value());
 
-    auto audit = m_db->auditLog(patientId);
+    auto audit = m_db->audit().entries(patientId);
     ASSERT_TRUE(audit.has_value());
     ASSERT_FALSE(audit->empty());
     EXPECT_EQ(audit->front().action, u"delete"_s);
@@ -687,28 +687,28 @@ TEST_P(StoreTest, DeletingAPatientSaysWhatFirstThenDeletesAllOfTheirData) {
         EXPECT_TRUE(entry.patientClinicId.isEmpty()) << entry.detail.toStdString();
     }
     EXPECT_EQ(audit->front().clinician, u"Dr. Test"_s);
-    EXPECT_FALSE(m_db->deletePatient(patientId).has_value());
+    EXPECT_FALSE(m_db->patients().remove(patientId).has_value());
 }
 
 TEST_P(StoreTest, EveryViewAndExportIsAuditedAndAnExportCanBePseudonymised) {
     const std::int64_t patientId = addPatient(u"P-9"_s);
     SessionRecord s = session(patientId, at(2), 95.0);
-    auto sessionId = m_db->addSession(s);
+    auto sessionId = m_db->sessions().add(s);
     ASSERT_TRUE(sessionId.has_value());
-    auto before = m_db->auditLog(patientId);
+    auto before = m_db->audit().entries(patientId);
     ASSERT_TRUE(before.has_value());
     const std::size_t initial = before->size();
 
     m_db->setClinician(u"Dr. Audit"_s);
-    ASSERT_TRUE(m_db->patient(patientId).has_value());
-    ASSERT_TRUE(m_db->sessionsOfPatient(patientId).has_value());
-    ASSERT_TRUE(m_db->angleTrend(patientId, u"elbow_r_flexion"_s).has_value());
-    auto exported = m_db->exportPatient(patientId, ExportPrivacy::Pseudonymised);
+    ASSERT_TRUE(m_db->patients().get(patientId).has_value());
+    ASSERT_TRUE(m_db->sessions().ofPatient(patientId).has_value());
+    ASSERT_TRUE(m_db->queries().trend(patientId, u"elbow_r_flexion"_s).has_value());
+    auto exported = m_db->queries().exportPatient(patientId, ExportPrivacy::Pseudonymised);
     ASSERT_TRUE(exported.has_value()) << exported.error().message;
-    auto identified = m_db->exportPatient(patientId, ExportPrivacy::Identified);
+    auto identified = m_db->queries().exportPatient(patientId, ExportPrivacy::Identified);
     ASSERT_TRUE(identified.has_value());
 
-    auto after = m_db->auditLog(patientId);
+    auto after = m_db->audit().entries(patientId);
     ASSERT_TRUE(after.has_value());
     ASSERT_EQ(after->size(), initial + 5);
     QStringList actions;
@@ -750,21 +750,22 @@ TEST_P(StoreTest, RefusesADatabaseOfANewerVersion) {
 
 TEST_P(StoreTest, ASessionsDetailsCanBeCorrectedAndASessionDeletedBothAudited) {
     const std::int64_t patientId = addPatient(u"P-12"_s);
-    auto kept = m_db->addSession(session(patientId, at(1), 90.0));
-    auto wrong = m_db->addSession(session(patientId, at(2), 100.0));
+    auto kept = m_db->sessions().add(session(patientId, at(1), 90.0));
+    auto wrong = m_db->sessions().add(session(patientId, at(2), 100.0));
     ASSERT_TRUE(kept.has_value() && wrong.has_value());
     m_db->setClinician(u"Dr. Fix"_s);
 
-    ASSERT_TRUE(m_db->updateSessionDetails(*wrong, SessionKind::PostTreatment,
-                                           u"  elbow_flexion "_s, u"Kind corrected."_s)
+    ASSERT_TRUE(m_db->sessions()
+                    .updateDetails(*wrong, SessionKind::PostTreatment, u"  elbow_flexion "_s,
+                                   u"Kind corrected."_s)
                     .has_value());
-    auto corrected = m_db->session(*wrong);
+    auto corrected = m_db->sessions().get(*wrong);
     ASSERT_TRUE(corrected.has_value());
     EXPECT_EQ(corrected->kind, SessionKind::PostTreatment);
     EXPECT_EQ(corrected->exercise, u"elbow_flexion"_s);
     EXPECT_EQ(corrected->notes, u"Kind corrected."_s);
     ASSERT_EQ(corrected->summaries.size(), 2U); // the measurement is untouched
-    auto audit = m_db->auditLog(patientId);
+    auto audit = m_db->audit().entries(patientId);
     ASSERT_TRUE(audit.has_value());
     auto entry = std::find_if(audit->begin(), audit->end(),
                               [](const AuditEntry& e) { return e.action == u"update"_s; });
@@ -772,9 +773,9 @@ TEST_P(StoreTest, ASessionsDetailsCanBeCorrectedAndASessionDeletedBothAudited) {
     EXPECT_EQ(entry->clinician, u"Dr. Fix"_s);
     EXPECT_TRUE(entry->detail.contains(u"session %1"_s.arg(*wrong)));
 
-    ASSERT_TRUE(m_db->deleteSession(*wrong).has_value());
-    EXPECT_FALSE(m_db->session(*wrong).has_value());
-    auto left = m_db->sessionsOfPatient(patientId);
+    ASSERT_TRUE(m_db->sessions().remove(*wrong).has_value());
+    EXPECT_FALSE(m_db->sessions().get(*wrong).has_value());
+    auto left = m_db->sessions().ofPatient(patientId);
     ASSERT_TRUE(left.has_value());
     ASSERT_EQ(left->size(), 1U);
     EXPECT_EQ(left->front().id, *kept);
@@ -783,7 +784,7 @@ TEST_P(StoreTest, ASessionsDetailsCanBeCorrectedAndASessionDeletedBothAudited) {
             settings(), u"SELECT count(*) FROM range_summaries WHERE session_id = %1"_s.arg(*wrong))
             .toInt(),
         0);
-    audit = m_db->auditLog(patientId);
+    audit = m_db->audit().entries(patientId);
     ASSERT_TRUE(audit.has_value());
     // Newest first; the reads since (views) come before it.
     entry = std::find_if(audit->begin(), audit->end(),
@@ -792,15 +793,16 @@ TEST_P(StoreTest, ASessionsDetailsCanBeCorrectedAndASessionDeletedBothAudited) {
     EXPECT_TRUE(entry->detail.contains(u"session %1"_s.arg(*wrong)));
     EXPECT_EQ(entry->patientClinicId, u"P-12"_s);
     EXPECT_EQ(entry->clinician, u"Dr. Fix"_s);
-    EXPECT_FALSE(m_db->deleteSession(*wrong).has_value()); // gone already: refused, said so
-    EXPECT_FALSE(m_db->updateSessionDetails(*wrong, SessionKind::Baseline, QString(), QString())
+    EXPECT_FALSE(m_db->sessions().remove(*wrong).has_value()); // gone already: refused, said so
+    EXPECT_FALSE(m_db->sessions()
+                     .updateDetails(*wrong, SessionKind::Baseline, QString(), QString())
                      .has_value());
 
     // A session still being recorded is not deleted.
     RecordingWriter writer(settings());
     auto recording = writer.start(session(patientId, at(3), 90.0));
     ASSERT_TRUE(recording.has_value()) << recording.error().message;
-    const auto refused = m_db->deleteSession(*recording);
+    const auto refused = m_db->sessions().remove(*recording);
     ASSERT_FALSE(refused.has_value());
     EXPECT_NE(refused.error().message.find("being recorded"), std::string::npos);
     ASSERT_TRUE(writer.finish(1.0, {}).has_value());

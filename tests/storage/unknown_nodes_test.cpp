@@ -57,7 +57,7 @@ TEST(UnknownNodeTally, TheRecordingWriterStoresOnlyTheNodesOfTheSetup) {
     patient.clinicId = QStringLiteral("P-N");
     patient.displayName = QStringLiteral("Nils Node");
     patient.heightM = 1.8;
-    const auto patientId = (*db)->addPatient(patient);
+    const auto patientId = (*db)->patients().add(patient);
     ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
 
     SessionRecord header;
@@ -87,11 +87,11 @@ TEST(UnknownNodeTally, TheRecordingWriterStoresOnlyTheNodesOfTheSetup) {
     writer.addSamples(samples);
     ASSERT_TRUE(writer.finish(1.0, {}).has_value()) << writer.errorMessage().toStdString();
 
-    const auto stray = (*db)->rawSamples(*sessionId, 4711);
+    const auto stray = (*db)->recordings().rawSamples(*sessionId, 4711);
     ASSERT_TRUE(stray.has_value());
     EXPECT_TRUE(stray->empty());
     for (const NodeId id : {NodeId{1}, NodeId{2}}) {
-        const auto stored = (*db)->rawSamples(*sessionId, id);
+        const auto stored = (*db)->recordings().rawSamples(*sessionId, id);
         ASSERT_TRUE(stored.has_value());
         EXPECT_EQ(stored->size(), 100u) << id;
     }

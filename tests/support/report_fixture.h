@@ -94,7 +94,7 @@ inline Result<std::int64_t> storeFixtureSession(storage::Database& database, std
                                                         {13, QStringLiteral("shank_r")}};
     for (const auto& [nodeId, segment] : setup) {
         const std::string key = "sim-" + std::to_string(nodeId);
-        const Result<std::int64_t> calibration = database.addNodeCalibration(
+        const Result<std::int64_t> calibration = database.calibrations().add(
             fixtureCalibration(key, fixture.startedAtUtc.toMSecsSinceEpoch() - 600000));
         if (!calibration)
             return tl::unexpected(calibration.error());

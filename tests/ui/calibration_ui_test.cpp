@@ -121,7 +121,7 @@ protected:
     }
 
     std::size_t storedCount(const QString& key) {
-        const auto history = m_database->nodeCalibrationHistory(key);
+        const auto history = m_database->calibrations().history(key);
         EXPECT_TRUE(history.has_value());
         return history ? history->size() : 0;
     }
@@ -154,7 +154,7 @@ TEST_F(CalibrationUiTest, NodePanelListsSimulatedNodesAndTheirLastCalibration) {
     motion::SensorCalibration calibration;
     calibration.nodeKey = model.nodeKeyAt(2).toStdString();
     calibration.calibratedAtUnixMs = calibratedAt.toMSecsSinceEpoch();
-    ASSERT_TRUE(m_database->addNodeCalibration(calibration).has_value());
+    ASSERT_TRUE(m_database->calibrations().add(calibration).has_value());
     panel.reloadCalibrations();
     EXPECT_EQ(cellText(model, 2, ui::NodeStatusModel::CalibratedColumn),
               QStringLiteral("2026-03-04 10:20"));
@@ -222,7 +222,7 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
     ASSERT_EQ(applied.size(), 1U);
     EXPECT_EQ(applied.front().hardIronMicroT, mag.hardIronMicroT);
     ASSERT_GT(dialog.storedCalibrationId(), 0);
-    const auto latest = m_database->latestNodeCalibration(QStringLiteral("test-3"));
+    const auto latest = m_database->calibrations().latest(QStringLiteral("test-3"));
     ASSERT_TRUE(latest.has_value() && latest->has_value());
     const motion::SensorCalibration& stored = (*latest)->calibration;
     EXPECT_EQ((*latest)->id, dialog.storedCalibrationId());
@@ -319,7 +319,7 @@ TEST_F(CalibrationUiTest, StoppingARecordingStoresTheTrackedGyroBias) {
     patient.clinicId = QStringLiteral("CAL-1");
     patient.displayName = QStringLiteral("Test Patient");
     patient.heightM = 1.75;
-    const auto patientId = m_database->addPatient(patient);
+    const auto patientId = m_database->patients().add(patient);
     ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
 
     auto config = acquisition::SimulatedSuitConfig::fullBody();
@@ -355,7 +355,7 @@ TEST_F(CalibrationUiTest, StoppingARecordingStoresTheTrackedGyroBias) {
     for (const auto& node : controller.source().nodes()) {
         magOnly.nodeKey =
             session::SessionController::nodeKeyOf(controller.source(), node.nodeId).toStdString();
-        ASSERT_TRUE(m_database->addNodeCalibration(magOnly).has_value());
+        ASSERT_TRUE(m_database->calibrations().add(magOnly).has_value());
     }
     window.stopRecording();
     ASSERT_FALSE(controller.isRecording());
@@ -367,7 +367,7 @@ TEST_F(CalibrationUiTest, StoppingARecordingStoresTheTrackedGyroBias) {
     const ui::NodeStatusModel& model = *window.nodePanel()->model();
     for (const std::string& key : keys) {
         const QString nodeKey = QString::fromStdString(key);
-        const auto latest = m_database->latestNodeCalibration(nodeKey);
+        const auto latest = m_database->calibrations().latest(nodeKey);
         ASSERT_TRUE(latest.has_value() && latest->has_value()) << key;
         EXPECT_TRUE((*latest)->calibration.gyro.estimated) << key;
         EXPECT_TRUE((*latest)->calibration.mag.fitted) << key;

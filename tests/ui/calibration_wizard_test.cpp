@@ -197,7 +197,7 @@ TEST(CalibrationWizard, OneStartRunsEveryStepToTheSummaryAndAppliesTheMountings)
         EXPECT_TRUE(node.qSegmentFromSensor.has_value()) << node.segment.toStdString();
     }
     // The stored magnetometer calibrations.
-    const auto stored = bench.database->latestNodeCalibration(QStringLiteral("sim-2"));
+    const auto stored = bench.database->calibrations().latest(QStringLiteral("sim-2"));
     ASSERT_TRUE(stored && stored->has_value());
     EXPECT_TRUE((*stored)->calibration.mag.fitted);
 }

@@ -47,7 +47,7 @@ protected:
         patient.clinicId = QStringLiteral("C-1");
         patient.displayName = QStringLiteral("Capture Test");
         patient.heightM = 1.72;
-        auto id = m_database->addPatient(patient);
+        auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
 
@@ -171,14 +171,14 @@ TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
     m_page->stopAction()->trigger();
     ASSERT_FALSE(m_controller->isRecording());
 
-    const auto sessions = m_database->sessionsOfPatient(m_patientId);
+    const auto sessions = m_database->sessions().ofPatient(m_patientId);
     ASSERT_TRUE(sessions.has_value());
     ASSERT_EQ(sessions->size(), 1u);
     const std::int64_t id = sessions->front().id;
     EXPECT_TRUE(sessions->front().simulated);
     EXPECT_EQ(sessions->front().nodes.size(), 15u);
 
-    const auto stored = m_database->markers(id);
+    const auto stored = m_database->recordings().markers(id);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_EQ(stored->size(), 4u);
     std::vector<storage::Marker> byTime = *stored;
@@ -202,7 +202,7 @@ TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
     const double quietFrom = byTime[1].timeS + 0.1;
     const double quietTo = byTime[2].timeS - 0.1;
     ASSERT_GT(quietTo, quietFrom);
-    const auto samples = m_database->rawSamples(id, 1);
+    const auto samples = m_database->recordings().rawSamples(id, 1);
     ASSERT_TRUE(samples.has_value()) << samples.error().message;
     ASSERT_FALSE(samples->empty());
     bool sampleInPause = false;
@@ -213,14 +213,14 @@ TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
     }
     EXPECT_FALSE(sampleInPause);
     EXPECT_TRUE(sampleAfterPause) << "recording went on after the pause";
-    const auto angles = m_database->angleSeries(id, QStringLiteral("elbow_r_flexion"));
+    const auto angles = m_database->recordings().angleSeries(id, QStringLiteral("elbow_r_flexion"));
     ASSERT_TRUE(angles.has_value()) << angles.error().message;
     ASSERT_FALSE(angles->timeS.empty());
     for (const double t : angles->timeS) {
         EXPECT_FALSE(t > quietFrom && t < quietTo) << "angle frame stored at " << t;
     }
     // And the store sees the pause as a gap of the raw samples.
-    const auto gaps = m_database->recordingGaps(id);
+    const auto gaps = m_database->recordings().gaps(id);
     ASSERT_TRUE(gaps.has_value()) << gaps.error().message;
     EXPECT_TRUE(std::any_of(gaps->begin(), gaps->end(), [&](const storage::RecordingGap& g) {
         return g.fromS <= quietFrom && g.toS >= quietTo;

@@ -87,7 +87,7 @@ protected:
         patient.clinicId = QStringLiteral("P-0900");
         patient.displayName = QStringLiteral("Gina Example");
         patient.heightM = 1.66;
-        auto id = m_database->addPatient(patient);
+        auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
     }
@@ -187,7 +187,7 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     const std::int64_t post = record(
         {storage::SessionKind::PostTreatment, true, start.addDays(14), 5.0, 125.0, 0.0, 80.0});
     ASSERT_TRUE(baseline && pre && post);
-    const auto stored = m_database->sessionsOfPatient(m_patientId);
+    const auto stored = m_database->sessions().ofPatient(m_patientId);
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_EQ(stored->size(), 3u);
     m_context->setCurrentPatient(m_patientId);
@@ -405,7 +405,7 @@ std::int64_t storeRanges(storage::Database& database, std::int64_t patientId,
         r.maxRad = motion::degToRad(maxDeg);
         s.ranges.push_back(r);
     }
-    const auto id = database.addSession(s);
+    const auto id = database.sessions().add(s);
     EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
     return id.value_or(0);
 }
@@ -413,10 +413,10 @@ std::int64_t storeRanges(storage::Database& database, std::int64_t patientId,
 } // namespace
 
 TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmovedAnglesFold) {
-    auto patient = m_database->patient(m_patientId);
+    auto patient = m_database->patients().get(m_patientId);
     ASSERT_TRUE(patient.has_value());
     patient->affectedSide = storage::AffectedSide::Right;
-    ASSERT_TRUE(m_database->updatePatient(*patient).has_value());
+    ASSERT_TRUE(m_database->patients().update(*patient).has_value());
     // Two sessions two hours apart on one day. The right elbow gains 25 deg, the right shoulder
     // 5 deg, the left knee (the unaffected side) 60 deg; the left elbow is the other side of the
     // right one; the right wrist hardly moves (under kMinRangeForRelativeChangeDeg in both); the
@@ -523,10 +523,10 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
 }
 
 TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheReference) {
-    auto patient = m_database->patient(m_patientId);
+    auto patient = m_database->patients().get(m_patientId);
     ASSERT_TRUE(patient.has_value());
     patient->affectedSide = storage::AffectedSide::Right;
-    ASSERT_TRUE(m_database->updatePatient(*patient).has_value());
+    ASSERT_TRUE(m_database->patients().update(*patient).has_value());
     // The right (affected) elbow reaches 60 then 85 deg, the left one 140 then 141; the right
     // shoulder 100 then 105, the left one 160 then 170. The left knee has no right partner; both
     // hips barely move (under kMinRangeForRelativeChangeDeg): neither is a row.

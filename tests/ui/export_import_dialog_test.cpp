@@ -41,7 +41,7 @@ protected:
         patient.displayName = QStringLiteral("Dora Dialog");
         patient.dateOfBirth = QDate(1980, 2, 3);
         patient.heightM = 1.80;
-        auto id = m_database->addPatient(patient);
+        auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value());
         m_patientId = *id;
         m_controller = std::make_unique<session::SessionController>(
@@ -103,7 +103,7 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("Line 2")))
         << importDialog->statusLabel()->text().toStdString();
     EXPECT_EQ(importDialog->importedSessionId(), 0);
-    ASSERT_TRUE(m_database->sessionsOfPatient(m_patientId)->empty());
+    ASSERT_TRUE(m_database->sessions().ofPatient(m_patientId)->empty());
 
     // The good one, as a post-treatment session.
     QSignalSpy sessionsChanged(m_context.get(), &ui::WorkstationContext::sessionsChanged);
@@ -118,7 +118,7 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("SIMULATED")));
     EXPECT_EQ(sessionsChanged.count(), 1);
     EXPECT_EQ(m_context->selectedSessionId(), sessionId);
-    auto stored = m_database->session(sessionId);
+    auto stored = m_database->sessions().get(sessionId);
     ASSERT_TRUE(stored.has_value());
     EXPECT_EQ(stored->kind, storage::SessionKind::PostTreatment);
     importDialog->close();
@@ -158,7 +158,7 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     ASSERT_EQ(guard, exportDialog);
     exportDialog->close();
 
-    const auto log = m_database->auditLog(m_patientId);
+    const auto log = m_database->audit().entries(m_patientId);
     ASSERT_TRUE(log.has_value());
     int imports = 0;
     int exports = 0;
@@ -188,7 +188,7 @@ TEST_F(ExportImportDialogTest, ClosingDuringAnImportFinishesItFirst) {
     ASSERT_FALSE(dialog.isNull());
     EXPECT_FALSE(dialog->isVisible());
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, 60000));
-    const auto sessions = m_database->sessionsOfPatient(m_patientId);
+    const auto sessions = m_database->sessions().ofPatient(m_patientId);
     ASSERT_TRUE(sessions.has_value());
     EXPECT_EQ(sessions->size(), 1U);
 }

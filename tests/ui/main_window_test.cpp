@@ -289,7 +289,7 @@ TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
     EXPECT_TRUE(
         table->item(0, ui::PatientsPage::RangesColumn)->text().contains(QStringLiteral("elbow")));
 
-    const auto sessions = m_database->sessionsOfPatient(*m_window->currentPatientId());
+    const auto sessions = m_database->sessions().ofPatient(*m_window->currentPatientId());
     ASSERT_TRUE(sessions.has_value());
     ASSERT_EQ(sessions->size(), 1u);
     EXPECT_TRUE(sessions->front().simulated);
@@ -305,7 +305,7 @@ std::int64_t addAndSelectPatient(storage::Database& database, ui::MainWindow& wi
     patient.clinicId = clinicId;
     patient.displayName = QStringLiteral("Quinn Quit");
     patient.heightM = 1.70;
-    const auto id = database.addPatient(patient);
+    const auto id = database.patients().add(patient);
     EXPECT_TRUE(id.has_value()) << id.error().message;
     window.context().notifyPatientsChanged();
     EXPECT_TRUE(window.selectPatient(id.value_or(0)));
@@ -328,7 +328,7 @@ std::int64_t addSession(storage::Database& database, std::int64_t patientId,
     elbow.minRad = motion::degToRad(5.0);
     elbow.maxRad = motion::degToRad(elbowMaxDeg);
     record.ranges.push_back(elbow);
-    const auto id = database.addSession(record);
+    const auto id = database.sessions().add(record);
     EXPECT_TRUE(id.has_value()) << id.error().message;
     return id.value_or(0);
 }
@@ -372,7 +372,7 @@ TEST_F(MainWindowTest, QuittingWhileRecordingAsksAndStopAndSaveKeepsTheSummary) 
     QTest::mouseClick(stop, Qt::LeftButton);
     EXPECT_FALSE(m_controller->isRecording());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !m_window->isVisible(); }));
-    const auto sessions = m_database->sessionsOfPatient(patientId);
+    const auto sessions = m_database->sessions().ofPatient(patientId);
     ASSERT_TRUE(sessions.has_value());
     ASSERT_EQ(sessions->size(), 1U);
     EXPECT_EQ(sessions->front().status, storage::SessionStatus::Complete);
@@ -419,7 +419,7 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
         writer.addAngleFrames(frames);
         ASSERT_TRUE(writer.flush().has_value());
     } // destroyed without finish(): interrupted
-    ASSERT_EQ(m_database->session(interrupted)->status, storage::SessionStatus::Interrupted);
+    ASSERT_EQ(m_database->sessions().get(interrupted)->status, storage::SessionStatus::Interrupted);
 
     // The next start of the program: the database recovers it, the window says so.
     m_window.reset();
@@ -437,7 +437,7 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
     EXPECT_TRUE(m_window->recoveryMessage()->informativeText().contains(QStringLiteral("P-REC")));
     EXPECT_TRUE(
         m_window->recoveryMessage()->informativeText().contains(QStringLiteral("2026-03-11")));
-    const auto recovered = m_database->session(interrupted);
+    const auto recovered = m_database->sessions().get(interrupted);
     ASSERT_TRUE(recovered.has_value());
     EXPECT_EQ(recovered->status, storage::SessionStatus::Interrupted);
     bool elbow = false;

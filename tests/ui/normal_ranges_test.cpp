@@ -238,7 +238,7 @@ protected:
         patient.clinicId = QStringLiteral("T-1");
         patient.displayName = QStringLiteral("Target Test");
         patient.heightM = 1.70;
-        auto id = m_database->addPatient(patient);
+        auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
         m_settings =

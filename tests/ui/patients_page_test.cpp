@@ -77,7 +77,7 @@ protected:
         p.displayName = name;
         p.heightM = 1.70;
         p.diagnosis = diagnosis;
-        auto id = m_database->addPatient(p);
+        auto id = m_database->patients().add(p);
         EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
         return id.value_or(0);
     }
@@ -100,7 +100,7 @@ protected:
         elbow.minRad = motion::degToRad(5.0);
         elbow.maxRad = motion::degToRad(elbowMaxDeg);
         s.ranges.push_back(elbow);
-        auto id = m_database->addSession(s);
+        auto id = m_database->sessions().add(s);
         EXPECT_TRUE(id.has_value()) << (id ? "" : id.error().message);
         return id.value_or(0);
     }
@@ -157,7 +157,7 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     EXPECT_GE(errorTop.y(), fieldBottom.y());
     EXPECT_LT(errorTop.y() - fieldBottom.y(), 20);
     EXPECT_EQ(dialog->nameEdit()->text(), QStringLiteral("Ada Example"));
-    EXPECT_TRUE(m_database->patients()->empty());
+    EXPECT_TRUE(m_database->patients().all()->empty());
 
     // Correcting a field takes its message away at once.
     QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-0001"));
@@ -167,7 +167,7 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
 
-    const auto patients = m_database->patients();
+    const auto patients = m_database->patients().all();
     ASSERT_TRUE(patients.has_value());
     ASSERT_EQ(patients->size(), 1u);
     EXPECT_EQ(patients->front().clinicId, QStringLiteral("P-0001"));
@@ -192,7 +192,7 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
                     .contains(QStringLiteral("already has the clinic ID P-0001")));
     dialog->reject();
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
-    EXPECT_EQ(m_database->patients()->size(), 1u);
+    EXPECT_EQ(m_database->patients().all()->size(), 1u);
 }
 
 TEST_F(PatientsPageTest, ChecksTheStoredRulesForDateAndWeight) {
@@ -267,7 +267,7 @@ TEST_F(PatientsPageTest, EditsThePatient) {
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
 
-    const auto stored = m_database->patient(id);
+    const auto stored = m_database->patients().get(id);
     ASSERT_TRUE(stored.has_value());
     EXPECT_EQ(stored->displayName, QStringLiteral("Dora Changed"));
     EXPECT_DOUBLE_EQ(stored->heightM, 1.55);
@@ -299,7 +299,7 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
     EXPECT_TRUE(shown.contains(QStringLiteral("Dr Test")));
     QTest::mouseClick(box->button(QMessageBox::Cancel), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return box.isNull(); }, kCloseTimeoutMs));
-    EXPECT_EQ(m_database->patients()->size(), 2u);
+    EXPECT_EQ(m_database->patients().all()->size(), 2u);
 
     // Then confirmed.
     QSignalSpy status(m_context.get(), &ui::WorkstationContext::statusMessage);
@@ -309,14 +309,14 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
     QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return box.isNull(); }, kCloseTimeoutMs));
 
-    const auto patients = m_database->patients();
+    const auto patients = m_database->patients().all();
     ASSERT_TRUE(patients.has_value());
     ASSERT_EQ(patients->size(), 1u);
     EXPECT_EQ(patients->front().id, keep);
     EXPECT_FALSE(m_context->currentPatientId() == id);
     EXPECT_EQ(m_page->patientList()->count(), 1);
 
-    const auto log = m_database->auditLog();
+    const auto log = m_database->audit().entries();
     ASSERT_TRUE(log.has_value());
     const auto entry = std::find_if(log->begin(), log->end(), [](const storage::AuditEntry& e) {
         return e.action == QStringLiteral("delete");
@@ -446,7 +446,7 @@ TEST_F(PatientsPageTest, TheHeightIsTypedInTheSettingsUnitAndAFieldShowsWhatIsWr
     EXPECT_TRUE(dialog->errorLabel()->isHidden());
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
-    auto patients = m_database->patients();
+    auto patients = m_database->patients().all();
     ASSERT_TRUE(patients.has_value());
     ASSERT_EQ(patients->size(), 1U);
     EXPECT_DOUBLE_EQ(patients->front().heightM, 1.72); // 172 cm, not 1.00 m
@@ -467,7 +467,7 @@ TEST_F(PatientsPageTest, TheHeightIsTypedInTheSettingsUnitAndAFieldShowsWhatIsWr
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
     // The database keeps a double: the product rounds at 1e-15 m at most.
-    EXPECT_NEAR(m_database->patient(patients->front().id)->heightM, 68 * 0.0254, 1e-12);
+    EXPECT_NEAR(m_database->patients().get(patients->front().id)->heightM, 68 * 0.0254, 1e-12);
     m_context->setSettings(nullptr);
 }
 
@@ -509,7 +509,7 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     ASSERT_NE(buttons, nullptr);
     QTest::mouseClick(buttons->button(QDialogButtonBox::Save), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
-    auto corrected = m_database->session(second);
+    auto corrected = m_database->sessions().get(second);
     ASSERT_TRUE(corrected.has_value());
     EXPECT_EQ(corrected->kind, storage::SessionKind::PostTreatment);
     EXPECT_EQ(corrected->exercise, QStringLiteral("Elbow flexion, seated"));
@@ -525,9 +525,9 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     EXPECT_TRUE(confirmation->informativeText().contains(QStringLiteral("audit log")));
     QTest::mouseClick(confirmation->button(QMessageBox::Yes), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return confirmation.isNull(); }, kCloseTimeoutMs));
-    EXPECT_FALSE(m_database->session(first).has_value());
+    EXPECT_FALSE(m_database->sessions().get(first).has_value());
     EXPECT_EQ(m_page->sessionTable()->rowCount(), 1);
-    const auto audit = m_database->auditLog(patientId);
+    const auto audit = m_database->audit().entries(patientId);
     ASSERT_TRUE(audit.has_value());
     // Newest first: the views of the list read since come before the deletion.
     const auto deletion = std::find_if(audit->begin(), audit->end(), [](const auto& e) {

@@ -86,7 +86,7 @@ protected:
         patient.displayName = QStringLiteral("Paula Protocol");
         patient.heightM = 1.75;
         patient.affectedSide = storage::AffectedSide::Right;
-        const auto id = m_database->addPatient(patient);
+        const auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
         m_window->context().setCurrentPatient(m_patientId);
@@ -286,7 +286,7 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
     ASSERT_EQ(panel()->protocolKeys(), keys);
     // Remembered for the patient at once; the simulated patient gets ready (standing still,
     // after the repetition in progress).
-    EXPECT_EQ(m_database->patientProtocol(m_patientId).value_or(QStringList()), keys);
+    EXPECT_EQ(m_database->patients().protocol(m_patientId).value_or(QStringList()), keys);
     auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_controller->source());
     ASSERT_NE(suit, nullptr);
     EXPECT_EQ(suit->activity().kind, acquisition::SimulatedActivityKind::StaticPose);
@@ -301,7 +301,7 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
     // Both sessions hold the three steps, one after the other, each at least the time recorded
     // for it from when the simulated patient began the movement.
     for (const std::int64_t id : {pre, post}) {
-        const auto steps = m_database->sessionProtocol(id);
+        const auto steps = m_database->sessions().protocol(id);
         ASSERT_TRUE(steps.has_value()) << steps.error().message;
         ASSERT_EQ(steps->size(), 3U);
         for (std::size_t i = 0; i < steps->size(); ++i) {
@@ -380,7 +380,7 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     // Stopped during the first step: the second is never reached.
     const std::int64_t post = record(storage::SessionKind::PostTreatment, 90, 1);
     ASSERT_GT(post, 0);
-    const auto steps = m_database->sessionProtocol(post);
+    const auto steps = m_database->sessions().protocol(post);
     ASSERT_TRUE(steps.has_value());
     ASSERT_EQ(steps->size(), 2U);
     EXPECT_FALSE((*steps)[1].startS.has_value());

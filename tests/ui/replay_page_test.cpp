@@ -94,7 +94,7 @@ protected:
         patient.clinicId = QStringLiteral("R-7");
         patient.displayName = QStringLiteral("Replay Test");
         patient.heightM = 1.80;
-        auto id = m_database->addPatient(patient);
+        auto id = m_database->patients().add(patient);
         ASSERT_TRUE(id.has_value()) << id.error().message;
         m_patientId = *id;
         storeSession();

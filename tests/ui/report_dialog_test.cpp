@@ -40,7 +40,7 @@ protected:
                 acquisition::SimulatedSuitConfig::fullBody()),
             1.75);
         m_context = std::make_unique<WorkstationContext>(*m_controller, *m_database);
-        auto patient = m_database->addPatient(testing::fixturePatient());
+        auto patient = m_database->patients().add(testing::fixturePatient());
         ASSERT_TRUE(patient.has_value());
         testing::FixtureSession s;
         s.startedAtUtc = QDateTime(QDate(2026, 10, 1), QTime(9, 0), Qt::UTC);
@@ -176,7 +176,7 @@ TEST_F(ReportDialogTest, TheComparisonTablesWordsFitTheirColumnsInGermanAndChine
         "Reached after (%)", "Normal range, AAOS (°)"};
     // With the angles whose German names hold the longest single words ("Horizontalabduktion",
     // "Innenrotation") beside the usual four.
-    auto patient = m_database->patient(m_database->session(m_before)->patientId);
+    auto patient = m_database->patients().get(m_database->sessions().get(m_before)->patientId);
     ASSERT_TRUE(patient.has_value());
     testing::FixtureSession s;
     s.startedAtUtc = QDateTime(QDate(2026, 11, 2), QTime(9, 0), Qt::UTC);
@@ -274,7 +274,7 @@ TEST_F(ReportDialogTest, TheComparisonTablesWordsFitTheirColumnsInGermanAndChine
 TEST_F(ReportDialogTest, TheLeftRightTableFollowsTheSideChosenForTheComparison) {
     // Both elbows measured after: the right one (the record's affected side) 4-124 deg, the left
     // one 0-140 deg.
-    auto patient = m_database->patient(m_database->session(m_before)->patientId);
+    auto patient = m_database->patients().get(m_database->sessions().get(m_before)->patientId);
     ASSERT_TRUE(patient.has_value());
     testing::FixtureSession s;
     s.startedAtUtc = QDateTime(QDate(2026, 12, 1), QTime(9, 0), Qt::UTC);

@@ -158,7 +158,7 @@ TEST(SensorSetupPage, TheSetupIsRestoredForThePatientAfterReopeningTheDatabase) 
         p.clinicId = QStringLiteral("P-SETUP");
         p.displayName = QStringLiteral("Lena Leg");
         p.heightM = 1.70;
-        patientId = *w.database->addPatient(p);
+        patientId = *w.database->patients().add(p);
         w.context.setCurrentPatient(patientId);
         w.page.applyPreset(session::NodeSetupPreset::LeftLeg);
         ASSERT_TRUE(w.page.applySetup());

@@ -218,7 +218,7 @@ protected:
         patient.displayName = QStringLiteral("Wang Fang");
         patient.heightM = 1.68;
         patient.affectedSide = storage::AffectedSide::Right;
-        auto patientId = m_database->addPatient(patient);
+        auto patientId = m_database->patients().add(patient);
         ASSERT_TRUE(patientId) << patientId.error().message;
         storage::SessionRecord session;
         session.patientId = *patientId;
@@ -229,7 +229,7 @@ protected:
         session.sourceDescription = QStringLiteral("simulated suit");
         session.simulated = true;
         session.sampleRateHz = 100.0;
-        ASSERT_TRUE(m_database->addSession(session));
+        ASSERT_TRUE(m_database->sessions().add(session));
 
         m_settings =
             std::make_unique<session::AppSettings>(m_dir.filePath(QStringLiteral("settings.conf")));

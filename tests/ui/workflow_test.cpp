@@ -107,7 +107,7 @@ protected:
         EXPECT_FALSE(m_controller->isRecording());
         EXPECT_TRUE(sessions.count() > 0 || sessions.wait(kWaitMs));
         EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
-        const auto stored = m_database->sessionsOfPatient(*m_window->currentPatientId());
+        const auto stored = m_database->sessions().ofPatient(*m_window->currentPatientId());
         if (!stored || stored->empty()) {
             ADD_FAILURE() << "no session stored";
             return 0;
@@ -141,7 +141,7 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull() || !dialog->isVisible(); }, kWaitMs));
     ASSERT_TRUE(m_window->currentPatientId().has_value());
     const std::int64_t patientId = *m_window->currentPatientId();
-    EXPECT_EQ(m_database->patient(patientId)->clinicId, QStringLiteral("WF-001"));
+    EXPECT_EQ(m_database->patients().get(patientId)->clinicId, QStringLiteral("WF-001"));
 
     // 2. The simulated suit on the right arm, through the Sensors page.
     ui::SensorSetupPage* setup = m_window->sensorSetupPage();
@@ -176,7 +176,7 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     const std::int64_t postId = record(storage::SessionKind::PostTreatment, 6.0);
     ASSERT_GT(postId, 0);
     ASSERT_NE(preId, postId);
-    const auto pre = m_database->session(preId);
+    const auto pre = m_database->sessions().get(preId);
     ASSERT_TRUE(pre.has_value());
     EXPECT_TRUE(pre->simulated);
     EXPECT_EQ(pre->kind, storage::SessionKind::PreTreatment);
@@ -217,7 +217,7 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
     QTableWidget* table = compare->table();
     ASSERT_GT(table->rowCount(), 0) << compare->statusLabel()->text().toStdString();
-    const auto post = m_database->session(postId);
+    const auto post = m_database->sessions().get(postId);
     ASSERT_TRUE(post.has_value());
     // Every stored range of the right elbow appears in the table as before, after and change,
     // to the table's 0.1 deg (0.05 either way, plus float noise).
@@ -255,12 +255,12 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     // recording clock does, although the suit had been streaming for a while before each Record.
     // The bounds: the pre-treatment session holds 10-12 s of session time (see step 5), its marker
     // was set after 5 s of it (up to 2 s later on a loaded machine at 4x).
-    const auto markers = m_database->markers(preId);
+    const auto markers = m_database->recordings().markers(preId);
     ASSERT_TRUE(markers.has_value());
     ASSERT_EQ(markers->size(), 1U);
     EXPECT_GE(markers->front().timeS, 5.0);
     EXPECT_LT(markers->front().timeS, 7.5);
-    const auto raw = m_database->recordingInfo(preId);
+    const auto raw = m_database->recordings().info(preId);
     ASSERT_TRUE(raw.has_value() && !raw->empty());
     for (const auto& node : *raw) {
         EXPECT_GE(node.firstTimeS, 0.0);

@@ -337,7 +337,7 @@ void CapturePage::onChannelsChanged() {
 
 void CapturePage::onPatientChanged() {
     if (const auto id = m_context.currentPatientId()) {
-        const auto patient = m_context.database().patient(*id);
+        const auto patient = m_context.database().patients().get(*id);
         if (patient && !m_context.controller().setSubjectHeight(patient->heightM)) {
             m_context.showError(tr("The skeleton could not be sized for a height of %1 m.")
                                     .arg(QLocale().toString(patient->heightM, 'f', 2)));
@@ -345,7 +345,7 @@ void CapturePage::onPatientChanged() {
         m_angleCursor = 0;
         m_angleChart->clear();
         // The protocol this patient was recorded with last time is offered again.
-        const auto protocol = m_context.database().patientProtocol(*id);
+        const auto protocol = m_context.database().patients().protocol(*id);
         m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
         prepareSimulatedPatient();
     }
@@ -356,7 +356,7 @@ void CapturePage::rememberProtocol() {
     prepareSimulatedPatient();
     if (const auto id = m_context.currentPatientId()) {
         if (const auto stored =
-                m_context.database().setPatientProtocol(*id, m_protocolPanel->protocolKeys());
+                m_context.database().patients().setProtocol(*id, m_protocolPanel->protocolKeys());
             !stored) {
             m_context.showError(tr("The protocol could not be remembered for this patient: %1")
                                     .arg(QString::fromStdString(stored.error().message)));
@@ -467,7 +467,7 @@ void CapturePage::startRecording() {
     // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
     // calibration each node starts from: what a replay needs to compute the same angles.
     for (storage::SessionNode setup : controller.sessionNodes()) {
-        if (const auto calibration = database.latestNodeCalibration(setup.nodeKey);
+        if (const auto calibration = database.calibrations().latest(setup.nodeKey);
             calibration && calibration->has_value()) {
             setup.calibrationId = (*calibration)->id;
         }
@@ -531,14 +531,14 @@ void CapturePage::storeTrackedCalibrations() {
         // replace only the bias.
         motion::SensorCalibration calibration = current;
         if (const auto stored =
-                database.latestNodeCalibration(QString::fromStdString(current.nodeKey));
+                database.calibrations().latest(QString::fromStdString(current.nodeKey));
             stored && stored->has_value()) {
             calibration = (*stored)->calibration;
             calibration.nodeKey = current.nodeKey;
             calibration.gyro = current.gyro;
         }
         calibration.calibratedAtUnixMs = nowUnixMs;
-        if (const auto stored = database.addNodeCalibration(calibration); !stored) {
+        if (const auto stored = database.calibrations().add(calibration); !stored) {
             failures << QString::fromStdString(stored.error().message);
         }
     }

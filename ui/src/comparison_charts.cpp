@@ -132,12 +132,13 @@ void ComparisonPage::updateCurves() {
         [&](std::int64_t sessionId,
             const std::optional<storage::StepWindow>& step) -> Result<storage::AngleSeries> {
         if (!m_comparison.byProtocolStep) {
-            return database.angleSeries(sessionId, channel);
+            return database.recordings().angleSeries(sessionId, channel);
         }
         if (!step) {
             return storage::AngleSeries{channel, {}, {}};
         }
-        return database.angleSeriesInWindow(sessionId, channel, step->startS, step->endS);
+        return database.recordings().angleSeriesInWindow(sessionId, channel, step->startS,
+                                                         step->endS);
     };
     const bool hasRow = row != m_comparison.angles.end();
     auto beforeSeries = seriesOf(m_comparison.beforeSessionId,
@@ -226,7 +227,7 @@ void ComparisonPage::updateTrend() {
         m_trendChart->setTitle(tr("No angle to draw"));
         return;
     }
-    auto trend = m_context.database().angleTrend(*patient, channel);
+    auto trend = m_context.database().queries().trend(*patient, channel);
     if (!trend) {
         m_trendChart->setTitle(tr("The trend could not be read: %1")
                                    .arg(QString::fromStdString(trend.error().message)));

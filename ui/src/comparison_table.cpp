@@ -204,7 +204,8 @@ void ComparisonPage::fillSideAngles() {
             storage::AngleSummary summary;
             summary.channel = other;
             if (step) {
-                auto range = database.rangeInWindow(sessionId, other, step->startS, step->endS);
+                auto range =
+                    database.queries().rangeInWindow(sessionId, other, step->startS, step->endS);
                 if (range) {
                     summary = std::move(*range);
                 } else {

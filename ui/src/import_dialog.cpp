@@ -26,7 +26,7 @@ ImportDialog::ImportDialog(WorkstationContext& context, std::int64_t patientId, 
     setAttribute(Qt::WA_DeleteOnClose);
 
     QString patientText = tr("Patient %1").arg(patientId);
-    if (auto patient = context.database().patient(patientId)) {
+    if (auto patient = context.database().patients().get(patientId)) {
         patientText = tr("%1 (%2)").arg(patient->displayName, patient->clinicId);
     }
     auto* patientLabel = new QLabel(patientText, this);

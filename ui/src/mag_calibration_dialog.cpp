@@ -124,7 +124,7 @@ void MagCalibrationDialog::finish() {
     motion::acceptMagCalibration(m_calibration, result);
     m_calibration.calibratedAtUnixMs = QDateTime::currentMSecsSinceEpoch();
     QString storageError;
-    if (const auto stored = m_database.addNodeCalibration(m_calibration)) {
+    if (const auto stored = m_database.calibrations().add(m_calibration)) {
         m_storedId = *stored;
     } else {
         storageError = QString::fromStdString(stored.error().message);

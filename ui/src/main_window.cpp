@@ -131,11 +131,11 @@ void MainWindow::announceRecoveredSessions() {
     }
     QStringList lines;
     for (const std::int64_t id : recovered) {
-        const auto session = database.session(id);
+        const auto session = database.sessions().get(id);
         if (!session) {
             continue;
         }
-        const auto patient = database.patient(session->patientId);
+        const auto patient = database.patients().get(session->patientId);
         lines << tr("%1: session of %2")
                      .arg(patient ? patient->clinicId : QString::number(session->patientId),
                           session->startedAtUtc.toLocalTime().toString(
@@ -639,7 +639,7 @@ std::uint64_t MainWindow::displayedFrameCount() const {
 
 void MainWindow::reloadPatients(std::optional<std::int64_t> select) {
     const std::optional<std::int64_t> previous = select ? select : currentPatientId();
-    const auto patients = m_context.database().patients();
+    const auto patients = m_context.database().patients().all();
     if (!patients) {
         showError(QString::fromStdString(patients.error().message));
         return;
@@ -702,7 +702,7 @@ void MainWindow::exportSelectedSession() {
         showError(tr("Select a session in the list first."));
         return;
     }
-    const auto stored = m_context.database().session(*selected);
+    const auto stored = m_context.database().sessions().get(*selected);
     if (!stored) {
         showError(QString::fromStdString(stored.error().message));
         return;
@@ -714,7 +714,7 @@ void MainWindow::exportSelectedSession() {
     if (path.isEmpty()) {
         return;
     }
-    const auto patient = m_context.database().patient(*patientId);
+    const auto patient = m_context.database().patients().get(*patientId);
     reporting::SummaryHeader header;
     header.patientLabel = patient ? patient->clinicId : QString();
     header.sessionStartUtc = session.startedAtUtc;
@@ -752,7 +752,7 @@ void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKe
         }
     }
     if (!found) {
-        if (const auto stored = m_context.database().latestNodeCalibration(nodeKey);
+        if (const auto stored = m_context.database().calibrations().latest(nodeKey);
             stored && stored->has_value()) {
             previous = (*stored)->calibration;
         }

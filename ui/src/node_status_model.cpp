@@ -186,7 +186,7 @@ void NodeStatusModel::reloadCalibrations() {
                 row.calibratedAtUtc = QDateTime::fromMSecsSinceEpoch(*atMs, Qt::UTC);
             }
         }
-        const auto latest = m_database.latestNodeCalibration(row.key);
+        const auto latest = m_database.calibrations().latest(row.key);
         if (!latest) {
             row.calibrationUnreadable = !row.calibratedAtUtc;
             continue;

@@ -289,7 +289,7 @@ void PatientsPage::reloadPatients() {
     storage::Database& database = m_context.database();
     const QString text = m_search->text().trimmed();
     // An empty search shows everyone; the store's search finds nobody for no words.
-    auto patients = text.isEmpty() ? database.patients() : database.searchPatients(text);
+    auto patients = text.isEmpty() ? database.patients().all() : database.patients().search(text);
     if (!patients) {
         m_context.showError(tr("The patient list could not be read: %1")
                                 .arg(QString::fromStdString(patients.error().message)));
@@ -347,7 +347,7 @@ void PatientsPage::showCurrentPatient() {
     if (id) {
         patient = listedPatient(*id);
         if (!patient) {
-            auto stored = m_context.database().patient(*id);
+            auto stored = m_context.database().patients().get(*id);
             if (stored) {
                 patient = std::move(*stored);
             }
@@ -398,7 +398,7 @@ void PatientsPage::reloadSessions() {
     }
     const auto id = m_context.currentPatientId();
     if (id) {
-        auto sessions = m_context.database().sessionsOfPatient(*id);
+        auto sessions = m_context.database().sessions().ofPatient(*id);
         if (!sessions) {
             m_context.showError(tr("The sessions could not be read: %1")
                                     .arg(QString::fromStdString(sessions.error().message)));
@@ -519,8 +519,8 @@ void PatientsPage::editSelectedSession() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     m_sessionDialog = dialog;
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
-        auto saved = m_context.database().updateSessionDetails(dialog->sessionId(), dialog->kind(),
-                                                               dialog->exercise(), dialog->notes());
+        auto saved = m_context.database().sessions().updateDetails(
+            dialog->sessionId(), dialog->kind(), dialog->exercise(), dialog->notes());
         if (!saved) {
             m_context.showError(tr("The session was not changed: %1")
                                     .arg(QString::fromStdString(saved.error().message)));
@@ -564,7 +564,7 @@ void PatientsPage::deleteSelectedSession() {
         const bool confirmed = box->clickedButton() == box->button(QMessageBox::Yes);
         m_confirmation = nullptr;
         if (confirmed) {
-            if (auto deleted = m_context.database().deleteSession(sessionId); !deleted) {
+            if (auto deleted = m_context.database().sessions().remove(sessionId); !deleted) {
                 m_context.showError(tr("The session was not deleted: %1")
                                         .arg(QString::fromStdString(deleted.error().message)));
             } else {
@@ -589,7 +589,7 @@ void PatientsPage::openDialog(PatientDialog* dialog) {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setClinicIdTaken([this](const QString& clinicId, std::int64_t exceptId) {
         // The id alone: listing every patient to check one id would read (and audit) all names.
-        const std::optional<std::int64_t> id = m_context.database().findPatientId(clinicId);
+        const std::optional<std::int64_t> id = m_context.database().patients().findId(clinicId);
         return id && *id != exceptId;
     });
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
@@ -617,7 +617,7 @@ void PatientsPage::newPatient() {
         return;
     }
     auto* dialog = new PatientDialog(
-        [this](const storage::PatientRecord& p) { return m_context.database().addPatient(p); },
+        [this](const storage::PatientRecord& p) { return m_context.database().patients().add(p); },
         this);
     dialog->setHeightUnit(m_context.heightUnit());
     openDialog(dialog);
@@ -628,7 +628,7 @@ void PatientsPage::editPatient() {
     if (!id || m_dialog != nullptr) {
         return;
     }
-    auto stored = m_context.database().patient(*id);
+    auto stored = m_context.database().patients().get(*id);
     if (!stored) {
         m_context.showError(tr("The patient could not be read: %1")
                                 .arg(QString::fromStdString(stored.error().message)));
@@ -636,7 +636,7 @@ void PatientsPage::editPatient() {
     }
     auto* dialog = new PatientDialog(
         [this](const storage::PatientRecord& p) -> Result<std::int64_t> {
-            if (Result<void> r = m_context.database().updatePatient(p); !r) {
+            if (Result<void> r = m_context.database().patients().update(p); !r) {
                 return tl::unexpected(r.error());
             }
             return p.id;
@@ -656,7 +656,7 @@ void PatientsPage::deletePatient() {
         m_context.showError(tr("Stop the recording before deleting a patient."));
         return;
     }
-    auto preview = m_context.database().deletionPreview(*id);
+    auto preview = m_context.database().patients().deletionPreview(*id);
     if (!preview) {
         m_context.showError(tr("The patient could not be read: %1")
                                 .arg(QString::fromStdString(preview.error().message)));
@@ -699,7 +699,7 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
             updateButtons();
             return;
         }
-        auto deleted = m_context.database().deletePatient(patientId);
+        auto deleted = m_context.database().patients().remove(patientId);
         if (!deleted) {
             m_context.showError(tr("The patient was not deleted: %1")
                                     .arg(QString::fromStdString(deleted.error().message)));
@@ -714,7 +714,7 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
         // Say what the audit log now holds, read back from it (the patient's own entries: the
         // reloaded list has written a newer entry of its own).
         QString audit;
-        if (auto log = m_context.database().auditLog(patientId);
+        if (auto log = m_context.database().audit().entries(patientId);
             log && !log->empty() && log->front().action == QStringLiteral("delete")) {
             audit = tr(" Audit entry: %1 by %2.")
                         .arg(log->front().atUtc.toLocalTime().toString(Qt::ISODate),

@@ -311,7 +311,7 @@ void ReplayPage::reloadSessionList() {
         m_openButton->setEnabled(false);
         return;
     }
-    auto sessions = m_context.database().sessionsOfPatient(*patientId);
+    auto sessions = m_context.database().sessions().ofPatient(*patientId);
     if (!sessions) {
         m_context.showError(QString::fromStdString(sessions.error().message));
         m_openButton->setEnabled(false);

@@ -360,7 +360,7 @@ bool SensorSetupPage::applySetup() {
             entry.segment = QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
             entries.push_back(std::move(entry));
         }
-        if (const auto stored = m_context.database().setPatientNodeSetup(*patient, entries);
+        if (const auto stored = m_context.database().patients().setNodeSetup(*patient, entries);
             !stored) {
             m_context.showError(tr("The setup is in use but could not be remembered for the "
                                    "patient: %1")
@@ -378,7 +378,7 @@ void SensorSetupPage::restorePatientSetup() {
     if (!patient) {
         return;
     }
-    const auto stored = m_context.database().patientNodeSetup(*patient);
+    const auto stored = m_context.database().patients().nodeSetup(*patient);
     if (!stored) {
         m_context.showError(tr("The patient's sensor setup could not be read: %1")
                                 .arg(QString::fromStdString(stored.error().message)));

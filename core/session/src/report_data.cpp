@@ -106,7 +106,7 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
         n.postureCalibrated = node.qSegmentFromSensor.has_value();
         if (node.calibrationId) {
             const Result<storage::StoredCalibration> stored =
-                database.nodeCalibration(*node.calibrationId);
+                database.calibrations().get(*node.calibrationId);
             if (stored)
                 n.calibration = calibrationOf(*stored);
         }
@@ -123,7 +123,7 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
         return oa != ob ? oa < ob : a.channel < b.channel;
     });
 
-    const Result<std::vector<storage::Marker>> markers = database.markers(record.id);
+    const Result<std::vector<storage::Marker>> markers = database.recordings().markers(record.id);
     if (!markers)
         return tl::unexpected(markers.error());
     for (const storage::Marker& m : *markers) {
@@ -164,15 +164,15 @@ Result<void> addCurves(storage::Database& database, reporting::ReportSession& s,
             continue;
         Result<storage::AngleSeries> series = storage::AngleSeries{};
         if (steps == nullptr) {
-            series = database.angleSeries(s.id, channel);
+            series = database.recordings().angleSeries(s.id, channel);
         } else {
             const auto step = std::find_if(steps->begin(), steps->end(), [&](const auto& r) {
                 return r.step.movement == channel;
             });
             if (step == steps->end() || !step->step.startS || !step->step.endS)
                 continue;
-            series =
-                database.angleSeriesInWindow(s.id, channel, *step->step.startS, *step->step.endS);
+            series = database.recordings().angleSeriesInWindow(s.id, channel, *step->step.startS,
+                                                               *step->step.endS);
         }
         if (!series)
             return tl::unexpected(series.error());
@@ -263,26 +263,26 @@ void pseudonymiseReportContent(reporting::ReportContent& content) {
 
 Result<reporting::ReportContent> assembleReportContent(storage::Database& database,
                                                        const ReportRequest& request) {
-    Result<storage::SessionRecord> first = database.session(request.sessionId);
+    Result<storage::SessionRecord> first = database.sessions().get(request.sessionId);
     if (!first)
         return tl::unexpected(first.error());
     std::optional<storage::SessionRecord> second;
     if (request.compareSessionId) {
         if (*request.compareSessionId == request.sessionId) {
-            return failWith(
-                trReportData(QT_TRANSLATE_NOOP("rehab::session::ReportData",
+            return failWith(trReportData(QT_TRANSLATE_NOOP(
+                                             "rehab::session::ReportData",
                                              "A comparison needs two different sessions; both are "
                                              "session %1."))
-                    .arg(request.sessionId));
+                                .arg(request.sessionId));
         }
-        Result<storage::SessionRecord> other = database.session(*request.compareSessionId);
+        Result<storage::SessionRecord> other = database.sessions().get(*request.compareSessionId);
         if (!other)
             return tl::unexpected(other.error());
         if (other->patientId != first->patientId) {
             return failWith(
                 trReportData(QT_TRANSLATE_NOOP("rehab::session::ReportData",
-                                             "Sessions %1 and %2 belong to different patients; a "
-                                             "comparison needs two sessions of one patient."))
+                                               "Sessions %1 and %2 belong to different patients; a "
+                                               "comparison needs two sessions of one patient."))
                     .arg(request.sessionId)
                     .arg(*request.compareSessionId));
         }
@@ -295,13 +295,13 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
                                                ? storage::ExportPrivacy::Pseudonymised
                                                : storage::ExportPrivacy::Identified;
     const Result<storage::PatientExport> exported =
-        database.exportPatient(first->patientId, privacy);
+        database.queries().exportPatient(first->patientId, privacy);
     if (!exported)
         return tl::unexpected(exported.error());
     QString nameToHide;
     if (request.pseudonymise) {
         // Only to blank it out of free text; it is never copied into the report.
-        const Result<storage::PatientRecord> full = database.patient(first->patientId);
+        const Result<storage::PatientRecord> full = database.patients().get(first->patientId);
         if (full)
             nameToHide = full->displayName;
     }
@@ -338,10 +338,12 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
     std::vector<storage::ProtocolStepRange> beforeSteps;
     std::vector<storage::ProtocolStepRange> afterSteps;
     if (content.after) {
-        Result<std::vector<storage::ProtocolStepRange>> b = database.protocolStepRanges(first->id);
+        Result<std::vector<storage::ProtocolStepRange>> b =
+            database.sessions().stepRanges(first->id);
         if (!b)
             return tl::unexpected(b.error());
-        Result<std::vector<storage::ProtocolStepRange>> a = database.protocolStepRanges(second->id);
+        Result<std::vector<storage::ProtocolStepRange>> a =
+            database.sessions().stepRanges(second->id);
         if (!a)
             return tl::unexpected(a.error());
         beforeSteps = *b;

@@ -92,10 +92,10 @@ std::array<bool, motion::kSegmentCount> segmentsWithNodes(const storage::Session
 }
 
 Result<storage::SessionRecord> loadSession(storage::Database& database, std::int64_t sessionId) {
-    auto session = database.session(sessionId);
+    auto session = database.sessions().get(sessionId);
     if (!session) {
         return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                 "Cannot export session %1: %2"))
+                                                      "Cannot export session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(session.error().message))
                         .toStdString());
@@ -120,19 +120,19 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
     for (const storage::SessionNode& node : session->nodes) {
         const auto segment = motion::segmentFromName(node.segment.toStdString());
         if (!segment) {
-            return fail(
-                trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                             "Cannot export session %1: node %2 sits on '%3', a "
-                                             "segment this program does not know."))
-                    .arg(sessionId)
-                    .arg(node.nodeId)
-                    .arg(node.segment)
-                    .toStdString());
+            return fail(trSessionExport(
+                            QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                              "Cannot export session %1: node %2 sits on '%3', a "
+                                              "segment this program does not know."))
+                            .arg(sessionId)
+                            .arg(node.nodeId)
+                            .arg(node.segment)
+                            .toStdString());
         }
-        auto samples = database.rawSamples(sessionId, node.nodeId);
+        auto samples = database.recordings().rawSamples(sessionId, node.nodeId);
         if (!samples) {
             return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                     "Cannot export session %1: %2"))
+                                                          "Cannot export session %1: %2"))
                             .arg(sessionId)
                             .arg(QString::fromStdString(samples.error().message))
                             .toStdString());
@@ -145,7 +145,7 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
     }
     if (recording.samples.empty()) {
         return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                 "Session %1 holds no raw samples to export."))
+                                                      "Session %1 holds no raw samples to export."))
                         .arg(sessionId)
                         .toStdString());
     }
@@ -153,7 +153,7 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
                      [](const motion::NodeSample& a, const motion::NodeSample& b) {
                          return a.sample.timeS < b.sample.timeS;
                      });
-    auto markers = database.markers(sessionId);
+    auto markers = database.recordings().markers(sessionId);
     if (!markers) {
         return tl::unexpected(markers.error());
     }
@@ -221,7 +221,7 @@ Result<reporting::ExportMetadata> exportMetadataOfSession(storage::Database& dat
     if (!session) {
         return tl::unexpected(session.error());
     }
-    auto patient = database.exportPatient(
+    auto patient = database.queries().exportPatient(
         session->patientId, options.pseudonymise ? storage::ExportPrivacy::Pseudonymised
                                                  : storage::ExportPrivacy::Identified);
     if (!patient) {
@@ -267,7 +267,7 @@ Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& databas
         if (!measured[motion::index(joint.parent)] || !measured[motion::index(joint.child)]) {
             continue;
         }
-        auto series = database.angleSeries(sessionId, fromStd(info.name));
+        auto series = database.recordings().angleSeries(sessionId, fromStd(info.name));
         if (!series) {
             return tl::unexpected(series.error());
         }
@@ -282,10 +282,11 @@ Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& databas
         angles.channels.push_back(info.channel);
     }
     if (angles.channels.empty() || angles.timesS.empty()) {
-        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                 "Session %1 holds no joint angles to export."))
-                        .arg(sessionId)
-                        .toStdString());
+        return fail(
+            trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                              "Session %1 holds no joint angles to export."))
+                .arg(sessionId)
+                .toStdString());
     }
     return angles;
 }
@@ -300,11 +301,12 @@ Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
                                                    reporting::ExportMetadata metadata) {
     auto timeline = playStoredSession(database, sessionId);
     if (!timeline) {
-        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                 "Cannot compute the motion of session %1: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(timeline.error().message))
-                        .toStdString());
+        return fail(
+            trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
+                                              "Cannot compute the motion of session %1: %2"))
+                .arg(sessionId)
+                .arg(QString::fromStdString(timeline.error().message))
+                .toStdString());
     }
     auto body = motion::defaultSkeletonDefinition().bodyModel(timeline->subjectHeightM);
     if (!body) {
@@ -419,7 +421,7 @@ Result<SessionExportResult> exportSession(storage::Database& database, std::int6
     }
     // What left the database, in which form and where to (issue 18): the file is written, so the
     // entry records a disclosure that happened.
-    if (auto logged = database.logSessionAudit(
+    if (auto logged = database.audit().logForSession(
             QStringLiteral("export"), sessionId,
             QStringLiteral("session %1 exported as %2%3 to %4")
                 .arg(sessionId)

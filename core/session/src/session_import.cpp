@@ -39,11 +39,11 @@ Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database
                                                      const QString& clinicId) {
     // One record, not the list: the list would read (and audit) every patient's name.
     const QString wanted = clinicId.trimmed();
-    if (const std::optional<std::int64_t> id = database.findPatientId(wanted)) {
-        return database.patient(*id);
+    if (const std::optional<std::int64_t> id = database.patients().findId(wanted)) {
+        return database.patients().get(*id);
     }
     return fail(trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
-                                             "No patient has the clinic identifier '%1'."))
+                                                  "No patient has the clinic identifier '%1'."))
                     .arg(wanted)
                     .toStdString());
 }
@@ -52,12 +52,12 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
                                         const QString& filePath, const ImportOptions& options) {
     const QString fileName = QFileInfo(filePath).fileName();
     const auto failed = [&](const std::string& why) {
-        return fail(
-            trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Cannot import '%1': %2"))
-                .arg(fileName, QString::fromStdString(why))
-                .toStdString());
+        return fail(trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
+                                                      "Cannot import '%1': %2"))
+                        .arg(fileName, QString::fromStdString(why))
+                        .toStdString());
     };
-    auto patient = database.patient(patientId);
+    auto patient = database.patients().get(patientId);
     if (!patient) {
         return failed(patient.error().message);
     }
@@ -90,7 +90,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     header.sourceDescription =
         result.simulated
             ? trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
-                                           "Imported raw recording %1 (SIMULATED data)"))
+                                                "Imported raw recording %1 (SIMULATED data)"))
                   .arg(fileName)
             : trSessionImport(
                   QT_TRANSLATE_NOOP("rehab::session::SessionImport", "Imported raw recording %1"))
@@ -120,7 +120,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
         if (!input.nodes[n].calibration.gyro.estimated) {
             continue;
         }
-        auto calibrationId = database.addNodeCalibration(input.nodes[n].calibration);
+        auto calibrationId = database.calibrations().add(input.nodes[n].calibration);
         if (!calibrationId) {
             return failed(calibrationId.error().message);
         }
@@ -181,7 +181,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     }
     // The file's path may name the patient and the entry outlives them: its size and SHA-256
     // identify the file without naming anyone.
-    if (auto logged = database.logSessionAudit(
+    if (auto logged = database.audit().logForSession(
             QStringLiteral("import"), *sessionId,
             QStringLiteral("raw recording of %1 bytes (SHA-256 %2) imported as session %3, "
                            "%4 samples%5")

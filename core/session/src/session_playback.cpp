@@ -58,8 +58,8 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     const double heightM = options.subjectHeightM > 0.0 ? options.subjectHeightM : kDefaultHeightM;
     if (recording.nodes.empty() || recording.samples.empty()) {
         return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                 "The recording holds no sensor nodes or no "
-                                                 "samples; there is nothing to play."))
+                                                        "The recording holds no sensor nodes or no "
+                                                        "samples; there is nothing to play."))
                         .toStdString());
     }
     motion::EstimatorInput input;
@@ -73,10 +73,11 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     if (!(recording.sampleRateHz > 0.0) || !std::isfinite(recording.sampleRateHz) ||
         !motion::BodyModel::fromHeight(heightM)) {
         return fail(
-            trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                         "The recording cannot be played for a subject of %1 m at "
-                                         "%2 Hz: the height must lie between 0.5 and 2.5 m and the "
-                                         "rate must be positive."))
+            trSessionPlayback(
+                QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+                                  "The recording cannot be played for a subject of %1 m at "
+                                  "%2 Hz: the height must lie between 0.5 and 2.5 m and the "
+                                  "rate must be positive."))
                 .arg(heightM, 0, 'f', 2)
                 .arg(recording.sampleRateHz)
                 .toStdString());
@@ -94,13 +95,14 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     if (!estimate) {
         if (cancelled) {
             return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                     "Playing the recording was cancelled."))
+                                                            "Playing the recording was cancelled."))
                             .toStdString());
         }
-        return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                 "No sample of the recording belongs to one of "
-                                                 "its nodes; there is nothing to play."))
-                        .toStdString());
+        return fail(
+            trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
+                                                "No sample of the recording belongs to one of "
+                                                "its nodes; there is nothing to play."))
+                .toStdString());
     }
 
     SessionTimeline timeline;
@@ -124,13 +126,13 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
     if (!recording) {
         return tl::unexpected(recording.error());
     }
-    auto session = database.session(sessionId);
+    auto session = database.sessions().get(sessionId);
     if (!session) {
         return tl::unexpected(session.error());
     }
     if (!(options.subjectHeightM > 0.0)) {
         options.subjectHeightM = kDefaultHeightM;
-        if (auto patient = database.patient(session->patientId);
+        if (auto patient = database.patients().get(session->patientId);
             patient && patient->heightM > 0.0) {
             options.subjectHeightM = patient->heightM;
         }
@@ -143,7 +145,7 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
         if (given || !node.calibrationId) {
             continue;
         }
-        if (auto stored = database.nodeCalibration(*node.calibrationId)) {
+        if (auto stored = database.calibrations().get(*node.calibrationId)) {
             options.pipeline.calibrations.push_back({node.nodeId, stored->calibration});
         }
     }
@@ -162,7 +164,7 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
 
     // Six-axis: the headings each node had live (a live session's anchors; none for an import).
     if (options.headingAnchors.empty()) {
-        if (auto anchors = database.headingAnchors(sessionId)) {
+        if (auto anchors = database.recordings().headingAnchors(sessionId)) {
             for (const storage::HeadingAnchorRecord& a : *anchors) {
                 const auto& q = a.qWorldFromSensor;
                 options.headingAnchors.push_back(
@@ -177,16 +179,16 @@ Result<StoredSessionInput> readStoredSession(storage::Database& database, std::i
     input.sessionId = sessionId;
     input.recording = std::move(*recording);
     input.options = std::move(options);
-    if (auto markers = database.markers(sessionId)) {
+    if (auto markers = database.recordings().markers(sessionId)) {
         input.markers = std::move(*markers);
         std::stable_sort(
             input.markers.begin(), input.markers.end(),
             [](const storage::Marker& a, const storage::Marker& b) { return a.timeS < b.timeS; });
     }
-    if (auto gaps = database.recordingGaps(sessionId)) {
+    if (auto gaps = database.recordings().gaps(sessionId)) {
         input.gaps = std::move(*gaps);
     }
-    Result<std::vector<storage::ProtocolStep>> protocol = database.sessionProtocol(sessionId);
+    Result<std::vector<storage::ProtocolStep>> protocol = database.sessions().protocol(sessionId);
     if (!protocol) {
         return tl::unexpected(protocol.error());
     }

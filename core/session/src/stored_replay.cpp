@@ -46,17 +46,17 @@ implausibleStoredSamples(motion::NodeId nodeId, const std::vector<motion::NodeSa
 
 Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database& database,
                                                               std::int64_t sessionId) {
-    auto session = database.session(sessionId);
+    auto session = database.sessions().get(sessionId);
     if (!session) {
         return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                 "Cannot replay session %1: %2"))
+                                                     "Cannot replay session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(session.error().message))
                         .toStdString());
     }
     const auto cannotReplay = [sessionId](const std::string& why) {
         return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                 "Cannot replay session %1: %2"))
+                                                     "Cannot replay session %1: %2"))
                         .arg(sessionId)
                         .arg(QString::fromStdString(why))
                         .toStdString());
@@ -84,18 +84,18 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
         if (!segment) {
             return fail(
                 trStoredReplay(QT_TRANSLATE_NOOP(
-                               "rehab::session::StoredReplay",
-                               "Cannot replay session %1: node %2 sits on '%3', a segment this "
-                               "program does not know."))
+                                   "rehab::session::StoredReplay",
+                                   "Cannot replay session %1: node %2 sits on '%3', a segment this "
+                                   "program does not know."))
                     .arg(sessionId)
                     .arg(node.nodeId)
                     .arg(node.segment)
                     .toStdString());
         }
-        auto samples = database.rawSamples(sessionId, node.nodeId);
+        auto samples = database.recordings().rawSamples(sessionId, node.nodeId);
         if (!samples) {
             return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                     "Cannot replay session %1: %2"))
+                                                         "Cannot replay session %1: %2"))
                             .arg(sessionId)
                             .arg(QString::fromStdString(samples.error().message))
                             .toStdString());
@@ -109,9 +109,9 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
     if (recording.samples.empty()) {
         return fail(
             trStoredReplay(QT_TRANSLATE_NOOP(
-                           "rehab::session::StoredReplay",
-                           "Session %1 holds no raw samples to replay (it was recorded before "
-                           "recordings kept them, or nothing was committed)."))
+                               "rehab::session::StoredReplay",
+                               "Session %1 holds no raw samples to replay (it was recorded before "
+                               "recordings kept them, or nothing was committed)."))
                 .arg(sessionId)
                 .toStdString());
     }

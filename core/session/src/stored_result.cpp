@@ -89,30 +89,32 @@ Result<storage::ProcessedSessionResult> reprocessStoredSession(storage::Database
     if (!timeline) {
         const QString why = QString::fromStdString(timeline.error().message);
         // A session that is not there has nothing to mark.
-        if (database.session(sessionId)) {
-            (void)database.markSessionResultFailed(sessionId, motion::kEstimatorVersion, estimator,
-                                                   why);
+        if (database.sessions().get(sessionId)) {
+            (void)database.sessions().markResultFailed(sessionId, motion::kEstimatorVersion,
+                                                       estimator, why);
         }
-        return fail(trStoredResult(QT_TRANSLATE_NOOP(
-                                   "rehab::session::StoredResult",
-                                   "Session %1 could not be processed again; its raw samples are "
-                                   "kept and it has no summary: %2"))
-                        .arg(sessionId)
-                        .arg(why)
-                        .toStdString());
+        return fail(
+            trStoredResult(
+                QT_TRANSLATE_NOOP("rehab::session::StoredResult",
+                                  "Session %1 could not be processed again; its raw samples are "
+                                  "kept and it has no summary: %2"))
+                .arg(sessionId)
+                .arg(why)
+                .toStdString());
     }
     const double firstS =
         input->recording.samples.empty() ? 0.0 : input->recording.samples.front().sample.timeS;
     storage::ProcessedSessionResult result =
         resultOfTimeline(*timeline, exerciseStartOf(input->markers, firstS), options);
-    if (auto stored = database.storeSessionResult(sessionId, result); !stored) {
-        return fail(trStoredResult(QT_TRANSLATE_NOOP("rehab::session::StoredResult",
-                                                 "The result of session %1 could not be stored; "
-                                                 "the session keeps the angles computed while "
-                                                 "recording: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(stored.error().message))
-                        .toStdString());
+    if (auto stored = database.sessions().storeResult(sessionId, result); !stored) {
+        return fail(
+            trStoredResult(QT_TRANSLATE_NOOP("rehab::session::StoredResult",
+                                             "The result of session %1 could not be stored; "
+                                             "the session keeps the angles computed while "
+                                             "recording: %2"))
+                .arg(sessionId)
+                .arg(QString::fromStdString(stored.error().message))
+                .toStdString());
     }
     return result;
 }

@@ -32,7 +32,8 @@ constexpr std::array<std::string_view, 4> kCreateVersion1 = {
     source_description TEXT NOT NULL,
     simulated {int} NOT NULL CHECK (simulated IN (0, 1))
 ))sql",
-    // The index serves sessionsOfPatient() (newest first) and the foreign key's ON DELETE CASCADE.
+    // The index serves SessionRepository::ofPatient() (newest first) and the foreign key's ON
+    // DELETE CASCADE.
     R"sql(CREATE INDEX sessions_by_patient ON sessions (patient_id, started_at_utc))sql",
     R"sql(CREATE TABLE range_summaries (
     session_id {int} NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,

@@ -133,7 +133,7 @@ public:
     /// no angle frames) and nothing counts towards the range summary, while the live view goes
     /// on. The stored session shows the pause twice: a marker kPauseMarkerLabel at the session
     /// time the pause began and kResumeMarkerLabel where it ended, and the raw samples' gap
-    /// between them (Database::recordingGaps). False when not recording or already paused.
+    /// between them (RecordingRepository::gaps). False when not recording or already paused.
     bool pauseRecording();
     bool resumeRecording();
     bool isPaused() const { return m_paused; }

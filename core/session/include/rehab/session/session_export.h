@@ -1,7 +1,7 @@
 // Exports of a stored session to files (docs/formats.md, "Exports"): assembles the plain data the
 // format writers of rehab_reporting take (ExportMetadata, RecordingAngles, RawRecording,
 // MotionExport) from the database, and writes the file. Every export is written to the audit log
-// (Database::exportPatient); a pseudonymised one carries neither the patient's name nor their
+// (SessionQueries::exportPatient); a pseudonymised one carries neither the patient's name nor their
 // date of birth anywhere in the file.
 //
 // Where the motion comes from. An imported session keeps its recording's calibration lines as

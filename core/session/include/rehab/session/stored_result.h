@@ -2,7 +2,7 @@
 // from its stored raw samples by the one estimator's offline mode (motion::estimateRecording, the
 // live pipeline's calibration, fusion and framing with the start smoothed backwards), and that
 // result replaces the angles and summaries the live pipeline wrote while recording
-// (storage::Database::storeSessionResult, marked with the estimator's version). Replay, Compare,
+// (storage::SessionRepository::storeResult, marked with the estimator's version). Replay, Compare,
 // the report, the exports and `rehabmotion-cli angles` all read or compute that same result.
 #pragma once
 

@@ -58,7 +58,7 @@ struct PatientProblem {
 };
 
 /// Every problem of the record's fields, in field order; empty when the record is valid. These are
-/// the rules Database::addPatient() and updatePatient() apply (which also refuse a clinic id that
+/// the rules PatientRepository::add() and update() apply (which also refuse a clinic id that
 /// another patient has), so a form can show each message next to its field before saving.
 std::vector<PatientProblem> patientProblems(const PatientRecord& patient);
 
@@ -80,13 +80,13 @@ struct SessionNode {
     motion::NodeId nodeId = 0;
     QString nodeKey; ///< the acquisition layer's identity of the node (e.g. a Bluetooth address)
     QString segment; ///< the body segment's name, e.g. "upper_arm_r"
-    /// The stored sensor calibration (Database::addNodeCalibration) used, if any.
+    /// The stored sensor calibration (CalibrationRepository::add) used, if any.
     std::optional<std::int64_t> calibrationId;
     /// The posture calibration used: q_SegmentFromSensor, scalar first (w, x, y, z), if any.
     std::optional<std::array<double, 4>> qSegmentFromSensor;
 };
 
-/// One node of the setup remembered for a patient (Database::patientNodeSetup).
+/// One node of the setup remembered for a patient (PatientRepository::nodeSetup).
 struct NodeSetupEntry {
     motion::NodeId nodeId = 0;
     QString nodeKey; ///< the node's stable key (SessionController::nodeKeyOf), e.g. "sim-3"
@@ -126,7 +126,7 @@ struct StoredResultInfo {
 };
 
 /// The offline estimator's result for one session, stored in place of the angles the live
-/// pipeline wrote while recording (Database::storeSessionResult).
+/// pipeline wrote while recording (SessionRepository::storeResult).
 struct ProcessedSessionResult {
     int estimatorVersion = 0;
     QString estimator;
@@ -168,14 +168,16 @@ struct SessionRecord {
     bool simulated = false; ///< true when the data came from the simulator, shown wherever listed
     QString clinician;      ///< who ran the session
     QString notes;
-    SessionStatus status = SessionStatus::Complete; ///< set by the store, not by addSession()
-    double sampleRateHz = 0.0; ///< nominal rate of the nodes (and of the angle frames); 0 unknown
+    SessionStatus status =
+        SessionStatus::Complete; ///< set by the store, not by SessionRepository::add()
+    double sampleRateHz = 0.0;   ///< nominal rate of the nodes (and of the angle frames); 0 unknown
     std::vector<SessionNode> nodes; ///< the node-to-segment setup
-    /// Input of addSession() and output of the queries: the channels this program knows, in
-    /// AngleChannel order.
+    /// Input of SessionRepository::add() and output of the queries: the channels this program
+    /// knows, in AngleChannel order.
     std::vector<motion::RangeSummary> ranges;
-    /// Input of addSession() only (read with Database::sessionProtocol): the recording protocol,
-    /// in the order its steps were asked for; empty when the session was recorded without one.
+    /// Input of SessionRepository::add() only (read with SessionRepository::protocol): the
+    /// recording protocol, in the order its steps were asked for; empty when the session was
+    /// recorded without one.
     std::vector<ProtocolStep> protocol;
     /// Output of the queries only: every stored channel by name, sorted by name.
     std::vector<AngleSummary> summaries;
