@@ -212,7 +212,7 @@ TEST_F(ExportImportDialogTest, TheTwoSessionsOfAComparisonAreOfferedAndTheChosen
     ASSERT_TRUE(finished.wait(60000));
     ASSERT_TRUE(finished.takeFirst().at(0).toBool()) << dialog->statusLabel()->text().toStdString();
     // The audit log says which session left the database: the one chosen.
-    const auto log = m_database->auditLog(m_patientId);
+    const auto log = m_database->audit().entries(m_patientId);
     ASSERT_TRUE(log.has_value());
     const auto exportOf = [&](std::int64_t id) {
         return std::count_if(log->begin(), log->end(), [&](const storage::AuditEntry& e) {
