@@ -1221,6 +1221,16 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::SessionController</name>
+    <message numerus="yes">
+        <source>The computer could not keep up with the sensors: %n sample(s) were lost before processing. Close other programs; the recording shows the gap.</source>
+        <translation>
+            <numerusform>Der Rechner kam mit den Sensoren nicht mit: %n Messwert ging vor der Verarbeitung verloren. Schließen Sie andere Programme; die Aufzeichnung zeigt die Lücke.</numerusform>
+            <numerusform>Der Rechner kam mit den Sensoren nicht mit: %n Messwerte gingen vor der Verarbeitung verloren. Schließen Sie andere Programme; die Aufzeichnung zeigt die Lücke.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>rehab::session::SessionExport</name>
     <message>
         <source>Cannot export session %1: %2</source>

@@ -1221,6 +1221,16 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::SessionController</name>
+    <message numerus="yes">
+        <source>The computer could not keep up with the sensors: %n sample(s) were lost before processing. Close other programs; the recording shows the gap.</source>
+        <translation>
+            <numerusform>The computer could not keep up with the sensors: %n sample was lost before processing. Close other programs; the recording shows the gap.</numerusform>
+            <numerusform>The computer could not keep up with the sensors: %n samples were lost before processing. Close other programs; the recording shows the gap.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>rehab::session::SessionExport</name>
     <message>
         <source>Cannot export session %1: %2</source>

@@ -1218,6 +1218,15 @@
     </message>
 </context>
 <context>
+    <name>rehab::session::SessionController</name>
+    <message numerus="yes">
+        <source>The computer could not keep up with the sensors: %n sample(s) were lost before processing. Close other programs; the recording shows the gap.</source>
+        <translation>
+            <numerusform>计算机跟不上传感器：%n 个采样在处理前丢失。请关闭其他程序；记录中会显示该间断。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>rehab::session::SessionExport</name>
     <message>
         <source>Cannot export session %1: %2</source>

@@ -1,23 +1,27 @@
 # rehab_session: the live pipeline on a worker thread (source -> fusion -> skeleton -> angles) and the
 # session controller that ties sources, pipeline and storage together. QtCore only.
 add_library(rehab_session STATIC
+    include/rehab/session/acquisition_thread.h
     include/rehab/session/app_settings.h
     include/rehab/session/clinician_identity.h
     include/rehab/session/live_posture_calibration.h
     include/rehab/session/node_setup.h
     include/rehab/session/pipeline_output.h
     include/rehab/session/pipeline.h
+    include/rehab/session/sample_queue.h
     include/rehab/session/session_controller.h
     include/rehab/session/session_playback.h
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
     include/rehab/session/protocol_run.h
+    src/acquisition_thread.cpp
     src/app_settings.cpp
     src/clinician_identity.cpp
     src/live_posture_calibration.cpp
     src/node_setup.cpp
     src/pipeline_output.cpp
     src/pipeline.cpp
+    src/sample_queue.cpp
     src/session_controller.cpp
     src/session_playback.cpp
     src/stored_replay.cpp

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <optional>
 
 using namespace rehab;
 using motion::Segment;
@@ -52,12 +53,16 @@ public:
     std::vector<motion::NodeSample> samples;
 };
 
-/// Sets the simulated patient's activity and returns the suit time it starts at.
+/// Sets the simulated patient's activity and returns the suit time it starts at. The suit runs on
+/// the session's acquisition thread: its signal is received here, queued, on the test's thread.
 double startActivity(acquisition::SimulatedSuit& suit, const acquisition::SimulatedActivity& a) {
-    QSignalSpy started(&suit, &acquisition::SimulatedSuit::activityStarted);
+    QObject receiver;
+    std::optional<double> startS;
+    QObject::connect(&suit, &acquisition::SimulatedSuit::activityStarted, &receiver,
+                     [&](double s) { startS = s; });
     suit.setActivity(a);
-    EXPECT_TRUE(started.wait(5000));
-    return started.isEmpty() ? 0.0 : started.takeFirst().at(0).toDouble();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return startS.has_value(); }, 5000));
+    return startS.value_or(0.0);
 }
 
 bool waitForTime(const SampleCollector& collector, double timeS) {

@@ -115,7 +115,7 @@ SensorSetupPage::SensorSetupPage(WorkstationContext& context, QWidget* parent)
     connect(m_applyButton, &QPushButton::clicked, this, &SensorSetupPage::applySetup);
     connect(m_calibrateButton, &QPushButton::clicked, this,
             &SensorSetupPage::openCalibrationWizard);
-    connect(&controller.source(), &acquisition::SensorSource::nodeIdentifying, this,
+    connect(&controller, &session::SessionController::nodeIdentifying, this,
             &SensorSetupPage::onIdentifying);
     connect(&m_context, &WorkstationContext::currentPatientChanged, this,
             &SensorSetupPage::restorePatientSetup);

@@ -7,6 +7,7 @@
 
 #include <QBluetoothDeviceDiscoveryAgent>
 #include <QBluetoothLocalDevice>
+#include <QThread>
 #include <algorithm>
 
 namespace rehab::acquisition {
@@ -47,10 +48,13 @@ struct BleSource::Peer {
     std::uint16_t witSequence = 0;
     std::array<std::int16_t, 3> witMag{};
 
-    void sawNode(motion::NodeId id) {
+    /// True when the id is new on this link.
+    bool sawNode(motion::NodeId id) {
         if (std::find(nodeIds.begin(), nodeIds.end(), id) == nodeIds.end()) {
             nodeIds.push_back(id);
+            return true;
         }
+        return false;
     }
 };
 
@@ -63,18 +67,48 @@ BleSource::BleSource(BleSourceConfig config, QObject* parent)
     m_flushTimer.setInterval(m_config.batchIntervalMs > 0 ? m_config.batchIntervalMs : 10);
     connect(&m_flushTimer, &QTimer::timeout, this, &BleSource::flush);
     m_pending.reserve(1024);
+    m_snapshot.nodes = m_config.nodes;
 }
 
 BleSource::~BleSource() = default;
 
 QString BleSource::description() const {
-    return tr("Bluetooth LE nodes (%n connected)", nullptr, static_cast<int>(m_peers.size()));
+    int links = 0;
+    if (onOwnThread()) {
+        links = static_cast<int>(m_peers.size());
+    } else {
+        const std::lock_guard lock(m_snapshotMutex);
+        links = m_snapshot.linkCount;
+    }
+    return tr("Bluetooth LE nodes (%n connected)", nullptr, links);
+}
+
+bool BleSource::onOwnThread() const {
+    return QThread::currentThread() == thread();
 }
 
 bool BleSource::isSimulated() const {
+    if (onOwnThread()) {
+        return currentlySimulated();
+    }
+    const std::lock_guard lock(m_snapshotMutex);
+    return m_snapshot.simulated;
+}
+
+bool BleSource::currentlySimulated() const {
     return std::any_of(m_peers.begin(), m_peers.end(), [](const std::unique_ptr<Peer>& p) {
         return p->haveInfo && p->info.sensorType == protocol::SensorType::Simulated;
     });
+}
+
+void BleSource::publishSnapshot() {
+    Snapshot fresh;
+    fresh.nodes = currentNodes();
+    fresh.status = currentStatus();
+    fresh.simulated = currentlySimulated();
+    fresh.linkCount = static_cast<int>(m_peers.size());
+    const std::lock_guard lock(m_snapshotMutex);
+    std::swap(m_snapshot, fresh);
 }
 
 std::int64_t BleSource::nowUs() const {
@@ -106,12 +140,15 @@ void BleSource::attach(NodeLink* link, Protocol protocol) {
             rescan();
         }
     });
-    connect(peer->connection, &NodeConnection::statusChanged, this,
-            &SensorSource::nodeStatusChanged);
+    connect(peer->connection, &NodeConnection::statusChanged, this, [this] {
+        publishSnapshot();
+        Q_EMIT nodeStatusChanged();
+    });
     m_peers.push_back(std::move(peer));
     if (state() == SourceState::Streaming) {
         p->connection->connectToNode();
     }
+    publishSnapshot();
     Q_EMIT nodeStatusChanged();
 }
 
@@ -275,6 +312,7 @@ void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
         peer.info.sensorType = info && info->productCode == movella_dot::kSimulatedProductCode
                                    ? protocol::SensorType::Simulated
                                    : protocol::DeviceInfo{}.sensorType;
+        publishSnapshot();
         return;
     }
     const auto info = protocol::decodeDeviceInfo(bytesOf(bytes));
@@ -292,6 +330,7 @@ void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
     if (peer.protocol == Protocol::RehabSensor) {
         peer.sawNode(info->nodeId);
     }
+    publishSnapshot();
 }
 
 void BleSource::onNotification(Peer& peer, const QByteArray& bytes) {
@@ -376,13 +415,19 @@ void BleSource::decode(Peer& peer, const QByteArray& bytes, std::int64_t arrival
         return;
     }
     for (const auto& raw : frame->view()) {
-        peer.sawNode(raw.nodeId);
+        if (peer.sawNode(raw.nodeId)) {
+            publishSnapshot(); // a sink's sub-node, new to the other threads' view
+        }
         m_timeline.push(raw.nodeId, raw.sequence, raw.timestampUs,
                         protocol::toImuSample(raw, peer.info), arrivalUs, m_pending);
     }
 }
 
 void BleSource::flush() {
+    // The loss counters move on with every sample: other threads see them ten times a second.
+    if (++m_flushCount % 10 == 0) {
+        publishSnapshot();
+    }
     m_timeline.advance(nowUs(), m_pending);
     if (m_pending.empty()) {
         return;
@@ -391,13 +436,21 @@ void BleSource::flush() {
                      [](const motion::NodeSample& a, const motion::NodeSample& b) {
                          return a.sample.timeS < b.sample.timeS;
                      });
-    SampleBatch batch;
-    batch.swap(m_pending);
-    m_pending.reserve(batch.capacity());
-    Q_EMIT samplesReady(batch);
+    // Receivers take the batch by reference (the session's queue copies it into its ring), so
+    // the buffer is kept for the next batch rather than reallocated.
+    Q_EMIT samplesReady(m_pending);
+    m_pending.clear();
 }
 
 std::vector<NodeDescriptor> BleSource::nodes() const {
+    if (onOwnThread()) {
+        return currentNodes();
+    }
+    const std::lock_guard lock(m_snapshotMutex);
+    return m_snapshot.nodes;
+}
+
+std::vector<NodeDescriptor> BleSource::currentNodes() const {
     std::vector<NodeDescriptor> result = m_config.nodes;
     for (const auto& peer : m_peers) {
         for (const auto id : peer->nodeIds) {
@@ -457,6 +510,14 @@ bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
 }
 
 NodeStatusList BleSource::nodeStatus() const {
+    if (onOwnThread()) {
+        return currentStatus();
+    }
+    const std::lock_guard lock(m_snapshotMutex);
+    return m_snapshot.status;
+}
+
+NodeStatusList BleSource::currentStatus() const {
     NodeStatusList list;
     for (const auto& peer : m_peers) {
         const NodeConnection& c = *peer->connection;

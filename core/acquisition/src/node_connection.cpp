@@ -13,6 +13,11 @@ NodeConnection::NodeConnection(NodeLink* link, std::uint16_t rateHz, ReconnectPo
     , m_link(link)
     , m_rateHz(rateHz)
     , m_policy(policy)
+    // The timers are children, so that they move with the connection to another thread.
+    , m_backoffTimer(this)
+    , m_stallTimer(this)
+    , m_connectTimer(this)
+    , m_batteryTimer(this)
     , m_backoffMs(policy.firstBackoffMs) {
     m_link->setParent(this);
     m_backoffTimer.setSingleShot(true);

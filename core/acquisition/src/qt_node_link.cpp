@@ -30,7 +30,8 @@ std::uint8_t witRateCode(std::uint16_t rateHz) {
 QtNodeLink::QtNodeLink(const QBluetoothDeviceInfo& device, LinkProtocol protocol, QObject* parent)
     : NodeLink(parent)
     , m_device(device)
-    , m_protocol(protocol) {
+    , m_protocol(protocol)
+    , m_magTimer(this) { // a child, so that it moves with the link to the acquisition thread
     switch (protocol) {
     case LinkProtocol::RehabSensor:
         m_serviceUuid = uuid(protocol::kSensorServiceUuid);

@@ -31,7 +31,8 @@ ReplayRecording ReplayRecording::fromRaw(const motion::RawRecording& raw, QStrin
 ReplaySource::ReplaySource(ReplayRecording recording, double speedFactor, QObject* parent)
     : SensorSource(parent)
     , m_recording(std::move(recording))
-    , m_speedFactor(speedFactor) {
+    , m_speedFactor(speedFactor)
+    , m_timer(this) { // a child, so that it moves with the source to the acquisition thread
     m_timer.setTimerType(Qt::PreciseTimer);
     m_timer.setInterval(10);
     connect(&m_timer, &QTimer::timeout, this, &ReplaySource::emitDue);
@@ -68,10 +69,11 @@ double ReplaySource::durationS() const {
 }
 
 double ReplaySource::positionS() const {
-    if (m_next == 0 || m_recording.samples.empty()) {
+    const std::size_t next = m_next.load();
+    if (next == 0 || m_recording.samples.empty()) {
         return 0.0;
     }
-    return m_recording.samples[m_next - 1].sample.timeS - m_recording.samples.front().sample.timeS;
+    return m_recording.samples[next - 1].sample.timeS - m_recording.samples.front().sample.timeS;
 }
 
 void ReplaySource::start() {
@@ -137,13 +139,15 @@ void ReplaySource::emitDue() {
     const double t0 = samples.front().sample.timeS;
     const double dueS =
         m_startPositionS + static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_speedFactor;
-    SampleBatch batch;
-    while (m_next < samples.size() && samples[m_next].sample.timeS - t0 <= dueS) {
-        batch.push_back(samples[m_next]);
-        ++m_next;
+    m_batch.clear();
+    std::size_t next = m_next.load();
+    while (next < samples.size() && samples[next].sample.timeS - t0 <= dueS) {
+        m_batch.push_back(samples[next]);
+        ++next;
     }
-    if (!batch.empty()) {
-        Q_EMIT samplesReady(batch);
+    m_next.store(next);
+    if (!m_batch.empty()) {
+        Q_EMIT samplesReady(m_batch);
     }
     if (m_next >= samples.size()) {
         m_timer.stop();

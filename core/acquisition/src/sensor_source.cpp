@@ -50,10 +50,9 @@ std::vector<NodeDescriptor> fullBodyNodeSetup() {
 }
 
 void SensorSource::setState(SourceState state) {
-    if (state == m_state) {
+    if (m_state.exchange(state) == state) {
         return;
     }
-    m_state = state;
     Q_EMIT stateChanged(state);
 }
 

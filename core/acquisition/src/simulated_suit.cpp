@@ -387,104 +387,20 @@ NodeStatusList SimulatedSuitEngine::status() const {
     return list;
 }
 
-/// Runs the engine at each tick. It owns the engine, so the simulator's random generator and the
-/// timeline are only ever touched from the suit's thread.
-class SimulatedSuitWorker : public QObject {
-    Q_OBJECT
-public:
-    SimulatedSuitWorker(SimulatedSuitConfig config, std::shared_ptr<void> statusBox,
-                        std::function<void(NodeStatusList)> publish)
-        : m_config(std::move(config))
-        , m_statusBox(std::move(statusBox))
-        , m_publish(std::move(publish))
-        , m_timer(this) { // a child, so that it moves to the suit thread with the worker
-        m_timer.setTimerType(Qt::PreciseTimer);
-        m_timer.setInterval(m_config.tickIntervalMs);
-        connect(&m_timer, &QTimer::timeout, this, &SimulatedSuitWorker::emitDueSamples);
-    }
-
-public Q_SLOTS:
-    void begin() {
-        m_engine = std::make_unique<SimulatedSuitEngine>(m_config);
-        if (m_activity) {
-            Q_EMIT activityStarted(m_engine->setActivity(*m_activity));
-        }
-        m_ticks = 0;
-        m_clock.start();
-        m_timer.start();
-        emitDueSamples();
-    }
-    void end() { m_timer.stop(); }
-    void setReach(double reach) {
-        m_config.simulator.reach = reach;
-        if (m_engine) {
-            m_engine->setReach(reach);
-        }
-    }
-    void setActivity(const rehab::acquisition::SimulatedActivity& activity) {
-        m_activity = activity;
-        if (m_engine) {
-            Q_EMIT activityStarted(m_engine->setActivity(activity));
-        }
-    }
-
-Q_SIGNALS:
-    void samplesReady(const rehab::acquisition::SampleBatch& batch);
-    void statusChanged();
-    void activityStarted(double startS);
-
-private:
-    void emitDueSamples() {
-        const double simulatedNowS =
-            static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_config.timeScale;
-        SampleBatch batch;
-        m_engine->advanceTo(simulatedNowS, batch);
-        if (!batch.empty()) {
-            Q_EMIT samplesReady(batch);
-        }
-        // The status is for people: five times a second is plenty.
-        if (m_ticks++ % std::max(1, 200 / std::max(1, m_config.tickIntervalMs)) == 0) {
-            m_publish(m_engine->status());
-            Q_EMIT statusChanged();
-        }
-    }
-
-    SimulatedSuitConfig m_config;
-    std::shared_ptr<void> m_statusBox;
-    std::function<void(NodeStatusList)> m_publish;
-    std::unique_ptr<SimulatedSuitEngine> m_engine;
-    std::optional<SimulatedActivity> m_activity;
-    QTimer m_timer;
-    QElapsedTimer m_clock;
-    std::uint64_t m_ticks = 0;
-};
-
 SimulatedSuit::SimulatedSuit(SimulatedSuitConfig config, QObject* parent)
     : SensorSource(parent)
     , m_config(std::move(config))
-    , m_status(std::make_shared<StatusBox>()) {
-    m_thread.setObjectName(QStringLiteral("simulated-suit"));
-    std::weak_ptr<StatusBox> box = m_status;
-    m_worker = new SimulatedSuitWorker(m_config, m_status, [box](NodeStatusList list) {
-        if (auto b = box.lock()) {
-            const std::lock_guard lock(b->mutex);
-            b->status = std::move(list);
-        }
-    });
-    m_worker->moveToThread(&m_thread);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-    connect(m_worker, &SimulatedSuitWorker::samplesReady, this, &SensorSource::samplesReady);
-    connect(m_worker, &SimulatedSuitWorker::statusChanged, this, &SensorSource::nodeStatusChanged);
-    connect(m_worker, &SimulatedSuitWorker::activityStarted, this, &SimulatedSuit::activityStarted);
-    m_thread.start();
+    , m_reach(m_config.simulator.reach)
+    , m_timer(this) { // a child, so that it moves with the suit to the acquisition thread
+    m_timer.setTimerType(Qt::PreciseTimer);
+    m_timer.setInterval(m_config.tickIntervalMs);
+    connect(&m_timer, &QTimer::timeout, this, &SimulatedSuit::emitDueSamples);
     m_blinkUntilMs.assign(m_config.segments.size(), -1);
     m_blinkClock.start();
+    m_batch.reserve(1024);
 }
 
-SimulatedSuit::~SimulatedSuit() {
-    m_thread.quit();
-    m_thread.wait();
-}
+SimulatedSuit::~SimulatedSuit() = default;
 
 QString SimulatedSuit::description() const {
     return tr("Simulated sensor suit (%n nodes)", nullptr,
@@ -504,8 +420,8 @@ std::vector<NodeDescriptor> SimulatedSuit::nodes() const {
 }
 
 NodeStatusList SimulatedSuit::nodeStatus() const {
-    const std::lock_guard lock(m_status->mutex);
-    return m_status->status;
+    const std::lock_guard lock(m_statusMutex);
+    return m_status;
 }
 
 bool SimulatedSuit::identifyNode(motion::NodeId nodeId, int seconds) {
@@ -523,31 +439,52 @@ bool SimulatedSuit::identifyNode(motion::NodeId nodeId, int seconds) {
         Q_EMIT errorOccurred(tr("A node blinks for 1 to 30 seconds, not %1.").arg(seconds));
         return false;
     }
-    m_blinkUntilMs[nodeId - 1U] = m_blinkClock.elapsed() + 1000LL * decoded->identifySeconds;
+    {
+        const std::lock_guard lock(m_requestMutex);
+        m_blinkUntilMs[nodeId - 1U] = m_blinkClock.elapsed() + 1000LL * decoded->identifySeconds;
+    }
     Q_EMIT nodeIdentifying(nodeId, decoded->identifySeconds);
     return true;
 }
 
 bool SimulatedSuit::nodeBlinking(motion::NodeId nodeId) const {
+    const std::lock_guard lock(m_requestMutex);
     return nodeId >= 1 && nodeId <= m_blinkUntilMs.size() &&
            m_blinkClock.elapsed() < m_blinkUntilMs[nodeId - 1U];
 }
 
 void SimulatedSuit::setActivity(const SimulatedActivity& activity) {
-    m_activity = activity;
+    {
+        const std::lock_guard lock(m_requestMutex);
+        m_activity = activity;
+    }
+    // Queued even on the suit's own thread, as before: the caller's code after this runs first.
     QMetaObject::invokeMethod(
-        m_worker, [worker = m_worker, activity] { worker->setActivity(activity); },
-        Qt::QueuedConnection);
+        this, [this, activity] { applyActivity(activity); }, Qt::QueuedConnection);
+}
+
+void SimulatedSuit::applyActivity(const SimulatedActivity& activity) {
+    m_requestedActivity = activity;
+    if (m_engine) {
+        Q_EMIT activityStarted(m_engine->setActivity(activity));
+    }
 }
 
 void SimulatedSuit::setReach(double reach) {
-    m_config.simulator.reach = clampedReach(reach);
+    const double clamped = clampedReach(reach);
+    m_reach.store(clamped);
     QMetaObject::invokeMethod(
-        m_worker, [worker = m_worker, r = m_config.simulator.reach] { worker->setReach(r); },
+        this,
+        [this, clamped] {
+            if (m_engine) {
+                m_engine->setReach(clamped);
+            }
+        },
         Qt::QueuedConnection);
 }
 
 SimulatedActivity SimulatedSuit::activity() const {
+    const std::lock_guard lock(m_requestMutex);
     return m_activity;
 }
 
@@ -570,19 +507,54 @@ void SimulatedSuit::start() {
                                 "non-negative latency and jitter."));
         return;
     }
-    QMetaObject::invokeMethod(m_worker, &SimulatedSuitWorker::begin, Qt::QueuedConnection);
     setState(SourceState::Streaming);
+    beginStreaming();
+}
+
+void SimulatedSuit::beginStreaming() {
+    SimulatedSuitConfig config = m_config;
+    config.simulator.reach = m_reach.load();
+    m_engine = std::make_unique<SimulatedSuitEngine>(std::move(config));
+    if (m_requestedActivity) {
+        Q_EMIT activityStarted(m_engine->setActivity(*m_requestedActivity));
+    }
+    m_ticks = 0;
+    m_clock.start();
+    m_timer.start();
+    emitDueSamples();
 }
 
 void SimulatedSuit::stop() {
     if (state() != SourceState::Streaming) {
         return;
     }
-    // Blocking, so that no batch is emitted after stop() returns.
-    QMetaObject::invokeMethod(m_worker, &SimulatedSuitWorker::end, Qt::BlockingQueuedConnection);
+    // On the suit's thread (a slot): nothing is emitted after this returns.
+    m_timer.stop();
     setState(SourceState::Stopped);
 }
 
-} // namespace rehab::acquisition
+void SimulatedSuit::emitDueSamples() {
+    if (!m_engine) {
+        return;
+    }
+    const double simulatedNowS =
+        static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_config.timeScale;
+    m_batch.clear();
+    m_engine->advanceTo(simulatedNowS, m_batch);
+    if (!m_batch.empty()) {
+        Q_EMIT samplesReady(m_batch);
+    }
+    // The status is for people: five times a second is plenty.
+    if (m_ticks++ %
+            static_cast<std::uint64_t>(std::max(1, 200 / std::max(1, m_config.tickIntervalMs))) ==
+        0) {
+        NodeStatusList status = m_engine->status();
+        {
+            const std::lock_guard lock(m_statusMutex);
+            m_status.swap(status);
+        }
+        Q_EMIT nodeStatusChanged();
+    }
+}
 
-#include "simulated_suit.moc"
+} // namespace rehab::acquisition

@@ -2,10 +2,12 @@
 #include "rehab/session/session_controller.h"
 
 #include "rehab/session/pipeline.h"
+#include "rehab/session/sample_queue.h"
 #include "rehab/session/stored_result.h"
 
 #include <QDateTime>
 #include <algorithm>
+#include <climits>
 #include <limits>
 #include <string>
 
@@ -20,8 +22,16 @@ SessionController::SessionController(std::unique_ptr<acquisition::SensorSource> 
     m_pipeline = new Pipeline(m_output);
     m_pipeline->moveToThread(&m_pipelineThread);
     connect(&m_pipelineThread, &QThread::finished, m_pipeline, &QObject::deleteLater);
-    connect(m_source.get(), &acquisition::SensorSource::samplesReady, m_pipeline,
-            &Pipeline::processBatch, Qt::QueuedConnection);
+    connect(m_pipeline, &Pipeline::queueOverflowed, this, &SessionController::onQueueOverflowed,
+            Qt::QueuedConnection);
+    // The queue is sized for the session now; the source (on its thread) copies every batch
+    // into it, and the pipeline thread takes them from there, neither waiting for the UI.
+    m_queue = std::make_shared<SampleQueue>(
+        SampleQueue::capacityFor(m_source->nodes().size(), m_source->sampleRateHz()));
+    connect(
+        m_source.get(), &acquisition::SensorSource::samplesReady, this,
+        [queue = m_queue](const acquisition::SampleBatch& batch) { queue->push(batch); },
+        Qt::DirectConnection);
     connect(m_source.get(), &acquisition::SensorSource::errorOccurred, this,
             &SessionController::errorOccurred);
     // Direct, on the source's thread: the watch only reads ids under a short lock, and says so
@@ -43,13 +53,13 @@ SessionController::SessionController(std::unique_ptr<acquisition::SensorSource> 
         },
         Qt::DirectConnection);
     m_pipelineThread.start();
+    QMetaObject::invokeMethod(
+        m_pipeline, [pipeline = m_pipeline, queue = m_queue] { pipeline->attachQueue(queue); },
+        Qt::BlockingQueuedConnection);
     if (!configurePipeline(subjectHeightM)) {
         configurePipeline(m_subjectHeightM);
     }
-    // The pipeline's angle frames reach the writer from the output's ring buffer, which holds
-    // two minutes: draining it five times a second keeps far ahead of it.
-    m_angleFeedTimer.setInterval(200);
-    connect(&m_angleFeedTimer, &QTimer::timeout, this, &SessionController::feedAnglesToWriter);
+    m_acquisition.adopt(*m_source);
 }
 
 SessionController::~SessionController() {
@@ -58,7 +68,11 @@ SessionController::~SessionController() {
     if (m_recording) {
         stopRecording();
     }
-    m_source->stop();
+    // Stopped and deleted on its own thread, where its Bluetooth objects and timers live.
+    m_acquisition.run([this] {
+        m_source->stop();
+        m_source.reset();
+    });
     m_pipelineThread.quit();
     m_pipelineThread.wait();
 }
@@ -280,7 +294,20 @@ std::vector<storage::SessionNode> SessionController::sessionNodes() const {
 }
 
 bool SessionController::identifyNode(motion::NodeId nodeId, int seconds) {
-    return m_source->identifyNode(nodeId, seconds);
+    bool sent = false;
+    int blinkSeconds = seconds;
+    m_acquisition.run([&] {
+        // Direct, on this thread: the source says how long the node blinks.
+        const QMetaObject::Connection said = connect(
+            m_source.get(), &acquisition::SensorSource::nodeIdentifying, m_source.get(),
+            [&](motion::NodeId, int s) { blinkSeconds = s; }, Qt::DirectConnection);
+        sent = m_source->identifyNode(nodeId, seconds);
+        disconnect(said);
+    });
+    if (sent) {
+        Q_EMIT nodeIdentifying(nodeId, blinkSeconds);
+    }
+    return sent;
 }
 
 void SessionController::setNodeCalibrations(
@@ -356,11 +383,23 @@ bool SessionController::setOrientationFilter(motion::FilterKind kind, bool useMa
 }
 
 void SessionController::start() {
-    m_source->start();
+    m_acquisition.run([this] { m_source->start(); });
 }
 
 void SessionController::stop() {
-    m_source->stop();
+    // Blocking: no batch is emitted after this returns.
+    m_acquisition.run([this] { m_source->stop(); });
+}
+
+std::uint64_t SessionController::droppedQueueSamples() const {
+    return m_queue->overflowCount();
+}
+
+void SessionController::onQueueOverflowed(quint64 droppedTotal) {
+    Q_EMIT errorOccurred(tr("The computer could not keep up with the sensors: %n sample(s) were "
+                            "lost before processing. Close other programs; the recording "
+                            "shows the gap.",
+                            nullptr, static_cast<int>(std::min<quint64>(droppedTotal, INT_MAX))));
 }
 
 bool SessionController::isStreaming() const {
@@ -378,25 +417,25 @@ void SessionController::startRecording(std::unique_ptr<storage::RecordingWriter>
     if (m_recording) {
         return;
     }
-    // Anchors left from an earlier recording are dropped; this one's first are taken now.
-    QMetaObject::invokeMethod(
-        m_pipeline,
-        [this] {
-            m_pipeline->takeHeadingAnchors();
-            m_pipeline->beginRecording();
-        },
-        Qt::BlockingQueuedConnection);
-    if (writer) {
-        m_writer = std::move(writer);
-        // Everything stored is on the session's clock: the stream's time of the newest frame at
-        // Record is the session's zero (a source's clock runs from when it started streaming).
-        m_recordingOriginS = currentSessionTimeS().value_or(0.0);
-        connectSamplesToWriter();
+    m_writer = std::move(writer);
+    if (m_writer) {
         connect(m_writer.get(), &storage::RecordingWriter::errorOccurred, this,
                 &SessionController::recordingFailed, Qt::QueuedConnection);
-        m_angleFeedCursor = m_output->angleEndIndex();
-        m_angleFeedTimer.start();
     }
+    // Anchors left from an earlier recording are dropped; this one's first are taken now. The
+    // pipeline thread feeds the writer from here on. Everything stored is on the session's clock:
+    // the stream's time of the newest frame at Record is the session's zero (a source's clock
+    // runs from when it started streaming).
+    QMetaObject::invokeMethod(
+        m_pipeline,
+        [this, writer = m_writer.get()] {
+            m_pipeline->drainQueue();
+            m_pipeline->takeHeadingAnchors();
+            m_pipeline->beginRecording();
+            m_recordingOriginS = m_pipeline->latestFrameTimeS().value_or(0.0);
+            m_pipeline->setWriter(writer, m_recordingOriginS, true);
+        },
+        Qt::BlockingQueuedConnection);
     m_recording = true;
     m_paused = false;
     m_pausedTotalMs = 0;
@@ -431,11 +470,15 @@ RecordingSummary SessionController::stopRecording() {
     QMetaObject::invokeMethod(
         m_pipeline,
         [&] {
-            // Stopped while paused: the pause already took this stretch's closing anchors.
+            // Stopped while paused: the pause already took this stretch's closing anchors, and
+            // the session ends where the pause began.
             if (m_pipeline->isRecording()) {
+                // Every sample the source emitted before Stop is in the queue: it is stored.
+                m_pipeline->drainQueue();
                 range = m_pipeline->endRecording();
             }
             anchors = m_pipeline->takeHeadingAnchors();
+            m_pipeline->setWriter(nullptr, 0.0);
         },
         Qt::BlockingQueuedConnection);
     summary.startedAtUtc = m_recordingStartUtc;
@@ -445,12 +488,6 @@ RecordingSummary SessionController::stopRecording() {
     summary.ranges =
         m_paused ? m_rangesBeforePause : mergedRanges(m_rangesBeforePause, range.summaries());
     if (m_writer) {
-        disconnect(m_samplesToWriter);
-        m_angleFeedTimer.stop();
-        // Stopped while paused: the session ends where the pause began (its last marker).
-        if (!m_paused) {
-            feedAnglesToWriter();
-        }
         // Six-axis: the live headings, so that processing the session again keeps them
         // (motion::HeadingAnchor), on the session's clock like everything stored.
         std::vector<storage::HeadingAnchorRecord> records;
@@ -485,12 +522,16 @@ bool SessionController::pauseRecording() {
     }
     motion::RangeAccumulator range;
     QMetaObject::invokeMethod(
-        m_pipeline, [&] { range = m_pipeline->endRecording(); }, Qt::BlockingQueuedConnection);
+        m_pipeline,
+        [&] {
+            // What the source emitted before the pause is still part of the session.
+            m_pipeline->drainQueue();
+            range = m_pipeline->endRecording();
+            m_pipeline->setWriter(nullptr, 0.0);
+        },
+        Qt::BlockingQueuedConnection);
     m_rangesBeforePause = mergedRanges(m_rangesBeforePause, range.summaries());
     if (m_writer) {
-        disconnect(m_samplesToWriter);
-        m_angleFeedTimer.stop();
-        feedAnglesToWriter(); // what was computed before the pause is still part of the session
         if (const auto t = recordingTimeS()) {
             m_writer->addMarker(*t, QString::fromLatin1(kPauseMarkerLabel));
         }
@@ -506,15 +547,18 @@ bool SessionController::resumeRecording() {
         return false;
     }
     QMetaObject::invokeMethod(
-        m_pipeline, [this] { m_pipeline->beginRecording(); }, Qt::BlockingQueuedConnection);
+        m_pipeline,
+        [this, writer = m_writer.get()] {
+            // The samples and frames of the pause are skipped: processed, not stored.
+            m_pipeline->drainQueue();
+            m_pipeline->beginRecording();
+            m_pipeline->setWriter(writer, m_recordingOriginS);
+        },
+        Qt::BlockingQueuedConnection);
     if (m_writer) {
         if (const auto t = recordingTimeS()) {
             m_writer->addMarker(*t, QString::fromLatin1(kResumeMarkerLabel));
         }
-        connectSamplesToWriter();
-        // The angle frames computed during the pause are skipped, like the samples.
-        m_angleFeedCursor = m_output->angleEndIndex();
-        m_angleFeedTimer.start();
     }
     m_pausedTotalMs += m_pauseClock.elapsed();
     m_paused = false;
@@ -550,22 +594,6 @@ std::optional<double> SessionController::addMarker(const QString& label) {
     return t;
 }
 
-void SessionController::feedAnglesToWriter() {
-    if (!m_writer) {
-        return;
-    }
-    m_angleFeedScratch.clear();
-    m_output->anglesSince(m_angleFeedCursor, m_angleFeedScratch);
-    std::vector<storage::AngleFrame> frames;
-    frames.reserve(m_angleFeedScratch.size());
-    for (const AngleSample& sample : m_angleFeedScratch) {
-        if (sample.timeS >= m_recordingOriginS) {
-            frames.push_back({sample.timeS - m_recordingOriginS, sample.anglesRad});
-        }
-    }
-    m_writer->addAngleFrames(frames);
-}
-
 std::optional<double> SessionController::recordingTimeS() const {
     if (!m_recording) {
         return std::nullopt;
@@ -589,27 +617,6 @@ bool SessionController::setRecordingProtocol(std::vector<storage::ProtocolStep> 
     }
     m_writer->setProtocolSteps(std::move(steps));
     return true;
-}
-
-void SessionController::connectSamplesToWriter() {
-    // Direct: the writer's queue is thread-safe and cheap, whichever thread the source emits on.
-    // Samples older than the session's zero (a batch in flight at Record) are not part of it.
-    storage::RecordingWriter* target = m_writer.get();
-    const double originS = m_recordingOriginS;
-    m_samplesToWriter = connect(
-        m_source.get(), &acquisition::SensorSource::samplesReady, target,
-        [target, originS](const acquisition::SampleBatch& batch) {
-            acquisition::SampleBatch onSessionClock;
-            onSessionClock.reserve(batch.size());
-            for (const motion::NodeSample& sample : batch) {
-                if (sample.sample.timeS >= originS) {
-                    onSessionClock.push_back(sample);
-                    onSessionClock.back().sample.timeS -= originS;
-                }
-            }
-            target->addSamples(onSessionClock);
-        },
-        Qt::DirectConnection);
 }
 
 double SessionController::recordingElapsedS() const {

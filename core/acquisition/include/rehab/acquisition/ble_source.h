@@ -14,6 +14,7 @@
 #include <QElapsedTimer>
 #include <QTimer>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 class QBluetoothDeviceDiscoveryAgent;
@@ -38,6 +39,10 @@ struct BleSourceConfig {
     int batchIntervalMs = 0;
 };
 
+/// Lives on one thread (the session's acquisition thread) with every Bluetooth object it makes:
+/// the discovery agent and the links' controllers are created by start() and attach() there.
+/// description(), isSimulated(), nodes() and nodeStatus() read a snapshot when called from
+/// another thread (refreshed on every status change and ten times a second while streaming).
 class BleSource : public SensorSource {
     Q_OBJECT
 public:
@@ -84,6 +89,12 @@ private:
     void onDeviceInfo(Peer& peer, const QByteArray& bytes);
     void flush();
     std::int64_t nowUs() const;
+    bool onOwnThread() const;
+    std::vector<NodeDescriptor> currentNodes() const;
+    NodeStatusList currentStatus() const;
+    bool currentlySimulated() const;
+    /// Refreshes the snapshot other threads read (the source's thread).
+    void publishSnapshot();
 
     BleSourceConfig m_config;
     std::vector<std::unique_ptr<Peer>> m_peers;
@@ -97,6 +108,15 @@ private:
     bool m_failedDuringStart = false;
     bool m_inStart = false;    ///< inside start(): a scan error there fails the source
     bool m_rescanning = false; ///< the running scan looks for lost nodes; its errors are not fatal
+    std::uint64_t m_flushCount = 0;
+    struct Snapshot {
+        std::vector<NodeDescriptor> nodes;
+        NodeStatusList status;
+        bool simulated = false;
+        int linkCount = 0;
+    };
+    mutable std::mutex m_snapshotMutex;
+    Snapshot m_snapshot;
 };
 
 } // namespace rehab::acquisition

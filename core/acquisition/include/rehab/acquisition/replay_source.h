@@ -9,6 +9,7 @@
 
 #include <QElapsedTimer>
 #include <QTimer>
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ public:
     std::vector<NodeDescriptor> nodes() const override { return m_recording.nodes; }
     double sampleRateHz() const override { return m_recording.sampleRateHz; }
     double speedFactor() const { return m_speedFactor; }
-    /// Recorded time of the last sample handed on, from the first sample.
+    /// Recorded time of the last sample handed on, from the first sample (from any thread).
     double positionS() const;
     double durationS() const;
 
@@ -66,8 +67,9 @@ private:
     double m_speedFactor;
     QTimer m_timer;
     QElapsedTimer m_clock;
-    std::size_t m_next = 0;
-    double m_startPositionS = 0.0; ///< where this run of the clock started, recorded seconds
+    std::atomic<std::size_t> m_next{0}; ///< written on the source's thread, read by positionS()
+    SampleBatch m_batch;                ///< reused for every tick
+    double m_startPositionS = 0.0;      ///< where this run of the clock started, recorded seconds
 };
 
 } // namespace rehab::acquisition

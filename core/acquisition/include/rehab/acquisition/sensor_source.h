@@ -10,6 +10,7 @@
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+#include <atomic>
 #include <vector>
 
 namespace rehab::acquisition {
@@ -49,7 +50,8 @@ public:
     virtual std::vector<NodeDescriptor> nodes() const = 0;
     virtual double sampleRateHz() const = 0;
 
-    SourceState state() const { return m_state; }
+    /// Safe to read from any thread (the source itself may live on the acquisition thread).
+    SourceState state() const { return m_state.load(); }
 
     /// A snapshot of every node's link state and packet loss; safe to call from the UI thread
     /// at display rate. Sources without links (replay) return an empty list.
@@ -66,6 +68,9 @@ public:
 
 public Q_SLOTS:
     /// Starts streaming; samplesReady follows on this object's thread. Errors go to errorOccurred.
+    /// start(), stop() and identifyNode() are called on the source's thread (a session moves its
+    /// source to the acquisition thread and calls them there); description(), nodes(),
+    /// isSimulated(), sampleRateHz(), nodeStatus() and state() are safe from any thread.
     virtual void start() = 0;
     virtual void stop() = 0;
 
@@ -82,7 +87,7 @@ protected:
     void setState(SourceState state);
 
 private:
-    SourceState m_state = SourceState::Idle;
+    std::atomic<SourceState> m_state{SourceState::Idle};
 };
 
 } // namespace rehab::acquisition

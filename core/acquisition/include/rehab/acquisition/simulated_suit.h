@@ -13,7 +13,8 @@
 #include "rehab/motion/motion_simulator.h"
 
 #include <QElapsedTimer>
-#include <QThread>
+#include <QTimer>
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -212,8 +213,9 @@ private:
     std::uint64_t m_activityCount = 0;
 };
 
-class SimulatedSuitWorker;
-
+/// The suit as a sensor source: the engine runs on a timer of the thread the suit lives on (the
+/// session's acquisition thread, acquisition_thread.h), so its samples go straight from there to
+/// their receivers. Every public method is safe to call from any thread.
 class SimulatedSuit : public SensorSource {
     Q_OBJECT
 public:
@@ -239,7 +241,7 @@ public:
     /// How far the simulated patient moves from now on, as a share of each exercise's full
     /// amplitude (SimulatedSuitEngine::setReach); safe to call from the UI thread.
     void setReach(double reach);
-    double reach() const { return m_config.simulator.reach; }
+    double reach() const { return m_reach.load(); }
 
 Q_SIGNALS:
     /// The activity set last started at this instant of the suit's clock (sample time, s): from
@@ -251,18 +253,28 @@ public Q_SLOTS:
     void stop() override;
 
 private:
+    /// The suit's thread: runs the engine up to now and emits what has arrived.
+    void emitDueSamples();
+    void beginStreaming();
+    void applyActivity(const SimulatedActivity& activity);
+
+    SimulatedSuitConfig m_config; ///< as constructed (the reach lives in m_reach)
+    std::atomic<double> m_reach;
+    /// The activity and the blinking LEDs, set from any thread.
+    mutable std::mutex m_requestMutex;
     SimulatedActivity m_activity;
     std::vector<std::int64_t> m_blinkUntilMs; ///< per node, on m_blinkClock
     QElapsedTimer m_blinkClock;
-    SimulatedSuitConfig m_config;
-    QThread m_thread;
-    SimulatedSuitWorker* m_worker = nullptr; // lives on m_thread; deleted when the thread finishes
-    /// Written by the worker after each tick, read by nodeStatus() from any thread.
-    struct StatusBox {
-        mutable std::mutex mutex;
-        NodeStatusList status;
-    };
-    std::shared_ptr<StatusBox> m_status;
+    // The suit's own thread only:
+    std::unique_ptr<SimulatedSuitEngine> m_engine;
+    std::optional<SimulatedActivity> m_requestedActivity; ///< set before the engine existed
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    std::uint64_t m_ticks = 0;
+    SampleBatch m_batch; ///< reused for every tick, so that streaming does not allocate it
+    /// Written after each status tick, read by nodeStatus() from any thread.
+    mutable std::mutex m_statusMutex;
+    NodeStatusList m_status;
 };
 
 } // namespace rehab::acquisition

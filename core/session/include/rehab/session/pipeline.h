@@ -14,8 +14,10 @@
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
+#include "rehab/storage/recording_writer.h"
 
 #include <QObject>
+#include <QPointer>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -23,7 +25,11 @@
 #include <optional>
 #include <vector>
 
+class QSocketNotifier;
+
 namespace rehab::session {
+
+class SampleQueue;
 
 /// One node's stored calibration, by node id.
 struct NodeCalibrationEntry {
@@ -123,11 +129,36 @@ public:
     /// flagged afterGap is integrated over one nominal period, not over the gap.
     std::uint64_t droppedSampleCount() const { return m_estimator.droppedSampleCount(); }
 
+    // The live path (pipeline thread) -------------------------------------------------------
+    /// Takes its samples from `queue` from now on: woken by the queue (once whenever it goes from
+    /// empty to holding samples), it drains everything queued. Call on the pipeline thread.
+    void attachQueue(std::shared_ptr<SampleQueue> queue);
+    /// Processes every sample queued so far (also what the writer is fed). Returns how many.
+    std::size_t drainQueue();
+    /// From now on the raw samples and angle frames at or after `originS` (stream clock) go to
+    /// `writer` directly from this thread, on the session's clock (time - originS); older ones
+    /// are not part of the session. With `catchUp` (at Record) the samples since originS processed
+    /// already (the last half second is kept) go first, so that with the newest frame's time as
+    /// the origin every node starts at it; without (at Resume) only what comes next is stored.
+    /// nullptr: nothing is stored.
+    void setWriter(storage::RecordingWriter* writer, double originS, bool catchUp = false);
+    /// The newest frame's time, if a frame was published since configure().
+    std::optional<double> latestFrameTimeS() const;
+
 public Q_SLOTS:
     void processBatch(const rehab::acquisition::SampleBatch& batch);
 
+Q_SIGNALS:
+    /// The queue from the acquisition thread was full and dropped samples: `droppedTotal` so far
+    /// (pipeline thread; at most once a second while it goes on).
+    void queueOverflowed(quint64 droppedTotal);
+
 private:
     class OutputSink;
+    void processSample(const motion::NodeSample& sample, motion::FrameSink& sink);
+    /// Hands what was collected for the writer over to it (after every batch or drain).
+    void feedWriter();
+    void reportOverflow(bool now);
 
     motion::PoseEstimator m_estimator;
     std::shared_ptr<PipelineOutput> m_output;
@@ -141,6 +172,21 @@ private:
     motion::RangeAccumulator m_range;
     std::vector<motion::HeadingAnchor> m_headingAnchors;
     LiveFrame m_frame; // reused for every frame so the hot path does not allocate
+    bool m_hasFrame = false;
+    /// The samples processed last (half a second of every node, sized by configure()), in a ring.
+    std::vector<motion::NodeSample> m_recent;
+    std::size_t m_recentNext = 0;
+    std::size_t m_recentCount = 0;
+
+    std::shared_ptr<SampleQueue> m_queue;
+    QPointer<QSocketNotifier> m_queueNotifier;
+    std::uint64_t m_reportedOverflow = 0;
+    std::chrono::steady_clock::time_point m_nextOverflowReport;
+    storage::RecordingWriter* m_writer = nullptr;
+    double m_writerOriginS = 0.0;
+    // What the writer gets next; sized once, cleared (capacity kept) after each hand-over.
+    std::vector<motion::NodeSample> m_writerSamples;
+    std::vector<storage::AngleFrame> m_writerFrames;
 };
 
 } // namespace rehab::session

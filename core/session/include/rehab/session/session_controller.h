@@ -1,12 +1,15 @@
-// Ties one sensor source to the live pipeline running on its own worker thread, and turns a
-// recording into a session summary. Lives on the UI (main) thread; everything it starts it also
-// stops.
+// Ties one sensor source to the live pipeline, and turns a recording into a session summary. The
+// source lives on the acquisition thread (acquisition_thread.h), the pipeline on its own worker
+// thread; samples go from one to the other through a SampleQueue, and the pipeline thread feeds
+// the recording writer. The controller itself lives on the UI (main) thread; everything it starts
+// it also stops.
 #pragma once
 
 #include "rehab/acquisition/sensor_source.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/range_of_motion.h"
 #include "rehab/motion/sensor_calibration.h"
+#include "rehab/session/acquisition_thread.h"
 #include "rehab/session/node_setup.h"
 #include "rehab/session/pipeline_output.h"
 #include "rehab/storage/recording_writer.h"
@@ -17,7 +20,6 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
-#include <QTimer>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,6 +28,7 @@
 namespace rehab::session {
 
 class Pipeline;
+class SampleQueue;
 class StoredResultWorker;
 
 struct RecordingSummary {
@@ -44,14 +47,15 @@ struct RecordingSummary {
 class SessionController : public QObject {
     Q_OBJECT
 public:
-    /// Takes ownership of the source. The pipeline thread starts at once; streaming starts with
-    /// start().
+    /// Takes ownership of the source (which must have no parent) and moves it to the acquisition
+    /// thread. The pipeline thread starts at once; streaming starts with start().
     SessionController(std::unique_ptr<acquisition::SensorSource> source, double subjectHeightM,
                       QObject* parent = nullptr);
     ~SessionController() override;
 
     /// The source; its samplesReady, nodeStatusChanged and errorOccurred signals are reachable
-    /// through it.
+    /// through it. It lives on the acquisition thread: its signals arrive queued at receivers on
+    /// other threads, and only its thread-safe methods (SensorSource) may be called from here.
     const acquisition::SensorSource& source() const { return *m_source; }
     /// The source for requests that change it (the simulated patient's activity).
     acquisition::SensorSource& source() { return *m_source; }
@@ -108,13 +112,18 @@ public:
     /// The setup as a session stores it: each assigned node's id, key, segment and mounting (the
     /// caller fills in calibrationId).
     std::vector<storage::SessionNode> sessionNodes() const;
-    /// Asks the source to make the node blink (SensorSource::identifyNode).
+    /// Asks the source to make the node blink (SensorSource::identifyNode, on the acquisition
+    /// thread); nodeIdentifying() follows before this returns when it did.
     bool identifyNode(motion::NodeId nodeId, int seconds);
 
-    /// Starts the source streaming into the pipeline.
+    /// Starts the source streaming into the pipeline (on the acquisition thread; returns once it
+    /// has started or failed).
     void start();
     void stop();
     bool isStreaming() const;
+    /// Samples dropped because the pipeline fell so far behind that the queue from the
+    /// acquisition thread was full (errorOccurred says so when it happens); 0 normally.
+    std::uint64_t droppedQueueSamples() const;
 
     /// The subject's height sets the segment lengths; refuses heights outside 0.5-2.5 m.
     bool setSubjectHeight(double heightM);
@@ -172,6 +181,9 @@ Q_SIGNALS:
     /// setNodeMountings() or setMagCalibration() calibrated nodes: "last calibrated" is newer.
     void calibrationChanged();
     void errorOccurred(const QString& message);
+    /// identifyNode() made the node blink for `seconds` (the source's own figure: a Movella DOT
+    /// blinks for its fixed time).
+    void nodeIdentifying(rehab::motion::NodeId nodeId, int seconds);
     /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
     void recordingFailed(const QString& message);
     /// After stopRecording(): the stored session was processed again and its result stored
@@ -186,8 +198,7 @@ Q_SIGNALS:
 private:
     bool configurePipeline(double subjectHeightM);
     bool configurePipeline(double subjectHeightM, motion::FilterKind kind, bool useMagnetometer);
-    void feedAnglesToWriter();
-    void connectSamplesToWriter();
+    void onQueueOverflowed(quint64 droppedTotal);
     /// Queues the stopped session on the stored-result worker (made for `database` if needed).
     void processStoredResult(std::int64_t sessionId, const storage::ConnectionSettings& database);
 
@@ -198,7 +209,10 @@ private:
         storage::UnknownNodeTally tally;
     };
 
+    /// Declared first: it outlives the source, which the destructor deletes on it.
+    AcquisitionThread m_acquisition;
     std::unique_ptr<acquisition::SensorSource> m_source;
+    std::shared_ptr<SampleQueue> m_queue;
     std::shared_ptr<NodeWatch> m_nodeWatch = std::make_shared<NodeWatch>();
     std::shared_ptr<PipelineOutput> m_output;
     motion::FilterKind m_filterKind = motion::FilterKind::Default;
@@ -225,10 +239,6 @@ private:
     /// Processes stopped recordings again off the UI thread; made for the writer's database.
     std::unique_ptr<StoredResultWorker> m_resultWorker;
     QString m_resultWorkerDatabase;
-    QMetaObject::Connection m_samplesToWriter;
-    QTimer m_angleFeedTimer;
-    std::uint64_t m_angleFeedCursor = 0;
-    std::vector<AngleSample> m_angleFeedScratch;
     bool m_paused = false;
     QElapsedTimer m_pauseClock;
     qint64 m_pausedTotalMs = 0;
