@@ -5,12 +5,16 @@
 // includes it, minus the instant the look-alike sent it (both CLOCK_MONOTONIC; the send instant is
 // taken from the frame by a second bus connection, NotificationTap). Runs the source on the GUI
 // (main) thread and on an acquisition thread of its own, each with the main thread idle and with
-// it busy for 200 ms every second. Figures: docs/performance.md. Not a test: it asserts nothing.
-//   build/ci/tests/bluez/rehab_bluez_latency_bench [seconds per case, default 20] [soak]
+// it busy for 200 ms every second, and through the workstation's own path (session::
+// AcquisitionThread, the SampleQueue and Pipeline::drainQueue, as SessionController wires them).
+// Figures: docs/performance.md. Not a test: it asserts nothing.
+//   build/ci/tests/bluez/rehab_bluez_latency_bench [seconds per case, default 20] [soak|session]
 #include "notification_tap.h"
 #include "private_bus.h"
 #include "rehab/acquisition/ble_source.h"
+#include "rehab/session/acquisition_thread.h"
 #include "rehab/session/pipeline.h"
+#include "rehab/session/sample_queue.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -61,6 +65,23 @@ public:
             }
         }
     }
+    /// The workstation's path: each sample as it goes into the queue (acquisition thread), then
+    /// how many the pipeline has posed (pipeline thread); the queue keeps their order.
+    void noteQueued(const acquisition::SampleBatch& batch) {
+        const std::lock_guard lock(m_mutex);
+        for (const auto& s : batch) {
+            m_queued.push_back(s.interpolated ? 0 : s.nodeId);
+        }
+    }
+    void notePosed(std::size_t count) {
+        const std::uint32_t now = monotonicUs32();
+        const std::lock_guard lock(m_mutex);
+        for (std::size_t i = 0; i < count && m_posed < m_queued.size(); ++i, ++m_posed) {
+            if (m_queued[m_posed] != 0) {
+                m_poseUs[m_queued[m_posed]].push_back(now);
+            }
+        }
+    }
     std::map<std::uint16_t, std::vector<std::uint32_t>> poseUs() const {
         const std::lock_guard lock(m_mutex);
         return m_poseUs;
@@ -70,6 +91,8 @@ private:
     session::Pipeline m_pipeline;
     mutable std::mutex m_mutex;
     std::map<std::uint16_t, std::vector<std::uint32_t>> m_poseUs;
+    std::vector<std::uint16_t> m_queued; ///< node id, 0 for a sample filled in by the timeline
+    std::size_t m_posed = 0;
 };
 
 void runEventLoopFor(int ms) {
@@ -78,7 +101,10 @@ void runEventLoopFor(int ms) {
     loop.exec();
 }
 
-void runCase(const PrivateBus& bus, bool ownThread, bool busyGui, int seconds) {
+enum class Path { GuiThread, OwnThread, Session };
+
+void runCase(const PrivateBus& bus, Path path, bool busyGui, int seconds) {
+    const bool ownThread = path != Path::GuiThread;
     FakeBluez fake;
     if (!fake.start({QStringLiteral("--sensors"), QStringLiteral("15"),
                      QStringLiteral("--monotonic-timestamps")})) {
@@ -98,14 +124,44 @@ void runCase(const PrivateBus& bus, bool ownThread, bool busyGui, int seconds) {
     config.discoveryTimeoutMs = 3000;
     auto* source = new acquisition::BleSource(config);
     QThread acquisitionThread;
-    if (ownThread) {
-        source->moveToThread(&acquisitionThread);
-        acquisitionThread.start();
+    std::unique_ptr<session::AcquisitionThread> sessionThread;
+    if (path == Path::Session) {
+        // As SessionController wires them: the source on the acquisition thread copies each batch
+        // into the queue; the pipeline, woken by it, drains and poses.
+        sessionThread = std::make_unique<session::AcquisitionThread>();
+        sessionThread->adopt(*source);
+        auto queue = std::make_shared<session::SampleQueue>(
+            session::SampleQueue::capacityFor(config.nodes.size(), 100.0));
+        auto* pipeline = new session::Pipeline(output);
+        pipeline->configure(acquisition::fullBodyNodeSetup(), 100.0, 1.75);
+        pipeline->moveToThread(&pipelineThread);
+        QObject::connect(&pipelineThread, &QThread::finished, pipeline, &QObject::deleteLater);
+        QObject::connect(
+            source, &acquisition::BleSource::samplesReady, source,
+            [runner, queue](const acquisition::SampleBatch& b) {
+                runner->noteQueued(b);
+                queue->push(b);
+            },
+            Qt::DirectConnection);
+        QObject::connect(
+            pipeline, &session::Pipeline::queueDrained, pipeline,
+            [runner](quint64 n) { runner->notePosed(static_cast<std::size_t>(n)); },
+            Qt::DirectConnection);
+        QMetaObject::invokeMethod(
+            pipeline, [pipeline, queue] { pipeline->attachQueue(queue); },
+            Qt::BlockingQueuedConnection);
+        sessionThread->run([source] { source->start(); });
+    } else {
+        if (ownThread) {
+            source->moveToThread(&acquisitionThread);
+            acquisitionThread.start();
+        }
+        QObject::connect(
+            source, &acquisition::BleSource::samplesReady, runner,
+            [runner](const acquisition::SampleBatch& b) { runner->process(b); },
+            Qt::QueuedConnection);
+        QMetaObject::invokeMethod(source, &acquisition::BleSource::start, Qt::QueuedConnection);
     }
-    QObject::connect(
-        source, &acquisition::BleSource::samplesReady, runner,
-        [runner](const acquisition::SampleBatch& b) { runner->process(b); }, Qt::QueuedConnection);
-    QMetaObject::invokeMethod(source, &acquisition::BleSource::start, Qt::QueuedConnection);
 
     // settle (connections, the timeline's clock fit), then measure
     runEventLoopFor(6000);
@@ -127,7 +183,9 @@ void runCase(const PrivateBus& bus, bool ownThread, bool busyGui, int seconds) {
     busy.stop();
     const double cpu = cpuSeconds() - cpu0;
     const auto sentAtStop = tap.sendUs(); // what was sent before the session stopped
-    if (ownThread) {
+    if (path == Path::Session) {
+        sessionThread->run([source] { source->stop(); });
+    } else if (ownThread) {
         QMetaObject::invokeMethod(source, &acquisition::BleSource::stop,
                                   Qt::BlockingQueuedConnection);
     } else {
@@ -170,12 +228,17 @@ void runCase(const PrivateBus& bus, bool ownThread, bool busyGui, int seconds) {
     std::printf(
         "source on %-18s GUI %-22s posed %7llu of %7llu sent, missing %llu  p50 %7.3f ms  p99 "
         "%7.3f ms  max %8.3f ms  CPU %.2f %% of a core per node (workstation process)\n",
-        ownThread ? "its own thread," : "the GUI thread,",
+        path == Path::Session ? "the session's path,"
+        : ownThread           ? "its own thread,"
+                              : "the GUI thread,",
         busyGui ? "busy 200 ms per second:" : "idle:", static_cast<unsigned long long>(received),
         static_cast<unsigned long long>(sent), static_cast<unsigned long long>(missing), pct(0.50),
         pct(0.99), latencyMs.empty() ? 0.0 : latencyMs.back(), 100.0 * cpu / seconds / 15.0);
     std::fflush(stdout);
-    if (ownThread) {
+    if (path == Path::Session) {
+        sessionThread->run([source] { delete source; });
+        sessionThread.reset();
+    } else if (ownThread) {
         QObject::connect(&acquisitionThread, &QThread::finished, source, &QObject::deleteLater);
         acquisitionThread.quit();
         acquisitionThread.wait();
@@ -197,12 +260,16 @@ int main(int argc, char* argv[]) {
         std::fprintf(stderr, "%s\n", qPrintable(bus.error()));
         return 1;
     }
-    // a third argument "soak": only the source on its own thread with the GUI idle
-    const bool soak = argc > 2 && QString::fromLocal8Bit(argv[2]) == QStringLiteral("soak");
-    for (const bool ownThread : {false, true}) {
+    // a third argument "soak": only the source on its own thread with the GUI idle; "session":
+    // only the workstation's path, GUI idle and busy
+    const QString mode = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+    const bool soak = mode == QStringLiteral("soak");
+    const bool sessionOnly = mode == QStringLiteral("session");
+    for (const Path path : {Path::GuiThread, Path::OwnThread, Path::Session}) {
         for (const bool busy : {false, true}) {
-            if (!soak || (ownThread && !busy)) {
-                runCase(bus, ownThread, busy, seconds);
+            if (soak ? (path == Path::OwnThread && !busy)
+                     : (!sessionOnly || path == Path::Session)) {
+                runCase(bus, path, busy, seconds);
             }
         }
     }

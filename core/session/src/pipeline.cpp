@@ -261,6 +261,7 @@ std::size_t Pipeline::drainQueue() {
                m_queue->drain([&](const motion::NodeSample& s) { processSample(s, sink); })) {
         total += n;
         feedWriter();
+        Q_EMIT queueDrained(n);
     }
     reportOverflow(false);
     return total;

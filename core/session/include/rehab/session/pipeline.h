@@ -152,6 +152,9 @@ Q_SIGNALS:
     /// The queue from the acquisition thread was full and dropped samples: `droppedTotal` so far
     /// (pipeline thread; at most once a second while it goes on).
     void queueOverflowed(quint64 droppedTotal);
+    /// drainQueue() has processed (and published the poses of) the next `count` samples queued
+    /// (pipeline thread; for measurements: the latency bench notes when each sample was posed).
+    void queueDrained(quint64 count);
 
 private:
     class OutputSink;
