@@ -10,7 +10,13 @@ rehab_add_qt_gtest(rehab_session_tests
         session_controller_test.cpp
         session_playback_test.cpp
         stored_replay_test.cpp
+        ${PROJECT_SOURCE_DIR}/tests/motion/allocation_counter.cpp
     LIBS Rehab::Session Qt6::Sql)
+# The allocation counter (tests/motion) replaces the global operator new; a file of its own, as
+# there.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/motion/allocation_counter.cpp
+    TARGET_DIRECTORY rehab_session_tests PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_include_directories(rehab_session_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/motion)
 
 # Import of raw recordings and the exports of stored sessions, on a temporary database.
 rehab_add_qt_gtest(rehab_session_import_tests

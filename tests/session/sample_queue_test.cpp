@@ -1,6 +1,10 @@
 // The acquisition -> pipeline ring (sample_queue.h): order, counted overflow, the wake-up on the
 // empty -> non-empty transition only, and one producer and one consumer thread at full speed.
 // Truth: the producer's own sequence numbers, carried in the samples' times.
+#include "allocation_counter.h"
+#include "rehab/acquisition/sensor_source.h"
+#include "rehab/session/pipeline.h"
+#include "rehab/session/pipeline_output.h"
 #include "rehab/session/sample_queue.h"
 
 #include <gtest/gtest.h>
@@ -109,4 +113,44 @@ TEST(SampleQueue, HandsEverySampleFromOneThreadToAnotherInOrder) {
     EXPECT_TRUE(inOrder) << "at sample " << next;
     EXPECT_EQ(next, kTotal);
     EXPECT_EQ(queue.overflowCount(), 0U);
+}
+
+// The hot path from the acquisition thread to the pose: the producer's copy into the ring and the
+// pipeline's drain (fusion, framing, kinematics, angles, publication) allocate nothing once the
+// session has started (STYLE.md, "Real-time path"). Counted on this thread, which plays both.
+TEST(SampleQueue, PushAndDrainIntoThePipelineAllocateNothing) {
+    const auto nodes = rehab::acquisition::fullBodyNodeSetup();
+    auto output = std::make_shared<rehab::session::PipelineOutput>();
+    rehab::session::Pipeline pipeline(output);
+    ASSERT_TRUE(pipeline.configure(nodes, 100.0, 1.75));
+    auto queue = std::make_shared<SampleQueue>(SampleQueue::capacityFor(nodes.size(), 100.0));
+    pipeline.attachQueue(queue);
+    // One instant of every node, standing still: gravity, the field, no rotation.
+    std::vector<rehab::motion::NodeSample> batch(nodes.size());
+    const auto instant = [&](int k) {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            batch[i].nodeId = nodes[i].nodeId;
+            batch[i].sample.timeS = 0.01 * k;
+            batch[i].sample.accMPerS2 = {0.0, 0.0, 9.81};
+            batch[i].sample.magMicroT = {20.0, 0.0, -40.0};
+        }
+    };
+    for (int k = 0; k < 300; ++k) { // the filters and the framing settle
+        instant(k);
+        queue->push(batch);
+        pipeline.drainQueue();
+    }
+    const std::uint64_t framesBefore = output->angleEndIndex();
+    std::int64_t allocations = 0;
+    {
+        rehab::motion::test::AllocationCounter counter;
+        for (int k = 300; k < 600; ++k) {
+            instant(k);
+            queue->push(batch);
+            pipeline.drainQueue();
+        }
+        allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0);
+    EXPECT_GE(output->angleEndIndex() - framesBefore, 299U) << "the samples were posed";
 }
