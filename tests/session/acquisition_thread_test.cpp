@@ -53,7 +53,7 @@ TEST(AcquisitionThread, ABlockedGuiThreadNeitherLosesNorDelaysAStoredSample) {
     patient.clinicId = QStringLiteral("P-BLOCKED-GUI");
     patient.displayName = QStringLiteral("Test Patient");
     patient.heightM = 1.75;
-    const auto patientId = (*db)->addPatient(patient);
+    const auto patientId = (*db)->patients().add(patient);
     ASSERT_TRUE(patientId.has_value()) << patientId.error().message;
 
     // Fifteen nodes at 100 Hz in real time over an ideal radio: every sample the nodes take
@@ -141,7 +141,7 @@ TEST(AcquisitionThread, ABlockedGuiThreadNeitherLosesNorDelaysAStoredSample) {
     ASSERT_EQ(sent.size(), config.segments.size());
     for (const auto& [nodeId, samples] : sent) {
         SCOPED_TRACE(testing::Message() << "node " << nodeId);
-        const auto stored = (*db)->rawSamples(summary.storedSessionId, nodeId);
+        const auto stored = (*db)->recordings().rawSamples(summary.storedSessionId, nodeId);
         ASSERT_TRUE(stored.has_value()) << stored.error().message;
         ASSERT_FALSE(stored->empty());
         // The first stored sample: the node's first at or after the session's zero (the newest
