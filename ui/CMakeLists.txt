@@ -31,6 +31,7 @@ add_library(rehab_ui STATIC
     src/background_job_dialog.cpp
     src/patient_dialog.cpp
     src/main_window.cpp
+    src/main_window_screenshot.cpp
     src/node_status_model.cpp
     src/node_panel.cpp
     src/mag_calibration_dialog.cpp

@@ -9,6 +9,7 @@
 // AcquisitionThread, the SampleQueue and Pipeline::drainQueue, as SessionController wires them).
 // Figures: docs/performance.md. Not a test: it asserts nothing.
 //   build/ci/tests/bluez/rehab_bluez_latency_bench [seconds per case, default 20] [soak|session]
+//   (soak: the workstation's path alone, GUI idle, e.g. 600 s)
 #include "notification_tap.h"
 #include "private_bus.h"
 #include "rehab/acquisition/ble_source.h"
@@ -260,14 +261,14 @@ int main(int argc, char* argv[]) {
         std::fprintf(stderr, "%s\n", qPrintable(bus.error()));
         return 1;
     }
-    // a third argument "soak": only the source on its own thread with the GUI idle; "session":
-    // only the workstation's path, GUI idle and busy
+    // a third argument "soak": only the workstation's path with the GUI idle; "session": only the
+    // workstation's path, GUI idle and busy
     const QString mode = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
     const bool soak = mode == QStringLiteral("soak");
     const bool sessionOnly = mode == QStringLiteral("session");
     for (const Path path : {Path::GuiThread, Path::OwnThread, Path::Session}) {
         for (const bool busy : {false, true}) {
-            if (soak ? (path == Path::OwnThread && !busy)
+            if (soak ? (path == Path::Session && !busy)
                      : (!sessionOnly || path == Path::Session)) {
                 runCase(bus, path, busy, seconds);
             }
