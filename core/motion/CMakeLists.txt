@@ -38,6 +38,14 @@ add_library(rehab_motion STATIC
     src/normative_ranges.cpp
 )
 add_library(Rehab::Motion ALIAS rehab_motion)
+# The fusion filters' update() is the real-time path: compiled as translation units of their own
+# even in a unity build, where GCC's per-unit inlining limits made it 13-17 % slower (default
+# filter 322 ns against 282 ns a sample; docs/performance.md, "Orientation fusion").
+set_source_files_properties(
+    src/quaternion_math.cpp src/orientation_filter.cpp src/fqa.cpp
+    src/legacy_orientation_filter.cpp src/paper_orientation_filter.cpp
+    src/vqf_orientation_filter.cpp src/gyro_bias_estimator.cpp src/acc_filter.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(rehab_motion PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_motion PUBLIC Eigen3::Eigen tl::expected)
