@@ -2,8 +2,11 @@
 // --output FILE`: one stored session to a file other tools read (docs/formats.md, "Exports").
 #include "commands/command_database.h"
 #include "commands/commands.h"
+#include "rehab/session/app_settings.h"
 #include "rehab/session/session_export.h"
 #include "rehab_version.h"
+
+#include <optional>
 
 namespace rehab::cli {
 namespace {
@@ -30,6 +33,8 @@ QString exportUsage() {
         "  --output FILE     the file to write (replaced only when the export succeeded)\n"
         "  --pseudonymise    leave out the patient's name and date of birth (the clinic\n"
         "                    identifier stays)\n"
+        "  --identified      keep them (default: as the settings say, pseudonymised unless\n"
+        "                    Settings > Pseudonymise exports is off)\n"
         "  -h, --help        show this help\n");
 }
 
@@ -41,7 +46,7 @@ int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     QString sessionText;
     QString formatText;
     QString output;
-    bool pseudonymise = false;
+    std::optional<bool> chosenPseudonymise; // unset: as the settings say
     for (qsizetype i = 0; i < arguments.size(); ++i) {
         const QString& a = arguments[i];
         QString* target = nullptr;
@@ -49,7 +54,10 @@ int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
             out << exportUsage();
             return 0;
         } else if (a == QStringLiteral("--pseudonymise") || a == QStringLiteral("--pseudonymize")) {
-            pseudonymise = true;
+            chosenPseudonymise = true;
+            continue;
+        } else if (a == QStringLiteral("--identified")) {
+            chosenPseudonymise = false;
             continue;
         } else if (a == QStringLiteral("--database")) {
             target = &databasePath;
@@ -92,6 +100,9 @@ int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
         err << "export: " << QString::fromStdString(database.error().message) << '\n';
         return 1;
     }
+    const bool pseudonymise = chosenPseudonymise.value_or(
+        (settingsPath.isEmpty() ? session::AppSettings() : session::AppSettings(settingsPath))
+            .pseudonymiseExports());
     session::SessionExportOptions options;
     options.format = *format;
     options.pseudonymise = pseudonymise;

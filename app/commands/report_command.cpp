@@ -11,6 +11,7 @@
 #include <QGuiApplication>
 #include <QTranslator>
 #include <memory>
+#include <optional>
 
 namespace rehab::cli {
 namespace {
@@ -33,6 +34,8 @@ QString reportUsage() {
         "  --compare ID         the other session of a before/after comparison\n"
         "  --output FILE        where to write the PDF (required)\n"
         "  --pseudonymise       leave out the name, date of birth, diagnosis and notes\n"
+        "  --identified         keep them (default: as the settings say, pseudonymised unless\n"
+        "                       Settings > Pseudonymise exports is off)\n"
         "  --language CODE      en, zh_CN or de (default: the workstation's language)\n"
         "  --paper SIZE         a4 or letter (default: the workstation's report paper size)\n"
         "  --settings FILE      the settings file for the defaults (clinic name and logo,\n"
@@ -56,7 +59,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     QString output;
     QString language;
     QString paperText;
-    bool pseudonymise = false;
+    std::optional<bool> pseudonymise; // unset: as the settings say
     for (qsizetype i = 0; i < arguments.size(); ++i) {
         const QString& a = arguments[i];
         QString* target = nullptr;
@@ -65,6 +68,9 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
             return 0;
         } else if (a == QStringLiteral("--pseudonymise") || a == QStringLiteral("--pseudonymize")) {
             pseudonymise = true;
+            continue;
+        } else if (a == QStringLiteral("--identified")) {
+            pseudonymise = false;
             continue;
         } else if (a == QStringLiteral("--database")) {
             target = &databasePath;
@@ -128,7 +134,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
         return 2;
     }
     options.softwareVersion = QStringLiteral(REHAB_VERSION_STRING);
-    request.pseudonymise = pseudonymise;
+    request.pseudonymise = pseudonymise.value_or(settings->pseudonymiseExports());
     request.clinicName = settings->clinicName();
     request.clinicLogoPath = settings->clinicLogoPath();
 
@@ -179,7 +185,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
             QStringLiteral("export"), request.sessionId,
             QStringLiteral("session %1 report as PDF%2 to %3")
                 .arg(request.sessionId)
-                .arg(pseudonymise ? QStringLiteral(" (pseudonymised)") : QString(),
+                .arg(request.pseudonymise ? QStringLiteral(" (pseudonymised)") : QString(),
                      QFileInfo(output).absoluteFilePath()));
         !logged) {
         err << "report: " << QString::fromStdString(logged.error().message) << '\n';

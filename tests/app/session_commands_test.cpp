@@ -244,9 +244,9 @@ TEST_F(SessionCommandsTest, SessionsListsIdDateKindAndHeadlineRanges) {
 TEST_F(SessionCommandsTest, ReportWritesSessionAndComparisonPdfs) {
     storeTwoSessions();
     const QString single = m_dir.filePath(QStringLiteral("single.pdf"));
-    const CliRun one =
-        cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
-                               QString::number(m_before), QStringLiteral("--output"), single});
+    const CliRun one = cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                                              QString::number(m_before), QStringLiteral("--output"),
+                                              single, QStringLiteral("--identified")});
     ASSERT_EQ(one.exitCode, 0) << one.err.toStdString();
     const QString text = pdfText(single);
     EXPECT_TRUE(text.contains(QStringLiteral("P-4711")));
@@ -255,6 +255,18 @@ TEST_F(SessionCommandsTest, ReportWritesSessionAndComparisonPdfs) {
     EXPECT_TRUE(text.contains(QStringLiteral("104.0")));
     EXPECT_TRUE(text.contains(QStringLiteral("SIMULATED DATA")));
     EXPECT_TRUE(pdfInfo(single).contains(QStringLiteral("(A4)")));
+
+    // Without --identified or --pseudonymise, as the settings say: they pseudonymise by default
+    // (issue 20: the CLI's report named the patient although Settings said pseudonymise).
+    const QString byDefault = m_dir.filePath(QStringLiteral("default.pdf"));
+    const CliRun plain =
+        cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
+                               QString::number(m_before), QStringLiteral("--output"), byDefault});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err.toStdString();
+    const QString defaultText = pdfText(byDefault);
+    EXPECT_FALSE(defaultText.contains(QStringLiteral("Annegret"))) << defaultText.toStdString();
+    EXPECT_FALSE(defaultText.contains(QStringLiteral("P-4711")));
+    EXPECT_TRUE(defaultText.contains(QStringLiteral("104.0"))); // the same measurements
 
     const QString comparison = m_dir.filePath(QStringLiteral("comparison.pdf"));
     const CliRun two =
@@ -318,7 +330,8 @@ TEST_F(SessionCommandsTest, ChineseReportEmbedsTheCjkFont) {
     const CliRun run =
         cli(db() + QStringList{QStringLiteral("report"), QStringLiteral("--session"),
                                QString::number(m_before), QStringLiteral("--output"), pdf,
-                               QStringLiteral("--language"), QStringLiteral("zh_CN")});
+                               QStringLiteral("--language"), QStringLiteral("zh_CN"),
+                               QStringLiteral("--identified")});
     ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
     // The translation is compiled into the program (no "no zh_CN translation" note).
     EXPECT_TRUE(run.err.isEmpty()) << run.err.toStdString();
