@@ -209,7 +209,9 @@ TEST_F(ExportImportDialogTest, TheTwoSessionsOfAComparisonAreOfferedAndTheChosen
     dialog->fileEdit()->setText(path);
     QSignalSpy finished(dialog, &ui::ExportDialog::exportFinished);
     ASSERT_TRUE(dialog->exportNow());
+    EXPECT_FALSE(choice->isEnabled()); // the session of the file being written stays chosen
     ASSERT_TRUE(finished.wait(60000));
+    EXPECT_TRUE(choice->isEnabled());
     ASSERT_TRUE(finished.takeFirst().at(0).toBool()) << dialog->statusLabel()->text().toStdString();
     // The audit log says which session left the database: the one chosen.
     const auto log = m_database->audit().entries(m_patientId);

@@ -154,7 +154,7 @@ QString ExportDialog::defaultFileStem() const {
 }
 
 void ExportDialog::sessionChanged() {
-    if (m_session->count() == 0 || isJobRunning()) {
+    if (m_session->count() == 0) {
         return;
     }
     const QString before = defaultFileStem();
@@ -209,6 +209,7 @@ bool ExportDialog::exportNow() {
     m_status->setText(tr("Exporting... (a long session takes a while; the window stays usable)"));
     m_progress->show();
     m_export->setEnabled(false);
+    m_session->setEnabled(false); // the file being written is of this session
 
     // A ten-minute session takes 15-20 s to export in most formats on a small machine (the raw
     // samples are read back and processed again): on the job's thread, with a database
@@ -235,6 +236,7 @@ void ExportDialog::onExportFinished(const QString& path,
                                     const Result<session::SessionExportResult>& result) {
     m_progress->hide();
     m_export->setEnabled(true);
+    m_session->setEnabled(true);
     if (!result) {
         m_status->setText(
             tr("The export failed: %1").arg(QString::fromStdString(result.error().message)));
