@@ -70,6 +70,18 @@ Eigen::Quaterniond halfAngleRotationOntoUp(const Eigen::Vector3d& v) {
     return {w, 0.5 * v.y() / w, -0.5 * v.x() / w, 0.0};
 }
 
+/// q scaled to unit norm. The products this filter normalises are of unit quaternions, so their
+/// squared norm n is 1 to within a few rounding errors; there one Newton step for 1 / sqrt(n),
+/// (3 - n) / 2, is exact to (n - 1)^2, far below a double's resolution, and needs no square root
+/// or division. Anything farther from unit norm is divided by its norm.
+Eigen::Quaterniond unitNorm(const Eigen::Quaterniond& q) {
+    const double n = q.squaredNorm();
+    if (std::abs(n - 1.0) < 1e-6) {
+        return Eigen::Quaterniond(q.coeffs() * (1.5 - 0.5 * n));
+    }
+    return q.normalized();
+}
+
 void clipEach(Eigen::Vector3d& v, double limit) {
     v = v.cwiseMax(-limit).cwiseMin(limit);
 }
@@ -158,11 +170,11 @@ void VqfOrientationFilter::update(const ImuSample& sample, double dtS) {
         correctHeading(rLevelFromSensor * sample.magMicroT, dtS);
     }
     if (s.deltaRad == 0.0) {
-        s.qWorld = qLevel.normalized(); // six-axis: no heading offset
+        s.qWorld = unitNorm(qLevel); // six-axis: no heading offset
     } else {
         const double half = 0.5 * s.deltaRad;
         const Eigen::Quaterniond qHeading(std::cos(half), 0.0, 0.0, std::sin(half));
-        s.qWorld = (qHeading * qLevel).normalized();
+        s.qWorld = unitNorm(qHeading * qLevel);
     }
     s.initialised = true;
     s.diagnostics.atRest = s.atRest;
@@ -189,7 +201,7 @@ void VqfOrientationFilter::integrateGyroscope(const Eigen::Vector3d& gyrRadPerS,
     }
     const Eigen::Vector3d v = sinHalfOverRate * gyrRadPerS;
     // The rate is measured in the sensor frame: the step multiplies on the right.
-    m_state.qGyro = (m_state.qGyro * Eigen::Quaterniond(cosHalf, v.x(), v.y(), v.z())).normalized();
+    m_state.qGyro = unitNorm(m_state.qGyro * Eigen::Quaterniond(cosHalf, v.x(), v.y(), v.z()));
 }
 
 void VqfOrientationFilter::detectRest(const ImuSample& sample, double dtS) {
@@ -223,7 +235,7 @@ Eigen::Vector3d VqfOrientationFilter::correctInclination(const Eigen::Vector3d& 
         return Eigen::Vector3d::UnitZ();
     }
     accLevel /= n;
-    s.qIncl = (halfAngleRotationOntoUp(accLevel) * s.qIncl).normalized();
+    s.qIncl = unitNorm(halfAngleRotationOntoUp(accLevel) * s.qIncl);
     s.diagnostics.accRejected = false;
     s.diagnostics.accWeight = 1.0; // the low-passed vector is aligned in full every sample
     return accLevel;
