@@ -294,7 +294,7 @@ int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err
     acquisition::SimulatedSuitEngine engine(config);
     acquisition::SampleBatch batch;
     batch.reserve(4096);
-    std::vector<session::AngleSample> angleScratch;
+    std::vector<session::AngleFrame> angleScratch;
     std::vector<storage::AngleFrame> frames;
     std::uint64_t angleCursor = output->angleEndIndex();
     std::uint64_t delivered = 0; // by the suit (not the stray node's)

@@ -477,7 +477,7 @@ TEST_F(Bluez, TheSuitsNotificationsDriveThePipeline) {
     // first notifications may come seconds apart, and a node not yet heard from leaves its
     // joints without a value (docs/architecture.md), so the test waits for the frame rather than
     // taking frame 200 whatever it holds. The 20 s bound fails the test if one never comes.
-    const auto everyNodeLive = [&](const rehab::session::LiveFrame& frame) {
+    const auto everyNodeLive = [&](const rehab::session::BodyFrame& frame) {
         for (std::size_t c = 0; c < rehab::motion::kAngleChannelCount; ++c) {
             if (alwaysDefined(rehab::motion::angleChannelTable()[c]) &&
                 !std::isfinite(frame.anglesRad[c])) {

@@ -312,7 +312,7 @@ DisturbedKneeErrors offlineKneeErrorsDeg(const BentFieldKnee& input, bool hingeC
 DisturbedKneeErrors liveKneeErrorsDeg(const BentFieldKnee& input, bool hingeCorrection) {
     struct Sink : FrameSink {
         KneeErrorAccumulator* acc = nullptr;
-        void onFrame(const EstimatedFrame& frame) override {
+        void onFrame(const BodyFrame& frame) override {
             acc->add(frame.timeS, frame.pose.qWorldFromSegment[kThighR],
                      frame.pose.qWorldFromSegment[kShankR]);
         }

@@ -44,8 +44,8 @@ EstimatorInput inputOf(const RawRecording& raw) {
 
 class Collect final : public FrameSink {
 public:
-    void onFrame(const EstimatedFrame& frame) override { frames.push_back(frame); }
-    std::vector<EstimatedFrame> frames;
+    void onFrame(const BodyFrame& frame) override { frames.push_back(frame); }
+    std::vector<BodyFrame> frames;
 };
 
 /// Same bits: NaN where the other has NaN, every other value exactly equal.
@@ -96,7 +96,7 @@ TEST(PoseEstimator, TheCausalUpdateDoesNotAllocate) {
     ASSERT_TRUE(causal.configure(input.nodes, input.sampleRateHz, input.subjectHeightM));
     class Count final : public FrameSink {
     public:
-        void onFrame(const EstimatedFrame&) override { ++frames; }
+        void onFrame(const BodyFrame&) override { ++frames; }
         std::size_t frames = 0;
     } sink;
     const test::AllocationCounter counter;
@@ -257,7 +257,7 @@ TEST(PoseEstimator, SixAxisHeadingAnchorsGiveTheStoredResultTheLiveHeadings) {
     std::size_t l = 0;
     std::size_t truth = 0;
     for (std::size_t f = 0; f < anchored->frames.size(); ++f) {
-        const EstimatedFrame& frame = anchored->frames[f];
+        const BodyFrame& frame = anchored->frames[f];
         if (frame.timeS < recordS + kFilterSettleS) {
             continue;
         }

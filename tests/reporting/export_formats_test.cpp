@@ -50,7 +50,7 @@ reporting::MotionExport makeMotion(bool simulated, bool pseudonymised) {
     }
     const double headingRad = motion::degToRad(30.0);
     for (int f = 0; f < 25; ++f) {
-        reporting::MotionFrame frame;
+        reporting::BodyFrame frame;
         frame.timeS = 2.0 + f / m.frameRateHz;
         // Every segment turns relative to its parent about its own axis, by its own amount.
         for (const motion::SegmentInfo& info : motion::segmentTable()) {
@@ -59,15 +59,16 @@ reporting::MotionExport makeMotion(bool simulated, bool pseudonymised) {
                 Eigen::Vector3d(std::sin(s + 1.0), std::cos(2.0 * s), 0.5 + 0.1 * s).normalized();
             const Eigen::Quaterniond local(
                 Eigen::AngleAxisd(0.6 * std::sin(0.2 * f + 0.3 * s), axis));
-            frame.qWorldFromSegment[motion::index(info.segment)] =
+            frame.pose.qWorldFromSegment[motion::index(info.segment)] =
                 info.parent
-                    ? (frame.qWorldFromSegment[motion::index(*info.parent)] * local).normalized()
+                    ? (frame.pose.qWorldFromSegment[motion::index(*info.parent)] * local)
+                          .normalized()
                     : (Eigen::Quaterniond(Eigen::AngleAxisd(headingRad, Eigen::Vector3d::UnitZ())) *
                        motion::qWorldFromBodyFacingNorth() * local)
                           .normalized();
         }
         motion::Pose pose;
-        pose.qWorldFromSegment = frame.qWorldFromSegment;
+        pose.qWorldFromSegment = frame.pose.qWorldFromSegment;
         pose.pelvisPositionM = {0.1 * f / 25.0, -0.2, 0.95};
         frame.points = motion::forwardKinematics(m.body, pose);
         frame.anglesRad = motion::clinicalAngles(pose);
@@ -571,7 +572,7 @@ TEST(OpenSimExport, OrientationsCarryTheHeaderOpenSenseReadsAndTheSegmentQuatern
         ASSERT_EQ(std::sscanf(cell.c_str(), "%lf,%lf,%lf,%lf", &w, &x, &y, &z), 4) << cell;
         const Eigen::Quaterniond q(w, x, y, z);
         const Eigen::Quaterniond truth =
-            m.frames[f].qWorldFromSegment[motion::index(Segment::ForearmR)];
+            m.frames[f].pose.qWorldFromSegment[motion::index(Segment::ForearmR)];
         EXPECT_NEAR(std::abs(q.dot(truth)), 1.0, 1e-6);
         EXPECT_GE(w, 0.0);
     }

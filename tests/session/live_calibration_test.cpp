@@ -249,7 +249,7 @@ TEST(LivePostureCalibration, BringsTheElbowAngleOfARandomlyMountedSuitUnderTheTa
     // mountings.
     const double uncalibratedFromS = collector.latestTimeS() + 0.5;
     ASSERT_TRUE(waitForTime(collector, uncalibratedFromS + 8.5));
-    std::vector<session::AngleSample> angles;
+    std::vector<session::AngleFrame> angles;
     auto c = cursor;
     controller.output()->anglesSince(c, angles);
     const auto rmsDeg = [&](double fromS, double toS) {

@@ -4,14 +4,14 @@
 
 #include <gtest/gtest.h>
 
-using rehab::session::AngleSample;
-using rehab::session::LiveFrame;
+using rehab::session::AngleFrame;
+using rehab::session::BodyFrame;
 using rehab::session::PipelineOutput;
 
 TEST(PipelineOutput, MailboxHoldsTheNewestFrame) {
     PipelineOutput output(8);
     EXPECT_FALSE(output.latestFrame().has_value());
-    LiveFrame frame;
+    BodyFrame frame;
     frame.sequence = 1;
     output.publishFrame(frame);
     frame.sequence = 2;
@@ -25,13 +25,13 @@ TEST(PipelineOutput, MailboxHoldsTheNewestFrame) {
 TEST(PipelineOutput, ReaderGetsEverySampleInOrder) {
     PipelineOutput output(8);
     std::uint64_t cursor = 0;
-    std::vector<AngleSample> seen;
+    std::vector<AngleFrame> seen;
     for (int i = 0; i < 5; ++i) {
-        output.pushAngles(AngleSample{static_cast<double>(i), {}});
+        output.pushAngles(AngleFrame{static_cast<double>(i), {}});
     }
     EXPECT_EQ(output.anglesSince(cursor, seen), 5u);
     EXPECT_EQ(output.anglesSince(cursor, seen), 0u);
-    output.pushAngles(AngleSample{5.0, {}});
+    output.pushAngles(AngleFrame{5.0, {}});
     EXPECT_EQ(output.anglesSince(cursor, seen), 1u);
     ASSERT_EQ(seen.size(), 6u);
     for (std::size_t i = 0; i < seen.size(); ++i) {
@@ -42,10 +42,10 @@ TEST(PipelineOutput, ReaderGetsEverySampleInOrder) {
 TEST(PipelineOutput, ASlowReaderSkipsToTheOldestKeptSample) {
     PipelineOutput output(4);
     for (int i = 0; i < 10; ++i) {
-        output.pushAngles(AngleSample{static_cast<double>(i), {}});
+        output.pushAngles(AngleFrame{static_cast<double>(i), {}});
     }
     std::uint64_t cursor = 0;
-    std::vector<AngleSample> seen;
+    std::vector<AngleFrame> seen;
     EXPECT_EQ(output.anglesSince(cursor, seen), 4u);
     ASSERT_EQ(seen.size(), 4u);
     EXPECT_EQ(seen.front().timeS, 6.0);

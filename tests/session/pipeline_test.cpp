@@ -419,7 +419,7 @@ TEST(Pipeline, ANodeThatFallsSilentLeavesItsJointsUnmeasuredRatherThanStale) {
     session::Pipeline pipeline(output);
     ASSERT_TRUE(pipeline.configure(f.nodes, 100.0, 1.75));
     std::uint64_t cursor = output->angleEndIndex();
-    std::vector<session::AngleSample> angles;
+    std::vector<session::AngleFrame> angles;
     int measuredAfter = 0;
     int unmeasuredAfter = 0;
     int measuredBefore = 0;
@@ -491,7 +491,7 @@ TEST(Pipeline, AfterADropoutInMotionTheJointsAreRightFromTheFirstFrameTheyCountA
                            [&](double s) { return timeS >= s && timeS < s + 1.0; });
     };
     std::uint64_t cursor = output->angleEndIndex();
-    std::vector<session::AngleSample> angles;
+    std::vector<session::AngleFrame> angles;
     bool gapPending = false;
     double worstElbowDeg = 0.0;
     double worstWristDeg = 0.0;

@@ -295,7 +295,7 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
     // The live curve (the pipeline's ring) against the stored series, both from 5 s after Record
     // (a six-axis filter started cold settles within that: docs/validation.md) to Stop, by their
     // extremes: the two clocks differ by the session's zero, so samples are not paired by time.
-    std::vector<session::AngleSample> liveSamples;
+    std::vector<session::AngleFrame> liveSamples;
     std::uint64_t cursor = startIndex;
     output->anglesSince(cursor, liveSamples);
     ASSERT_FALSE(liveSamples.empty());
@@ -322,7 +322,7 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
         const double liveStartS = liveSamples.front().timeS;
         double liveMin = 1e9;
         double liveMax = -1e9;
-        for (const session::AngleSample& sample : liveSamples) {
+        for (const session::AngleFrame& sample : liveSamples) {
             const double t = sample.timeS - liveStartS;
             const double v = sample.anglesRad[motion::index(c)];
             if (t >= kSettledS && t <= storedEndS - storedStartS && std::isfinite(v)) {

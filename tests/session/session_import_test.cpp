@@ -446,7 +446,7 @@ TEST_F(SessionImportTest, ALiveSessionExportsThroughTheLivePipelineWithItsMounti
     // filter converges from the first sample and this checks the mountings are used, not its
     // accuracy (docs/validation.md has that).
     double maxElbowDeg = -1e9;
-    for (const reporting::MotionFrame& f : motion->frames) {
+    for (const reporting::BodyFrame& f : motion->frames) {
         const double v = f.anglesRad[motion::index(AngleChannel::ElbowRFlexion)];
         if (f.timeS > m_simulated.exerciseStartS && std::isfinite(v)) {
             maxElbowDeg = std::max(maxElbowDeg, motion::radToDeg(v));

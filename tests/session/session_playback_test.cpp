@@ -48,9 +48,9 @@ acquisition::ReplayRecording simulatedRecording(double durationS) {
 
 /// The live pipeline's angle samples for `recording`, delivered in uneven batches as a source
 /// would deliver them.
-std::vector<session::AngleSample> liveAngles(const acquisition::ReplayRecording& recording,
-                                             double heightM,
-                                             const session::PipelineSettings& settings = {}) {
+std::vector<session::AngleFrame> liveAngles(const acquisition::ReplayRecording& recording,
+                                            double heightM,
+                                            const session::PipelineSettings& settings = {}) {
     auto output = std::make_shared<session::PipelineOutput>(100000);
     session::Pipeline pipeline(output);
     EXPECT_TRUE(pipeline.configure(recording.nodes, recording.sampleRateHz, heightM, settings));
@@ -64,7 +64,7 @@ std::vector<session::AngleSample> liveAngles(const acquisition::ReplayRecording&
         batchSize = batchSize % 37 + 5; // 6, 11, ... : never aligned with the 6-node frames
     }
     std::uint64_t cursor = 0;
-    std::vector<session::AngleSample> angles;
+    std::vector<session::AngleFrame> angles;
     output->anglesSince(cursor, angles);
     return angles;
 }
@@ -72,10 +72,10 @@ std::vector<session::AngleSample> liveAngles(const acquisition::ReplayRecording&
 /// The largest difference of any angle between the timeline's frames from `fromS` on and the live
 /// samples at the same microsecond.
 double maxAngleDifferenceRad(const session::SessionTimeline& timeline,
-                             const std::vector<session::AngleSample>& live, std::size_t* compared,
+                             const std::vector<session::AngleFrame>& live, std::size_t* compared,
                              double fromS = -1e300) {
     // Frames are matched by time; stored times are rounded to the microsecond.
-    std::map<long long, const session::AngleSample*> byMicros;
+    std::map<long long, const session::AngleFrame*> byMicros;
     for (const auto& sample : live) {
         byMicros[std::llround(sample.timeS * 1e6)] = &sample;
     }
@@ -118,7 +118,7 @@ protected:
     /// Stores `recording` through a RecordingWriter as a live recording would be; returns its id.
     std::int64_t store(const acquisition::ReplayRecording& recording,
                        const std::vector<storage::Marker>& markers,
-                       const std::vector<session::AngleSample>& angles) {
+                       const std::vector<session::AngleFrame>& angles) {
         storage::SessionRecord header;
         header.patientId = m_patientId;
         header.startedAtUtc = QDateTime::currentDateTimeUtc();
@@ -212,9 +212,9 @@ TEST_F(StoredPlaybackTest, MatchesTheAnglesTheLivePipelineStoredWithTheSession) 
     const auto stored = m_db->recordings().angleSeries(id, QStringLiteral("elbow_r_flexion"));
     ASSERT_TRUE(stored.has_value()) << stored.error().message;
     ASSERT_FALSE(stored->timeS.empty());
-    std::vector<session::AngleSample> storedAngles;
+    std::vector<session::AngleFrame> storedAngles;
     for (std::size_t i = 0; i < stored->timeS.size(); ++i) {
-        session::AngleSample s;
+        session::AngleFrame s;
         s.anglesRad.fill(std::nan(""));
         s.timeS = stored->timeS[i];
         s.anglesRad[motion::index(AngleChannel::ElbowRFlexion)] = stored->valuesRad[i];
@@ -273,7 +273,7 @@ TEST(SessionPlayback, FindsTheFrameAtAnyTime) {
     EXPECT_FALSE(timeline.frameIndexAt(1.0).has_value());
     EXPECT_EQ(timeline.frameAt(1.0), nullptr);
     for (double t : {10.0, 10.01, 10.02, 10.03}) {
-        session::PlaybackFrame frame;
+        session::BodyFrame frame;
         frame.timeS = t;
         timeline.frames.push_back(frame);
     }
@@ -351,7 +351,7 @@ TEST_F(StoredPlaybackTest, TheStoredResultAgreesWithTheLiveCurveAfterTheSettleTi
     // The stored series (what Replay, Compare, the report and the exports read) against the live
     // pipeline's angles of the same samples, frame by frame at the same microsecond.
     const auto stored = storedSeries(*m_db, id);
-    std::map<long long, const session::AngleSample*> byMicros;
+    std::map<long long, const session::AngleFrame*> byMicros;
     for (const auto& sample : live) {
         byMicros[std::llround(sample.timeS * 1e6)] = &sample;
     }

@@ -190,11 +190,11 @@ TEST(NormalRangesUi, AnAngleWithoutAValueIsNotMeasuredNotZeroAndItsCurveBreaks) 
     ui::AngleChart chart;
     chart.setChannel(AngleChannel::ShoulderRFlexion);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    std::vector<session::AngleSample> samples;
+    std::vector<session::AngleFrame> samples;
     // Defined, then not defined (an arm out sideways has no flexion), then defined again; 5 s,
     // longer than the filters' settle time, within which a missing value is still coming.
     for (int i = 0; i < 50; ++i) {
-        session::AngleSample s;
+        session::AngleFrame s;
         s.timeS = 0.1 * i;
         s.anglesRad.fill(nan);
         s.anglesRad[motion::index(AngleChannel::ShoulderRFlexion)] =

@@ -474,7 +474,7 @@ TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
         // sweeps the movement's range at 60 % reach there (tolerance as for the ranges above).
         double lo = 1e9;
         double hi = -1e9;
-        for (const session::PlaybackFrame& frame : timeline->frames) {
+        for (const session::BodyFrame& frame : timeline->frames) {
             const double t = frame.timeS - timeline->startS();
             const double v = frame.anglesRad[motion::index(*channel)];
             if (t >= span.fromS && t <= span.toS && std::isfinite(v)) {

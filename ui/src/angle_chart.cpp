@@ -476,7 +476,7 @@ void AngleChart::clear() {
     updateCursor();
 }
 
-void AngleChart::appendSamples(const std::vector<session::AngleSample>& samples) {
+void AngleChart::appendSamples(const std::vector<session::AngleFrame>& samples) {
     if (samples.empty()) {
         return;
     }
@@ -506,7 +506,7 @@ void AngleChart::appendSamples(const std::vector<session::AngleSample>& samples)
     updateCursor();
 }
 
-void AngleChart::showSamples(const std::vector<session::AngleSample>& samples, double fromS,
+void AngleChart::showSamples(const std::vector<session::AngleFrame>& samples, double fromS,
                              double toS) {
     for (Curve& curve : m_channels) {
         const std::size_t channelIndex = motion::index(curve.channel);

@@ -563,7 +563,7 @@ void ReplayPage::setPositionS(double positionS) {
 }
 
 void ReplayPage::showFrame() {
-    const session::PlaybackFrame* frame = m_timeline->frameAt(m_timeline->startS() + m_positionS);
+    const session::BodyFrame* frame = m_timeline->frameAt(m_timeline->startS() + m_positionS);
     if (frame == nullptr) {
         return;
     }
@@ -586,7 +586,7 @@ void ReplayPage::updateChartWindow() {
     const double t0 = m_timeline->startS();
     const std::size_t first = m_timeline->frameIndexAt(t0 + fromS).value_or(0);
     const std::size_t last = m_timeline->frameIndexAt(t0 + toS).value_or(0);
-    std::vector<session::AngleSample> samples;
+    std::vector<session::AngleFrame> samples;
     samples.reserve(last - first + 1);
     for (std::size_t i = first; i <= last && i < m_timeline->frames.size(); ++i) {
         const auto& frame = m_timeline->frames[i];

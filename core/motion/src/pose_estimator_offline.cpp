@@ -249,7 +249,7 @@ void applyCausalHingeOffsets(const BodyModel& body, const std::vector<double>& o
                              const std::vector<std::array<double, kSegmentCount>>& offsets,
                              EstimatedRecording& out) {
     std::size_t k = 0;
-    for (EstimatedFrame& frame : out.frames) {
+    for (BodyFrame& frame : out.frames) {
         while (k < offsetTimesS.size() && offsetTimesS[k] < frame.timeS) {
             ++k;
         }
@@ -271,7 +271,7 @@ void applyCausalHingeOffsets(const BodyModel& body, const std::vector<double>& o
 /// corrected; then the segments without a node, the skeleton and the angles of every frame again.
 void correctHingeHeadings(const BodyModel& body, const HingeHeadingParams& params,
                           bool useMagnetometer, EstimatedRecording& out) {
-    std::vector<EstimatedFrame>& frames = out.frames;
+    std::vector<BodyFrame>& frames = out.frames;
     bool corrected = false;
     for (const SegmentInfo& info : segmentTable()) {
         const std::optional<Segment> parent = correctedHingeParent(info, useMagnetometer);
@@ -314,7 +314,7 @@ void correctHingeHeadings(const BodyModel& body, const HingeHeadingParams& param
 /// After the segments below the hinges were turned: the segments without a node, the skeleton
 /// and the angles of every frame again.
 void refreshFrames(const BodyModel& body, EstimatedRecording& out) {
-    for (EstimatedFrame& frame : out.frames) {
+    for (BodyFrame& frame : out.frames) {
         Pose& pose = frame.pose;
         const bool headLive = frame.segmentLive[index(Segment::Head)];
         // As assemblePose(): a segment without a live node moves with its parent, the neck with
@@ -344,10 +344,10 @@ void refreshFrames(const BodyModel& body, EstimatedRecording& out) {
 /// when given somewhere to put them.
 class OffsetSink final : public FrameSink {
 public:
-    explicit OffsetSink(const PoseEstimator& framer, std::vector<EstimatedFrame>* frames = nullptr)
+    explicit OffsetSink(const PoseEstimator& framer, std::vector<BodyFrame>* frames = nullptr)
         : m_framer(framer)
         , m_frames(frames) {}
-    void onFrame(const EstimatedFrame& frame) override {
+    void onFrame(const BodyFrame& frame) override {
         timesS.push_back(frame.timeS);
         offsetsRad.push_back(m_framer.hingeOffsetsRad());
         if (m_frames != nullptr) {
@@ -359,7 +359,7 @@ public:
 
 private:
     const PoseEstimator& m_framer;
-    std::vector<EstimatedFrame>* m_frames;
+    std::vector<BodyFrame>* m_frames;
 };
 
 } // namespace

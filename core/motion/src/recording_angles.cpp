@@ -89,19 +89,19 @@ RecordingAngles anglesOfEstimate(const EstimatedRecording& estimate,
         }
     }
     out.timesS.reserve(estimate.frames.size());
-    for (const EstimatedFrame& frame : estimate.frames) {
+    for (const BodyFrame& frame : estimate.frames) {
         out.timesS.push_back(frame.timeS);
     }
     for (AngleChannel c : out.channels) {
         std::vector<double>& values = out.anglesRad[index(c)];
         values.reserve(estimate.frames.size());
-        for (const EstimatedFrame& frame : estimate.frames) {
+        for (const BodyFrame& frame : estimate.frames) {
             values.push_back(frame.anglesRad[index(c)]);
         }
     }
     if (keepSegmentOrientations) {
         out.qWorldFromSegment.reserve(estimate.frames.size());
-        for (const EstimatedFrame& frame : estimate.frames) {
+        for (const BodyFrame& frame : estimate.frames) {
             out.qWorldFromSegment.push_back(frame.pose.qWorldFromSegment);
         }
     }

@@ -111,14 +111,15 @@ QByteArray writeBvh(const MotionExport& motion) {
     const Eigen::Quaterniond restFromSegment = qBvhRestFromSegment();
     const Eigen::Quaterniond segmentFromRest = restFromSegment.conjugate();
     out.reserve(out.size() + motion.frames.size() * order.size() * 3 * 10);
-    for (const MotionFrame& frame : motion.frames) {
+    for (const BodyFrame& frame : motion.frames) {
         const Eigen::Vector3d rootM = frame.points.originM[motion::index(Segment::Pelvis)];
         out += vector3(bvhFromEnu * rootM * kCentimetresPerMetre);
         for (Segment segment : order) {
-            const Eigen::Quaterniond& qWorld = frame.qWorldFromSegment[motion::index(segment)];
+            const Eigen::Quaterniond& qWorld = frame.pose.qWorldFromSegment[motion::index(segment)];
             Eigen::Quaterniond local;
             if (const auto parent = motion::segmentInfo(segment).parent) {
-                const Eigen::Quaterniond& qParent = frame.qWorldFromSegment[motion::index(*parent)];
+                const Eigen::Quaterniond& qParent =
+                    frame.pose.qWorldFromSegment[motion::index(*parent)];
                 local = restFromSegment * (qParent.conjugate() * qWorld) * segmentFromRest;
             } else {
                 local = bvhFromEnu * qWorld * segmentFromRest;

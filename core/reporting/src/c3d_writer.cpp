@@ -457,7 +457,7 @@ Result<QByteArray> writeC3d(const MotionExport& motion) {
 
     QByteArray data;
     data.reserve(static_cast<qsizetype>(frameCount) * pointCount * 16);
-    for (const MotionFrame& frame : motion.frames) {
+    for (const BodyFrame& frame : motion.frames) {
         for (const PointSource& s : sources) {
             Eigen::Vector3d value = Eigen::Vector3d::Zero();
             bool valid = true;

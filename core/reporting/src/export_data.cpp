@@ -103,10 +103,10 @@ QStringList metadataLines(const ExportMetadata& m) {
     return lines;
 }
 
-motion::Pose poseOf(const MotionFrame& frame) {
+motion::Pose poseOf(const BodyFrame& frame) {
     motion::Pose pose;
     pose.timeS = frame.timeS;
-    pose.qWorldFromSegment = frame.qWorldFromSegment;
+    pose.qWorldFromSegment = frame.pose.qWorldFromSegment;
     pose.pelvisPositionM = frame.points.originM[motion::index(motion::Segment::Pelvis)];
     return pose;
 }

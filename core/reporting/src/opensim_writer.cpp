@@ -140,10 +140,10 @@ QByteArray writeOpenSenseOrientations(const MotionExport& motion) {
     }
     out += '\n';
     out.reserve(out.size() + motion.frames.size() * (12 + columns.size() * 44));
-    for (const MotionFrame& frame : motion.frames) {
+    for (const BodyFrame& frame : motion.frames) {
         out += fixed(frame.timeS, 6);
         for (Segment s : columns) {
-            Eigen::Quaterniond q = frame.qWorldFromSegment[motion::index(s)].normalized();
+            Eigen::Quaterniond q = frame.pose.qWorldFromSegment[motion::index(s)].normalized();
             if (q.w() < 0.0) {
                 q.coeffs() = -q.coeffs(); // one of the two equal quaternions, w >= 0
             }
@@ -172,7 +172,7 @@ QByteArray writeOpenSimMotion(const MotionExport& motion) {
         out += '\t' + opensimCoordinateOf(c).name.toStdString();
     }
     out += '\n';
-    for (const MotionFrame& frame : motion.frames) {
+    for (const BodyFrame& frame : motion.frames) {
         out += fixed(frame.timeS, 6);
         for (AngleChannel c : motion.channels) {
             const double rad = frame.anglesRad[motion::index(c)];

@@ -18,16 +18,11 @@ class Pipeline::OutputSink final : public motion::FrameSink {
 public:
     explicit OutputSink(Pipeline& pipeline)
         : m_pipeline(pipeline) {}
-    void onFrame(const motion::EstimatedFrame& frame) override {
-        LiveFrame& live = m_pipeline.m_frame;
-        live.sequence = frame.sequence;
-        live.timeS = frame.timeS;
-        live.pose = frame.pose;
-        live.points = frame.points;
-        live.anglesRad = frame.anglesRad;
-        m_pipeline.m_output->publishFrame(live);
+    void onFrame(const motion::BodyFrame& frame) override {
+        m_pipeline.m_output->publishFrame(frame);
+        m_pipeline.m_latestFrameTimeS = frame.timeS;
         m_pipeline.m_hasFrame = true;
-        m_pipeline.m_output->pushAngles(AngleSample{frame.timeS, frame.anglesRad});
+        m_pipeline.m_output->pushAngles(AngleFrame{frame.timeS, frame.anglesRad});
         if (m_pipeline.m_recording) {
             m_pipeline.m_range.add(frame.anglesRad);
         }
@@ -307,7 +302,7 @@ std::optional<double> Pipeline::latestFrameTimeS() const {
     if (!m_hasFrame) {
         return std::nullopt;
     }
-    return m_frame.timeS;
+    return m_latestFrameTimeS;
 }
 
 } // namespace rehab::session

@@ -8,13 +8,13 @@ namespace rehab::session {
 PipelineOutput::PipelineOutput(std::size_t angleCapacity)
     : m_ring(std::max<std::size_t>(angleCapacity, 1)) {}
 
-void PipelineOutput::publishFrame(const LiveFrame& frame) {
+void PipelineOutput::publishFrame(const BodyFrame& frame) {
     const std::lock_guard lock(m_frameMutex);
     m_frame = frame;
     m_hasFrame = true;
 }
 
-void PipelineOutput::pushAngles(const AngleSample& sample) {
+void PipelineOutput::pushAngles(const AngleFrame& sample) {
     const std::lock_guard lock(m_angleMutex);
     m_ring[m_angleEnd % m_ring.size()] = sample;
     ++m_angleEnd;
@@ -29,7 +29,7 @@ void PipelineOutput::clear() {
     m_angleEnd = 0;
 }
 
-std::optional<LiveFrame> PipelineOutput::latestFrame() const {
+std::optional<BodyFrame> PipelineOutput::latestFrame() const {
     const std::lock_guard lock(m_frameMutex);
     if (!m_hasFrame) {
         return std::nullopt;
@@ -37,8 +37,7 @@ std::optional<LiveFrame> PipelineOutput::latestFrame() const {
     return m_frame;
 }
 
-std::size_t PipelineOutput::anglesSince(std::uint64_t& cursor,
-                                        std::vector<AngleSample>& out) const {
+std::size_t PipelineOutput::anglesSince(std::uint64_t& cursor, std::vector<AngleFrame>& out) const {
     const std::lock_guard lock(m_angleMutex);
     const std::uint64_t capacity = m_ring.size();
     const std::uint64_t oldest = m_angleEnd > capacity ? m_angleEnd - capacity : 0;

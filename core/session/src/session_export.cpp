@@ -325,10 +325,10 @@ Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
         }
     }
     out.frames.reserve(timeline->frames.size());
-    for (const PlaybackFrame& f : timeline->frames) {
-        reporting::MotionFrame frame;
+    for (const BodyFrame& f : timeline->frames) {
+        reporting::BodyFrame frame;
         frame.timeS = f.timeS;
-        frame.qWorldFromSegment = f.pose.qWorldFromSegment;
+        frame.pose = f.pose;
         frame.points = f.points;
         frame.anglesRad.fill(kNaN);
         for (motion::AngleChannel c : out.channels) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace rehab::session {
 
@@ -41,14 +42,14 @@ std::optional<std::size_t> SessionTimeline::frameIndexAt(double timeS) const {
     }
     const auto after =
         std::upper_bound(frames.begin(), frames.end(), timeS,
-                         [](double t, const PlaybackFrame& frame) { return t < frame.timeS; });
+                         [](double t, const BodyFrame& frame) { return t < frame.timeS; });
     if (after == frames.begin()) {
         return 0;
     }
     return static_cast<std::size_t>(after - frames.begin()) - 1;
 }
 
-const PlaybackFrame* SessionTimeline::frameAt(double timeS) const {
+const BodyFrame* SessionTimeline::frameAt(double timeS) const {
     const auto i = frameIndexAt(timeS);
     return i ? &frames[*i] : nullptr;
 }
@@ -112,11 +113,7 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     timeline.subjectHeightM = heightM;
     timeline.nodes = recording.nodes;
     timeline.droppedSampleCount = estimate->droppedSampleCount;
-    timeline.frames.reserve(estimate->frames.size());
-    for (const motion::EstimatedFrame& frame : estimate->frames) {
-        timeline.frames.push_back(
-            PlaybackFrame{frame.timeS, frame.pose, frame.points, frame.anglesRad});
-    }
+    timeline.frames = std::move(estimate->frames);
     return timeline;
 }
 

@@ -63,13 +63,13 @@ storage::ProcessedSessionResult resultOfTimeline(const SessionTimeline& timeline
     result.estimator = QString::fromStdString(motion::estimatorDescription(
         estimatorSettingsOf(options.playback.pipeline), options.playback.offline));
     result.timesS.reserve(timeline.frames.size());
-    for (const PlaybackFrame& frame : timeline.frames) {
+    for (const BodyFrame& frame : timeline.frames) {
         result.timesS.push_back(frame.timeS);
     }
     for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
         std::vector<double>& values = result.anglesRad[motion::index(info.channel)];
         values.reserve(timeline.frames.size());
-        for (const PlaybackFrame& frame : timeline.frames) {
+        for (const BodyFrame& frame : timeline.frames) {
             values.push_back(frame.anglesRad[motion::index(info.channel)]);
         }
     }

@@ -85,9 +85,9 @@ public:
 
     /// Live: appends samples (time order) and scrolls so the newest is at the right edge of a
     /// window of windowS() seconds; older points are dropped.
-    void appendSamples(const std::vector<session::AngleSample>& samples);
+    void appendSamples(const std::vector<session::AngleFrame>& samples);
     /// Replay: shows exactly these samples over [fromS, toS] (nothing is kept from before).
-    void showSamples(const std::vector<session::AngleSample>& samples, double fromS, double toS);
+    void showSamples(const std::vector<session::AngleFrame>& samples, double fromS, double toS);
     void clear();
 
     /// The length of the live scrolling window, seconds (clamped to 1-120 s).
@@ -145,7 +145,7 @@ private:
         motion::AngleChannel channel = motion::AngleChannel::SpineFlexion;
         /// The samples in view; a NaN y marks a gap (no value), never drawn.
         QList<QPointF> points;
-        bool measured = true; // until samples say otherwise
+        bool measured = true;          // until samples say otherwise
         QLineSeries* series = nullptr; ///< the first stretch of values, named in the legend
         /// Further stretches after gaps, same pen, not in the legend; kept for reuse.
         std::vector<QLineSeries*> moreSeries;

@@ -120,7 +120,7 @@ private:
     std::uint64_t m_lastFrameSequence = 0;
     std::uint64_t m_displayedFrames = 0;
     std::uint64_t m_displayTicks = 0;
-    std::vector<session::AngleSample> m_angleScratch;
+    std::vector<session::AngleFrame> m_angleScratch;
     int m_markerCount = 0;
 
     SkeletonView* m_skeletonView = nullptr;

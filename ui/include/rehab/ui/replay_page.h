@@ -7,7 +7,7 @@
 // the step at the playback position named beside the time.
 //
 // Times shown are seconds from the first frame of the session; the timeline and the markers keep
-// the session clock (PlaybackFrame::timeS), positionS() converts.
+// the session clock (BodyFrame::timeS), positionS() converts.
 #pragma once
 
 #include "rehab/session/session_playback.h"
@@ -56,7 +56,7 @@ public:
     void setPositionS(double positionS);
     double positionS() const { return m_positionS; }
     double durationS() const;
-    /// The session time (PlaybackFrame::timeS) of the frame the skeleton shows; nullopt before.
+    /// The session time (BodyFrame::timeS) of the frame the skeleton shows; nullopt before.
     std::optional<double> displayedFrameTimeS() const { return m_displayedFrameTimeS; }
     /// Jumps to the marker at `row` of the marker list.
     void jumpToMarker(int row);

@@ -17,6 +17,7 @@
 // (docs/validation.md).
 #pragma once
 
+#include "rehab/motion/body_frame.h"
 #include "rehab/motion/body_model.h"
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/imu_sample.h"
@@ -78,22 +79,11 @@ struct EstimatorSettings {
     HingeHeadingParams hingeHeading;
 };
 
-/// One frame: every node's orientation at the same instant, the pose and angles from them.
-struct EstimatedFrame {
-    std::uint64_t sequence = 0; ///< counts frames since the estimator was configured, from 1
-    double timeS = 0.0;         ///< the samples' clock
-    Pose pose;                  ///< qWorldFromSegment (ENU world); the pelvis stands on the floor
-    SkeletonPoints points;      ///< each segment's proximal joint and distal end, metres
-    AngleValues anglesRad{};    ///< NaN where the angle is not measured in this frame
-    /// Segments whose node had an orientation for this frame (the others move with their parent).
-    std::array<bool, kSegmentCount> segmentLive{};
-};
-
 /// Receives the frames as the estimator completes them (on the caller's thread, during process()).
 class FrameSink {
 public:
     virtual ~FrameSink() = default;
-    virtual void onFrame(const EstimatedFrame& frame) = 0;
+    virtual void onFrame(const BodyFrame& frame) = 0;
 };
 
 /// One node's calibration and fusion, sample by sample. Does not allocate after construction.
@@ -250,7 +240,7 @@ private:
     std::uint64_t m_droppedSamples = 0;
     std::optional<double> m_latestSampleS;
     std::optional<double> m_lastFrameS;
-    EstimatedFrame m_frame; // reused for every frame so the hot path does not allocate
+    BodyFrame m_frame; // reused for every frame so the hot path does not allocate
     std::array<HingeState, kSegmentCount> m_hinge;
 };
 
@@ -297,7 +287,7 @@ struct OfflineParams {
 
 /// A whole recording through the estimator.
 struct EstimatedRecording {
-    std::vector<EstimatedFrame> frames;
+    std::vector<BodyFrame> frames;
     std::array<bool, kAngleChannelCount> measured{};
     std::uint64_t droppedSampleCount = 0;
     /// Every node's calibration at the end (the gyroscope bias tracked over the recording).

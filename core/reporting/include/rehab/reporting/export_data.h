@@ -4,6 +4,7 @@
 // for writing an export file (all or nothing).
 #pragma once
 
+#include "rehab/motion/body_frame.h"
 #include "rehab/motion/body_model.h"
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/pose.h"
@@ -61,17 +62,7 @@ struct ExportMetadata {
 /// and whether the data is simulated.
 QStringList metadataLines(const ExportMetadata& metadata);
 
-/// One instant of the skeleton's motion.
-struct MotionFrame {
-    double timeS = 0.0;
-    /// Each segment's orientation in the East-North-Up world frame (docs/architecture.md).
-    std::array<Eigen::Quaterniond, motion::kSegmentCount> qWorldFromSegment;
-    /// Forward kinematics of the body below: segment origins (joint centres) and distal ends,
-    /// metres, world frame.
-    motion::SkeletonPoints points;
-    /// Clinical angles by AngleChannel, radians; NaN where the angle has no value in this frame.
-    motion::AngleValues anglesRad{};
-};
+using motion::BodyFrame;
 
 /// A session's motion, ready for the BVH, C3D and OpenSim writers.
 struct MotionExport {
@@ -84,12 +75,12 @@ struct MotionExport {
     std::array<bool, motion::kSegmentCount> segmentMeasured{};
     /// The clinical angles the recording measures, in AngleChannel order.
     std::vector<motion::AngleChannel> channels;
-    std::vector<MotionFrame> frames;
+    std::vector<BodyFrame> frames;
 };
 
 /// The pose of a frame with the pelvis where the motion put it: qWorldFromSegment and the pelvis
 /// position (points.originM of the pelvis).
-motion::Pose poseOf(const MotionFrame& frame);
+motion::Pose poseOf(const BodyFrame& frame);
 
 /// Writes `bytes` to `filePath` through a temporary file that replaces the target only when
 /// everything was written, so that a failed export never leaves a half-written file (or destroys

@@ -174,7 +174,7 @@ private:
     bool m_recording = false;
     motion::RangeAccumulator m_range;
     std::vector<motion::HeadingAnchor> m_headingAnchors;
-    LiveFrame m_frame; // reused for every frame so the hot path does not allocate
+    double m_latestFrameTimeS = 0.0;
     bool m_hasFrame = false;
     /// The samples processed last (half a second of every node, sized by configure()), in a ring.
     std::vector<motion::NodeSample> m_recent;

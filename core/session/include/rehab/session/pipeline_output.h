@@ -3,6 +3,7 @@
 // from any thread; all storage is allocated when the output is created.
 #pragma once
 
+#include "rehab/motion/body_frame.h"
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/pose.h"
 
@@ -14,18 +15,8 @@
 
 namespace rehab::session {
 
-struct LiveFrame {
-    std::uint64_t sequence = 0; ///< counts frames since the pipeline was configured, from 1
-    double timeS = 0.0;         ///< session clock
-    motion::Pose pose;
-    motion::SkeletonPoints points;
-    motion::AngleValues anglesRad{};
-};
-
-struct AngleSample {
-    double timeS = 0.0;
-    motion::AngleValues anglesRad{};
-};
+using motion::AngleFrame;
+using motion::BodyFrame;
 
 class PipelineOutput {
 public:
@@ -33,26 +24,26 @@ public:
     explicit PipelineOutput(std::size_t angleCapacity = 12000);
 
     /// Writer side (pipeline thread).
-    void publishFrame(const LiveFrame& frame);
-    void pushAngles(const AngleSample& sample);
+    void publishFrame(const BodyFrame& frame);
+    void pushAngles(const AngleFrame& sample);
     /// Forgets everything (a new source or setup); readers' cursors restart from the oldest sample.
     void clear();
 
     /// Reader side: the newest frame, if any.
-    std::optional<LiveFrame> latestFrame() const;
+    std::optional<BodyFrame> latestFrame() const;
     /// Appends to `out` the angle samples with index >= cursor and moves the cursor past them. A
     /// cursor older than the ring jumps to the oldest sample kept; returns how many were appended.
-    std::size_t anglesSince(std::uint64_t& cursor, std::vector<AngleSample>& out) const;
+    std::size_t anglesSince(std::uint64_t& cursor, std::vector<AngleFrame>& out) const;
     /// Index the next pushed sample will get.
     std::uint64_t angleEndIndex() const;
 
 private:
     mutable std::mutex m_frameMutex;
-    LiveFrame m_frame;
+    BodyFrame m_frame;
     bool m_hasFrame = false;
 
     mutable std::mutex m_angleMutex;
-    std::vector<AngleSample> m_ring;
+    std::vector<AngleFrame> m_ring;
     std::uint64_t m_angleEnd = 0; // total samples ever pushed since the last clear
 };
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "rehab/acquisition/replay_source.h"
+#include "rehab/motion/body_frame.h"
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/pose.h"
 #include "rehab/motion/pose_estimator.h"
@@ -33,13 +34,7 @@ class Database;
 
 namespace rehab::session {
 
-/// One frame of the timeline; the same content as the live pipeline's LiveFrame.
-struct PlaybackFrame {
-    double timeS = 0.0; ///< session clock, seconds
-    motion::Pose pose;  ///< pose.qWorldFromSegment: each segment's orientation (ENU world)
-    motion::SkeletonPoints points;   ///< each segment's proximal joint and distal end, metres
-    motion::AngleValues anglesRad{}; ///< clinical angles by motion::AngleChannel, radians
-};
+using motion::BodyFrame;
 
 /// How to run the pipeline over a recording.
 struct PlaybackOptions {
@@ -73,7 +68,7 @@ struct SessionTimeline {
     double sampleRateHz = 100.0; ///< nominal rate of the nodes
     double subjectHeightM = 1.75;
     std::vector<acquisition::NodeDescriptor> nodes; ///< which node sat on which segment
-    std::vector<PlaybackFrame> frames;
+    std::vector<BodyFrame> frames;
     std::vector<storage::Marker> markers;    ///< session clock, time order (stored sessions)
     std::vector<storage::RecordingGap> gaps; ///< where nodes delivered nothing (stored sessions)
     /// The recording protocol's steps, session clock (stored sessions; empty without one).
@@ -90,7 +85,7 @@ struct SessionTimeline {
     /// last after the end); nullopt for an empty timeline. Binary search: cheap for scrubbing.
     std::optional<std::size_t> frameIndexAt(double timeS) const;
     /// The frame frameIndexAt(timeS) names, or nullptr for an empty timeline.
-    const PlaybackFrame* frameAt(double timeS) const;
+    const BodyFrame* frameAt(double timeS) const;
 };
 
 /// Runs `recording` through the estimator's offline mode, the samples in recorded order (without

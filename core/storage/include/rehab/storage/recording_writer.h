@@ -6,6 +6,7 @@
 // committed before stays, and the session is marked interrupted (or found so on the next open).
 #pragma once
 
+#include "rehab/motion/body_frame.h"
 #include "rehab/motion/imu_sample.h"
 #include "rehab/motion/joint_angles.h"
 #include "rehab/motion/range_of_motion.h"
@@ -31,11 +32,7 @@ struct RecordingWriterOptions {
     double gapFactor = 2.5;
 };
 
-/// One frame of joint angles, in radians, by AngleChannel (names from motion::angleChannelTable).
-struct AngleFrame {
-    double timeS = 0.0;
-    motion::AngleValues anglesRad{};
-};
+using motion::AngleFrame;
 
 /// Counters of a writer; read from any thread.
 struct RecordingWriterStats {
