@@ -87,3 +87,5 @@ rehab_set_target_options(rehab_ui)
 configure_file(${PROJECT_SOURCE_DIR}/app/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/rehab_version.h
     @ONLY)
 target_include_directories(rehab_ui PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+rehab_precompile_ui_headers(rehab_ui)

@@ -225,3 +225,5 @@ add_test(NAME ui.walkthrough
     COMMAND ${REHAB_UI_XVFB} $<TARGET_FILE:rehab_ui_walkthrough_tests>)
 set_tests_properties(ui.walkthrough PROPERTIES
     ENVIRONMENT "${REHAB_UI_TEST_ENVIRONMENT}" TIMEOUT 600)
+
+rehab_reuse_ui_headers_in_directory()
