@@ -1,32 +1,27 @@
 # rehab_acquisition: every sensor source (Bluetooth nodes, the simulated suit, replay) behind one
-# interface. QtCore + QtBluetooth; never includes storage.
+# interface. QtCore + QtBluetooth; never includes storage. The Qt-free decoders and the timeline are
+# a library of their own (protocol/, rehab_protocol), which the fuzzers link too.
+add_subdirectory(protocol)
+
 add_library(rehab_acquisition STATIC
     include/rehab/acquisition/ble_source.h
-    include/rehab/acquisition/movella_dot_protocol.h
     include/rehab/acquisition/node_connection.h
-    include/rehab/acquisition/node_protocol.h
     include/rehab/acquisition/node_status.h
     include/rehab/acquisition/replay_source.h
     include/rehab/acquisition/sensor_source.h
     include/rehab/acquisition/simulated_suit.h
-    include/rehab/acquisition/timeline.h
-    include/rehab/acquisition/witmotion_protocol.h
     src/ble_source.cpp
-    src/movella_dot_protocol.cpp
     src/node_connection.cpp
-    src/node_protocol.cpp
     src/qt_node_link.cpp
     src/qt_node_link.h
     src/replay_source.cpp
     src/sensor_source.cpp
     src/simulated_suit.cpp
-    src/timeline.cpp
-    src/witmotion_protocol.cpp
 )
 add_library(Rehab::Acquisition ALIAS rehab_acquisition)
 target_include_directories(rehab_acquisition PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_acquisition
-    PUBLIC Rehab::Motion Qt6::Core
+    PUBLIC Rehab::Protocol Rehab::Motion Qt6::Core
     PRIVATE Qt6::Bluetooth)
 rehab_set_target_options(rehab_acquisition)

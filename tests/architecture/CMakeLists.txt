@@ -22,6 +22,12 @@ function(rehab_planted_boundary_case name file text)
 endfunction()
 
 rehab_planted_boundary_case(qt_in_motion core/motion/src/pose.cpp "#include <QString>")
+rehab_planted_boundary_case(qt_in_protocol core/acquisition/protocol/src/node_protocol.cpp
+    "#include <QByteArray>")
+rehab_planted_boundary_case(qt_module_in_protocol core/acquisition/protocol/include/rehab/acquisition/timeline.h
+    "#include <QtCore/qglobal.h>")
+rehab_planted_boundary_case(qt_linked_by_protocol core/acquisition/protocol/CMakeLists.txt
+    "target_link_libraries(rehab_protocol PUBLIC Qt6::Core)")
 rehab_planted_boundary_case(storage_in_acquisition core/acquisition/src/ble.cpp
     "#include \"rehab/storage/database.h\"")
 rehab_planted_boundary_case(acquisition_in_storage core/storage/src/db.cpp

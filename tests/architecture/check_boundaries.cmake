@@ -2,10 +2,12 @@
 # sources (tests/architecture/CMakeLists.txt plants a violation of each rule in a tree of its own
 # and expects this check to name it):
 #   dependencies point one way, app -> ui -> session -> {acquisition, storage, reporting} -> motion;
-#   core/motion includes no Qt header; no library below ui includes Qt Widgets; ui/ includes no
+#   core/motion includes no Qt header, nor do the protocol decoders (core/acquisition/protocol,
+#   which the fuzzers link without Qt); no library below ui includes Qt Widgets; ui/ includes no
 #   QtBluetooth or QtSql header; acquisition and storage do not include each other; ui/ reaches
 #   storage and acquisition only from the files listed below (the debt issue 21 item 2 pays off:
-#   no file joins the list); no CMakeLists.txt sets global include directories or link libraries.
+#   no file joins the list); neither Qt-free library links a Qt module; no CMakeLists.txt sets
+#   global include directories or link libraries.
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -36,6 +38,8 @@ function(check root regex why)
 endfunction()
 
 check(core/motion "[<\"](Q[A-Za-z0-9]+|Qt[A-Za-z0-9]*/)" "the motion core is Qt-free")
+check(core/acquisition/protocol "[<\"](Q[A-Za-z0-9]+|Qt[A-Za-z0-9]*/)"
+    "the protocol decoders are Qt-free: the fuzzers link them without Qt")
 check(ui "[<\"](QtBluetooth|QtSql|QBluetooth|QLowEnergy|QSql)" "the UI reaches devices and data through the session and storage APIs")
 check(core/acquisition "rehab/storage/" "acquisition never includes storage")
 check(core/storage "rehab/acquisition/" "storage never includes acquisition")
@@ -75,6 +79,16 @@ foreach(file IN LISTS cmake_lists)
     foreach(line IN LISTS lines)
         set(violations "${violations}\n  ${rel}: ${line}  (targets carry their own include directories and libraries)")
     endforeach()
+endforeach()
+
+# The Qt-free libraries link no Qt module either.
+foreach(rel core/motion/CMakeLists.txt core/acquisition/protocol/CMakeLists.txt)
+    if(EXISTS "${SOURCE_DIR}/${rel}")
+        file(STRINGS "${SOURCE_DIR}/${rel}" lines REGEX "Qt6?::")
+        foreach(line IN LISTS lines)
+            set(violations "${violations}\n  ${rel}: ${line}  (a Qt-free library links no Qt module)")
+        endforeach()
+    endif()
 endforeach()
 
 file(GLOB_RECURSE motion_files "${SOURCE_DIR}/core/motion/*.h" "${SOURCE_DIR}/core/motion/*.cpp")

@@ -17,22 +17,35 @@ set(_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recove
     -fno-omit-frame-pointer)
 set(_fuzz_link -fsanitize=fuzzer,address,undefined)
 
-# The motion core once more, with the fuzzer's coverage instrumentation (the rehab_motion target of
-# this build is not instrumented, so libFuzzer could not see inside it).
-get_target_property(_motion_sources rehab_motion SOURCES)
-set(_motion_dir ${PROJECT_SOURCE_DIR}/core/motion)
-list(TRANSFORM _motion_sources PREPEND ${_motion_dir}/)
-add_library(rehab_motion_fuzzable STATIC ${_motion_sources})
-target_include_directories(rehab_motion_fuzzable PUBLIC ${_motion_dir}/include)
-# and its private ones (the generated header of the compiled-in normal ranges).
-target_include_directories(rehab_motion_fuzzable PRIVATE
-    $<TARGET_PROPERTY:rehab_motion,INCLUDE_DIRECTORIES>)
-target_compile_definitions(rehab_motion_fuzzable PRIVATE
-    $<TARGET_PROPERTY:rehab_motion,COMPILE_DEFINITIONS>)
-target_link_libraries(rehab_motion_fuzzable PUBLIC Eigen3::Eigen tl::expected PRIVATE ZLIB::ZLIB)
-target_compile_options(rehab_motion_fuzzable PRIVATE ${_fuzz_flags})
-set_target_properties(rehab_motion_fuzzable PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
-rehab_set_target_options(rehab_motion_fuzzable)
+# rehab_fuzzable_copy(<target> LIBS ...): the library <target> compiled once more from its own
+# source list, with the fuzzer's coverage instrumentation, as <target>_fuzzable (the <target> of
+# this build is not instrumented, so libFuzzer could not see inside it). LIBS are its links, with
+# the fuzzable copies in place of the libraries they copy.
+function(rehab_fuzzable_copy target)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    get_target_property(_dir ${target} SOURCE_DIR)
+    get_target_property(_relative_sources ${target} SOURCES)
+    set(_sources "")
+    foreach(_source IN LISTS _relative_sources)
+        cmake_path(ABSOLUTE_PATH _source BASE_DIRECTORY ${_dir})
+        list(APPEND _sources ${_source})
+    endforeach()
+    add_library(${target}_fuzzable STATIC ${_sources})
+    target_include_directories(${target}_fuzzable PUBLIC ${_dir}/include)
+    # and its private ones (e.g. the generated header of motion's compiled-in normal ranges).
+    target_include_directories(${target}_fuzzable PRIVATE
+        $<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>)
+    target_compile_definitions(${target}_fuzzable PRIVATE
+        $<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>)
+    target_link_libraries(${target}_fuzzable ${ARG_LIBS})
+    target_compile_options(${target}_fuzzable PRIVATE ${_fuzz_flags})
+    set_target_properties(${target}_fuzzable PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+    rehab_set_target_options(${target}_fuzzable)
+endfunction()
+
+# The motion core, and the Qt-free protocol decoders and timeline (core/acquisition/protocol).
+rehab_fuzzable_copy(rehab_motion LIBS PUBLIC Eigen3::Eigen tl::expected PRIVATE ZLIB::ZLIB)
+rehab_fuzzable_copy(rehab_protocol LIBS PUBLIC rehab_motion_fuzzable)
 
 # rehab_add_fuzzer(<name> SOURCES ... LIBS ... INCLUDES ...)
 function(rehab_add_fuzzer name)
@@ -46,17 +59,8 @@ function(rehab_add_fuzzer name)
     rehab_set_target_options(${name})
 endfunction()
 
-set(_acq ${PROJECT_SOURCE_DIR}/core/acquisition)
-rehab_add_fuzzer(rehab_protocol_fuzz
-    SOURCES protocol_fuzz.cpp ${_acq}/src/node_protocol.cpp ${_acq}/src/timeline.cpp
-        ${_acq}/src/witmotion_protocol.cpp
-    INCLUDES ${_acq}/include ${PROJECT_SOURCE_DIR}/core/motion/include
-    LIBS Eigen3::Eigen tl::expected)
-rehab_add_fuzzer(rehab_movella_dot_fuzz
-    SOURCES movella_dot_fuzz.cpp ${_acq}/src/movella_dot_protocol.cpp ${_acq}/src/node_protocol.cpp
-        ${_acq}/src/timeline.cpp
-    INCLUDES ${_acq}/include ${PROJECT_SOURCE_DIR}/core/motion/include
-    LIBS Eigen3::Eigen tl::expected)
+rehab_add_fuzzer(rehab_protocol_fuzz SOURCES protocol_fuzz.cpp LIBS rehab_protocol_fuzzable)
+rehab_add_fuzzer(rehab_movella_dot_fuzz SOURCES movella_dot_fuzz.cpp LIBS rehab_protocol_fuzzable)
 rehab_add_fuzzer(rehab_raw_csv_fuzz SOURCES raw_csv_fuzz.cpp LIBS rehab_motion_fuzzable)
 rehab_add_fuzzer(rehab_broad_fuzz SOURCES broad_trial_fuzz.cpp LIBS rehab_motion_fuzzable)
 rehab_add_fuzzer(rehab_skeleton_fuzz SOURCES skeleton_fuzz.cpp LIBS rehab_motion_fuzzable)
