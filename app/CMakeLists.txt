@@ -14,6 +14,8 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cli.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/commands.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_table.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_line.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_line.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/angles_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/simulate_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibrate_mag_command.cpp

@@ -1,5 +1,6 @@
 // `rehabmotion-cli angles`: a raw recording in, the clinical joint angles out (docs/formats.md),
 // with the posture calibration it performed and the clinical summary printed.
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/raw_recording.h"
 #include "rehab/motion/recording_angles.h"
@@ -196,101 +197,74 @@ void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
 } // namespace
 
 int anglesCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString input;
-    QString output;
-    bool quiet = false;
+    CommandLine line(QStringLiteral("angles"), anglesUsage());
+    line.addValueOptions({{"input", "FILE"},
+                          {"output", "FILE"},
+                          {"filter", "NAME"},
+                          {"skeleton", "FILE"},
+                          {"hinge-window", "S"}});
+    line.addSwitch({QStringLiteral("no-mag")});
+    line.addSwitch({QStringLiteral("no-hinge-heading")});
+    line.addSwitch({QStringLiteral("strict")});
+    line.addSwitch({QStringLiteral("quiet")});
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString input = line.value(QStringLiteral("input"));
+    const QString output = line.value(QStringLiteral("output"));
+    const bool quiet = line.isSet(QStringLiteral("quiet"));
     motion::RecordingAnglesParams params;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        auto value = [&](QString& target) {
-            if (i + 1 >= arguments.size()) {
-                return false;
-            }
-            target = arguments[++i];
-            return true;
-        };
-        QString filterName;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << anglesUsage();
-            return 0;
-        } else if (a == QStringLiteral("--input")) {
-            if (!value(input)) {
-                err << "angles: --input needs a file name\n";
-                return 2;
-            }
-        } else if (a == QStringLiteral("--output")) {
-            if (!value(output)) {
-                err << "angles: --output needs a file name\n";
-                return 2;
-            }
-        } else if (a == QStringLiteral("--filter")) {
-            if (!value(filterName)) {
-                err << "angles: --filter needs a name (default, vqf, legacy, paper, complementary, "
-                       "gyro)\n";
-                return 2;
-            }
-            const std::optional<motion::FilterKind> kind =
-                motion::filterKindFromName(filterName.toStdString());
-            if (!kind) {
-                err << "angles: unknown filter '" << filterName
-                    << "' (known: default, vqf, legacy, paper, complementary, gyro)\n";
-                return 2;
-            }
-            params.filter = *kind;
-        } else if (a == QStringLiteral("--skeleton")) {
-            QString path;
-            if (!value(path)) {
-                err << "angles: --skeleton needs a file name\n";
-                return 2;
-            }
-            const Result<motion::SkeletonDefinition> skeleton =
-                motion::loadSkeletonDefinitionFile(path.toStdString());
-            if (!skeleton) {
-                err << "angles: " << fromStd(skeleton.error().message) << '\n';
-                return 1;
-            }
-            params.limits = skeleton->angleLimits;
-        } else if (a == QStringLiteral("--no-mag")) {
-            params.useMagnetometer = false;
-        } else if (a == QStringLiteral("--no-hinge-heading")) {
-            params.hingeHeadingCorrection = false;
-        } else if (a == QStringLiteral("--hinge-window")) {
-            QString text;
-            bool ok = false;
-            const double windowS = value(text) ? text.toDouble(&ok) : 0.0;
-            if (!ok || !(windowS > 0.0) || windowS > 600.0) {
-                err << "angles: --hinge-window needs a number of seconds from 0 to 600\n";
-                return 2;
-            }
-            params.hingeHeading.windowS = windowS;
-        } else if (a == QStringLiteral("--strict")) {
-            params.calibration.refuseFailedFunctional = true;
-        } else if (a == QStringLiteral("--quiet")) {
-            quiet = true;
-        } else {
-            err << "angles: unknown option '" << a << "'\n\n" << anglesUsage();
-            return 2;
+    if (input.isEmpty() || output.isEmpty())
+        return line.usageError(err, QStringLiteral("--input and --output are required"), true);
+    if (line.isSet(QStringLiteral("filter"))) {
+        const QString filterName = line.value(QStringLiteral("filter"));
+        const std::optional<motion::FilterKind> kind =
+            motion::filterKindFromName(filterName.toStdString());
+        if (!kind) {
+            return line.usageError(err, QStringLiteral("unknown filter '%1' (known: default, vqf, "
+                                                       "legacy, paper, complementary, gyro)")
+                                            .arg(filterName));
         }
+        params.filter = *kind;
     }
-    if (input.isEmpty() || output.isEmpty()) {
-        err << "angles: --input and --output are required\n\n" << anglesUsage();
-        return 2;
+    if (line.isSet(QStringLiteral("hinge-window"))) {
+        bool ok = false;
+        const double windowS = line.value(QStringLiteral("hinge-window")).toDouble(&ok);
+        if (!ok || !(windowS > 0.0) || windowS > 600.0) {
+            return line.usageError(
+                err, QStringLiteral("--hinge-window needs a number of seconds from 0 to 600"));
+        }
+        params.hingeHeading.windowS = windowS;
+    }
+    if (line.isSet(QStringLiteral("no-mag")))
+        params.useMagnetometer = false;
+    if (line.isSet(QStringLiteral("no-hinge-heading")))
+        params.hingeHeadingCorrection = false;
+    if (line.isSet(QStringLiteral("strict")))
+        params.calibration.refuseFailedFunctional = true;
+    if (line.isSet(QStringLiteral("skeleton"))) {
+        const Result<motion::SkeletonDefinition> skeleton = motion::loadSkeletonDefinitionFile(
+            line.value(QStringLiteral("skeleton")).toStdString());
+        if (!skeleton) {
+            err << "rehabmotion-cli angles: " << fromStd(skeleton.error().message) << '\n';
+            return 1;
+        }
+        params.limits = skeleton->angleLimits;
     }
 
     const Result<motion::RawRecording> recording = motion::readRawCsvFile(input.toStdString());
     if (!recording) {
-        err << "angles: " << fromStd(recording.error().message) << '\n';
+        err << "rehabmotion-cli angles: " << fromStd(recording.error().message) << '\n';
         return 1;
     }
     const Result<motion::RecordingAngles> angles =
         motion::computeRecordingAngles(*recording, params);
     if (!angles) {
-        err << "angles: " << fromStd(angles.error().message) << '\n';
+        err << "rehabmotion-cli angles: " << fromStd(angles.error().message) << '\n';
         return 1;
     }
     const Result<void> written = motion::writeAnglesCsvFile(output.toStdString(), *angles);
     if (!written) {
-        err << "angles: " << fromStd(written.error().message) << '\n';
+        err << "rehabmotion-cli angles: " << fromStd(written.error().message) << '\n';
         return 1;
     }
     if (!quiet) {

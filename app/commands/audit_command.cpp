@@ -2,6 +2,7 @@
 // does not match; `audit list`: the entries, newest first. The chain is described in
 // docs/data-model.md ("Audit log").
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 
 namespace rehab::cli {
@@ -35,14 +36,15 @@ QString entryLine(QString text) {
 int verify(storage::Database& database, QTextStream& out, QTextStream& err) {
     const Result<storage::AuditVerification> result = database.audit().verifyChain();
     if (!result) {
-        err << "audit verify: " << QString::fromStdString(result.error().message) << '\n';
+        err << "rehabmotion-cli audit verify: " << QString::fromStdString(result.error().message)
+            << '\n';
         return 1;
     }
     if (result->intact()) {
         out << result->rowCount << " rows, chain intact\n";
         return 0;
     }
-    err << "audit verify: chain broken at row " << *result->firstBrokenId << " of "
+    err << "rehabmotion-cli audit verify: chain broken at row " << *result->firstBrokenId << " of "
         << result->rowCount << ": " << result->problem << '\n';
     return 1;
 }
@@ -53,14 +55,16 @@ int list(storage::Database& database, const QString& clinicId, qsizetype limit, 
     if (!clinicId.isEmpty()) {
         const Result<std::int64_t> id = patientIdByClinicId(database, clinicId);
         if (!id) {
-            err << "audit list: " << QString::fromStdString(id.error().message) << '\n';
+            err << "rehabmotion-cli audit list: " << QString::fromStdString(id.error().message)
+                << '\n';
             return 1;
         }
         patientId = *id;
     }
     const auto entries = database.audit().entries(patientId);
     if (!entries) {
-        err << "audit list: " << QString::fromStdString(entries.error().message) << '\n';
+        err << "rehabmotion-cli audit list: " << QString::fromStdString(entries.error().message)
+            << '\n';
         return 1;
     }
     out << "id\tat_utc\tclinician\taction\tpatient\tdetail\n";
@@ -81,55 +85,34 @@ int list(storage::Database& database, const QString& clinicId, qsizetype limit, 
 } // namespace
 
 int auditCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString clinicId;
-    QString subcommand;
+    CommandLine line(QStringLiteral("audit"), auditUsage());
+    line.addDatabaseOptions();
+    line.addValueOptions({{"patient", "CLINIC_ID"}, {"limit", "N"}});
+    if (const std::optional<int> done = line.parse(arguments, out, err, 1))
+        return *done;
     qsizetype limit = -1;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString value;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << auditUsage();
-            return 0;
-        }
-        if (a == QStringLiteral("--database") || a == QStringLiteral("--settings") ||
-            a == QStringLiteral("--patient") || a == QStringLiteral("--limit")) {
-            if (!takeOptionValue(arguments, i, value)) {
-                err << "audit: " << a << " needs a value\n\n" << auditUsage();
-                return 2;
-            }
-            if (a == QStringLiteral("--database"))
-                databasePath = value;
-            else if (a == QStringLiteral("--settings"))
-                settingsPath = value;
-            else if (a == QStringLiteral("--patient"))
-                clinicId = value;
-            else {
-                bool ok = false;
-                limit = value.toLongLong(&ok);
-                if (!ok || limit < 0) {
-                    err << "audit: --limit needs a number of entries, not '" << value << "'\n";
-                    return 2;
-                }
-            }
-        } else if (subcommand.isEmpty() && !a.startsWith(u'-')) {
-            subcommand = a;
-        } else {
-            err << "audit: unknown argument '" << a << "'\n\n" << auditUsage();
-            return 2;
+    if (line.isSet(QStringLiteral("limit"))) {
+        const QString value = line.value(QStringLiteral("limit"));
+        bool ok = false;
+        limit = value.toLongLong(&ok);
+        if (!ok || limit < 0) {
+            return line.usageError(
+                err, QStringLiteral("--limit needs a number of entries, not '%1'").arg(value));
         }
     }
+    const QString subcommand = line.positional().value(0);
     if (subcommand != QStringLiteral("verify") && subcommand != QStringLiteral("list")) {
-        err << (subcommand.isEmpty()
-                    ? QStringLiteral("audit: say verify or list\n\n")
-                    : QStringLiteral("audit: unknown subcommand '%1'\n\n").arg(subcommand))
-            << auditUsage();
-        return 2;
+        return line.usageError(err,
+                               subcommand.isEmpty()
+                                   ? QStringLiteral("say verify or list")
+                                   : QStringLiteral("unknown subcommand '%1'").arg(subcommand),
+                               true);
     }
-    auto database = openCommandDatabase(databasePath, settingsPath);
+    const QString clinicId = line.value(QStringLiteral("patient"));
+    auto database = openCommandDatabase(line.databasePath(), line.settingsPath());
     if (!database) {
-        err << "audit: " << QString::fromStdString(database.error().message) << '\n';
+        err << "rehabmotion-cli audit: " << QString::fromStdString(database.error().message)
+            << '\n';
         return 1;
     }
     if (subcommand == QStringLiteral("verify"))

@@ -1,6 +1,7 @@
 // `rehabmotion-cli calibrate-mag`: fits the magnetometer hard- and soft-iron calibration of every
 // node of a raw recording (docs/formats.md) and prints the parameters and quality figures, or why
 // the capture was refused.
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/mag_calibration.h"
 #include "rehab/motion/raw_recording.h"
@@ -58,26 +59,13 @@ void printCalibration(const motion::MagCalibration& mag, QTextStream& out) {
 } // namespace
 
 int calibrateMagCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString input;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << calibrateMagUsage();
-            return 0;
-        }
-        if (a == QStringLiteral("--input") && i + 1 < arguments.size()) {
-            input = arguments[++i];
-            continue;
-        }
-        err << QStringLiteral("rehabmotion-cli calibrate-mag: unexpected argument '%1'\n\n").arg(a)
-            << calibrateMagUsage();
-        return 2;
-    }
-    if (input.isEmpty()) {
-        err << QStringLiteral("rehabmotion-cli calibrate-mag: --input FILE is required\n\n")
-            << calibrateMagUsage();
-        return 2;
-    }
+    CommandLine line(QStringLiteral("calibrate-mag"), calibrateMagUsage());
+    line.addValueOption({QStringLiteral("input")}, QStringLiteral("FILE"));
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString input = line.value(QStringLiteral("input"));
+    if (input.isEmpty())
+        return line.usageError(err, QStringLiteral("--input FILE is required"), true);
     const auto recording = motion::readRawCsvFile(input.toStdString());
     if (!recording) {
         err << QStringLiteral("rehabmotion-cli calibrate-mag: %1\n")

@@ -1,6 +1,7 @@
 // `rehabmotion-cli calibration-report DIR`: the sensor calibration measured on the BROAD trials of
 // a folder (magnetometer fit on each trial's first minute, gyroscope bias from the rest before the
 // movement), printed as the Markdown tables of docs/validation.md ("Sensor calibration").
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/broad_trial.h"
 #include "rehab/motion/calibration_evaluation.h"
@@ -63,30 +64,14 @@ QString shortReason(const motion::TrialCalibrationFigures& f) {
 } // namespace
 
 int calibrationReportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString dir;
-    bool all = false;
-    for (const QString& a : arguments) {
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << calibrationReportUsage();
-            return 0;
-        }
-        if (a == QStringLiteral("--all")) {
-            all = true;
-        } else if (!a.startsWith(QLatin1Char('-')) && dir.isEmpty()) {
-            dir = a;
-        } else {
-            err << QStringLiteral(
-                       "rehabmotion-cli calibration-report: unexpected argument '%1'\n\n")
-                       .arg(a)
-                << calibrationReportUsage();
-            return 2;
-        }
-    }
-    if (dir.isEmpty()) {
-        err << QStringLiteral("rehabmotion-cli calibration-report: the folder DIR is required\n\n")
-            << calibrationReportUsage();
-        return 2;
-    }
+    CommandLine line(QStringLiteral("calibration-report"), calibrationReportUsage());
+    line.addSwitch({QStringLiteral("all")});
+    if (const std::optional<int> done = line.parse(arguments, out, err, 1))
+        return *done;
+    const QString dir = line.positional().value(0);
+    const bool all = line.isSet(QStringLiteral("all"));
+    if (dir.isEmpty())
+        return line.usageError(err, QStringLiteral("the folder DIR is required"), true);
     const auto files = motion::listBroadTrials(dir.toStdString());
     if (!files) {
         err << QStringLiteral("rehabmotion-cli calibration-report: %1\n")

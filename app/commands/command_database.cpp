@@ -46,11 +46,4 @@ Result<std::int64_t> patientIdByClinicId(storage::Database& database, const QStr
                     .toStdString());
 }
 
-bool takeOptionValue(const QStringList& arguments, qsizetype& i, QString& value) {
-    if (i + 1 >= arguments.size())
-        return false;
-    value = arguments[++i];
-    return true;
-}
-
 } // namespace rehab::cli

@@ -28,8 +28,4 @@ Result<std::unique_ptr<storage::Database>> openCommandDatabase(const QString& da
 /// The database id of the patient with this clinic id, or a message naming the id and database.
 Result<std::int64_t> patientIdByClinicId(storage::Database& database, const QString& clinicId);
 
-/// Reads the value of option arguments[i] (e.g. "--database") into `value` and advances i; false
-/// when the option is the last argument (the caller reports the usage error).
-bool takeOptionValue(const QStringList& arguments, qsizetype& i, QString& value);
-
 } // namespace rehab::cli

@@ -1,6 +1,8 @@
 // The commands of rehabmotion-cli. Each command parses its own arguments (everything after its
-// name) and writes results to `out`, problems to `err`; it returns the exit code (0 success, 1 the
-// command failed, 2 a usage error). Keep commands thin: the work itself belongs in the libraries.
+// name) with a CommandLine (command_line.h: QCommandLineParser, -h/--help, --database/--settings,
+// the usage error's format) and writes results to `out`, problems to `err` as
+// "rehabmotion-cli <command>: ..."; it returns the exit code (0 success, 1 the command failed, 2 a
+// usage error). Keep commands thin: the work itself belongs in the libraries.
 #pragma once
 
 #include <QString>

@@ -1,5 +1,6 @@
 // `rehabmotion-cli eval-broad`: scores an orientation filter on every BROAD trial in a folder with
 // the benchmark's metric (../shared/datasets/broad/README.md), nine-axis and six-axis.
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/broad_evaluation.h"
 #include "rehab/motion/broad_trial.h"
@@ -105,51 +106,38 @@ void printCrossValidation(const motion::BroadCrossValidation& cv,
 } // namespace
 
 int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString dir;
-    QString filterName = QStringLiteral("default");
-    bool markdown = false;
-    bool crossValidate = false;
+    CommandLine line(QStringLiteral("eval-broad"), evalBroadUsage());
+    line.addValueOptions({{"filter", "NAME"}, {"paper-high-pass-s", "S"}});
+    line.addSwitch({QStringLiteral("markdown")});
+    line.addSwitch({QStringLiteral("cross-validate")});
+    if (const std::optional<int> done = line.parse(arguments, out, err, 1))
+        return *done;
+    const QString dir = line.positional().value(0);
+    const QString filterName = line.isSet(QStringLiteral("filter"))
+                                   ? line.value(QStringLiteral("filter"))
+                                   : QStringLiteral("default");
+    const bool markdown = line.isSet(QStringLiteral("markdown"));
+    const bool crossValidate = line.isSet(QStringLiteral("cross-validate"));
+    const bool hasPaperHighPass = line.isSet(QStringLiteral("paper-high-pass-s"));
     double paperHighPassS = 0.0;
-    bool hasPaperHighPass = false;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << evalBroadUsage();
-            return 0;
-        }
-        if (a == QStringLiteral("--filter") && i + 1 < arguments.size()) {
-            filterName = arguments[++i];
-        } else if (a == QStringLiteral("--paper-high-pass-s") && i + 1 < arguments.size()) {
-            bool ok = false;
-            paperHighPassS = arguments[++i].toDouble(&ok);
-            if (!ok || !(paperHighPassS >= 0.0)) {
-                err << QStringLiteral("eval-broad: --paper-high-pass-s needs a number of seconds "
-                                      ">= 0, not '%1'\n")
-                           .arg(arguments[i]);
-                return 2;
-            }
-            hasPaperHighPass = true;
-        } else if (a == QStringLiteral("--markdown")) {
-            markdown = true;
-        } else if (a == QStringLiteral("--cross-validate")) {
-            crossValidate = true;
-        } else if (!a.startsWith(QLatin1Char('-')) && dir.isEmpty()) {
-            dir = a;
-        } else {
-            err << QStringLiteral("eval-broad: unknown option or missing value: '%1'\n\n").arg(a)
-                << evalBroadUsage();
-            return 2;
+    if (hasPaperHighPass) {
+        const QString text = line.value(QStringLiteral("paper-high-pass-s"));
+        bool ok = false;
+        paperHighPassS = text.toDouble(&ok);
+        if (!ok || !(paperHighPassS >= 0.0)) {
+            return line.usageError(
+                err, QStringLiteral("--paper-high-pass-s needs a number of seconds >= 0, not '%1'")
+                         .arg(text));
         }
     }
-    if (dir.isEmpty()) {
-        err << QStringLiteral("eval-broad: the folder DIR is required\n\n") << evalBroadUsage();
-        return 2;
-    }
+    if (dir.isEmpty())
+        return line.usageError(err, QStringLiteral("the folder DIR is required"), true);
     std::vector<motion::FilterKind> kinds;
     for (const QString& name : filterName.split(QLatin1Char(','))) {
         const auto k = motion::filterKindFromName(name.trimmed().toStdString());
         if (!k) {
-            err << QStringLiteral("eval-broad: unknown filter '%1' (default, vqf, legacy, paper, "
+            err << QStringLiteral("rehabmotion-cli eval-broad: unknown filter '%1' (default, vqf, "
+                                  "legacy, paper, "
                                   "complementary, gyro)\n")
                        .arg(name);
             return 2;
@@ -157,13 +145,15 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
         kinds.push_back(*k);
     }
     if (kinds.size() > 1 && !crossValidate) {
-        err << QStringLiteral("eval-broad: several filters need --cross-validate\n");
+        err << QStringLiteral(
+            "rehabmotion-cli eval-broad: several filters need --cross-validate\n");
         return 2;
     }
     const std::optional<motion::FilterKind> kind = kinds.front();
     if (hasPaperHighPass && (*kind != motion::FilterKind::Paper || crossValidate)) {
-        err << QStringLiteral("eval-broad: --paper-high-pass-s needs --filter paper, without "
-                              "--cross-validate\n");
+        err << QStringLiteral(
+            "rehabmotion-cli eval-broad: --paper-high-pass-s needs --filter paper, without "
+            "--cross-validate\n");
         return 2;
     }
     std::vector<motion::BroadCandidate> candidates;
@@ -175,7 +165,8 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
     std::vector<std::vector<motion::BroadTrialScore>> candidateScores(candidates.size());
     const auto paths = motion::listBroadTrials(dir.toStdString());
     if (!paths) {
-        err << "eval-broad: " << QString::fromStdString(paths.error().message) << '\n';
+        err << "rehabmotion-cli eval-broad: " << QString::fromStdString(paths.error().message)
+            << '\n';
         return 1;
     }
     std::vector<motion::BroadTrialScore> all;
@@ -209,7 +200,8 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
     for (const auto& path : *paths) {
         const auto trial = motion::readBroadTrial(path);
         if (!trial) {
-            err << "eval-broad: " << QString::fromStdString(trial.error().message) << '\n';
+            err << "rehabmotion-cli eval-broad: " << QString::fromStdString(trial.error().message)
+                << '\n';
             return 1;
         }
         const auto score = hasPaperHighPass
@@ -224,7 +216,8 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
                                      })
                                : motion::scoreBroadTrial(*trial, *kind);
         if (!score) {
-            err << "eval-broad: " << QString::fromStdString(score.error().message) << '\n';
+            err << "rehabmotion-cli eval-broad: " << QString::fromStdString(score.error().message)
+                << '\n';
             return 1;
         }
         if (crossValidate) {
@@ -233,7 +226,8 @@ int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream
             for (std::size_t c = 1; c < candidates.size(); ++c) {
                 auto s = motion::scoreBroadTrial(*trial, candidates[c].makeFilter);
                 if (!s) {
-                    err << "eval-broad: " << QString::fromStdString(s.error().message) << '\n';
+                    err << "rehabmotion-cli eval-broad: "
+                        << QString::fromStdString(s.error().message) << '\n';
                     return 1;
                 }
                 candidateScores[c].push_back(*s);

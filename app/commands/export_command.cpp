@@ -1,6 +1,7 @@
 // `rehabmotion-cli export --session ID --format csv|raw|bvh|c3d|sto|mot [--pseudonymise]
 // --output FILE`: one stored session to a file other tools read (docs/formats.md, "Exports").
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/session/app_settings.h"
 #include "rehab/session/session_export.h"
@@ -41,63 +42,40 @@ QString exportUsage() {
 } // namespace
 
 int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString sessionText;
-    QString formatText;
-    QString output;
-    std::optional<bool> chosenPseudonymise; // unset: as the settings say
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString* target = nullptr;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << exportUsage();
-            return 0;
-        } else if (a == QStringLiteral("--pseudonymise") || a == QStringLiteral("--pseudonymize")) {
-            chosenPseudonymise = true;
-            continue;
-        } else if (a == QStringLiteral("--identified")) {
-            chosenPseudonymise = false;
-            continue;
-        } else if (a == QStringLiteral("--database")) {
-            target = &databasePath;
-        } else if (a == QStringLiteral("--settings")) {
-            target = &settingsPath;
-        } else if (a == QStringLiteral("--session")) {
-            target = &sessionText;
-        } else if (a == QStringLiteral("--format")) {
-            target = &formatText;
-        } else if (a == QStringLiteral("--output")) {
-            target = &output;
-        } else {
-            err << "export: unknown argument '" << a << "' (see rehabmotion-cli export --help)\n";
-            return 2;
-        }
-        if (!takeOptionValue(arguments, i, *target)) {
-            err << "export: " << a << " needs a value\n";
-            return 2;
-        }
-    }
+    CommandLine line(QStringLiteral("export"), exportUsage());
+    line.addDatabaseOptions();
+    line.addValueOptions({{"session", "ID"}, {"format", "FORMAT"}, {"output", "FILE"}});
+    line.addPseudonymiseOptions();
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString databasePath = line.databasePath();
+    const QString settingsPath = line.settingsPath();
+    const QString sessionText = line.value(QStringLiteral("session"));
+    const QString formatText = line.value(QStringLiteral("format"));
+    const QString output = line.value(QStringLiteral("output"));
+    const std::optional<bool> chosenPseudonymise = line.pseudonymise();
     if (sessionText.isEmpty() || formatText.isEmpty() || output.isEmpty()) {
-        err << "export: --session, --format and --output are required (see rehabmotion-cli "
-               "export --help)\n";
-        return 2;
+        return line.usageError(err, QStringLiteral("--session, --format and --output are required "
+                                                   "(see rehabmotion-cli export --help)"));
     }
     bool ok = false;
     const qint64 sessionId = sessionText.toLongLong(&ok);
     if (!ok || sessionId <= 0) {
-        err << "export: --session needs a session id (a positive whole number), not '"
+        err << "rehabmotion-cli export: --session needs a session id (a positive whole number), "
+               "not '"
             << sessionText << "'\n";
         return 2;
     }
     const auto format = reporting::exportFormatFromName(formatText);
     if (!format) {
-        err << "export: unknown format '" << formatText << "' (csv, raw, bvh, c3d, sto, mot)\n";
+        err << "rehabmotion-cli export: unknown format '" << formatText
+            << "' (csv, raw, bvh, c3d, sto, mot)\n";
         return 2;
     }
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "export: " << QString::fromStdString(database.error().message) << '\n';
+        err << "rehabmotion-cli export: " << QString::fromStdString(database.error().message)
+            << '\n';
         return 1;
     }
     const bool pseudonymise = chosenPseudonymise.value_or(
@@ -109,7 +87,7 @@ int exportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     options.softwareVersion = QStringLiteral(REHAB_VERSION_STRING);
     auto result = session::exportSession(**database, sessionId, output, options);
     if (!result) {
-        err << "export: " << QString::fromStdString(result.error().message) << '\n';
+        err << "rehabmotion-cli export: " << QString::fromStdString(result.error().message) << '\n';
         return 1;
     }
     out << QStringLiteral("Wrote session %1 as %2 (%3 %4%5) to %6\n")

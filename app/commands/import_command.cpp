@@ -2,6 +2,7 @@
 // recording made elsewhere becomes a processed, stored session of the patient; prints the new
 // session's id alone on stdout, for scripts.
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/session/session_import.h"
 
@@ -47,71 +48,54 @@ bool kindFromArgument(const QString& text, storage::SessionKind& kind) {
 } // namespace
 
 int importCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString clinicId;
-    QString input;
-    QString kindText;
+    CommandLine line(QStringLiteral("import"), importUsage());
+    line.addDatabaseOptions();
+    line.addValueOptions(
+        {{"patient", "CLINIC_ID"}, {"input", "FILE"}, {"kind", "KIND"}, {"exercise", "TEXT"}});
+    line.addSwitch({QStringLiteral("strict")});
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString databasePath = line.databasePath();
+    const QString settingsPath = line.settingsPath();
+    const QString clinicId = line.value(QStringLiteral("patient"));
+    const QString input = line.value(QStringLiteral("input"));
+    const QString kindText = line.value(QStringLiteral("kind"));
     session::ImportOptions options;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString* target = nullptr;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << importUsage();
-            return 0;
-        } else if (a == QStringLiteral("--strict")) {
-            options.processing.calibration.refuseFailedFunctional = true;
-            continue;
-        } else if (a == QStringLiteral("--database")) {
-            target = &databasePath;
-        } else if (a == QStringLiteral("--settings")) {
-            target = &settingsPath;
-        } else if (a == QStringLiteral("--patient")) {
-            target = &clinicId;
-        } else if (a == QStringLiteral("--input")) {
-            target = &input;
-        } else if (a == QStringLiteral("--kind")) {
-            target = &kindText;
-        } else if (a == QStringLiteral("--exercise")) {
-            target = &options.exercise;
-        } else {
-            err << "import: unknown argument '" << a << "' (see rehabmotion-cli import --help)\n";
-            return 2;
-        }
-        if (!takeOptionValue(arguments, i, *target)) {
-            err << "import: " << a << " needs a value\n";
-            return 2;
-        }
-    }
+    options.exercise = line.value(QStringLiteral("exercise"));
+    if (line.isSet(QStringLiteral("strict")))
+        options.processing.calibration.refuseFailedFunctional = true;
     if (clinicId.isEmpty() || input.isEmpty()) {
-        err << "import: --patient and --input are required (see rehabmotion-cli import --help)\n";
-        return 2;
+        return line.usageError(err, QStringLiteral("--patient and --input are required (see "
+                                                   "rehabmotion-cli import --help)"));
     }
     if (!kindText.isEmpty() && !kindFromArgument(kindText, options.kind)) {
-        err << "import: unknown kind '" << kindText << "' (baseline, pre, post or follow-up)\n";
+        err << "rehabmotion-cli import: unknown kind '" << kindText
+            << "' (baseline, pre, post or follow-up)\n";
         return 2;
     }
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "import: " << QString::fromStdString(database.error().message) << '\n';
+        err << "rehabmotion-cli import: " << QString::fromStdString(database.error().message)
+            << '\n';
         return 1;
     }
     auto patientId = patientIdByClinicId(**database, clinicId);
     if (!patientId) {
-        err << "import: " << QString::fromStdString(patientId.error().message) << '\n';
+        err << "rehabmotion-cli import: " << QString::fromStdString(patientId.error().message)
+            << '\n';
         return 1;
     }
     auto result = session::importRawRecording(**database, *patientId, input, options);
     if (!result) {
-        err << "import: " << QString::fromStdString(result.error().message) << '\n';
+        err << "rehabmotion-cli import: " << QString::fromStdString(result.error().message) << '\n';
         return 1;
     }
     for (const std::string& note : result->notes) {
-        err << "import: note: " << QString::fromStdString(note) << '\n';
+        err << "rehabmotion-cli import: note: " << QString::fromStdString(note) << '\n';
     }
     if (!result->resultStored) {
         // The session and its raw samples are stored; only its processed result is missing.
-        err << "import: " << result->storedResultError << '\n';
+        err << "rehabmotion-cli import: " << result->storedResultError << '\n';
     }
     out << result->sessionId << '\n';
     return 0;

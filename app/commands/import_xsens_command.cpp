@@ -1,5 +1,6 @@
 // `rehabmotion-cli import-xsens`: Xsens / Movella MT Manager text exports, one file per sensor,
 // into one raw recording CSV (docs/formats.md), which `angles` and `import` then take.
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/xsens_import.h"
 
@@ -47,79 +48,74 @@ bool parseSpan(const QString& text, double& t0, double& t1) {
 } // namespace
 
 int importXsensCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    CommandLine line(QStringLiteral("import-xsens"), importXsensUsage());
+    line.addValueOptions({{"map", "SEGMENT=FILE"},
+                          {"output", "FILE"},
+                          {"rate", "HZ"},
+                          {"local-field", "UT"},
+                          {"npose", "T0:T1"},
+                          {"functional", "SEGMENT:T0:T1"}});
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
     std::vector<std::pair<motion::Segment, QString>> maps;
-    QString output;
+    const QString output = line.value(QStringLiteral("output"));
     motion::XsensImportParams params;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        const bool hasValue = i + 1 < arguments.size();
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << importXsensUsage();
-            return 0;
+    for (const QString& v : line.values(QStringLiteral("map"))) {
+        const qsizetype eq = v.indexOf(QLatin1Char('='));
+        const std::optional<motion::Segment> segment =
+            eq > 0 ? motion::segmentFromName(v.left(eq).toStdString()) : std::nullopt;
+        if (!segment || eq + 1 >= v.size()) {
+            return line.usageError(err, QStringLiteral("--map needs SEGMENT=FILE with a segment "
+                                                       "name of the body model (e.g. "
+                                                       "thigh_r=thigh.txt), not '%1'")
+                                            .arg(v));
         }
-        if (!hasValue) {
-            err << "import-xsens: unknown option or missing value '" << a << "'\n\n"
-                << importXsensUsage();
-            return 2;
+        maps.emplace_back(*segment, v.mid(eq + 1));
+    }
+    for (const QString& name : {QStringLiteral("rate"), QStringLiteral("local-field")}) {
+        if (!line.isSet(name))
+            continue;
+        const QString v = line.value(name);
+        bool ok = false;
+        const double number = v.toDouble(&ok);
+        if (!ok || !(number > 0.0) || number > 10000.0) {
+            return line.usageError(
+                err, QStringLiteral("--%1 needs a positive number, not '%2'").arg(name, v));
         }
-        const QString v = arguments[++i];
-        if (a == QStringLiteral("--map")) {
-            const qsizetype eq = v.indexOf(QLatin1Char('='));
-            const std::optional<motion::Segment> segment =
-                eq > 0 ? motion::segmentFromName(v.left(eq).toStdString()) : std::nullopt;
-            if (!segment || eq + 1 >= v.size()) {
-                err << "import-xsens: --map needs SEGMENT=FILE with a segment name of the body "
-                       "model (e.g. thigh_r=thigh.txt), not '"
-                    << v << "'\n";
-                return 2;
-            }
-            maps.emplace_back(*segment, v.mid(eq + 1));
-        } else if (a == QStringLiteral("--output")) {
-            output = v;
-        } else if (a == QStringLiteral("--rate") || a == QStringLiteral("--local-field")) {
-            bool ok = false;
-            const double number = v.toDouble(&ok);
-            if (!ok || !(number > 0.0) || number > 10000.0) {
-                err << "import-xsens: " << a << " needs a positive number, not '" << v << "'\n";
-                return 2;
-            }
-            (a == QStringLiteral("--rate") ? params.sampleRateHz : params.localFieldMicroT) =
-                number;
-        } else if (a == QStringLiteral("--npose")) {
-            motion::RawPhase phase;
+        (name == QStringLiteral("rate") ? params.sampleRateHz : params.localFieldMicroT) = number;
+    }
+    // The phases in the order given.
+    for (const auto& [a, v] :
+         line.valuesInOrder({QStringLiteral("npose"), QStringLiteral("functional")})) {
+        motion::RawPhase phase;
+        if (a == QStringLiteral("npose")) {
             if (!parseSpan(v, phase.t0S, phase.t1S)) {
-                err << "import-xsens: --npose needs T0:T1 in seconds with T1 > T0, not '" << v
-                    << "'\n";
-                return 2;
+                return line.usageError(
+                    err,
+                    QStringLiteral("--npose needs T0:T1 in seconds with T1 > T0, not '%1'").arg(v));
             }
             phase.kind = motion::RawPhaseKind::NPose;
-            params.phases.push_back(phase);
-        } else if (a == QStringLiteral("--functional")) {
+        } else {
             const qsizetype colon = v.indexOf(QLatin1Char(':'));
-            motion::RawPhase phase;
             phase.kind = motion::RawPhaseKind::Functional;
             phase.segment =
                 colon > 0 ? motion::segmentFromName(v.left(colon).toStdString()) : std::nullopt;
             if (!phase.segment || !parseSpan(v.mid(colon + 1), phase.t0S, phase.t1S)) {
-                err << "import-xsens: --functional needs SEGMENT:T0:T1, not '" << v << "'\n";
-                return 2;
+                return line.usageError(
+                    err, QStringLiteral("--functional needs SEGMENT:T0:T1, not '%1'").arg(v));
             }
-            params.phases.push_back(phase);
-        } else {
-            err << "import-xsens: unknown option '" << a << "'\n\n" << importXsensUsage();
-            return 2;
         }
+        params.phases.push_back(phase);
     }
     if (maps.empty() || output.isEmpty()) {
-        err << "import-xsens: at least one --map and --output are required\n\n"
-            << importXsensUsage();
-        return 2;
+        return line.usageError(err, QStringLiteral("at least one --map and --output are required"),
+                               true);
     }
     std::vector<motion::XsensSensor> sensors;
     for (const auto& [segment, path] : maps) {
         Result<motion::XsensExport> data = motion::readXsensExportFile(path.toStdString());
         if (!data) {
-            err << "import-xsens: " << fromStd(data.error().message) << '\n';
+            err << "rehabmotion-cli import-xsens: " << fromStd(data.error().message) << '\n';
             return 1;
         }
         out << QStringLiteral(
@@ -134,12 +130,12 @@ int importXsensCommand(const QStringList& arguments, QTextStream& out, QTextStre
     }
     const Result<motion::RawRecording> recording = motion::combineXsensExports(sensors, params);
     if (!recording) {
-        err << "import-xsens: " << fromStd(recording.error().message) << '\n';
+        err << "rehabmotion-cli import-xsens: " << fromStd(recording.error().message) << '\n';
         return 1;
     }
     const Result<void> written = motion::writeRawCsvFile(output.toStdString(), *recording);
     if (!written) {
-        err << "import-xsens: " << fromStd(written.error().message) << '\n';
+        err << "rehabmotion-cli import-xsens: " << fromStd(written.error().message) << '\n';
         return 1;
     }
     out << "Wrote " << recording->samples.size() << " samples of " << recording->nodes.size()

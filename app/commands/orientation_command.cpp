@@ -1,5 +1,6 @@
 // `rehabmotion-cli orientation`: a trial in the BROAD CSV format in, the orientation a filter
 // estimates for every row out (t,qw,qx,qy,qz; sensor to ENU, scalar first).
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/broad_evaluation.h"
 #include "rehab/motion/broad_trial.h"
@@ -32,54 +33,37 @@ QString orientationUsage() {
 } // namespace
 
 int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString input;
-    QString output;
-    QString filterName = QStringLiteral("default");
-    bool useMagnetometer = true;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        const bool hasValue = i + 1 < arguments.size();
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << orientationUsage();
-            return 0;
-        }
-        if (a == QStringLiteral("--no-mag")) {
-            useMagnetometer = false;
-        } else if ((a == QStringLiteral("--input") || a == QStringLiteral("--output") ||
-                    a == QStringLiteral("--filter")) &&
-                   hasValue) {
-            QString& target = a == QStringLiteral("--input")    ? input
-                              : a == QStringLiteral("--output") ? output
-                                                                : filterName;
-            target = arguments[++i];
-        } else {
-            err << QStringLiteral("orientation: unknown option or missing value: '%1'\n\n").arg(a)
-                << orientationUsage();
-            return 2;
-        }
-    }
-    if (input.isEmpty() || output.isEmpty()) {
-        err << QStringLiteral("orientation: --input and --output are required\n\n")
-            << orientationUsage();
-        return 2;
-    }
+    CommandLine line(QStringLiteral("orientation"), orientationUsage());
+    line.addValueOptions({{"input", "FILE"}, {"output", "FILE"}, {"filter", "NAME"}});
+    line.addSwitch({QStringLiteral("no-mag")});
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString input = line.value(QStringLiteral("input"));
+    const QString output = line.value(QStringLiteral("output"));
+    const QString filterName = line.isSet(QStringLiteral("filter"))
+                                   ? line.value(QStringLiteral("filter"))
+                                   : QStringLiteral("default");
+    const bool useMagnetometer = !line.isSet(QStringLiteral("no-mag"));
+    if (input.isEmpty() || output.isEmpty())
+        return line.usageError(err, QStringLiteral("--input and --output are required"), true);
     const auto kind = motion::filterKindFromName(filterName.toStdString());
     if (!kind) {
-        err << QStringLiteral("orientation: unknown filter '%1' (default, vqf, legacy, paper, "
-                              "complementary, gyro)\n")
+        err << QStringLiteral(
+                   "rehabmotion-cli orientation: unknown filter '%1' (default, vqf, legacy, paper, "
+                   "complementary, gyro)\n")
                    .arg(filterName);
         return 2;
     }
     const auto trial = motion::readBroadTrial(input.toStdString());
     if (!trial) {
-        err << "orientation: " << fromStd(trial.error().message) << '\n';
+        err << "rehabmotion-cli orientation: " << fromStd(trial.error().message) << '\n';
         return 1;
     }
     const auto estimates = motion::estimateBroadTrial(*trial, *kind, useMagnetometer);
     if (const auto written =
             motion::writeOrientationCsv(output.toStdString(), trial->samples, estimates);
         !written) {
-        err << "orientation: " << fromStd(written.error().message) << '\n';
+        err << "rehabmotion-cli orientation: " << fromStd(written.error().message) << '\n';
         return 1;
     }
     out << QStringLiteral("%1 rows, %2 Hz, filter %3 (%4): %5\n")

@@ -2,6 +2,7 @@
 // (e.g. before `import`); `patient list` lists the registered patients; `patient delete` deletes
 // one with all their data, through the same storage call as the workstation's Delete button.
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 
 #include <QDate>
@@ -45,12 +46,12 @@ int listPatients(const QString& databasePath, const QString& settingsPath, QText
                  QTextStream& err) {
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "patient list: " << fromStd(database.error().message) << '\n';
+        err << "rehabmotion-cli patient list: " << fromStd(database.error().message) << '\n';
         return 1;
     }
     const auto patients = (*database)->patients().all();
     if (!patients) {
-        err << "patient list: " << fromStd(patients.error().message) << '\n';
+        err << "rehabmotion-cli patient list: " << fromStd(patients.error().message) << '\n';
         return 1;
     }
     for (const storage::PatientRecord& p : *patients) {
@@ -64,17 +65,17 @@ int listPatients(const QString& databasePath, const QString& settingsPath, QText
 int deletePatient(const QString& databasePath, const QString& settingsPath, const QString& clinicId,
                   bool confirmed, QTextStream& out, QTextStream& err) {
     if (clinicId.trimmed().isEmpty()) {
-        err << "patient delete: --id CLINIC_ID is required\n";
+        err << "rehabmotion-cli patient delete: --id CLINIC_ID is required\n";
         return 2;
     }
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "patient delete: " << fromStd(database.error().message) << '\n';
+        err << "rehabmotion-cli patient delete: " << fromStd(database.error().message) << '\n';
         return 1;
     }
     const auto patients = (*database)->patients().all();
     if (!patients) {
-        err << "patient delete: " << fromStd(patients.error().message) << '\n';
+        err << "rehabmotion-cli patient delete: " << fromStd(patients.error().message) << '\n';
         return 1;
     }
     const auto found =
@@ -82,12 +83,13 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
             return p.clinicId == clinicId.trimmed();
         });
     if (found == patients->end()) {
-        err << "patient delete: no patient has the clinic id '" << clinicId.trimmed() << "'\n";
+        err << "rehabmotion-cli patient delete: no patient has the clinic id '"
+            << clinicId.trimmed() << "'\n";
         return 1;
     }
     const auto preview = (*database)->patients().deletionPreview(found->id);
     if (!preview) {
-        err << "patient delete: " << fromStd(preview.error().message) << '\n';
+        err << "rehabmotion-cli patient delete: " << fromStd(preview.error().message) << '\n';
         return 1;
     }
     if (!confirmed) {
@@ -97,13 +99,13 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
             << " markers permanently? It cannot be undone. Type 'yes' to delete: " << Qt::flush;
         QTextStream in(stdin);
         if (in.readLine().trimmed() != QStringLiteral("yes")) {
-            err << "patient delete: not deleted\n";
+            err << "rehabmotion-cli patient delete: not deleted\n";
             return 1;
         }
     }
     const auto deleted = (*database)->patients().remove(found->id);
     if (!deleted) {
-        err << "patient delete: " << fromStd(deleted.error().message) << '\n';
+        err << "rehabmotion-cli patient delete: " << fromStd(deleted.error().message) << '\n';
         return 1;
     }
     out << "Deleted " << deleted->clinicId << ": " << deleted->sessionCount << " sessions, "
@@ -114,62 +116,34 @@ int deletePatient(const QString& databasePath, const QString& settingsPath, cons
 } // namespace
 
 int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString action;
-    QString clinicId;
-    QString name;
-    QString birth;
-    QString height;
-    bool heightGiven = false;
-    bool yes = false;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString* target = nullptr;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << patientUsage();
-            return 0;
-        } else if (a == QStringLiteral("--yes")) {
-            yes = true;
-            continue;
-        } else if (a == QStringLiteral("--database")) {
-            target = &databasePath;
-        } else if (a == QStringLiteral("--settings")) {
-            target = &settingsPath;
-        } else if (a == QStringLiteral("--id")) {
-            target = &clinicId;
-        } else if (a == QStringLiteral("--name")) {
-            target = &name;
-        } else if (a == QStringLiteral("--birth")) {
-            target = &birth;
-        } else if (a == QStringLiteral("--height-cm")) {
-            target = &height;
-            heightGiven = true;
-        } else if (action.isEmpty() && !a.startsWith(u'-')) {
-            action = a;
-            continue;
-        } else {
-            err << "patient: unknown argument '" << a << "' (see rehabmotion-cli patient --help)\n";
-            return 2;
-        }
-        if (!takeOptionValue(arguments, i, *target)) {
-            err << "patient: " << a << " needs a value\n";
-            return 2;
-        }
-    }
+    CommandLine line(QStringLiteral("patient"), patientUsage());
+    line.addDatabaseOptions();
+    line.addValueOptions(
+        {{"id", "CLINIC_ID"}, {"name", "NAME"}, {"birth", "DATE"}, {"height-cm", "H"}});
+    line.addSwitch({QStringLiteral("yes")});
+    if (const std::optional<int> done = line.parse(arguments, out, err, 1))
+        return *done;
+    const QString databasePath = line.databasePath();
+    const QString settingsPath = line.settingsPath();
+    const QString action = line.positional().value(0);
+    const QString clinicId = line.value(QStringLiteral("id"));
+    const QString name = line.value(QStringLiteral("name"));
+    const QString birth = line.value(QStringLiteral("birth"));
+    const QString height = line.value(QStringLiteral("height-cm"));
+    const bool heightGiven = line.isSet(QStringLiteral("height-cm"));
     if (action == QStringLiteral("list"))
         return listPatients(databasePath, settingsPath, out, err);
     if (action == QStringLiteral("delete"))
-        return deletePatient(databasePath, settingsPath, clinicId, yes, out, err);
+        return deletePatient(databasePath, settingsPath, clinicId,
+                             line.isSet(QStringLiteral("yes")), out, err);
     if (action != QStringLiteral("add")) {
-        err << (action.isEmpty() ? QStringLiteral("patient: say what to do: add, list or delete\n")
-                                 : QStringLiteral("patient: unknown action '%1' (add, list or "
-                                                  "delete)\n")
-                                       .arg(action));
-        return 2;
+        return line.usageError(
+            err, action.isEmpty()
+                     ? QStringLiteral("say what to do: add, list or delete")
+                     : QStringLiteral("unknown action '%1' (add, list or delete)").arg(action));
     }
     if (clinicId.trimmed().isEmpty() || name.trimmed().isEmpty()) {
-        err << "patient add: --id CLINIC_ID and --name NAME are required\n";
+        err << "rehabmotion-cli patient add: --id CLINIC_ID and --name NAME are required\n";
         return 2;
     }
 
@@ -179,7 +153,8 @@ int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& 
     if (!birth.isEmpty()) {
         patient.dateOfBirth = QDate::fromString(birth, Qt::ISODate);
         if (!patient.dateOfBirth.isValid() || birth.size() != 10) {
-            err << "patient add: --birth '" << birth << "' is not a date of the form YYYY-MM-DD\n";
+            err << "rehabmotion-cli patient add: --birth '" << birth
+                << "' is not a date of the form YYYY-MM-DD\n";
             return 2;
         }
     }
@@ -188,7 +163,8 @@ int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& 
         bool ok = false;
         heightCm = height.toDouble(&ok);
         if (!ok || !std::isfinite(heightCm)) {
-            err << "patient add: --height-cm '" << height << "' is not a number of centimetres\n";
+            err << "rehabmotion-cli patient add: --height-cm '" << height
+                << "' is not a number of centimetres\n";
             return 2;
         }
     }
@@ -196,17 +172,17 @@ int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& 
 
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "patient add: " << fromStd(database.error().message) << '\n';
+        err << "rehabmotion-cli patient add: " << fromStd(database.error().message) << '\n';
         return 1;
     }
     const Result<std::int64_t> id = (*database)->patients().add(patient);
     if (!id) {
-        err << "patient add: " << fromStd(id.error().message) << '\n';
+        err << "rehabmotion-cli patient add: " << fromStd(id.error().message) << '\n';
         return 1;
     }
     out << patient.clinicId << '\n';
     if (!heightGiven) {
-        err << "patient add: no --height-cm given; stored " << kDefaultHeightCm
+        err << "rehabmotion-cli patient add: no --height-cm given; stored " << kDefaultHeightCm
             << " cm (edit it in the workstation)\n";
     }
     return 0;

@@ -1,6 +1,7 @@
 // `rehabmotion-cli report`: the PDF report of a stored session or of a before/after comparison,
 // in the language and on the paper asked for (defaults from the program's settings).
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/reporting/report_document.h"
 #include "rehab/session/app_settings.h"
@@ -52,68 +53,44 @@ bool parseId(const QString& text, std::int64_t& id) {
 } // namespace
 
 int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString sessionText;
-    QString compareText;
-    QString output;
-    QString language;
-    QString paperText;
-    std::optional<bool> pseudonymise; // unset: as the settings say
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString* target = nullptr;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << reportUsage();
-            return 0;
-        } else if (a == QStringLiteral("--pseudonymise") || a == QStringLiteral("--pseudonymize")) {
-            pseudonymise = true;
-            continue;
-        } else if (a == QStringLiteral("--identified")) {
-            pseudonymise = false;
-            continue;
-        } else if (a == QStringLiteral("--database")) {
-            target = &databasePath;
-        } else if (a == QStringLiteral("--settings")) {
-            target = &settingsPath;
-        } else if (a == QStringLiteral("--session")) {
-            target = &sessionText;
-        } else if (a == QStringLiteral("--compare")) {
-            target = &compareText;
-        } else if (a == QStringLiteral("--output")) {
-            target = &output;
-        } else if (a == QStringLiteral("--language")) {
-            target = &language;
-        } else if (a == QStringLiteral("--paper")) {
-            target = &paperText;
-        } else {
-            err << "report: unknown argument '" << a << "' (see rehabmotion-cli report --help)\n";
-            return 2;
-        }
-        if (!takeOptionValue(arguments, i, *target)) {
-            err << "report: " << a << " needs a value\n";
-            return 2;
-        }
-    }
+    CommandLine line(QStringLiteral("report"), reportUsage());
+    line.addDatabaseOptions();
+    line.addValueOptions({{"session", "ID"},
+                          {"compare", "ID"},
+                          {"output", "FILE"},
+                          {"language", "CODE"},
+                          {"paper", "SIZE"}});
+    line.addPseudonymiseOptions();
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString databasePath = line.databasePath();
+    const QString settingsPath = line.settingsPath();
+    const QString sessionText = line.value(QStringLiteral("session"));
+    const QString compareText = line.value(QStringLiteral("compare"));
+    const QString output = line.value(QStringLiteral("output"));
+    const QString language = line.value(QStringLiteral("language"));
+    const QString paperText = line.value(QStringLiteral("paper"));
+    const std::optional<bool> pseudonymise = line.pseudonymise();
 
     session::ReportRequest request;
     if (sessionText.isEmpty() || !parseId(sessionText, request.sessionId)) {
         err << (sessionText.isEmpty()
-                    ? QStringLiteral("report: --session ID is required\n")
-                    : QStringLiteral("report: --session '%1' is not a session id\n")
+                    ? QStringLiteral("rehabmotion-cli report: --session ID is required\n")
+                    : QStringLiteral("rehabmotion-cli report: --session '%1' is not a session id\n")
                           .arg(sessionText));
         return 2;
     }
     if (!compareText.isEmpty()) {
         std::int64_t other = 0;
         if (!parseId(compareText, other)) {
-            err << "report: --compare '" << compareText << "' is not a session id\n";
+            err << "rehabmotion-cli report: --compare '" << compareText
+                << "' is not a session id\n";
             return 2;
         }
         request.compareSessionId = other;
     }
     if (output.isEmpty()) {
-        err << "report: --output FILE.pdf is required\n";
+        err << "rehabmotion-cli report: --output FILE.pdf is required\n";
         return 2;
     }
 
@@ -123,14 +100,15 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     reporting::ReportOptions options;
     options.language = language.isEmpty() ? settings->language() : language;
     if (!session::AppSettings::supportedLanguages().contains(options.language)) {
-        err << "report: unknown language '" << options.language << "' (en, zh_CN or de)\n";
+        err << "rehabmotion-cli report: unknown language '" << options.language
+            << "' (en, zh_CN or de)\n";
         return 2;
     }
     options.paper = settings->paperSize() == session::PaperSize::Letter
                         ? reporting::PaperSize::Letter
                         : reporting::PaperSize::A4;
     if (!paperText.isEmpty() && !reporting::paperSizeFromKey(paperText, options.paper)) {
-        err << "report: unknown paper size '" << paperText << "' (a4 or letter)\n";
+        err << "rehabmotion-cli report: unknown paper size '" << paperText << "' (a4 or letter)\n";
         return 2;
     }
     options.softwareVersion = QStringLiteral(REHAB_VERSION_STRING);
@@ -139,13 +117,15 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     request.clinicLogoPath = settings->clinicLogoPath();
 
     if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
-        err << "report: PDF reports need a QGuiApplication (run the rehabmotion-cli program)\n";
+        err << "rehabmotion-cli report: PDF reports need a QGuiApplication (run the "
+               "rehabmotion-cli program)\n";
         return 1;
     }
 
     auto database = openCommandDatabase(databasePath, settingsPath);
     if (!database) {
-        err << "report: " << QString::fromStdString(database.error().message) << '\n';
+        err << "rehabmotion-cli report: " << QString::fromStdString(database.error().message)
+            << '\n';
         return 1;
     }
 
@@ -158,7 +138,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
         if (translated)
             QCoreApplication::installTranslator(&translator);
         else
-            err << "report: no " << options.language
+            err << "rehabmotion-cli report: no " << options.language
                 << " translation in this program; the texts stay in English\n";
     }
 
@@ -174,11 +154,13 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
     if (translated)
         QCoreApplication::removeTranslator(&translator);
     if (!content) {
-        err << "report: " << QString::fromStdString(content.error().message) << '\n';
+        err << "rehabmotion-cli report: " << QString::fromStdString(content.error().message)
+            << '\n';
         return 1;
     }
     if (!written) {
-        err << "report: " << QString::fromStdString(written.error().message) << '\n';
+        err << "rehabmotion-cli report: " << QString::fromStdString(written.error().message)
+            << '\n';
         return 1;
     }
     if (auto logged = (*database)->audit().logForSession(
@@ -188,7 +170,7 @@ int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
                 .arg(request.pseudonymise ? QStringLiteral(" (pseudonymised)") : QString(),
                      QFileInfo(output).absoluteFilePath()));
         !logged) {
-        err << "report: " << QString::fromStdString(logged.error().message) << '\n';
+        err << "rehabmotion-cli report: " << QString::fromStdString(logged.error().message) << '\n';
         return 1;
     }
     out << "Wrote " << output << " (" << pages << (pages == 1 ? " page" : " pages") << ")\n";

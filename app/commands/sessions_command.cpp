@@ -2,6 +2,7 @@
 // (id, start, kind, duration, simulated or measured, status, exercise, the three largest ranges),
 // newest first, for scripts that pick a session to report or export.
 #include "commands/command_database.h"
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/units.h"
 
@@ -55,48 +56,30 @@ QString oneLine(QString text) {
 } // namespace
 
 int sessionsCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
-    QString databasePath;
-    QString settingsPath;
-    QString clinicId;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        QString* target = nullptr;
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << sessionsUsage();
-            return 0;
-        } else if (a == QStringLiteral("--database")) {
-            target = &databasePath;
-        } else if (a == QStringLiteral("--settings")) {
-            target = &settingsPath;
-        } else if (a == QStringLiteral("--patient")) {
-            target = &clinicId;
-        } else {
-            err << "sessions: unknown argument '" << a
-                << "' (see rehabmotion-cli sessions --help)\n";
-            return 2;
-        }
-        if (!takeOptionValue(arguments, i, *target)) {
-            err << "sessions: " << a << " needs a value\n";
-            return 2;
-        }
-    }
-    if (clinicId.trimmed().isEmpty()) {
-        err << "sessions: --patient CLINIC_ID is required\n";
-        return 2;
-    }
-    auto database = openCommandDatabase(databasePath, settingsPath);
+    CommandLine line(QStringLiteral("sessions"), sessionsUsage());
+    line.addDatabaseOptions();
+    line.addValueOption({QStringLiteral("patient")}, QStringLiteral("CLINIC_ID"));
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
+    const QString clinicId = line.value(QStringLiteral("patient"));
+    if (clinicId.trimmed().isEmpty())
+        return line.usageError(err, QStringLiteral("--patient CLINIC_ID is required"));
+    auto database = openCommandDatabase(line.databasePath(), line.settingsPath());
     if (!database) {
-        err << "sessions: " << QString::fromStdString(database.error().message) << '\n';
+        err << "rehabmotion-cli sessions: " << QString::fromStdString(database.error().message)
+            << '\n';
         return 1;
     }
     const Result<std::int64_t> patientId = patientIdByClinicId(**database, clinicId);
     if (!patientId) {
-        err << "sessions: " << QString::fromStdString(patientId.error().message) << '\n';
+        err << "rehabmotion-cli sessions: " << QString::fromStdString(patientId.error().message)
+            << '\n';
         return 1;
     }
     const auto sessions = (*database)->sessions().ofPatient(*patientId);
     if (!sessions) {
-        err << "sessions: " << QString::fromStdString(sessions.error().message) << '\n';
+        err << "rehabmotion-cli sessions: " << QString::fromStdString(sessions.error().message)
+            << '\n';
         return 1;
     }
     out << "id\tstarted_utc\tkind\tduration_s\tdata\tstatus\texercise\theadline_ranges\n";

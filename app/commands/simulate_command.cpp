@@ -1,6 +1,7 @@
 // `rehabmotion-cli simulate`: writes a simulated raw recording (docs/formats.md) of a scripted
 // exercise, with the calibration movements in front and the true joint angles beside it, so that
 // every accuracy figure of docs/validation.md can be reproduced.
+#include "commands/command_line.h"
 #include "commands/commands.h"
 #include "rehab/motion/motion_simulator.h"
 #include "rehab/motion/raw_recording.h"
@@ -43,7 +44,8 @@ QString simulateUsage() {
                "  --rate-hz R              sampling rate (default 100)\n"
                "  --heading-deg H          direction the subject faces, from north (default 30)\n"
                "  --seed N                 random seed (default 1)\n"
-               "  --reach F                the share of the exercise's full amplitude the simulated\n"
+               "  --reach F                the share of the exercise's full amplitude the "
+               "simulated\n"
                "                           patient reaches, above 0 and at most 1 (default 1)\n"
                "  --no-noise               exact readings (no noise, no bias)\n"
                "  -h, --help               show this help\n")
@@ -56,119 +58,115 @@ bool parseNumber(const QString& text, double& value) {
     return ok && std::isfinite(value);
 }
 
+/// The numeric options (--duration-s, --rate-hz, --heading-deg, --reach, --seed) into `params`;
+/// the exit code of a usage error when one is out of its range.
+std::optional<int> readSimulationNumbers(const CommandLine& line,
+                                         motion::SimulatedRecordingParams& params,
+                                         QTextStream& err) {
+    double number = 0.0;
+    auto given = [&line, &number](const char* name) {
+        const QString key = QString::fromLatin1(name);
+        return line.isSet(key) ? std::optional<bool>(parseNumber(line.value(key), number))
+                               : std::nullopt;
+    };
+    if (const std::optional<bool> ok = given("duration-s")) {
+        if (!*ok || number <= 0.0 || number > 24.0 * 3600.0)
+            return line.usageError(err, QStringLiteral("--duration-s needs a positive number of "
+                                                       "seconds"));
+        params.exerciseDurationS = number;
+    }
+    if (const std::optional<bool> ok = given("rate-hz")) {
+        if (!*ok || number < 10.0 || number > 1000.0)
+            return line.usageError(err,
+                                   QStringLiteral("--rate-hz needs a rate between 10 and 1000 Hz"));
+        params.sampleRateHz = number;
+    }
+    if (const std::optional<bool> ok = given("heading-deg")) {
+        if (!*ok)
+            return line.usageError(err, QStringLiteral("--heading-deg needs a number"));
+        params.simulator.headingRad = motion::degToRad(number);
+    }
+    if (const std::optional<bool> ok = given("reach")) {
+        if (!*ok || !(number > 0.0 && number <= 1.0))
+            return line.usageError(
+                err, QStringLiteral("--reach needs a share above 0 and at most 1 (e.g. 0.7)"));
+        params.simulator.reach = number;
+    }
+    if (line.isSet(QStringLiteral("seed"))) {
+        bool ok = false;
+        params.simulator.seed = line.value(QStringLiteral("seed")).toULongLong(&ok);
+        if (!ok)
+            return line.usageError(err, QStringLiteral("--seed needs a whole number"));
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 int simulateCommand(const QStringList& arguments, QTextStream& out, QTextStream& err) {
+    CommandLine line(QStringLiteral("simulate"), simulateUsage());
+    line.addValueOptions({{"exercise", "NAME"},
+                          {"duration-s", "N"},
+                          {"output", "FILE"},
+                          {"truth", "FILE"},
+                          {"mounting", "MODE"},
+                          {"calibration", "MODE"},
+                          {"nodes", "SET"},
+                          {"mag-disturbance", "SEG,T0,T1"},
+                          {"rate-hz", "R"},
+                          {"heading-deg", "H"},
+                          {"seed", "N"},
+                          {"reach", "F"}});
+    line.addSwitch({QStringLiteral("no-noise")});
+    if (const std::optional<int> done = line.parse(arguments, out, err))
+        return *done;
     motion::SimulatedRecordingParams params;
     params.simulator.exercise = motion::Exercise::ElbowFlexion;
     params.simulator.headingRad = motion::degToRad(30.0);
-    QString output;
-    QString truthPath;
-    QString mounting = QStringLiteral("random");
-    QString calibration;
-    QString nodes = QStringLiteral("full");
-    bool exerciseGiven = false;
+    if (line.isSet(QStringLiteral("no-noise")))
+        params.noise = false;
+    const QString output = line.value(QStringLiteral("output"));
+    const QString truthPath = line.value(QStringLiteral("truth"));
+    auto valueOr = [&line](const char* name, const QString& fallback) {
+        const QString key = QString::fromLatin1(name);
+        return line.isSet(key) ? line.value(key) : fallback;
+    };
+    const QString mounting = valueOr("mounting", QStringLiteral("random"));
+    QString calibration = line.value(QStringLiteral("calibration"));
+    const QString nodes = valueOr("nodes", QStringLiteral("full"));
+    const bool exerciseGiven = line.isSet(QStringLiteral("exercise"));
+    if (exerciseGiven) {
+        const QString v = line.value(QStringLiteral("exercise"));
+        const std::optional<motion::Exercise> e = motion::exerciseFromName(v.toStdString());
+        if (!e)
+            return line.usageError(err, QStringLiteral("unknown exercise '%1'").arg(v), true);
+        params.simulator.exercise = *e;
+    }
+    if (const std::optional<int> bad = readSimulationNumbers(line, params, err))
+        return *bad;
     struct Disturbance {
         motion::Segment segment;
         double t0S;
         double t1S;
     };
     std::vector<Disturbance> disturbances;
-    for (qsizetype i = 0; i < arguments.size(); ++i) {
-        const QString& a = arguments[i];
-        const bool hasValue = i + 1 < arguments.size();
-        auto needValue = [&]() {
-            err << "simulate: " << a << " needs a value\n";
-            return 2;
-        };
-        if (a == QStringLiteral("-h") || a == QStringLiteral("--help")) {
-            out << simulateUsage();
-            return 0;
+    for (const QString& v : line.values(QStringLiteral("mag-disturbance"))) {
+        const QStringList parts = v.split(QLatin1Char(','));
+        double t0 = 0.0;
+        double t1 = 0.0;
+        const std::optional<motion::Segment> segment =
+            parts.size() == 3 ? motion::segmentFromName(parts[0].toStdString()) : std::nullopt;
+        if (!segment || !parseNumber(parts[1], t0) || !parseNumber(parts[2], t1) || t1 <= t0) {
+            return line.usageError(
+                err,
+                QStringLiteral("--mag-disturbance needs SEGMENT,T0,T1 (e.g. forearm_r,20,30)"));
         }
-        if (a == QStringLiteral("--no-noise")) {
-            params.noise = false;
-            continue;
-        }
-        if (!a.startsWith(QStringLiteral("--"))) {
-            err << "simulate: unexpected argument '" << a << "'\n\n" << simulateUsage();
-            return 2;
-        }
-        if (!hasValue) {
-            return needValue();
-        }
-        const QString v = arguments[++i];
-        double number = 0.0;
-        if (a == QStringLiteral("--exercise")) {
-            const std::optional<motion::Exercise> e = motion::exerciseFromName(v.toStdString());
-            if (!e) {
-                err << "simulate: unknown exercise '" << v << "'\n\n" << simulateUsage();
-                return 2;
-            }
-            params.simulator.exercise = *e;
-            exerciseGiven = true;
-        } else if (a == QStringLiteral("--duration-s")) {
-            if (!parseNumber(v, number) || number <= 0.0 || number > 24.0 * 3600.0) {
-                err << "simulate: --duration-s needs a positive number of seconds\n";
-                return 2;
-            }
-            params.exerciseDurationS = number;
-        } else if (a == QStringLiteral("--output")) {
-            output = v;
-        } else if (a == QStringLiteral("--truth")) {
-            truthPath = v;
-        } else if (a == QStringLiteral("--mounting")) {
-            mounting = v;
-        } else if (a == QStringLiteral("--calibration")) {
-            calibration = v;
-        } else if (a == QStringLiteral("--nodes")) {
-            nodes = v;
-        } else if (a == QStringLiteral("--rate-hz")) {
-            if (!parseNumber(v, number) || number < 10.0 || number > 1000.0) {
-                err << "simulate: --rate-hz needs a rate between 10 and 1000 Hz\n";
-                return 2;
-            }
-            params.sampleRateHz = number;
-        } else if (a == QStringLiteral("--heading-deg")) {
-            if (!parseNumber(v, number)) {
-                err << "simulate: --heading-deg needs a number\n";
-                return 2;
-            }
-            params.simulator.headingRad = motion::degToRad(number);
-        } else if (a == QStringLiteral("--reach")) {
-            if (!parseNumber(v, number) || !(number > 0.0 && number <= 1.0)) {
-                err << "simulate: --reach needs a share above 0 and at most 1 (e.g. 0.7)\n";
-                return 2;
-            }
-            params.simulator.reach = number;
-        } else if (a == QStringLiteral("--seed")) {
-            bool ok = false;
-            params.simulator.seed = v.toULongLong(&ok);
-            if (!ok) {
-                err << "simulate: --seed needs a whole number\n";
-                return 2;
-            }
-        } else if (a == QStringLiteral("--mag-disturbance")) {
-            const QStringList parts = v.split(QLatin1Char(','));
-            double t0 = 0.0;
-            double t1 = 0.0;
-            const std::optional<motion::Segment> segment =
-                parts.size() == 3 ? motion::segmentFromName(parts[0].toStdString()) : std::nullopt;
-            if (!segment || !parseNumber(parts[1], t0) || !parseNumber(parts[2], t1) || t1 <= t0) {
-                err << "simulate: --mag-disturbance needs SEGMENT,T0,T1 (e.g. forearm_r,20,30)\n";
-                return 2;
-            }
-            disturbances.push_back({*segment, t0, t1});
-        } else {
-            err << "simulate: unknown option '" << a << "'\n\n" << simulateUsage();
-            return 2;
-        }
+        disturbances.push_back({*segment, t0, t1});
     }
-    if (!exerciseGiven || output.isEmpty()) {
-        err << "simulate: --exercise and --output are required\n\n" << simulateUsage();
-        return 2;
-    }
+    if (!exerciseGiven || output.isEmpty())
+        return line.usageError(err, QStringLiteral("--exercise and --output are required"), true);
     if (mounting != QStringLiteral("random") && mounting != QStringLiteral("identity")) {
-        err << "simulate: --mounting must be random or identity\n";
+        err << "rehabmotion-cli simulate: --mounting must be random or identity\n";
         return 2;
     }
     const bool identity = mounting == QStringLiteral("identity");
@@ -177,11 +175,12 @@ int simulateCommand(const QStringList& arguments, QTextStream& out, QTextStream&
     }
     if (calibration != QStringLiteral("functional") && calibration != QStringLiteral("npose") &&
         calibration != QStringLiteral("none")) {
-        err << "simulate: --calibration must be functional, npose or none\n";
+        err << "rehabmotion-cli simulate: --calibration must be functional, npose or none\n";
         return 2;
     }
     if (calibration == QStringLiteral("none") && !identity) {
-        err << "simulate: without calibration movements the mounting must be identity\n";
+        err << "rehabmotion-cli simulate: without calibration movements the mounting must be "
+               "identity\n";
         return 2;
     }
     using motion::Segment;
@@ -190,7 +189,7 @@ int simulateCommand(const QStringList& arguments, QTextStream& out, QTextStream&
                            Segment::UpperArmR, Segment::ForearmL, Segment::ForearmR,
                            Segment::HandL,     Segment::HandR};
     } else if (nodes != QStringLiteral("full")) {
-        err << "simulate: --nodes must be full or arm\n";
+        err << "rehabmotion-cli simulate: --nodes must be full or arm\n";
         return 2;
     }
     std::vector<Segment> carried = params.segments;
@@ -228,19 +227,20 @@ int simulateCommand(const QStringList& arguments, QTextStream& out, QTextStream&
     const motion::SimulatedRecording recording = motion::simulateRecording(params);
     const Result<void> written = motion::writeRawCsvFile(output.toStdString(), recording.raw);
     if (!written) {
-        err << "simulate: " << QString::fromStdString(written.error().message) << '\n';
+        err << "rehabmotion-cli simulate: " << QString::fromStdString(written.error().message)
+            << '\n';
         return 1;
     }
     if (!truthPath.isEmpty()) {
         std::ofstream truth(truthPath.toStdString());
         if (!truth) {
-            err << "simulate: cannot open '" << truthPath << "' for writing\n";
+            err << "rehabmotion-cli simulate: cannot open '" << truthPath << "' for writing\n";
             return 1;
         }
         motion::writeTruthCsv(truth, recording);
         truth.flush();
         if (!truth) {
-            err << "simulate: writing '" << truthPath << "' failed\n";
+            err << "rehabmotion-cli simulate: writing '" << truthPath << "' failed\n";
             return 1;
         }
     }

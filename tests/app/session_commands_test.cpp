@@ -377,7 +377,8 @@ TEST_F(SessionCommandsTest, ReportRefusesBadRequestsWithOneLineAndExitCodes) {
         const CliRun run = cli(db() + QStringList{QStringLiteral("report")} + arguments);
         EXPECT_EQ(run.exitCode, code) << arguments.join(u' ').toStdString();
         EXPECT_EQ(run.err.count(u'\n'), 1) << run.err.toStdString();
-        EXPECT_TRUE(run.err.startsWith(QStringLiteral("report: "))) << run.err.toStdString();
+        EXPECT_TRUE(run.err.startsWith(QStringLiteral("rehabmotion-cli report: ")))
+            << run.err.toStdString();
     }
     EXPECT_FALSE(QFileInfo::exists(pdf));
 }
@@ -467,7 +468,8 @@ TEST_F(SessionCommandsTest, AuditVerifyNamesTheEditedRowAndTheClinicianComesFrom
     const CliRun broken =
         cli(db() + QStringList{QStringLiteral("audit"), QStringLiteral("verify")});
     EXPECT_EQ(broken.exitCode, 1);
-    EXPECT_TRUE(broken.err.startsWith(QStringLiteral("audit verify: chain broken at row 1 of 2: ")))
+    EXPECT_TRUE(broken.err.startsWith(
+        QStringLiteral("rehabmotion-cli audit verify: chain broken at row 1 of 2: ")))
         << broken.err.toStdString();
     EXPECT_TRUE(broken.err.contains(QStringLiteral("changed"))) << broken.err.toStdString();
     EXPECT_EQ(broken.err.count(u'\n'), 1);
