@@ -50,6 +50,8 @@ if(REHAB_BUILD_UI)
 endif()
 if(REHAB_BUILD_PROGRAMS)
     add_subdirectory(app)
+    # Developer tools (the reliability soak): built with the programs, not installed.
+    add_subdirectory(tools)
 endif()
 if(REHAB_BUILD_UI AND REHAB_BUILD_PROGRAMS)
     add_subdirectory(packaging)

@@ -22,7 +22,6 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibration_report_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/orientation_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval_broad_command.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/commands/soak_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/patient_command.cpp

@@ -43,6 +43,7 @@ endif()
 if(REHAB_BUILD_PROGRAMS)
     add_subdirectory(bluez)
     add_subdirectory(app)
+    add_subdirectory(tools)
 endif()
 add_subdirectory(architecture)
 # Benchmarks measure the ci build; under the sanitizers they would measure ASan and only repeat

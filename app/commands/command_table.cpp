@@ -14,7 +14,6 @@ int calibrateMagCommand(const QStringList& arguments, QTextStream& out, QTextStr
 int calibrationReportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int orientationCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int evalBroadCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
-int soakCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int patientCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int sessionsCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
 int reportCommand(const QStringList& arguments, QTextStream& out, QTextStream& err);
@@ -37,8 +36,6 @@ std::span<const Command> commands() {
          orientationCommand},
         {"eval-broad", "Score an orientation filter on the BROAD trials of a folder.",
          evalBroadCommand},
-        {"soak", "Run a long simulated session with radio faults and check what was stored.",
-         soakCommand, true},
         // {..., true}: a session command, which takes the global --database option.
         {"patient", "Add a patient to the database (or list the patients).", patientCommand, true},
         {"sessions", "List a patient's sessions with their headline ranges.", sessionsCommand,

@@ -42,16 +42,3 @@ target_compile_definitions(rehab_session_commands_tests PRIVATE
 rehab_set_target_options(rehab_session_commands_tests)
 add_dependencies(rehab_session_commands_tests rehabmotion-cli)
 gtest_discover_tests(rehab_session_commands_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-
-# The short soak (docs/reliability.md): 3 minutes of session time of the simulated suit with radio
-# faults through the pipeline and the recording writer into a temporary database; the command
-# checks order, gaps, memory and accuracy against the truth and exits 1 when a check fails. All
-# the faults are on, the two nodes' dropouts and reconnections included. --speed 10 paces the suit
-# so that the memory check measures the pipeline, not a writer starved by parallel tests.
-add_test(NAME app.soak_short COMMAND rehabmotion-cli soak --minutes 3 --speed 10)
-set_tests_properties(app.soak_short PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "Soak passed")
-# Issue 18, item 6: a node outside the session's setup is ignored, counted and said, never stored.
-add_test(NAME app.soak_stray_node
-    COMMAND rehabmotion-cli soak --minutes 1.5 --stray-node 4711)
-set_tests_properties(app.soak_stray_node PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION
-    "unknown node 4711 ignored \\([1-9][0-9]* samples\\).*PASS  samples of a node outside the setup are ignored: node 4711: [1-9][0-9]* samples ignored, 0 stored.*Soak passed")

@@ -61,8 +61,6 @@ TEST(Cli, HelpNamesTheNormalRangesTheReportAndAnglesUse) {
 TEST(Cli, EveryCommandReportsUsageErrorsAlike) {
     for (const rehab::cli::Command& command : rehab::cli::commands()) {
         const QString name = QString::fromLatin1(command.name);
-        if (name == QStringLiteral("soak"))
-            continue; // parsed by hand until it leaves for tools/ (issue 21 item 3)
         const Outcome help = runCli({name, QStringLiteral("--help")});
         EXPECT_EQ(help.exitCode, 0) << command.name;
         EXPECT_TRUE(help.out.startsWith(QStringLiteral("Usage: rehabmotion-cli"))) << command.name;
