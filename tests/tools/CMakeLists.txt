@@ -8,7 +8,10 @@
 add_test(NAME tools.soak_short COMMAND rehab-soak --minutes 3 --speed 10)
 set_tests_properties(tools.soak_short PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "Soak passed")
 # Issue 18, item 6: a node outside the session's setup is ignored, counted and said, never stored.
-add_test(NAME tools.soak_stray_node COMMAND rehab-soak --minutes 1.5 --stray-node 4711)
+# Paced like the short soak: unpaced, the writer's 500 ms commits fall behind a suit running 80
+# times real time, and its queue grew the resident set past the memory check's 16 MiB under
+# parallel tests (30 -> 49 MiB once, 22 Dec 2026), which measured the machine, not the soak.
+add_test(NAME tools.soak_stray_node COMMAND rehab-soak --minutes 1.5 --speed 10 --stray-node 4711)
 set_tests_properties(tools.soak_stray_node PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION
     "unknown node 4711 ignored \\([1-9][0-9]* samples\\).*PASS  samples of a node outside the setup are ignored: node 4711: [1-9][0-9]* samples ignored, 0 stored.*Soak passed")
 # A usage error names the option and its range and exits 2 before anything runs.
