@@ -14,13 +14,14 @@ set(REHAB_CLI_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cli.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/commands.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_table.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_line.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_line.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/angles_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/simulate_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibrate_mag_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/calibration_report_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/orientation_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval_broad_command.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/commands/soak_command.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.h
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/command_database.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/commands/patient_command.cpp
