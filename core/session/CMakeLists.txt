@@ -14,6 +14,7 @@ add_library(rehab_session STATIC
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
     include/rehab/session/protocol_run.h
+    include/rehab/session/recording_service.h
     src/acquisition_thread.cpp
     src/app_settings.cpp
     src/clinician_identity.cpp
@@ -27,6 +28,7 @@ add_library(rehab_session STATIC
     src/stored_replay.cpp
     src/stored_result.cpp
     src/protocol_run.cpp
+    src/recording_service.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
 # Exports of stored sessions to files and the import of raw recordings.

@@ -6,6 +6,7 @@ rehab_add_qt_gtest(rehab_session_tests
         pipeline_output_test.cpp
         pipeline_test.cpp
         protocol_run_test.cpp
+        recording_service_test.cpp
         sample_queue_test.cpp
         session_controller_test.cpp
         session_playback_test.cpp

@@ -6,6 +6,7 @@
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/storage/recording_writer.h"
+#include "simulated_suit_for_tests.h"
 
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -19,10 +20,7 @@ using namespace rehab;
 namespace {
 
 std::unique_ptr<acquisition::SimulatedSuit> fastSuit() {
-    auto config = acquisition::SimulatedSuitConfig::fullBody();
-    config.simulator.exercise = motion::Exercise::ElbowFlexion;
-    config.timeScale = 10.0; // ten simulated seconds per second keep the test short
-    return std::make_unique<acquisition::SimulatedSuit>(config);
+    return test::fastSimulatedSuit();
 }
 
 /// A patient in `db` for a recording test; 0 (with a test failure) if it cannot be stored.

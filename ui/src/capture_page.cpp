@@ -436,8 +436,7 @@ void CapturePage::previousProtocolStep() {
 }
 
 void CapturePage::startRecording() {
-    session::SessionController& controller = m_context.controller();
-    storage::Database& database = m_context.database();
+    const session::SessionController& controller = m_context.controller();
     if (!m_context.currentPatientId()) {
         m_context.showError(tr("Create or choose a patient before recording."));
         return;
@@ -446,41 +445,19 @@ void CapturePage::startRecording() {
         m_context.showError(tr("No sensor data is arriving; check the sensor source."));
         return;
     }
-    // The session is stored while it is recorded: raw samples and angles go through a writer on its
-    // own thread, so a crash loses at most the last second.
-    storage::SessionRecord header;
-    header.patientId = *m_context.currentPatientId();
-    header.startedAtUtc = QDateTime::currentDateTimeUtc();
-    header.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
-    // A key, shown in each reader's language (ReportText::exerciseName), so that a patient's list
-    // does not mix the languages the sessions were recorded in.
-    header.exercise = controller.source().isSimulated() ? QStringLiteral("simulated_circuit")
-                                                        : QStringLiteral("free_exercise");
-    header.sourceDescription = controller.source().description();
-    header.simulated = controller.source().isSimulated();
-    header.clinician = database.clinician();
-    header.sampleRateHz = controller.source().sampleRateHz();
     // The protocol is stored at once, so that an interrupted session keeps it; the steps' times
     // replace it at Stop.
     m_protocolRun = session::ProtocolRun(m_protocolPanel->protocol());
-    header.protocol = m_protocolRun.steps();
-    // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
-    // calibration each node starts from: what a replay needs to compute the same angles.
-    for (storage::SessionNode setup : controller.sessionNodes()) {
-        if (const auto calibration = database.calibrations().latest(setup.nodeKey);
-            calibration && calibration->has_value()) {
-            setup.calibrationId = (*calibration)->id;
-        }
-        header.nodes.push_back(std::move(setup));
-    }
-    auto writer = std::make_unique<storage::RecordingWriter>(database.settings());
-    const auto started = writer->start(header);
+    session::RecordingRequest request;
+    request.patientId = *m_context.currentPatientId();
+    request.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
+    request.protocol = m_protocolRun.steps();
+    const auto started = m_context.recording().start(request);
     if (!started) {
         m_context.showError(tr("The recording could not be started: %1")
                                 .arg(QString::fromStdString(started.error().message)));
         return;
     }
-    controller.startRecording(std::move(writer));
     m_protocolRun.start(0.0);
     askSimulatedPatient();
     m_protocolPanel->showStep(0);
@@ -495,16 +472,22 @@ void CapturePage::stopRecording() {
     if (!controller.isRecording()) {
         return;
     }
+    std::optional<std::vector<storage::ProtocolStep>> steps;
     if (m_protocolRun.stepCount() > 0) {
         m_protocolRun.finish(controller.recordingTimeS().value_or(0.0));
-        controller.setRecordingProtocol(m_protocolRun.steps());
+        steps = m_protocolRun.steps();
     }
-    const session::RecordingSummary summary = controller.stopRecording();
+    const session::RecordingStopped stopped = m_context.recording().stop(std::move(steps));
     m_awaitingActivityStep.reset();
     m_protocolPanel->showEditing();
     prepareSimulatedPatient();
-    storeTrackedCalibrations();
+    Q_EMIT trackedCalibrationsStored();
+    if (!stopped.calibrationFailures.isEmpty()) {
+        m_context.showError(tr("The gyroscope bias of some nodes could not be stored: %1")
+                                .arg(stopped.calibrationFailures.join(QStringLiteral("; "))));
+    }
     m_context.notifySessionsChanged();
+    const session::RecordingSummary& summary = stopped.summary;
     if (!summary.storageError.isEmpty()) {
         m_context.showError(
             tr("The session could not be saved completely: %1").arg(summary.storageError));
@@ -512,41 +495,6 @@ void CapturePage::stopRecording() {
     }
     m_context.showStatus(
         tr("Session saved (%1 s).").arg(QLocale().toString(summary.durationS, 'f', 0)), 5000);
-}
-
-void CapturePage::storeTrackedCalibrations() {
-    // The gyroscope bias drifts with temperature and age; the bias tracked during this recording
-    // is the best starting point for the node's next session, which then converges at once instead
-    // of waiting for its first rests. It is stored as a new calibration record (history is kept),
-    // dated now so that it becomes the node's latest.
-    storage::Database& database = m_context.database();
-    const std::int64_t nowUnixMs = QDateTime::currentMSecsSinceEpoch();
-    QStringList failures;
-    for (const motion::SensorCalibration& current : m_context.controller().currentCalibrations()) {
-        if (!current.gyro.estimated || current.nodeKey.empty()) {
-            continue;
-        }
-        // The pipeline republishes its snapshot at most once a second, so a magnetometer fit
-        // stored moments ago may not be in it yet: keep the stored record's other parts and
-        // replace only the bias.
-        motion::SensorCalibration calibration = current;
-        if (const auto stored =
-                database.calibrations().latest(QString::fromStdString(current.nodeKey));
-            stored && stored->has_value()) {
-            calibration = (*stored)->calibration;
-            calibration.nodeKey = current.nodeKey;
-            calibration.gyro = current.gyro;
-        }
-        calibration.calibratedAtUnixMs = nowUnixMs;
-        if (const auto stored = database.calibrations().add(calibration); !stored) {
-            failures << QString::fromStdString(stored.error().message);
-        }
-    }
-    Q_EMIT trackedCalibrationsStored();
-    if (!failures.isEmpty()) {
-        m_context.showError(tr("The gyroscope bias of some nodes could not be stored: %1")
-                                .arg(failures.join(QStringLiteral("; "))));
-    }
 }
 
 void CapturePage::setPaused(bool paused) {

@@ -39,7 +39,8 @@ WorkstationContext::WorkstationContext(session::SessionController& controller,
                                        storage::Database& database, QObject* parent)
     : QObject(parent)
     , m_controller(controller)
-    , m_database(database) {}
+    , m_database(database)
+    , m_recording(controller, database) {}
 
 void WorkstationContext::setCurrentPatient(std::optional<std::int64_t> patientId) {
     if (patientId == m_currentPatientId) {

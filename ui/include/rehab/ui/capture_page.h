@@ -104,7 +104,6 @@ private:
     void updateActions();
     void onPatientChanged();
     void onChannelsChanged();
-    void storeTrackedCalibrations();
     void rememberProtocol();
     /// The simulated patient performs the protocol's current step (stands still once all are
     /// done); nothing for real sensors or without a protocol.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "rehab/session/app_settings.h"
+#include "rehab/session/recording_service.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/target_ranges.h"
@@ -32,6 +33,8 @@ public:
 
     session::SessionController& controller() const { return m_controller; }
     storage::Database& database() const { return m_database; }
+    /// Starts and stops recordings (session record, node setup, writer, tracked calibrations).
+    session::RecordingService& recording() { return m_recording; }
 
     /// The program's settings (the main window sets them; null in a page's own tests). Read the
     /// units through angleUnit()/heightUnit(), which give the defaults without settings.
@@ -93,6 +96,7 @@ Q_SIGNALS:
 private:
     session::SessionController& m_controller;
     storage::Database& m_database;
+    session::RecordingService m_recording;
     session::AppSettings* m_settings = nullptr;
     QString m_displayLanguage;
     std::optional<std::int64_t> m_currentPatientId;
