@@ -3,13 +3,9 @@
 // sensor source (the simulated suit, Bluetooth nodes, or the replay of a raw recording) at the
 // configured sampling rate, hands the pipeline each node's latest stored calibration and shows the
 // main window on the chosen page. Everything else lives in the libraries.
-#include "rehab/acquisition/ble_source.h"
-#include "rehab/acquisition/replay_source.h"
-#include "rehab/acquisition/simulated_suit.h"
-#include "rehab/motion/raw_recording.h"
 #include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
-#include "rehab/session/stored_replay.h"
+#include "rehab/session/source_factory.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/skeleton_view.h"
@@ -18,7 +14,6 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMessageBox>
@@ -121,65 +116,6 @@ void installTranslations(QApplication& app, const QString& language) {
                          QStringLiteral(":/i18n"))) {
         QApplication::installTranslator(translator);
     }
-}
-
-/// A raw recording written by the simulator says so in a `# simulated ...` header line; its replay
-/// must keep the SIMULATED label.
-bool recordingIsSimulated(const rehab::motion::RawRecording& raw) {
-    return std::any_of(raw.otherHeaderLines.begin(), raw.otherHeaderLines.end(),
-                       [](const std::string& line) {
-                           return line.starts_with("# simulated") || line.starts_with("#simulated");
-                       });
-}
-
-/// The source the command line asks for, or the message that says why there is none.
-rehab::Result<std::unique_ptr<rehab::acquisition::SensorSource>>
-makeSource(const QString& sourceName, const QString& replayPath, const QString& speedText,
-           int sampleRateHz) {
-    using rehab::acquisition::SensorSource;
-    if (!replayPath.isEmpty()) {
-        bool ok = false;
-        const double speed = speedText.toDouble(&ok);
-        if (!ok || !(speed > 0.0) || speed > 1000.0) {
-            return rehab::fail(
-                QApplication::translate(
-                    "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
-                    .arg(speedText)
-                    .toStdString());
-        }
-        auto raw = rehab::motion::readRawCsvFile(replayPath.toStdString());
-        if (!raw) {
-            return rehab::fail(QApplication::translate("main", "Cannot replay %1: %2")
-                                   .arg(replayPath, QString::fromStdString(raw.error().message))
-                                   .toStdString());
-        }
-        auto recording =
-            rehab::acquisition::ReplayRecording::fromRaw(*raw, QFileInfo(replayPath).fileName());
-        recording.simulated = recordingIsSimulated(*raw);
-        return std::unique_ptr<SensorSource>(
-            std::make_unique<rehab::acquisition::ReplaySource>(std::move(recording), speed));
-    }
-    if (sourceName == QLatin1String("sim")) {
-        auto config = rehab::acquisition::SimulatedSuitConfig::fullBody();
-        config.sampleRateHz = sampleRateHz;
-        return std::unique_ptr<SensorSource>(
-            std::make_unique<rehab::acquisition::SimulatedSuit>(std::move(config)));
-    }
-    if (sourceName == QLatin1String("ble")) {
-        // Scans for RehabMotion nodes and WitMotion sensors; without an adapter the source fails
-        // at start() with a message the window shows. Until the sensor setup screen assigns nodes
-        // per session, nodes 1-15 sit on the full-body preset (docs/protocol.md).
-        // The rate goes to every node in its configuration command when it connects.
-        rehab::acquisition::BleSourceConfig config;
-        config.sampleRateHz = static_cast<std::uint16_t>(sampleRateHz);
-        config.nodes = rehab::acquisition::fullBodyNodeSetup();
-        return std::unique_ptr<SensorSource>(
-            std::make_unique<rehab::acquisition::BleSource>(std::move(config)));
-    }
-    return rehab::fail(
-        QApplication::translate("main", "Unknown --source '%1': use sim or ble (or --replay FILE).")
-            .arg(sourceName)
-            .toStdString());
 }
 
 /// The newest stored calibration of every node of the source that has one.
@@ -343,21 +279,26 @@ int main(int argc, char* argv[]) {
             return 2;
         }
     }
-    const double speedFactor = parser.value(speedOption).toDouble();
     // Before the database and the window: a bad file or option ends here with its message. A
     // stored session can only be read once the database is open, below.
     std::unique_ptr<rehab::acquisition::SensorSource> source;
+    rehab::session::SourceChoice sourceChoice;
+    sourceChoice.sourceName = parser.value(sourceOption);
+    sourceChoice.replayPath = parser.value(replayOption);
+    sourceChoice.sampleRateHz = settings.sampleRateHz();
+    if (const auto speed = rehab::session::parseSpeedFactor(parser.value(speedOption)); !speed) {
+        std::fprintf(stderr, "rehabmotion: %s\n", speed.error().message.c_str());
+        return 2;
+    } else {
+        sourceChoice.speedFactor = *speed;
+    }
     if (!replayStoredSession) {
-        auto made = makeSource(parser.value(sourceOption), parser.value(replayOption),
-                               parser.value(speedOption), settings.sampleRateHz());
+        auto made = rehab::session::makeSensorSource(sourceChoice);
         if (!made) {
             std::fprintf(stderr, "rehabmotion: %s\n", made.error().message.c_str());
             return 2;
         }
         source = std::move(*made);
-    } else if (!(speedFactor > 0.0) || speedFactor > 1000.0) {
-        std::fprintf(stderr, "rehabmotion: --speed needs a factor above 0 and at most 1000.\n");
-        return 2;
     }
 
     // The settings may name a clinic's PostgreSQL server (never a password: libpq reads
@@ -377,13 +318,13 @@ int main(int argc, char* argv[]) {
     }
 
     if (replayStoredSession) {
-        auto recording = rehab::session::replayRecordingOfSession(**database, replaySessionId);
-        if (!recording) {
-            std::fprintf(stderr, "rehabmotion: %s\n", recording.error().message.c_str());
+        auto made = rehab::session::makeStoredSessionSource(**database, replaySessionId,
+                                                            sourceChoice.speedFactor);
+        if (!made) {
+            std::fprintf(stderr, "rehabmotion: %s\n", made.error().message.c_str());
             return 2;
         }
-        source =
-            std::make_unique<rehab::acquisition::ReplaySource>(std::move(*recording), speedFactor);
+        source = std::move(*made);
     }
 
     rehab::session::SessionController controller(std::move(source), 1.75);

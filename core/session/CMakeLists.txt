@@ -11,6 +11,8 @@ add_library(rehab_session STATIC
     include/rehab/session/sample_queue.h
     include/rehab/session/session_controller.h
     include/rehab/session/session_playback.h
+    include/rehab/session/simulated_patient.h
+    include/rehab/session/source_factory.h
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
     include/rehab/session/protocol_run.h
@@ -25,6 +27,8 @@ add_library(rehab_session STATIC
     src/sample_queue.cpp
     src/session_controller.cpp
     src/session_playback.cpp
+    src/simulated_patient.cpp
+    src/source_factory.cpp
     src/stored_replay.cpp
     src/stored_result.cpp
     src/protocol_run.cpp

@@ -10,6 +10,7 @@ rehab_add_qt_gtest(rehab_session_tests
         sample_queue_test.cpp
         session_controller_test.cpp
         session_playback_test.cpp
+        source_factory_test.cpp
         stored_replay_test.cpp
         ${PROJECT_SOURCE_DIR}/tests/motion/allocation_counter.cpp
     LIBS Rehab::Session Qt6::Sql)

@@ -3,8 +3,8 @@
 #include "rehab/ui/calibration_wizard.h"
 
 #include "pose_picture.h"
-#include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
+#include "rehab/session/simulated_patient.h"
 #include "rehab/ui/body_figure.h"
 
 #include <QCheckBox>
@@ -177,7 +177,7 @@ void CalibrationWizard::retranslate() {
                                      "steps straight ahead and stops.")
                                 : tr("Needs a sensor on the pelvis."));
     m_simulatedLabel->setText(
-        qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source()) != nullptr
+        m_context.simulatedPatient().isAvailable()
             ? tr("Simulated patient: performs each step when its countdown ends.")
             : QString());
     m_summaryTable->setHorizontalHeaderLabels(
@@ -287,35 +287,35 @@ double CalibrationWizard::stepEndS() const {
         return start + kLeadInS + kWalkRecordS;
     case StepKind::Functional:
         // The movement: a second to get ready, two flexions in four seconds, a moment still.
-        return start + acquisition::SimulatedActivity::kFunctionalLeadS +
-               acquisition::SimulatedActivity::kFunctionalPhaseS + 0.3;
+        return start + session::SimulatedActivity::kFunctionalLeadS +
+               session::SimulatedActivity::kFunctionalPhaseS + 0.3;
     }
     return start;
 }
 
 void CalibrationWizard::askSimulatedPatient(const Step& step) {
-    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr) {
+    session::SimulatedPatient& patient = m_context.simulatedPatient();
+    if (!patient.isAvailable()) {
         return;
     }
     m_awaitingActivity = true;
     m_activityStartS.reset();
-    connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
+    connect(&patient, &session::SimulatedPatient::activityStarted, this,
             &CalibrationWizard::onSimulatedActivityStarted, Qt::UniqueConnection);
     switch (step.kind) {
     case StepKind::Magnetometer:
-        suit->setActivity(acquisition::SimulatedActivity::doing(
-            acquisition::SimulatedActivityKind::MagCalibration));
+        patient.setActivity(
+            session::SimulatedActivity::doing(session::SimulatedActivityKind::MagCalibration));
         break;
     case StepKind::StaticPose:
-        suit->setActivity(
-            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose));
+        patient.setActivity(
+            session::SimulatedActivity::doing(session::SimulatedActivityKind::StaticPose));
         break;
     case StepKind::Walk:
-        suit->setActivity(acquisition::SimulatedActivity::walking());
+        patient.setActivity(session::SimulatedActivity::walking());
         break;
     case StepKind::Functional:
-        suit->setActivity(acquisition::SimulatedActivity::functional(step.segment));
+        patient.setActivity(session::SimulatedActivity::functional(step.segment));
         break;
     }
 }
@@ -701,9 +701,7 @@ void CalibrationWizard::finishCalibration() {
     m_applied = session::LivePostureCalibration::mountingsOf(*result);
     m_context.controller().setNodeMountings(m_applied);
     m_state = StepState::Finished;
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
-        suit->setActivity(acquisition::SimulatedActivity::exercising());
-    }
+    m_context.simulatedPatient().setActivity(session::SimulatedActivity::exercising());
     fillSummary(*result);
     m_context.showStatus(
         tr("Calibration applied to %n node(s).", nullptr, static_cast<int>(m_applied.size())));

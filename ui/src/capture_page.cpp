@@ -1,7 +1,6 @@
 // The live capture page.
 #include "rehab/ui/capture_page.h"
 
-#include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/protocol_panel.h"
@@ -181,10 +180,11 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_reachSpin->setRange(20, 100);
     m_reachSpin->setSingleStep(5);
     m_reachSpin->setSuffix(QStringLiteral(" %"));
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
-        m_reachSpin->setValue(static_cast<int>(std::lround(100.0 * suit->reach())));
-        connect(m_reachSpin, &QSpinBox::valueChanged, this,
-                [suit](int percent) { suit->setReach(static_cast<double>(percent) / 100.0); });
+    if (const auto reach = m_context.simulatedPatient().reach()) {
+        m_reachSpin->setValue(static_cast<int>(std::lround(100.0 * *reach)));
+        connect(m_reachSpin, &QSpinBox::valueChanged, this, [this](int percent) {
+            m_context.simulatedPatient().setReach(static_cast<double>(percent) / 100.0);
+        });
         kindRow->addWidget(m_reachLabel);
         kindRow->addWidget(m_reachSpin);
     } else {
@@ -198,10 +198,8 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
             &CapturePage::nextProtocolStep);
     connect(m_protocolPanel, &ProtocolPanel::previousStepRequested, this,
             &CapturePage::previousProtocolStep);
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
-        connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
-                &CapturePage::onSimulatedActivityStarted);
-    }
+    connect(&m_context.simulatedPatient(), &session::SimulatedPatient::activityStarted, this,
+            &CapturePage::onSimulatedActivityStarted);
 
     auto* recordRow = new QHBoxLayout;
     recordRow->addWidget(m_recordButton);
@@ -365,41 +363,41 @@ void CapturePage::rememberProtocol() {
 }
 
 void CapturePage::askSimulatedPatient() {
-    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr || m_protocolRun.stepCount() == 0) {
+    session::SimulatedPatient& patient = m_context.simulatedPatient();
+    if (!patient.isAvailable() || m_protocolRun.stepCount() == 0) {
         return;
     }
     const auto step = m_protocolRun.currentStep();
     m_awaitingActivityStep = step;
     // Each movement after the repetition in progress, as a patient does: a simulated pose that
     // jumped would take the orientation filters seconds to follow, inside the step.
-    acquisition::SimulatedActivity activity =
-        step
-            ? acquisition::SimulatedActivity::exercising(
-                  m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
-            // Every step done: the simulated patient waits, moving nothing, until Stop.
-            : acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    session::SimulatedActivity activity =
+        step ? session::SimulatedActivity::exercising(
+                   m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
+             // Every step done: the simulated patient waits, moving nothing, until Stop.
+             : session::SimulatedActivity::doing(session::SimulatedActivityKind::StaticPose);
     activity.afterRepetition = true;
-    suit->setActivity(activity);
+    patient.setActivity(activity);
 }
 
 void CapturePage::prepareSimulatedPatient() {
-    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr || m_context.controller().isRecording()) {
+    session::SimulatedPatient& patient = m_context.simulatedPatient();
+    const auto current = patient.activity();
+    if (!current || m_context.controller().isRecording()) {
         return;
     }
     // With a protocol chosen the simulated patient stands ready in the neutral pose (after the
     // repetition in progress) for the first movement; without one it does the configured
     // exercise, as before.
     const bool protocol = !m_protocolPanel->protocol().empty();
-    const acquisition::SimulatedActivityKind kind = suit->activity().kind;
-    if (protocol && kind != acquisition::SimulatedActivityKind::StaticPose) {
-        acquisition::SimulatedActivity ready =
-            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    const session::SimulatedActivityKind kind = current->kind;
+    if (protocol && kind != session::SimulatedActivityKind::StaticPose) {
+        session::SimulatedActivity ready =
+            session::SimulatedActivity::doing(session::SimulatedActivityKind::StaticPose);
         ready.afterRepetition = true;
-        suit->setActivity(ready);
-    } else if (!protocol && kind == acquisition::SimulatedActivityKind::StaticPose) {
-        suit->setActivity(acquisition::SimulatedActivity::exercising());
+        patient.setActivity(ready);
+    } else if (!protocol && kind == session::SimulatedActivityKind::StaticPose) {
+        patient.setActivity(session::SimulatedActivity::exercising());
     }
 }
 

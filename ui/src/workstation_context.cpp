@@ -40,7 +40,8 @@ WorkstationContext::WorkstationContext(session::SessionController& controller,
     : QObject(parent)
     , m_controller(controller)
     , m_database(database)
-    , m_recording(controller, database) {}
+    , m_recording(controller, database)
+    , m_simulatedPatient(controller) {}
 
 void WorkstationContext::setCurrentPatient(std::optional<std::int64_t> patientId) {
     if (patientId == m_currentPatientId) {

@@ -7,6 +7,7 @@
 #include "rehab/session/app_settings.h"
 #include "rehab/session/recording_service.h"
 #include "rehab/session/session_controller.h"
+#include "rehab/session/simulated_patient.h"
 #include "rehab/storage/database.h"
 #include "rehab/ui/target_ranges.h"
 
@@ -35,6 +36,8 @@ public:
     storage::Database& database() const { return m_database; }
     /// Starts and stops recordings (session record, node setup, writer, tracked calibrations).
     session::RecordingService& recording() { return m_recording; }
+    /// The simulated patient's reach and movements (not available with other sources).
+    session::SimulatedPatient& simulatedPatient() { return m_simulatedPatient; }
 
     /// The program's settings (the main window sets them; null in a page's own tests). Read the
     /// units through angleUnit()/heightUnit(), which give the defaults without settings.
@@ -97,6 +100,7 @@ private:
     session::SessionController& m_controller;
     storage::Database& m_database;
     session::RecordingService m_recording;
+    session::SimulatedPatient m_simulatedPatient;
     session::AppSettings* m_settings = nullptr;
     QString m_displayLanguage;
     std::optional<std::int64_t> m_currentPatientId;
