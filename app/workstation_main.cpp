@@ -4,6 +4,7 @@
 // configured sampling rate, hands the pipeline each node's latest stored calibration and shows the
 // main window on the chosen page. Everything else lives in the libraries.
 #include "rehab/session/app_settings.h"
+#include "rehab/session/calibration_store.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/session/source_factory.h"
 #include "rehab/storage/database.h"
@@ -116,26 +117,6 @@ void installTranslations(QApplication& app, const QString& language) {
                          QStringLiteral(":/i18n"))) {
         QApplication::installTranslator(translator);
     }
-}
-
-/// The newest stored calibration of every node of the source that has one.
-std::vector<rehab::motion::SensorCalibration>
-storedCalibrations(rehab::storage::Database& database,
-                   const rehab::acquisition::SensorSource& source) {
-    std::vector<rehab::motion::SensorCalibration> calibrations;
-    for (const auto& node : source.nodes()) {
-        const QString key = rehab::session::SessionController::nodeKeyOf(source, node.nodeId);
-        auto latest = database.calibrations().latest(key);
-        if (!latest) {
-            std::fprintf(stderr, "rehabmotion: cannot read the calibration of %s: %s\n",
-                         qPrintable(key), latest.error().message.c_str());
-            continue;
-        }
-        if (latest->has_value()) {
-            calibrations.push_back((*latest)->calibration);
-        }
-    }
-    return calibrations;
 }
 
 } // namespace
@@ -328,7 +309,14 @@ int main(int argc, char* argv[]) {
     }
 
     rehab::session::SessionController controller(std::move(source), 1.75);
-    controller.setNodeCalibrations(storedCalibrations(**database, controller.source()));
+    QStringList unreadableCalibrations;
+    controller.setNodeCalibrations(
+        rehab::session::CalibrationStore(**database)
+            .latestOfNodes(controller.source(), &unreadableCalibrations));
+    for (const QString& problem : unreadableCalibrations) {
+        std::fprintf(stderr, "rehabmotion: cannot read the calibration of %s\n",
+                     qPrintable(problem));
+    }
     // The window shows source errors (no adapter, no nodes found) non-modally; a log line too.
     QObject::connect(&controller, &rehab::session::SessionController::errorOccurred,
                      [](const QString& message) {

@@ -3,26 +3,34 @@
 add_library(rehab_session STATIC
     include/rehab/session/acquisition_thread.h
     include/rehab/session/app_settings.h
+    include/rehab/session/calibration_store.h
     include/rehab/session/clinician_identity.h
+    include/rehab/session/database_connection.h
     include/rehab/session/live_posture_calibration.h
     include/rehab/session/node_setup.h
     include/rehab/session/pipeline_output.h
+    include/rehab/session/patient_service.h
     include/rehab/session/pipeline.h
     include/rehab/session/sample_queue.h
     include/rehab/session/session_controller.h
     include/rehab/session/session_playback.h
+    include/rehab/session/source_types.h
     include/rehab/session/simulated_patient.h
     include/rehab/session/source_factory.h
     include/rehab/session/stored_replay.h
     include/rehab/session/stored_result.h
     include/rehab/session/protocol_run.h
+    include/rehab/session/records.h
     include/rehab/session/recording_service.h
     src/acquisition_thread.cpp
     src/app_settings.cpp
+    src/calibration_store.cpp
     src/clinician_identity.cpp
+    src/database_connection.cpp
     src/live_posture_calibration.cpp
     src/node_setup.cpp
     src/pipeline_output.cpp
+    src/patient_service.cpp
     src/pipeline.cpp
     src/sample_queue.cpp
     src/session_controller.cpp

@@ -48,20 +48,9 @@ check(core "[<\"](QtWidgets|QWidget|QApplication|QMainWindow|QDialog)" "no libra
 check(core/reporting "[<\"](QtSql|QSql|QtBluetooth|QBluetooth|QLowEnergy)" "reporting writes files from plain data")
 check(ui "rehab/(storage|acquisition)/" "ui/ reaches storage and acquisition through the session (issue 21 item 2)"
     # Known debt, to shrink: the files that still include storage or acquisition headers.
-    ui/include/rehab/ui/comparison_page.h
-    ui/include/rehab/ui/mag_calibration_dialog.h
     ui/include/rehab/ui/main_window.h
-    ui/include/rehab/ui/node_status_model.h
-    ui/include/rehab/ui/patient_dialog.h
-    ui/include/rehab/ui/patients_page.h
-    ui/include/rehab/ui/session_details_dialog.h
     ui/include/rehab/ui/workstation_context.h
-    ui/src/calibration_wizard.cpp
-    ui/src/capture_page.cpp
-    ui/src/comparison_support.h
-    ui/src/patients_page.cpp
-    ui/src/sensor_setup_page.cpp
-    ui/src/settings_dialog.cpp)
+    ui/src/comparison_support.h)
 
 # Targets carry their own include directories and libraries (STYLE.md: no global
 # include_directories).

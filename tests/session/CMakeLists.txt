@@ -3,6 +3,7 @@ rehab_add_qt_gtest(rehab_session_tests
         acquisition_thread_test.cpp
         app_settings_test.cpp
         live_calibration_test.cpp
+        patient_service_test.cpp
         pipeline_output_test.cpp
         pipeline_test.cpp
         protocol_run_test.cpp

@@ -136,9 +136,10 @@ QString cellText(const ui::NodeStatusModel& model, int row, int column) {
 
 TEST_F(CalibrationUiTest, NodePanelListsSimulatedNodesAndTheirLastCalibration) {
     acquisition::SimulatedSuit suit(acquisition::SimulatedSuitConfig::fullBody());
-    ui::NodePanel panel(suit, *m_database, [&suit](const acquisition::NodeDescriptor& node) {
-        return session::SessionController::nodeKeyOf(suit, node.nodeId);
-    });
+    ui::NodePanel panel(suit, session::CalibrationStore(*m_database),
+                        [&suit](const acquisition::NodeDescriptor& node) {
+                            return session::SessionController::nodeKeyOf(suit, node.nodeId);
+                        });
     const ui::NodeStatusModel& model = *panel.model();
     ASSERT_EQ(model.rowCount(), 15);
     for (int row = 0; row < model.rowCount(); ++row) {
@@ -182,7 +183,8 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
     FakeSource source(/*simulated=*/true);
     std::vector<motion::MagCalibration> applied;
     ui::MagCalibrationDialog dialog(
-        source, kNode, QStringLiteral("Node 3"), previousCalibration(), *m_database,
+        source, kNode, QStringLiteral("Node 3"), previousCalibration(),
+        session::CalibrationStore(*m_database),
         [&applied](const motion::MagCalibration& mag) { applied.push_back(mag); });
     dialog.show();
     EXPECT_FALSE(dialog.isModal());
@@ -245,7 +247,8 @@ TEST_F(CalibrationUiTest, OnePlaneCaptureIsRefusedAndStoresNothing) {
     FakeSource source(/*simulated=*/false);
     int appliedCount = 0;
     ui::MagCalibrationDialog dialog(
-        source, kNode, QStringLiteral("Node 3"), previousCalibration(), *m_database,
+        source, kNode, QStringLiteral("Node 3"), previousCalibration(),
+        session::CalibrationStore(*m_database),
         [&appliedCount](const motion::MagCalibration&) { ++appliedCount; });
     dialog.show();
     EXPECT_FALSE(dialog.windowTitle().contains(QStringLiteral("simulated")));

@@ -283,11 +283,16 @@ TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
     m_window->stopAction()->trigger();
     EXPECT_FALSE(m_controller->isRecording());
 
+    // The patient's sessions are read again off the GUI thread: the row's ranges follow Stop.
     QTableWidget* table = m_window->patientsPage()->sessionTable();
-    ASSERT_EQ(table->rowCount(), 1);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            return table->rowCount() == 1 && table->item(0, ui::PatientsPage::RangesColumn)
+                                                 ->text()
+                                                 .contains(QStringLiteral("elbow"));
+        },
+        10000));
     EXPECT_EQ(table->item(0, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Simulated"));
-    EXPECT_TRUE(
-        table->item(0, ui::PatientsPage::RangesColumn)->text().contains(QStringLiteral("elbow")));
 
     const auto sessions = m_database->sessions().ofPatient(*m_window->currentPatientId());
     ASSERT_TRUE(sessions.has_value());

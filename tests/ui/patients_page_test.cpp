@@ -40,6 +40,8 @@ using storage::PatientField;
 namespace {
 
 constexpr int kCloseTimeoutMs = 5000;
+/// The patient's sessions are read on the patient service's worker thread (a few ms here).
+constexpr int kSessionsTimeoutMs = 10000;
 
 class PatientsPageTest : public ::testing::Test {
 protected:
@@ -68,6 +70,12 @@ protected:
         m_page = std::make_unique<ui::PatientsPage>(*m_context);
         m_page->resize(1100, 700);
         m_page->show();
+    }
+
+    /// The session list is read off the GUI thread: true once the table shows `rows` sessions.
+    bool sessionRowsShown(int rows) const {
+        return QTest::qWaitFor([&] { return m_page->sessionTable()->rowCount() == rows; },
+                               kSessionsTimeoutMs);
     }
 
     std::int64_t addPatient(const QString& clinicId, const QString& name,
@@ -284,7 +292,7 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
     addSession(id, storage::SessionKind::PostTreatment, true, start.addDays(1), 120.0);
     openPage();
     m_context->setCurrentPatient(id);
-    ASSERT_EQ(m_page->sessionTable()->rowCount(), 2);
+    ASSERT_TRUE(sessionRowsShown(2));
 
     // First cancelled: nothing happens.
     QTest::mouseClick(m_page->deleteButton(), Qt::LeftButton);
@@ -344,7 +352,7 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
     m_page->patientList()->setCurrentRow(0);
     EXPECT_EQ(m_context->currentPatientId(), id);
     QTableWidget* table = m_page->sessionTable();
-    ASSERT_EQ(table->rowCount(), 2);
+    ASSERT_TRUE(sessionRowsShown(2));
     // Newest first.
     EXPECT_EQ(table->item(0, ui::PatientsPage::KindColumn)->text(),
               QStringLiteral("Post-treatment"));
@@ -394,7 +402,7 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
     // A session stored elsewhere (the capture page) appears when the context says so.
     addSession(id, storage::SessionKind::FollowUp, false, start.addDays(6), 130.0);
     m_context->notifySessionsChanged();
-    EXPECT_EQ(table->rowCount(), 3);
+    EXPECT_TRUE(sessionRowsShown(3));
     EXPECT_EQ(table->item(0, ui::PatientsPage::KindColumn)->text(), QStringLiteral("Follow-up"));
 }
 
@@ -480,6 +488,7 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
         addSession(patientId, storage::SessionKind::FollowUp, true, day.addDays(1), 95.0);
     openPage();
     m_context->setCurrentPatient(patientId);
+    ASSERT_TRUE(sessionRowsShown(2));
     ASSERT_TRUE(m_page->selectSession(second));
     ASSERT_TRUE(m_page->editSessionButton()->isEnabled());
     QTest::mouseClick(m_page->editSessionButton(), Qt::LeftButton);
@@ -514,8 +523,12 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     EXPECT_EQ(corrected->kind, storage::SessionKind::PostTreatment);
     EXPECT_EQ(corrected->exercise, QStringLiteral("Elbow flexion, seated"));
     EXPECT_EQ(corrected->notes, QStringLiteral("Recorded as follow-up by mistake."));
-    EXPECT_EQ(m_page->sessionTable()->item(0, ui::PatientsPage::KindColumn)->text(),
-              QStringLiteral("Post-treatment"));
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] {
+            return m_page->sessionTable()->item(0, ui::PatientsPage::KindColumn)->text() ==
+                   QStringLiteral("Post-treatment");
+        },
+        kSessionsTimeoutMs));
 
     // Delete the other one, after the confirmation.
     ASSERT_TRUE(m_page->selectSession(first));
@@ -526,7 +539,7 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     QTest::mouseClick(confirmation->button(QMessageBox::Yes), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return confirmation.isNull(); }, kCloseTimeoutMs));
     EXPECT_FALSE(m_database->sessions().get(first).has_value());
-    EXPECT_EQ(m_page->sessionTable()->rowCount(), 1);
+    EXPECT_TRUE(sessionRowsShown(1));
     const auto audit = m_database->audit().entries(patientId);
     ASSERT_TRUE(audit.has_value());
     // Newest first: the views of the list read since come before the deletion.

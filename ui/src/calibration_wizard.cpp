@@ -528,7 +528,7 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
         calibration.nodeKey = key.toStdString();
         calibration.mag = mag;
         calibration.calibratedAtUnixMs = QDateTime::currentMSecsSinceEpoch();
-        if (const auto stored = m_context.database().calibrations().add(calibration); !stored) {
+        if (const auto stored = m_context.calibrations().add(calibration); !stored) {
             m_context.showError(tr("The magnetometer calibration of node %1 is in use but could "
                                    "not be stored: %2")
                                     .arg(nodeId)

@@ -335,7 +335,7 @@ void CapturePage::onChannelsChanged() {
 
 void CapturePage::onPatientChanged() {
     if (const auto id = m_context.currentPatientId()) {
-        const auto patient = m_context.database().patients().get(*id);
+        const auto patient = m_context.patients().patient(*id);
         if (patient && !m_context.controller().setSubjectHeight(patient->heightM)) {
             m_context.showError(tr("The skeleton could not be sized for a height of %1 m.")
                                     .arg(QLocale().toString(patient->heightM, 'f', 2)));
@@ -343,7 +343,7 @@ void CapturePage::onPatientChanged() {
         m_angleCursor = 0;
         m_angleChart->clear();
         // The protocol this patient was recorded with last time is offered again.
-        const auto protocol = m_context.database().patients().protocol(*id);
+        const auto protocol = m_context.patients().protocol(*id);
         m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
         prepareSimulatedPatient();
     }
@@ -354,7 +354,7 @@ void CapturePage::rememberProtocol() {
     prepareSimulatedPatient();
     if (const auto id = m_context.currentPatientId()) {
         if (const auto stored =
-                m_context.database().patients().setProtocol(*id, m_protocolPanel->protocolKeys());
+                m_context.patients().setProtocol(*id, m_protocolPanel->protocolKeys());
             !stored) {
             m_context.showError(tr("The protocol could not be remembered for this patient: %1")
                                     .arg(QString::fromStdString(stored.error().message)));

@@ -214,18 +214,12 @@ bool ExportDialog::exportNow() {
     // A ten-minute session takes 15-20 s to export in most formats on a small machine (the raw
     // samples are read back and processed again): on the job's thread, with a database
     // connection of its own.
-    const storage::ConnectionSettings settings = m_context.database().settings();
     // The job's connection acts for the same clinician as the window's (its audit entries).
-    const QString clinician = m_context.database().clinician();
+    const session::JobConnection connection = m_context.patients().jobConnection();
     const std::int64_t sessionId = m_sessionId;
     return startJob<Result<session::SessionExportResult>>(
-        [settings, clinician, sessionId, path, options]() -> Result<session::SessionExportResult> {
-            auto database = storage::Database::open(settings);
-            if (!database) {
-                return tl::unexpected(database.error());
-            }
-            (*database)->setClinician(clinician);
-            return session::exportSession(**database, sessionId, path, options);
+        [connection, sessionId, path, options]() -> Result<session::SessionExportResult> {
+            return session::exportSession(connection, sessionId, path, options);
         },
         [this, path](const Result<session::SessionExportResult>& result) {
             onExportFinished(path, result);

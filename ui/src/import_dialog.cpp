@@ -26,7 +26,7 @@ ImportDialog::ImportDialog(WorkstationContext& context, std::int64_t patientId, 
     setAttribute(Qt::WA_DeleteOnClose);
 
     QString patientText = tr("Patient %1").arg(patientId);
-    if (auto patient = context.database().patients().get(patientId)) {
+    if (auto patient = context.patients().patient(patientId)) {
         patientText = tr("%1 (%2)").arg(patient->displayName, patient->clinicId);
     }
     auto* patientLabel = new QLabel(patientText, this);
@@ -103,7 +103,7 @@ bool ImportDialog::importNow() {
     session::ImportOptions options;
     options.kind = static_cast<storage::SessionKind>(m_kind->currentData().toInt());
     options.exercise = m_exercise->text().trimmed();
-    options.clinician = m_context.database().clinician();
+    options.clinician = m_context.patients().clinician();
     m_status->setStyleSheet(QString());
     m_status->setText(tr("Importing... (a long recording takes a while; the window stays usable)"));
     m_progress->show();
@@ -112,18 +112,12 @@ bool ImportDialog::importNow() {
     // Reading, fusing and storing a ten-minute recording takes half a minute on a small machine:
     // on the job's thread, with a database connection of its own (a connection belongs to the
     // thread that opened it).
-    const storage::ConnectionSettings settings = m_context.database().settings();
     // The job's connection acts for the same clinician as the window's (its audit entries).
-    const QString clinician = m_context.database().clinician();
+    const session::JobConnection connection = m_context.patients().jobConnection();
     const std::int64_t patientId = m_patientId;
     return startJob<Result<session::ImportResult>>(
-        [settings, clinician, patientId, path, options]() -> Result<session::ImportResult> {
-            auto database = storage::Database::open(settings);
-            if (!database) {
-                return tl::unexpected(database.error());
-            }
-            (*database)->setClinician(clinician);
-            return session::importRawRecording(**database, patientId, path, options);
+        [connection, patientId, path, options]() -> Result<session::ImportResult> {
+            return session::importRawRecording(connection, patientId, path, options);
         },
         [this](const Result<session::ImportResult>& result) { onImportFinished(result); });
 }

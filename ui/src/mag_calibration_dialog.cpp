@@ -22,15 +22,15 @@ const QString kResultStyle = QStringLiteral("QLabel { color: #1b5e20; }");
 
 } // namespace
 
-MagCalibrationDialog::MagCalibrationDialog(const acquisition::SensorSource& source,
+MagCalibrationDialog::MagCalibrationDialog(const session::SensorSource& source,
                                            motion::NodeId nodeId, const QString& nodeLabel,
                                            motion::SensorCalibration previous,
-                                           storage::Database& database, ApplyFunction apply,
-                                           QWidget* parent)
+                                           session::CalibrationStore calibrations,
+                                           ApplyFunction apply, QWidget* parent)
     : QDialog(parent)
     , m_nodeId(nodeId)
     , m_calibration(std::move(previous))
-    , m_database(database)
+    , m_calibrations(calibrations)
     , m_apply(std::move(apply)) {
     setModal(false);
     const QString simulated = source.isSimulated() ? tr(" (simulated node)") : QString();
@@ -79,8 +79,8 @@ MagCalibrationDialog::MagCalibrationDialog(const acquisition::SensorSource& sour
     connect(m_tryAgainButton, &QPushButton::clicked, this, &MagCalibrationDialog::tryAgain);
     connect(m_cancelButton, &QPushButton::clicked, this, &QDialog::reject);
     // Queued: the source may emit on its own thread; the collector lives on this one.
-    connect(&source, &acquisition::SensorSource::samplesReady, this,
-            &MagCalibrationDialog::addSamples, Qt::QueuedConnection);
+    connect(&source, &session::SensorSource::samplesReady, this, &MagCalibrationDialog::addSamples,
+            Qt::QueuedConnection);
     m_progressTimer.setInterval(kProgressIntervalMs);
     connect(&m_progressTimer, &QTimer::timeout, this, &MagCalibrationDialog::updateProgress);
     m_progressTimer.start();
@@ -88,7 +88,7 @@ MagCalibrationDialog::MagCalibrationDialog(const acquisition::SensorSource& sour
     setMinimumWidth(460);
 }
 
-void MagCalibrationDialog::addSamples(const acquisition::SampleBatch& batch) {
+void MagCalibrationDialog::addSamples(const session::SampleBatch& batch) {
     if (m_state != State::Collecting) {
         return;
     }
@@ -124,7 +124,7 @@ void MagCalibrationDialog::finish() {
     motion::acceptMagCalibration(m_calibration, result);
     m_calibration.calibratedAtUnixMs = QDateTime::currentMSecsSinceEpoch();
     QString storageError;
-    if (const auto stored = m_database.calibrations().add(m_calibration)) {
+    if (const auto stored = m_calibrations.add(m_calibration)) {
         m_storedId = *stored;
     } else {
         storageError = QString::fromStdString(stored.error().message);

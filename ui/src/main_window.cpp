@@ -405,7 +405,7 @@ void MainWindow::buildLayout() {
     showPage(WorkstationPage::Capture);
 
     m_nodePanel = new NodePanel(
-        source, m_context.database(),
+        source, m_context.calibrations(),
         [&source](const acquisition::NodeDescriptor& node) {
             return session::SessionController::nodeKeyOf(source, node.nodeId);
         },
@@ -763,14 +763,14 @@ void MainWindow::openMagCalibration(motion::NodeId nodeId, const QString& nodeKe
         }
     }
     if (!found) {
-        if (const auto stored = m_context.database().calibrations().latest(nodeKey);
+        if (const auto stored = m_context.calibrations().latest(nodeKey);
             stored && stored->has_value()) {
             previous = (*stored)->calibration;
         }
     }
     auto* dialog = new MagCalibrationDialog(
         m_context.controller().source(), nodeId, nodeLabel, std::move(previous),
-        m_context.database(),
+        m_context.calibrations(),
         [this, nodeId](const motion::MagCalibration& mag) {
             m_context.controller().setMagCalibration(nodeId, mag);
         },

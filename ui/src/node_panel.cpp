@@ -16,11 +16,11 @@ constexpr int kRefreshIntervalMs = 250;
 
 } // namespace
 
-NodePanel::NodePanel(const acquisition::SensorSource& source, storage::Database& database,
+NodePanel::NodePanel(const session::SensorSource& source, session::CalibrationStore calibrations,
                      NodeKeyFunction nodeKey, QWidget* parent)
     : QDockWidget(tr("Sensors"), parent) {
     setObjectName(QStringLiteral("sensorsDock"));
-    m_model = new NodeStatusModel(source, database, std::move(nodeKey), this);
+    m_model = new NodeStatusModel(source, calibrations, std::move(nodeKey), this);
 
     auto* content = new QWidget(this);
     auto* layout = new QVBoxLayout(content);
@@ -45,7 +45,7 @@ NodePanel::NodePanel(const acquisition::SensorSource& source, storage::Database&
     connect(m_calibrateButton, &QPushButton::clicked, this, &NodePanel::requestCalibration);
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &NodePanel::updateButton);
-    connect(&source, &acquisition::SensorSource::nodeStatusChanged, this,
+    connect(&source, &session::SensorSource::nodeStatusChanged, this,
             [this] { m_statusDirty = true; });
     m_refreshTimer.setInterval(kRefreshIntervalMs);
     connect(&m_refreshTimer, &QTimer::timeout, this, [this] {

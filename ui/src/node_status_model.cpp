@@ -6,12 +6,12 @@
 
 namespace rehab::ui {
 
-NodeStatusModel::NodeStatusModel(const acquisition::SensorSource& source,
-                                 storage::Database& database, NodeKeyFunction nodeKey,
+NodeStatusModel::NodeStatusModel(const session::SensorSource& source,
+                                 session::CalibrationStore calibrations, NodeKeyFunction nodeKey,
                                  QObject* parent)
     : QAbstractTableModel(parent)
     , m_source(source)
-    , m_database(database)
+    , m_calibrations(calibrations)
     , m_nodeKey(std::move(nodeKey)) {
     for (const auto& node : m_source.nodes()) {
         Row row;
@@ -23,7 +23,7 @@ NodeStatusModel::NodeStatusModel(const acquisition::SensorSource& source,
     reloadCalibrations();
 }
 
-void NodeStatusModel::setNodes(const std::vector<acquisition::NodeDescriptor>& nodes) {
+void NodeStatusModel::setNodes(const std::vector<session::NodeDescriptor>& nodes) {
     beginResetModel();
     m_rows.clear();
     for (const auto& node : nodes) {
@@ -49,7 +49,7 @@ void NodeStatusModel::followCalibrationsOf(session::SessionController& controlle
             &NodeStatusModel::reloadCalibrations);
 }
 
-const acquisition::NodeDescriptor& NodeStatusModel::nodeAt(int row) const {
+const session::NodeDescriptor& NodeStatusModel::nodeAt(int row) const {
     return m_rows.at(static_cast<std::size_t>(row)).node;
 }
 
@@ -97,8 +97,8 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
                    : QVariant();
     }
     if (role == Qt::ForegroundRole && index.column() == LinkColumn && row.status &&
-        (row.status->state == acquisition::NodeLinkState::Lost ||
-         row.status->state == acquisition::NodeLinkState::Disconnected)) {
+        (row.status->state == session::NodeLinkState::Lost ||
+         row.status->state == session::NodeLinkState::Disconnected)) {
         return QColor(0xb0, 0x00, 0x20);
     }
     if (role != Qt::DisplayRole) {
@@ -116,7 +116,7 @@ QVariant NodeStatusModel::data(const QModelIndex& index, int role) const {
         return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
     }
     case LinkColumn:
-        return row.status ? acquisition::linkStateName(row.status->state) : unknown;
+        return row.status ? session::linkStateName(row.status->state) : unknown;
     case LossColumn:
         return row.status
                    ? tr("%1 %").arg(QLocale().toString(100.0 * row.status->lossFraction, 'f', 1))
@@ -162,7 +162,7 @@ int NodeStatusModel::rowOfNode(motion::NodeId nodeId) const {
 }
 
 void NodeStatusModel::refresh() {
-    const acquisition::NodeStatusList snapshot = m_source.nodeStatus();
+    const session::NodeStatusList snapshot = m_source.nodeStatus();
     for (Row& row : m_rows) {
         row.status.reset();
         for (const auto& status : snapshot) {
@@ -186,7 +186,7 @@ void NodeStatusModel::reloadCalibrations() {
                 row.calibratedAtUtc = QDateTime::fromMSecsSinceEpoch(*atMs, Qt::UTC);
             }
         }
-        const auto latest = m_database.calibrations().latest(row.key);
+        const auto latest = m_calibrations.latest(row.key);
         if (!latest) {
             row.calibrationUnreadable = !row.calibratedAtUtc;
             continue;

@@ -3,7 +3,6 @@
 
 #include "rehab/motion/units.h"
 #include "rehab/reporting/report_text.h"
-#include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/patient_dialog.h"
@@ -286,10 +285,8 @@ std::optional<storage::PatientRecord> PatientsPage::listedPatient(std::int64_t i
 }
 
 void PatientsPage::reloadPatients() {
-    storage::Database& database = m_context.database();
     const QString text = m_search->text().trimmed();
-    // An empty search shows everyone; the store's search finds nobody for no words.
-    auto patients = text.isEmpty() ? database.patients().all() : database.patients().search(text);
+    auto patients = m_context.patients().patients(text);
     if (!patients) {
         m_context.showError(tr("The patient list could not be read: %1")
                                 .arg(QString::fromStdString(patients.error().message)));
@@ -347,7 +344,7 @@ void PatientsPage::showCurrentPatient() {
     if (id) {
         patient = listedPatient(*id);
         if (!patient) {
-            auto stored = m_context.database().patients().get(*id);
+            auto stored = m_context.patients().patient(*id);
             if (stored) {
                 patient = std::move(*stored);
             }
@@ -389,22 +386,42 @@ void PatientsPage::showCurrentPatient() {
 }
 
 void PatientsPage::reloadSessions() {
+    const auto id = m_context.currentPatientId();
+    const std::uint64_t request = ++m_sessionsRequest;
+    if (id != m_sessionsPatientId) {
+        // Another patient: nothing of the previous one stays on screen while theirs are read.
+        m_sessionsPatientId = id;
+        showSessions({});
+    }
+    if (!id) {
+        Q_EMIT sessionsShown();
+        return;
+    }
+    // Read off the GUI thread (a patient with many sessions takes longer than a frame); only the
+    // newest request's answer is shown.
+    m_context.patients().sessionsOf(
+        *id, this, [this, request](const session::PatientService::SessionsResult& sessions) {
+            if (request != m_sessionsRequest) {
+                return;
+            }
+            if (!sessions) {
+                m_context.showError(tr("The sessions could not be read: %1")
+                                        .arg(QString::fromStdString(sessions.error().message)));
+                showSessions({});
+            } else {
+                showSessions(*sessions);
+            }
+            Q_EMIT sessionsShown();
+        });
+}
+
+void PatientsPage::showSessions(std::vector<session::SessionRecord> sessions) {
     const std::optional<std::int64_t> selected = m_context.selectedSessionId();
-    m_sessions.clear();
+    m_sessions = std::move(sessions);
     {
         const QSignalBlocker blocker(m_sessionTable);
         m_sessionTable->clearSelection();
         m_sessionTable->setRowCount(0);
-    }
-    const auto id = m_context.currentPatientId();
-    if (id) {
-        auto sessions = m_context.database().sessions().ofPatient(*id);
-        if (!sessions) {
-            m_context.showError(tr("The sessions could not be read: %1")
-                                    .arg(QString::fromStdString(sessions.error().message)));
-        } else {
-            m_sessions = std::move(*sessions);
-        }
     }
     {
         const QSignalBlocker blocker(m_sessionTable);
@@ -519,8 +536,8 @@ void PatientsPage::editSelectedSession() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     m_sessionDialog = dialog;
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
-        auto saved = m_context.database().sessions().updateDetails(
-            dialog->sessionId(), dialog->kind(), dialog->exercise(), dialog->notes());
+        auto saved = m_context.patients().updateSessionDetails(dialog->sessionId(), dialog->kind(),
+                                                               dialog->exercise(), dialog->notes());
         if (!saved) {
             m_context.showError(tr("The session was not changed: %1")
                                     .arg(QString::fromStdString(saved.error().message)));
@@ -554,7 +571,7 @@ void PatientsPage::deleteSelectedSession() {
     box->setInformativeText(
         tr("Its recording, markers and ranges go with it; this cannot be undone. The audit log "
            "records the deletion with the time and your name (%1).")
-            .arg(m_context.database().clinician()));
+            .arg(m_context.patients().clinician()));
     box->setDefaultButton(QMessageBox::Cancel);
     box->button(QMessageBox::Yes)->setText(tr("Delete"));
     box->setAttribute(Qt::WA_DeleteOnClose);
@@ -564,7 +581,7 @@ void PatientsPage::deleteSelectedSession() {
         const bool confirmed = box->clickedButton() == box->button(QMessageBox::Yes);
         m_confirmation = nullptr;
         if (confirmed) {
-            if (auto deleted = m_context.database().sessions().remove(sessionId); !deleted) {
+            if (auto deleted = m_context.patients().removeSession(sessionId); !deleted) {
                 m_context.showError(tr("The session was not deleted: %1")
                                         .arg(QString::fromStdString(deleted.error().message)));
             } else {
@@ -589,7 +606,7 @@ void PatientsPage::openDialog(PatientDialog* dialog) {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setClinicIdTaken([this](const QString& clinicId, std::int64_t exceptId) {
         // The id alone: listing every patient to check one id would read (and audit) all names.
-        const std::optional<std::int64_t> id = m_context.database().patients().findId(clinicId);
+        const std::optional<std::int64_t> id = m_context.patients().findId(clinicId);
         return id && *id != exceptId;
     });
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
@@ -617,8 +634,7 @@ void PatientsPage::newPatient() {
         return;
     }
     auto* dialog = new PatientDialog(
-        [this](const storage::PatientRecord& p) { return m_context.database().patients().add(p); },
-        this);
+        [this](const storage::PatientRecord& p) { return m_context.patients().add(p); }, this);
     dialog->setHeightUnit(m_context.heightUnit());
     openDialog(dialog);
 }
@@ -628,7 +644,7 @@ void PatientsPage::editPatient() {
     if (!id || m_dialog != nullptr) {
         return;
     }
-    auto stored = m_context.database().patients().get(*id);
+    auto stored = m_context.patients().patient(*id);
     if (!stored) {
         m_context.showError(tr("The patient could not be read: %1")
                                 .arg(QString::fromStdString(stored.error().message)));
@@ -636,7 +652,7 @@ void PatientsPage::editPatient() {
     }
     auto* dialog = new PatientDialog(
         [this](const storage::PatientRecord& p) -> Result<std::int64_t> {
-            if (Result<void> r = m_context.database().patients().update(p); !r) {
+            if (Result<void> r = m_context.patients().update(p); !r) {
                 return tl::unexpected(r.error());
             }
             return p.id;
@@ -656,7 +672,7 @@ void PatientsPage::deletePatient() {
         m_context.showError(tr("Stop the recording before deleting a patient."));
         return;
     }
-    auto preview = m_context.database().patients().deletionPreview(*id);
+    auto preview = m_context.patients().deletionPreview(*id);
     if (!preview) {
         m_context.showError(tr("The patient could not be read: %1")
                                 .arg(QString::fromStdString(preview.error().message)));
@@ -680,7 +696,7 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
         tr("The audit log records the deletion with the time, your name (%1) and the patient's "
            "internal number %2 only, not the clinic ID. Nothing else of the patient is kept: the "
            "database file, its log and its backups are wiped of them.")
-            .arg(m_context.database().clinician())
+            .arg(m_context.patients().clinician())
             .arg(preview.patientId);
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Delete patient"), text,
                                 QMessageBox::Yes | QMessageBox::Cancel, this);
@@ -699,7 +715,7 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
             updateButtons();
             return;
         }
-        auto deleted = m_context.database().patients().remove(patientId);
+        auto deleted = m_context.patients().remove(patientId);
         if (!deleted) {
             m_context.showError(tr("The patient was not deleted: %1")
                                     .arg(QString::fromStdString(deleted.error().message)));
@@ -714,7 +730,7 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
         // Say what the audit log now holds, read back from it (the patient's own entries: the
         // reloaded list has written a newer entry of its own).
         QString audit;
-        if (auto log = m_context.database().audit().entries(patientId);
+        if (auto log = m_context.patients().auditEntries(patientId);
             log && !log->empty() && log->front().action == QStringLiteral("delete")) {
             audit = tr(" Audit entry: %1 by %2.")
                         .arg(log->front().atUtc.toLocalTime().toString(Qt::ISODate),

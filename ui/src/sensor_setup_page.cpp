@@ -1,7 +1,7 @@
 // The Sensors page: node list, body figure, presets, identify, apply and remember.
 #include "rehab/ui/sensor_setup_page.h"
 
-#include "rehab/acquisition/node_status.h"
+#include "rehab/session/source_types.h"
 #include "rehab/ui/body_figure.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/node_status_model.h"
@@ -44,8 +44,8 @@ SensorSetupPage::SensorSetupPage(WorkstationContext& context, QWidget* parent)
     m_draft = controller.nodeSetup();
 
     m_model = new NodeStatusModel(
-        controller.source(), m_context.database(),
-        [&controller](const acquisition::NodeDescriptor& node) {
+        controller.source(), m_context.calibrations(),
+        [&controller](const session::NodeDescriptor& node) {
             return session::SessionController::nodeKeyOf(controller.source(), node.nodeId);
         },
         this);
@@ -217,10 +217,10 @@ void SensorSetupPage::rebuildRows() {
     };
     QString widestState;
     for (const auto state :
-         {acquisition::NodeLinkState::Discovered, acquisition::NodeLinkState::Connecting,
-          acquisition::NodeLinkState::Streaming, acquisition::NodeLinkState::Lost,
-          acquisition::NodeLinkState::Reconnecting, acquisition::NodeLinkState::Disconnected}) {
-        const QString name = acquisition::linkStateName(state);
+         {session::NodeLinkState::Discovered, session::NodeLinkState::Connecting,
+          session::NodeLinkState::Streaming, session::NodeLinkState::Lost,
+          session::NodeLinkState::Reconnecting, session::NodeLinkState::Disconnected}) {
+        const QString name = session::linkStateName(state);
         if (metrics.horizontalAdvance(name) > metrics.horizontalAdvance(widestState)) {
             widestState = name;
         }
@@ -360,8 +360,7 @@ bool SensorSetupPage::applySetup() {
             entry.segment = QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
             entries.push_back(std::move(entry));
         }
-        if (const auto stored = m_context.database().patients().setNodeSetup(*patient, entries);
-            !stored) {
+        if (const auto stored = m_context.patients().setNodeSetup(*patient, entries); !stored) {
             m_context.showError(tr("The setup is in use but could not be remembered for the "
                                    "patient: %1")
                                     .arg(QString::fromStdString(stored.error().message)));
@@ -378,7 +377,7 @@ void SensorSetupPage::restorePatientSetup() {
     if (!patient) {
         return;
     }
-    const auto stored = m_context.database().patients().nodeSetup(*patient);
+    const auto stored = m_context.patients().nodeSetup(*patient);
     if (!stored) {
         m_context.showError(tr("The patient's sensor setup could not be read: %1")
                                 .arg(QString::fromStdString(stored.error().message)));

@@ -2,7 +2,7 @@
 // written to AppSettings (see the header).
 #include "rehab/ui/settings_dialog.h"
 
-#include "rehab/storage/database.h"
+#include "rehab/session/database_connection.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -28,13 +28,6 @@ using namespace Qt::StringLiterals;
 namespace rehab::ui {
 
 namespace {
-
-Result<void> openDatabaseOnce(const storage::ConnectionSettings& connection) {
-    auto database = storage::Database::open(connection);
-    if (!database)
-        return tl::unexpected(database.error());
-    return {};
-}
 
 void selectData(QComboBox* combo, const QVariant& data) {
     const int index = combo->findData(data);
@@ -62,7 +55,7 @@ void showMessage(QLabel* label, const QString& text, bool error) {
 SettingsDialog::SettingsDialog(session::AppSettings& settings, QWidget* parent)
     : QDialog(parent)
     , m_settings(settings)
-    , m_databaseCheck(openDatabaseOnce) {
+    , m_databaseCheck(session::checkDatabaseConnection) {
     setObjectName(u"settingsDialog"_s);
     setModal(false);
 
@@ -354,7 +347,7 @@ void SettingsDialog::reload() {
     const bool sqlite = database.backend == storage::Backend::Sqlite;
     m_sqlite->setChecked(sqlite);
     m_server->setChecked(!sqlite);
-    m_databaseFile->setText(sqlite ? database.filePath : storage::Database::defaultFilePath());
+    m_databaseFile->setText(sqlite ? database.filePath : session::defaultDatabaseFilePath());
     m_host->setText(database.host);
     m_port->setValue(database.port);
     m_databaseName->setText(database.databaseName);

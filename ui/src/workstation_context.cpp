@@ -40,6 +40,7 @@ WorkstationContext::WorkstationContext(session::SessionController& controller,
     : QObject(parent)
     , m_controller(controller)
     , m_database(database)
+    , m_patients(database)
     , m_recording(controller, database)
     , m_simulatedPatient(controller) {}
 

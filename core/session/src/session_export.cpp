@@ -434,4 +434,14 @@ Result<SessionExportResult> exportSession(storage::Database& database, std::int6
     return result;
 }
 
+Result<SessionExportResult> exportSession(const JobConnection& connection, std::int64_t sessionId,
+                                          const QString& filePath,
+                                          const SessionExportOptions& options) {
+    auto database = openJobConnection(connection);
+    if (!database) {
+        return tl::unexpected(database.error());
+    }
+    return exportSession(**database, sessionId, filePath, options);
+}
+
 } // namespace rehab::session

@@ -196,4 +196,13 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     return result;
 }
 
+Result<ImportResult> importRawRecording(const JobConnection& connection, std::int64_t patientId,
+                                        const QString& filePath, const ImportOptions& options) {
+    auto database = openJobConnection(connection);
+    if (!database) {
+        return tl::unexpected(database.error());
+    }
+    return importRawRecording(**database, patientId, filePath, options);
+}
+
 } // namespace rehab::session

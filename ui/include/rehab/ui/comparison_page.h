@@ -8,7 +8,7 @@
 // or another chosen for this comparison.
 #pragma once
 
-#include "rehab/storage/records.h"
+#include "rehab/session/records.h"
 
 #include <QWidget>
 #include <cstdint>

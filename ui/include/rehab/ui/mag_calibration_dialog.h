@@ -5,10 +5,10 @@
 // show(), never exec(), so acquisition and display go on.
 #pragma once
 
-#include "rehab/acquisition/sensor_source.h"
 #include "rehab/motion/mag_calibration.h"
 #include "rehab/motion/sensor_calibration.h"
-#include "rehab/storage/database.h"
+#include "rehab/session/calibration_store.h"
+#include "rehab/session/source_types.h"
 
 #include <QDialog>
 #include <QTimer>
@@ -32,9 +32,9 @@ public:
 
     /// `previous` is the node's calibration in use now; an accepted fit replaces only its
     /// magnetometer part. The source and database must outlive the dialog.
-    MagCalibrationDialog(const acquisition::SensorSource& source, motion::NodeId nodeId,
+    MagCalibrationDialog(const session::SensorSource& source, motion::NodeId nodeId,
                          const QString& nodeLabel, motion::SensorCalibration previous,
-                         storage::Database& database, ApplyFunction apply,
+                         session::CalibrationStore calibrations, ApplyFunction apply,
                          QWidget* parent = nullptr);
 
     State state() const { return m_state; }
@@ -55,7 +55,7 @@ public:
 
 public Q_SLOTS:
     /// Offers a batch from the source; readings of this node are collected while collecting.
-    void addSamples(const rehab::acquisition::SampleBatch& batch);
+    void addSamples(const rehab::session::SampleBatch& batch);
     /// Fits the collected readings; stores and applies an accepted fit, shows a refusal.
     void finish();
     /// Discards the readings and collects again (after a refusal).
@@ -72,7 +72,7 @@ private:
 
     motion::NodeId m_nodeId = 0;
     motion::SensorCalibration m_calibration;
-    storage::Database& m_database;
+    session::CalibrationStore m_calibrations;
     ApplyFunction m_apply;
     motion::MagCalibrationCollector m_collector;
     State m_state = State::Collecting;

@@ -19,7 +19,7 @@ class NodePanel : public QDockWidget {
     Q_OBJECT
 public:
     /// The source and database must outlive the panel.
-    NodePanel(const acquisition::SensorSource& source, storage::Database& database,
+    NodePanel(const session::SensorSource& source, session::CalibrationStore calibrations,
               NodeKeyFunction nodeKey, QWidget* parent = nullptr);
 
     NodeStatusModel* model() const { return m_model; }

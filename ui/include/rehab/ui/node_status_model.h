@@ -5,9 +5,9 @@
 // never reach into the source or the database themselves.
 #pragma once
 
-#include "rehab/acquisition/sensor_source.h"
+#include "rehab/session/calibration_store.h"
 #include "rehab/session/session_controller.h"
-#include "rehab/storage/database.h"
+#include "rehab/session/source_types.h"
 
 #include <QAbstractTableModel>
 #include <QDateTime>
@@ -18,7 +18,7 @@
 namespace rehab::ui {
 
 /// The stable key under which a node's calibrations are stored (e.g. "sim-3").
-using NodeKeyFunction = std::function<QString(const acquisition::NodeDescriptor&)>;
+using NodeKeyFunction = std::function<QString(const session::NodeDescriptor&)>;
 /// When a node (by key) was last given a posture calibration (ms since the epoch), if it was.
 using CalibratedAtFunction = std::function<std::optional<qint64>(const QString& nodeKey)>;
 
@@ -36,8 +36,8 @@ public:
         ColumnCount
     };
 
-    /// The source and database must outlive the model.
-    NodeStatusModel(const acquisition::SensorSource& source, storage::Database& database,
+    /// The source and the calibrations' database must outlive the model.
+    NodeStatusModel(const session::SensorSource& source, session::CalibrationStore calibrations,
                     NodeKeyFunction nodeKey, QObject* parent = nullptr);
 
     int rowCount(const QModelIndex& parent = {}) const override;
@@ -51,11 +51,11 @@ public:
     QString nodeLabelAt(int row) const;
     /// The row of a node, -1 if the source has no such node.
     int rowOfNode(motion::NodeId nodeId) const;
-    const acquisition::NodeDescriptor& nodeAt(int row) const;
+    const session::NodeDescriptor& nodeAt(int row) const;
 
     /// Replaces the rows by these nodes (the source's nodes with a setup applied; unassigned ones
     /// show "not assigned"), keeping their status and calibration columns current.
-    void setNodes(const std::vector<acquisition::NodeDescriptor>& nodes);
+    void setNodes(const std::vector<session::NodeDescriptor>& nodes);
     /// Where the posture calibrations' times come from; "Last calibrated" shows the newer of the
     /// two. Reloads.
     void setPostureCalibrationTimes(CalibratedAtFunction postureCalibratedAt);
@@ -71,15 +71,15 @@ public Q_SLOTS:
 
 private:
     struct Row {
-        acquisition::NodeDescriptor node;
+        session::NodeDescriptor node;
         QString key;
-        std::optional<acquisition::NodeStatus> status;
+        std::optional<session::NodeStatus> status;
         std::optional<QDateTime> calibratedAtUtc;
         bool calibrationUnreadable = false;
     };
 
-    const acquisition::SensorSource& m_source;
-    storage::Database& m_database;
+    const session::SensorSource& m_source;
+    session::CalibrationStore m_calibrations;
     NodeKeyFunction m_nodeKey;
     CalibratedAtFunction m_postureCalibratedAt;
     std::vector<Row> m_rows;

@@ -7,7 +7,7 @@
 
 #include "rehab/motion/result.h"
 #include "rehab/session/app_settings.h"
-#include "rehab/storage/records.h"
+#include "rehab/session/records.h"
 
 #include <QDialog>
 #include <QString>

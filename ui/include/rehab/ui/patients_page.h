@@ -4,7 +4,7 @@
 // current patient and selected session, which the other pages act on.
 #pragma once
 
-#include "rehab/storage/records.h"
+#include "rehab/session/records.h"
 
 #include <QPointer>
 #include <QWidget>
@@ -93,7 +93,14 @@ public Q_SLOTS:
     void deleteSelectedSession();
     /// Reads the list again (search text applied) and the current patient's sessions.
     void reloadPatients();
+    /// Asks for the current patient's sessions; the table shows them when they arrive
+    /// (sessionsShown()).
     void reloadSessions();
+
+Q_SIGNALS:
+    /// The session table shows the answer to the newest reloadSessions() (or is empty without a
+    /// patient).
+    void sessionsShown();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -108,10 +115,14 @@ private:
     std::optional<storage::PatientRecord> listedPatient(std::int64_t id) const;
     const storage::SessionRecord* listedSession(std::int64_t id) const;
     void openDialog(PatientDialog* dialog);
+    void showSessions(std::vector<session::SessionRecord> sessions);
 
     WorkstationContext& m_context;
     std::vector<storage::PatientRecord> m_patients;
     std::vector<storage::SessionRecord> m_sessions;
+    /// The newest reloadSessions() request, and the patient whose sessions the table holds.
+    std::uint64_t m_sessionsRequest = 0;
+    std::optional<std::int64_t> m_sessionsPatientId;
     QLineEdit* m_search = nullptr;
     QLabel* m_listLabel = nullptr;
     QListWidget* m_patientList = nullptr;

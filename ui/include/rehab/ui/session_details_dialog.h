@@ -4,7 +4,7 @@
 // points at.
 #pragma once
 
-#include "rehab/storage/records.h"
+#include "rehab/session/records.h"
 
 #include <QDialog>
 

@@ -31,7 +31,7 @@ class SettingsDialog : public QDialog {
     Q_OBJECT
 public:
     /// Checks that a database location can be used (by default: opens it with
-    /// storage::Database::open and closes it again).
+    /// session::checkDatabaseConnection).
     using DatabaseCheck = std::function<Result<void>(const storage::ConnectionSettings&)>;
 
     explicit SettingsDialog(session::AppSettings& settings, QWidget* parent = nullptr);

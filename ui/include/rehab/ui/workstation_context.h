@@ -5,6 +5,8 @@
 #pragma once
 
 #include "rehab/session/app_settings.h"
+#include "rehab/session/calibration_store.h"
+#include "rehab/session/patient_service.h"
 #include "rehab/session/recording_service.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/session/simulated_patient.h"
@@ -34,6 +36,10 @@ public:
 
     session::SessionController& controller() const { return m_controller; }
     storage::Database& database() const { return m_database; }
+    /// The patients and their sessions (the list of a patient's sessions arrives asynchronously).
+    session::PatientService& patients() { return m_patients; }
+    /// The nodes' stored sensor calibrations.
+    session::CalibrationStore calibrations() const { return session::CalibrationStore(m_database); }
     /// Starts and stops recordings (session record, node setup, writer, tracked calibrations).
     session::RecordingService& recording() { return m_recording; }
     /// The simulated patient's reach and movements (not available with other sources).
@@ -99,6 +105,7 @@ Q_SIGNALS:
 private:
     session::SessionController& m_controller;
     storage::Database& m_database;
+    session::PatientService m_patients;
     session::RecordingService m_recording;
     session::SimulatedPatient m_simulatedPatient;
     session::AppSettings* m_settings = nullptr;

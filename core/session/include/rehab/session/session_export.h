@@ -18,6 +18,7 @@
 #include "rehab/motion/recording_angles.h"
 #include "rehab/motion/result.h"
 #include "rehab/reporting/export_data.h"
+#include "rehab/session/database_connection.h"
 #include "rehab/storage/database.h"
 
 #include <QString>
@@ -73,6 +74,11 @@ Result<reporting::MotionExport> motionOfSession(storage::Database& database, std
 
 /// Writes the export to `filePath` (all or nothing: an existing file is replaced only on success).
 Result<SessionExportResult> exportSession(storage::Database& database, std::int64_t sessionId,
+                                          const QString& filePath,
+                                          const SessionExportOptions& options);
+/// The same on a connection of its own, opened (and closed) by the calling thread: for a job
+/// that runs off the window's thread.
+Result<SessionExportResult> exportSession(const JobConnection& connection, std::int64_t sessionId,
                                           const QString& filePath,
                                           const SessionExportOptions& options);
 

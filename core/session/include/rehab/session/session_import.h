@@ -15,6 +15,7 @@
 
 #include "rehab/motion/recording_angles.h"
 #include "rehab/motion/result.h"
+#include "rehab/session/database_connection.h"
 #include "rehab/storage/database.h"
 #include "rehab/storage/records.h"
 
@@ -58,6 +59,10 @@ Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database
 /// file and, for a malformed file, the line. A recording with `# simulated` header lines is stored
 /// as simulated.
 Result<ImportResult> importRawRecording(storage::Database& database, std::int64_t patientId,
+                                        const QString& filePath, const ImportOptions& options = {});
+/// The same on a connection of its own, opened (and closed) by the calling thread: for a job
+/// that runs off the window's thread.
+Result<ImportResult> importRawRecording(const JobConnection& connection, std::int64_t patientId,
                                         const QString& filePath, const ImportOptions& options = {});
 
 } // namespace rehab::session

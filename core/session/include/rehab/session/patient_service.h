@@ -1,0 +1,95 @@
+// The patients and their sessions as the UI reaches them: the patient list and search, one
+// patient's record, creating, correcting and deleting patients, correcting and deleting sessions,
+// a patient's remembered protocol and node setup, and the audit entries of a patient.
+//
+// Single-row reads and writes are synchronous (a few milliseconds on the window's connection).
+// Reading all of a patient's sessions with their setups and summaries can take longer than a
+// frame for a patient with many sessions: sessionsOf() runs on the service's worker thread, on a
+// database connection of its own (storage connections belong to the thread that opened them),
+// and delivers the result on the asking object's thread.
+#pragma once
+
+#include "rehab/motion/result.h"
+#include "rehab/session/database_connection.h"
+#include "rehab/session/records.h"
+
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QStringList>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+QT_BEGIN_NAMESPACE
+class QThread;
+QT_END_NAMESPACE
+
+namespace rehab::storage {
+class Database;
+}
+
+namespace rehab::session {
+
+class PatientService : public QObject {
+    Q_OBJECT
+public:
+    /// `database` is the window's connection (this thread's); it must outlive the service. The
+    /// worker thread opens its own connection with the same settings when it is first needed.
+    explicit PatientService(storage::Database& database, QObject* parent = nullptr);
+    /// Waits for the worker's job in progress; results not yet delivered are dropped.
+    ~PatientService() override;
+
+    /// Who the audit entries name (the window's clinician).
+    QString clinician() const;
+    /// For a long job (an import, an export) on a thread of its own: the window's connection
+    /// settings and clinician.
+    JobConnection jobConnection() const;
+
+    // Patients -------------------------------------------------------------------------------
+    /// Every patient, or those whose name or clinic id matches the words of `search`.
+    Result<std::vector<PatientRecord>> patients(const QString& search = {}) const;
+    Result<PatientRecord> patient(std::int64_t patientId) const;
+    /// The id of the patient with this clinic id (reads nobody else's record).
+    std::optional<std::int64_t> findId(const QString& clinicId) const;
+    Result<std::int64_t> add(const PatientRecord& patient) const;
+    Result<void> update(const PatientRecord& patient) const;
+    /// What deleting the patient would delete (sessions, samples, markers).
+    Result<DeletionPreview> deletionPreview(std::int64_t patientId) const;
+    /// Deletes the patient with everything stored of them (audited without their clinic id).
+    Result<DeletionPreview> remove(std::int64_t patientId) const;
+    /// The patient's audit entries, newest first.
+    Result<std::vector<AuditEntry>> auditEntries(std::int64_t patientId) const;
+    /// The movements of the protocol remembered for the patient (empty when none).
+    Result<QStringList> protocol(std::int64_t patientId) const;
+    Result<void> setProtocol(std::int64_t patientId, const QStringList& movements) const;
+    /// The node setup remembered for the patient (empty when none).
+    Result<std::vector<NodeSetupEntry>> nodeSetup(std::int64_t patientId) const;
+    Result<void> setNodeSetup(std::int64_t patientId,
+                              const std::vector<NodeSetupEntry>& setup) const;
+
+    // Sessions -------------------------------------------------------------------------------
+    using SessionsResult = Result<std::vector<SessionRecord>>;
+    /// The patient's sessions, newest first, with setup and summaries, read on the worker thread;
+    /// `done` runs on `receiver`'s thread (not at all once `receiver` is gone or the service is
+    /// destroyed). Requests are served in the order they were made.
+    void sessionsOf(std::int64_t patientId, QObject* receiver,
+                    std::function<void(const SessionsResult&)> done);
+    /// One session with setup and summaries (synchronous: one row).
+    Result<SessionRecord> session(std::int64_t sessionId) const;
+    /// Corrects what the clinician said about a session (audited); the measurement stays.
+    Result<void> updateSessionDetails(std::int64_t sessionId, SessionKind kind,
+                                      const QString& exercise, const QString& notes) const;
+    /// Deletes one session (audited); refused while it is being recorded.
+    Result<void> removeSession(std::int64_t sessionId) const;
+
+private:
+    class Worker;
+    storage::Database& m_database;
+    QThread* m_thread = nullptr;
+    Worker* m_worker = nullptr; ///< lives on m_thread
+};
+
+} // namespace rehab::session
