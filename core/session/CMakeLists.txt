@@ -5,6 +5,7 @@ add_library(rehab_session STATIC
     include/rehab/session/app_settings.h
     include/rehab/session/calibration_store.h
     include/rehab/session/clinician_identity.h
+    include/rehab/session/comparison_queries.h
     include/rehab/session/database_connection.h
     include/rehab/session/live_posture_calibration.h
     include/rehab/session/node_setup.h
@@ -26,6 +27,7 @@ add_library(rehab_session STATIC
     src/app_settings.cpp
     src/calibration_store.cpp
     src/clinician_identity.cpp
+    src/comparison_queries.cpp
     src/database_connection.cpp
     src/live_posture_calibration.cpp
     src/node_setup.cpp

@@ -35,5 +35,12 @@ rehab_planted_boundary_case(sql_in_ui ui/src/page.cpp "#include <QSqlQuery>")
 rehab_planted_boundary_case(bluetooth_in_ui ui/src/page.cpp "#include <QLowEnergyController>")
 rehab_planted_boundary_case(storage_in_new_ui_file ui/src/new_page.cpp
     "#include \"rehab/storage/database.h\"")
+# The files that reached storage or acquisition until issue 21 item 2 are held to the rule too.
+rehab_planted_boundary_case(storage_in_ui_header ui/include/rehab/ui/workstation_context.h
+    "#include \"rehab/storage/database.h\"")
+rehab_planted_boundary_case(acquisition_in_ui ui/src/capture_page.cpp
+    "#include \"rehab/acquisition/simulated_suit.h\"")
+rehab_planted_boundary_case(other_library_in_ui ui/src/page.cpp
+    "#include \"rehab/cli/command_table.h\"")
 rehab_planted_boundary_case(global_include_directories core/motion/CMakeLists.txt
     "include_directories(/usr/include)")

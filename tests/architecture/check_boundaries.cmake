@@ -3,9 +3,10 @@
 # and expects this check to name it):
 #   dependencies point one way, app -> ui -> session -> {acquisition, storage, reporting} -> motion;
 #   core/motion includes no Qt header; no library below ui includes Qt Widgets; ui/ includes no
-#   QtBluetooth or QtSql header; acquisition and storage do not include each other; ui/ reaches
-#   storage and acquisition only from the files listed below (the debt issue 21 item 2 pays off:
-#   no file joins the list); no CMakeLists.txt sets global include directories or link libraries.
+#   QtBluetooth or QtSql header; acquisition and storage do not include each other; ui/ includes
+#   of the libraries only session, motion and reporting headers (storage and acquisition types
+#   reach it through rehab/session/records.h and source_types.h, the database through the
+#   session's services); no CMakeLists.txt sets global include directories or link libraries.
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -46,11 +47,21 @@ check(core/reporting "rehab/(acquisition|storage|session|ui)/" "reporting depend
 check(core/session "rehab/ui/" "the session never includes the UI")
 check(core "[<\"](QtWidgets|QWidget|QApplication|QMainWindow|QDialog)" "no library below ui uses Qt Widgets")
 check(core/reporting "[<\"](QtSql|QSql|QtBluetooth|QBluetooth|QLowEnergy)" "reporting writes files from plain data")
-check(ui "rehab/(storage|acquisition)/" "ui/ reaches storage and acquisition through the session (issue 21 item 2)"
-    # Known debt, to shrink: the files that still include storage or acquisition headers.
-    ui/include/rehab/ui/main_window.h
-    ui/include/rehab/ui/workstation_context.h
-    ui/src/comparison_support.h)
+check(ui "rehab/(acquisition|storage)/" "ui/ reaches storage and acquisition through the session's services")
+# ui/ includes of the libraries only rehab/session, rehab/motion and rehab/reporting (the report
+# preview renders the PDF; ReportText names exercises in every language), besides its own.
+file(GLOB_RECURSE ui_files "${SOURCE_DIR}/ui/*.h" "${SOURCE_DIR}/ui/*.cpp")
+foreach(file IN LISTS ui_files)
+    file(STRINGS "${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]rehab/")
+    foreach(line IN LISTS lines)
+        # storage and acquisition are named by the rule above, once.
+        if(line MATCHES "[<\"]rehab/([A-Za-z0-9_]+)/" AND
+           NOT CMAKE_MATCH_1 MATCHES "^(session|motion|reporting|ui|storage|acquisition)$")
+            file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+            set(violations "${violations}\n  ${rel}: ${line}  (ui/ includes only rehab/session, rehab/motion, rehab/reporting and rehab/ui)")
+        endif()
+    endforeach()
+endforeach()
 
 # Targets carry their own include directories and libraries (STYLE.md: no global
 # include_directories).

@@ -262,7 +262,8 @@ TEST_F(ReplayPageTest, PlaysAtTheChosenSpeedAndStopsAtTheEnd) {
 
 TEST_F(ReplayPageTest, ListsThePatientsSessionsAndReportsAMissingOne) {
     m_context->setCurrentPatient(m_patientId);
-    ASSERT_EQ(m_page->sessionCombo()->count(), 1);
+    // The session list is read off the GUI thread.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return m_page->sessionCombo()->count() == 1; }, 10000));
     EXPECT_TRUE(m_page->openButton()->isEnabled());
     QSignalSpy loaded(m_page.get(), &ui::ReplayPage::sessionLoaded);
     m_page->openButton()->click();

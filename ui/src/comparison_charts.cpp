@@ -122,7 +122,7 @@ void ComparisonPage::updateCurves() {
         m_curveChart->setTitle(tr("No angle to draw"));
         return;
     }
-    storage::Database& database = m_context.database();
+    const session::ComparisonQueries queries = m_context.comparisons();
     const auto row = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
                                   [&](const auto& a) { return a.channel == channel; });
     // By protocol step: each session's curve is its step of the movement (none where that session
@@ -132,13 +132,12 @@ void ComparisonPage::updateCurves() {
         [&](std::int64_t sessionId,
             const std::optional<storage::StepWindow>& step) -> Result<storage::AngleSeries> {
         if (!m_comparison.byProtocolStep) {
-            return database.recordings().angleSeries(sessionId, channel);
+            return queries.angleSeries(sessionId, channel);
         }
         if (!step) {
             return storage::AngleSeries{channel, {}, {}};
         }
-        return database.recordings().angleSeriesInWindow(sessionId, channel, step->startS,
-                                                         step->endS);
+        return queries.angleSeriesInWindow(sessionId, channel, step->startS, step->endS);
     };
     const bool hasRow = row != m_comparison.angles.end();
     auto beforeSeries = seriesOf(m_comparison.beforeSessionId,
@@ -227,7 +226,7 @@ void ComparisonPage::updateTrend() {
         m_trendChart->setTitle(tr("No angle to draw"));
         return;
     }
-    auto trend = m_context.database().queries().trend(*patient, channel);
+    auto trend = m_context.comparisons().trend(*patient, channel);
     if (!trend) {
         m_trendChart->setTitle(tr("The trend could not be read: %1")
                                    .arg(QString::fromStdString(trend.error().message)));

@@ -348,7 +348,7 @@ void ComparisonPage::reloadSessions() {
     const auto previousAfter = chosen(m_afterCombo);
     m_sessions.clear();
     if (const auto patient = m_context.currentPatientId()) {
-        auto sessions = m_context.database().sessions().ofPatient(*patient);
+        auto sessions = m_context.comparisons().sessionsOf(*patient);
         if (!sessions) {
             m_context.showError(tr("The sessions could not be read: %1")
                                     .arg(QString::fromStdString(sessions.error().message)));
@@ -387,7 +387,7 @@ void ComparisonPage::reloadSessions() {
 bool ComparisonPage::compare(std::int64_t beforeSessionId, std::int64_t afterSessionId) {
     if (sessionById(beforeSessionId) == nullptr) {
         // Another patient's session: make that patient current first.
-        auto session = m_context.database().sessions().get(beforeSessionId);
+        auto session = m_context.patients().session(beforeSessionId);
         if (!session) {
             clearResults(tr("The session could not be read: %1")
                              .arg(QString::fromStdString(session.error().message)));
@@ -522,7 +522,7 @@ void ComparisonPage::refresh() {
         clearResults(tr("Choose two different sessions."));
         return;
     }
-    auto comparison = m_context.database().queries().compare(*before, *after);
+    auto comparison = m_context.comparisons().compare(*before, *after);
     if (!comparison) {
         clearResults(tr("The sessions could not be compared: %1")
                          .arg(QString::fromStdString(comparison.error().message)));
@@ -546,7 +546,7 @@ void ComparisonPage::refresh() {
                                    a != nullptr ? sessionText(*a) : QString::number(*after)));
         // One session followed a protocol and the other did not: the steps cannot be paired.
         const auto hasProtocol = [this](std::int64_t id) {
-            const auto steps = m_context.database().sessions().protocol(id);
+            const auto steps = m_context.comparisons().protocol(id);
             return steps && !steps->empty();
         };
         const bool beforeHas = hasProtocol(*before);
@@ -615,7 +615,7 @@ std::optional<storage::AffectedSide> ComparisonPage::affectedSide() const {
     if (!patient) {
         return std::nullopt;
     }
-    const auto record = m_context.database().patients().get(*patient);
+    const auto record = m_context.patients().patient(*patient);
     if (!record || (record->affectedSide != storage::AffectedSide::Left &&
                     record->affectedSide != storage::AffectedSide::Right)) {
         return std::nullopt;

@@ -9,7 +9,6 @@
 #include "rehab/reporting/body_sides.h"
 #include "rehab/reporting/report_headline.h"
 #include "rehab/reporting/report_text.h"
-#include "rehab/storage/database.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/comparison_page.h"

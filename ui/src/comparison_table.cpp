@@ -192,7 +192,7 @@ void ComparisonPage::fillSideAngles() {
     }
     // A protocol that asks for one side only: the other side during that same step is the
     // reference (the patient may move both, as the simulated patient does).
-    storage::Database& database = m_context.database();
+    const session::ComparisonQueries queries = m_context.comparisons();
     for (const storage::AngleComparison& angle : m_comparison.angles) {
         const QString other = reporting::otherSideChannel(angle.channel);
         if (other.isEmpty() || std::any_of(m_sideAngles.begin(), m_sideAngles.end(),
@@ -204,8 +204,7 @@ void ComparisonPage::fillSideAngles() {
             storage::AngleSummary summary;
             summary.channel = other;
             if (step) {
-                auto range =
-                    database.queries().rangeInWindow(sessionId, other, step->startS, step->endS);
+                auto range = queries.rangeInWindow(sessionId, other, step->startS, step->endS);
                 if (range) {
                     summary = std::move(*range);
                 } else {

@@ -122,18 +122,18 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
 MainWindow::~MainWindow() = default;
 
 void MainWindow::announceRecoveredSessions() {
-    storage::Database& database = m_context.database();
-    const std::vector<std::int64_t>& recovered = database.recoveredSessionIds();
+    session::PatientService& patients = m_context.patients();
+    const std::vector<std::int64_t> recovered = patients.recoveredSessionIds();
     if (recovered.empty()) {
         return;
     }
     QStringList lines;
     for (const std::int64_t id : recovered) {
-        const auto session = database.sessions().get(id);
+        const auto session = patients.session(id);
         if (!session) {
             continue;
         }
-        const auto patient = database.patients().get(session->patientId);
+        const auto patient = patients.patient(session->patientId);
         lines << tr("%1: session of %2")
                      .arg(patient ? patient->clinicId : QString::number(session->patientId),
                           session->startedAtUtc.toLocalTime().toString(
@@ -439,7 +439,7 @@ void MainWindow::buildStatusBar() {
     m_statusSource->setToolTip(tr("Where the sensor samples come from"));
     // The status bar shows a database file by its name (the full path is in the tooltip), so that
     // a long path does not take the room the status messages need (issue 20: they were cut).
-    const QString where = m_context.database().filePath();
+    const QString where = m_context.patients().databaseLocation();
     const QFileInfo file(where);
     const QString shown = file.isAbsolute() && file.exists() ? file.fileName() : where;
     m_statusDatabase = new QLabel(tr("Database: %1").arg(shown), this);
@@ -479,7 +479,7 @@ void MainWindow::applyClinicianIdentity() {
     // take the acting clinician from.
     const session::ClinicianIdentity identity =
         session::ClinicianIdentity::resolve(QString(), m_settings);
-    m_context.database().setClinician(identity.name);
+    m_context.patients().setClinician(identity.name);
     m_statusClinician->setText(tr("Clinician: %1").arg(identity.name));
     switch (identity.source) {
     case session::ClinicianIdentity::Source::Environment:
@@ -650,7 +650,7 @@ std::uint64_t MainWindow::displayedFrameCount() const {
 
 void MainWindow::reloadPatients(std::optional<std::int64_t> select) {
     const std::optional<std::int64_t> previous = select ? select : currentPatientId();
-    const auto patients = m_context.database().patients().all();
+    const auto patients = m_context.patients().patients();
     if (!patients) {
         showError(QString::fromStdString(patients.error().message));
         return;
@@ -713,7 +713,7 @@ void MainWindow::exportSelectedSession() {
         showError(tr("Select a session in the list first."));
         return;
     }
-    const auto stored = m_context.database().sessions().get(*selected);
+    const auto stored = m_context.patients().session(*selected);
     if (!stored) {
         showError(QString::fromStdString(stored.error().message));
         return;
@@ -725,7 +725,7 @@ void MainWindow::exportSelectedSession() {
     if (path.isEmpty()) {
         return;
     }
-    const auto patient = m_context.database().patients().get(*patientId);
+    const auto patient = m_context.patients().patient(*patientId);
     reporting::SummaryHeader header;
     header.patientLabel = patient ? patient->clinicId : QString();
     header.sessionStartUtc = session.startedAtUtc;

@@ -306,15 +306,28 @@ void ReplayPage::showEvent(QShowEvent* event) {
 
 void ReplayPage::reloadSessionList() {
     m_sessionCombo->clear();
+    m_openButton->setEnabled(false);
+    // Read off the GUI thread; only the newest request's answer is shown.
+    const std::uint64_t request = ++m_sessionListRequest;
     const auto patientId = m_context.currentPatientId();
     if (!patientId) {
-        m_openButton->setEnabled(false);
+        Q_EMIT sessionListShown();
         return;
     }
-    auto sessions = m_context.database().sessions().ofPatient(*patientId);
+    m_context.patients().sessionsOf(
+        *patientId, this, [this, request](const session::PatientService::SessionsResult& sessions) {
+            if (request == m_sessionListRequest) {
+                showSessionList(sessions);
+            }
+        });
+}
+
+void ReplayPage::showSessionList(const session::PatientService::SessionsResult& sessions) {
+    m_sessionCombo->clear();
     if (!sessions) {
         m_context.showError(QString::fromStdString(sessions.error().message));
         m_openButton->setEnabled(false);
+        Q_EMIT sessionListShown();
         return;
     }
     for (const auto& s : *sessions) {
@@ -332,6 +345,7 @@ void ReplayPage::reloadSessionList() {
             : -1;
     m_sessionCombo->setCurrentIndex(again >= 0 ? again : (m_sessionCombo->count() > 0 ? 0 : -1));
     m_openButton->setEnabled(m_sessionCombo->count() > 0);
+    Q_EMIT sessionListShown();
 }
 
 void ReplayPage::abandonLoad() {

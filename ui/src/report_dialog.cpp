@@ -192,8 +192,8 @@ bool ReportDialog::saveTo(const QString& filePath) {
         return false;
     }
     // A report that leaves the database is an export: logged with its destination.
-    if (const Result<void> logged = m_context.database().audit().logForSession(
-            QStringLiteral("export"), m_sessionId,
+    if (const Result<void> logged = m_context.patients().logSessionExport(
+            m_sessionId,
             QStringLiteral("session %1 report as PDF%2 to %3")
                 .arg(m_sessionId)
                 .arg(m_pseudonymise->isChecked() ? QStringLiteral(" (pseudonymised)") : QString(),

@@ -56,6 +56,18 @@ QString PatientService::clinician() const {
     return m_database.clinician();
 }
 
+void PatientService::setClinician(const QString& clinician) {
+    m_database.setClinician(clinician);
+}
+
+QString PatientService::databaseLocation() const {
+    return m_database.filePath();
+}
+
+std::vector<std::int64_t> PatientService::recoveredSessionIds() const {
+    return m_database.recoveredSessionIds();
+}
+
 JobConnection PatientService::jobConnection() const {
     return {m_database.settings(), m_database.clinician()};
 }
@@ -155,6 +167,11 @@ Result<void> PatientService::updateSessionDetails(std::int64_t sessionId, Sessio
 
 Result<void> PatientService::removeSession(std::int64_t sessionId) const {
     return m_database.sessions().remove(sessionId);
+}
+
+Result<void> PatientService::logSessionExport(std::int64_t sessionId,
+                                              const QString& description) const {
+    return m_database.audit().logForSession(QStringLiteral("export"), sessionId, description);
 }
 
 } // namespace rehab::session

@@ -6,7 +6,6 @@
 
 #include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
-#include "rehab/storage/database.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QMainWindow>

@@ -89,6 +89,8 @@ public:
     QLabel* simulatedBadge() const { return m_simulatedBadge; }
 
 Q_SIGNALS:
+    /// The session list shows the answer to its newest reload (read off the GUI thread).
+    void sessionListShown();
     void sessionLoaded(qint64 sessionId);
     void loadFailed(const QString& message);
     /// The shown position changed (playing, scrubbing or a marker click).
@@ -103,6 +105,7 @@ protected:
 private:
     void retranslate();
     void reloadSessionList();
+    void showSessionList(const session::PatientService::SessionsResult& sessions);
     void onLoaded(std::int64_t sessionId, std::shared_ptr<session::SessionTimeline> timeline,
                   QString error);
     void advance();
@@ -123,6 +126,7 @@ private:
     std::int64_t m_loadedSessionId = 0;
     /// The session the user chose (Open, a replay request); unset: the newest is shown.
     std::optional<std::int64_t> m_chosenSessionId;
+    std::uint64_t m_sessionListRequest = 0;
     double m_positionS = 0.0;
     double m_speed = 1.0;
     std::optional<double> m_displayedFrameTimeS;

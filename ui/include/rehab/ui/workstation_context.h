@@ -6,17 +6,21 @@
 
 #include "rehab/session/app_settings.h"
 #include "rehab/session/calibration_store.h"
+#include "rehab/session/comparison_queries.h"
 #include "rehab/session/patient_service.h"
 #include "rehab/session/recording_service.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/session/simulated_patient.h"
-#include "rehab/storage/database.h"
 #include "rehab/ui/target_ranges.h"
 
 #include <QObject>
 #include <QString>
 #include <cstdint>
 #include <optional>
+
+namespace rehab::storage {
+class Database;
+}
 
 namespace rehab::ui {
 
@@ -38,6 +42,10 @@ public:
     storage::Database& database() const { return m_database; }
     /// The patients and their sessions (the list of a patient's sessions arrives asynchronously).
     session::PatientService& patients() { return m_patients; }
+    /// What the Compare page reads.
+    session::ComparisonQueries comparisons() const {
+        return session::ComparisonQueries(m_database);
+    }
     /// The nodes' stored sensor calibrations.
     session::CalibrationStore calibrations() const { return session::CalibrationStore(m_database); }
     /// Starts and stops recordings (session record, node setup, writer, tracked calibrations).

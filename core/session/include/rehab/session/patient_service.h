@@ -44,6 +44,13 @@ public:
 
     /// Who the audit entries name (the window's clinician).
     QString clinician() const;
+    /// Sets who the audit entries name, on the window's connection and on every job's.
+    void setClinician(const QString& clinician);
+    /// The SQLite file, or the description of the PostgreSQL connection.
+    QString databaseLocation() const;
+    /// Sessions the opening of the database found left "recording" by a writer that no longer
+    /// ran, and completed with what was stored.
+    std::vector<std::int64_t> recoveredSessionIds() const;
     /// For a long job (an import, an export) on a thread of its own: the window's connection
     /// settings and clinician.
     JobConnection jobConnection() const;
@@ -84,6 +91,9 @@ public:
                                       const QString& exercise, const QString& notes) const;
     /// Deletes one session (audited); refused while it is being recorded.
     Result<void> removeSession(std::int64_t sessionId) const;
+    /// Records in the audit log that the session left the database (`description`: what was
+    /// written where, e.g. a PDF report to a path).
+    Result<void> logSessionExport(std::int64_t sessionId, const QString& description) const;
 
 private:
     class Worker;
