@@ -15,6 +15,7 @@
 
 #include <QDateTime>
 #include <QTemporaryDir>
+#include <QThread>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -243,6 +244,38 @@ TEST_F(StoredPlaybackTest, ReportsAMissingSessionWithAMessage) {
     auto timeline = session::playStoredSession(*m_db, 4242);
     ASSERT_FALSE(timeline.has_value());
     EXPECT_NE(timeline.error().message.find("4242"), std::string::npos) << timeline.error().message;
+}
+
+TEST_F(StoredPlaybackTest, ReadsOnAThreadOfItsOwnWhatTheWindowsConnectionReads) {
+    // The Replay page reads on its load thread with a connection of its own (JobConnection):
+    // the same input as the window's connection reads, and a missing session says so.
+    const auto recording = simulatedRecording(3.0);
+    const double t0 = recording.samples.front().sample.timeS;
+    const std::int64_t id = store(recording, {{t0 + 1.0, QStringLiteral("mark")}}, {});
+    ASSERT_GT(id, 0);
+    const auto here = session::readStoredSession(*m_db, id);
+    ASSERT_TRUE(here.has_value()) << here.error().message;
+    const session::JobConnection connection{storage::ConnectionSettings::sqlite(m_path),
+                                            QStringLiteral("Dr. Replay")};
+    std::optional<Result<session::StoredSessionInput>> there;
+    std::optional<Result<session::StoredSessionInput>> missing;
+    std::unique_ptr<QThread> thread(QThread::create([&] {
+        there = session::readStoredSession(connection, id);
+        missing = session::readStoredSession(connection, 4242);
+    }));
+    thread->start();
+    ASSERT_TRUE(thread->wait(60000));
+    ASSERT_TRUE(there.has_value() && there->has_value())
+        << (there && !*there ? (*there).error().message : "");
+    EXPECT_EQ((*there)->recording.samples.size(), here->recording.samples.size());
+    EXPECT_EQ((*there)->recording.nodes.size(), here->recording.nodes.size());
+    EXPECT_DOUBLE_EQ((*there)->options.subjectHeightM, here->options.subjectHeightM);
+    EXPECT_DOUBLE_EQ((*there)->options.subjectHeightM, 1.70); // the patient's height
+    ASSERT_EQ((*there)->markers.size(), 1u);
+    EXPECT_EQ((*there)->markers.front().label, QStringLiteral("mark"));
+    ASSERT_TRUE(missing.has_value());
+    ASSERT_FALSE(missing->has_value());
+    EXPECT_NE(missing->error().message.find("4242"), std::string::npos);
 }
 
 TEST(SessionPlayback, RefusesAnImpossibleHeightAndAnEmptyRecording) {

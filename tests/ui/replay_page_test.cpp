@@ -272,6 +272,8 @@ TEST_F(ReplayPageTest, ListsThePatientsSessionsAndReportsAMissingOne) {
     QSignalSpy failed(m_page.get(), &ui::ReplayPage::loadFailed);
     QSignalSpy errors(m_context.get(), &ui::WorkstationContext::errorRaised);
     m_page->openSession(987654);
+    // Read on the page's worker thread: the failure arrives queued.
+    ASSERT_TRUE(failed.count() == 1 || failed.wait(kLoadTimeoutMs));
     ASSERT_EQ(failed.count(), 1);
     EXPECT_TRUE(failed.front().front().toString().contains(QStringLiteral("987654")));
     EXPECT_EQ(errors.count(), 1);

@@ -363,15 +363,6 @@ void ReplayPage::abandonLoad() {
 void ReplayPage::openSession(std::int64_t sessionId) {
     pause();
     abandonLoad();
-    // The database belongs to this thread: read here (a few milliseconds per minute of
-    // recording), compute on the worker.
-    auto input = session::readStoredSession(m_context.database(), sessionId);
-    if (!input) {
-        const QString message = QString::fromStdString(input.error().message);
-        m_context.showError(message);
-        Q_EMIT loadFailed(message);
-        return;
-    }
     if (const int row = m_sessionCombo->findData(QVariant::fromValue<qlonglong>(sessionId));
         row >= 0) {
         const QSignalBlocker block(m_sessionCombo);
@@ -381,15 +372,21 @@ void ReplayPage::openSession(std::int64_t sessionId) {
     m_loadProgressPercent->store(0);
     auto cancel = m_cancelLoad;
     auto progress = m_loadProgressPercent;
-    input->options.progress = [cancel, progress](double share) {
+    session::PlaybackOptions options;
+    options.progress = [cancel, progress](double share) {
         progress->store(static_cast<int>(std::lround(100.0 * share)));
         return !cancel->load();
     };
+    // Read and computed on the worker, the reading on a connection of its own (a connection
+    // belongs to the thread that opened it): a long session takes seconds.
+    const session::JobConnection connection = m_context.patients().jobConnection();
     const std::uint64_t generation = ++m_loadGeneration;
     QPointer<ReplayPage> self(this);
     m_loadThread =
-        QThread::create([self, generation, sessionId, cancel, input = std::move(*input)]() mutable {
-            auto result = session::playStoredSession(input);
+        QThread::create([self, generation, sessionId, cancel, connection, options]() mutable {
+            const auto input = session::readStoredSession(connection, sessionId, options);
+            auto result = input ? session::playStoredSession(*input)
+                                : Result<session::SessionTimeline>(tl::unexpected(input.error()));
             if (cancel->load()) {
                 return;
             }

@@ -130,8 +130,7 @@ void ReportDialog::refresh() {
         request.clinicName = settings->clinicName();
         request.clinicLogoPath = settings->clinicLogoPath();
     }
-    Result<reporting::ReportContent> content =
-        session::assembleReportContent(m_context.database(), request);
+    Result<reporting::ReportContent> content = m_context.patients().reportContent(request);
     if (content && m_affectedSideOverride) {
         content->patient.affectedSideKey = *m_affectedSideOverride;
     }

@@ -169,6 +169,10 @@ Result<void> PatientService::removeSession(std::int64_t sessionId) const {
     return m_database.sessions().remove(sessionId);
 }
 
+Result<reporting::ReportContent> PatientService::reportContent(const ReportRequest& request) const {
+    return assembleReportContent(m_database, request);
+}
+
 Result<void> PatientService::logSessionExport(std::int64_t sessionId,
                                               const QString& description) const {
     return m_database.audit().logForSession(QStringLiteral("export"), sessionId, description);

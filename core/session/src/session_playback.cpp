@@ -258,4 +258,13 @@ Result<SessionTimeline> playStoredSession(storage::Database& database, std::int6
     return playStoredSession(*input);
 }
 
+Result<StoredSessionInput> readStoredSession(const JobConnection& connection,
+                                             std::int64_t sessionId, PlaybackOptions options) {
+    auto database = openJobConnection(connection);
+    if (!database) {
+        return tl::unexpected(database.error());
+    }
+    return readStoredSession(**database, sessionId, std::move(options));
+}
+
 } // namespace rehab::session

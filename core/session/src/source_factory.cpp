@@ -11,16 +11,12 @@
 #include <QFileInfo>
 #include <algorithm>
 
+// The messages keep the translation context ("main") they had in the workstation's main(), so
+// that their translations stay; lupdate reads the literal calls.
 namespace rehab::session {
 namespace {
 
 constexpr double kMaxSpeedFactor = 1000.0;
-
-// The messages keep the context ("main") they had in the workstation's main(), so that their
-// translations stay.
-QString sourceFactoryText(const char* text) {
-    return QCoreApplication::translate("main", text);
-}
 
 bool speedFactorInRange(double factor) {
     return factor > 0.0 && factor <= kMaxSpeedFactor;
@@ -41,7 +37,8 @@ Result<double> parseSpeedFactor(const QString& text) {
     bool ok = false;
     const double factor = text.toDouble(&ok);
     if (!ok || !speedFactorInRange(factor)) {
-        return fail(sourceFactoryText("--speed needs a factor above 0 and at most 1000, not '%1'.")
+        return fail(QCoreApplication::translate(
+                        "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
                         .arg(text)
                         .toStdString());
     }
@@ -52,14 +49,14 @@ Result<std::unique_ptr<acquisition::SensorSource>> makeSensorSource(const Source
     using acquisition::SensorSource;
     if (!choice.replayPath.isEmpty()) {
         if (!speedFactorInRange(choice.speedFactor)) {
-            return fail(
-                sourceFactoryText("--speed needs a factor above 0 and at most 1000, not '%1'.")
-                    .arg(choice.speedFactor)
-                    .toStdString());
+            return fail(QCoreApplication::translate(
+                            "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
+                            .arg(choice.speedFactor)
+                            .toStdString());
         }
         auto raw = motion::readRawCsvFile(choice.replayPath.toStdString());
         if (!raw) {
-            return fail(sourceFactoryText("Cannot replay %1: %2")
+            return fail(QCoreApplication::translate("main", "Cannot replay %1: %2")
                             .arg(choice.replayPath, QString::fromStdString(raw.error().message))
                             .toStdString());
         }
@@ -86,7 +83,8 @@ Result<std::unique_ptr<acquisition::SensorSource>> makeSensorSource(const Source
         return std::unique_ptr<SensorSource>(
             std::make_unique<acquisition::BleSource>(std::move(config)));
     }
-    return fail(sourceFactoryText("Unknown --source '%1': use sim or ble (or --replay FILE).")
+    return fail(QCoreApplication::translate(
+                    "main", "Unknown --source '%1': use sim or ble (or --replay FILE).")
                     .arg(choice.sourceName)
                     .toStdString());
 }
@@ -94,7 +92,8 @@ Result<std::unique_ptr<acquisition::SensorSource>> makeSensorSource(const Source
 Result<std::unique_ptr<acquisition::SensorSource>>
 makeStoredSessionSource(storage::Database& database, std::int64_t sessionId, double speedFactor) {
     if (!speedFactorInRange(speedFactor)) {
-        return fail(sourceFactoryText("--speed needs a factor above 0 and at most 1000, not '%1'.")
+        return fail(QCoreApplication::translate(
+                        "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
                         .arg(speedFactor)
                         .toStdString());
     }

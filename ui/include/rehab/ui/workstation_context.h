@@ -39,7 +39,6 @@ public:
                        QObject* parent = nullptr);
 
     session::SessionController& controller() const { return m_controller; }
-    storage::Database& database() const { return m_database; }
     /// The patients and their sessions (the list of a patient's sessions arrives asynchronously).
     session::PatientService& patients() { return m_patients; }
     /// What the Compare page reads.

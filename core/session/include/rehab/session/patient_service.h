@@ -12,6 +12,7 @@
 #include "rehab/motion/result.h"
 #include "rehab/session/database_connection.h"
 #include "rehab/session/records.h"
+#include "rehab/session/report_data.h"
 
 #include <QObject>
 #include <QPointer>
@@ -91,6 +92,9 @@ public:
                                       const QString& exercise, const QString& notes) const;
     /// Deletes one session (audited); refused while it is being recorded.
     Result<void> removeSession(std::int64_t sessionId) const;
+    /// The content of a session's (or a comparison's) PDF report (synchronous: the summaries and
+    /// the curves' points of one or two sessions).
+    Result<reporting::ReportContent> reportContent(const ReportRequest& request) const;
     /// Records in the audit log that the session left the database (`description`: what was
     /// written where, e.g. a PDF report to a path).
     Result<void> logSessionExport(std::int64_t sessionId, const QString& description) const;

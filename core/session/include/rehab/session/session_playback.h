@@ -18,6 +18,7 @@
 #include "rehab/motion/pose.h"
 #include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/result.h"
+#include "rehab/session/database_connection.h"
 #include "rehab/session/pipeline.h"
 #include "rehab/storage/records.h"
 
@@ -115,6 +116,10 @@ struct StoredSessionInput {
 /// markers, gaps and protocol steps from `database`. Call on the database's thread.
 Result<StoredSessionInput> readStoredSession(storage::Database& database, std::int64_t sessionId,
                                              PlaybackOptions options = {});
+/// The same on a connection of its own, opened (and closed) by the calling thread: for a replay
+/// that reads and plays on a thread of its own.
+Result<StoredSessionInput> readStoredSession(const JobConnection& connection,
+                                             std::int64_t sessionId, PlaybackOptions options = {});
 /// Plays what readStoredSession() read; touches no database, so it may run on any thread (a long
 /// session takes seconds).
 Result<SessionTimeline> playStoredSession(const StoredSessionInput& input);
