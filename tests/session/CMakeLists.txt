@@ -3,12 +3,15 @@ rehab_add_qt_gtest(rehab_session_tests
         acquisition_thread_test.cpp
         app_settings_test.cpp
         live_calibration_test.cpp
+        patient_service_test.cpp
         pipeline_output_test.cpp
         pipeline_test.cpp
         protocol_run_test.cpp
+        recording_service_test.cpp
         sample_queue_test.cpp
         session_controller_test.cpp
         session_playback_test.cpp
+        source_factory_test.cpp
         stored_replay_test.cpp
         ${PROJECT_SOURCE_DIR}/tests/motion/allocation_counter.cpp
     LIBS Rehab::Session Qt6::Sql)

@@ -1,7 +1,6 @@
 // The live capture page.
 #include "rehab/ui/capture_page.h"
 
-#include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/protocol_panel.h"
@@ -181,10 +180,11 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_reachSpin->setRange(20, 100);
     m_reachSpin->setSingleStep(5);
     m_reachSpin->setSuffix(QStringLiteral(" %"));
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
-        m_reachSpin->setValue(static_cast<int>(std::lround(100.0 * suit->reach())));
-        connect(m_reachSpin, &QSpinBox::valueChanged, this,
-                [suit](int percent) { suit->setReach(static_cast<double>(percent) / 100.0); });
+    if (const auto reach = m_context.simulatedPatient().reach()) {
+        m_reachSpin->setValue(static_cast<int>(std::lround(100.0 * *reach)));
+        connect(m_reachSpin, &QSpinBox::valueChanged, this, [this](int percent) {
+            m_context.simulatedPatient().setReach(static_cast<double>(percent) / 100.0);
+        });
         kindRow->addWidget(m_reachLabel);
         kindRow->addWidget(m_reachSpin);
     } else {
@@ -198,10 +198,8 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
             &CapturePage::nextProtocolStep);
     connect(m_protocolPanel, &ProtocolPanel::previousStepRequested, this,
             &CapturePage::previousProtocolStep);
-    if (auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source())) {
-        connect(suit, &acquisition::SimulatedSuit::activityStarted, this,
-                &CapturePage::onSimulatedActivityStarted);
-    }
+    connect(&m_context.simulatedPatient(), &session::SimulatedPatient::activityStarted, this,
+            &CapturePage::onSimulatedActivityStarted);
 
     auto* recordRow = new QHBoxLayout;
     recordRow->addWidget(m_recordButton);
@@ -337,7 +335,7 @@ void CapturePage::onChannelsChanged() {
 
 void CapturePage::onPatientChanged() {
     if (const auto id = m_context.currentPatientId()) {
-        const auto patient = m_context.database().patients().get(*id);
+        const auto patient = m_context.patients().patient(*id);
         if (patient && !m_context.controller().setSubjectHeight(patient->heightM)) {
             m_context.showError(tr("The skeleton could not be sized for a height of %1 m.")
                                     .arg(QLocale().toString(patient->heightM, 'f', 2)));
@@ -345,7 +343,7 @@ void CapturePage::onPatientChanged() {
         m_angleCursor = 0;
         m_angleChart->clear();
         // The protocol this patient was recorded with last time is offered again.
-        const auto protocol = m_context.database().patients().protocol(*id);
+        const auto protocol = m_context.patients().protocol(*id);
         m_protocolPanel->setProtocolKeys(protocol ? *protocol : QStringList());
         prepareSimulatedPatient();
     }
@@ -356,7 +354,7 @@ void CapturePage::rememberProtocol() {
     prepareSimulatedPatient();
     if (const auto id = m_context.currentPatientId()) {
         if (const auto stored =
-                m_context.database().patients().setProtocol(*id, m_protocolPanel->protocolKeys());
+                m_context.patients().setProtocol(*id, m_protocolPanel->protocolKeys());
             !stored) {
             m_context.showError(tr("The protocol could not be remembered for this patient: %1")
                                     .arg(QString::fromStdString(stored.error().message)));
@@ -365,41 +363,41 @@ void CapturePage::rememberProtocol() {
 }
 
 void CapturePage::askSimulatedPatient() {
-    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr || m_protocolRun.stepCount() == 0) {
+    session::SimulatedPatient& patient = m_context.simulatedPatient();
+    if (!patient.isAvailable() || m_protocolRun.stepCount() == 0) {
         return;
     }
     const auto step = m_protocolRun.currentStep();
     m_awaitingActivityStep = step;
     // Each movement after the repetition in progress, as a patient does: a simulated pose that
     // jumped would take the orientation filters seconds to follow, inside the step.
-    acquisition::SimulatedActivity activity =
-        step
-            ? acquisition::SimulatedActivity::exercising(
-                  m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
-            // Every step done: the simulated patient waits, moving nothing, until Stop.
-            : acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    session::SimulatedActivity activity =
+        step ? session::SimulatedActivity::exercising(
+                   m_protocolRun.movements()[static_cast<std::size_t>(*step)].simulatedExercise)
+             // Every step done: the simulated patient waits, moving nothing, until Stop.
+             : session::SimulatedActivity::doing(session::SimulatedActivityKind::StaticPose);
     activity.afterRepetition = true;
-    suit->setActivity(activity);
+    patient.setActivity(activity);
 }
 
 void CapturePage::prepareSimulatedPatient() {
-    auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_context.controller().source());
-    if (suit == nullptr || m_context.controller().isRecording()) {
+    session::SimulatedPatient& patient = m_context.simulatedPatient();
+    const auto current = patient.activity();
+    if (!current || m_context.controller().isRecording()) {
         return;
     }
     // With a protocol chosen the simulated patient stands ready in the neutral pose (after the
     // repetition in progress) for the first movement; without one it does the configured
     // exercise, as before.
     const bool protocol = !m_protocolPanel->protocol().empty();
-    const acquisition::SimulatedActivityKind kind = suit->activity().kind;
-    if (protocol && kind != acquisition::SimulatedActivityKind::StaticPose) {
-        acquisition::SimulatedActivity ready =
-            acquisition::SimulatedActivity::doing(acquisition::SimulatedActivityKind::StaticPose);
+    const session::SimulatedActivityKind kind = current->kind;
+    if (protocol && kind != session::SimulatedActivityKind::StaticPose) {
+        session::SimulatedActivity ready =
+            session::SimulatedActivity::doing(session::SimulatedActivityKind::StaticPose);
         ready.afterRepetition = true;
-        suit->setActivity(ready);
-    } else if (!protocol && kind == acquisition::SimulatedActivityKind::StaticPose) {
-        suit->setActivity(acquisition::SimulatedActivity::exercising());
+        patient.setActivity(ready);
+    } else if (!protocol && kind == session::SimulatedActivityKind::StaticPose) {
+        patient.setActivity(session::SimulatedActivity::exercising());
     }
 }
 
@@ -436,8 +434,7 @@ void CapturePage::previousProtocolStep() {
 }
 
 void CapturePage::startRecording() {
-    session::SessionController& controller = m_context.controller();
-    storage::Database& database = m_context.database();
+    const session::SessionController& controller = m_context.controller();
     if (!m_context.currentPatientId()) {
         m_context.showError(tr("Create or choose a patient before recording."));
         return;
@@ -446,41 +443,19 @@ void CapturePage::startRecording() {
         m_context.showError(tr("No sensor data is arriving; check the sensor source."));
         return;
     }
-    // The session is stored while it is recorded: raw samples and angles go through a writer on its
-    // own thread, so a crash loses at most the last second.
-    storage::SessionRecord header;
-    header.patientId = *m_context.currentPatientId();
-    header.startedAtUtc = QDateTime::currentDateTimeUtc();
-    header.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
-    // A key, shown in each reader's language (ReportText::exerciseName), so that a patient's list
-    // does not mix the languages the sessions were recorded in.
-    header.exercise = controller.source().isSimulated() ? QStringLiteral("simulated_circuit")
-                                                        : QStringLiteral("free_exercise");
-    header.sourceDescription = controller.source().description();
-    header.simulated = controller.source().isSimulated();
-    header.clinician = database.clinician();
-    header.sampleRateHz = controller.source().sampleRateHz();
     // The protocol is stored at once, so that an interrupted session keeps it; the steps' times
     // replace it at Stop.
     m_protocolRun = session::ProtocolRun(m_protocolPanel->protocol());
-    header.protocol = m_protocolRun.steps();
-    // The setup in use (assigned nodes, their segments and posture calibrations), with the sensor
-    // calibration each node starts from: what a replay needs to compute the same angles.
-    for (storage::SessionNode setup : controller.sessionNodes()) {
-        if (const auto calibration = database.calibrations().latest(setup.nodeKey);
-            calibration && calibration->has_value()) {
-            setup.calibrationId = (*calibration)->id;
-        }
-        header.nodes.push_back(std::move(setup));
-    }
-    auto writer = std::make_unique<storage::RecordingWriter>(database.settings());
-    const auto started = writer->start(header);
+    session::RecordingRequest request;
+    request.patientId = *m_context.currentPatientId();
+    request.kind = static_cast<storage::SessionKind>(m_kindCombo->currentData().toInt());
+    request.protocol = m_protocolRun.steps();
+    const auto started = m_context.recording().start(request);
     if (!started) {
         m_context.showError(tr("The recording could not be started: %1")
                                 .arg(QString::fromStdString(started.error().message)));
         return;
     }
-    controller.startRecording(std::move(writer));
     m_protocolRun.start(0.0);
     askSimulatedPatient();
     m_protocolPanel->showStep(0);
@@ -495,16 +470,22 @@ void CapturePage::stopRecording() {
     if (!controller.isRecording()) {
         return;
     }
+    std::optional<std::vector<storage::ProtocolStep>> steps;
     if (m_protocolRun.stepCount() > 0) {
         m_protocolRun.finish(controller.recordingTimeS().value_or(0.0));
-        controller.setRecordingProtocol(m_protocolRun.steps());
+        steps = m_protocolRun.steps();
     }
-    const session::RecordingSummary summary = controller.stopRecording();
+    const session::RecordingStopped stopped = m_context.recording().stop(std::move(steps));
     m_awaitingActivityStep.reset();
     m_protocolPanel->showEditing();
     prepareSimulatedPatient();
-    storeTrackedCalibrations();
+    Q_EMIT trackedCalibrationsStored();
+    if (!stopped.calibrationFailures.isEmpty()) {
+        m_context.showError(tr("The gyroscope bias of some nodes could not be stored: %1")
+                                .arg(stopped.calibrationFailures.join(QStringLiteral("; "))));
+    }
     m_context.notifySessionsChanged();
+    const session::RecordingSummary& summary = stopped.summary;
     if (!summary.storageError.isEmpty()) {
         m_context.showError(
             tr("The session could not be saved completely: %1").arg(summary.storageError));
@@ -512,41 +493,6 @@ void CapturePage::stopRecording() {
     }
     m_context.showStatus(
         tr("Session saved (%1 s).").arg(QLocale().toString(summary.durationS, 'f', 0)), 5000);
-}
-
-void CapturePage::storeTrackedCalibrations() {
-    // The gyroscope bias drifts with temperature and age; the bias tracked during this recording
-    // is the best starting point for the node's next session, which then converges at once instead
-    // of waiting for its first rests. It is stored as a new calibration record (history is kept),
-    // dated now so that it becomes the node's latest.
-    storage::Database& database = m_context.database();
-    const std::int64_t nowUnixMs = QDateTime::currentMSecsSinceEpoch();
-    QStringList failures;
-    for (const motion::SensorCalibration& current : m_context.controller().currentCalibrations()) {
-        if (!current.gyro.estimated || current.nodeKey.empty()) {
-            continue;
-        }
-        // The pipeline republishes its snapshot at most once a second, so a magnetometer fit
-        // stored moments ago may not be in it yet: keep the stored record's other parts and
-        // replace only the bias.
-        motion::SensorCalibration calibration = current;
-        if (const auto stored =
-                database.calibrations().latest(QString::fromStdString(current.nodeKey));
-            stored && stored->has_value()) {
-            calibration = (*stored)->calibration;
-            calibration.nodeKey = current.nodeKey;
-            calibration.gyro = current.gyro;
-        }
-        calibration.calibratedAtUnixMs = nowUnixMs;
-        if (const auto stored = database.calibrations().add(calibration); !stored) {
-            failures << QString::fromStdString(stored.error().message);
-        }
-    }
-    Q_EMIT trackedCalibrationsStored();
-    if (!failures.isEmpty()) {
-        m_context.showError(tr("The gyroscope bias of some nodes could not be stored: %1")
-                                .arg(failures.join(QStringLiteral("; "))));
-    }
 }
 
 void CapturePage::setPaused(bool paused) {

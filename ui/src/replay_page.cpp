@@ -306,15 +306,28 @@ void ReplayPage::showEvent(QShowEvent* event) {
 
 void ReplayPage::reloadSessionList() {
     m_sessionCombo->clear();
+    m_openButton->setEnabled(false);
+    // Read off the GUI thread; only the newest request's answer is shown.
+    const std::uint64_t request = ++m_sessionListRequest;
     const auto patientId = m_context.currentPatientId();
     if (!patientId) {
-        m_openButton->setEnabled(false);
+        Q_EMIT sessionListShown();
         return;
     }
-    auto sessions = m_context.database().sessions().ofPatient(*patientId);
+    m_context.patients().sessionsOf(
+        *patientId, this, [this, request](const session::PatientService::SessionsResult& sessions) {
+            if (request == m_sessionListRequest) {
+                showSessionList(sessions);
+            }
+        });
+}
+
+void ReplayPage::showSessionList(const session::PatientService::SessionsResult& sessions) {
+    m_sessionCombo->clear();
     if (!sessions) {
         m_context.showError(QString::fromStdString(sessions.error().message));
         m_openButton->setEnabled(false);
+        Q_EMIT sessionListShown();
         return;
     }
     for (const auto& s : *sessions) {
@@ -332,6 +345,7 @@ void ReplayPage::reloadSessionList() {
             : -1;
     m_sessionCombo->setCurrentIndex(again >= 0 ? again : (m_sessionCombo->count() > 0 ? 0 : -1));
     m_openButton->setEnabled(m_sessionCombo->count() > 0);
+    Q_EMIT sessionListShown();
 }
 
 void ReplayPage::abandonLoad() {
@@ -349,15 +363,6 @@ void ReplayPage::abandonLoad() {
 void ReplayPage::openSession(std::int64_t sessionId) {
     pause();
     abandonLoad();
-    // The database belongs to this thread: read here (a few milliseconds per minute of
-    // recording), compute on the worker.
-    auto input = session::readStoredSession(m_context.database(), sessionId);
-    if (!input) {
-        const QString message = QString::fromStdString(input.error().message);
-        m_context.showError(message);
-        Q_EMIT loadFailed(message);
-        return;
-    }
     if (const int row = m_sessionCombo->findData(QVariant::fromValue<qlonglong>(sessionId));
         row >= 0) {
         const QSignalBlocker block(m_sessionCombo);
@@ -367,15 +372,21 @@ void ReplayPage::openSession(std::int64_t sessionId) {
     m_loadProgressPercent->store(0);
     auto cancel = m_cancelLoad;
     auto progress = m_loadProgressPercent;
-    input->options.progress = [cancel, progress](double share) {
+    session::PlaybackOptions options;
+    options.progress = [cancel, progress](double share) {
         progress->store(static_cast<int>(std::lround(100.0 * share)));
         return !cancel->load();
     };
+    // Read and computed on the worker, the reading on a connection of its own (a connection
+    // belongs to the thread that opened it): a long session takes seconds.
+    const session::JobConnection connection = m_context.patients().jobConnection();
     const std::uint64_t generation = ++m_loadGeneration;
     QPointer<ReplayPage> self(this);
     m_loadThread =
-        QThread::create([self, generation, sessionId, cancel, input = std::move(*input)]() mutable {
-            auto result = session::playStoredSession(input);
+        QThread::create([self, generation, sessionId, cancel, connection, options]() mutable {
+            const auto input = session::readStoredSession(connection, sessionId, options);
+            auto result = input ? session::playStoredSession(*input)
+                                : Result<session::SessionTimeline>(tl::unexpected(input.error()));
             if (cancel->load()) {
                 return;
             }

@@ -39,7 +39,10 @@ WorkstationContext::WorkstationContext(session::SessionController& controller,
                                        storage::Database& database, QObject* parent)
     : QObject(parent)
     , m_controller(controller)
-    , m_database(database) {}
+    , m_database(database)
+    , m_patients(database)
+    , m_recording(controller, database)
+    , m_simulatedPatient(controller) {}
 
 void WorkstationContext::setCurrentPatient(std::optional<std::int64_t> patientId) {
     if (patientId == m_currentPatientId) {

@@ -5,14 +5,22 @@
 #pragma once
 
 #include "rehab/session/app_settings.h"
+#include "rehab/session/calibration_store.h"
+#include "rehab/session/comparison_queries.h"
+#include "rehab/session/patient_service.h"
+#include "rehab/session/recording_service.h"
 #include "rehab/session/session_controller.h"
-#include "rehab/storage/database.h"
+#include "rehab/session/simulated_patient.h"
 #include "rehab/ui/target_ranges.h"
 
 #include <QObject>
 #include <QString>
 #include <cstdint>
 #include <optional>
+
+namespace rehab::storage {
+class Database;
+}
 
 namespace rehab::ui {
 
@@ -31,7 +39,18 @@ public:
                        QObject* parent = nullptr);
 
     session::SessionController& controller() const { return m_controller; }
-    storage::Database& database() const { return m_database; }
+    /// The patients and their sessions (the list of a patient's sessions arrives asynchronously).
+    session::PatientService& patients() { return m_patients; }
+    /// What the Compare page reads.
+    session::ComparisonQueries comparisons() const {
+        return session::ComparisonQueries(m_database);
+    }
+    /// The nodes' stored sensor calibrations.
+    session::CalibrationStore calibrations() const { return session::CalibrationStore(m_database); }
+    /// Starts and stops recordings (session record, node setup, writer, tracked calibrations).
+    session::RecordingService& recording() { return m_recording; }
+    /// The simulated patient's reach and movements (not available with other sources).
+    session::SimulatedPatient& simulatedPatient() { return m_simulatedPatient; }
 
     /// The program's settings (the main window sets them; null in a page's own tests). Read the
     /// units through angleUnit()/heightUnit(), which give the defaults without settings.
@@ -93,6 +112,9 @@ Q_SIGNALS:
 private:
     session::SessionController& m_controller;
     storage::Database& m_database;
+    session::PatientService m_patients;
+    session::RecordingService m_recording;
+    session::SimulatedPatient m_simulatedPatient;
     session::AppSettings* m_settings = nullptr;
     QString m_displayLanguage;
     std::optional<std::int64_t> m_currentPatientId;
