@@ -280,3 +280,17 @@ TEST_F(ReplayPageTest, ListsThePatientsSessionsAndReportsAMissingOne) {
     // What was shown stays.
     EXPECT_NE(m_page->timeline(), nullptr);
 }
+
+// The session list is read off the GUI thread, so the page can be shown before it arrives (a
+// loaded machine, right after a recording). It must then open the newest session when the list
+// comes, as it does when the list is there first (ui.walkthrough found the page left empty).
+TEST_F(ReplayPageTest, ShownBeforeTheSessionListArrivesItOpensTheNewestWhenItDoes) {
+    m_page->hide();
+    QSignalSpy loaded(m_page.get(), &ui::ReplayPage::sessionLoaded);
+    m_context->setCurrentPatient(m_patientId); // asks for the list; the answer comes queued
+    ASSERT_EQ(m_page->sessionCombo()->count(), 0);
+    m_page->show(); // before the answer: nothing to open yet
+    ASSERT_TRUE(loaded.count() > 0 || loaded.wait(kLoadTimeoutMs));
+    EXPECT_EQ(loaded.front().front().toLongLong(), m_sessionId);
+    EXPECT_NEAR(m_page->durationS(), 8.0, 0.05);
+}

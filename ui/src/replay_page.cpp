@@ -293,9 +293,16 @@ void ReplayPage::changeEvent(QEvent* event) {
 
 void ReplayPage::showEvent(QShowEvent* event) {
     QWidget::showEvent(event);
+    // The session list is read off the GUI thread: shown before it arrives, the page opens the
+    // session when it does.
+    m_openWhenListArrives = m_sessionListPending;
+    openCurrentSessionIfShown();
+}
+
+void ReplayPage::openCurrentSessionIfShown() {
     // Coming to the page shows the newest session, unless one was chosen (Open, or Replay on the
     // Patients page): also after a new recording, while an older one is still loaded.
-    if (isLoading() || m_sessionCombo->currentIndex() < 0) {
+    if (!isVisible() || isLoading() || m_sessionCombo->currentIndex() < 0) {
         return;
     }
     const std::int64_t wanted = m_sessionCombo->currentData().toLongLong();
@@ -311,9 +318,11 @@ void ReplayPage::reloadSessionList() {
     const std::uint64_t request = ++m_sessionListRequest;
     const auto patientId = m_context.currentPatientId();
     if (!patientId) {
+        m_sessionListPending = false;
         Q_EMIT sessionListShown();
         return;
     }
+    m_sessionListPending = true;
     m_context.patients().sessionsOf(
         *patientId, this, [this, request](const session::PatientService::SessionsResult& sessions) {
             if (request == m_sessionListRequest) {
@@ -323,6 +332,7 @@ void ReplayPage::reloadSessionList() {
 }
 
 void ReplayPage::showSessionList(const session::PatientService::SessionsResult& sessions) {
+    m_sessionListPending = false;
     m_sessionCombo->clear();
     if (!sessions) {
         m_context.showError(QString::fromStdString(sessions.error().message));
@@ -345,6 +355,9 @@ void ReplayPage::showSessionList(const session::PatientService::SessionsResult& 
             : -1;
     m_sessionCombo->setCurrentIndex(again >= 0 ? again : (m_sessionCombo->count() > 0 ? 0 : -1));
     m_openButton->setEnabled(m_sessionCombo->count() > 0);
+    if (std::exchange(m_openWhenListArrives, false)) {
+        openCurrentSessionIfShown();
+    }
     Q_EMIT sessionListShown();
 }
 

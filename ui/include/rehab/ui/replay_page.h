@@ -106,6 +106,8 @@ private:
     void retranslate();
     void reloadSessionList();
     void showSessionList(const session::PatientService::SessionsResult& sessions);
+    /// Opens the session the list has chosen when the page is shown and has not loaded it yet.
+    void openCurrentSessionIfShown();
     void onLoaded(std::int64_t sessionId, std::shared_ptr<session::SessionTimeline> timeline,
                   QString error);
     void advance();
@@ -127,6 +129,8 @@ private:
     /// The session the user chose (Open, a replay request); unset: the newest is shown.
     std::optional<std::int64_t> m_chosenSessionId;
     std::uint64_t m_sessionListRequest = 0;
+    bool m_sessionListPending = false;  // a session list was asked for and has not arrived
+    bool m_openWhenListArrives = false; // the page was shown while it was pending
     double m_positionS = 0.0;
     double m_speed = 1.0;
     std::optional<double> m_displayedFrameTimeS;
