@@ -36,7 +36,8 @@ set(REHAB_CLI_SOURCES
 add_library(rehab_cli_commands STATIC ${REHAB_CLI_SOURCES})
 target_include_directories(rehab_cli_commands PUBLIC ${CMAKE_CURRENT_BINARY_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rehab_cli_commands PUBLIC Rehab::Session)
+target_link_libraries(rehab_cli_commands PUBLIC Rehab::Session Rehab::MotionIo Rehab::MotionSim
+    Rehab::MotionEval)
 rehab_set_target_options(rehab_cli_commands)
 
 add_executable(rehabmotion-cli cli_main.cpp)

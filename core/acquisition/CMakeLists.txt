@@ -22,6 +22,6 @@ add_library(Rehab::Acquisition ALIAS rehab_acquisition)
 target_include_directories(rehab_acquisition PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_acquisition
-    PUBLIC Rehab::Protocol Rehab::Motion Qt6::Core
-    PRIVATE Qt6::Bluetooth)
+    PUBLIC Rehab::Protocol Rehab::Motion Rehab::MotionSim Qt6::Core
+    PRIVATE Rehab::MotionIo Qt6::Bluetooth)
 rehab_set_target_options(rehab_acquisition)

@@ -35,5 +35,5 @@ target_sources(rehab_reporting PRIVATE
 )
 target_include_directories(rehab_reporting PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(rehab_reporting PUBLIC Rehab::Motion Qt6::Core Qt6::Gui)
+target_link_libraries(rehab_reporting PUBLIC Rehab::Motion Rehab::MotionIo Qt6::Core Qt6::Gui)
 rehab_set_target_options(rehab_reporting)

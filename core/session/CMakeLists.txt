@@ -44,5 +44,5 @@ target_sources(rehab_session PRIVATE
 target_include_directories(rehab_session PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rehab_session
-    PUBLIC Rehab::Motion Rehab::Acquisition Rehab::Storage Rehab::Reporting Qt6::Core)
+    PUBLIC Rehab::Motion Rehab::MotionIo Rehab::Acquisition Rehab::Storage Rehab::Reporting Qt6::Core)
 rehab_set_target_options(rehab_session)

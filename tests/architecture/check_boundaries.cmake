@@ -6,8 +6,9 @@
 #   which the fuzzers link without Qt); no library below ui includes Qt Widgets; ui/ includes no
 #   QtBluetooth or QtSql header; acquisition and storage do not include each other; ui/ reaches
 #   storage and acquisition only from the files listed below (the debt issue 21 item 2 pays off:
-#   no file joins the list); neither Qt-free library links a Qt module; no CMakeLists.txt sets
-#   global include directories or link libraries.
+#   no file joins the list); neither Qt-free library links a Qt module; the real-time motion core
+#   (rehab_motion) includes, compiles and links nothing of motion's io, sim and eval libraries and
+#   no zlib; no CMakeLists.txt sets global include directories or link libraries.
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -66,6 +67,44 @@ check(ui "rehab/(storage|acquisition)/" "ui/ reaches storage and acquisition thr
     ui/src/patients_page.cpp
     ui/src/sensor_setup_page.cpp
     ui/src/settings_dialog.cpp)
+
+# The real-time core (rehab_motion: core/motion/include and core/motion/src apart from its io, sim
+# and eval folders) parses no file format from outside and needs no zlib: it includes no header of
+# rehab_motion_io, _sim or _eval (the headers in core/motion/{io,sim,eval}/include, whichever there
+# are) and no zlib header; its target compiles no source of those folders and links no zlib and
+# none of those libraries (core/motion/CMakeLists.txt says which file goes where).
+set(outer_motion_headers "")
+foreach(lib io sim eval)
+    file(GLOB headers RELATIVE "${SOURCE_DIR}/core/motion/${lib}/include/rehab/motion"
+        "${SOURCE_DIR}/core/motion/${lib}/include/rehab/motion/*.h")
+    list(APPEND outer_motion_headers ${headers})
+endforeach()
+list(TRANSFORM outer_motion_headers REPLACE "\\." "\\\\.")
+list(JOIN outer_motion_headers "|" outer_motion_alternatives)
+file(GLOB_RECURSE outer_motion_sources RELATIVE "${SOURCE_DIR}"
+    "${SOURCE_DIR}/core/motion/src/io/*" "${SOURCE_DIR}/core/motion/src/sim/*"
+    "${SOURCE_DIR}/core/motion/src/eval/*")
+set(core_regex "[<\"](zlib\\.h|zconf\\.h|rehab/motion/(${outer_motion_alternatives}))[>\"]")
+set(core_why "the real-time motion core includes no zlib and no header of motion io, sim or eval")
+check(core/motion/include "${core_regex}" "${core_why}")
+check(core/motion/src "${core_regex}" "${core_why}" ${outer_motion_sources})
+if(EXISTS "${SOURCE_DIR}/core/motion/CMakeLists.txt")
+    file(READ "${SOURCE_DIR}/core/motion/CMakeLists.txt" motion_cmake)
+    string(REGEX MATCHALL "target_link_libraries\\(rehab_motion[ \t\r\n][^)]*\\)" core_links
+        "${motion_cmake}")
+    foreach(call IN LISTS core_links)
+        if(call MATCHES "(ZLIB::|[ \t\r\n]z[ \t\r\n)]|rehab_motion_(io|sim|eval)|Rehab::Motion(Io|Sim|Eval))")
+            set(violations "${violations}\n  core/motion/CMakeLists.txt: ${call}  (the real-time motion core links no zlib and no motion io, sim or eval)")
+        endif()
+    endforeach()
+    string(REGEX MATCHALL "add_library\\(rehab_motion[ \t\r\n][^)]*\\)" core_adds "${motion_cmake}")
+    foreach(call IN LISTS core_adds)
+        string(REGEX MATCHALL "src/(io|sim|eval)/[A-Za-z0-9_.]+" outer_sources "${call}")
+        foreach(source IN LISTS outer_sources)
+            set(violations "${violations}\n  core/motion/CMakeLists.txt: rehab_motion compiles ${source}  (the real-time motion core compiles no source of motion io, sim or eval)")
+        endforeach()
+    endforeach()
+endif()
 
 # Targets carry their own include directories and libraries (STYLE.md: no global
 # include_directories).

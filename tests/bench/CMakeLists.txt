@@ -22,7 +22,7 @@ endfunction()
 # Orientation fusion: one filter update, nine- and six-axis (docs/performance.md).
 rehab_add_benchmark(rehab_fusion_bench
     SOURCES fusion_bench.cpp
-    LIBS Rehab::Motion)
+    LIBS Rehab::Motion Rehab::MotionIo)
 set_target_properties(rehab_fusion_bench PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 
 # Acquisition: notification -> pose latency, and the simulated suit's soak (docs/performance.md).

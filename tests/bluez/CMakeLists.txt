@@ -4,7 +4,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS DBus)
 
 add_executable(rehab-fake-bluez fake_bluez.cpp fake_bluez.h fake_bluez_bus.cpp fake_bluez_objects.cpp
     fake_bluez_streaming.cpp fake_movella_dot.cpp fake_movella_dot.h)
-target_link_libraries(rehab-fake-bluez PRIVATE Rehab::Acquisition Rehab::Motion Qt6::Core Qt6::DBus)
+target_link_libraries(rehab-fake-bluez PRIVATE Rehab::Acquisition Rehab::Motion Rehab::MotionSim
+    Qt6::Core Qt6::DBus)
 rehab_set_target_options(rehab-fake-bluez)
 
 add_executable(rehab_bluez_tests bluez_test.cpp private_bus.cpp private_bus.h)

@@ -31,7 +31,10 @@ function(rehab_fuzzable_copy target)
         list(APPEND _sources ${_source})
     endforeach()
     add_library(${target}_fuzzable STATIC ${_sources})
-    target_include_directories(${target}_fuzzable PUBLIC ${_dir}/include)
+    # its public include directories (several libraries may share one source directory, each with
+    # an include directory of its own, as core/motion's do),
+    target_include_directories(${target}_fuzzable PUBLIC
+        $<TARGET_PROPERTY:${target},INTERFACE_INCLUDE_DIRECTORIES>)
     # and its private ones (e.g. the generated header of motion's compiled-in normal ranges).
     target_include_directories(${target}_fuzzable PRIVATE
         $<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>)
@@ -43,8 +46,10 @@ function(rehab_fuzzable_copy target)
     rehab_set_target_options(${target}_fuzzable)
 endfunction()
 
-# The motion core, and the Qt-free protocol decoders and timeline (core/acquisition/protocol).
-rehab_fuzzable_copy(rehab_motion LIBS PUBLIC Eigen3::Eigen tl::expected PRIVATE ZLIB::ZLIB)
+# The motion core, its file readers (raw CSV, BROAD with zlib), and the Qt-free protocol decoders
+# and timeline (core/acquisition/protocol).
+rehab_fuzzable_copy(rehab_motion LIBS PUBLIC Eigen3::Eigen tl::expected)
+rehab_fuzzable_copy(rehab_motion_io LIBS PUBLIC rehab_motion_fuzzable PRIVATE ZLIB::ZLIB)
 rehab_fuzzable_copy(rehab_protocol LIBS PUBLIC rehab_motion_fuzzable)
 
 # rehab_add_fuzzer(<name> SOURCES ... LIBS ... INCLUDES ...)
@@ -61,8 +66,8 @@ endfunction()
 
 rehab_add_fuzzer(rehab_protocol_fuzz SOURCES protocol_fuzz.cpp LIBS rehab_protocol_fuzzable)
 rehab_add_fuzzer(rehab_movella_dot_fuzz SOURCES movella_dot_fuzz.cpp LIBS rehab_protocol_fuzzable)
-rehab_add_fuzzer(rehab_raw_csv_fuzz SOURCES raw_csv_fuzz.cpp LIBS rehab_motion_fuzzable)
-rehab_add_fuzzer(rehab_broad_fuzz SOURCES broad_trial_fuzz.cpp LIBS rehab_motion_fuzzable)
+rehab_add_fuzzer(rehab_raw_csv_fuzz SOURCES raw_csv_fuzz.cpp LIBS rehab_motion_io_fuzzable)
+rehab_add_fuzzer(rehab_broad_fuzz SOURCES broad_trial_fuzz.cpp LIBS rehab_motion_io_fuzzable)
 rehab_add_fuzzer(rehab_skeleton_fuzz SOURCES skeleton_fuzz.cpp LIBS rehab_motion_fuzzable)
 
 # The stored-chunk decoder (storage's chunk_codec.cpp, instrumented here) on QtCore.
@@ -80,5 +85,5 @@ list(TRANSFORM _storage_sources PREPEND ${_storage}/)
 rehab_add_fuzzer(rehab_import_end_to_end_fuzz
     SOURCES import_end_to_end_fuzz.cpp ${_storage_sources}
     INCLUDES ${_storage}/include ${_storage}/src
-    LIBS rehab_motion_fuzzable Qt6::Core Qt6::Sql)
+    LIBS rehab_motion_io_fuzzable Qt6::Core Qt6::Sql)
 set_target_properties(rehab_import_end_to_end_fuzz PROPERTIES AUTOMOC ON)

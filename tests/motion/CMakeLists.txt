@@ -23,7 +23,7 @@ rehab_add_gtest(rehab_motion_tests
         pose_estimator_test.cpp
         sensor_calibration_test.cpp
         broad_calibration_test.cpp
-    LIBS Rehab::Motion)
+    LIBS Rehab::Motion Rehab::MotionIo Rehab::MotionSim Rehab::MotionEval)
 # The skeleton definition test compares the compiled-in default with the resource file.
 target_compile_definitions(rehab_motion_tests PRIVATE
     REHAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
@@ -38,7 +38,7 @@ rehab_add_gtest(rehab_fusion_tests
         fusion_filters_test.cpp
         vqf_filter_test.cpp
         broad_trial_test.cpp
-    LIBS Rehab::Motion)
+    LIBS Rehab::Motion Rehab::MotionIo Rehab::MotionSim Rehab::MotionEval)
 set_target_properties(rehab_fusion_tests PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 
 # The allocation counter replaces the global operator new and delete; in a unity build GCC would

@@ -10,5 +10,5 @@ add_executable(rehab-soak
     soak_truth.cpp
 )
 target_link_libraries(rehab-soak PRIVATE Rehab::Session Rehab::Acquisition Rehab::Storage
-    Rehab::Motion Qt6::Core)
+    Rehab::Motion Rehab::MotionSim Qt6::Core)
 rehab_set_target_options(rehab-soak)

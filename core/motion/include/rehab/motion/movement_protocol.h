@@ -6,7 +6,7 @@
 #pragma once
 
 #include "rehab/motion/clinical_angles.h"
-#include "rehab/motion/motion_simulator.h"
+#include "rehab/motion/exercise.h"
 
 #include <optional>
 #include <span>

@@ -24,7 +24,7 @@
 #include "rehab/motion/imu_sample.h"
 #include "rehab/motion/movement_calibration.h"
 #include "rehab/motion/pose.h"
-#include "rehab/motion/raw_recording.h"
+#include "rehab/motion/raw_recording_data.h"
 #include "rehab/motion/result.h"
 
 #include <Eigen/Geometry>

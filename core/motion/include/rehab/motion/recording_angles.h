@@ -11,7 +11,7 @@
 #include "rehab/motion/pose_estimator.h"
 #include "rehab/motion/posture_calibration.h"
 #include "rehab/motion/range_of_motion.h"
-#include "rehab/motion/raw_recording.h"
+#include "rehab/motion/raw_recording_data.h"
 #include "rehab/motion/result.h"
 
 #include <array>

@@ -31,10 +31,10 @@ enum Column : std::size_t {
     kGtY,
     kGtZ,
     kMovement,
-    kColumnCount
+    kBroadColumnCount
 };
 
-constexpr std::array<std::string_view, kColumnCount> kColumnNames = {
+constexpr std::array<std::string_view, kBroadColumnCount> kBroadColumnNames = {
     "t",     "gyr_x", "gyr_y", "gyr_z", "acc_x", "acc_y", "acc_z",   "mag_x",
     "mag_y", "mag_z", "gt_qw", "gt_qx", "gt_qy", "gt_qz", "movement"};
 constexpr std::size_t kFirstOptionalColumn = kGtW;
@@ -74,7 +74,7 @@ Result<std::string> readWholeFile(const std::filesystem::path& path) {
     return text;
 }
 
-std::string_view trim(std::string_view s) {
+std::string_view trimBroadField(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
         s.remove_prefix(1);
     }
@@ -86,7 +86,7 @@ std::string_view trim(std::string_view s) {
 
 /// Parses a whole field as a double ("nan" and "inf" included); false for anything else.
 bool parseDouble(std::string_view field, double& value) {
-    field = trim(field);
+    field = trimBroadField(field);
     if (field.empty()) {
         return false;
     }
@@ -133,7 +133,7 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
         std::string_view line = rest.substr(0, eol);
         rest = eol == std::string_view::npos ? std::string_view() : rest.substr(eol + 1);
         ++lineNumber;
-        return trim(line);
+        return trimBroadField(line);
     };
 
     // Header: map each known column to its position.
@@ -141,14 +141,14 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
     if (header.empty()) {
         return fail(where + " is empty: expected a header line starting with 't,gyr_x,...'.");
     }
-    std::array<std::size_t, kColumnCount> position{};
+    std::array<std::size_t, kBroadColumnCount> position{};
     position.fill(kNoColumn);
     std::size_t fieldCount = 0;
     for (std::string_view h = header;; ++fieldCount) {
         const std::size_t comma = h.find(',');
-        const std::string_view name = trim(h.substr(0, comma));
-        for (std::size_t c = 0; c < kColumnCount; ++c) {
-            if (name == kColumnNames[c]) {
+        const std::string_view name = trimBroadField(h.substr(0, comma));
+        for (std::size_t c = 0; c < kBroadColumnCount; ++c) {
+            if (name == kBroadColumnNames[c]) {
                 if (position[c] != kNoColumn) {
                     return fail(where + " line 1: column '" + std::string(name) +
                                 "' appears twice.");
@@ -165,7 +165,7 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
     std::string missing;
     for (std::size_t c = 0; c < kFirstOptionalColumn; ++c) {
         if (position[c] == kNoColumn) {
-            missing += (missing.empty() ? "" : ", ") + std::string(kColumnNames[c]);
+            missing += (missing.empty() ? "" : ", ") + std::string(kBroadColumnNames[c]);
         }
     }
     if (!missing.empty()) {
@@ -173,10 +173,10 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
                     " (a BROAD trial needs t, gyr_x..z, acc_x..z and mag_x..z).");
     }
     std::size_t optionalFound = 0;
-    for (std::size_t c = kFirstOptionalColumn; c < kColumnCount; ++c) {
+    for (std::size_t c = kFirstOptionalColumn; c < kBroadColumnCount; ++c) {
         optionalFound += position[c] != kNoColumn ? 1 : 0;
     }
-    if (optionalFound != 0 && optionalFound != kColumnCount - kFirstOptionalColumn) {
+    if (optionalFound != 0 && optionalFound != kBroadColumnCount - kFirstOptionalColumn) {
         return fail(where + " line 1: the reference columns gt_qw, gt_qx, gt_qy, gt_qz and "
                             "movement must all be present or all be absent.");
     }
@@ -192,7 +192,7 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
 
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::string_view> fields(fieldCount);
-    std::array<double, kColumnCount> v{};
+    std::array<double, kBroadColumnCount> v{};
     while (!rest.empty()) {
         const std::string_view line = nextLine();
         if (line.empty()) {
@@ -216,14 +216,14 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
             return fail(at + ": " + std::to_string(n) + " fields, the header has " +
                         std::to_string(fieldCount) + ".");
         }
-        for (std::size_t c = 0; c < kColumnCount; ++c) {
+        for (std::size_t c = 0; c < kBroadColumnCount; ++c) {
             if (position[c] == kNoColumn) {
                 v[c] = nan;
                 continue;
             }
             if (!parseDouble(fields[position[c]], v[c])) {
-                return fail(at + ": column '" + std::string(kColumnNames[c]) + "' is '" +
-                            std::string(trim(fields[position[c]])) + "', not a number.");
+                return fail(at + ": column '" + std::string(kBroadColumnNames[c]) + "' is '" +
+                            std::string(trimBroadField(fields[position[c]])) + "', not a number.");
             }
         }
         if (!std::isfinite(v[kT])) {
@@ -231,7 +231,7 @@ Result<BroadTrial> readBroadTrial(const std::filesystem::path& path) {
         }
         if (!trial.samples.empty() && !(v[kT] > trial.samples.back().timeS)) {
             return fail(at + ": the time t does not increase (" +
-                        std::string(trim(fields[position[kT]])) + " s after " +
+                        std::string(trimBroadField(fields[position[kT]])) + " s after " +
                         std::to_string(trial.samples.back().timeS) + " s).");
         }
         ImuSample s;

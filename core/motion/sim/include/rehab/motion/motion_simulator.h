@@ -6,6 +6,7 @@
 
 #include "rehab/motion/body_model.h"
 #include "rehab/motion/clinical_angles.h"
+#include "rehab/motion/exercise.h"
 #include "rehab/motion/imu_sample.h"
 #include "rehab/motion/pose.h"
 #include "rehab/motion/raw_recording.h"
@@ -23,18 +24,6 @@
 #include <vector>
 
 namespace rehab::motion {
-
-enum class Exercise : std::uint8_t {
-    ElbowFlexion,      ///< both elbows flex and extend, 0-120 deg, period 4 s
-    ShoulderAbduction, ///< both arms abduct to 90 deg and back, period 5 s
-    KneeFlexion,       ///< standing knee flexion (shank swings back), 0-90 deg, alternating sides
-    Walking,           ///< walking-like gait at about 1 m/s: hip, knee, ankle and arm swing
-    Circuit,           ///< the four above in turn, 20 s each, repeated: the demo of the workstation
-    ShoulderFlexion,   ///< both arms flex forward to 150 deg and back, period 5 s
-    Squat,          ///< squats: hips 0-90, knees 0-110, ankles 0-35 deg, trunk leaning, period 5 s
-    TurningKicking, ///< the paper's sequence: turn 90 deg, kick forward (hip 70, knee 60 deg),
-                    ///< turn back, kick with the other leg; arms swing; period 8 s
-};
 
 /// The exercise named `name` as exerciseName() writes it ("elbow_flexion", "squat", ...).
 std::optional<Exercise> exerciseFromName(std::string_view name);

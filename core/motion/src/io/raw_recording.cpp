@@ -509,42 +509,6 @@ private:
 
 } // namespace
 
-std::optional<NodeId> RawRecording::nodeOnSegment(Segment segment) const {
-    for (const RawNode& node : nodes) {
-        if (node.segment == segment) {
-            return node.id;
-        }
-    }
-    return std::nullopt;
-}
-
-const RawNode* RawRecording::findNode(NodeId id) const {
-    for (const RawNode& node : nodes) {
-        if (node.id == id) {
-            return &node;
-        }
-    }
-    return nullptr;
-}
-
-double RawRecording::startTimeS() const {
-    return samples.empty() ? 0.0 : samples.front().sample.timeS;
-}
-
-double RawRecording::endTimeS() const {
-    return samples.empty() ? 0.0 : samples.back().sample.timeS;
-}
-
-std::vector<ImuSample> RawRecording::samplesOfNode(NodeId id) const {
-    std::vector<ImuSample> out;
-    for (const NodeSample& s : samples) {
-        if (s.nodeId == id) {
-            out.push_back(s.sample);
-        }
-    }
-    return out;
-}
-
 Result<RawRecording> readRawCsv(std::istream& in) {
     RawCsvParser parser;
     return parser.parse(in);
