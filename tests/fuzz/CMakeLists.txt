@@ -26,11 +26,21 @@ function(rehab_fuzzable_copy target)
     get_target_property(_dir ${target} SOURCE_DIR)
     get_target_property(_relative_sources ${target} SOURCES)
     set(_sources "")
+    set(_own_units "")
     foreach(_source IN LISTS _relative_sources)
+        get_source_file_property(_own_unit ${_source} DIRECTORY ${_dir} SKIP_UNITY_BUILD_INCLUSION)
         cmake_path(ABSOLUTE_PATH _source BASE_DIRECTORY ${_dir})
         list(APPEND _sources ${_source})
+        if(_own_unit)
+            list(APPEND _own_units ${_source})
+        endif()
     endforeach()
     add_library(${target}_fuzzable STATIC ${_sources})
+    # Source properties belong to a directory: the files the library compiles as units of their
+    # own (core/motion's fusion filters) stay so here, in a unity build as in the library's.
+    if(_own_units)
+        set_source_files_properties(${_own_units} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
     # its public include directories (several libraries may share one source directory, each with
     # an include directory of its own, as core/motion's do),
     target_include_directories(${target}_fuzzable PUBLIC

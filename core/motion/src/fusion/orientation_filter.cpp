@@ -14,8 +14,8 @@ namespace {
 // orientationFromAccMag only guards against directions that are numerically meaningless: a tenth of
 // gravity (free fall) and 1 uT of horizontal field (a few times the sensor noise, about 5% of the
 // earth's horizontal field). Plausibility is the update's rejection thresholds' job.
-constexpr double kMinAccNormMPerS2 = 1.0;
-constexpr double kMinHorizontalMagMicroT = 1.0;
+constexpr double kDirectionMinAccNormMPerS2 = 1.0;
+constexpr double kDirectionMinHorizontalMagMicroT = 1.0;
 // Below this the tilt error has no usable axis (it is zero to rounding, or exactly 180 deg).
 constexpr double kMinCrossNorm = 1e-12;
 
@@ -78,14 +78,14 @@ bool ComplementaryFilter::orientationFromAccMag(const Eigen::Vector3d& accMPerS2
         return false;
     }
     const double accNorm = accMPerS2.norm();
-    if (accNorm < kMinAccNormMPerS2) {
+    if (accNorm < kDirectionMinAccNormMPerS2) {
         return false;
     }
     // TRIAD with gravity as the exact vector: the field only fixes the heading.
     const Eigen::Vector3d up = accMPerS2 / accNorm;
     const Eigen::Vector3d eastUnnormalised = magMicroT.cross(up);
     const double horizontalMag = eastUnnormalised.norm();
-    if (horizontalMag < kMinHorizontalMagMicroT) {
+    if (horizontalMag < kDirectionMinHorizontalMagMicroT) {
         return false;
     }
     const Eigen::Vector3d east = eastUnnormalised / horizontalMag;
