@@ -3,6 +3,7 @@
 // and that a recording becomes a session in the list, labelled as simulated.
 #include "rehab/acquisition/simulated_suit.h"
 #include "rehab/motion/units.h"
+#include "rehab/session/app_settings.h"
 #include "rehab/session/session_controller.h"
 #include "rehab/storage/database.h"
 #include "rehab/storage/recording_writer.h"
@@ -25,6 +26,7 @@
 #include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -466,4 +468,30 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
     EXPECT_EQ(compare->afterCombo()->currentData().toLongLong(), post);
     EXPECT_TRUE(compare->statusLabel()->text().contains(QStringLiteral("left out")))
         << compare->statusLabel()->text().toStdString();
+}
+
+// A layout saved on a larger screen (a monitor, then the laptop alone) comes back no larger than
+// the screen the window opens on (down to the window's own minimum size): restoreGeometry() alone
+// brought a window saved 1308 px wide back 1308 px wide on a 1280 px screen.
+TEST_F(MainWindowTest, ALayoutSavedOnALargerScreenComesBackWithinThisOne) {
+    m_window.reset();
+    session::AppSettings settings(m_dir.filePath(QStringLiteral("layout.conf")));
+    QSize available;
+    {
+        ui::MainWindow saved(*m_controller, *m_database, settings);
+        available = saved.screen()->availableGeometry().size();
+        // Larger than this screen by more than any minimum size of the window could be.
+        saved.resize(available + QSize(800, 600));
+        saved.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&saved));
+        ASSERT_GT(saved.width(), available.width() + 400); // the platform let it be that large
+        ASSERT_TRUE(saved.close());
+    }
+    ASSERT_FALSE(settings.windowGeometry().isEmpty());
+    ui::MainWindow again(*m_controller, *m_database, settings);
+    again.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&again));
+    const QSize smallest = again.minimumSizeHint();
+    EXPECT_LE(again.width(), std::max(available.width(), smallest.width()));
+    EXPECT_LE(again.height(), std::max(available.height(), smallest.height()));
 }

@@ -34,6 +34,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -547,6 +548,15 @@ void MainWindow::restoreLayout() {
     // A corrupt or foreign value is ignored by Qt (the default layout stays).
     if (const QByteArray geometry = m_settings->windowGeometry(); !geometry.isEmpty()) {
         restoreGeometry(geometry);
+        // A window saved on a larger screen (a monitor, then the laptop alone) comes back as
+        // large as it was; restoreGeometry() moves it onto the screen but does not shrink it.
+        if (const QScreen* here = screen()) {
+            const QSize available = here->availableGeometry().size();
+            if (width() > available.width() || height() > available.height()) {
+                resize(std::min(width(), available.width()),
+                       std::min(height(), available.height()));
+            }
+        }
     }
     if (const QByteArray state = m_settings->windowState(); !state.isEmpty()) {
         restoreState(state, kLayoutVersion);
