@@ -1125,6 +1125,14 @@
         <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
         <translation>Winkelverläufe, ganze Sitzungen (Zeit ab Beginn jeder Sitzung)</translation>
     </message>
+    <message>
+        <source>Unknown kind</source>
+        <translation>Unbekannte Sitzungsart</translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
+        <translation>Unbekannter Status</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -1602,12 +1610,16 @@
         <translation>Gelenkwinkel (%1)</translation>
     </message>
     <message>
-        <source>%1 (not measured)</source>
-        <translation>%1 (nicht gemessen)</translation>
-    </message>
-    <message>
         <source>Table 1 activity limits (paper)</source>
         <translation>Aktivitätsgrenzen Tabelle 1 (Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Not measured: %1</source>
+        <translation>Nicht gemessen: %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
     </message>
 </context>
 <context>
@@ -2184,6 +2196,10 @@
     <message>
         <source>The protocol could not be remembered for this patient: %1</source>
         <translation>Das Protokoll konnte für diesen Patienten nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Unknown kind</source>
+        <translation>Unbekannte Sitzungsart</translation>
     </message>
 </context>
 <context>
@@ -3800,6 +3816,10 @@
     <message>
         <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
         <translation>Beliebige Wörter eingeben (Klinik-ID, Name, Diagnose, Notizen); die Liste zeigt die Patienten, auf die alle zutreffen.</translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
+        <translation>Unbekannter Status</translation>
     </message>
 </context>
 <context>

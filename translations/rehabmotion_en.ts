@@ -1125,6 +1125,14 @@
         <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Unknown kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -1602,11 +1610,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 (not measured)</source>
+        <source>Table 1 activity limits (paper)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Table 1 activity limits (paper)</source>
+        <source>Not measured: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, </source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2183,6 +2195,10 @@
     </message>
     <message>
         <source>The protocol could not be remembered for this patient: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown kind</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3799,6 +3815,10 @@
     </message>
     <message>
         <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1122,6 +1122,14 @@
         <source>Angle curves, whole sessions (time from each session&apos;s start)</source>
         <translation>角度曲线，整个会话（自各会话开始计时）</translation>
     </message>
+    <message>
+        <source>Unknown kind</source>
+        <translation>未知会话类型</translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
+        <translation>未知状态</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::AppSettings</name>
@@ -1598,12 +1606,16 @@
         <translation>关节角度（%1）</translation>
     </message>
     <message>
-        <source>%1 (not measured)</source>
-        <translation>%1（未测量）</translation>
-    </message>
-    <message>
         <source>Table 1 activity limits (paper)</source>
         <translation>表 1 活动限值（论文）</translation>
+    </message>
+    <message>
+        <source>Not measured: %1</source>
+        <translation>未测量：%1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
     </message>
 </context>
 <context>
@@ -2178,6 +2190,10 @@
     <message>
         <source>The protocol could not be remembered for this patient: %1</source>
         <translation>无法为该患者保存此方案：%1</translation>
+    </message>
+    <message>
+        <source>Unknown kind</source>
+        <translation>未知会话类型</translation>
     </message>
 </context>
 <context>
@@ -3789,6 +3805,10 @@
     <message>
         <source>Type any words (clinic ID, name, diagnosis, notes); the list shows the patients matching all of them.</source>
         <translation>输入任意词语（诊所编号、姓名、诊断、备注）；列表显示与所有词语都匹配的患者。</translation>
+    </message>
+    <message>
+        <source>Unknown status</source>
+        <translation>未知状态</translation>
     </message>
 </context>
 <context>

@@ -104,6 +104,7 @@ target_link_libraries(rehab_motion_sim PUBLIC Rehab::MotionIo)
 
 add_library(rehab_motion_eval STATIC
     src/eval/broad_evaluation.cpp
+    src/eval/broad_metric.cpp
     src/eval/calibration_evaluation.cpp
 )
 add_library(Rehab::MotionEval ALIAS rehab_motion_eval)

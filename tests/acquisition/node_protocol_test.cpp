@@ -313,4 +313,9 @@ TEST(NodeProtocol, DeviceInfoRoundTripsAndScalesConvertCounts) {
     bad = info;
     bad.gyrRadPerSPerCount = std::numeric_limits<float>::quiet_NaN();
     EXPECT_FALSE(decodeDeviceInfo(encodeDeviceInfo(bad)));
+    // Type 0 is the program's Unknown, never a node's word: a node sending it is refused.
+    EXPECT_EQ(DeviceInfo{}.sensorType, SensorType::Unknown);
+    bad = info;
+    bad.sensorType = SensorType::Unknown;
+    EXPECT_FALSE(decodeDeviceInfo(encodeDeviceInfo(bad)));
 }

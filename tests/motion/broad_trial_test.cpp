@@ -1,6 +1,7 @@
 // The BROAD reader (good files, and bad ones with the line of the problem), the benchmark's error
 // metric on known rotations, and the regression test of the default filter on the real trials.
 #include "rehab/motion/broad_evaluation.h"
+#include "rehab/motion/broad_metric.h"
 #include "rehab/motion/broad_trial.h"
 #include "rehab/motion/quaternion_math.h"
 #include "rehab/motion/units.h"

@@ -2,6 +2,7 @@ rehab_add_qt_gtest(rehab_session_tests
     SOURCES
         acquisition_thread_test.cpp
         app_settings_test.cpp
+        comparison_queries_test.cpp
         live_calibration_test.cpp
         patient_service_test.cpp
         pipeline_output_test.cpp

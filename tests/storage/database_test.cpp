@@ -530,9 +530,14 @@ TEST(SessionKindTest, KeysRoundTrip) {
     }
     EXPECT_EQ(rehab::storage::sessionKindKey(SessionKind::PreTreatment), u"pre-treatment"_s);
     EXPECT_EQ(rehab::storage::sessionKindKey(SessionKind::FollowUp), u"follow-up"_s);
-    SessionKind kind = SessionKind::FollowUp;
-    EXPECT_FALSE(rehab::storage::sessionKindFromKey(u"Baseline"_s, kind));
-    EXPECT_EQ(kind, SessionKind::FollowUp);
+    // Any other key is a kind this version does not know: Unknown, which is never stored (its
+    // key "unknown" is for display and export only, and does not parse back).
+    for (const QString& other : {u"Baseline"_s, u"telehealth"_s, u"unknown"_s, QString()}) {
+        SessionKind kind = SessionKind::FollowUp;
+        EXPECT_FALSE(rehab::storage::sessionKindFromKey(other, kind)) << other.toStdString();
+        EXPECT_EQ(kind, SessionKind::Unknown) << other.toStdString();
+    }
+    EXPECT_EQ(rehab::storage::sessionKindKey(SessionKind::Unknown), u"unknown"_s);
 }
 
 TEST(DefaultFilePathTest, IsInTheApplicationDataFolder) {

@@ -748,6 +748,63 @@ TEST_P(StoreTest, RefusesADatabaseOfANewerVersion) {
     EXPECT_FALSE(writer.start(session(1, at(1), 90.0)).has_value());
 }
 
+TEST_P(StoreTest, ASessionWithADamagedKindOrStatusIsListedAndAskedForAKindWhenCorrected) {
+    // The schema's CHECKs allow no other kind or status: a damaged or hand-edited file, made here
+    // by lifting them. The sessions read as Unknown instead of failing the patient's whole list.
+    const std::int64_t patientId = addPatient(u"P-13"_s);
+    auto known = m_db->sessions().add(session(patientId, at(1), 90.0));
+    auto badKind = m_db->sessions().add(session(patientId, at(2), 100.0));
+    auto badStatus = m_db->sessions().add(session(patientId, at(3), 110.0));
+    ASSERT_TRUE(known.has_value() && badKind.has_value() && badStatus.has_value());
+    const QStringList lift =
+        GetParam() == Backend::Sqlite
+            ? QStringList{u"PRAGMA ignore_check_constraints = ON"_s}
+            : QStringList{u"ALTER TABLE sessions DROP CONSTRAINT sessions_kind_check"_s,
+                          u"ALTER TABLE sessions DROP CONSTRAINT sessions_status_check"_s};
+    ASSERT_TRUE(rehab::storage::testing::runRawSql(
+        settings(),
+        lift +
+            QStringList{u"UPDATE sessions SET kind = 'telehealth' WHERE id = %1"_s.arg(*badKind),
+                        u"UPDATE sessions SET status = 'paused' WHERE id = %1"_s.arg(*badStatus)}));
+
+    auto listed = m_db->sessions().ofPatient(patientId);
+    ASSERT_TRUE(listed.has_value()) << listed.error().message;
+    ASSERT_EQ(listed->size(), 3U); // newest first
+    EXPECT_EQ(listed->at(0).id, *badStatus);
+    EXPECT_EQ(listed->at(0).kind, SessionKind::PreTreatment);
+    EXPECT_EQ(listed->at(0).status, SessionStatus::Unknown);
+    EXPECT_EQ(listed->at(1).id, *badKind);
+    EXPECT_EQ(listed->at(1).kind, SessionKind::Unknown);
+    EXPECT_EQ(listed->at(1).status, SessionStatus::Complete);
+    EXPECT_EQ(listed->at(2).kind, SessionKind::PreTreatment);
+    auto trend = m_db->queries().trend(patientId, u"elbow_r_flexion"_s);
+    ASSERT_TRUE(trend.has_value());
+    ASSERT_EQ(trend->size(), 3U);
+    EXPECT_EQ(trend->at(1).kind, SessionKind::Unknown); // not silently "baseline"
+
+    // A correction must name a kind; with one, the row is whole again.
+    const QString kindSql = u"SELECT kind FROM sessions WHERE id = %1"_s.arg(*badKind);
+    auto unnamed =
+        m_db->sessions().updateDetails(*badKind, SessionKind::Unknown, u"Elbow"_s, u"Seen."_s);
+    ASSERT_FALSE(unnamed.has_value());
+    EXPECT_NE(unnamed.error().message.find("Choose the session's kind"), std::string::npos)
+        << unnamed.error().message;
+    EXPECT_EQ(rehab::storage::testing::rawValue(settings(), kindSql).toString(), u"telehealth"_s);
+    ASSERT_TRUE(m_db->sessions()
+                    .updateDetails(*badKind, SessionKind::FollowUp, u"Elbow"_s, u"Seen."_s)
+                    .has_value());
+    EXPECT_EQ(rehab::storage::testing::rawValue(settings(), kindSql).toString(), u"follow-up"_s);
+
+    // A new session must have a kind: refused, said why, nothing stored.
+    SessionRecord unset = session(patientId, at(4), 95.0);
+    unset.kind = SessionKind::Unknown;
+    auto refused = m_db->sessions().add(unset);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_NE(refused.error().message.find("no kind"), std::string::npos)
+        << refused.error().message;
+    EXPECT_EQ(m_db->sessions().ofPatient(patientId)->size(), 3U);
+}
+
 TEST_P(StoreTest, ASessionsDetailsCanBeCorrectedAndASessionDeletedBothAudited) {
     const std::int64_t patientId = addPatient(u"P-12"_s);
     auto kept = m_db->sessions().add(session(patientId, at(1), 90.0));

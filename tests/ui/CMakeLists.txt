@@ -4,7 +4,10 @@
 # the combination whose QRenderCapture images are right (the RHI renderer's come out flipped or
 # empty).
 set(REHAB_UI_XVFB xvfb-run -a -s "-screen 0 1280x800x24")
-set(REHAB_UI_TEST_ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT3D_RENDERER=opengl")
+# The offscreen platform's screen is 800x600 unless told otherwise: the tests' screen is the
+# 1280x800 of the clinic laptop the layout is made for, as the X server's is.
+set(REHAB_UI_TEST_ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/offscreen-1280x800.json;QT3D_RENDERER=opengl")
 
 add_executable(rehab_ui_skeleton_view_tests skeleton_view_test.cpp)
 target_link_libraries(rehab_ui_skeleton_view_tests PRIVATE

@@ -152,6 +152,11 @@ protected:
         return *id;
     }
 
+    /// The curves and the trend are read off the window's thread: waits for the last asked for.
+    void waitForCharts() {
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !m_page->readingCharts(); }, 30000));
+    }
+
     void openPage() {
         m_page = std::make_unique<ui::ComparisonPage>(*m_context);
         m_page->resize(1200, 800);
@@ -258,6 +263,7 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     const int elbowCurve = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbowCurve, 0);
     m_page->curveChannelCombo()->setCurrentIndex(elbowCurve);
+    waitForCharts();
     const auto frames = static_cast<qsizetype>(kDurationS * kFrameRateHz);
     ASSERT_EQ(m_page->beforeCurve()->count(), frames);
     ASSERT_EQ(m_page->afterCurve()->count(), frames);
@@ -285,6 +291,7 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     const int elbowTrend = m_page->trendChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbowTrend, 0);
     m_page->trendChannelCombo()->setCurrentIndex(elbowTrend);
+    waitForCharts();
     QLineSeries* trend = m_page->trendSeries();
     ASSERT_EQ(trend->count(), 3);
     EXPECT_NEAR(trend->at(0).y(), 60.0, 1e-3);
@@ -341,6 +348,7 @@ TEST_F(ComparisonPageTest, OneSessionWithoutAProtocolComparesTheWholeSessionsAnd
     const int elbow = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbow, 0);
     m_page->curveChannelCombo()->setCurrentIndex(elbow);
+    waitForCharts();
     EXPECT_TRUE(m_page->curveTitle().contains(QStringLiteral("whole sessions")));
     ASSERT_EQ(m_page->afterCurve()->count(), static_cast<qsizetype>(kDurationS * kFrameRateHz));
     EXPECT_NEAR(readNumber(m_page->table()->item(rowOf(QStringLiteral("elbow_r_flexion")),
@@ -505,6 +513,7 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
 
     // The trend's date labels: two sessions of one day carry their time, so no two ticks read the
     // same.
+    waitForCharts();
     const auto axes = m_page->trendSeries()->attachedAxes();
     QDateTimeAxis* dates = nullptr;
     for (QAbstractAxis* axis : axes)

@@ -19,6 +19,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
@@ -36,6 +37,7 @@
 #include <QToolButton>
 #include <Qt3DRender/QRenderCaptureReply>
 #include <cstdio>
+#include <functional>
 #include <gtest/gtest.h>
 
 using namespace rehab;
@@ -470,28 +472,77 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
         << compare->statusLabel()->text().toStdString();
 }
 
+namespace {
+
+/// Saves the layout of a window made larger than its screen by more than any minimum size of the
+/// window could be (a monitor's layout), after `arrange` (e.g. a dock opened wide); returns the
+/// screen's available size.
+QSize saveLayoutLargerThanTheScreen(session::SessionController& controller,
+                                    storage::Database& database, session::AppSettings& settings,
+                                    const std::function<void(ui::MainWindow&)>& arrange) {
+    ui::MainWindow saved(controller, database, settings);
+    const QSize available = saved.screen()->availableGeometry().size();
+    saved.resize(available + QSize(800, 600));
+    saved.show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(&saved));
+    EXPECT_GT(saved.width(), available.width() + 400); // the platform let it be that large
+    arrange(saved);
+    EXPECT_TRUE(saved.close());
+    EXPECT_FALSE(settings.windowGeometry().isEmpty());
+    return available;
+}
+
+} // namespace
+
 // A layout saved on a larger screen (a monitor, then the laptop alone) comes back no larger than
-// the screen the window opens on (down to the window's own minimum size): restoreGeometry() alone
-// brought a window saved 1308 px wide back 1308 px wide on a 1280 px screen.
+// the screen the window opens on: restoreGeometry() alone brought a window saved 1308 px wide
+// back 1308 px wide on a 1280 px screen.
 TEST_F(MainWindowTest, ALayoutSavedOnALargerScreenComesBackWithinThisOne) {
     m_window.reset();
     session::AppSettings settings(m_dir.filePath(QStringLiteral("layout.conf")));
-    QSize available;
-    {
-        ui::MainWindow saved(*m_controller, *m_database, settings);
-        available = saved.screen()->availableGeometry().size();
-        // Larger than this screen by more than any minimum size of the window could be.
-        saved.resize(available + QSize(800, 600));
-        saved.show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(&saved));
-        ASSERT_GT(saved.width(), available.width() + 400); // the platform let it be that large
-        ASSERT_TRUE(saved.close());
-    }
-    ASSERT_FALSE(settings.windowGeometry().isEmpty());
+    const QSize available =
+        saveLayoutLargerThanTheScreen(*m_controller, *m_database, settings, [](ui::MainWindow&) {});
     ui::MainWindow again(*m_controller, *m_database, settings);
     again.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&again));
-    const QSize smallest = again.minimumSizeHint();
-    EXPECT_LE(again.width(), std::max(available.width(), smallest.width()));
-    EXPECT_LE(again.height(), std::max(available.height(), smallest.height()));
+    EXPECT_LE(again.width(), available.width());
+    EXPECT_LE(again.height(), available.height());
+}
+
+// The same with the Sensors dock open and dragged wide: its restored width made the window need
+// 1308 px on a 1280 px screen. The window fits, the dock still shown.
+TEST_F(MainWindowTest, TheSensorsDockSavedWideComesBackWithinThisScreen) {
+    m_window.reset();
+    session::AppSettings settings(m_dir.filePath(QStringLiteral("dock.conf")));
+    const QSize available = saveLayoutLargerThanTheScreen(
+        *m_controller, *m_database, settings, [](ui::MainWindow& saved) {
+            auto* dock = saved.findChild<QDockWidget*>(QStringLiteral("sensorsDock"));
+            ASSERT_NE(dock, nullptr);
+            dock->show();
+            saved.resizeDocks({dock}, {700}, Qt::Horizontal);
+            ASSERT_TRUE(QTest::qWaitFor([&] { return dock->width() >= 600; }, 10000));
+        });
+    ui::MainWindow again(*m_controller, *m_database, settings);
+    again.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&again));
+    auto* dock = again.findChild<QDockWidget*>(QStringLiteral("sensorsDock"));
+    ASSERT_NE(dock, nullptr);
+    EXPECT_TRUE(dock->isVisible());
+    EXPECT_LE(again.width(), available.width());
+    EXPECT_LE(again.minimumSizeHint().width(), available.width());
+    EXPECT_LE(again.height(), available.height());
+}
+
+TEST_F(MainWindowTest, WithTheSensorsDockShownTheWindowStillFitsTheScreen) {
+    // Opening View > Sensors must not push the window past a 1280 px screen.
+    m_window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    const QSize available = m_window->screen()->availableGeometry().size();
+    auto* dock = m_window->findChild<QDockWidget*>(QStringLiteral("sensorsDock"));
+    ASSERT_NE(dock, nullptr);
+    dock->toggleViewAction()->trigger();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return dock->isVisible(); }, 10000));
+    QCoreApplication::processEvents();
+    EXPECT_LE(m_window->minimumSizeHint().width(), available.width());
+    EXPECT_LE(m_window->width(), available.width());
 }

@@ -215,6 +215,7 @@ protected:
             const int index = channels->findData(key);
             ASSERT_GE(index, 0);
             channels->setCurrentIndex(index);
+            ASSERT_TRUE(QTest::qWaitFor([&] { return !compare->readingCharts(); }, 30000));
             EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("protocol step")))
                 << compare->curveTitle().toStdString();
             expectStepCurve(xs(compare->beforeCurve()), ys(compare->beforeCurve()),
@@ -411,6 +412,7 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     QComboBox* channels = compare->curveChannelCombo();
     ASSERT_GE(channels->findData(missing), 0);
     channels->setCurrentIndex(channels->findData(missing));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !compare->readingCharts(); }, 30000));
     EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("not performed after")))
         << compare->curveTitle().toStdString();
     EXPECT_EQ(compare->afterCurve()->count(), 0);

@@ -29,6 +29,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -406,6 +407,13 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     // Capture: before treatment at 70 % reach, after at 90 %.
     m_window->showPage(ui::WorkstationPage::Capture);
     look(m_window, QStringLiteral("capture"));
+    // With View > Sensors open too, the window still fits the screen.
+    auto* sensorsDock = m_window->findChild<QDockWidget*>(QStringLiteral("sensorsDock"));
+    ASSERT_NE(sensorsDock, nullptr);
+    sensorsDock->toggleViewAction()->trigger();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return sensorsDock->isVisible(); }, kWalkWaitMs));
+    look(m_window, QStringLiteral("capture-with-sensors"));
+    sensorsDock->toggleViewAction()->trigger();
     record(storage::SessionKind::PreTreatment, 70, QStringLiteral("recording-pre"));
     record(storage::SessionKind::PostTreatment, 90, QStringLiteral("recording-post"));
 
@@ -426,6 +434,8 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     ASSERT_GT(compare->table()->rowCount(), 0);
     auto* chartTabs = compare->findChild<QTabWidget*>();
     ASSERT_NE(chartTabs, nullptr);
+    // The curves and the trend are read off the window's thread.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !compare->readingCharts(); }, kWalkWaitMs));
     for (int tab = 0; tab < chartTabs->count(); ++tab) {
         chartTabs->setCurrentIndex(tab);
         look(m_window, QStringLiteral("compare-%1").arg(tab));

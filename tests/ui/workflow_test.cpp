@@ -270,6 +270,8 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     // Compare's curves and their axis.
     compare->curveChannelCombo()->setCurrentIndex(
         compare->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion")));
+    // The curves are read off the window's thread.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !compare->readingCharts(); }, 30000));
     for (const QLineSeries* curve : {compare->beforeCurve(), compare->afterCurve()}) {
         ASSERT_GT(curve->count(), 100);
         EXPECT_GE(curve->at(0).x(), 0.0);

@@ -12,6 +12,7 @@
 #include <QEvent>
 #include <QFontMetricsF>
 #include <QGraphicsSimpleTextItem>
+#include <QLabel>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
@@ -259,9 +260,14 @@ AngleChart::AngleChart(QWidget* parent)
     m_tableOneCheck = new QCheckBox(this);
     m_tableOneCheck->setObjectName(QStringLiteral("tableOneCheck"));
     connect(m_tableOneCheck, &QCheckBox::toggled, this, [this] { updateBands(); });
+    m_notMeasuredLabel = new QLabel(this);
+    m_notMeasuredLabel->setObjectName(QStringLiteral("notMeasuredLabel"));
+    m_notMeasuredLabel->setWordWrap(true);
+    m_notMeasuredLabel->hide();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view);
+    layout->addWidget(m_notMeasuredLabel);
     layout->addWidget(m_tableOneCheck);
     setChannels({motion::AngleChannel::ElbowRFlexion});
 }
@@ -395,11 +401,23 @@ void AngleChart::retranslate() {
     } else {
         m_chart->setTitle(tr("Joint angles (%1)").arg(shaded));
     }
+    // The legend names what is drawn. The angles that are not measured are named in a line of
+    // their own below the chart, which wraps: as legend entries with "(not measured)" they cut
+    // each other's German names once the Sensors dock narrows the page.
+    QStringList notMeasured;
     for (Curve& curve : m_channels) {
-        curve.series->setName(curve.measured
-                                  ? angleChannelLabel(curve.channel)
-                                  : tr("%1 (not measured)").arg(angleChannelLabel(curve.channel)));
+        curve.series->setName(angleChannelLabel(curve.channel));
+        for (QLegendMarker* marker : m_chart->legend()->markers(curve.series)) {
+            marker->setVisible(curve.measured);
+        }
+        if (!curve.measured) {
+            notMeasured << angleChannelLabel(curve.channel);
+        }
     }
+    m_notMeasuredLabel->setText(m_channels.size() > 1 && !notMeasured.isEmpty()
+                                    ? tr("Not measured: %1").arg(notMeasured.join(tr(", ")))
+                                    : QString());
+    m_notMeasuredLabel->setVisible(!m_notMeasuredLabel->text().isEmpty());
     for (Curve& curve : m_channels) {
         curve.tableOneMin->setName(tr("Table 1 activity limits (paper)"));
     }

@@ -49,6 +49,9 @@ QString clockText(double seconds) {
 
 QString sessionKindLabel(storage::SessionKind kind) {
     switch (kind) {
+    case storage::SessionKind::Unknown:
+        // A kind a newer version stored: shown as such, never offered for a new session.
+        return CapturePage::tr("Unknown kind");
     case storage::SessionKind::Baseline:
         return CapturePage::tr("Baseline");
     case storage::SessionKind::PreTreatment:
@@ -95,7 +98,9 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_recordingLabel->setMinimumWidth(130);
 
     m_skeletonView = new SkeletonView(this);
-    m_skeletonView->setMinimumSize(480, 360);
+    // Small enough that the page, the Sensors dock and the window's frame fit a 1280 px screen
+    // (and the page alone a 1024 px one); the splitter gives the view the room there is.
+    m_skeletonView->setMinimumSize(320, 240);
 
     m_kindCombo = new QComboBox(this);
     m_kindCombo->setObjectName(QStringLiteral("sessionKindCombo"));
@@ -103,6 +108,9 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
 
     m_angleCombo = new QComboBox(this);
     m_angleCombo->setObjectName(QStringLiteral("angleCombo"));
+    // As narrow as a short angle name: the longest (German) names would widen the whole page.
+    m_angleCombo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_angleCombo->setMinimumContentsLength(18);
     for (const auto& info : motion::angleChannelTable()) {
         m_angleCombo->addItem(angleChannelLabel(info.channel), static_cast<int>(info.channel));
     }

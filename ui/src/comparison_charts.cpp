@@ -1,6 +1,9 @@
 // The Compare page's charts: the range bars, the curves of one angle and the trend over sessions.
 #include "comparison_support.h"
 
+#include <algorithm>
+#include <iterator>
+
 namespace rehab::ui {
 
 using namespace comparison;
@@ -112,6 +115,8 @@ void ComparisonPage::fillChannelCombos() {
 }
 
 void ComparisonPage::updateCurves() {
+    // Every request counts, also one with nothing to read: an answer still coming is stale then.
+    const std::uint64_t generation = ++m_curveGeneration;
     m_beforeCurve->clear();
     m_afterCurve->clear();
     m_curveNormalMin->clear();
@@ -120,36 +125,74 @@ void ComparisonPage::updateCurves() {
     const QString channel = m_curveChannel->currentData().toString();
     if (channel.isEmpty() || m_comparison.angles.empty()) {
         m_curveChart->setTitle(tr("No angle to draw"));
+        m_curveShownGeneration = generation;
         return;
     }
-    const session::ComparisonQueries queries = m_context.comparisons();
     const auto row = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
                                   [&](const auto& a) { return a.channel == channel; });
     // By protocol step: each session's curve is its step of the movement (none where that session
     // did not perform it), on the step's own clock, so that the two repetitions lie one over the
-    // other; without protocols, the whole sessions.
-    const auto seriesOf =
-        [&](std::int64_t sessionId,
-            const std::optional<storage::StepWindow>& step) -> Result<storage::AngleSeries> {
-        if (!m_comparison.byProtocolStep) {
-            return queries.angleSeries(sessionId, channel);
-        }
-        if (!step) {
-            return storage::AngleSeries{channel, {}, {}};
-        }
-        return queries.angleSeriesInWindow(sessionId, channel, step->startS, step->endS);
-    };
+    // other; without protocols, the whole sessions. A session that did not perform the step has
+    // nothing to read (sessionId 0).
     const bool hasRow = row != m_comparison.angles.end();
-    auto beforeSeries = seriesOf(m_comparison.beforeSessionId,
-                                 hasRow ? row->beforeStep : std::optional<storage::StepWindow>());
-    auto afterSeries = seriesOf(m_comparison.afterSessionId,
-                                hasRow ? row->afterStep : std::optional<storage::StepWindow>());
-    if (!beforeSeries || !afterSeries) {
-        const auto& error = !beforeSeries ? beforeSeries.error() : afterSeries.error();
-        m_curveChart->setTitle(
-            tr("The curves could not be read: %1").arg(QString::fromStdString(error.message)));
-        return;
+    std::vector<session::CurveRequest> requests;
+    for (const auto& [sessionId, step] :
+         {std::pair{m_comparison.beforeSessionId,
+                    hasRow ? row->beforeStep : std::optional<storage::StepWindow>()},
+          std::pair{m_comparison.afterSessionId,
+                    hasRow ? row->afterStep : std::optional<storage::StepWindow>()}}) {
+        session::CurveRequest request;
+        request.sessionId = sessionId;
+        request.channel = channel;
+        if (m_comparison.byProtocolStep) {
+            if (!step) {
+                request.sessionId = 0;
+            } else {
+                request.windowed = true;
+                request.fromS = step->startS;
+                request.toS = step->endS;
+            }
+        }
+        requests.push_back(request);
     }
+    std::vector<session::CurveRequest> toRead;
+    std::copy_if(requests.begin(), requests.end(), std::back_inserter(toRead),
+                 [](const session::CurveRequest& request) { return request.sessionId != 0; });
+    // Read off the window's thread (two long sessions' curves take tens of milliseconds); a newer
+    // request (another angle, another pair) makes this one's answer stale.
+    m_curveChart->setTitle(tr("Reading the curves of %1...").arg(channelLabel(channel)));
+    m_context.comparisons().curves(
+        std::move(toRead), this,
+        [this, generation, channel, requests](const session::ComparisonQueries::CurvesResult& r) {
+            if (generation != m_curveGeneration) {
+                return;
+            }
+            if (!r) {
+                m_curveChart->setTitle(tr("The curves could not be read: %1")
+                                           .arg(QString::fromStdString(r.error().message)));
+            } else {
+                std::vector<storage::AngleSeries> both;
+                std::size_t next = 0;
+                for (const session::CurveRequest& request : requests) {
+                    both.push_back(request.sessionId != 0 ? (*r)[next++]
+                                                          : storage::AngleSeries{channel, {}, {}});
+                }
+                showCurves(channel, both[0], both[1]);
+            }
+            m_curveShownGeneration = generation;
+            Q_EMIT curvesShown();
+        });
+}
+
+void ComparisonPage::showCurves(const QString& channel, const storage::AngleSeries& before,
+                                const storage::AngleSeries& after) {
+    const auto row = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
+                                  [&](const auto& a) { return a.channel == channel; });
+    if (m_comparison.byProtocolStep && row == m_comparison.angles.end()) {
+        return; // not this comparison's angle any more (the answer of a stale request)
+    }
+    const storage::AngleSeries* beforeSeries = &before;
+    const storage::AngleSeries* afterSeries = &after;
     setSeriesPoints(m_beforeCurve, *beforeSeries);
     setSeriesPoints(m_afterCurve, *afterSeries);
     if (beforeSeries->timeS.empty() && afterSeries->timeS.empty()) {
@@ -216,6 +259,7 @@ void ComparisonPage::updateCurves() {
 }
 
 void ComparisonPage::updateTrend() {
+    const std::uint64_t generation = ++m_trendGeneration;
     m_trendSeries->clear();
     m_trendPoints->clear();
     m_trendNormal->clear();
@@ -224,9 +268,24 @@ void ComparisonPage::updateTrend() {
     const QString channel = m_trendChannel->currentData().toString();
     if (!patient || channel.isEmpty()) {
         m_trendChart->setTitle(tr("No angle to draw"));
+        m_trendShownGeneration = generation;
         return;
     }
-    auto trend = m_context.comparisons().trend(*patient, channel);
+    m_trendChart->setTitle(tr("Reading the trend of %1...").arg(channelLabel(channel)));
+    m_context.comparisons().trend(
+        *patient, channel, this,
+        [this, generation, channel](const session::ComparisonQueries::TrendResult& trend) {
+            if (generation != m_trendGeneration) {
+                return;
+            }
+            showTrend(channel, trend);
+            m_trendShownGeneration = generation;
+            Q_EMIT trendShown();
+        });
+}
+
+void ComparisonPage::showTrend(const QString& channel,
+                               const session::ComparisonQueries::TrendResult& trend) {
     if (!trend) {
         m_trendChart->setTitle(tr("The trend could not be read: %1")
                                    .arg(QString::fromStdString(trend.error().message)));

@@ -477,6 +477,8 @@ bool ComparisonPage::compareLatestPrePostPair() {
 
 void ComparisonPage::clearResults(const QString& why) {
     m_comparison = {};
+    // A curve still being read belongs to the pair that is gone.
+    m_curveShownGeneration = ++m_curveGeneration;
     m_table->setRowCount(0);
     m_headline->clear();
     m_headline->hide();

@@ -116,6 +116,7 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
         updateActions();
     });
     resize(1280, 800);
+    fitToScreen();
     restoreLayout();
     announceRecoveredSessions();
 }
@@ -548,18 +549,32 @@ void MainWindow::restoreLayout() {
     // A corrupt or foreign value is ignored by Qt (the default layout stays).
     if (const QByteArray geometry = m_settings->windowGeometry(); !geometry.isEmpty()) {
         restoreGeometry(geometry);
-        // A window saved on a larger screen (a monitor, then the laptop alone) comes back as
-        // large as it was; restoreGeometry() moves it onto the screen but does not shrink it.
-        if (const QScreen* here = screen()) {
-            const QSize available = here->availableGeometry().size();
-            if (width() > available.width() || height() > available.height()) {
-                resize(std::min(width(), available.width()),
-                       std::min(height(), available.height()));
-            }
-        }
     }
     if (const QByteArray state = m_settings->windowState(); !state.isEmpty()) {
         restoreState(state, kLayoutVersion);
+    }
+    // A layout saved on a larger screen (a monitor, then the laptop alone) comes back as large as
+    // it was: restoreGeometry() moves the window onto this screen but does not shrink it, and
+    // restoreState() gives the Sensors dock its old width.
+    fitToScreen();
+}
+
+void MainWindow::fitToScreen() {
+    const QScreen* here = screen();
+    if (here == nullptr) {
+        return;
+    }
+    const QSize available = here->availableGeometry().size();
+    if (m_nodePanel != nullptr && !m_nodePanel->isHidden() &&
+        minimumSizeHint().width() > available.width()) {
+        // The dock gives back what it has beyond its own minimum, as far as the screen needs.
+        const int excess = minimumSizeHint().width() - available.width();
+        const int narrower =
+            std::max(m_nodePanel->minimumSizeHint().width(), m_nodePanel->width() - excess);
+        resizeDocks({m_nodePanel}, {narrower}, Qt::Horizontal);
+    }
+    if (width() > available.width() || height() > available.height()) {
+        resize(std::min(width(), available.width()), std::min(height(), available.height()));
     }
 }
 

@@ -62,6 +62,8 @@ QString sideLabel(storage::AffectedSide side) {
 
 QString statusLabel(storage::SessionStatus status) {
     switch (status) {
+    case storage::SessionStatus::Unknown:
+        return PatientsPage::tr("Unknown status");
     case storage::SessionStatus::Recording:
         return PatientsPage::tr("Recording");
     case storage::SessionStatus::Interrupted:

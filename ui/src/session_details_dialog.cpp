@@ -36,6 +36,10 @@ SessionDetailsDialog::SessionDetailsDialog(const storage::SessionRecord& session
     m_kind = new QComboBox(this);
     m_kind->setObjectName(QStringLiteral("sessionDetailsKind"));
     addSessionKinds(m_kind);
+    if (session.kind == storage::SessionKind::Unknown) {
+        // Kept unless the clinician picks a kind: saving the other fields leaves it stored as is.
+        m_kind->insertItem(0, sessionKindLabel(session.kind), static_cast<int>(session.kind));
+    }
     m_kind->setCurrentIndex(std::max(0, m_kind->findData(static_cast<int>(session.kind))));
     m_exercise = new QLineEdit(session.exercise, this);
     m_exercise->setObjectName(QStringLiteral("sessionDetailsExercise"));

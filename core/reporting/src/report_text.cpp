@@ -111,14 +111,16 @@ constexpr std::array<Entry, 16> kSegments{{
     {"foot_r", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Right foot")},
 }};
 
-constexpr std::array<Entry, 4> kKinds{{
+constexpr std::array<Entry, 5> kKinds{{
+    {"unknown", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Unknown kind")},
     {"baseline", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Baseline")},
     {"pre-treatment", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Pre-treatment")},
     {"post-treatment", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Post-treatment")},
     {"follow-up", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Follow-up")},
 }};
 
-constexpr std::array<Entry, 3> kStatuses{{
+constexpr std::array<Entry, 4> kStatuses{{
+    {"unknown", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Unknown status")},
     {"complete", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Complete")},
     {"interrupted", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Interrupted")},
     {"recording", QT_TRANSLATE_NOOP("rehab::reporting::ReportText", "Recording")},

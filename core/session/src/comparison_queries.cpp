@@ -1,9 +1,22 @@
 // What the Compare page reads (comparison_queries.h).
 #include "rehab/session/comparison_queries.h"
 
+#include "rehab/session/patient_service.h"
 #include "rehab/storage/database.h"
 
+#include <memory>
+#include <utility>
+
 namespace rehab::session {
+namespace {
+
+Result<AngleSeries> readCurve(storage::Database& database, const CurveRequest& request) {
+    return request.windowed ? database.recordings().angleSeriesInWindow(
+                                  request.sessionId, request.channel, request.fromS, request.toS)
+                            : database.recordings().angleSeries(request.sessionId, request.channel);
+}
+
+} // namespace
 
 Result<std::vector<SessionRecord>> ComparisonQueries::sessionsOf(std::int64_t patientId) const {
     return m_database->sessions().ofPatient(patientId);
@@ -38,6 +51,38 @@ Result<AngleSeries> ComparisonQueries::angleSeriesInWindow(std::int64_t sessionI
 
 Result<std::vector<ProtocolStep>> ComparisonQueries::protocol(std::int64_t sessionId) const {
     return m_database->sessions().protocol(sessionId);
+}
+
+void ComparisonQueries::curves(std::vector<CurveRequest> requests, QObject* receiver,
+                               std::function<void(const CurvesResult&)> done) const {
+    m_worker->runOnWorker(receiver, [requests = std::move(requests),
+                                     done = std::move(done)](Result<storage::Database*> database) {
+        auto result = std::make_shared<CurvesResult>(std::vector<AngleSeries>{});
+        if (!database) {
+            *result = tl::unexpected(database.error());
+        } else {
+            for (const CurveRequest& request : requests) {
+                Result<AngleSeries> curve = readCurve(**database, request);
+                if (!curve) {
+                    *result = tl::unexpected(curve.error());
+                    break;
+                }
+                (*result)->push_back(std::move(*curve));
+            }
+        }
+        return std::function<void()>([result, done] { done(*result); });
+    });
+}
+
+void ComparisonQueries::trend(std::int64_t patientId, const QString& channel, QObject* receiver,
+                              std::function<void(const TrendResult&)> done) const {
+    m_worker->runOnWorker(receiver, [patientId, channel,
+                                     done = std::move(done)](Result<storage::Database*> database) {
+        auto result = std::make_shared<const TrendResult>(
+            database ? (*database)->queries().trend(patientId, channel)
+                     : TrendResult(tl::unexpected(database.error())));
+        return std::function<void()>([result, done] { done(*result); });
+    });
 }
 
 } // namespace rehab::session

@@ -124,9 +124,8 @@ Result<void> PatientService::setNodeSetup(std::int64_t patientId,
     return m_database.patients().setNodeSetup(patientId, setup);
 }
 
-void PatientService::sessionsOf(std::int64_t patientId, QObject* receiver,
-                                std::function<void(const SessionsResult&)> done) {
-    // Read on the worker thread, handed back through this service (on the asking thread), which
+void PatientService::runOnWorker(QObject* receiver, WorkerJob job) {
+    // Run on the worker thread, handed back through this service (on the asking thread), which
     // drops it when the receiver has gone meanwhile. A result posted to a service being destroyed
     // is discarded with the service's pending events.
     QPointer<QObject> target(receiver);
@@ -135,24 +134,32 @@ void PatientService::sessionsOf(std::int64_t patientId, QObject* receiver,
     const QString clinician = m_database.clinician();
     QMetaObject::invokeMethod(
         m_worker,
-        [service, worker, target, patientId, clinician, done = std::move(done)] {
-            auto result = std::make_shared<const SessionsResult>([&]() -> SessionsResult {
-                auto database = worker->connection(clinician);
-                if (!database) {
-                    return tl::unexpected(database.error());
-                }
-                return (*database)->sessions().ofPatient(patientId);
-            }());
+        [service, worker, target, clinician, job = std::move(job)] {
+            std::function<void()> deliver = job(worker->connection(clinician));
             QMetaObject::invokeMethod(
                 service,
-                [target, result, done] {
-                    if (target) {
-                        done(*result);
+                [target, deliver = std::move(deliver)] {
+                    if (target && deliver) {
+                        deliver();
                     }
                 },
                 Qt::QueuedConnection);
         },
         Qt::QueuedConnection);
+}
+
+void PatientService::sessionsOf(std::int64_t patientId, QObject* receiver,
+                                std::function<void(const SessionsResult&)> done) {
+    runOnWorker(receiver,
+                [patientId, done = std::move(done)](
+                    Result<storage::Database*> database) -> std::function<void()> {
+                    auto result = std::make_shared<const SessionsResult>(
+                        database ? (*database)->sessions().ofPatient(patientId)
+                                 : SessionsResult(tl::unexpected(database.error())));
+                    return [result, done] {
+                        done(*result);
+                    };
+                });
 }
 
 Result<SessionRecord> PatientService::session(std::int64_t sessionId) const {

@@ -67,6 +67,8 @@ std::vector<PatientProblem> patientProblems(const PatientRecord& patient) {
 
 QString sessionKindKey(SessionKind kind) {
     switch (kind) {
+    case SessionKind::Unknown:
+        return u"unknown"_s;
     case SessionKind::Baseline:
         return u"baseline"_s;
     case SessionKind::PreTreatment:
@@ -80,11 +82,14 @@ QString sessionKindKey(SessionKind kind) {
 }
 
 bool sessionKindFromKey(const QString& key, SessionKind& kind) {
+    kind = SessionKind::Unknown;
     return enumFromKey(kAllSessionKinds, &sessionKindKey, key, kind);
 }
 
 QString sessionStatusKey(SessionStatus status) {
     switch (status) {
+    case SessionStatus::Unknown:
+        return u"unknown"_s;
     case SessionStatus::Recording:
         return u"recording"_s;
     case SessionStatus::Complete:
@@ -96,6 +101,7 @@ QString sessionStatusKey(SessionStatus status) {
 }
 
 bool sessionStatusFromKey(const QString& key, SessionStatus& status) {
+    status = SessionStatus::Unknown;
     return enumFromKey(kAllStatuses, &sessionStatusKey, key, status);
 }
 

@@ -50,6 +50,10 @@ Result<std::int64_t> SessionRepository::add(const SessionRecord& session) {
 
 Result<void> SessionRepository::updateDetails(std::int64_t sessionId, SessionKind kind,
                                               const QString& exercise, const QString& notes) {
+    // The schema allows the four kinds only: a damaged row's unknown kind is replaced, not kept.
+    if (kind == SessionKind::Unknown)
+        return failWith(u"Choose the session's kind: baseline, pre-treatment, post-treatment or "
+                        u"follow-up."_s);
     Result<std::int64_t> patientId = m_context.patientOfSession(sessionId);
     if (!patientId)
         return tl::unexpected(patientId.error());

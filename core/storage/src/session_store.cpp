@@ -104,8 +104,9 @@ Result<void> validateSession(const SessionRecord& session) {
     if (session.nodes.size() > motion::limits::kMaxNodes)
         return failWith(u"The session's setup lists more than %1 nodes."_s.arg(
             static_cast<int>(motion::limits::kMaxNodes)));
-    if (sessionKindKey(session.kind).isEmpty())
-        return failWith(u"The session's kind is unknown."_s);
+    if (session.kind == SessionKind::Unknown)
+        return failWith(u"The session has no kind: choose baseline, pre-treatment, "
+                        u"post-treatment or follow-up."_s);
 
     std::vector<motion::NodeId> nodeIds;
     for (const SessionNode& node : session.nodes) {

@@ -94,28 +94,22 @@ Result<std::vector<SessionRecord>> StoreContext::loadSessions(const QString& whe
             session.patientId = query->value(1).toLongLong();
             session.startedAtUtc = detail::utcFromText(query->value(2).toString());
             session.durationS = query->value(3).toDouble();
-            const QString kindKey = query->value(4).toString();
-            if (!sessionKindFromKey(kindKey, session.kind)) {
-                return failWith(u"Session %1 in the database %2 has the unknown kind \"%3\"."_s.arg(
-                    QString::number(session.id), connection.where(), kindKey));
-            }
+            // A kind or status the schema does not allow (a damaged row) reads as Unknown: the
+            // session is listed with what it holds instead of hiding the patient's others.
+            (void)sessionKindFromKey(query->value(4).toString(), session.kind);
             session.exercise = query->value(5).toString();
             session.sourceDescription = query->value(6).toString();
             session.simulated = query->value(7).toInt() != 0;
             session.clinician = query->value(8).toString();
             session.notes = query->value(9).toString();
-            const QString statusKey = query->value(10).toString();
-            if (!sessionStatusFromKey(statusKey, session.status)) {
-                return failWith(
-                    u"Session %1 in the database %2 has the unknown status \"%3\"."_s.arg(
-                        QString::number(session.id), connection.where(), statusKey));
-            }
+            (void)sessionStatusFromKey(query->value(10).toString(), session.status);
             session.sampleRateHz = query->value(11).toDouble();
             if (!query->value(12).isNull()) {
                 StoredResultInfo result;
-                result.status = query->value(12).toString() == u"failed"_s
-                                    ? StoredResultStatus::Failed
-                                    : StoredResultStatus::Stored;
+                const QString resultStatus = query->value(12).toString();
+                result.status = resultStatus == u"stored"_s   ? StoredResultStatus::Stored
+                                : resultStatus == u"failed"_s ? StoredResultStatus::Failed
+                                                              : StoredResultStatus::Unknown;
                 result.estimatorVersion = query->value(13).toInt();
                 result.estimator = query->value(14).toString();
                 result.frameCount = query->value(15).toLongLong();

@@ -27,6 +27,7 @@ QT_BEGIN_NAMESPACE
 class QAreaSeries;
 class QGraphicsSimpleTextItem;
 class QCheckBox;
+class QLabel;
 class QChart;
 class QChartView;
 class QLineSeries;
@@ -175,6 +176,7 @@ private:
     std::optional<double> m_cursorS;
     QChart* m_chart = nullptr;
     QChartView* m_view = nullptr;
+    QLabel* m_notMeasuredLabel = nullptr; ///< "Not measured: ..." below the chart, when any is not
     QLineSeries* m_cursor = nullptr;
     QValueAxis* m_timeAxis = nullptr;
     QValueAxis* m_angleAxis = nullptr;

@@ -8,6 +8,7 @@
 // or another chosen for this comparison.
 #pragma once
 
+#include "rehab/session/comparison_queries.h"
 #include "rehab/session/records.h"
 
 #include <QWidget>
@@ -138,9 +139,23 @@ public Q_SLOTS:
     /// Reads the current patient's sessions into the choosers again.
     void reloadSessions();
 
+public:
+    /// True while the curves or the trend last asked for are still being read (their charts'
+    /// titles say so); curvesShown() and trendShown() follow.
+    bool readingCharts() const {
+        return m_curveShownGeneration != m_curveGeneration ||
+               m_trendShownGeneration != m_trendGeneration;
+    }
+
 Q_SIGNALS:
     /// The comparison shown changed (another pair, or none: comparison().beforeSessionId is 0).
+    /// The table, the bars and the sides are filled then; the curves and the trend are read off
+    /// the window's thread and follow with curvesShown() and trendShown().
     void comparisonChanged();
+    /// The Curves tab shows what was last asked for (or why it could not be read).
+    void curvesShown();
+    /// The Trend tab shows what was last asked for (or why it could not be read).
+    void trendShown();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -158,8 +173,13 @@ private:
     void fillSideAngles();
     void fillSidesTable();
     void fillChannelCombos();
+    /// Asks for the curves of the chosen angle (read on the worker thread; showCurves() then).
     void updateCurves();
+    void showCurves(const QString& channel, const storage::AngleSeries& before,
+                    const storage::AngleSeries& after);
+    /// Asks for the trend of the chosen angle (read on the worker thread; showTrend() then).
     void updateTrend();
+    void showTrend(const QString& channel, const session::ComparisonQueries::TrendResult& trend);
     void clearResults(const QString& why);
     const storage::SessionRecord* sessionById(std::int64_t id) const;
     QString sessionText(const storage::SessionRecord& session) const;
@@ -170,6 +190,11 @@ private:
     storage::SessionComparison m_comparison;
     std::vector<storage::AngleComparison> m_sideAngles; // see sideAngles()
     bool m_updating = false;
+    /// Counts the curve and trend requests: an answer to an older one is stale and dropped.
+    std::uint64_t m_curveGeneration = 0;
+    std::uint64_t m_curveShownGeneration = 0;
+    std::uint64_t m_trendGeneration = 0;
+    std::uint64_t m_trendShownGeneration = 0;
 
     QLabel* m_beforeLabel = nullptr;
     QLabel* m_afterLabel = nullptr;

@@ -159,6 +159,8 @@ private:
     void buildActions();
     void buildStatusBar();
     void restoreLayout();
+    /// Shrinks the window, and the Sensors dock first, to the screen it is on.
+    void fitToScreen();
     void updateRecordingStatus();
     void buildLayout();
     void addPage(QWidget* page, WorkstationPage id, const QString& title);

@@ -42,8 +42,8 @@ public:
     /// The patients and their sessions (the list of a patient's sessions arrives asynchronously).
     session::PatientService& patients() { return m_patients; }
     /// What the Compare page reads.
-    session::ComparisonQueries comparisons() const {
-        return session::ComparisonQueries(m_database);
+    session::ComparisonQueries comparisons() {
+        return session::ComparisonQueries(m_database, m_patients);
     }
     /// The nodes' stored sensor calibrations.
     session::CalibrationStore calibrations() const { return session::CalibrationStore(m_database); }

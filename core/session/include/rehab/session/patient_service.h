@@ -85,6 +85,16 @@ public:
     /// destroyed). Requests are served in the order they were made.
     void sessionsOf(std::int64_t patientId, QObject* receiver,
                     std::function<void(const SessionsResult&)> done);
+
+    /// A job for the worker thread: it is given the worker's connection (acting for the window's
+    /// clinician at the time the job was posted), or why that could not be opened, and returns
+    /// what to run on the asking thread with its result.
+    using WorkerJob = std::function<std::function<void()>(Result<storage::Database*> connection)>;
+    /// Runs `job` on the worker thread and what it returns on `receiver`'s thread (not at all once
+    /// `receiver` is gone or the service is destroyed). Jobs run in the order they were posted.
+    /// For the reads that can take longer than a frame: sessionsOf() and ComparisonQueries'
+    /// curves and trend.
+    void runOnWorker(QObject* receiver, WorkerJob job);
     /// One session with setup and summaries (synchronous: one row).
     Result<SessionRecord> session(std::int64_t sessionId) const;
     /// Corrects what the clinician said about a session (audited); the measurement stays.

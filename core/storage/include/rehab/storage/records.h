@@ -62,17 +62,26 @@ struct PatientProblem {
 /// another patient has), so a form can show each message next to its field before saving.
 std::vector<PatientProblem> patientProblems(const PatientRecord& patient);
 
-enum class SessionKind : std::uint8_t { Baseline, PreTreatment, PostTreatment, FollowUp };
+/// Unknown: a stored kind this program does not know. The schema's CHECK allows the four kinds
+/// only, and a newer schema is refused, so it comes from a damaged or hand-edited row; such a
+/// session is listed with what it holds (instead of failing the patient's whole list). Unknown is
+/// never stored: a new session must have a kind, and so must a correction of its details.
+enum class SessionKind : std::uint8_t { Unknown, Baseline, PreTreatment, PostTreatment, FollowUp };
 
-/// "baseline", "pre-treatment", "post-treatment", "follow-up": the spelling stored in the database.
+/// "baseline", "pre-treatment", "post-treatment", "follow-up": the spelling stored in the database;
+/// "unknown" for Unknown, which is shown and exported but never stored.
 QString sessionKindKey(SessionKind kind);
-/// The inverse of sessionKindKey; false for an unknown key.
+/// The inverse of sessionKindKey for the four stored kinds; false for any other key ("unknown"
+/// included), with `kind` set to Unknown.
 bool sessionKindFromKey(const QString& key, SessionKind& kind);
 
 /// recording: a RecordingWriter is (or was, until it crashed) writing it; complete: stopped
-/// normally; interrupted: the writer died or failed, what was committed is kept.
-enum class SessionStatus : std::uint8_t { Recording, Complete, Interrupted };
+/// normally; interrupted: the writer died or failed, what was committed is kept. Unknown: a stored
+/// status this program does not know (a damaged row, as SessionKind's Unknown); such a session is
+/// listed, is not compared and is not recovered.
+enum class SessionStatus : std::uint8_t { Unknown, Recording, Complete, Interrupted };
 QString sessionStatusKey(SessionStatus status);
+/// As sessionKindFromKey: false, with `status` Unknown, for any key but the three stored ones.
 bool sessionStatusFromKey(const QString& key, SessionStatus& status);
 
 /// One node of a session's setup: which node sat on which segment, with the calibrations used.
@@ -112,12 +121,13 @@ struct AngleSummary {
 
 /// Stored: the session's angle series and summaries are the offline estimator's result
 /// (motion::estimateRecording) over its stored raw samples. Failed: processing failed; the raw
-/// samples are kept, the session has no summary (message says why).
-enum class StoredResultStatus : std::uint8_t { Stored, Failed };
+/// samples are kept, the session has no summary (message says why). Unknown: a status a newer
+/// version wrote; the result is shown as it is, neither claimed nor refused.
+enum class StoredResultStatus : std::uint8_t { Unknown, Stored, Failed };
 
 /// What produced a session's stored result (schema 4).
 struct StoredResultInfo {
-    StoredResultStatus status = StoredResultStatus::Stored;
+    StoredResultStatus status = StoredResultStatus::Unknown;
     int estimatorVersion = 0; ///< motion::kEstimatorVersion of the program that processed it
     QString estimator; ///< e.g. "estimator 1, default filter, nine-axis, start smoothed backwards"
     std::int64_t frameCount = 0;
@@ -162,7 +172,7 @@ struct SessionRecord {
     std::int64_t patientId = 0;
     QDateTime startedAtUtc;
     double durationS = 0.0;
-    SessionKind kind = SessionKind::Baseline;
+    SessionKind kind = SessionKind::Baseline; ///< never Unknown when the session is stored
     QString exercise;          ///< the exercise protocol performed, e.g. "Elbow flexion"
     QString sourceDescription; ///< e.g. "Simulated sensor suit (6 nodes)"
     bool simulated = false; ///< true when the data came from the simulator, shown wherever listed
@@ -272,7 +282,7 @@ struct SessionComparison {
 struct TrendPoint {
     std::int64_t sessionId = 0;
     QDateTime startedAtUtc;
-    SessionKind kind = SessionKind::Baseline;
+    SessionKind kind = SessionKind::Unknown;
     AngleSummary summary;
 };
 

@@ -203,12 +203,20 @@ std::vector<std::uint8_t> encodeControl(const ControlCommand& command);
 tl::expected<ControlCommand, std::string_view> decodeControl(Bytes bytes);
 
 // --- Device info characteristic -----------------------------------------------------------------
-enum class SensorType : std::uint8_t { Mpu9150 = 1, Mpu9250 = 2, Icm20948 = 3, Simulated = 0x7F };
+/// The wire values 1-3 and 0x7F; Unknown (0, never sent: decodeDeviceInfo refuses it) is a node
+/// that does not say, such as a Movella DOT or a WitMotion sensor.
+enum class SensorType : std::uint8_t {
+    Unknown = 0,
+    Mpu9150 = 1,
+    Mpu9250 = 2,
+    Icm20948 = 3,
+    Simulated = 0x7F
+};
 
 /// What a node says about itself (read once after connecting). The scales turn counts into SI.
 struct DeviceInfo {
     std::uint16_t nodeId = 0;
-    SensorType sensorType = SensorType::Mpu9150;
+    SensorType sensorType = SensorType::Unknown;
     std::uint8_t firmwareMajor = 1;
     std::uint8_t firmwareMinor = 0;
     std::uint16_t rateHz = 100;

@@ -3,6 +3,7 @@
 // `orientation` and `eval-broad` commands are thin wrappers over these.
 #pragma once
 
+#include "rehab/motion/broad_metric.h"
 #include "rehab/motion/broad_trial.h"
 #include "rehab/motion/orientation_filter.h"
 #include "rehab/motion/result.h"
