@@ -118,7 +118,8 @@ void printCalibration(const motion::RecordingAngles& angles, QTextStream& out) {
     }
 }
 
-void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
+void printSummary(const motion::RecordingAngles& angles, const motion::AngleLimits& limits,
+                  QTextStream& out) {
     out << QStringLiteral("Clinical summary from %1 s (degrees; limits: the normal ranges (AAOS), "
                           "or the skeleton definition's target ranges):\n")
                .arg(angles.exerciseStartS, 0, 'f', 2);
@@ -133,6 +134,7 @@ void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
                .arg(QStringLiteral("reps"), 5);
     for (motion::AngleChannel c : angles.channels) {
         const motion::AngleSummary& s = angles.summary[motion::index(c)];
+        const motion::AngleLimit& limit = limits[motion::index(c)];
         if (s.sampleCount == 0) {
             out << QStringLiteral("  %1 no samples\n")
                        .arg(fromStd(motion::angleChannelInfo(c).name), -30);
@@ -143,12 +145,13 @@ void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
                    .arg(deg(s.minRad), 7)
                    .arg(deg(s.maxRad), 7)
                    .arg(deg(s.rangeRad()), 7)
-                   .arg(limitText(s.limit.minRad) + QStringLiteral("..") +
-                            limitText(s.limit.maxRad),
+                   .arg(limitText(limit.minRad) + QStringLiteral("..") + limitText(limit.maxRad),
                         11)
-                   .arg(QString::number(100.0 * s.shareOfLimitRange(), 'f', 0) + QLatin1Char('%'),
+                   .arg(QString::number(100.0 * motion::shareOfRange(s, limit).value_or(0.0), 'f',
+                                        0) +
+                            QLatin1Char('%'),
                         8)
-                   .arg(QString::number(s.outOfRangeS, 'f', 1), 7)
+                   .arg(QString::number(s.outOfRangeS.value_or(0.0), 'f', 1), 7)
                    .arg(s.repetitions.size(), 5);
     }
     // The peak of each direction and the arc, as a clinician writes them down.
@@ -175,9 +178,9 @@ void printSummary(const motion::RecordingAngles& angles, QTextStream& out) {
         if (s.outOfRangeCount > 0) {
             out << QStringLiteral("  %1 beyond its limits for %2 s (%3 frames), first at %4 s\n")
                        .arg(fromStd(motion::angleChannelInfo(c).name))
-                       .arg(s.outOfRangeS, 0, 'f', 2)
+                       .arg(s.outOfRangeS.value_or(0.0), 0, 'f', 2)
                        .arg(s.outOfRangeCount)
-                       .arg(s.firstOutOfRangeS, 0, 'f', 2);
+                       .arg(s.firstOutOfRangeS.value_or(0.0), 0, 'f', 2);
         }
     }
     for (motion::AngleChannel c : angles.channels) {
@@ -274,7 +277,7 @@ int anglesCommand(const QStringList& arguments, QTextStream& out, QTextStream& e
             << " s); wrote " << angles->timesS.size() << " frames of " << angles->channels.size()
             << " angles to " << output << ".\n";
         printCalibration(*angles, out);
-        printSummary(*angles, out);
+        printSummary(*angles, params.limits, out);
     }
     return 0;
 }

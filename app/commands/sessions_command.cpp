@@ -31,17 +31,16 @@ QString sessionsUsage() {
 
 QString headlineRanges(const storage::SessionRecord& session) {
     std::vector<storage::AngleSummary> measured;
-    std::copy_if(
-        session.summaries.begin(), session.summaries.end(), std::back_inserter(measured),
-        [](const storage::AngleSummary& s) { return s.sampleCount > 0 && s.minDeg && s.maxDeg; });
+    std::copy_if(session.summaries.begin(), session.summaries.end(), std::back_inserter(measured),
+                 [](const storage::AngleSummary& s) { return s.measured(); });
     std::stable_sort(measured.begin(), measured.end(),
                      [](const auto& a, const auto& b) { return a.rangeDeg() > b.rangeDeg(); });
     QStringList parts;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
         parts << QStringLiteral("%1 %2..%3")
-                     .arg(measured[i].channel)
-                     .arg(*measured[i].minDeg, 0, 'f', 1)
-                     .arg(*measured[i].maxDeg, 0, 'f', 1);
+                     .arg(storage::channelNameOf(measured[i]))
+                     .arg(*measured[i].minDeg(), 0, 'f', 1)
+                     .arg(*measured[i].maxDeg(), 0, 'f', 1);
     }
     return parts.isEmpty() ? QStringLiteral("-") : parts.join(QStringLiteral(", "));
 }

@@ -188,10 +188,10 @@ void DatabaseGrowth15Nodes100Hz(benchmark::State& state) {
 }
 BENCHMARK(DatabaseGrowth15Nodes100Hz)->Arg(120)->Iterations(1)->Unit(benchmark::kSecond);
 
-std::vector<motion::RangeSummary> rangesOf(int session) {
-    std::vector<motion::RangeSummary> ranges;
+std::vector<motion::AngleSummary> rangesOf(int session) {
+    std::vector<motion::AngleSummary> ranges;
     for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        motion::RangeSummary r;
+        motion::AngleSummary r;
         r.channel = info.channel;
         r.sampleCount = 6000;
         r.minRad = motion::degToRad(2.0 + 0.01 * session);
@@ -221,7 +221,7 @@ void OpenPatientWith100SessionsAndTrend(benchmark::State& state) {
             state.SkipWithError("wrong result");
             return;
         }
-        benchmark::DoNotOptimize(trend->back().summary.maxDeg);
+        benchmark::DoNotOptimize(trend->back().summary.maxRad);
     }
 }
 BENCHMARK(OpenPatientWith100SessionsAndTrend)->Unit(benchmark::kMillisecond);

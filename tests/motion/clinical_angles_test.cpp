@@ -194,12 +194,12 @@ TEST(ClinicalAngles, FlagsUseTheNormalRangesAndExtensionIsNormal) {
     EXPECT_EQ(range.summary(AngleChannel::HipRFlexion).outOfRangeCount, 0);
     EXPECT_EQ(range.summary(AngleChannel::ElbowLFlexion).outOfRangeCount, 0);
     // The summary gives each direction's peak and the arc.
-    const RangeSummary& hip = range.summary(AngleChannel::HipRFlexion);
+    const AngleSummary& hip = range.summary(AngleChannel::HipRFlexion);
     EXPECT_NEAR(radToDeg(hip.peakNegativeRad()), 20.0, 1e-9);
     EXPECT_NEAR(radToDeg(hip.peakPositiveRad()), 0.0, 1e-9);
     EXPECT_NEAR(radToDeg(hip.rangeRad()), 20.0, 1e-9);
     // AAOS hip: 30 extension to 120 flexion, an arc of 150.
-    EXPECT_NEAR(hip.shareOfNormalRange(), 20.0 / 150.0, 1e-9);
+    EXPECT_NEAR(hip.shareOfNormalRange().value_or(0.0), 20.0 / 150.0, 1e-9);
 }
 
 TEST(ClinicalSummary, CountsRepetitionsWithTheirRangeAndDuration) {
@@ -230,7 +230,9 @@ TEST(ClinicalSummary, CountsRepetitionsWithTheirRangeAndDuration) {
     const AngleSummary& s = summary[index(AngleChannel::ElbowRFlexion)];
     EXPECT_EQ(s.repetitions.size(), 5U);
     // Against the normal range (AAOS elbow: 0-150).
-    EXPECT_NEAR(s.shareOfLimitRange(), s.rangeRad() / degToRad(150.0), 1e-12);
+    EXPECT_NEAR(
+        shareOfRange(s, defaultAngleLimits()[index(AngleChannel::ElbowRFlexion)]).value_or(0.0),
+        s.rangeRad() / degToRad(150.0), 1e-12);
     EXPECT_EQ(summary[index(AngleChannel::KneeRFlexion)].sampleCount, 0);
     // Small movements are no repetitions.
     std::vector<double> still(times.size(), 0.0);

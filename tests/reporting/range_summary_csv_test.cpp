@@ -17,8 +17,8 @@ using namespace Qt::StringLiterals;
 namespace {
 
 using rehab::motion::AngleChannel;
+using rehab::motion::AngleSummary;
 using rehab::motion::radToDeg;
-using rehab::motion::RangeSummary;
 using rehab::reporting::SummaryHeader;
 using rehab::reporting::writeRangeSummaryCsv;
 
@@ -30,10 +30,9 @@ constexpr double kPercentTolerance = 0.05 + 1e-12;
 const QString kColumns = u"angle,min_deg,max_deg,range_deg,normal_min_deg,normal_max_deg,"
                          u"share_of_normal_pct,samples,out_of_range_samples"_s;
 
-RangeSummary range(AngleChannel channel, std::int64_t samples, double minRad, double maxRad,
+AngleSummary range(AngleChannel channel, std::int64_t samples, double minRad, double maxRad,
                    std::int64_t outOfRange) {
-    RangeSummary summary;
-    summary.channel = channel;
+    AngleSummary summary = AngleSummary::of(channel);
     summary.sampleCount = samples;
     summary.minRad = minRad;
     summary.maxRad = maxRad;
@@ -68,7 +67,7 @@ protected:
 
 TEST_F(RangeSummaryCsvTest, WritesHeaderAndOneRowPerChannelInDegrees) {
     const QString path = m_dir.filePath(u"summary.csv"_s);
-    const std::vector<RangeSummary> ranges = {
+    const std::vector<AngleSummary> ranges = {
         range(AngleChannel::ElbowRFlexion, 3790, -0.0523598, 2.4434609527920614, 12),
         range(AngleChannel::KneeLFlexion, 0, 0.0, 0.0, 0),
         range(AngleChannel::AnkleLDorsiflexion, 120, -0.4, 0.2, 120),
@@ -87,10 +86,10 @@ TEST_F(RangeSummaryCsvTest, WritesHeaderAndOneRowPerChannelInDegrees) {
 
     for (std::size_t i = 0; i < ranges.size(); ++i) {
         SCOPED_TRACE(i);
-        const RangeSummary& r = ranges[i];
+        const AngleSummary& r = ranges[i];
         const QStringList fields = lines[6 + qsizetype(i)].split(u',');
         ASSERT_EQ(fields.size(), 9);
-        const auto& channel = rehab::motion::angleChannelInfo(r.channel);
+        const auto& channel = rehab::motion::angleChannelInfo(*r.channel);
         const auto& joint = rehab::motion::jointInfo(channel.joint);
         EXPECT_EQ(fields[0].toStdString(), std::string(channel.name));
         EXPECT_NEAR(fields[4].toDouble(), radToDeg(joint.limitMinRad), kDegreesTolerance);
@@ -109,7 +108,8 @@ TEST_F(RangeSummaryCsvTest, WritesHeaderAndOneRowPerChannelInDegrees) {
         EXPECT_TRUE(ok);
         EXPECT_NEAR(fields[3].toDouble(&ok), radToDeg(r.rangeRad()), kDegreesTolerance);
         EXPECT_TRUE(ok);
-        EXPECT_NEAR(fields[6].toDouble(&ok), 100.0 * r.shareOfNormalRange(), kPercentTolerance);
+        EXPECT_NEAR(fields[6].toDouble(&ok), 100.0 * r.shareOfNormalRange().value_or(0.0),
+                    kPercentTolerance);
         EXPECT_TRUE(ok);
         // Exactly three decimals, so columns line up for a reader.
         EXPECT_EQ(fields[1].section(u'.', 1).size(), 3);
@@ -132,7 +132,7 @@ TEST_F(RangeSummaryCsvTest, MarksSimulatedDataAndKeepsHeaderValuesOnOneLine) {
 
 TEST_F(RangeSummaryCsvTest, ReplacesAnExistingFile) {
     const QString path = m_dir.filePath(u"again.csv"_s);
-    const std::vector<RangeSummary> two = {range(AngleChannel::ElbowLFlexion, 5, 0.0, 1.0, 0),
+    const std::vector<AngleSummary> two = {range(AngleChannel::ElbowLFlexion, 5, 0.0, 1.0, 0),
                                            range(AngleChannel::ElbowRFlexion, 5, 0.0, 1.0, 0)};
     ASSERT_TRUE(writeRangeSummaryCsv(path, header(false), two).has_value());
     ASSERT_TRUE(writeRangeSummaryCsv(path, header(false), std::span(two).first(1)).has_value());

@@ -68,14 +68,15 @@ TEST_F(ReportDataTest, SessionContentHasPatientAnglesSetupCurvesAndTrend) {
     EXPECT_EQ(s.kindKey, QStringLiteral("pre-treatment"));
     ASSERT_EQ(s.angles.size(), 4u);
     // Channel table order: shoulder flexion and abduction, elbow, knee.
-    EXPECT_EQ(s.angles[0].channel, QStringLiteral("shoulder_r_flexion"));
-    EXPECT_EQ(s.angles[2].channel, QStringLiteral("elbow_r_flexion"));
+    EXPECT_EQ(s.angles[0].channelName(), "shoulder_r_flexion");
+    EXPECT_EQ(s.angles[2].channelName(), "elbow_r_flexion");
     // The stored range (degrees, written as float32 in storage: 1e-4 deg is far below print
     // precision) and the elbow's normal range (AAOS: 0-150 deg).
-    EXPECT_NEAR(*s.angles[2].minDeg, 4.0, 1e-4);
-    EXPECT_NEAR(*s.angles[2].maxDeg, 104.0, 1e-4);
-    EXPECT_NEAR(*s.angles[2].normalMaxDeg, 150.0, 1e-9);
-    EXPECT_NEAR(*s.angles[2].shareOfNormal, 100.0 / 150.0, 1e-4);
+    EXPECT_NEAR(s.angles[2].minDeg().value_or(0.0), 4.0, 1e-4);
+    EXPECT_NEAR(s.angles[2].maxDeg().value_or(0.0), 104.0, 1e-4);
+    ASSERT_TRUE(reporting::normalRangeDeg(s.angles[2]).has_value());
+    EXPECT_NEAR(reporting::normalRangeDeg(s.angles[2])->second, 150.0, 1e-9);
+    EXPECT_NEAR(s.angles[2].shareOfNormalRange().value_or(0.0), 100.0 / 150.0, 1e-4);
     ASSERT_EQ(s.nodes.size(), 5u);
     ASSERT_TRUE(s.nodes[0].calibration.has_value());
     EXPECT_TRUE(s.nodes[0].calibration->magFitted);
@@ -135,7 +136,7 @@ TEST_F(ReportDataTest, SessionsWithProtocolsAreReportedStepByStepAndAMissingStep
     // fixture also moves is in no protocol and not reported.
     std::vector<QString> channels;
     for (const auto& a : content->session.angles)
-        channels.push_back(a.channel);
+        channels.push_back(reporting::channelNameOf(a));
     EXPECT_EQ(channels, (std::vector<QString>{QStringLiteral("elbow_r_flexion"),
                                               QStringLiteral("shoulder_r_abduction"),
                                               QStringLiteral("knee_r_flexion")}));

@@ -24,16 +24,13 @@ using testing::pdfInfo;
 using testing::pdfPageCount;
 using testing::pdfText;
 
-ReportAngle angle(const QString& channel, double minDeg, double maxDeg, double normalMax,
-                  double normalMin = 0.0) {
-    ReportAngle a;
-    a.channel = channel;
+/// An angle as a session summarises it; its normal range and share follow from the channel's
+/// published (AAOS) values, as in a report of a stored session.
+AngleSummary angle(const QString& channel, double minDeg, double maxDeg) {
+    AngleSummary a = AngleSummary::named(channel.toStdString());
     a.sampleCount = 6000;
-    a.minDeg = minDeg;
-    a.maxDeg = maxDeg;
-    a.normalMinDeg = normalMin;
-    a.normalMaxDeg = normalMax;
-    a.shareOfNormal = (maxDeg - minDeg) / (normalMax - normalMin);
+    a.minRad = motion::degToRad(minDeg);
+    a.maxRad = motion::degToRad(maxDeg);
     a.outOfRangeS = 0.0;
     return a;
 }
@@ -79,9 +76,9 @@ ReportSession session(std::int64_t id, const QDateTime& start, double gain) {
     fore.nodeKey = QStringLiteral("sim-4");
     fore.segment = QStringLiteral("forearm_r");
     s.nodes = {upper, fore};
-    s.angles = {angle(QStringLiteral("shoulder_r_abduction"), 2.4, 2.4 + 70.0 * gain, 180.0),
-                angle(QStringLiteral("elbow_r_flexion"), 3.2, 3.2 + 100.0 * gain, 145.0),
-                angle(QStringLiteral("knee_r_flexion"), 1.5, 1.5 + 40.0 * gain, 140.0)};
+    s.angles = {angle(QStringLiteral("shoulder_r_abduction"), 2.4, 2.4 + 70.0 * gain),
+                angle(QStringLiteral("elbow_r_flexion"), 3.2, 3.2 + 100.0 * gain),
+                angle(QStringLiteral("knee_r_flexion"), 1.5, 1.5 + 40.0 * gain)};
     s.markers = {{12.5, QStringLiteral("start of flexion")}, {40.0, QStringLiteral("rest")}};
     s.curves = {curve(QStringLiteral("elbow_r_flexion"), 3.2, 3.2 + 100.0 * gain)};
     return s;
@@ -152,10 +149,11 @@ TEST_F(ReportDocumentTest, SessionReportHasThePatientEveryAngleAndTheTableNumber
     EXPECT_TRUE(text.contains(QStringLiteral("Physio am Markt")));
     for (const char* channel : {"shoulder_r_abduction", "elbow_r_flexion", "knee_r_flexion"})
         EXPECT_TRUE(text.contains(ReportText::angleName(QString::fromLatin1(channel)))) << channel;
-    // Elbow: min 3.2, max 103.2, range 100.0, normal 0-145, 69 % of it reached. Shoulder: 2.4,
-    // 72.4, 70.0, 0-180, 39 %. Knee: 1.5, 41.5, 40.0, 0-140, 29 %.
-    for (const char* number : {"3.2", "103.2", "100.0", "145", "69", "2.4", "72.4", "70.0", "180",
-                               "39", "1.5", "41.5", "40.0", "140", "29"})
+    // Against the AAOS table (Norkin & White): elbow min 3.2, max 103.2, range 100.0, normal
+    // 0-150, 67 % of it reached. Shoulder abduction: 2.4, 72.4, 70.0, no published adduction value
+    // and so no share. Knee: 1.5, 41.5, 40.0, 0-135, 30 %.
+    for (const char* number : {"3.2", "103.2", "100.0", "150", "67", "2.4", "72.4", "70.0", "1.5",
+                               "41.5", "40.0", "135", "30"})
         EXPECT_TRUE(text.contains(QString::fromLatin1(number))) << number;
     EXPECT_TRUE(text.contains(QStringLiteral("Page 1 of")));
     EXPECT_TRUE(text.contains(QStringLiteral("RehabMotion 9.8.7")));
@@ -185,9 +183,9 @@ TEST_F(ReportDocumentTest, AnAngleHeldStillInOneSessionIsNotPerformedThereWithNo
     // The knee moved 40 deg before and 0.3 deg after (under the 5 deg of a still joint): without
     // a protocol, "-99 %" would compare a movement with none.
     ReportContent c = comparisonContent();
-    for (ReportAngle& a : c.after->angles) {
-        if (a.channel == QStringLiteral("knee_r_flexion"))
-            a.maxDeg = *a.minDeg + 0.3;
+    for (AngleSummary& a : c.after->angles) {
+        if (a.channelName() == "knee_r_flexion")
+            a.maxRad = a.minRad + motion::degToRad(0.3);
     }
     const QString text = pdfText(write(c, options(), QStringLiteral("still.pdf"))).simplified();
     EXPECT_TRUE(text.contains(QStringLiteral("not performed"))) << text.toStdString();
@@ -201,7 +199,7 @@ TEST_F(ReportDocumentTest, AnAngleMeasuredAfterOnlyIsNotPerformedBeforeAndNotInT
     // The right wrist moved 60 deg in the session after and was not measured before: the table
     // says "not performed" for before, and the headline (changes only) leaves it out.
     ReportContent c = comparisonContent();
-    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 60.0, 80.0, -70.0));
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 60.0));
     const QString text =
         pdfText(write(c, options(), QStringLiteral("after-only.pdf"))).simplified();
     const qsizetype table = text.indexOf(QStringLiteral("Range of motion, before and after"));
@@ -220,11 +218,10 @@ TEST_F(ReportDocumentTest, AnglesHeldStillInBothSessionsAreNamedUnderTheTableNot
     // joint in both sessions. They get no row of the before/after table (its rows would read
     // 1.0 -> 3.0, "+2.0"), and are named once, under it.
     ReportContent c = comparisonContent();
-    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
-    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0, 80.0, -70.0));
-    c.session.angles.push_back(
-        angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.5, 20.0, -50.0));
-    c.after->angles.push_back(angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.8, 20.0, -50.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0));
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0));
+    c.session.angles.push_back(angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.5));
+    c.after->angles.push_back(angle(QStringLiteral("ankle_l_dorsiflexion"), 0.0, 0.8));
     const QString text = pdfText(write(c, options(), QStringLiteral("unmoved.pdf"))).simplified();
     const QString note = QStringLiteral("Not moved in either session (range under 5°): ");
     const qsizetype at = text.indexOf(note);
@@ -461,13 +458,13 @@ TEST_F(ReportDocumentTest, LeftRightTableHasTheUnaffectedSideAsTheReference) {
     // (140.0): 40.0 deg less, 71 % of the reference. The shoulder and knee have no left side.
     ReportContent c = singleContent();
     ASSERT_EQ(c.patient.affectedSideKey, QStringLiteral("right"));
-    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0));
     // The wrists barely moved (under 5 deg on both sides): no row. The hips differ by 0.04 deg:
     // printed as 0.0, without a sign.
-    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
-    c.session.angles.push_back(angle(QStringLiteral("wrist_l_flexion"), 0.0, 2.0, 80.0, -70.0));
-    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 50.04, 120.0, -30.0));
-    c.session.angles.push_back(angle(QStringLiteral("hip_l_flexion"), 0.0, 50.0, 120.0, -30.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_l_flexion"), 0.0, 2.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 50.04));
+    c.session.angles.push_back(angle(QStringLiteral("hip_l_flexion"), 0.0, 50.0));
     const QString text = pdfText(write(c, options(), QStringLiteral("sides.pdf")));
     const QString title =
         QStringLiteral("Affected right side, unaffected left side as the reference");
@@ -504,7 +501,7 @@ TEST_F(ReportDocumentTest, LeftRightTableHasTheUnaffectedSideAsTheReference) {
 TEST_F(ReportDocumentTest, ComparisonReportsLeftRightOfTheSessionAfter) {
     ReportContent c = comparisonContent();
     // After: right elbow 3.2-123.2 (120.0), left 0.0-150.0 (150.0): -30.0, 80 %.
-    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 150.0, 150.0));
+    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 150.0));
     const QString text = pdfText(write(c, options(), QStringLiteral("sides-after.pdf")));
     const QString section = sectionOf(
         text, QStringLiteral(
@@ -529,27 +526,27 @@ QString pageOne(const QString& pdf) {
 TEST_F(ReportDocumentTest, ComparisonPageOneOpensWithTheAffectedSidesChangesLargestFirst) {
     ReportContent c = comparisonContent();
     ASSERT_EQ(c.patient.affectedSideKey, QStringLiteral("right"));
-    // Ranges the test sets (min-max, deg; AAOS normal): right elbow 100 -> 120 (+20, 0-145),
-    // right shoulder abduction 70 -> 84 (+14, 0-180), right knee 40 -> 48 (+8, 0-140), from
-    // session(); right shoulder flexion 90 -> 80 (-10, 0-180); the unaffected left elbow 138 ->
-    // 141 (0-150); the right wrist 1 -> 3 (unmoved, under 5 deg) and the right hip 1 -> 60 (moved
-    // in the session after only) stay out of the headline.
-    c.session.angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 90.0, 180.0));
-    c.after->angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 80.0, 180.0));
-    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 138.0, 150.0));
-    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 141.0, 150.0));
-    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0, 80.0, -70.0));
-    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0, 80.0, -70.0));
-    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 1.0, 120.0, -30.0));
-    c.after->angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 60.0, 120.0, -30.0));
+    // Ranges the test sets (min-max, deg; AAOS normal): right elbow 100 -> 120 (+20, 0-150),
+    // right shoulder abduction 70 -> 84 (+14, no published adduction value), right knee 40 -> 48
+    // (+8, 0-135), from session(); right shoulder flexion 90 -> 80 (-10, -60-180); the
+    // unaffected left elbow 138 -> 141 (0-150); the right wrist 1 -> 3 (unmoved, under 5 deg) and
+    // the right hip 1 -> 60 (moved in the session after only) stay out of the headline.
+    c.session.angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 90.0));
+    c.after->angles.push_back(angle(QStringLiteral("shoulder_r_flexion"), 0.0, 80.0));
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 138.0));
+    c.after->angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 141.0));
+    c.session.angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 1.0));
+    c.after->angles.push_back(angle(QStringLiteral("wrist_r_flexion"), 0.0, 3.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 1.0));
+    c.after->angles.push_back(angle(QStringLiteral("hip_r_flexion"), 0.0, 60.0));
     const QString page = pageOne(write(c, options(), QStringLiteral("headline.pdf")));
     const QStringList expected = {
         QStringLiteral("Result: affected right side, largest changes first"),
-        QStringLiteral("Right elbow flexion: 100° → 120° (+20°); normal 0–145° (AAOS); "
+        QStringLiteral("Right elbow flexion: 100° → 120° (+20°); normal 0–150° (AAOS); "
                        "unaffected side 141° after"),
-        QStringLiteral("Right shoulder abduction: 70° → 84° (+14°); normal 0–180° (AAOS)"),
-        QStringLiteral("Right shoulder flexion: 90° → 80° (-10°); normal 0–180° (AAOS)"),
-        QStringLiteral("Right knee flexion: 40° → 48° (+8°); normal 0–140° (AAOS)"),
+        QStringLiteral("Right shoulder abduction: 70° → 84° (+14°)"),
+        QStringLiteral("Right shoulder flexion: 90° → 80° (-10°); normal -60–180° (AAOS)"),
+        QStringLiteral("Right knee flexion: 40° → 48° (+8°); normal 0–135° (AAOS)"),
         // The tables follow the headline.
         QStringLiteral("Range of motion, before and after")};
     qsizetype last = -1;
@@ -573,24 +570,25 @@ TEST_F(ReportDocumentTest, ComparisonPageOneOpensWithTheAffectedSidesChangesLarg
         "Left elbow flexion: 138° → 141° (+3°); normal 0–150° (AAOS); other side 120° after")))
         << plain.toStdString();
     EXPECT_TRUE(
-        plain.contains(QStringLiteral("(+20°); normal 0–145° (AAOS); other side 141° after")));
+        plain.contains(QStringLiteral("(+20°); normal 0–150° (AAOS); other side 141° after")));
 }
 
 TEST_F(ReportDocumentTest, SessionPageOneOpensWithTheAffectedSidesRangesAgainstNormal) {
     ReportContent c = singleContent();
-    // Right elbow 3.2-103.2 (3 to 103, 100; AAOS 0-145), shoulder abduction 2.4-72.4 (2 to 72,
-    // 70; 0-180), knee 1.5-41.5 (2 to 42, 40; 0-140); the unaffected left elbow 0-140.
-    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0, 150.0));
+    // Right elbow 3.2-103.2 (3 to 103, 100; AAOS 0-150), shoulder abduction 2.4-72.4 (2 to 72,
+    // 70; no published adduction value), knee 1.5-41.5 (2 to 42, 40; 0-135); the unaffected left
+    // elbow 0-140.
+    c.session.angles.push_back(angle(QStringLiteral("elbow_l_flexion"), 0.0, 140.0));
     // Into extension: the right hip from -12.6 (13 deg of extension) to 97.4, printed -13 to 97,
     // range 110 (AAOS -30-120).
-    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), -12.6, 97.4, 120.0, -30.0));
+    c.session.angles.push_back(angle(QStringLiteral("hip_r_flexion"), -12.6, 97.4));
     const QString page = pageOne(write(c, options(), QStringLiteral("headline-one.pdf")));
     for (const char* line :
          {"Result: affected right side against the normal range",
-          "Right shoulder abduction: range 70° (2° to 72°); normal 0–180° (AAOS)",
-          "Right elbow flexion: range 100° (3° to 103°); normal 0–145° (AAOS); unaffected side "
+          "Right shoulder abduction: range 70° (2° to 72°)",
+          "Right elbow flexion: range 100° (3° to 103°); normal 0–150° (AAOS); unaffected side "
           "140°",
-          "Right knee flexion: range 40° (2° to 42°); normal 0–140° (AAOS)",
+          "Right knee flexion: range 40° (2° to 42°); normal 0–135° (AAOS)",
           "Right hip flexion: range 110° (-13° to 97°); normal -30–120° (AAOS)"})
         EXPECT_TRUE(page.contains(QString::fromUtf8(line))) << line << "\n" << page.toStdString();
     EXPECT_FALSE(page.contains(QStringLiteral("Left elbow flexion: range")));
@@ -598,9 +596,9 @@ TEST_F(ReportDocumentTest, SessionPageOneOpensWithTheAffectedSidesRangesAgainstN
     EXPECT_LT(page.indexOf(QStringLiteral("Result:")), page.indexOf(QStringLiteral("Minimum (°)")));
 
     // Nothing on the affected side moved: the headline says so instead of listing nothing.
-    for (ReportAngle& a : c.session.angles) {
-        if (a.channel.contains(QStringLiteral("_r_")))
-            a.maxDeg = *a.minDeg + 2.0;
+    for (AngleSummary& a : c.session.angles) {
+        if (channelNameOf(a).contains(QStringLiteral("_r_")))
+            a.maxRad = a.minRad + motion::degToRad(2.0);
     }
     const QString still = pageOne(write(c, options(), QStringLiteral("headline-still.pdf")));
     EXPECT_TRUE(still.contains(QStringLiteral("No angle of the affected side moved (5° or more)")))

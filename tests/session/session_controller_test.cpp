@@ -233,10 +233,9 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
     EXPECT_EQ(stored->result->status, storage::StoredResultStatus::Stored);
     EXPECT_EQ(stored->result->estimatorVersion, motion::kEstimatorVersion);
     EXPECT_GT(stored->result->frameCount, 300);
-    const auto elbow = std::find_if(stored->summaries.begin(), stored->summaries.end(),
-                                    [](const storage::AngleSummary& a) {
-                                        return a.channel == QStringLiteral("elbow_r_flexion");
-                                    });
+    const auto elbow = std::find_if(
+        stored->summaries.begin(), stored->summaries.end(),
+        [](const storage::AngleSummary& a) { return a.channelName() == "elbow_r_flexion"; });
     ASSERT_NE(elbow, stored->summaries.end());
     // The live output was past 300 frames after Record when Stop came. The stored result frames
     // the stored samples again, and its last frame is the last instant every node has reached, so

@@ -146,19 +146,19 @@ TEST_F(SessionImportTest, StoresTheSamplesAnglesAndRangesTheBatchPathGives) {
     // The range summary is the exercise's (after the calibration phases).
     bool found = false;
     for (const storage::AngleSummary& s : session->summaries) {
-        if (s.channel == QStringLiteral("elbow_r_flexion")) {
+        if (s.channelName() == "elbow_r_flexion") {
             found = true;
             const motion::AngleSummary& e =
                 expected->summary[motion::index(AngleChannel::ElbowRFlexion)];
-            ASSERT_TRUE(s.maxDeg.has_value() && s.minDeg.has_value());
+            ASSERT_TRUE(s.maxDeg().has_value() && s.minDeg().has_value());
             // 1e-5 deg: both run the same estimator on the same float32 sample values and times
             // rounded to the microsecond (measured: 1.0e-6 deg at most, far below the 0.01 deg
             // the store and the CSV keep; a last difference between the two inputs remains).
-            EXPECT_NEAR(*s.maxDeg, motion::radToDeg(e.maxRad), 1e-5);
-            EXPECT_NEAR(*s.minDeg, motion::radToDeg(e.minRad), 1e-5);
+            EXPECT_NEAR(*s.maxDeg(), motion::radToDeg(e.maxRad), 1e-5);
+            EXPECT_NEAR(*s.minDeg(), motion::radToDeg(e.minRad), 1e-5);
             std::printf(
                 "[ cli      ] elbow_r_flexion: stored %.6f..%.6f deg, file %.6f..%.6f deg\n",
-                *s.minDeg, *s.maxDeg, motion::radToDeg(e.minRad), motion::radToDeg(e.maxRad));
+                *s.minDeg(), *s.maxDeg(), motion::radToDeg(e.minRad), motion::radToDeg(e.maxRad));
             EXPECT_GT(s.rangeDeg(), 90.0); // the simulated exercise flexes 0-120 deg
         }
     }

@@ -22,8 +22,8 @@ using namespace Qt::StringLiterals;
 namespace {
 
 using rehab::motion::AngleChannel;
+using rehab::motion::AngleSummary;
 using rehab::motion::degToRad;
-using rehab::motion::RangeSummary;
 using rehab::storage::Database;
 using rehab::storage::PatientRecord;
 using rehab::storage::SessionKind;
@@ -91,10 +91,9 @@ PatientRecord patientWithId(const QString& clinicId) {
     return patient;
 }
 
-RangeSummary range(AngleChannel channel, std::int64_t samples, double minRad, double maxRad,
+AngleSummary range(AngleChannel channel, std::int64_t samples, double minRad, double maxRad,
                    std::int64_t outOfRange) {
-    RangeSummary summary;
-    summary.channel = channel;
+    AngleSummary summary = AngleSummary::of(channel);
     summary.sampleCount = samples;
     summary.minRad = minRad;
     summary.maxRad = maxRad;
@@ -154,9 +153,9 @@ void expectSameSession(const SessionRecord& actual, const SessionRecord& expecte
     EXPECT_EQ(actual.sourceDescription, expected.sourceDescription);
     EXPECT_EQ(actual.simulated, expected.simulated);
 
-    std::vector<RangeSummary> sorted = expected.ranges;
+    std::vector<AngleSummary> sorted = expected.ranges;
     std::sort(sorted.begin(), sorted.end(),
-              [](const RangeSummary& a, const RangeSummary& b) { return a.channel < b.channel; });
+              [](const AngleSummary& a, const AngleSummary& b) { return a.channel < b.channel; });
     ASSERT_EQ(actual.ranges.size(), sorted.size());
     for (std::size_t i = 0; i < sorted.size(); ++i) {
         SCOPED_TRACE(i);
@@ -448,7 +447,7 @@ TEST_F(DatabaseTest, SkipsRangesOfAnglesThisVersionDoesNotKnow) {
     const auto& summaries = sessions->front().summaries;
     ASSERT_EQ(summaries.size(), 5u);
     EXPECT_TRUE(std::any_of(summaries.begin(), summaries.end(),
-                            [](const auto& s) { return s.channel == u"tail_r_wag"_s; }));
+                            [](const auto& s) { return s.channelName() == "tail_r_wag"; }));
 }
 
 TEST_F(DatabaseTest, RefusesATextFileAndLeavesItUnchanged) {

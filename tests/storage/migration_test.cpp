@@ -98,8 +98,14 @@ TEST(MigrationTest, ASchema1FileMigratesForwardAfterABackupAndKeepsItsData) {
     EXPECT_EQ(sessions->front().status, SessionStatus::Complete);
     EXPECT_DOUBLE_EQ(sessions->front().durationS, 95.5);
     ASSERT_EQ(sessions->front().summaries.size(), 1U);
-    EXPECT_EQ(*sessions->front().summaries[0].maxDeg, 97.25);
-    EXPECT_FALSE(sessions->front().summaries[0].shareOfNormalRange.has_value());
+    // Within a few ulp: the core keeps radians, so the stored degrees come back through them.
+    EXPECT_DOUBLE_EQ(sessions->front().summaries[0].maxDeg().value_or(0.0), 97.25);
+    // Schema 1 stored no share of the normal range; it follows from the extremes all the same:
+    // 95.75 deg of the AAOS knee's 0-135 deg.
+    ASSERT_TRUE(sessions->front().summaries[0].shareOfNormalRange().has_value());
+    EXPECT_NEAR(*sessions->front().summaries[0].shareOfNormalRange(), (97.25 - 1.5) / 135.0, 1e-12);
+    EXPECT_TRUE(
+        rawValue(settings, u"SELECT share_of_normal_range FROM range_summaries"_s).isNull());
     // Schema 4: a session of an older file has no stored result (its angles are the live ones).
     EXPECT_FALSE(sessions->front().result.has_value());
     // Patients of schema 1 are in the new search index.
@@ -137,8 +143,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
         session.exercise = u"Elbow"_s;
         session.sourceDescription = u"Suit"_s;
         session.sampleRateHz = 100.0;
-        rehab::motion::RangeSummary old;
-        old.channel = rehab::motion::AngleChannel::ElbowRFlexion;
+        auto old = rehab::motion::AngleSummary::of(rehab::motion::AngleChannel::ElbowRFlexion);
         old.sampleCount = 200;
         old.minRad = rehab::motion::degToRad(3.0);
         old.maxRad = rehab::motion::degToRad(80.0);
@@ -174,8 +179,7 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     const auto elbow = rehab::motion::AngleChannel::ElbowRFlexion;
     result.anglesRad[rehab::motion::index(elbow)] = {rehab::motion::degToRad(10.0),
                                                      rehab::motion::degToRad(20.0)};
-    rehab::motion::RangeSummary range;
-    range.channel = elbow;
+    auto range = rehab::motion::AngleSummary::of(elbow);
     range.sampleCount = 2;
     range.minRad = rehab::motion::degToRad(10.0);
     range.maxRad = rehab::motion::degToRad(20.0);
@@ -190,7 +194,12 @@ TEST(MigrationTest, ASchema4SessionTakesAStoredResultInPlaceOfItsOldSummary) {
     EXPECT_EQ(session->result->frameCount, 2);
     // The old summary is replaced, not kept beside the new one.
     ASSERT_EQ(session->summaries.size(), 1U);
-    EXPECT_NEAR(*session->summaries[0].maxDeg, 20.0, 1e-9);
+    EXPECT_NEAR(*session->summaries[0].maxDeg(), 20.0, 1e-9);
+    // The share column is written as before for other readers of the file: 10 deg of the AAOS
+    // elbow's 0-150 deg.
+    EXPECT_NEAR(
+        rawValue(settings, u"SELECT share_of_normal_range FROM range_summaries"_s).toDouble(),
+        10.0 / 150.0, 1e-12);
     auto series = (*db)->recordings().angleSeries(sessionId, u"elbow_r_flexion"_s);
     ASSERT_TRUE(series.has_value()) << series.error().message;
     ASSERT_EQ(series->valuesRad.size(), 2U);

@@ -187,19 +187,19 @@ TEST(ProtocolStore, EachStepsRangeIsItsAngleOverItsOwnWindow) {
     ASSERT_TRUE(ranges.has_value()) << ranges.error().message;
     ASSERT_EQ(ranges->size(), 3U);
     const AngleSummary& elbow = (*ranges)[0].summary;
-    EXPECT_EQ(elbow.channel, u"elbow_r_flexion"_s);
+    EXPECT_EQ(channelNameOf(elbow), u"elbow_r_flexion"_s);
     EXPECT_EQ(elbow.sampleCount, 401); // 0.00 ... 4.00 s at 100 Hz
     // The window holds the elbow's whole movement and not its later rest at 5 deg.
-    EXPECT_NEAR(*elbow.minDeg, 20.0, kStoredAngleToleranceDeg);
-    EXPECT_NEAR(*elbow.maxDeg, 110.0, kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*elbow.minDeg(), 20.0, kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*elbow.maxDeg(), 110.0, kStoredAngleToleranceDeg);
     const AngleSummary& knee = (*ranges)[1].summary;
     EXPECT_EQ(knee.sampleCount, 201);
-    EXPECT_NEAR(*knee.minDeg, kneeDeg(4.0, 80.0), kStoredAngleToleranceDeg);
-    EXPECT_NEAR(*knee.maxDeg, 80.0, kStoredAngleToleranceDeg);
-    ASSERT_TRUE(knee.shareOfNormalRange.has_value());
+    EXPECT_NEAR(*knee.minDeg(), kneeDeg(4.0, 80.0), kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*knee.maxDeg(), 80.0, kStoredAngleToleranceDeg);
+    ASSERT_TRUE(knee.shareOfNormalRange().has_value());
     // The step never reached has no range.
     EXPECT_EQ((*ranges)[2].summary.sampleCount, 0);
-    EXPECT_FALSE((*ranges)[2].summary.minDeg.has_value());
+    EXPECT_FALSE((*ranges)[2].summary.minDeg().has_value());
 }
 
 TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange) {
@@ -260,8 +260,8 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
         (*db)->queries().rangeInWindow(before, u"elbow_r_flexion"_s, 4.5, 8.0);
     ASSERT_TRUE(elbowDuringKnee.has_value()) << elbowDuringKnee.error().message;
     EXPECT_EQ(elbowDuringKnee->sampleCount, 351);
-    EXPECT_NEAR(*elbowDuringKnee->minDeg, 5.0, kStoredAngleToleranceDeg);
-    EXPECT_NEAR(*elbowDuringKnee->maxDeg, 5.0, kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*elbowDuringKnee->minDeg(), 5.0, kStoredAngleToleranceDeg);
+    EXPECT_NEAR(*elbowDuringKnee->maxDeg(), 5.0, kStoredAngleToleranceDeg);
     // A window with no sample: no range.
     const auto empty = (*db)->queries().rangeInWindow(before, u"elbow_r_flexion"_s, 50.0, 60.0);
     ASSERT_TRUE(empty.has_value());
@@ -271,8 +271,7 @@ TEST(ProtocolStore, SessionsWithProtocolsCompareByStepAndAMissingStepHasNoChange
 
     // Without a protocol on one side: the whole-session comparison of before.
     SessionRecord plain = sessionOf(patientId);
-    rehab::motion::RangeSummary elbowRange;
-    elbowRange.channel = AngleChannel::ElbowRFlexion;
+    auto elbowRange = rehab::motion::AngleSummary::of(AngleChannel::ElbowRFlexion);
     elbowRange.sampleCount = 10;
     elbowRange.minRad = degToRad(10.0);
     elbowRange.maxRad = degToRad(100.0);

@@ -74,10 +74,9 @@ protected:
         return id.value_or(0);
     }
 
-    static rehab::motion::RangeSummary range(AngleChannel channel, std::int64_t samples,
+    static rehab::motion::AngleSummary range(AngleChannel channel, std::int64_t samples,
                                              double minDeg, double maxDeg, std::int64_t out) {
-        rehab::motion::RangeSummary r;
-        r.channel = channel;
+        rehab::motion::AngleSummary r = rehab::motion::AngleSummary::of(channel);
         r.sampleCount = samples;
         r.minRad = degToRad(minDeg);
         r.maxRad = degToRad(maxDeg);
@@ -243,14 +242,17 @@ TEST_P(StoreTest, SessionRoundTripWithSetupCalibrationsAndSummaries) {
     EXPECT_NEAR(rehab::motion::radToDeg(read->ranges[0].maxRad), 118.25, kDoubleRoundTripDeg);
     ASSERT_EQ(read->summaries.size(), 2U);
     const AngleSummary& elbow = read->summaries[0];
-    EXPECT_EQ(elbow.channel, u"elbow_r_flexion"_s);
-    ASSERT_TRUE(elbow.minDeg && elbow.maxDeg && elbow.shareOfNormalRange && elbow.outOfRangeS);
+    EXPECT_EQ(channelNameOf(elbow), u"elbow_r_flexion"_s);
+    ASSERT_TRUE(elbow.minDeg() && elbow.maxDeg() && elbow.shareOfNormalRange() &&
+                elbow.outOfRangeS);
     EXPECT_NEAR(elbow.rangeDeg(), 118.25 - 2.5, kDoubleRoundTripDeg);
-    EXPECT_NEAR(*elbow.shareOfNormalRange, s.ranges[0].shareOfNormalRange(), 1e-12);
+    // The column keeps the share as written; the share read back is the extremes' (118.25 - 2.5
+    // of AAOS elbow 0-150), the same number.
+    EXPECT_NEAR(*elbow.shareOfNormalRange(), (118.25 - 2.5) / 150.0, 1e-12);
     EXPECT_NEAR(*elbow.outOfRangeS, 30.0 / 100.0, 1e-12);
     const AngleSummary& knee = read->summaries[1];
-    EXPECT_EQ(knee.channel, u"knee_l_flexion"_s);
-    EXPECT_FALSE(knee.minDeg.has_value()); // nothing recorded: NULL, not 0
+    EXPECT_EQ(channelNameOf(knee), u"knee_l_flexion"_s);
+    EXPECT_FALSE(knee.minDeg().has_value()); // nothing recorded: NULL, not 0
 }
 
 TEST_P(StoreTest, NodeCalibrationsKeepTheirHistoryAndTheLatestIsFound) {
@@ -625,7 +627,7 @@ TEST_P(StoreTest, ComparesTwoSessionsAndDrawsTheTrendOfOneAngle) {
     EXPECT_EQ((*trend)[1].sessionId, *middle);
     EXPECT_EQ((*trend)[2].sessionId, *after);
     EXPECT_EQ((*trend)[2].kind, SessionKind::PostTreatment);
-    EXPECT_NEAR(*(*trend)[1].summary.maxDeg, 100.0, kDoubleRoundTripDeg);
+    EXPECT_NEAR(*(*trend)[1].summary.maxDeg(), 100.0, kDoubleRoundTripDeg);
     auto knee = m_db->queries().trend(patientId, u"knee_l_flexion"_s);
     ASSERT_TRUE(knee.has_value());
     EXPECT_TRUE(knee->empty()); // never measured

@@ -126,9 +126,9 @@ inline Result<std::int64_t> storeFixtureSession(storage::Database& database, std
     const Result<std::int64_t> id = writer.start(header);
     if (!id)
         return id;
-    std::vector<motion::RangeSummary> ranges;
+    std::vector<motion::AngleSummary> ranges;
     for (const FixtureAngle& a : fixture.angles) {
-        motion::RangeSummary r;
+        motion::AngleSummary r;
         r.channel = a.channel;
         r.minRad = motion::degToRad(a.minDeg);
         r.maxRad = motion::degToRad(a.maxDeg);

@@ -144,7 +144,7 @@ protected:
         if (!protocol.empty()) {
             writer.setProtocolSteps(protocol);
         }
-        const std::vector<motion::RangeSummary> summaries = {
+        const std::vector<motion::AngleSummary> summaries = {
             ranges.summary(AngleChannel::ElbowRFlexion),
             ranges.summary(AngleChannel::ShoulderRFlexion)};
         const auto finished = writer.finish(kDurationS, summaries);
@@ -398,7 +398,7 @@ std::int64_t storeRanges(storage::Database& database, std::int64_t patientId,
     s.kind = kind;
     s.sampleRateHz = kFrameRateHz;
     for (const auto& [channel, minDeg, maxDeg] : ranges) {
-        motion::RangeSummary r;
+        motion::AngleSummary r;
         r.channel = channel;
         r.sampleCount = 1000;
         r.minRad = motion::degToRad(minDeg);

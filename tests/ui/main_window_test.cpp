@@ -329,7 +329,7 @@ std::int64_t addSession(storage::Database& database, std::int64_t patientId,
     record.durationS = measuredS;
     record.kind = kind;
     record.sampleRateHz = 100.0;
-    motion::RangeSummary elbow;
+    motion::AngleSummary elbow;
     elbow.channel = motion::AngleChannel::ElbowRFlexion;
     elbow.sampleCount = static_cast<std::int64_t>(measuredS * 100.0);
     elbow.minRad = motion::degToRad(5.0);
@@ -385,7 +385,7 @@ TEST_F(MainWindowTest, QuittingWhileRecordingAsksAndStopAndSaveKeepsTheSummary) 
     EXPECT_EQ(sessions->front().status, storage::SessionStatus::Complete);
     std::int64_t elbowFrames = 0;
     for (const auto& summary : sessions->front().summaries) {
-        if (summary.channel == QStringLiteral("elbow_r_flexion"))
+        if (summary.channelName() == "elbow_r_flexion")
             elbowFrames = summary.sampleCount;
     }
     EXPECT_GE(elbowFrames, 150); // 2 s at 100 Hz, less the first frames' start-up
@@ -449,13 +449,13 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
     EXPECT_EQ(recovered->status, storage::SessionStatus::Interrupted);
     bool elbow = false;
     for (const auto& summary : recovered->summaries) {
-        if (summary.channel != QStringLiteral("elbow_r_flexion"))
+        if (summary.channelName() != "elbow_r_flexion")
             continue;
         elbow = true;
         EXPECT_EQ(summary.sampleCount, 501);
         // Stored as float32 degrees: 1e-3 deg covers the rounding.
-        EXPECT_NEAR(summary.minDeg.value_or(0.0), 10.0, 1e-3);
-        EXPECT_NEAR(summary.maxDeg.value_or(0.0), 100.0, 1e-3);
+        EXPECT_NEAR(summary.minDeg().value_or(0.0), 10.0, 1e-3);
+        EXPECT_NEAR(summary.maxDeg().value_or(0.0), 100.0, 1e-3);
     }
     EXPECT_TRUE(elbow);
 

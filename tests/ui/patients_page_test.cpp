@@ -102,7 +102,7 @@ protected:
             simulated ? QStringLiteral("Simulated sensor suit") : QStringLiteral("Bluetooth nodes");
         s.simulated = simulated;
         s.sampleRateHz = 100.0;
-        motion::RangeSummary elbow;
+        motion::AngleSummary elbow;
         elbow.channel = motion::AngleChannel::ElbowRFlexion;
         elbow.sampleCount = 3000;
         elbow.minRad = motion::degToRad(5.0);

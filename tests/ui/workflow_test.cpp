@@ -231,7 +231,7 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     ASSERT_GE(elbowRow, 0) << "no right elbow row";
     const auto rangeOf = [](const storage::SessionRecord& session) {
         for (const auto& range : session.summaries) {
-            if (range.channel == QStringLiteral("elbow_r_flexion"))
+            if (range.channelName() == "elbow_r_flexion")
                 return range.rangeDeg();
         }
         return -1.0;

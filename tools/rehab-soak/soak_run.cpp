@@ -246,7 +246,7 @@ Result<SoakRun> runSoakSession(const SoakOptions& options, const SoakSuit& suit,
     runSoakTicks(options, suit, path, run);
 
     const motion::RangeAccumulator range = pipeline.endRecording();
-    const std::vector<motion::RangeSummary> ranges(range.summaries().begin(),
+    const std::vector<motion::AngleSummary> ranges(range.summaries().begin(),
                                                    range.summaries().end());
     run.finished = writer.finish(suit.durationS, ranges);
     run.writerStats = writer.stats();

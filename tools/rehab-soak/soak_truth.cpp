@@ -103,11 +103,12 @@ void scoreExtremes(const motion::AngleChannelInfo& info, const ChannelScore& sco
     const QString name = soakChannelName(info.channel);
     const bool hinge = isHingeChannel(info.channel);
     for (const auto& s : stored.summaries) {
-        if (s.channel != name || !s.minDeg || !s.maxDeg) {
+        if (!s.measured() || storage::channelNameOf(s) != name) {
             continue;
         }
-        const double errorDeg = std::max(std::abs(*s.minDeg - motion::radToDeg(score.trueMinRad)),
-                                         std::abs(*s.maxDeg - motion::radToDeg(score.trueMaxRad)));
+        const double errorDeg =
+            std::max(std::abs(*s.minDeg() - motion::radToDeg(score.trueMinRad)),
+                     std::abs(*s.maxDeg() - motion::radToDeg(score.trueMaxRad)));
         double& worst = hinge ? scores.worstHingeExtremeDeg : scores.worstUniversalExtremeDeg;
         if (errorDeg >= worst) {
             worst = errorDeg;

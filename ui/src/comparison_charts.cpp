@@ -91,7 +91,7 @@ void ComparisonPage::fillChannelCombos() {
     for (const auto& s : m_sessions) {
         for (const auto& summary : s.summaries) {
             if (summary.sampleCount > 0) {
-                channels.insert(summary.channel);
+                channels.insert(storage::channelNameOf(summary));
             }
         }
     }

@@ -7,6 +7,7 @@
 #include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
 #include "rehab/reporting/body_sides.h"
+#include "rehab/reporting/report_content.h"
 #include "rehab/reporting/report_headline.h"
 #include "rehab/reporting/report_text.h"
 #include "rehab/ui/angle_chart.h"
@@ -66,18 +67,11 @@ inline QString channelLabel(const QString& name) {
     return channel ? angleChannelLabel(*channel) : name;
 }
 
-/// The published normal range of a channel (AAOS, normative_ranges.h), degrees: the same range the
-/// stored summaries' share of normal is taken of. None where a direction has no published value.
+/// The published normal range of a channel (AAOS, normative_ranges.h), degrees: the same range
+/// AngleSummary::shareOfNormalRange() takes the share of. None where a direction has no published
+/// value.
 inline std::optional<std::pair<double, double>> normalLimitsDeg(const QString& name) {
-    const auto channel = channelOf(name);
-    if (!channel) {
-        return std::nullopt;
-    }
-    const motion::AngleLimit& normal = motion::normativeRange(*channel).normal;
-    if (!std::isfinite(normal.minRad) || !std::isfinite(normal.maxRad)) {
-        return std::nullopt;
-    }
-    return std::pair{motion::radToDeg(normal.minRad), motion::radToDeg(normal.maxRad)};
+    return reporting::normalRangeDeg(motion::AngleSummary::named(name.toStdString()));
 }
 
 inline QString number(double value, int decimals = 1) {
@@ -111,21 +105,10 @@ inline QString signedNumber(double value, int decimals = 1) {
 }
 
 inline QString extremes(const storage::AngleSummary& summary) {
-    if (!summary.minDeg || !summary.maxDeg) {
+    if (!summary.measured()) {
         return QStringLiteral("–");
     }
-    return ComparisonPage::tr("%1 to %2").arg(number(*summary.minDeg), number(*summary.maxDeg));
-}
-
-inline std::optional<double> shareOfNormal(const storage::AngleSummary& summary) {
-    if (summary.shareOfNormalRange) {
-        return summary.shareOfNormalRange;
-    }
-    const auto limits = normalLimitsDeg(summary.channel);
-    if (!limits || limits->second <= limits->first) {
-        return std::nullopt;
-    }
-    return summary.rangeDeg() / (limits->second - limits->first);
+    return ComparisonPage::tr("%1 to %2").arg(number(*summary.minDeg()), number(*summary.maxDeg()));
 }
 
 inline QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment = Qt::AlignRight) {

@@ -20,8 +20,8 @@ void ComparisonPage::fillHeadline() {
         h.channel = angle.channel;
         h.comparison = true;
         h.beforeRangeDeg = measuredRangeDeg(angle.before);
-        h.minDeg = angle.after.minDeg;
-        h.maxDeg = angle.after.maxDeg;
+        h.minDeg = angle.after.minDeg();
+        h.maxDeg = angle.after.maxDeg();
         if (const auto limits = normalLimitsDeg(angle.channel)) {
             h.normalMinDeg = limits->first;
             h.normalMaxDeg = limits->second;
@@ -79,11 +79,11 @@ double ComparisonPage::sortKey(const storage::AngleComparison& angle, int column
     case BeforeRangeColumn:
         return angle.before.rangeDeg();
     case BeforeExtremesColumn:
-        return orLowest(angle.before.minDeg);
+        return orLowest(angle.before.minDeg());
     case AfterRangeColumn:
         return angle.after.rangeDeg();
     case AfterExtremesColumn:
-        return orLowest(angle.after.minDeg);
+        return orLowest(angle.after.minDeg());
     case ChangeDegColumn:
         return performedOnce(angle) ? -std::numeric_limits<double>::infinity()
                                     : angle.rangeChangeDeg;
@@ -95,9 +95,9 @@ double ComparisonPage::sortKey(const storage::AngleComparison& angle, int column
         return limits ? limits->second - limits->first : -std::numeric_limits<double>::infinity();
     }
     case BeforeShareColumn:
-        return orLowest(shareOfNormal(angle.before));
+        return orLowest(angle.before.shareOfNormalRange());
     case AfterShareColumn:
-        return orLowest(shareOfNormal(angle.after));
+        return orLowest(angle.after.shareOfNormalRange());
     default:
         return 0.0;
     }
@@ -167,7 +167,7 @@ void ComparisonPage::fillTable() {
         m_table->setItem(row, ChangePercentColumn, percent);
         m_table->setItem(row, NormalRangeColumn, cell(normalRangeText(angle.channel)));
         const auto share = [](const storage::AngleSummary& s) {
-            const auto value = shareOfNormal(s);
+            const auto value = s.shareOfNormalRange();
             return value ? tr("%1 %").arg(number(100.0 * *value, 0)) : QStringLiteral("–");
         };
         m_table->setItem(row, BeforeShareColumn, cell(share(angle.before)));
@@ -201,8 +201,7 @@ void ComparisonPage::fillSideAngles() {
         }
         const auto during = [&](std::int64_t sessionId,
                                 const std::optional<storage::StepWindow>& step) {
-            storage::AngleSummary summary;
-            summary.channel = other;
+            storage::AngleSummary summary = storage::AngleSummary::named(other.toStdString());
             if (step) {
                 auto range = queries.rangeInWindow(sessionId, other, step->startS, step->endS);
                 if (range) {

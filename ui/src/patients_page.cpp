@@ -79,15 +79,15 @@ QString wholeDegrees(double rad) {
 
 /// The three largest ranges of a session, e.g. "Right elbow flexion 2–118°".
 QString headlineRanges(const storage::SessionRecord& session) {
-    std::vector<motion::RangeSummary> measured;
+    std::vector<motion::AngleSummary> measured;
     std::copy_if(session.ranges.begin(), session.ranges.end(), std::back_inserter(measured),
-                 [](const motion::RangeSummary& r) { return r.sampleCount > 0; });
+                 [](const motion::AngleSummary& r) { return r.measured(); });
     std::sort(measured.begin(), measured.end(),
               [](const auto& a, const auto& b) { return a.rangeRad() > b.rangeRad(); });
     QStringList parts;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, measured.size()); ++i) {
         parts << PatientsPage::tr("%1 %2–%3°")
-                     .arg(angleChannelLabel(measured[i].channel))
+                     .arg(angleChannelLabel(*measured[i].channel))
                      .arg(wholeDegrees(measured[i].minRad), wholeDegrees(measured[i].maxRad));
     }
     return parts.join(QStringLiteral(", "));

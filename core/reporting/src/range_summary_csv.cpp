@@ -43,9 +43,9 @@ QString percentText(double share) {
     return text;
 }
 
-QString rowOf(const motion::RangeSummary& range) {
-    const motion::AngleChannelInfo& channel = motion::angleChannelInfo(range.channel);
-    const bool measured = range.sampleCount > 0;
+QString rowOf(const motion::AngleSummary& range) {
+    const motion::AngleChannelInfo& channel = motion::angleChannelInfo(*range.channel);
+    const bool measured = range.measured();
     const QStringList fields = {
         QString::fromUtf8(channel.name.data(), static_cast<qsizetype>(channel.name.size())),
         measured ? degreesText(range.minRad) : QString(),
@@ -53,7 +53,8 @@ QString rowOf(const motion::RangeSummary& range) {
         measured ? degreesText(range.rangeRad()) : QString(),
         degreesText(channel.limitMinRad),
         degreesText(channel.limitMaxRad),
-        measured ? percentText(range.shareOfNormalRange()) : QString(),
+        // A measured angle without a published normal arc has been written "nan" since version 1.
+        measured ? percentText(range.shareOfNormalRange().value_or(motion::kNaN)) : QString(),
         QString::number(range.sampleCount),
         QString::number(range.outOfRangeCount),
     };
@@ -63,9 +64,9 @@ QString rowOf(const motion::RangeSummary& range) {
 } // namespace
 
 Result<void> writeRangeSummaryCsv(const QString& filePath, const SummaryHeader& header,
-                                  std::span<const motion::RangeSummary> ranges) {
-    for (const motion::RangeSummary& range : ranges) {
-        if (motion::index(range.channel) >= motion::kAngleChannelCount) {
+                                  std::span<const motion::AngleSummary> ranges) {
+    for (const motion::AngleSummary& range : ranges) {
+        if (!range.channel || motion::index(*range.channel) >= motion::kAngleChannelCount) {
             return failWith(
                 u"Could not write %1: the summary contains an unknown angle channel."_s.arg(
                     filePath));
@@ -84,7 +85,7 @@ Result<void> writeRangeSummaryCsv(const QString& filePath, const SummaryHeader& 
     text += header.simulated ? u"# data simulated\n"_s : u"# data measured\n"_s;
     text += u"angle,min_deg,max_deg,range_deg,normal_min_deg,normal_max_deg,share_of_normal_pct,"
             u"samples,out_of_range_samples\n"_s;
-    for (const motion::RangeSummary& range : ranges)
+    for (const motion::AngleSummary& range : ranges)
         text += rowOf(range) + u'\n';
 
     // QSaveFile writes to a temporary file and renames it over the target on commit, so a reader

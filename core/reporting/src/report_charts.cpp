@@ -57,9 +57,12 @@ void ReportDocument::Impl::addRangeChart(Layouter& layouter) const {
              {&content.session, content.after ? &*content.after : nullptr}) {
             if (!s)
                 continue;
-            if (const ReportAngle* a = findAngle(*s, channel)) {
+            if (const AngleSummary* a = findAngle(*s, channel)) {
+                const auto normal = normalRangeDeg(*a);
                 for (std::optional<double> v :
-                     {a->minDeg, a->maxDeg, a->normalMinDeg, a->normalMaxDeg}) {
+                     {a->minDeg(), a->maxDeg(),
+                      normal ? std::optional(normal->first) : std::nullopt,
+                      normal ? std::optional(normal->second) : std::nullopt}) {
                     if (v) {
                         lo = std::min(lo, *v);
                         hi = std::max(hi, *v);
@@ -106,11 +109,13 @@ void ReportDocument::Impl::addRangeChart(Layouter& layouter) const {
     const double rowHeight = comparison ? 17.0 : 13.0;
     std::vector<Block> rows;
     for (const QString& channel : channels) {
-        const ReportAngle* b = findAngle(content.session, channel);
-        const ReportAngle* a = comparison ? findAngle(*content.after, channel) : nullptr;
-        const ReportAngle limits = b ? *b : *a;
-        const std::optional<ReportAngle> before = b ? std::optional<ReportAngle>(*b) : std::nullopt;
-        const std::optional<ReportAngle> after = a ? std::optional<ReportAngle>(*a) : std::nullopt;
+        const AngleSummary* b = findAngle(content.session, channel);
+        const AngleSummary* a = comparison ? findAngle(*content.after, channel) : nullptr;
+        const auto normal = normalRangeDeg(b ? *b : *a);
+        const std::optional<AngleSummary> before =
+            b ? std::optional<AngleSummary>(*b) : std::nullopt;
+        const std::optional<AngleSummary> after =
+            a ? std::optional<AngleSummary>(*a) : std::nullopt;
         const QString name = ReportText::angleName(channel);
         rows.push_back(
             {rowHeight, [=](QPainter& p, const QRectF& r) {
@@ -123,17 +128,17 @@ void ReportDocument::Impl::addRangeChart(Layouter& layouter) const {
                      const double x = xOf(r, v);
                      p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
                  }
-                 if (limits.normalMinDeg && limits.normalMaxDeg) {
-                     const double x0 = xOf(r, *limits.normalMinDeg);
-                     const double x1 = xOf(r, *limits.normalMaxDeg);
+                 if (normal) {
+                     const double x0 = xOf(r, normal->first);
+                     const double x1 = xOf(r, normal->second);
                      p.fillRect(QRectF(x0, r.top() + 1.5, x1 - x0, r.height() - 3.0), kNormalFill);
                  }
                  const double barHeight = comparison ? 5.0 : 6.0;
-                 auto bar = [&](const std::optional<ReportAngle>& s, double y, QColor colour) {
-                     if (!s || !s->minDeg || !s->maxDeg)
+                 auto bar = [&](const std::optional<AngleSummary>& s, double y, QColor colour) {
+                     if (!s || !s->measured())
                          return;
-                     const double x0 = xOf(r, *s->minDeg);
-                     const double x1 = xOf(r, *s->maxDeg);
+                     const double x0 = xOf(r, *s->minDeg());
+                     const double x1 = xOf(r, *s->maxDeg());
                      p.fillRect(QRectF(x0, y, std::max(0.8, x1 - x0), barHeight), colour);
                  };
                  const double mid = r.center().y();
@@ -169,7 +174,7 @@ ReportDocument::Impl::Axis ReportDocument::Impl::axisFor(double lo, double hi, i
 }
 
 Block ReportDocument::Impl::curveChart(const QString& channel, const ReportCurve* before,
-                                       const ReportCurve* after, const ReportAngle* limits,
+                                       const ReportCurve* after, const AngleSummary* limits,
                                        const std::vector<ReportMarker>& markers) const {
     double tMax = 1.0;
     double vLo = 0.0;
@@ -184,9 +189,10 @@ Block ReportDocument::Impl::curveChart(const QString& channel, const ReportCurve
             vHi = std::max(vHi, v);
         }
     }
-    if (limits && limits->normalMinDeg && limits->normalMaxDeg) {
-        vLo = std::min(vLo, *limits->normalMinDeg);
-        vHi = std::max(vHi, *limits->normalMaxDeg);
+    const auto normal = limits ? normalRangeDeg(*limits) : std::nullopt;
+    if (normal) {
+        vLo = std::min(vLo, normal->first);
+        vHi = std::max(vHi, normal->second);
     }
     const Axis y = axisFor(vLo, vHi, 5);
     const Axis x = axisFor(0.0, tMax, 8);
@@ -198,8 +204,8 @@ Block ReportDocument::Impl::curveChart(const QString& channel, const ReportCurve
     const std::optional<ReportCurve> b =
         before ? std::optional<ReportCurve>(*before) : std::nullopt;
     const std::optional<ReportCurve> a = after ? std::optional<ReportCurve>(*after) : std::nullopt;
-    const std::optional<double> limitLo = limits ? limits->normalMinDeg : std::nullopt;
-    const std::optional<double> limitHi = limits ? limits->normalMaxDeg : std::nullopt;
+    const std::optional<double> limitLo = normal ? std::optional(normal->first) : std::nullopt;
+    const std::optional<double> limitHi = normal ? std::optional(normal->second) : std::nullopt;
     const QLocale loc = locale;
     std::vector<std::pair<QColor, QString>> legend;
     if (a) {
@@ -289,7 +295,7 @@ void ReportDocument::Impl::addCurves(Layouter& layouter) const {
     for (const QString& channel : channels) {
         const ReportCurve* b = findCurve(content.session, channel);
         const ReportCurve* a = content.after ? findCurve(*content.after, channel) : nullptr;
-        const ReportAngle* limits = findAngle(content.session, channel);
+        const AngleSummary* limits = findAngle(content.session, channel);
         if (!limits && content.after)
             limits = findAngle(*content.after, channel);
         const std::vector<ReportMarker> markers =

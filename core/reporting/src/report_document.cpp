@@ -112,11 +112,12 @@ QString ReportDocument::Impl::date(const QDate& d) const {
     return d.isValid() ? d.toString(Qt::ISODate) : QStringLiteral("–");
 }
 
-QString ReportDocument::Impl::normalRange(const ReportAngle& a) const {
-    if (!a.normalMinDeg || !a.normalMaxDeg)
+QString ReportDocument::Impl::normalRange(const AngleSummary& a) const {
+    const auto normal = normalRangeDeg(a);
+    if (!normal)
         return QStringLiteral("–");
-    return twoDigits(*a.normalMinDeg, locale, 0) + QStringLiteral(" – ") +
-           twoDigits(*a.normalMaxDeg, locale, 0);
+    return twoDigits(normal->first, locale, 0) + QStringLiteral(" – ") +
+           twoDigits(normal->second, locale, 0);
 }
 
 QString ReportDocument::Impl::duration(double seconds) const {
@@ -158,17 +159,19 @@ void ReportDocument::Impl::addTitle(Layouter& layouter) const {
     layouter.addSpace(6.0);
 }
 
-HeadlineAngle ReportDocument::Impl::headlineAngle(const ReportAngle& a, bool comparison,
-                                                  const ReportAngle* before) {
+HeadlineAngle ReportDocument::Impl::headlineAngle(const AngleSummary& a, bool comparison,
+                                                  const AngleSummary* before) {
     HeadlineAngle h;
-    h.channel = a.channel;
+    h.channel = channelNameOf(a);
     h.comparison = comparison;
     if (before)
         h.beforeRangeDeg = before->rangeDeg();
-    h.minDeg = a.minDeg;
-    h.maxDeg = a.maxDeg;
-    h.normalMinDeg = a.normalMinDeg;
-    h.normalMaxDeg = a.normalMaxDeg;
+    h.minDeg = a.minDeg();
+    h.maxDeg = a.maxDeg();
+    if (const auto normal = normalRangeDeg(a)) {
+        h.normalMinDeg = normal->first;
+        h.normalMaxDeg = normal->second;
+    }
     return h;
 }
 
@@ -176,8 +179,9 @@ void ReportDocument::Impl::addHeadline(Layouter& layouter) const {
     const auto affected = bodySideFromKey(content.patient.affectedSideKey);
     const ReportSession& s = content.after ? *content.after : content.session;
     std::vector<HeadlineAngle> candidates;
-    for (const ReportAngle& a : s.angles) {
-        const ReportAngle* before = content.after ? findAngle(content.session, a.channel) : nullptr;
+    for (const AngleSummary& a : s.angles) {
+        const AngleSummary* before =
+            content.after ? findAngle(content.session, channelNameOf(a)) : nullptr;
         candidates.push_back(headlineAngle(a, content.after.has_value(), before));
     }
     const double width = pageSize.width() - 2 * kMarginX;
@@ -189,7 +193,7 @@ void ReportDocument::Impl::addHeadline(Layouter& layouter) const {
     }
     for (const HeadlineAngle& angle : chosen) {
         std::optional<HeadlineAngle> other;
-        if (const ReportAngle* o = findAngle(s, otherSideChannel(angle.channel)))
+        if (const AngleSummary* o = findAngle(s, otherSideChannel(angle.channel)))
             other = headlineAngle(*o, false, nullptr);
         for (const Block& b :
              paragraph(headlineLine(angle, other, affected, locale), width, kBodySize + 0.5))
@@ -328,12 +332,12 @@ void ReportDocument::Impl::addSetup(Layouter& layouter, const ReportSession& s,
 
 std::vector<QString> ReportDocument::Impl::comparisonChannels() const {
     std::vector<QString> channels;
-    for (const ReportAngle& a : content.session.angles)
-        channels.push_back(a.channel);
+    for (const AngleSummary& a : content.session.angles)
+        channels.push_back(channelNameOf(a));
     if (content.after) {
-        for (const ReportAngle& a : content.after->angles) {
-            if (std::find(channels.begin(), channels.end(), a.channel) == channels.end())
-                channels.push_back(a.channel);
+        for (const AngleSummary& a : content.after->angles) {
+            if (std::find(channels.begin(), channels.end(), channelNameOf(a)) == channels.end())
+                channels.push_back(channelNameOf(a));
         }
     }
     return channels;
@@ -350,9 +354,10 @@ std::vector<QString> ReportDocument::Impl::chartedChannels() const {
     return channels;
 }
 
-const ReportAngle* ReportDocument::Impl::findAngle(const ReportSession& s, const QString& channel) {
-    for (const ReportAngle& a : s.angles) {
-        if (a.channel == channel)
+const AngleSummary* ReportDocument::Impl::findAngle(const ReportSession& s,
+                                                    const QString& channel) {
+    for (const AngleSummary& a : s.angles) {
+        if (a.channelName() == channel.toStdString())
             return &a;
     }
     return nullptr;
@@ -361,10 +366,10 @@ const ReportAngle* ReportDocument::Impl::findAngle(const ReportSession& s, const
 void ReportDocument::Impl::addAngleTable(Layouter& layouter) const {
     std::vector<QStringList> rows;
     if (!content.isComparison()) {
-        for (const ReportAngle& a : content.session.angles) {
+        for (const AngleSummary& a : content.session.angles) {
             rows.push_back(
-                {ReportText::angleName(a.channel), deg(a.minDeg), deg(a.maxDeg), deg(a.rangeDeg()),
-                 normalRange(a), percent(a.shareOfNormal),
+                {ReportText::angleName(channelNameOf(a)), deg(a.minDeg()), deg(a.maxDeg()),
+                 deg(a.rangeDeg()), normalRange(a), percent(a.shareOfNormalRange()),
                  a.outOfRangeS ? twoDigits(*a.outOfRangeS, locale, 1) : QStringLiteral("–")});
         }
         addTable(layouter, ReportText::tr("Range of motion"),
@@ -379,9 +384,9 @@ void ReportDocument::Impl::addAngleTable(Layouter& layouter) const {
     } else {
         QStringList unmoved;
         for (const QString& channel : comparisonChannels()) {
-            const ReportAngle* b = findAngle(content.session, channel);
-            const ReportAngle* a = findAngle(*content.after, channel);
-            const ReportAngle* limits = b ? b : a;
+            const AngleSummary* b = findAngle(content.session, channel);
+            const AngleSummary* a = findAngle(*content.after, channel);
+            const AngleSummary* limits = b ? b : a;
             QString change = QStringLiteral("–");
             QString changePercent = QStringLiteral("–");
             // Measured in one session only (a protocol step not performed in the other), or
@@ -398,7 +403,7 @@ void ReportDocument::Impl::addAngleTable(Layouter& layouter) const {
                 continue;
             }
             const bool once = pairing == motion::PairedMovement::OneSessionOnly;
-            const auto rangeText = [&](const ReportAngle* x) {
+            const auto rangeText = [&](const AngleSummary* x) {
                 return !x || (once && !moved(x)) ? ReportText::tr("not performed")
                                                  : deg(x->rangeDeg());
             };
@@ -413,11 +418,11 @@ void ReportDocument::Impl::addAngleTable(Layouter& layouter) const {
                 }
             }
             rows.push_back(
-                {ReportText::angleName(channel), b ? deg(b->minDeg) : QStringLiteral("–"),
-                 b ? deg(b->maxDeg) : QStringLiteral("–"), rangeText(b),
-                 a ? deg(a->minDeg) : QStringLiteral("–"), a ? deg(a->maxDeg) : QStringLiteral("–"),
-                 rangeText(a), change, changePercent, normalRange(*limits),
-                 a ? percent(a->shareOfNormal) : QStringLiteral("–")});
+                {ReportText::angleName(channel), b ? deg(b->minDeg()) : QStringLiteral("–"),
+                 b ? deg(b->maxDeg()) : QStringLiteral("–"), rangeText(b),
+                 a ? deg(a->minDeg()) : QStringLiteral("–"),
+                 a ? deg(a->maxDeg()) : QStringLiteral("–"), rangeText(a), change, changePercent,
+                 normalRange(*limits), a ? percent(a->shareOfNormalRange()) : QStringLiteral("–")});
         }
         addTable(layouter, ReportText::tr("Range of motion, before and after"),
                  {{ReportText::tr("Angle"), 0.18, Qt::AlignLeft},
@@ -451,13 +456,13 @@ void ReportDocument::Impl::addSideTable(Layouter& layouter) const {
     const ReportSession& s = content.after ? *content.after : content.session;
     const auto affected = bodySideFromKey(content.patient.affectedSideKey);
     std::vector<QString> channels;
-    for (const ReportAngle& a : s.angles)
-        channels.push_back(a.channel);
+    for (const AngleSummary& a : s.angles)
+        channels.push_back(channelNameOf(a));
     const std::vector<SidePair> pairs = sidePairs(channels, affected);
     std::vector<QStringList> rows;
     for (const SidePair& pair : pairs) {
-        const ReportAngle* first = findAngle(s, pair.first);
-        const ReportAngle* second = findAngle(s, pair.second);
+        const AngleSummary* first = findAngle(s, pair.first);
+        const AngleSummary* second = findAngle(s, pair.second);
         // A motion that stayed still on both sides compares noise: left out, as on Compare.
         if (!motion::isMovementRange(std::max(first->rangeDeg(), second->rangeDeg())))
             continue;
@@ -465,9 +470,9 @@ void ReportDocument::Impl::addSideTable(Layouter& layouter) const {
         const double diff = std::round(10.0 * (first->rangeDeg() - second->rangeDeg())) / 10.0;
         const auto share = percentOfReference(first->rangeDeg(), second->rangeDeg());
         rows.push_back({ReportText::angleName(pair.first),
-                        deg(first->minDeg) + QStringLiteral(" – ") + deg(first->maxDeg),
+                        deg(first->minDeg()) + QStringLiteral(" – ") + deg(first->maxDeg()),
                         deg(first->rangeDeg()),
-                        deg(second->minDeg) + QStringLiteral(" – ") + deg(second->maxDeg),
+                        deg(second->minDeg()) + QStringLiteral(" – ") + deg(second->maxDeg()),
                         deg(second->rangeDeg()),
                         (diff > 0.0 ? QStringLiteral("+") : QString()) +
                             twoDigits(diff == 0.0 ? 0.0 : diff, locale, 1),

@@ -31,7 +31,7 @@ struct ReportDocument::Impl : layout::Typesetter {
     // (HIPAA Safe Harbor, 45 CFR 164.514(b)(2)(i)(C); docs/reliability.md).
     QString dateTime(const QDateTime& utc) const;
     QString date(const QDate& d) const;
-    QString normalRange(const ReportAngle& a) const;
+    QString normalRange(const AngleSummary& a) const;
     QString duration(double seconds) const;
     QString reportKind() const;
     QString simulatedLabel() const;
@@ -39,8 +39,8 @@ struct ReportDocument::Impl : layout::Typesetter {
     void addTitle(Layouter& layouter) const;
     /// `comparison`: the report compares two sessions, and `before` is the angle in the first
     /// (nullptr where it did not measure it).
-    static HeadlineAngle headlineAngle(const ReportAngle& a, bool comparison,
-                                       const ReportAngle* before);
+    static HeadlineAngle headlineAngle(const AngleSummary& a, bool comparison,
+                                       const AngleSummary* before);
     /// The result first: the affected side's changes (or, for one session, its ranges) in plain
     /// words with the normal range and the unaffected side, before any table.
     void addHeadline(Layouter& layouter) const;
@@ -55,8 +55,8 @@ struct ReportDocument::Impl : layout::Typesetter {
     /// (the angle table names those in one line under it).
     std::vector<QString> chartedChannels() const;
     /// Measured and moved (motion::isMovementRange) in that session.
-    static bool moved(const ReportAngle* x) { return x && motion::isMovementRange(x->rangeDeg()); }
-    static const ReportAngle* findAngle(const ReportSession& s, const QString& channel);
+    static bool moved(const AngleSummary* x) { return x && motion::isMovementRange(x->rangeDeg()); }
+    static const AngleSummary* findAngle(const ReportSession& s, const QString& channel);
     void addAngleTable(Layouter& layouter) const;
     /// Left vs right of every motion measured on both sides that moved on either: the affected
     /// side next to the unaffected one, the patient's own reference (the session after, in a
@@ -76,7 +76,7 @@ struct ReportDocument::Impl : layout::Typesetter {
     static Axis axisFor(double lo, double hi, int ticks);
     /// One chart of an angle's curve (or the two curves of a comparison) over time.
     Block curveChart(const QString& channel, const ReportCurve* before, const ReportCurve* after,
-                     const ReportAngle* limits, const std::vector<ReportMarker>& markers) const;
+                     const AngleSummary* limits, const std::vector<ReportMarker>& markers) const;
     static const ReportCurve* findCurve(const ReportSession& s, const QString& channel);
     void addCurves(Layouter& layouter) const;
     void addTrend(Layouter& layouter) const;

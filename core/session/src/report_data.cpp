@@ -25,32 +25,6 @@ tl::unexpected<Error> failWith(const QString& message) {
     return fail(message.toStdString());
 }
 
-/// Channel table order for known channels, then the others by name.
-std::size_t channelOrder(const QString& channel) {
-    const std::optional<motion::AngleChannel> known =
-        motion::angleChannelFromName(channel.toStdString());
-    return known ? motion::index(*known) : motion::kAngleChannelCount;
-}
-
-reporting::ReportAngle angleOf(const storage::AngleSummary& summary) {
-    reporting::ReportAngle angle;
-    angle.channel = summary.channel;
-    angle.sampleCount = summary.sampleCount;
-    angle.minDeg = summary.minDeg;
-    angle.maxDeg = summary.maxDeg;
-    angle.shareOfNormal = summary.shareOfNormalRange;
-    angle.outOfRangeS = summary.outOfRangeS;
-    if (const auto known = motion::angleChannelFromName(summary.channel.toStdString())) {
-        // The published normal range (AAOS, resources/normative); none where it is not published.
-        const motion::AngleLimit& normal = motion::normativeRange(*known).normal;
-        if (std::isfinite(normal.minRad) && std::isfinite(normal.maxRad)) {
-            angle.normalMinDeg = motion::radToDeg(normal.minRad);
-            angle.normalMaxDeg = motion::radToDeg(normal.maxRad);
-        }
-    }
-    return angle;
-}
-
 reporting::ReportCalibration calibrationOf(const storage::StoredCalibration& stored) {
     const motion::SensorCalibration& c = stored.calibration;
     reporting::ReportCalibration r;
@@ -114,13 +88,14 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
     }
 
     for (const storage::AngleSummary& summary : record.summaries) {
-        if (summary.sampleCount > 0 && summary.minDeg && summary.maxDeg)
-            s.angles.push_back(angleOf(summary));
+        if (summary.measured())
+            s.angles.push_back(summary);
     }
+    // Channel table order for known channels, then the others by name.
     std::stable_sort(s.angles.begin(), s.angles.end(), [](const auto& a, const auto& b) {
-        const std::size_t oa = channelOrder(a.channel);
-        const std::size_t ob = channelOrder(b.channel);
-        return oa != ob ? oa < ob : a.channel < b.channel;
+        const std::size_t oa = a.channel ? motion::index(*a.channel) : motion::kAngleChannelCount;
+        const std::size_t ob = b.channel ? motion::index(*b.channel) : motion::kAngleChannelCount;
+        return oa != ob ? oa < ob : storage::channelNameOf(a) < storage::channelNameOf(b);
     });
 
     const Result<std::vector<storage::Marker>> markers = database.recordings().markers(record.id);
@@ -133,22 +108,23 @@ Result<reporting::ReportSession> sessionOf(storage::Database& database,
     return s;
 }
 
-const reporting::ReportAngle* findAngle(const reporting::ReportSession& s, const QString& channel) {
-    const auto it = std::find_if(s.angles.begin(), s.angles.end(),
-                                 [&](const auto& a) { return a.channel == channel; });
+const motion::AngleSummary* findAngle(const reporting::ReportSession& s, const QString& channel) {
+    const auto it = std::find_if(s.angles.begin(), s.angles.end(), [&](const auto& a) {
+        return storage::channelNameOf(a) == channel;
+    });
     return it == s.angles.end() ? nullptr : &*it;
 }
 
 /// The channels with the largest ranges in the session, largest first.
 std::vector<QString> largestRanges(const reporting::ReportSession& s, int count) {
-    std::vector<reporting::ReportAngle> angles = s.angles;
+    std::vector<motion::AngleSummary> angles = s.angles;
     std::stable_sort(angles.begin(), angles.end(),
                      [](const auto& a, const auto& b) { return a.rangeDeg() > b.rangeDeg(); });
     std::vector<QString> channels;
-    for (const reporting::ReportAngle& a : angles) {
+    for (const motion::AngleSummary& a : angles) {
         if (static_cast<int>(channels.size()) >= count)
             break;
-        channels.push_back(a.channel);
+        channels.push_back(storage::channelNameOf(a));
     }
     return channels;
 }
@@ -354,9 +330,8 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
                  {std::pair{&content.session, &*b}, std::pair{&*content.after, &*a}}) {
                 session->angles.clear();
                 for (const storage::ProtocolStepRange& step : *steps) {
-                    if (step.summary.sampleCount > 0 && step.summary.minDeg &&
-                        step.summary.maxDeg && !findAngle(*session, step.step.movement))
-                        session->angles.push_back(angleOf(step.summary));
+                    if (step.summary.measured() && !findAngle(*session, step.step.movement))
+                        session->angles.push_back(step.summary);
                 }
             }
         }
@@ -392,8 +367,7 @@ Result<reporting::ReportContent> assembleReportContent(storage::Database& databa
         trend.channel = channel;
         for (const storage::SessionRecord& s : sessions) {
             for (const storage::AngleSummary& summary : s.summaries) {
-                if (summary.channel == channel && summary.sampleCount > 0 && summary.minDeg &&
-                    summary.maxDeg)
+                if (summary.measured() && storage::channelNameOf(summary) == channel)
                     trend.points.push_back({s.id, s.startedAtUtc, summary.rangeDeg()});
             }
         }

@@ -94,13 +94,13 @@ QString SessionController::nodeKeyOf(const acquisition::SensorSource& source,
 namespace {
 
 /// The ranges of two stretches of one recording as one: extremes over both, counts added.
-std::vector<motion::RangeSummary>
-mergedRanges(const std::vector<motion::RangeSummary>& before,
-             const std::array<motion::RangeSummary, motion::kAngleChannelCount>& after) {
-    std::vector<motion::RangeSummary> merged(after.begin(), after.end());
+std::vector<motion::AngleSummary>
+mergedRanges(const std::vector<motion::AngleSummary>& before,
+             const std::array<motion::AngleSummary, motion::kAngleChannelCount>& after) {
+    std::vector<motion::AngleSummary> merged(after.begin(), after.end());
     for (std::size_t i = 0; i < before.size() && i < merged.size(); ++i) {
-        const motion::RangeSummary& a = before[i];
-        motion::RangeSummary& m = merged[i];
+        const motion::AngleSummary& a = before[i];
+        motion::AngleSummary& m = merged[i];
         if (a.sampleCount == 0) {
             continue;
         }

@@ -160,7 +160,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
                                      : QLatin1String(kHeaderLineMarkerPrefix) + text.mid(1));
     }
 
-    const std::vector<motion::RangeSummary> ranges = rangeSummariesOf(angles->summary);
+    const std::vector<motion::AngleSummary> ranges = rangeSummariesOf(angles->summary);
     if (auto finished = writer.finish(recording->endTimeS() - startS, ranges); !finished) {
         return failed(finished.error().message);
     }

@@ -39,18 +39,11 @@ double exerciseStartOf(const std::vector<storage::Marker>& markers, double first
     return startS;
 }
 
-std::vector<motion::RangeSummary>
+std::vector<motion::AngleSummary>
 rangeSummariesOf(const std::array<motion::AngleSummary, motion::kAngleChannelCount>& summaries) {
-    std::vector<motion::RangeSummary> ranges;
+    std::vector<motion::AngleSummary> ranges;
     for (const motion::AngleChannelInfo& info : motion::angleChannelTable()) {
-        const motion::AngleSummary& s = summaries[motion::index(info.channel)];
-        motion::RangeSummary r;
-        r.channel = info.channel;
-        r.sampleCount = s.sampleCount;
-        r.minRad = s.minRad;
-        r.maxRad = s.maxRad;
-        r.outOfRangeCount = s.outOfRangeCount;
-        ranges.push_back(r);
+        ranges.push_back(summaries[motion::index(info.channel)]);
     }
     return ranges;
 }

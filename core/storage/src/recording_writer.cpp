@@ -137,7 +137,7 @@ struct RecordingWriter::Impl {
     bool stopRequested = false;
     bool finishRequested = false;
     double finishDurationS = 0.0;
-    std::vector<motion::RangeSummary> finishRanges;
+    std::vector<AngleSummary> finishRanges;
     std::vector<HeadingAnchorRecord> finishAnchors;
     std::optional<std::vector<ProtocolStep>> finishProtocol;
     std::uint64_t flushRequested = 0;
@@ -537,8 +537,7 @@ Result<void> RecordingWriter::flush() {
     return {};
 }
 
-Result<void> RecordingWriter::finish(double durationS,
-                                     const std::vector<motion::RangeSummary>& ranges) {
+Result<void> RecordingWriter::finish(double durationS, const std::vector<AngleSummary>& ranges) {
     {
         const std::lock_guard lock(m_impl->mutex);
         if (m_impl->state == State::Failed)

@@ -36,8 +36,8 @@ AngleComparison comparisonRow(const QString& channel, const AngleSummary& before
     row.rangeChangeDeg = after.rangeDeg() - before.rangeDeg();
     if (motion::isMovementRange(before.rangeDeg()))
         row.rangeChangePercent = 100.0 * row.rangeChangeDeg / before.rangeDeg();
-    row.minChangeDeg = after.minDeg.value_or(0.0) - before.minDeg.value_or(0.0);
-    row.maxChangeDeg = after.maxDeg.value_or(0.0) - before.maxDeg.value_or(0.0);
+    row.minChangeDeg = after.minDeg().value_or(0.0) - before.minDeg().value_or(0.0);
+    row.maxChangeDeg = after.maxDeg().value_or(0.0) - before.maxDeg().value_or(0.0);
     return row;
 }
 
@@ -73,8 +73,7 @@ Result<std::vector<AngleComparison>> compareByStep(const SqlConnection& connecti
             if (seen.contains(step.step.movement))
                 continue;
             seen << step.step.movement;
-            AngleSummary missing;
-            missing.channel = step.step.movement;
+            const AngleSummary missing = AngleSummary::named(step.step.movement.toStdString());
             const ProtocolStepRange* inBefore = find(*b, step.step.movement);
             const ProtocolStepRange* inAfter = find(*a, step.step.movement);
             AngleComparison row =
@@ -132,12 +131,12 @@ Result<SessionComparison> SessionQueries::compare(std::int64_t beforeSessionId,
         comparison.angles = std::move(*rows);
     } else {
         for (const AngleSummary& b : before->summaries) {
-            const auto a =
-                std::find_if(after->summaries.begin(), after->summaries.end(),
-                             [&](const AngleSummary& s) { return s.channel == b.channel; });
+            const auto a = std::find_if(
+                after->summaries.begin(), after->summaries.end(),
+                [&](const AngleSummary& s) { return s.channelName() == b.channelName(); });
             if (a == after->summaries.end() || b.sampleCount == 0 || a->sampleCount == 0)
                 continue;
-            comparison.angles.push_back(comparisonRow(b.channel, b, *a));
+            comparison.angles.push_back(comparisonRow(channelNameOf(b), b, *a));
         }
     }
     if (Result<void> r = m_context.audit(

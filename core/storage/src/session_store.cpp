@@ -29,8 +29,8 @@ constexpr qint64 kForeignRecorderSilenceS = 120;
 // A session may start a little "in the future" when clocks of workstations disagree.
 constexpr qint64 kClockSkewAllowanceS = 300;
 
-bool isKnownChannel(motion::AngleChannel channel) {
-    return motion::index(channel) < motion::kAngleChannelCount;
+bool isKnownChannel(const std::optional<motion::AngleChannel>& channel) {
+    return channel && motion::index(*channel) < motion::kAngleChannelCount;
 }
 
 /// True when the recorder named in a session row is certainly not running any more.
@@ -128,13 +128,13 @@ Result<void> validateSession(const SessionRecord& session) {
         return failWith(*problem);
 
     std::array<bool, motion::kAngleChannelCount> seen{};
-    for (const motion::RangeSummary& range : session.ranges) {
+    for (const AngleSummary& range : session.ranges) {
         if (!isKnownChannel(range.channel))
             return failWith(u"The session contains a range of an unknown angle channel."_s);
-        const QString name = angleName(range.channel);
-        if (seen[motion::index(range.channel)])
+        const QString name = angleName(*range.channel);
+        if (seen[motion::index(*range.channel)])
             return failWith(u"The session lists the angle %1 twice."_s.arg(name));
-        seen[motion::index(range.channel)] = true;
+        seen[motion::index(*range.channel)] = true;
         const bool countsValid = range.sampleCount >= 0 && range.outOfRangeCount >= 0 &&
                                  range.outOfRangeCount <= range.sampleCount;
         const bool limitsValid =
@@ -231,21 +231,23 @@ Result<void> replaceProtocolSteps(const SqlConnection& connection, std::int64_t 
 }
 
 Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessionId,
-                             const std::vector<motion::RangeSummary>& ranges, double sampleRateHz) {
-    for (const motion::RangeSummary& range : ranges) {
+                             const std::vector<AngleSummary>& ranges, double sampleRateHz) {
+    for (const AngleSummary& range : ranges) {
         // No samples, no extremes: NULL says so, where 0 would read as a measured neutral angle.
-        const bool measured = range.sampleCount > 0;
-        const double share = range.shareOfNormalRange();
+        const bool measured = range.measured();
+        // Written for other readers of the file; this program takes the share from the extremes
+        // (AngleSummary::shareOfNormalRange) when it reads them back.
+        const std::optional<double> share = range.shareOfNormalRange();
+        const QString name = channelNameOf(range);
         Result<QSqlQuery> stored = connection.run(
-            u"store the range of %1"_s.arg(angleName(range.channel)),
+            u"store the range of %1"_s.arg(name),
             u"INSERT INTO range_summaries (session_id, angle, sample_count, min_deg, max_deg, "
             u"out_of_range_count, share_of_normal_range, out_of_range_s) "
             u"VALUES (?, ?, ?, ?, ?, ?, ?, ?)"_s,
-            {sqlInteger(sessionId), angleName(range.channel), sqlInteger(range.sampleCount),
+            {sqlInteger(sessionId), name, sqlInteger(range.sampleCount),
              measured ? QVariant(motion::radToDeg(range.minRad)) : QVariant(),
              measured ? QVariant(motion::radToDeg(range.maxRad)) : QVariant(),
-             sqlInteger(range.outOfRangeCount),
-             measured && std::isfinite(share) ? QVariant(share) : QVariant(),
+             sqlInteger(range.outOfRangeCount), share ? QVariant(*share) : QVariant(),
              sampleRateHz > 0.0
                  ? QVariant(static_cast<double>(range.outOfRangeCount) / sampleRateHz)
                  : QVariant()});
@@ -269,8 +271,8 @@ namespace {
 
 /// Rebuilds the ranges of a session from its stored angle chunks (frames were written for all
 /// channels at once, so the k-th value of every channel belongs to the same frame).
-Result<std::vector<motion::RangeSummary>> rangesFromStoredAngles(const SqlConnection& connection,
-                                                                 std::int64_t sessionId) {
+Result<std::vector<AngleSummary>> rangesFromStoredAngles(const SqlConnection& connection,
+                                                         std::int64_t sessionId) {
     Result<QSqlQuery> query =
         connection.run(u"read the recorded angles"_s,
                        u"SELECT channel, start_time_s, data FROM angle_chunks WHERE session_id = ? "
@@ -292,7 +294,7 @@ Result<std::vector<motion::RangeSummary>> rangesFromStoredAngles(const SqlConnec
             !r)
             return tl::unexpected(r.error());
     }
-    std::vector<motion::RangeSummary> ranges;
+    std::vector<AngleSummary> ranges;
     if (valuesDeg.empty())
         return ranges;
     std::size_t frames = std::numeric_limits<std::size_t>::max();
@@ -371,8 +373,7 @@ Result<std::vector<std::int64_t>> recoverInterruptedSessions(const SqlConnection
         }
         const double durationS = lastS >= firstS ? lastS - firstS : 0.0;
 
-        Result<std::vector<motion::RangeSummary>> ranges =
-            rangesFromStoredAngles(connection, candidate.id);
+        Result<std::vector<AngleSummary>> ranges = rangesFromStoredAngles(connection, candidate.id);
         if (!ranges)
             return tl::unexpected(ranges.error());
         if (Result<QSqlQuery> r = connection.run(

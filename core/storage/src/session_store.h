@@ -41,7 +41,7 @@ std::optional<QString> protocolProblem(const std::vector<ProtocolStep>& steps);
 
 /// Inserts one summary row per range (the caller holds a write transaction).
 Result<void> insertSummaries(const SqlConnection& connection, std::int64_t sessionId,
-                             const std::vector<motion::RangeSummary>& ranges, double sampleRateHz);
+                             const std::vector<AngleSummary>& ranges, double sampleRateHz);
 
 /// Marks sessions left "recording" by a writer that no longer runs as interrupted, and completes
 /// interrupted sessions left without summaries (a writer that failed or was destroyed unfinished):

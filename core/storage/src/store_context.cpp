@@ -37,16 +37,17 @@ PatientRecord patientFromRow(const QSqlQuery& query) {
 }
 
 AngleSummary summaryFromRow(const QSqlQuery& query, int first) {
-    AngleSummary s;
-    s.channel = query.value(first).toString();
-    s.sampleCount = query.value(first + 1).toLongLong();
-    if (!query.value(first + 2).isNull())
-        s.minDeg = query.value(first + 2).toDouble();
-    if (!query.value(first + 3).isNull())
-        s.maxDeg = query.value(first + 3).toDouble();
+    AngleSummary s = AngleSummary::named(query.value(first).toString().toStdString());
+    // A row without both extremes measured nothing that can be shown (a range without extremes
+    // would be no range); the program writes NULL extremes only with no samples.
+    if (!query.value(first + 2).isNull() && !query.value(first + 3).isNull()) {
+        s.sampleCount = query.value(first + 1).toLongLong();
+        s.minRad = motion::degToRad(query.value(first + 2).toDouble());
+        s.maxRad = motion::degToRad(query.value(first + 3).toDouble());
+    }
     s.outOfRangeCount = query.value(first + 4).toLongLong();
-    if (!query.value(first + 5).isNull())
-        s.shareOfNormalRange = query.value(first + 5).toDouble();
+    // The stored share_of_normal_range (first + 5) is not read back: the share follows from the
+    // extremes and the published normal range in one place, AngleSummary::shareOfNormalRange().
     if (!query.value(first + 6).isNull())
         s.outOfRangeS = query.value(first + 6).toDouble();
     return s;
@@ -144,20 +145,11 @@ Result<std::vector<SessionRecord>> StoreContext::loadSessions(const QString& whe
             if (session == indexOfSession.end())
                 continue;
             SessionRecord& record = sessions[session->second];
-            const AngleSummary summary = summaryFromRow(*query, 1);
-            record.summaries.push_back(summary);
+            AngleSummary summary = summaryFromRow(*query, 1);
             // A channel a later version added means nothing to the enum; it stays in summaries.
-            const std::optional<motion::AngleChannel> channel =
-                detail::angleFromName(summary.channel);
-            if (!channel)
-                continue;
-            motion::RangeSummary range;
-            range.channel = *channel;
-            range.sampleCount = summary.sampleCount;
-            range.minRad = motion::degToRad(summary.minDeg.value_or(0.0));
-            range.maxRad = motion::degToRad(summary.maxDeg.value_or(0.0));
-            range.outOfRangeCount = summary.outOfRangeCount;
-            record.ranges.push_back(range);
+            if (summary.channel)
+                record.ranges.push_back(summary);
+            record.summaries.push_back(std::move(summary));
         }
     }
     {
@@ -190,12 +182,13 @@ Result<std::vector<SessionRecord>> StoreContext::loadSessions(const QString& whe
     }
     for (SessionRecord& session : sessions) {
         std::sort(session.ranges.begin(), session.ranges.end(),
-                  [](const motion::RangeSummary& a, const motion::RangeSummary& b) {
-                      return motion::index(a.channel) < motion::index(b.channel);
+                  [](const AngleSummary& a, const AngleSummary& b) {
+                      return motion::index(*a.channel) < motion::index(*b.channel);
                   });
-        std::sort(
-            session.summaries.begin(), session.summaries.end(),
-            [](const AngleSummary& a, const AngleSummary& b) { return a.channel < b.channel; });
+        std::sort(session.summaries.begin(), session.summaries.end(),
+                  [](const AngleSummary& a, const AngleSummary& b) {
+                      return channelNameOf(a) < channelNameOf(b);
+                  });
     }
     if (Result<void> r = transaction.commit(); !r)
         return tl::unexpected(r.error());
@@ -252,11 +245,9 @@ Result<std::vector<ProtocolStep>> readProtocol(const SqlConnection& connection,
 Result<AngleSummary> windowSummary(const SqlConnection& connection, std::int64_t sessionId,
                                    const QString& name, double fromS, double toS,
                                    double sampleRateHz) {
-    AngleSummary summary;
-    summary.channel = name;
     const std::optional<motion::AngleChannel> channel = detail::angleFromName(name);
     if (!channel)
-        return summary;
+        return AngleSummary::named(name.toStdString());
     Result<AngleSeries> series = readAngleSeries(connection, sessionId, name);
     if (!series)
         return tl::unexpected(series.error());
@@ -269,17 +260,9 @@ Result<AngleSummary> windowSummary(const SqlConnection& connection, std::int64_t
         values[motion::index(*channel)] = series->valuesRad[k];
         accumulator.add(values);
     }
-    const motion::RangeSummary& range = accumulator.summary(*channel);
-    summary.sampleCount = range.sampleCount;
-    summary.outOfRangeCount = range.outOfRangeCount;
-    if (range.sampleCount > 0) {
-        summary.minDeg = motion::radToDeg(range.minRad);
-        summary.maxDeg = motion::radToDeg(range.maxRad);
-        if (const double share = range.shareOfNormalRange(); std::isfinite(share))
-            summary.shareOfNormalRange = share;
-        if (sampleRateHz > 0.0)
-            summary.outOfRangeS = static_cast<double>(range.outOfRangeCount) / sampleRateHz;
-    }
+    AngleSummary summary = accumulator.summary(*channel);
+    if (summary.measured() && sampleRateHz > 0.0)
+        summary.outOfRangeS = static_cast<double>(summary.outOfRangeCount) / sampleRateHz;
     return summary;
 }
 
@@ -288,9 +271,7 @@ namespace {
 Result<AngleSummary> stepSummary(const SqlConnection& connection, std::int64_t sessionId,
                                  const ProtocolStep& step, double sampleRateHz) {
     if (!step.startS || !step.endS) {
-        AngleSummary summary;
-        summary.channel = step.movement;
-        return summary;
+        return AngleSummary::named(step.movement.toStdString());
     }
     return windowSummary(connection, sessionId, step.movement, *step.startS, *step.endS,
                          sampleRateHz);

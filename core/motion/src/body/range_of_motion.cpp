@@ -3,6 +3,7 @@
 #include "rehab/motion/range_of_motion.h"
 
 #include "rehab/motion/normative_ranges.h"
+#include "rehab/motion/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +11,50 @@
 
 namespace rehab::motion {
 
-double RangeSummary::shareOfNormalRange() const {
-    const AngleLimit& normal = normativeRange(channel).normal;
-    return rangeRad() / (normal.maxRad - normal.minRad);
+AngleSummary AngleSummary::of(AngleChannel c) {
+    AngleSummary s;
+    s.channel = c;
+    return s;
+}
+
+AngleSummary AngleSummary::named(std::string_view name) {
+    AngleSummary s;
+    s.channel = angleChannelFromName(name);
+    if (!s.channel) {
+        s.otherChannelName = std::string(name);
+    }
+    return s;
+}
+
+std::string_view AngleSummary::channelName() const {
+    return channel ? angleChannelInfo(*channel).name : std::string_view(otherChannelName);
+}
+
+std::optional<double> AngleSummary::minDeg() const {
+    return measured() ? std::optional<double>(radToDeg(minRad)) : std::nullopt;
+}
+
+std::optional<double> AngleSummary::maxDeg() const {
+    return measured() ? std::optional<double>(radToDeg(maxRad)) : std::nullopt;
+}
+
+double AngleSummary::rangeDeg() const {
+    return measured() ? radToDeg(maxRad) - radToDeg(minRad) : 0.0;
+}
+
+std::optional<double> shareOfRange(const AngleSummary& summary, const AngleLimit& limit) {
+    const double widthRad = limit.maxRad - limit.minRad;
+    if (!summary.measured() || !(widthRad > 0.0)) {
+        return std::nullopt;
+    }
+    return summary.rangeRad() / widthRad;
+}
+
+std::optional<double> AngleSummary::shareOfNormalRange() const {
+    if (!channel) {
+        return std::nullopt; // no published range of a channel this program does not know
+    }
+    return shareOfRange(*this, normativeRange(*channel).normal);
 }
 
 RangeAccumulator::RangeAccumulator(const AngleLimits& limits)
@@ -22,8 +64,7 @@ RangeAccumulator::RangeAccumulator(const AngleLimits& limits)
 
 void RangeAccumulator::reset() {
     for (std::size_t i = 0; i < kAngleChannelCount; ++i) {
-        m_summary[i] = RangeSummary{};
-        m_summary[i].channel = static_cast<AngleChannel>(i);
+        m_summary[i] = AngleSummary::of(static_cast<AngleChannel>(i));
     }
 }
 
@@ -34,7 +75,7 @@ void RangeAccumulator::add(const AngleValues& anglesRad) {
         if (!std::isfinite(angleRad)) {
             continue;
         }
-        RangeSummary& s = m_summary[i];
+        AngleSummary& s = m_summary[i];
         if (s.sampleCount == 0) {
             s.minRad = angleRad;
             s.maxRad = angleRad;
@@ -112,11 +153,6 @@ std::vector<Repetition> countRepetitions(std::span<const double> timesS,
     return reps;
 }
 
-double AngleSummary::shareOfLimitRange() const {
-    const double limitRange = limit.maxRad - limit.minRad;
-    return limitRange > 0.0 ? rangeRad() / limitRange : 0.0;
-}
-
 std::array<AngleSummary, kAngleChannelCount>
 summarizeAngles(std::span<const double> timesS,
                 const std::array<std::vector<double>, kAngleChannelCount>& anglesRad,
@@ -124,8 +160,8 @@ summarizeAngles(std::span<const double> timesS,
     std::array<AngleSummary, kAngleChannelCount> out;
     for (std::size_t c = 0; c < kAngleChannelCount; ++c) {
         AngleSummary& s = out[c];
-        s.channel = static_cast<AngleChannel>(c);
-        s.limit = limits[c];
+        s = AngleSummary::of(static_cast<AngleChannel>(c));
+        s.outOfRangeS = 0.0;
         const std::vector<double>& values = anglesRad[c];
         const std::size_t n = std::min(values.size(), timesS.size());
         for (std::size_t i = 0; i < n; ++i) {
@@ -140,14 +176,14 @@ summarizeAngles(std::span<const double> timesS,
             s.minRad = std::min(s.minRad, a);
             s.maxRad = std::max(s.maxRad, a);
             ++s.sampleCount;
-            if (isOutOfRange(a, s.limit)) {
+            if (isOutOfRange(a, limits[c])) {
                 if (s.outOfRangeCount == 0) {
                     s.firstOutOfRangeS = timesS[i];
                 }
                 ++s.outOfRangeCount;
                 // Each flagged sample stands for the interval up to the next one.
                 if (i + 1 < n) {
-                    s.outOfRangeS += timesS[i + 1] - timesS[i];
+                    *s.outOfRangeS += timesS[i + 1] - timesS[i];
                 }
             }
         }

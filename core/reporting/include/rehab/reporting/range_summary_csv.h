@@ -21,6 +21,6 @@ struct SummaryHeader {
 /// `angle,min_deg,max_deg,range_deg,normal_min_deg,normal_max_deg,share_of_normal_pct,samples,out_of_range_samples`.
 /// Fails with a message when the file cannot be written; never leaves a half-written file behind.
 Result<void> writeRangeSummaryCsv(const QString& filePath, const SummaryHeader& header,
-                                  std::span<const motion::RangeSummary> ranges);
+                                  std::span<const motion::AngleSummary> ranges);
 
 } // namespace rehab::reporting

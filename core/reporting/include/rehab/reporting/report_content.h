@@ -3,12 +3,19 @@
 // degrees here because a report prints degrees.
 #pragma once
 
+#include "rehab/motion/normative_ranges.h"
+#include "rehab/motion/range_of_motion.h"
+#include "rehab/motion/units.h"
+
 #include <QDate>
 #include <QDateTime>
 #include <QImage>
 #include <QString>
+#include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rehab::reporting {
@@ -24,20 +31,27 @@ struct ReportPatient {
     QString diagnosis;       ///< empty when pseudonymised
 };
 
-/// One measured angle of a session.
-struct ReportAngle {
-    QString channel; ///< e.g. "elbow_r_flexion"
-    std::int64_t sampleCount = 0;
-    std::optional<double> minDeg;
-    std::optional<double> maxDeg;
-    double rangeDeg() const { return minDeg && maxDeg ? *maxDeg - *minDeg : 0.0; }
-    /// The published normal range of the angle (AAOS, resources/normative), when known.
-    std::optional<double> normalMinDeg;
-    std::optional<double> normalMaxDeg;
-    /// The share of the normal range reached, 0-1 (above 1 past the limits).
-    std::optional<double> shareOfNormal;
-    std::optional<double> outOfRangeS;
-};
+/// One measured angle of a session: the core's summary of one angle over a recording, the same
+/// type storage reads and Compare shows (its share of the normal range is
+/// AngleSummary::shareOfNormalRange()).
+using motion::AngleSummary;
+
+/// The angle's channel name as Qt text, e.g. "elbow_r_flexion".
+inline QString channelNameOf(const AngleSummary& angle) {
+    const std::string_view name = angle.channelName();
+    return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+/// The published normal range of the angle (AAOS, resources/normative), degrees, when both of its
+/// bounds are published: the range AngleSummary::shareOfNormalRange() takes the share of.
+inline std::optional<std::pair<double, double>> normalRangeDeg(const AngleSummary& angle) {
+    if (!angle.channel)
+        return std::nullopt;
+    const motion::AngleLimit& normal = motion::normativeRange(*angle.channel).normal;
+    if (!std::isfinite(normal.minRad) || !std::isfinite(normal.maxRad))
+        return std::nullopt;
+    return std::pair{motion::radToDeg(normal.minRad), motion::radToDeg(normal.maxRad)};
+}
 
 /// The stored calibration of one node, as far as the report judges its quality.
 struct ReportCalibration {
@@ -87,7 +101,7 @@ struct ReportSession {
     /// The clinician's notes; empty (and said to be withheld) in a pseudonymised report.
     QString notes;
     std::vector<ReportNode> nodes;
-    std::vector<ReportAngle> angles; ///< measured channels, in the order to print them
+    std::vector<AngleSummary> angles; ///< measured channels, in the order to print them
     std::vector<ReportMarker> markers;
     std::vector<ReportCurve> curves; ///< the angles whose curves the report draws
 };

@@ -34,7 +34,7 @@ class StoredResultWorker;
 struct RecordingSummary {
     QDateTime startedAtUtc;
     double durationS = 0.0;
-    std::vector<motion::RangeSummary> ranges; ///< every angle channel, in AngleChannel order
+    std::vector<motion::AngleSummary> ranges; ///< every angle channel, in AngleChannel order
     /// The session the recording writer stored (0 when recording without a writer, or failed).
     std::int64_t storedSessionId = 0;
     /// Why the writer could not store all of it (empty when it did).
@@ -243,7 +243,7 @@ private:
     QElapsedTimer m_pauseClock;
     qint64 m_pausedTotalMs = 0;
     /// The ranges accumulated before the latest pause (merged over every pause).
-    std::vector<motion::RangeSummary> m_rangesBeforePause;
+    std::vector<motion::AngleSummary> m_rangesBeforePause;
 };
 
 } // namespace rehab::session

@@ -36,7 +36,7 @@ struct StoredResultOptions {
 double exerciseStartOf(const std::vector<storage::Marker>& markers, double firstSampleS);
 
 /// The ranges of every channel, in AngleChannel order, from their summaries.
-std::vector<motion::RangeSummary>
+std::vector<motion::AngleSummary>
 rangeSummariesOf(const std::array<motion::AngleSummary, motion::kAngleChannelCount>& summaries);
 
 /// The result of the frames of a played session: every channel's series and the summary from

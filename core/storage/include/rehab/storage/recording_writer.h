@@ -71,7 +71,7 @@ public:
     Result<void> flush();
     /// Commits what is queued, stores the summaries, duration and status "complete", and stops
     /// the thread. After a failure returns the failure.
-    Result<void> finish(double durationS, const std::vector<motion::RangeSummary>& ranges);
+    Result<void> finish(double durationS, const std::vector<AngleSummary>& ranges);
     /// Six-axis: the live estimator's heading anchors (session clock), stored by finish() in its
     /// last transaction. Call before finish(); anchors with a non-finite value are left out.
     void setHeadingAnchors(std::vector<HeadingAnchorRecord> anchors);

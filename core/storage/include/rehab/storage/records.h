@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace rehab::storage {
@@ -95,20 +96,16 @@ struct NodeSetupEntry {
     friend bool operator==(const NodeSetupEntry&, const NodeSetupEntry&) = default;
 };
 
-/// The clinical summary of one joint angle in a session, keyed by the channel's text name so that
-/// channels a newer body model adds are kept and shown even where this program has no enum value.
-struct AngleSummary {
-    QString channel; ///< e.g. "elbow_r_flexion"
-    std::int64_t sampleCount = 0;
-    std::optional<double> minDeg; ///< empty when no sample was recorded
-    std::optional<double> maxDeg;
-    double rangeDeg() const { return minDeg && maxDeg ? *maxDeg - *minDeg : 0.0; }
-    /// Share of the joint's Table 1 range covered, 0-1 (may exceed 1); empty when unknown.
-    std::optional<double> shareOfNormalRange;
-    std::int64_t outOfRangeCount = 0;
-    /// Time spent outside the Table 1 limits, seconds; empty when the angle rate is unknown.
-    std::optional<double> outOfRangeS;
-};
+/// The clinical summary of one joint angle in a session: the one summary type of the core
+/// (motion::AngleSummary). Stored under the channel's text name, so that channels a newer body
+/// model adds are kept and shown even where this program has no AngleChannel for them.
+using AngleSummary = motion::AngleSummary;
+
+/// The summary's channel name (AngleSummary::channelName()) as Qt text, e.g. "elbow_r_flexion".
+inline QString channelNameOf(const AngleSummary& summary) {
+    const std::string_view name = summary.channelName();
+    return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
 
 /// Stored: the session's angle series and summaries are the offline estimator's result
 /// (motion::estimateRecording) over its stored raw samples. Failed: processing failed; the raw
@@ -135,7 +132,7 @@ struct ProcessedSessionResult {
     /// channel of motion::angleChannelTable().
     std::array<std::vector<double>, motion::kAngleChannelCount> anglesRad;
     /// Every channel, in AngleChannel order, over the exercise.
-    std::vector<motion::RangeSummary> ranges;
+    std::vector<AngleSummary> ranges;
 };
 
 /// One step of a session's recording protocol (schema 7): the movement asked for and the stretch
@@ -174,7 +171,7 @@ struct SessionRecord {
     std::vector<SessionNode> nodes; ///< the node-to-segment setup
     /// Input of SessionRepository::add() and output of the queries: the channels this program
     /// knows, in AngleChannel order.
-    std::vector<motion::RangeSummary> ranges;
+    std::vector<AngleSummary> ranges;
     /// Input of SessionRepository::add() only (read with SessionRepository::protocol): the
     /// recording protocol, in the order its steps were asked for; empty when the session was
     /// recorded without one.
