@@ -8,6 +8,7 @@
 #include "rehab/ui/mag_calibration_dialog.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/node_panel.h"
+#include "test_widgets.h"
 
 #include <Eigen/Geometry>
 #include <QAction>
@@ -27,6 +28,7 @@
 #include <random>
 
 using namespace rehab;
+using test::child;
 
 namespace {
 
@@ -148,7 +150,8 @@ TEST_F(CalibrationUiTest, NodePanelListsSimulatedNodesAndTheirLastCalibration) {
             << "row " << row;
         EXPECT_EQ(model.nodeKeyAt(row), QStringLiteral("sim-%1").arg(model.nodeIdAt(row)));
     }
-    EXPECT_FALSE(panel.calibrateButton()->isEnabled()) << "no node selected yet";
+    EXPECT_FALSE(child<QPushButton>(panel, "nodePanelCalibrateButton")->isEnabled())
+        << "no node selected yet";
 
     // A calibration stored for the third node shows its time; the others stay "never".
     const QDateTime calibratedAt(QDate(2026, 3, 4), QTime(10, 20), Qt::LocalTime);
@@ -165,8 +168,8 @@ TEST_F(CalibrationUiTest, NodePanelListsSimulatedNodesAndTheirLastCalibration) {
     // The button asks for the selected node's calibration.
     QSignalSpy requested(&panel, &ui::NodePanel::magCalibrationRequested);
     ASSERT_TRUE(panel.selectNode(model.nodeIdAt(2)));
-    ASSERT_TRUE(panel.calibrateButton()->isEnabled());
-    QTest::mouseClick(panel.calibrateButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QPushButton>(panel, "nodePanelCalibrateButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(panel, "nodePanelCalibrateButton"), Qt::LeftButton);
     ASSERT_EQ(requested.count(), 1);
     EXPECT_EQ(requested.front().at(0).value<motion::NodeId>(), model.nodeIdAt(2));
     EXPECT_EQ(requested.front().at(1).toString(), model.nodeKeyAt(2));
@@ -189,7 +192,7 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
     dialog.show();
     EXPECT_FALSE(dialog.isModal());
     EXPECT_TRUE(dialog.windowTitle().contains(QStringLiteral("(simulated node)")));
-    EXPECT_EQ(dialog.progressBar()->value(), 0);
+    EXPECT_EQ(child<QProgressBar>(dialog, "magProgressBar")->value(), 0);
 
     // Interleaved with the capture: another node's readings and interpolated samples, both
     // nonsense for this node (a 300 uT constant); collected, they would spoil the fit.
@@ -205,12 +208,12 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
         source.emitBatch(interpolated);
     }
     // The samples arrive queued and the bar moves on the dialog's timer.
-    QTRY_COMPARE_WITH_TIMEOUT(dialog.progressBar()->value(), 100, 10000);
-    EXPECT_TRUE(dialog.coverageLabel()->text().contains(QStringLiteral("%")));
+    QTRY_COMPARE_WITH_TIMEOUT(child<QProgressBar>(dialog, "magProgressBar")->value(), 100, 10000);
+    EXPECT_TRUE(child<QLabel>(dialog, "magCoverageLabel")->text().contains(QStringLiteral("%")));
 
-    QTest::mouseClick(dialog.finishButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magFinishButton"), Qt::LeftButton);
     ASSERT_EQ(dialog.state(), ui::MagCalibrationDialog::State::Accepted)
-        << dialog.messageLabel()->text().toStdString();
+        << child<QLabel>(dialog, "magMessageLabel")->text().toStdString();
     const motion::MagCalibration& mag = dialog.calibration().mag;
     EXPECT_TRUE(mag.fitted);
     // 1 uT: the noise is 0.2 uT per axis over ~3000 readings, so the centre is known far better;
@@ -218,7 +221,8 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
     EXPECT_LT((mag.hardIronMicroT - kHardIronMicroT).norm(), 1.0);
     EXPECT_GT(mag.coverageFraction, 0.9) << "a full spiral covers every direction cell";
     EXPECT_LT(mag.residualPercent, mag.rawResidualPercent);
-    EXPECT_TRUE(dialog.messageLabel()->text().contains(QStringLiteral("Calibrated")));
+    EXPECT_TRUE(
+        child<QLabel>(dialog, "magMessageLabel")->text().contains(QStringLiteral("Calibrated")));
 
     // Applied once, live, with the stored value; the previous gyro bias is kept.
     ASSERT_EQ(applied.size(), 1U);
@@ -239,7 +243,7 @@ TEST_F(CalibrationUiTest, FullSphereCaptureIsAcceptedStoredAndApplied) {
     const std::size_t kept = dialog.collector().sampleCount();
     dialog.addSamples(batchOf(kNode, capture));
     EXPECT_EQ(dialog.collector().sampleCount(), kept);
-    QTest::mouseClick(dialog.finishButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magFinishButton"), Qt::LeftButton);
     EXPECT_FALSE(dialog.isVisible());
 }
 
@@ -255,28 +259,29 @@ TEST_F(CalibrationUiTest, OnePlaneCaptureIsRefusedAndStoresNothing) {
     dialog.addSamples(batchOf(kNode, onePlaneCapture(2000)));
     ASSERT_GT(dialog.collector().sampleCount(), 100U);
 
-    QTest::mouseClick(dialog.finishButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magFinishButton"), Qt::LeftButton);
     EXPECT_EQ(dialog.state(), ui::MagCalibrationDialog::State::Refused);
-    const QString message = dialog.messageLabel()->text();
+    const QString message = child<QLabel>(dialog, "magMessageLabel")->text();
     EXPECT_TRUE(message.contains(QStringLiteral("previous calibration is kept")))
         << message.toStdString();
-    EXPECT_TRUE(dialog.messageLabel()->styleSheet().contains(QStringLiteral("#b00020")));
-    EXPECT_TRUE(dialog.tryAgainButton()->isVisible());
-    EXPECT_FALSE(dialog.finishButton()->isEnabled());
+    EXPECT_TRUE(
+        child<QLabel>(dialog, "magMessageLabel")->styleSheet().contains(QStringLiteral("#b00020")));
+    EXPECT_TRUE(child<QPushButton>(dialog, "magTryAgainButton")->isVisible());
+    EXPECT_FALSE(child<QPushButton>(dialog, "magFinishButton")->isEnabled());
     EXPECT_EQ(appliedCount, 0);
     EXPECT_EQ(storedCount(QStringLiteral("test-3")), 0U);
     EXPECT_FALSE(dialog.calibration().mag.fitted);
     EXPECT_EQ(dialog.calibration().gyro.biasRadPerS, previousCalibration().gyro.biasRadPerS);
 
     // Try again starts a fresh capture, which this time covers the sphere.
-    QTest::mouseClick(dialog.tryAgainButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magTryAgainButton"), Qt::LeftButton);
     EXPECT_EQ(dialog.state(), ui::MagCalibrationDialog::State::Collecting);
     EXPECT_EQ(dialog.collector().sampleCount(), 0U);
-    EXPECT_TRUE(dialog.messageLabel()->text().isEmpty());
+    EXPECT_TRUE(child<QLabel>(dialog, "magMessageLabel")->text().isEmpty());
     dialog.addSamples(batchOf(kNode, fullSphereCapture(3000)));
-    QTest::mouseClick(dialog.finishButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magFinishButton"), Qt::LeftButton);
     EXPECT_EQ(dialog.state(), ui::MagCalibrationDialog::State::Accepted)
-        << dialog.messageLabel()->text().toStdString();
+        << child<QLabel>(dialog, "magMessageLabel")->text().toStdString();
     EXPECT_EQ(appliedCount, 1);
     EXPECT_EQ(storedCount(QStringLiteral("test-3")), 1U);
 }
@@ -290,7 +295,7 @@ TEST_F(CalibrationUiTest, MainWindowHasSensorsDockAndCalibrationDoesNotBlockTheD
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     controller.start();
 
-    ui::NodePanel* panel = window.nodePanel();
+    ui::NodePanel* panel = child<ui::NodePanel>(window, "sensorsDock");
     ASSERT_NE(panel, nullptr);
     EXPECT_EQ(panel->model()->rowCount(), 15);
     // Hidden by default (the Sensors page shows the nodes); View > Sensors shows it.
@@ -301,7 +306,7 @@ TEST_F(CalibrationUiTest, MainWindowHasSensorsDockAndCalibrationDoesNotBlockTheD
     EXPECT_TRUE(panel->isVisible());
 
     ASSERT_TRUE(panel->selectNode(panel->model()->nodeIdAt(0)));
-    QTest::mouseClick(panel->calibrateButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(panel, "nodePanelCalibrateButton"), Qt::LeftButton);
     ui::MagCalibrationDialog* dialog = window.magCalibrationDialog();
     ASSERT_NE(dialog, nullptr);
     EXPECT_TRUE(dialog->isVisible());
@@ -312,7 +317,7 @@ TEST_F(CalibrationUiTest, MainWindowHasSensorsDockAndCalibrationDoesNotBlockTheD
     const std::uint64_t frames = window.displayedFrameCount();
     QTRY_VERIFY_WITH_TIMEOUT(window.displayedFrameCount() > frames + 5, 15000);
     QTRY_VERIFY_WITH_TIMEOUT(dialog->collector().sampleCount() > 0, 15000);
-    QTest::mouseClick(dialog->cancelButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "magCancelButton"), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(window.magCalibrationDialog() == nullptr, 5000);
     controller.stop();
 }
@@ -335,7 +340,7 @@ TEST_F(CalibrationUiTest, StoppingARecordingStoresTheTrackedGyroBias) {
     ASSERT_TRUE(window.selectPatient(*patientId));
     controller.start();
     QTRY_VERIFY_WITH_TIMEOUT(controller.isStreaming(), 10000);
-    window.recordAction()->trigger();
+    child<QAction>(window, "recordAction")->trigger();
     ASSERT_TRUE(controller.isRecording());
 
     // Nodes on segments that hold still during elbow flexion rest long enough for a bias estimate.
@@ -367,7 +372,7 @@ TEST_F(CalibrationUiTest, StoppingARecordingStoresTheTrackedGyroBias) {
     // Every node whose bias was estimated has its latest record with that bias; the dock shows it.
     const std::vector<std::string> keys = estimatedKeys();
     ASSERT_FALSE(keys.empty());
-    const ui::NodeStatusModel& model = *window.nodePanel()->model();
+    const ui::NodeStatusModel& model = *child<ui::NodePanel>(window, "sensorsDock")->model();
     for (const std::string& key : keys) {
         const QString nodeKey = QString::fromStdString(key);
         const auto latest = m_database->calibrations().latest(nodeKey);

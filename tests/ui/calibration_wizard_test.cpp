@@ -10,6 +10,7 @@
 #include "rehab/storage/database.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QCheckBox>
 #include <QLabel>
@@ -27,6 +28,7 @@
 
 using namespace rehab;
 using motion::Segment;
+using test::child;
 
 namespace {
 
@@ -72,7 +74,8 @@ struct StepLog {
         QObject::connect(
             &wizard, &ui::CalibrationWizard::stepFinished, &wizard,
             [this, &wizard](int step, bool passed) {
-                entries.push_back({step, passed, wizard.qualityLabel()->text().toStdString()});
+                entries.push_back(
+                    {step, passed, child<QLabel>(wizard, "wizardQuality")->text().toStdString()});
             });
     }
     struct Entry {
@@ -85,13 +88,13 @@ struct StepLog {
 
 /// The text of a summary cell.
 QString cell(const ui::CalibrationWizard& wizard, int row, int column) {
-    const QTableWidgetItem* item = wizard.summaryTable()->item(row, column);
+    const QTableWidgetItem* item = child<QTableWidget>(wizard, "wizardSummary")->item(row, column);
     return item != nullptr ? item->text() : QString();
 }
 
 /// The summary's row whose first cell starts with `title`, -1 without one.
 int rowOf(const ui::CalibrationWizard& wizard, const QString& title) {
-    for (int row = 0; row < wizard.summaryTable()->rowCount(); ++row) {
+    for (int row = 0; row < child<QTableWidget>(wizard, "wizardSummary")->rowCount(); ++row) {
         if (cell(wizard, row, 0).startsWith(title)) {
             return row;
         }
@@ -117,31 +120,35 @@ TEST(CalibrationWizard, OneStartRunsEveryStepToTheSummaryAndAppliesTheMountings)
     EXPECT_FALSE(wizard.isModal());
     // Magnetometers, neutral pose, then thorax, upper arm and forearm (the hand: by the pose).
     ASSERT_EQ(wizard.steps().size(), 5U);
-    EXPECT_TRUE(wizard.simulatedLabel()->text().contains(QStringLiteral("Simulated")));
-    EXPECT_FALSE(wizard.summaryTable()->isVisible());
+    EXPECT_TRUE(
+        child<QLabel>(wizard, "wizardSimulated")->text().contains(QStringLiteral("Simulated")));
+    EXPECT_FALSE(child<QTableWidget>(wizard, "wizardSummary")->isVisible());
     StepLog log(wizard);
     QSignalSpy recording(&wizard, &ui::CalibrationWizard::stepRecordingStarted);
     QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
 
     // One click. First the countdown: nothing is recorded and the patient is not asked yet.
-    EXPECT_TRUE(wizard.progressBar()->isVisible());
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    EXPECT_TRUE(child<QProgressBar>(wizard, "wizardProgress")->isVisible());
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
     EXPECT_TRUE(wizard.isGettingReady());
-    EXPECT_TRUE(wizard.countdownLabel()->text().startsWith(QStringLiteral("Get ready")));
-    EXPECT_FALSE(wizard.startButton()->isVisible());
+    EXPECT_TRUE(
+        child<QLabel>(wizard, "wizardCountdown")->text().startsWith(QStringLiteral("Get ready")));
+    EXPECT_FALSE(child<QPushButton>(wizard, "wizardStart")->isVisible());
     EXPECT_EQ(recording.count(), 0);
 
     // Magnetometers: the bar shows the coverage the label states (not a separate progress).
-    ASSERT_TRUE(QTest::qWaitFor([&] { return wizard.progressBar()->value() > 20; }, 60000));
-    const QString coverage = wizard.coverageLabel()->text();
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return child<QProgressBar>(wizard, "wizardProgress")->value() > 20; }, 60000));
+    const QString coverage = child<QLabel>(wizard, "wizardCoverage")->text();
     ASSERT_TRUE(coverage.startsWith(QStringLiteral("Directions covered: ")))
         << coverage.toStdString();
     const int stated = coverage.section(QLatin1Char(' '), 2, 2).toInt();
-    EXPECT_NEAR(stated, wizard.progressBar()->value(), 1) << coverage.toStdString();
+    EXPECT_NEAR(stated, child<QProgressBar>(wizard, "wizardProgress")->value(), 1)
+        << coverage.toStdString();
 
     // Then every step follows without another click.
     ASSERT_TRUE(applied.count() == 1 || applied.wait(120000))
-        << wizard.qualityLabel()->text().toStdString();
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     EXPECT_EQ(recording.count(), 5);
     ASSERT_EQ(log.entries.size(), 5U);
     for (std::size_t i = 0; i < log.entries.size(); ++i) {
@@ -162,8 +169,8 @@ TEST(CalibrationWizard, OneStartRunsEveryStepToTheSummaryAndAppliesTheMountings)
     EXPECT_EQ(wizard.state(), ui::CalibrationWizard::StepState::Finished);
 
     // The summary: a row per node with its method and quality; nothing refused.
-    ASSERT_TRUE(wizard.summaryTable()->isVisible());
-    ASSERT_GE(wizard.summaryTable()->rowCount(), 4);
+    ASSERT_TRUE(child<QTableWidget>(wizard, "wizardSummary")->isVisible());
+    ASSERT_GE(child<QTableWidget>(wizard, "wizardSummary")->rowCount(), 4);
     int functional = 0;
     int npose = 0;
     for (int row = 0; row < 4; ++row) {
@@ -208,7 +215,8 @@ TEST(CalibrationWizard, AFailedStepStopsTheSequenceWhichGoesOnAfterARepeat) {
     Bench bench(dir.filePath(QStringLiteral("repeat.sqlite")));
     ui::CalibrationWizard wizard(bench.context);
     wizard.show();
-    QTest::mouseClick(wizard.skipButton(), Qt::LeftButton); // magnetometers: keep the stored ones
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardSkip"),
+                      Qt::LeftButton); // magnetometers: keep the stored ones
     ASSERT_EQ(wizard.currentStep(), 1);
     EXPECT_EQ(wizard.state(), ui::CalibrationWizard::StepState::Ready);
 
@@ -223,22 +231,25 @@ TEST(CalibrationWizard, AFailedStepStopsTheSequenceWhichGoesOnAfterARepeat) {
         }
     });
     StepLog log(wizard);
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor(
         [&] { return wizard.state() == ui::CalibrationWizard::StepState::Failed; }, 60000));
     ASSERT_EQ(log.entries.size(), 2U);
     EXPECT_TRUE(log.entries[0].passed); // the neutral pose
     EXPECT_FALSE(log.entries[1].passed);
     EXPECT_EQ(wizard.currentStep(), 2);
-    EXPECT_TRUE(wizard.repeatButton()->isVisible());
-    EXPECT_EQ(wizard.repeatButton()->text(), QStringLiteral("Repeat this step"));
-    EXPECT_TRUE(wizard.qualityLabel()->text().contains(QStringLiteral("too small")))
-        << wizard.qualityLabel()->text().toStdString();
+    EXPECT_TRUE(child<QPushButton>(wizard, "wizardRepeat")->isVisible());
+    EXPECT_EQ(child<QPushButton>(wizard, "wizardRepeat")->text(),
+              QStringLiteral("Repeat this step"));
+    EXPECT_TRUE(
+        child<QLabel>(wizard, "wizardQuality")->text().contains(QStringLiteral("too small")))
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     // Repeated, the patient does it, and the remaining steps follow.
     QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
-    QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
-    EXPECT_FALSE(wizard.repeatButton()->isVisible());
-    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardRepeat"), Qt::LeftButton);
+    EXPECT_FALSE(child<QPushButton>(wizard, "wizardRepeat")->isVisible());
+    ASSERT_TRUE(applied.wait(120000))
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     ASSERT_EQ(log.entries.size(), 5U); // neutral pose, thorax twice, upper arm, forearm
     // The sequence had stopped: the next step to finish is the repeated one.
     EXPECT_EQ(log.entries[2].step, 2);
@@ -326,20 +337,21 @@ TEST(CalibrationWizard, TheWalkStepCalibratesARotatedPelvisAndTheKneesFromAFewSt
     Bench bench(dir.filePath(QStringLiteral("walk.sqlite")), kLegs);
     ui::CalibrationWizard wizard(bench.context);
     wizard.show();
-    ASSERT_TRUE(wizard.walkCheckBox()->isVisible());
-    ASSERT_TRUE(wizard.walkCheckBox()->isEnabled());
+    ASSERT_TRUE(child<QCheckBox>(wizard, "wizardWalk")->isVisible());
+    ASSERT_TRUE(child<QCheckBox>(wizard, "wizardWalk")->isEnabled());
     ASSERT_EQ(wizard.steps().size(), 7U); // magnetometers, neutral pose, five movements
-    QTest::mouseClick(wizard.walkCheckBox(), Qt::LeftButton);
+    QTest::mouseClick(child<QCheckBox>(wizard, "wizardWalk"), Qt::LeftButton);
     // The walk replaces the pelvis's, the thighs' and the shanks' movements.
     ASSERT_EQ(wizard.steps().size(), 3U);
     EXPECT_EQ(wizard.steps()[2].kind, ui::CalibrationWizard::StepKind::Walk);
 
     StepLog log(wizard);
     QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
-    QTest::mouseClick(wizard.skipButton(), Qt::LeftButton);
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
-    EXPECT_FALSE(wizard.walkCheckBox()->isVisible());
-    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardSkip"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
+    EXPECT_FALSE(child<QCheckBox>(wizard, "wizardWalk")->isVisible());
+    ASSERT_TRUE(applied.wait(120000))
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     ASSERT_EQ(log.entries.size(), 3U);
     const QString walked = QString::fromStdString(log.entries[2].text);
     EXPECT_TRUE(walked.startsWith(QStringLiteral("Good: the patient walked")))
@@ -407,7 +419,7 @@ TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
     Bench bench(dir.filePath(QStringLiteral("short-walk.sqlite")), kLegs);
     ui::CalibrationWizard wizard(bench.context);
     wizard.show();
-    QTest::mouseClick(wizard.walkCheckBox(), Qt::LeftButton);
+    QTest::mouseClick(child<QCheckBox>(wizard, "wizardWalk"), Qt::LeftButton);
     // The first time, the patient takes only half a step.
     bool shortWalk = false;
     QObject::connect(&wizard, &ui::CalibrationWizard::stepRecordingStarted, &wizard, [&](int step) {
@@ -417,12 +429,12 @@ TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
         }
     });
     StepLog log(wizard);
-    QTest::mouseClick(wizard.skipButton(), Qt::LeftButton);
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardSkip"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor(
         [&] { return wizard.state() == ui::CalibrationWizard::StepState::Failed; }, 60000));
     EXPECT_EQ(wizard.currentStep(), 2);
-    const QString reason = wizard.qualityLabel()->text();
+    const QString reason = child<QLabel>(wizard, "wizardQuality")->text();
     EXPECT_TRUE(reason.contains(QStringLiteral("moved only")) &&
                 reason.contains(QStringLiteral("1.0 m are needed")))
         << reason.toStdString();
@@ -437,14 +449,15 @@ TEST(CalibrationWizard, AWalkTooShortIsRefusedAndRepeatedFromTheNeutralPose) {
     // The simulated patient walked 0.4 m; 0.15 m for the double integration over a walk this
     // short and the rounding to 0.1 m (session.live_calibration measures 0.40-0.49 m for it).
     EXPECT_NEAR(moved.captured(1).toDouble(), 0.4, 0.15);
-    EXPECT_EQ(wizard.repeatButton()->text(),
+    EXPECT_EQ(child<QPushButton>(wizard, "wizardRepeat")->text(),
               QStringLiteral("Repeat the neutral pose and the walk"));
 
     // Repeated: the neutral pose again, then the walk, now long enough.
     QSignalSpy applied(&wizard, &ui::CalibrationWizard::calibrationApplied);
-    QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardRepeat"), Qt::LeftButton);
     EXPECT_EQ(wizard.currentStep(), 1);
-    ASSERT_TRUE(applied.wait(120000)) << wizard.qualityLabel()->text().toStdString();
+    ASSERT_TRUE(applied.wait(120000))
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     ASSERT_EQ(log.entries.size(), 5U); // skipped, pose, short walk, pose, walk
     EXPECT_FALSE(log.entries[2].passed);
     EXPECT_EQ(log.entries[3].step, 1);

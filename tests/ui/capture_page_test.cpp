@@ -12,6 +12,7 @@
 #include "rehab/ui/range_bars.h"
 #include "rehab/ui/target_range_dialog.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QAction>
 #include <QApplication>
@@ -31,6 +32,7 @@
 
 using namespace rehab;
 using motion::AngleChannel;
+using test::child;
 
 namespace {
 
@@ -96,22 +98,28 @@ protected:
 
 TEST_F(CapturePageTest, DrawsSeveralCurvesTheRangeBarsAndTheNodeStatus) {
     EXPECT_DOUBLE_EQ(m_controller->subjectHeightM(), 1.72); // sized from the patient
-    m_page->channelPicker()->setCheckedChannels(
-        {AngleChannel::ElbowRFlexion, AngleChannel::ElbowLFlexion, AngleChannel::KneeRFlexion});
+    child<ui::AngleChannelPicker>(m_page, "captureChannelPicker")
+        ->setCheckedChannels(
+            {AngleChannel::ElbowRFlexion, AngleChannel::ElbowLFlexion, AngleChannel::KneeRFlexion});
     ASSERT_TRUE(waitForFrames(20));
-    const auto channels = m_page->angleChart()->channels();
+    const auto channels = child<ui::AngleChart>(m_page, "captureAngleChart")->channels();
     ASSERT_EQ(channels.size(), 3u);
     ASSERT_TRUE(QTest::qWaitFor(
         [&] {
-            return m_page->angleChart()->points(AngleChannel::ElbowRFlexion).size() > 10 &&
-                   m_page->angleChart()->points(AngleChannel::KneeRFlexion).size() > 10;
+            return child<ui::AngleChart>(m_page, "captureAngleChart")
+                           ->points(AngleChannel::ElbowRFlexion)
+                           .size() > 10 &&
+                   child<ui::AngleChart>(m_page, "captureAngleChart")
+                           ->points(AngleChannel::KneeRFlexion)
+                           .size() > 10;
         },
         kWaitMs));
-    EXPECT_EQ(m_page->rangeBars()->channels(), channels);
-    EXPECT_TRUE(std::isfinite(m_page->rangeBars()->valueDeg(AngleChannel::ElbowRFlexion)));
-    EXPECT_FALSE(m_page->nodeStatusLabel()->text().isEmpty());
-    EXPECT_TRUE(m_page->nodeStatusLabel()->text().contains(QStringLiteral("15")))
-        << m_page->nodeStatusLabel()->text().toStdString();
+    EXPECT_EQ(child<ui::RangeBars>(m_page, "rangeBars")->channels(), channels);
+    EXPECT_TRUE(std::isfinite(
+        child<ui::RangeBars>(m_page, "rangeBars")->valueDeg(AngleChannel::ElbowRFlexion)));
+    EXPECT_FALSE(child<QLabel>(m_page, "nodeStatusLabel")->text().isEmpty());
+    EXPECT_TRUE(child<QLabel>(m_page, "nodeStatusLabel")->text().contains(QStringLiteral("15")))
+        << child<QLabel>(m_page, "nodeStatusLabel")->text().toStdString();
     // Before recording, pause and marker do nothing and say so by being disabled.
     EXPECT_FALSE(m_page->pauseAction()->isEnabled());
     EXPECT_FALSE(m_page->markerAction()->isEnabled());
@@ -122,11 +130,11 @@ TEST_F(CapturePageTest, TheSimulatedPatientsReachIsSetOnThePage) {
     // follows the spin box.
     auto* suit = qobject_cast<acquisition::SimulatedSuit*>(&m_controller->source());
     ASSERT_NE(suit, nullptr);
-    ASSERT_TRUE(m_page->reachSpin()->isVisible());
-    EXPECT_EQ(m_page->reachSpin()->value(), 100);
-    m_page->reachSpin()->setValue(60);
+    ASSERT_TRUE(child<QSpinBox>(m_page, "simulatedReachSpin")->isVisible());
+    EXPECT_EQ(child<QSpinBox>(m_page, "simulatedReachSpin")->value(), 100);
+    child<QSpinBox>(m_page, "simulatedReachSpin")->setValue(60);
     EXPECT_DOUBLE_EQ(suit->reach(), 0.6);
-    EXPECT_FALSE(m_page->reachSpin()->toolTip().isEmpty());
+    EXPECT_FALSE(child<QSpinBox>(m_page, "simulatedReachSpin")->toolTip().isEmpty());
 }
 
 TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
@@ -167,7 +175,7 @@ TEST_F(CapturePageTest, RecordsWithMarkersAndAPauseIntoTheDatabase) {
     const double marker2S = markers.at(1).at(0).toDouble();
     ASSERT_TRUE(waitSessionSeconds(0.5));
     // The page lists both markers and the pause.
-    EXPECT_EQ(m_page->markerList()->count(), 4);
+    EXPECT_EQ(child<QListWidget>(m_page, "captureMarkerList")->count(), 4);
     m_page->stopAction()->trigger();
     ASSERT_FALSE(m_controller->isRecording());
 
@@ -231,8 +239,9 @@ TEST_F(CapturePageTest, ATargetRangeSetFromThePageShadesTheCurveAndFlagsTheBar) 
     // The headline angle is the right elbow (AAOS normal 0-150 deg); the simulated elbow exercise
     // bends it well past 60 deg. A target of 0-60 deg, set through the page's button and dialog
     // as a clinician would, becomes the curve's band and the range bar's limit.
-    ASSERT_EQ(static_cast<AngleChannel>(m_page->angleCombo()->currentData().toInt()),
-              AngleChannel::ElbowRFlexion);
+    ASSERT_EQ(
+        static_cast<AngleChannel>(child<QComboBox>(m_page, "angleCombo")->currentData().toInt()),
+        AngleChannel::ElbowRFlexion);
     bool dialogSeen = false;
     QTimer::singleShot(0, m_page.get(), [&] {
         auto* dialog = qobject_cast<ui::TargetRangeDialog*>(QApplication::activeModalWidget());
@@ -240,21 +249,28 @@ TEST_F(CapturePageTest, ATargetRangeSetFromThePageShadesTheCurveAndFlagsTheBar) 
             return;
         }
         dialogSeen = true;
-        dialog->minSpin()->setValue(0.0);
-        dialog->maxSpin()->setValue(60.0);
-        dialog->setButton()->click();
+        child<QDoubleSpinBox>(dialog, "targetMinSpin")->setValue(0.0);
+        child<QDoubleSpinBox>(dialog, "targetMaxSpin")->setValue(60.0);
+        child<QPushButton>(dialog, "setTargetButton")->click();
         dialog->reject();
     });
-    m_page->targetRangeButton()->click(); // returns when the dialog closes
+    child<QPushButton>(m_page, "targetRangeButton")->click(); // returns when the dialog closes
     ASSERT_TRUE(dialogSeen);
-    const auto band = m_page->angleChart()->bandDeg(AngleChannel::ElbowRFlexion);
+    const auto band =
+        child<ui::AngleChart>(m_page, "captureAngleChart")->bandDeg(AngleChannel::ElbowRFlexion);
     ASSERT_TRUE(band.has_value());
     EXPECT_NEAR(band->second, 60.0, 1e-9);
-    EXPECT_TRUE(m_page->angleChart()->bandIsTarget(AngleChannel::ElbowRFlexion));
+    EXPECT_TRUE(child<ui::AngleChart>(m_page, "captureAngleChart")
+                    ->bandIsTarget(AngleChannel::ElbowRFlexion));
     // Wait for the simulated elbow to pass the target by more than the 3 deg tolerance.
     EXPECT_TRUE(QTest::qWaitFor(
-        [&] { return m_page->rangeBars()->isOutOfRange(AngleChannel::ElbowRFlexion); }, kWaitMs));
-    EXPECT_GT(m_page->rangeBars()->valueDeg(AngleChannel::ElbowRFlexion), 63.0);
+        [&] {
+            return child<ui::RangeBars>(m_page, "rangeBars")
+                ->isOutOfRange(AngleChannel::ElbowRFlexion);
+        },
+        kWaitMs));
+    EXPECT_GT(child<ui::RangeBars>(m_page, "rangeBars")->valueDeg(AngleChannel::ElbowRFlexion),
+              63.0);
 }
 
 TEST(RangeBars, TurnsARowToTheWarningColourOutsideTheNormalRange) {

@@ -16,6 +16,7 @@
 #include "rehab/ui/comparison_page.h"
 #include "rehab/ui/eliding_combo_box.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_charts.h"
 
 #include <QBarSet>
 #include <QCheckBox>
@@ -41,6 +42,8 @@
 
 using namespace rehab;
 using motion::AngleChannel;
+using test::child;
+using test::series;
 
 namespace {
 
@@ -159,8 +162,11 @@ protected:
     }
 
     int rowOf(const QString& channel) const {
-        for (int row = 0; row < m_page->table()->rowCount(); ++row) {
-            if (m_page->table()->item(row, 0)->data(Qt::UserRole).toString() == channel) {
+        for (int row = 0; row < child<QTableWidget>(m_page, "comparisonTable")->rowCount(); ++row) {
+            if (child<QTableWidget>(m_page, "comparisonTable")
+                    ->item(row, 0)
+                    ->data(Qt::UserRole)
+                    .toString() == channel) {
                 return row;
             }
         }
@@ -194,12 +200,12 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     openPage();
 
     ASSERT_TRUE(m_page->compareLatestPrePostPair())
-        << m_page->statusLabel()->text().toStdString() << " sessions in chooser "
-        << m_page->beforeCombo()->count();
-    EXPECT_EQ(m_page->beforeCombo()->currentData().toLongLong(), pre);
-    EXPECT_EQ(m_page->afterCombo()->currentData().toLongLong(), post);
+        << child<QLabel>(m_page, "comparisonStatus")->text().toStdString()
+        << " sessions in chooser " << child<QComboBox>(m_page, "beforeSessionCombo")->count();
+    EXPECT_EQ(child<QComboBox>(m_page, "beforeSessionCombo")->currentData().toLongLong(), pre);
+    EXPECT_EQ(child<QComboBox>(m_page, "afterSessionCombo")->currentData().toLongLong(), post);
 
-    QTableWidget* table = m_page->table();
+    QTableWidget* table = child<QTableWidget>(m_page, "comparisonTable");
     ASSERT_EQ(table->rowCount(), 2); // only the two angles both sessions measured
     const int elbow = rowOf(QStringLiteral("elbow_r_flexion"));
     const int shoulder = rowOf(QStringLiteral("shoulder_r_flexion"));
@@ -238,7 +244,8 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
                               100.0 * 120.0 / (normalMaxDeg - normalMinDeg), 'f', 0)));
 
     // The bar chart: before / after / normal, one bar per angle that moved in each (both did).
-    QHorizontalBarSeries* bars = m_page->barSeries();
+    QHorizontalBarSeries* bars =
+        series<QHorizontalBarSeries>(m_page, "comparisonBarChart", "comparisonBarSeries");
     const int elbowBar =
         static_cast<int>(m_page->barCategories().indexOf(QStringLiteral("Right elbow flexion")));
     ASSERT_GE(elbowBar, 0);
@@ -255,37 +262,45 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     EXPECT_NEAR(sets[2]->at(elbowBar), normalMaxDeg - normalMinDeg, 1e-9);
 
     // The curves: the stored series of the chosen angle of both sessions, time from their start.
-    const int elbowCurve = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    const int elbowCurve =
+        child<QComboBox>(m_page, "curveChannelCombo")->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbowCurve, 0);
-    m_page->curveChannelCombo()->setCurrentIndex(elbowCurve);
+    child<QComboBox>(m_page, "curveChannelCombo")->setCurrentIndex(elbowCurve);
     const auto frames = static_cast<qsizetype>(kDurationS * kFrameRateHz);
-    ASSERT_EQ(m_page->beforeCurve()->count(), frames);
-    ASSERT_EQ(m_page->afterCurve()->count(), frames);
-    EXPECT_NEAR(m_page->beforeCurve()->at(0).x(), 0.0, 1e-6);
+    ASSERT_EQ(series<QLineSeries>(m_page, "comparisonCurveChart", "beforeCurve")->count(), frames);
+    ASSERT_EQ(series<QLineSeries>(m_page, "comparisonCurveChart", "afterCurve")->count(), frames);
+    EXPECT_NEAR(series<QLineSeries>(m_page, "comparisonCurveChart", "beforeCurve")->at(0).x(), 0.0,
+                1e-6);
     // Recorded without a protocol: the whole sessions, and the page says so.
     EXPECT_TRUE(m_page->curveTitle().contains(QStringLiteral("whole sessions")))
         << m_page->curveTitle().toStdString();
     EXPECT_TRUE(m_page->barTitle().contains(QStringLiteral("whole sessions")))
         << m_page->barTitle().toStdString();
     double afterMaxDeg = -1e9;
-    for (const QPointF& p : m_page->afterCurve()->points()) {
+    for (const QPointF& p :
+         series<QLineSeries>(m_page, "comparisonCurveChart", "afterCurve")->points()) {
         afterMaxDeg = std::max(afterMaxDeg, p.y());
     }
     EXPECT_NEAR(afterMaxDeg, 125.0, 1e-3); // float32 angles: ~1e-5 deg at 125 deg
     // With the elbow's normal range, AAOS 0-150 deg (Norkin & White), as dashed lines over both
     // sessions' time.
-    ASSERT_EQ(m_page->curveNormalMin()->count(), 2);
-    ASSERT_EQ(m_page->curveNormalMax()->count(), 2);
-    EXPECT_NEAR(m_page->curveNormalMin()->at(0).y(), 0.0, 1e-9);
-    EXPECT_NEAR(m_page->curveNormalMax()->at(1).y(), 150.0, 1e-9);
-    EXPECT_NEAR(m_page->curveNormalMax()->at(1).x(), m_page->afterCurve()->points().back().x(),
-                1e-6);
+    ASSERT_EQ(series<QLineSeries>(m_page, "comparisonCurveChart", "curveNormalMin")->count(), 2);
+    ASSERT_EQ(series<QLineSeries>(m_page, "comparisonCurveChart", "curveNormalMax")->count(), 2);
+    EXPECT_NEAR(series<QLineSeries>(m_page, "comparisonCurveChart", "curveNormalMin")->at(0).y(),
+                0.0, 1e-9);
+    EXPECT_NEAR(series<QLineSeries>(m_page, "comparisonCurveChart", "curveNormalMax")->at(1).y(),
+                150.0, 1e-9);
+    EXPECT_NEAR(
+        series<QLineSeries>(m_page, "comparisonCurveChart", "curveNormalMax")->at(1).x(),
+        series<QLineSeries>(m_page, "comparisonCurveChart", "afterCurve")->points().back().x(),
+        1e-6);
 
     // The trend of the elbow: one point per session, oldest first, at each session's date.
-    const int elbowTrend = m_page->trendChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    const int elbowTrend =
+        child<QComboBox>(m_page, "trendChannelCombo")->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbowTrend, 0);
-    m_page->trendChannelCombo()->setCurrentIndex(elbowTrend);
-    QLineSeries* trend = m_page->trendSeries();
+    child<QComboBox>(m_page, "trendChannelCombo")->setCurrentIndex(elbowTrend);
+    QLineSeries* trend = series<QLineSeries>(m_page, "comparisonTrendChart", "trendSeries");
     ASSERT_EQ(trend->count(), 3);
     EXPECT_NEAR(trend->at(0).y(), 60.0, 1e-3);
     EXPECT_NEAR(trend->at(1).y(), 90.0, 1e-3);
@@ -295,24 +310,28 @@ TEST_F(ComparisonPageTest, ShowsTheKnownRangesTheirChangeAndTheNormalRange) {
     EXPECT_LT(trend->at(0).x(), trend->at(1).x());
 
     // The session after is simulated, and the page says so.
-    EXPECT_FALSE(m_page->simulatedLabel()->isHidden());
-    EXPECT_TRUE(m_page->simulatedLabel()->text().contains(QStringLiteral("SIMULATED")));
+    EXPECT_FALSE(child<QLabel>(m_page, "comparisonSimulated")->isHidden());
+    EXPECT_TRUE(
+        child<QLabel>(m_page, "comparisonSimulated")->text().contains(QStringLiteral("SIMULATED")));
 
     // For a person to look at (not checked): the page as the clinician sees it.
     QCoreApplication::processEvents(); // lets the chart lay out its legend
     m_page->grab().save(QDir::temp().filePath(QStringLiteral("rehab_comparison_page.png")));
-    m_page->chartTabs()->setCurrentIndex(1);
+    child<QTabWidget>(m_page, "comparisonCharts")->setCurrentIndex(1);
     QCoreApplication::processEvents();
-    m_page->chartTabs()->grab().save(
-        QDir::temp().filePath(QStringLiteral("rehab_comparison_curves.png")));
-    m_page->chartTabs()->setCurrentIndex(2);
+    child<QTabWidget>(m_page, "comparisonCharts")
+        ->grab()
+        .save(QDir::temp().filePath(QStringLiteral("rehab_comparison_curves.png")));
+    child<QTabWidget>(m_page, "comparisonCharts")->setCurrentIndex(2);
     QCoreApplication::processEvents();
-    m_page->chartTabs()->grab().save(
-        QDir::temp().filePath(QStringLiteral("rehab_comparison_trend.png")));
+    child<QTabWidget>(m_page, "comparisonCharts")
+        ->grab()
+        .save(QDir::temp().filePath(QStringLiteral("rehab_comparison_trend.png")));
 
     // Choosing the baseline as "before" by hand compares that pair instead.
-    m_page->beforeCombo()->setCurrentIndex(
-        m_page->beforeCombo()->findData(QVariant::fromValue<qlonglong>(baseline)));
+    child<QComboBox>(m_page, "beforeSessionCombo")
+        ->setCurrentIndex(child<QComboBox>(m_page, "beforeSessionCombo")
+                              ->findData(QVariant::fromValue<qlonglong>(baseline)));
     EXPECT_EQ(m_page->comparison().beforeSessionId, baseline);
     EXPECT_NEAR(readNumber(table->item(rowOf(QStringLiteral("elbow_r_flexion")),
                                        ui::ComparisonPage::ChangeDegColumn)),
@@ -333,21 +352,27 @@ TEST_F(ComparisonPageTest, OneSessionWithoutAProtocolComparesTheWholeSessionsAnd
     openPage();
     ASSERT_TRUE(m_page->compare(before, after));
     EXPECT_FALSE(m_page->comparison().byProtocolStep);
-    EXPECT_TRUE(m_page->statusLabel()->text().contains(
-        QStringLiteral("whole sessions: the session before was recorded without a protocol")))
-        << m_page->statusLabel()->text().toStdString();
+    EXPECT_TRUE(child<QLabel>(m_page, "comparisonStatus")
+                    ->text()
+                    .contains(QStringLiteral(
+                        "whole sessions: the session before was recorded without a protocol")))
+        << child<QLabel>(m_page, "comparisonStatus")->text().toStdString();
     // The whole sessions: the after curve is all 8 s, not the elbow's 2 s step, and its range is
     // the session's (5-125 deg) where the step's would be only half of the sine.
-    const int elbow = m_page->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion"));
+    const int elbow =
+        child<QComboBox>(m_page, "curveChannelCombo")->findData(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbow, 0);
-    m_page->curveChannelCombo()->setCurrentIndex(elbow);
+    child<QComboBox>(m_page, "curveChannelCombo")->setCurrentIndex(elbow);
     EXPECT_TRUE(m_page->curveTitle().contains(QStringLiteral("whole sessions")));
-    ASSERT_EQ(m_page->afterCurve()->count(), static_cast<qsizetype>(kDurationS * kFrameRateHz));
-    EXPECT_NEAR(readNumber(m_page->table()->item(rowOf(QStringLiteral("elbow_r_flexion")),
-                                                 ui::ComparisonPage::AfterRangeColumn)),
+    ASSERT_EQ(series<QLineSeries>(m_page, "comparisonCurveChart", "afterCurve")->count(),
+              static_cast<qsizetype>(kDurationS * kFrameRateHz));
+    EXPECT_NEAR(readNumber(child<QTableWidget>(m_page, "comparisonTable")
+                               ->item(rowOf(QStringLiteral("elbow_r_flexion")),
+                                      ui::ComparisonPage::AfterRangeColumn)),
                 120.0, kTableToleranceDeg);
-    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("Whole sessions")))
-        << m_page->sidesLabel()->text().toStdString();
+    EXPECT_TRUE(
+        child<QLabel>(m_page, "sidesLabel")->text().contains(QStringLiteral("Whole sessions")))
+        << child<QLabel>(m_page, "sidesLabel")->text().toStdString();
 }
 
 TEST_F(ComparisonPageTest, SaysWhenThereIsNoPrePostPair) {
@@ -358,10 +383,12 @@ TEST_F(ComparisonPageTest, SaysWhenThereIsNoPrePostPair) {
     m_context->setCurrentPatient(m_patientId);
     openPage();
     EXPECT_FALSE(m_page->compareLatestPrePostPair());
-    EXPECT_TRUE(m_page->statusLabel()->text().contains(QStringLiteral("no post-treatment session")))
-        << m_page->statusLabel()->text().toStdString();
+    EXPECT_TRUE(child<QLabel>(m_page, "comparisonStatus")
+                    ->text()
+                    .contains(QStringLiteral("no post-treatment session")))
+        << child<QLabel>(m_page, "comparisonStatus")->text().toStdString();
     // Measured data only: no simulated label.
-    EXPECT_TRUE(m_page->simulatedLabel()->isHidden());
+    EXPECT_TRUE(child<QLabel>(m_page, "comparisonSimulated")->isHidden());
 }
 
 TEST_F(ComparisonPageTest, ShowsAComparisonRequestedByAnotherPage) {
@@ -371,7 +398,7 @@ TEST_F(ComparisonPageTest, ShowsAComparisonRequestedByAnotherPage) {
     const std::int64_t second =
         record({storage::SessionKind::FollowUp, false, start.addDays(1), 0.0, 50.0, 0.0, 30.0});
     openPage(); // no current patient yet: the request brings the patient up
-    EXPECT_EQ(m_page->table()->rowCount(), 0);
+    EXPECT_EQ(child<QTableWidget>(m_page, "comparisonTable")->rowCount(), 0);
     QSignalSpy pages(m_context.get(), &ui::WorkstationContext::pageRequested);
     m_context->requestComparison(first, second);
     EXPECT_EQ(m_context->currentPatientId(), m_patientId);
@@ -379,8 +406,9 @@ TEST_F(ComparisonPageTest, ShowsAComparisonRequestedByAnotherPage) {
     EXPECT_EQ(m_page->comparison().afterSessionId, second);
     const int elbow = rowOf(QStringLiteral("elbow_r_flexion"));
     ASSERT_GE(elbow, 0);
-    EXPECT_NEAR(readNumber(m_page->table()->item(elbow, ui::ComparisonPage::ChangeDegColumn)), 10.0,
-                kTableToleranceDeg);
+    EXPECT_NEAR(readNumber(child<QTableWidget>(m_page, "comparisonTable")
+                               ->item(elbow, ui::ComparisonPage::ChangeDegColumn)),
+                10.0, kTableToleranceDeg);
     ASSERT_EQ(pages.count(), 1);
     EXPECT_EQ(pages.at(0).at(0).value<ui::WorkstationPage>(), ui::WorkstationPage::Compare);
 }
@@ -440,11 +468,12 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
          {AngleChannel::HipRFlexion, 0.0, 1.0}});
     m_context->setCurrentPatient(m_patientId);
     openPage();
-    ASSERT_TRUE(m_page->compare(pre, post)) << m_page->statusLabel()->text().toStdString();
+    ASSERT_TRUE(m_page->compare(pre, post))
+        << child<QLabel>(m_page, "comparisonStatus")->text().toStdString();
 
     // The headline: the right side's changes in words, the elbow (+25) before the shoulder (+5);
     // the elbow's normal range (AAOS: 0-150 deg) and the unaffected side's range after (141 deg).
-    QLabel* headline = m_page->headlineLabel();
+    QLabel* headline = child<QLabel>(m_page, "comparisonHeadline");
     ASSERT_TRUE(headline->isVisible());
     const QStringList lines = headline->text().split(u'\n');
     ASSERT_GE(lines.size(), 3);
@@ -460,7 +489,7 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
 
     // The table: the affected side first, largest change first; the unaffected side's knee next;
     // the unmoved wrist folded away until "show all".
-    QTableWidget* table = m_page->table();
+    QTableWidget* table = child<QTableWidget>(m_page, "comparisonTable");
     const auto channelAt = [&](int row) {
         return table->item(row, ui::ComparisonPage::AngleColumn)->data(Qt::UserRole).toString();
     };
@@ -479,14 +508,14 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
     EXPECT_EQ(table->item(4, ui::ComparisonPage::ChangeDegColumn)->text(), QStringLiteral("–"));
     EXPECT_EQ(table->item(4, ui::ComparisonPage::ChangePercentColumn)->text(), QStringLiteral("–"));
     EXPECT_FALSE(headline->text().contains(QStringLiteral("hip"), Qt::CaseInsensitive));
-    QCheckBox* showAll = m_page->showAllCheck();
+    QCheckBox* showAll = child<QCheckBox>(m_page, "showAllAnglesCheck");
     ASSERT_TRUE(showAll->isVisible());
     QTest::mouseClick(showAll, Qt::LeftButton, {}, QPoint(8, showAll->height() / 2)); // its box
     EXPECT_FALSE(table->isRowHidden(5));
     // The curves and the trend open on the headline's angle.
-    EXPECT_EQ(m_page->curveChannelCombo()->currentData().toString(),
+    EXPECT_EQ(child<QComboBox>(m_page, "curveChannelCombo")->currentData().toString(),
               QStringLiteral("elbow_r_flexion"));
-    EXPECT_EQ(m_page->trendChannelCombo()->currentData().toString(),
+    EXPECT_EQ(child<QComboBox>(m_page, "trendChannelCombo")->currentData().toString(),
               QStringLiteral("elbow_r_flexion"));
 
     // A click on the change header sorts by the change's value (60 > 25 > 5 > 1 > 0.3, the hip's
@@ -505,7 +534,8 @@ TEST_F(ComparisonPageTest, TheAffectedSidesLargestChangeComesFirstInWordsAndUnmo
 
     // The trend's date labels: two sessions of one day carry their time, so no two ticks read the
     // same.
-    const auto axes = m_page->trendSeries()->attachedAxes();
+    const auto axes =
+        series<QLineSeries>(m_page, "comparisonTrendChart", "trendSeries")->attachedAxes();
     QDateTimeAxis* dates = nullptr;
     for (QAbstractAxis* axis : axes)
         dates = dates != nullptr ? dates : qobject_cast<QDateTimeAxis*>(axis);
@@ -553,23 +583,27 @@ TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheRefer
                      {AngleChannel::ShoulderRAbduction, 0.0, 90.0}});
     m_context->setCurrentPatient(m_patientId);
     openPage();
-    ASSERT_TRUE(m_page->compare(pre, post)) << m_page->statusLabel()->text().toStdString();
+    ASSERT_TRUE(m_page->compare(pre, post))
+        << child<QLabel>(m_page, "comparisonStatus")->text().toStdString();
 
     using P = ui::ComparisonPage;
     // Shoulder abduction (measured on the right only: not a left/right row) has a published
     // normal value upwards only (AAOS 180 deg; rom_normative.txt has none for adduction).
     const int abduction = rowOf(QStringLiteral("shoulder_r_abduction"));
     ASSERT_GE(abduction, 0);
-    EXPECT_EQ(m_page->table()->item(abduction, P::NormalRangeColumn)->text(),
+    EXPECT_EQ(child<QTableWidget>(m_page, "comparisonTable")
+                  ->item(abduction, P::NormalRangeColumn)
+                  ->text(),
               QStringLiteral("– to 180"));
-    QTableWidget* sides = m_page->sidesTable();
+    QTableWidget* sides = child<QTableWidget>(m_page, "sidesTable");
     const auto header = [&](int column) {
         return sides->horizontalHeaderItem(column)->text();
     };
     EXPECT_TRUE(header(P::SecondAfterColumn).contains(QStringLiteral("reference")));
     EXPECT_TRUE(header(P::FirstAfterColumn).startsWith(QStringLiteral("Affected")));
-    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("unaffected left")))
-        << m_page->sidesLabel()->text().toStdString();
+    EXPECT_TRUE(
+        child<QLabel>(m_page, "sidesLabel")->text().contains(QStringLiteral("unaffected left")))
+        << child<QLabel>(m_page, "sidesLabel")->text().toStdString();
     // Largest difference after first: the shoulder (105 vs 170: -65) before the elbow (85 vs
     // 141: -56).
     ASSERT_EQ(sides->rowCount(), 2);
@@ -599,11 +633,12 @@ TEST_F(ComparisonPageTest, LeftAndRightSideBySideWithTheUnaffectedSideAsTheRefer
     check(1, {"elbow_r_flexion", 60.0, 140.0, 85.0, 141.0});
 
     // Chosen for this comparison: the left side as the affected one swaps the columns.
-    QComboBox* choice = m_page->affectedSideCombo();
+    QComboBox* choice = child<QComboBox>(m_page, "affectedSideChoice");
     choice->setCurrentIndex(choice->findData(static_cast<int>(P::SideLeft)));
     ASSERT_EQ(sides->rowCount(), 2);
     check(0, {"shoulder_l_flexion", 160.0, 100.0, 170.0, 105.0});
-    EXPECT_TRUE(m_page->sidesLabel()->text().contains(QStringLiteral("unaffected right")));
+    EXPECT_TRUE(
+        child<QLabel>(m_page, "sidesLabel")->text().contains(QStringLiteral("unaffected right")));
     // Neither side affected: left and right, no reference.
     choice->setCurrentIndex(choice->findData(static_cast<int>(P::SideNeither)));
     EXPECT_TRUE(header(P::FirstAfterColumn).startsWith(QStringLiteral("Left")));
@@ -619,7 +654,8 @@ TEST_F(ComparisonPageTest, ASessionTitleTooLongForItsPickerEndsInAnEllipsisAndSh
         {storage::SessionKind::PostTreatment, false, start.addDays(7), 5.0, 120.0, 0.0, 80.0}));
     m_context->setCurrentPatient(m_patientId);
     openPage();
-    auto* picker = qobject_cast<ui::ElidingComboBox*>(m_page->beforeCombo());
+    auto* picker =
+        qobject_cast<ui::ElidingComboBox*>(child<QComboBox>(m_page, "beforeSessionCombo"));
     ASSERT_NE(picker, nullptr);
     const QString whole = picker->currentText();
     ASSERT_FALSE(whole.isEmpty());

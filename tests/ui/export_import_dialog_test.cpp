@@ -11,6 +11,7 @@
 #include "rehab/ui/export_dialog.h"
 #include "rehab/ui/import_dialog.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -27,6 +28,7 @@
 #include <gtest/gtest.h>
 
 using namespace rehab;
+using test::child;
 
 namespace {
 
@@ -92,31 +94,36 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     }
     auto* importDialog = new ui::ImportDialog(*m_context, m_patientId);
     importDialog->show();
-    importDialog->fileEdit()->setText(bad);
+    child<QLineEdit>(importDialog, "importFileEdit")->setText(bad);
     QSignalSpy finished(importDialog, &ui::ImportDialog::importFinished);
-    QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(importDialog, "importButton"), Qt::LeftButton);
     // The import runs on its own thread: the window stays usable meanwhile.
     EXPECT_TRUE(importDialog->isImporting());
-    EXPECT_FALSE(importDialog->importButton()->isEnabled());
+    EXPECT_FALSE(child<QPushButton>(importDialog, "importButton")->isEnabled());
     ASSERT_TRUE(finished.wait(60000));
     EXPECT_FALSE(finished.takeFirst().at(0).toBool());
-    EXPECT_TRUE(importDialog->importButton()->isEnabled());
-    EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("Line 2")))
-        << importDialog->statusLabel()->text().toStdString();
+    EXPECT_TRUE(child<QPushButton>(importDialog, "importButton")->isEnabled());
+    EXPECT_TRUE(
+        child<QLabel>(importDialog, "importStatusLabel")->text().contains(QStringLiteral("Line 2")))
+        << child<QLabel>(importDialog, "importStatusLabel")->text().toStdString();
     EXPECT_EQ(importDialog->importedSessionId(), 0);
     ASSERT_TRUE(m_database->sessions().ofPatient(m_patientId)->empty());
 
     // The good one, as a post-treatment session.
     QSignalSpy sessionsChanged(m_context.get(), &ui::WorkstationContext::sessionsChanged);
-    importDialog->fileEdit()->setText(m_raw);
-    importDialog->kindCombo()->setCurrentIndex(
-        importDialog->kindCombo()->findData(static_cast<int>(storage::SessionKind::PostTreatment)));
-    QTest::mouseClick(importDialog->importButton(), Qt::LeftButton);
+    child<QLineEdit>(importDialog, "importFileEdit")->setText(m_raw);
+    child<QComboBox>(importDialog, "importKindCombo")
+        ->setCurrentIndex(child<QComboBox>(importDialog, "importKindCombo")
+                              ->findData(static_cast<int>(storage::SessionKind::PostTreatment)));
+    QTest::mouseClick(child<QPushButton>(importDialog, "importButton"), Qt::LeftButton);
     ASSERT_TRUE(finished.wait(60000));
     EXPECT_TRUE(finished.takeFirst().at(0).toBool());
     const std::int64_t sessionId = importDialog->importedSessionId();
-    ASSERT_GT(sessionId, 0) << importDialog->statusLabel()->text().toStdString();
-    EXPECT_TRUE(importDialog->statusLabel()->text().contains(QStringLiteral("SIMULATED")));
+    ASSERT_GT(sessionId, 0)
+        << child<QLabel>(importDialog, "importStatusLabel")->text().toStdString();
+    EXPECT_TRUE(child<QLabel>(importDialog, "importStatusLabel")
+                    ->text()
+                    .contains(QStringLiteral("SIMULATED")));
     EXPECT_EQ(sessionsChanged.count(), 1);
     EXPECT_EQ(m_context->selectedSessionId(), sessionId);
     auto stored = m_database->sessions().get(sessionId);
@@ -130,25 +137,31 @@ TEST_F(ExportImportDialogTest, ImportThenExportThroughTheDialogs) {
     ui::ExportDialog* guard = exportDialog;
     QSignalSpy exported(exportDialog, &ui::ExportDialog::exported);
     QSignalSpy exportFinished(exportDialog, &ui::ExportDialog::exportFinished);
-    exportDialog->formatCombo()->setCurrentIndex(
-        exportDialog->formatCombo()->findData(static_cast<int>(reporting::ExportFormat::C3d)));
+    child<QComboBox>(exportDialog, "exportFormatCombo")
+        ->setCurrentIndex(child<QComboBox>(exportDialog, "exportFormatCombo")
+                              ->findData(static_cast<int>(reporting::ExportFormat::C3d)));
     const QString c3d = m_dir.filePath(QStringLiteral("session.c3d"));
-    exportDialog->fileEdit()->setText(c3d);
-    QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    child<QLineEdit>(exportDialog, "exportFileEdit")->setText(c3d);
+    QTest::mouseClick(child<QPushButton>(exportDialog, "exportButton"), Qt::LeftButton);
     EXPECT_TRUE(exportDialog->isExporting()); // on its own thread
     ASSERT_TRUE(exportFinished.wait(60000));
-    ASSERT_EQ(exported.count(), 1) << exportDialog->statusLabel()->text().toStdString();
+    ASSERT_EQ(exported.count(), 1)
+        << child<QLabel>(exportDialog, "exportStatusLabel")->text().toStdString();
     EXPECT_TRUE(QFile::exists(c3d));
 
-    exportDialog->formatCombo()->setCurrentIndex(exportDialog->formatCombo()->findData(
-        static_cast<int>(reporting::ExportFormat::AnglesCsv)));
-    EXPECT_TRUE(exportDialog->fileEdit()->text().endsWith(QStringLiteral("session.csv")))
+    child<QComboBox>(exportDialog, "exportFormatCombo")
+        ->setCurrentIndex(child<QComboBox>(exportDialog, "exportFormatCombo")
+                              ->findData(static_cast<int>(reporting::ExportFormat::AnglesCsv)));
+    EXPECT_TRUE(child<QLineEdit>(exportDialog, "exportFileEdit")
+                    ->text()
+                    .endsWith(QStringLiteral("session.csv")))
         << "the suffix follows the format";
-    exportDialog->pseudonymiseCheck()->setChecked(true);
-    QTest::mouseClick(exportDialog->exportButton(), Qt::LeftButton);
+    child<QCheckBox>(exportDialog, "exportPseudonymiseCheck")->setChecked(true);
+    QTest::mouseClick(child<QPushButton>(exportDialog, "exportButton"), Qt::LeftButton);
     ASSERT_TRUE(exportFinished.wait(60000));
-    ASSERT_EQ(exported.count(), 2) << exportDialog->statusLabel()->text().toStdString();
-    QFile csv(exportDialog->fileEdit()->text());
+    ASSERT_EQ(exported.count(), 2)
+        << child<QLabel>(exportDialog, "exportStatusLabel")->text().toStdString();
+    QFile csv(child<QLineEdit>(exportDialog, "exportFileEdit")->text());
     ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
     const QByteArray bytes = csv.readAll();
     EXPECT_TRUE(bytes.contains("elbow_r_flexion"));
@@ -197,22 +210,24 @@ TEST_F(ExportImportDialogTest, TheTwoSessionsOfAComparisonAreOfferedAndTheChosen
     EXPECT_EQ(choice->currentText(), QStringLiteral("After"));
     EXPECT_EQ(dialog->sessionId(), after->sessionId);
     const QString afterStem = QStringLiteral("session-%1").arg(after->sessionId);
-    EXPECT_EQ(QFileInfo(dialog->fileEdit()->text()).completeBaseName(), afterStem);
+    EXPECT_EQ(QFileInfo(child<QLineEdit>(dialog, "exportFileEdit")->text()).completeBaseName(),
+              afterStem);
 
     // Before chosen: the dialog's title and its made-up file name follow.
     choice->setCurrentIndex(choice->findText(QStringLiteral("Before")));
     EXPECT_EQ(dialog->sessionId(), before->sessionId);
     EXPECT_TRUE(dialog->windowTitle().contains(QString::number(before->sessionId)));
-    EXPECT_EQ(QFileInfo(dialog->fileEdit()->text()).completeBaseName(),
+    EXPECT_EQ(QFileInfo(child<QLineEdit>(dialog, "exportFileEdit")->text()).completeBaseName(),
               QStringLiteral("session-%1").arg(before->sessionId));
     const QString path = m_dir.filePath(QStringLiteral("chosen.csv"));
-    dialog->fileEdit()->setText(path);
+    child<QLineEdit>(dialog, "exportFileEdit")->setText(path);
     QSignalSpy finished(dialog, &ui::ExportDialog::exportFinished);
     ASSERT_TRUE(dialog->exportNow());
     EXPECT_FALSE(choice->isEnabled()); // the session of the file being written stays chosen
     ASSERT_TRUE(finished.wait(60000));
     EXPECT_TRUE(choice->isEnabled());
-    ASSERT_TRUE(finished.takeFirst().at(0).toBool()) << dialog->statusLabel()->text().toStdString();
+    ASSERT_TRUE(finished.takeFirst().at(0).toBool())
+        << child<QLabel>(dialog, "exportStatusLabel")->text().toStdString();
     // The audit log says which session left the database: the one chosen.
     const auto log = m_database->audit().entries(m_patientId);
     ASSERT_TRUE(log.has_value());
@@ -226,7 +241,7 @@ TEST_F(ExportImportDialogTest, TheTwoSessionsOfAComparisonAreOfferedAndTheChosen
     EXPECT_EQ(exportOf(after->sessionId), 0);
     // A file name the user chose stays when the session changes.
     choice->setCurrentIndex(choice->findText(QStringLiteral("After")));
-    EXPECT_EQ(dialog->fileEdit()->text(), path);
+    EXPECT_EQ(child<QLineEdit>(dialog, "exportFileEdit")->text(), path);
     dialog->close();
 
     // One session only: no choice shown.
@@ -241,7 +256,7 @@ TEST_F(ExportImportDialogTest, ClosingDuringAnImportFinishesItFirst) {
     // dialog hides at once and goes away when the session is stored.
     QPointer<ui::ImportDialog> dialog = new ui::ImportDialog(*m_context, m_patientId);
     dialog->show();
-    dialog->fileEdit()->setText(m_raw);
+    child<QLineEdit>(dialog, "importFileEdit")->setText(m_raw);
     ASSERT_TRUE(dialog->importNow());
     dialog->close();
     ASSERT_FALSE(dialog.isNull());

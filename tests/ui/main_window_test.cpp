@@ -14,6 +14,7 @@
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
 #include "rehab/ui/skeleton_view.h"
+#include "test_widgets.h"
 
 #include <QAction>
 #include <QApplication>
@@ -39,6 +40,7 @@
 #include <gtest/gtest.h>
 
 using namespace rehab;
+using test::child;
 
 namespace {
 
@@ -138,8 +140,9 @@ TEST_F(MainWindowTest, AStatusMessageHasRoomBesideThePermanentLabelsAt1280Pixels
     QCoreApplication::processEvents();
     QStatusBar* bar = m_window->statusBar();
     int taken = 0;
-    for (QLabel* label : {m_window->statusSourceLabel(), m_window->statusDatabaseLabel(),
-                          m_window->statusClinicianLabel(), m_window->statusRecordingLabel()}) {
+    for (QLabel* label :
+         {child<QLabel>(m_window, "statusSource"), child<QLabel>(m_window, "statusDatabase"),
+          child<QLabel>(m_window, "statusClinician"), child<QLabel>(m_window, "statusRecording")}) {
         taken += label->sizeHint().width() + 16;
     }
     const QString message =
@@ -148,14 +151,15 @@ TEST_F(MainWindowTest, AStatusMessageHasRoomBesideThePermanentLabelsAt1280Pixels
         << "permanent labels take " << taken << " of " << bar->width() << " px";
     std::printf("[ status   ] permanent labels %d px of %d; the message needs %d px\n", taken,
                 bar->width(), bar->fontMetrics().horizontalAdvance(message));
-    EXPECT_TRUE(m_window->statusDatabaseLabel()->toolTip().contains(m_database->filePath()));
+    EXPECT_TRUE(
+        child<QLabel>(m_window, "statusDatabase")->toolTip().contains(m_database->filePath()));
 }
 
 TEST_F(MainWindowTest, StatusMessagesThatWentByCanBeReadAgainInTheMessageList) {
     QStatusBar* bar = m_window->statusBar();
     const QDateTime before = QDateTime::currentDateTime().addSecs(-1);
     // A message a user causes: File > Export report with no session chosen.
-    m_window->pages()->setCurrentIndex(0);
+    child<QTabWidget>(m_window, "pages")->setCurrentIndex(0);
     QAction* report = m_window->findChild<QAction*>(QStringLiteral("exportReportAction"));
     ASSERT_NE(report, nullptr);
     report->trigger();
@@ -179,12 +183,12 @@ TEST_F(MainWindowTest, StatusMessagesThatWentByCanBeReadAgainInTheMessageList) {
     // Once the message has gone, the status bar's button is there (a message covers it, and it
     // takes none of the room the messages need) and opens the list: newest first, each whole
     // with its time.
-    ASSERT_TRUE(m_window->messagesButton()->isVisible());
-    QTest::mouseClick(m_window->messagesButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QToolButton>(m_window, "messagesButton")->isVisible());
+    QTest::mouseClick(child<QToolButton>(m_window, "messagesButton"), Qt::LeftButton);
     ui::MessageLogDialog* dialog = m_window->messageLogDialog();
     ASSERT_NE(dialog, nullptr);
     ASSERT_TRUE(QTest::qWaitForWindowExposed(dialog));
-    QTableWidget* table = dialog->table();
+    QTableWidget* table = child<QTableWidget>(dialog, "messageLogTable");
     ASSERT_GE(table->rowCount(), 2);
     EXPECT_EQ(table->item(0, 1)->text(), longMessage);
     EXPECT_EQ(table->item(1, 1)->text(), chooseFirst);
@@ -196,14 +200,14 @@ TEST_F(MainWindowTest, StatusMessagesThatWentByCanBeReadAgainInTheMessageList) {
         EXPECT_LE(shown, after.time());
     }
     // View > Messages raises the same list; a new message appears in it at once.
-    m_window->messagesAction()->trigger();
+    child<QAction>(m_window, "messagesAction")->trigger();
     EXPECT_EQ(m_window->messageLogDialog(), dialog);
     const int rows = table->rowCount();
     bar->showMessage(QStringLiteral("Another message"), 5000);
     EXPECT_EQ(table->rowCount(), rows + 1);
     EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("Another message"));
     // Clear empties it.
-    QTest::mouseClick(dialog->clearButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(dialog, "messageLogClearButton"), Qt::LeftButton);
     EXPECT_EQ(table->rowCount(), 0);
     // The list keeps the last kCapacity messages of the run, dropping the oldest.
     for (std::size_t i = 0; i < ui::MessageLog::kCapacity + 5; ++i) {
@@ -222,14 +226,14 @@ TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
         return frame ? frame->anglesRad[motion::index(motion::AngleChannel::ElbowRFlexion)] : 0.0;
     };
     const double firstElbowRad = elbowNowRad();
-    const QImage first = capture(*m_window->skeletonView());
+    const QImage first = capture(*child<ui::SkeletonView>(m_window, "captureSkeletonView"));
     ASSERT_FALSE(first.isNull());
     // The elbows flex 0-120 deg every 4 s. Wait for the pose to change by 30 deg rather than for a
     // fixed time: the motion is symmetric, so two instants a fixed time apart can show one pose.
     ASSERT_TRUE(QTest::qWaitFor(
         [&] { return std::abs(elbowNowRad() - firstElbowRad) > motion::degToRad(30.0); }, 15000));
     ASSERT_TRUE(waitForFrames(2));
-    const QImage second = capture(*m_window->skeletonView());
+    const QImage second = capture(*child<ui::SkeletonView>(m_window, "captureSkeletonView"));
     ASSERT_FALSE(second.isNull());
     first.save(QDir::temp().filePath(QStringLiteral("rehab_main_window_first.png")));
     second.save(QDir::temp().filePath(QStringLiteral("rehab_main_window_second.png")));
@@ -247,7 +251,7 @@ TEST_F(MainWindowTest, DrawsTheLiveSkeletonAndItMoves) {
 
 TEST_F(MainWindowTest, ShowsTheAngleCurveAndLabelsSimulatedData) {
     ASSERT_TRUE(waitForFrames(10));
-    EXPECT_GT(m_window->angleChart()->pointCount(), 10);
+    EXPECT_GT(child<ui::AngleChart>(m_window, "captureAngleChart")->pointCount(), 10);
     bool labelled = false;
     for (const QLabel* label : m_window->findChildren<QLabel*>()) {
         labelled = labelled || label->text().contains(QStringLiteral("SIMULATED DATA"));
@@ -256,37 +260,40 @@ TEST_F(MainWindowTest, ShowsTheAngleCurveAndLabelsSimulatedData) {
 }
 
 TEST_F(MainWindowTest, CreatesAPatientRecordsASessionAndListsIt) {
-    EXPECT_FALSE(m_window->recordAction()->isEnabled()); // no patient yet
+    EXPECT_FALSE(child<QAction>(m_window, "recordAction")->isEnabled()); // no patient yet
 
     // The dialog opens without blocking (the live view goes on); fill it in like a user, first
     // with a mistake.
-    m_window->newPatientAction()->trigger();
-    ui::PatientDialog* dialog = m_window->patientsPage()->patientDialog();
+    child<QAction>(m_window, "newPatientAction")->trigger();
+    ui::PatientDialog* dialog = child<ui::PatientsPage>(m_window, "patientsPage")->patientDialog();
     ASSERT_NE(dialog, nullptr);
     ASSERT_TRUE(dialog->isVisible());
-    dialog->nameEdit()->setText(QStringLiteral("Ada Example"));
-    dialog->heightEdit()->setValue(168.0); // centimetres, the default unit
+    child<QLineEdit>(dialog, "nameEdit")->setText(QStringLiteral("Ada Example"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(168.0); // centimetres, the default unit
     dialog->accept(); // no clinic id: refused, the dialog stays open with the reason
     EXPECT_TRUE(dialog->isVisible());
-    EXPECT_FALSE(dialog->errorLabel()->text().isEmpty());
+    EXPECT_FALSE(child<QLabel>(dialog, "patientDialogError")->text().isEmpty());
     EXPECT_FALSE(dialog->fieldErrorLabel(storage::PatientField::ClinicId)->isHidden());
-    dialog->clinicIdEdit()->setText(QStringLiteral("P-0001"));
+    child<QLineEdit>(dialog, "clinicIdEdit")->setText(QStringLiteral("P-0001"));
     dialog->accept();
     EXPECT_FALSE(dialog->isVisible());
-    ASSERT_EQ(m_window->patientCombo()->count(), 1);
-    EXPECT_TRUE(m_window->patientCombo()->currentText().contains(QStringLiteral("P-0001")));
+    ASSERT_EQ(child<QComboBox>(m_window, "patientCombo")->count(), 1);
+    EXPECT_TRUE(child<QComboBox>(m_window, "patientCombo")
+                    ->currentText()
+                    .contains(QStringLiteral("P-0001")));
     EXPECT_DOUBLE_EQ(m_controller->subjectHeightM(), 1.68);
-    ASSERT_TRUE(m_window->recordAction()->isEnabled());
+    ASSERT_TRUE(child<QAction>(m_window, "recordAction")->isEnabled());
 
-    m_window->recordAction()->trigger();
+    child<QAction>(m_window, "recordAction")->trigger();
     ASSERT_TRUE(m_controller->isRecording());
-    EXPECT_FALSE(m_window->patientCombo()->isEnabled());
+    EXPECT_FALSE(child<QComboBox>(m_window, "patientCombo")->isEnabled());
     ASSERT_TRUE(QTest::qWaitFor([&] { return m_controller->recordingElapsedS() > 2.0; }, 10000));
-    m_window->stopAction()->trigger();
+    child<QAction>(m_window, "stopAction")->trigger();
     EXPECT_FALSE(m_controller->isRecording());
 
     // The patient's sessions are read again off the GUI thread: the row's ranges follow Stop.
-    QTableWidget* table = m_window->patientsPage()->sessionTable();
+    QTableWidget* table =
+        child<QTableWidget>(child<ui::PatientsPage>(m_window, "patientsPage"), "sessionTable");
     ASSERT_TRUE(QTest::qWaitFor(
         [&] {
             return table->rowCount() == 1 && table->item(0, ui::PatientsPage::RangesColumn)
@@ -345,7 +352,7 @@ std::int64_t addSession(storage::Database& database, std::int64_t patientId,
 TEST_F(MainWindowTest, QuittingWhileRecordingAsksAndStopAndSaveKeepsTheSummary) {
     const std::int64_t patientId =
         addAndSelectPatient(*m_database, *m_window, QStringLiteral("P-QUIT"));
-    m_window->recordAction()->trigger();
+    child<QAction>(m_window, "recordAction")->trigger();
     ASSERT_TRUE(m_controller->isRecording());
     // 2 s of the simulated suit's own clock (the frames' times), not of the wall clock.
     const double from = m_controller->currentSessionTimeS().value_or(0.0);
@@ -462,12 +469,13 @@ TEST_F(MainWindowTest, ARecoveredSessionIsAnnouncedSummarisedAndNotPickedAsTheLa
     // Compare's latest pair passes over the interrupted and the 1 s session.
     ASSERT_TRUE(m_window->selectPatient(patientId));
     m_window->showPage(ui::WorkstationPage::Compare);
-    ui::ComparisonPage* compare = m_window->comparisonPage();
-    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
-    EXPECT_EQ(compare->beforeCombo()->currentData().toLongLong(), pre);
-    EXPECT_EQ(compare->afterCombo()->currentData().toLongLong(), post);
-    EXPECT_TRUE(compare->statusLabel()->text().contains(QStringLiteral("left out")))
-        << compare->statusLabel()->text().toStdString();
+    ui::ComparisonPage* compare = child<ui::ComparisonPage>(m_window, "comparisonPage");
+    QTest::mouseClick(child<QPushButton>(compare, "latestPairButton"), Qt::LeftButton);
+    EXPECT_EQ(child<QComboBox>(compare, "beforeSessionCombo")->currentData().toLongLong(), pre);
+    EXPECT_EQ(child<QComboBox>(compare, "afterSessionCombo")->currentData().toLongLong(), post);
+    EXPECT_TRUE(
+        child<QLabel>(compare, "comparisonStatus")->text().contains(QStringLiteral("left out")))
+        << child<QLabel>(compare, "comparisonStatus")->text().toStdString();
 }
 
 // A layout saved on a larger screen (a monitor, then the laptop alone) comes back no larger than

@@ -16,6 +16,7 @@
 #include "rehab/ui/target_range_dialog.h"
 #include "rehab/ui/target_ranges.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QChart>
 #include <QChartView>
@@ -39,6 +40,7 @@
 
 using namespace rehab;
 using motion::AngleChannel;
+using test::child;
 
 namespace {
 
@@ -169,7 +171,7 @@ TEST(NormalRangesUi, TableOneIsDashedLinesTheUserTurnsOnNeverABand) {
     chart.setChannel(AngleChannel::HipRFlexion);
     EXPECT_FALSE(chart.tableOneShown());
     EXPECT_FALSE(chart.tableOneLinesDeg(AngleChannel::HipRFlexion).has_value());
-    chart.tableOneCheck()->click();
+    child<QCheckBox>(chart, "tableOneCheck")->click();
     ASSERT_TRUE(chart.tableOneShown());
     const auto lines = chart.tableOneLinesDeg(AngleChannel::HipRFlexion);
     ASSERT_TRUE(lines.has_value());
@@ -180,9 +182,12 @@ TEST(NormalRangesUi, TableOneIsDashedLinesTheUserTurnsOnNeverABand) {
     const auto file = readNormativeFile();
     EXPECT_NEAR(chart.bandDeg(AngleChannel::HipRFlexion)->first,
                 file.at(QStringLiteral("hip_flexion")).minDeg, kDegTolerance);
-    EXPECT_TRUE(chart.tableOneCheck()->text().contains(QStringLiteral("activity limits")));
-    EXPECT_FALSE(chart.tableOneCheck()->text().contains(QStringLiteral("normal")));
-    chart.tableOneCheck()->click();
+    EXPECT_TRUE(child<QCheckBox>(chart, "tableOneCheck")
+                    ->text()
+                    .contains(QStringLiteral("activity limits")));
+    EXPECT_FALSE(
+        child<QCheckBox>(chart, "tableOneCheck")->text().contains(QStringLiteral("normal")));
+    child<QCheckBox>(chart, "tableOneCheck")->click();
     EXPECT_FALSE(chart.tableOneLinesDeg(AngleChannel::HipRFlexion).has_value());
 }
 
@@ -263,11 +268,13 @@ protected:
 TEST_F(TargetRangeTest, ATargetSetInTheDialogReplacesTheBandAndTheWarning) {
     ui::TargetRangeDialog dialog(*m_context, AngleChannel::KneeRFlexion);
     // A patient after a knee replacement: 0-90 deg is the goal, not the norm's 0-135.
-    dialog.minSpin()->setValue(0.0);
-    dialog.maxSpin()->setValue(90.0);
-    dialog.setButton()->click();
-    EXPECT_TRUE(dialog.messageLabel()->text().startsWith(QStringLiteral("Target set")))
-        << dialog.messageLabel()->text().toStdString();
+    child<QDoubleSpinBox>(dialog, "targetMinSpin")->setValue(0.0);
+    child<QDoubleSpinBox>(dialog, "targetMaxSpin")->setValue(90.0);
+    child<QPushButton>(dialog, "setTargetButton")->click();
+    EXPECT_TRUE(child<QLabel>(dialog, "targetRangeMessage")
+                    ->text()
+                    .startsWith(QStringLiteral("Target set")))
+        << child<QLabel>(dialog, "targetRangeMessage")->text().toStdString();
     const auto target = m_context->targetRanges().target(AngleChannel::KneeRFlexion);
     ASSERT_TRUE(target.has_value());
     EXPECT_NEAR(motion::radToDeg(target->maxRad), 90.0, kDegTolerance);
@@ -297,7 +304,7 @@ TEST_F(TargetRangeTest, ATargetSetInTheDialogReplacesTheBandAndTheWarning) {
                      .target(AngleChannel::KneeRFlexion)
                      .has_value());
 
-    dialog.clearButton()->click();
+    child<QPushButton>(dialog, "clearTargetButton")->click();
     EXPECT_FALSE(m_context->targetRanges().target(AngleChannel::KneeRFlexion).has_value());
     chart.setTargetRanges(m_context->targetRanges());
     EXPECT_FALSE(chart.bandIsTarget(AngleChannel::KneeRFlexion));
@@ -311,10 +318,10 @@ TEST_F(TargetRangeTest, ATargetTheJointCannotDoIsRefusedWithTheCoresMessage) {
     for (const auto& [minDeg, maxDeg] :
          {std::pair{0.0, knee.possibleMaxDeg + 10.0}, std::pair{knee.possibleMinDeg - 10.0, 90.0},
           std::pair{90.0, 10.0}}) {
-        dialog.minSpin()->setValue(minDeg);
-        dialog.maxSpin()->setValue(maxDeg);
-        dialog.setButton()->click();
-        const QString message = dialog.messageLabel()->text();
+        child<QDoubleSpinBox>(dialog, "targetMinSpin")->setValue(minDeg);
+        child<QDoubleSpinBox>(dialog, "targetMaxSpin")->setValue(maxDeg);
+        child<QPushButton>(dialog, "setTargetButton")->click();
+        const QString message = child<QLabel>(dialog, "targetRangeMessage")->text();
         EXPECT_TRUE(message.startsWith(QStringLiteral("Not set: "))) << message.toStdString();
         EXPECT_TRUE(message.contains(QStringLiteral("knee_r_flexion"))) << message.toStdString();
         EXPECT_TRUE(message.contains(minDeg < maxDeg

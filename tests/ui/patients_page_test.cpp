@@ -11,6 +11,7 @@
 #include "rehab/ui/patients_page.h"
 #include "rehab/ui/session_details_dialog.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -36,6 +37,7 @@
 
 using namespace rehab;
 using storage::PatientField;
+using test::child;
 
 namespace {
 
@@ -74,8 +76,9 @@ protected:
 
     /// The session list is read off the GUI thread: true once the table shows `rows` sessions.
     bool sessionRowsShown(int rows) const {
-        return QTest::qWaitFor([&] { return m_page->sessionTable()->rowCount() == rows; },
-                               kSessionsTimeoutMs);
+        return QTest::qWaitFor(
+            [&] { return child<QTableWidget>(m_page, "sessionTable")->rowCount() == rows; },
+            kSessionsTimeoutMs);
     }
 
     std::int64_t addPatient(const QString& clinicId, const QString& name,
@@ -120,8 +123,8 @@ protected:
 
     QStringList listedTexts() const {
         QStringList texts;
-        for (int row = 0; row < m_page->patientList()->count(); ++row) {
-            texts << m_page->patientList()->item(row)->text();
+        for (int row = 0; row < child<QListWidget>(m_page, "patientList")->count(); ++row) {
+            texts << child<QListWidget>(m_page, "patientList")->item(row)->text();
         }
         return texts;
     }
@@ -137,15 +140,15 @@ protected:
 
 TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     openPage();
-    EXPECT_EQ(m_page->patientList()->count(), 0);
-    QTest::mouseClick(m_page->newButton(), Qt::LeftButton);
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(), 0);
+    QTest::mouseClick(child<QPushButton>(m_page, "newPatientButton"), Qt::LeftButton);
     QPointer<ui::PatientDialog> dialog = m_page->patientDialog();
     ASSERT_FALSE(dialog.isNull());
     ASSERT_TRUE(dialog->isVisible());
 
     // A name and an impossible height, no clinic ID.
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Ada Example"));
-    dialog->heightEdit()->setValue(30.0); // centimetres, the default unit
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Ada Example"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(30.0); // centimetres, the default unit
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_FALSE(dialog.isNull());
     EXPECT_TRUE(dialog->isVisible()); // refused: the form stays with what was typed
@@ -160,17 +163,18 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     EXPECT_TRUE(nameError->isHidden());
     // The message sits right under its field, not in a box of its own.
     const QPoint fieldBottom =
-        dialog->clinicIdEdit()->mapTo(dialog.data(), QPoint(0, dialog->clinicIdEdit()->height()));
+        child<QLineEdit>(dialog, "clinicIdEdit")
+            ->mapTo(dialog.data(), QPoint(0, child<QLineEdit>(dialog, "clinicIdEdit")->height()));
     const QPoint errorTop = clinicError->mapTo(dialog.data(), QPoint(0, 0));
     EXPECT_GE(errorTop.y(), fieldBottom.y());
     EXPECT_LT(errorTop.y() - fieldBottom.y(), 20);
-    EXPECT_EQ(dialog->nameEdit()->text(), QStringLiteral("Ada Example"));
+    EXPECT_EQ(child<QLineEdit>(dialog, "nameEdit")->text(), QStringLiteral("Ada Example"));
     EXPECT_TRUE(m_database->patients().all()->empty());
 
     // Correcting a field takes its message away at once.
-    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-0001"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "clinicIdEdit"), QStringLiteral("P-0001"));
     EXPECT_TRUE(clinicError->isHidden());
-    dialog->heightEdit()->setValue(168.0);
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(168.0);
     EXPECT_TRUE(heightError->isHidden());
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
@@ -181,17 +185,18 @@ TEST_F(PatientsPageTest, CreatesAPatientShowingFieldErrorsNextToTheFields) {
     EXPECT_EQ(patients->front().clinicId, QStringLiteral("P-0001"));
     EXPECT_DOUBLE_EQ(patients->front().heightM, 1.68);
     EXPECT_EQ(m_context->currentPatientId(), patients->front().id);
-    ASSERT_EQ(m_page->patientList()->count(), 1);
-    EXPECT_EQ(m_page->patientList()->currentRow(), 0);
-    EXPECT_TRUE(m_page->patientHeader()->text().contains(QStringLiteral("Ada Example")));
-    EXPECT_TRUE(m_page->patientDetails()->text().contains(QStringLiteral("168 cm")));
+    ASSERT_EQ(child<QListWidget>(m_page, "patientList")->count(), 1);
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->currentRow(), 0);
+    EXPECT_TRUE(
+        child<QLabel>(m_page, "patientHeader")->text().contains(QStringLiteral("Ada Example")));
+    EXPECT_TRUE(child<QLabel>(m_page, "patientDetails")->text().contains(QStringLiteral("168 cm")));
 
     // A second patient with the same clinic ID: the message is again next to the clinic ID.
-    QTest::mouseClick(m_page->newButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "newPatientButton"), Qt::LeftButton);
     dialog = m_page->patientDialog();
     ASSERT_FALSE(dialog.isNull());
-    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-0001"));
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Bob Example"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "clinicIdEdit"), QStringLiteral("P-0001"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Bob Example"));
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_FALSE(dialog.isNull());
     EXPECT_FALSE(dialog->fieldErrorLabel(PatientField::ClinicId)->isHidden());
@@ -208,11 +213,11 @@ TEST_F(PatientsPageTest, ChecksTheStoredRulesForDateAndWeight) {
     m_page->newPatient();
     ui::PatientDialog* dialog = m_page->patientDialog();
     ASSERT_NE(dialog, nullptr);
-    dialog->clinicIdEdit()->setText(QStringLiteral("P-0002"));
-    dialog->nameEdit()->setText(QStringLiteral("Cleo Example"));
-    dialog->dateKnownCheck()->setChecked(true);
-    dialog->dateOfBirthEdit()->setDate(QDate::currentDate().addDays(3));
-    dialog->weightEdit()->setValue(1.0);
+    child<QLineEdit>(dialog, "clinicIdEdit")->setText(QStringLiteral("P-0002"));
+    child<QLineEdit>(dialog, "nameEdit")->setText(QStringLiteral("Cleo Example"));
+    child<QCheckBox>(dialog, "dateKnownCheck")->setChecked(true);
+    child<QDateEdit>(dialog, "dateOfBirthEdit")->setDate(QDate::currentDate().addDays(3));
+    child<QDoubleSpinBox>(dialog, "weightEdit")->setValue(1.0);
     EXPECT_FALSE(dialog->validate());
     EXPECT_EQ(dialog->fieldErrorLabel(PatientField::DateOfBirth)->text(),
               QStringLiteral("The date of birth %1 is in the future (today is %2).")
@@ -220,8 +225,8 @@ TEST_F(PatientsPageTest, ChecksTheStoredRulesForDateAndWeight) {
                        QDate::currentDate().toString(Qt::ISODate)));
     EXPECT_EQ(dialog->fieldErrorLabel(PatientField::Weight)->text(),
               QStringLiteral("Weight must be between 2 and 400 kg."));
-    dialog->dateOfBirthEdit()->setDate(QDate(1950, 6, 1));
-    dialog->weightEdit()->setValue(0.0); // "not recorded"
+    child<QDateEdit>(dialog, "dateOfBirthEdit")->setDate(QDate(1950, 6, 1));
+    child<QDoubleSpinBox>(dialog, "weightEdit")->setValue(0.0); // "not recorded"
     EXPECT_TRUE(dialog->validate());
     EXPECT_FALSE(dialog->patient().weightKg.has_value());
     dialog->reject();
@@ -234,44 +239,46 @@ TEST_F(PatientsPageTest, SearchesAsYouType) {
                QStringLiteral("knee replacement"));
     addPatient(QStringLiteral("P-0102"), QStringLiteral("Adam Smith"), QStringLiteral("stroke"));
     openPage();
-    EXPECT_EQ(m_page->patientList()->count(), 3);
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(), 3);
 
-    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("ad"));
-    EXPECT_EQ(m_page->patientList()->count(), 2); // Ada and Adam, by word prefix
-    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("a "));
-    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("shoul"));
-    ASSERT_EQ(m_page->patientList()->count(), 1); // "ada shoul": every word must match
+    QTest::keyClicks(child<QLineEdit>(m_page, "patientSearch"), QStringLiteral("ad"));
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(),
+              2); // Ada and Adam, by word prefix
+    QTest::keyClicks(child<QLineEdit>(m_page, "patientSearch"), QStringLiteral("a "));
+    QTest::keyClicks(child<QLineEdit>(m_page, "patientSearch"), QStringLiteral("shoul"));
+    ASSERT_EQ(child<QListWidget>(m_page, "patientList")->count(),
+              1); // "ada shoul": every word must match
     EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Ada Lovelace")));
 
-    m_page->searchEdit()->clear();
-    EXPECT_EQ(m_page->patientList()->count(), 3);
-    QTest::keyClicks(m_page->searchEdit(), QStringLiteral("P-0101"));
-    ASSERT_EQ(m_page->patientList()->count(), 1);
+    child<QLineEdit>(m_page, "patientSearch")->clear();
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(), 3);
+    QTest::keyClicks(child<QLineEdit>(m_page, "patientSearch"), QStringLiteral("P-0101"));
+    ASSERT_EQ(child<QListWidget>(m_page, "patientList")->count(), 1);
     EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Grace Hopper")));
 
-    m_page->searchEdit()->setText(QStringLiteral("nobody"));
-    EXPECT_EQ(m_page->patientList()->count(), 0);
+    child<QLineEdit>(m_page, "patientSearch")->setText(QStringLiteral("nobody"));
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(), 0);
 }
 
 TEST_F(PatientsPageTest, EditsThePatient) {
     const std::int64_t id = addPatient(QStringLiteral("P-0200"), QStringLiteral("Dora Example"));
     openPage();
-    m_page->patientList()->setCurrentRow(0);
+    child<QListWidget>(m_page, "patientList")->setCurrentRow(0);
     ASSERT_EQ(m_context->currentPatientId(), id);
-    QTest::mouseClick(m_page->editButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "editPatientButton"), Qt::LeftButton);
     QPointer<ui::PatientDialog> dialog = m_page->patientDialog();
     ASSERT_FALSE(dialog.isNull());
     EXPECT_TRUE(dialog->isEditing());
-    EXPECT_EQ(dialog->clinicIdEdit()->text(), QStringLiteral("P-0200"));
-    EXPECT_EQ(dialog->nameEdit()->text(), QStringLiteral("Dora Example"));
+    EXPECT_EQ(child<QLineEdit>(dialog, "clinicIdEdit")->text(), QStringLiteral("P-0200"));
+    EXPECT_EQ(child<QLineEdit>(dialog, "nameEdit")->text(), QStringLiteral("Dora Example"));
 
-    dialog->nameEdit()->clear();
+    child<QLineEdit>(dialog, "nameEdit")->clear();
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_FALSE(dialog.isNull());
     EXPECT_EQ(dialog->fieldErrorLabel(PatientField::DisplayName)->text(),
               QStringLiteral("Name is required."));
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Dora Changed"));
-    dialog->heightEdit()->setValue(155.0);
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Dora Changed"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(155.0);
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
 
@@ -279,7 +286,7 @@ TEST_F(PatientsPageTest, EditsThePatient) {
     ASSERT_TRUE(stored.has_value());
     EXPECT_EQ(stored->displayName, QStringLiteral("Dora Changed"));
     EXPECT_DOUBLE_EQ(stored->heightM, 1.55);
-    ASSERT_EQ(m_page->patientList()->count(), 1);
+    ASSERT_EQ(child<QListWidget>(m_page, "patientList")->count(), 1);
     EXPECT_TRUE(listedTexts().front().contains(QStringLiteral("Dora Changed")));
     EXPECT_EQ(m_context->currentPatientId(), id);
 }
@@ -295,7 +302,7 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
     ASSERT_TRUE(sessionRowsShown(2));
 
     // First cancelled: nothing happens.
-    QTest::mouseClick(m_page->deleteButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "deletePatientButton"), Qt::LeftButton);
     QPointer<QMessageBox> box = m_page->deleteConfirmation();
     ASSERT_FALSE(box.isNull());
     ASSERT_TRUE(box->isVisible());
@@ -311,7 +318,7 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
 
     // Then confirmed.
     QSignalSpy status(m_context.get(), &ui::WorkstationContext::statusMessage);
-    QTest::mouseClick(m_page->deleteButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "deletePatientButton"), Qt::LeftButton);
     box = m_page->deleteConfirmation();
     ASSERT_FALSE(box.isNull());
     QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
@@ -322,7 +329,7 @@ TEST_F(PatientsPageTest, DeletesAfterConfirmationAndTheAuditLogRecordsIt) {
     ASSERT_EQ(patients->size(), 1u);
     EXPECT_EQ(patients->front().id, keep);
     EXPECT_FALSE(m_context->currentPatientId() == id);
-    EXPECT_EQ(m_page->patientList()->count(), 1);
+    EXPECT_EQ(child<QListWidget>(m_page, "patientList")->count(), 1);
 
     const auto log = m_database->audit().entries();
     ASSERT_TRUE(log.has_value());
@@ -349,9 +356,9 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
     QSignalSpy replays(m_context.get(), &ui::WorkstationContext::replayRequested);
     QSignalSpy comparisons(m_context.get(), &ui::WorkstationContext::comparisonRequested);
 
-    m_page->patientList()->setCurrentRow(0);
+    child<QListWidget>(m_page, "patientList")->setCurrentRow(0);
     EXPECT_EQ(m_context->currentPatientId(), id);
-    QTableWidget* table = m_page->sessionTable();
+    QTableWidget* table = child<QTableWidget>(m_page, "sessionTable");
     ASSERT_TRUE(sessionRowsShown(2));
     // Newest first.
     EXPECT_EQ(table->item(0, ui::PatientsPage::KindColumn)->text(),
@@ -367,14 +374,14 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
     EXPECT_TRUE(table->item(0, ui::PatientsPage::RangesColumn)
                     ->text()
                     .contains(QStringLiteral("Right elbow flexion 5–125°")));
-    EXPECT_FALSE(m_page->replayButton()->isEnabled());
-    EXPECT_FALSE(m_page->compareButton()->isEnabled());
+    EXPECT_FALSE(child<QPushButton>(m_page, "replaySessionButton")->isEnabled());
+    EXPECT_FALSE(child<QPushButton>(m_page, "compareSessionsButton")->isEnabled());
 
     // One session chosen: it is the selected session; replay by button and by double-click.
     table->selectRow(1);
     EXPECT_EQ(m_context->selectedSessionId(), pre);
-    ASSERT_TRUE(m_page->replayButton()->isEnabled());
-    QTest::mouseClick(m_page->replayButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QPushButton>(m_page, "replaySessionButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(m_page, "replaySessionButton"), Qt::LeftButton);
     ASSERT_EQ(replays.count(), 1);
     EXPECT_EQ(replays.at(0).at(0).toLongLong(), pre);
     const QRect cell = table->visualItemRect(table->item(0, 0));
@@ -390,8 +397,8 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
     table->selectionModel()->select(table->model()->index(1, 0),
                                     QItemSelectionModel::Select | QItemSelectionModel::Rows);
     ASSERT_EQ(m_page->selectedSessionIds().size(), 2u);
-    ASSERT_TRUE(m_page->compareButton()->isEnabled());
-    QTest::mouseClick(m_page->compareButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QPushButton>(m_page, "compareSessionsButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(m_page, "compareSessionsButton"), Qt::LeftButton);
     ASSERT_EQ(comparisons.count(), 1);
     EXPECT_EQ(comparisons.at(0).at(0).toLongLong(), pre);
     EXPECT_EQ(comparisons.at(0).at(1).toLongLong(), post);
@@ -408,24 +415,25 @@ TEST_F(PatientsPageTest, ListsTheSessionsAndAsksForReplayAndComparison) {
 
 TEST_F(PatientsPageTest, TheHeightIsTypedInTheSettingsUnitAndAFieldShowsWhatIsWrongUntilFixed) {
     openPage();
-    QTest::mouseClick(m_page->newButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "newPatientButton"), Qt::LeftButton);
     QPointer<ui::PatientDialog> dialog = m_page->patientDialog();
     ASSERT_FALSE(dialog.isNull());
     EXPECT_EQ(dialog->heightUnit(), session::HeightUnit::Centimetres); // the Settings' default
-    EXPECT_TRUE(dialog->heightEdit()->suffix().contains(QStringLiteral("cm")));
-    EXPECT_TRUE(dialog->heightInchesEdit()->isHidden());
-    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("P-UNIT"));
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Una Unit"));
+    EXPECT_TRUE(
+        child<QDoubleSpinBox>(dialog, "heightEdit")->suffix().contains(QStringLiteral("cm")));
+    EXPECT_TRUE(child<QDoubleSpinBox>(dialog, "heightInchesEdit")->isHidden());
+    QTest::keyClicks(child<QLineEdit>(dialog, "clinicIdEdit"), QStringLiteral("P-UNIT"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Una Unit"));
 
     // Metres typed into the centimetre field (0.1 cm steps): refused, saying which unit and what
     // to type.
-    QDoubleSpinBox* height = dialog->heightEdit();
+    QDoubleSpinBox* height = child<QDoubleSpinBox>(dialog, "heightEdit");
     height->selectAll();
     QTest::keyClicks(height, QStringLiteral("1.7"));
     // A birth date in the future: refused, saying so.
-    dialog->dateKnownCheck()->setChecked(true);
+    child<QCheckBox>(dialog, "dateKnownCheck")->setChecked(true);
     const QDate future = QDate::currentDate().addYears(5);
-    dialog->dateOfBirthEdit()->setDate(future);
+    child<QDateEdit>(dialog, "dateOfBirthEdit")->setDate(future);
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_FALSE(dialog.isNull());
     QLabel* heightError = dialog->fieldErrorLabel(PatientField::Height);
@@ -439,19 +447,19 @@ TEST_F(PatientsPageTest, TheHeightIsTypedInTheSettingsUnitAndAFieldShowsWhatIsWr
     EXPECT_TRUE(dateError->text().contains(future.toString(Qt::ISODate)));
     // The fields themselves are marked, and the summary says to fix them.
     EXPECT_TRUE(height->property("invalid").toBool());
-    EXPECT_TRUE(dialog->dateOfBirthEdit()->property("invalid").toBool());
+    EXPECT_TRUE(child<QDateEdit>(dialog, "dateOfBirthEdit")->property("invalid").toBool());
     EXPECT_TRUE(height->styleSheet().contains(QStringLiteral("#b00020")));
-    EXPECT_FALSE(dialog->errorLabel()->isHidden());
+    EXPECT_FALSE(child<QLabel>(dialog, "patientDialogError")->isHidden());
 
     // Fixing one field leaves the summary; fixing the last takes it away.
     height->selectAll();
     QTest::keyClicks(height, QStringLiteral("172"));
     EXPECT_TRUE(heightError->isHidden());
     EXPECT_FALSE(height->property("invalid").toBool());
-    EXPECT_FALSE(dialog->errorLabel()->isHidden());
-    dialog->dateOfBirthEdit()->setDate(QDate(1961, 4, 12));
+    EXPECT_FALSE(child<QLabel>(dialog, "patientDialogError")->isHidden());
+    child<QDateEdit>(dialog, "dateOfBirthEdit")->setDate(QDate(1961, 4, 12));
     EXPECT_TRUE(dateError->isHidden());
-    EXPECT_TRUE(dialog->errorLabel()->isHidden());
+    EXPECT_TRUE(child<QLabel>(dialog, "patientDialogError")->isHidden());
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
     auto patients = m_database->patients().all();
@@ -464,14 +472,14 @@ TEST_F(PatientsPageTest, TheHeightIsTypedInTheSettingsUnitAndAFieldShowsWhatIsWr
     session::AppSettings settings(m_dir.filePath(QStringLiteral("units.conf")));
     settings.setHeightUnit(session::HeightUnit::FeetInches);
     m_context->setSettings(&settings);
-    QTest::mouseClick(m_page->editButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "editPatientButton"), Qt::LeftButton);
     dialog = m_page->patientDialog();
     ASSERT_FALSE(dialog.isNull());
     EXPECT_EQ(dialog->heightUnit(), session::HeightUnit::FeetInches);
-    EXPECT_FALSE(dialog->heightInchesEdit()->isHidden());
-    EXPECT_EQ(dialog->heightEdit()->value(), 5.0);
-    EXPECT_NEAR(dialog->heightInchesEdit()->value(), 7.7, 1e-9);
-    dialog->heightInchesEdit()->setValue(8.0);
+    EXPECT_FALSE(child<QDoubleSpinBox>(dialog, "heightInchesEdit")->isHidden());
+    EXPECT_EQ(child<QDoubleSpinBox>(dialog, "heightEdit")->value(), 5.0);
+    EXPECT_NEAR(child<QDoubleSpinBox>(dialog, "heightInchesEdit")->value(), 7.7, 1e-9);
+    child<QDoubleSpinBox>(dialog, "heightInchesEdit")->setValue(8.0);
     QTest::mouseClick(okButton(dialog), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor([&] { return dialog.isNull(); }, kCloseTimeoutMs));
     // The database keeps a double: the product rounds at 1e-15 m at most.
@@ -490,11 +498,11 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     m_context->setCurrentPatient(patientId);
     ASSERT_TRUE(sessionRowsShown(2));
     ASSERT_TRUE(m_page->selectSession(second));
-    ASSERT_TRUE(m_page->editSessionButton()->isEnabled());
-    QTest::mouseClick(m_page->editSessionButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QPushButton>(m_page, "editSessionButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(m_page, "editSessionButton"), Qt::LeftButton);
     QPointer<ui::SessionDetailsDialog> dialog = m_page->sessionDialog();
     ASSERT_FALSE(dialog.isNull());
-    QComboBox* kinds = dialog->kindCombo();
+    QComboBox* kinds = child<QComboBox>(dialog, "sessionDetailsKind");
     EXPECT_EQ(kinds->currentData().toInt(), static_cast<int>(storage::SessionKind::FollowUp));
 
     // The list keeps its order and opens below the box, whatever the current item: the item
@@ -512,8 +520,10 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
                                   QStringLiteral("Post-treatment"), QStringLiteral("Follow-up")}));
 
     kinds->setCurrentIndex(kinds->findData(static_cast<int>(storage::SessionKind::PostTreatment)));
-    dialog->exerciseEdit()->setText(QStringLiteral("Elbow flexion, seated"));
-    dialog->notesEdit()->setPlainText(QStringLiteral("Recorded as follow-up by mistake."));
+    child<QLineEdit>(dialog, "sessionDetailsExercise")
+        ->setText(QStringLiteral("Elbow flexion, seated"));
+    child<QPlainTextEdit>(dialog, "sessionDetailsNotes")
+        ->setPlainText(QStringLiteral("Recorded as follow-up by mistake."));
     auto* buttons = dialog->findChild<QDialogButtonBox*>();
     ASSERT_NE(buttons, nullptr);
     QTest::mouseClick(buttons->button(QDialogButtonBox::Save), Qt::LeftButton);
@@ -525,14 +535,15 @@ TEST_F(PatientsPageTest, ASessionsKindIsCorrectedAndASessionDeletedBothAudited) 
     EXPECT_EQ(corrected->notes, QStringLiteral("Recorded as follow-up by mistake."));
     EXPECT_TRUE(QTest::qWaitFor(
         [&] {
-            return m_page->sessionTable()->item(0, ui::PatientsPage::KindColumn)->text() ==
-                   QStringLiteral("Post-treatment");
+            return child<QTableWidget>(m_page, "sessionTable")
+                       ->item(0, ui::PatientsPage::KindColumn)
+                       ->text() == QStringLiteral("Post-treatment");
         },
         kSessionsTimeoutMs));
 
     // Delete the other one, after the confirmation.
     ASSERT_TRUE(m_page->selectSession(first));
-    QTest::mouseClick(m_page->deleteSessionButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(m_page, "deleteSessionButton"), Qt::LeftButton);
     QPointer<QMessageBox> confirmation = m_page->deleteConfirmation();
     ASSERT_FALSE(confirmation.isNull());
     EXPECT_TRUE(confirmation->informativeText().contains(QStringLiteral("audit log")));

@@ -18,6 +18,7 @@
 #include "rehab/ui/protocol_panel.h"
 #include "rehab/ui/replay_page.h"
 #include "simulated_workstation.h"
+#include "test_charts.h"
 
 #include <QAction>
 #include <QBarSet>
@@ -43,6 +44,8 @@
 #include <memory>
 
 using namespace rehab;
+using test::child;
+using test::series;
 
 namespace {
 
@@ -95,13 +98,21 @@ protected:
 
     void TearDown() override { m_workstation.close(); }
 
-    ui::ProtocolPanel* panel() const { return m_window->capturePage()->protocolPanel(); }
+    ui::CapturePage* capture() const { return child<ui::CapturePage>(m_window, "capturePage"); }
+    ui::ProtocolPanel* panel() const {
+        return child<ui::ProtocolPanel>(capture(), "protocolPanel");
+    }
+    /// The panel's header (preset and edit button) sits in the Capture page's record row.
+    template <class T>
+    T* headerPart(const char* name) const {
+        return child<T>(capture(), name);
+    }
 
     /// Waits until the recording has run `seconds` past the start of protocol step `step` (the
     /// simulated patient begins its movement a few samples after it is asked for, which moves
     /// the step's start later).
     bool waitStepSeconds(int step, double seconds) {
-        const ui::CapturePage* capture = m_window->capturePage();
+        const ui::CapturePage* capture = child<ui::CapturePage>(m_window, "capturePage");
         return QTest::qWaitFor(
             [&] {
                 const auto steps = capture->protocolRun().steps();
@@ -115,32 +126,35 @@ protected:
     /// Records a session of `kind` at `reachPercent`, performing the first `steps` steps of the
     /// protocol (each kStepS of session time, then Next step), and waits for its stored result.
     std::int64_t record(storage::SessionKind kind, int reachPercent, int steps) {
-        ui::CapturePage* capture = m_window->capturePage();
-        capture->kindCombo()->setCurrentIndex(
-            capture->kindCombo()->findData(static_cast<int>(kind)));
-        capture->reachSpin()->setValue(reachPercent);
+        ui::CapturePage* capture = child<ui::CapturePage>(m_window, "capturePage");
+        child<QComboBox>(capture, "sessionKindCombo")
+            ->setCurrentIndex(
+                child<QComboBox>(capture, "sessionKindCombo")->findData(static_cast<int>(kind)));
+        child<QSpinBox>(capture, "simulatedReachSpin")->setValue(reachPercent);
         QSignalSpy processed(m_controller, &session::SessionController::storedResultFinished);
-        EXPECT_TRUE(m_window->recordAction()->isEnabled());
-        m_window->recordAction()->trigger();
+        EXPECT_TRUE(child<QAction>(m_window, "recordAction")->isEnabled());
+        child<QAction>(m_window, "recordAction")->trigger();
         EXPECT_TRUE(m_controller->isRecording());
         const int count = static_cast<int>(panel()->protocol().size());
         for (int step = 0; step < steps; ++step) {
-            const QString prompt = panel()->promptLabel()->text();
+            const QString prompt = child<QLabel>(panel(), "protocolPromptLabel")->text();
             EXPECT_TRUE(
                 prompt.startsWith(QStringLiteral("Step %1 of %2: ").arg(step + 1).arg(count)))
                 << prompt.toStdString();
             EXPECT_TRUE(waitStepSeconds(step, kStepS));
             if (step + 1 < steps || steps == count) {
-                EXPECT_TRUE(panel()->nextButton()->isEnabled());
-                QTest::mouseClick(panel()->nextButton(), Qt::LeftButton);
+                EXPECT_TRUE(child<QPushButton>(panel(), "protocolNextButton")->isEnabled());
+                QTest::mouseClick(child<QPushButton>(panel(), "protocolNextButton"),
+                                  Qt::LeftButton);
             }
         }
         if (steps == count) {
-            EXPECT_TRUE(
-                panel()->promptLabel()->text().startsWith(QStringLiteral("All %1 step").arg(count)))
-                << panel()->promptLabel()->text().toStdString();
+            EXPECT_TRUE(child<QLabel>(panel(), "protocolPromptLabel")
+                            ->text()
+                            .startsWith(QStringLiteral("All %1 step").arg(count)))
+                << child<QLabel>(panel(), "protocolPromptLabel")->text().toStdString();
         }
-        m_window->stopAction()->trigger();
+        child<QAction>(m_window, "stopAction")->trigger();
         EXPECT_FALSE(m_controller->isRecording());
         EXPECT_TRUE(processed.count() > 0 || processed.wait(kWaitMs));
         if (processed.isEmpty()) {
@@ -185,8 +199,8 @@ protected:
     /// Compare's bar chart, curves and left/right view of a pre (60 %) / post (90 %) pair recorded
     /// with the protocol `keys`: each shows the steps, not the whole sessions.
     void checkChartsByStep(ui::ComparisonPage* compare, const QStringList& keys) {
-        QTabWidget* tabs = compare->chartTabs();
-        QTableWidget* table = compare->table();
+        QTabWidget* tabs = child<QTabWidget>(compare, "comparisonCharts");
+        QTableWidget* table = child<QTableWidget>(compare, "comparisonTable");
 
         // The bars: one group per step, named by its number, each session over its own step.
         tabs->setCurrentIndex(0);
@@ -194,7 +208,9 @@ protected:
             << compare->barTitle().toStdString();
         const QStringList categories = compare->barCategories();
         ASSERT_EQ(categories.size(), keys.size());
-        const QList<QBarSet*> sets = compare->barSeries()->barSets();
+        const QList<QBarSet*> sets =
+            series<QHorizontalBarSeries>(compare, "comparisonBarChart", "comparisonBarSeries")
+                ->barSets();
         ASSERT_EQ(sets.size(), 3);
         for (qsizetype i = 0; i < keys.size(); ++i) {
             SCOPED_TRACE(keys[i].toStdString());
@@ -209,7 +225,7 @@ protected:
 
         // The curves: each movement over its step in each session, from the step's start.
         tabs->setCurrentIndex(1);
-        QComboBox* channels = compare->curveChannelCombo();
+        QComboBox* channels = child<QComboBox>(compare, "curveChannelCombo");
         for (const QString& key : keys) {
             SCOPED_TRACE(key.toStdString());
             const int index = channels->findData(key);
@@ -217,9 +233,11 @@ protected:
             channels->setCurrentIndex(index);
             EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("protocol step")))
                 << compare->curveTitle().toStdString();
-            expectStepCurve(xs(compare->beforeCurve()), ys(compare->beforeCurve()),
+            expectStepCurve(xs(series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve")),
+                            ys(series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve")),
                             0.6 * kFullRangeDeg.at(key));
-            expectStepCurve(xs(compare->afterCurve()), ys(compare->afterCurve()),
+            expectStepCurve(xs(series<QLineSeries>(compare, "comparisonCurveChart", "afterCurve")),
+                            ys(series<QLineSeries>(compare, "comparisonCurveChart", "afterCurve")),
                             0.9 * kFullRangeDeg.at(key));
         }
 
@@ -227,9 +245,10 @@ protected:
         // both arms alike (motion_simulator.h), so the left side during the same step is the
         // reference at the same reach.
         tabs->setCurrentIndex(3);
-        QTableWidget* sides = compare->sidesTable();
-        EXPECT_TRUE(compare->sidesLabel()->text().contains(QStringLiteral("protocol step")))
-            << compare->sidesLabel()->text().toStdString();
+        QTableWidget* sides = child<QTableWidget>(compare, "sidesTable");
+        EXPECT_TRUE(
+            child<QLabel>(compare, "sidesLabel")->text().contains(QStringLiteral("protocol step")))
+            << child<QLabel>(compare, "sidesLabel")->text().toStdString();
         for (const QString& key : keys) {
             SCOPED_TRACE(key.toStdString());
             int row = -1;
@@ -275,7 +294,7 @@ protected:
 
 TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
     // Pick the preset, as the clinician does in its list.
-    QComboBox* presets = panel()->presetCombo();
+    QComboBox* presets = headerPart<QComboBox>("protocolPresetCombo");
     const int upperRight = presets->findText(QStringLiteral("Upper limb, right"));
     ASSERT_GT(upperRight, 0);
     presets->setCurrentIndex(upperRight);
@@ -317,13 +336,15 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
     }
 
     m_window->showPage(ui::WorkstationPage::Compare);
-    ui::ComparisonPage* compare = m_window->comparisonPage();
-    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
+    ui::ComparisonPage* compare = child<ui::ComparisonPage>(m_window, "comparisonPage");
+    QTest::mouseClick(child<QPushButton>(compare, "latestPairButton"), Qt::LeftButton);
     ASSERT_TRUE(compare->comparison().byProtocolStep)
-        << compare->statusLabel()->text().toStdString();
-    EXPECT_TRUE(compare->statusLabel()->text().contains(QStringLiteral("protocol step")))
-        << compare->statusLabel()->text().toStdString();
-    QTableWidget* table = compare->table();
+        << child<QLabel>(compare, "comparisonStatus")->text().toStdString();
+    EXPECT_TRUE(child<QLabel>(compare, "comparisonStatus")
+                    ->text()
+                    .contains(QStringLiteral("protocol step")))
+        << child<QLabel>(compare, "comparisonStatus")->text().toStdString();
+    QTableWidget* table = child<QTableWidget>(compare, "comparisonTable");
     EXPECT_EQ(table->rowCount(), 3);
     for (const QString& key : keys) {
         SCOPED_TRACE(key.toStdString());
@@ -363,9 +384,10 @@ TEST_F(ProtocolTest, TwoSessionsWithTheSameProtocolCompareStepByStep) {
 
 TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     // The clinician opens the list and ticks two movements by hand.
-    EXPECT_FALSE(panel()->movementList()->isVisible()); // folded away until Edit
-    QTest::mouseClick(panel()->editButton(), Qt::LeftButton);
-    QListWidget* list = panel()->movementList();
+    EXPECT_FALSE(
+        child<QListWidget>(panel(), "protocolMovementList")->isVisible()); // folded away until Edit
+    QTest::mouseClick(headerPart<QToolButton>("protocolEditButton"), Qt::LeftButton);
+    QListWidget* list = child<QListWidget>(panel(), "protocolMovementList");
     ASSERT_TRUE(list->isVisible());
     const auto tick = [&](const QString& label) {
         const auto found = list->findItems(label, Qt::MatchExactly);
@@ -386,12 +408,12 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
     EXPECT_FALSE((*steps)[1].startS.has_value());
 
     m_window->showPage(ui::WorkstationPage::Compare);
-    ui::ComparisonPage* compare = m_window->comparisonPage();
-    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
-    QTableWidget* table = compare->table();
+    ui::ComparisonPage* compare = child<ui::ComparisonPage>(m_window, "comparisonPage");
+    QTest::mouseClick(child<QPushButton>(compare, "latestPairButton"), Qt::LeftButton);
+    QTableWidget* table = child<QTableWidget>(compare, "comparisonTable");
     const QString missing = panel()->protocolKeys().at(1);
     const int row = rowOf(table, missing);
-    ASSERT_GE(row, 0) << compare->statusLabel()->text().toStdString();
+    ASSERT_GE(row, 0) << child<QLabel>(compare, "comparisonStatus")->text().toStdString();
     EXPECT_FALSE(table->isRowHidden(row));
     EXPECT_GT(readNumber(table->item(row, ui::ComparisonPage::BeforeRangeColumn)), 20.0);
     EXPECT_EQ(table->item(row, ui::ComparisonPage::AfterRangeColumn)->text(),
@@ -407,18 +429,19 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
 
     // The curves of the step not performed after: the session before's step only, and the title
     // says so.
-    compare->chartTabs()->setCurrentIndex(1);
-    QComboBox* channels = compare->curveChannelCombo();
+    child<QTabWidget>(compare, "comparisonCharts")->setCurrentIndex(1);
+    QComboBox* channels = child<QComboBox>(compare, "curveChannelCombo");
     ASSERT_GE(channels->findData(missing), 0);
     channels->setCurrentIndex(channels->findData(missing));
     EXPECT_TRUE(compare->curveTitle().contains(QStringLiteral("not performed after")))
         << compare->curveTitle().toStdString();
-    EXPECT_EQ(compare->afterCurve()->count(), 0);
-    ASSERT_GT(compare->beforeCurve()->count(), 0);
-    EXPECT_LT(compare->beforeCurve()->at(0).x(), 0.1); // from the step's start
+    EXPECT_EQ(series<QLineSeries>(compare, "comparisonCurveChart", "afterCurve")->count(), 0);
+    ASSERT_GT(series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve")->count(), 0);
+    EXPECT_LT(series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve")->at(0).x(),
+              0.1); // from the step's start
     // Left / right: the left side during that step reads "not performed" after as well.
-    compare->chartTabs()->setCurrentIndex(3);
-    QTableWidget* sides = compare->sidesTable();
+    child<QTabWidget>(compare, "comparisonCharts")->setCurrentIndex(3);
+    QTableWidget* sides = child<QTableWidget>(compare, "sidesTable");
     int sideRow = -1;
     for (int r = 0; r < sides->rowCount(); ++r) {
         if (sides->item(r, ui::ComparisonPage::SideAngleColumn)->data(Qt::UserRole).toString() ==
@@ -436,7 +459,7 @@ TEST_F(ProtocolTest, AStepNotPerformedInOneSessionIsShownAsNotPerformed) {
 }
 
 TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
-    QComboBox* presets = panel()->presetCombo();
+    QComboBox* presets = headerPart<QComboBox>("protocolPresetCombo");
     const int upperRight = presets->findText(QStringLiteral("Upper limb, right"));
     ASSERT_GT(upperRight, 0);
     presets->setCurrentIndex(upperRight);
@@ -447,7 +470,7 @@ TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
     ASSERT_GT(id, 0);
 
     m_window->showPage(ui::WorkstationPage::Replay);
-    ui::ReplayPage* replay = m_window->replayPage();
+    ui::ReplayPage* replay = child<ui::ReplayPage>(m_window, "replayPage");
     QSignalSpy loaded(replay, &ui::ReplayPage::sessionLoaded);
     replay->openSession(id);
     ASSERT_TRUE(loaded.wait(kWaitMs));
@@ -455,10 +478,11 @@ TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
     ASSERT_NE(timeline, nullptr);
 
     // One line per step, named as the Capture page asked for it.
-    QListWidget* steps = replay->stepList();
+    QListWidget* steps = child<QListWidget>(replay, "replayStepList");
     ASSERT_TRUE(steps->isVisible());
     ASSERT_EQ(steps->count(), 3);
-    const std::vector<ui::ChartSpan>& spans = replay->angleChart()->spans();
+    const std::vector<ui::ChartSpan>& spans =
+        child<ui::AngleChart>(replay, "replayAngleChart")->spans();
     ASSERT_EQ(spans.size(), 3U);
     for (int i = 0; i < 3; ++i) {
         SCOPED_TRACE(keys[i].toStdString());
@@ -495,16 +519,18 @@ TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
     QTest::mouseClick(steps->viewport(), Qt::LeftButton, {},
                       steps->visualItemRect(second).center());
     EXPECT_NEAR(replay->positionS(), spans[1].fromS, 0.011); // the slider's 0.01 s steps
-    EXPECT_TRUE(replay->stepLabel()->isVisible());
+    EXPECT_TRUE(child<QLabel>(replay, "replayStepLabel")->isVisible());
     const auto abduction = motion::angleChannelFromName(keys[1].toStdString());
-    EXPECT_EQ(replay->stepLabel()->text(),
+    EXPECT_EQ(child<QLabel>(replay, "replayStepLabel")->text(),
               QStringLiteral("Step 2 of 3: %1").arg(ui::angleChannelLabel(*abduction)));
-    EXPECT_TRUE(replay->angleChart()->visibleSpanLabels().contains(spans[1].label));
+    EXPECT_TRUE(child<ui::AngleChart>(replay, "replayAngleChart")
+                    ->visibleSpanLabels()
+                    .contains(spans[1].label));
 
     // Playing: the label follows the position into whichever step it is in.
     replay->setPositionS(spans[2].fromS - 0.5);
     QSignalSpy moved(replay, &ui::ReplayPage::positionChanged);
-    QTest::mouseClick(replay->playButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(replay, "replayPlayButton"), Qt::LeftButton);
     ASSERT_TRUE(replay->isPlaying());
     const bool reached =
         QTest::qWaitFor([&] { return replay->positionS() > spans[2].fromS + 0.05; }, kWaitMs);
@@ -514,6 +540,6 @@ TEST_F(ProtocolTest, ReplayShowsTheStepsOnTheCurveAndNamesTheCurrentOne) {
     const auto elbow = motion::angleChannelFromName(keys[2].toStdString());
     // The third step lasts kStepS of replay at 1x: the playback stopped within it.
     ASSERT_LT(replay->positionS(), spans[2].toS);
-    EXPECT_EQ(replay->stepLabel()->text(),
+    EXPECT_EQ(child<QLabel>(replay, "replayStepLabel")->text(),
               QStringLiteral("Step 3 of 3: %1").arg(ui::angleChannelLabel(*elbow)));
 }

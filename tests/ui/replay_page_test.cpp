@@ -11,6 +11,7 @@
 #include "rehab/ui/replay_page.h"
 #include "rehab/ui/skeleton_view.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QComboBox>
 #include <QDateTime>
@@ -28,6 +29,7 @@
 
 using namespace rehab;
 using motion::Segment;
+using test::child;
 
 namespace {
 
@@ -180,17 +182,26 @@ TEST_F(ReplayPageTest, OpensTheRequestedSessionAndListsItsMarkers) {
     // 8 s of exercise; 0.05 s: the first and last frames lie within a sample period or two
     // (10 ms each) of the recording's ends.
     EXPECT_NEAR(m_page->durationS(), 8.0, 0.05);
-    EXPECT_TRUE(m_page->skeletonView()->hasSkeleton());
-    EXPECT_TRUE(m_page->simulatedBadge()->isVisible());
-    EXPECT_FALSE(m_page->simulatedBadge()->text().isEmpty());
+    EXPECT_TRUE(child<ui::SkeletonView>(m_page, "replaySkeletonView")->hasSkeleton());
+    EXPECT_TRUE(child<QLabel>(m_page, "replaySimulatedBadge")->isVisible());
+    EXPECT_FALSE(child<QLabel>(m_page, "replaySimulatedBadge")->text().isEmpty());
 
-    ASSERT_EQ(m_page->markerList()->count(), 2);
+    ASSERT_EQ(child<QListWidget>(m_page, "replayMarkerList")->count(), 2);
     // In time order, with their time from the start.
-    EXPECT_TRUE(m_page->markerList()->item(0)->text().contains(QStringLiteral("first lift")));
-    EXPECT_TRUE(m_page->markerList()->item(0)->text().contains(QStringLiteral("00:02.0")));
-    EXPECT_TRUE(m_page->markerList()->item(1)->text().contains(QStringLiteral("second lift")));
+    EXPECT_TRUE(child<QListWidget>(m_page, "replayMarkerList")
+                    ->item(0)
+                    ->text()
+                    .contains(QStringLiteral("first lift")));
+    EXPECT_TRUE(child<QListWidget>(m_page, "replayMarkerList")
+                    ->item(0)
+                    ->text()
+                    .contains(QStringLiteral("00:02.0")));
+    EXPECT_TRUE(child<QListWidget>(m_page, "replayMarkerList")
+                    ->item(1)
+                    ->text()
+                    .contains(QStringLiteral("second lift")));
     // The widest-moving angles are ticked: the exercise's elbow is one of them.
-    const auto channels = m_page->angleChart()->channels();
+    const auto channels = child<ui::AngleChart>(m_page, "replayAngleChart")->channels();
     EXPECT_NE(std::find(channels.begin(), channels.end(), motion::AngleChannel::ElbowRFlexion),
               channels.end());
     // Not the plane of elevation: a direction, which swings through its circle near the vertical.
@@ -202,12 +213,12 @@ TEST_F(ReplayPageTest, OpensTheRequestedSessionAndListsItsMarkers) {
 
 TEST_F(ReplayPageTest, AMarkerClickMovesTheSkeletonAndTheCursorTogether) {
     ASSERT_TRUE(openAndWait());
-    const QImage atStart = capture(*m_page->skeletonView(), "start");
+    const QImage atStart = capture(*child<ui::SkeletonView>(m_page, "replaySkeletonView"), "start");
     ASSERT_FALSE(atStart.isNull());
     ASSERT_GT(bonePixels(atStart), 500);
 
     // Click the second marker in the list like a user.
-    QListWidget* list = m_page->markerList();
+    QListWidget* list = child<QListWidget>(m_page, "replayMarkerList");
     const QRect itemRect = list->visualItemRect(list->item(1));
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, itemRect.center());
     // 0.01 s: the position is the marker's time exactly, shown to the slider's 1/100 s.
@@ -216,18 +227,19 @@ TEST_F(ReplayPageTest, AMarkerClickMovesTheSkeletonAndTheCursorTogether) {
     // The skeleton shows the frame at the marker (within one 100 Hz frame period) ...
     EXPECT_NEAR(*m_page->displayedFrameTimeS() - m_page->timeline()->startS(), 5.0, 0.011);
     // ... and the chart's cursor stands at exactly that frame's time, inside the visible window.
-    ASSERT_TRUE(m_page->angleChart()->cursorTimeS().has_value());
-    EXPECT_DOUBLE_EQ(*m_page->angleChart()->cursorTimeS(),
+    ASSERT_TRUE(child<ui::AngleChart>(m_page, "replayAngleChart")->cursorTimeS().has_value());
+    EXPECT_DOUBLE_EQ(*child<ui::AngleChart>(m_page, "replayAngleChart")->cursorTimeS(),
                      *m_page->displayedFrameTimeS() - m_page->timeline()->startS());
-    EXPECT_LE(m_page->angleChart()->visibleFromS(), 5.0);
-    EXPECT_GE(m_page->angleChart()->visibleToS(), 5.0);
-    EXPECT_EQ(m_page->slider()->value(), 500);
+    EXPECT_LE(child<ui::AngleChart>(m_page, "replayAngleChart")->visibleFromS(), 5.0);
+    EXPECT_GE(child<ui::AngleChart>(m_page, "replayAngleChart")->visibleToS(), 5.0);
+    EXPECT_EQ(child<QSlider>(m_page, "replaySlider")->value(), 500);
     // The page as a whole, for a human to look at (the 3D area is a native window: blank here).
     m_page->grab().save(QDir::temp().filePath(QStringLiteral("rehab_replay_page.png")));
 
     // The elbow flexes 0-120 deg every 4 s: at 5 s it is in another pose than at 0 s, and the
     // picture shows it.
-    const QImage atMarker = capture(*m_page->skeletonView(), "marker");
+    const QImage atMarker =
+        capture(*child<ui::SkeletonView>(m_page, "replaySkeletonView"), "marker");
     ASSERT_FALSE(atMarker.isNull());
     EXPECT_GT(bonePixels(atMarker), 500);
     // 200 pixels: a forearm and hand moved by tens of degrees change far more; the same frame
@@ -235,38 +247,40 @@ TEST_F(ReplayPageTest, AMarkerClickMovesTheSkeletonAndTheCursorTogether) {
     EXPECT_GT(differentPixels(atStart, atMarker), 200);
 
     // Scrubbing with the slider moves both again.
-    m_page->slider()->setValue(150);
+    child<QSlider>(m_page, "replaySlider")->setValue(150);
     EXPECT_NEAR(m_page->positionS(), 1.5, 1e-9);
-    EXPECT_DOUBLE_EQ(*m_page->angleChart()->cursorTimeS(),
+    EXPECT_DOUBLE_EQ(*child<ui::AngleChart>(m_page, "replayAngleChart")->cursorTimeS(),
                      *m_page->displayedFrameTimeS() - m_page->timeline()->startS());
-    EXPECT_NEAR(*m_page->angleChart()->cursorTimeS(), 1.5, 0.011);
+    EXPECT_NEAR(*child<ui::AngleChart>(m_page, "replayAngleChart")->cursorTimeS(), 1.5, 0.011);
 }
 
 TEST_F(ReplayPageTest, PlaysAtTheChosenSpeedAndStopsAtTheEnd) {
     ASSERT_TRUE(openAndWait());
-    m_page->speedCombo()->setCurrentIndex(m_page->speedCombo()->findData(4.0));
+    child<QComboBox>(m_page, "replaySpeedCombo")
+        ->setCurrentIndex(child<QComboBox>(m_page, "replaySpeedCombo")->findData(4.0));
     EXPECT_DOUBLE_EQ(m_page->speed(), 4.0);
     m_page->setSpeed(10.0); // clamped to the fastest offered
     EXPECT_DOUBLE_EQ(m_page->speed(), 4.0);
     m_page->setPositionS(6.0);
     QSignalSpy moved(m_page.get(), &ui::ReplayPage::positionChanged);
-    m_page->playButton()->click();
+    child<QPushButton>(m_page, "replayPlayButton")->click();
     EXPECT_TRUE(m_page->isPlaying());
     // No timing assertion: wait until the replay has reached the end and stopped by itself.
     ASSERT_TRUE(QTest::qWaitFor([&] { return !m_page->isPlaying(); }, 20000));
     EXPECT_GT(moved.count(), 0);
     EXPECT_DOUBLE_EQ(m_page->positionS(), m_page->durationS());
-    EXPECT_DOUBLE_EQ(*m_page->angleChart()->cursorTimeS(),
+    EXPECT_DOUBLE_EQ(*child<ui::AngleChart>(m_page, "replayAngleChart")->cursorTimeS(),
                      *m_page->displayedFrameTimeS() - m_page->timeline()->startS());
 }
 
 TEST_F(ReplayPageTest, ListsThePatientsSessionsAndReportsAMissingOne) {
     m_context->setCurrentPatient(m_patientId);
     // The session list is read off the GUI thread.
-    ASSERT_TRUE(QTest::qWaitFor([&] { return m_page->sessionCombo()->count() == 1; }, 10000));
-    EXPECT_TRUE(m_page->openButton()->isEnabled());
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return child<QComboBox>(m_page, "replaySessionCombo")->count() == 1; }, 10000));
+    EXPECT_TRUE(child<QPushButton>(m_page, "replayOpenButton")->isEnabled());
     QSignalSpy loaded(m_page.get(), &ui::ReplayPage::sessionLoaded);
-    m_page->openButton()->click();
+    child<QPushButton>(m_page, "replayOpenButton")->click();
     ASSERT_TRUE(loaded.count() > 0 || loaded.wait(kLoadTimeoutMs));
 
     QSignalSpy failed(m_page.get(), &ui::ReplayPage::loadFailed);
@@ -288,7 +302,7 @@ TEST_F(ReplayPageTest, ShownBeforeTheSessionListArrivesItOpensTheNewestWhenItDoe
     m_page->hide();
     QSignalSpy loaded(m_page.get(), &ui::ReplayPage::sessionLoaded);
     m_context->setCurrentPatient(m_patientId); // asks for the list; the answer comes queued
-    ASSERT_EQ(m_page->sessionCombo()->count(), 0);
+    ASSERT_EQ(child<QComboBox>(m_page, "replaySessionCombo")->count(), 0);
     m_page->show(); // before the answer: nothing to open yet
     ASSERT_TRUE(loaded.count() > 0 || loaded.wait(kLoadTimeoutMs));
     EXPECT_EQ(loaded.front().front().toLongLong(), m_sessionId);

@@ -9,6 +9,7 @@
 #include "rehab/ui/workstation_context.h"
 #include "report_fixture.h"
 #include "report_pdf_support.h"
+#include "test_widgets.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -24,6 +25,8 @@
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <map>
+
+using rehab::test::child;
 
 namespace rehab::ui {
 namespace {
@@ -75,7 +78,7 @@ TEST_F(ReportDialogTest, PreviewShowsEveryPageAndFollowsThePaper) {
     // A4 at the preview's 80 dpi: 595 pt wide -> 661 px (times the device pixel ratio).
     EXPECT_NEAR(first->pixmap().deviceIndependentSize().width(), 595.0 * 80.0 / 72.0, 1.0);
     EXPECT_DOUBLE_EQ(dialog.document()->pageSizePt().width(), 595.0);
-    dialog.paperCombo()->setCurrentIndex(1); // Letter
+    child<QComboBox>(dialog, "reportPaper")->setCurrentIndex(1); // Letter
     EXPECT_DOUBLE_EQ(dialog.document()->pageSizePt().width(), 612.0);
 }
 
@@ -97,7 +100,7 @@ TEST_F(ReportDialogTest, SavesThePdfOfAComparison) {
     ReportDialog dialog(*m_context, m_after, m_before);
     QSignalSpy saved(&dialog, &ReportDialog::saved);
     const QString pdf = m_dir.filePath(QStringLiteral("comparison.pdf"));
-    dialog.pseudonymiseBox()->setChecked(true);
+    child<QCheckBox>(dialog, "reportPseudonymise")->setChecked(true);
     ASSERT_TRUE(dialog.saveTo(pdf));
     EXPECT_EQ(saved.count(), 1);
     EXPECT_TRUE(QFileInfo(pdf).size() > 1000);
@@ -285,7 +288,8 @@ TEST_F(ReportDialogTest, TheLeftRightTableFollowsTheSideChosenForTheComparison) 
     ASSERT_TRUE(both.has_value());
     ReportDialog dialog(*m_context, m_before, *both);
     const QString recorded = m_dir.filePath(QStringLiteral("record-side.pdf"));
-    ASSERT_TRUE(dialog.saveTo(recorded)) << dialog.messageLabel()->text().toStdString();
+    ASSERT_TRUE(dialog.saveTo(recorded))
+        << child<QLabel>(dialog, "reportMessage")->text().toStdString();
     EXPECT_TRUE(testing::pdfText(recorded).contains(
         QStringLiteral("Affected right side, unaffected left side as the reference")));
     // Chosen on Compare for this comparison: the left side.
@@ -305,15 +309,15 @@ TEST_F(ReportDialogTest, SayWhyWhenTheFileCannotBeWritten) {
     ReportDialog dialog(*m_context, m_before, std::nullopt);
     dialog.show();
     EXPECT_FALSE(dialog.saveTo(m_dir.path())); // a folder
-    EXPECT_TRUE(dialog.messageLabel()->isVisible());
-    EXPECT_TRUE(dialog.messageLabel()->text().contains(QStringLiteral("folder")));
+    EXPECT_TRUE(child<QLabel>(dialog, "reportMessage")->isVisible());
+    EXPECT_TRUE(child<QLabel>(dialog, "reportMessage")->text().contains(QStringLiteral("folder")));
 }
 
 TEST_F(ReportDialogTest, AnUnknownSessionDisablesSaving) {
     ReportDialog dialog(*m_context, 424242, std::nullopt);
     EXPECT_EQ(dialog.document(), nullptr);
-    EXPECT_FALSE(dialog.saveButton()->isEnabled());
-    EXPECT_FALSE(dialog.messageLabel()->text().isEmpty());
+    EXPECT_FALSE(child<QPushButton>(dialog, "reportSave")->isEnabled());
+    EXPECT_FALSE(child<QLabel>(dialog, "reportMessage")->text().isEmpty());
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 #include "rehab/ui/node_status_model.h"
 #include "rehab/ui/sensor_setup_page.h"
 #include "rehab/ui/workstation_context.h"
+#include "test_widgets.h"
 
 #include <QComboBox>
 #include <QDateTime>
@@ -24,6 +25,7 @@
 
 using namespace rehab;
 using motion::Segment;
+using test::child;
 
 namespace {
 
@@ -67,29 +69,32 @@ TEST(SensorSetupPage, SetsUpTheSuitByPresetByClickingTheFigureAndByTheList) {
     Workstation w(dir.filePath(QStringLiteral("setup.sqlite")));
     ui::SensorSetupPage& page = w.page;
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&page));
-    EXPECT_EQ(page.model()->rowCount(), 15);
+    EXPECT_EQ(child<ui::NodeStatusModel>(page, "sensorSetupModel")->rowCount(), 15);
     // Battery and signal strength of the simulated nodes appear once they stream.
     ASSERT_TRUE(QTest::qWaitFor(
         [&] {
-            return page.model()
-                ->data(page.model()->index(0, ui::NodeStatusModel::RssiColumn))
+            return child<ui::NodeStatusModel>(page, "sensorSetupModel")
+                ->data(child<ui::NodeStatusModel>(page, "sensorSetupModel")
+                           ->index(0, ui::NodeStatusModel::RssiColumn))
                 .toString()
                 .endsWith(QStringLiteral("dBm"));
         },
         10000));
 
     // The right-arm preset.
-    page.presetCombo()->setCurrentIndex(
-        page.presetCombo()->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
-    QTest::mouseClick(page.presetButton(), Qt::LeftButton);
+    child<QComboBox>(page, "presetCombo")
+        ->setCurrentIndex(child<QComboBox>(page, "presetCombo")
+                              ->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
+    QTest::mouseClick(child<QPushButton>(page, "presetButton"), Qt::LeftButton);
     ASSERT_EQ(page.draftSetup().size(), 4U);
-    EXPECT_FALSE(page.bodyFigure()->segmentLabel(Segment::ForearmR).isEmpty());
-    EXPECT_TRUE(page.bodyFigure()->segmentLabel(Segment::ThighL).isEmpty());
+    EXPECT_FALSE(
+        child<ui::BodyFigure>(page, "bodyFigure")->segmentLabel(Segment::ForearmR).isEmpty());
+    EXPECT_TRUE(child<ui::BodyFigure>(page, "bodyFigure")->segmentLabel(Segment::ThighL).isEmpty());
 
     // Select the left thigh's node and click its segment on the figure.
     const motion::NodeId thigh = nodeOf(Segment::ThighL);
     ASSERT_TRUE(page.selectNode(thigh));
-    ui::BodyFigure* figure = page.bodyFigure();
+    ui::BodyFigure* figure = child<ui::BodyFigure>(page, "bodyFigure");
     EXPECT_EQ(figure->segmentAt(figure->segmentCentre(Segment::ThighL)), Segment::ThighL);
     QTest::mouseClick(figure, Qt::LeftButton, {}, figure->segmentCentre(Segment::ThighL));
     EXPECT_NE(std::find(page.draftSetup().begin(), page.draftSetup().end(),
@@ -118,13 +123,14 @@ TEST(SensorSetupPage, SetsUpTheSuitByPresetByClickingTheFigureAndByTheList) {
     EXPECT_EQ(page.segmentCombo(thigh)->currentData().toInt(), -1);
 
     // Applied while streaming: the pipeline fuses exactly these nodes.
-    QTest::mouseClick(page.applyButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(page, "applySetupButton"), Qt::LeftButton);
     EXPECT_EQ(w.controller.nodeSetup(), page.draftSetup());
     EXPECT_TRUE(w.controller.isStreaming());
     const auto measured = w.controller.measuredAngles();
     EXPECT_TRUE(measured[motion::index(motion::AngleChannel::ElbowRFlexion)]);
     EXPECT_FALSE(measured[motion::index(motion::AngleChannel::KneeLFlexion)]);
-    EXPECT_TRUE(page.statusLabel()->text().contains(QStringLiteral("simulated")));
+    EXPECT_TRUE(
+        child<QLabel>(page, "setupStatusLabel")->text().contains(QStringLiteral("simulated")));
 }
 
 TEST(SensorSetupPage, IdentifyMakesTheSimulatedNodeBlink) {
@@ -133,17 +139,19 @@ TEST(SensorSetupPage, IdentifyMakesTheSimulatedNodeBlink) {
     Workstation w(dir.filePath(QStringLiteral("identify.sqlite")));
     const motion::NodeId forearm = nodeOf(Segment::ForearmR);
     ASSERT_TRUE(w.page.selectNode(forearm));
-    QTest::mouseClick(w.page.identifyButton(), Qt::LeftButton);
-    EXPECT_TRUE(w.page.bodyFigure()->isBlinking(Segment::ForearmR));
-    EXPECT_FALSE(w.page.bodyFigure()->isBlinking(Segment::ForearmL));
-    EXPECT_TRUE(w.page.identifyLabel()->text().contains(QStringLiteral("simulated")))
-        << w.page.identifyLabel()->text().toStdString();
+    QTest::mouseClick(child<QPushButton>(w.page, "identifyButton"), Qt::LeftButton);
+    EXPECT_TRUE(child<ui::BodyFigure>(w.page, "bodyFigure")->isBlinking(Segment::ForearmR));
+    EXPECT_FALSE(child<ui::BodyFigure>(w.page, "bodyFigure")->isBlinking(Segment::ForearmL));
+    EXPECT_TRUE(
+        child<QLabel>(w.page, "identifyLabel")->text().contains(QStringLiteral("simulated")))
+        << child<QLabel>(w.page, "identifyLabel")->text().toStdString();
     const auto* suit = qobject_cast<const acquisition::SimulatedSuit*>(&w.controller.source());
     ASSERT_NE(suit, nullptr);
     EXPECT_TRUE(suit->nodeBlinking(forearm));
     // The blinking stops by itself after its five seconds.
-    EXPECT_TRUE(QTest::qWaitFor([&] { return !w.page.bodyFigure()->isBlinking(Segment::ForearmR); },
-                                10000));
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] { return !child<ui::BodyFigure>(w.page, "bodyFigure")->isBlinking(Segment::ForearmR); },
+        10000));
 }
 
 TEST(SensorSetupPage, TheSetupIsRestoredForThePatientAfterReopeningTheDatabase) {
@@ -170,8 +178,10 @@ TEST(SensorSetupPage, TheSetupIsRestoredForThePatientAfterReopeningTheDatabase) 
     w.context.setCurrentPatient(patientId);
     EXPECT_EQ(w.controller.nodeSetup(), leftLeg);
     EXPECT_EQ(w.page.draftSetup(), leftLeg);
-    EXPECT_FALSE(w.page.bodyFigure()->segmentLabel(Segment::ShankL).isEmpty());
-    EXPECT_TRUE(w.page.bodyFigure()->segmentLabel(Segment::ShankR).isEmpty());
+    EXPECT_FALSE(
+        child<ui::BodyFigure>(w.page, "bodyFigure")->segmentLabel(Segment::ShankL).isEmpty());
+    EXPECT_TRUE(
+        child<ui::BodyFigure>(w.page, "bodyFigure")->segmentLabel(Segment::ShankR).isEmpty());
 }
 
 TEST(SensorSetupPage, LastCalibratedShowsTheWizardsCalibrationAsSoonAsItIsApplied) {
@@ -181,23 +191,26 @@ TEST(SensorSetupPage, LastCalibratedShowsTheWizardsCalibrationAsSoonAsItIsApplie
     w.page.applyPreset(session::NodeSetupPreset::RightArm);
     ASSERT_TRUE(w.page.applySetup());
     const auto calibratedText = [&](Segment s) {
-        const int row = w.page.model()->rowOfNode(nodeOf(s));
-        return w.page.model()
-            ->data(w.page.model()->index(row, ui::NodeStatusModel::CalibratedColumn))
+        const int row =
+            child<ui::NodeStatusModel>(w.page, "sensorSetupModel")->rowOfNode(nodeOf(s));
+        return child<ui::NodeStatusModel>(w.page, "sensorSetupModel")
+            ->data(child<ui::NodeStatusModel>(w.page, "sensorSetupModel")
+                       ->index(row, ui::NodeStatusModel::CalibratedColumn))
             .toString();
     };
     EXPECT_EQ(calibratedText(Segment::ForearmR), QStringLiteral("never"));
 
     // The wizard from the page's button; the magnetometers skipped, so that only the posture
     // calibration can make the column change.
-    QTest::mouseClick(w.page.calibrateButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(w.page, "calibrateButton"), Qt::LeftButton);
     ui::CalibrationWizard* wizard = w.page.wizard();
     ASSERT_NE(wizard, nullptr);
     QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
     const QDateTime before = QDateTime::currentDateTime();
-    QTest::mouseClick(wizard->skipButton(), Qt::LeftButton);
-    QTest::mouseClick(wizard->startButton(), Qt::LeftButton);
-    ASSERT_TRUE(applied.wait(120000)) << wizard->qualityLabel()->text().toStdString();
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardSkip"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
+    ASSERT_TRUE(applied.wait(120000))
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
 
     // The column shows when (to the minute), for the calibrated nodes only.
     const QString format = QStringLiteral("yyyy-MM-dd HH:mm");

@@ -4,6 +4,7 @@
 #include "rehab/session/app_settings.h"
 #include "rehab/ui/about_dialog.h"
 #include "rehab/ui/settings_dialog.h"
+#include "test_widgets.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -22,6 +23,8 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
+using rehab::test::child;
+
 using rehab::session::AngleUnit;
 using rehab::session::AppSettings;
 using rehab::session::HeightUnit;
@@ -37,7 +40,7 @@ void selectData(QComboBox* combo, const QVariant& data) {
 }
 
 void click(SettingsDialog& dialog, QDialogButtonBox::StandardButton which) {
-    dialog.buttons()->button(which)->click();
+    child<QDialogButtonBox>(dialog, "settingsButtons")->button(which)->click();
 }
 
 class SettingsDialogTest : public ::testing::Test {
@@ -61,29 +64,32 @@ TEST_F(SettingsDialogTest, EveryFieldRoundTripsThroughApply) {
     SettingsDialog dialog(settings);
     dialog.show();
     EXPECT_FALSE(dialog.isModal());
-    EXPECT_FALSE(dialog.problemsLabel()->isVisible());
-    EXPECT_EQ(dialog.languageCombo()->currentData().toString(), QStringLiteral("en"));
-    EXPECT_FALSE(dialog.restartLabel()->isVisible());
+    EXPECT_FALSE(child<QLabel>(dialog, "settingsProblems")->isVisible());
+    EXPECT_EQ(child<QComboBox>(dialog, "languageCombo")->currentData().toString(),
+              QStringLiteral("en"));
+    EXPECT_FALSE(child<QLabel>(dialog, "settingsRestartNote")->isVisible());
 
-    selectData(dialog.languageCombo(), QStringLiteral("de"));
-    EXPECT_TRUE(dialog.restartLabel()->isVisible()); // the language changes on restart: say so
-    selectData(dialog.angleUnitCombo(), static_cast<int>(AngleUnit::Radians));
-    selectData(dialog.heightUnitCombo(), static_cast<int>(HeightUnit::FeetInches));
-    selectData(dialog.sampleRateCombo(), 200);
-    dialog.sqliteRadio()->setChecked(true);
-    dialog.databaseFileEdit()->setText(databasePath);
-    dialog.clinicNameEdit()->setText(QStringLiteral("Riverside Physio"));
-    dialog.clinicLogoEdit()->setText(logoPath);
-    dialog.clinicianEdit()->setText(QStringLiteral("A. Clinician"));
-    selectData(dialog.paperSizeCombo(), static_cast<int>(PaperSize::Letter));
-    dialog.pseudonymiseCheck()->setChecked(false);
+    selectData(child<QComboBox>(dialog, "languageCombo"), QStringLiteral("de"));
+    EXPECT_TRUE(child<QLabel>(dialog, "settingsRestartNote")
+                    ->isVisible()); // the language changes on restart: say so
+    selectData(child<QComboBox>(dialog, "angleUnitCombo"), static_cast<int>(AngleUnit::Radians));
+    selectData(child<QComboBox>(dialog, "heightUnitCombo"),
+               static_cast<int>(HeightUnit::FeetInches));
+    selectData(child<QComboBox>(dialog, "sampleRateCombo"), 200);
+    child<QRadioButton>(dialog, "sqliteRadio")->setChecked(true);
+    child<QLineEdit>(dialog, "databaseFileEdit")->setText(databasePath);
+    child<QLineEdit>(dialog, "clinicNameEdit")->setText(QStringLiteral("Riverside Physio"));
+    child<QLineEdit>(dialog, "clinicLogoEdit")->setText(logoPath);
+    child<QLineEdit>(dialog, "clinicianEdit")->setText(QStringLiteral("A. Clinician"));
+    selectData(child<QComboBox>(dialog, "paperSizeCombo"), static_cast<int>(PaperSize::Letter));
+    child<QCheckBox>(dialog, "pseudonymiseCheck")->setChecked(false);
 
     QSignalSpy applied(&dialog, &SettingsDialog::applied);
     click(dialog, QDialogButtonBox::Apply);
-    ASSERT_EQ(applied.count(), 1) << dialog.databaseMessage()->text().toStdString();
+    ASSERT_EQ(applied.count(), 1) << child<QLabel>(dialog, "databaseMessage")->text().toStdString();
     EXPECT_TRUE(applied.at(0).at(0).toBool()); // language, database and rate need a restart
     EXPECT_TRUE(dialog.isVisible());           // Apply keeps the dialog open
-    EXPECT_TRUE(dialog.restartLabel()->isVisible());
+    EXPECT_TRUE(child<QLabel>(dialog, "settingsRestartNote")->isVisible());
     EXPECT_TRUE(QFile::exists(databasePath)); // the new database was opened (created) once
 
     AppSettings reread(settingsPath);
@@ -102,20 +108,22 @@ TEST_F(SettingsDialogTest, EveryFieldRoundTripsThroughApply) {
 
     // A new dialog on the same file shows the stored values.
     SettingsDialog again(reread);
-    EXPECT_EQ(again.languageCombo()->currentData().toString(), QStringLiteral("de"));
-    EXPECT_EQ(again.sampleRateCombo()->currentData().toInt(), 200);
-    EXPECT_EQ(again.databaseFileEdit()->text(), databasePath);
-    EXPECT_EQ(again.clinicNameEdit()->text(), QStringLiteral("Riverside Physio"));
-    EXPECT_FALSE(again.pseudonymiseCheck()->isChecked());
+    EXPECT_EQ(child<QComboBox>(again, "languageCombo")->currentData().toString(),
+              QStringLiteral("de"));
+    EXPECT_EQ(child<QComboBox>(again, "sampleRateCombo")->currentData().toInt(), 200);
+    EXPECT_EQ(child<QLineEdit>(again, "databaseFileEdit")->text(), databasePath);
+    EXPECT_EQ(child<QLineEdit>(again, "clinicNameEdit")->text(),
+              QStringLiteral("Riverside Physio"));
+    EXPECT_FALSE(child<QCheckBox>(again, "pseudonymiseCheck")->isChecked());
 
     // OK writes and closes; Cancel closes and writes nothing.
     again.show();
-    again.clinicNameEdit()->setText(QStringLiteral("Changed then cancelled"));
+    child<QLineEdit>(again, "clinicNameEdit")->setText(QStringLiteral("Changed then cancelled"));
     click(again, QDialogButtonBox::Cancel);
     EXPECT_FALSE(again.isVisible());
     EXPECT_EQ(AppSettings(settingsPath).clinicName(), QStringLiteral("Riverside Physio"));
     again.show();
-    again.clinicNameEdit()->setText(QStringLiteral("Hillside Physio"));
+    child<QLineEdit>(again, "clinicNameEdit")->setText(QStringLiteral("Hillside Physio"));
     click(again, QDialogButtonBox::Ok);
     EXPECT_FALSE(again.isVisible());
     EXPECT_EQ(AppSettings(settingsPath).clinicName(), QStringLiteral("Hillside Physio"));
@@ -131,17 +139,18 @@ TEST_F(SettingsDialogTest, ACorruptValueIsReportedAndReplacedOnApply) {
     AppSettings settings(settingsPath);
     SettingsDialog dialog(settings);
     dialog.show();
-    ASSERT_TRUE(dialog.problemsLabel()->isVisible());
-    const QString problems = dialog.problemsLabel()->text();
+    ASSERT_TRUE(child<QLabel>(dialog, "settingsProblems")->isVisible());
+    const QString problems = child<QLabel>(dialog, "settingsProblems")->text();
     EXPECT_TRUE(problems.contains(QStringLiteral("units/angle"))) << problems.toStdString();
     EXPECT_TRUE(problems.contains(QStringLiteral("gradians")));
     EXPECT_TRUE(problems.contains(QStringLiteral("acquisition/sample_rate_hz")));
     // The fields show the defaults that are used instead.
-    EXPECT_EQ(dialog.angleUnitCombo()->currentData().toInt(), static_cast<int>(AngleUnit::Degrees));
-    EXPECT_EQ(dialog.sampleRateCombo()->currentData().toInt(), 100);
+    EXPECT_EQ(child<QComboBox>(dialog, "angleUnitCombo")->currentData().toInt(),
+              static_cast<int>(AngleUnit::Degrees));
+    EXPECT_EQ(child<QComboBox>(dialog, "sampleRateCombo")->currentData().toInt(), 100);
 
     ASSERT_TRUE(dialog.apply());
-    EXPECT_FALSE(dialog.problemsLabel()->isVisible());
+    EXPECT_FALSE(child<QLabel>(dialog, "settingsProblems")->isVisible());
     AppSettings reread(settingsPath);
     EXPECT_TRUE(reread.problems().empty());
     EXPECT_EQ(reread.angleUnit(), AngleUnit::Degrees);
@@ -160,15 +169,17 @@ TEST_F(SettingsDialogTest, ADatabaseThatCannotBeOpenedIsRefusedAndNothingIsSaved
     const QString before = settings.database().filePath;
     SettingsDialog dialog(settings);
     dialog.show();
-    dialog.clinicNameEdit()->setText(QStringLiteral("Not saved"));
-    dialog.databaseFileEdit()->setText(notADatabase);
+    child<QLineEdit>(dialog, "clinicNameEdit")->setText(QStringLiteral("Not saved"));
+    child<QLineEdit>(dialog, "databaseFileEdit")->setText(notADatabase);
     QSignalSpy applied(&dialog, &SettingsDialog::applied);
     click(dialog, QDialogButtonBox::Ok);
     EXPECT_EQ(applied.count(), 0);
     EXPECT_TRUE(dialog.isVisible()); // stays open with the message next to the field
-    EXPECT_EQ(dialog.tabs()->currentIndex(), 1);
-    ASSERT_TRUE(dialog.databaseMessage()->isVisible());
-    EXPECT_TRUE(dialog.databaseMessage()->text().contains(QStringLiteral("cannot be used")));
+    EXPECT_EQ(child<QTabWidget>(dialog, "settingsTabs")->currentIndex(), 1);
+    ASSERT_TRUE(child<QLabel>(dialog, "databaseMessage")->isVisible());
+    EXPECT_TRUE(child<QLabel>(dialog, "databaseMessage")
+                    ->text()
+                    .contains(QStringLiteral("cannot be used")));
 
     AppSettings reread(settingsPath);
     EXPECT_EQ(reread.database().filePath, before);
@@ -189,23 +200,27 @@ TEST_F(SettingsDialogTest, AServerIsCheckedBeforeItIsSavedAndNoPasswordIsAsked) 
                 return rehab::fail("the server does not answer.");
             return {};
         });
-    dialog.serverRadio()->setChecked(true);
-    EXPECT_FALSE(dialog.databaseFileEdit()->isEnabled());
-    EXPECT_TRUE(dialog.hostEdit()->isEnabled());
-    dialog.hostEdit()->setText(QStringLiteral("down.clinic"));
-    dialog.databaseNameEdit()->setText(QStringLiteral("rehab"));
-    dialog.userEdit()->setText(QStringLiteral("physio"));
-    dialog.portSpin()->setValue(6543);
+    child<QRadioButton>(dialog, "serverRadio")->setChecked(true);
+    EXPECT_FALSE(child<QLineEdit>(dialog, "databaseFileEdit")->isEnabled());
+    EXPECT_TRUE(child<QLineEdit>(dialog, "hostEdit")->isEnabled());
+    child<QLineEdit>(dialog, "hostEdit")->setText(QStringLiteral("down.clinic"));
+    child<QLineEdit>(dialog, "databaseNameEdit")->setText(QStringLiteral("rehab"));
+    child<QLineEdit>(dialog, "userEdit")->setText(QStringLiteral("physio"));
+    child<QSpinBox>(dialog, "portSpin")->setValue(6543);
     EXPECT_FALSE(dialog.apply());
-    EXPECT_TRUE(dialog.databaseMessage()->text().contains(QStringLiteral("does not answer")));
+    EXPECT_TRUE(child<QLabel>(dialog, "databaseMessage")
+                    ->text()
+                    .contains(QStringLiteral("does not answer")));
     EXPECT_EQ(AppSettings(path("settings.conf")).database().backend,
               rehab::storage::Backend::Sqlite);
 
-    dialog.hostEdit()->setText(QStringLiteral("db.clinic"));
+    child<QLineEdit>(dialog, "hostEdit")->setText(QStringLiteral("db.clinic"));
     // TLS as a clinic wants it (issue 18): verify-full against the clinic's CA.
-    dialog.sslModeCombo()->setCurrentIndex(
-        dialog.sslModeCombo()->findData(QStringLiteral("verify-full")));
-    dialog.sslRootCertEdit()->setText(QStringLiteral("/etc/rehab/clinic-ca.crt"));
+    child<QComboBox>(dialog, "sslModeCombo")
+        ->setCurrentIndex(
+            child<QComboBox>(dialog, "sslModeCombo")->findData(QStringLiteral("verify-full")));
+    child<QLineEdit>(dialog, "sslRootCertEdit")
+        ->setText(QStringLiteral("/etc/rehab/clinic-ca.crt"));
     ASSERT_TRUE(dialog.apply());
     ASSERT_EQ(checked.size(), 2U);
     EXPECT_EQ(checked.back().port, 6543);
@@ -219,8 +234,10 @@ TEST_F(SettingsDialogTest, AServerIsCheckedBeforeItIsSavedAndNoPasswordIsAsked) 
     {
         // Opened again, the dialog shows what is stored.
         SettingsDialog again(settings);
-        EXPECT_EQ(again.sslModeCombo()->currentData().toString(), QStringLiteral("verify-full"));
-        EXPECT_EQ(again.sslRootCertEdit()->text(), QStringLiteral("/etc/rehab/clinic-ca.crt"));
+        EXPECT_EQ(child<QComboBox>(again, "sslModeCombo")->currentData().toString(),
+                  QStringLiteral("verify-full"));
+        EXPECT_EQ(child<QLineEdit>(again, "sslRootCertEdit")->text(),
+                  QStringLiteral("/etc/rehab/clinic-ca.crt"));
     }
     // An unchanged location is not opened again.
     ASSERT_TRUE(dialog.apply());
@@ -239,10 +256,10 @@ TEST_F(SettingsDialogTest, ALogoThatIsNotAnImageIsRefused) {
     ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     file.write("not an image");
     file.close();
-    dialog.clinicLogoEdit()->setText(text);
+    child<QLineEdit>(dialog, "clinicLogoEdit")->setText(text);
     EXPECT_FALSE(dialog.apply());
-    EXPECT_TRUE(dialog.clinicLogoMessage()->isVisible());
-    EXPECT_EQ(dialog.tabs()->currentIndex(), 2);
+    EXPECT_TRUE(child<QLabel>(dialog, "clinicLogoMessage")->isVisible());
+    EXPECT_EQ(child<QTabWidget>(dialog, "settingsTabs")->currentIndex(), 2);
     EXPECT_TRUE(AppSettings(path("settings.conf")).clinicLogoPath().isEmpty());
 }
 
@@ -267,9 +284,11 @@ TEST(KeyboardShortcutsDialog, ListsEveryActionWithAShortcut) {
     marker.setShortcut(QKeySequence(Qt::Key_M));
     QAction none(QStringLiteral("No shortcut"));
     rehab::ui::KeyboardShortcutsDialog dialog({&record, &none, &marker});
-    ASSERT_EQ(dialog.table()->rowCount(), 2);
-    EXPECT_EQ(dialog.table()->item(0, 0)->text(), QStringLiteral("Record"));
-    EXPECT_EQ(dialog.table()->item(0, 1)->text(),
+    ASSERT_EQ(child<QTableWidget>(dialog, "shortcutTable")->rowCount(), 2);
+    EXPECT_EQ(child<QTableWidget>(dialog, "shortcutTable")->item(0, 0)->text(),
+              QStringLiteral("Record"));
+    EXPECT_EQ(child<QTableWidget>(dialog, "shortcutTable")->item(0, 1)->text(),
               QKeySequence(Qt::CTRL | Qt::Key_R).toString(QKeySequence::NativeText));
-    EXPECT_EQ(dialog.table()->item(1, 0)->text(), QStringLiteral("Add marker"));
+    EXPECT_EQ(child<QTableWidget>(dialog, "shortcutTable")->item(1, 0)->text(),
+              QStringLiteral("Add marker"));
 }

@@ -10,6 +10,7 @@
 #include "rehab/storage/database.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/main_window.h"
+#include "test_widgets.h"
 
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -19,6 +20,8 @@
 #include <memory>
 
 namespace rehab::testing {
+
+using rehab::test::child;
 
 struct SimulatedWorkstation {
     QTemporaryDir dir;
@@ -68,7 +71,7 @@ struct SimulatedWorkstation {
 /// wizard finished.
 inline bool runCalibrationWizard(ui::CalibrationWizard& wizard, int waitMs,
                                  const std::function<void()>& refused = {}) {
-    QTest::mouseClick(wizard.startButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(wizard, "wizardStart"), Qt::LeftButton);
     for (int repeats = 0; repeats < 3; ++repeats) {
         const bool ended = QTest::qWaitFor(
             [&] {
@@ -86,7 +89,7 @@ inline bool runCalibrationWizard(ui::CalibrationWizard& wizard, int waitMs,
         if (refused) {
             refused();
         }
-        QTest::mouseClick(wizard.repeatButton(), Qt::LeftButton);
+        QTest::mouseClick(child<QPushButton>(wizard, "wizardRepeat"), Qt::LeftButton);
     }
     return wizard.state() == ui::CalibrationWizard::StepState::Finished;
 }

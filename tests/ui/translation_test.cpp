@@ -12,6 +12,7 @@
 #include "rehab/storage/database.h"
 #include "rehab/ui/main_window.h"
 #include "rehab/ui/settings_dialog.h"
+#include "test_widgets.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -48,6 +49,7 @@
 #include <memory>
 
 using namespace rehab;
+using test::child;
 
 namespace {
 
@@ -268,13 +270,13 @@ TEST_F(ChineseWindowTest, MenusTabsAndButtonsAreInChinese) {
     ASSERT_FALSE(menus.isEmpty());
     for (const QAction* menu : menus)
         EXPECT_TRUE(hasChinese(menu->text())) << menu->text().toStdString();
-    EXPECT_TRUE(hasChinese(m_window->settingsAction()->text()));
-    EXPECT_TRUE(hasChinese(m_window->aboutAction()->text()));
-    QTabWidget* pages = m_window->pages();
+    EXPECT_TRUE(hasChinese(child<QAction>(m_window, "settingsAction")->text()));
+    EXPECT_TRUE(hasChinese(child<QAction>(m_window, "aboutAction")->text()));
+    QTabWidget* pages = child<QTabWidget>(m_window, "pages");
     ASSERT_GT(pages->count(), 0);
     for (int i = 0; i < pages->count(); ++i)
         EXPECT_TRUE(hasChinese(pages->tabText(i))) << pages->tabText(i).toStdString();
-    EXPECT_TRUE(hasChinese(m_window->statusRecordingLabel()->text()));
+    EXPECT_TRUE(hasChinese(child<QLabel>(m_window, "statusRecording")->text()));
     // Every page has at least one button, and its buttons speak Chinese.
     int chineseButtons = 0;
     for (int i = 0; i < pages->count(); ++i) {
@@ -297,7 +299,7 @@ TEST_F(ChineseWindowTest, ADialogSwitchesLanguageAtRunTime) {
     ASSERT_TRUE(QCoreApplication::installTranslator(m_translator.get()));
     QCoreApplication::processEvents(); // LanguageChange is posted to every widget
     EXPECT_TRUE(hasChinese(dialog->windowTitle())) << dialog->windowTitle().toStdString();
-    EXPECT_TRUE(hasChinese(dialog->tabs()->tabText(0)));
+    EXPECT_TRUE(hasChinese(child<QTabWidget>(dialog, "settingsTabs")->tabText(0)));
 }
 
 TEST_F(ChineseWindowTest, NoVisibleStringOfTheMainWorkflowsIsUntranslated) {
@@ -312,7 +314,7 @@ TEST_F(ChineseWindowTest, NoVisibleStringOfTheMainWorkflowsIsUntranslated) {
 
     TextWalker walker;
     walker.addActions(m_window->menuBar()->actions(), QStringLiteral("menu bar"));
-    QTabWidget* pages = m_window->pages();
+    QTabWidget* pages = child<QTabWidget>(m_window, "pages");
     for (int i = 0; i < pages->count(); ++i) {
         pages->setCurrentIndex(i);
         QCoreApplication::processEvents();
@@ -322,7 +324,7 @@ TEST_F(ChineseWindowTest, NoVisibleStringOfTheMainWorkflowsIsUntranslated) {
     m_window->openSettings();
     m_window->showAbout();
     m_window->showKeyboardShortcuts();
-    m_window->newPatientAction()->trigger();
+    child<QAction>(m_window, "newPatientAction")->trigger();
     QCoreApplication::processEvents();
     for (QWidget* top : QApplication::topLevelWidgets()) {
         auto* dialog = qobject_cast<QDialog*>(top);

@@ -22,6 +22,7 @@
 #include "rehab/ui/report_dialog.h"
 #include "rehab/ui/sensor_setup_page.h"
 #include "simulated_workstation.h"
+#include "test_widgets.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -55,6 +56,7 @@
 #include <memory>
 
 using namespace rehab;
+using test::child;
 
 namespace {
 
@@ -341,17 +343,18 @@ protected:
 
     void record(storage::SessionKind kind, int reachPercent, const QString& stage) {
         m_window->showPage(ui::WorkstationPage::Capture);
-        ui::CapturePage* capture = m_window->capturePage();
-        capture->kindCombo()->setCurrentIndex(
-            capture->kindCombo()->findData(static_cast<int>(kind)));
-        capture->reachSpin()->setValue(reachPercent);
+        ui::CapturePage* capture = child<ui::CapturePage>(m_window, "capturePage");
+        child<QComboBox>(capture, "sessionKindCombo")
+            ->setCurrentIndex(
+                child<QComboBox>(capture, "sessionKindCombo")->findData(static_cast<int>(kind)));
+        child<QSpinBox>(capture, "simulatedReachSpin")->setValue(reachPercent);
         QSignalSpy sessions(&m_window->context(), &ui::WorkstationContext::sessionsChanged);
-        m_window->recordAction()->trigger();
+        child<QAction>(m_window, "recordAction")->trigger();
         ASSERT_TRUE(waitSessionSeconds(4.0));
         capture->markerAction()->trigger();
         ASSERT_TRUE(waitSessionSeconds(4.0));
         look(m_window, stage);
-        m_window->stopAction()->trigger();
+        child<QAction>(m_window, "stopAction")->trigger();
         ASSERT_TRUE(sessions.count() > 0 || sessions.wait(kWalkWaitMs));
     }
 
@@ -369,12 +372,13 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     look(m_window, QStringLiteral("start"));
 
     // A new patient (File > New patient), with the height in centimetres.
-    m_window->newPatientAction()->trigger();
-    QPointer<ui::PatientDialog> dialog = m_window->patientsPage()->patientDialog();
+    child<QAction>(m_window, "newPatientAction")->trigger();
+    QPointer<ui::PatientDialog> dialog =
+        child<ui::PatientsPage>(m_window, "patientsPage")->patientDialog();
     ASSERT_FALSE(dialog.isNull());
-    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("WALK-1"));
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Walk Through"));
-    dialog->heightEdit()->setValue(172.0);
+    QTest::keyClicks(child<QLineEdit>(dialog, "clinicIdEdit"), QStringLiteral("WALK-1"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Walk Through"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(172.0);
     look(dialog, QStringLiteral("new-patient"));
     QTest::mouseClick(dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok),
                       Qt::LeftButton);
@@ -385,14 +389,15 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
     look(m_window, QStringLiteral("patients"));
 
     // The Sensors page and the calibration wizard, one Start to the end (a refused step repeated).
-    ui::SensorSetupPage* setup = m_window->sensorSetupPage();
+    ui::SensorSetupPage* setup = child<ui::SensorSetupPage>(m_window, "sensorSetupPage");
     m_window->showPage(ui::WorkstationPage::Sensors);
     look(m_window, QStringLiteral("sensors"));
-    setup->presetCombo()->setCurrentIndex(
-        setup->presetCombo()->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
-    QTest::mouseClick(setup->presetButton(), Qt::LeftButton);
-    QTest::mouseClick(setup->applyButton(), Qt::LeftButton);
-    QTest::mouseClick(setup->calibrateButton(), Qt::LeftButton);
+    child<QComboBox>(setup, "presetCombo")
+        ->setCurrentIndex(child<QComboBox>(setup, "presetCombo")
+                              ->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
+    QTest::mouseClick(child<QPushButton>(setup, "presetButton"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(setup, "applySetupButton"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(setup, "calibrateButton"), Qt::LeftButton);
     ui::CalibrationWizard* wizard = setup->wizard();
     ASSERT_NE(wizard, nullptr);
     look(wizard, QStringLiteral("wizard-start"));
@@ -415,15 +420,16 @@ TEST_P(WalkthroughTest, TheUserGuidesWalkthroughShowsNoCutTextNoOversizeWindowNo
 
     // Replay opens the newest session.
     m_window->showPage(ui::WorkstationPage::Replay);
-    ASSERT_TRUE(
-        QTest::qWaitFor([&] { return m_window->replayPage()->durationS() > 0.0; }, kWalkWaitMs));
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return child<ui::ReplayPage>(m_window, "replayPage")->durationS() > 0.0; },
+        kWalkWaitMs));
     look(m_window, QStringLiteral("replay"));
 
     // Compare the latest pre/post pair, each of its tabs.
     m_window->showPage(ui::WorkstationPage::Compare);
-    ui::ComparisonPage* compare = m_window->comparisonPage();
-    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
-    ASSERT_GT(compare->table()->rowCount(), 0);
+    ui::ComparisonPage* compare = child<ui::ComparisonPage>(m_window, "comparisonPage");
+    QTest::mouseClick(child<QPushButton>(compare, "latestPairButton"), Qt::LeftButton);
+    ASSERT_GT(child<QTableWidget>(compare, "comparisonTable")->rowCount(), 0);
     auto* chartTabs = compare->findChild<QTabWidget*>();
     ASSERT_NE(chartTabs, nullptr);
     for (int tab = 0; tab < chartTabs->count(); ++tab) {

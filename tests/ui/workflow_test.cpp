@@ -20,6 +20,7 @@
 #include "rehab/ui/sensor_setup_page.h"
 #include "rehab/ui/settings_dialog.h"
 #include "simulated_workstation.h"
+#include "test_charts.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -45,6 +46,8 @@
 #include <memory>
 
 using namespace rehab;
+using test::child;
+using test::series;
 
 namespace {
 
@@ -89,24 +92,25 @@ protected:
     /// Records a session of `kind` for `seconds` of session time with the toolbar's actions.
     std::int64_t record(storage::SessionKind kind, double seconds) {
         m_window->showPage(ui::WorkstationPage::Capture);
-        ui::CapturePage* capture = m_window->capturePage();
-        QComboBox* kinds = capture->kindCombo();
+        ui::CapturePage* capture = child<ui::CapturePage>(m_window, "capturePage");
+        QComboBox* kinds = child<QComboBox>(capture, "sessionKindCombo");
         const int index = kinds->findData(static_cast<int>(kind));
         EXPECT_GE(index, 0);
         kinds->setCurrentIndex(index);
         QSignalSpy sessions(&m_window->context(), &ui::WorkstationContext::sessionsChanged);
-        EXPECT_TRUE(m_window->recordAction()->isEnabled());
-        m_window->recordAction()->trigger();
+        EXPECT_TRUE(child<QAction>(m_window, "recordAction")->isEnabled());
+        child<QAction>(m_window, "recordAction")->trigger();
         EXPECT_TRUE(m_controller->isRecording());
-        EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Recording"));
+        EXPECT_EQ(child<QLabel>(m_window, "statusRecording")->text(), QStringLiteral("Recording"));
         // A marker half way, from the capture page's marker action (the M key).
         EXPECT_TRUE(waitSessionSeconds(seconds / 2));
         capture->markerAction()->trigger();
         EXPECT_TRUE(waitSessionSeconds(seconds / 2));
-        m_window->stopAction()->trigger();
+        child<QAction>(m_window, "stopAction")->trigger();
         EXPECT_FALSE(m_controller->isRecording());
         EXPECT_TRUE(sessions.count() > 0 || sessions.wait(kWaitMs));
-        EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
+        EXPECT_EQ(child<QLabel>(m_window, "statusRecording")->text(),
+                  QStringLiteral("Not recording"));
         const auto stored = m_database->sessions().ofPatient(*m_window->currentPatientId());
         if (!stored || stored->empty()) {
             ADD_FAILURE() << "no session stored";
@@ -126,15 +130,15 @@ protected:
 
 TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     // 1. A new patient, through File > New patient and the (non-modal) dialog.
-    m_window->newPatientAction()->trigger();
-    ui::PatientsPage* patients = m_window->patientsPage();
+    child<QAction>(m_window, "newPatientAction")->trigger();
+    ui::PatientsPage* patients = child<ui::PatientsPage>(m_window, "patientsPage");
     ASSERT_NE(patients, nullptr);
     QPointer<ui::PatientDialog> dialog = patients->patientDialog();
     ASSERT_FALSE(dialog.isNull());
     ASSERT_TRUE(dialog->isVisible());
-    QTest::keyClicks(dialog->clinicIdEdit(), QStringLiteral("WF-001"));
-    QTest::keyClicks(dialog->nameEdit(), QStringLiteral("Workflow Patient"));
-    dialog->heightEdit()->setValue(172.0); // centimetres, the default unit
+    QTest::keyClicks(child<QLineEdit>(dialog, "clinicIdEdit"), QStringLiteral("WF-001"));
+    QTest::keyClicks(child<QLineEdit>(dialog, "nameEdit"), QStringLiteral("Workflow Patient"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(172.0); // centimetres, the default unit
     auto* buttons = dialog->findChild<QDialogButtonBox*>();
     ASSERT_NE(buttons, nullptr);
     QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
@@ -144,28 +148,30 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     EXPECT_EQ(m_database->patients().get(patientId)->clinicId, QStringLiteral("WF-001"));
 
     // 2. The simulated suit on the right arm, through the Sensors page.
-    ui::SensorSetupPage* setup = m_window->sensorSetupPage();
+    ui::SensorSetupPage* setup = child<ui::SensorSetupPage>(m_window, "sensorSetupPage");
     ASSERT_NE(setup, nullptr);
     m_window->showPage(ui::WorkstationPage::Sensors);
-    setup->presetCombo()->setCurrentIndex(
-        setup->presetCombo()->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
-    QTest::mouseClick(setup->presetButton(), Qt::LeftButton);
-    QTest::mouseClick(setup->applyButton(), Qt::LeftButton);
+    child<QComboBox>(setup, "presetCombo")
+        ->setCurrentIndex(child<QComboBox>(setup, "presetCombo")
+                              ->findData(static_cast<int>(session::NodeSetupPreset::RightArm)));
+    QTest::mouseClick(child<QPushButton>(setup, "presetButton"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(setup, "applySetupButton"), Qt::LeftButton);
     ASSERT_EQ(m_controller->nodeSetup().size(), 4U); // thorax, upper arm, forearm, hand
 
     // 3. The calibration wizard: one Start runs every step to the end (a failed step is
     // repeated, as a clinician would; the sequence goes on from there).
-    QTest::mouseClick(setup->calibrateButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(setup, "calibrateButton"), Qt::LeftButton);
     ui::CalibrationWizard* wizard = setup->wizard();
     ASSERT_NE(wizard, nullptr);
     EXPECT_FALSE(wizard->isModal());
     QSignalSpy applied(wizard, &ui::CalibrationWizard::calibrationApplied);
     ASSERT_GE(wizard->steps().size(), 2U);
-    ASSERT_TRUE(wizard->startButton()->isVisible());
-    EXPECT_TRUE(rehab::testing::runCalibrationWizard(
-        *wizard, kWaitMs, [&] { EXPECT_TRUE(wizard->repeatButton()->isVisible()); }));
+    ASSERT_TRUE(child<QPushButton>(wizard, "wizardStart")->isVisible());
+    EXPECT_TRUE(rehab::testing::runCalibrationWizard(*wizard, kWaitMs, [&] {
+        EXPECT_TRUE(child<QPushButton>(wizard, "wizardRepeat")->isVisible());
+    }));
     ASSERT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished)
-        << wizard->qualityLabel()->text().toStdString();
+        << child<QLabel>(wizard, "wizardQuality")->text().toStdString();
     ASSERT_TRUE(applied.count() == 1 || applied.wait(kWaitMs));
     EXPECT_EQ(wizard->state(), ui::CalibrationWizard::StepState::Finished);
     wizard->close();
@@ -184,16 +190,16 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     // 5. Find the session in the patient's list and replay it.
     m_window->showPage(ui::WorkstationPage::Patients);
     ASSERT_TRUE(QTest::qWaitFor([&] { return patients->sessions().size() == 2U; }, kWaitMs));
-    EXPECT_EQ(patients->sessionTable()->rowCount(), 2);
+    EXPECT_EQ(child<QTableWidget>(patients, "sessionTable")->rowCount(), 2);
     ASSERT_TRUE(patients->selectSession(preId));
-    ui::ReplayPage* replay = m_window->replayPage();
+    ui::ReplayPage* replay = child<ui::ReplayPage>(m_window, "replayPage");
     ASSERT_NE(replay, nullptr);
     QSignalSpy loaded(replay, &ui::ReplayPage::sessionLoaded);
-    ASSERT_TRUE(patients->replayButton()->isEnabled());
-    QTest::mouseClick(patients->replayButton(), Qt::LeftButton);
+    ASSERT_TRUE(child<QPushButton>(patients, "replaySessionButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(patients, "replaySessionButton"), Qt::LeftButton);
     ASSERT_TRUE(loaded.count() > 0 || loaded.wait(kWaitMs));
     EXPECT_EQ(loaded.takeFirst().at(0).toLongLong(), preId);
-    EXPECT_EQ(m_window->pages()->currentWidget(), replay);
+    EXPECT_EQ(child<QTabWidget>(m_window, "pages")->currentWidget(), replay);
     // The stored frames span at least the 10 s of session time recorded (on the samples' clock;
     // the session's durationS counts wall time, a quarter of it at 4x), less two 10 ms frames:
     // the last frame is at the instant every node has reached, up to one period before the
@@ -205,18 +211,19 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
     replay->setPositionS(5.0);
     EXPECT_NEAR(replay->positionS(), 5.0, 1e-6);
     replay->setSpeed(4.0);
-    QTest::mouseClick(replay->playButton(), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(replay, "replayPlayButton"), Qt::LeftButton);
     ASSERT_TRUE(replay->isPlaying());
     ASSERT_TRUE(QTest::qWaitFor([&] { return replay->positionS() > 6.0; }, kWaitMs));
     replay->pause();
 
     // 6. Compare the two sessions (the latest pre/post pair) and read the table.
     m_window->showPage(ui::WorkstationPage::Compare);
-    ui::ComparisonPage* compare = m_window->comparisonPage();
+    ui::ComparisonPage* compare = child<ui::ComparisonPage>(m_window, "comparisonPage");
     ASSERT_NE(compare, nullptr);
-    QTest::mouseClick(compare->latestPairButton(), Qt::LeftButton);
-    QTableWidget* table = compare->table();
-    ASSERT_GT(table->rowCount(), 0) << compare->statusLabel()->text().toStdString();
+    QTest::mouseClick(child<QPushButton>(compare, "latestPairButton"), Qt::LeftButton);
+    QTableWidget* table = child<QTableWidget>(compare, "comparisonTable");
+    ASSERT_GT(table->rowCount(), 0)
+        << child<QLabel>(compare, "comparisonStatus")->text().toStdString();
     const auto post = m_database->sessions().get(postId);
     ASSERT_TRUE(post.has_value());
     // Every stored range of the right elbow appears in the table as before, after and change,
@@ -249,7 +256,8 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
                 afterDeg - beforeDeg, 2 * kTableToleranceDeg);
     // The elbow flexes in the simulated circuit: its range is a real movement, not noise.
     EXPECT_GT(beforeDeg, 20.0);
-    EXPECT_TRUE(compare->simulatedLabel()->isVisible()); // simulated data says so
+    EXPECT_TRUE(
+        child<QLabel>(compare, "comparisonSimulated")->isVisible()); // simulated data says so
 
     // 7. Every time of a recorded session runs from its own start (Record is 0), as the window's
     // recording clock does, although the suit had been streaming for a while before each Record.
@@ -268,15 +276,19 @@ TEST_F(WorkflowTest, PatientSetupCalibrationRecordingReplayAndComparison) {
         EXPECT_LT(node.lastTimeS, 12.0) << "node " << node.nodeId;
     }
     // Compare's curves and their axis.
-    compare->curveChannelCombo()->setCurrentIndex(
-        compare->curveChannelCombo()->findData(QStringLiteral("elbow_r_flexion")));
-    for (const QLineSeries* curve : {compare->beforeCurve(), compare->afterCurve()}) {
+    child<QComboBox>(compare, "curveChannelCombo")
+        ->setCurrentIndex(child<QComboBox>(compare, "curveChannelCombo")
+                              ->findData(QStringLiteral("elbow_r_flexion")));
+    for (const QLineSeries* curve :
+         {series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve"),
+          series<QLineSeries>(compare, "comparisonCurveChart", "afterCurve")}) {
         ASSERT_GT(curve->count(), 100);
         EXPECT_GE(curve->at(0).x(), 0.0);
         EXPECT_LT(curve->at(0).x(), 0.1);
         EXPECT_LT(curve->at(curve->count() - 1).x(), 12.0);
     }
-    const auto timeAxes = compare->beforeCurve()->attachedAxes();
+    const auto timeAxes =
+        series<QLineSeries>(compare, "comparisonCurveChart", "beforeCurve")->attachedAxes();
     ASSERT_FALSE(timeAxes.isEmpty());
     auto* timeAxis = qobject_cast<QValueAxis*>(timeAxes.front());
     ASSERT_NE(timeAxis, nullptr);
@@ -337,37 +349,43 @@ TEST_F(WorkflowTest, TheShellListsShortcutsShowsStatusAndRemembersItsLayout) {
     // Record, stop and marker have keys, sit in the menus or toolbar and in Help > Keyboard
     // shortcuts; so do the settings.
     const QList<QAction*> shortcuts = m_window->shortcutActions();
-    ui::CapturePage* capture = m_window->capturePage();
+    ui::CapturePage* capture = child<ui::CapturePage>(m_window, "capturePage");
     for (QAction* action : {capture->recordAction(), capture->stopAction(), capture->markerAction(),
-                            m_window->settingsAction()}) {
+                            child<QAction>(m_window, "settingsAction")}) {
         EXPECT_FALSE(action->shortcut().isEmpty()) << action->text().toStdString();
         EXPECT_TRUE(shortcuts.contains(action)) << action->text().toStdString();
         EXPECT_FALSE(action->toolTip().isEmpty()) << action->text().toStdString();
     }
-    EXPECT_EQ(m_window->settingsAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_Comma));
-    m_window->shortcutsAction()->trigger();
+    EXPECT_EQ(child<QAction>(m_window, "settingsAction")->shortcut(),
+              QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    child<QAction>(m_window, "shortcutsAction")->trigger();
     ASSERT_NE(m_window->shortcutsDialog(), nullptr);
     EXPECT_FALSE(m_window->shortcutsDialog()->isModal());
-    EXPECT_EQ(m_window->shortcutsDialog()->table()->rowCount(), shortcuts.size());
+    EXPECT_EQ(child<QTableWidget>(m_window->shortcutsDialog(), "shortcutTable")->rowCount(),
+              shortcuts.size());
 
     // Settings and About open without blocking the window (capture goes on).
-    m_window->settingsAction()->trigger();
+    child<QAction>(m_window, "settingsAction")->trigger();
     ASSERT_NE(m_window->settingsDialog(), nullptr);
     EXPECT_FALSE(m_window->settingsDialog()->isModal());
-    m_window->aboutAction()->trigger();
+    child<QAction>(m_window, "aboutAction")->trigger();
     ASSERT_NE(m_window->aboutDialog(), nullptr);
     EXPECT_FALSE(m_window->aboutDialog()->isModal());
     EXPECT_TRUE(m_window->aboutDialog()->text().contains(ui::AboutDialog::version()));
 
     // The status bar: the source (simulated, and it says so), the database, the recording state.
-    EXPECT_TRUE(m_window->statusSourceLabel()->text().contains(QStringLiteral("simulated")));
+    EXPECT_TRUE(
+        child<QLabel>(m_window, "statusSource")->text().contains(QStringLiteral("simulated")));
     // The database by its file name; the full path in the tooltip.
-    EXPECT_TRUE(m_window->statusDatabaseLabel()->text().contains(
-        QFileInfo(m_database->filePath()).fileName()));
-    EXPECT_FALSE(m_window->statusDatabaseLabel()->text().contains(
-        QFileInfo(m_database->filePath()).absolutePath()));
-    EXPECT_TRUE(m_window->statusDatabaseLabel()->toolTip().contains(m_database->filePath()));
-    EXPECT_EQ(m_window->statusRecordingLabel()->text(), QStringLiteral("Not recording"));
+    EXPECT_TRUE(child<QLabel>(m_window, "statusDatabase")
+                    ->text()
+                    .contains(QFileInfo(m_database->filePath()).fileName()));
+    EXPECT_FALSE(child<QLabel>(m_window, "statusDatabase")
+                     ->text()
+                     .contains(QFileInfo(m_database->filePath()).absolutePath()));
+    EXPECT_TRUE(
+        child<QLabel>(m_window, "statusDatabase")->toolTip().contains(m_database->filePath()));
+    EXPECT_EQ(child<QLabel>(m_window, "statusRecording")->text(), QStringLiteral("Not recording"));
 
     // Every dock and toolbar has an objectName, without which QMainWindow cannot save its place.
     const auto docks = m_window->findChildren<QDockWidget*>();

@@ -95,6 +95,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_recordingLabel->setMinimumWidth(130);
 
     m_skeletonView = new SkeletonView(this);
+    m_skeletonView->setObjectName(QStringLiteral("captureSkeletonView"));
     m_skeletonView->setMinimumSize(480, 360);
 
     m_kindCombo = new QComboBox(this);
@@ -109,6 +110,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_angleCombo->setCurrentIndex(
         m_angleCombo->findData(static_cast<int>(motion::AngleChannel::ElbowRFlexion)));
     m_angleChart = new AngleChart(this);
+    m_angleChart->setObjectName(QStringLiteral("captureAngleChart"));
     m_channelPicker = new AngleChannelPicker(this);
     m_channelPicker->setObjectName(QStringLiteral("captureChannelPicker"));
     m_channelPicker->setMaximumHeight(150);

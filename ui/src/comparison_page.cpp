@@ -70,6 +70,7 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
 
     // Bar chart: before / after / normal per angle, horizontal so that the names read whole.
     m_barSeries = new QHorizontalBarSeries;
+    m_barSeries->setObjectName(QStringLiteral("comparisonBarSeries"));
     m_barChart = new QChart;
     m_barChart->addSeries(m_barSeries);
     // Beside the bars, not under them: every pixel of height goes to the groups, whose names Qt
@@ -85,12 +86,16 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_curveChannel = new QComboBox(this);
     m_curveChannel->setObjectName(QStringLiteral("curveChannelCombo"));
     m_beforeCurve = new QLineSeries;
+    m_beforeCurve->setObjectName(QStringLiteral("beforeCurve"));
     m_beforeCurve->setPen(QPen(kBeforeColor, 2));
     m_afterCurve = new QLineSeries;
+    m_afterCurve->setObjectName(QStringLiteral("afterCurve"));
     m_afterCurve->setPen(QPen(kAfterColor, 2));
     m_curveChart = new QChart;
     m_curveNormalMin = new QLineSeries;
+    m_curveNormalMin->setObjectName(QStringLiteral("curveNormalMin"));
     m_curveNormalMax = new QLineSeries;
+    m_curveNormalMax->setObjectName(QStringLiteral("curveNormalMax"));
     for (QLineSeries* line : {m_curveNormalMin, m_curveNormalMax}) {
         line->setPen(QPen(kNormalColor, 1.5, Qt::DashLine));
         m_curveChart->addSeries(line);
@@ -119,6 +124,7 @@ ComparisonPage::ComparisonPage(WorkstationContext& context, QWidget* parent)
     m_trendChannel = new QComboBox(this);
     m_trendChannel->setObjectName(QStringLiteral("trendChannelCombo"));
     m_trendSeries = new QLineSeries;
+    m_trendSeries->setObjectName(QStringLiteral("trendSeries"));
     m_trendSeries->setPen(QPen(kAfterColor, 2));
     m_trendPoints = new QScatterSeries;
     m_trendPoints->setMarkerSize(9.0);

@@ -25,6 +25,7 @@ NodePanel::NodePanel(const session::SensorSource& source, session::CalibrationSt
     auto* content = new QWidget(this);
     auto* layout = new QVBoxLayout(content);
     m_table = new QTableView(content);
+    m_table->setObjectName(QStringLiteral("nodePanelTable"));
     m_table->setModel(m_model);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -36,6 +37,7 @@ NodePanel::NodePanel(const session::SensorSource& source, session::CalibrationSt
     layout->addWidget(m_table, 1);
 
     m_calibrateButton = new QPushButton(tr("Calibrate magnetometer..."), content);
+    m_calibrateButton->setObjectName(QStringLiteral("nodePanelCalibrateButton"));
     m_calibrateButton->setToolTip(
         tr("Collect magnetometer readings while the selected node is turned in all directions, "
            "and fit its hard- and soft-iron correction"));

@@ -92,6 +92,7 @@ PatientDialog::PatientDialog(SaveFunction save, QWidget* parent)
     m_name = new QLineEdit(this);
     m_name->setObjectName(QStringLiteral("nameEdit"));
     m_dateKnown = new QCheckBox(tr("Known"), this);
+    m_dateKnown->setObjectName(QStringLiteral("dateKnownCheck"));
     m_dateOfBirth = new QDateEdit(QDate(1970, 1, 1), this);
     m_dateOfBirth->setObjectName(QStringLiteral("dateOfBirthEdit"));
     m_dateOfBirth->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));

@@ -49,6 +49,7 @@ SensorSetupPage::SensorSetupPage(WorkstationContext& context, QWidget* parent)
             return session::SessionController::nodeKeyOf(controller.source(), node.nodeId);
         },
         this);
+    m_model->setObjectName(QStringLiteral("sensorSetupModel"));
     // "Last calibrated": the stored sensor calibrations and this run's posture calibration, new
     // as soon as the wizard (or the magnetometer dialog) calibrates a node.
     m_model->followCalibrationsOf(controller);
