@@ -39,7 +39,8 @@ public:
     /// Lists the actions that have a shortcut, in the given order.
     explicit KeyboardShortcutsDialog(QList<QAction*> actions, QWidget* parent = nullptr);
 
-    QTableWidget* table() const { return m_table; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "shortcutTable" (QTableWidget)
 
 protected:
     void changeEvent(QEvent* event) override;
