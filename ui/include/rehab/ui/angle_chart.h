@@ -129,7 +129,8 @@ public:
     /// Draws the paper's Table 1 activity limits as dashed lines (the check box under the chart).
     void setTableOneShown(bool shown);
     bool tableOneShown() const;
-    QCheckBox* tableOneCheck() const { return m_tableOneCheck; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "tableOneCheck" (QCheckBox)
     /// The patient's target ranges: their channels are shaded with the target, not the norm.
     void setTargetRanges(const TargetRanges& targets);
     /// Whether the channel had a value in the samples last shown (false: "not measured").
