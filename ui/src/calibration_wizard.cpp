@@ -151,10 +151,6 @@ void CalibrationWizard::buildSteps(bool withWalk) {
     m_results.assign(m_steps.size(), {});
 }
 
-QWidget* CalibrationWizard::picture() const {
-    return m_picture;
-}
-
 void CalibrationWizard::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         retranslate();

@@ -66,23 +66,19 @@ public:
     /// The walk step records this long (after the lead-in): a few steps and standing still.
     static constexpr double kWalkRecordS = 7.0;
 
-    // Parts of the wizard, for tests.
-    QLabel* titleLabel() const { return m_titleLabel; }
-    /// "Also calibrate from a few steps of walking": adds the walk step after the neutral pose
-    /// (before the sequence starts; needs a pelvis node).
-    QCheckBox* walkCheckBox() const { return m_walkCheck; }
-    QLabel* instructionLabel() const { return m_instructionLabel; }
-    QLabel* countdownLabel() const { return m_countdownLabel; }
-    QLabel* qualityLabel() const { return m_qualityLabel; }
-    QLabel* simulatedLabel() const { return m_simulatedLabel; }
-    QProgressBar* progressBar() const { return m_progressBar; }
-    QLabel* coverageLabel() const { return m_coverageLabel; }
-    QPushButton* startButton() const { return m_startButton; }
-    QPushButton* repeatButton() const { return m_repeatButton; }
-    QPushButton* skipButton() const { return m_skipButton; }
-    /// The table of the end: one row per node (method, quality, what was refused).
-    QTableWidget* summaryTable() const { return m_summaryTable; }
-    QWidget* picture() const;
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "wizardWalk" (QCheckBox): "Also calibrate from a few steps of walking": adds the walk step
+    //   after the neutral pose (before the sequence starts; needs a pelvis node).
+    // - "wizardCountdown" (QLabel)
+    // - "wizardQuality" (QLabel)
+    // - "wizardSimulated" (QLabel)
+    // - "wizardProgress" (QProgressBar)
+    // - "wizardCoverage" (QLabel)
+    // - "wizardStart" (QPushButton)
+    // - "wizardRepeat" (QPushButton)
+    // - "wizardSkip" (QPushButton)
+    // - "wizardSummary" (QTableWidget): The table of the end: one row per node (method, quality,
+    //   what was refused).
 
 public Q_SLOTS:
     /// Starts the sequence at the current step (Ready), or repeats the failed step and goes on
