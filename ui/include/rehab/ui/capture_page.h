@@ -45,18 +45,25 @@ public:
     explicit CapturePage(WorkstationContext& context, QWidget* parent = nullptr);
     ~CapturePage() override;
 
-    SkeletonView* skeletonView() const { return m_skeletonView; }
-    AngleChart* angleChart() const { return m_angleChart; }
-    /// The headline angle: its value is shown large, and it is always among the curves.
-    QComboBox* angleCombo() const { return m_angleCombo; }
-    /// Which angles the curves and range bars show (several at once).
-    AngleChannelPicker* channelPicker() const { return m_channelPicker; }
-    RangeBars* rangeBars() const { return m_rangeBars; }
-    /// Opens the patient's target ranges (TargetRangeDialog) for the headline angle.
-    QPushButton* targetRangeButton() const { return m_targetRangeButton; }
-    QComboBox* kindCombo() const { return m_kindCombo; }
-    /// The simulated patient's reach in percent; hidden unless the source is the simulated suit.
-    QSpinBox* reachSpin() const { return m_reachSpin; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "captureSkeletonView" (SkeletonView)
+    // - "captureAngleChart" (AngleChart)
+    // - "angleCombo" (QComboBox): The headline angle: its value is shown large, and it is always
+    //   among the curves.
+    // - "captureChannelPicker" (AngleChannelPicker): Which angles the curves and range bars show
+    //   (several at once).
+    // - "rangeBars" (RangeBars)
+    // - "targetRangeButton" (QPushButton): Opens the patient's target ranges (TargetRangeDialog)
+    //   for the headline angle.
+    // - "sessionKindCombo" (QComboBox)
+    // - "simulatedReachSpin" (QSpinBox): The simulated patient's reach in percent; hidden unless
+    //   the source is the simulated suit.
+    // - "nodeStatusLabel" (QLabel): The node status line (always on the page, beside the Sensors
+    //   dock's details).
+    // - "captureMarkerList" (QListWidget): The markers set in the current (or last) recording,
+    //   newest last.
+    // - "protocolPanel" (ProtocolPanel): The recording protocol: chosen before Record, its steps
+    //   prompted while recording.
     /// The recording actions; the main window puts them in its menus and toolbar.
     QAction* recordAction() const { return m_recordAction; }
     QAction* stopAction() const { return m_stopAction; }
@@ -66,12 +73,6 @@ public:
     QAction* markerAction() const { return m_markerAction; }
     /// A label for the toolbar: the session timer while recording.
     QLabel* recordingLabel() const { return m_recordingLabel; }
-    /// The node status line (always on the page, beside the Sensors dock's details).
-    QLabel* nodeStatusLabel() const { return m_nodeStatusLabel; }
-    /// The markers set in the current (or last) recording, newest last.
-    QListWidget* markerList() const { return m_markerList; }
-    /// The recording protocol: chosen before Record, its steps prompted while recording.
-    ProtocolPanel* protocolPanel() const { return m_protocolPanel; }
     /// The protocol of the current (or last) recording with its steps' times so far.
     const session::ProtocolRun& protocolRun() const { return m_protocolRun; }
     /// Frames drawn so far (display side).
