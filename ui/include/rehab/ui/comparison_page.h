@@ -69,56 +69,52 @@ public:
     explicit ComparisonPage(WorkstationContext& context, QWidget* parent = nullptr);
     ~ComparisonPage() override;
 
-    // Widgets, for tests that work the page like a user.
-    QComboBox* beforeCombo() const { return m_beforeCombo; }
-    QComboBox* afterCombo() const { return m_afterCombo; }
-    QPushButton* latestPairButton() const { return m_latestPairButton; }
-    /// What is compared, or why nothing is.
-    QLabel* statusLabel() const { return m_status; }
-    /// Visible when either session holds simulated data.
-    QLabel* simulatedLabel() const { return m_simulated; }
-    QTableWidget* table() const { return m_table; }
-    /// The result in plain words: the affected side's largest changes (or every side's when the
-    /// patient's record names none), with the normal range and the other side's range.
-    QLabel* headlineLabel() const { return m_headline; }
-    /// Shows the rows of the angles that did not move (folded away by default).
-    QCheckBox* showAllCheck() const { return m_showAll; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "beforeSessionCombo" (QComboBox)
+    // - "afterSessionCombo" (QComboBox)
+    // - "latestPairButton" (QPushButton)
+    // - "comparisonStatus" (QLabel): What is compared, or why nothing is.
+    // - "comparisonSimulated" (QLabel): Visible when either session holds simulated data.
+    // - "comparisonTable" (QTableWidget)
+    // - "comparisonHeadline" (QLabel): The result in plain words: the affected side's largest
+    //   changes (or every side's when the patient's record names none), with the normal range and
+    //   the other side's range.
+    // - "showAllAnglesCheck" (QCheckBox): Shows the rows of the angles that did not move (folded
+    //   away by default).
+    // - "comparisonCharts" (QTabWidget)
+    // - "comparisonBarSeries" (QHorizontalBarSeries): in the chart of "comparisonBarChart"; Before
+    //   / after / normal bars of the angles that moved (a range of at least
+    //   motion::kMinRangeForRelativeChangeDeg in either session), in barCategories() order.
+    // - "curveChannelCombo" (QComboBox)
+    // - "beforeCurve" (QLineSeries): in the chart of "comparisonCurveChart"
+    // - "afterCurve" (QLineSeries): in the chart of "comparisonCurveChart"
+    // - "curveNormalMin" (QLineSeries): in the chart of "comparisonCurveChart"; The curves' normal
+    //   range (AAOS) of the angle, dashed lines at its published bounds (no points for a direction
+    //   without a published value).
+    // - "curveNormalMax" (QLineSeries): in the chart of "comparisonCurveChart"
+    // - "trendChannelCombo" (QComboBox)
+    // - "sidesTable" (QTableWidget): Left vs right of the motions measured on both sides (the "Left
+    //   / right" tab).
+    // - "affectedSideChoice" (QComboBox): The affected side of this comparison: the patient
+    //   record's, or another chosen here.
+    // - "sidesLabel" (QLabel): What the left/right table compares (which side is the reference).
+    // - "trendSeries" (QLineSeries): in the chart of "comparisonTrendChart"; One point per session
+    //   that measured the trend channel: x = start (ms since epoch), y = range.
     /// Sorts the table by a column's values (what a click on its header does).
     void sortBy(int column, Qt::SortOrder order);
-    QTabWidget* chartTabs() const { return m_tabs; }
-    /// Before / after / normal bars of the angles that moved (a range of at least
-    /// motion::kMinRangeForRelativeChangeDeg in either session), in barCategories() order.
-    QHorizontalBarSeries* barSeries() const { return m_barSeries; }
     /// The bars' angle names, bottom to top (the table's order read from the top).
     QStringList barCategories() const { return m_barCategories; }
     /// The bar chart's title: per angle, or per protocol step when both sessions have one.
     QString barTitle() const;
-    QComboBox* curveChannelCombo() const { return m_curveChannel; }
     /// Comparing by protocol step, each curve is the angle over its step in that session, time
     /// from the step's start; otherwise over the whole session, time from its start.
     QString curveTitle() const;
-    QLineSeries* beforeCurve() const { return m_beforeCurve; }
-    QLineSeries* afterCurve() const { return m_afterCurve; }
-    /// The curves' normal range (AAOS) of the angle, dashed lines at its published bounds (no
-    /// points for a direction without a published value).
-    QLineSeries* curveNormalMin() const { return m_curveNormalMin; }
-    QLineSeries* curveNormalMax() const { return m_curveNormalMax; }
-    QComboBox* trendChannelCombo() const { return m_trendChannel; }
-    /// Left vs right of the motions measured on both sides (the "Left / right" tab).
-    QTableWidget* sidesTable() const { return m_sidesTable; }
     /// What the left/right table compares: m_comparison's rows, and comparing by protocol step
     /// the other side of each step's movement over that step when the protocol lacks it.
     const std::vector<storage::AngleComparison>& sideAngles() const { return m_sideAngles; }
-    /// The affected side of this comparison: the patient record's, or another chosen here.
-    QComboBox* affectedSideCombo() const { return m_sideChoice; }
     /// The affected side chosen for this comparison as the patient record's key ("left",
     /// "right", "none"); nullopt when the record's applies.
     std::optional<QString> affectedSideKeyOverride() const;
-    /// What the left/right table compares (which side is the reference).
-    QLabel* sidesLabel() const { return m_sidesLabel; }
-    /// One point per session that measured the trend channel: x = start (ms since epoch), y =
-    /// range.
-    QLineSeries* trendSeries() const { return m_trendSeries; }
 
     /// The comparison shown (empty angles when none).
     const storage::SessionComparison& comparison() const { return m_comparison; }
