@@ -34,12 +34,12 @@ public:
     void offerSessions(const std::vector<std::pair<std::int64_t, QString>>& choices);
 
     std::int64_t sessionId() const { return m_sessionId; }
-    QComboBox* formatCombo() const { return m_format; }
-    QCheckBox* pseudonymiseCheck() const { return m_pseudonymise; }
-    QLineEdit* fileEdit() const { return m_file; }
-    QPushButton* exportButton() const { return m_export; }
-    /// The outcome of the last export: what was written, or why not.
-    QLabel* statusLabel() const { return m_status; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "exportFormatCombo" (QComboBox)
+    // - "exportPseudonymiseCheck" (QCheckBox)
+    // - "exportFileEdit" (QLineEdit)
+    // - "exportButton" (QPushButton)
+    // - "exportStatusLabel" (QLabel): The outcome of the last export: what was written, or why not.
 
 public Q_SLOTS:
     /// Starts writing the export on a thread of its own (false if there is nothing to start: no
