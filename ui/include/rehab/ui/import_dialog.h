@@ -25,11 +25,12 @@ class ImportDialog : public BackgroundJobDialog {
 public:
     ImportDialog(WorkstationContext& context, std::int64_t patientId, QWidget* parent = nullptr);
 
-    QLineEdit* fileEdit() const { return m_file; }
-    QComboBox* kindCombo() const { return m_kind; }
-    QLineEdit* exerciseEdit() const { return m_exercise; }
-    QPushButton* importButton() const { return m_import; }
-    QLabel* statusLabel() const { return m_status; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "importFileEdit" (QLineEdit)
+    // - "importKindCombo" (QComboBox)
+    // - "importExerciseEdit" (QLineEdit)
+    // - "importButton" (QPushButton)
+    // - "importStatusLabel" (QLabel)
     /// The session the last import stored (0 before, or when it failed).
     std::int64_t importedSessionId() const { return m_importedSessionId; }
     bool isImporting() const { return isJobRunning(); }
