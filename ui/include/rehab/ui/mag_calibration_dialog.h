@@ -45,13 +45,13 @@ public:
     /// The id of the stored record after an accepted fit, 0 before.
     std::int64_t storedCalibrationId() const { return m_storedId; }
 
-    // Parts of the dialog, for tests.
-    QProgressBar* progressBar() const { return m_progressBar; }
-    QLabel* coverageLabel() const { return m_coverageLabel; }
-    QLabel* messageLabel() const { return m_messageLabel; }
-    QPushButton* finishButton() const { return m_finishButton; }
-    QPushButton* tryAgainButton() const { return m_tryAgainButton; }
-    QPushButton* cancelButton() const { return m_cancelButton; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "magProgressBar" (QProgressBar)
+    // - "magCoverageLabel" (QLabel)
+    // - "magMessageLabel" (QLabel)
+    // - "magFinishButton" (QPushButton)
+    // - "magTryAgainButton" (QPushButton)
+    // - "magCancelButton" (QPushButton)
 
 public Q_SLOTS:
     /// Offers a batch from the source; readings of this node are collected while collecting.
