@@ -634,26 +634,6 @@ void MainWindow::showKeyboardShortcuts() {
     dialog->show();
 }
 
-SkeletonView* MainWindow::skeletonView() const {
-    return m_capturePage->skeletonView();
-}
-
-AngleChart* MainWindow::angleChart() const {
-    return m_capturePage->angleChart();
-}
-
-QComboBox* MainWindow::angleCombo() const {
-    return m_capturePage->angleCombo();
-}
-
-QAction* MainWindow::recordAction() const {
-    return m_capturePage->recordAction();
-}
-
-QAction* MainWindow::stopAction() const {
-    return m_capturePage->stopAction();
-}
-
 std::uint64_t MainWindow::displayedFrameCount() const {
     return m_capturePage->displayedFrameCount();
 }

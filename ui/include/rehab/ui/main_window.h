@@ -31,7 +31,6 @@ QT_END_NAMESPACE
 namespace rehab::ui {
 
 class AboutDialog;
-class AngleChart;
 class KeyboardShortcutsDialog;
 class SettingsDialog;
 class CapturePage;
@@ -44,7 +43,6 @@ class MagCalibrationDialog;
 class MessageLog;
 class MessageLogDialog;
 class NodePanel;
-class SkeletonView;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -61,46 +59,42 @@ public:
     session::AppSettings& settings() const { return *m_settings; }
 
     WorkstationContext& context() { return m_context; }
-    QTabWidget* pages() const { return m_pages; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "pages" (QTabWidget)
+    // - "replayPage" (ReplayPage)
+    // - "capturePage" (CapturePage)
+    // - "patientsPage" (PatientsPage)
+    // - "comparisonPage" (ComparisonPage)
+    // - "sensorSetupPage" (SensorSetupPage)
+    // - "captureSkeletonView" (SkeletonView)
+    // - "captureAngleChart" (AngleChart)
+    // - "patientCombo" (QComboBox)
+    // - "angleCombo" (QComboBox)
+    // - "newPatientAction" (QAction)
+    // - "recordAction" (QAction)
+    // - "stopAction" (QAction)
+    // - "sensorsDock" (NodePanel)
+    // - "settingsAction" (QAction)
+    // - "aboutAction" (QAction)
+    // - "shortcutsAction" (QAction)
+    // - "messagesAction" (QAction): View > Messages: the status bar's messages of this run, listed
+    //   again.
+    // - "messagesButton" (QToolButton): The status bar's button that opens the same list (shown
+    //   when no message is).
+    // - "statusSource" (QLabel): The status bar's permanent fields: the sensor source, the
+    //   database, the recording state.
+    // - "statusDatabase" (QLabel)
+    // - "statusRecording" (QLabel)
+    // - "statusClinician" (QLabel): "Clinician: NAME", the acting clinician named in the audit log.
     /// Shows a page; false if the window has no such page.
     bool showPage(WorkstationPage page);
 
-    // Pages
-    ReplayPage* replayPage() const { return m_replayPage; }
-    CapturePage* capturePage() const { return m_capturePage; }
-    PatientsPage* patientsPage() const { return m_patientsPage; }
-    ComparisonPage* comparisonPage() const { return m_comparisonPage; }
-    SensorSetupPage* sensorSetupPage() const { return m_sensorSetupPage; }
-
-    // Parts of the window, for tests and the screenshot script.
-    SkeletonView* skeletonView() const;
-    AngleChart* angleChart() const;
-    QComboBox* patientCombo() const { return m_patientCombo; }
-    QComboBox* angleCombo() const;
-    QAction* newPatientAction() const { return m_newPatientAction; }
-    QAction* recordAction() const;
-    QAction* stopAction() const;
-    NodePanel* nodePanel() const { return m_nodePanel; }
-    QAction* settingsAction() const { return m_settingsAction; }
-    QAction* aboutAction() const { return m_aboutAction; }
-    QAction* shortcutsAction() const { return m_shortcutsAction; }
-    /// View > Messages: the status bar's messages of this run, listed again.
-    QAction* messagesAction() const { return m_messagesAction; }
-    /// The status bar's button that opens the same list (shown when no message is).
-    QToolButton* messagesButton() const { return m_messagesButton; }
-    MessageLog* messageLog() const { return m_messageLog; }
     /// The open message list (non-modal), if any.
     MessageLogDialog* messageLogDialog() const;
     /// The open dialogs (non-modal), if any.
     SettingsDialog* settingsDialog() const;
     AboutDialog* aboutDialog() const;
     KeyboardShortcutsDialog* shortcutsDialog() const;
-    /// The status bar's permanent fields: the sensor source, the database, the recording state.
-    QLabel* statusSourceLabel() const { return m_statusSource; }
-    QLabel* statusDatabaseLabel() const { return m_statusDatabase; }
-    QLabel* statusRecordingLabel() const { return m_statusRecording; }
-    /// "Clinician: NAME", the acting clinician named in the audit log.
-    QLabel* statusClinicianLabel() const { return m_statusClinician; }
     /// The question asked when the window is closed (File > Quit, Ctrl+Q, the window's close
     /// button) while recording: "Stop and save" or "Keep recording". Null when not asked.
     QMessageBox* quitQuestion() const;
