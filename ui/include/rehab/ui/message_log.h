@@ -51,8 +51,9 @@ class MessageLogDialog : public QDialog {
 public:
     explicit MessageLogDialog(MessageLog& log, QWidget* parent = nullptr);
 
-    QTableWidget* table() const { return m_table; }
-    QPushButton* clearButton() const { return m_clearButton; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "messageLogTable" (QTableWidget)
+    // - "messageLogClearButton" (QPushButton)
 
 protected:
     void changeEvent(QEvent* event) override;
