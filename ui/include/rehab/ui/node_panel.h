@@ -23,8 +23,9 @@ public:
               NodeKeyFunction nodeKey, QWidget* parent = nullptr);
 
     NodeStatusModel* model() const { return m_model; }
-    QTableView* table() const { return m_table; }
-    QPushButton* calibrateButton() const { return m_calibrateButton; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "nodePanelTable" (QTableView)
+    // - "nodePanelCalibrateButton" (QPushButton)
 
     /// Selects the node's row; false if the source has no such node.
     bool selectNode(motion::NodeId nodeId);
