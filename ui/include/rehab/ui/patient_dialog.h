@@ -54,24 +54,19 @@ public:
     /// Checks the form as the store would and shows the messages; true when nothing is wrong.
     bool validate();
 
-    // The fields, for tests that fill the form like a user.
-    QLineEdit* clinicIdEdit() const { return m_clinicId; }
-    QLineEdit* nameEdit() const { return m_name; }
-    QCheckBox* dateKnownCheck() const { return m_dateKnown; }
-    QDateEdit* dateOfBirthEdit() const { return m_dateOfBirth; }
-    /// The height in centimetres, or its feet (heightUnit()).
-    QDoubleSpinBox* heightEdit() const { return m_height; }
-    /// The inches of a height in feet and inches (hidden in centimetres).
-    QDoubleSpinBox* heightInchesEdit() const { return m_heightInches; }
-    QDoubleSpinBox* weightEdit() const { return m_weight; }
-    QComboBox* sexCombo() const { return m_sex; }
-    QComboBox* sideCombo() const { return m_side; }
-    QLineEdit* diagnosisEdit() const { return m_diagnosis; }
-    QPlainTextEdit* notesEdit() const { return m_notes; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "clinicIdEdit" (QLineEdit)
+    // - "nameEdit" (QLineEdit)
+    // - "dateKnownCheck" (QCheckBox)
+    // - "dateOfBirthEdit" (QDateEdit)
+    // - "heightEdit" (QDoubleSpinBox): The height in centimetres, or its feet (heightUnit()).
+    // - "heightInchesEdit" (QDoubleSpinBox): The inches of a height in feet and inches (hidden in
+    //   centimetres).
+    // - "weightEdit" (QDoubleSpinBox)
+    // - "notesEdit" (QPlainTextEdit)
+    // - "patientDialogError" (QLabel): The summary under the form: why saving failed.
     /// The red line under a field (hidden and empty while the field is fine).
     QLabel* fieldErrorLabel(storage::PatientField field) const;
-    /// The summary under the form: why saving failed.
-    QLabel* errorLabel() const { return m_error; }
 
 public Q_SLOTS:
     void accept() override;
