@@ -45,19 +45,19 @@ public:
     explicit PatientsPage(WorkstationContext& context, QWidget* parent = nullptr);
     ~PatientsPage() override;
 
-    // Widgets, for tests that work the page like a user.
-    QLineEdit* searchEdit() const { return m_search; }
-    QListWidget* patientList() const { return m_patientList; }
-    QPushButton* newButton() const { return m_newButton; }
-    QPushButton* editButton() const { return m_editButton; }
-    QPushButton* deleteButton() const { return m_deleteButton; }
-    QLabel* patientHeader() const { return m_header; }
-    QLabel* patientDetails() const { return m_details; }
-    QTableWidget* sessionTable() const { return m_sessionTable; }
-    QPushButton* replayButton() const { return m_replayButton; }
-    QPushButton* compareButton() const { return m_compareButton; }
-    QPushButton* editSessionButton() const { return m_editSessionButton; }
-    QPushButton* deleteSessionButton() const { return m_deleteSessionButton; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "patientSearch" (QLineEdit)
+    // - "patientList" (QListWidget)
+    // - "newPatientButton" (QPushButton)
+    // - "editPatientButton" (QPushButton)
+    // - "deletePatientButton" (QPushButton)
+    // - "patientHeader" (QLabel)
+    // - "patientDetails" (QLabel)
+    // - "sessionTable" (QTableWidget)
+    // - "replaySessionButton" (QPushButton)
+    // - "compareSessionsButton" (QPushButton)
+    // - "editSessionButton" (QPushButton)
+    // - "deleteSessionButton" (QPushButton)
     /// The open dialog correcting a session, if any.
     SessionDetailsDialog* sessionDialog() const;
     /// The patient dialog while it is open (window-modal, not blocking: see newPatient()).
