@@ -35,19 +35,16 @@ public:
     /// owner places it (the Capture page: beside Record).
     QWidget* headerWidget() const { return m_header; }
 
-    // Widgets, for tests that work the panel like a user.
-    /// Item 0 applies nothing; the others are the presets in allProtocolPresets() order.
-    QComboBox* presetCombo() const { return m_presetCombo; }
-    /// Shows the movement list and its arrows (checkable; the list is folded away otherwise, so
-    /// that the page keeps its room for the curves).
-    QToolButton* editButton() const { return m_editButton; }
-    /// Every movement, checkable; the ticked ones in list order are the protocol.
-    QListWidget* movementList() const { return m_list; }
-    QToolButton* moveUpButton() const { return m_upButton; }
-    QToolButton* moveDownButton() const { return m_downButton; }
-    QLabel* promptLabel() const { return m_prompt; }
-    QPushButton* nextButton() const { return m_nextButton; }
-    QPushButton* previousButton() const { return m_previousButton; }
+    // Object names the tests find these parts by (findChild); keep them stable. The first two are
+    // in headerWidget(), so they are found under the widget that shows it:
+    // - "protocolPresetCombo" (QComboBox): Item 0 applies nothing; the others are the presets in
+    //   allProtocolPresets() order.
+    // - "protocolEditButton" (QToolButton): Shows the movement list and its arrows (checkable; the
+    //   list is folded away otherwise, so that the page keeps its room for the curves).
+    // - "protocolMovementList" (QListWidget): Every movement, checkable; the ticked ones in list
+    //   order are the protocol.
+    // - "protocolPromptLabel" (QLabel)
+    // - "protocolNextButton" (QPushButton)
 
     /// The ticked movements in list order.
     std::vector<motion::ProtocolMovement> protocol() const;
