@@ -68,25 +68,24 @@ public:
     void setSpeed(double factor);
     double speed() const { return m_speed; }
 
-    SkeletonView* skeletonView() const { return m_skeletonView; }
-    AngleChart* angleChart() const { return m_angleChart; }
-    AngleChannelPicker* channelPicker() const { return m_channelPicker; }
-    QComboBox* sessionCombo() const { return m_sessionCombo; }
-    QPushButton* openButton() const { return m_openButton; }
-    QPushButton* playButton() const { return m_playButton; }
-    QComboBox* speedCombo() const { return m_speedCombo; }
-    QSlider* slider() const { return m_slider; }
-    QListWidget* markerList() const { return m_markerList; }
-    /// The session's protocol steps with their times (hidden without a protocol); a click jumps
-    /// to a step's start.
-    QListWidget* stepList() const { return m_stepList; }
-    /// The protocol step at the shown position ("Step 2 of 3: ..."); hidden without a protocol.
-    QLabel* stepLabel() const { return m_stepLabel; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "replaySkeletonView" (SkeletonView)
+    // - "replayAngleChart" (AngleChart)
+    // - "replayChannelPicker" (AngleChannelPicker)
+    // - "replaySessionCombo" (QComboBox)
+    // - "replayOpenButton" (QPushButton)
+    // - "replayPlayButton" (QPushButton)
+    // - "replaySpeedCombo" (QComboBox)
+    // - "replaySlider" (QSlider)
+    // - "replayMarkerList" (QListWidget)
+    // - "replayStepList" (QListWidget): The session's protocol steps with their times (hidden
+    //   without a protocol); a click jumps to a step's start.
+    // - "replayStepLabel" (QLabel): The protocol step at the shown position ("Step 2 of 3: ...");
+    //   hidden without a protocol.
+    // - "replaySimulatedBadge" (QLabel)
     /// Jumps to the start of the protocol step at `row` of the step list (a step not performed
     /// has none: nothing happens).
     void jumpToStep(int row);
-    QLabel* timeLabel() const { return m_timeLabel; }
-    QLabel* simulatedBadge() const { return m_simulatedBadge; }
 
 Q_SIGNALS:
     /// The session list shows the answer to its newest reload (read off the GUI thread).
