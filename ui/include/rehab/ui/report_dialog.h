@@ -31,12 +31,11 @@ public:
                  std::optional<std::int64_t> compareSessionId, QWidget* parent = nullptr);
     ~ReportDialog() override;
 
-    // For tests that work the dialog like a user.
-    QCheckBox* pseudonymiseBox() const { return m_pseudonymise; }
-    QComboBox* paperCombo() const { return m_paper; }
-    QPushButton* saveButton() const { return m_save; }
-    /// What went wrong, or empty.
-    QLabel* messageLabel() const { return m_message; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "reportPseudonymise" (QCheckBox)
+    // - "reportPaper" (QComboBox)
+    // - "reportSave" (QPushButton)
+    // - "reportMessage" (QLabel): What went wrong, or empty.
     /// The preview's page images, one QLabel each.
     int previewPageCount() const;
     /// The affected side the report's left/right table and patient section use instead of the
