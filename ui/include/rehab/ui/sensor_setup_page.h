@@ -34,17 +34,17 @@ public:
     /// The setup being edited (applied with applySetup()).
     const std::vector<session::NodeAssignment>& draftSetup() const { return m_draft; }
 
-    // Parts of the page, for tests.
-    NodeStatusModel* model() const { return m_model; }
-    QTableView* table() const { return m_table; }
-    BodyFigure* bodyFigure() const { return m_figure; }
-    QComboBox* presetCombo() const { return m_presetCombo; }
-    QPushButton* presetButton() const { return m_presetButton; }
-    QPushButton* identifyButton() const { return m_identifyButton; }
-    QPushButton* applyButton() const { return m_applyButton; }
-    QPushButton* calibrateButton() const { return m_calibrateButton; }
-    QLabel* statusLabel() const { return m_statusLabel; }
-    QLabel* identifyLabel() const { return m_identifyLabel; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "sensorSetupModel" (NodeStatusModel)
+    // - "sensorTable" (QTableView)
+    // - "bodyFigure" (BodyFigure)
+    // - "presetCombo" (QComboBox)
+    // - "presetButton" (QPushButton)
+    // - "identifyButton" (QPushButton)
+    // - "applySetupButton" (QPushButton)
+    // - "calibrateButton" (QPushButton)
+    // - "setupStatusLabel" (QLabel)
+    // - "identifyLabel" (QLabel)
     /// The segment combo of a node's row (nullptr for an unknown node).
     QComboBox* segmentCombo(motion::NodeId nodeId) const;
     /// The wizard, once opened.
