@@ -26,9 +26,10 @@ public:
     QString exercise() const;
     QString notes() const;
 
-    QComboBox* kindCombo() const { return m_kind; }
-    QLineEdit* exerciseEdit() const { return m_exercise; }
-    QPlainTextEdit* notesEdit() const { return m_notes; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "sessionDetailsKind" (QComboBox)
+    // - "sessionDetailsExercise" (QLineEdit)
+    // - "sessionDetailsNotes" (QPlainTextEdit)
 
 private:
     std::int64_t m_sessionId = 0;
