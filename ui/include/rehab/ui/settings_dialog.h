@@ -45,32 +45,32 @@ public:
     /// Shows the stored settings in the fields again.
     void reload();
 
-    // Fields, for tests.
-    QTabWidget* tabs() const { return m_tabs; }
-    QLabel* problemsLabel() const { return m_problemsLabel; }
-    QComboBox* languageCombo() const { return m_language; }
-    QComboBox* angleUnitCombo() const { return m_angleUnit; }
-    QComboBox* heightUnitCombo() const { return m_heightUnit; }
-    QComboBox* sampleRateCombo() const { return m_sampleRate; }
-    QRadioButton* sqliteRadio() const { return m_sqlite; }
-    QRadioButton* serverRadio() const { return m_server; }
-    QLineEdit* databaseFileEdit() const { return m_databaseFile; }
-    QLineEdit* hostEdit() const { return m_host; }
-    QSpinBox* portSpin() const { return m_port; }
-    QLineEdit* databaseNameEdit() const { return m_databaseName; }
-    QLineEdit* userEdit() const { return m_user; }
-    /// libpq's sslmode ("" for its default) and the CA file verify-ca / verify-full check against.
-    QComboBox* sslModeCombo() const { return m_sslMode; }
-    QLineEdit* sslRootCertEdit() const { return m_sslRootCert; }
-    QLabel* databaseMessage() const { return m_databaseMessage; }
-    QLineEdit* clinicNameEdit() const { return m_clinicName; }
-    QLineEdit* clinicLogoEdit() const { return m_clinicLogo; }
-    QLabel* clinicLogoMessage() const { return m_logoMessage; }
-    QLineEdit* clinicianEdit() const { return m_clinician; }
-    QComboBox* paperSizeCombo() const { return m_paperSize; }
-    QCheckBox* pseudonymiseCheck() const { return m_pseudonymise; }
-    QLabel* restartLabel() const { return m_restartLabel; }
-    QDialogButtonBox* buttons() const { return m_buttons; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "settingsTabs" (QTabWidget)
+    // - "settingsProblems" (QLabel)
+    // - "languageCombo" (QComboBox)
+    // - "angleUnitCombo" (QComboBox)
+    // - "heightUnitCombo" (QComboBox)
+    // - "sampleRateCombo" (QComboBox)
+    // - "sqliteRadio" (QRadioButton)
+    // - "serverRadio" (QRadioButton)
+    // - "databaseFileEdit" (QLineEdit)
+    // - "hostEdit" (QLineEdit)
+    // - "portSpin" (QSpinBox)
+    // - "databaseNameEdit" (QLineEdit)
+    // - "userEdit" (QLineEdit)
+    // - "sslModeCombo" (QComboBox): libpq's sslmode ("" for its default) and the CA file verify-ca
+    //   / verify-full check against.
+    // - "sslRootCertEdit" (QLineEdit)
+    // - "databaseMessage" (QLabel)
+    // - "clinicNameEdit" (QLineEdit)
+    // - "clinicLogoEdit" (QLineEdit)
+    // - "clinicLogoMessage" (QLabel)
+    // - "clinicianEdit" (QLineEdit)
+    // - "paperSizeCombo" (QComboBox)
+    // - "pseudonymiseCheck" (QCheckBox)
+    // - "settingsRestartNote" (QLabel)
+    // - "settingsButtons" (QDialogButtonBox)
 
 Q_SIGNALS:
     /// The settings were written (OK or Apply). `restartNeeded`: a setting that takes effect on
