@@ -25,16 +25,13 @@ public:
     TargetRangeDialog(WorkstationContext& context, motion::AngleChannel channel,
                       QWidget* parent = nullptr);
 
-    // Widgets, for tests that work the dialog like a user.
-    QComboBox* angleCombo() const { return m_angle; }
-    QDoubleSpinBox* minSpin() const { return m_min; }
-    QDoubleSpinBox* maxSpin() const { return m_max; }
-    QPushButton* setButton() const { return m_set; }
-    QPushButton* clearButton() const { return m_clear; }
-    /// What the last action did, or why it was refused.
-    QLabel* messageLabel() const { return m_message; }
-    /// The chosen angle's normal range and current target.
-    QLabel* rangeLabel() const { return m_range; }
+    // Object names the tests find these parts by (findChild); keep them stable:
+    // - "targetAngleCombo" (QComboBox)
+    // - "targetMinSpin" (QDoubleSpinBox)
+    // - "targetMaxSpin" (QDoubleSpinBox)
+    // - "setTargetButton" (QPushButton)
+    // - "clearTargetButton" (QPushButton)
+    // - "targetRangeMessage" (QLabel): What the last action did, or why it was refused.
 
 private:
     motion::AngleChannel channel() const;
