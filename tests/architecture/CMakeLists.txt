@@ -74,3 +74,6 @@ rehab_planted_boundary_case(zlib_linked_by_motion_core core/motion/CMakeLists.tx
 rehab_planted_boundary_case(motion_io_source_in_motion_core core/motion/CMakeLists.txt
     "add_library(rehab_motion STATIC src/body/pose.cpp src/io/broad_trial.cpp)"
     EXPECT "core/motion/CMakeLists.txt: rehab_motion compiles src/io/broad_trial.cpp")
+# A widget accessor that no program code calls (tests find widgets by object name, issue 21).
+rehab_planted_boundary_case(test_only_accessor_in_ui_header ui/include/rehab/ui/page.h
+    "QPushButton* fooButton() const { return m_fooButton; }")

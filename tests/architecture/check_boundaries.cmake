@@ -9,7 +9,8 @@
 #   reach it through rehab/session/records.h and source_types.h, the database through the
 #   session's services); neither Qt-free library links a Qt module; the real-time motion core
 #   (rehab_motion) includes, compiles and links nothing of motion's io, sim and eval libraries and
-#   no zlib; no CMakeLists.txt sets global include directories or link libraries.
+#   no zlib; no CMakeLists.txt sets global include directories or link libraries; no ui header has
+#   an inline member accessor that only tests call (they find widgets by object name).
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_boundaries.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -105,6 +106,40 @@ if(EXISTS "${SOURCE_DIR}/core/motion/CMakeLists.txt")
         endforeach()
     endforeach()
 endif()
+
+# Tests find a page's widgets by object name (findChild), so a ui header hands out a member only to
+# code of the program: every inline accessor of the form `T* name() const { return m_x; }` in
+# ui/include is called somewhere in ui/ or app/ (`.name(`, `->name(`, `&Class::name`, or a bare
+# `name(` in ui/src). The check is by name, so it never flags an accessor the program calls; it
+# misses one that only tests call when its name is also called on something else (e.g. `model()`,
+# which Qt's views have too), and accessors defined out of line.
+set(ui_program_text "")
+file(GLOB_RECURSE ui_program_files "${SOURCE_DIR}/ui/*.h" "${SOURCE_DIR}/ui/*.cpp"
+    "${SOURCE_DIR}/app/*.h" "${SOURCE_DIR}/app/*.cpp")
+set(ui_body_text "")
+foreach(file IN LISTS ui_program_files)
+    file(READ "${file}" text)
+    string(APPEND ui_program_text "${text}\n")
+    if(file MATCHES "/ui/src/")
+        string(APPEND ui_body_text "${text}\n")
+    endif()
+endforeach()
+file(GLOB ui_headers "${SOURCE_DIR}/ui/include/rehab/ui/*.h")
+set(accessor_regex "^[ \t]*[A-Za-z_:]+[ \t]*\\*[ \t]*([a-z][A-Za-z0-9_]*)\\(\\)[ \t]*const[ \t]*\\{[ \t]*return[ \t]+m_[A-Za-z0-9_]+;[ \t]*\\}")
+foreach(file IN LISTS ui_headers)
+    file(STRINGS "${file}" lines REGEX "${accessor_regex}")
+    foreach(line IN LISTS lines)
+        string(REGEX MATCH "${accessor_regex}" ignored "${line}")
+        set(name "${CMAKE_MATCH_1}")
+        if(ui_program_text MATCHES "(\\.|->)[ \t\r\n]*${name}\\(|&[A-Za-z0-9_:]+::${name}[^A-Za-z0-9_]"
+           OR ui_body_text MATCHES "[^A-Za-z0-9_:.>]${name}\\(")
+            continue()
+        endif()
+        file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+        string(STRIP "${line}" stripped)
+        set(violations "${violations}\n  ${rel}: ${stripped}  (an accessor no program code calls: tests find the widget by its object name)")
+    endforeach()
+endforeach()
 
 # Targets carry their own include directories and libraries (STYLE.md: no global
 # include_directories).
