@@ -74,8 +74,12 @@ struct StepLog {
         QObject::connect(
             &wizard, &ui::CalibrationWizard::stepFinished, &wizard,
             [this, &wizard](int step, bool passed) {
-                entries.push_back(
-                    {step, passed, child<QLabel>(wizard, "wizardQuality")->text().toStdString()});
+                std::string quality;
+                try { // a slot: no exception may cross Qt; child() has recorded the failure
+                    quality = child<QLabel>(wizard, "wizardQuality")->text().toStdString();
+                } catch (const test::MissingChild&) {
+                }
+                entries.push_back({step, passed, quality});
             });
     }
     struct Entry {

@@ -249,9 +249,12 @@ TEST_F(CapturePageTest, ATargetRangeSetFromThePageShadesTheCurveAndFlagsTheBar) 
             return;
         }
         dialogSeen = true;
-        child<QDoubleSpinBox>(dialog, "targetMinSpin")->setValue(0.0);
-        child<QDoubleSpinBox>(dialog, "targetMaxSpin")->setValue(60.0);
-        child<QPushButton>(dialog, "setTargetButton")->click();
+        try { // no exception may leave a Qt event handler; child() has recorded the failure
+            child<QDoubleSpinBox>(dialog, "targetMinSpin")->setValue(0.0);
+            child<QDoubleSpinBox>(dialog, "targetMaxSpin")->setValue(60.0);
+            child<QPushButton>(dialog, "setTargetButton")->click();
+        } catch (const test::MissingChild&) {
+        }
         dialog->reject();
     });
     child<QPushButton>(m_page, "targetRangeButton")->click(); // returns when the dialog closes

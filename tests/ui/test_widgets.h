@@ -14,7 +14,8 @@
 namespace rehab::test {
 
 /// Thrown after the failure is recorded, so that the test stops at the missing widget; GoogleTest
-/// reports an exception escaping a test body as that test's failure.
+/// reports an exception escaping a test body as that test's failure. Code that runs inside Qt's
+/// event loop (a slot, a QTimer::singleShot lambda) catches it: no exception may cross Qt.
 class MissingChild : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
