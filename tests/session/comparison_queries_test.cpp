@@ -180,8 +180,7 @@ TEST_F(ComparisonQueriesTest, TheTrendIsReadOnTheWorkerAndAuditedForTheWindowsCl
         s.kind = storage::SessionKind::FollowUp;
         s.sourceDescription = QStringLiteral("Bluetooth nodes");
         s.sampleRateHz = kCompareRateHz;
-        motion::RangeSummary elbow;
-        elbow.channel = AngleChannel::ElbowRFlexion;
+        motion::AngleSummary elbow = motion::AngleSummary::of(AngleChannel::ElbowRFlexion);
         elbow.sampleCount = 3000;
         elbow.minRad = 0.0;
         elbow.maxRad = motion::degToRad(60.0 + 30.0 * i);

@@ -100,6 +100,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_skeletonView = new SkeletonView(this);
     // Small enough that the page, the Sensors dock and the window's frame fit a 1280 px screen
     // (and the page alone a 1024 px one); the splitter gives the view the room there is.
+    m_skeletonView->setObjectName(QStringLiteral("captureSkeletonView"));
     m_skeletonView->setMinimumSize(320, 240);
 
     m_kindCombo = new QComboBox(this);
@@ -117,6 +118,7 @@ CapturePage::CapturePage(WorkstationContext& context, QWidget* parent)
     m_angleCombo->setCurrentIndex(
         m_angleCombo->findData(static_cast<int>(motion::AngleChannel::ElbowRFlexion)));
     m_angleChart = new AngleChart(this);
+    m_angleChart->setObjectName(QStringLiteral("captureAngleChart"));
     m_channelPicker = new AngleChannelPicker(this);
     m_channelPicker->setObjectName(QStringLiteral("captureChannelPicker"));
     m_channelPicker->setMaximumHeight(150);
