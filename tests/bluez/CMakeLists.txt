@@ -30,6 +30,7 @@ if(REHAB_BUILD_UI)
     target_compile_definitions(rehab_bluez_workstation_tests PRIVATE
         REHAB_FAKE_BLUEZ="$<TARGET_FILE:rehab-fake-bluez>"
         REHAB_PRIVATE_BUS_CONF="${CMAKE_CURRENT_SOURCE_DIR}/private-bus.conf")
+    target_include_directories(rehab_bluez_workstation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/ui)
     add_dependencies(rehab_bluez_workstation_tests rehab-fake-bluez)
     rehab_set_target_options(rehab_bluez_workstation_tests)
     add_test(NAME bluez.workstation

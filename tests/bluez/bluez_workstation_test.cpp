@@ -12,6 +12,7 @@
 #include "rehab/ui/node_status_model.h"
 #include "rehab/ui/patient_dialog.h"
 #include "rehab/ui/patients_page.h"
+#include "test_widgets.h"
 
 #include <QAction>
 #include <QApplication>
@@ -24,6 +25,7 @@
 #include <gtest/gtest.h>
 
 using namespace rehab;
+using rehab::test::child;
 using rehab::bluez_test::FakeBluez;
 using rehab::bluez_test::PrivateBus;
 
@@ -53,7 +55,7 @@ TEST(BluezWorkstation, ShowsTheSuitsNodesStreamingAndRecordsASession) {
     controller->start();
 
     // the Sensors dock: 15 rows, each node streaming
-    ui::NodeStatusModel* model = window->nodePanel()->model();
+    ui::NodeStatusModel* model = child<ui::NodePanel>(window, "sensorsDock")->model();
     const QString streaming = acquisition::linkStateName(acquisition::NodeLinkState::Streaming);
     const auto allStreaming = [&] {
         if (model->rowCount() != 15) {
@@ -71,21 +73,21 @@ TEST(BluezWorkstation, ShowsTheSuitsNodesStreamingAndRecordsASession) {
     // after the last node reports streaming (seen once in a fresh clone's run).
     EXPECT_TRUE(QTest::qWaitFor([&] { return window->displayedFrameCount() > 0U; }, 10000));
 
-    window->newPatientAction()->trigger();
-    ui::PatientDialog* dialog = window->patientsPage()->patientDialog();
+    child<QAction>(window, "newPatientAction")->trigger();
+    ui::PatientDialog* dialog = child<ui::PatientsPage>(window, "patientsPage")->patientDialog();
     ASSERT_NE(dialog, nullptr);
-    dialog->nameEdit()->setText(QStringLiteral("Ada Example"));
-    dialog->heightEdit()->setValue(168.0); // centimetres, the default unit
-    dialog->clinicIdEdit()->setText(QStringLiteral("P-0001"));
+    child<QLineEdit>(dialog, "nameEdit")->setText(QStringLiteral("Ada Example"));
+    child<QDoubleSpinBox>(dialog, "heightEdit")->setValue(168.0); // centimetres, the default unit
+    child<QLineEdit>(dialog, "clinicIdEdit")->setText(QStringLiteral("P-0001"));
     dialog->accept();
-    ASSERT_TRUE(window->recordAction()->isEnabled());
-    window->recordAction()->trigger();
+    ASSERT_TRUE(child<QAction>(window, "recordAction")->isEnabled());
+    child<QAction>(window, "recordAction")->trigger();
     ASSERT_TRUE(controller->isRecording());
     ASSERT_TRUE(QTest::qWaitFor([&] { return controller->recordingElapsedS() > 2.0; }, 10000));
-    window->stopAction()->trigger();
+    child<QAction>(window, "stopAction")->trigger();
     EXPECT_FALSE(controller->isRecording());
 
-    QTableWidget* table = window->patientsPage()->sessionTable();
+    QTableWidget* table = child<QTableWidget>(child<ui::PatientsPage>(window, "patientsPage"), "sessionTable");
     ASSERT_EQ(table->rowCount(), 1);
     EXPECT_EQ(table->item(0, ui::PatientsPage::DataColumn)->text(), QStringLiteral("Simulated"));
     const auto sessions = (*db)->sessions().ofPatient(*window->currentPatientId());
