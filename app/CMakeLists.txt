@@ -51,9 +51,13 @@ else()
 endif()
 
 # Translations: the .ts files in translations/ are compiled into the workstation under :/i18n.
-# `cmake --build <dir> --target update_translations` refreshes them from every library's tr() strings.
+# `cmake --build <dir> --target update_translations` refreshes them from every library's tr() strings
+# and from the error texts marked with REHAB_TR_NOOP(context, source) (rehab/motion/result.h): the
+# Qt-free motion core cannot call QT_TRANSLATE_NOOP, so lupdate is told that the macro is one.
+# The command-line tool's own messages (app/commands) are English only and not scanned.
 file(GLOB_RECURSE rehab_translatable_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+    ${PROJECT_SOURCE_DIR}/core/motion/*.cpp ${PROJECT_SOURCE_DIR}/core/storage/*.cpp
     ${PROJECT_SOURCE_DIR}/core/acquisition/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
     ${PROJECT_SOURCE_DIR}/core/reporting/*.cpp
     ${PROJECT_SOURCE_DIR}/app/workstation_main.cpp)
@@ -71,7 +75,7 @@ qt_add_translations(${rehab_translated_target}
         ${PROJECT_SOURCE_DIR}/translations/rehabmotion_de.ts
     SOURCES ${rehab_translatable_sources}
     RESOURCE_PREFIX "/i18n"
-    LUPDATE_OPTIONS -no-obsolete -locations none)
+    LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=REHAB_TR_NOOP,QT_TRANSLATE_N_NOOP+=REHAB_TR_N_NOOP)
 
 # The command-line tool's reports print in the language asked for (report --language): the same
 # .qm files, built by the workstation's translation step above, compiled in under :/i18n too.

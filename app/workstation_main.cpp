@@ -319,8 +319,9 @@ int main(int argc, char* argv[]) {
     }
     // The window shows source errors (no adapter, no nodes found) non-modally; a log line too.
     QObject::connect(&controller, &rehab::session::SessionController::errorOccurred,
-                     [](const QString& message) {
-                         std::fprintf(stderr, "rehabmotion: %s\n", qPrintable(message));
+                     [](const rehab::Error& error) {
+                         // The log is English; the window shows the user's language.
+                         std::fprintf(stderr, "rehabmotion: %s\n", error.message.c_str());
                      });
     rehab::ui::MainWindow window(controller, **database, settings);
     window.context().setDisplayLanguage(language);

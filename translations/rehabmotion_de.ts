@@ -264,6 +264,312 @@
     </message>
 </context>
 <context>
+    <name>rehab::motion</name>
+    <message>
+        <source>the angular rate gyr_%1 = %2 lies outside the sensor&apos;s full scale (+-2000 deg/s = +-34.9 rad/s).</source>
+        <translation>die Drehrate gyr_%1 = %2 liegt außerhalb des Messbereichs des Sensors (+-2000 °/s = +-34,9 rad/s).</translation>
+    </message>
+    <message>
+        <source>the acceleration acc_%1 = %2 lies outside the sensor&apos;s full scale (+-16 g = +-156.9 m/s^2).</source>
+        <translation>die Beschleunigung acc_%1 = %2 liegt außerhalb des Messbereichs des Sensors (+-16 g = +-156,9 m/s^2).</translation>
+    </message>
+    <message>
+        <source>the magnetic field mag_%1 = %2 lies outside the sensor&apos;s full scale (+-4912 uT).</source>
+        <translation>das Magnetfeld mag_%1 = %2 liegt außerhalb des Messbereichs des Sensors (+-4912 µT).</translation>
+    </message>
+    <message>
+        <source>the sampling rate %1 Hz is outside %2-%3 Hz, the rates an inertial node delivers.</source>
+        <translation>die Abtastrate %1 Hz liegt außerhalb von %2-%3 Hz, den Raten, die ein Inertialsensor liefert.</translation>
+    </message>
+    <message>
+        <source>the time %1 s is not a finite session time (at most %2 s from zero).</source>
+        <translation>die Zeit %1 s ist keine endliche Sitzungszeit (höchstens %2 s von null entfernt).</translation>
+    </message>
+    <message>
+        <source>Line %1: %2</source>
+        <translation>Zeile %1: %2</translation>
+    </message>
+    <message>
+        <source>the line is longer than %1 bytes; a raw recording&apos;s lines are about 100 bytes.</source>
+        <translation>die Zeile ist länger als %1 Byte; die Zeilen einer Rohaufnahme sind etwa 100 Byte lang.</translation>
+    </message>
+    <message>
+        <source>the recording is larger than %1 MiB, the largest this program reads.</source>
+        <translation>die Aufnahme ist größer als %1 MiB, das Größte, was dieses Programm liest.</translation>
+    </message>
+    <message>
+        <source>The raw recording could not be read to its end (read error after line %1).</source>
+        <translation>Die Rohaufnahme konnte nicht bis zum Ende gelesen werden (Lesefehler nach Zeile %1).</translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: it must start with the line &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>dies ist keine RehabMotion-Rohaufnahme: sie muss mit der Zeile &apos;# rehabmotion-raw 1&apos; beginnen.</translation>
+    </message>
+    <message>
+        <source>a second &apos;# rehabmotion-raw&apos; line.</source>
+        <translation>eine zweite Zeile &apos;# rehabmotion-raw&apos;.</translation>
+    </message>
+    <message>
+        <source>the version line must read &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>die Versionszeile muss &apos;# rehabmotion-raw 1&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>raw format version %1 is not supported (this program reads version 1).</source>
+        <translation>die Rohformat-Version %1 wird nicht unterstützt (dieses Programm liest Version 1).</translation>
+    </message>
+    <message>
+        <source>a second &apos;# rate_hz&apos; line.</source>
+        <translation>eine zweite Zeile &apos;# rate_hz&apos;.</translation>
+    </message>
+    <message>
+        <source>the sampling rate must be a positive number: &apos;# rate_hz &lt;R&gt;&apos; (e.g. &apos;# rate_hz 100&apos;).</source>
+        <translation>die Abtastrate muss eine positive Zahl sein: &apos;# rate_hz &lt;R&gt;&apos; (z. B. &apos;# rate_hz 100&apos;).</translation>
+    </message>
+    <message>
+        <source>a node line must read &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;.</source>
+        <translation>eine Knotenzeile muss &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>the node id %1 is not a whole number between 0 and 65535.</source>
+        <translation>die Knoten-ID %1 ist keine ganze Zahl zwischen 0 und 65535.</translation>
+    </message>
+    <message>
+        <source>unknown segment %1 (known segments: %2).</source>
+        <translation>unbekanntes Segment %1 (bekannte Segmente: %2).</translation>
+    </message>
+    <message>
+        <source>more than %1 nodes; a suit has at most %1.</source>
+        <translation>mehr als %1 Knoten; ein Anzug hat höchstens %1.</translation>
+    </message>
+    <message>
+        <source>node %1 is declared twice.</source>
+        <translation>Knoten %1 ist doppelt angegeben.</translation>
+    </message>
+    <message>
+        <source>a phase line must read &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; npose&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; walk&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; functional &lt;segment_name&gt;&apos; or &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; hinge_axis &lt;knee_l|knee_r|elbow_l|elbow_r&gt;&apos;.</source>
+        <translation>eine Phasenzeile muss &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; npose&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; walk&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; functional &lt;segment_name&gt;&apos; oder &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; hinge_axis &lt;knee_l|knee_r|elbow_l|elbow_r&gt;&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>the phase times %1 and %2 must be numbers in seconds; %3</source>
+        <translation>die Phasenzeiten %1 und %2 müssen Zahlen in Sekunden sein; %3</translation>
+    </message>
+    <message>
+        <source>in a phase line, %1</source>
+        <translation>in einer Phasenzeile: %1</translation>
+    </message>
+    <message>
+        <source>the phase ends (%1 s) before it starts (%2 s): t1 must be greater than t0.</source>
+        <translation>die Phase endet (%1 s), bevor sie beginnt (%2 s): t1 muss größer als t0 sein.</translation>
+    </message>
+    <message>
+        <source>unknown segment %1 in a functional phase (known segments: %2).</source>
+        <translation>unbekanntes Segment %1 in einer Funktionsphase (bekannte Segmente: %2).</translation>
+    </message>
+    <message>
+        <source>unknown joint %1 in a hinge_axis phase (known: knee_l, knee_r, elbow_l, elbow_r).</source>
+        <translation>unbekanntes Gelenk %1 in einer hinge_axis-Phase (bekannt: knee_l, knee_r, elbow_l, elbow_r).</translation>
+    </message>
+    <message>
+        <source>unknown phase %1; %2</source>
+        <translation>unbekannte Phase %1; %2</translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>dies ist keine RehabMotion-Rohaufnahme: die erste Zeile muss &apos;# rehabmotion-raw 1&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; it must read &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation>der Spaltenzeile fehlt die Spalte &apos;%1&apos;; sie muss &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>the column &apos;%1&apos; appears twice.</source>
+        <translation>die Spalte &apos;%1&apos; kommt zweimal vor.</translation>
+    </message>
+    <message>
+        <source>more fields than the %1 columns of the column line.</source>
+        <translation>mehr Felder als die %1 Spalten der Spaltenzeile.</translation>
+    </message>
+    <message>
+        <source>only %1 fields, %2 columns expected (time_s, node, three gyroscope, three accelerometer and three magnetometer values).</source>
+        <translation>nur %1 Felder, %2 Spalten erwartet (time_s, node, je drei Gyroskop-, Beschleunigungs- und Magnetometerwerte).</translation>
+    </message>
+    <message>
+        <source>column %1 holds %2, which is not a finite number.</source>
+        <translation>Spalte %1 enthält %2, was keine endliche Zahl ist.</translation>
+    </message>
+    <message>
+        <source>unknown node %1: every node needs a &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos; line in the header.</source>
+        <translation>unbekannter Knoten %1: jeder Knoten braucht im Kopf eine Zeile &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;.</translation>
+    </message>
+    <message>
+        <source>time %1 s is earlier than the row before it; rows must be in time order.</source>
+        <translation>die Zeit %1 s liegt vor der Zeile davor; die Zeilen müssen zeitlich geordnet sein.</translation>
+    </message>
+    <message>
+        <source>node %1 has two samples at time %2 s.</source>
+        <translation>Knoten %1 hat zwei Messwerte zur Zeit %2 s.</translation>
+    </message>
+    <message>
+        <source>time %1 s lies more than 24 hours after the first sample; a recording spans at most a day.</source>
+        <translation>die Zeit %1 s liegt mehr als 24 Stunden nach dem ersten Messwert; eine Aufnahme umfasst höchstens einen Tag.</translation>
+    </message>
+    <message>
+        <source>This is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>Dies ist keine RehabMotion-Rohaufnahme: die erste Zeile muss &apos;# rehabmotion-raw 1&apos; lauten.</translation>
+    </message>
+    <message>
+        <source>The header has no &apos;# rate_hz &lt;R&gt;&apos; line giving the sampling rate.</source>
+        <translation>Dem Kopf fehlt die Zeile &apos;# rate_hz &lt;R&gt;&apos; mit der Abtastrate.</translation>
+    </message>
+    <message>
+        <source>The header declares no node (&apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;).</source>
+        <translation>Der Kopf gibt keinen Knoten an (&apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;).</translation>
+    </message>
+    <message>
+        <source>The recording has no column line &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation>Der Aufnahme fehlt die Spaltenzeile &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</translation>
+    </message>
+    <message>
+        <source>Node %1 (%2) is declared in the header but has no samples.</source>
+        <translation>Knoten %1 (%2) ist im Kopf angegeben, hat aber keine Messwerte.</translation>
+    </message>
+    <message>
+        <source>the phase %1-%2 s lies outside the recording, which runs %3-%4 s.</source>
+        <translation>die Phase %1-%2 s liegt außerhalb der Aufnahme, die von %3 bis %4 s reicht.</translation>
+    </message>
+    <message>
+        <source>a hinge_axis phase for the %1, but no node is declared on that segment.</source>
+        <translation>eine hinge_axis-Phase für das Segment %1, aber auf diesem Segment ist kein Knoten angegeben.</translation>
+    </message>
+    <message>
+        <source>a functional phase for the %1, but no node is declared on that segment.</source>
+        <translation>eine Funktionsphase für das Segment %1, aber auf diesem Segment ist kein Knoten angegeben.</translation>
+    </message>
+    <message>
+        <source>Cannot open the raw recording &apos;%1&apos; for reading.</source>
+        <translation>Die Rohaufnahme &apos;%1&apos; kann nicht zum Lesen geöffnet werden.</translation>
+    </message>
+    <message>
+        <source>%1: the file is %2 MiB, larger than the %3 MiB this program reads.</source>
+        <translation>%1: die Datei ist %2 MiB groß, größer als die %3 MiB, die dieses Programm liest.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for writing.</source>
+        <translation>&apos;%1&apos; kann nicht zum Schreiben geöffnet werden.</translation>
+    </message>
+    <message>
+        <source>Writing the raw recording &apos;%1&apos; failed (disk full?).</source>
+        <translation>Das Schreiben der Rohaufnahme &apos;%1&apos; ist fehlgeschlagen (Datenträger voll?).</translation>
+    </message>
+    <message>
+        <source>%1: the file could not be read to its end (after line %2).</source>
+        <translation>%1: die Datei konnte nicht bis zum Ende gelesen werden (nach Zeile %2).</translation>
+    </message>
+    <message>
+        <source>%1: no column line (e.g. &apos;PacketCounter,Acc_X,...&apos;) was found; is this an MT Manager text export?</source>
+        <translation>%1: keine Spaltenzeile (z. B. &apos;PacketCounter,Acc_X,...&apos;) gefunden; ist das ein Textexport aus MT Manager?</translation>
+    </message>
+    <message>
+        <source>%1: the file holds no complete sample.</source>
+        <translation>%1: die Datei enthält keinen vollständigen Messwert.</translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3</source>
+        <translation>%1 Zeile %2: %3</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; export the calibrated accelerations (Acc_X/Y/Z, m/s^2) and rates of turn (Gyr_X/Y/Z, rad/s).</source>
+        <translation>der Spaltenzeile fehlt die Spalte &apos;%1&apos;; exportieren Sie die kalibrierten Beschleunigungen (Acc_X/Y/Z, m/s^2) und Drehraten (Gyr_X/Y/Z, rad/s).</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;PacketCounter&apos; column; export it, the import takes the samples&apos; times and dropouts from it.</source>
+        <translation>der Spaltenzeile fehlt die Spalte &apos;PacketCounter&apos;; exportieren Sie sie, der Import entnimmt ihr die Zeiten der Messwerte und die Aussetzer.</translation>
+    </message>
+    <message>
+        <source>the row has %1 fields, the column line %2.</source>
+        <translation>die Zeile hat %1 Felder, die Spaltenzeile %2.</translation>
+    </message>
+    <message>
+        <source>the PacketCounter &apos;%1&apos; is not a whole number from 0 to 65535.</source>
+        <translation>der PacketCounter &apos;%1&apos; ist keine ganze Zahl von 0 bis 65535.</translation>
+    </message>
+    <message>
+        <source>the %1 field is empty and no earlier row holds a magnetometer reading to keep.</source>
+        <translation>das Feld %1 ist leer, und keine frühere Zeile enthält einen Magnetometerwert, der beibehalten werden könnte.</translation>
+    </message>
+    <message>
+        <source>the %1 field &apos;%2&apos; is not a number.</source>
+        <translation>das Feld %1 &apos;%2&apos; ist keine Zahl.</translation>
+    </message>
+    <message>
+        <source>PacketCounter %1 repeats the previous row&apos;s; the file has a duplicated packet.</source>
+        <translation>PacketCounter %1 wiederholt den der vorigen Zeile; die Datei enthält ein doppeltes Paket.</translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for reading.</source>
+        <translation>&apos;%1&apos; kann nicht zum Lesen geöffnet werden.</translation>
+    </message>
+    <message>
+        <source>No sensor file was given; map at least one file to a segment.</source>
+        <translation>Es wurde keine Sensordatei angegeben; ordnen Sie mindestens eine Datei einem Segment zu.</translation>
+    </message>
+    <message>
+        <source>The local field magnitude must be a positive number of microtesla.</source>
+        <translation>Die Stärke des örtlichen Magnetfelds muss eine positive Zahl in Mikrotesla sein.</translation>
+    </message>
+    <message>
+        <source>Two files are mapped to the %1; map one sensor per segment.</source>
+        <translation>Dem Segment %1 sind zwei Dateien zugeordnet; ordnen Sie jedem Segment einen Sensor zu.</translation>
+    </message>
+    <message>
+        <source>The file of the %1 states no &apos;// Update Rate&apos;; give the rate (--rate HZ).</source>
+        <translation>Die Datei des Segments %1 nennt keine &apos;// Update Rate&apos;; geben Sie die Rate an (--rate HZ).</translation>
+    </message>
+    <message>
+        <source>The files were recorded at different rates (%1 and %2 Hz); export them at one rate.</source>
+        <translation>Die Dateien wurden mit verschiedenen Raten aufgenommen (%1 und %2 Hz); exportieren Sie sie mit einer Rate.</translation>
+    </message>
+    <message>
+        <source>The combined recording is not valid: %1</source>
+        <translation>Die zusammengeführte Aufnahme ist ungültig: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting</name>
+    <message>
+        <source>The session has no frames to write.</source>
+        <translation>Die Sitzung hat keine Bilder, die geschrieben werden könnten.</translation>
+    </message>
+    <message>
+        <source>The session has too many frames for a C3D file.</source>
+        <translation>Die Sitzung hat zu viele Bilder für eine C3D-Datei.</translation>
+    </message>
+    <message>
+        <source>No output file was given.</source>
+        <translation>Es wurde keine Ausgabedatei angegeben.</translation>
+    </message>
+    <message>
+        <source>Cannot write &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2</source>
+        <translation>Das Schreiben von &apos;%1&apos; ist fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2 (disk full or no permission?)</source>
+        <translation>Das Schreiben von &apos;%1&apos; ist fehlgeschlagen: %2 (Datenträger voll oder keine Berechtigung?)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the summary contains an unknown angle channel.</source>
+        <translation>%1 konnte nicht geschrieben werden: die Zusammenfassung enthält einen unbekannten Winkelkanal.</translation>
+    </message>
+</context>
+<context>
     <name>rehab::reporting::ReportText</name>
     <message>
         <source>%1 min %2 s</source>
@@ -1309,6 +1615,26 @@
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation>Sitzung %1 enthält keine Rohdaten zum Wiedergeben (sie wurde aufgenommen, bevor Aufnahmen sie speicherten, oder es wurde nichts festgeschrieben).</translation>
     </message>
+    <message>
+        <source>stored sample %1 of node %2: %3</source>
+        <translation>gespeicherter Messwert %1 von Knoten %2: %3</translation>
+    </message>
+    <message>
+        <source>its time is not after the sample before it.</source>
+        <translation>seine Zeit liegt nicht nach dem Messwert davor.</translation>
+    </message>
+    <message>
+        <source>it lies more than 24 hours after the node&apos;s first sample.</source>
+        <translation>er liegt mehr als 24 Stunden nach dem ersten Messwert des Knotens.</translation>
+    </message>
+    <message>
+        <source>the session&apos;s %1</source>
+        <translation>in der Sitzung: %1</translation>
+    </message>
+    <message>
+        <source>the session has %1 nodes, more than the %2 of a suit.</source>
+        <translation>die Sitzung hat %1 Knoten, mehr als die %2 eines Anzugs.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredResult</name>
@@ -1319,6 +1645,133 @@
     <message>
         <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
         <translation>Das Ergebnis der Sitzung %1 konnte nicht gespeichert werden; die Sitzung behält die während der Aufnahme berechneten Winkel: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::storage</name>
+    <message>
+        <source>Could not read %1: %2</source>
+        <translation>%1 konnte nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it is not an SQLite file). The file was not changed.</source>
+        <translation>%1 ist keine RehabMotion-Datenbank (es ist keine SQLite-Datei). Die Datei wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>Could not create the backup %1 before updating the database: %2. The database was not changed.</source>
+        <translation>Die Sicherung %1 konnte vor der Aktualisierung der Datenbank nicht angelegt werden: %2. Die Datenbank wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the backup %1.</source>
+        <translation>Die Zugriffsrechte der Sicherung %1 konnten nicht eingeschränkt werden.</translation>
+    </message>
+    <message>
+        <source>No database file was given.</source>
+        <translation>Es wurde keine Datenbankdatei angegeben.</translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not a database file.</source>
+        <translation>%1 ist ein Ordner, keine Datenbankdatei.</translation>
+    </message>
+    <message>
+        <source>Could not create the folder %1 for the database.</source>
+        <translation>Der Ordner %1 für die Datenbank konnte nicht angelegt werden.</translation>
+    </message>
+    <message>
+        <source>Could not create the database file %1: %2</source>
+        <translation>Die Datenbankdatei %1 konnte nicht angelegt werden: %2</translation>
+    </message>
+    <message>
+        <source>The database file %1 is read-only; RehabMotion needs to write to it (check its permissions, or copy it). It was not changed.</source>
+        <translation>Die Datenbankdatei %1 ist schreibgeschützt; RehabMotion muss in sie schreiben (prüfen Sie ihre Zugriffsrechte oder kopieren Sie sie). Sie wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>No PostgreSQL database name was given.</source>
+        <translation>Es wurde kein PostgreSQL-Datenbankname angegeben.</translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the new database file %1.</source>
+        <translation>Die Zugriffsrechte der neuen Datenbankdatei %1 konnten nicht eingeschränkt werden.</translation>
+    </message>
+    <message>
+        <source>Recording stopped: %1 What was recorded until then is kept.</source>
+        <translation>Aufnahme angehalten: %1 Was bis dahin aufgenommen wurde, bleibt erhalten.</translation>
+    </message>
+    <message>
+        <source>The recording was stopped before it was finished.</source>
+        <translation>Die Aufnahme wurde beendet, bevor sie abgeschlossen war.</translation>
+    </message>
+    <message>
+        <source>This recording writer has already been started.</source>
+        <translation>Dieser Aufnahmeschreiber wurde bereits gestartet.</translation>
+    </message>
+    <message>
+        <source>The recording writer is not recording.</source>
+        <translation>Der Aufnahmeschreiber nimmt nicht auf.</translation>
+    </message>
+    <message>
+        <source>The database %1 is in use by another program (another RehabMotion window, or rehabmotion-cli). Close that program and try again; nothing was changed.</source>
+        <translation>Die Datenbank %1 wird von einem anderen Programm verwendet (einem anderen RehabMotion-Fenster oder rehabmotion-cli). Schließen Sie dieses Programm und versuchen Sie es erneut; nichts wurde verändert.</translation>
+    </message>
+    <message>
+        <source>The database file %1 is damaged. It was not changed. Restore it from your backup, or give it to your IT support; RehabMotion can start with a new database file meanwhile (Settings, Database).</source>
+        <translation>Die Datenbankdatei %1 ist beschädigt. Sie wurde nicht verändert. Stellen Sie sie aus Ihrer Sicherung wieder her oder geben Sie sie Ihrem IT-Support; RehabMotion kann so lange mit einer neuen Datenbankdatei starten (Einstellungen, Datenbank).</translation>
+    </message>
+    <message>
+        <source>%1 is not a database file, or its beginning is damaged. It was not changed. Choose the right file in Settings (Database), or restore it from your backup.</source>
+        <translation>%1 ist keine Datenbankdatei, oder ihr Anfang ist beschädigt. Sie wurde nicht verändert. Wählen Sie in den Einstellungen (Datenbank) die richtige Datei, oder stellen Sie sie aus Ihrer Sicherung wieder her.</translation>
+    </message>
+    <message>
+        <source>The database file %1 cannot be written (it or its folder is read-only). Nothing was changed; make it writable or choose another file in Settings.</source>
+        <translation>Die Datenbankdatei %1 kann nicht beschrieben werden (sie oder ihr Ordner ist schreibgeschützt). Nichts wurde verändert; machen Sie sie beschreibbar oder wählen Sie in den Einstellungen eine andere Datei.</translation>
+    </message>
+    <message>
+        <source>The disk holding the database %1 is full. What was stored before is kept; free some space and try again.</source>
+        <translation>Der Datenträger mit der Datenbank %1 ist voll. Was vorher gespeichert wurde, bleibt erhalten; schaffen Sie Platz und versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>The database %1 could not be written to the disk (it may be full, removed or failing). What was stored before is kept; free some space or check the disk, and try again.</source>
+        <translation>Die Datenbank %1 konnte nicht auf den Datenträger geschrieben werden (er ist vielleicht voll, entfernt oder defekt). Was vorher gespeichert wurde, bleibt erhalten; schaffen Sie Platz oder prüfen Sie den Datenträger und versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>Could not open %1: the SQLite driver of Qt is not installed (Debian package libqt6sql6-sqlite).</source>
+        <translation>%1 konnte nicht geöffnet werden: der SQLite-Treiber von Qt ist nicht installiert (Debian-Paket libqt6sql6-sqlite).</translation>
+    </message>
+    <message>
+        <source>Could not open %1: the PostgreSQL driver of Qt is not installed (Debian package libqt6sql6-psql).</source>
+        <translation>%1 konnte nicht geöffnet werden: der PostgreSQL-Treiber von Qt ist nicht installiert (Debian-Paket libqt6sql6-psql).</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>%1 konnte nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 (SQLite: %2)</source>
+        <translation>%1 (SQLite: %2)</translation>
+    </message>
+    <message>
+        <source>Could not open the database %1: %2</source>
+        <translation>Die Datenbank %1 konnte nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 (Could not %2: %3)</source>
+        <translation>%1 (Fehlgeschlagen: %2: %3)</translation>
+    </message>
+    <message>
+        <source>Could not %1 in the database %2: %3</source>
+        <translation>In der Datenbank %2 fehlgeschlagen: %1: %3</translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it holds the data of another program). It was not changed.</source>
+        <translation>%1 ist keine RehabMotion-Datenbank (sie enthält die Daten eines anderen Programms). Sie wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>The database %1 was written by a newer version of RehabMotion (schema %2); this version understands up to %3. Update RehabMotion to open it. It was not changed.</source>
+        <translation>Die Datenbank %1 wurde von einer neueren RehabMotion-Version geschrieben (Schema %2); diese Version versteht bis Schema %3. Aktualisieren Sie RehabMotion, um sie zu öffnen. Sie wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>%1 has an invalid schema version (%2); it may be damaged. It was not changed.</source>
+        <translation>%1 hat eine ungültige Schemaversion (%2); sie ist vielleicht beschädigt. Sie wurde nicht verändert.</translation>
     </message>
 </context>
 <context>

@@ -264,6 +264,312 @@
     </message>
 </context>
 <context>
+    <name>rehab::motion</name>
+    <message>
+        <source>the angular rate gyr_%1 = %2 lies outside the sensor&apos;s full scale (+-2000 deg/s = +-34.9 rad/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the acceleration acc_%1 = %2 lies outside the sensor&apos;s full scale (+-16 g = +-156.9 m/s^2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the magnetic field mag_%1 = %2 lies outside the sensor&apos;s full scale (+-4912 uT).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sampling rate %1 Hz is outside %2-%3 Hz, the rates an inertial node delivers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the time %1 s is not a finite session time (at most %2 s from zero).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the line is longer than %1 bytes; a raw recording&apos;s lines are about 100 bytes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the recording is larger than %1 MiB, the largest this program reads.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The raw recording could not be read to its end (read error after line %1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: it must start with the line &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a second &apos;# rehabmotion-raw&apos; line.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the version line must read &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raw format version %1 is not supported (this program reads version 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a second &apos;# rate_hz&apos; line.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sampling rate must be a positive number: &apos;# rate_hz &lt;R&gt;&apos; (e.g. &apos;# rate_hz 100&apos;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a node line must read &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the node id %1 is not a whole number between 0 and 65535.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown segment %1 (known segments: %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>more than %1 nodes; a suit has at most %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>node %1 is declared twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a phase line must read &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; npose&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; walk&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; functional &lt;segment_name&gt;&apos; or &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; hinge_axis &lt;knee_l|knee_r|elbow_l|elbow_r&gt;&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the phase times %1 and %2 must be numbers in seconds; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in a phase line, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the phase ends (%1 s) before it starts (%2 s): t1 must be greater than t0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown segment %1 in a functional phase (known segments: %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown joint %1 in a hinge_axis phase (known: knee_l, knee_r, elbow_l, elbow_r).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown phase %1; %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; it must read &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the column &apos;%1&apos; appears twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>more fields than the %1 columns of the column line.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only %1 fields, %2 columns expected (time_s, node, three gyroscope, three accelerometer and three magnetometer values).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>column %1 holds %2, which is not a finite number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown node %1: every node needs a &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos; line in the header.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time %1 s is earlier than the row before it; rows must be in time order.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>node %1 has two samples at time %2 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time %1 s lies more than 24 hours after the first sample; a recording spans at most a day.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The header has no &apos;# rate_hz &lt;R&gt;&apos; line giving the sampling rate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The header declares no node (&apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording has no column line &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Node %1 (%2) is declared in the header but has no samples.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the phase %1-%2 s lies outside the recording, which runs %3-%4 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a hinge_axis phase for the %1, but no node is declared on that segment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a functional phase for the %1, but no node is declared on that segment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the raw recording &apos;%1&apos; for reading.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file is %2 MiB, larger than the %3 MiB this program reads.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for writing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing the raw recording &apos;%1&apos; failed (disk full?).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file could not be read to its end (after line %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no column line (e.g. &apos;PacketCounter,Acc_X,...&apos;) was found; is this an MT Manager text export?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file holds no complete sample.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; export the calibrated accelerations (Acc_X/Y/Z, m/s^2) and rates of turn (Gyr_X/Y/Z, rad/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;PacketCounter&apos; column; export it, the import takes the samples&apos; times and dropouts from it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the row has %1 fields, the column line %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the PacketCounter &apos;%1&apos; is not a whole number from 0 to 65535.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 field is empty and no earlier row holds a magnetometer reading to keep.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 field &apos;%2&apos; is not a number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PacketCounter %1 repeats the previous row&apos;s; the file has a duplicated packet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for reading.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sensor file was given; map at least one file to a segment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The local field magnitude must be a positive number of microtesla.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Two files are mapped to the %1; map one sensor per segment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file of the %1 states no &apos;// Update Rate&apos;; give the rate (--rate HZ).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The files were recorded at different rates (%1 and %2 Hz); export them at one rate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The combined recording is not valid: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting</name>
+    <message>
+        <source>The session has no frames to write.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session has too many frames for a C3D file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No output file was given.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2 (disk full or no permission?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: the summary contains an unknown angle channel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>rehab::reporting::ReportText</name>
     <message>
         <source>%1 min %2 s</source>
@@ -1309,6 +1615,26 @@
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>stored sample %1 of node %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its time is not after the sample before it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it lies more than 24 hours after the node&apos;s first sample.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session&apos;s %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session has %1 nodes, more than the %2 of a suit.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredResult</name>
@@ -1318,6 +1644,133 @@
     </message>
     <message>
         <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rehab::storage</name>
+    <message>
+        <source>Could not read %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it is not an SQLite file). The file was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not create the backup %1 before updating the database: %2. The database was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the backup %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No database file was given.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not a database file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not create the folder %1 for the database.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not create the database file %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database file %1 is read-only; RehabMotion needs to write to it (check its permissions, or copy it). It was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No PostgreSQL database name was given.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the new database file %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording stopped: %1 What was recorded until then is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording was stopped before it was finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This recording writer has already been started.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording writer is not recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database %1 is in use by another program (another RehabMotion window, or rehabmotion-cli). Close that program and try again; nothing was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database file %1 is damaged. It was not changed. Restore it from your backup, or give it to your IT support; RehabMotion can start with a new database file meanwhile (Settings, Database).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a database file, or its beginning is damaged. It was not changed. Choose the right file in Settings (Database), or restore it from your backup.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database file %1 cannot be written (it or its folder is read-only). Nothing was changed; make it writable or choose another file in Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The disk holding the database %1 is full. What was stored before is kept; free some space and try again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database %1 could not be written to the disk (it may be full, removed or failing). What was stored before is kept; free some space or check the disk, and try again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open %1: the SQLite driver of Qt is not installed (Debian package libqt6sql6-sqlite).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open %1: the PostgreSQL driver of Qt is not installed (Debian package libqt6sql6-psql).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (SQLite: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open the database %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (Could not %2: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not %1 in the database %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it holds the data of another program). It was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database %1 was written by a newer version of RehabMotion (schema %2); this version understands up to %3. Update RehabMotion to open it. It was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has an invalid schema version (%2); it may be damaged. It was not changed.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

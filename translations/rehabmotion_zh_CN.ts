@@ -261,6 +261,312 @@
     </message>
 </context>
 <context>
+    <name>rehab::motion</name>
+    <message>
+        <source>the angular rate gyr_%1 = %2 lies outside the sensor&apos;s full scale (+-2000 deg/s = +-34.9 rad/s).</source>
+        <translation>角速度 gyr_%1 = %2 超出传感器量程（+-2000 °/s = +-34.9 rad/s）。</translation>
+    </message>
+    <message>
+        <source>the acceleration acc_%1 = %2 lies outside the sensor&apos;s full scale (+-16 g = +-156.9 m/s^2).</source>
+        <translation>加速度 acc_%1 = %2 超出传感器量程（+-16 g = +-156.9 m/s^2）。</translation>
+    </message>
+    <message>
+        <source>the magnetic field mag_%1 = %2 lies outside the sensor&apos;s full scale (+-4912 uT).</source>
+        <translation>磁场 mag_%1 = %2 超出传感器量程（+-4912 µT）。</translation>
+    </message>
+    <message>
+        <source>the sampling rate %1 Hz is outside %2-%3 Hz, the rates an inertial node delivers.</source>
+        <translation>采样率 %1 Hz 不在 %2-%3 Hz 之内，即惯性节点提供的采样率范围。</translation>
+    </message>
+    <message>
+        <source>the time %1 s is not a finite session time (at most %2 s from zero).</source>
+        <translation>时间 %1 s 不是有效的会话时间（与零点相差最多 %2 s）。</translation>
+    </message>
+    <message>
+        <source>Line %1: %2</source>
+        <translation>第 %1 行：%2</translation>
+    </message>
+    <message>
+        <source>the line is longer than %1 bytes; a raw recording&apos;s lines are about 100 bytes.</source>
+        <translation>该行超过 %1 字节；原始记录的每行约为 100 字节。</translation>
+    </message>
+    <message>
+        <source>the recording is larger than %1 MiB, the largest this program reads.</source>
+        <translation>记录大于 %1 MiB，超出本程序可读取的上限。</translation>
+    </message>
+    <message>
+        <source>The raw recording could not be read to its end (read error after line %1).</source>
+        <translation>无法读完原始记录（第 %1 行之后出现读取错误）。</translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: it must start with the line &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>这不是 RehabMotion 原始记录：文件必须以 &apos;# rehabmotion-raw 1&apos; 行开头。</translation>
+    </message>
+    <message>
+        <source>a second &apos;# rehabmotion-raw&apos; line.</source>
+        <translation>出现了第二行 &apos;# rehabmotion-raw&apos;。</translation>
+    </message>
+    <message>
+        <source>the version line must read &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>版本行必须为 &apos;# rehabmotion-raw 1&apos;。</translation>
+    </message>
+    <message>
+        <source>raw format version %1 is not supported (this program reads version 1).</source>
+        <translation>不支持原始格式版本 %1（本程序读取版本 1）。</translation>
+    </message>
+    <message>
+        <source>a second &apos;# rate_hz&apos; line.</source>
+        <translation>出现了第二行 &apos;# rate_hz&apos;。</translation>
+    </message>
+    <message>
+        <source>the sampling rate must be a positive number: &apos;# rate_hz &lt;R&gt;&apos; (e.g. &apos;# rate_hz 100&apos;).</source>
+        <translation>采样率必须为正数：&apos;# rate_hz &lt;R&gt;&apos;（例如 &apos;# rate_hz 100&apos;）。</translation>
+    </message>
+    <message>
+        <source>a node line must read &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;.</source>
+        <translation>节点行必须为 &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;。</translation>
+    </message>
+    <message>
+        <source>the node id %1 is not a whole number between 0 and 65535.</source>
+        <translation>节点编号 %1 不是 0 到 65535 之间的整数。</translation>
+    </message>
+    <message>
+        <source>unknown segment %1 (known segments: %2).</source>
+        <translation>未知身体节段 %1（已知节段：%2）。</translation>
+    </message>
+    <message>
+        <source>more than %1 nodes; a suit has at most %1.</source>
+        <translation>节点超过 %1 个；一套传感器最多有 %1 个节点。</translation>
+    </message>
+    <message>
+        <source>node %1 is declared twice.</source>
+        <translation>节点 %1 被声明了两次。</translation>
+    </message>
+    <message>
+        <source>a phase line must read &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; npose&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; walk&apos;, &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; functional &lt;segment_name&gt;&apos; or &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; hinge_axis &lt;knee_l|knee_r|elbow_l|elbow_r&gt;&apos;.</source>
+        <translation>阶段行必须为 &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; npose&apos;、&apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; walk&apos;、&apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; functional &lt;segment_name&gt;&apos; 或 &apos;# phase &lt;t0_s&gt; &lt;t1_s&gt; hinge_axis &lt;knee_l|knee_r|elbow_l|elbow_r&gt;&apos;。</translation>
+    </message>
+    <message>
+        <source>the phase times %1 and %2 must be numbers in seconds; %3</source>
+        <translation>阶段时间 %1 和 %2 必须是以秒为单位的数字；%3</translation>
+    </message>
+    <message>
+        <source>in a phase line, %1</source>
+        <translation>在阶段行中：%1</translation>
+    </message>
+    <message>
+        <source>the phase ends (%1 s) before it starts (%2 s): t1 must be greater than t0.</source>
+        <translation>阶段的结束时间（%1 s）早于开始时间（%2 s）：t1 必须大于 t0。</translation>
+    </message>
+    <message>
+        <source>unknown segment %1 in a functional phase (known segments: %2).</source>
+        <translation>功能阶段中的未知节段 %1（已知节段：%2）。</translation>
+    </message>
+    <message>
+        <source>unknown joint %1 in a hinge_axis phase (known: knee_l, knee_r, elbow_l, elbow_r).</source>
+        <translation>hinge_axis 阶段中的未知关节 %1（已知：knee_l、knee_r、elbow_l、elbow_r）。</translation>
+    </message>
+    <message>
+        <source>unknown phase %1; %2</source>
+        <translation>未知阶段 %1；%2</translation>
+    </message>
+    <message>
+        <source>this is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>这不是 RehabMotion 原始记录：第一行必须为 &apos;# rehabmotion-raw 1&apos;。</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; it must read &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation>列标题行缺少 &apos;%1&apos; 列；它必须为 &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;。</translation>
+    </message>
+    <message>
+        <source>the column &apos;%1&apos; appears twice.</source>
+        <translation>列 &apos;%1&apos; 出现了两次。</translation>
+    </message>
+    <message>
+        <source>more fields than the %1 columns of the column line.</source>
+        <translation>字段数多于列标题行的 %1 列。</translation>
+    </message>
+    <message>
+        <source>only %1 fields, %2 columns expected (time_s, node, three gyroscope, three accelerometer and three magnetometer values).</source>
+        <translation>只有 %1 个字段，应有 %2 列（time_s、node，以及陀螺仪、加速度计和磁力计各三个值）。</translation>
+    </message>
+    <message>
+        <source>column %1 holds %2, which is not a finite number.</source>
+        <translation>列 %1 的值为 %2，不是有效的有限数值。</translation>
+    </message>
+    <message>
+        <source>unknown node %1: every node needs a &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos; line in the header.</source>
+        <translation>未知节点 %1：每个节点都需要在文件头中有一行 &apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;。</translation>
+    </message>
+    <message>
+        <source>time %1 s is earlier than the row before it; rows must be in time order.</source>
+        <translation>时间 %1 s 早于上一行；各行必须按时间顺序排列。</translation>
+    </message>
+    <message>
+        <source>node %1 has two samples at time %2 s.</source>
+        <translation>节点 %1 在时间 %2 s 有两个样本。</translation>
+    </message>
+    <message>
+        <source>time %1 s lies more than 24 hours after the first sample; a recording spans at most a day.</source>
+        <translation>时间 %1 s 比第一个样本晚 24 小时以上；一个记录最长为一天。</translation>
+    </message>
+    <message>
+        <source>This is not a RehabMotion raw recording: the first line must be &apos;# rehabmotion-raw 1&apos;.</source>
+        <translation>这不是 RehabMotion 原始记录：第一行必须为 &apos;# rehabmotion-raw 1&apos;。</translation>
+    </message>
+    <message>
+        <source>The header has no &apos;# rate_hz &lt;R&gt;&apos; line giving the sampling rate.</source>
+        <translation>文件头缺少给出采样率的 &apos;# rate_hz &lt;R&gt;&apos; 行。</translation>
+    </message>
+    <message>
+        <source>The header declares no node (&apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;).</source>
+        <translation>文件头未声明任何节点（&apos;# node &lt;id&gt; segment &lt;segment_name&gt;&apos;）。</translation>
+    </message>
+    <message>
+        <source>The recording has no column line &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;.</source>
+        <translation>记录缺少列标题行 &apos;time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z&apos;。</translation>
+    </message>
+    <message>
+        <source>Node %1 (%2) is declared in the header but has no samples.</source>
+        <translation>节点 %1（%2）已在文件头中声明，但没有样本。</translation>
+    </message>
+    <message>
+        <source>the phase %1-%2 s lies outside the recording, which runs %3-%4 s.</source>
+        <translation>阶段 %1-%2 s 超出了记录范围（记录为 %3-%4 s）。</translation>
+    </message>
+    <message>
+        <source>a hinge_axis phase for the %1, but no node is declared on that segment.</source>
+        <translation>为节段 %1 指定了 hinge_axis 阶段，但该节段上没有声明节点。</translation>
+    </message>
+    <message>
+        <source>a functional phase for the %1, but no node is declared on that segment.</source>
+        <translation>为节段 %1 指定了功能阶段，但该节段上没有声明节点。</translation>
+    </message>
+    <message>
+        <source>Cannot open the raw recording &apos;%1&apos; for reading.</source>
+        <translation>无法打开原始记录 &apos;%1&apos; 进行读取。</translation>
+    </message>
+    <message>
+        <source>%1: the file is %2 MiB, larger than the %3 MiB this program reads.</source>
+        <translation>%1：文件大小为 %2 MiB，超过本程序可读取的 %3 MiB。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for writing.</source>
+        <translation>无法打开 &apos;%1&apos; 进行写入。</translation>
+    </message>
+    <message>
+        <source>Writing the raw recording &apos;%1&apos; failed (disk full?).</source>
+        <translation>写入原始记录 &apos;%1&apos; 失败（磁盘已满？）。</translation>
+    </message>
+    <message>
+        <source>%1: the file could not be read to its end (after line %2).</source>
+        <translation>%1：无法读完文件（在第 %2 行之后）。</translation>
+    </message>
+    <message>
+        <source>%1: no column line (e.g. &apos;PacketCounter,Acc_X,...&apos;) was found; is this an MT Manager text export?</source>
+        <translation>%1：未找到列标题行（例如 &apos;PacketCounter,Acc_X,...&apos;）；这是 MT Manager 的文本导出文件吗？</translation>
+    </message>
+    <message>
+        <source>%1: the file holds no complete sample.</source>
+        <translation>%1：文件中没有完整的样本。</translation>
+    </message>
+    <message>
+        <source>%1 line %2: %3</source>
+        <translation>%1 第 %2 行：%3</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;%1&apos; column; export the calibrated accelerations (Acc_X/Y/Z, m/s^2) and rates of turn (Gyr_X/Y/Z, rad/s).</source>
+        <translation>列标题行缺少 &apos;%1&apos; 列；请导出校准后的加速度（Acc_X/Y/Z，m/s^2）和角速度（Gyr_X/Y/Z，rad/s）。</translation>
+    </message>
+    <message>
+        <source>the column line has no &apos;PacketCounter&apos; column; export it, the import takes the samples&apos; times and dropouts from it.</source>
+        <translation>列标题行缺少 &apos;PacketCounter&apos; 列；请将其一并导出，导入时由它确定样本时间和丢包。</translation>
+    </message>
+    <message>
+        <source>the row has %1 fields, the column line %2.</source>
+        <translation>该行有 %1 个字段，而列标题行有 %2 个。</translation>
+    </message>
+    <message>
+        <source>the PacketCounter &apos;%1&apos; is not a whole number from 0 to 65535.</source>
+        <translation>PacketCounter &apos;%1&apos; 不是 0 到 65535 之间的整数。</translation>
+    </message>
+    <message>
+        <source>the %1 field is empty and no earlier row holds a magnetometer reading to keep.</source>
+        <translation>字段 %1 为空，且之前没有任何行含有可沿用的磁力计读数。</translation>
+    </message>
+    <message>
+        <source>the %1 field &apos;%2&apos; is not a number.</source>
+        <translation>字段 %1 的值 &apos;%2&apos; 不是数字。</translation>
+    </message>
+    <message>
+        <source>PacketCounter %1 repeats the previous row&apos;s; the file has a duplicated packet.</source>
+        <translation>PacketCounter %1 与上一行重复；文件中有重复的数据包。</translation>
+    </message>
+    <message>
+        <source>Cannot open &apos;%1&apos; for reading.</source>
+        <translation>无法打开 &apos;%1&apos; 进行读取。</translation>
+    </message>
+    <message>
+        <source>No sensor file was given; map at least one file to a segment.</source>
+        <translation>未提供传感器文件；请至少将一个文件对应到一个节段。</translation>
+    </message>
+    <message>
+        <source>The local field magnitude must be a positive number of microtesla.</source>
+        <translation>当地磁场强度必须是以微特斯拉为单位的正数。</translation>
+    </message>
+    <message>
+        <source>Two files are mapped to the %1; map one sensor per segment.</source>
+        <translation>有两个文件对应到节段 %1；每个节段只能对应一个传感器。</translation>
+    </message>
+    <message>
+        <source>The file of the %1 states no &apos;// Update Rate&apos;; give the rate (--rate HZ).</source>
+        <translation>节段 %1 的文件未给出 &apos;// Update Rate&apos;；请指定采样率（--rate HZ）。</translation>
+    </message>
+    <message>
+        <source>The files were recorded at different rates (%1 and %2 Hz); export them at one rate.</source>
+        <translation>这些文件的采样率不同（%1 和 %2 Hz）；请以同一采样率导出。</translation>
+    </message>
+    <message>
+        <source>The combined recording is not valid: %1</source>
+        <translation>合并后的记录无效：%1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::reporting</name>
+    <message>
+        <source>The session has no frames to write.</source>
+        <translation>该会话没有可写入的帧。</translation>
+    </message>
+    <message>
+        <source>The session has too many frames for a C3D file.</source>
+        <translation>该会话的帧数超出 C3D 文件的上限。</translation>
+    </message>
+    <message>
+        <source>No output file was given.</source>
+        <translation>未指定输出文件。</translation>
+    </message>
+    <message>
+        <source>Cannot write &apos;%1&apos;: %2</source>
+        <translation>无法写入 &apos;%1&apos;：%2</translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2</source>
+        <translation>写入 &apos;%1&apos; 失败：%2</translation>
+    </message>
+    <message>
+        <source>Writing &apos;%1&apos; failed: %2 (disk full or no permission?)</source>
+        <translation>写入 &apos;%1&apos; 失败：%2（磁盘已满或没有权限？）</translation>
+    </message>
+    <message>
+        <source>Could not write %1: the summary contains an unknown angle channel.</source>
+        <translation>无法写入 %1：摘要中含有未知的角度通道。</translation>
+    </message>
+</context>
+<context>
     <name>rehab::reporting::ReportText</name>
     <message>
         <source>%1 min %2 s</source>
@@ -1305,6 +1611,26 @@
         <source>Session %1 holds no raw samples to replay (it was recorded before recordings kept them, or nothing was committed).</source>
         <translation>会话 %1 没有可回放的原始样本（它录制于保存原始数据之前，或者没有任何数据被提交）。</translation>
     </message>
+    <message>
+        <source>stored sample %1 of node %2: %3</source>
+        <translation>节点 %2 的第 %1 个已存样本：%3</translation>
+    </message>
+    <message>
+        <source>its time is not after the sample before it.</source>
+        <translation>其时间不晚于前一个样本。</translation>
+    </message>
+    <message>
+        <source>it lies more than 24 hours after the node&apos;s first sample.</source>
+        <translation>它比该节点的第一个样本晚 24 小时以上。</translation>
+    </message>
+    <message>
+        <source>the session&apos;s %1</source>
+        <translation>会话的%1</translation>
+    </message>
+    <message>
+        <source>the session has %1 nodes, more than the %2 of a suit.</source>
+        <translation>该会话有 %1 个节点，超过一套传感器的 %2 个。</translation>
+    </message>
 </context>
 <context>
     <name>rehab::session::StoredResult</name>
@@ -1315,6 +1641,133 @@
     <message>
         <source>The result of session %1 could not be stored; the session keeps the angles computed while recording: %2</source>
         <translation>会话 %1 的结果无法保存；该会话保留录制时计算的角度：%2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::storage</name>
+    <message>
+        <source>Could not read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it is not an SQLite file). The file was not changed.</source>
+        <translation>%1 不是 RehabMotion 数据库（它不是 SQLite 文件）。该文件未被更改。</translation>
+    </message>
+    <message>
+        <source>Could not create the backup %1 before updating the database: %2. The database was not changed.</source>
+        <translation>更新数据库之前无法创建备份 %1：%2。数据库未被更改。</translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the backup %1.</source>
+        <translation>无法限制备份 %1 的访问权限。</translation>
+    </message>
+    <message>
+        <source>No database file was given.</source>
+        <translation>未指定数据库文件。</translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not a database file.</source>
+        <translation>%1 是文件夹，不是数据库文件。</translation>
+    </message>
+    <message>
+        <source>Could not create the folder %1 for the database.</source>
+        <translation>无法为数据库创建文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>Could not create the database file %1: %2</source>
+        <translation>无法创建数据库文件 %1：%2</translation>
+    </message>
+    <message>
+        <source>The database file %1 is read-only; RehabMotion needs to write to it (check its permissions, or copy it). It was not changed.</source>
+        <translation>数据库文件 %1 为只读；RehabMotion 需要写入该文件（请检查其权限，或复制一份）。该文件未被更改。</translation>
+    </message>
+    <message>
+        <source>No PostgreSQL database name was given.</source>
+        <translation>未指定 PostgreSQL 数据库名称。</translation>
+    </message>
+    <message>
+        <source>Could not restrict the permissions of the new database file %1.</source>
+        <translation>无法限制新数据库文件 %1 的访问权限。</translation>
+    </message>
+    <message>
+        <source>Recording stopped: %1 What was recorded until then is kept.</source>
+        <translation>记录已停止：%1 此前记录的数据已保留。</translation>
+    </message>
+    <message>
+        <source>The recording was stopped before it was finished.</source>
+        <translation>记录在完成之前被停止。</translation>
+    </message>
+    <message>
+        <source>This recording writer has already been started.</source>
+        <translation>该记录写入器已经启动。</translation>
+    </message>
+    <message>
+        <source>The recording writer is not recording.</source>
+        <translation>记录写入器当前未在记录。</translation>
+    </message>
+    <message>
+        <source>The database %1 is in use by another program (another RehabMotion window, or rehabmotion-cli). Close that program and try again; nothing was changed.</source>
+        <translation>数据库 %1 正被另一个程序使用（另一个 RehabMotion 窗口或 rehabmotion-cli）。请关闭该程序后重试；未做任何更改。</translation>
+    </message>
+    <message>
+        <source>The database file %1 is damaged. It was not changed. Restore it from your backup, or give it to your IT support; RehabMotion can start with a new database file meanwhile (Settings, Database).</source>
+        <translation>数据库文件 %1 已损坏，未被更改。请从备份中恢复，或交给您的 IT 支持人员；在此期间 RehabMotion 可以使用新的数据库文件启动（设置，数据库）。</translation>
+    </message>
+    <message>
+        <source>%1 is not a database file, or its beginning is damaged. It was not changed. Choose the right file in Settings (Database), or restore it from your backup.</source>
+        <translation>%1 不是数据库文件，或其开头已损坏。该文件未被更改。请在设置（数据库）中选择正确的文件，或从备份中恢复。</translation>
+    </message>
+    <message>
+        <source>The database file %1 cannot be written (it or its folder is read-only). Nothing was changed; make it writable or choose another file in Settings.</source>
+        <translation>无法写入数据库文件 %1（文件或其所在文件夹为只读）。未做任何更改；请使其可写，或在设置中选择其他文件。</translation>
+    </message>
+    <message>
+        <source>The disk holding the database %1 is full. What was stored before is kept; free some space and try again.</source>
+        <translation>存放数据库 %1 的磁盘已满。此前保存的数据已保留；请释放一些空间后重试。</translation>
+    </message>
+    <message>
+        <source>The database %1 could not be written to the disk (it may be full, removed or failing). What was stored before is kept; free some space or check the disk, and try again.</source>
+        <translation>无法将数据库 %1 写入磁盘（磁盘可能已满、已移除或出现故障）。此前保存的数据已保留；请释放空间或检查磁盘后重试。</translation>
+    </message>
+    <message>
+        <source>Could not open %1: the SQLite driver of Qt is not installed (Debian package libqt6sql6-sqlite).</source>
+        <translation>无法打开 %1：未安装 Qt 的 SQLite 驱动（Debian 软件包 libqt6sql6-sqlite）。</translation>
+    </message>
+    <message>
+        <source>Could not open %1: the PostgreSQL driver of Qt is not installed (Debian package libqt6sql6-psql).</source>
+        <translation>无法打开 %1：未安装 Qt 的 PostgreSQL 驱动（Debian 软件包 libqt6sql6-psql）。</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 (SQLite: %2)</source>
+        <translation>%1（SQLite：%2）</translation>
+    </message>
+    <message>
+        <source>Could not open the database %1: %2</source>
+        <translation>无法打开数据库 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 (Could not %2: %3)</source>
+        <translation>%1（操作失败：%2：%3）</translation>
+    </message>
+    <message>
+        <source>Could not %1 in the database %2: %3</source>
+        <translation>在数据库 %2 中操作失败：%1：%3</translation>
+    </message>
+    <message>
+        <source>%1 is not a RehabMotion database (it holds the data of another program). It was not changed.</source>
+        <translation>%1 不是 RehabMotion 数据库（其中是另一个程序的数据）。该文件未被更改。</translation>
+    </message>
+    <message>
+        <source>The database %1 was written by a newer version of RehabMotion (schema %2); this version understands up to %3. Update RehabMotion to open it. It was not changed.</source>
+        <translation>数据库 %1 由较新版本的 RehabMotion 写入（架构 %2）；此版本最多支持架构 %3。请更新 RehabMotion 后再打开。该数据库未被更改。</translation>
+    </message>
+    <message>
+        <source>%1 has an invalid schema version (%2); it may be damaged. It was not changed.</source>
+        <translation>%1 的架构版本无效（%2）；它可能已损坏。该文件未被更改。</translation>
     </message>
 </context>
 <context>

@@ -23,6 +23,7 @@ add_library(rehab_session STATIC
     include/rehab/session/protocol_run.h
     include/rehab/session/records.h
     include/rehab/session/recording_service.h
+    include/rehab/session/user_message.h
     src/acquisition_thread.cpp
     src/app_settings.cpp
     src/calibration_store.cpp
@@ -43,6 +44,7 @@ add_library(rehab_session STATIC
     src/stored_result.cpp
     src/protocol_run.cpp
     src/recording_service.cpp
+    src/user_message.cpp
 )
 add_library(Rehab::Session ALIAS rehab_session)
 # Exports of stored sessions to files and the import of raw recordings.

@@ -48,7 +48,8 @@ TEST(BleIdentify, SendsTheIdentifyCommandAndRefusesWhatCannotBlink) {
     EXPECT_FALSE(source.identifyNode(101, 5));
     EXPECT_TRUE(wit->written.empty());
     ASSERT_EQ(errors.count(), 1);
-    EXPECT_TRUE(errors.at(0).at(0).toString().contains(QStringLiteral("WitMotion")));
+    EXPECT_TRUE(QString::fromStdString(qvariant_cast<rehab::Error>(errors.at(0).at(0)).message)
+                    .contains(QStringLiteral("WitMotion")));
     EXPECT_FALSE(source.identifyNode(42, 5));
     EXPECT_FALSE(source.identifyNode(7, 60)); // 1-30 s only
     EXPECT_EQ(node->written.size(), 1U);

@@ -48,7 +48,8 @@ TEST(BleSource, WithoutAnAdapterTheUserIsToldWhatToDoAndTheSimulatedSuitStillWor
     if (errors.isEmpty()) {
         ASSERT_TRUE(errors.wait(5000));
     }
-    const QString message = errors.front().front().toString();
+    const QString message =
+        QString::fromStdString(qvariant_cast<rehab::Error>(errors.front().front()).message);
     EXPECT_TRUE(message.contains(QStringLiteral("No Bluetooth adapter"))) << message.toStdString();
     EXPECT_TRUE(message.contains(QStringLiteral("simulated suit"))) << message.toStdString();
     EXPECT_EQ(source.state(), SourceState::Failed);

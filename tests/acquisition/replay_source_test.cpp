@@ -99,7 +99,10 @@ TEST(ReplaySource, RefusesWhatCannotBeReplayedWithAMessage) {
         QSignalSpy errors(&source, &ReplaySource::errorOccurred);
         source.start();
         EXPECT_EQ(source.state(), SourceState::Failed);
-        return errors.count() == 1 ? errors.front().front().toString() : QString();
+        return errors.count() == 1
+                   ? QString::fromStdString(
+                         qvariant_cast<rehab::Error>(errors.front().front()).message)
+                   : QString();
     };
     EXPECT_TRUE(refused(twoNodes(0.1), 0.0).contains(QStringLiteral("speed")));
     EXPECT_TRUE(refused(ReplayRecording{}, 1.0).contains(QStringLiteral("no samples")));

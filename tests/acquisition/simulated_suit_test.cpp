@@ -120,7 +120,8 @@ TEST(SimulatedSuit, RefusesAnEmptySuitWithAMessage) {
     QSignalSpy errors(&suit, &SimulatedSuit::errorOccurred);
     suit.start();
     ASSERT_EQ(errors.count(), 1);
-    EXPECT_FALSE(errors.front().front().toString().isEmpty());
+    EXPECT_FALSE(QString::fromStdString(qvariant_cast<rehab::Error>(errors.front().front()).message)
+                     .isEmpty());
     EXPECT_EQ(suit.state(), SourceState::Failed);
 }
 

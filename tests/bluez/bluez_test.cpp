@@ -142,8 +142,9 @@ TEST_F(Bluez, DiscoversAndStreamsAFullSuitOfFifteenNodesWithoutLosingASample) {
     Collector collected;
     collected.attach(source);
     QStringList errors;
-    QObject::connect(&source, &BleSource::errorOccurred,
-                     [&errors](const QString& m) { errors << m; });
+    QObject::connect(&source, &BleSource::errorOccurred, [&errors](const rehab::Error& e) {
+        errors << QString::fromStdString(e.message);
+    });
     source.start();
     ASSERT_EQ(source.state(), SourceState::Streaming)
         << errors.join(QLatin1Char('\n')).toStdString();
@@ -234,8 +235,10 @@ namespace {
 /// Starts the source and waits until `count` nodes stream.
 ::testing::AssertionResult streams(BleSource& source, int count, int timeoutMs = 20000) {
     QStringList errors;
-    const auto c = QObject::connect(&source, &BleSource::errorOccurred,
-                                    [&errors](const QString& m) { errors << m; });
+    const auto c =
+        QObject::connect(&source, &BleSource::errorOccurred, [&errors](const rehab::Error& e) {
+            errors << QString::fromStdString(e.message);
+        });
     if (source.state() != SourceState::Streaming) {
         source.start();
     }
@@ -351,8 +354,9 @@ TEST_F(Bluez, AnAdapterSwitchedOffAtTheStartIsReportedAsSuch) {
               QDBusMessage::ReplyMessage);
     BleSource source(testConfig());
     QStringList errors;
-    QObject::connect(&source, &BleSource::errorOccurred,
-                     [&errors](const QString& m) { errors << m; });
+    QObject::connect(&source, &BleSource::errorOccurred, [&errors](const rehab::Error& e) {
+        errors << QString::fromStdString(e.message);
+    });
     source.start();
     EXPECT_EQ(source.state(), SourceState::Failed);
     ASSERT_EQ(errors.size(), 1);

@@ -25,3 +25,15 @@ target_include_directories(rehab_session_tests PRIVATE ${PROJECT_SOURCE_DIR}/tes
 rehab_add_qt_gtest(rehab_session_import_tests
     SOURCES session_import_test.cpp
     LIBS Rehab::Session)
+
+# rehab::Error in the user's language: core and storage errors under the German translator, their
+# codes, and an Error through a queued connection. Needs the workstation's .qm files.
+if(TARGET rehabmotion_lrelease)
+    rehab_add_qt_gtest(rehab_session_error_tests
+        SOURCES user_message_test.cpp
+        LIBS Rehab::Session Rehab::MotionIo)
+    target_compile_definitions(rehab_session_error_tests PRIVATE
+        REHAB_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations"
+        REHAB_QM_DIR="${PROJECT_BINARY_DIR}/app")
+    add_dependencies(rehab_session_error_tests rehabmotion_lrelease)
+endif()

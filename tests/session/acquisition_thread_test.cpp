@@ -127,7 +127,8 @@ TEST(AcquisitionThread, ABlockedGuiThreadNeitherLosesNorDelaysAStoredSample) {
     });
     ASSERT_TRUE(QTest::qWaitFor([&] { return ran; }, 2 * kGuardMs));
     EXPECT_TRUE(pipelineWentOn) << "the pipeline waited for the blocked GUI thread";
-    ASSERT_GT(summary.storedSessionId, 0) << summary.storageError.toStdString();
+    ASSERT_GT(summary.storedSessionId, 0)
+        << (summary.storageError ? summary.storageError->message : std::string());
     EXPECT_EQ(controller.droppedQueueSamples(), 0U);
 
     // What the source emitted before Stop, by node, on the session's clock.

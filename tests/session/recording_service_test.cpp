@@ -96,8 +96,7 @@ TEST_F(RecordingServiceTest, StoresTheSessionRecordNodeKeysAndCalibrationIds) {
     EXPECT_TRUE(stopped.wasRecording);
     EXPECT_FALSE(controller.isRecording());
     EXPECT_EQ(stopped.summary.storedSessionId, *sessionId);
-    EXPECT_TRUE(stopped.summary.storageError.isEmpty())
-        << stopped.summary.storageError.toStdString();
+    EXPECT_FALSE(stopped.summary.storageError.has_value()) << stopped.summary.storageError->message;
     EXPECT_TRUE(stopped.calibrationFailures.isEmpty())
         << stopped.calibrationFailures.join(QStringLiteral("; ")).toStdString();
     EXPECT_EQ(calibrationsStored.count(), 1);

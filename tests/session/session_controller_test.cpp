@@ -219,7 +219,8 @@ TEST(SessionController, StoresTheReprocessedResultAfterStopOffTheUiThread) {
 
     QSignalSpy finished(&controller, &session::SessionController::storedResultFinished);
     const auto summary = controller.stopRecording();
-    ASSERT_GT(summary.storedSessionId, 0) << summary.storageError.toStdString();
+    ASSERT_GT(summary.storedSessionId, 0)
+        << (summary.storageError ? summary.storageError->message : std::string());
     EXPECT_TRUE(summary.storedResultPending);
     // Stop returns before the result is there: the worker thread reports it.
     ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
@@ -281,7 +282,8 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
         QTest::qWaitFor([&] { return output->angleEndIndex() > startIndex + 1600; }, 60000));
     QSignalSpy finished(&controller, &session::SessionController::storedResultFinished);
     const auto summary = controller.stopRecording();
-    ASSERT_GT(summary.storedSessionId, 0) << summary.storageError.toStdString();
+    ASSERT_GT(summary.storedSessionId, 0)
+        << (summary.storageError ? summary.storageError->message : std::string());
     ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
     EXPECT_TRUE(finished.takeFirst().at(1).toBool());
 

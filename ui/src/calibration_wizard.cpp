@@ -5,6 +5,7 @@
 #include "pose_picture.h"
 #include "rehab/motion/units.h"
 #include "rehab/session/simulated_patient.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/body_figure.h"
 
 #include <QCheckBox>
@@ -510,8 +511,7 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
     for (const auto& node : m_mag) {
         auto fit = node.collector.fit();
         if (!fit) {
-            message =
-                tr("Node %1: %2").arg(node.nodeId).arg(QString::fromStdString(fit.error().message));
+            message = tr("Node %1: %2").arg(node.nodeId).arg(session::userMessage(fit.error()));
             return false;
         }
         fits.emplace_back(node.nodeId, *fit);
@@ -532,7 +532,7 @@ bool CalibrationWizard::finishMagnetometer(QString& message) {
             m_context.showError(tr("The magnetometer calibration of node %1 is in use but could "
                                    "not be stored: %2")
                                     .arg(nodeId)
-                                    .arg(QString::fromStdString(stored.error().message)));
+                                    .arg(session::userMessage(stored.error())));
         }
         // Stored first, so that "Last calibrated" (reloaded on the controller's signal) sees it.
         controller.setMagCalibration(nodeId, mag);
@@ -694,7 +694,7 @@ void CalibrationWizard::finishCalibration() {
     if (!result) {
         m_state = StepState::Failed;
         m_qualityLabel->setText(
-            tr("The calibration failed: %1").arg(QString::fromStdString(result.error().message)));
+            tr("The calibration failed: %1").arg(session::userMessage(result.error())));
         return;
     }
     m_result = *result;

@@ -2,6 +2,7 @@
 #include "rehab/ui/capture_page.h"
 
 #include "rehab/motion/units.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/protocol_panel.h"
 #include "rehab/ui/range_bars.h"
@@ -357,7 +358,7 @@ void CapturePage::rememberProtocol() {
                 m_context.patients().setProtocol(*id, m_protocolPanel->protocolKeys());
             !stored) {
             m_context.showError(tr("The protocol could not be remembered for this patient: %1")
-                                    .arg(QString::fromStdString(stored.error().message)));
+                                    .arg(session::userMessage(stored.error())));
         }
     }
 }
@@ -453,7 +454,7 @@ void CapturePage::startRecording() {
     const auto started = m_context.recording().start(request);
     if (!started) {
         m_context.showError(tr("The recording could not be started: %1")
-                                .arg(QString::fromStdString(started.error().message)));
+                                .arg(session::userMessage(started.error())));
         return;
     }
     m_protocolRun.start(0.0);
@@ -486,9 +487,9 @@ void CapturePage::stopRecording() {
     }
     m_context.notifySessionsChanged();
     const session::RecordingSummary& summary = stopped.summary;
-    if (!summary.storageError.isEmpty()) {
-        m_context.showError(
-            tr("The session could not be saved completely: %1").arg(summary.storageError));
+    if (summary.storageError) {
+        m_context.showError(tr("The session could not be saved completely: %1")
+                                .arg(session::userMessage(*summary.storageError)));
         return;
     }
     m_context.showStatus(

@@ -1,5 +1,6 @@
 // The Compare page's charts: the range bars, the curves of one angle and the trend over sessions.
 #include "comparison_support.h"
+#include "rehab/session/user_message.h"
 
 namespace rehab::ui {
 
@@ -147,7 +148,7 @@ void ComparisonPage::updateCurves() {
     if (!beforeSeries || !afterSeries) {
         const auto& error = !beforeSeries ? beforeSeries.error() : afterSeries.error();
         m_curveChart->setTitle(
-            tr("The curves could not be read: %1").arg(QString::fromStdString(error.message)));
+            tr("The curves could not be read: %1").arg(session::userMessage(error)));
         return;
     }
     setSeriesPoints(m_beforeCurve, *beforeSeries);
@@ -228,8 +229,8 @@ void ComparisonPage::updateTrend() {
     }
     auto trend = m_context.comparisons().trend(*patient, channel);
     if (!trend) {
-        m_trendChart->setTitle(tr("The trend could not be read: %1")
-                                   .arg(QString::fromStdString(trend.error().message)));
+        m_trendChart->setTitle(
+            tr("The trend could not be read: %1").arg(session::userMessage(trend.error())));
         return;
     }
     m_trendChart->setTitle(tr("%1: range of motion per session").arg(channelLabel(channel)));

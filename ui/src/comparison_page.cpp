@@ -1,6 +1,7 @@
 // The Compare page: its layout, the session choosers and the comparison they ask for (the
 // headline and tables in comparison_table.cpp, the charts in comparison_charts.cpp).
 #include "comparison_support.h"
+#include "rehab/session/user_message.h"
 
 namespace rehab::ui {
 
@@ -351,7 +352,7 @@ void ComparisonPage::reloadSessions() {
         auto sessions = m_context.comparisons().sessionsOf(*patient);
         if (!sessions) {
             m_context.showError(tr("The sessions could not be read: %1")
-                                    .arg(QString::fromStdString(sessions.error().message)));
+                                    .arg(session::userMessage(sessions.error())));
         } else {
             m_sessions = std::move(*sessions);
         }
@@ -389,8 +390,8 @@ bool ComparisonPage::compare(std::int64_t beforeSessionId, std::int64_t afterSes
         // Another patient's session: make that patient current first.
         auto session = m_context.patients().session(beforeSessionId);
         if (!session) {
-            clearResults(tr("The session could not be read: %1")
-                             .arg(QString::fromStdString(session.error().message)));
+            clearResults(
+                tr("The session could not be read: %1").arg(session::userMessage(session.error())));
             return false;
         }
         m_context.setCurrentPatient(session->patientId);
@@ -525,7 +526,7 @@ void ComparisonPage::refresh() {
     auto comparison = m_context.comparisons().compare(*before, *after);
     if (!comparison) {
         clearResults(tr("The sessions could not be compared: %1")
-                         .arg(QString::fromStdString(comparison.error().message)));
+                         .arg(session::userMessage(comparison.error())));
         return;
     }
     m_comparison = std::move(*comparison);

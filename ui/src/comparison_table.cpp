@@ -1,5 +1,6 @@
 // The Compare page's headline, its table of angles (sorting, folding) and its left/right table.
 #include "comparison_support.h"
+#include "rehab/session/user_message.h"
 
 namespace rehab::ui {
 
@@ -209,7 +210,7 @@ void ComparisonPage::fillSideAngles() {
                     summary = std::move(*range);
                 } else {
                     m_context.showStatus(tr("The other side could not be read: %1")
-                                             .arg(QString::fromStdString(range.error().message)));
+                                             .arg(session::userMessage(range.error())));
                 }
             }
             return summary;

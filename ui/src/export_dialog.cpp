@@ -2,6 +2,7 @@
 #include "rehab/ui/export_dialog.h"
 
 #include "rehab/session/session_export.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QCheckBox>
@@ -232,8 +233,7 @@ void ExportDialog::onExportFinished(const QString& path,
     m_export->setEnabled(true);
     m_session->setEnabled(true);
     if (!result) {
-        m_status->setText(
-            tr("The export failed: %1").arg(QString::fromStdString(result.error().message)));
+        m_status->setText(tr("The export failed: %1").arg(session::userMessage(result.error())));
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
         if (closedDuringJob()) {
             m_context.showError(m_status->text());

@@ -2,6 +2,7 @@
 #include "rehab/ui/import_dialog.h"
 
 #include "rehab/session/session_import.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/workstation_context.h"
 
 #include <QComboBox>
@@ -128,8 +129,7 @@ void ImportDialog::onImportFinished(const Result<session::ImportResult>& result)
     if (!result) {
         m_importedSessionId = 0;
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
-        m_status->setText(
-            tr("Nothing was stored. %1").arg(QString::fromStdString(result.error().message)));
+        m_status->setText(tr("Nothing was stored. %1").arg(session::userMessage(result.error())));
         if (closedDuringJob()) {
             m_context.showError(m_status->text());
         }

@@ -1,6 +1,8 @@
 // The magnetometer calibration dialog.
 #include "rehab/ui/mag_calibration_dialog.h"
 
+#include "rehab/session/user_message.h"
+
 #include <QDateTime>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -118,7 +120,7 @@ void MagCalibrationDialog::finish() {
     updateProgress();
     const rehab::Result<motion::MagCalibration> result = m_collector.fit();
     if (!result) {
-        showRefusal(QString::fromStdString(result.error().message));
+        showRefusal(session::userMessage(result.error()));
         return;
     }
     motion::acceptMagCalibration(m_calibration, result);
@@ -127,7 +129,7 @@ void MagCalibrationDialog::finish() {
     if (const auto stored = m_calibrations.add(m_calibration)) {
         m_storedId = *stored;
     } else {
-        storageError = QString::fromStdString(stored.error().message);
+        storageError = session::userMessage(stored.error());
     }
     // Applied even if storing failed: the correction is right for this session either way, and
     // the message says it will not be there next time.

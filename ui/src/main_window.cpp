@@ -4,6 +4,7 @@
 #include "rehab/motion/units.h"
 #include "rehab/reporting/range_summary_csv.h"
 #include "rehab/session/clinician_identity.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/about_dialog.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
@@ -79,7 +80,8 @@ MainWindow::MainWindow(session::SessionController& controller, storage::Database
     reloadPatients();
     updateActions();
 
-    connect(&controller, &session::SessionController::errorOccurred, this, &MainWindow::showError);
+    connect(&controller, &session::SessionController::errorOccurred, this,
+            [this](const Error& error) { showError(session::userMessage(error)); });
     // Samples of a node the setup does not assign are ignored; the user is told once per node.
     connect(&controller, &session::SessionController::unknownNodeIgnored, this,
             [this](quint16 nodeId, bool moreIds) {
@@ -662,7 +664,7 @@ void MainWindow::reloadPatients(std::optional<std::int64_t> select) {
     const std::optional<std::int64_t> previous = select ? select : currentPatientId();
     const auto patients = m_context.patients().patients();
     if (!patients) {
-        showError(QString::fromStdString(patients.error().message));
+        showError(session::userMessage(patients.error()));
         return;
     }
     {
@@ -725,7 +727,7 @@ void MainWindow::exportSelectedSession() {
     }
     const auto stored = m_context.patients().session(*selected);
     if (!stored) {
-        showError(QString::fromStdString(stored.error().message));
+        showError(session::userMessage(stored.error()));
         return;
     }
     const storage::SessionRecord& session = *stored;
@@ -743,7 +745,7 @@ void MainWindow::exportSelectedSession() {
     header.simulated = session.simulated;
     const auto written = reporting::writeRangeSummaryCsv(path, header, session.ranges);
     if (!written) {
-        showError(QString::fromStdString(written.error().message));
+        showError(session::userMessage(written.error()));
         return;
     }
     statusBar()->showMessage(tr("Exported to %1").arg(path), 5000);

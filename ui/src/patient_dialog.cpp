@@ -1,6 +1,8 @@
 // The patient dialog: the form, the store's field rules shown next to each field, and the save.
 #include "rehab/ui/patient_dialog.h"
 
+#include "rehab/session/user_message.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -429,9 +431,8 @@ void PatientDialog::accept() {
         // What the database still refused (e.g. a clinic ID another workstation took meanwhile):
         // the form stays as typed so nothing is lost.
         m_error->setProperty("aboutFields", false);
-        m_error->setText(
-            tr("The patient was not saved: %1")
-                .arg(translatedStorageMessage(QString::fromStdString(saved.error().message))));
+        m_error->setText(tr("The patient was not saved: %1")
+                             .arg(translatedStorageMessage(session::userMessage(saved.error()))));
         m_error->show();
         return;
     }

@@ -3,6 +3,7 @@
 
 #include "rehab/motion/units.h"
 #include "rehab/reporting/report_text.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/capture_page.h"
 #include "rehab/ui/patient_dialog.h"
@@ -289,7 +290,7 @@ void PatientsPage::reloadPatients() {
     auto patients = m_context.patients().patients(text);
     if (!patients) {
         m_context.showError(tr("The patient list could not be read: %1")
-                                .arg(QString::fromStdString(patients.error().message)));
+                                .arg(session::userMessage(patients.error())));
         return;
     }
     m_patients = std::move(*patients);
@@ -406,7 +407,7 @@ void PatientsPage::reloadSessions() {
             }
             if (!sessions) {
                 m_context.showError(tr("The sessions could not be read: %1")
-                                        .arg(QString::fromStdString(sessions.error().message)));
+                                        .arg(session::userMessage(sessions.error())));
                 showSessions({});
             } else {
                 showSessions(*sessions);
@@ -539,8 +540,8 @@ void PatientsPage::editSelectedSession() {
         auto saved = m_context.patients().updateSessionDetails(dialog->sessionId(), dialog->kind(),
                                                                dialog->exercise(), dialog->notes());
         if (!saved) {
-            m_context.showError(tr("The session was not changed: %1")
-                                    .arg(QString::fromStdString(saved.error().message)));
+            m_context.showError(
+                tr("The session was not changed: %1").arg(session::userMessage(saved.error())));
             return;
         }
         m_context.notifySessionsChanged();
@@ -583,7 +584,7 @@ void PatientsPage::deleteSelectedSession() {
         if (confirmed) {
             if (auto deleted = m_context.patients().removeSession(sessionId); !deleted) {
                 m_context.showError(tr("The session was not deleted: %1")
-                                        .arg(QString::fromStdString(deleted.error().message)));
+                                        .arg(session::userMessage(deleted.error())));
             } else {
                 m_context.setSelectedSession(std::nullopt);
                 m_context.notifySessionsChanged();
@@ -646,8 +647,8 @@ void PatientsPage::editPatient() {
     }
     auto stored = m_context.patients().patient(*id);
     if (!stored) {
-        m_context.showError(tr("The patient could not be read: %1")
-                                .arg(QString::fromStdString(stored.error().message)));
+        m_context.showError(
+            tr("The patient could not be read: %1").arg(session::userMessage(stored.error())));
         return;
     }
     auto* dialog = new PatientDialog(
@@ -674,8 +675,8 @@ void PatientsPage::deletePatient() {
     }
     auto preview = m_context.patients().deletionPreview(*id);
     if (!preview) {
-        m_context.showError(tr("The patient could not be read: %1")
-                                .arg(QString::fromStdString(preview.error().message)));
+        m_context.showError(
+            tr("The patient could not be read: %1").arg(session::userMessage(preview.error())));
         return;
     }
     confirmDeletion(*preview);
@@ -717,8 +718,8 @@ void PatientsPage::confirmDeletion(const storage::DeletionPreview& preview) {
         }
         auto deleted = m_context.patients().remove(patientId);
         if (!deleted) {
-            m_context.showError(tr("The patient was not deleted: %1")
-                                    .arg(QString::fromStdString(deleted.error().message)));
+            m_context.showError(
+                tr("The patient was not deleted: %1").arg(session::userMessage(deleted.error())));
             updateButtons();
             return;
         }

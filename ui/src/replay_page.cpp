@@ -3,6 +3,7 @@
 
 #include "rehab/motion/clinical_angles.h"
 #include "rehab/motion/units.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/skeleton_view.h"
 
@@ -335,7 +336,7 @@ void ReplayPage::showSessionList(const session::PatientService::SessionsResult& 
     m_sessionListPending = false;
     m_sessionCombo->clear();
     if (!sessions) {
-        m_context.showError(QString::fromStdString(sessions.error().message));
+        m_context.showError(session::userMessage(sessions.error()));
         m_openButton->setEnabled(false);
         Q_EMIT sessionListShown();
         return;
@@ -408,7 +409,7 @@ void ReplayPage::openSession(std::int64_t sessionId) {
             if (result) {
                 timeline = std::make_shared<session::SessionTimeline>(std::move(*result));
             } else {
-                error = QString::fromStdString(result.error().message);
+                error = session::userMessage(result.error());
             }
             // Back on the page's thread; the page waits for this thread before it goes away, so
             // `self` is alive while the call is queued, and QPointer covers the rest.

@@ -3,6 +3,7 @@
 
 #include "rehab/session/app_settings.h"
 #include "rehab/session/report_data.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/workstation_context.h"
 #include "rehab_version.h"
 
@@ -136,8 +137,8 @@ void ReportDialog::refresh() {
     }
     if (!content) {
         m_document.reset();
-        m_message->setText(tr("The report could not be made: %1")
-                               .arg(QString::fromStdString(content.error().message)));
+        m_message->setText(
+            tr("The report could not be made: %1").arg(session::userMessage(content.error())));
         m_message->show();
         m_save->setEnabled(false);
         showPages();
@@ -184,7 +185,7 @@ bool ReportDialog::saveTo(const QString& filePath) {
     }
     const Result<void> written = m_document->writePdf(filePath);
     if (!written) {
-        const QString message = QString::fromStdString(written.error().message);
+        const QString message = session::userMessage(written.error());
         m_message->setText(message);
         m_message->show();
         m_context.showStatus(message, 10000);
@@ -198,7 +199,7 @@ bool ReportDialog::saveTo(const QString& filePath) {
                 .arg(m_pseudonymise->isChecked() ? QStringLiteral(" (pseudonymised)") : QString(),
                      QFileInfo(filePath).absoluteFilePath()));
         !logged) {
-        m_context.showError(QString::fromStdString(logged.error().message));
+        m_context.showError(session::userMessage(logged.error()));
     }
     m_message->hide();
     m_context.showStatus(tr("Report saved to %1").arg(filePath));

@@ -2,6 +2,7 @@
 #include "rehab/ui/sensor_setup_page.h"
 
 #include "rehab/session/source_types.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/body_figure.h"
 #include "rehab/ui/calibration_wizard.h"
 #include "rehab/ui/node_status_model.h"
@@ -363,7 +364,7 @@ bool SensorSetupPage::applySetup() {
         if (const auto stored = m_context.patients().setNodeSetup(*patient, entries); !stored) {
             m_context.showError(tr("The setup is in use but could not be remembered for the "
                                    "patient: %1")
-                                    .arg(QString::fromStdString(stored.error().message)));
+                                    .arg(session::userMessage(stored.error())));
         }
     }
     showDraft();
@@ -380,7 +381,7 @@ void SensorSetupPage::restorePatientSetup() {
     const auto stored = m_context.patients().nodeSetup(*patient);
     if (!stored) {
         m_context.showError(tr("The patient's sensor setup could not be read: %1")
-                                .arg(QString::fromStdString(stored.error().message)));
+                                .arg(session::userMessage(stored.error())));
         return;
     }
     if (stored->empty()) {

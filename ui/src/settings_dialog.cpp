@@ -3,6 +3,7 @@
 #include "rehab/ui/settings_dialog.h"
 
 #include "rehab/session/database_connection.h"
+#include "rehab/session/user_message.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -465,7 +466,7 @@ bool SettingsDialog::checkDatabase() {
         showMessage(m_databaseMessage,
                     tr("This database cannot be used: %1 Nothing was changed; correct the "
                        "location or choose another one.")
-                        .arg(QString::fromStdString(result.error().message)),
+                        .arg(session::userMessage(result.error())),
                     true);
         return false;
     }
@@ -504,7 +505,7 @@ bool SettingsDialog::apply() {
 
     // The remaining setters refuse only values the fields cannot hold; report one if it happens.
     const auto refuse = [this](const Error& error) {
-        showMessage(m_problemsLabel, QString::fromStdString(error.message), true);
+        showMessage(m_problemsLabel, session::userMessage(error), true);
         return false;
     };
     if (auto ok = m_settings.setLanguage(m_language->currentData().toString()); !ok)

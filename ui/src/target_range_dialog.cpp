@@ -3,6 +3,7 @@
 
 #include "rehab/motion/normative_ranges.h"
 #include "rehab/motion/units.h"
+#include "rehab/session/user_message.h"
 #include "rehab/ui/angle_chart.h"
 #include "rehab/ui/workstation_context.h"
 
@@ -120,7 +121,7 @@ void TargetRangeDialog::showChannel() {
 void TargetRangeDialog::applyTarget() {
     const auto set = m_context.setTargetRange(channel(), m_min->value(), m_max->value());
     if (!set) {
-        m_message->setText(tr("Not set: %1").arg(QString::fromStdString(set.error().message)));
+        m_message->setText(tr("Not set: %1").arg(session::userMessage(set.error())));
         return;
     }
     m_message->setText(tr("Target set for %1.").arg(angleChannelLabel(channel())));
@@ -129,9 +130,9 @@ void TargetRangeDialog::applyTarget() {
 
 void TargetRangeDialog::clearTarget() {
     const auto cleared = m_context.clearTargetRange(channel());
-    m_message->setText(
-        cleared ? tr("%1 uses the normal range again.").arg(angleChannelLabel(channel()))
-                : tr("Not changed: %1").arg(QString::fromStdString(cleared.error().message)));
+    m_message->setText(cleared
+                           ? tr("%1 uses the normal range again.").arg(angleChannelLabel(channel()))
+                           : tr("Not changed: %1").arg(session::userMessage(cleared.error())));
     showChannel();
 }
 

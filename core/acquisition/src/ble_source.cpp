@@ -158,8 +158,11 @@ void BleSource::start() {
     }
     if (!protocol::isValidRateHz(m_config.sampleRateHz)) {
         setState(SourceState::Failed);
-        Q_EMIT errorOccurred(tr("Bluetooth nodes sample at 50, 100 or 200 Hz, not %1 Hz.")
-                                 .arg(m_config.sampleRateHz));
+        Q_EMIT errorOccurred(
+            makeError(ErrorCode::InvalidInput,
+                      REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                    "Bluetooth nodes sample at 50, 100 or 200 Hz, not %1 Hz."),
+                      m_config.sampleRateHz));
         return;
     }
     m_clock.start();
@@ -185,25 +188,38 @@ void BleSource::startScan() {
         // Connected before start(): without an adapter the error comes from inside start().
         connect(m_agent, &QBluetoothDeviceDiscoveryAgent::errorOccurred, this,
                 [this](QBluetoothDeviceDiscoveryAgent::Error error) {
-                    QString message;
+                    Error message;
                     switch (error) {
                     case QBluetoothDeviceDiscoveryAgent::PoweredOffError:
-                        message = tr("Bluetooth is switched off. Switch it on to use the sensor "
-                                     "nodes; the simulated suit and replay work without it.");
+                        message = makeError(
+                            ErrorCode::Device,
+                            REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                          "Bluetooth is switched off. Switch it on to use the "
+                                          "sensor nodes; the simulated suit and replay work "
+                                          "without it."));
                         break;
                     case QBluetoothDeviceDiscoveryAgent::InputOutputError:
                     case QBluetoothDeviceDiscoveryAgent::InvalidBluetoothAdapterError:
-                        message = tr("No Bluetooth adapter was found (%1). Plug in or enable a "
-                                     "Bluetooth LE adapter to use the sensor nodes; the "
-                                     "simulated suit and replay work without one.")
-                                      .arg(m_agent->errorString());
+                        message = makeError(
+                            ErrorCode::Device,
+                            REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                          "No Bluetooth adapter was found (%1). Plug in or enable "
+                                          "a Bluetooth LE adapter to use the sensor nodes; the "
+                                          "simulated suit and replay work without one."),
+                            m_agent->errorString());
                         break;
                     case QBluetoothDeviceDiscoveryAgent::MissingPermissionsError:
-                        message = tr("This program may not use Bluetooth. Allow it in the "
-                                     "system's privacy settings.");
+                        message = makeError(
+                            ErrorCode::Device,
+                            REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                          "This program may not use Bluetooth. Allow it in the "
+                                          "system's privacy settings."));
                         break;
                     default:
-                        message = tr("The Bluetooth scan failed: %1").arg(m_agent->errorString());
+                        message = makeError(ErrorCode::Device,
+                                            REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                                          "The Bluetooth scan failed: %1"),
+                                            m_agent->errorString());
                         break;
                     }
                     if (m_rescanning || (!m_inStart && !m_peers.empty())) {
@@ -265,8 +281,11 @@ void BleSource::startScan() {
         connect(m_agent, &QBluetoothDeviceDiscoveryAgent::finished, this, [this] {
             m_rescanning = false;
             if (m_peers.empty() && state() == SourceState::Streaming) {
-                Q_EMIT errorOccurred(tr("No sensor nodes were found. Switch the nodes on, keep "
-                                        "them within a few metres, and start again."));
+                Q_EMIT errorOccurred(makeError(
+                    ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                  "No sensor nodes were found. Switch the nodes on, keep them "
+                                  "within a few metres, and start again.")));
             }
         });
     }
@@ -318,10 +337,11 @@ void BleSource::onDeviceInfo(Peer& peer, const QByteArray& bytes) {
     const auto info = protocol::decodeDeviceInfo(bytesOf(bytes));
     if (!info) {
         const std::string reason(info.error());
-        Q_EMIT errorOccurred(
-            tr("%1 sent unusable device information (%2); its samples are "
-               "ignored.")
-                .arg(peer.connection->link().deviceName(), QString::fromStdString(reason)));
+        Q_EMIT errorOccurred(makeError(ErrorCode::Device,
+                                       REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                                     "%1 sent unusable device information (%2); "
+                                                     "its samples are ignored."),
+                                       peer.connection->link().deviceName(), reason));
         peer.haveInfo = false;
         return;
     }
@@ -471,7 +491,10 @@ std::vector<NodeDescriptor> BleSource::currentNodes() const {
 
 bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
     if (seconds < 1 || seconds > 30) {
-        Q_EMIT errorOccurred(tr("A node blinks for 1 to 30 seconds, not %1.").arg(seconds));
+        Q_EMIT errorOccurred(makeError(ErrorCode::InvalidInput,
+                                       REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                                     "A node blinks for 1 to 30 seconds, not %1."),
+                                       seconds));
         return false;
     }
     for (const auto& peer : m_peers) {
@@ -479,9 +502,12 @@ bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
             continue;
         }
         if (peer->protocol == Protocol::WitMotion) {
-            Q_EMIT errorOccurred(tr("WitMotion sensors have no light to blink; find node %1 by "
-                                    "moving it and watching its row.")
-                                     .arg(nodeId));
+            Q_EMIT errorOccurred(makeError(ErrorCode::Unsupported,
+                                           REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                                         "WitMotion sensors have no light to "
+                                                         "blink; find node %1 by moving it and "
+                                                         "watching its row."),
+                                           nodeId));
             return false;
         }
         std::vector<std::uint8_t> bytes;
@@ -498,14 +524,19 @@ bool BleSource::identifyNode(motion::NodeId nodeId, int seconds) {
         const QByteArray payload(reinterpret_cast<const char*>(bytes.data()),
                                  static_cast<qsizetype>(bytes.size()));
         if (!peer->connection->link().sendControl(payload)) {
-            Q_EMIT errorOccurred(
-                tr("Node %1 is not connected; it can blink once it streams.").arg(nodeId));
+            Q_EMIT errorOccurred(makeError(ErrorCode::Device,
+                                           REHAB_TR_NOOP("rehab::acquisition::BleSource",
+                                                         "Node %1 is not connected; it can blink "
+                                                         "once it streams."),
+                                           nodeId));
             return false;
         }
         Q_EMIT nodeIdentifying(nodeId, blinkSeconds);
         return true;
     }
-    Q_EMIT errorOccurred(tr("Node %1 has not been found yet.").arg(nodeId));
+    Q_EMIT errorOccurred(makeError(
+        ErrorCode::NotFound,
+        REHAB_TR_NOOP("rehab::acquisition::BleSource", "Node %1 has not been found yet."), nodeId));
     return false;
 }
 

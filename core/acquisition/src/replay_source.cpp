@@ -80,16 +80,21 @@ void ReplaySource::start() {
     if (state() == SourceState::Streaming) {
         return;
     }
-    const auto refuse = [this](const QString& message) {
+    const auto refuse = [this](const Error& error) {
         setState(SourceState::Failed);
-        Q_EMIT errorOccurred(message);
+        Q_EMIT errorOccurred(error);
     };
     if (!(m_speedFactor > 0.0) || !std::isfinite(m_speedFactor)) {
-        refuse(tr("The replay speed must be a positive factor (1 = as recorded)."));
+        refuse(makeError(ErrorCode::InvalidInput,
+                         REHAB_TR_NOOP("rehab::acquisition::ReplaySource",
+                                       "The replay speed must be a positive factor (1 = as "
+                                       "recorded).")));
         return;
     }
     if (m_recording.samples.empty()) {
-        refuse(tr("The recording holds no samples to replay."));
+        refuse(makeError(ErrorCode::InvalidInput,
+                         REHAB_TR_NOOP("rehab::acquisition::ReplaySource",
+                                       "The recording holds no samples to replay.")));
         return;
     }
     // Every sample's node must be declared, and each node's time must go forward.
@@ -101,17 +106,20 @@ void ReplaySource::start() {
         const auto& s = m_recording.samples[i];
         const auto node = lastTimeS.find(s.nodeId);
         if (node == lastTimeS.end()) {
-            refuse(tr("Sample %1 belongs to node %2, which the recording does not declare.")
-                       .arg(i + 1)
-                       .arg(s.nodeId));
+            refuse(makeError(ErrorCode::InvalidInput,
+                             REHAB_TR_NOOP("rehab::acquisition::ReplaySource",
+                                           "Sample %1 belongs to node %2, which the recording "
+                                           "does not declare."),
+                             i + 1, s.nodeId));
             return;
         }
         if (!std::isfinite(s.sample.timeS) || s.sample.timeS <= node->second ||
             (i > 0 && s.sample.timeS < m_recording.samples[i - 1].sample.timeS)) {
-            refuse(tr("Sample %1 (node %2) is out of time order; the recording cannot be "
-                      "replayed.")
-                       .arg(i + 1)
-                       .arg(s.nodeId));
+            refuse(makeError(ErrorCode::InvalidInput,
+                             REHAB_TR_NOOP("rehab::acquisition::ReplaySource",
+                                           "Sample %1 (node %2) is out of time order; the "
+                                           "recording cannot be replayed."),
+                             i + 1, s.nodeId));
             return;
         }
         node->second = s.sample.timeS;

@@ -7,6 +7,7 @@ SensorSource::SensorSource(QObject* parent)
     : QObject(parent) {
     // Batches cross threads (source thread -> pipeline thread) through queued connections.
     qRegisterMetaType<SampleBatch>();
+    qRegisterMetaType<rehab::Error>("rehab::Error");
     qRegisterMetaType<SourceState>();
     qRegisterMetaType<NodeStatusList>();
 }

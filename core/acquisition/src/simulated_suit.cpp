@@ -426,7 +426,10 @@ NodeStatusList SimulatedSuit::nodeStatus() const {
 
 bool SimulatedSuit::identifyNode(motion::NodeId nodeId, int seconds) {
     if (nodeId == 0 || nodeId > m_config.segments.size()) {
-        Q_EMIT errorOccurred(tr("The simulated suit has no node %1.").arg(nodeId));
+        Q_EMIT errorOccurred(makeError(ErrorCode::NotFound,
+                                       REHAB_TR_NOOP("rehab::acquisition::SimulatedSuit",
+                                                     "The simulated suit has no node %1."),
+                                       nodeId));
         return false;
     }
     // The simulated node decodes the command as firmware would: 1..30 s, else refused.
@@ -436,7 +439,10 @@ bool SimulatedSuit::identifyNode(motion::NodeId nodeId, int seconds) {
     const auto bytes = protocol::encodeControl(command);
     const auto decoded = protocol::decodeControl(bytes);
     if (!decoded || seconds < 1 || seconds > 30) {
-        Q_EMIT errorOccurred(tr("A node blinks for 1 to 30 seconds, not %1.").arg(seconds));
+        Q_EMIT errorOccurred(makeError(ErrorCode::InvalidInput,
+                                       REHAB_TR_NOOP("rehab::acquisition::SimulatedSuit",
+                                                     "A node blinks for 1 to 30 seconds, not %1."),
+                                       seconds));
         return false;
     }
     {
@@ -495,16 +501,22 @@ void SimulatedSuit::start() {
     if (m_config.segments.empty() || !(m_config.sampleRateHz > 0.0) ||
         !(m_config.timeScale > 0.0)) {
         setState(SourceState::Failed);
-        Q_EMIT errorOccurred(tr("The simulated suit needs at least one node, a positive sampling "
-                                "rate and a positive time scale."));
+        Q_EMIT errorOccurred(makeError(ErrorCode::InvalidInput,
+                                       REHAB_TR_NOOP("rehab::acquisition::SimulatedSuit",
+                                                     "The simulated suit needs at least one node, "
+                                                     "a positive sampling rate and a positive "
+                                                     "time scale.")));
         return;
     }
     if (m_config.segments.size() > 0xFFFE || m_config.radio.lossFraction < 0.0 ||
         m_config.radio.lossFraction >= 1.0 || m_config.radio.jitterS < 0.0 ||
         m_config.radio.latencyS < 0.0) {
         setState(SourceState::Failed);
-        Q_EMIT errorOccurred(tr("The simulated radio needs a packet loss below 100 % and "
-                                "non-negative latency and jitter."));
+        Q_EMIT errorOccurred(makeError(ErrorCode::InvalidInput,
+                                       REHAB_TR_NOOP("rehab::acquisition::SimulatedSuit",
+                                                     "The simulated radio needs a packet loss "
+                                                     "below 100 % and non-negative latency and "
+                                                     "jitter.")));
         return;
     }
     setState(SourceState::Streaming);

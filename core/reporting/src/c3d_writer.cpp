@@ -267,11 +267,14 @@ const char* c3dEndLabel(Segment segment) {
 
 Result<QByteArray> writeC3d(const MotionExport& motion) {
     if (motion.frames.empty()) {
-        return fail("The session has no frames to write.");
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::reporting", "The session has no frames to write."));
     }
     const auto frameCount = static_cast<std::int64_t>(motion.frames.size());
     if (frameCount > std::numeric_limits<std::int32_t>::max()) {
-        return fail("The session has too many frames for a C3D file.");
+        return fail(
+            ErrorCode::Unsupported,
+            REHAB_TR_NOOP("rehab::reporting", "The session has too many frames for a C3D file."));
     }
 
     // The points: joint centres and ends first, then the measured joints' angles.

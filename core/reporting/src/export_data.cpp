@@ -113,23 +113,27 @@ motion::Pose poseOf(const BodyFrame& frame) {
 
 Result<void> saveExportFile(const QString& filePath, const QByteArray& bytes) {
     if (filePath.isEmpty()) {
-        return fail("No output file was given.");
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::reporting", "No output file was given."));
     }
     QSaveFile file(filePath);
     if (!file.open(QIODevice::WriteOnly) || !restrictToOwner(file)) {
         const QString why = file.errorString();
         file.cancelWriting();
-        return fail(QStringLiteral("Cannot write '%1': %2").arg(filePath, why).toStdString());
+        return fail(ErrorCode::Io, REHAB_TR_NOOP("rehab::reporting", "Cannot write '%1': %2"),
+                    filePath, why);
     }
     if (file.write(bytes) != bytes.size()) {
         const QString why = file.errorString();
         file.cancelWriting();
-        return fail(QStringLiteral("Writing '%1' failed: %2").arg(filePath, why).toStdString());
+        return fail(ErrorCode::Io, REHAB_TR_NOOP("rehab::reporting", "Writing '%1' failed: %2"),
+                    filePath, why);
     }
     if (!file.commit()) {
-        return fail(QStringLiteral("Writing '%1' failed: %2 (disk full or no permission?)")
-                        .arg(filePath, file.errorString())
-                        .toStdString());
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting",
+                                  "Writing '%1' failed: %2 (disk full or no permission?)"),
+                    filePath, file.errorString());
     }
     return {};
 }

@@ -16,10 +16,6 @@ namespace rehab::reporting {
 
 namespace {
 
-tl::unexpected<Error> failWith(const QString& message) {
-    return fail(message.toStdString());
-}
-
 // A line break inside a header value would start a line the reader takes for data.
 QString singleLine(const QString& text) {
     QString line = text;
@@ -66,14 +62,18 @@ Result<void> writeRangeSummaryCsv(const QString& filePath, const SummaryHeader& 
                                   std::span<const motion::RangeSummary> ranges) {
     for (const motion::RangeSummary& range : ranges) {
         if (motion::index(range.channel) >= motion::kAngleChannelCount) {
-            return failWith(
-                u"Could not write %1: the summary contains an unknown angle channel."_s.arg(
-                    filePath));
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::reporting", "Could not write %1: the summary "
+                                                          "contains an unknown angle channel."),
+                        filePath);
         }
     }
     // QSaveFile would only notice at commit time, after writing a temporary file beside it.
     if (QFileInfo(filePath).isDir())
-        return failWith(u"Could not write %1: it is a folder."_s.arg(filePath));
+        return fail(
+            ErrorCode::InvalidInput,
+            REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: it is a folder."),
+            filePath);
 
     QString text;
     text += u"# rehabmotion-summary 1\n"_s;
@@ -93,16 +93,22 @@ Result<void> writeRangeSummaryCsv(const QString& filePath, const SummaryHeader& 
     if (!file.open(QIODevice::WriteOnly) || !restrictToOwner(file)) {
         const QString reason = file.errorString();
         file.cancelWriting();
-        return failWith(u"Could not write %1: %2"_s.arg(filePath, reason));
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: %2"),
+                    filePath, reason);
     }
     const QByteArray bytes = text.toUtf8();
     if (file.write(bytes) != bytes.size()) {
         const QString reason = file.errorString();
         file.cancelWriting();
-        return failWith(u"Could not write %1: %2"_s.arg(filePath, reason));
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: %2"),
+                    filePath, reason);
     }
     if (!file.commit())
-        return failWith(u"Could not write %1: %2"_s.arg(filePath, file.errorString()));
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: %2"),
+                    filePath, file.errorString());
     return {};
 }
 

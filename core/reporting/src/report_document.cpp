@@ -696,7 +696,9 @@ QString ReportDocument::title() const {
 Result<void> ReportDocument::writePdf(const QString& filePath) const {
     if (QFileInfo(filePath).isDir()) {
         return fail(
-            ReportText::tr("Could not write %1: it is a folder.").arg(filePath).toStdString());
+            ErrorCode::InvalidInput,
+            REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: it is a folder."),
+            filePath);
     }
     // QSaveFile renames the finished file over the target, so a failure keeps an earlier report.
     QSaveFile file(filePath);
@@ -704,7 +706,9 @@ Result<void> ReportDocument::writePdf(const QString& filePath) const {
     if (!file.open(QIODevice::WriteOnly) || !restrictToOwner(file)) {
         const QString reason = file.errorString();
         file.cancelWriting();
-        return fail(ReportText::tr("Could not write %1: %2").arg(filePath, reason).toStdString());
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: %2"),
+                    filePath, reason);
     }
     {
         QPdfWriter writer(&file);
@@ -720,9 +724,10 @@ Result<void> ReportDocument::writePdf(const QString& filePath) const {
         QPainter painter;
         if (!painter.begin(&writer)) {
             file.cancelWriting();
-            return fail(ReportText::tr("Could not write %1: the PDF could not be started.")
-                            .arg(filePath)
-                            .toStdString());
+            return fail(ErrorCode::Io,
+                        REHAB_TR_NOOP("rehab::reporting::ReportText",
+                                      "Could not write %1: the PDF could not be started."),
+                        filePath);
         }
         for (int i = 0; i < pageCount(); ++i) {
             if (i > 0)
@@ -732,9 +737,9 @@ Result<void> ReportDocument::writePdf(const QString& filePath) const {
         painter.end();
     }
     if (!file.commit()) {
-        return fail(ReportText::tr("Could not write %1: %2")
-                        .arg(filePath, file.errorString())
-                        .toStdString());
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::reporting::ReportText", "Could not write %1: %2"),
+                    filePath, file.errorString());
     }
     return {};
 }

@@ -234,12 +234,11 @@ QStringList AppSettings::problemMessages() const {
 Result<void> AppSettings::sync() {
     m_settings->sync();
     if (m_settings->status() == QSettings::AccessError) {
-        return fail(QCoreApplication::translate(
-                        "rehab::session::AppSettings",
-                        "Cannot write the settings file %1. Check that its folder exists and that "
-                        "you may write to it.")
-                        .arg(filePath())
-                        .toStdString());
+        return fail(ErrorCode::Io,
+                    REHAB_TR_NOOP("rehab::session::AppSettings",
+                                  "Cannot write the settings file %1. Check that its folder exists "
+                                  "and that you may write to it."),
+                    filePath());
     }
     return {};
 }

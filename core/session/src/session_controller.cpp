@@ -396,10 +396,12 @@ std::uint64_t SessionController::droppedQueueSamples() const {
 }
 
 void SessionController::onQueueOverflowed(quint64 droppedTotal) {
-    Q_EMIT errorOccurred(tr("The computer could not keep up with the sensors: %n sample(s) were "
-                            "lost before processing. Close other programs; the recording "
-                            "shows the gap.",
-                            nullptr, static_cast<int>(std::min<quint64>(droppedTotal, INT_MAX))));
+    Q_EMIT errorOccurred(makeCountedError(
+        ErrorCode::Busy,
+        REHAB_TR_N_NOOP("rehab::session::SessionController",
+                        "The computer could not keep up with the sensors: %n sample(s) were lost "
+                        "before processing. Close other programs; the recording shows the gap."),
+        static_cast<int>(std::min<quint64>(droppedTotal, INT_MAX))));
 }
 
 bool SessionController::isStreaming() const {
@@ -503,7 +505,7 @@ RecordingSummary SessionController::stopRecording() {
             processStoredResult(summary.storedSessionId, m_writer->connectionSettings());
             summary.storedResultPending = true;
         } else {
-            summary.storageError = QString::fromStdString(finished.error().message);
+            summary.storageError = finished.error();
         }
         m_writer.reset();
     }

@@ -24,10 +24,6 @@ using motion::Segment;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-QString trSessionExport(const char* text) {
-    return QCoreApplication::translate("rehab::session::SessionExport", text);
-}
-
 QString fromStd(std::string_view s) {
     return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
@@ -94,11 +90,9 @@ std::array<bool, motion::kSegmentCount> segmentsWithNodes(const storage::Session
 Result<storage::SessionRecord> loadSession(storage::Database& database, std::int64_t sessionId) {
     auto session = database.sessions().get(sessionId);
     if (!session) {
-        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                      "Cannot export session %1: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(session.error().message))
-                        .toStdString());
+        return fail(session.error().code,
+                    REHAB_TR_NOOP("rehab::session::SessionExport", "Cannot export session %1: %2"),
+                    sessionId, session.error());
     }
     return session;
 }
@@ -120,22 +114,18 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
     for (const storage::SessionNode& node : session->nodes) {
         const auto segment = motion::segmentFromName(node.segment.toStdString());
         if (!segment) {
-            return fail(trSessionExport(
-                            QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                              "Cannot export session %1: node %2 sits on '%3', a "
-                                              "segment this program does not know."))
-                            .arg(sessionId)
-                            .arg(node.nodeId)
-                            .arg(node.segment)
-                            .toStdString());
+            return fail(ErrorCode::Unsupported,
+                        REHAB_TR_NOOP("rehab::session::SessionExport",
+                                      "Cannot export session %1: node %2 sits on '%3', a segment "
+                                      "this program does not know."),
+                        sessionId, node.nodeId, node.segment);
         }
         auto samples = database.recordings().rawSamples(sessionId, node.nodeId);
         if (!samples) {
-            return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                          "Cannot export session %1: %2"))
-                            .arg(sessionId)
-                            .arg(QString::fromStdString(samples.error().message))
-                            .toStdString());
+            return fail(
+                samples.error().code,
+                REHAB_TR_NOOP("rehab::session::SessionExport", "Cannot export session %1: %2"),
+                sessionId, samples.error());
         }
         if (samples->empty()) {
             continue; // a node that delivered nothing is not part of the recording
@@ -144,10 +134,10 @@ Result<motion::RawRecording> rawRecordingOf(storage::Database& database, std::in
         recording.samples.insert(recording.samples.end(), samples->begin(), samples->end());
     }
     if (recording.samples.empty()) {
-        return fail(trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                                      "Session %1 holds no raw samples to export."))
-                        .arg(sessionId)
-                        .toStdString());
+        return fail(ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::session::SessionExport",
+                                  "Session %1 holds no raw samples to export."),
+                    sessionId);
     }
     std::stable_sort(recording.samples.begin(), recording.samples.end(),
                      [](const motion::NodeSample& a, const motion::NodeSample& b) {
@@ -282,11 +272,10 @@ Result<motion::RecordingAngles> storedAnglesOfSession(storage::Database& databas
         angles.channels.push_back(info.channel);
     }
     if (angles.channels.empty() || angles.timesS.empty()) {
-        return fail(
-            trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                              "Session %1 holds no joint angles to export."))
-                .arg(sessionId)
-                .toStdString());
+        return fail(ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::session::SessionExport",
+                                  "Session %1 holds no joint angles to export."),
+                    sessionId);
     }
     return angles;
 }
@@ -301,12 +290,10 @@ Result<reporting::MotionExport> livePlaybackMotion(storage::Database& database,
                                                    reporting::ExportMetadata metadata) {
     auto timeline = playStoredSession(database, sessionId);
     if (!timeline) {
-        return fail(
-            trSessionExport(QT_TRANSLATE_NOOP("rehab::session::SessionExport",
-                                              "Cannot compute the motion of session %1: %2"))
-                .arg(sessionId)
-                .arg(QString::fromStdString(timeline.error().message))
-                .toStdString());
+        return fail(timeline.error().code,
+                    REHAB_TR_NOOP("rehab::session::SessionExport",
+                                  "Cannot compute the motion of session %1: %2"),
+                    sessionId, timeline.error());
     }
     auto body = motion::defaultSkeletonDefinition().bodyModel(timeline->subjectHeightM);
     if (!body) {

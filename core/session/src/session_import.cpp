@@ -42,33 +42,32 @@ Result<storage::PatientRecord> findPatientByClinicId(storage::Database& database
     if (const std::optional<std::int64_t> id = database.patients().findId(wanted)) {
         return database.patients().get(*id);
     }
-    return fail(trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
-                                                  "No patient has the clinic identifier '%1'."))
-                    .arg(wanted)
-                    .toStdString());
+    return fail(ErrorCode::NotFound,
+                REHAB_TR_NOOP("rehab::session::SessionImport",
+                              "No patient has the clinic identifier '%1'."),
+                wanted);
 }
 
 Result<ImportResult> importRawRecording(storage::Database& database, std::int64_t patientId,
                                         const QString& filePath, const ImportOptions& options) {
     const QString fileName = QFileInfo(filePath).fileName();
-    const auto failed = [&](const std::string& why) {
-        return fail(trSessionImport(QT_TRANSLATE_NOOP("rehab::session::SessionImport",
-                                                      "Cannot import '%1': %2"))
-                        .arg(fileName, QString::fromStdString(why))
-                        .toStdString());
+    const auto failed = [&](const Error& why) {
+        return fail(why.code,
+                    REHAB_TR_NOOP("rehab::session::SessionImport", "Cannot import '%1': %2"),
+                    fileName, why);
     };
     auto patient = database.patients().get(patientId);
     if (!patient) {
-        return failed(patient.error().message);
+        return failed(patient.error());
     }
     // Everything that can fail with the file is checked here, before the writer stores anything.
     auto recording = motion::readRawCsvFile(filePath.toStdString());
     if (!recording) {
-        return failed(recording.error().message);
+        return failed(recording.error());
     }
     auto angles = motion::computeRecordingAngles(*recording, options.processing);
     if (!angles) {
-        return failed(angles.error().message);
+        return failed(angles.error());
     }
 
     ImportResult result;
@@ -122,7 +121,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
         }
         auto calibrationId = database.calibrations().add(input.nodes[n].calibration);
         if (!calibrationId) {
-            return failed(calibrationId.error().message);
+            return failed(calibrationId.error());
         }
         header.nodes[n].calibrationId = *calibrationId;
     }
@@ -130,7 +129,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
     storage::RecordingWriter writer(database.settings());
     auto sessionId = writer.start(header);
     if (!sessionId) {
-        return failed(sessionId.error().message);
+        return failed(sessionId.error());
     }
     // The samples as the estimator took them (at the store's precision), so that the stored result
     // below is computed from exactly what `rehabmotion-cli angles` computes from.
@@ -162,7 +161,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
 
     const std::vector<motion::RangeSummary> ranges = rangeSummariesOf(angles->summary);
     if (auto finished = writer.finish(recording->endTimeS() - startS, ranges); !finished) {
-        return failed(finished.error().message);
+        return failed(finished.error());
     }
     result.sessionId = *sessionId;
 
@@ -191,7 +190,7 @@ Result<ImportResult> importRawRecording(storage::Database& database, std::int64_
                 .arg(static_cast<qulonglong>(result.sampleCount))
                 .arg(result.simulated ? QStringLiteral(", simulated") : QString()));
         !logged) {
-        return failed(logged.error().message);
+        return failed(logged.error());
     }
     return result;
 }

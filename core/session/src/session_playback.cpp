@@ -7,7 +7,6 @@
 #include "rehab/session/stored_replay.h"
 #include "rehab/storage/database.h"
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -20,11 +19,6 @@ namespace rehab::session {
 namespace {
 
 constexpr double kDefaultHeightM = 1.75;
-
-// The texts are marked with QT_TRANSLATE_NOOP at each use so that lupdate finds them.
-QString trSessionPlayback(const char* text) {
-    return QCoreApplication::translate("rehab::session::SessionPlayback", text);
-}
 
 } // namespace
 
@@ -58,10 +52,11 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
                                       const PlaybackOptions& options) {
     const double heightM = options.subjectHeightM > 0.0 ? options.subjectHeightM : kDefaultHeightM;
     if (recording.nodes.empty() || recording.samples.empty()) {
-        return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                        "The recording holds no sensor nodes or no "
-                                                        "samples; there is nothing to play."))
-                        .toStdString());
+        return fail(
+            ErrorCode::InvalidInput,
+            REHAB_TR_NOOP(
+                "rehab::session::SessionPlayback",
+                "The recording holds no sensor nodes or no samples; there is nothing to play."));
     }
     motion::EstimatorInput input;
     input.nodes = estimatorNodesOf(recording.nodes, options.pipeline);
@@ -74,14 +69,11 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     if (!(recording.sampleRateHz > 0.0) || !std::isfinite(recording.sampleRateHz) ||
         !motion::BodyModel::fromHeight(heightM)) {
         return fail(
-            trSessionPlayback(
-                QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                  "The recording cannot be played for a subject of %1 m at "
-                                  "%2 Hz: the height must lie between 0.5 and 2.5 m and the "
-                                  "rate must be positive."))
-                .arg(heightM, 0, 'f', 2)
-                .arg(recording.sampleRateHz)
-                .toStdString());
+            ErrorCode::InvalidInput,
+            REHAB_TR_NOOP("rehab::session::SessionPlayback",
+                          "The recording cannot be played for a subject of %1 m at %2 Hz: the "
+                          "height must lie between 0.5 and 2.5 m and the rate must be positive."),
+            QString::number(heightM, 'f', 2), QString::number(recording.sampleRateHz));
     }
     motion::OfflineParams offline = options.offline;
     bool cancelled = false;
@@ -95,15 +87,14 @@ Result<SessionTimeline> playRecording(const acquisition::ReplayRecording& record
     auto estimate = motion::estimateRecording(input, offline);
     if (!estimate) {
         if (cancelled) {
-            return fail(trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                            "Playing the recording was cancelled."))
-                            .toStdString());
+            return fail(ErrorCode::Cancelled,
+                        REHAB_TR_NOOP("rehab::session::SessionPlayback",
+                                      "Playing the recording was cancelled."));
         }
-        return fail(
-            trSessionPlayback(QT_TRANSLATE_NOOP("rehab::session::SessionPlayback",
-                                                "No sample of the recording belongs to one of "
-                                                "its nodes; there is nothing to play."))
-                .toStdString());
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::session::SessionPlayback",
+                                  "No sample of the recording belongs to one of its nodes; there "
+                                  "is nothing to play."));
     }
 
     SessionTimeline timeline;

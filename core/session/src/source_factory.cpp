@@ -7,7 +7,6 @@
 #include "rehab/motion/raw_recording.h"
 #include "rehab/session/stored_replay.h"
 
-#include <QCoreApplication>
 #include <QFileInfo>
 #include <algorithm>
 
@@ -37,10 +36,10 @@ Result<double> parseSpeedFactor(const QString& text) {
     bool ok = false;
     const double factor = text.toDouble(&ok);
     if (!ok || !speedFactorInRange(factor)) {
-        return fail(QCoreApplication::translate(
-                        "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
-                        .arg(text)
-                        .toStdString());
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("main", "--speed needs a factor above 0 and at most 1000, not "
+                                          "'%1'."),
+                    text);
     }
     return factor;
 }
@@ -49,16 +48,15 @@ Result<std::unique_ptr<acquisition::SensorSource>> makeSensorSource(const Source
     using acquisition::SensorSource;
     if (!choice.replayPath.isEmpty()) {
         if (!speedFactorInRange(choice.speedFactor)) {
-            return fail(QCoreApplication::translate(
-                            "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
-                            .arg(choice.speedFactor)
-                            .toStdString());
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("main", "--speed needs a factor above 0 and at most 1000, "
+                                              "not '%1'."),
+                        QString::number(choice.speedFactor));
         }
         auto raw = motion::readRawCsvFile(choice.replayPath.toStdString());
         if (!raw) {
-            return fail(QCoreApplication::translate("main", "Cannot replay %1: %2")
-                            .arg(choice.replayPath, QString::fromStdString(raw.error().message))
-                            .toStdString());
+            return fail(raw.error().code, REHAB_TR_NOOP("main", "Cannot replay %1: %2"),
+                        choice.replayPath, raw.error());
         }
         auto recording =
             acquisition::ReplayRecording::fromRaw(*raw, QFileInfo(choice.replayPath).fileName());
@@ -83,19 +81,18 @@ Result<std::unique_ptr<acquisition::SensorSource>> makeSensorSource(const Source
         return std::unique_ptr<SensorSource>(
             std::make_unique<acquisition::BleSource>(std::move(config)));
     }
-    return fail(QCoreApplication::translate(
-                    "main", "Unknown --source '%1': use sim or ble (or --replay FILE).")
-                    .arg(choice.sourceName)
-                    .toStdString());
+    return fail(ErrorCode::InvalidInput,
+                REHAB_TR_NOOP("main", "Unknown --source '%1': use sim or ble (or --replay FILE)."),
+                choice.sourceName);
 }
 
 Result<std::unique_ptr<acquisition::SensorSource>>
 makeStoredSessionSource(storage::Database& database, std::int64_t sessionId, double speedFactor) {
     if (!speedFactorInRange(speedFactor)) {
-        return fail(QCoreApplication::translate(
-                        "main", "--speed needs a factor above 0 and at most 1000, not '%1'.")
-                        .arg(speedFactor)
-                        .toStdString());
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("main", "--speed needs a factor above 0 and at most 1000, not "
+                                          "'%1'."),
+                    QString::number(speedFactor));
     }
     auto recording = replayRecordingOfSession(database, sessionId);
     if (!recording) {

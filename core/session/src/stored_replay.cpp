@@ -21,21 +21,30 @@ QString trStoredReplay(const char* text) {
 /// The checks of a raw CSV import (input_limits.h) once more on what the database returns: a
 /// session stored by an older version, or a database edited by hand, must not size the replay's
 /// buffers or reach the pipeline either. Empty when plausible.
-std::optional<std::string>
-implausibleStoredSamples(motion::NodeId nodeId, const std::vector<motion::NodeSample>& samples) {
+std::optional<Error> implausibleStoredSamples(motion::NodeId nodeId,
+                                              const std::vector<motion::NodeSample>& samples) {
     double lastTimeS = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const motion::ImuSample& sample = samples[i].sample;
-        const std::string where =
-            "stored sample " + std::to_string(i + 1) + " of node " + std::to_string(nodeId) + ": ";
+        const auto where = [&](const Error& problem) {
+            return makeError(
+                ErrorCode::InvalidInput,
+                REHAB_TR_NOOP("rehab::session::StoredReplay", "stored sample %1 of node %2: %3"),
+                i + 1, nodeId, problem);
+        };
         if (auto bad = motion::limits::checkSampleValues(sample)) {
-            return where + *bad;
+            return where(*bad);
         }
         if (!(sample.timeS > lastTimeS)) {
-            return where + "its time is not after the sample before it.";
+            return where(makeError(ErrorCode::InvalidInput,
+                                   REHAB_TR_NOOP("rehab::session::StoredReplay",
+                                                 "its time is not after the sample before it.")));
         }
         if (sample.timeS - samples.front().sample.timeS > motion::limits::kMaxDurationS) {
-            return where + "it lies more than 24 hours after the node's first sample.";
+            return where(makeError(ErrorCode::InvalidInput,
+                                   REHAB_TR_NOOP("rehab::session::StoredReplay",
+                                                 "it lies more than 24 hours after the node's "
+                                                 "first sample.")));
         }
         lastTimeS = sample.timeS;
     }
@@ -48,29 +57,29 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
                                                               std::int64_t sessionId) {
     auto session = database.sessions().get(sessionId);
     if (!session) {
-        return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                     "Cannot replay session %1: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(session.error().message))
-                        .toStdString());
+        return fail(session.error().code,
+                    REHAB_TR_NOOP("rehab::session::StoredReplay", "Cannot replay session %1: %2"),
+                    sessionId, session.error());
     }
-    const auto cannotReplay = [sessionId](const std::string& why) {
-        return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                     "Cannot replay session %1: %2"))
-                        .arg(sessionId)
-                        .arg(QString::fromStdString(why))
-                        .toStdString());
+    const auto cannotReplay = [sessionId](const Error& why) {
+        return fail(why.code,
+                    REHAB_TR_NOOP("rehab::session::StoredReplay", "Cannot replay session %1: %2"),
+                    sessionId, why);
     };
     // 0 is what sessions stored before the rate was kept say; anything else must be plausible.
     if (session->sampleRateHz != 0.0) {
         if (auto bad = motion::limits::checkSampleRate(session->sampleRateHz)) {
-            return cannotReplay("the session's " + *bad);
+            return cannotReplay(
+                makeError(ErrorCode::InvalidInput,
+                          REHAB_TR_NOOP("rehab::session::StoredReplay", "the session's %1"), *bad));
         }
     }
     if (session->nodes.size() > motion::limits::kMaxNodes) {
-        return cannotReplay("the session has " + std::to_string(session->nodes.size()) +
-                            " nodes, more than the " + std::to_string(motion::limits::kMaxNodes) +
-                            " of a suit.");
+        return cannotReplay(makeError(ErrorCode::InvalidInput,
+                                      REHAB_TR_NOOP("rehab::session::StoredReplay",
+                                                    "the session has %1 nodes, more than the %2 "
+                                                    "of a suit."),
+                                      session->nodes.size(), motion::limits::kMaxNodes));
     }
     acquisition::ReplayRecording recording;
     recording.sampleRateHz = session->sampleRateHz > 0.0 ? session->sampleRateHz : 100.0;
@@ -82,23 +91,15 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
     for (const storage::SessionNode& node : session->nodes) {
         const auto segment = motion::segmentFromName(node.segment.toStdString());
         if (!segment) {
-            return fail(
-                trStoredReplay(QT_TRANSLATE_NOOP(
-                                   "rehab::session::StoredReplay",
-                                   "Cannot replay session %1: node %2 sits on '%3', a segment this "
-                                   "program does not know."))
-                    .arg(sessionId)
-                    .arg(node.nodeId)
-                    .arg(node.segment)
-                    .toStdString());
+            return fail(ErrorCode::Unsupported,
+                        REHAB_TR_NOOP("rehab::session::StoredReplay",
+                                      "Cannot replay session %1: node %2 sits on '%3', a segment "
+                                      "this program does not know."),
+                        sessionId, node.nodeId, node.segment);
         }
         auto samples = database.recordings().rawSamples(sessionId, node.nodeId);
         if (!samples) {
-            return fail(trStoredReplay(QT_TRANSLATE_NOOP("rehab::session::StoredReplay",
-                                                         "Cannot replay session %1: %2"))
-                            .arg(sessionId)
-                            .arg(QString::fromStdString(samples.error().message))
-                            .toStdString());
+            return cannotReplay(samples.error());
         }
         if (auto bad = implausibleStoredSamples(node.nodeId, *samples)) {
             return cannotReplay(*bad);
@@ -107,13 +108,11 @@ Result<acquisition::ReplayRecording> replayRecordingOfSession(storage::Database&
         recording.samples.insert(recording.samples.end(), samples->begin(), samples->end());
     }
     if (recording.samples.empty()) {
-        return fail(
-            trStoredReplay(QT_TRANSLATE_NOOP(
-                               "rehab::session::StoredReplay",
-                               "Session %1 holds no raw samples to replay (it was recorded before "
-                               "recordings kept them, or nothing was committed)."))
-                .arg(sessionId)
-                .toStdString());
+        return fail(ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::session::StoredReplay",
+                                  "Session %1 holds no raw samples to replay (it was recorded "
+                                  "before recordings kept them, or nothing was committed)."),
+                    sessionId);
     }
     // Each node's samples are in time order; interleave them as a live source delivers them.
     std::stable_sort(recording.samples.begin(), recording.samples.end(),

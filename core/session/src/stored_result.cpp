@@ -3,7 +3,6 @@
 
 #include "rehab/motion/recording_angles.h"
 
-#include <QCoreApplication>
 #include <QMetaObject>
 #include <QThread>
 #include <algorithm>
@@ -13,14 +12,6 @@
 #include <string>
 
 namespace rehab::session {
-
-namespace {
-
-QString trStoredResult(const char* text) {
-    return QCoreApplication::translate("rehab::session::StoredResult", text);
-}
-
-} // namespace
 
 double exerciseStartOf(const std::vector<storage::Marker>& markers, double firstSampleS) {
     double startS = firstSampleS;
@@ -93,28 +84,22 @@ Result<storage::ProcessedSessionResult> reprocessStoredSession(storage::Database
             (void)database.sessions().markResultFailed(sessionId, motion::kEstimatorVersion,
                                                        estimator, why);
         }
-        return fail(
-            trStoredResult(
-                QT_TRANSLATE_NOOP("rehab::session::StoredResult",
+        return fail(timeline.error().code,
+                    REHAB_TR_NOOP("rehab::session::StoredResult",
                                   "Session %1 could not be processed again; its raw samples are "
-                                  "kept and it has no summary: %2"))
-                .arg(sessionId)
-                .arg(why)
-                .toStdString());
+                                  "kept and it has no summary: %2"),
+                    sessionId, timeline.error());
     }
     const double firstS =
         input->recording.samples.empty() ? 0.0 : input->recording.samples.front().sample.timeS;
     storage::ProcessedSessionResult result =
         resultOfTimeline(*timeline, exerciseStartOf(input->markers, firstS), options);
     if (auto stored = database.sessions().storeResult(sessionId, result); !stored) {
-        return fail(
-            trStoredResult(QT_TRANSLATE_NOOP("rehab::session::StoredResult",
-                                             "The result of session %1 could not be stored; "
-                                             "the session keeps the angles computed while "
-                                             "recording: %2"))
-                .arg(sessionId)
-                .arg(QString::fromStdString(stored.error().message))
-                .toStdString());
+        return fail(stored.error().code,
+                    REHAB_TR_NOOP("rehab::session::StoredResult",
+                                  "The result of session %1 could not be stored; the session keeps "
+                                  "the angles computed while recording: %2"),
+                    sessionId, stored.error());
     }
     return result;
 }

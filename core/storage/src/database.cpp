@@ -20,7 +20,6 @@ using namespace Qt::StringLiterals;
 
 namespace rehab::storage {
 
-using detail::failWith;
 using detail::SqlConnection;
 
 namespace {
@@ -34,14 +33,17 @@ static_assert(sizeof(kSqliteMagic) == 16);
 Result<void> checkIsSqliteFile(const QString& filePath) {
     QFile file(filePath);
     if (!file.open(QIODevice::ReadOnly))
-        return failWith(u"Could not read %1: %2"_s.arg(filePath, file.errorString()));
+        return fail(file.exists() ? ErrorCode::Io : ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::storage", "Could not read %1: %2"), filePath,
+                    file.errorString());
     if (file.size() == 0)
         return {}; // SQLite treats an empty file as an empty database; so do we.
     const QByteArray head = file.read(sizeof(kSqliteMagic));
     if (head != QByteArray(kSqliteMagic, sizeof(kSqliteMagic))) {
-        return failWith(
-            u"%1 is not a RehabMotion database (it is not an SQLite file). The file was "
-            u"not changed."_s.arg(filePath));
+        return fail(ErrorCode::Database,
+                    REHAB_TR_NOOP("rehab::storage", "%1 is not a RehabMotion database (it is not "
+                                                    "an SQLite file). The file was not changed."),
+                    filePath);
     }
     return {};
 }
@@ -59,8 +61,11 @@ Result<QString> writeBackup(const SqlConnection& connection, std::int64_t fromVe
     {
         QFile file(path);
         if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly, kOwnerOnly)) {
-            return failWith(u"Could not create the backup %1 before updating the database: %2. "
-                            u"The database was not changed."_s.arg(path, file.errorString()));
+            return fail(ErrorCode::Io,
+                        REHAB_TR_NOOP("rehab::storage",
+                                      "Could not create the backup %1 before updating the "
+                                      "database: %2. The database was not changed."),
+                        path, file.errorString());
         }
     }
     if (Result<QSqlQuery> r = connection.run(u"write a backup before the schema update"_s,
@@ -70,7 +75,10 @@ Result<QString> writeBackup(const SqlConnection& connection, std::int64_t fromVe
         return tl::unexpected(r.error());
     }
     if (!QFile::setPermissions(path, kOwnerOnly))
-        return failWith(u"Could not restrict the permissions of the backup %1."_s.arg(path));
+        return fail(
+            ErrorCode::Io,
+            REHAB_TR_NOOP("rehab::storage", "Could not restrict the permissions of the backup %1."),
+            path);
     return path;
 }
 
@@ -115,24 +123,32 @@ Result<std::unique_ptr<Database>> Database::open(const ConnectionSettings& reque
     bool createdHere = false;
     if (settings.backend == Backend::Sqlite) {
         if (settings.filePath.trimmed().isEmpty())
-            return failWith(u"No database file was given."_s);
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::storage", "No database file was given."));
         const QFileInfo info(settings.filePath);
         settings.filePath = info.absoluteFilePath();
         const QString& path = settings.filePath;
         if (info.isDir())
-            return failWith(u"%1 is a folder, not a database file."_s.arg(path));
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::storage", "%1 is a folder, not a database file."),
+                        path);
         // A file we create ourselves is removed again if it cannot be set up, so that a failed
         // first start leaves no empty file behind.
         if (!info.exists()) {
             const QString folder = info.absolutePath();
             if (!QDir().mkpath(folder))
-                return failWith(u"Could not create the folder %1 for the database."_s.arg(folder));
+                return fail(ErrorCode::Io,
+                            REHAB_TR_NOOP("rehab::storage",
+                                          "Could not create the folder %1 for the database."),
+                            folder);
             // Patient data: readable by its owner only, from the first byte on. SQLite gives its
             // -wal and -shm files the permissions of the database file.
             QFile file(path);
             if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly, kOwnerOnly)) {
-                return failWith(
-                    u"Could not create the database file %1: %2"_s.arg(path, file.errorString()));
+                return fail(ErrorCode::Io,
+                            REHAB_TR_NOOP("rehab::storage", "Could not create the database file "
+                                                            "%1: %2"),
+                            path, file.errorString());
             }
             file.close();
             createdHere = true;
@@ -140,13 +156,17 @@ Result<std::unique_ptr<Database>> Database::open(const ConnectionSettings& reque
             if (Result<void> r = checkIsSqliteFile(path); !r)
                 return tl::unexpected(r.error());
             if (!info.isWritable()) {
-                return failWith(u"The database file %1 is read-only; RehabMotion needs to write "
-                                u"to it (check its permissions, or copy it). It was not "
-                                u"changed."_s.arg(path));
+                return fail(ErrorCode::Io,
+                            REHAB_TR_NOOP("rehab::storage",
+                                          "The database file %1 is read-only; RehabMotion needs "
+                                          "to write to it (check its permissions, or copy it). "
+                                          "It was not changed."),
+                            path);
             }
         }
     } else if (settings.databaseName.isEmpty()) {
-        return failWith(u"No PostgreSQL database name was given."_s);
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::storage", "No PostgreSQL database name was given."));
     }
 
     Result<std::unique_ptr<Database>> opened = [&]() -> Result<std::unique_ptr<Database>> {
@@ -165,9 +185,11 @@ Result<std::unique_ptr<Database>> Database::open(const ConnectionSettings& reque
 
         if (connection.isSqlite() && identity->isEmpty() &&
             !QFile::setPermissions(settings.filePath, kOwnerOnly)) {
-            return failWith(
-                u"Could not restrict the permissions of the new database file %1."_s.arg(
-                    settings.filePath));
+            return fail(ErrorCode::Io,
+                        REHAB_TR_NOOP("rehab::storage",
+                                      "Could not restrict the permissions of the new database "
+                                      "file %1."),
+                        settings.filePath);
         }
         if (identity->version < schema::kCurrentVersion) {
             // A database with data gets a backup first; PostgreSQL's backups are the server's

@@ -23,7 +23,6 @@ using namespace Qt::StringLiterals;
 
 namespace rehab::storage {
 
-using detail::failWith;
 using detail::sqlInteger;
 
 namespace {
@@ -123,7 +122,7 @@ struct RecordingWriter::Impl {
 
     void run(const SessionRecord& session, std::promise<Result<std::int64_t>>& started);
     Result<void> commit(const detail::SqlConnection& connection, Batch& batch, bool final);
-    void fail(const detail::SqlConnection* connection, const QString& message);
+    void fail(const detail::SqlConnection* connection, const Error& error);
 
     RecordingWriter* q;
     ConnectionSettings settings;
@@ -144,7 +143,7 @@ struct RecordingWriter::Impl {
     std::uint64_t flushServed = 0;
     State state = State::Idle;
     std::int64_t sessionId = 0;
-    QString error;
+    std::optional<Error> error;
     RecordingWriterStats stats;
     UnknownNodeTally unknownNodes;
 
@@ -156,19 +155,19 @@ struct RecordingWriter::Impl {
     double sampleRateHz = 0.0;
 };
 
-void RecordingWriter::Impl::fail(const detail::SqlConnection* connection, const QString& message) {
+void RecordingWriter::Impl::fail(const detail::SqlConnection* connection, const Error& failure) {
     // Keep what was written: a session that cannot be closed properly is marked interrupted if the
     // database still takes that small write, and is found by the next open's recovery otherwise.
     if (connection != nullptr && sessionId != 0)
         (void)detail::markInterrupted(*connection, sessionId);
     {
         const std::lock_guard lock(mutex);
-        error = message;
+        error = failure;
         state = State::Failed;
         flushServed = flushRequested;
     }
     progress.notify_all();
-    Q_EMIT q->errorOccurred(message);
+    Q_EMIT q->errorOccurred(failure);
 }
 
 Result<void> RecordingWriter::Impl::commit(const detail::SqlConnection& connection, Batch& batch,
@@ -418,8 +417,10 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
         if (!batch.empty() || finishing) {
             if (Result<void> r = commit(connection, batch, finishing); !r) {
                 fail(&connection,
-                     u"Recording stopped: %1 What was recorded until then is kept."_s.arg(
-                         QString::fromStdString(r.error().message)));
+                     makeError(r.error().code,
+                               REHAB_TR_NOOP("rehab::storage", "Recording stopped: %1 What was "
+                                                               "recorded until then is kept."),
+                               r.error()));
                 return;
             }
             Q_EMIT q->batchCommitted(stats.committedSamples, lastTimeS);
@@ -436,7 +437,9 @@ void RecordingWriter::Impl::run(const SessionRecord& session,
                 // Stopped without finish(): keep the data, say the session is incomplete.
                 (void)detail::markInterrupted(connection, sessionId);
                 const std::lock_guard lock(mutex);
-                error = u"The recording was stopped before it was finished."_s;
+                error = makeError(ErrorCode::Cancelled,
+                                  REHAB_TR_NOOP("rehab::storage", "The recording was stopped "
+                                                                  "before it was finished."));
             }
             return;
         }
@@ -462,7 +465,8 @@ RecordingWriter::~RecordingWriter() {
 
 Result<std::int64_t> RecordingWriter::start(const SessionRecord& session) {
     if (m_impl->thread != nullptr)
-        return failWith(u"This recording writer has already been started."_s);
+        return fail(ErrorCode::Busy, REHAB_TR_NOOP("rehab::storage", "This recording writer has "
+                                                                     "already been started."));
     if (Result<void> r = detail::validateSession(session); !r)
         return tl::unexpected(r.error());
     std::promise<Result<std::int64_t>> started;
@@ -476,7 +480,7 @@ Result<std::int64_t> RecordingWriter::start(const SessionRecord& session) {
         m_impl->thread->wait();
         const std::lock_guard lock(m_impl->mutex);
         m_impl->state = State::Failed;
-        m_impl->error = QString::fromStdString(id.error().message);
+        m_impl->error = id.error();
     }
     return id;
 }
@@ -525,15 +529,16 @@ void RecordingWriter::addMarker(double timeS, const QString& label) {
 Result<void> RecordingWriter::flush() {
     std::unique_lock lock(m_impl->mutex);
     if (m_impl->state == State::Failed)
-        return failWith(m_impl->error);
+        return tl::unexpected(*m_impl->error);
     if (m_impl->state != State::Recording)
-        return failWith(u"The recording writer is not recording."_s);
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::storage", "The recording writer is not recording."));
     const std::uint64_t ticket = ++m_impl->flushRequested;
     m_impl->wake.notify_all();
     m_impl->progress.wait(
         lock, [&] { return m_impl->flushServed >= ticket || m_impl->state != State::Recording; });
     if (m_impl->state == State::Failed)
-        return failWith(m_impl->error);
+        return tl::unexpected(*m_impl->error);
     return {};
 }
 
@@ -542,9 +547,10 @@ Result<void> RecordingWriter::finish(double durationS,
     {
         const std::lock_guard lock(m_impl->mutex);
         if (m_impl->state == State::Failed)
-            return failWith(m_impl->error);
+            return tl::unexpected(*m_impl->error);
         if (m_impl->state != State::Recording)
-            return failWith(u"The recording writer is not recording."_s);
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::storage", "The recording writer is not recording."));
         m_impl->finishRequested = true;
         m_impl->stopRequested = true;
         m_impl->finishDurationS = durationS;
@@ -554,7 +560,7 @@ Result<void> RecordingWriter::finish(double durationS,
     m_impl->thread->wait();
     const std::lock_guard lock(m_impl->mutex);
     if (m_impl->state == State::Failed)
-        return failWith(m_impl->error);
+        return tl::unexpected(*m_impl->error);
     return {};
 }
 
@@ -588,6 +594,11 @@ RecordingWriterStats RecordingWriter::stats() const {
 }
 
 QString RecordingWriter::errorMessage() const {
+    const std::lock_guard lock(m_impl->mutex);
+    return m_impl->error ? QString::fromStdString(m_impl->error->message) : QString();
+}
+
+std::optional<Error> RecordingWriter::error() const {
     const std::lock_guard lock(m_impl->mutex);
     return m_impl->error;
 }

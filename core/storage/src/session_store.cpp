@@ -99,7 +99,8 @@ Result<void> validateSession(const SessionRecord& session) {
         return failWith(u"The session's sample rate must be zero (unknown) or positive."_s);
     if (session.sampleRateHz != 0.0) {
         if (const auto implausible = motion::limits::checkSampleRate(session.sampleRateHz))
-            return failWith(u"The session's %1"_s.arg(QString::fromStdString(*implausible)));
+            return failWith(
+                u"The session's %1"_s.arg(QString::fromStdString(implausible->message)));
     }
     if (session.nodes.size() > motion::limits::kMaxNodes)
         return failWith(u"The session's setup lists more than %1 nodes."_s.arg(

@@ -6,6 +6,7 @@
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <atomic>
+#include <optional>
 
 using namespace Qt::StringLiterals;
 
@@ -32,42 +33,62 @@ constexpr int kSqliteCorrupt = 11;
 constexpr int kSqliteFull = 13;
 constexpr int kSqliteNotADatabase = 26;
 
-/// What the person at the workstation can do about an SQLite error, in their words; empty for
+/// What the person at the workstation can do about an SQLite error, in their words; nothing for
 /// errors a person cannot act on (those keep SQLite's text alone).
-QString adviceFor(const QSqlError& error, const QString& where) {
+std::optional<Error> adviceFor(const QSqlError& error, const QString& where) {
     bool ok = false;
     const int code = error.nativeErrorCode().toInt(&ok) & 0xff;
     if (!ok) {
-        return {};
+        return std::nullopt;
     }
     switch (code) {
     case kSqliteBusy:
     case kSqliteLocked:
-        return u"The database %1 is in use by another program (another RehabMotion window, or "
-               u"rehabmotion-cli). Close that program and try again; nothing was changed."_s.arg(
-                   where);
+        return makeError(ErrorCode::Busy,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "The database %1 is in use by another program (another "
+                                       "RehabMotion window, or rehabmotion-cli). Close that "
+                                       "program and try again; nothing was changed."),
+                         where);
     case kSqliteCorrupt:
-        return u"The database file %1 is damaged. It was not changed. Restore it from your "
-               u"backup, or give it to your IT support; RehabMotion can start with a new database "
-               u"file meanwhile (Settings, Database)."_s.arg(where);
+        return makeError(ErrorCode::Database,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "The database file %1 is damaged. It was not changed. "
+                                       "Restore it from your backup, or give it to your IT "
+                                       "support; RehabMotion can start with a new database file "
+                                       "meanwhile (Settings, Database)."),
+                         where);
     case kSqliteNotADatabase:
-        return u"%1 is not a database file, or its beginning is damaged. It was not changed. "
-               u"Choose the right file in Settings (Database), or restore it from your "
-               u"backup."_s.arg(where);
+        return makeError(ErrorCode::Database,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "%1 is not a database file, or its beginning is damaged. "
+                                       "It was not changed. Choose the right file in Settings "
+                                       "(Database), or restore it from your backup."),
+                         where);
     case kSqliteReadOnly:
-        return u"The database file %1 cannot be written (it or its folder is read-only). Nothing "
-               u"was changed; make it writable or choose another file in Settings."_s.arg(where);
+        return makeError(ErrorCode::Io,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "The database file %1 cannot be written (it or its folder "
+                                       "is read-only). Nothing was changed; make it writable or "
+                                       "choose another file in Settings."),
+                         where);
     case kSqliteFull:
-        return u"The disk holding the database %1 is full. What was stored before is kept; free "
-               u"some space and try again."_s.arg(where);
+        return makeError(ErrorCode::Io,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "The disk holding the database %1 is full. What was stored "
+                                       "before is kept; free some space and try again."),
+                         where);
     case kSqliteIoError:
         // What a full disk or a file size limit gives while writing, as well as a failing or
         // removed disk.
-        return u"The database %1 could not be written to the disk (it may be full, removed or "
-               u"failing). What was stored before is kept; free some space or check the disk, "
-               u"and try again."_s.arg(where);
+        return makeError(ErrorCode::Io,
+                         REHAB_TR_NOOP("rehab::storage",
+                                       "The database %1 could not be written to the disk (it may "
+                                       "be full, removed or failing). What was stored before is "
+                                       "kept; free some space or check the disk, and try again."),
+                         where);
     default:
-        return {};
+        return std::nullopt;
     }
 }
 
@@ -99,13 +120,18 @@ void SqlConnection::close() {
 Result<void> SqlConnection::open() {
     const QString driver = isSqlite() ? u"QSQLITE"_s : u"QPSQL"_s;
     if (!QSqlDatabase::isDriverAvailable(driver)) {
-        return failWith(isSqlite() ? u"Could not open %1: the SQLite driver of Qt is not installed "
-                                     u"(Debian package libqt6sql6-sqlite)."_s.arg(where())
-                                   : u"Could not open %1: the PostgreSQL driver of Qt is not "
-                                     u"installed (Debian package libqt6sql6-psql)."_s.arg(where()));
+        return fail(ErrorCode::Unsupported,
+                    isSqlite() ? REHAB_TR_NOOP("rehab::storage",
+                                               "Could not open %1: the SQLite driver of Qt is not "
+                                               "installed (Debian package libqt6sql6-sqlite).")
+                               : REHAB_TR_NOOP("rehab::storage",
+                                               "Could not open %1: the PostgreSQL driver of Qt is "
+                                               "not installed (Debian package libqt6sql6-psql)."),
+                    where());
     }
     if (const QString problem = m_settings.problem(); !problem.isEmpty())
-        return failWith(u"Could not open %1: %2"_s.arg(where(), problem));
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::storage", "Could not open %1: %2"), where(), problem);
     QSqlDatabase db = QSqlDatabase::addDatabase(driver, m_name);
     m_added = true;
     if (isSqlite()) {
@@ -126,10 +152,15 @@ Result<void> SqlConnection::open() {
         db.setConnectOptions(options);
     }
     if (!db.open()) {
-        const QString advice = isSqlite() ? adviceFor(db.lastError(), where()) : QString();
-        return failWith(advice.isEmpty() ? u"Could not open the database %1: %2"_s.arg(
-                                               where(), db.lastError().text())
-                                         : u"%1 (SQLite: %2)"_s.arg(advice, db.lastError().text()));
+        const std::optional<Error> advice =
+            isSqlite() ? adviceFor(db.lastError(), where()) : std::nullopt;
+        if (advice) {
+            return fail(advice->code, REHAB_TR_NOOP("rehab::storage", "%1 (SQLite: %2)"), *advice,
+                        db.lastError().text());
+        }
+        return fail(ErrorCode::Database,
+                    REHAB_TR_NOOP("rehab::storage", "Could not open the database %1: %2"), where(),
+                    db.lastError().text());
     }
     return {};
 }
@@ -143,15 +174,15 @@ Result<QSqlQuery> SqlConnection::run(const QString& what, const QString& sql,
     // bound.
     if (values.isEmpty()) {
         if (!query.exec(sql))
-            return failWith(failure(what, query.lastError()));
+            return tl::unexpected(failure(what, query.lastError()));
         return query;
     }
     if (!query.prepare(sql))
-        return failWith(failure(what, query.lastError()));
+        return tl::unexpected(failure(what, query.lastError()));
     for (const QVariant& value : values)
         query.addBindValue(value);
     if (!query.exec())
-        return failWith(failure(what, query.lastError()));
+        return tl::unexpected(failure(what, query.lastError()));
     return query;
 }
 
@@ -199,13 +230,17 @@ QString SqlConnection::beginStatement(bool forWriting) const {
     return u"BEGIN"_s;
 }
 
-QString SqlConnection::failure(const QString& what, const QSqlError& error) const {
-    const QString advice = isSqlite() ? adviceFor(error, where()) : QString();
-    if (!advice.isEmpty()) {
-        // The plain words first; what failed, in SQLite's words, for whoever repairs it.
-        return u"%1 (Could not %2: %3)"_s.arg(advice, what, error.text());
+Error SqlConnection::failure(const QString& what, const QSqlError& error) const {
+    const std::optional<Error> advice = isSqlite() ? adviceFor(error, where()) : std::nullopt;
+    if (advice) {
+        // The plain words first; what failed, in SQLite's words, for whoever repairs it (the
+        // statement's purpose stays English there, as SQLite's text does).
+        return makeError(advice->code, REHAB_TR_NOOP("rehab::storage", "%1 (Could not %2: %3)"),
+                         *advice, what, error.text());
     }
-    return u"Could not %1 in the database %2: %3"_s.arg(what, where(), error.text());
+    return makeError(ErrorCode::Database,
+                     REHAB_TR_NOOP("rehab::storage", "Could not %1 in the database %2: %3"), what,
+                     where(), error.text());
 }
 
 Transaction::~Transaction() {
@@ -279,20 +314,25 @@ Result<SchemaIdentity> identify(const SqlConnection& connection) {
 
 Result<void> checkIdentity(const SchemaIdentity& identity, const QString& where) {
     if (identity.applicationId != schema::kApplicationId && !identity.isEmpty()) {
-        return failWith(u"%1 is not a RehabMotion database (it holds the data of another "
-                        u"program). It was not changed."_s.arg(where));
+        return fail(ErrorCode::Database,
+                    REHAB_TR_NOOP("rehab::storage", "%1 is not a RehabMotion database (it holds "
+                                                    "the data of another program). It was not "
+                                                    "changed."),
+                    where);
     }
     if (identity.version > schema::kCurrentVersion) {
-        return failWith(u"The database %1 was written by a newer version of RehabMotion (schema "
-                        u"%2); this version understands up to %3. Update RehabMotion to open it. "
-                        u"It was not changed."_s.arg(where)
-                            .arg(identity.version)
-                            .arg(schema::kCurrentVersion));
+        return fail(ErrorCode::Unsupported,
+                    REHAB_TR_NOOP("rehab::storage",
+                                  "The database %1 was written by a newer version of RehabMotion "
+                                  "(schema %2); this version understands up to %3. Update "
+                                  "RehabMotion to open it. It was not changed."),
+                    where, identity.version, schema::kCurrentVersion);
     }
     if (identity.version < 0) {
-        return failWith(u"%1 has an invalid schema version (%2); it may be damaged. It was not "
-                        u"changed."_s.arg(where)
-                            .arg(identity.version));
+        return fail(ErrorCode::Database,
+                    REHAB_TR_NOOP("rehab::storage", "%1 has an invalid schema version (%2); it may "
+                                                    "be damaged. It was not changed."),
+                    where, identity.version);
     }
     return {};
 }

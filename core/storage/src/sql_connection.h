@@ -56,7 +56,7 @@ public:
     /// that a check followed by an insert cannot interleave with another writer.
     QString beginStatement(bool forWriting) const;
 
-    QString failure(const QString& what, const QSqlError& error) const;
+    Error failure(const QString& what, const QSqlError& error) const;
 
     /// True while a Transaction on this connection is open.
     bool inTransaction() const { return m_openTransactions > 0; }

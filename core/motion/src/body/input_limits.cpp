@@ -14,12 +14,34 @@ std::string number(double value) {
     return buffer.data();
 }
 
-std::optional<std::string> checkVector(const Eigen::Vector3d& v, double limit, const char* what,
-                                       const char* fullScale) {
+/// Which quantity a vector is, for the message (each text a whole sentence for the translators).
+enum class LimitQuantity { AngularRate, Acceleration, MagneticField };
+
+std::optional<Error> checkVector(const Eigen::Vector3d& v, double limit, LimitQuantity quantity) {
     for (int i = 0; i < 3; ++i) {
         if (!std::isfinite(v[i]) || std::abs(v[i]) > limit * kFullScaleMargin) {
-            return std::string(what) + "xyz"[i] + " = " + number(v[i]) +
-                   " lies outside the sensor's full scale (" + fullScale + ").";
+            const char axis = "xyz"[i];
+            switch (quantity) {
+            case LimitQuantity::AngularRate:
+                return makeError(
+                    ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::motion",
+                                  "the angular rate gyr_%1 = %2 lies outside the "
+                                  "sensor's full scale (+-2000 deg/s = +-34.9 rad/s)."),
+                    axis, number(v[i]));
+            case LimitQuantity::Acceleration:
+                return makeError(ErrorCode::InvalidInput,
+                                 REHAB_TR_NOOP("rehab::motion",
+                                               "the acceleration acc_%1 = %2 lies outside the "
+                                               "sensor's full scale (+-16 g = +-156.9 m/s^2)."),
+                                 axis, number(v[i]));
+            case LimitQuantity::MagneticField:
+                return makeError(ErrorCode::InvalidInput,
+                                 REHAB_TR_NOOP("rehab::motion",
+                                               "the magnetic field mag_%1 = %2 lies outside the "
+                                               "sensor's full scale (+-4912 uT)."),
+                                 axis, number(v[i]));
+            }
         }
     }
     return std::nullopt;
@@ -27,37 +49,41 @@ std::optional<std::string> checkVector(const Eigen::Vector3d& v, double limit, c
 
 } // namespace
 
-std::optional<std::string> checkSampleRate(double rateHz) {
+std::optional<Error> checkSampleRate(double rateHz) {
     if (!std::isfinite(rateHz) || rateHz < kMinSampleRateHz || rateHz > kMaxSampleRateHz) {
-        return "the sampling rate " + number(rateHz) + " Hz is outside " +
-               number(kMinSampleRateHz) + "-" + number(kMaxSampleRateHz) +
-               " Hz, the rates an inertial node delivers.";
+        return makeError(ErrorCode::InvalidInput,
+                         REHAB_TR_NOOP("rehab::motion",
+                                       "the sampling rate %1 Hz is outside %2-%3 Hz, the rates an "
+                                       "inertial node delivers."),
+                         number(rateHz), number(kMinSampleRateHz), number(kMaxSampleRateHz));
     }
     return std::nullopt;
 }
 
-std::optional<std::string> checkTime(double timeS) {
+std::optional<Error> checkTime(double timeS) {
     if (!std::isfinite(timeS) || std::abs(timeS) > kMaxAbsTimeS) {
-        return "the time " + number(timeS) + " s is not a finite session time (at most " +
-               number(kMaxAbsTimeS) + " s from zero).";
+        return makeError(ErrorCode::InvalidInput,
+                         REHAB_TR_NOOP("rehab::motion",
+                                       "the time %1 s is not a finite session time (at most %2 s "
+                                       "from zero)."),
+                         number(timeS), number(kMaxAbsTimeS));
     }
     return std::nullopt;
 }
 
-std::optional<std::string> checkSampleValues(const ImuSample& sample) {
+std::optional<Error> checkSampleValues(const ImuSample& sample) {
     if (auto bad = checkTime(sample.timeS)) {
         return bad;
     }
-    if (auto bad = checkVector(sample.gyrRadPerS, kGyrFullScaleRadPerS, "the angular rate gyr_",
-                               "+-2000 deg/s = +-34.9 rad/s")) {
+    if (auto bad =
+            checkVector(sample.gyrRadPerS, kGyrFullScaleRadPerS, LimitQuantity::AngularRate)) {
         return bad;
     }
-    if (auto bad = checkVector(sample.accMPerS2, kAccFullScaleMPerS2, "the acceleration acc_",
-                               "+-16 g = +-156.9 m/s^2")) {
+    if (auto bad =
+            checkVector(sample.accMPerS2, kAccFullScaleMPerS2, LimitQuantity::Acceleration)) {
         return bad;
     }
-    return checkVector(sample.magMicroT, kMagFullScaleMicroT, "the magnetic field mag_",
-                       "+-4912 uT");
+    return checkVector(sample.magMicroT, kMagFullScaleMicroT, LimitQuantity::MagneticField);
 }
 
 } // namespace rehab::motion::limits

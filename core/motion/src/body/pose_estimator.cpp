@@ -109,7 +109,7 @@ Result<void> PoseEstimator::configure(std::span<const EstimatorNode> nodes, doub
     // crafted file's 1e12 Hz) is refused here, on every path (live, replay, import), not only by
     // the readers.
     if (const auto problem = limits::checkSampleRate(sampleRateHz)) {
-        return fail(*problem);
+        return tl::unexpected(*problem);
     }
     m_body = *body;
     m_sampleRateHz = sampleRateHz;

@@ -83,8 +83,15 @@ std::optional<long long> parseInteger(std::string_view s) {
     return value;
 }
 
-std::string atLine(std::size_t lineNumber) {
-    return "Line " + std::to_string(lineNumber) + ": ";
+/// "Line <n>: <problem>", the problem nested so that each text is one sentence for the
+/// translators.
+tl::unexpected<Error> rawLineError(std::size_t lineNumber, const Error& problem) {
+    return fail(problem.code, REHAB_TR_NOOP("rehab::motion", "Line %1: %2"), lineNumber, problem);
+}
+template <typename... Args>
+tl::unexpected<Error> rawLineError(std::size_t lineNumber, ErrorText text, Args&&... args) {
+    return rawLineError(lineNumber,
+                        makeError(ErrorCode::InvalidInput, text, std::forward<Args>(args)...));
 }
 
 std::string quoted(std::string_view s) {
@@ -137,15 +144,19 @@ public:
                 if (in.bad()) {
                     break;
                 }
-                return fail(atLine(m_lineNumber) + "the line is longer than " +
-                            std::to_string(limits::kMaxLineBytes) +
-                            " bytes; a raw recording's lines are about 100 bytes.");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "the line is longer than %1 bytes; a raw "
+                                                  "recording's lines are about 100 bytes."),
+                                    limits::kMaxLineBytes);
             }
             bytesRead += extracted;
             if (bytesRead > limits::kMaxFileBytes) {
-                return fail(atLine(m_lineNumber) + "the recording is larger than " +
-                            std::to_string(limits::kMaxFileBytes >> 20) +
-                            " MiB, the largest this program reads.");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "the recording is larger than %1 MiB, the "
+                                                  "largest this program reads."),
+                                    limits::kMaxFileBytes >> 20);
             }
             // gcount() counts the newline when one ended the line (not at the end of the file);
             // a NUL byte stays part of the line, and the line is refused as before.
@@ -165,8 +176,10 @@ public:
             }
         }
         if (in.bad()) {
-            return fail("The raw recording could not be read to its end (read error after line " +
-                        std::to_string(m_lineNumber) + ").");
+            return fail(ErrorCode::Io,
+                        REHAB_TR_NOOP("rehab::motion", "The raw recording could not be read to its "
+                                                       "end (read error after line %1)."),
+                        m_lineNumber);
         }
         if (Result<void> done = finish(); !done) {
             return tl::unexpected(done.error());
@@ -186,9 +199,10 @@ private:
         }
         const bool known = key == "rate_hz" || key == "node" || key == "phase" || key == "mounting";
         if (known && !m_versionSeen) {
-            return fail(atLine(m_lineNumber) +
-                        "this is not a RehabMotion raw recording: it must start with the line "
-                        "'# rehabmotion-raw 1'.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "this is not a RehabMotion raw recording: it must "
+                                              "start with the line '# rehabmotion-raw 1'."));
         }
         if (key == "rate_hz") {
             return rateLine(words);
@@ -209,16 +223,23 @@ private:
 
     Result<void> versionLine(const std::vector<std::string_view>& words) {
         if (m_versionSeen) {
-            return fail(atLine(m_lineNumber) + "a second '# rehabmotion-raw' line.");
+            return rawLineError(
+                m_lineNumber, REHAB_TR_NOOP("rehab::motion", "a second '# rehabmotion-raw' line."));
         }
         const std::optional<long long> version =
             words.size() == 2 ? parseInteger(words[1]) : std::nullopt;
         if (!version) {
-            return fail(atLine(m_lineNumber) + "the version line must read '# rehabmotion-raw 1'.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "the version line must read '# rehabmotion-raw 1'."));
         }
         if (*version != kRawFormatVersion) {
-            return fail(atLine(m_lineNumber) + "raw format version " + std::to_string(*version) +
-                        " is not supported (this program reads version 1).");
+            return rawLineError(
+                m_lineNumber,
+                makeError(ErrorCode::Unsupported,
+                          REHAB_TR_NOOP("rehab::motion", "raw format version %1 is not supported "
+                                                         "(this program reads version 1)."),
+                          *version));
         }
         m_versionSeen = true;
         return {};
@@ -226,16 +247,18 @@ private:
 
     Result<void> rateLine(const std::vector<std::string_view>& words) {
         if (m_rateSeen) {
-            return fail(atLine(m_lineNumber) + "a second '# rate_hz' line.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion", "a second '# rate_hz' line."));
         }
         const std::optional<double> rate = words.size() == 2 ? parseDouble(words[1]) : std::nullopt;
         if (!rate || *rate <= 0.0) {
-            return fail(atLine(m_lineNumber) +
-                        "the sampling rate must be a positive number: '# rate_hz <R>' (e.g. "
-                        "'# rate_hz 100').");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "the sampling rate must be a positive number: '# "
+                                              "rate_hz <R>' (e.g. '# rate_hz 100')."));
         }
         if (const auto implausible = limits::checkSampleRate(*rate)) {
-            return fail(atLine(m_lineNumber) + *implausible);
+            return rawLineError(m_lineNumber, *implausible);
         }
         m_recording.sampleRateHz = *rate;
         m_rateSeen = true;
@@ -244,27 +267,34 @@ private:
 
     Result<void> nodeLine(const std::vector<std::string_view>& words) {
         if (words.size() != 4 || words[2] != "segment") {
-            return fail(atLine(m_lineNumber) +
-                        "a node line must read '# node <id> segment <segment_name>'.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion", "a node line must read '# node <id> "
+                                                               "segment <segment_name>'."));
         }
         const std::optional<long long> id = parseInteger(words[1]);
         if (!id || *id < 0 || *id > std::numeric_limits<NodeId>::max()) {
-            return fail(atLine(m_lineNumber) + "the node id " + quoted(words[1]) +
-                        " is not a whole number between 0 and 65535.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion", "the node id %1 is not a whole "
+                                                               "number between 0 and 65535."),
+                                quoted(words[1]));
         }
         const std::optional<Segment> segment = segmentFromName(words[3]);
         if (!segment) {
-            return fail(atLine(m_lineNumber) + "unknown segment " + quoted(words[3]) +
-                        " (known segments: " + segmentNameList() + ").");
+            return rawLineError(
+                m_lineNumber,
+                REHAB_TR_NOOP("rehab::motion", "unknown segment %1 (known segments: %2)."),
+                quoted(words[3]), segmentNameList());
         }
         const auto nodeId = static_cast<NodeId>(*id);
         if (m_recording.nodes.size() == limits::kMaxNodes) {
-            return fail(atLine(m_lineNumber) + "more than " + std::to_string(limits::kMaxNodes) +
-                        " nodes; a suit has at most " + std::to_string(limits::kMaxNodes) + ".");
+            return rawLineError(
+                m_lineNumber,
+                REHAB_TR_NOOP("rehab::motion", "more than %1 nodes; a suit has at most %1."),
+                limits::kMaxNodes);
         }
         if (m_nodeIndex.contains(nodeId)) {
-            return fail(atLine(m_lineNumber) + "node " + std::to_string(nodeId) +
-                        " is declared twice.");
+            return rawLineError(
+                m_lineNumber, REHAB_TR_NOOP("rehab::motion", "node %1 is declared twice."), nodeId);
         }
         m_nodeIndex.emplace(nodeId, m_recording.nodes.size());
         m_recording.nodes.push_back(RawNode{nodeId, *segment});
@@ -274,28 +304,37 @@ private:
     }
 
     Result<void> phaseLine(const std::vector<std::string_view>& words) {
-        const std::string usage =
-            "a phase line must read '# phase <t0_s> <t1_s> npose', '# phase <t0_s> <t1_s> walk', "
-            "'# phase <t0_s> <t1_s> functional <segment_name>' or '# phase <t0_s> <t1_s> "
-            "hinge_axis <knee_l|knee_r|elbow_l|elbow_r>'.";
+        const Error usage = makeError(
+            ErrorCode::InvalidInput,
+            REHAB_TR_NOOP("rehab::motion",
+                          "a phase line must read '# phase <t0_s> <t1_s> npose', '# phase <t0_s> "
+                          "<t1_s> walk', '# phase <t0_s> <t1_s> functional <segment_name>' or '# "
+                          "phase <t0_s> <t1_s> hinge_axis <knee_l|knee_r|elbow_l|elbow_r>'."));
         if (words.size() < 4) {
-            return fail(atLine(m_lineNumber) + usage);
+            return rawLineError(m_lineNumber, usage);
         }
         const std::optional<double> t0 = parseDouble(words[1]);
         const std::optional<double> t1 = parseDouble(words[2]);
         if (!t0 || !t1) {
-            return fail(atLine(m_lineNumber) + "the phase times " + quoted(words[1]) + " and " +
-                        quoted(words[2]) + " must be numbers in seconds; " + usage);
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "the phase times %1 and %2 must be numbers in "
+                                              "seconds; %3"),
+                                quoted(words[1]), quoted(words[2]), usage);
         }
         for (const double t : {*t0, *t1}) {
             if (const auto implausible = limits::checkTime(t)) {
-                return fail(atLine(m_lineNumber) + "in a phase line, " + *implausible);
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion", "in a phase line, %1"),
+                                    *implausible);
             }
         }
         if (*t1 <= *t0) {
-            return fail(atLine(m_lineNumber) + "the phase ends (" + std::string(words[2]) +
-                        " s) before it starts (" + std::string(words[1]) +
-                        " s): t1 must be greater than t0.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "the phase ends (%1 s) before it starts (%2 s): t1 "
+                                              "must be greater than t0."),
+                                words[2], words[1]);
         }
         RawPhase phase{*t0, *t1, RawPhaseKind::NPose, std::nullopt};
         if (words[3] == "npose" && words.size() == 4) {
@@ -303,8 +342,11 @@ private:
         } else if (words[3] == "functional" && words.size() == 5) {
             const std::optional<Segment> segment = segmentFromName(words[4]);
             if (!segment) {
-                return fail(atLine(m_lineNumber) + "unknown segment " + quoted(words[4]) +
-                            " in a functional phase (known segments: " + segmentNameList() + ").");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "unknown segment %1 in a functional phase "
+                                                  "(known segments: %2)."),
+                                    quoted(words[4]), segmentNameList());
             }
             phase.kind = RawPhaseKind::Functional;
             phase.segment = segment;
@@ -313,12 +355,17 @@ private:
         } else if (words[3] == "hinge_axis" && words.size() == 5) {
             phase.segment = hingeAxisChild(words[4]);
             if (!phase.segment) {
-                return fail(atLine(m_lineNumber) + "unknown joint " + quoted(words[4]) +
-                            " in a hinge_axis phase (known: knee_l, knee_r, elbow_l, elbow_r).");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "unknown joint %1 in a hinge_axis phase (known: "
+                                                  "knee_l, knee_r, elbow_l, elbow_r)."),
+                                    quoted(words[4]));
             }
             phase.kind = RawPhaseKind::HingeAxis;
         } else {
-            return fail(atLine(m_lineNumber) + "unknown phase " + quoted(words[3]) + "; " + usage);
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion", "unknown phase %1; %2"),
+                                quoted(words[3]), usage);
         }
         m_recording.phases.push_back(phase);
         m_phaseLines.push_back(m_lineNumber);
@@ -327,9 +374,10 @@ private:
 
     Result<void> columnLine(std::string_view text) {
         if (!m_versionSeen) {
-            return fail(atLine(m_lineNumber) +
-                        "this is not a RehabMotion raw recording: the first line must be "
-                        "'# rehabmotion-raw 1'.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "this is not a RehabMotion raw recording: the first "
+                                              "line must be '# rehabmotion-raw 1'."));
         }
         std::vector<std::string_view> names;
         std::size_t start = 0;
@@ -346,14 +394,17 @@ private:
         for (std::size_t c = 0; c < kColumnCount; ++c) {
             const auto found = std::find(names.begin(), names.end(), kColumnNames[c]);
             if (found == names.end()) {
-                return fail(atLine(m_lineNumber) + "the column line has no '" +
-                            std::string(kColumnNames[c]) +
-                            "' column; it must read "
-                            "'time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z'.");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "the column line has no '%1' column; it must "
+                                                  "read 'time_s,node,gyr_x,gyr_y,gyr_z,acc_x,"
+                                                  "acc_y,acc_z,mag_x,mag_y,mag_z'."),
+                                    kColumnNames[c]);
             }
             if (std::find(found + 1, names.end(), kColumnNames[c]) != names.end()) {
-                return fail(atLine(m_lineNumber) + "the column '" + std::string(kColumnNames[c]) +
-                            "' appears twice.");
+                return rawLineError(
+                    m_lineNumber, REHAB_TR_NOOP("rehab::motion", "the column '%1' appears twice."),
+                    kColumnNames[c]);
             }
             position[c] = static_cast<std::size_t>(found - names.begin());
         }
@@ -369,8 +420,11 @@ private:
         while (true) {
             const std::size_t comma = text.find(',', start);
             if (count == m_fieldCount) {
-                return fail(atLine(m_lineNumber) + "more fields than the " +
-                            std::to_string(m_fieldCount) + " columns of the column line.");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "more fields than the %1 columns of the column "
+                                                  "line."),
+                                    m_fieldCount);
             }
             m_fields[count++] =
                 text.substr(start, comma == std::string_view::npos ? comma : comma - start);
@@ -380,9 +434,12 @@ private:
             start = comma + 1;
         }
         if (count != m_fieldCount) {
-            return fail(atLine(m_lineNumber) + "only " + std::to_string(count) + " fields, " +
-                        std::to_string(m_fieldCount) + " columns expected (time_s, node, three " +
-                        "gyroscope, three accelerometer and three magnetometer values).");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "only %1 fields, %2 columns expected (time_s, node, "
+                                              "three gyroscope, three accelerometer and three "
+                                              "magnetometer values)."),
+                                count, m_fieldCount);
         }
         const std::array<std::size_t, kColumnCount>& col = *m_columns;
         std::array<double, kColumnCount> value{};
@@ -392,9 +449,11 @@ private:
             }
             const std::optional<double> v = parseDouble(m_fields[col[c]]);
             if (!v) {
-                return fail(atLine(m_lineNumber) + "column " + std::string(kColumnNames[c]) +
-                            " holds " + quoted(trim(m_fields[col[c]])) +
-                            ", which is not a finite number.");
+                return rawLineError(m_lineNumber,
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "column %1 holds %2, which is not a finite "
+                                                  "number."),
+                                    kColumnNames[c], quoted(trim(m_fields[col[c]])));
             }
             value[c] = *v;
         }
@@ -404,19 +463,26 @@ private:
                               : m_nodeIndex.end();
         if (!id || *id < 0 || *id > std::numeric_limits<NodeId>::max() ||
             known == m_nodeIndex.end()) {
-            return fail(atLine(m_lineNumber) + "unknown node " + quoted(trim(m_fields[col[1]])) +
-                        ": every node needs a '# node <id> segment <segment_name>' line in the "
-                        "header.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "unknown node %1: every node needs a '# node <id> "
+                                              "segment <segment_name>' line in the header."),
+                                quoted(trim(m_fields[col[1]])));
         }
         const std::size_t nodeIndex = known->second;
         const double timeS = value[0];
         if (timeS < m_lastRowTimeS) {
-            return fail(atLine(m_lineNumber) + "time " + std::string(trim(m_fields[col[0]])) +
-                        " s is earlier than the row before it; rows must be in time order.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "time %1 s is earlier than the row before it; rows "
+                                              "must be in time order."),
+                                trim(m_fields[col[0]]));
         }
         if (timeS <= m_lastTimeS[nodeIndex]) {
-            return fail(atLine(m_lineNumber) + "node " + std::to_string(*id) +
-                        " has two samples at time " + std::string(trim(m_fields[col[0]])) + " s.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion", "node %1 has two samples at time "
+                                                               "%2 s."),
+                                *id, trim(m_fields[col[0]]));
         }
         NodeSample row;
         row.nodeId = static_cast<NodeId>(*id);
@@ -425,13 +491,15 @@ private:
         row.sample.accMPerS2 = {value[5], value[6], value[7]};
         row.sample.magMicroT = {value[8], value[9], value[10]};
         if (const auto implausible = limits::checkSampleValues(row.sample)) {
-            return fail(atLine(m_lineNumber) + *implausible);
+            return rawLineError(m_lineNumber, *implausible);
         }
         if (!m_recording.samples.empty() &&
             timeS - m_recording.samples.front().sample.timeS > limits::kMaxDurationS) {
-            return fail(atLine(m_lineNumber) + "time " + std::string(trim(m_fields[col[0]])) +
-                        " s lies more than 24 hours after the first sample; a recording spans "
-                        "at most a day.");
+            return rawLineError(m_lineNumber,
+                                REHAB_TR_NOOP("rehab::motion",
+                                              "time %1 s lies more than 24 hours after the first "
+                                              "sample; a recording spans at most a day."),
+                                trim(m_fields[col[0]]));
         }
         m_lastRowTimeS = timeS;
         m_lastTimeS[nodeIndex] = timeS;
@@ -442,24 +510,33 @@ private:
 
     Result<void> finish() {
         if (!m_versionSeen) {
-            return fail("This is not a RehabMotion raw recording: the first line must be "
-                        "'# rehabmotion-raw 1'.");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "This is not a RehabMotion raw recording: "
+                                                       "the first line must be '# rehabmotion-raw "
+                                                       "1'."));
         }
         if (!m_rateSeen) {
-            return fail("The header has no '# rate_hz <R>' line giving the sampling rate.");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "The header has no '# rate_hz <R>' line "
+                                                       "giving the sampling rate."));
         }
         if (m_recording.nodes.empty()) {
-            return fail("The header declares no node ('# node <id> segment <segment_name>').");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "The header declares no node ('# node <id> "
+                                                       "segment <segment_name>')."));
         }
         if (!m_columns) {
-            return fail("The recording has no column line "
-                        "'time_s,node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z'.");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "The recording has no column line 'time_s,"
+                                                       "node,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,"
+                                                       "mag_x,mag_y,mag_z'."));
         }
         for (std::size_t n = 0; n < m_recording.nodes.size(); ++n) {
             if (m_sampleCount[n] == 0) {
-                return fail("Node " + std::to_string(m_recording.nodes[n].id) + " (" +
-                            std::string(segmentName(m_recording.nodes[n].segment)) +
-                            ") is declared in the header but has no samples.");
+                return fail(ErrorCode::InvalidInput,
+                            REHAB_TR_NOOP("rehab::motion", "Node %1 (%2) is declared in the "
+                                                           "header but has no samples."),
+                            m_recording.nodes[n].id, segmentName(m_recording.nodes[n].segment));
             }
         }
         // A phase may reach one sample period past the first or last sample: its edges are
@@ -471,17 +548,22 @@ private:
         for (std::size_t p = 0; p < m_recording.phases.size(); ++p) {
             const RawPhase& phase = m_recording.phases[p];
             if (phase.t0S < startS - slackS || phase.t1S > endS + slackS) {
-                return fail(atLine(m_phaseLines[p]) + "the phase " + formatTime(phase.t0S) + "-" +
-                            formatTime(phase.t1S) + " s lies outside the recording, which runs " +
-                            formatTime(startS) + "-" + formatTime(endS) + " s.");
+                return rawLineError(m_phaseLines[p],
+                                    REHAB_TR_NOOP("rehab::motion",
+                                                  "the phase %1-%2 s lies outside the recording, "
+                                                  "which runs %3-%4 s."),
+                                    formatTime(phase.t0S), formatTime(phase.t1S),
+                                    formatTime(startS), formatTime(endS));
             }
             if (phase.segment && !m_recording.nodeOnSegment(*phase.segment)) {
-                return fail(atLine(m_phaseLines[p]) +
-                            (phase.kind == RawPhaseKind::HingeAxis
-                                 ? "a hinge_axis phase for the "
-                                 : "a functional phase for the ") +
-                            std::string(segmentName(*phase.segment)) +
-                            ", but no node is declared on that segment.");
+                return rawLineError(
+                    m_phaseLines[p],
+                    phase.kind == RawPhaseKind::HingeAxis
+                        ? REHAB_TR_NOOP("rehab::motion", "a hinge_axis phase for the %1, but no "
+                                                         "node is declared on that segment.")
+                        : REHAB_TR_NOOP("rehab::motion", "a functional phase for the %1, but no "
+                                                         "node is declared on that segment."),
+                    segmentName(*phase.segment));
             }
         }
         return {};
@@ -517,18 +599,27 @@ Result<RawRecording> readRawCsv(std::istream& in) {
 Result<RawRecording> readRawCsvFile(const std::string& path) {
     std::ifstream in(path);
     if (!in) {
-        return fail("Cannot open the raw recording '" + path + "' for reading.");
+        // Whether the file is there decides the code: a caller offers "choose another file" for
+        // NotFound and "check the permissions" for Io.
+        std::error_code existsError;
+        return fail(
+            std::filesystem::exists(path, existsError) ? ErrorCode::Io : ErrorCode::NotFound,
+            REHAB_TR_NOOP("rehab::motion", "Cannot open the raw recording '%1' for reading."),
+            path);
     }
     std::error_code sizeError;
     const std::uintmax_t bytes = std::filesystem::file_size(path, sizeError);
     if (!sizeError && bytes > limits::kMaxFileBytes) {
-        return fail(path + ": the file is " + std::to_string(bytes >> 20) +
-                    " MiB, larger than the " + std::to_string(limits::kMaxFileBytes >> 20) +
-                    " MiB this program reads.");
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::motion",
+                                  "%1: the file is %2 MiB, larger than the %3 MiB this program "
+                                  "reads."),
+                    path, bytes >> 20, limits::kMaxFileBytes >> 20);
     }
     Result<RawRecording> recording = readRawCsv(in);
     if (!recording) {
-        return fail(path + ": " + recording.error().message);
+        return fail(recording.error().code, REHAB_TR_NOOP("rehab::motion", "%1: %2"), path,
+                    recording.error());
     }
     return recording;
 }
@@ -584,12 +675,16 @@ void writeRawCsv(std::ostream& out, const RawRecording& recording) {
 Result<void> writeRawCsvFile(const std::string& path, const RawRecording& recording) {
     std::ofstream out(path);
     if (!out) {
-        return fail("Cannot open '" + path + "' for writing.");
+        return fail(ErrorCode::Io, REHAB_TR_NOOP("rehab::motion", "Cannot open '%1' for writing."),
+                    path);
     }
     writeRawCsv(out, recording);
     out.flush();
     if (!out) {
-        return fail("Writing the raw recording '" + path + "' failed (disk full?).");
+        return fail(
+            ErrorCode::Io,
+            REHAB_TR_NOOP("rehab::motion", "Writing the raw recording '%1' failed (disk full?)."),
+            path);
     }
     return {};
 }

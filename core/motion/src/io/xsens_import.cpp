@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -97,15 +98,22 @@ public:
             }
         }
         if (in.bad()) {
-            return fail(m_name + ": the file could not be read to its end (after line " +
-                        std::to_string(m_line) + ").");
+            return fail(ErrorCode::Io,
+                        REHAB_TR_NOOP("rehab::motion", "%1: the file could not be read to its end "
+                                                       "(after line %2)."),
+                        m_name, m_line);
         }
         if (!m_columnsSeen) {
-            return fail(m_name + ": no column line (e.g. 'PacketCounter,Acc_X,...') was found; is "
-                                 "this an MT Manager text export?");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "%1: no column line (e.g. "
+                                                       "'PacketCounter,Acc_X,...') was found; is "
+                                                       "this an MT Manager text export?"),
+                        m_name);
         }
         if (m_out.samples.empty()) {
-            return fail(m_name + ": the file holds no complete sample.");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "%1: the file holds no complete sample."),
+                        m_name);
         }
         return std::move(m_out);
     }
@@ -114,7 +122,13 @@ private:
     static constexpr std::array<std::string_view, 9> kInertial = {
         "Acc_X", "Acc_Y", "Acc_Z", "Gyr_X", "Gyr_Y", "Gyr_Z", "Mag_X", "Mag_Y", "Mag_Z"};
 
-    std::string at() const { return m_name + " line " + std::to_string(m_line) + ": "; }
+    /// "<file> line <n>: <problem>", the problem nested (one sentence for the translators).
+    template <typename... Args>
+    tl::unexpected<Error> failAtLine(ErrorText text, Args&&... args) const {
+        return fail(ErrorCode::InvalidInput, REHAB_TR_NOOP("rehab::motion", "%1 line %2: %3"),
+                    m_name, m_line,
+                    makeError(ErrorCode::InvalidInput, text, std::forward<Args>(args)...));
+    }
 
     Result<void> columns(std::string_view text) {
         m_separator = text.find(',') != std::string_view::npos ? ',' : '\t';
@@ -132,14 +146,18 @@ private:
         }
         for (std::size_t k = 0; k < 6; ++k) {
             if (!m_index[k]) {
-                return fail(at() + "the column line has no '" + std::string(kInertial[k]) +
-                            "' column; export the calibrated accelerations (Acc_X/Y/Z, m/s^2) "
-                            "and rates of turn (Gyr_X/Y/Z, rad/s).");
+                return failAtLine(REHAB_TR_NOOP("rehab::motion",
+                                                "the column line has no '%1' column; export the "
+                                                "calibrated accelerations (Acc_X/Y/Z, m/s^2) and "
+                                                "rates of turn (Gyr_X/Y/Z, rad/s)."),
+                                  kInertial[k]);
             }
         }
         if (!m_counter) {
-            return fail(at() + "the column line has no 'PacketCounter' column; export it, the "
-                               "import takes the samples' times and dropouts from it.");
+            return failAtLine(REHAB_TR_NOOP("rehab::motion",
+                                            "the column line has no 'PacketCounter' column; "
+                                            "export it, the import takes the samples' times and "
+                                            "dropouts from it."));
         }
         m_out.hasMagnetometer = m_index[6] && m_index[7] && m_index[8];
         m_columnsSeen = true;
@@ -149,16 +167,18 @@ private:
     Result<void> row(std::string_view text) {
         const std::vector<std::string_view> fields = splitFields(text, m_separator);
         if (fields.size() > m_fieldCount) {
-            return fail(at() + "the row has " + std::to_string(fields.size()) +
-                        " fields, the column line " + std::to_string(m_fieldCount) + ".");
+            return failAtLine(
+                REHAB_TR_NOOP("rehab::motion", "the row has %1 fields, the column line %2."),
+                fields.size(), m_fieldCount);
         }
         const auto field = [&](std::size_t i) {
             return i < fields.size() ? fields[i] : std::string_view{};
         };
         const std::optional<double> counter = number(field(*m_counter));
         if (!counter || *counter < 0.0 || *counter > 65535.0 || std::floor(*counter) != *counter) {
-            return fail(at() + "the PacketCounter '" + std::string(field(*m_counter)) +
-                        "' is not a whole number from 0 to 65535.");
+            return failAtLine(REHAB_TR_NOOP("rehab::motion", "the PacketCounter '%1' is not a "
+                                                             "whole number from 0 to 65535."),
+                              field(*m_counter));
         }
         std::array<double, 9> v{};
         bool inertialMissing = false;
@@ -173,16 +193,18 @@ private:
                 } else if (m_lastMag) {
                     v[k] = (*m_lastMag)[static_cast<Eigen::Index>(k - 6)];
                 } else {
-                    return fail(at() + "the " + std::string(kInertial[k]) +
-                                " field is empty and no earlier row holds a magnetometer "
-                                "reading to keep.");
+                    return failAtLine(REHAB_TR_NOOP("rehab::motion",
+                                                    "the %1 field is empty and no earlier row "
+                                                    "holds a magnetometer reading to keep."),
+                                      kInertial[k]);
                 }
                 continue;
             }
             const std::optional<double> value = number(f);
             if (!value) {
-                return fail(at() + "the " + std::string(kInertial[k]) + " field '" +
-                            std::string(f.substr(0, 40)) + "' is not a number.");
+                return failAtLine(
+                    REHAB_TR_NOOP("rehab::motion", "the %1 field '%2' is not a number."),
+                    kInertial[k], f.substr(0, 40));
             }
             v[k] = *value;
         }
@@ -193,8 +215,10 @@ private:
             const long long previous = *m_lastCounter;
             long long step = (raw - previous % 65536 + 65536) % 65536;
             if (step == 0) {
-                return fail(at() + "PacketCounter " + std::to_string(raw) +
-                            " repeats the previous row's; the file has a duplicated packet.");
+                return failAtLine(REHAB_TR_NOOP("rehab::motion",
+                                                "PacketCounter %1 repeats the previous row's; the "
+                                                "file has a duplicated packet."),
+                                  raw);
             }
             unwrapped = previous + step;
             m_out.droppedPackets += static_cast<std::size_t>(step - 1);
@@ -237,7 +261,10 @@ Result<XsensExport> readXsensExport(std::istream& in, const std::string& name) {
 Result<XsensExport> readXsensExportFile(const std::string& path) {
     std::ifstream in(path);
     if (!in) {
-        return fail("Cannot open '" + path + "' for reading.");
+        std::error_code existsError;
+        return fail(std::filesystem::exists(path, existsError) ? ErrorCode::Io
+                                                               : ErrorCode::NotFound,
+                    REHAB_TR_NOOP("rehab::motion", "Cannot open '%1' for reading."), path);
     }
     return readXsensExport(in, path);
 }
@@ -245,30 +272,40 @@ Result<XsensExport> readXsensExportFile(const std::string& path) {
 Result<RawRecording> combineXsensExports(const std::vector<XsensSensor>& sensors,
                                          const XsensImportParams& params) {
     if (sensors.empty()) {
-        return fail("No sensor file was given; map at least one file to a segment.");
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::motion",
+                                  "No sensor file was given; map at least one file to a segment."));
     }
     if (!(params.localFieldMicroT > 0.0) || !std::isfinite(params.localFieldMicroT)) {
-        return fail("The local field magnitude must be a positive number of microtesla.");
+        return fail(ErrorCode::InvalidInput,
+                    REHAB_TR_NOOP("rehab::motion", "The local field magnitude must be a positive "
+                                                   "number of microtesla."));
     }
     double rateHz = params.sampleRateHz;
     for (const XsensSensor& s : sensors) {
         for (const XsensSensor& other : sensors) {
             if (&other != &s && other.segment == s.segment) {
-                return fail("Two files are mapped to the " + std::string(segmentName(s.segment)) +
-                            "; map one sensor per segment.");
+                return fail(ErrorCode::InvalidInput,
+                            REHAB_TR_NOOP("rehab::motion", "Two files are mapped to the %1; map "
+                                                           "one sensor per segment."),
+                            segmentName(s.segment));
             }
         }
         if (params.sampleRateHz > 0.0) {
             continue;
         }
         if (s.data.updateRateHz <= 0.0) {
-            return fail("The file of the " + std::string(segmentName(s.segment)) +
-                        " states no '// Update Rate'; give the rate (--rate HZ).");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "The file of the %1 states no '// Update "
+                                                       "Rate'; give the rate (--rate HZ)."),
+                        segmentName(s.segment));
         }
         if (rateHz > 0.0 && std::abs(rateHz - s.data.updateRateHz) > 1e-6 * rateHz) {
-            return fail("The files were recorded at different rates (" + std::to_string(rateHz) +
-                        " and " + std::to_string(s.data.updateRateHz) +
-                        " Hz); export them at one rate.");
+            return fail(ErrorCode::InvalidInput,
+                        REHAB_TR_NOOP("rehab::motion", "The files were recorded at different "
+                                                       "rates (%1 and %2 Hz); export them at one "
+                                                       "rate."),
+                        std::to_string(rateHz), std::to_string(s.data.updateRateHz));
         }
         rateHz = s.data.updateRateHz;
     }
@@ -303,7 +340,9 @@ Result<RawRecording> combineXsensExports(const std::vector<XsensSensor>& sensors
     writeRawCsv(text, recording);
     Result<RawRecording> checked = readRawCsv(text);
     if (!checked) {
-        return fail("The combined recording is not valid: " + checked.error().message);
+        return fail(checked.error().code,
+                    REHAB_TR_NOOP("rehab::motion", "The combined recording is not valid: %1"),
+                    checked.error());
     }
     return checked;
 }

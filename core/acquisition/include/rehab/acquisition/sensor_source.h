@@ -77,7 +77,10 @@ public Q_SLOTS:
 Q_SIGNALS:
     void samplesReady(const rehab::acquisition::SampleBatch& batch);
     void stateChanged(rehab::acquisition::SourceState state);
-    void errorOccurred(const QString& message);
+    /// What went wrong, untranslated with its arguments (rehab::session::userMessage() shows it
+    /// in the user's language); Device for the nodes and the adapter, InvalidInput for a request
+    /// or a configuration out of range.
+    void errorOccurred(const rehab::Error& error);
     /// Some node's status changed (state, or its loss figures moved on); poll nodeStatus().
     void nodeStatusChanged();
     /// The node was asked to blink for `seconds` (identifyNode()).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "rehab/motion/imu_sample.h"
+#include "rehab/motion/result.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -43,9 +44,10 @@ inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t{1} << 30;
 /// Nodes of one recording (a full-body suit has 17; sinks with sub-nodes stay below 64).
 inline constexpr std::size_t kMaxNodes = 64;
 
-/// Messages without a location (the caller adds its line number or field): empty when plausible.
-std::optional<std::string> checkSampleRate(double rateHz);
-std::optional<std::string> checkTime(double timeS);
-std::optional<std::string> checkSampleValues(const ImuSample& sample);
+/// Errors (InvalidInput) without a location (the caller adds its line number or field, nesting
+/// this one): empty when plausible.
+std::optional<Error> checkSampleRate(double rateHz);
+std::optional<Error> checkTime(double timeS);
+std::optional<Error> checkSampleValues(const ImuSample& sample);
 
 } // namespace rehab::motion::limits

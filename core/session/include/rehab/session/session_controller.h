@@ -37,8 +37,8 @@ struct RecordingSummary {
     std::vector<motion::RangeSummary> ranges; ///< every angle channel, in AngleChannel order
     /// The session the recording writer stored (0 when recording without a writer, or failed).
     std::int64_t storedSessionId = 0;
-    /// Why the writer could not store all of it (empty when it did).
-    QString storageError;
+    /// Why the writer could not store all of it (none when it did).
+    std::optional<Error> storageError;
     /// The stored session is being processed again on a worker thread; storedResultFinished()
     /// says when its stored result is there (or why not).
     bool storedResultPending = false;
@@ -180,12 +180,14 @@ Q_SIGNALS:
     void nodeSetupChanged();
     /// setNodeMountings() or setMagCalibration() calibrated nodes: "last calibrated" is newer.
     void calibrationChanged();
-    void errorOccurred(const QString& message);
+    /// The source's errors and the session's own (samples lost before processing); show them with
+    /// rehab::session::userMessage().
+    void errorOccurred(const rehab::Error& error);
     /// identifyNode() made the node blink for `seconds` (the source's own figure: a Movella DOT
     /// blinks for its fixed time).
     void nodeIdentifying(rehab::motion::NodeId nodeId, int seconds);
     /// The recording writer failed (full disk, read-only file, lost server); call stopRecording().
-    void recordingFailed(const QString& message);
+    void recordingFailed(const rehab::Error& error);
     /// After stopRecording(): the stored session was processed again and its result stored
     /// (stored true), or why not (the session keeps its raw samples; stored_result.h).
     void storedResultFinished(qint64 sessionId, bool stored, const QString& message);

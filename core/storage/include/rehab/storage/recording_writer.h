@@ -19,6 +19,7 @@
 #include <QString>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace rehab::storage {
@@ -87,14 +88,16 @@ public:
     RecordingWriterStats stats() const;
     /// The samples refused because their node is not in the session's setup, by node id.
     UnknownNodeTally unknownNodes() const;
-    /// The first error, empty while none.
+    /// The first error's English text (logs, the command-line tool), empty while none.
     QString errorMessage() const;
+    /// The first error, none while none.
+    std::optional<Error> error() const;
 
 Q_SIGNALS:
     /// Emitted from the writer thread after each commit.
     void batchCommitted(qint64 committedSamples, double lastCommittedTimeS);
     /// Emitted once, from the writer thread, when writing failed and the writer stopped.
-    void errorOccurred(const QString& message);
+    void errorOccurred(const rehab::Error& error);
 
 private:
     struct Impl;
