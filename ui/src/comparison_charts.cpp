@@ -1,5 +1,6 @@
 // The Compare page's charts: the range bars, the curves of one angle and the trend over sessions.
 #include "comparison_support.h"
+#include "rehab/session/user_message.h"
 
 #include <algorithm>
 #include <iterator>
@@ -169,7 +170,7 @@ void ComparisonPage::updateCurves() {
             }
             if (!r) {
                 m_curveChart->setTitle(tr("The curves could not be read: %1")
-                                           .arg(QString::fromStdString(r.error().message)));
+                                           .arg(session::userMessage(r.error())));
             } else {
                 std::vector<storage::AngleSeries> both;
                 std::size_t next = 0;
@@ -287,8 +288,8 @@ void ComparisonPage::updateTrend() {
 void ComparisonPage::showTrend(const QString& channel,
                                const session::ComparisonQueries::TrendResult& trend) {
     if (!trend) {
-        m_trendChart->setTitle(tr("The trend could not be read: %1")
-                                   .arg(QString::fromStdString(trend.error().message)));
+        m_trendChart->setTitle(
+            tr("The trend could not be read: %1").arg(session::userMessage(trend.error())));
         return;
     }
     m_trendChart->setTitle(tr("%1: range of motion per session").arg(channelLabel(channel)));
