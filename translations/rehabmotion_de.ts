@@ -3090,6 +3090,14 @@
         <source>Range (°)</source>
         <translation>Umfang (°)</translation>
     </message>
+    <message>
+        <source>Reading the curves of %1...</source>
+        <translation>Die Kurven von %1 werden gelesen …</translation>
+    </message>
+    <message>
+        <source>Reading the trend of %1...</source>
+        <translation>Der Verlauf von %1 wird gelesen …</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

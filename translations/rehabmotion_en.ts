@@ -3090,6 +3090,14 @@
         <source>Range (°)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Reading the curves of %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the trend of %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>

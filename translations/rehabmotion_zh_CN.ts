@@ -3081,6 +3081,14 @@
         <source>Range (°)</source>
         <translation>活动范围（°）</translation>
     </message>
+    <message>
+        <source>Reading the curves of %1...</source>
+        <translation>正在读取%1的曲线…</translation>
+    </message>
+    <message>
+        <source>Reading the trend of %1...</source>
+        <translation>正在读取%1的趋势…</translation>
+    </message>
 </context>
 <context>
     <name>rehab::ui::ExportDialog</name>
