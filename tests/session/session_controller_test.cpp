@@ -259,7 +259,10 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
 
     auto config = acquisition::SimulatedSuitConfig::fullBody();
     config.simulator.exercise = motion::Exercise::TurningKicking; // turns 90 deg, kicks to 70 deg
-    config.timeScale = 10.0;
+    // Twice real time: the suit runs on its own clock, and at 10x a loaded machine under the
+    // sanitizers fell behind it (a fresh-clone CI run compared the stored hip ranges with a live
+    // curve that was off by up to 135 deg). The checks below say so if it ever does again.
+    config.timeScale = 2.0;
     session::SessionController controller(std::make_unique<acquisition::SimulatedSuit>(config),
                                           1.75);
     ASSERT_TRUE(controller.setOrientationFilter(motion::FilterKind::Default, false));
@@ -298,6 +301,10 @@ TEST(SessionController, ASixAxisSessionKeepsItsLiveHeadingsInTheStoredResult) {
     std::uint64_t cursor = startIndex;
     output->anglesSince(cursor, liveSamples);
     ASSERT_FALSE(liveSamples.empty());
+    // What the comparison needs: every sample reached the pipeline, and the live ring still holds
+    // the whole recording.
+    ASSERT_EQ(controller.droppedQueueSamples(), 0U) << "the pipeline fell behind the suit";
+    ASSERT_GE(liveSamples.size(), 1600U) << "the live ring no longer holds the recording's start";
     constexpr double kSettledS = 5.0;
     for (const motion::AngleChannel c :
          {motion::AngleChannel::HipRFlexion, motion::AngleChannel::HipLFlexion,
