@@ -169,8 +169,8 @@ void ComparisonPage::updateCurves() {
                 return;
             }
             if (!r) {
-                m_curveChart->setTitle(tr("The curves could not be read: %1")
-                                           .arg(session::userMessage(r.error())));
+                m_curveChart->setTitle(
+                    tr("The curves could not be read: %1").arg(session::userMessage(r.error())));
             } else {
                 std::vector<storage::AngleSeries> both;
                 std::size_t next = 0;
@@ -185,18 +185,16 @@ void ComparisonPage::updateCurves() {
         });
 }
 
-void ComparisonPage::showCurves(const QString& channel, const storage::AngleSeries& before,
-                                const storage::AngleSeries& after) {
+void ComparisonPage::showCurves(const QString& channel, const storage::AngleSeries& beforeSeries,
+                                const storage::AngleSeries& afterSeries) {
     const auto row = std::find_if(m_comparison.angles.begin(), m_comparison.angles.end(),
                                   [&](const auto& a) { return a.channel == channel; });
     if (m_comparison.byProtocolStep && row == m_comparison.angles.end()) {
         return; // not this comparison's angle any more (the answer of a stale request)
     }
-    const storage::AngleSeries* beforeSeries = &before;
-    const storage::AngleSeries* afterSeries = &after;
-    setSeriesPoints(m_beforeCurve, *beforeSeries);
-    setSeriesPoints(m_afterCurve, *afterSeries);
-    if (beforeSeries->timeS.empty() && afterSeries->timeS.empty()) {
+    setSeriesPoints(m_beforeCurve, beforeSeries);
+    setSeriesPoints(m_afterCurve, afterSeries);
+    if (beforeSeries.timeS.empty() && afterSeries.timeS.empty()) {
         m_curveChart->setTitle(
             tr("%1: these sessions stored no curve, only their ranges").arg(channelLabel(channel)));
         return;
@@ -206,9 +204,9 @@ void ComparisonPage::showCurves(const QString& channel, const storage::AngleSeri
             tr("%1, whole sessions (time from each session's start; not both recorded with a "
                "protocol)")
                 .arg(channelLabel(channel)));
-    } else if (beforeSeries->timeS.empty() || afterSeries->timeS.empty()) {
+    } else if (beforeSeries.timeS.empty() || afterSeries.timeS.empty()) {
         m_curveChart->setTitle(
-            (beforeSeries->timeS.empty()
+            (beforeSeries.timeS.empty()
                  ? tr("%1, its protocol step (time from the step's start); not performed before")
                  : tr("%1, its protocol step (time from the step's start); not performed after"))
                 .arg(channelLabel(channel)));

@@ -55,34 +55,30 @@ Result<std::vector<ProtocolStep>> ComparisonQueries::protocol(std::int64_t sessi
 
 void ComparisonQueries::curves(std::vector<CurveRequest> requests, QObject* receiver,
                                std::function<void(const CurvesResult&)> done) const {
-    m_worker->runOnWorker(receiver, [requests = std::move(requests),
-                                     done = std::move(done)](Result<storage::Database*> database) {
-        auto result = std::make_shared<CurvesResult>(std::vector<AngleSeries>{});
-        if (!database) {
-            *result = tl::unexpected(database.error());
-        } else {
+    m_worker->readOnWorker<std::vector<AngleSeries>>(
+        receiver,
+        [requests = std::move(requests)](storage::Database& database) -> CurvesResult {
+            std::vector<AngleSeries> curves;
             for (const CurveRequest& request : requests) {
-                Result<AngleSeries> curve = readCurve(**database, request);
+                Result<AngleSeries> curve = readCurve(database, request);
                 if (!curve) {
-                    *result = tl::unexpected(curve.error());
-                    break;
+                    return tl::unexpected(curve.error());
                 }
-                (*result)->push_back(std::move(*curve));
+                curves.push_back(std::move(*curve));
             }
-        }
-        return std::function<void()>([result, done] { done(*result); });
-    });
+            return curves;
+        },
+        std::move(done));
 }
 
 void ComparisonQueries::trend(std::int64_t patientId, const QString& channel, QObject* receiver,
                               std::function<void(const TrendResult&)> done) const {
-    m_worker->runOnWorker(receiver, [patientId, channel,
-                                     done = std::move(done)](Result<storage::Database*> database) {
-        auto result = std::make_shared<const TrendResult>(
-            database ? (*database)->queries().trend(patientId, channel)
-                     : TrendResult(tl::unexpected(database.error())));
-        return std::function<void()>([result, done] { done(*result); });
-    });
+    m_worker->readOnWorker<std::vector<TrendPoint>>(
+        receiver,
+        [patientId, channel](storage::Database& database) {
+            return database.queries().trend(patientId, channel);
+        },
+        std::move(done));
 }
 
 } // namespace rehab::session

@@ -150,16 +150,12 @@ void PatientService::runOnWorker(QObject* receiver, WorkerJob job) {
 
 void PatientService::sessionsOf(std::int64_t patientId, QObject* receiver,
                                 std::function<void(const SessionsResult&)> done) {
-    runOnWorker(receiver,
-                [patientId, done = std::move(done)](
-                    Result<storage::Database*> database) -> std::function<void()> {
-                    auto result = std::make_shared<const SessionsResult>(
-                        database ? (*database)->sessions().ofPatient(patientId)
-                                 : SessionsResult(tl::unexpected(database.error())));
-                    return [result, done] {
-                        done(*result);
-                    };
-                });
+    readOnWorker<std::vector<SessionRecord>>(
+        receiver,
+        [patientId](storage::Database& database) {
+            return database.sessions().ofPatient(patientId);
+        },
+        std::move(done));
 }
 
 Result<SessionRecord> PatientService::session(std::int64_t sessionId) const {

@@ -171,8 +171,8 @@ private:
     void fillChannelCombos();
     /// Asks for the curves of the chosen angle (read on the worker thread; showCurves() then).
     void updateCurves();
-    void showCurves(const QString& channel, const storage::AngleSeries& before,
-                    const storage::AngleSeries& after);
+    void showCurves(const QString& channel, const storage::AngleSeries& beforeSeries,
+                    const storage::AngleSeries& afterSeries);
     /// Asks for the trend of the chosen angle (read on the worker thread; showTrend() then).
     void updateTrend();
     void showTrend(const QString& channel, const session::ComparisonQueries::TrendResult& trend);

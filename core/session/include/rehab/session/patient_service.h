@@ -95,6 +95,22 @@ public:
     /// For the reads that can take longer than a frame: sessionsOf() and ComparisonQueries'
     /// curves and trend.
     void runOnWorker(QObject* receiver, WorkerJob job);
+    /// runOnWorker() for a read with a result: `read` runs on the worker's connection (not at all
+    /// when that cannot be opened: `done` then gets why), `done` on `receiver`'s thread.
+    template <class T>
+    void readOnWorker(QObject* receiver, std::function<Result<T>(storage::Database&)> read,
+                      std::function<void(const Result<T>&)> done) {
+        runOnWorker(
+            receiver,
+            [read = std::move(read),
+             done = std::move(done)](Result<storage::Database*> database) -> std::function<void()> {
+                auto result = std::make_shared<const Result<T>>(
+                    database ? read(**database) : Result<T>(tl::unexpected(database.error())));
+                return [result, done] {
+                    done(*result);
+                };
+            });
+    }
     /// One session with setup and summaries (synchronous: one row).
     Result<SessionRecord> session(std::int64_t sessionId) const;
     /// Corrects what the clinician said about a session (audited); the measurement stays.
